@@ -1,0 +1,42 @@
+# crazysim: lock-stepped, deterministic simulator for Crazyflie fleets.
+cmake_minimum_required(VERSION 3.25)
+project(crazysim VERSION 0.1.0 LANGUAGES CXX)
+
+# Debian's Simbody 3.7 headers do not compile as C++20 with g++ 12 (docs/architecture.md).
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# Debian's libsimbody is built without NDEBUG and changes its object layout with it:
+# a translation unit compiled with -DNDEBUG crashes in realizeTopology(). Drop NDEBUG
+# from every build type, for every file, so the one-definition rule holds.
+foreach(cfg RELEASE RELWITHDEBINFO MINSIZEREL)
+  string(REPLACE "-DNDEBUG" "" CMAKE_CXX_FLAGS_${cfg} "${CMAKE_CXX_FLAGS_${cfg}}")
+endforeach()
+
+option(CRAZYSIM_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Simbody REQUIRED)
+find_package(NLopt REQUIRED)
+find_package(GTest REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(fmt REQUIRED)
+find_package(benchmark QUIET)
+
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+# Layers: firmware and dsl depend on nothing of the project; runtime on both.
+add_subdirectory(firmware)
+add_subdirectory(dsl)
+add_subdirectory(runtime)
+add_subdirectory(examples)
+
+enable_testing()
+add_subdirectory(tests)

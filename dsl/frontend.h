@@ -1,0 +1,26 @@
+// The front end of the scenario language: text in, scenarios (one per sweep variant)
+// or diagnostics out. Never throws on bad input, never crashes on any bytes.
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "dsl/diagnostic.h"
+#include "dsl/scenario.h"
+
+namespace crazysim::dsl {
+
+struct LoadResult {
+  std::vector<Scenario> variants;  // empty when there are errors
+  std::vector<Diagnostic> diagnostics;
+  bool ok() const;  // no error-severity diagnostic
+};
+
+// Parses and evaluates scenario text; `file` names it in diagnostics.
+LoadResult load_scenario_text(std::string_view text, const std::string& file);
+
+// Reads and loads a file; an unreadable file is a diagnostic too.
+LoadResult load_scenario_file(const std::string& path);
+
+}  // namespace crazysim::dsl

@@ -1,0 +1,266 @@
+// The scenario model: plain data that says who flies, over what radio, doing what,
+// and what must stay true. The language (dsl/frontend.h) builds it; C++ users can
+// build one in code. Knows nothing of physics. SI units everywhere (suffixes say which).
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <variant>
+#include <vector>
+
+namespace crazysim::dsl {
+
+// Simulated time: an integer count of microseconds, never a float sum.
+using SimTime = std::int64_t;  // us
+constexpr SimTime kUsPerSecond = 1000000;
+inline SimTime seconds_to_time(double s) { return static_cast<SimTime>(s * 1e6 + (s >= 0 ? 0.5 : -0.5)); }
+inline double time_to_seconds(SimTime t) { return static_cast<double>(t) * 1e-6; }
+
+struct Vec3 {
+  double x = 0, y = 0, z = 0;
+};
+
+// Where a construct was written: 1-based line and columns, end_col exclusive.
+struct SourceRange {
+  int line = 0;
+  int col = 0;
+  int end_col = 0;
+};
+
+// Indices into Scenario::drones.
+using DroneSet = std::vector<int>;
+
+// ---------------------------------------------------------------------------
+// World
+struct Box {
+  Vec3 min_m, max_m;
+};
+
+struct WorldSpec {
+  double gravity_mps2 = 9.81;
+  Vec3 wind_mps;             // steady wind, world frame (velocity of the air)
+  double gust_mps = 0;       // gust intensity (std dev of the gust speed)
+  bool ground = true;        // a floor at z = 0
+  std::vector<Box> obstacles;
+  bool sensor_noise = true;  // IMU/baro noise, bias and scale errors
+};
+
+// ---------------------------------------------------------------------------
+// Radio between the ground station and the drones
+struct LatencyModel {
+  enum class Kind { Constant, Uniform, Normal, Histogram } kind = Kind::Constant;
+  double a_s = 0;  // constant: value; uniform: low; normal: mean
+  double b_s = 0;  // uniform: high; normal: std dev (clamped at zero)
+  std::vector<std::pair<double, double>> histogram;  // (latency s, weight)
+};
+
+struct Outage {
+  SimTime from = 0, to = 0;
+};
+
+struct RadioProfile {
+  std::string name;  // "" is the default profile
+  LatencyModel uplink, downlink;
+  double loss = 0;                // probability per attempt, 0..1
+  int retries = 10;               // unicast retries before the packet is dropped
+  double retry_interval_s = 0.5e-3;
+  double bandwidth_pps = 0;       // packets per second one radio moves; 0 = no contention
+  int drones_per_radio = 0;       // how many drones share one radio; 0 = all of its users
+  std::vector<Outage> outages;
+  SourceRange where;
+};
+
+// ---------------------------------------------------------------------------
+// Positioning
+struct PositioningSpec {
+  enum class Kind { Mocap, Perfect, FlowDeck } kind = Kind::Mocap;
+  double rate_hz = 100;     // mocap frame rate
+  double noise_m = 0.5e-3;  // std dev per axis
+  double latency_s = 4e-3;  // capture to send
+  bool send_pose = true;    // EXT_POSE (with attitude) rather than EXT_POSITION
+};
+
+// ---------------------------------------------------------------------------
+// Drones
+struct ParamSetting {
+  std::string name;  // real firmware name, "group.name"
+  double value = 0;  // in the firmware's own units
+  SourceRange where;
+};
+
+struct DroneSpec {
+  std::string name;                // "cf1"
+  Vec3 position_m;                 // initial position
+  double yaw_rad = 0;              // initial yaw
+  std::string model = "cf21";      // cf21 | cf21_legacy | cf21_upgrade
+  std::optional<double> mass_kg;   // override for decks and markers
+  std::string controller = "pid";  // pid | mellinger
+  std::string estimator = "auto";  // auto | complementary | kalman
+  std::string radio;               // radio profile name ("" = default)
+  std::optional<PositioningSpec> positioning;  // per-drone override
+  std::vector<ParamSetting> params;
+  SourceRange where;
+};
+
+struct FleetSpec {
+  std::string name;  // "cf": members are cf1..cfN
+  DroneSet members;
+  SourceRange where;
+};
+
+// ---------------------------------------------------------------------------
+// Trajectories (evaluated in runtime/; parameters only here)
+struct TrajectorySpec {
+  enum class Kind { Circle, TiltedCircle, Lemniscate, Helix, Line, Waypoints, Polynomial } kind =
+      Kind::Circle;
+  double radius_m = 1;
+  double rise_m = 0;        // tilted circle z amplitude, helix climb per turn
+  double omega_rps = 0.75;  // angular rate, rad/s
+  double ramp_per_s = 0;    // tanh ramp rate a (0 = no ramp)
+  double phase_rad = 0;
+  Vec3 offset_m;
+  double duration_s = 0;    // line, waypoints
+  std::vector<Vec3> points_m;
+  std::string file;         // polynomial CSV
+  SourceRange where;
+};
+
+// ---------------------------------------------------------------------------
+// Timeline commands
+struct Takeoff {
+  double height_m = 1;
+  double duration_s = 2;
+  std::optional<double> velocity_mps;  // with-velocity form
+};
+struct Land {
+  double height_m = 0;
+  double duration_s = 2;
+  std::optional<double> velocity_mps;
+};
+struct GoTo {
+  Vec3 position_m;
+  double yaw_rad = 0;
+  double duration_s = 2;
+  bool relative = false;
+  bool linear = false;
+};
+struct Stop {};
+struct Hover {  // streamed hover setpoint until `until`
+  Vec3 velocity_mps;  // body vx, vy; z unused
+  double z_m = 1;
+  double yaw_rate_rps = 0;
+  double rate_hz = 10;
+  SimTime until = 0;
+};
+struct Velocity {  // streamed world velocity setpoint until `until`
+  Vec3 velocity_mps;
+  double yaw_rate_rps = 0;
+  double rate_hz = 10;
+  SimTime until = 0;
+};
+struct Follow {
+  enum class By { Onboard, Stream, Mpc } by = By::Onboard;
+  int trajectory = -1;  // index into Scenario::trajectories
+  double rate_hz = 100;
+  double horizon_s = 3;
+  int steps = 20;
+  SimTime until = 0;    // 0 = until the trajectory ends / the scenario ends
+};
+struct SetParam {
+  std::string name;
+  double value = 0;
+};
+struct Fault {
+  enum class Kind { Motor, Battery, RadioOutage, Kill } kind = Fault::Kind::Kill;
+  int motor = 1;             // M1..M4
+  double thrust_share = 0;   // remaining share 0..1
+  double voltage_v = 0;
+  double duration_s = 0;
+};
+
+using CommandBody = std::variant<Takeoff, Land, GoTo, Stop, Hover, Velocity, Follow, SetParam, Fault>;
+
+struct Command {
+  SimTime time = 0;
+  DroneSet targets;
+  bool broadcast = false;
+  CommandBody body;
+  SourceRange where;
+};
+
+// ---------------------------------------------------------------------------
+// Expectations
+enum class SignalKind {
+  Altitude,       // m
+  Separation,     // m, closest distance between any two drones of the set
+  Distance,       // m, between two drones (drones[0], others[0])
+  Speed,          // m/s
+  Tilt,           // rad
+  TrackingError,  // m, distance to the reference of the active follow/go_to
+  Battery,        // V
+  Landed,         // bool
+  Crashed,        // bool
+  Flying,         // bool
+  Inside,         // bool, inside `box`
+};
+
+bool signal_is_bool(SignalKind k);
+
+struct Signal {
+  SignalKind kind = SignalKind::Altitude;
+  DroneSet drones;
+  DroneSet others;
+  Box box;
+};
+
+enum class Aggregate { None, Rms, Max, Mean };
+enum class CompareOp { Less, LessEqual, Greater, GreaterEqual };
+
+struct Predicate;
+using PredicatePtr = std::shared_ptr<const Predicate>;
+
+struct Predicate {
+  enum class Kind { Compare, Bool, And, Or, Not, Implies } kind = Kind::Compare;
+  Signal signal;                  // Compare, Bool
+  Aggregate aggregate = Aggregate::None;  // Compare: aggregate of the signal over the window
+  CompareOp op = CompareOp::LessEqual;
+  double threshold = 0;           // SI, in `unit`
+  std::string unit;               // "m", "m/s", "rad", "V"
+  std::vector<PredicatePtr> children;  // And/Or/Implies: 2, Not: 1
+};
+
+enum class Temporal { Always, Eventually };
+
+struct Expectation {
+  std::string name;       // given with `expect name: ...`, else derived from the line
+  std::string text;       // the predicate as written
+  Temporal temporal = Temporal::Always;
+  SimTime from = 0;       // window start
+  std::optional<SimTime> to;  // window end; none = end of the run
+  PredicatePtr predicate;
+  bool must_fail = false;                 // `... fails`
+  std::optional<double> seed_share;       // `in 95 % of seeds` -> 0.95
+  SourceRange where;
+};
+
+// ---------------------------------------------------------------------------
+struct Scenario {
+  std::string file;     // as given on the command line
+  std::string title;
+  std::string variant;  // "" or e.g. "latency=20ms"
+  SimTime duration = 10 * kUsPerSecond;
+  std::uint64_t seed = 0;
+  WorldSpec world;
+  std::vector<RadioProfile> radios;  // radios[0] is the default profile
+  PositioningSpec positioning;
+  std::vector<DroneSpec> drones;
+  std::vector<FleetSpec> fleets;
+  std::vector<TrajectorySpec> trajectories;
+  std::vector<Command> timeline;  // sorted by time, stable in source order
+  std::vector<Expectation> expectations;
+};
+
+}  // namespace crazysim::dsl

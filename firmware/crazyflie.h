@@ -1,0 +1,87 @@
+// One Crazyflie's flight stack as an object: sensor samples in, motor PWM out,
+// CRTP packets in and out. No file-level state: every drone owns one.
+// Units follow the real firmware inside (deg, g, PWM counts); this facade's
+// inputs are documented per field.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "firmware/crtp.h"
+
+namespace crazysim::fw {
+
+// One 1 kHz sample of what the real sensors deliver.
+struct SensorInput {
+  float acc_g[3] = {0, 0, 1};    // body-frame specific force, g (about +1 z at rest)
+  float gyro_dps[3] = {0, 0, 0}; // body-frame angular rate, deg/s
+  bool baro_fresh = false;       // a new 50 Hz barometer sample
+  float baro_asl_m = 0;          // barometric altitude, m
+  bool tof_fresh = false;        // flow deck: new ToF range sample
+  float tof_m = 0;               // range along the body -z axis, m
+  bool flow_fresh = false;       // flow deck: new optical-flow sample
+  float flow_dpixel_x = 0;       // accumulated pixel counts since the last sample
+  float flow_dpixel_y = 0;
+  float flow_dt_s = 0;           // time the flow counts cover, s
+  float vbat_v = 4.2f;           // battery terminal voltage, V
+};
+
+// "Perfect positioning": the true pose handed to the estimator, as the reference
+// simulator does. World frame (x forward, y left, z up), SI.
+struct TruePose {
+  float pos_m[3] = {0, 0, 0};
+  float vel_mps[3] = {0, 0, 0};
+  float quat[4] = {0, 0, 0, 1};  // x, y, z, w
+  float omega_rps[3] = {0, 0, 0};  // body frame
+};
+
+enum class Propellers { Cf21Plus, Legacy, ThrustUpgrade };
+
+// Read-only description of the platform, fixed at boot.
+struct PlatformConfig {
+  Propellers props = Propellers::Cf21Plus;
+  std::uint8_t radio_id = 0;   // last byte of the radio address (packed localization id)
+  std::string name = "cf";     // device name
+  bool flow_deck = false;      // selects Kalman at boot, as a real flow deck does
+};
+
+class Stack;  // the modules, in firmware/stack.h
+
+class Crazyflie {
+ public:
+  explicit Crazyflie(const PlatformConfig& config);
+  ~Crazyflie();
+  Crazyflie(const Crazyflie&) = delete;
+  Crazyflie& operator=(const Crazyflie&) = delete;
+
+  // A packet from the radio (uplink). Malformed packets get the real answer or none.
+  void receive(const CrtpPacket& packet);
+
+  // One 1 ms stabilizer tick.
+  void tick(const SensorInput& sensors);
+
+  // Perfect-positioning stand-in: the estimator takes this pose at its next tick.
+  void set_true_pose(const TruePose& pose);
+
+  // Motor PWM counts M1..M4 after the last tick (0..65535).
+  std::array<std::uint16_t, 4> motor_pwm() const;
+
+  // Packets produced since the last call (downlink), oldest first; the caller clears it.
+  std::vector<CrtpPacket>& outbox();
+
+  // Introspection by real name, for the runtime and tests (not via CRTP).
+  bool set_param(const std::string& name, double value);
+  std::optional<double> param(const std::string& name) const;
+  std::optional<double> log_value(const std::string& name) const;
+
+  std::uint32_t tick_count() const;  // ms since boot
+
+ private:
+  std::unique_ptr<Stack> stack_;
+};
+
+}  // namespace crazysim::fw

@@ -1,0 +1,81 @@
+// The physical world: every drone a Simbody rigid body, grouped into partitions
+// (one Simbody system each, fixed by the fleet size), stepped by hand at a fixed
+// 1 ms step. Cross-drone effects (downwash, collisions) read the snapshot taken
+// by begin_tick(). SI units, world frame x forward, y left, z up.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Dense>
+#include <Eigen/Geometry>
+
+#include "dsl/scenario.h"
+
+namespace crazysim::rt {
+
+// Read-only physical description of one drone.
+struct DroneBodyConfig {
+  std::string model = "cf21";      // cf21 | cf21_legacy | cf21_upgrade
+  double mass_kg = 0.029;
+  Eigen::Vector3d inertia_kgm2{16.571710e-6, 16.655602e-6, 29.261652e-6};
+  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();
+  double yaw_rad = 0;
+};
+
+// The true state of one drone after the last step.
+struct DroneTruth {
+  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();
+  Eigen::Vector3d velocity_mps = Eigen::Vector3d::Zero();     // world frame
+  Eigen::Quaterniond attitude = Eigen::Quaterniond::Identity();  // body to world
+  Eigen::Vector3d omega_body_rps = Eigen::Vector3d::Zero();
+  Eigen::Vector3d specific_force_body_mps2{0, 0, 9.81};       // what an accelerometer reads
+  double battery_v = 4.2;
+  bool crashed = false;      // motors stopped by a crash or numerical trouble
+  bool on_ground = true;     // resting on the floor
+};
+
+// Something the physics noticed: collisions, hard impacts, numerical trouble.
+struct PhysicsEvent {
+  dsl::SimTime time = 0;
+  int drone = 0;
+  std::string kind;    // "collision", "impact", "obstacle", "numerical"
+  std::string detail;
+};
+
+class World {
+ public:
+  World(const dsl::WorldSpec& spec, const std::vector<DroneBodyConfig>& drones, std::uint64_t seed);
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  int drone_count() const;
+  static constexpr dsl::SimTime kStep = 1000;  // us
+
+  // Partitions: drones [begin, end) share one Simbody system.
+  int partition_count() const;
+  std::pair<int, int> partition_range(int p) const;
+
+  // Snapshot of all states for the cross-drone effects of the coming step.
+  void begin_tick(dsl::SimTime now);
+  // Motor commands for the coming step (PWM counts M1..M4).
+  void set_motor_pwm(int drone, const std::array<std::uint16_t, 4>& pwm);
+  // Advances the drones of partition p by one step. Partitions may run in parallel.
+  void step_partition(int p);
+  // After all partitions stepped: cross-drone collision checks, event merge.
+  void end_tick();
+
+  const DroneTruth& truth(int drone) const;
+  // Events since the last call, in (time, drone) order.
+  std::vector<PhysicsEvent> take_events();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace crazysim::rt

@@ -1,0 +1,26 @@
+# tests/<layer>/... mirrors the source tree; one GoogleTest binary per layer.
+include(GoogleTest)
+foreach(layer firmware dsl runtime)
+  file(GLOB_RECURSE ${layer}_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*_test.cpp)
+  if(${layer}_TESTS)
+    add_executable(${layer}_tests ${${layer}_TESTS})
+    target_link_libraries(${layer}_tests PRIVATE ${layer} GTest::gtest GTest::gtest_main)
+    target_include_directories(${layer}_tests PRIVATE ${PROJECT_SOURCE_DIR})
+    target_compile_definitions(${layer}_tests PRIVATE
+      CRAZYSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" CRAZYSIM_BINARY="$<TARGET_FILE:crazysim>")
+    gtest_discover_tests(${layer}_tests DISCOVERY_TIMEOUT 60
+      PROPERTIES ENVIRONMENT "CRAZYSIM_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  endif()
+endforeach()
+if(TARGET runtime_tests)
+  add_dependencies(runtime_tests crazysim)
+endif()
+
+# Scenario-level tests: every suite file must give its declared verdict.
+file(GLOB_RECURSE CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cmake)
+foreach(t ${CLI_TESTS})
+  get_filename_component(name ${t} NAME_WE)
+  add_test(NAME cli.${name}
+    COMMAND ${CMAKE_COMMAND} -DCRAZYSIM=$<TARGET_FILE:crazysim> -DSRC=${PROJECT_SOURCE_DIR}
+            -DOUT=${CMAKE_CURRENT_BINARY_DIR} -P ${t})
+endforeach()
