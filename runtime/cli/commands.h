@@ -1,0 +1,20 @@
+// The crazysim subcommands. Each lives in its own file and adds itself to the CLI.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace crazysim::cli {
+
+// A registered subcommand returns its exit code through the callback it sets.
+using ExitCode = int;
+using Runner = std::function<ExitCode()>;
+
+void add_check_command(CLI::App& app, Runner& run);     // check_command.cpp
+void add_run_command(CLI::App& app, Runner& run);       // run_command.cpp
+void add_firmware_command(CLI::App& app, Runner& run);  // firmware_command.cpp
+void add_bench_command(CLI::App& app, Runner& run);     // bench_command.cpp
+void add_serve_command(CLI::App& app, Runner& run);     // serve_command.cpp
+void add_merge_command(CLI::App& app, Runner& run);     // merge_command.cpp
+
+}  // namespace crazysim::cli

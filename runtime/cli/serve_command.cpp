@@ -1,0 +1,19 @@
+// `crazysim serve`: placeholder until its issue lands; it says so and exits 3.
+#include <cstdio>
+
+#include "runtime/cli/commands.h"
+
+namespace crazysim::cli {
+
+void add_serve_command(CLI::App& app, Runner& run) {
+  auto* cmd = app.add_subcommand("serve", "(not implemented yet)");
+  cmd->allow_extras();
+  cmd->callback([&run] {
+    run = [] {
+      std::fprintf(stderr, "crazysim serve: not implemented yet\n");
+      return 3;
+    };
+  });
+}
+
+}  // namespace crazysim::cli

@@ -1,0 +1,76 @@
+// What one run of a scenario produced: verdicts with margins, events, telemetry
+// for plots, radio counters, timing. Everything but `timing` is deterministic.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "dsl/diagnostic.h"
+#include "dsl/scenario.h"
+
+namespace crazysim::rt {
+
+enum class Verdict { Pass, Fail, XFail, Error };
+const char* verdict_name(Verdict v);  // "pass", "fail", "xfail", "error"
+
+struct ExpectationResult {
+  std::string name;
+  int line = 0;
+  std::string text;
+  Verdict verdict = Verdict::Pass;       // Pass, Fail or XFail
+  std::optional<double> margin;          // in `unit`; none when not a single comparison
+  std::string unit;
+  std::optional<double> worst_time_s;    // when the margin was smallest
+  std::vector<std::string> worst_drones;
+  // Margin over time, decimated, for plots: (t s, margin).
+  std::vector<std::pair<double, double>> margin_trace;
+};
+
+struct Event {
+  double time_s = 0;
+  std::string drone;  // "" for fleet-wide events
+  std::string kind;   // "crash", "collision", "numerical", "packet_lost", ...
+  std::string detail;
+};
+
+// Decimated telemetry of one drone, for plots and CSV.
+struct DroneTrace {
+  std::string name;
+  std::vector<double> t_s;
+  std::vector<double> x_m, y_m, z_m;           // true position
+  std::vector<double> ref_x_m, ref_y_m, ref_z_m;  // reference (NaN when none)
+  std::vector<double> tracking_error_m;        // NaN when no reference
+};
+
+struct RadioStats {
+  std::string drone;
+  std::uint64_t sent = 0, delivered = 0, retried = 0, lost = 0;
+  std::vector<std::uint64_t> latency_histogram_ms;  // uplink, bucket i = [i, i+1) ms
+};
+
+struct Timing {
+  double wall_s = 0;
+  double rtf = 0;  // simulated seconds per wall second
+};
+
+struct RunResult {
+  std::string file;
+  std::string title;
+  std::string variant;
+  std::uint64_t seed = 0;
+  Verdict verdict = Verdict::Pass;  // Error if diagnostics or internal trouble
+  int drones = 0;
+  double sim_time_s = 0;
+  std::vector<ExpectationResult> expectations;
+  std::vector<Event> events;
+  std::vector<dsl::Diagnostic> diagnostics;
+  std::vector<DroneTrace> traces;
+  std::vector<std::pair<double, double>> separation_trace;  // (t s, closest pair distance m)
+  std::optional<double> separation_threshold_m;
+  std::vector<RadioStats> radio;
+  Timing timing;
+};
+
+}  // namespace crazysim::rt
