@@ -1,0 +1,293 @@
+#include "runtime/radio/radio.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <queue>
+
+#include "runtime/radio/latency_sampler.h"
+#include "runtime/radio/link_random.h"
+
+namespace crazysim::rt {
+
+namespace {
+
+using dsl::SimTime;
+
+// Stream ids for LinkRandom: "uplink" and "dnlink" in ASCII.
+constexpr std::uint64_t kUplinkStream = 0x75706c696e6bull;
+constexpr std::uint64_t kDownlinkStream = 0x646e6c696e6bull;
+constexpr std::size_t kMaxHistogramBuckets = 10000;  // 10 s; later arrivals go in the last
+
+[[noreturn]] void fail(const char* what, int drone) {
+  std::fprintf(stderr, "crazysim: radio: %s (drone %d)\n", what, drone);
+  std::abort();
+}
+
+SimTime ceil_ns_to_us(std::int64_t ns) { return (ns + 999) / 1000; }
+
+struct InFlight {
+  SimTime arrival = 0;  // us
+  SimTime sent = 0;     // us
+  int drone = 0;
+  std::uint64_t seq = 0;
+  fw::CrtpPacket packet;
+};
+
+// Min-heap order: earliest arrival first, then drone, then sending order.
+struct Later {
+  bool operator()(const InFlight& a, const InFlight& b) const {
+    if (a.arrival != b.arrival) return a.arrival > b.arrival;
+    if (a.drone != b.drone) return a.drone > b.drone;
+    return a.seq > b.seq;
+  }
+};
+
+// Everything about one drone in one direction.
+struct DirectionalLink {
+  const LatencySampler* latency = nullptr;
+  LinkRandom random;
+  SimTime last_arrival = 0;
+  LinkCounters counters;
+  explicit DirectionalLink(LinkRandom r) : random(r) {}
+};
+
+struct Direction {
+  std::vector<DirectionalLink> links;  // per drone
+  std::priority_queue<InFlight, std::vector<InFlight>, Later> queue;
+  std::uint64_t next_seq = 0;
+};
+
+bool same_packet(const fw::CrtpPacket& a, const fw::CrtpPacket& b) {
+  return a.header == b.header && a.size == b.size &&
+         std::equal(a.data.begin(), a.data.begin() + a.size, b.data.begin());
+}
+
+// One physical radio shared by a group of drones.
+struct SharedRadio {
+  std::int64_t slot_ns = 0;  // airtime of one packet; 0 = unlimited bandwidth
+  std::int64_t free_at_ns = 0;
+  // The latest broadcast, so that one sent to many drones at once is one transmission.
+  bool has_broadcast = false;
+  SimTime broadcast_time = 0;
+  fw::CrtpPacket broadcast_packet;
+  std::int64_t broadcast_start_ns = 0;
+};
+
+struct DroneLink {
+  int profile = 0;
+  int radio = 0;
+  int index_on_radio = 0;
+  std::vector<dsl::Outage> outages;
+};
+
+}  // namespace
+
+struct Radio::Impl {
+  std::vector<dsl::RadioProfile> profiles;
+  std::vector<LatencySampler> uplink_latency, downlink_latency;  // per profile
+  std::vector<std::int64_t> retry_ns;                            // per profile
+  std::vector<DroneLink> drones;
+  std::vector<SharedRadio> radios;
+  Direction up, down;
+
+  void check(int drone) const {
+    if (drone < 0 || drone >= static_cast<int>(drones.size())) fail("no such drone", drone);
+  }
+
+  bool outage_at(int drone, SimTime t) const {
+    for (const auto& o : drones[drone].outages)
+      if (t >= o.from && t < o.to) return true;
+    return false;
+  }
+
+  // One attempt at `t_ns`: fails in an outage or with the profile's loss probability.
+  // The loss draw is taken whenever loss > 0, outage or not, so that an outage does not
+  // shift the stream of later packets differently from a loss.
+  bool attempt_ok(int drone, DirectionalLink& link, std::int64_t t_ns) {
+    const double loss = profiles[drones[drone].profile].loss;
+    bool ok = !outage_at(drone, t_ns / 1000);
+    if (loss > 0 && link.random.uniform() < loss) ok = false;
+    return ok;
+  }
+
+  void enqueue(Direction& dir, int drone, SimTime now, std::int64_t done_ns,
+               const fw::CrtpPacket& packet) {
+    DirectionalLink& link = dir.links[drone];
+    SimTime arrival = ceil_ns_to_us(done_ns) + link.latency->draw(link.random);
+    arrival = std::max(arrival, link.last_arrival);  // never overtake an earlier packet
+    link.last_arrival = arrival;
+    dir.queue.push(InFlight{arrival, now, drone, dir.next_seq++, packet});
+  }
+
+  bool send_unicast(Direction& dir, SimTime now, int drone, const fw::CrtpPacket& packet) {
+    check(drone);
+    DirectionalLink& link = dir.links[drone];
+    const DroneLink& d = drones[drone];
+    SharedRadio& radio = radios[d.radio];
+    const int attempts = 1 + std::max(0, profiles[d.profile].retries);
+    const std::int64_t step_ns = radio.slot_ns + retry_ns[d.profile];
+    std::int64_t start_ns = std::max<std::int64_t>(now * 1000, radio.free_at_ns);
+    ++link.counters.sent;
+    int made = 0;
+    bool ok = false;
+    while (made < attempts && !ok) ok = attempt_ok(drone, link, start_ns + step_ns * made++);
+    link.counters.retried += static_cast<std::uint64_t>(made - 1);
+    const std::int64_t done_ns = start_ns + step_ns * (made - 1) + radio.slot_ns;
+    if (radio.slot_ns > 0) radio.free_at_ns = done_ns;
+    if (!ok) {
+      ++link.counters.lost;
+      return false;
+    }
+    enqueue(dir, drone, now, done_ns, packet);
+    return true;
+  }
+
+  void send_broadcast_one(SimTime now, int drone, const fw::CrtpPacket& packet) {
+    check(drone);
+    DirectionalLink& link = up.links[drone];
+    SharedRadio& radio = radios[drones[drone].radio];
+    ++link.counters.sent;
+    std::int64_t start_ns = now * 1000;
+    if (radio.slot_ns > 0) {
+      if (radio.has_broadcast && radio.broadcast_time == now &&
+          same_packet(radio.broadcast_packet, packet)) {
+        start_ns = radio.broadcast_start_ns;  // the same transmission reaches this drone
+      } else {
+        start_ns = std::max(start_ns, radio.free_at_ns);
+        radio.free_at_ns = start_ns + radio.slot_ns;
+        radio.has_broadcast = true;
+        radio.broadcast_time = now;
+        radio.broadcast_packet = packet;
+        radio.broadcast_start_ns = start_ns;
+      }
+    }
+    if (!attempt_ok(drone, link, start_ns)) {
+      ++link.counters.lost;
+      return;
+    }
+    enqueue(up, drone, now, start_ns + radio.slot_ns, packet);
+  }
+
+  static void deliver(Direction& dir, SimTime now, const Sink& sink) {
+    while (!dir.queue.empty() && dir.queue.top().arrival <= now) {
+      const InFlight f = dir.queue.top();
+      dir.queue.pop();
+      LinkCounters& c = dir.links[f.drone].counters;
+      ++c.delivered;
+      std::size_t bucket = static_cast<std::size_t>((f.arrival - f.sent) / 1000);
+      bucket = std::min(bucket, kMaxHistogramBuckets - 1);
+      if (c.latency_histogram_ms.size() <= bucket) c.latency_histogram_ms.resize(bucket + 1, 0);
+      ++c.latency_histogram_ms[bucket];
+      if (sink) sink(f.drone, f.packet);  // may send more packets: f is a copy
+    }
+  }
+};
+
+Radio::Radio(const std::vector<dsl::RadioProfile>& profiles,
+             const std::vector<int>& profile_of_drone, std::uint64_t seed)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  m.profiles = profiles;
+  if (m.profiles.empty()) m.profiles.emplace_back();  // an ideal link
+  for (const auto& p : m.profiles) {
+    m.uplink_latency.emplace_back(p.uplink);
+    m.downlink_latency.emplace_back(p.downlink);
+    m.retry_ns.push_back(std::max<std::int64_t>(0, std::llround(p.retry_interval_s * 1e9)));
+  }
+  const int n = static_cast<int>(profile_of_drone.size());
+  m.drones.resize(n);
+  // Group each profile's drones, in drone order, into radios.
+  for (int p = 0; p < static_cast<int>(m.profiles.size()); ++p) {
+    const auto& prof = m.profiles[p];
+    const std::int64_t slot_ns =
+        prof.bandwidth_pps > 0 ? std::max<std::int64_t>(1, std::llround(1e9 / prof.bandwidth_pps))
+                               : 0;
+    int on_radio = 0, radio = -1;
+    for (int i = 0; i < n; ++i) {
+      if (profile_of_drone[i] != p) continue;
+      if (radio < 0 || (prof.drones_per_radio > 0 && on_radio == prof.drones_per_radio)) {
+        radio = static_cast<int>(m.radios.size());
+        m.radios.emplace_back();
+        m.radios.back().slot_ns = slot_ns;
+        on_radio = 0;
+      }
+      m.drones[i].radio = radio;
+      m.drones[i].index_on_radio = on_radio++;
+    }
+  }
+  for (int i = 0; i < n; ++i) {
+    const int p = profile_of_drone[i];
+    if (p < 0 || p >= static_cast<int>(m.profiles.size())) fail("radio profile out of range", i);
+    m.drones[i].profile = p;
+    m.drones[i].outages = m.profiles[p].outages;
+    m.up.links.emplace_back(LinkRandom(seed, i, kUplinkStream));
+    m.up.links.back().latency = &m.uplink_latency[p];
+    m.down.links.emplace_back(LinkRandom(seed, i, kDownlinkStream));
+    m.down.links.back().latency = &m.downlink_latency[p];
+  }
+}
+
+Radio::~Radio() = default;
+
+bool Radio::send_uplink(dsl::SimTime now, int drone, const fw::CrtpPacket& packet, bool broadcast) {
+  if (broadcast) {
+    impl_->send_broadcast_one(now, drone, packet);
+    return true;
+  }
+  return impl_->send_unicast(impl_->up, now, drone, packet);
+}
+
+bool Radio::send_downlink(dsl::SimTime now, int drone, const fw::CrtpPacket& packet) {
+  return impl_->send_unicast(impl_->down, now, drone, packet);
+}
+
+void Radio::send_broadcast(dsl::SimTime now, const std::vector<int>& drones,
+                           const fw::CrtpPacket& packet) {
+  for (int d : drones) impl_->send_broadcast_one(now, d, packet);
+}
+
+void Radio::deliver_uplink(dsl::SimTime now, const Sink& sink) {
+  Impl::deliver(impl_->up, now, sink);
+}
+
+void Radio::deliver_downlink(dsl::SimTime now, const Sink& sink) {
+  Impl::deliver(impl_->down, now, sink);
+}
+
+void Radio::add_outage(int drone, dsl::SimTime from, dsl::SimTime to) {
+  impl_->check(drone);
+  if (to > from) impl_->drones[drone].outages.push_back(dsl::Outage{from, to});
+}
+
+bool Radio::in_outage(int drone, dsl::SimTime t) const {
+  impl_->check(drone);
+  return impl_->outage_at(drone, t);
+}
+
+const LinkCounters& Radio::uplink_counters(int drone) const {
+  impl_->check(drone);
+  return impl_->up.links[drone].counters;
+}
+
+const LinkCounters& Radio::downlink_counters(int drone) const {
+  impl_->check(drone);
+  return impl_->down.links[drone].counters;
+}
+
+int Radio::drone_count() const { return static_cast<int>(impl_->drones.size()); }
+
+int Radio::radio_of(int drone) const {
+  impl_->check(drone);
+  return impl_->drones[drone].radio;
+}
+
+int Radio::index_on_radio(int drone) const {
+  impl_->check(drone);
+  return impl_->drones[drone].index_on_radio;
+}
+
+std::size_t Radio::in_flight() const { return impl_->up.queue.size() + impl_->down.queue.size(); }
+
+}  // namespace crazysim::rt
