@@ -4,14 +4,13 @@
 // by begin_tick(). SI units, world frame x forward, y left, z up.
 #pragma once
 
+#include <Eigen/Dense>
+#include <Eigen/Geometry>
 #include <array>
 #include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
-
-#include <Eigen/Dense>
-#include <Eigen/Geometry>
 
 #include "dsl/scenario.h"
 
@@ -19,7 +18,7 @@ namespace crazysim::rt {
 
 // Read-only physical description of one drone.
 struct DroneBodyConfig {
-  std::string model = "cf21";      // cf21 | cf21_legacy | cf21_upgrade
+  std::string model = "cf21";  // cf21 | cf21_legacy | cf21_upgrade
   double mass_kg = 0.029;
   Eigen::Vector3d inertia_kgm2{16.571710e-6, 16.655602e-6, 29.261652e-6};
   Eigen::Vector3d position_m = Eigen::Vector3d::Zero();
@@ -29,22 +28,26 @@ struct DroneBodyConfig {
 // The true state of one drone after the last step.
 struct DroneTruth {
   Eigen::Vector3d position_m = Eigen::Vector3d::Zero();
-  Eigen::Vector3d velocity_mps = Eigen::Vector3d::Zero();     // world frame
+  Eigen::Vector3d velocity_mps = Eigen::Vector3d::Zero();        // world frame
   Eigen::Quaterniond attitude = Eigen::Quaterniond::Identity();  // body to world
   Eigen::Vector3d omega_body_rps = Eigen::Vector3d::Zero();
-  Eigen::Vector3d specific_force_body_mps2{0, 0, 9.81};       // what an accelerometer reads
+  Eigen::Vector3d specific_force_body_mps2{0, 0, 9.81};  // what an accelerometer reads
   double battery_v = 4.2;
-  bool crashed = false;      // motors stopped by a crash or numerical trouble
-  bool on_ground = true;     // resting on the floor
+  bool crashed = false;   // motors stopped by a crash or numerical trouble
+  bool on_ground = true;  // resting on the floor
 };
 
 // Something the physics noticed: collisions, hard impacts, numerical trouble.
 struct PhysicsEvent {
   dsl::SimTime time = 0;
   int drone = 0;
-  std::string kind;    // "collision", "impact", "obstacle", "numerical"
+  std::string kind;  // "collision", "impact", "obstacle", "numerical"
   std::string detail;
 };
+
+// The body of a scenario drone: its model's preset (mass, inertia) with the mass override
+// applied, placed where the scenario says. Throws std::invalid_argument for an unknown model.
+DroneBodyConfig body_config(const dsl::DroneSpec& spec);
 
 class World {
  public:

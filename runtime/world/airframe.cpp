@@ -1,0 +1,73 @@
+#include "runtime/world/airframe.h"
+
+#include <stdexcept>
+
+#include "runtime/world/world.h"
+
+namespace crazysim::rt {
+
+namespace {
+
+Airframe make_cf21() {
+  Airframe a;
+  a.model = "cf21";
+  a.mass_kg = 0.029;
+  a.thrust = {-0.024765, 0.065238, -0.026793, 0.0067768, 0.012818, 0.12, 0.0069929};
+  return a;
+}
+
+Airframe make_legacy() {
+  Airframe a = make_cf21();
+  a.model = "cf21_legacy";
+  a.thrust = {-0.014831, 0.047245, -0.018474, 0.0059609, 0.012818, 0.12, 0.0073509};
+  a.rotor_radius_m = 0.023;
+  return a;
+}
+
+Airframe make_upgrade() {
+  Airframe a = make_cf21();
+  a.model = "cf21_upgrade";
+  a.mass_kg = 0.0325;
+  // The kit adds mass at the motors: scale the inertia with the mass (an estimate).
+  a.inertia_kgm2 *= 0.0325 / 0.029;
+  a.thrust = {0.0067281, 0.010116, 0.010263, 0.0028359, 0.019226, 0.18, 0.0051649};
+  a.rotor_radius_m = 0.0275;
+  return a;
+}
+
+const Airframe kCf21 = make_cf21();
+const Airframe kLegacy = make_legacy();
+const Airframe kUpgrade = make_upgrade();
+
+}  // namespace
+
+const Airframe* find_airframe(const std::string& model) {
+  if (model == "cf21") return &kCf21;
+  if (model == "cf21_legacy") return &kLegacy;
+  if (model == "cf21_upgrade") return &kUpgrade;
+  return nullptr;
+}
+
+const char* airframe_names() { return "cf21, cf21_legacy, cf21_upgrade"; }
+
+DroneBodyConfig body_config(const dsl::DroneSpec& spec) {
+  const Airframe* preset = find_airframe(spec.model);
+  if (!preset)
+    throw std::invalid_argument("unknown drone model '" + spec.model +
+                                "' (known: " + airframe_names() + ")");
+  DroneBodyConfig c;
+  c.model = spec.model;
+  c.mass_kg = preset->mass_kg;
+  c.inertia_kgm2 = preset->inertia_kgm2;
+  if (spec.mass_kg) {
+    if (!(*spec.mass_kg > 0)) throw std::invalid_argument("drone mass must be positive");
+    // Decks and markers sit near the centre: scale the inertia with the mass.
+    c.inertia_kgm2 *= *spec.mass_kg / c.mass_kg;
+    c.mass_kg = *spec.mass_kg;
+  }
+  c.position_m = {spec.position_m.x, spec.position_m.y, spec.position_m.z};
+  c.yaw_rad = spec.yaw_rad;
+  return c;
+}
+
+}  // namespace crazysim::rt
