@@ -1,0 +1,487 @@
+#include "runtime/report/html_report.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "runtime/report/markup.h"
+#include "runtime/report/run_order.h"
+#include "runtime/report/svg_plot.h"
+#include "runtime/report/verdict_text.h"
+
+namespace crazysim::rt::report {
+namespace {
+
+const char* const kStyle = R"css(
+body{font:14px/1.4 system-ui,sans-serif;margin:0 auto;max-width:1120px;padding:12px 20px;color:#222}
+h1{font-size:22px}h2{font-size:18px;margin-top:32px;border-top:2px solid #ccc;padding-top:12px}
+h3{font-size:15px;margin:18px 0 6px}
+table{border-collapse:collapse;margin:6px 0}td,th{border:1px solid #ddd;padding:3px 8px;text-align:left;vertical-align:top}
+th{background:#f4f4f4}code{font-size:13px}
+.v{display:inline-block;padding:1px 8px;border-radius:3px;color:#fff;font-weight:600}
+.v-pass{background:#2a8a3a}.v-fail{background:#c62828}.v-xfail{background:#b06f00}.v-error{background:#6a1b9a}
+.plots{display:flex;flex-wrap:wrap;gap:10px}.chart{border:1px solid #eee}
+.ct{font-size:13px;font-weight:600}.tk{font-size:10px;fill:#555}.al{font-size:11px;fill:#333}
+pre{background:#f7f7f7;padding:8px;overflow:auto}#script-errors{color:#b00;background:#fee}
+.replay button{font-size:14px;min-width:70px}.replay input{width:360px;vertical-align:middle}
+.note{color:#666;font-size:12px}
+)css";
+
+// Collects script errors into the page so a headless browser can read them back.
+const char* const kErrorHook = R"js(
+window.onerror = function (msg, src, line, col) {
+  var p = document.getElementById('script-errors');
+  p.hidden = false;
+  p.textContent += 'script error: ' + msg + ' (line ' + line + ':' + col + ')\n';
+};
+window.addEventListener('unhandledrejection', function (e) {
+  var p = document.getElementById('script-errors');
+  p.hidden = false;
+  p.textContent += 'unhandled rejection: ' + e.reason + '\n';
+});
+)js";
+
+// The replay: dots for every drone over a top view, a fading trail, play/pause and a scrub bar.
+const char* const kReplayScript = R"js(
+(function () {
+  'use strict';
+  var NS = 'http://www.w3.org/2000/svg';
+  function setup(root) {
+    var data = JSON.parse(root.querySelector('script.replay-data').textContent);
+    var svg = root.querySelector('svg.replay-view');
+    var slider = root.querySelector('input.replay-scrub');
+    var button = root.querySelector('button.replay-play');
+    var label = root.querySelector('.replay-time');
+    var W = +svg.getAttribute('width'), H = +svg.getAttribute('height'), pad = 24;
+    var b = data.bounds;
+    var s = Math.min((W - 2 * pad) / Math.max(b[1] - b[0], 1e-6), (H - 2 * pad) / Math.max(b[3] - b[2], 1e-6));
+    var ox = (W - s * (b[1] - b[0])) / 2, oy = (H - s * (b[3] - b[2])) / 2;
+    function px(x) { return ox + (x - b[0]) * s; }
+    function py(y) { return H - oy - (y - b[2]) * s; }
+    var frames = data.t.length, trailLen = 40, frame = 0, timer = null;
+    var items = data.drones.map(function (d) {
+      var trail = document.createElementNS(NS, 'polyline');
+      trail.setAttribute('fill', 'none');
+      trail.setAttribute('stroke', d.color);
+      trail.setAttribute('stroke-opacity', '0.5');
+      svg.appendChild(trail);
+      var dot = document.createElementNS(NS, 'circle');
+      dot.setAttribute('fill', d.color);
+      var tip = document.createElementNS(NS, 'title');
+      tip.textContent = d.name;
+      dot.appendChild(tip);
+      svg.appendChild(dot);
+      return { d: d, trail: trail, dot: dot };
+    });
+    function valid(v) { return typeof v === 'number' && isFinite(v); }
+    function show(k) {
+      frame = Math.max(0, Math.min(frames - 1, k | 0));
+      slider.value = frame;
+      label.textContent = 't = ' + data.t[frame].toFixed(2) + ' s';
+      items.forEach(function (it) {
+        var d = it.d, pts = [];
+        for (var i = Math.max(0, frame - trailLen); i <= frame; i++)
+          if (valid(d.x[i]) && valid(d.y[i])) pts.push(px(d.x[i]).toFixed(1) + ',' + py(d.y[i]).toFixed(1));
+        it.trail.setAttribute('points', pts.join(' '));
+        var x = d.x[frame], y = d.y[frame], z = d.z[frame];
+        if (valid(x) && valid(y)) {
+          it.dot.setAttribute('cx', px(x).toFixed(1));
+          it.dot.setAttribute('cy', py(y).toFixed(1));
+          it.dot.setAttribute('r', (3 + 2 * Math.max(0, Math.min(3, valid(z) ? z : 0))).toFixed(1));
+          it.dot.removeAttribute('visibility');
+        } else {
+          it.dot.setAttribute('visibility', 'hidden');
+        }
+      });
+    }
+    function pause() {
+      if (timer !== null) clearInterval(timer);
+      timer = null;
+      button.textContent = 'Play';
+    }
+    function play() {
+      if (timer !== null) return;
+      if (frame >= frames - 1) show(0);
+      button.textContent = 'Pause';
+      timer = setInterval(function () {
+        if (frame >= frames - 1) { pause(); return; }
+        show(frame + 1);
+      }, 40);
+    }
+    button.addEventListener('click', function () { if (timer === null) play(); else pause(); });
+    slider.max = frames - 1;
+    slider.addEventListener('input', function () { show(+slider.value); });
+    show(0);
+    return { show: show, play: play, pause: pause, frames: frames, frame: function () { return frame; },
+             items: items, playing: function () { return timer !== null; } };
+  }
+  var replays = [];
+  var roots = document.querySelectorAll('.replay');
+  for (var i = 0; i < roots.length; i++) replays.push(setup(roots[i]));
+  document.body.setAttribute('data-replays', String(replays.length));
+  if (location.hash === '#selftest') {
+    var out = [];
+    replays.forEach(function (r, n) {
+      r.play();
+      if (!r.playing()) out.push('replay ' + n + ': play did not start');
+      r.pause();
+      if (r.playing()) out.push('replay ' + n + ': pause did not stop');
+      r.show(r.frames - 1);
+      if (r.frame() !== r.frames - 1) out.push('replay ' + n + ': scrub to end failed');
+      r.items.forEach(function (it) {
+        var cx = it.dot.getAttribute('cx');
+        if (it.dot.getAttribute('visibility') !== 'hidden' && !isFinite(+cx))
+          out.push('replay ' + n + ': ' + it.d.name + ' has no position');
+      });
+      r.show(0);
+    });
+    var st = document.getElementById('selftest');
+    st.hidden = false;
+    st.textContent =
+        out.length ? out.join('\n') : 'selftest ok: ' + replays.length + ' replays';
+  }
+})();
+)js";
+
+std::string verdict_badge(Verdict v) {
+  return fmt::format("<span class=\"v v-{0}\">{0}</span>", verdict_text(v));
+}
+
+std::string run_label(const RunResult& r) {
+  return r.variant.empty() ? r.file : r.file + " [" + r.variant + "]";
+}
+
+std::string margin_text(const ExpectationResult& e) {
+  if (!e.margin) return "&mdash;";
+  return escape_xml(short_number(*e.margin, 4) + (e.unit.empty() ? "" : " " + e.unit));
+}
+
+// Values of `v` at the decimated indices.
+std::vector<double> pick(const std::vector<double>& v, const std::vector<std::size_t>& idx) {
+  std::vector<double> out;
+  out.reserve(idx.size());
+  for (std::size_t i : idx) out.push_back(i < v.size() ? v[i] : NAN);
+  return out;
+}
+
+bool any_finite(const std::vector<double>& v) {
+  return std::any_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); });
+}
+
+std::string expectations_table(const RunResult& r) {
+  if (r.expectations.empty()) return "<p class=\"note\">No expectations.</p>\n";
+  std::string s =
+      "<table "
+      "class=\"expectations\"><tr><th>verdict</th><th>name</th><th>line</th><th>expectation</th>"
+      "<th>margin</th><th>worst at</th><th>drones</th></tr>\n";
+  for (const auto& e : r.expectations) {
+    std::string drones;
+    for (std::size_t i = 0; i < e.worst_drones.size(); ++i)
+      drones += (i ? ", " : "") + escape_xml(e.worst_drones[i]);
+    s += fmt::format(
+        "<tr><td>{}</td><td>{}</td><td>{}</td><td><code>{}</code></td><td>{}</td><td>{}</td>"
+        "<td>{}</td></tr>\n",
+        verdict_badge(e.verdict), escape_xml(e.name), e.line, escape_xml(e.text), margin_text(e),
+        e.worst_time_s ? short_number(*e.worst_time_s, 3) + " s" : "&mdash;", drones);
+  }
+  return s + "</table>\n";
+}
+
+std::string events_table(const RunResult& r, const HtmlLimits& lim) {
+  if (r.events.empty()) return "";
+  std::string s =
+      "<h3>Events</h3>\n<table><tr><th>time</th><th>drone</th><th>kind</th><th>detail</th></tr>\n";
+  for (std::size_t i = 0; i < r.events.size() && i < lim.max_events_listed; ++i) {
+    const Event& e = r.events[i];
+    s += fmt::format("<tr><td>{} s</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+                     short_number(e.time_s, 3), escape_xml(e.drone), escape_xml(e.kind),
+                     escape_xml(e.detail));
+  }
+  s += "</table>\n";
+  if (r.events.size() > lim.max_events_listed)
+    s += fmt::format("<p class=\"note\">{} more events not listed.</p>\n",
+                     r.events.size() - lim.max_events_listed);
+  return s;
+}
+
+std::string diagnostics_block(const RunResult& r) {
+  if (r.diagnostics.empty()) return "";
+  std::string s = "<h3>Diagnostics</h3>\n<pre class=\"diagnostics\">";
+  for (const auto& d : r.diagnostics) {
+    const char* sev = d.severity == dsl::Diagnostic::Severity::Error     ? "error"
+                      : d.severity == dsl::Diagnostic::Severity::Warning ? "warning"
+                                                                         : "note";
+    s += escape_xml(
+        fmt::format("{}:{}:{}: {}: {}\n", d.file, d.where.line, d.where.col, sev, d.message));
+    if (!d.source_line.empty()) s += escape_xml("  " + d.source_line + "\n");
+    if (!d.help.empty()) s += escape_xml("  help: " + d.help + "\n");
+  }
+  return s + "</pre>\n";
+}
+
+// Per-drone charts: top view, side view, altitude, tracking error.
+std::string drone_plots(const RunResult& r, const HtmlLimits& lim) {
+  LineChart top{"Top view (x, y)", "x (m)", "y (m)"};
+  LineChart side{"Side view (x, z)", "x (m)", "z (m)"};
+  LineChart alt{"Altitude", "time (s)", "z (m)"};
+  LineChart track{"Tracking error", "time (s)", "error (m)"};
+  top.equal_aspect = side.equal_aspect = true;
+  bool any_track = false;
+  std::size_t n = std::min(r.traces.size(), lim.max_drones_plotted);
+  for (std::size_t k = 0; k < n; ++k) {
+    const DroneTrace& d = r.traces[k];
+    auto idx = decimate(d.t_s.size(), lim.max_points);
+    auto t = pick(d.t_s, idx), x = pick(d.x_m, idx), y = pick(d.y_m, idx), z = pick(d.z_m, idx);
+    auto rx = pick(d.ref_x_m, idx), ry = pick(d.ref_y_m, idx), rz = pick(d.ref_z_m, idx);
+    std::string color = palette_color(k);
+    top.series.push_back({d.name, x, y, color});
+    side.series.push_back({d.name, x, z, color});
+    alt.series.push_back({d.name, t, z, color});
+    if (any_finite(rx)) {
+      top.series.push_back({"", rx, ry, color, true, 1});
+      side.series.push_back({"", rx, rz, color, true, 1});
+      alt.series.push_back({"", t, rz, color, true, 1});
+    }
+    auto err = pick(d.tracking_error_m, idx);
+    if (any_finite(err)) {
+      any_track = true;
+      track.series.push_back({d.name, t, err, color});
+    }
+  }
+  std::string s = "<div class=\"plots\">\n" + render_line_chart(top) + render_line_chart(side) +
+                  render_line_chart(alt);
+  if (any_track) s += render_line_chart(track);
+  s += "</div>\n";
+  if (r.traces.size() > n)
+    s += fmt::format(
+        "<p class=\"note\">Paths of the first {} of {} drones shown (references dashed).</p>\n", n,
+        r.traces.size());
+  else
+    s += "<p class=\"note\">References dashed.</p>\n";
+  if (!any_track) s += "<p class=\"note\">No tracking error: no drone followed a reference.</p>\n";
+  return s;
+}
+
+std::string separation_plot(const RunResult& r, const HtmlLimits& lim) {
+  if (r.separation_trace.empty()) return "";
+  LineChart c{"Closest separation", "time (s)", "distance (m)"};
+  auto idx = decimate(r.separation_trace.size(), lim.max_points);
+  Series s{"closest pair"};
+  for (std::size_t i : idx) {
+    s.x.push_back(r.separation_trace[i].first);
+    s.y.push_back(r.separation_trace[i].second);
+  }
+  c.series.push_back(std::move(s));
+  if (r.separation_threshold_m)
+    c.hlines.push_back({"threshold " + short_number(*r.separation_threshold_m, 3) + " m",
+                        *r.separation_threshold_m});
+  return render_line_chart(c);
+}
+
+std::string latency_plot(const RunResult& r) {
+  if (r.radio.empty()) return "";
+  std::vector<double> counts;
+  for (const auto& rs : r.radio) {
+    if (counts.size() < rs.latency_histogram_ms.size())
+      counts.resize(rs.latency_histogram_ms.size(), 0);
+    for (std::size_t i = 0; i < rs.latency_histogram_ms.size(); ++i)
+      counts[i] += static_cast<double>(rs.latency_histogram_ms[i]);
+  }
+  while (!counts.empty() && counts.back() == 0) counts.pop_back();
+  Histogram h{"Radio uplink latency", "latency (ms)", "packets"};
+  h.bin_width = 1;
+  // Wide distributions are merged into at most 80 bars.
+  std::size_t merge = std::max<std::size_t>(1, (counts.size() + 79) / 80);
+  for (std::size_t i = 0; i < counts.size(); i += merge) {
+    double sum = 0;
+    for (std::size_t k = i; k < i + merge && k < counts.size(); ++k) sum += counts[k];
+    h.counts.push_back(sum);
+  }
+  h.bin_width = static_cast<double>(merge);
+  return render_histogram(h);
+}
+
+std::string radio_table(const RunResult& r, const HtmlLimits& lim) {
+  if (r.radio.empty()) return "";
+  std::uint64_t sent = 0, delivered = 0, retried = 0, lost = 0;
+  std::string rows;
+  for (std::size_t i = 0; i < r.radio.size(); ++i) {
+    const RadioStats& s = r.radio[i];
+    sent += s.sent;
+    delivered += s.delivered;
+    retried += s.retried;
+    lost += s.lost;
+    if (i < lim.max_drones_plotted)
+      rows += fmt::format("<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+                          escape_xml(s.drone), s.sent, s.delivered, s.retried, s.lost);
+  }
+  return "<table class=\"radio\"><tr><th>drone</th><th>sent</th><th>delivered</th><th>retried</th>"
+         "<th>lost</th></tr>\n" +
+         rows +
+         fmt::format("<tr><th>all</th><th>{}</th><th>{}</th><th>{}</th><th>{}</th></tr></table>\n",
+                     sent, delivered, retried, lost);
+}
+
+std::string margin_plots(const RunResult& r, const HtmlLimits& lim) {
+  if (r.expectations.empty()) return "";
+  std::string s = "<h3>Margins over time</h3>\n<div class=\"plots\">\n";
+  bool any = false;
+  for (const auto& e : r.expectations) {
+    if (e.margin_trace.empty()) continue;
+    any = true;
+    LineChart c{e.name + " (line " + std::to_string(e.line) + ")", "time (s)",
+                "margin" + (e.unit.empty() ? std::string() : " (" + e.unit + ")")};
+    c.width_px = 360;
+    c.height_px = 200;
+    c.legend = false;
+    Series m{"margin"};
+    m.color = e.verdict == Verdict::Pass    ? "#2a8a3a"
+              : e.verdict == Verdict::XFail ? "#b06f00"
+                                            : "#c62828";
+    for (std::size_t i : decimate(e.margin_trace.size(), lim.max_points)) {
+      m.x.push_back(e.margin_trace[i].first);
+      m.y.push_back(e.margin_trace[i].second);
+    }
+    c.series.push_back(std::move(m));
+    c.hlines.push_back({"0", 0.0, "#555"});
+    s += render_line_chart(c);
+  }
+  s += "</div>\n";
+  if (!any) return "<h3>Margins over time</h3>\n<p class=\"note\">No margin traces recorded.</p>\n";
+  return s;
+}
+
+double round_to(double v, double step) { return std::round(v / step) * step; }
+
+// The replay's data: a common time grid, positions rounded to millimetres.
+std::string replay_block(const RunResult& r, const HtmlLimits& lim, std::size_t run_index) {
+  if (r.traces.empty() || r.traces.front().t_s.empty()) return "";
+  using Json = nlohmann::ordered_json;
+  const auto& t_all = r.traces.front().t_s;
+  auto idx = decimate(t_all.size(), lim.replay_frames);
+  Json data;
+  data["t"] = Json::array();
+  for (std::size_t i : idx) data["t"].push_back(round_to(t_all[i], 1e-3));
+  double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
+  data["drones"] = Json::array();
+  std::size_t n = std::min(r.traces.size(), lim.replay_drones);
+  for (std::size_t k = 0; k < n; ++k) {
+    const DroneTrace& d = r.traces[k];
+    Json jd;
+    jd["name"] = d.name;
+    jd["color"] = palette_color(k);
+    Json xs = Json::array(), ys = Json::array(), zs = Json::array();
+    std::size_t j = 0;  // this drone's sample at or before each frame time
+    for (std::size_t i : idx) {
+      double t = t_all[i];
+      while (j + 1 < d.t_s.size() && d.t_s[j + 1] <= t + 1e-9) ++j;
+      auto val = [&](const std::vector<double>& v) -> Json {
+        if (j >= v.size() || !std::isfinite(v[j])) return nullptr;
+        return round_to(v[j], 1e-3);
+      };
+      xs.push_back(val(d.x_m));
+      ys.push_back(val(d.y_m));
+      zs.push_back(val(d.z_m));
+      if (j < d.x_m.size() && j < d.y_m.size() && std::isfinite(d.x_m[j]) &&
+          std::isfinite(d.y_m[j])) {
+        x0 = std::min(x0, d.x_m[j]);
+        x1 = std::max(x1, d.x_m[j]);
+        y0 = std::min(y0, d.y_m[j]);
+        y1 = std::max(y1, d.y_m[j]);
+      }
+    }
+    jd["x"] = std::move(xs);
+    jd["y"] = std::move(ys);
+    jd["z"] = std::move(zs);
+    data["drones"].push_back(std::move(jd));
+  }
+  if (!(x1 >= x0)) x0 = -1, x1 = 1, y0 = -1, y1 = 1;
+  data["bounds"] = {round_to(x0 - 0.3, 1e-3), round_to(x1 + 0.3, 1e-3), round_to(y0 - 0.3, 1e-3),
+                    round_to(y1 + 0.3, 1e-3)};
+  std::string json = data.dump();
+  // Inside <script>, "</" could close the element early.
+  for (std::size_t p = 0; (p = json.find("</", p)) != std::string::npos; p += 3)
+    json.replace(p, 2, "<\\/");
+  std::string s = fmt::format(
+      "<h3>Replay</h3>\n<div class=\"replay\" id=\"replay-{}\">\n"
+      "<script type=\"application/json\" class=\"replay-data\">{}</script>\n"
+      "<div><button type=\"button\" class=\"replay-play\">Play</button> "
+      "<input type=\"range\" class=\"replay-scrub\" min=\"0\" max=\"0\" value=\"0\" step=\"1\"> "
+      "<span class=\"replay-time\">t = 0 s</span></div>\n"
+      "<svg xmlns=\"http://www.w3.org/2000/svg\" class=\"replay-view chart\" width=\"520\" "
+      "height=\"360\" viewBox=\"0 0 520 360\"><rect width=\"520\" height=\"360\" fill=\"#fcfcff\"/>"
+      "</svg>\n",
+      run_index, json);
+  if (r.traces.size() > n)
+    s += fmt::format(
+        "<p class=\"note\">Replay of the first {} of {} drones (top view; dot size "
+        "grows with altitude).</p>\n",
+        n, r.traces.size());
+  else
+    s += "<p class=\"note\">Top view; dot size grows with altitude.</p>\n";
+  return s + "</div>\n";
+}
+
+std::string run_section(const RunResult& r, const HtmlLimits& lim, std::size_t index) {
+  std::string s =
+      fmt::format("<section class=\"run\" id=\"run-{}\">\n<h2>{} {}</h2>\n", index,
+                  verdict_badge(r.verdict), escape_xml(r.title.empty() ? r.file : r.title));
+  s += fmt::format(
+      "<table class=\"facts\"><tr><th>file</th><td><code>{}</code></td><th>variant</th><td>{}</td>"
+      "<th>seed</th><td>{}</td></tr><tr><th>drones</th><td>{}</td><th>simulated</th><td>{} s</td>"
+      "<th>wall time</th><td>{} s ({}&times; real time)</td></tr></table>\n",
+      escape_xml(r.file), r.variant.empty() ? "&mdash;" : escape_xml(r.variant), r.seed, r.drones,
+      short_number(r.sim_time_s, 3), short_number(r.timing.wall_s, 2),
+      short_number(r.timing.rtf, 1));
+  s += diagnostics_block(r);
+  s += "<h3>Expectations</h3>\n" + expectations_table(r);
+  if (!r.traces.empty()) s += "<h3>Flight</h3>\n" + drone_plots(r, lim);
+  std::string sep = separation_plot(r, lim), lat = latency_plot(r);
+  if (!sep.empty() || !lat.empty())
+    s += "<h3>Separation and radio</h3>\n<div class=\"plots\">\n" + sep + lat + "</div>\n" +
+         radio_table(r, lim);
+  s += margin_plots(r, lim);
+  s += replay_block(r, lim, index);
+  s += events_table(r, lim);
+  return s + "</section>\n";
+}
+
+}  // namespace
+
+std::string html_report(const std::vector<RunResult>& runs, const HtmlLimits& limits) {
+  auto order = report_order(runs);
+  int counts[4] = {0, 0, 0, 0};
+  for (const auto& r : runs) ++counts[static_cast<int>(r.verdict)];
+  std::string s =
+      "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+      "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
+      "<title>crazysim report</title>\n<style>" +
+      std::string(kStyle) + "</style>\n</head>\n<body>\n" +
+      "<pre id=\"script-errors\" hidden></pre>\n<script>" + kErrorHook + "</script>\n" +
+      fmt::format(
+          "<h1>crazysim {} report</h1>\n<p>{} runs: {} pass, {} fail, {} error.</p>\n",
+          CRAZYSIM_VERSION, runs.size(),
+          counts[static_cast<int>(Verdict::Pass)] + counts[static_cast<int>(Verdict::XFail)],
+          counts[static_cast<int>(Verdict::Fail)], counts[static_cast<int>(Verdict::Error)]);
+  s += "<table class=\"summary\"><tr><th>verdict</th><th>run</th><th>expectations</th><th>wall "
+       "time</th></tr>\n";
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    const RunResult& r = runs[order[k]];
+    int failed = 0;
+    for (const auto& e : r.expectations) failed += e.verdict == Verdict::Fail;
+    s += fmt::format(
+        "<tr><td>{}</td><td><a href=\"#run-{}\">{}</a></td><td>{} of {} hold</td><td>{} "
+        "s</td></tr>\n",
+        verdict_badge(r.verdict), k, escape_xml(run_label(r)),
+        static_cast<int>(r.expectations.size()) - failed, r.expectations.size(),
+        short_number(r.timing.wall_s, 2));
+  }
+  s += "</table>\n<pre id=\"selftest\" hidden></pre>\n";
+  for (std::size_t k = 0; k < order.size(); ++k) s += run_section(runs[order[k]], limits, k);
+  s += "<script>" + std::string(kReplayScript) + "</script>\n</body>\n</html>\n";
+  return s;
+}
+
+}  // namespace crazysim::rt::report

@@ -1,0 +1,273 @@
+#include "runtime/report/json_report.h"
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "runtime/report/run_order.h"
+#include "runtime/report/verdict_text.h"
+
+namespace crazysim::rt::report {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+// Rounds to `decimals` places so that tiny last-bit differences never reach the bytes;
+// non-finite values become null. -0 prints as 0.
+Json fixed(double v, int decimals) {
+  if (!std::isfinite(v)) return nullptr;
+  double scale = std::pow(10.0, decimals);
+  double r = std::round(v * scale) / scale;
+  if (r == 0) r = 0;  // no "-0.0"
+  return r;
+}
+
+Json fixed(const std::optional<double>& v, int decimals) {
+  return v ? fixed(*v, decimals) : Json(nullptr);
+}
+
+const char* severity_text(dsl::Diagnostic::Severity s) {
+  switch (s) {
+    case dsl::Diagnostic::Severity::Error:
+      return "error";
+    case dsl::Diagnostic::Severity::Warning:
+      return "warning";
+    case dsl::Diagnostic::Severity::Note:
+      return "note";
+  }
+  return "error";
+}
+
+Json expectation_json(const ExpectationResult& e) {
+  Json j;
+  j["name"] = e.name;
+  j["line"] = e.line;
+  j["text"] = e.text;
+  j["verdict"] = verdict_text(e.verdict);
+  j["margin"] = fixed(e.margin, 6);
+  j["unit"] = e.unit;
+  j["worst_time_s"] = fixed(e.worst_time_s, 6);
+  j["worst_drones"] = e.worst_drones;
+  return j;
+}
+
+Json event_json(const Event& e) {
+  Json j;
+  j["time_s"] = fixed(e.time_s, 6);
+  j["drone"] = e.drone;
+  j["kind"] = e.kind;
+  j["detail"] = e.detail;
+  return j;
+}
+
+Json diagnostic_json(const dsl::Diagnostic& d) {
+  Json j;
+  j["severity"] = severity_text(d.severity);
+  j["file"] = d.file;
+  j["line"] = d.where.line;
+  j["col"] = d.where.col;
+  j["end_col"] = d.where.end_col;
+  j["message"] = d.message;
+  j["help"] = d.help;
+  j["source_line"] = d.source_line;
+  return j;
+}
+
+Json run_json(const RunResult& r) {
+  Json j;
+  j["file"] = r.file;
+  j["title"] = r.title;
+  j["variant"] = r.variant;
+  j["seed"] = r.seed;
+  j["verdict"] = verdict_text(r.verdict);
+  j["drones"] = r.drones;
+  j["sim_time_s"] = fixed(r.sim_time_s, 6);
+  j["expectations"] = Json::array();
+  for (const auto& e : r.expectations) j["expectations"].push_back(expectation_json(e));
+  j["events"] = Json::array();
+  for (const auto& e : r.events) j["events"].push_back(event_json(e));
+  j["diagnostics"] = Json::array();
+  for (const auto& d : r.diagnostics) j["diagnostics"].push_back(diagnostic_json(d));
+  j["timing"] = {{"wall_s", fixed(r.timing.wall_s, 3)}, {"rtf", fixed(r.timing.rtf, 3)}};
+  return j;
+}
+
+// Typed field access that reports the path of what is missing or wrong.
+struct Reader {
+  std::string error;
+
+  const Json* field(const Json& obj, const char* key, const std::string& where) {
+    if (!obj.is_object() || !obj.contains(key)) {
+      fail(where + ": missing \"" + key + "\"");
+      return nullptr;
+    }
+    return &obj[key];
+  }
+  void fail(const std::string& message) {
+    if (error.empty()) error = message;
+  }
+  std::string str(const Json& obj, const char* key, const std::string& where) {
+    const Json* v = field(obj, key, where);
+    if (!v) return "";
+    if (!v->is_string()) {
+      fail(where + ": \"" + key + "\" is not a string");
+      return "";
+    }
+    return v->get<std::string>();
+  }
+  double num(const Json& obj, const char* key, const std::string& where) {
+    const Json* v = field(obj, key, where);
+    if (!v) return 0;
+    if (v->is_null()) return NAN;
+    if (!v->is_number()) {
+      fail(where + ": \"" + key + "\" is not a number");
+      return 0;
+    }
+    return v->get<double>();
+  }
+  std::optional<double> opt_num(const Json& obj, const char* key, const std::string& where) {
+    const Json* v = field(obj, key, where);
+    if (!v || v->is_null()) return std::nullopt;
+    if (!v->is_number()) {
+      fail(where + ": \"" + key + "\" is not a number");
+      return std::nullopt;
+    }
+    return v->get<double>();
+  }
+  long long integer(const Json& obj, const char* key, const std::string& where) {
+    const Json* v = field(obj, key, where);
+    if (!v) return 0;
+    if (!v->is_number_integer()) {
+      fail(where + ": \"" + key + "\" is not an integer");
+      return 0;
+    }
+    return v->get<long long>();
+  }
+  const Json& array(const Json& obj, const char* key, const std::string& where) {
+    static const Json empty = Json::array();  // const: shared read-only default
+    const Json* v = field(obj, key, where);
+    if (!v) return empty;
+    if (!v->is_array()) {
+      fail(where + ": \"" + key + "\" is not an array");
+      return empty;
+    }
+    return *v;
+  }
+  Verdict verdict(const Json& obj, const std::string& where) {
+    std::string text = str(obj, "verdict", where);
+    auto v = parse_verdict(text);
+    if (!v) {
+      fail(where + ": unknown verdict \"" + text + "\"");
+      return Verdict::Error;
+    }
+    return *v;
+  }
+};
+
+RunResult parse_run(const Json& j, const std::string& where, Reader& in) {
+  RunResult r;
+  r.file = in.str(j, "file", where);
+  r.title = in.str(j, "title", where);
+  r.variant = in.str(j, "variant", where);
+  const Json* seed = in.field(j, "seed", where);
+  if (seed && seed->is_number_unsigned())
+    r.seed = seed->get<std::uint64_t>();
+  else if (seed && seed->is_number_integer() && seed->get<long long>() >= 0)
+    r.seed = static_cast<std::uint64_t>(seed->get<long long>());
+  else if (seed)
+    in.fail(where + ": \"seed\" is not an unsigned integer");
+  r.verdict = in.verdict(j, where);
+  r.drones = static_cast<int>(in.integer(j, "drones", where));
+  r.sim_time_s = in.num(j, "sim_time_s", where);
+  const Json& exps = in.array(j, "expectations", where);
+  for (std::size_t i = 0; i < exps.size(); ++i) {
+    std::string w = where + ".expectations[" + std::to_string(i) + "]";
+    const Json& e = exps[i];
+    ExpectationResult x;
+    x.name = in.str(e, "name", w);
+    x.line = static_cast<int>(in.integer(e, "line", w));
+    x.text = in.str(e, "text", w);
+    x.verdict = in.verdict(e, w);
+    x.margin = in.opt_num(e, "margin", w);
+    x.unit = in.str(e, "unit", w);
+    x.worst_time_s = in.opt_num(e, "worst_time_s", w);
+    for (const auto& d : in.array(e, "worst_drones", w))
+      if (d.is_string()) x.worst_drones.push_back(d.get<std::string>());
+    r.expectations.push_back(std::move(x));
+  }
+  const Json& events = in.array(j, "events", where);
+  for (std::size_t i = 0; i < events.size(); ++i) {
+    std::string w = where + ".events[" + std::to_string(i) + "]";
+    Event ev;
+    ev.time_s = in.num(events[i], "time_s", w);
+    ev.drone = in.str(events[i], "drone", w);
+    ev.kind = in.str(events[i], "kind", w);
+    ev.detail = in.str(events[i], "detail", w);
+    r.events.push_back(std::move(ev));
+  }
+  const Json& diags = in.array(j, "diagnostics", where);
+  for (std::size_t i = 0; i < diags.size(); ++i) {
+    std::string w = where + ".diagnostics[" + std::to_string(i) + "]";
+    const Json& d = diags[i];
+    dsl::Diagnostic diag;
+    std::string sev = in.str(d, "severity", w);
+    diag.severity = sev == "warning" ? dsl::Diagnostic::Severity::Warning
+                    : sev == "note"  ? dsl::Diagnostic::Severity::Note
+                                     : dsl::Diagnostic::Severity::Error;
+    diag.file = in.str(d, "file", w);
+    diag.where.line = static_cast<int>(in.integer(d, "line", w));
+    diag.where.col = static_cast<int>(in.integer(d, "col", w));
+    diag.where.end_col = static_cast<int>(in.integer(d, "end_col", w));
+    diag.message = in.str(d, "message", w);
+    diag.help = in.str(d, "help", w);
+    diag.source_line = in.str(d, "source_line", w);
+    r.diagnostics.push_back(std::move(diag));
+  }
+  const Json* timing = in.field(j, "timing", where);
+  if (timing) {
+    r.timing.wall_s = in.num(*timing, "wall_s", where + ".timing");
+    r.timing.rtf = in.num(*timing, "rtf", where + ".timing");
+  }
+  return r;
+}
+
+}  // namespace
+
+std::string json_report(const std::vector<RunResult>& runs) {
+  Json root;
+  root["schema"] = kJsonSchema;
+  root["crazysim"] = CRAZYSIM_VERSION;
+  root["scenarios"] = Json::array();
+  for (std::size_t i : report_order(runs)) root["scenarios"].push_back(run_json(runs[i]));
+  return root.dump(2) + "\n";
+}
+
+ParsedJsonReport parse_json_report(const std::string& text) {
+  ParsedJsonReport out;
+  Json root = Json::parse(text, nullptr, /*allow_exceptions=*/false);
+  if (root.is_discarded()) {
+    out.error = "not valid JSON";
+    return out;
+  }
+  if (!root.is_object() || !root.contains("schema") || !root["schema"].is_number_integer()) {
+    out.error = "not a crazysim report (no \"schema\")";
+    return out;
+  }
+  if (root["schema"].get<long long>() != kJsonSchema) {
+    out.error = "report schema " + std::to_string(root["schema"].get<long long>()) +
+                " is not supported (this crazysim reads schema " + std::to_string(kJsonSchema) +
+                ")";
+    return out;
+  }
+  Reader in;
+  out.version = in.str(root, "crazysim", "report");
+  const Json& scenarios = in.array(root, "scenarios", "report");
+  for (std::size_t i = 0; i < scenarios.size() && in.error.empty(); ++i)
+    out.runs.push_back(parse_run(scenarios[i], "scenarios[" + std::to_string(i) + "]", in));
+  if (!in.error.empty()) {
+    out.error = in.error;
+    out.runs.clear();
+  }
+  return out;
+}
+
+}  // namespace crazysim::rt::report

@@ -1,0 +1,33 @@
+// The machine-readable report (`--json`), schema 1:
+//   {"schema": 1, "crazysim": version, "scenarios": [{"file", "title", "variant", "seed",
+//    "verdict", "drones", "sim_time_s", "expectations": [...], "events": [...],
+//    "diagnostics": [...], "timing": {"wall_s", "rtf"}}]}
+// Runs in report order (runtime/report/run_order.h); keys in the order above; numbers
+// rounded to fixed decimals (times and margins to 1e-6, timing to 1e-3) and non-finite
+// values written as null, so that everything but "timing" is the same bytes on every
+// machine, and parsing a report and writing it again gives it back unchanged.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "runtime/sim/run_result.h"
+
+namespace crazysim::rt::report {
+
+constexpr int kJsonSchema = 1;
+
+// The report text (pretty-printed, ending in a newline).
+std::string json_report(const std::vector<RunResult>& runs);
+
+// What parsing a report gave: the runs (without traces), or an error message.
+struct ParsedJsonReport {
+  std::vector<RunResult> runs;
+  std::string version;  // "crazysim" field
+  std::string error;    // "" when it parsed
+};
+
+// Reads a report written by json_report (for `crazysim merge`). Never throws.
+ParsedJsonReport parse_json_report(const std::string& text);
+
+}  // namespace crazysim::rt::report

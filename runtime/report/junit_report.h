@@ -1,0 +1,21 @@
+// The JUnit XML report (`--junit`): one <testsuite> per run, one <testcase> per
+// expectation (classname from the file and variant, name from the expectation), a
+// <failure> carrying the margin and worst time of a failed one, an <error> testcase for a
+// run that could not be checked. Readable by Jenkins, GitLab, GitHub annotations and
+// junit2html. Only the "time" attributes (wall time) vary between machines.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "runtime/sim/run_result.h"
+
+namespace crazysim::rt::report {
+
+// The XML text, runs in report order.
+std::string junit_report(const std::vector<RunResult>& runs);
+
+// The JUnit classname of a run: its path without ".scn", '/' -> '.', plus "[variant]".
+std::string junit_classname(const RunResult& run);
+
+}  // namespace crazysim::rt::report

@@ -1,0 +1,54 @@
+#include "runtime/report/suite_outcome.h"
+
+#include <fmt/format.h>
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+namespace crazysim::rt::report {
+
+SuiteOutcome suite_outcome(const std::vector<RunResult>& runs) {
+  SuiteOutcome o;
+  for (const auto& r : runs) {
+    if (r.verdict == Verdict::Error)
+      ++o.error;
+    else if (r.verdict == Verdict::Fail)
+      ++o.fail;
+    else
+      ++o.pass;
+  }
+  return o;
+}
+
+std::string outcome_line(const SuiteOutcome& o) {
+  int n = o.pass + o.fail + o.error;
+  return fmt::format("{} run{}: {} pass, {} fail, {} error", n, n == 1 ? "" : "s", o.pass, o.fail,
+                     o.error);
+}
+
+bool write_text_file(const std::string& path, const std::string& text, std::string* error) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  if (out) out << text;
+  if (out) out.close();
+  if (!out) {
+    *error = fmt::format("cannot write {}: {}", path, std::strerror(errno));
+    return false;
+  }
+  return true;
+}
+
+bool read_text_file(const std::string& path, std::string* text, std::string* error) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    *error = fmt::format("cannot read {}: {}", path, std::strerror(errno));
+    return false;
+  }
+  std::stringstream ss;
+  ss << in.rdbuf();
+  *text = ss.str();
+  return true;
+}
+
+}  // namespace crazysim::rt::report

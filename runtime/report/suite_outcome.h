@@ -1,0 +1,28 @@
+// What a set of runs adds up to: counts per verdict and the exit code of the command
+// (2 when any run has errors, else 1 when any fails, else 0).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "runtime/sim/run_result.h"
+
+namespace crazysim::rt::report {
+
+struct SuiteOutcome {
+  int pass = 0, fail = 0, error = 0;  // runs (an all-xfail run counts as pass)
+  int exit_code() const { return error ? 2 : fail ? 1 : 0; }
+};
+
+SuiteOutcome suite_outcome(const std::vector<RunResult>& runs);
+
+// "12 runs: 10 pass, 1 fail, 1 error"
+std::string outcome_line(const SuiteOutcome& o);
+
+// Writes `text` to `path`, replacing it; false with a message in `error` on failure.
+bool write_text_file(const std::string& path, const std::string& text, std::string* error);
+
+// Reads a whole file; false with a message in `error` on failure.
+bool read_text_file(const std::string& path, std::string* text, std::string* error);
+
+}  // namespace crazysim::rt::report

@@ -1,0 +1,106 @@
+#include "runtime/report/json_report.h"
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "tests/runtime/report/sample_run.h"
+
+namespace crazysim::rt::report {
+namespace {
+
+using testing::broken_run;
+using testing::sample_run;
+using Json = nlohmann::ordered_json;
+
+TEST(JsonReport, HasTheSchemaOfIssue6InOrder) {
+  Json j = Json::parse(json_report({sample_run()}));
+  std::vector<std::string> top;
+  for (auto& [k, v] : j.items()) top.push_back(k);
+  EXPECT_EQ(top, (std::vector<std::string>{"schema", "crazysim", "scenarios"}));
+  EXPECT_EQ(j["schema"], 1);
+  EXPECT_EQ(j["crazysim"], CRAZYSIM_VERSION);
+  ASSERT_EQ(j["scenarios"].size(), 1u);
+  const Json& s = j["scenarios"][0];
+  std::vector<std::string> keys;
+  for (auto& [k, v] : s.items()) keys.push_back(k);
+  EXPECT_EQ(keys, (std::vector<std::string>{"file", "title", "variant", "seed", "verdict", "drones",
+                                            "sim_time_s", "expectations", "events", "diagnostics",
+                                            "timing"}));
+  EXPECT_EQ(s["verdict"], "fail");
+  EXPECT_EQ(s["seed"], 7);
+  EXPECT_EQ(s["drones"], 2);
+  const Json& e = s["expectations"][0];
+  keys.clear();
+  for (auto& [k, v] : e.items()) keys.push_back(k);
+  EXPECT_EQ(keys, (std::vector<std::string>{"name", "line", "text", "verdict", "margin", "unit",
+                                            "worst_time_s", "worst_drones"}));
+  EXPECT_DOUBLE_EQ(e["margin"].get<double>(), -0.042123);  // rounded to 1e-6
+  EXPECT_EQ(e["worst_drones"], Json({"cf1", "cf2"}));
+  EXPECT_TRUE(s["expectations"][2]["margin"].is_null());  // not a single comparison
+  EXPECT_EQ(s["expectations"][2]["verdict"], "xfail");
+  EXPECT_EQ(s["events"][1]["detail"], "x < y & \"z\"");
+  EXPECT_DOUBLE_EQ(s["timing"]["wall_s"].get<double>(), 1.235);
+  EXPECT_EQ(s["timing"].size(), 2u);
+}
+
+TEST(JsonReport, SortsRunsByFileThenVariant) {
+  Json j = Json::parse(json_report({sample_run("z.scn"), sample_run("a.scn", "latency=100ms"),
+                                    sample_run("a.scn", "latency=20ms")}));
+  EXPECT_EQ(j["scenarios"][0]["variant"], "latency=20ms");
+  EXPECT_EQ(j["scenarios"][1]["variant"], "latency=100ms");
+  EXPECT_EQ(j["scenarios"][2]["file"], "z.scn");
+}
+
+TEST(JsonReport, LastBitNoiseDoesNotChangeTheBytes) {
+  RunResult a = sample_run(), b = sample_run();
+  *b.expectations[0].margin += 1e-12;
+  b.sim_time_s += 1e-11;
+  b.events[0].time_s -= 1e-12;
+  EXPECT_EQ(json_report({a}), json_report({b}));
+}
+
+TEST(JsonReport, NonFiniteNumbersAreNull) {
+  RunResult r = sample_run();
+  r.expectations[0].margin = INFINITY;
+  r.timing.rtf = NAN;
+  Json j = Json::parse(json_report({r}));
+  EXPECT_TRUE(j["scenarios"][0]["expectations"][0]["margin"].is_null());
+  EXPECT_TRUE(j["scenarios"][0]["timing"]["rtf"].is_null());
+}
+
+TEST(JsonReport, ParseAndWriteAgainGivesTheSameBytes) {
+  std::string text =
+      json_report({sample_run("b.scn"), broken_run("a.scn"), sample_run("b.scn", "v=2")});
+  ParsedJsonReport parsed = parse_json_report(text);
+  ASSERT_EQ(parsed.error, "");
+  ASSERT_EQ(parsed.runs.size(), 3u);
+  EXPECT_EQ(parsed.version, CRAZYSIM_VERSION);
+  EXPECT_EQ(parsed.runs[0].verdict, Verdict::Error);
+  ASSERT_EQ(parsed.runs[0].diagnostics.size(), 1u);
+  EXPECT_EQ(parsed.runs[0].diagnostics[0].where.col, 9);
+  EXPECT_EQ(parsed.runs[0].diagnostics[0].help, "write a length in m, cm or mm");
+  EXPECT_FALSE(parsed.runs[1].expectations[2].margin.has_value());
+  EXPECT_EQ(json_report(parsed.runs), text);
+}
+
+TEST(JsonReport, BadReportsGiveAMessageNotACrash) {
+  EXPECT_EQ(parse_json_report("{").error, "not valid JSON");
+  EXPECT_NE(parse_json_report("[1, 2]").error.find("no \"schema\""), std::string::npos);
+  EXPECT_NE(parse_json_report(R"({"schema": 2, "scenarios": []})").error.find("schema 2"),
+            std::string::npos);
+  std::string missing =
+      parse_json_report(R"({"schema": 1, "crazysim": "0", "scenarios": [{"file": "a"}]})").error;
+  EXPECT_NE(missing.find("scenarios[0]: missing \"title\""), std::string::npos) << missing;
+  std::string verdict =
+      parse_json_report(
+          R"({"schema":1,"crazysim":"0","scenarios":[{"file":"a","title":"","variant":"","seed":1,
+          "verdict":"maybe","drones":1,"sim_time_s":1,"expectations":[],"events":[],
+          "diagnostics":[],"timing":{"wall_s":0,"rtf":0}}]})")
+          .error;
+  EXPECT_NE(verdict.find("unknown verdict \"maybe\""), std::string::npos) << verdict;
+  EXPECT_TRUE(parse_json_report(R"({"schema":1,"crazysim":"0","scenarios":[]})").error.empty());
+}
+
+}  // namespace
+}  // namespace crazysim::rt::report

@@ -1,0 +1,73 @@
+#include "runtime/report/junit_report.h"
+
+#include <gtest/gtest.h>
+
+#include <regex>
+
+#include "tests/runtime/report/sample_run.h"
+
+namespace crazysim::rt::report {
+namespace {
+
+using testing::broken_run;
+using testing::sample_run;
+
+int count(const std::string& s, const std::string& what) {
+  int n = 0;
+  for (std::size_t p = 0; (p = s.find(what, p)) != std::string::npos; p += what.size()) ++n;
+  return n;
+}
+
+TEST(JunitReport, OneTestcasePerExpectationWithFailureDetails) {
+  std::string x = junit_report({sample_run()});
+  EXPECT_EQ(x.rfind("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites ", 0), 0u);
+  EXPECT_NE(x.find("<testsuites name=\"crazysim\" tests=\"3\" failures=\"1\" errors=\"0\""),
+            std::string::npos);
+  EXPECT_EQ(count(x, "<testcase "), 3);
+  EXPECT_EQ(count(x, "<failure "), 1);
+  EXPECT_NE(x.find("classname=\"scenarios.circle\" name=\"apart\" file=\"scenarios/circle.scn\" "
+                   "line=\"12\""),
+            std::string::npos);
+  EXPECT_NE(x.find("message=\"margin -0.042123 m at 4.2 s (cf1, cf2)\""), std::string::npos) << x;
+  EXPECT_NE(x.find("xfail: fails as declared"), std::string::npos);
+  EXPECT_NE(x.find("x &lt; y &amp; &quot;z&quot;"), std::string::npos);  // escaped event detail
+  EXPECT_EQ(count(x, "<testsuite "), count(x, "</testsuite>"));
+  std::regex self_closing("<testcase [^>]*/>");
+  auto closed =
+      std::distance(std::sregex_iterator(x.begin(), x.end(), self_closing), std::sregex_iterator());
+  EXPECT_EQ(count(x, "<testcase "), count(x, "</testcase>") + closed);
+}
+
+TEST(JunitReport, ARunWithErrorsIsAnErrorTestcase) {
+  std::string x = junit_report({broken_run()});
+  EXPECT_NE(x.find("tests=\"1\" failures=\"0\" errors=\"1\""), std::string::npos);
+  EXPECT_NE(x.find("name=\"(run)\""), std::string::npos);
+  EXPECT_NE(
+      x.find(
+          "<error message=\"unknown unit &#39;mx&#39;\" type=\"error\">scenarios/broken.scn:3:9: "
+          "error: unknown unit &#39;mx&#39;"),
+      std::string::npos)
+      << x;
+}
+
+TEST(JunitReport, VariantsAreSeparateSuitesInReportOrder) {
+  std::string x =
+      junit_report({sample_run("a.scn", "latency=100ms"), sample_run("a.scn", "latency=20ms")});
+  std::size_t a = x.find("classname=\"a[latency=20ms]\""),
+              b = x.find("classname=\"a[latency=100ms]\"");
+  ASSERT_NE(a, std::string::npos);
+  ASSERT_NE(b, std::string::npos);
+  EXPECT_LT(a, b);
+  EXPECT_EQ(junit_classname(sample_run("./tests/x.scn")), "tests.x");
+}
+
+TEST(JunitReport, OnlyTimeAttributesDependOnWallTime) {
+  RunResult a = sample_run(), b = sample_run();
+  b.timing.wall_s = 99;
+  std::regex time_attr("time=\"[0-9.]+\"");
+  EXPECT_EQ(std::regex_replace(junit_report({a}), time_attr, ""),
+            std::regex_replace(junit_report({b}), time_attr, ""));
+}
+
+}  // namespace
+}  // namespace crazysim::rt::report
