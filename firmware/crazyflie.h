@@ -12,22 +12,23 @@
 #include <vector>
 
 #include "firmware/crtp.h"
+#include "firmware/platform/props.h"  // Propellers and the prop tables
 
 namespace crazysim::fw {
 
 // One 1 kHz sample of what the real sensors deliver.
 struct SensorInput {
-  float acc_g[3] = {0, 0, 1};    // body-frame specific force, g (about +1 z at rest)
-  float gyro_dps[3] = {0, 0, 0}; // body-frame angular rate, deg/s
-  bool baro_fresh = false;       // a new 50 Hz barometer sample
-  float baro_asl_m = 0;          // barometric altitude, m
-  bool tof_fresh = false;        // flow deck: new ToF range sample
-  float tof_m = 0;               // range along the body -z axis, m
-  bool flow_fresh = false;       // flow deck: new optical-flow sample
-  float flow_dpixel_x = 0;       // accumulated pixel counts since the last sample
+  float acc_g[3] = {0, 0, 1};     // body-frame specific force, g (about +1 z at rest)
+  float gyro_dps[3] = {0, 0, 0};  // body-frame angular rate, deg/s
+  bool baro_fresh = false;        // a new 50 Hz barometer sample
+  float baro_asl_m = 0;           // barometric altitude, m
+  bool tof_fresh = false;         // flow deck: new ToF range sample
+  float tof_m = 0;                // range along the body -z axis, m
+  bool flow_fresh = false;        // flow deck: new optical-flow sample
+  float flow_dpixel_x = 0;        // accumulated pixel counts since the last sample
   float flow_dpixel_y = 0;
-  float flow_dt_s = 0;           // time the flow counts cover, s
-  float vbat_v = 4.2f;           // battery terminal voltage, V
+  float flow_dt_s = 0;  // time the flow counts cover, s
+  float vbat_v = 4.2f;  // battery terminal voltage, V
 };
 
 // "Perfect positioning": the true pose handed to the estimator, as the reference
@@ -35,18 +36,16 @@ struct SensorInput {
 struct TruePose {
   float pos_m[3] = {0, 0, 0};
   float vel_mps[3] = {0, 0, 0};
-  float quat[4] = {0, 0, 0, 1};  // x, y, z, w
+  float quat[4] = {0, 0, 0, 1};    // x, y, z, w
   float omega_rps[3] = {0, 0, 0};  // body frame
 };
-
-enum class Propellers { Cf21Plus, Legacy, ThrustUpgrade };
 
 // Read-only description of the platform, fixed at boot.
 struct PlatformConfig {
   Propellers props = Propellers::Cf21Plus;
-  std::uint8_t radio_id = 0;   // last byte of the radio address (packed localization id)
-  std::string name = "cf";     // device name
-  bool flow_deck = false;      // selects Kalman at boot, as a real flow deck does
+  std::uint8_t radio_id = 0;  // last byte of the radio address (packed localization id)
+  std::string name = "cf";    // device name
+  bool flow_deck = false;     // selects Kalman at boot, as a real flow deck does
 };
 
 class Stack;  // the modules, in firmware/stack.h
@@ -79,6 +78,10 @@ class Crazyflie {
   std::optional<double> log_value(const std::string& name) const;
 
   std::uint32_t tick_count() const;  // ms since boot
+
+  // The modules themselves, for tests and tools inside the project (firmware/stack.h).
+  Stack& stack();
+  const Stack& stack() const;
 
  private:
   std::unique_ptr<Stack> stack_;

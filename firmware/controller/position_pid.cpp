@@ -1,0 +1,174 @@
+#include "firmware/controller/position_pid.h"
+
+#include <cmath>
+
+#include "firmware/math_util.h"
+#include "firmware/rate.h"
+#include "firmware/registry.h"
+
+namespace crazysim::fw {
+
+namespace {
+constexpr float kDt = 1.0f / kPositionRateHz;
+
+void set_gains(PidObject& p, float kp, float ki, float kd) {
+  p.kp = kp;
+  p.ki = ki;
+  p.kd = kd;
+  p.kff = 0;
+}
+
+float run_pid(float input, PidObject& pid, float setpoint) {
+  pid.desired = setpoint;
+  return pid_update(pid, input, false);
+}
+}  // namespace
+
+PositionPid::PositionPid() {
+  set_gains(pidX, 2.0f, 0.0f, 0.0f);
+  set_gains(pidY, 2.0f, 0.0f, 0.0f);
+  set_gains(pidZ, 2.0f, 0.5f, 0.0f);
+  set_gains(pidVX, 25.0f, 1.0f, 0.0f);
+  set_gains(pidVY, 25.0f, 1.0f, 0.0f);
+  set_gains(pidVZ, 25.0f, 15.0f, 0.0f);
+  init();
+}
+
+void PositionPid::init() {
+  auto reinit = [](PidObject& p, float cutoff, bool filt) {
+    pid_init(p, 0, p.kp, p.ki, p.kd, p.kff, kDt, kPositionRateHz, cutoff, filt);
+  };
+  reinit(pidX, posFiltCutoff, posFiltEnable);
+  reinit(pidY, posFiltCutoff, posFiltEnable);
+  reinit(pidZ, posZFiltCutoff, posFiltEnable);
+  reinit(pidVX, velFiltCutoff, velFiltEnable);
+  reinit(pidVY, velFiltCutoff, velFiltEnable);
+  reinit(pidVZ, velZFiltCutoff, velFiltEnable);
+  pidX.outputLimit = xVelMax * velMaxOverhead;
+  pidY.outputLimit = yVelMax * velMaxOverhead;
+  // The ROS landing detector trips prematurely below 0.5 m/s.
+  pidZ.outputLimit = std::fmax(zVelMax, 0.5f) * velMaxOverhead;
+  pidVX.outputLimit = pLimit * rpLimitOverhead;
+  pidVY.outputLimit = rLimit * rpLimitOverhead;
+  pidVZ.outputLimit = 65535.0f / 2.0f / thrustScale;
+}
+
+void PositionPid::position_controller(float* thrust, attitude_t* attitude, setpoint_t* setpoint,
+                                      const state_t* state) {
+  pidX.outputLimit = xVelMax * velMaxOverhead;
+  pidY.outputLimit = yVelMax * velMaxOverhead;
+  pidZ.outputLimit = std::fmax(zVelMax, 0.5f) * velMaxOverhead;
+
+  const float cosyaw = std::cos(radians(state->attitude.yaw));
+  const float sinyaw = std::sin(radians(state->attitude.yaw));
+
+  const float setp_body_x = setpoint->position.x * cosyaw + setpoint->position.y * sinyaw;
+  const float setp_body_y = -setpoint->position.x * sinyaw + setpoint->position.y * cosyaw;
+  const float state_body_x = state->position.x * cosyaw + state->position.y * sinyaw;
+  const float state_body_y = -state->position.x * sinyaw + state->position.y * cosyaw;
+
+  const float globalvx = setpoint->velocity.x;
+  const float globalvy = setpoint->velocity.y;
+
+  if (setpoint->mode.x == modeAbs) {
+    setpoint->velocity.x = run_pid(state_body_x, pidX, setp_body_x);
+  } else if (!setpoint->velocity_body) {
+    setpoint->velocity.x = globalvx * cosyaw + globalvy * sinyaw;
+  }
+  if (setpoint->mode.y == modeAbs) {
+    setpoint->velocity.y = run_pid(state_body_y, pidY, setp_body_y);
+  } else if (!setpoint->velocity_body) {
+    setpoint->velocity.y = globalvy * cosyaw - globalvx * sinyaw;
+  }
+  if (setpoint->mode.z == modeAbs) {
+    setpoint->velocity.z = run_pid(state->position.z, pidZ, setpoint->position.z);
+  }
+  targetX = setpoint->position.x;
+  targetY = setpoint->position.y;
+  targetZ = setpoint->position.z;
+
+  velocity_controller(thrust, attitude, setpoint, state);
+}
+
+void PositionPid::velocity_controller(float* thrust, attitude_t* attitude,
+                                      const setpoint_t* setpoint, const state_t* state) {
+  pidVX.outputLimit = pLimit * rpLimitOverhead;
+  pidVY.outputLimit = rLimit * rpLimitOverhead;
+  pidVZ.outputLimit = 65535.0f / 2.0f / thrustScale;
+
+  const float cosyaw = std::cos(radians(state->attitude.yaw));
+  const float sinyaw = std::sin(radians(state->attitude.yaw));
+  const float state_body_vx = state->velocity.x * cosyaw + state->velocity.y * sinyaw;
+  const float state_body_vy = -state->velocity.x * sinyaw + state->velocity.y * cosyaw;
+
+  targetVX = setpoint->velocity.x;
+  targetVY = setpoint->velocity.y;
+  targetVZ = setpoint->velocity.z;
+
+  // Legacy pitch sign: a positive body-x velocity error asks for nose down = negative pitch.
+  attitude->pitch = -run_pid(state_body_vx, pidVX, setpoint->velocity.x);
+  attitude->roll = -run_pid(state_body_vy, pidVY, setpoint->velocity.y);
+  attitude->roll = constrain(attitude->roll, -rLimit, rLimit);
+  attitude->pitch = constrain(attitude->pitch, -pLimit, pLimit);
+
+  const float thrust_raw = run_pid(state->velocity.z, pidVZ, setpoint->velocity.z);
+  *thrust = thrust_raw * thrustScale + thrustBase;
+  if (*thrust < thrustMin) *thrust = thrustMin;
+  *thrust = constrain(*thrust, 0.0f, 65535.0f);
+}
+
+void PositionPid::reset_all(float x_actual, float y_actual, float z_actual) {
+  pid_reset(pidX, x_actual);
+  pid_reset(pidY, y_actual);
+  pid_reset(pidZ, z_actual);
+  pid_reset(pidVX, 0);
+  pid_reset(pidVY, 0);
+  pid_reset(pidVZ, 0);
+}
+
+void PositionPid::register_params(Registry& r) {
+  const char* g = "velCtlPid";
+  r.param_float(g, "vxKp", &pidVX.kp);
+  r.param_float(g, "vxKi", &pidVX.ki);
+  r.param_float(g, "vxKd", &pidVX.kd);
+  r.param_float(g, "vxKFF", &pidVX.kff);
+  r.param_float(g, "vyKp", &pidVY.kp);
+  r.param_float(g, "vyKi", &pidVY.ki);
+  r.param_float(g, "vyKd", &pidVY.kd);
+  r.param_float(g, "vyKFF", &pidVY.kff);
+  r.param_float(g, "vzKp", &pidVZ.kp);
+  r.param_float(g, "vzKi", &pidVZ.ki);
+  r.param_float(g, "vzKd", &pidVZ.kd);
+  r.param_float(g, "vzKFF", &pidVZ.kff);
+
+  g = "posCtlPid";
+  r.param_float(g, "xKp", &pidX.kp);
+  r.param_float(g, "xKi", &pidX.ki);
+  r.param_float(g, "xKd", &pidX.kd);
+  r.param_float(g, "xKff", &pidX.kff);
+  r.param_float(g, "yKp", &pidY.kp);
+  r.param_float(g, "yKi", &pidY.ki);
+  r.param_float(g, "yKd", &pidY.kd);
+  r.param_float(g, "yKff", &pidY.kff);
+  r.param_float(g, "zKp", &pidZ.kp);
+  r.param_float(g, "zKi", &pidZ.ki);
+  r.param_float(g, "zKd", &pidZ.kd);
+  r.param_float(g, "zKff", &pidZ.kff);
+  r.add_param(g, "thrustBase", VarType::Uint16, &thrustBase);
+  r.add_param(g, "thrustMin", VarType::Uint16, &thrustMin);
+  r.param_float(g, "rLimit", &rLimit);
+  r.param_float(g, "pLimit", &pLimit);
+  r.param_float(g, "xVelMax", &xVelMax);
+  r.param_float(g, "yVelMax", &yVelMax);
+  r.param_float(g, "zVelMax", &zVelMax);
+
+  g = "posCtl";
+  r.log_float(g, "targetVX", &targetVX);
+  r.log_float(g, "targetVY", &targetVY);
+  r.log_float(g, "targetVZ", &targetVZ);
+  r.log_float(g, "targetX", &targetX);
+  r.log_float(g, "targetY", &targetY);
+  r.log_float(g, "targetZ", &targetZ);
+}
+
+}  // namespace crazysim::fw

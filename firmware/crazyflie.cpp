@@ -1,0 +1,54 @@
+#include "firmware/crazyflie.h"
+
+#include "firmware/stack.h"
+
+namespace crazysim::fw {
+
+Crazyflie::Crazyflie(const PlatformConfig& config) : stack_(std::make_unique<Stack>(config)) {}
+Crazyflie::~Crazyflie() = default;
+
+void Crazyflie::receive(const CrtpPacket& packet) { stack_->receive(packet); }
+
+void Crazyflie::tick(const SensorInput& sensors) { stack_->tick(sensors); }
+
+void Crazyflie::set_true_pose(const TruePose& pose) {
+  TruePoseSample s;
+  for (int i = 0; i < 3; ++i) {
+    s.pos_m[i] = pose.pos_m[i];
+    s.vel_mps[i] = pose.vel_mps[i];
+  }
+  for (int i = 0; i < 4; ++i) s.quat[i] = pose.quat[i];
+  stack_->estimator_true_pose.set_pose(s);
+}
+
+std::array<std::uint16_t, 4> Crazyflie::motor_pwm() const {
+  const auto& m = stack_->motor_pwm.list;
+  return {m[0], m[1], m[2], m[3]};
+}
+
+std::vector<CrtpPacket>& Crazyflie::outbox() { return stack_->outbox; }
+
+bool Crazyflie::set_param(const std::string& name, double value) {
+  const int i = stack_->registry.find_param(name);
+  if (i < 0) return false;
+  return stack_->registry.set_param_value(i, value);
+}
+
+std::optional<double> Crazyflie::param(const std::string& name) const {
+  const int i = stack_->registry.find_param(name);
+  if (i < 0) return std::nullopt;
+  return stack_->registry.param_value(i);
+}
+
+std::optional<double> Crazyflie::log_value(const std::string& name) const {
+  const int i = stack_->registry.find_log(name);
+  if (i < 0) return std::nullopt;
+  return stack_->registry.log_value(i);
+}
+
+std::uint32_t Crazyflie::tick_count() const { return stack_->tick_count(); }
+
+Stack& Crazyflie::stack() { return *stack_; }
+const Stack& Crazyflie::stack() const { return *stack_; }
+
+}  // namespace crazysim::fw

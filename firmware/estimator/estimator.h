@@ -1,0 +1,28 @@
+// The estimator seam, as the real firmware's estimator table: init / test / update / name.
+#pragma once
+
+#include <cstdint>
+
+#include "firmware/stabilizer_types.h"
+
+namespace crazysim::fw {
+
+// Values of `stabilizer.estimator`.
+enum StateEstimatorType : std::uint8_t {
+  StateEstimatorTypeAutoSelect = 0,
+  StateEstimatorTypeComplementary,
+  StateEstimatorTypeKalman,
+  StateEstimatorType_COUNT,
+};
+
+class Estimator {
+ public:
+  virtual ~Estimator() = default;
+  virtual void init() = 0;
+  virtual bool test() = 0;
+  // One 1 kHz call with the tick's sensor sample; writes the estimate.
+  virtual void update(state_t* state, const sensorData_t& sensors, std::uint32_t tick) = 0;
+  virtual const char* name() const = 0;
+};
+
+}  // namespace crazysim::fw

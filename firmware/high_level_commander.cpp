@@ -1,0 +1,193 @@
+#include "firmware/high_level_commander.h"
+
+#include <cmath>
+#include <cstring>
+
+#include "firmware/math_util.h"
+#include "firmware/registry.h"
+
+namespace crazysim::fw {
+
+namespace {
+float f32(const std::uint8_t* p) {
+  float v;
+  std::memcpy(&v, p, 4);
+  return v;
+}
+}  // namespace
+
+HighLevelCommander::HighLevelCommander() { planner.init(); }
+
+CrtpPacket HighLevelCommander::reply(const CrtpPacket& packet, std::uint8_t result) {
+  CrtpPacket r = packet;
+  r.size = 4;
+  r.data[3] = result;
+  return r;
+}
+
+std::uint8_t HighLevelCommander::handle(const CrtpPacket& packet, float t) {
+  if (packet.size < 1) return kENOEXEC;
+  // Bytes beyond the packet read as zero (the real one reads stale buffer bytes).
+  std::uint8_t buf[kCrtpMaxPayload + 1] = {};
+  std::memcpy(buf, packet.data.data(), packet.size);
+  const std::uint8_t* d = buf + 1;
+  if (blocked_) return kEBUSY;
+  switch (buf[0]) {
+    case kHlcSetGroupMask:
+      groupMask = d[0];
+      return 0;
+    case kHlcStop:
+      return stop(d);
+    case kHlcGoTo:
+      return go_to(d, false, t);
+    case kHlcGoTo2:
+      return go_to(d, true, t);
+    case kHlcTakeoff2:
+      return takeoff(d, t);
+    case kHlcLand2:
+      return land(d, t);
+    case kHlcTakeoffWithVelocity:
+      return takeoff_with_velocity(d, t);
+    case kHlcLandWithVelocity:
+      return land_with_velocity(d, t);
+    default:
+      return kENOEXEC;
+  }
+}
+
+// STOP: u8 groupMask.
+std::uint8_t HighLevelCommander::stop(const std::uint8_t* d) {
+  if (is_in_group(d[0])) planner.stop();
+  return 0;
+}
+
+// TAKEOFF_2: u8 groupMask, f height (absolute), f yaw (rad), bool useCurrentYaw, f duration.
+std::uint8_t HighLevelCommander::takeoff(const std::uint8_t* d, float t) {
+  if (!is_in_group(d[0])) return 0;
+  const float height = f32(d + 1);
+  const float hover_yaw = d[9] ? yaw : f32(d + 5);
+  const float duration = f32(d + 10);
+  return static_cast<std::uint8_t>(planner.takeoff(pos, yaw, height, hover_yaw, duration, t));
+}
+
+// LAND_2: as TAKEOFF_2.
+std::uint8_t HighLevelCommander::land(const std::uint8_t* d, float t) {
+  if (!is_in_group(d[0])) return 0;
+  const float height = f32(d + 1);
+  const float hover_yaw = d[9] ? yaw : f32(d + 5);
+  const float duration = f32(d + 10);
+  return static_cast<std::uint8_t>(planner.land(pos, yaw, height, hover_yaw, duration, t));
+}
+
+// TAKEOFF_WITH_VELOCITY: u8 groupMask, f height, bool relative, f yaw, bool useCurrentYaw,
+// f velocity (0 = hlCommander.vtoff).
+std::uint8_t HighLevelCommander::takeoff_with_velocity(const std::uint8_t* d, float t) {
+  if (!is_in_group(d[0])) return 0;
+  float height = f32(d + 1);
+  if (d[5]) height += pos.z;
+  const float hover_yaw = d[10] ? yaw : f32(d + 6);
+  float v = f32(d + 11);
+  if (!(v > 0)) v = vtoff;
+  const float duration = std::fabs(height - pos.z) / v;
+  return static_cast<std::uint8_t>(planner.takeoff(pos, yaw, height, hover_yaw, duration, t));
+}
+
+// LAND_WITH_VELOCITY: as TAKEOFF_WITH_VELOCITY (relative = height below the setpoint).
+std::uint8_t HighLevelCommander::land_with_velocity(const std::uint8_t* d, float t) {
+  if (!is_in_group(d[0])) return 0;
+  float height = f32(d + 1);
+  if (d[5]) height = pos.z - height;
+  const float hover_yaw = d[10] ? yaw : f32(d + 6);
+  float v = f32(d + 11);
+  if (!(v > 0)) v = vland;
+  const float duration = std::fabs(height - pos.z) / v;
+  return static_cast<std::uint8_t>(planner.land(pos, yaw, height, hover_yaw, duration, t));
+}
+
+// GO_TO_2: u8 groupMask, u8 relative, u8 linear, f x, y, z, yaw (rad), duration.
+// GO_TO (protocol < 8): the same without `linear`.
+std::uint8_t HighLevelCommander::go_to(const std::uint8_t* d, bool has_linear, float t) {
+  if (!is_in_group(d[0])) return 0;
+  const bool relative = d[1] != 0;
+  const bool linear = has_linear && d[2] != 0;
+  const std::uint8_t* f = d + (has_linear ? 3 : 2);
+  const Vec3 goal{f32(f), f32(f + 4), f32(f + 8)};
+  const float goal_yaw = f32(f + 12);
+  const float duration = f32(f + 16);
+  int result;
+  if (planner.is_stopped() || planner.is_disabled()) {
+    // Start from the last setpoint (the state while idle or after a hand-over).
+    TrajEval ev;
+    ev.pos = pos;
+    ev.vel = vel;
+    ev.acc = acc;
+    ev.yaw = yaw;
+    result = planner.go_to_from(ev, relative, linear, goal, goal_yaw, duration, t);
+  } else {
+    result = planner.go_to(relative, linear, goal, goal_yaw, duration, t);
+  }
+  return static_cast<std::uint8_t>(result);
+}
+
+void HighLevelCommander::tell_state(const state_t& state) {
+  pos = {state.position.x, state.position.y, state.position.z};
+  vel = {state.velocity.x, state.velocity.y, state.velocity.z};
+  acc = {};
+  yaw = radians(state.attitude.yaw);
+}
+
+bool HighLevelCommander::get_setpoint(setpoint_t* setpoint, const state_t& state,
+                                      std::uint32_t tick) {
+  const float t = static_cast<float>(tick) / 1000.0f;
+  if (planner.state() == TrajectoryState::Landing && planner.is_finished(t)) planner.stop();
+
+  if (planner.is_stopped() || planner.is_disabled()) {
+    // On the ground (or handed over): the next plan starts from where the drone is.
+    tell_state(state);
+    if (planner.is_disabled()) return false;
+    *setpoint = setpoint_t{};  // the idle null setpoint: motors off
+    return true;
+  }
+
+  const TrajEval ev = planner.current_goal(t);
+  if (!std::isfinite(ev.pos.x) || !std::isfinite(ev.pos.y) || !std::isfinite(ev.pos.z) ||
+      !std::isfinite(ev.yaw)) {
+    planner.stop();
+    *setpoint = setpoint_t{};
+    return true;
+  }
+  *setpoint = setpoint_t{};
+  setpoint->position.x = ev.pos.x;
+  setpoint->position.y = ev.pos.y;
+  setpoint->position.z = ev.pos.z;
+  setpoint->velocity.x = ev.vel.x;
+  setpoint->velocity.y = ev.vel.y;
+  setpoint->velocity.z = ev.vel.z;
+  setpoint->acceleration.x = ev.acc.x;
+  setpoint->acceleration.y = ev.acc.y;
+  setpoint->acceleration.z = ev.acc.z;
+  setpoint->jerk.x = ev.jerk.x;
+  setpoint->jerk.y = ev.jerk.y;
+  setpoint->jerk.z = ev.jerk.z;
+  setpoint->attitude.yaw = degrees(ev.yaw);
+  setpoint->attitudeRate.roll = degrees(ev.omega.x);
+  setpoint->attitudeRate.pitch = degrees(ev.omega.y);
+  setpoint->attitudeRate.yaw = degrees(ev.omega.z);
+  setpoint->mode.x = setpoint->mode.y = setpoint->mode.z = modeAbs;
+  setpoint->mode.roll = setpoint->mode.pitch = modeDisable;
+  setpoint->mode.yaw = modeAbs;
+  setpoint->mode.quat = modeDisable;
+  pos = ev.pos;
+  vel = ev.vel;
+  acc = ev.acc;
+  yaw = ev.yaw;
+  return true;
+}
+
+void HighLevelCommander::register_params(Registry& r) {
+  r.param_float("hlCommander", "vtoff", &vtoff);
+  r.param_float("hlCommander", "vland", &vland);
+  r.param_u8("hlCommander", "groupmask", &groupMask);
+}
+
+}  // namespace crazysim::fw

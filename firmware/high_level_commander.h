@@ -1,0 +1,73 @@
+// The high-level commander (crtp_commander_high_level.c): CRTP port 8 commands decoded
+// as cflib packs them, the planner, and the 100 Hz setpoint it pushes at priority 1.
+#pragma once
+
+#include <cstdint>
+
+#include "firmware/crtp.h"
+#include "firmware/planner.h"
+#include "firmware/stabilizer_types.h"
+
+namespace crazysim::fw {
+
+class Registry;
+
+// Port 8 command bytes.
+enum HlcCommand : std::uint8_t {
+  kHlcSetGroupMask = 0,
+  kHlcTakeoff = 1,  // obsolete
+  kHlcLand = 2,     // obsolete
+  kHlcStop = 3,
+  kHlcGoTo = 4,
+  kHlcStartTrajectory = 5,
+  kHlcDefineTrajectory = 6,
+  kHlcTakeoff2 = 7,
+  kHlcLand2 = 8,
+  kHlcTakeoffWithVelocity = 9,
+  kHlcLandWithVelocity = 10,
+  kHlcSpiral = 11,
+  kHlcGoTo2 = 12,
+  kHlcStartTrajectory2 = 13,
+};
+
+// newlib errno values the replies carry.
+constexpr std::uint8_t kENOENT = 2, kEIO = 5, kE2BIG = 7, kENOEXEC = 8, kENOMEM = 12, kEBUSY = 16,
+                       kEEXIST = 17;
+
+class HighLevelCommander {
+ public:
+  HighLevelCommander();
+  // Handles one port-8 packet at time `t_s`; returns the result byte (0 ok).
+  std::uint8_t handle(const CrtpPacket& packet, float t_s);
+  // The reply the firmware sends for `packet` with `result`: first 3 bytes echoed.
+  static CrtpPacket reply(const CrtpPacket& packet, std::uint8_t result);
+  // At 100 Hz: the planner's setpoint (or the idle null setpoint); false if none.
+  bool get_setpoint(setpoint_t* setpoint, const state_t& state, std::uint32_t tick);
+  // A higher-priority source took over: forget the plan.
+  void disable() { planner.disable(); }
+  // notifySetpointsStop hands over the last state so a following go_to starts there.
+  void tell_state(const state_t& state);
+  void set_blocked(bool b) { blocked_ = b; }
+  bool is_in_group(std::uint8_t mask) const { return mask == 0 || (mask & groupMask) != 0; }
+  void register_params(Registry& r);
+
+  Planner planner;
+  std::uint8_t groupMask = 0;
+  float vtoff = 0.5f;  // m/s, takeoff velocity
+  float vland = 0.5f;  // m/s, landing velocity
+
+  // The last setpoint handed out (or the state while idle), the start of new plans.
+  Vec3 pos, vel, acc;
+  float yaw = 0;  // rad
+
+ private:
+  std::uint8_t takeoff(const std::uint8_t* d, float t);
+  std::uint8_t land(const std::uint8_t* d, float t);
+  std::uint8_t takeoff_with_velocity(const std::uint8_t* d, float t);
+  std::uint8_t land_with_velocity(const std::uint8_t* d, float t);
+  std::uint8_t go_to(const std::uint8_t* d, bool has_linear, float t);
+  std::uint8_t stop(const std::uint8_t* d);
+  bool blocked_ = false;
+};
+
+}  // namespace crazysim::fw

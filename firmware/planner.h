@@ -1,0 +1,47 @@
+// The high-level commander's planner (planner.c): takeoff, land and go_to as one
+// 7th-order piece per axis; trajectories from memory; the state machine IDLE/FLYING/
+// LANDING/DISABLED.
+#pragma once
+
+#include <cstdint>
+
+#include "firmware/pptraj.h"
+
+namespace crazysim::fw {
+
+enum class TrajectoryState : std::uint8_t { Idle = 0, Flying = 1, Landing = 3, Disabled = 4 };
+
+class Planner {
+ public:
+  void init();
+  void stop() { state_ = TrajectoryState::Idle; }
+  void disable() { state_ = TrajectoryState::Disabled; }
+  bool is_stopped() const { return state_ == TrajectoryState::Idle; }
+  bool is_disabled() const { return state_ == TrajectoryState::Disabled; }
+  TrajectoryState state() const { return state_; }
+  bool is_finished(float t) const;
+
+  // The goal at time t (s).
+  TrajEval current_goal(float t) const;
+
+  // Returns 0, or 1 when the planner refuses (the real codes).
+  int takeoff(Vec3 curr_pos, float curr_yaw, float hover_height, float hover_yaw, float duration,
+              float t);
+  int land(Vec3 curr_pos, float curr_yaw, float hover_height, float hover_yaw, float duration,
+           float t);
+  int go_to_from(const TrajEval& curr, bool relative, bool linear, Vec3 hover_pos, float hover_yaw,
+                 float duration, float t);
+  int go_to(bool relative, bool linear, Vec3 hover_pos, float hover_yaw, float duration, float t);
+  // Starts a trajectory of pieces owned by the caller (they must outlive the flight).
+  int start_trajectory(const PiecewiseTraj& traj, bool reversed, float t);
+
+ private:
+  TrajectoryState state_ = TrajectoryState::Idle;
+  bool reversed_ = false;
+  bool uses_planned_ = true;
+  PiecewiseTraj planned_;
+  Poly4d piece_;
+  PiecewiseTraj external_;
+};
+
+}  // namespace crazysim::fw

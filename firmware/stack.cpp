@@ -1,0 +1,175 @@
+#include "firmware/stack.h"
+
+#include "firmware/crazyflie.h"
+#include "firmware/rate.h"
+
+namespace crazysim::fw {
+
+Stack::Stack(const PlatformConfig& config)
+    : props(prop_table(config.props)), power(props), battery_compensation(props) {
+  outbox.reserve(64);
+  controllers_.fill(&controller_pid);
+  // Mellinger, INDI, Brescianini and Lee fall back to PID until they are implemented.
+  // The automatic choice at boot, made once from the decks (as the real firmware).
+  estimator_param = config.flow_deck ? StateEstimatorTypeKalman : StateEstimatorTypeComplementary;
+  estimator_ = &estimator_true_pose;  // STAND-IN until the real estimators land
+  controller_param = ControllerTypePID;
+  apply_switch();
+  register_all();
+}
+
+void Stack::register_all() {
+  Registry& r = registry;
+  r.param_u8("stabilizer", "estimator", &estimator_param);
+  r.param_u8("stabilizer", "controller", &controller_param);
+  r.param_u8("stabilizer", "stop", &stop_param);
+  controller_pid.register_params(r);
+  power.register_params(r);
+  hlc.register_params(r);
+  pm.register_params(r);
+  supervisor.register_params(r);
+
+  const char* g = "stateEstimate";
+  r.log_float(g, "x", &state.position.x);
+  r.log_float(g, "y", &state.position.y);
+  r.log_float(g, "z", &state.position.z);
+  r.log_float(g, "vx", &state.velocity.x);
+  r.log_float(g, "vy", &state.velocity.y);
+  r.log_float(g, "vz", &state.velocity.z);
+  r.log_float(g, "ax", &state.acc.x);
+  r.log_float(g, "ay", &state.acc.y);
+  r.log_float(g, "az", &state.acc.z);
+  r.log_float(g, "roll", &state.attitude.roll);
+  r.log_float(g, "pitch", &state.attitude.pitch);
+  r.log_float(g, "yaw", &state.attitude.yaw);
+  r.log_float(g, "qx", &state.attitudeQuaternion.x);
+  r.log_float(g, "qy", &state.attitudeQuaternion.y);
+  r.log_float(g, "qz", &state.attitudeQuaternion.z);
+  r.log_float(g, "qw", &state.attitudeQuaternion.w);
+
+  g = "ctrltarget";
+  r.log_float(g, "x", &setpoint.position.x);
+  r.log_float(g, "y", &setpoint.position.y);
+  r.log_float(g, "z", &setpoint.position.z);
+  r.log_float(g, "vx", &setpoint.velocity.x);
+  r.log_float(g, "vy", &setpoint.velocity.y);
+  r.log_float(g, "vz", &setpoint.velocity.z);
+  r.log_float(g, "ax", &setpoint.acceleration.x);
+  r.log_float(g, "ay", &setpoint.acceleration.y);
+  r.log_float(g, "az", &setpoint.acceleration.z);
+  r.log_float(g, "roll", &setpoint.attitude.roll);
+  r.log_float(g, "pitch", &setpoint.attitude.pitch);
+  r.log_float(g, "yaw", &setpoint.attitude.yaw);
+
+  g = "stabilizer";
+  r.log_float(g, "roll", &state.attitude.roll);
+  r.log_float(g, "pitch", &state.attitude.pitch);
+  r.log_float(g, "yaw", &state.attitude.yaw);
+  r.log_float(g, "thrust", &control.thrust);
+
+  r.log_float("acc", "x", &sensors.acc.x);
+  r.log_float("acc", "y", &sensors.acc.y);
+  r.log_float("acc", "z", &sensors.acc.z);
+  r.log_float("gyro", "x", &sensors.gyro.x);
+  r.log_float("gyro", "y", &sensors.gyro.y);
+  r.log_float("gyro", "z", &sensors.gyro.z);
+  r.log_float("baro", "asl", &baro_asl_);
+
+  r.add_log("motor", "m1", VarType::Uint32, &motor_ratios[0]);
+  r.add_log("motor", "m2", VarType::Uint32, &motor_ratios[1]);
+  r.add_log("motor", "m3", VarType::Uint32, &motor_ratios[2]);
+  r.add_log("motor", "m4", VarType::Uint32, &motor_ratios[3]);
+}
+
+void Stack::apply_switch() {
+  std::uint8_t wanted = controller_param;
+  if (wanted == ControllerTypeAutoSelect || wanted >= ControllerType_COUNT) {
+    wanted = ControllerTypePID;
+  }
+  if (wanted != active_controller_) {
+    controller_ = controllers_[wanted];
+    controller_->init();
+    active_controller_ = wanted;
+  }
+}
+
+void Stack::set_setpoint(const setpoint_t& sp, int priority) {
+  if (commander.set_setpoint(sp, priority, tick_count()) &&
+      priority > kCommanderPriorityHighLevel) {
+    hlc.disable();
+  }
+}
+
+void Stack::tick(const SensorInput& in) {
+  trace_size_ = 0;
+  const std::uint32_t step = step_;
+
+  trace(StabilizerStage::SensorsAcquire);
+  sensors.acc = {in.acc_g[0], in.acc_g[1], in.acc_g[2]};
+  sensors.gyro = {in.gyro_dps[0], in.gyro_dps[1], in.gyro_dps[2]};
+  if (in.baro_fresh) sensors.baro.asl = in.baro_asl_m;
+  baro_asl_ = sensors.baro.asl;
+  sensors.interruptTimestamp = static_cast<std::uint64_t>(step) * 1000u;
+  pm.update(in.vbat_v);
+
+  trace(StabilizerStage::ApplySwitch);
+  apply_switch();
+
+  trace(StabilizerStage::Estimator);
+  estimator_->update(&state, sensors, step);
+
+  trace(StabilizerStage::SupervisorCanFly);
+  const bool can_fly = supervisor.can_fly();
+
+  if (can_fly && rate_do_execute(kHighLevelCommanderRateHz, step)) {
+    trace(StabilizerStage::HighLevelCommander);
+    setpoint_t hl;
+    if (hlc.get_setpoint(&hl, state, step)) {
+      commander.set_setpoint(hl, kCommanderPriorityHighLevel, tick_count());
+    }
+  }
+
+  trace(StabilizerStage::CommanderGetSetpoint);
+  commander.get_setpoint(&setpoint, state);
+  if (!can_fly) setpoint = setpoint_t{};
+
+  trace(StabilizerStage::SupervisorUpdate);
+  supervisor.update(sensors, motor_pwm.list, power.idleThrust, step);
+
+  trace(StabilizerStage::SupervisorOverride);
+  supervisor.override_setpoint(&setpoint);
+
+  trace(StabilizerStage::Controller);
+  controller_->update(&control, &setpoint, &sensors, &state, step);
+
+  if (supervisor.motors_allowed() && !stop_param) {
+    trace(StabilizerStage::PowerDistribution);
+    power.distribute(control, &motor_uncapped);
+    trace(StabilizerStage::BatteryCompensation);
+    battery_compensation.apply(motor_uncapped, pm.battery_voltage(), &motor_compensated);
+    trace(StabilizerStage::Cap);
+    power.cap(motor_compensated, &motor_pwm);
+  } else {
+    trace(StabilizerStage::MotorsStop);
+    motor_pwm = motors_thrust_pwm_t{};
+  }
+  for (int i = 0; i < 4; ++i) motor_ratios[i] = motor_pwm.list[i];
+
+  ++step_;
+}
+
+void Stack::receive(const CrtpPacket& packet) {
+  if (packet.is_null()) return;
+  switch (static_cast<CrtpPort>(packet.port())) {
+    case CrtpPort::HighLevelCommander:
+      if (packet.channel() == 0) {
+        const std::uint8_t result = hlc.handle(packet, time_s());
+        if (packet.size >= 1) outbox.push_back(HighLevelCommander::reply(packet, result));
+      }
+      break;
+    default:
+      break;  // services of the firmware issue; unknown ports are silently dropped
+  }
+}
+
+}  // namespace crazysim::fw

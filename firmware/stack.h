@@ -1,0 +1,108 @@
+// All modules of one Crazyflie and the stabilizer loop that runs them (stabilizer.c).
+// One object per drone; the tick allocates nothing and looks nothing up by name.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "firmware/battery_compensation.h"
+#include "firmware/commander.h"
+#include "firmware/controller/controller_pid.h"
+#include "firmware/crtp.h"
+#include "firmware/estimator/estimator_true_pose.h"
+#include "firmware/high_level_commander.h"
+#include "firmware/platform/props.h"
+#include "firmware/pm.h"
+#include "firmware/power_distribution.h"
+#include "firmware/registry.h"
+#include "firmware/stabilizer_types.h"
+#include "firmware/supervisor.h"
+
+namespace crazysim::fw {
+
+struct PlatformConfig;
+struct SensorInput;
+
+// The steps of one stabilizer tick, in the order the real loop runs them.
+enum class StabilizerStage : std::uint8_t {
+  SensorsAcquire,
+  ApplySwitch,  // a pending estimator/controller change
+  Estimator,
+  SupervisorCanFly,
+  HighLevelCommander,  // 100 Hz, only when canFly
+  CommanderGetSetpoint,
+  SupervisorUpdate,
+  SupervisorOverride,
+  Controller,
+  PowerDistribution,
+  BatteryCompensation,
+  Cap,
+  MotorsStop,
+};
+
+class Stack {
+ public:
+  explicit Stack(const PlatformConfig& config);
+  Stack(const Stack&) = delete;
+  Stack& operator=(const Stack&) = delete;
+
+  void tick(const SensorInput& in);
+  void receive(const CrtpPacket& packet);
+
+  // A setpoint from a source at `priority`; a source above high-level stops the planner.
+  void set_setpoint(const setpoint_t& sp, int priority);
+
+  std::uint32_t tick_count() const { return step_ - 1; }
+  float time_s() const { return static_cast<float>(step_) / 1000.0f; }
+
+  // The stages the last tick ran, in order (for tests of the loop).
+  const StabilizerStage* last_trace() const { return trace_.data(); }
+  int last_trace_size() const { return trace_size_; }
+
+  Registry registry;
+  std::vector<CrtpPacket> outbox;
+
+  PropTable props;
+  PowerManagement pm;
+  Commander commander;
+  HighLevelCommander hlc;
+  Supervisor supervisor;
+  EstimatorTruePose estimator_true_pose;
+  ControllerPid controller_pid;
+  PowerDistribution power;
+  BatteryCompensation battery_compensation;
+
+  sensorData_t sensors;
+  state_t state;
+  setpoint_t setpoint;
+  control_t control;
+  motors_thrust_uncapped_t motor_uncapped;
+  motors_thrust_uncapped_t motor_compensated;
+  motors_thrust_pwm_t motor_pwm;
+  std::uint32_t motor_ratios[4] = {0, 0, 0, 0};  // logged as motor.m1..m4
+
+  std::uint8_t controller_param = ControllerTypeAutoSelect;     // stabilizer.controller
+  std::uint8_t estimator_param = StateEstimatorTypeAutoSelect;  // stabilizer.estimator
+  std::uint8_t stop_param = 0;                                  // stabilizer.stop
+
+ private:
+  void trace(StabilizerStage s) {
+    if (trace_size_ < static_cast<int>(trace_.size())) trace_[trace_size_++] = s;
+  }
+  void apply_switch();
+  void register_all();
+
+  std::array<Controller*, ControllerType_COUNT> controllers_{};
+  Controller* controller_ = nullptr;
+  std::uint8_t active_controller_ = 0xFF;
+  Estimator* estimator_ = nullptr;
+
+  std::uint32_t step_ = 1;  // stabilizerStep, the real loop counts from 1
+  std::array<StabilizerStage, 16> trace_{};
+  int trace_size_ = 0;
+  // Logged copies.
+  float baro_asl_ = 0;
+};
+
+}  // namespace crazysim::fw

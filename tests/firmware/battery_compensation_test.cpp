@@ -1,0 +1,44 @@
+#include "firmware/battery_compensation.h"
+
+#include <gtest/gtest.h>
+
+namespace crazysim::fw {
+namespace {
+
+class Compensation : public ::testing::TestWithParam<Propellers> {};
+
+TEST_P(Compensation, MotorModelThrustEqualsCommandedFraction) {
+  const PropTable t = prop_table(GetParam());
+  BatteryCompensation bc(t);
+  for (float vbat : {4.2f, 3.9f, 3.6f}) {
+    for (int pwm : {20000, 38000, 50000}) {
+      const std::int32_t out = bc.compensate(pwm, vbat);
+      // The runtime's motor: V_motor = pwm/65535 * vbat, thrust by the same cubic.
+      const double thrust = motor_thrust_n(t, out / 65535.0 * vbat);
+      EXPECT_NEAR(thrust, pwm / 65535.0 * t.thrust_max_n, 2e-5) << vbat << " " << pwm;
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(AllProps, Compensation,
+                         ::testing::Values(Propellers::Cf21Plus, Propellers::Legacy,
+                                           Propellers::ThrustUpgrade));
+
+TEST(CompensationLimits, BelowMinThrustAndDeadBattery) {
+  BatteryCompensation bc(prop_table(Propellers::Cf21Plus));
+  EXPECT_EQ(bc.compensate(1000, 4.2f), 0);  // 1000/65535*0.12 N < 0.012818 N
+  EXPECT_EQ(bc.compensate(40000, 1.9f), 0);
+  EXPECT_GT(bc.compensate(40000, 3.7f), bc.compensate(40000, 4.2f));  // lower battery, more duty
+}
+
+TEST(PropTables, SpecValues) {
+  const PropTable t = prop_table(Propellers::Cf21Plus);
+  EXPECT_DOUBLE_EQ(t.c0, -0.024765);
+  EXPECT_DOUBLE_EQ(t.c3, 0.0067768);
+  EXPECT_DOUBLE_EQ(t.thrust_max_n, 0.12);
+  EXPECT_DOUBLE_EQ(prop_table(Propellers::ThrustUpgrade).thrust_max_n, 0.18);
+  EXPECT_DOUBLE_EQ(prop_table(Propellers::Legacy).thrust2torque_m, 0.0073509);
+}
+
+}  // namespace
+}  // namespace crazysim::fw
