@@ -1,0 +1,26 @@
+#include "runtime/serve/realtime_pacer.h"
+
+#include <algorithm>
+#include <thread>
+
+namespace crazysim::rt {
+
+RealtimePacer::RealtimePacer(double speed) : speed_(speed > 0 ? speed : 1), start_(Clock::now()) {}
+
+void RealtimePacer::wait_until(dsl::SimTime t) {
+  const auto due = start_ + std::chrono::duration_cast<Clock::duration>(
+                                std::chrono::duration<double>(dsl::time_to_seconds(t) / speed_));
+  if (Clock::now() < due) std::this_thread::sleep_until(due);
+}
+
+double RealtimePacer::real_time_factor(dsl::SimTime t) const {
+  const double wall = std::chrono::duration<double>(Clock::now() - start_).count();
+  return wall > 0 ? dsl::time_to_seconds(t) / wall : 0;
+}
+
+double RealtimePacer::lag_s(dsl::SimTime t) const {
+  const double wall = std::chrono::duration<double>(Clock::now() - start_).count();
+  return std::max(0.0, wall - dsl::time_to_seconds(t) / speed_);
+}
+
+}  // namespace crazysim::rt

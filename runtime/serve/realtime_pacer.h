@@ -1,0 +1,28 @@
+// Paces the lock-step loop to wall time for `crazysim serve`: simulated time runs at
+// `speed` times wall time. When the simulation cannot keep up it runs flat out and the
+// lag is reported; it never skips ticks (the simulation stays lock-stepped).
+#pragma once
+
+#include <chrono>
+
+#include "dsl/scenario.h"
+
+namespace crazysim::rt {
+
+class RealtimePacer {
+ public:
+  explicit RealtimePacer(double speed);
+  // Sleeps until the wall clock reaches simulated time `t`; returns at once when late.
+  void wait_until(dsl::SimTime t);
+  // Simulated seconds per wall second since the start.
+  double real_time_factor(dsl::SimTime t) const;
+  // How far behind the wall clock the simulation is at `t` (0 when on time), s.
+  double lag_s(dsl::SimTime t) const;
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  double speed_;
+  Clock::time_point start_;
+};
+
+}  // namespace crazysim::rt
