@@ -1,0 +1,75 @@
+// One drone's ground-station MPC as the ground station runs it: motion-capture poses in,
+// legacy attitude setpoints out, at the configured rate on integer sim time. The first
+// command is preceded by a zero-thrust setpoint (the firmware keeps thrust locked until
+// one arrives); the end sends notifySetpointsStop so that a following high-level command
+// (land) is obeyed. Decentralized: each drone has its own follower and solver.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "dsl/scenario.h"
+#include "firmware/crtp.h"
+#include "runtime/ground/mpc/pose_filter.h"
+#include "runtime/ground/mpc/rpyt.h"
+#include "runtime/ground/mpc/solver.h"
+#include "runtime/ground/trajectory.h"
+
+namespace crazysim::rt::mpc {
+
+// Read-only configuration of one follower.
+struct FollowerConfig {
+  MpcConfig mpc;
+  double rate_hz = 100;  // control rate
+  ThrustMapConfig thrust_map;
+  PoseFilterConfig pose_filter;
+  double max_yaw_rate_rps = 3.5;  // clamp of the yaw rate derived from the yaw command
+};
+
+// Counters for reports.
+struct FollowerStats {
+  int solves = 0;
+  int failed_solves = 0;    // non-finite solutions (a hover command went out instead)
+  int skipped_no_pose = 0;  // control periods without any pose yet
+  double max_cost = 0;
+};
+
+class MpcFollower {
+ public:
+  // Follows `trajectory` (time 0 = `start`) until `end` (0 = never; the caller stops it).
+  MpcFollower(const FollowerConfig& config, std::shared_ptr<const Trajectory> trajectory,
+              dsl::SimTime start, dsl::SimTime end);
+
+  // A motion-capture pose of this drone, captured at `t`.
+  void add_pose(dsl::SimTime t, const Eigen::Vector3d& position_m,
+                const Eigen::Quaterniond& attitude);
+
+  // Call every tick: the packets due now, oldest first (usually none).
+  std::vector<fw::CrtpPacket> tick(dsl::SimTime now);
+
+  // Ends now (sends notifySetpointsStop at the next tick if it has not ended yet).
+  void stop() { stop_requested_ = true; }
+  bool done() const { return done_; }
+
+  // The reference at `now`.
+  TrajectoryPoint reference(dsl::SimTime now) const;
+
+  const FollowerStats& stats() const { return stats_; }
+  const MpcSolution* last_solution() const {
+    return have_solution_ ? &solver_.solve_result() : nullptr;
+  }
+  const FollowerConfig& config() const { return config_; }
+
+ private:
+  FollowerConfig config_;
+  std::shared_ptr<const Trajectory> trajectory_;
+  dsl::SimTime start_, end_, period_us_, next_ = 0;
+  MpcSolver solver_;
+  PoseFilter filter_;
+  FollowerStats stats_;
+  bool unlocked_ = false, done_ = false, stop_requested_ = false, have_solution_ = false;
+  dsl::SimTime last_solve_ = 0;
+};
+
+}  // namespace crazysim::rt::mpc
