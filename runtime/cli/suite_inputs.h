@@ -1,0 +1,38 @@
+// Which scenario files and runs a `crazysim check` covers: inputs as files, directories
+// (every .scn below, recursively, in sorted order; files whose name starts with "_" are
+// left out, they are for `import`) and globs (shell patterns, quoted so that the shell
+// leaves them alone); a shard K/N keeps the runs whose hash of (file path, variant)
+// is K-1 modulo N, so it does not depend on the order of the inputs.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace crazysim::cli {
+
+struct ExpandedInputs {
+  std::vector<std::string> files;   // in the order given, each once
+  std::vector<std::string> errors;  // "nothing matches 'x*.scn'", ...
+};
+
+// Expands the command line's inputs into scenario files.
+ExpandedInputs expand_inputs(const std::vector<std::string>& inputs);
+
+// One shard of a suite: index 1..count.
+struct Shard {
+  int index = 1;
+  int count = 1;
+};
+
+// Parses "K/N" (1 <= K <= N); none when malformed.
+std::optional<Shard> parse_shard(const std::string& text);
+
+// A stable 64-bit hash (FNV-1a, then a mixing step) of a run's file path and variant.
+std::uint64_t run_hash(const std::string& file, const std::string& variant);
+
+// True when the run (file, variant) belongs to `shard`.
+bool in_shard(const Shard& shard, const std::string& file, const std::string& variant);
+
+}  // namespace crazysim::cli

@@ -1,0 +1,53 @@
+#include "runtime/cli/check_terminal.h"
+
+#include <gtest/gtest.h>
+
+#include "tests/runtime/report/sample_run.h"
+
+namespace crazysim::cli {
+namespace {
+
+using rt::report::testing::sample_run;
+
+TEST(CheckTerminal, RunLineHasVerdictAndTime) {
+  rt::RunResult r = sample_run("s/a.scn", "latency=20ms");
+  EXPECT_EQ(run_line(r, {}),
+            "s/a.scn [latency=20ms]: FAIL (3 expectations, 10.0 s simulated in 1.23 s, 8.1x real "
+            "time)\n");
+  r.verdict = rt::Verdict::Pass;
+  EXPECT_NE(run_line(r, {}).find(": PASS ("), std::string::npos);
+}
+
+TEST(CheckTerminal, ExpectationsUnderAFailedRunOnly) {
+  rt::RunResult r = sample_run("s/a.scn");
+  std::string d = detail_lines(r, {});
+  EXPECT_NE(
+      d.find(
+          "  s/a.scn:12: fail  separation(cf) >= 0.3 m  margin -0.042 m at 4.200 s (cf1, cf2)\n"),
+      std::string::npos)
+      << d;
+  EXPECT_NE(d.find("  s/a.scn:13: pass  altitude(cf) <= 2 m  margin +0.900 m"), std::string::npos)
+      << d;
+  EXPECT_NE(d.find("s/a.scn:14: xfail not crashed(cf) fails at 6.500 s (cf1)"), std::string::npos)
+      << d;
+  EXPECT_NE(d.find("event at 6.500 s: cf1 crash: hit the ground"), std::string::npos) << d;
+  r.verdict = rt::Verdict::Pass;
+  EXPECT_EQ(detail_lines(r, {}), "");
+  TerminalStyle verbose;
+  verbose.verbose = true;
+  EXPECT_NE(detail_lines(r, verbose).find("s/a.scn:12:"), std::string::npos);
+}
+
+TEST(CheckTerminal, ColourOnlyWhenAsked) {
+  rt::RunResult r = sample_run();
+  EXPECT_EQ(run_line(r, {}).find('\033'), std::string::npos);
+  EXPECT_EQ(detail_lines(r, {}).find('\033'), std::string::npos);
+  TerminalStyle color;
+  color.color = true;
+  EXPECT_NE(run_line(r, color).find("\033[31m\033[1mFAIL\033[0m"), std::string::npos);
+  EXPECT_EQ(summary_line(3, 1, 0, 30, 2, {}),
+            "4 runs: 3 pass, 1 fail, 0 error; 30.0 s simulated in 2.00 s -> FAIL\n");
+}
+
+}  // namespace
+}  // namespace crazysim::cli
