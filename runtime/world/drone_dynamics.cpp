@@ -10,16 +10,23 @@ Eigen::Vector3d motor_position_body(const Airframe& af, int motor) {
   return {kMotorQuadrant[motor][0] * d, kMotorQuadrant[motor][1] * d, 0.0};
 }
 
-void step_motors(const Airframe& af, const std::array<double, 4>& motor_v, double dt_s,
-                 MotorState& motors) {
+void step_motors(const Airframe& af, const std::array<double, 4>& motor_v,
+                 const std::array<double, 4>& share, double dt_s, MotorState& motors) {
   // Exact response of a first-order lag over one step with a constant command.
   const double a_up = 1 - std::exp(-dt_s / af.motor_tau_up_s);
   const double a_down = 1 - std::exp(-dt_s / af.motor_tau_down_s);
   for (int i = 0; i < 4; ++i) {
-    const double target = af.thrust.thrust_N(motor_v[i]);
+    const double target = share[i] * af.thrust.thrust_N(motor_v[i]);
     double& t = motors.thrust_N[i];
     t += (target - t) * (target > t ? a_up : a_down);
   }
+}
+
+double ground_effect_factor(double height_m, double rotor_radius_m) {
+  if (height_m > 10 * rotor_radius_m) return 1;
+  const double h = std::max(height_m, 0.5 * rotor_radius_m);
+  const double r = rotor_radius_m / (4 * h);
+  return 1 / (1 - r * r);
 }
 
 namespace {
@@ -34,6 +41,32 @@ Eigen::Vector3d contact_point_body(const Airframe& af, int i) {
   return p;
 }
 
+// Damped penalty force of a point `depth_m` inside a surface with outward normal `n`,
+// moving at `v`, with viscous friction bounded by the Coulomb limit. Pushes only.
+Eigen::Vector3d penalty_force(const GroundContact& c, double depth_m, const Eigen::Vector3d& n,
+                              const Eigen::Vector3d& v) {
+  const double vn = v.dot(n);
+  const double fn = std::max(0.0, c.stiffness_Npm * depth_m - c.damping_Nspm * vn);
+  Eigen::Vector3d ft = -c.friction_Nspm * (v - vn * n);
+  const double ft_norm = ft.norm();
+  const double ft_max = c.friction_coefficient * fn;
+  if (ft_norm > ft_max) ft *= ft_max / ft_norm;
+  return fn * n + ft;
+}
+
+// Depth and outward normal of the face of `box` nearest to a point inside it.
+bool inside_box(const Aabb& box, const Eigen::Vector3d& p, double& depth, Eigen::Vector3d& n) {
+  if ((p.array() <= box.min_m.array()).any() || (p.array() >= box.max_m.array()).any())
+    return false;
+  depth = 1e300;
+  for (int a = 0; a < 3; ++a) {
+    const double below = p[a] - box.min_m[a], above = box.max_m[a] - p[a];
+    if (below < depth) depth = below, n = -Eigen::Vector3d::Unit(a);
+    if (above < depth) depth = above, n = Eigen::Vector3d::Unit(a);
+  }
+  return true;
+}
+
 }  // namespace
 
 BodyLoads compute_loads(const Airframe& af, const Environment& env, const GroundContact& contact,
@@ -43,18 +76,24 @@ BodyLoads compute_loads(const Airframe& af, const Environment& env, const Ground
   const Eigen::Matrix3d R = k.attitude.toRotationMatrix();  // body to world
 
   // Rotors: thrust along body z at each motor; reaction torque of the spin direction
-  // (a counter-clockwise rotor pushes the body clockwise).
+  // (a counter-clockwise rotor pushes the body clockwise). Near the floor a rotor pushes
+  // more for the same power (ground effect).
   Eigen::Vector3d f_body = Eigen::Vector3d::Zero();
   Eigen::Vector3d tau_body = Eigen::Vector3d::Zero();
   double rotor_speed_sum = 0;
+  const bool near_floor = env.ground && env.ground_effect && k.position_m.z() < 0.3;
   for (int i = 0; i < 4; ++i) {
-    const double t = motors.thrust_N[i];
+    double t = motors.thrust_N[i];
     const Eigen::Vector3d r = motor_position_body(af, i);
+    rotor_speed_sum += std::sqrt(t / af.motor_constant_Ns2);
+    if (near_floor && R(2, 2) > 0.5) {
+      const double h = (k.position_m + R * r).z();
+      t *= ground_effect_factor(h / R(2, 2), af.rotor_radius_m);
+    }
     f_body.z() += t;
     tau_body.x() += r.y() * t;
     tau_body.y() -= r.x() * t;
     tau_body.z() -= kMotorSpin[i] * af.thrust.thrust2torque_m * t;
-    rotor_speed_sum += std::sqrt(t / af.motor_constant_Ns2);
   }
 
   // Drag against the air: rotor drag (blade flapping, proportional to rotor speed, in the
@@ -67,30 +106,37 @@ BodyLoads compute_loads(const Airframe& af, const Environment& env, const Ground
   f_body.y() -= q * af.body_drag_xy_m2 * std::abs(v_air_body.y()) * v_air_body.y();
   f_body.z() -= q * af.body_drag_z_m2 * std::abs(v_air_body.z()) * v_air_body.z();
 
-  Eigen::Vector3d f_world = R * f_body;
+  Eigen::Vector3d f_world = R * f_body + air.downwash_force_N;
   Eigen::Vector3d tau_world = R * tau_body;
 
-  // Ground: damped penalty forces at the contact points, pushing only.
-  if (env.ground && k.position_m.z() < af.arm_m + af.foot_depth_m) {
+  // Floor and obstacles: damped penalty forces at the contact points.
+  const double reach = af.arm_m + af.foot_depth_m;
+  const bool floor_near = env.ground && k.position_m.z() < reach;
+  bool boxes_near = false;
+  for (const Aabb& b : env.obstacles)
+    boxes_near |= ((k.position_m.array() > b.min_m.array() - reach).all() &&
+                   (k.position_m.array() < b.max_m.array() + reach).all());
+  if (floor_near || boxes_near) {
     for (int i = 0; i < kContactPoints; ++i) {
       const Eigen::Vector3d r = R * contact_point_body(af, i);
-      const double depth = -(k.position_m.z() + r.z());
-      if (depth <= 0) continue;
+      const Eigen::Vector3d p = k.position_m + r;
       const Eigen::Vector3d v = k.velocity_mps + k.omega_world_rps.cross(r);
-      double fn = contact.stiffness_Npm * depth - contact.damping_Nspm * v.z();
-      if (fn < 0) fn = 0;
-      Eigen::Vector3d f(-contact.friction_Nspm * v.x(), -contact.friction_Nspm * v.y(), fn);
-      const double ft = std::hypot(f.x(), f.y());
-      const double ft_max = contact.friction_coefficient * fn;
-      if (ft > ft_max) {
-        const double s = ft > 0 ? ft_max / ft : 0;
-        f.x() *= s;
-        f.y() *= s;
+      double depth = -p.z();
+      Eigen::Vector3d n = Eigen::Vector3d::UnitZ();
+      bool touching = floor_near && depth > 0;
+      if (!touching && boxes_near) {
+        for (const Aabb& b : env.obstacles)
+          if (inside_box(b, p, depth, n)) {
+            touching = true;
+            break;
+          }
       }
+      if (!touching) continue;
+      const Eigen::Vector3d f = penalty_force(contact, depth, n, v);
       f_world += f;
       tau_world += r.cross(f);
       out.on_ground = true;
-      if (!was_on_ground) out.impact_speed_mps = std::max(out.impact_speed_mps, -v.z());
+      if (!was_on_ground) out.impact_speed_mps = std::max(out.impact_speed_mps, -v.dot(n));
     }
   }
 

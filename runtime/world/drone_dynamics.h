@@ -6,6 +6,7 @@
 #include <Eigen/Dense>
 #include <Eigen/Geometry>
 #include <array>
+#include <vector>
 
 #include "runtime/world/airframe.h"
 
@@ -19,16 +20,25 @@ struct BodyKinematics {
   Eigen::Vector3d omega_world_rps = Eigen::Vector3d::Zero();     // world frame
 };
 
+// A static axis-aligned box in the world.
+struct Aabb {
+  Eigen::Vector3d min_m = Eigen::Vector3d::Zero();
+  Eigen::Vector3d max_m = Eigen::Vector3d::Zero();
+};
+
 // World-wide constants of the environment.
 struct Environment {
   double gravity_mps2 = 9.81;
-  bool ground = true;
+  bool ground = true;  // a floor at z = 0
   double air_density_kgpm3 = 1.225;
+  bool ground_effect = true;
+  std::vector<Aabb> obstacles;
 };
 
 // What other drones and the air do to this drone in the coming step.
 struct AirAtDrone {
-  Eigen::Vector3d wind_mps = Eigen::Vector3d::Zero();  // air velocity, world frame
+  Eigen::Vector3d wind_mps = Eigen::Vector3d::Zero();          // air velocity, world frame
+  Eigen::Vector3d downwash_force_N = Eigen::Vector3d::Zero();  // from drones above, world
 };
 
 // Damped penalty contact with the floor: stiff enough to rest within a fraction of a
@@ -45,7 +55,7 @@ struct BodyLoads {
   Eigen::Vector3d force_world_N = Eigen::Vector3d::Zero();             // incl. gravity
   Eigen::Vector3d torque_world_Nm = Eigen::Vector3d::Zero();           // about the centre of mass
   Eigen::Vector3d specific_force_body_mps2 = Eigen::Vector3d::Zero();  // non-gravity / mass
-  bool on_ground = false;
+  bool on_ground = false;       // touching the floor or the top of an obstacle
   double impact_speed_mps = 0;  // closing speed of a contact point that touched down now
 };
 
@@ -55,9 +65,14 @@ struct MotorState {
 };
 
 // Advances the rotor thrusts one step toward the commanded motor voltages (first-order
-// lag, exact discretisation; separate time constants up and down).
-void step_motors(const Airframe& af, const std::array<double, 4>& motor_v, double dt_s,
-                 MotorState& motors);
+// lag, exact discretisation; separate time constants up and down). `share` scales each
+// rotor's thrust (a damaged motor keeps a share of it).
+void step_motors(const Airframe& af, const std::array<double, 4>& motor_v,
+                 const std::array<double, 4>& share, double dt_s, MotorState& motors);
+
+// Thrust multiplier of a rotor at `height_m` above the floor (Cheeseman-Bennett, bounded
+// at half a rotor radius): 1 far from the floor.
+double ground_effect_factor(double height_m, double rotor_radius_m);
 
 // Loads for the current kinematics. `was_on_ground` is last step's contact state.
 BodyLoads compute_loads(const Airframe& af, const Environment& env, const GroundContact& contact,

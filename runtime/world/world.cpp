@@ -11,8 +11,12 @@
 #include <stdexcept>
 
 #include "runtime/world/airframe.h"
+#include "runtime/world/battery.h"
+#include "runtime/world/downwash.h"
 #include "runtime/world/drone_dynamics.h"
 #include "runtime/world/partitioning.h"
+#include "runtime/world/spatial_grid.h"
+#include "runtime/world/wind.h"
 
 namespace crazysim::rt {
 
@@ -25,17 +29,26 @@ constexpr double kMaxSpeedMps = 500;
 constexpr double kMaxRateRps = 2000;
 // A contact point touching down faster than this is a crash.
 constexpr double kImpactCrashSpeedMps = 3.0;
+// Collision shape of a drone: an upright cylinder around the rotors' reach.
+constexpr double kCollisionRadiusM = 0.055;
+constexpr double kCollisionHalfHeightM = 0.02;
+// Grid columns: wide enough that a collision partner is in the 3 x 3 columns around.
+constexpr double kGridCellM = 0.25;
 
 // Everything about one drone that lives across steps (apart from Simbody's state).
 struct DroneSlot {
   Airframe airframe;
   MotorState motors;
+  Battery battery;
   std::array<std::uint16_t, 4> pwm{};
+  std::array<double, 4> motor_share{1, 1, 1, 1};
+  std::optional<double> battery_override_v;
   AirAtDrone air;
   BodyLoads loads;  // computed by the force element during the last step
   DroneTruth truth;
   bool frozen = false;  // numerical trouble: the body no longer moves
-  int q0 = 0, u0 = 0;   // first q and u of the body in its partition's state
+  bool killed = false;
+  int q0 = 0, u0 = 0;  // first q and u of the body in its partition's state
   SimTK::MobilizedBodyIndex body;
 };
 
@@ -45,6 +58,12 @@ struct FleetData {
   GroundContact contact;
   std::vector<DroneSlot> drones;
 };
+
+std::string format(const char* fmt, double a) {
+  char buf[128];
+  std::snprintf(buf, sizeof buf, fmt, a);
+  return buf;
+}
 
 }  // namespace
 
@@ -57,6 +76,21 @@ struct World::Impl {
   std::vector<std::unique_ptr<Partition>> partitions;
   dsl::SimTime now = 0;
   std::vector<PhysicsEvent> events;
+  Wind wind;
+  DownwashModel downwash;
+  // Snapshot of the tick's start, for what crosses drones.
+  std::vector<Eigen::Vector3d> snap_position;
+  std::vector<double> snap_thrust_N;
+  SpatialGrid grid{kGridCellM};
+
+  Impl(const dsl::WorldSpec& s, std::uint64_t sd)
+      : spec(s),
+        seed(sd),
+        wind(Eigen::Vector3d(s.wind_mps.x, s.wind_mps.y, s.wind_mps.z), s.gust_mps, sd) {}
+
+  void apply_downwash(int i);
+  void check_obstacles(int i, dsl::SimTime t, std::vector<PhysicsEvent>& out);
+  void check_collisions(dsl::SimTime t);
 };
 
 // One Simbody system and the drones [begin, end) it holds.
@@ -72,7 +106,7 @@ struct Partition {
 namespace {
 
 // The one force element of a partition: reads each body's q and u once and applies
-// gravity, rotors, drag and ground contact.
+// gravity, rotors, drag, downwash and contact.
 class DroneForces : public SimTK::Force::Custom::Implementation {
  public:
   DroneForces(FleetData& world, Partition& part) : world_(world), part_(part) {}
@@ -115,12 +149,20 @@ bool finite_and_bounded(const DroneTruth& t) {
 
 World::World(const dsl::WorldSpec& spec, const std::vector<DroneBodyConfig>& drones,
              std::uint64_t seed)
-    : impl_(std::make_unique<Impl>()) {
+    : impl_(std::make_unique<Impl>(spec, seed)) {
   Impl& w = *impl_;
-  w.spec = spec;
+  if (!std::isfinite(spec.gravity_mps2))
+    throw std::invalid_argument("gravity must be a finite number");
   w.fleet.env.gravity_mps2 = spec.gravity_mps2;
   w.fleet.env.ground = spec.ground;
-  w.seed = seed;
+  for (const dsl::Box& b : spec.obstacles) {
+    Aabb a;
+    a.min_m = {std::min(b.min_m.x, b.max_m.x), std::min(b.min_m.y, b.max_m.y),
+               std::min(b.min_m.z, b.max_m.z)};
+    a.max_m = {std::max(b.min_m.x, b.max_m.x), std::max(b.min_m.y, b.max_m.y),
+               std::max(b.min_m.z, b.max_m.z)};
+    w.fleet.env.obstacles.push_back(a);
+  }
   w.fleet.drones.resize(drones.size());
   for (std::size_t i = 0; i < drones.size(); ++i) {
     const DroneBodyConfig& c = drones[i];
@@ -130,11 +172,15 @@ World::World(const dsl::WorldSpec& spec, const std::vector<DroneBodyConfig>& dro
                                   "' (known: " + airframe_names() + ")");
     if (!(c.mass_kg > 0) || !(c.inertia_kgm2.minCoeff() > 0))
       throw std::invalid_argument("drone mass and inertia must be positive");
+    if (!c.position_m.allFinite() || !std::isfinite(c.yaw_rad))
+      throw std::invalid_argument("drone position and yaw must be finite");
     DroneSlot& d = w.fleet.drones[i];
     d.airframe = *preset;
     d.airframe.mass_kg = c.mass_kg;
     d.airframe.inertia_kgm2 = c.inertia_kgm2;
   }
+  w.snap_position.resize(drones.size());
+  w.snap_thrust_N.resize(drones.size());
 
   for (const auto& [begin, end] : partition_fleet(static_cast<int>(drones.size()))) {
     auto part = std::make_unique<Partition>();
@@ -173,8 +219,11 @@ World::World(const dsl::WorldSpec& spec, const std::vector<DroneBodyConfig>& dro
       d.truth.attitude = Eigen::Quaterniond(Eigen::AngleAxisd(c.yaw_rad, Eigen::Vector3d::UnitZ()));
       d.truth.specific_force_body_mps2 =
           Eigen::Vector3d(0, 0, d.truth.on_ground ? spec.gravity_mps2 : 0);
+      d.truth.battery_v = d.battery.voltage_v();
+      d.truth.battery_charge = d.battery.charge();
     }
     p.system.realize(p.state, SimTK::Stage::Position);
+    p.events.reserve(16);
     w.partitions.push_back(std::move(part));
   }
 }
@@ -190,10 +239,93 @@ std::pair<int, int> World::partition_range(int p) const {
   return {part.begin, part.end};
 }
 
-void World::begin_tick(dsl::SimTime now) { impl_->now = now; }
+void World::begin_tick(dsl::SimTime now) {
+  Impl& w = *impl_;
+  w.now = now;
+  const Eigen::Vector3d& air = w.wind.step(kStepS);
+  const auto n = w.fleet.drones.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const DroneSlot& d = w.fleet.drones[i];
+    w.snap_position[i] = d.truth.position_m;
+    const auto& t = d.motors.thrust_N;
+    w.snap_thrust_N[i] = d.frozen ? 0 : t[0] + t[1] + t[2] + t[3];
+  }
+  if (n > 1) w.grid.build(w.snap_position);
+  for (auto& d : w.fleet.drones) d.air.wind_mps = air;
+}
 
 void World::set_motor_pwm(int drone, const std::array<std::uint16_t, 4>& pwm) {
   impl_->fleet.drones.at(drone).pwm = pwm;
+}
+
+void World::set_motor_share(int drone, int motor, double share) {
+  impl_->fleet.drones.at(drone).motor_share.at(motor) = std::clamp(share, 0.0, 1.0);
+}
+
+void World::set_battery_override(int drone, std::optional<double> voltage_v) {
+  impl_->fleet.drones.at(drone).battery_override_v = voltage_v;
+}
+
+void World::kill(int drone) { impl_->fleet.drones.at(drone).killed = true; }
+
+Eigen::Vector3d World::wind_mps() const { return impl_->wind.velocity_mps(); }
+
+void World::Impl::apply_downwash(int i) {
+  DroneSlot& d = fleet.drones[i];
+  d.air.downwash_force_N.setZero();
+  if (fleet.drones.size() < 2) return;
+  const Eigen::Vector3d& p = snap_position[i];
+  const int reach = static_cast<int>(std::ceil(downwash.max_offset_m() / grid.cell_m()));
+  double down_N = 0;
+  grid.for_each_near(p, reach, [&](int j) {
+    if (j == i) return;
+    const Eigen::Vector3d d_ij = snap_position[j] - p;
+    down_N += downwash.force_N(snap_thrust_N[j], d_ij.z(), std::hypot(d_ij.x(), d_ij.y()));
+  });
+  d.air.downwash_force_N.z() = -down_N;
+}
+
+void World::Impl::check_obstacles(int i, dsl::SimTime t, std::vector<PhysicsEvent>& out) {
+  DroneSlot& d = fleet.drones[i];
+  if (d.truth.crashed) return;
+  const Eigen::Vector3d& c = d.truth.position_m;
+  for (std::size_t b = 0; b < fleet.env.obstacles.size(); ++b) {
+    const Aabb& box = fleet.env.obstacles[b];
+    const Eigen::Vector3d closest = c.cwiseMax(box.min_m).cwiseMin(box.max_m);
+    const Eigen::Vector3d gap = c - closest;
+    const double side = std::hypot(gap.x(), gap.y());
+    // Resting on or landing on the top is contact, judged by the impact speed.
+    const bool above_top = side == 0 && gap.z() > 0;
+    if (above_top || side >= kCollisionRadiusM || std::abs(gap.z()) >= kCollisionHalfHeightM)
+      continue;
+    d.truth.crashed = true;
+    out.push_back({t, i, "obstacle", "hit obstacle " + std::to_string(b + 1), -1});
+    return;
+  }
+}
+
+void World::Impl::check_collisions(dsl::SimTime t) {
+  const int n = static_cast<int>(fleet.drones.size());
+  if (n < 2) return;
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Vector3d& pi = fleet.drones[i].truth.position_m;
+    if (fleet.drones[i].frozen) continue;
+    grid.for_each_near(snap_position[i], 1, [&](int j) {
+      if (j <= i || fleet.drones[j].frozen) return;
+      DroneSlot& a = fleet.drones[i];
+      DroneSlot& b = fleet.drones[j];
+      if (a.truth.crashed && b.truth.crashed) return;
+      const Eigen::Vector3d gap = b.truth.position_m - pi;
+      if (std::hypot(gap.x(), gap.y()) >= 2 * kCollisionRadiusM ||
+          std::abs(gap.z()) >= 2 * kCollisionHalfHeightM)
+        return;
+      const double speed = (b.truth.velocity_mps - a.truth.velocity_mps).norm();
+      const std::string detail = format("closing speed %.2f m/s", speed);
+      if (!a.truth.crashed) events.push_back({t, i, "collision", detail, j});
+      if (!b.truth.crashed) events.push_back({t, j, "collision", detail, i});
+      a.truth.crashed = b.truth.crashed = true;
+    });
+  }
 }
 
 void World::step_partition(int pi) {
@@ -203,10 +335,14 @@ void World::step_partition(int pi) {
 
   for (int i = p.begin; i < p.end; ++i) {
     DroneSlot& d = w.fleet.drones[i];
+    if (d.killed) d.truth.crashed = true;
     std::array<double, 4> motor_v{};
+    const double vbat = d.truth.battery_v;
     if (!d.truth.crashed)
-      for (int m = 0; m < 4; ++m) motor_v[m] = d.pwm[m] / 65535.0 * d.truth.battery_v;
-    step_motors(d.airframe, motor_v, kStepS, d.motors);
+      for (int m = 0; m < 4; ++m) motor_v[m] = d.pwm[m] / 65535.0 * vbat;
+    step_motors(d.airframe, motor_v, d.motor_share, kStepS, d.motors);
+    d.truth.motor_thrust_N = d.motors.thrust_N;
+    w.apply_downwash(i);
   }
 
   SimTK::State& s = p.state;
@@ -229,10 +365,10 @@ void World::step_partition(int pi) {
     const double qw = qb[0], qx = qb[1], qy = qb[2], qz = qb[3];
     // dq/dt = 1/2 (0, w) * q with w in the world frame (Free mobilizer convention).
     const double hh = 0.5 * kStepS;
-    double nw = qw - hh * (wx * qx + wy * qy + wz * qz);
-    double nx = qx + hh * (wx * qw + wy * qz - wz * qy);
-    double ny = qy + hh * (wy * qw + wz * qx - wx * qz);
-    double nz = qz + hh * (wz * qw + wx * qy - wy * qx);
+    const double nw = qw - hh * (wx * qx + wy * qy + wz * qz);
+    const double nx = qx + hh * (wx * qw + wy * qz - wz * qy);
+    const double ny = qy + hh * (wy * qw + wz * qx - wx * qz);
+    const double nz = qz + hh * (wz * qw + wx * qy - wy * qx);
     const double inv = 1.0 / std::sqrt(nw * nw + nx * nx + ny * ny + nz * nz);
     qb[0] = nw * inv;
     qb[1] = nx * inv;
@@ -247,27 +383,33 @@ void World::step_partition(int pi) {
     next.omega_body_rps = next.attitude.conjugate() * Eigen::Vector3d(ub[0], ub[1], ub[2]);
     next.specific_force_body_mps2 = d.loads.specific_force_body_mps2;
     next.on_ground = d.loads.on_ground;
-    if (!finite_and_bounded(next)) {
+    if (!finite_and_bounded(next) || !d.loads.force_world_N.allFinite()) {
       // The flight ends where the state was last sound.
       d.frozen = true;
       d.truth.crashed = true;
       d.truth.velocity_mps.setZero();
       d.truth.omega_body_rps.setZero();
+      d.truth.motor_thrust_N = {0, 0, 0, 0};
+      d.motors = MotorState{};
       for (int k = 0; k < 6; ++k) ub[k] = 0;
       const Eigen::Quaterniond& a = d.truth.attitude;
       qb[0] = a.w(), qb[1] = a.x(), qb[2] = a.y(), qb[3] = a.z();
       for (int k = 0; k < 3; ++k) qb[4 + k] = d.truth.position_m[k];
       p.events.push_back(
-          {t_end, i, "numerical", "state not finite or out of bounds; flight ended"});
+          {t_end, i, "numerical", "state not finite or out of bounds; flight ended", -1});
       continue;
     }
-    if (d.loads.impact_speed_mps > kImpactCrashSpeedMps && !d.truth.crashed) {
+    if (d.loads.impact_speed_mps > kImpactCrashSpeedMps && !next.crashed) {
       next.crashed = true;
-      char buf[96];
-      std::snprintf(buf, sizeof buf, "hit the ground at %.2f m/s", d.loads.impact_speed_mps);
-      p.events.push_back({t_end, i, "impact", buf});
+      p.events.push_back(
+          {t_end, i, "impact", format("hit the ground at %.2f m/s", d.loads.impact_speed_mps), -1});
     }
+    d.battery.step(d.motors.thrust_N, d.airframe.rotor_radius_m, kStepS);
+    next.battery_v = d.battery_override_v ? *d.battery_override_v : d.battery.voltage_v();
+    next.battery_current_a = d.battery.current_a();
+    next.battery_charge = d.battery.charge();
     d.truth = next;
+    w.check_obstacles(i, t_end, p.events);
   }
 }
 
@@ -277,6 +419,7 @@ void World::end_tick() {
     w.events.insert(w.events.end(), p->events.begin(), p->events.end());
     p->events.clear();
   }
+  w.check_collisions(w.now + kStep);
   std::stable_sort(w.events.begin(), w.events.end(),
                    [](const PhysicsEvent& a, const PhysicsEvent& b) {
                      return a.time != b.time ? a.time < b.time : a.drone < b.drone;

@@ -9,6 +9,7 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -33,8 +34,11 @@ struct DroneTruth {
   Eigen::Vector3d omega_body_rps = Eigen::Vector3d::Zero();
   Eigen::Vector3d specific_force_body_mps2{0, 0, 9.81};  // what an accelerometer reads
   double battery_v = 4.2;
-  bool crashed = false;   // motors stopped by a crash or numerical trouble
-  bool on_ground = true;  // resting on the floor
+  bool crashed = false;                    // motors stopped by a crash or numerical trouble
+  bool on_ground = true;                   // resting on the floor
+  std::array<double, 4> motor_thrust_N{};  // M1..M4 after the rotor lag
+  double battery_current_a = 0;
+  double battery_charge = 1;  // state of charge 0..1
 };
 
 // Something the physics noticed: collisions, hard impacts, numerical trouble.
@@ -43,6 +47,7 @@ struct PhysicsEvent {
   int drone = 0;
   std::string kind;  // "collision", "impact", "obstacle", "numerical"
   std::string detail;
+  int other = -1;  // the other drone of a collision
 };
 
 // The body of a scenario drone: its model's preset (mass, inertia) with the mass override
@@ -71,6 +76,15 @@ class World {
   void step_partition(int p);
   // After all partitions stepped: cross-drone collision checks, event merge.
   void end_tick();
+
+  // Faults. A motor keeps `share` (0..1) of its thrust; the battery's terminal voltage is
+  // forced to `voltage_v` (nullopt: the cell model again); kill stops the motors for good.
+  void set_motor_share(int drone, int motor, double share);
+  void set_battery_override(int drone, std::optional<double> voltage_v);
+  void kill(int drone);
+
+  // Air velocity (steady wind plus gusts) of the current tick, world frame.
+  Eigen::Vector3d wind_mps() const;
 
   const DroneTruth& truth(int drone) const;
   // Events since the last call, in (time, drone) order.

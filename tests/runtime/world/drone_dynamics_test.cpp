@@ -14,7 +14,7 @@ double step_response_share(const Airframe& af, double from_v, double to_v, doubl
   const std::array<double, 4> cmd = {to_v, to_v, to_v, to_v};
   const double dt = 0.5e-3;  // 12.5 ms is 25 of these
   const int steps = static_cast<int>(std::lround(t_s / dt));
-  for (int i = 0; i < steps; ++i) step_motors(af, cmd, dt, m);
+  for (int i = 0; i < steps; ++i) step_motors(af, cmd, {1, 1, 1, 1}, dt, m);
   const double a = af.thrust.thrust_N(from_v), b = af.thrust.thrust_N(to_v);
   return (m.thrust_N[0] - a) / (b - a);
 }
@@ -54,6 +54,31 @@ TEST(DroneDynamics, YawTorqueIsThrustToTorqueTimesThrust) {
   EXPECT_NEAR(l.torque_world_Nm.x(), -d * 0.1, 1e-12);  // M1 is on the right (y < 0)
   EXPECT_NEAR(l.torque_world_Nm.y(), -d * 0.1, 1e-12);  // and in front (x > 0)
   EXPECT_NEAR(l.force_world_N.z(), 0.1 - af.mass_kg * env.gravity_mps2, 1e-12);
+}
+
+}  // namespace
+}  // namespace crazysim::rt
+
+namespace crazysim::rt {
+namespace {
+
+TEST(DroneDynamics, GroundEffectAddsThrustCloseToTheFloorOnly) {
+  EXPECT_NEAR(ground_effect_factor(0.0235, 0.0235), 1 / (1 - 1.0 / 16), 1e-12);
+  EXPECT_DOUBLE_EQ(ground_effect_factor(1.0, 0.0235), 1.0);
+  EXPECT_NEAR(ground_effect_factor(0.0, 0.0235), 1 / (1 - 0.25), 1e-12);  // bounded
+  EXPECT_LT(ground_effect_factor(0.1, 0.0235), 1.005);
+}
+
+TEST(DroneDynamics, ObstacleTopCarriesTheDrone) {
+  const Airframe& af = *find_airframe("cf21");
+  Environment env;
+  env.ground = false;
+  env.obstacles.push_back({{-1, -1, 0}, {1, 1, 0.5}});
+  BodyKinematics k;
+  k.position_m = {0, 0, 0.5 + af.foot_depth_m - 0.001};  // feet 1 mm into the top
+  const BodyLoads l = compute_loads(af, env, GroundContact{}, k, MotorState{}, AirAtDrone{}, true);
+  EXPECT_TRUE(l.on_ground);
+  EXPECT_NEAR(l.force_world_N.z(), 4 * 500 * 0.001 - af.mass_kg * 9.81, 1e-9);
 }
 
 }  // namespace

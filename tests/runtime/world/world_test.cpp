@@ -39,7 +39,9 @@ TEST(World, HoverThrustEqualsWeight) {
   dsl::WorldSpec spec;
   World w(spec, {at_height(1.0)}, 1);
   const Airframe& af = *find_airframe("cf21");
-  const auto pwm = pwm_for_thrust(af, af.mass_kg * kG / 4, 4.2);
+  // A fixed terminal voltage: the cell's sag is tested on its own.
+  w.set_battery_override(0, 3.9);
+  const auto pwm = pwm_for_thrust(af, af.mass_kg * kG / 4, 3.9);
   w.set_motor_pwm(0, {pwm, pwm, pwm, pwm});
   dsl::SimTime now = 0;
   for (int i = 0; i < 300; ++i) step(w, now);  // motors settle (12 time constants)
