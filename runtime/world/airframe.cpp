@@ -2,24 +2,33 @@
 
 #include <stdexcept>
 
+#include "firmware/platform/props.h"
 #include "runtime/world/world.h"
 
 namespace crazysim::rt {
 
 namespace {
 
+// The firmware's own table, so that its battery compensation cancels as on hardware.
+ThrustCurve curve(fw::Propellers props) {
+  const fw::PropTable t = fw::prop_table(props);
+  return {t.c0, t.c1, t.c2, t.c3, t.thrust_min_n, t.thrust_max_n, t.thrust2torque_m};
+}
+
 Airframe make_cf21() {
   Airframe a;
   a.model = "cf21";
   a.mass_kg = 0.029;
-  a.thrust = {-0.024765, 0.065238, -0.026793, 0.0067768, 0.012818, 0.12, 0.0069929};
+  a.props = fw::Propellers::Cf21Plus;
+  a.thrust = curve(a.props);
   return a;
 }
 
 Airframe make_legacy() {
   Airframe a = make_cf21();
   a.model = "cf21_legacy";
-  a.thrust = {-0.014831, 0.047245, -0.018474, 0.0059609, 0.012818, 0.12, 0.0073509};
+  a.props = fw::Propellers::Legacy;
+  a.thrust = curve(a.props);
   a.rotor_radius_m = 0.023;
   return a;
 }
@@ -30,7 +39,8 @@ Airframe make_upgrade() {
   a.mass_kg = 0.0325;
   // The kit adds mass at the motors: scale the inertia with the mass (an estimate).
   a.inertia_kgm2 *= 0.0325 / 0.029;
-  a.thrust = {0.0067281, 0.010116, 0.010263, 0.0028359, 0.019226, 0.18, 0.0051649};
+  a.props = fw::Propellers::ThrustUpgrade;
+  a.thrust = curve(a.props);
   a.rotor_radius_m = 0.0275;
   return a;
 }

@@ -1,10 +1,12 @@
 // Physical presets of the Crazyflie 2.1 variants: mass, inertia, rotor geometry and the
-// firmware's own thrust(V) tables, in one place. Read-only data, SI units.
+// firmware's own thrust(V) tables (firmware/platform/props.h). Read-only data, SI units.
 #pragma once
 
 #include <Eigen/Dense>
 #include <array>
 #include <string>
+
+#include "firmware/platform/props.h"
 
 namespace crazysim::rt {
 
@@ -25,6 +27,7 @@ struct ThrustCurve {
 // Everything the physics needs to know about one airframe.
 struct Airframe {
   std::string model;  // cf21 | cf21_legacy | cf21_upgrade
+  fw::Propellers props = fw::Propellers::Cf21Plus;  // the firmware's platform option
   double mass_kg = 0.029;
   Eigen::Vector3d inertia_kgm2{16.571710e-6, 16.655602e-6, 29.261652e-6};
   ThrustCurve thrust{};
