@@ -50,6 +50,14 @@ std::uint8_t HighLevelCommander::handle(const CrtpPacket& packet, float t) {
       return takeoff_with_velocity(d, t);
     case kHlcLandWithVelocity:
       return land_with_velocity(d, t);
+    case kHlcSpiral:
+      return spiral(d, t);
+    case kHlcDefineTrajectory:
+      return define_trajectory(d);
+    case kHlcStartTrajectory:
+      return start_trajectory(d, false, t);
+    case kHlcStartTrajectory2:
+      return start_trajectory(d, true, t);
     default:
       return kENOEXEC;
   }
@@ -127,6 +135,80 @@ std::uint8_t HighLevelCommander::go_to(const std::uint8_t* d, bool has_linear, f
     result = planner.go_to(relative, linear, goal, goal_yaw, duration, t);
   }
   return static_cast<std::uint8_t>(result);
+}
+
+// SPIRAL: u8 groupMask, u8 sideways, u8 clockwise, f phi, r0, rf, dz, duration.
+std::uint8_t HighLevelCommander::spiral(const std::uint8_t* d, float t) {
+  if (!is_in_group(d[0])) return 0;
+  const bool sideways = d[1] != 0, clockwise = d[2] != 0;
+  const float phi = f32(d + 3), r0 = f32(d + 7), rf = f32(d + 11), dz = f32(d + 15),
+              duration = f32(d + 19);
+  TrajEval ev;
+  if (planner.is_stopped() || planner.is_disabled()) {
+    ev.pos = pos;
+    ev.vel = vel;
+    ev.acc = acc;
+    ev.yaw = yaw;
+  } else {
+    ev = planner.current_goal(t);
+  }
+  return static_cast<std::uint8_t>(
+      planner.spiral_from(ev, sideways, clockwise, phi, r0, rf, dz, duration, t));
+}
+
+// DEFINE_TRAJECTORY: u8 id, u8 location (1 = memory), u8 type, u32 offset, u8 nPieces.
+std::uint8_t HighLevelCommander::define_trajectory(const std::uint8_t* d) {
+  const std::uint8_t id = d[0];
+  if (id >= kNumTrajectoryDefinitions) return kENOEXEC;
+  TrajectoryDescription desc;
+  desc.location = d[1];
+  desc.type = d[2];
+  std::memcpy(&desc.offset, d + 3, 4);
+  desc.n_pieces = d[7];
+  if (desc.location != kTrajectoryLocationMem) return kENOEXEC;
+  if (desc.type != kTrajectoryTypePoly4d && desc.type != kTrajectoryTypePoly4dCompressed) {
+    return kENOEXEC;
+  }
+  // The real firmware does not check the bounds (and would read past its memory).
+  if (desc.type == kTrajectoryTypePoly4d &&
+      static_cast<std::uint64_t>(desc.offset) + desc.n_pieces * kPoly4dBytes >
+          kTrajectoryMemorySize)
+    return kE2BIG;
+  memory.definitions[id] = desc;
+  return 0;
+}
+
+// START_TRAJECTORY_2: u8 groupMask, u8 relative, u8 relativeYaw, u8 reversed, u8 id,
+// f timescale. START_TRAJECTORY (protocol < 10): the same without relativeYaw.
+std::uint8_t HighLevelCommander::start_trajectory(const std::uint8_t* d, bool v2, float t) {
+  if (!is_in_group(d[0])) return 0;
+  const bool relative = d[1] != 0;
+  const bool relative_yaw = v2 && d[2] != 0;
+  const std::uint8_t* rest = d + (v2 ? 3 : 2);
+  const bool reversed = rest[0] != 0;
+  const std::uint8_t id = rest[1];
+  const float timescale = f32(rest + 2);
+  if (id >= kNumTrajectoryDefinitions) return 0;
+  const TrajectoryDescription& desc = memory.definitions[id];
+  if (desc.location != kTrajectoryLocationMem) return 0;  // undefined: silently 0
+  if (desc.type == kTrajectoryTypePoly4dCompressed) {
+    // Compressed trajectories are not evaluated here yet; the real one refuses these.
+    return kENOEXEC;
+  }
+  if (!std::isfinite(timescale) || !(timescale > 0)) return 1;
+  const int n = memory.load_poly4d(desc, pieces_);
+  if (n <= 0) return 1;
+  PiecewiseTraj traj;
+  traj.t_begin = t;
+  traj.timescale = timescale;
+  traj.n_pieces = static_cast<std::uint8_t>(n);
+  traj.pieces = pieces_;
+  if (relative || relative_yaw) {
+    const TrajEval init = reversed ? piecewise_eval_reversed(traj, t) : piecewise_eval(traj, t);
+    if (relative) traj.shift = pos - init.pos;
+    if (relative_yaw) traj.shift_yaw = yaw - init.yaw;
+  }
+  return static_cast<std::uint8_t>(planner.start_trajectory(traj, reversed, t));
 }
 
 void HighLevelCommander::tell_state(const state_t& state) {

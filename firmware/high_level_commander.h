@@ -5,8 +5,10 @@
 #include <cstdint>
 
 #include "firmware/crtp.h"
+#include "firmware/crtp/errno_codes.h"
 #include "firmware/planner.h"
 #include "firmware/stabilizer_types.h"
+#include "firmware/trajectory_memory.h"
 
 namespace crazysim::fw {
 
@@ -30,10 +32,6 @@ enum HlcCommand : std::uint8_t {
   kHlcStartTrajectory2 = 13,
 };
 
-// newlib errno values the replies carry.
-constexpr std::uint8_t kENOENT = 2, kEIO = 5, kE2BIG = 7, kENOEXEC = 8, kENOMEM = 12, kEBUSY = 16,
-                       kEEXIST = 17;
-
 class HighLevelCommander {
  public:
   HighLevelCommander();
@@ -48,10 +46,18 @@ class HighLevelCommander {
   // notifySetpointsStop hands over the last state so a following go_to starts there.
   void tell_state(const state_t& state);
   void set_blocked(bool b) { blocked_ = b; }
+  // Supervisor bits: flying a plan, the plan has finished, a low-level source took over.
+  bool control_active() const {
+    return planner.state() == TrajectoryState::Flying ||
+           planner.state() == TrajectoryState::Landing;
+  }
+  bool trajectory_finished(float t) const { return control_active() && planner.is_finished(t); }
+  bool control_disabled() const { return planner.is_disabled(); }
   bool is_in_group(std::uint8_t mask) const { return mask == 0 || (mask & groupMask) != 0; }
   void register_params(Registry& r);
 
   Planner planner;
+  TrajectoryMemory memory;  // written through the memory port (4)
   std::uint8_t groupMask = 0;
   float vtoff = 0.5f;  // m/s, takeoff velocity
   float vland = 0.5f;  // m/s, landing velocity
@@ -67,6 +73,10 @@ class HighLevelCommander {
   std::uint8_t land_with_velocity(const std::uint8_t* d, float t);
   std::uint8_t go_to(const std::uint8_t* d, bool has_linear, float t);
   std::uint8_t stop(const std::uint8_t* d);
+  std::uint8_t spiral(const std::uint8_t* d, float t);
+  std::uint8_t define_trajectory(const std::uint8_t* d);
+  std::uint8_t start_trajectory(const std::uint8_t* d, bool v2, float t);
+  Poly4d pieces_[kMaxTrajectoryPieces];
   bool blocked_ = false;
 };
 

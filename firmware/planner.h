@@ -32,15 +32,24 @@ class Planner {
   int go_to_from(const TrajEval& curr, bool relative, bool linear, Vec3 hover_pos, float hover_yaw,
                  float duration, float t);
   int go_to(bool relative, bool linear, Vec3 hover_pos, float hover_yaw, float duration, float t);
+  // A spiral arc from the current goal: `phi` rad (|phi| <= 2 pi), radius r0 -> rf (m),
+  // climbing dz (m) over `duration` s, counter-clockwise unless `clockwise`; forward
+  // along the heading, or `sideways` (facing away from the centre).
+  int spiral_from(const TrajEval& curr, bool sideways, bool clockwise, float phi, float r0,
+                  float rf, float dz, float duration, float t);
   // Starts a trajectory of pieces owned by the caller (they must outlive the flight).
   int start_trajectory(const PiecewiseTraj& traj, bool reversed, float t);
+  // The trajectory being flown.
+  const PiecewiseTraj& trajectory() const { return uses_planned_ ? planned_ : external_; }
 
  private:
   TrajectoryState state_ = TrajectoryState::Idle;
   bool reversed_ = false;
   bool uses_planned_ = true;
   PiecewiseTraj planned_;
+  static constexpr int kMaxPlannedPieces = 4;
   Poly4d piece_;
+  Poly4d spiral_[kMaxPlannedPieces];
   PiecewiseTraj external_;
 };
 

@@ -4,6 +4,8 @@
 #include <cstring>
 #include <limits>
 
+#include "firmware/crc32.h"
+
 namespace crazysim::fw {
 
 std::size_t var_size(VarType t) {
@@ -178,6 +180,32 @@ bool Registry::set_param_value(int index, double v, bool force) {
   if (p.read_only() && !force) return false;
   write_var(p.type, p.ptr, v);
   return true;
+}
+
+std::uint8_t param_toc_type(const ParamEntry& e) {
+  return static_cast<std::uint8_t>(param_type_byte(e.type) | e.flags);
+}
+
+std::uint32_t Registry::param_toc_crc() const {
+  std::uint32_t crc = 0;
+  for (const auto& p : params_) {
+    const std::uint8_t t = param_toc_type(p);
+    crc = crc32_update(crc, &t, 1);
+    crc = crc32_update(crc, p.group.c_str(), p.group.size() + 1);
+    crc = crc32_update(crc, p.name.c_str(), p.name.size() + 1);
+  }
+  return crc;
+}
+
+std::uint32_t Registry::log_toc_crc() const {
+  std::uint32_t crc = 0;
+  for (const auto& l : logs_) {
+    const std::uint8_t t = log_type_code(l.type);
+    crc = crc32_update(crc, &t, 1);
+    crc = crc32_update(crc, l.group.c_str(), l.group.size() + 1);
+    crc = crc32_update(crc, l.name.c_str(), l.name.size() + 1);
+  }
+  return crc;
 }
 
 double Registry::log_value(int index) const {

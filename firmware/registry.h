@@ -31,6 +31,10 @@ double read_var(VarType t, const void* ptr);
 // Stores `v` at `ptr`, converted (saturated for integers) to `t`.
 void write_var(VarType t, void* ptr, double v);
 
+// Full type byte of a param as its TOC entry carries it (type | flags).
+struct ParamEntry;
+std::uint8_t param_toc_type(const ParamEntry& e);
+
 struct ParamEntry {
   std::string group;
   std::string name;
@@ -77,6 +81,10 @@ class Registry {
   // Writes a param (read-only ones refuse unless `force`).
   bool set_param_value(int index, double v, bool force = false);
   double log_value(int index) const;
+
+  // CRC-32 over the TOC (type, group, name of every entry, in order): cflib's cache key.
+  std::uint32_t param_toc_crc() const;
+  std::uint32_t log_toc_crc() const;
 
  private:
   std::vector<ParamEntry> params_;

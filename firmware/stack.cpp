@@ -1,17 +1,29 @@
 #include "firmware/stack.h"
 
 #include "firmware/crazyflie.h"
+#include "firmware/crtp/console.h"
+#include "firmware/crtp/link_service.h"
+#include "firmware/crtp/mem_service.h"
+#include "firmware/crtp/platform_service.h"
+#include "firmware/crtp/supervisor_service.h"
 #include "firmware/rate.h"
 
 namespace crazysim::fw {
 
 Stack::Stack(const PlatformConfig& config)
-    : props(prop_table(config.props)), power(props), battery_compensation(props) {
+    : device_name(config.name),
+      props(prop_table(config.props)),
+      power(props),
+      battery_compensation(props),
+      param_service(registry),
+      log_service(registry),
+      localization(config.radio_id) {
   outbox.reserve(64);
   controllers_.fill(&controller_pid);
   // Mellinger, INDI, Brescianini and Lee fall back to PID until they are implemented.
   // The automatic choice at boot, made once from the decks (as the real firmware).
   estimator_param = config.flow_deck ? StateEstimatorTypeKalman : StateEstimatorTypeComplementary;
+  deck_flow_ = config.flow_deck ? 1 : 0;
   estimator_ = &estimator_true_pose;  // STAND-IN until the real estimators land
   controller_param = ControllerTypePID;
   apply_switch();
@@ -28,6 +40,14 @@ void Stack::register_all() {
   hlc.register_params(r);
   pm.register_params(r);
   supervisor.register_params(r);
+  localization.register_params(r);
+  r.add_param("deck", "bcFlow2", VarType::Uint8, &deck_flow_, kParamReadOnly);
+  r.add_param("deck", "bcZRanger2", VarType::Uint8, &deck_flow_, kParamReadOnly);
+  r.add_param("deck", "bcLighthouse4", VarType::Uint8, &deck_none_, kParamReadOnly);
+  r.add_param("deck", "bcLoco", VarType::Uint8, &deck_none_, kParamReadOnly);
+  r.add_param("firmware", "revision0", VarType::Uint32, &fw_revision0_, kParamReadOnly);
+  r.add_param("firmware", "revision1", VarType::Uint16, &fw_revision1_, kParamReadOnly);
+  r.add_param("firmware", "modified", VarType::Uint8, &fw_modified_, kParamReadOnly);
 
   const char* g = "stateEstimate";
   r.log_float(g, "x", &state.position.x);
@@ -134,7 +154,10 @@ void Stack::tick(const SensorInput& in) {
   if (!can_fly) setpoint = setpoint_t{};
 
   trace(StabilizerStage::SupervisorUpdate);
-  supervisor.update(sensors, motor_pwm.list, power.idleThrust, step);
+  const std::uint32_t now_ms = tick_count();
+  supervisor.update(sensors, motor_pwm.list, power.idleThrust, commander.inactivity_ms(now_ms),
+                    now_ms, step);
+  if (supervisor.is_locked() || supervisor.is_crashed()) hlc.set_blocked(true);
 
   trace(StabilizerStage::SupervisorOverride);
   supervisor.override_setpoint(&setpoint);
@@ -154,21 +177,76 @@ void Stack::tick(const SensorInput& in) {
     motor_pwm = motors_thrust_pwm_t{};
   }
   for (int i = 0; i < 4; ++i) motor_ratios[i] = motor_pwm.list[i];
+  if (rate_do_execute(kSupervisorRateHz, step)) supervisor.set_info(supervisor_bitfield());
+  // The stand-in estimator ignores measurements: keep the queue from filling up.
+  if (estimator_ == &estimator_true_pose) measurements.clear();
 
+  log_service.tick(tick_count(), outbox);
   ++step_;
+}
+
+std::uint16_t Stack::supervisor_bitfield() const {
+  return supervisor.bitfield(hlc.control_active(), hlc.trajectory_finished(time_s()),
+                             hlc.control_disabled());
 }
 
 void Stack::receive(const CrtpPacket& packet) {
   if (packet.is_null()) return;
+  if (packet.size > kCrtpMaxPayload) return;  // cannot come off a real radio
+  const std::uint32_t now_ms = tick_count();
   switch (static_cast<CrtpPort>(packet.port())) {
-    case CrtpPort::HighLevelCommander:
-      if (packet.channel() == 0) {
-        const std::uint8_t result = hlc.handle(packet, time_s());
-        if (packet.size >= 1) outbox.push_back(HighLevelCommander::reply(packet, result));
+    case CrtpPort::Console:
+      break;  // the console is downlink only
+    case CrtpPort::Param:
+      param_service.handle(packet, outbox);
+      break;
+    case CrtpPort::Setpoint: {
+      setpoint_t sp;
+      if (packet.channel() == 0 && rpyt.decode(packet, &sp)) {
+        set_setpoint(sp, kCommanderPriorityCrtp);
       }
       break;
+    }
+    case CrtpPort::Mem:
+      MemService::handle(packet, hlc.memory, outbox);
+      break;
+    case CrtpPort::Log:
+      log_service.handle(packet, outbox);
+      break;
+    case CrtpPort::Localization:
+      localization.handle(packet, now_ms, measurements, supervisor);
+      break;
+    case CrtpPort::GenericSetpoint:
+      if (packet.channel() == 0) {
+        setpoint_t sp;
+        if (decode_generic_setpoint(packet, &sp)) set_setpoint(sp, kCommanderPriorityCrtp);
+      } else if (packet.channel() == 1 && packet.size >= 5 && packet.data[0] == 0) {
+        // notifySetpointsStop [0, u32 remainValidMillisecs]: hand back to the planner.
+        std::uint32_t remain = 0;
+        for (int i = 0; i < 4; ++i)
+          remain |= static_cast<std::uint32_t>(packet.data[1 + i]) << (8 * i);
+        commander.notify_setpoints_stop(remain, now_ms);
+        hlc.tell_state(state);
+        hlc.planner.stop();
+      }
+      break;
+    case CrtpPort::HighLevelCommander:
+      if (packet.channel() == 0 && packet.size >= 1) {
+        const std::uint8_t result = hlc.handle(packet, time_s());
+        outbox.push_back(HighLevelCommander::reply(packet, result));
+      }
+      break;
+    case CrtpPort::Supervisor:
+      SupervisorService::handle(packet, supervisor, supervisor_bitfield(), now_ms, outbox);
+      break;
+    case CrtpPort::Platform:
+      PlatformService::handle(packet, device_name, supervisor, outbox);
+      break;
+    case CrtpPort::Link:
+      LinkService::handle(packet, outbox);
+      break;
     default:
-      break;  // services of the firmware issue; unknown ports are silently dropped
+      break;  // unknown port: silence
   }
 }
 

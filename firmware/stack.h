@@ -4,13 +4,19 @@
 
 #include <array>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "firmware/battery_compensation.h"
 #include "firmware/commander.h"
 #include "firmware/controller/controller_pid.h"
 #include "firmware/crtp.h"
+#include "firmware/crtp/localization_service.h"
+#include "firmware/crtp/log_service.h"
+#include "firmware/crtp/param_service.h"
+#include "firmware/crtp/setpoint_decoders.h"
 #include "firmware/estimator/estimator_true_pose.h"
+#include "firmware/estimator/measurements.h"
 #include "firmware/high_level_commander.h"
 #include "firmware/platform/props.h"
 #include "firmware/pm.h"
@@ -49,6 +55,8 @@ class Stack {
 
   void tick(const SensorInput& in);
   void receive(const CrtpPacket& packet);
+  // The supervisor bitfield as port 9 reports it.
+  std::uint16_t supervisor_bitfield() const;
 
   // A setpoint from a source at `priority`; a source above high-level stops the planner.
   void set_setpoint(const setpoint_t& sp, int priority);
@@ -62,6 +70,7 @@ class Stack {
 
   Registry registry;
   std::vector<CrtpPacket> outbox;
+  std::string device_name;
 
   PropTable props;
   PowerManagement pm;
@@ -72,6 +81,11 @@ class Stack {
   ControllerPid controller_pid;
   PowerDistribution power;
   BatteryCompensation battery_compensation;
+  MeasurementQueue measurements;
+  ParamService param_service;
+  LogService log_service;
+  LocalizationService localization;
+  RpytDecoder rpyt;
 
   sensorData_t sensors;
   state_t state;
@@ -101,8 +115,12 @@ class Stack {
   std::uint32_t step_ = 1;  // stabilizerStep, the real loop counts from 1
   std::array<StabilizerStage, 16> trace_{};
   int trace_size_ = 0;
-  // Logged copies.
+  // Logged copies and fixed facts.
   float baro_asl_ = 0;
+  std::uint8_t deck_flow_ = 0, deck_none_ = 0;
+  std::uint32_t fw_revision0_ = 0;
+  std::uint16_t fw_revision1_ = 0;
+  std::uint8_t fw_modified_ = 0;
 };
 
 }  // namespace crazysim::fw

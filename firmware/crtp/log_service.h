@@ -1,0 +1,87 @@
+// CRTP port 5: the log TOC (v2) and up to 16 log blocks of at most 26 bytes, sent at
+// their period with a u24 millisecond timestamp. Blocks are fixed arrays: starting,
+// stopping and sending them allocates nothing.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "firmware/crtp.h"
+#include "firmware/registry.h"
+
+namespace crazysim::fw {
+
+class LogService {
+ public:
+  static constexpr int kMaxBlocks = 16;
+  static constexpr int kMaxOps = 128;
+  static constexpr int kMaxBlockBytes = 26;
+
+  enum Channel : std::uint8_t { kToc = 0, kControl = 1, kData = 2 };
+  enum ControlCmd : std::uint8_t {
+    kCreateBlock = 0,
+    kAppendBlock = 1,
+    kDeleteBlock = 2,
+    kStartBlock = 3,  // period in 10 ms units
+    kStopBlock = 4,
+    kReset = 5,
+    kCreateBlockV2 = 6,
+    kAppendBlockV2 = 7,
+    kStartBlockV2 = 8,  // period in ms
+  };
+  // Wire types (the low nibble of an op's type byte).
+  enum WireType : std::uint8_t {
+    kU8 = 1,
+    kU16 = 2,
+    kU32 = 3,
+    kI8 = 4,
+    kI16 = 5,
+    kI32 = 6,
+    kFloat = 7,
+    kFp16 = 8,
+  };
+
+  explicit LogService(const Registry& registry) : registry_(registry) {}
+  void handle(const CrtpPacket& p, std::vector<CrtpPacket>& out);
+  // At every 1 ms tick: sends the blocks that are due.
+  void tick(std::uint32_t now_ms, std::vector<CrtpPacket>& out);
+
+  int block_count() const;
+  int op_count() const { return ops_used_; }
+
+ private:
+  struct Op {
+    const void* ptr = nullptr;
+    VarType storage = VarType::Uint8;
+    std::uint8_t wire = kU8;
+  };
+  struct Block {
+    bool used = false;
+    bool running = false;
+    std::uint8_t id = 0;
+    std::uint8_t n_ops = 0;
+    std::uint8_t bytes = 0;
+    std::uint32_t period_ms = 0;  // 0 = one shot
+    std::uint32_t next_ms = 0;
+    std::array<Op, kMaxBlockBytes> ops{};
+  };
+
+  void toc(const CrtpPacket& p, std::vector<CrtpPacket>& out);
+  void control(const CrtpPacket& p, std::uint32_t now_ms, std::vector<CrtpPacket>& out);
+  std::uint8_t add_ops(Block& b, const CrtpPacket& p, int offset, bool v2);
+  Block* find(std::uint8_t id);
+  void send(const Block& b, std::uint32_t now_ms, std::vector<CrtpPacket>& out) const;
+
+  const Registry& registry_;
+  std::array<Block, kMaxBlocks> blocks_{};
+  int ops_used_ = 0;
+  std::uint32_t now_ms_ = 0;
+  bool crc_ready_ = false;
+  std::uint32_t crc_ = 0;
+};
+
+// IEEE half precision of a float (round to nearest), as the fp16 log type.
+std::uint16_t float_to_half(float f);
+
+}  // namespace crazysim::fw

@@ -1,0 +1,130 @@
+#include "firmware/crtp/param_service.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "firmware/registry.h"
+#include "firmware/stack.h"
+#include "tests/firmware/crtp/crtp_test_util.h"
+
+namespace crazysim::fw {
+namespace {
+
+using testing::exchange;
+using testing::f32_at;
+using testing::Pack;
+using testing::payload;
+using testing::u16_at;
+using testing::u32_at;
+
+int id_of(Crazyflie& cf, const char* name) { return cf.stack().registry.find_param(name); }
+
+TEST(ParamToc, InfoV2AndItemsLikeCflibReadsThem) {
+  Crazyflie cf{PlatformConfig{}};
+  const auto& reg = cf.stack().registry;
+  auto r = exchange(cf, Pack().u8(3).to(CrtpPort::Param, 0));
+  ASSERT_EQ(r.size(), 1u);
+  ASSERT_EQ(r[0].size, 7);
+  EXPECT_EQ(r[0].data[0], 3);
+  EXPECT_EQ(u16_at(r[0], 1), reg.params().size());
+  EXPECT_EQ(u32_at(r[0], 3), reg.param_toc_crc());
+
+  const int id = id_of(cf, "posCtlPid.thrustBase");
+  ASSERT_GE(id, 0);
+  r = exchange(cf, Pack().u8(2).u16(static_cast<std::uint16_t>(id)).to(CrtpPort::Param, 0));
+  ASSERT_EQ(r.size(), 1u);
+  std::vector<std::uint8_t> want = {2, static_cast<std::uint8_t>(id),
+                                    static_cast<std::uint8_t>(id >> 8), 0x09};
+  for (char c : std::string("posCtlPid")) want.push_back(static_cast<std::uint8_t>(c));
+  want.push_back(0);
+  for (char c : std::string("thrustBase")) want.push_back(static_cast<std::uint8_t>(c));
+  want.push_back(0);
+  EXPECT_EQ(payload(r[0]), want);
+
+  r = exchange(cf, Pack().u8(2).u16(0xFFFF).to(CrtpPort::Param, 0));
+  ASSERT_EQ(r.size(), 1u);
+  EXPECT_EQ(payload(r[0]), std::vector<std::uint8_t>{2});  // out of range: 1 byte
+
+  const int ro = id_of(cf, "deck.bcFlow2");
+  r = exchange(cf, Pack().u8(2).u16(static_cast<std::uint16_t>(ro)).to(CrtpPort::Param, 0));
+  EXPECT_EQ(r[0].data[3], 0x08 | 0x40);  // uint8, read-only
+  const int fl = id_of(cf, "pid_rate.roll_kp");
+  r = exchange(cf, Pack().u8(2).u16(static_cast<std::uint16_t>(fl)).to(CrtpPort::Param, 0));
+  EXPECT_EQ(r[0].data[3], 0x06);  // float
+}
+
+TEST(ParamToc, CrcChangesWithTheToc) {
+  Registry a, b;
+  std::uint8_t x = 0;
+  a.add_param("g", "x", VarType::Uint8, &x);
+  b.add_param("g", "y", VarType::Uint8, &x);
+  EXPECT_NE(a.param_toc_crc(), b.param_toc_crc());
+  Registry c;
+  c.add_param("g", "x", VarType::Uint8, &x);
+  EXPECT_EQ(a.param_toc_crc(), c.param_toc_crc());
+}
+
+TEST(ParamReadWrite, ReadWriteEchoReadOnlySilenceUnknownId) {
+  Crazyflie cf{PlatformConfig{}};
+  const auto id = static_cast<std::uint16_t>(id_of(cf, "posCtlPid.thrustBase"));
+  auto r = exchange(cf, Pack().u16(id).to(CrtpPort::Param, 1));
+  ASSERT_EQ(r.size(), 1u);
+  EXPECT_EQ(payload(r[0]), (std::vector<std::uint8_t>{static_cast<std::uint8_t>(id),
+                                                      static_cast<std::uint8_t>(id >> 8), 0,
+                                                      36000 & 0xFF, 36000 >> 8}));
+  const CrtpPacket w = Pack().u16(id).u16(38000).to(CrtpPort::Param, 2);
+  r = exchange(cf, w);
+  ASSERT_EQ(r.size(), 1u);
+  EXPECT_EQ(payload(r[0]), payload(w));  // echo
+  EXPECT_EQ(*cf.param("posCtlPid.thrustBase"), 38000);
+
+  const auto kp = static_cast<std::uint16_t>(id_of(cf, "pid_rate.roll_kp"));
+  r = exchange(cf, Pack().u16(kp).f(123.5f).to(CrtpPort::Param, 2));
+  ASSERT_EQ(r.size(), 1u);
+  EXPECT_FLOAT_EQ(static_cast<float>(*cf.param("pid_rate.roll_kp")), 123.5f);
+  r = exchange(cf, Pack().u16(kp).to(CrtpPort::Param, 1));
+  EXPECT_FLOAT_EQ(f32_at(r[0], 3), 123.5f);
+
+  const auto ro = static_cast<std::uint16_t>(id_of(cf, "deck.bcFlow2"));
+  EXPECT_TRUE(exchange(cf, Pack().u16(ro).u8(1).to(CrtpPort::Param, 2)).empty());
+  EXPECT_EQ(*cf.param("deck.bcFlow2"), 0);
+
+  r = exchange(cf, Pack().u16(0xFFF0).to(CrtpPort::Param, 1));
+  ASSERT_EQ(r.size(), 1u);
+  EXPECT_EQ(payload(r[0]), (std::vector<std::uint8_t>{0xF0, 0xFF, 2}));
+  EXPECT_TRUE(exchange(cf, Pack().u16(0xFFF0).u8(1).to(CrtpPort::Param, 2)).empty());
+  EXPECT_TRUE(exchange(cf, Pack().u16(id).u8(1).to(CrtpPort::Param, 2)).empty());  // too short
+}
+
+TEST(ParamMisc, SetByNameDefaultValueExtendedTypePush) {
+  Crazyflie cf{PlatformConfig{}};
+  auto r = exchange(
+      cf,
+      Pack().u8(0).str("posCtlPid").str("thrustBase").u8(0x09).u16(40000).to(CrtpPort::Param, 3));
+  ASSERT_EQ(r.size(), 1u);
+  EXPECT_EQ(r[0].data[r[0].size - 1], 0);
+  EXPECT_EQ(*cf.param("posCtlPid.thrustBase"), 40000);
+  r = exchange(cf, Pack().u8(0).str("no").str("such").u8(0x08).u8(1).to(CrtpPort::Param, 3));
+  EXPECT_EQ(r[0].data[r[0].size - 1], 2);  // ENOENT
+
+  const auto id = static_cast<std::uint16_t>(id_of(cf, "posCtlPid.thrustBase"));
+  r = exchange(cf, Pack().u8(8).u16(id).to(CrtpPort::Param, 3));
+  ASSERT_EQ(r.size(), 1u);
+  EXPECT_EQ(payload(r[0]), (std::vector<std::uint8_t>{8, static_cast<std::uint8_t>(id),
+                                                      static_cast<std::uint8_t>(id >> 8),
+                                                      36000 & 0xFF, 36000 >> 8}));
+  r = exchange(cf, Pack().u8(7).u16(id).to(CrtpPort::Param, 3));
+  EXPECT_EQ(payload(r[0]), (std::vector<std::uint8_t>{7, static_cast<std::uint8_t>(id),
+                                                      static_cast<std::uint8_t>(id >> 8), 0}));
+  std::vector<CrtpPacket> out;
+  cf.stack().param_service.push_value_updated(id, out);
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].channel(), 3);
+  EXPECT_EQ(out[0].data[0], 1);
+  EXPECT_EQ(u16_at(out[0], 1), id);
+  EXPECT_EQ(u16_at(out[0], 3), 40000);
+}
+
+}  // namespace
+}  // namespace crazysim::fw
