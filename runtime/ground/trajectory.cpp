@@ -17,7 +17,7 @@ double log_cosh(double x) {
   return ax + std::log1p(std::exp(-2 * ax)) - std::log(2.0);
 }
 
-// A closed curve S(angle) with S(0) = 0 and its first two derivatives in the angle.
+// A closed curve S(angle) about its centre and its first two derivatives in the angle.
 struct ShapeSample {
   Eigen::Vector3d s, ds, dds;
 };
@@ -28,7 +28,7 @@ ShapeSample shape(const dsl::TrajectorySpec& spec, double th) {
   switch (spec.kind) {
     case K::TiltedCircle: {
       const double h = spec.rise_m;
-      return {{r * (c - 1), r * s, h * s}, {-r * s, r * c, h * c}, {-r * c, -r * s, -h * s}};
+      return {{r * c, r * s, h * s}, {-r * s, r * c, h * c}, {-r * c, -r * s, -h * s}};
     }
     case K::Lemniscate: {
       // x = r sin, y = r sin cos = r/2 sin(2 angle): eq. (3) of the paper.
@@ -37,11 +37,11 @@ ShapeSample shape(const dsl::TrajectorySpec& spec, double th) {
     }
     case K::Helix: {
       const double climb = spec.rise_m / (2 * M_PI);  // m per rad
-      return {{r * (c - 1), r * s, climb * th}, {-r * s, r * c, climb}, {-r * c, -r * s, 0}};
+      return {{r * c, r * s, climb * th}, {-r * s, r * c, climb}, {-r * c, -r * s, 0}};
     }
     case K::Circle:
     default:
-      return {{r * (c - 1), r * s, 0}, {-r * s, r * c, 0}, {-r * c, -r * s, 0}};
+      return {{r * c, r * s, 0}, {-r * s, r * c, 0}, {-r * c, -r * s, 0}};
   }
 }
 

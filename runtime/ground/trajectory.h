@@ -39,12 +39,17 @@ class TrajectoryError : public std::runtime_error {
 // source in error messages ("file.csv:3: ...").
 std::vector<PolyPiece> parse_poly_csv(const std::string& text, const std::string& name);
 
-// Evaluates a trajectory. Shapes are written relative to their start: every closed curve
-// passes through `offset` at phase angle 0, and `phase` moves the start along the same
-// curve (so drones with different phases share one curve). The angle is the integral of
-// the (ramped) angular rate, so position, velocity and acceleration are consistent:
-//   omega(t) = omega_max tanh(a t),  angle(t) = omega_max ln(cosh(a t)) / a  (a > 0),
-//   angle(t) = omega_max t  (a = 0).
+// Evaluates a trajectory. `offset` (the language's `center`, plus any `+ (x, y, z) m`) is
+// the centre of the closed shapes: circle and tilted circle centre + (r cos a, r sin a,
+// rise sin a) (the paper's x = a cos(w t) - a is the same circle with its centre at
+// (-a, 0)), lemniscate centre + (r sin a, r sin a cos a) (eq. 3, starting at its crossing),
+// helix centre + (r cos a, r sin a, rise a / 2 pi). `phase` moves the start along the same
+// curve. The angle a is the integral of the (ramped) angular rate, so that position,
+// velocity and acceleration are consistent:
+//   omega(t) = omega_max tanh(k t),  a(t) = phase + omega_max ln(cosh(k t)) / k  (ramp k > 0),
+//   a(t) = phase + omega_max t  (no ramp).
+// (The paper writes sin(omega(t) t) with the reference velocity omega cos(omega t), which is
+// not the derivative of that position while omega ramps; the integral is.)
 class Trajectory {
  public:
   // Builds the evaluator. Relative CSV paths are resolved against `base_dir` (the scenario's

@@ -11,6 +11,7 @@
 
 #include "dsl/scenario.h"
 #include "firmware/crtp.h"
+#include "runtime/ground/follower.h"
 #include "runtime/ground/mpc/pose_filter.h"
 #include "runtime/ground/mpc/rpyt.h"
 #include "runtime/ground/mpc/solver.h"
@@ -35,7 +36,7 @@ struct FollowerStats {
   double max_cost = 0;
 };
 
-class MpcFollower {
+class MpcFollower : public Follower {
  public:
   // Follows `trajectory` (time 0 = `start`) until `end` (0 = never; the caller stops it).
   MpcFollower(const FollowerConfig& config, std::shared_ptr<const Trajectory> trajectory,
@@ -43,17 +44,17 @@ class MpcFollower {
 
   // A motion-capture pose of this drone, captured at `t`.
   void add_pose(dsl::SimTime t, const Eigen::Vector3d& position_m,
-                const Eigen::Quaterniond& attitude);
+                const Eigen::Quaterniond& attitude) override;
 
   // Call every tick: the packets due now, oldest first (usually none).
-  std::vector<fw::CrtpPacket> tick(dsl::SimTime now);
+  std::vector<fw::CrtpPacket> tick(dsl::SimTime now) override;
 
   // Ends now (sends notifySetpointsStop at the next tick if it has not ended yet).
-  void stop() { stop_requested_ = true; }
-  bool done() const { return done_; }
+  void stop() override { stop_requested_ = true; }
+  bool done() const override { return done_; }
 
   // The reference at `now`.
-  TrajectoryPoint reference(dsl::SimTime now) const;
+  TrajectoryPoint reference(dsl::SimTime now) const override;
 
   const FollowerStats& stats() const { return stats_; }
   const MpcSolution* last_solution() const {

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstring>
 
+#include "runtime/client/packets.h"
+
 namespace crazysim::rt::mpc {
 
 double thrust_to_pwm_raw(double thrust_n, const ThrustMapConfig& map) {
@@ -20,14 +22,7 @@ std::uint16_t thrust_to_pwm(double thrust_n, const ThrustMapConfig& map) {
 
 fw::CrtpPacket cflib_setpoint(float roll_deg, float pitch_deg, float yawrate_dps,
                               std::uint16_t thrust) {
-  std::uint8_t b[14];
-  const float pitch = -pitch_deg;
-  std::memcpy(b, &roll_deg, 4);
-  std::memcpy(b + 4, &pitch, 4);
-  std::memcpy(b + 8, &yawrate_dps, 4);
-  b[12] = static_cast<std::uint8_t>(thrust & 0xFF);
-  b[13] = static_cast<std::uint8_t>(thrust >> 8);
-  return fw::CrtpPacket::make(fw::CrtpPort::Setpoint, 0, b, sizeof b);
+  return client::packets::setpoint_rpyt(roll_deg, pitch_deg, yawrate_dps, thrust);
 }
 
 fw::CrtpPacket attitude_setpoint(double roll_rad, double pitch_rad, double yaw_rate_rps,
@@ -40,11 +35,7 @@ fw::CrtpPacket attitude_setpoint(double roll_rad, double pitch_rad, double yaw_r
 }
 
 fw::CrtpPacket notify_setpoints_stop(std::uint32_t remain_valid_ms) {
-  std::uint8_t b[5] = {0, static_cast<std::uint8_t>(remain_valid_ms & 0xFF),
-                       static_cast<std::uint8_t>((remain_valid_ms >> 8) & 0xFF),
-                       static_cast<std::uint8_t>((remain_valid_ms >> 16) & 0xFF),
-                       static_cast<std::uint8_t>((remain_valid_ms >> 24) & 0xFF)};
-  return fw::CrtpPacket::make(fw::CrtpPort::GenericSetpoint, 1, b, sizeof b);
+  return client::packets::notify_setpoints_stop(remain_valid_ms);
 }
 
 }  // namespace crazysim::rt::mpc

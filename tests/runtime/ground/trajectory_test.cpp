@@ -76,7 +76,8 @@ TEST(Trajectory, TiltedCircleOfTheAuthors) {
   for (double t : {0.0, 1.0, 3.3}) {
     const double a = 0.5, c = 0.3, th = 0.75 * t;
     const TrajectoryPoint p = traj.at(t);
-    EXPECT_NEAR(p.position_m.x(), a * std::cos(th) - a, 1e-12);
+    // The paper's x = a cos(w t) - a: a centre at (-a, 0, 0) (here the centre is 0).
+    EXPECT_NEAR(p.position_m.x(), a * std::cos(th), 1e-12);
     EXPECT_NEAR(p.position_m.y(), a * std::sin(th), 1e-12);
     EXPECT_NEAR(p.position_m.z(), c * std::sin(th), 1e-12);
   }
@@ -86,12 +87,13 @@ TEST(Trajectory, TiltedCircleOfTheAuthors) {
 TEST(Trajectory, PhaseMovesAlongTheSameCircle) {
   auto s = spec_of(Kind::Circle);
   s.radius_m = 1;
-  s.offset_m = {2, 0, 1};
+  s.offset_m = {1, 0, 1};
   const Trajectory a(s);
   s.phase_rad = M_PI / 2;
   const Trajectory b(s);
-  // Same centre (offset - (r, 0, 0)), start a quarter turn on.
+  // Same centre, start a quarter turn on.
   const Eigen::Vector3d centre(1, 0, 1);
+  EXPECT_NEAR((a.at(0).position_m - Eigen::Vector3d(2, 0, 1)).norm(), 0, 1e-12);
   for (double t : {0.0, 1.0, 2.5}) {
     EXPECT_NEAR((a.at(t).position_m - centre).norm(), 1, 1e-12);
     EXPECT_NEAR((b.at(t).position_m - centre).norm(), 1, 1e-12);
@@ -108,7 +110,7 @@ TEST(Trajectory, HelixClimbsItsRisePerTurn) {
   const Trajectory traj(s);
   const TrajectoryPoint p = traj.at(2 * M_PI);
   EXPECT_NEAR(p.position_m.z(), 0.2, 1e-12);
-  EXPECT_NEAR(p.position_m.x(), 0, 1e-12);
+  EXPECT_NEAR(p.position_m.x(), 0.5, 1e-12);
   expect_consistent(traj, 0.1, 9);
 }
 

@@ -56,7 +56,7 @@ TEST(MpcFollower, FliesTheCircleThroughItsPackets) {
   const dsl::SimTime start = 2 * dsl::kUsPerSecond, end = 14 * dsl::kUsPerSecond;
   MpcFollower f(c, traj, start, end);
   PacketPlant plant;
-  plant.x[0] = 0.1;
+  plant.x[0] = 1.1;  // the circle starts at (1, 0, 1)
   plant.x[2] = 0.9;
   plant.x[8] = 0.3;  // yawed: the yaw command brings it back to the reference
   std::mt19937 rng(1);

@@ -1,0 +1,150 @@
+#include "runtime/ground/follow_player.h"
+
+#include <algorithm>
+#include <type_traits>
+
+#include "runtime/ground/stream_follower.h"
+
+namespace crazysim::rt {
+namespace {
+
+// Commands that take over a drone's flight and so end its follow. Params and faults do not.
+bool takes_over(const dsl::CommandBody& body) {
+  return !std::holds_alternative<dsl::SetParam>(body) && !std::holds_alternative<dsl::Fault>(body);
+}
+
+}  // namespace
+
+FollowPlayer::FollowPlayer(const dsl::Scenario& scenario, const std::string& base_dir,
+                           const std::vector<FollowDroneInfo>& drones)
+    : scenario_(scenario), drones_(drones) {
+  drones_.resize(scenario.drones.size());
+  active_.resize(scenario.drones.size());
+  latest_pose_.resize(scenario.drones.size());
+  trajectories_.resize(scenario.trajectories.size());
+  std::vector<bool> used(scenario.trajectories.size(), false);
+  auto error = [&](const dsl::SourceRange& where, const std::string& msg, const std::string& help) {
+    dsl::Diagnostic d;
+    d.file = scenario.file;
+    d.where = where;
+    d.message = msg;
+    d.help = help;
+    diagnostics_.push_back(std::move(d));
+  };
+  for (const auto& c : scenario.timeline) {
+    const auto* f = std::get_if<dsl::Follow>(&c.body);
+    if (!f) continue;
+    if (f->trajectory < 0 || f->trajectory >= static_cast<int>(scenario.trajectories.size())) {
+      error(c.where, "follow names no trajectory", "");
+      continue;
+    }
+    if (f->by == dsl::Follow::By::Onboard) {
+      error(c.where, "the runtime cannot fly `follow(..., by: onboard)` yet",
+            "use `by: stream(rate: 50 Hz)` or `by: mpc(...)`");
+    }
+    if (f->by == dsl::Follow::By::Mpc && (f->steps < 1 || !(f->horizon_s > 0) || !(f->rate_hz > 0)))
+      error(c.where, "mpc needs a positive horizon, steps and rate", "");
+    if (f->by == dsl::Follow::By::Stream && !(f->rate_hz > 0))
+      error(c.where, "stream needs a positive rate", "");
+    used[f->trajectory] = true;
+  }
+  for (std::size_t i = 0; i < scenario.trajectories.size(); ++i) {
+    if (!used[i]) continue;
+    try {
+      trajectories_[i] = std::make_shared<Trajectory>(scenario.trajectories[i], base_dir);
+    } catch (const TrajectoryError& e) {
+      error(scenario.trajectories[i].where, e.what(),
+            "a polynomial file holds one piece per line: duration, then 8 coefficients each for "
+            "x, y, z and yaw");
+    }
+  }
+}
+
+FollowPlayer::~FollowPlayer() = default;
+
+mpc::FollowerConfig FollowPlayer::mpc_config(int drone, const dsl::Follow& f) const {
+  mpc::FollowerConfig c;
+  c.rate_hz = f.rate_hz;
+  c.mpc.horizon_s = f.horizon_s;
+  c.mpc.steps = f.steps;
+  c.mpc.model.gravity_mps2 = scenario_.world.gravity_mps2;
+  c.mpc.mass_kg = drones_[drone].mass_kg;
+  c.thrust_map.kind = mpc::ThrustMap::Firmware;
+  c.thrust_map.thrust_max_per_motor_n = drones_[drone].thrust_max_per_motor_n;
+  const auto& spec = scenario_.drones[drone];
+  const dsl::PositioningSpec& pos = spec.positioning ? *spec.positioning : scenario_.positioning;
+  c.pose_filter.position_noise_m = std::max(1e-4, pos.noise_m);
+  return c;
+}
+
+void FollowPlayer::add_pose(int drone, dsl::SimTime t, const Eigen::Vector3d& position_m,
+                            const Eigen::Quaterniond& attitude) {
+  if (drone < 0 || drone >= static_cast<int>(active_.size())) return;
+  latest_pose_[drone] = {true, t, position_m, attitude};
+  if (active_[drone]) active_[drone]->add_pose(t, position_m, attitude);
+}
+
+void FollowPlayer::receive(int drone, dsl::SimTime now, const fw::CrtpPacket& packet) {
+  if (drone >= 0 && drone < static_cast<int>(active_.size()) && active_[drone])
+    active_[drone]->receive(now, packet);
+}
+
+void FollowPlayer::tick(dsl::SimTime now, Radio& radio) {
+  auto flush = [&](int d) {
+    Follower& f = *active_[d];
+    for (const auto& p : f.tick(now)) radio.send_uplink(now, d, p);
+    if (f.done()) {
+      if (auto* m = dynamic_cast<mpc::MpcFollower*>(&f)) finished_stats_.push_back(m->stats());
+      active_[d].reset();
+    }
+  };
+  const auto& cmds = scenario_.timeline;
+  while (next_ < cmds.size() && cmds[next_].time <= now) {
+    const dsl::Command& c = cmds[next_++];
+    if (!takes_over(c.body)) continue;
+    const auto* f = std::get_if<dsl::Follow>(&c.body);
+    for (int d : c.targets) {
+      if (d < 0 || d >= static_cast<int>(active_.size())) continue;
+      if (active_[d]) {
+        active_[d]->stop();
+        flush(d);
+      }
+      if (!f || f->trajectory < 0 || f->trajectory >= static_cast<int>(trajectories_.size()))
+        continue;
+      const auto& traj = trajectories_[f->trajectory];
+      if (!traj) continue;
+      dsl::SimTime end = f->until;
+      if (end == 0 && traj->duration_s() > 0)
+        end = c.time + dsl::seconds_to_time(traj->duration_s());
+      if (f->by == dsl::Follow::By::Mpc)
+        active_[d] = std::make_unique<mpc::MpcFollower>(mpc_config(d, *f), traj, c.time, end);
+      else if (f->by == dsl::Follow::By::Stream)
+        active_[d] = std::make_unique<StreamFollower>(traj, f->rate_hz, c.time, end);
+      const Pose& pose = latest_pose_[d];
+      if (active_[d] && pose.valid) active_[d]->add_pose(pose.t, pose.position_m, pose.attitude);
+    }
+  }
+  for (std::size_t d = 0; d < active_.size(); ++d)
+    if (active_[d]) flush(static_cast<int>(d));
+}
+
+std::optional<Eigen::Vector3d> FollowPlayer::reference(int drone, dsl::SimTime now) const {
+  if (drone < 0 || drone >= static_cast<int>(active_.size()) || !active_[drone]) return {};
+  return active_[drone]->reference(now).position_m;
+}
+
+mpc::FollowerStats FollowPlayer::mpc_stats() const {
+  mpc::FollowerStats sum;
+  auto add = [&](const mpc::FollowerStats& s) {
+    sum.solves += s.solves;
+    sum.failed_solves += s.failed_solves;
+    sum.skipped_no_pose += s.skipped_no_pose;
+    sum.max_cost = std::max(sum.max_cost, s.max_cost);
+  };
+  for (const auto& s : finished_stats_) add(s);
+  for (const auto& f : active_)
+    if (auto* m = dynamic_cast<const mpc::MpcFollower*>(f.get())) add(m->stats());
+  return sum;
+}
+
+}  // namespace crazysim::rt
