@@ -5,11 +5,15 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <condition_variable>
 #include <cstring>
 #include <deque>
 #include <map>
 #include <mutex>
+#include <thread>
+
+#include "firmware/crazyflie.h"
 
 namespace crazysim::client {
 namespace {
@@ -277,6 +281,109 @@ TEST(ClientCrazyflie, TrajectoryUploadThroughTheMemoryPort) {
   ASSERT_EQ(drone.hl.size(), 2u);
   EXPECT_EQ(drone.hl[0].data[0], 6);
   EXPECT_EQ(drone.hl[1].data[0], 13);
+}
+
+// The simulated firmware itself behind an in-process link, ticked 1 ms per 100 us of
+// wall time on its own thread (no radio, no physics: it rests on the ground).
+class FirmwareLink : public Link {
+ public:
+  FirmwareLink() : cf_(fw::PlatformConfig{}) {
+    thread_ = std::thread([this] {
+      while (running_) {
+        {
+          std::lock_guard<std::mutex> lock(mutex_);
+          for (const auto& p : inbox_) cf_.receive(p);
+          inbox_.clear();
+          cf_.tick(fw::SensorInput{});
+          for (const auto& p : cf_.outbox()) outbox_.push_back(p);
+          cf_.outbox().clear();
+          if (!outbox_.empty()) ready_.notify_all();
+        }
+        std::this_thread::sleep_for(std::chrono::microseconds(100));
+      }
+    });
+  }
+  ~FirmwareLink() override {
+    running_ = false;
+    thread_.join();
+  }
+  void send(const CrtpPacket& p) override {
+    std::lock_guard<std::mutex> lock(mutex_);
+    inbox_.push_back(p);
+  }
+  bool receive(CrtpPacket& out, int timeout_ms) override {
+    std::unique_lock<std::mutex> lock(mutex_);
+    if (!ready_.wait_for(lock, std::chrono::milliseconds(timeout_ms),
+                         [&] { return !outbox_.empty(); }))
+      return false;
+    out = outbox_.front();
+    outbox_.pop_front();
+    return true;
+  }
+  double firmware_param(const std::string& name) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return cf_.param(name).value_or(-1);
+  }
+
+ private:
+  fw::Crazyflie cf_;
+  std::atomic<bool> running_{true};
+  std::thread thread_;
+  std::mutex mutex_;
+  std::condition_variable ready_;
+  std::vector<CrtpPacket> inbox_;
+  std::deque<CrtpPacket> outbox_;
+};
+
+TEST(ClientWithFirmware, ConnectsReadsAndWritesParamsLogsAndUploads) {
+  auto link = std::make_unique<FirmwareLink>();
+  FirmwareLink& fwl = *link;
+  Crazyflie cf(std::move(link));
+  cf.connect();
+  EXPECT_EQ(cf.protocol_version(), 12);
+  EXPECT_GT(cf.log_toc().elements.size(), 10u);
+  EXPECT_GT(cf.param_toc().elements.size(), 10u);
+  ASSERT_TRUE(cf.log_toc().find("stateEstimate.z"));
+  ASSERT_TRUE(cf.param("stabilizer.controller").has_value());
+  // Every value read over CRTP is the firmware's own.
+  for (const auto& name : {"pid_rate.roll_kp", "posCtlPid.thrustBase", "stabilizer.estimator"}) {
+    ASSERT_TRUE(cf.param(name).has_value()) << name;
+    EXPECT_NEAR(*cf.param(name), fwl.firmware_param(name), 1e-6) << name;
+  }
+  cf.set_param("pid_rate.roll_kp", 260.5);
+  EXPECT_NEAR(fwl.firmware_param("pid_rate.roll_kp"), 260.5, 1e-4);
+  EXPECT_NEAR(cf.read_param("pid_rate.roll_kp"), 260.5, 1e-4);
+
+  std::mutex m;
+  std::condition_variable cv;
+  std::vector<std::uint32_t> stamps;
+  cf.start_log_block({"stateEstimate.z", "pm.vbat"}, 20,
+                     [&](std::uint32_t ts, const std::vector<double>& v) {
+                       std::lock_guard<std::mutex> lock(m);
+                       stamps.push_back(ts);
+                       cv.notify_all();
+                     });
+  {
+    std::unique_lock<std::mutex> lock(m);
+    ASSERT_TRUE(cv.wait_for(lock, std::chrono::seconds(5), [&] { return stamps.size() >= 3; }));
+    EXPECT_EQ(stamps[1] - stamps[0], 20u);  // firmware ms between samples
+  }
+
+  ASSERT_FALSE(cf.memories().empty());
+  Poly4dPiece piece;
+  piece.z[0] = 1.0f;
+  piece.duration_s = 2.0f;
+  EXPECT_EQ(cf.upload_trajectory({piece, piece, piece}), 3u * 132u);
+  std::uint8_t traj_mem = 0;
+  for (const auto& mem : cf.memories())
+    if (mem.type == 0x12) traj_mem = mem.id;
+  // Piece 1 starts at 132; its z c0 is the 17th float.
+  const auto back = cf.read_memory(traj_mem, 132 + 16 * 4, 8);
+  float z0, z1;
+  std::memcpy(&z0, back.data(), 4);
+  std::memcpy(&z1, back.data() + 4, 4);
+  EXPECT_EQ(z0, 1.0f);
+  EXPECT_EQ(z1, 0.0f);
 }
 
 }  // namespace
