@@ -7,15 +7,28 @@
 #include <memory>
 
 #include "dsl/scenario.h"
+#include "firmware/crtp.h"
 #include "runtime/sim/run_result.h"
 
 namespace crazysim::rt {
+
+class Radio;
 
 struct RunOptions {
   int threads = 1;            // worker threads for the fleet's partitions
   double timeout_s = 0;       // wall-time bound; 0 = none (only check mode reads the clock)
   // Called about every 100 ms of simulated time with (sim s, duration s).
   std::function<void(double, double)> progress;
+
+  // For `crazysim serve` (check and run leave these alone):
+  bool play_timeline = true;  // false: only external clients command the drones
+  // Start of every tick, before the radio delivers: external uplink packets go in here.
+  std::function<void(dsl::SimTime now, Radio& radio)> before_tick;
+  // Every downlink packet the radio delivers to the ground station, in delivery order.
+  std::function<void(dsl::SimTime now, int drone, const fw::CrtpPacket& packet)> on_downlink;
+  // End of every tick (wall-time pacing); returning false ends the run at `now` (Ctrl-C):
+  // the expectations are then judged over the time flown.
+  std::function<bool(dsl::SimTime now)> after_tick;
 };
 
 // Flies a whole scenario and returns its result.
