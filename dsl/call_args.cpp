@@ -1,0 +1,61 @@
+#include "dsl/call_args.h"
+
+#include <algorithm>
+
+#include "dsl/evaluator.h"
+#include "dsl/names.h"
+
+namespace crazysim::dsl {
+
+CallArgs::CallArgs(Evaluator& ev, std::string callee, const std::vector<Value::Field>& fields,
+                   SourceRange where)
+    : ev_(ev), callee_(std::move(callee)), fields_(fields), used_(fields.size(), false),
+      where_(where) {}
+
+const Value* CallArgs::get(const std::string& name) {
+  if (std::find(known_.begin(), known_.end(), name) == known_.end()) known_.push_back(name);
+  for (std::size_t i = 0; i < fields_.size(); ++i) {
+    if (fields_[i].name == name) {
+      used_[i] = true;
+      return fields_[i].value.get();
+    }
+  }
+  return nullptr;
+}
+
+const Value* CallArgs::require(const std::string& name, const std::string& example) {
+  const Value* v = get(name);
+  if (!v) ev_.error(where_, "`" + callee_ + "` needs `" + name + "`", "add `" + name + ": " + example + "`");
+  return v;
+}
+
+const Value* CallArgs::positional(std::size_t i) {
+  std::size_t seen = 0;
+  for (std::size_t k = 0; k < fields_.size(); ++k) {
+    if (!fields_[k].name.empty()) continue;
+    if (seen++ == i) {
+      used_[k] = true;
+      return fields_[k].value.get();
+    }
+  }
+  return nullptr;
+}
+
+void CallArgs::finish() {
+  for (std::size_t i = 0; i < fields_.size(); ++i) {
+    if (used_[i]) continue;
+    const auto& f = fields_[i];
+    if (f.name.empty()) {
+      ev_.error(f.value->where, "`" + callee_ + "` takes named arguments",
+                known_.empty() ? "" : "name it: " + list_names(known_));
+      continue;
+    }
+    std::string near = closest_name(f.name, known_);
+    std::string help = near.empty() ? (known_.empty() ? "`" + callee_ + "` takes no arguments"
+                                                      : "`" + callee_ + "` takes " + list_names(known_))
+                                    : "the closest known argument is `" + near + "`";
+    ev_.error(f.name_where, "`" + callee_ + "` has no argument `" + f.name + "`", help);
+  }
+}
+
+}  // namespace crazysim::dsl

@@ -1,0 +1,336 @@
+// Drones and fleets: where they start and how each is built and configured.
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <regex>
+
+#include "dsl/call_args.h"
+#include "dsl/evaluator.h"
+#include "dsl/names.h"
+
+namespace crazysim::dsl {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+bool valid_identifier(const std::string& s) {
+  if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
+  return std::all_of(s.begin(), s.end(),
+                     [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
+}
+
+}  // namespace
+
+bool Evaluator::check_new_name(const std::string& name, SourceRange where, const char* what) {
+  if (is_unit_name(name) || name == "all" || name == "true" || name == "false" || name == "pi") {
+    error(where, "`" + name + "` is reserved and cannot name a " + what, "pick another name");
+    return false;
+  }
+  auto it = drone_names_.find(name);
+  if (it != drone_names_.end()) {
+    error(where, "`" + name + "` is already declared on line " + std::to_string(it->second.line),
+          "give each drone and fleet its own name");
+    return false;
+  }
+  if (lookup(name)) {
+    error(where, "`" + name + "` already names a value", "pick another name");
+    return false;
+  }
+  return true;
+}
+
+int Evaluator::add_drone(const std::string& name, Vec3 position, SourceRange where) {
+  if (static_cast<int>(scenario_->drones.size()) >= limits_.max_drones) {
+    error(where, "more than " + std::to_string(limits_.max_drones) + " drones",
+          "a scenario holds at most " + std::to_string(limits_.max_drones) + " drones");
+    return -1;
+  }
+  DroneSpec d;
+  d.name = name;
+  d.position_m = position;
+  d.where = where;
+  scenario_->drones.push_back(d);
+  drone_names_[name] = where;
+  return static_cast<int>(scenario_->drones.size()) - 1;
+}
+
+void Evaluator::exec_drone(const ast::Stmt& s) {
+  if (!s.main || s.main->kind != ast::Expr::Kind::Name) {
+    error(s.main ? s.main->where : s.where, "`drone` needs a name", "write `drone cf1 at (0, 0, 0) m`");
+    return;
+  }
+  const ast::Clause* at = nullptr;
+  for (const auto& c : s.clauses) {
+    if (c.keyword == "at" && !at) {
+      at = &c;
+    } else {
+      error(c.where, "unexpected `" + c.keyword + "` in `drone`", "write `drone cf1 at (0, 0, 0) m`");
+      return;
+    }
+  }
+  if (s.assign) {
+    error(s.assign_where, "a drone is placed with `at`, not `=`",
+          "write `drone " + s.main->text + " at (0, 0, 0) m`");
+    return;
+  }
+  if (!at) {
+    error(s.main->where, "`drone " + s.main->text + "` needs a position",
+          "write `drone " + s.main->text + " at (0, 0, 0) m`");
+    return;
+  }
+  const std::string& name = s.main->text;
+  if (!check_new_name(name, s.main->where, "drone")) return;
+  auto pos = vector3(eval(*at->value), Dim::length(), "a drone position");
+  if (!pos) {
+    drone_names_[name] = s.main->where;  // later uses of the name stay silent
+    return;
+  }
+  if (pos->z < 0) {
+    error(at->value->where, "a drone cannot start below the ground (z < 0)", "use z >= 0");
+    return;
+  }
+  int index = add_drone(name, *pos, s.main->where);
+  if (index < 0 || !s.has_block) return;
+  auto saved = block_drones_;
+  block_drones_ = {index};
+  scopes_.emplace_back();
+  exec_block(s.block, Context::Drone);
+  scopes_.pop_back();
+  block_drones_ = saved;
+}
+
+void Evaluator::exec_fleet(const ast::Stmt& s) {
+  if (!s.main || s.main->kind != ast::Expr::Kind::Name || !s.assign || !s.clauses.empty()) {
+    error(s.main ? s.main->where : s.where, "`fleet` needs a name and a layout",
+          "write `fleet cf = grid(rows: 2, cols: 2, spacing: 1 m)`");
+    return;
+  }
+  const std::string& name = s.main->text;
+  if (!check_new_name(name, s.main->where, "fleet")) return;
+  drone_names_[name] = s.main->where;
+  Value layout = eval(*s.assign);
+  if (!layout.ok()) return;
+  static const std::vector<std::string> layouts = {"grid", "line", "ring", "points"};
+  if (layout.kind != Value::Kind::Object ||
+      std::find(layouts.begin(), layouts.end(), layout.str) == layouts.end()) {
+    std::string near = layout.kind == Value::Kind::Object ? closest_name(layout.str, layouts) : "";
+    error(s.assign->where, "a fleet needs a layout, got " + describe_value(layout),
+          near.empty() ? "layouts are " + list_names(layouts) : "the closest layout is `" + near + "`");
+    return;
+  }
+  CallArgs args(*this, layout.str, layout.fields, layout.where);
+  std::vector<Vec3> positions;
+  Vec3 origin;
+  auto read_origin = [&](const char* key) {
+    if (const Value* o = args.get(key)) {
+      auto v = vector3(*o, Dim::length(), "`" + std::string(key) + "`");
+      if (!v) return false;
+      origin = *v;
+    }
+    return true;
+  };
+  auto count_arg = [&](const char* key, const char* example) -> std::optional<int> {
+    const Value* v = args.require(key, example);
+    if (!v) return std::nullopt;
+    auto n = whole_number(*v, "`" + std::string(key) + "`");
+    if (!n) return std::nullopt;
+    if (*n < 1 || *n > limits_.max_drones) {
+      error(v->where, "`" + std::string(key) + "` must be from 1 to " + std::to_string(limits_.max_drones) +
+                          ", got " + std::to_string(*n));
+      return std::nullopt;
+    }
+    return n;
+  };
+  auto length_arg = [&](const char* key, const char* example) -> std::optional<double> {
+    const Value* v = args.require(key, example);
+    if (!v) return std::nullopt;
+    auto d = quantity(*v, Dim::length(), "`" + std::string(key) + "`");
+    if (d && *d <= 0) {
+      error(v->where, "`" + std::string(key) + "` must be positive");
+      return std::nullopt;
+    }
+    return d;
+  };
+  bool ok = true;
+  if (layout.str == "grid") {
+    auto rows = count_arg("rows", "4");
+    auto cols = count_arg("cols", "4");
+    auto spacing = length_arg("spacing", "1 m");
+    ok = read_origin("origin") && rows && cols && spacing;
+    if (ok && static_cast<long>(*rows) * *cols > limits_.max_drones) {
+      error(layout.where, "the grid holds " + std::to_string(static_cast<long>(*rows) * *cols) +
+                              " drones, more than " + std::to_string(limits_.max_drones));
+      ok = false;
+    }
+    if (ok)
+      for (int r = 0; r < *rows; ++r)
+        for (int c = 0; c < *cols; ++c)
+          positions.push_back({origin.x + c * *spacing, origin.y + r * *spacing, origin.z});
+  } else if (layout.str == "line") {
+    auto count = count_arg("count", "4");
+    auto spacing = length_arg("spacing", "1 m");
+    Vec3 dir{1, 0, 0};
+    if (const Value* d = args.get("direction")) {
+      auto v = vector3(*d, Dim::none(), "`direction`");
+      double n = v ? std::sqrt(v->x * v->x + v->y * v->y + v->z * v->z) : 0;
+      if (v && n == 0) error(d->where, "`direction` cannot be zero");
+      if (!v || n == 0) ok = false;
+      if (ok) dir = {v->x / n, v->y / n, v->z / n};
+    }
+    ok = read_origin("origin") && ok && count && spacing;
+    if (ok)
+      for (int i = 0; i < *count; ++i)
+        positions.push_back({origin.x + i * *spacing * dir.x, origin.y + i * *spacing * dir.y,
+                             origin.z + i * *spacing * dir.z});
+  } else if (layout.str == "ring") {
+    auto count = count_arg("count", "8");
+    auto radius = length_arg("radius", "1 m");
+    ok = read_origin("center") && count && radius;
+    if (ok)
+      for (int i = 0; i < *count; ++i) {
+        double a = 2 * kPi * i / *count;
+        positions.push_back({origin.x + *radius * std::cos(a), origin.y + *radius * std::sin(a), origin.z});
+      }
+  } else {  // points
+    const Value* list = args.positional(0);
+    if (!list) list = args.get("positions");
+    if (!list) {
+      error(layout.where, "`points` needs a list of positions", "write `points([(0, 0, 0) m, (1, 0, 0) m])`");
+      ok = false;
+    } else if (list->kind != Value::Kind::List || list->items.empty()) {
+      error(list->where, "`points` needs a non-empty list of positions, got " + describe_value(*list),
+            "write `points([(0, 0, 0) m, (1, 0, 0) m])`");
+      ok = false;
+    } else {
+      for (const auto& item : list->items) {
+        auto p = vector3(item, Dim::length(), "a fleet position");
+        if (!p) {
+          ok = false;
+          break;
+        }
+        positions.push_back(*p);
+      }
+    }
+  }
+  args.finish();
+  if (!ok) return;
+  FleetSpec fleet;
+  fleet.name = name;
+  fleet.where = s.main->where;
+  for (std::size_t i = 0; i < positions.size(); ++i) {
+    if (positions[i].z < 0) {
+      error(s.assign->where, "fleet member " + std::to_string(i + 1) + " starts below the ground (z < 0)");
+      return;
+    }
+    std::string member = name + std::to_string(i + 1);
+    if (!check_new_name(member, s.main->where, "drone")) return;
+    int index = add_drone(member, positions[i], s.main->where);
+    if (index < 0) return;
+    fleet.members.push_back(index);
+  }
+  // Members too close to each other collide on the ground.
+  for (std::size_t i = 0; i < positions.size(); ++i)
+    for (std::size_t j = i + 1; j < positions.size(); ++j) {
+      double dx = positions[i].x - positions[j].x, dy = positions[i].y - positions[j].y,
+             dz = positions[i].z - positions[j].z;
+      if (dx * dx + dy * dy + dz * dz < 0.1 * 0.1) {
+        error(s.assign->where, "members " + std::to_string(i + 1) + " and " + std::to_string(j + 1) +
+                                   " of `" + name + "` start closer than 0.1 m",
+              "space them further apart");
+        return;
+      }
+    }
+  scenario_->fleets.push_back(fleet);
+  if (!s.has_block) return;
+  auto saved = block_drones_;
+  block_drones_ = fleet.members;
+  scopes_.emplace_back();
+  exec_block(s.block, Context::Fleet);
+  scopes_.pop_back();
+  block_drones_ = saved;
+}
+
+void Evaluator::exec_drone_setting(const ast::Stmt& s) {
+  const std::string& k = s.keyword;
+  if (k == "mocap" || k == "positioning") {
+    PositioningSpec p = scenario_->positioning;
+    exec_positioning(s, p);
+    for (int d : block_drones_) scenario_->drones[d].positioning = p;
+    return;
+  }
+  if (k == "param") {
+    if (!s.main || !s.assign || !s.clauses.empty() || s.has_block) {
+      error(s.where, "`param` needs a name and a value", "write `param \"posCtlPid.xKp\" = 2.5`");
+      return;
+    }
+    auto name = text(eval(*s.main), "a parameter name");
+    if (!name) return;
+    static const std::regex form("[A-Za-z_][A-Za-z0-9_]*\\.[A-Za-z_][A-Za-z0-9_]*");
+    if (!std::regex_match(*name, form)) {
+      error(s.main->where, "`" + *name + "` is not a firmware parameter name",
+            "parameters are named `group.name`, e.g. \"posCtlPid.xKp\"");
+      return;
+    }
+    auto value = quantity(eval(*s.assign), Dim::none(), "a parameter value");
+    if (!value) return;
+    for (int d : block_drones_) scenario_->drones[d].params.push_back({*name, *value, s.main->where});
+    return;
+  }
+  if (!s.main || !s.clauses.empty() || s.assign || s.has_block) {
+    error(s.where, "`" + k + "` takes one value");
+    return;
+  }
+  auto choose = [&](const std::vector<std::string>& options) -> std::optional<std::string> {
+    auto w = word(*s.main, "`" + k + "`");
+    if (!w) return std::nullopt;
+    if (std::find(options.begin(), options.end(), *w) == options.end()) {
+      std::string near = closest_name(*w, options);
+      error(s.main->where, "unknown " + k + " `" + *w + "`",
+            near.empty() ? "choose " + list_names(options) : "the closest known one is `" + near + "`");
+      return std::nullopt;
+    }
+    return w;
+  };
+  if (k == "model") {
+    if (auto w = choose({"cf21", "cf21_legacy", "cf21_upgrade"}))
+      for (int d : block_drones_) scenario_->drones[d].model = *w;
+  } else if (k == "controller") {
+    if (auto w = choose({"pid", "mellinger"}))
+      for (int d : block_drones_) scenario_->drones[d].controller = *w;
+  } else if (k == "estimator") {
+    if (auto w = choose({"auto", "complementary", "kalman"}))
+      for (int d : block_drones_) scenario_->drones[d].estimator = *w;
+  } else if (k == "mass") {
+    auto m = quantity(eval(*s.main), Dim::mass(), "a mass");
+    if (!m) return;
+    if (*m <= 0 || *m > 1) {
+      error(s.main->where, "a Crazyflie's mass must be above 0 and at most 1 kg, got " +
+                               format_quantity(*m, Dim::mass()),
+            "write e.g. `mass 32 g`");
+      return;
+    }
+    for (int d : block_drones_) scenario_->drones[d].mass_kg = *m;
+  } else if (k == "yaw") {
+    auto y = quantity(eval(*s.main), Dim::angle(), "a yaw");
+    if (!y) return;
+    for (int d : block_drones_) scenario_->drones[d].yaw_rad = *y;
+  } else if (k == "radio") {
+    auto w = word(*s.main, "`radio`");
+    if (!w) return;
+    std::vector<std::string> names;
+    for (const auto& r : scenario_->radios)
+      if (!r.name.empty()) names.push_back(r.name);
+    if (std::find(names.begin(), names.end(), *w) == names.end()) {
+      std::string near = closest_name(*w, names);
+      error(s.main->where, "unknown radio profile `" + *w + "`",
+            near.empty() ? (names.empty() ? "declare it first: `radio " + *w + " { loss 1 % }`"
+                                          : "profiles are " + list_names(names))
+                         : "the closest known profile is `" + near + "`");
+      return;
+    }
+    for (int d : block_drones_) scenario_->drones[d].radio = *w;
+  }
+}
+
+}  // namespace crazysim::dsl

@@ -1,0 +1,351 @@
+// Expectations: a predicate over signals, a temporal form and a window in time.
+#include <algorithm>
+
+#include "dsl/call_args.h"
+#include "dsl/evaluator.h"
+#include "dsl/names.h"
+
+namespace crazysim::dsl {
+
+namespace {
+
+struct SignalInfo {
+  const char* name;
+  SignalKind kind;
+  Dim dim;
+  bool is_bool;
+};
+
+const std::vector<SignalInfo>& signal_table() {
+  static const std::vector<SignalInfo> table = {
+      {"altitude", SignalKind::Altitude, Dim::length(), false},
+      {"separation", SignalKind::Separation, Dim::length(), false},
+      {"distance", SignalKind::Distance, Dim::length(), false},
+      {"speed", SignalKind::Speed, Dim::speed(), false},
+      {"tilt", SignalKind::Tilt, Dim::angle(), false},
+      {"tracking_error", SignalKind::TrackingError, Dim::length(), false},
+      {"battery", SignalKind::Battery, Dim::voltage(), false},
+      {"landed", SignalKind::Landed, Dim::none(), true},
+      {"crashed", SignalKind::Crashed, Dim::none(), true},
+      {"flying", SignalKind::Flying, Dim::none(), true},
+      {"inside", SignalKind::Inside, Dim::none(), true},
+  };
+  return table;
+}
+
+const SignalInfo* find_signal(const std::string& name) {
+  for (const auto& s : signal_table())
+    if (name == s.name) return &s;
+  return nullptr;
+}
+
+std::vector<std::string> signal_names() {
+  std::vector<std::string> v;
+  for (const auto& s : signal_table()) v.push_back(s.name);
+  return v;
+}
+
+CompareOp flip(CompareOp op) {
+  switch (op) {
+    case CompareOp::Less: return CompareOp::Greater;
+    case CompareOp::LessEqual: return CompareOp::GreaterEqual;
+    case CompareOp::Greater: return CompareOp::Less;
+    case CompareOp::GreaterEqual: return CompareOp::LessEqual;
+  }
+  return op;
+}
+
+bool is_signal_expr(const ast::Expr& e) {
+  if (e.kind == ast::Expr::Kind::Aggregate) return true;
+  return e.kind == ast::Expr::Kind::Call && e.items[0]->kind == ast::Expr::Kind::Name &&
+         find_signal(e.items[0]->text);
+}
+
+}  // namespace
+
+std::optional<Signal> Evaluator::signal(const ast::Expr& e, Aggregate* aggregate, Dim* dim) {
+  const ast::Expr* call = &e;
+  if (e.kind == ast::Expr::Kind::Aggregate) {
+    call = e.items[0].get();
+    *aggregate = e.text == "rms" ? Aggregate::Rms : e.text == "max" ? Aggregate::Max : Aggregate::Mean;
+  }
+  if (call->kind != ast::Expr::Kind::Call || call->items[0]->kind != ast::Expr::Kind::Name ||
+      !find_signal(call->items[0]->text)) {
+    error(call->where, "expected a signal such as `altitude(cf1)`",
+          "signals are " + list_names(signal_names(), 20));
+    return std::nullopt;
+  }
+  const SignalInfo& info = *find_signal(call->items[0]->text);
+  if (*aggregate != Aggregate::None && info.is_bool) {
+    error(e.text_where, "`" + e.text + "` needs a numeric signal; `" + info.name + "` is true or false");
+    return std::nullopt;
+  }
+  *dim = info.dim;
+  Signal sig;
+  sig.kind = info.kind;
+  std::vector<Value> args;
+  for (const auto& a : call->args) {
+    if (!a.name.empty()) {
+      error(a.name_where, "signal arguments are not named", "write `" + std::string(info.name) + "(cf1)`");
+      return std::nullopt;
+    }
+    Value v = eval(*a.value);
+    if (!v.ok()) return std::nullopt;
+    args.push_back(std::move(v));
+  }
+  std::string name = info.name;
+  auto arity = [&](std::size_t n, const std::string& example) {
+    if (args.size() == n) return true;
+    error(call->where, "`" + name + "` takes " + std::to_string(n) + " argument" + (n == 1 ? "" : "s") +
+                           ", got " + std::to_string(args.size()),
+          "write `" + example + "`");
+    return false;
+  };
+  if (info.kind == SignalKind::Distance) {
+    if (!arity(2, "distance(cf1, cf2)")) return std::nullopt;
+    auto a = drones(args[0], "`distance`");
+    auto b = drones(args[1], "`distance`");
+    if (!a || !b) return std::nullopt;
+    if (a->size() != 1 || b->size() != 1) {
+      error(call->where, "`distance` is between two single drones", "use `separation(cf)` for a fleet");
+      return std::nullopt;
+    }
+    if ((*a)[0] == (*b)[0]) {
+      error(call->where, "`distance` needs two different drones");
+      return std::nullopt;
+    }
+    sig.drones = *a;
+    sig.others = *b;
+    return sig;
+  }
+  if (info.kind == SignalKind::Inside) {
+    if (!arity(2, "inside(cf1, box(min: (-1, -1, 0) m, max: (1, 1, 2) m))")) return std::nullopt;
+    auto a = drones(args[0], "`inside`");
+    if (!a) return std::nullopt;
+    const Value& b = args[1];
+    if (b.kind != Value::Kind::Object || b.str != "box") {
+      error(b.where, "`inside` needs a `box(min: .., max: ..)`, got " + describe_value(b));
+      return std::nullopt;
+    }
+    CallArgs box(*this, "box", b.fields, b.where);
+    const Value* lo = box.require("min", "(-1, -1, 0) m");
+    const Value* hi = box.require("max", "(1, 1, 2) m");
+    box.finish();
+    auto l = lo ? vector3(*lo, Dim::length(), "`min`") : std::nullopt;
+    auto h = hi ? vector3(*hi, Dim::length(), "`max`") : std::nullopt;
+    if (!l || !h) return std::nullopt;
+    if (l->x >= h->x || l->y >= h->y || l->z >= h->z) {
+      error(b.where, "a box needs `min` below `max` on every axis");
+      return std::nullopt;
+    }
+    sig.drones = *a;
+    sig.box = Box{*l, *h};
+    return sig;
+  }
+  if (!arity(1, name + "(cf1)")) return std::nullopt;
+  auto a = drones(args[0], "`" + name + "`");
+  if (!a) return std::nullopt;
+  if (info.kind == SignalKind::Separation && a->size() < 2) {
+    error(args[0].where, "`separation` needs at least two drones", "write `separation(all)` or a fleet");
+    return std::nullopt;
+  }
+  sig.drones = *a;
+  return sig;
+}
+
+PredicatePtr Evaluator::predicate(const ast::Expr& e) {
+  using K = ast::Expr::Kind;
+  if (!step(e.where)) return nullptr;
+  auto p = std::make_shared<Predicate>();
+  if (e.kind == K::Paren) return predicate(*e.items[0]);
+  if (e.kind == K::Unary && e.op == Tok::Ident) {  // not
+    auto child = predicate(*e.items[0]);
+    if (!child) return nullptr;
+    p->kind = Predicate::Kind::Not;
+    p->children = {child};
+    return p;
+  }
+  if (e.kind == K::Binary && e.op == Tok::Ident) {  // and, or, implies
+    auto a = predicate(*e.items[0]);
+    auto b = predicate(*e.items[1]);
+    if (!a || !b) return nullptr;
+    p->kind = e.text == "and" ? Predicate::Kind::And
+              : e.text == "or" ? Predicate::Kind::Or
+                               : Predicate::Kind::Implies;
+    p->children = {a, b};
+    return p;
+  }
+  if (e.kind == K::Binary && (e.op == Tok::Less || e.op == Tok::LessEqual || e.op == Tok::Greater ||
+                              e.op == Tok::GreaterEqual)) {
+    const ast::Expr* sig_side = e.items[0].get();
+    const ast::Expr* value_side = e.items[1].get();
+    CompareOp op = e.op == Tok::Less        ? CompareOp::Less
+                   : e.op == Tok::LessEqual ? CompareOp::LessEqual
+                   : e.op == Tok::Greater   ? CompareOp::Greater
+                                            : CompareOp::GreaterEqual;
+    if (!is_signal_expr(*sig_side) && is_signal_expr(*value_side)) {
+      std::swap(sig_side, value_side);
+      op = flip(op);
+    }
+    if (!is_signal_expr(*sig_side)) {
+      error(e.where, "a comparison in `expect` needs a signal on one side",
+            "signals are " + list_names(signal_names(), 20));
+      return nullptr;
+    }
+    Aggregate agg = Aggregate::None;
+    Dim dim;
+    auto sig = signal(*sig_side, &agg, &dim);
+    Value threshold = eval(*value_side);
+    if (!sig || !threshold.ok()) return nullptr;
+    const ast::Expr* sig_call = sig_side->kind == K::Aggregate ? sig_side->items[0].get() : sig_side;
+    std::string sname = sig_call->items.empty() ? "" : sig_call->items[0]->text;
+    if (signal_is_bool(sig->kind)) {
+      error(sig_side->where, "`" + sname + "` is true or false and cannot be compared",
+            "use it alone: `expect " + sname + "(...)` or `expect not " + sname + "(...)`");
+      return nullptr;
+    }
+    if (threshold.kind == Value::Kind::Number && threshold.dim != dim) {
+      double shown = threshold.num;
+      if (!threshold.unit_text.empty())
+        if (auto u = find_unit(threshold.unit_text)) shown = threshold.num / u->to_si;
+      error(value_side->where,
+            "`" + sname + "` is " + describe_dim(dim) + " and cannot be compared with " +
+                describe_dim(threshold.dim),
+            "write " + dim_kind(dim) + " such as `" + example_quantity(dim, shown) + "`");
+      return nullptr;
+    }
+    auto t = quantity(threshold, dim, "the threshold");
+    if (!t) return nullptr;
+    p->kind = Predicate::Kind::Compare;
+    p->signal = *sig;
+    p->aggregate = agg;
+    p->op = op;
+    p->threshold = *t;
+    p->unit = si_symbol(dim);
+    return p;
+  }
+  if (e.kind == K::Binary && (e.op == Tok::Equal || e.op == Tok::NotEqual)) {
+    error(e.text_where.line ? e.text_where : e.where, "`expect` compares with `<`, `<=`, `>` or `>=`",
+          "a measured signal is never exactly equal; bound it from both sides with `and`");
+    return nullptr;
+  }
+  if (e.kind == K::Call && is_signal_expr(e)) {
+    Aggregate agg = Aggregate::None;
+    Dim dim;
+    const SignalInfo& info = *find_signal(e.items[0]->text);
+    if (!info.is_bool) {
+      error(e.where, "`" + std::string(info.name) + "` is " + describe_dim(info.dim) + "; compare it",
+            "write e.g. `" + std::string(info.name) + "(...) <= " + example_quantity(info.dim) + "`");
+      return nullptr;
+    }
+    auto sig = signal(e, &agg, &dim);
+    if (!sig) return nullptr;
+    p->kind = Predicate::Kind::Bool;
+    p->signal = *sig;
+    return p;
+  }
+  if (e.kind == K::Aggregate) {
+    error(e.where, "an aggregate needs a comparison", "write e.g. `rms tracking_error(cf) <= 0.05 m`");
+    return nullptr;
+  }
+  if (e.kind == K::Call && e.items[0]->kind == K::Name) {
+    std::string near = closest_name(e.items[0]->text, signal_names());
+    error(e.items[0]->where, "unknown signal `" + e.items[0]->text + "`",
+          near.empty() ? "signals are " + list_names(signal_names(), 20)
+                       : "the closest known signal is `" + near + "`");
+    return nullptr;
+  }
+  Value v = eval(e);
+  if (!v.ok()) return nullptr;
+  error(e.where, "`expect` needs a condition on signals, got " + describe_value(v),
+        "write e.g. `expect altitude(cf1) <= 2 m`");
+  return nullptr;
+}
+
+void Evaluator::exec_expect(const ast::Stmt& s) {
+  Expectation x;
+  x.text = s.predicate_text;
+  x.where = s.predicate->where;
+  x.temporal = s.temporal == "eventually" ? Temporal::Eventually : Temporal::Always;
+  x.must_fail = s.fails;
+  bool ok = true;
+  if (!s.name.empty()) {
+    x.name = s.name;
+  } else {
+    std::string base = "line" + std::to_string(s.where.line);
+    if (file_ != main_.source.get()) base = file_->name() + ":" + base;
+    int& n = expectation_lines_[base];
+    ++n;
+    x.name = n == 1 ? base : base + "." + std::to_string(n);
+  }
+  for (const auto& other : scenario_->expectations) {
+    if (other.name == x.name && !s.name.empty()) {
+      error(s.name_where, "an expectation named `" + x.name + "` already exists (line " +
+                              std::to_string(other.where.line) + ")",
+            "give each expectation its own name");
+      ok = false;
+    }
+  }
+  x.predicate = predicate(*s.predicate);
+  if (!x.predicate) ok = false;
+  if (!s.window.empty()) {
+    Value w = eval(*s.window_value);
+    if (s.window == "during") {
+      if (w.ok() && w.kind != Value::Kind::Range) {
+        error(s.window_value->where, "`during` needs a time range, got " + describe_value(w),
+              "write `during 5 s .. 9 s`");
+        ok = false;
+      } else if (w.ok()) {
+        auto a = time_value(w.items[0], "the start of `during`");
+        auto b = time_value(w.items[1], "the end of `during`");
+        if (!a || !b) {
+          ok = false;
+        } else if (*b <= *a) {
+          error(s.window_value->where, "the window ends before it starts",
+                "write the earlier time first: `during 5 s .. 9 s`");
+          ok = false;
+        } else {
+          x.from = *a;
+          x.to = *b;
+          time_checks_.push_back({*b, s.window_value->where, file_, "the end of the window"});
+        }
+      } else {
+        ok = false;
+      }
+    } else {
+      auto t = time_value(w, "`" + s.window + "`");
+      if (!t) {
+        ok = false;
+      } else if (s.window == "from") {
+        x.from = *t;
+        time_checks_.push_back({*t, s.window_value->where, file_, "the start of the window"});
+      } else if (s.window == "by") {
+        x.from = 0;
+        x.to = *t;
+        time_checks_.push_back({*t, s.window_value->where, file_, "`by " + format_quantity(time_to_seconds(*t), Dim::time()) + "`"});
+      } else {  // at
+        x.from = *t;
+        x.to = *t;
+        time_checks_.push_back({*t, s.window_value->where, file_, "`at`"});
+      }
+    }
+  }
+  if (s.seed_share) {
+    auto share = quantity(eval(*s.seed_share), Dim::none(), "the share of seeds");
+    if (!share) {
+      ok = false;
+    } else if (*share <= 0 || *share > 1) {
+      error(s.seed_share->where, "the share of seeds must be above 0 % and at most 100 %",
+            "write e.g. `in 95 % of seeds`");
+      ok = false;
+    } else {
+      x.seed_share = *share;
+      saw_seed_share_ = true;
+      seed_share_where_ = s.seed_share_where;
+      seed_share_file_ = file_;
+    }
+  }
+  if (ok) scenario_->expectations.push_back(std::move(x));
+}
+
+}  // namespace crazysim::dsl

@@ -1,0 +1,251 @@
+// Trajectories as values (`circle(..) + (1, 0, 0) m`) and the `follow` command that
+// flies them onboard, streamed or with a ground-station MPC. Evaluating a trajectory
+// over time is the runtime's job; here only its parameters are checked.
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+
+#include "dsl/call_args.h"
+#include "dsl/evaluator.h"
+#include "dsl/names.h"
+
+namespace crazysim::dsl {
+
+namespace {
+
+const std::vector<std::string>& trajectory_names() {
+  static const std::vector<std::string> names = {"circle", "tilted_circle", "lemniscate", "helix",
+                                                 "path",   "waypoints",     "polynomial"};
+  return names;
+}
+
+std::string directory_of(const std::string& path) {
+  auto slash = path.find_last_of('/');
+  return slash == std::string::npos ? "" : path.substr(0, slash + 1);
+}
+
+}  // namespace
+
+bool Evaluator::is_trajectory_name(const std::string& f) {
+  const auto& n = trajectory_names();
+  return std::find(n.begin(), n.end(), f) != n.end();
+}
+
+Value Evaluator::make_trajectory(const std::string& f, const std::vector<Value::Field>& fields,
+                                 SourceRange where) {
+  CallArgs args(*this, f, fields, where);
+  auto spec = std::make_shared<TrajectorySpec>();
+  spec->where = where;
+  bool ok = true;
+  auto length = [&](const char* key, double& out, bool required, bool positive) {
+    const Value* v = required ? args.require(key, "1 m") : args.get(key);
+    if (!v) {
+      ok = ok && !required;
+      return;
+    }
+    auto q = quantity(*v, Dim::length(), "`" + std::string(key) + "`");
+    if (q && positive && *q <= 0) {
+      error(v->where, "`" + std::string(key) + "` must be positive");
+      q.reset();
+    }
+    if (q && std::fabs(*q) > 100) {
+      error(v->where, "`" + std::string(key) + "` must be at most 100 m");
+      q.reset();
+    }
+    if (!q) ok = false;
+    else out = *q;
+  };
+  auto periodic = [&](bool rise, bool rise_required) {
+    length("radius", spec->radius_m, true, true);
+    if (rise) length("rise", spec->rise_m, rise_required, false);
+    if (const Value* v = args.get("omega")) {
+      auto q = quantity(*v, Dim::angular_rate(), "`omega`");
+      if (q && (*q == 0 || std::fabs(*q) > 50)) {
+        error(v->where, "`omega` must be nonzero and at most 50 rad/s");
+        q.reset();
+      }
+      if (!q) ok = false;
+      else spec->omega_rps = *q;
+    }
+    if (const Value* v = args.get("ramp")) {
+      auto q = quantity(*v, Dim::rate(), "`ramp`");
+      if (q && *q < 0) {
+        error(v->where, "`ramp` cannot be negative");
+        q.reset();
+      }
+      if (!q) ok = false;
+      else spec->ramp_per_s = *q;
+    }
+    if (const Value* v = args.get("phase")) {
+      auto q = quantity(*v, Dim::angle(), "`phase`");
+      if (!q) ok = false;
+      else spec->phase_rad = *q;
+    }
+  };
+  auto center = [&]() {
+    if (const Value* v = args.get("center")) {
+      auto p = vector3(*v, Dim::length(), "`center`");
+      if (!p) ok = false;
+      else spec->offset_m = *p;
+    }
+  };
+  auto duration = [&]() {
+    const Value* v = args.require("duration", "5 s");
+    auto q = v ? quantity(*v, Dim::time(), "`duration`") : std::nullopt;
+    if (q && *q <= 0) {
+      error(v->where, "`duration` must be positive");
+      q.reset();
+    }
+    if (!q) ok = false;
+    else spec->duration_s = *q;
+  };
+  if (f == "circle") {
+    spec->kind = TrajectorySpec::Kind::Circle;
+    periodic(false, false);
+    center();
+  } else if (f == "tilted_circle") {
+    spec->kind = TrajectorySpec::Kind::TiltedCircle;
+    periodic(true, true);
+    center();
+  } else if (f == "lemniscate") {
+    spec->kind = TrajectorySpec::Kind::Lemniscate;
+    periodic(false, false);
+    center();
+  } else if (f == "helix") {
+    spec->kind = TrajectorySpec::Kind::Helix;
+    periodic(true, true);
+    center();
+  } else if (f == "path") {
+    spec->kind = TrajectorySpec::Kind::Line;
+    for (const char* key : {"from", "to"}) {
+      const Value* v = args.require(key, "(0, 0, 1) m");
+      auto p = v ? vector3(*v, Dim::length(), "`" + std::string(key) + "`") : std::nullopt;
+      if (!p) ok = false;
+      else spec->points_m.push_back(*p);
+    }
+    duration();
+  } else if (f == "waypoints") {
+    spec->kind = TrajectorySpec::Kind::Waypoints;
+    const Value* list = args.positional(0);
+    if (!list) list = args.get("points");
+    if (!list || list->kind != Value::Kind::List || list->items.size() < 2) {
+      error(list ? list->where : where, "`waypoints` needs a list of at least 2 positions",
+            "write `waypoints([(0, 0, 1) m, (1, 0, 1) m], duration: 4 s)`");
+      ok = false;
+    } else {
+      for (const auto& item : list->items) {
+        auto p = vector3(item, Dim::length(), "a waypoint");
+        if (!p) {
+          ok = false;
+          break;
+        }
+        spec->points_m.push_back(*p);
+      }
+    }
+    duration();
+  } else if (f == "polynomial") {
+    spec->kind = TrajectorySpec::Kind::Polynomial;
+    const Value* v = args.require("file", "\"figure8.csv\"");
+    auto name = v ? text(*v, "`file`") : std::nullopt;
+    if (!name) {
+      ok = false;
+    } else {
+      std::string path = (!name->empty() && (*name)[0] == '/') ? *name : directory_of(file_->name()) + *name;
+      std::ifstream in(path);
+      if (!in) {
+        error(v->where, "cannot read the trajectory file `" + path + "`",
+              "the path is relative to the scenario file");
+        ok = false;
+      }
+      spec->file = path;
+    }
+  }
+  args.finish();
+  if (!ok) return Value::invalid(where);
+  Value out;
+  out.kind = Value::Kind::Trajectory;
+  out.trajectory = spec;
+  out.where = where;
+  return out;
+}
+
+bool Evaluator::build_follow(CallArgs& args, Follow& f, SimTime now) {
+  const Value* t = args.positional(0);
+  if (!t) t = args.get("trajectory");
+  if (!t) {
+    error(args.where(), "`follow` needs a trajectory", "write `follow(circle(radius: 0.5 m), by: onboard)`");
+    return false;
+  }
+  if (t->kind == Value::Kind::Object && t->str == "line") {
+    // `line` names a fleet layout; a straight trajectory is `path(from:, to:, duration:)`.
+    error(t->where, "`line` is a fleet layout; a straight trajectory is `path`",
+          "write `path(from: (0, 0, 1) m, to: (1, 0, 1) m, duration: 3 s)`");
+    return false;
+  }
+  if (t->kind != Value::Kind::Trajectory) {
+    std::string near = t->kind == Value::Kind::Object ? closest_name(t->str, trajectory_names()) : "";
+    error(t->where, "`follow` needs a trajectory, got " + describe_value(*t),
+          near.empty() ? "trajectories are `circle`, `tilted_circle`, `lemniscate`, `helix`, `path`, "
+                         "`waypoints` and `polynomial`"
+                       : "the closest trajectory is `" + near + "`");
+    return false;
+  }
+  auto it = std::find(trajectory_ids_.begin(), trajectory_ids_.end(), t->trajectory);
+  if (it == trajectory_ids_.end()) {
+    trajectory_ids_.push_back(t->trajectory);
+    scenario_->trajectories.push_back(*t->trajectory);
+    it = trajectory_ids_.end() - 1;
+  }
+  f.trajectory = static_cast<int>(it - trajectory_ids_.begin());
+  const Value* by = args.get("by");
+  if (!by) return true;  // onboard
+  static const std::vector<std::string> ways = {"onboard", "stream", "mpc"};
+  if (by->kind != Value::Kind::Object ||
+      std::find(ways.begin(), ways.end(), by->str) == ways.end()) {
+    std::string near = by->kind == Value::Kind::Object ? closest_name(by->str, ways) : "";
+    error(by->where, "`by` is `onboard`, `stream(rate: ..)` or `mpc(..)`, got " + describe_value(*by),
+          near.empty() ? "" : "the closest known one is `" + near + "`");
+    return false;
+  }
+  CallArgs how(*this, by->str, by->fields, by->where);
+  bool ok = true;
+  if (by->str == "onboard") {
+    f.by = Follow::By::Onboard;
+  } else {
+    f.by = by->str == "stream" ? Follow::By::Stream : Follow::By::Mpc;
+    if (const Value* r = how.get("rate")) {
+      auto q = quantity(*r, Dim::rate(), "`rate`");
+      if (q && (*q < 1 || *q > 1000)) {
+        error(r->where, "`rate` must be from 1 Hz to 1000 Hz");
+        q.reset();
+      }
+      if (!q) ok = false;
+      else f.rate_hz = *q;
+    }
+    if (by->str == "mpc") {
+      if (const Value* h = how.get("horizon")) {
+        auto q = quantity(*h, Dim::time(), "`horizon`");
+        if (q && (*q <= 0 || *q > 60)) {
+          error(h->where, "`horizon` must be above 0 s and at most 60 s");
+          q.reset();
+        }
+        if (!q) ok = false;
+        else f.horizon_s = *q;
+      }
+      if (const Value* st = how.get("steps")) {
+        auto n = whole_number(*st, "`steps`");
+        if (n && (*n < 1 || *n > 200)) {
+          error(st->where, "`steps` must be from 1 to 200");
+          n.reset();
+        }
+        if (!n) ok = false;
+        else f.steps = *n;
+      }
+    }
+  }
+  how.finish();
+  (void)now;
+  return ok;
+}
+
+}  // namespace crazysim::dsl

@@ -1,0 +1,407 @@
+// The world the drones fly in, the radio profiles between them and the ground
+// station, and how they learn their position.
+#include <algorithm>
+#include <cmath>
+
+#include "dsl/call_args.h"
+#include "dsl/evaluator.h"
+#include "dsl/names.h"
+
+namespace crazysim::dsl {
+
+namespace {
+
+bool one_value(const ast::Stmt& s) { return s.main && s.clauses.empty() && !s.assign && !s.has_block; }
+
+}  // namespace
+
+void Evaluator::exec_world_setting(const ast::Stmt& s) {
+  const std::string& k = s.keyword;
+  WorldSpec& w = scenario_->world;
+  if (k == "wind") {
+    const ast::Clause* from = nullptr;
+    for (const auto& c : s.clauses) {
+      if (c.keyword == "from" && !from) {
+        from = &c;
+      } else {
+        error(c.where, "unexpected `" + c.keyword + "` in `wind`", "write `wind 2 m/s from 270 deg`");
+        return;
+      }
+    }
+    if (!s.main || s.assign || s.has_block) {
+      error(s.where, "`wind` needs a speed and a direction", "write `wind 2 m/s from 270 deg`");
+      return;
+    }
+    Value v = eval(*s.main);
+    if (!from) {
+      if (v.kind == Value::Kind::Tuple) {
+        if (auto vec = vector3(v, Dim::speed(), "`wind`")) w.wind_mps = *vec;
+        return;
+      }
+      if (v.ok())
+        error(s.main->where, "`wind` needs a direction", "write `wind 2 m/s from 270 deg` or a vector");
+      return;
+    }
+    auto speed = quantity(v, Dim::speed(), "`wind`");
+    auto dir = quantity(eval(*from->value), Dim::angle(), "the wind direction");
+    if (!speed || !dir) return;
+    if (*speed < 0 || *speed > 30) {
+      error(s.main->where, "`wind` must be from 0 to 30 m/s, got " + format_quantity(*speed, Dim::speed()));
+      return;
+    }
+    // A compass bearing the wind blows from (0 = from north, 90 = from east), x east, y north.
+    w.wind_mps = {-*speed * std::sin(*dir), -*speed * std::cos(*dir), 0};
+    return;
+  }
+  if (!one_value(s)) {
+    error(s.where, "`" + k + "` takes one value");
+    return;
+  }
+  if (k == "gravity") {
+    auto g = quantity(eval(*s.main), Dim::acceleration(), "`gravity`");
+    if (!g) return;
+    if (*g <= 0 || *g > 30) {
+      error(s.main->where, "`gravity` must be above 0 and at most 30 m/s^2");
+      return;
+    }
+    w.gravity_mps2 = *g;
+  } else if (k == "gusts") {
+    auto g = quantity(eval(*s.main), Dim::speed(), "`gusts`");
+    if (!g) return;
+    if (*g < 0 || *g > 20) {
+      error(s.main->where, "`gusts` must be from 0 to 20 m/s");
+      return;
+    }
+    w.gust_mps = *g;
+  } else if (k == "ground" || k == "sensor_noise") {
+    auto word_value = word(*s.main, "`" + k + "`");
+    if (!word_value) return;
+    bool on;
+    if (*word_value == "on" || *word_value == "true") {
+      on = true;
+    } else if (*word_value == "off" || *word_value == "false") {
+      on = false;
+    } else {
+      error(s.main->where, "`" + k + "` is `on` or `off`, got `" + *word_value + "`");
+      return;
+    }
+    (k == "ground" ? w.ground : w.sensor_noise) = on;
+  } else if (k == "obstacle") {
+    Value b = eval(*s.main);
+    if (!b.ok()) return;
+    if (b.kind != Value::Kind::Object || b.str != "box") {
+      error(s.main->where, "`obstacle` needs a `box(min: .., max: ..)`, got " + describe_value(b));
+      return;
+    }
+    CallArgs args(*this, "box", b.fields, b.where);
+    const Value* lo = args.require("min", "(0, 0, 0) m");
+    const Value* hi = args.require("max", "(1, 1, 1) m");
+    args.finish();
+    auto l = lo ? vector3(*lo, Dim::length(), "`min`") : std::nullopt;
+    auto h = hi ? vector3(*hi, Dim::length(), "`max`") : std::nullopt;
+    if (!l || !h) return;
+    if (l->x >= h->x || l->y >= h->y || l->z >= h->z) {
+      error(s.main->where, "a box needs `min` below `max` on every axis");
+      return;
+    }
+    w.obstacles.push_back({*l, *h});
+  }
+}
+
+void Evaluator::exec_radio(const ast::Stmt& s) {
+  if (!s.has_block || !s.clauses.empty() || s.assign) {
+    error(s.where, "`radio` takes an optional name and a block", "write `radio { loss 1 % }`");
+    return;
+  }
+  RadioProfile* profile = &scenario_->radios[0];
+  if (s.main) {
+    if (s.main->kind != ast::Expr::Kind::Name) {
+      error(s.main->where, "a radio profile is named with a plain name", "write `radio slow { ... }`");
+      return;
+    }
+    const std::string& name = s.main->text;
+    for (const auto& r : scenario_->radios) {
+      if (r.name == name) {
+        error(s.main->where, "radio profile `" + name + "` is already declared on line " +
+                                 std::to_string(r.where.line));
+        return;
+      }
+    }
+    RadioProfile r;
+    r.name = name;
+    r.where = s.main->where;
+    scenario_->radios.push_back(r);
+    profile = &scenario_->radios.back();
+  } else {
+    for (const auto& seen : seen_settings_) {
+      if (seen.key == "radio") {
+        error(s.where, "the default radio is already set on line " + std::to_string(seen.where.line),
+              "merge the blocks, or name this profile: `radio slow { ... }`");
+        return;
+      }
+    }
+    seen_settings_.push_back({"radio", nullptr, s.where});
+    profile->where = s.where;
+  }
+  // The block may add more profiles (it cannot: radio is top level), so the pointer is stable.
+  RadioProfile* saved = block_radio_;
+  std::size_t index = static_cast<std::size_t>(profile - scenario_->radios.data());
+  block_radio_ = profile;
+  scopes_.emplace_back();
+  exec_block(s.block, Context::Radio);
+  scopes_.pop_back();
+  block_radio_ = saved;
+  (void)index;
+}
+
+std::optional<LatencyModel> Evaluator::latency_model(const ast::Expr& e) {
+  Value v = eval(e);
+  if (!v.ok()) return std::nullopt;
+  LatencyModel m;
+  auto nonneg = [&](const Value* x, const std::string& what) -> std::optional<double> {
+    if (!x) return std::nullopt;
+    auto t = quantity(*x, Dim::time(), what);
+    if (t && (*t < 0 || *t > 10)) {
+      error(x->where, what + " must be from 0 s to 10 s, got " + format_quantity(*t, Dim::time()));
+      return std::nullopt;
+    }
+    return t;
+  };
+  if (v.kind == Value::Kind::Number) {
+    auto t = nonneg(&v, "a latency");
+    if (!t) return std::nullopt;
+    m.kind = LatencyModel::Kind::Constant;
+    m.a_s = *t;
+    return m;
+  }
+  static const std::vector<std::string> models = {"constant", "uniform", "normal", "histogram"};
+  if (v.kind != Value::Kind::Object ||
+      std::find(models.begin(), models.end(), v.str) == models.end()) {
+    std::string near = v.kind == Value::Kind::Object ? closest_name(v.str, models) : "";
+    error(e.where, "a latency is a time or a model, got " + describe_value(v),
+          near.empty() ? "write `8 ms`, `constant(8 ms)`, `uniform(low: 5 ms, high: 15 ms)` or "
+                         "`normal(mean: 8 ms, stddev: 3 ms)`"
+                       : "the closest known model is `" + near + "`");
+    return std::nullopt;
+  }
+  CallArgs args(*this, v.str, v.fields, v.where);
+  bool ok = true;
+  if (v.str == "constant") {
+    const Value* x = args.positional(0);
+    if (!x) x = args.require("value", "8 ms");
+    auto t = nonneg(x, "the latency");
+    ok = t.has_value();
+    m.kind = LatencyModel::Kind::Constant;
+    if (t) m.a_s = *t;
+  } else if (v.str == "uniform") {
+    auto lo = nonneg(args.require("low", "5 ms"), "`low`");
+    auto hi = nonneg(args.require("high", "15 ms"), "`high`");
+    ok = lo && hi;
+    if (ok && *hi < *lo) {
+      error(v.where, "`high` must not be below `low`");
+      ok = false;
+    }
+    m.kind = LatencyModel::Kind::Uniform;
+    if (ok) m.a_s = *lo, m.b_s = *hi;
+  } else if (v.str == "normal") {
+    auto mean = nonneg(args.require("mean", "8 ms"), "`mean`");
+    auto sd = nonneg(args.require("stddev", "3 ms"), "`stddev`");
+    ok = mean && sd;
+    m.kind = LatencyModel::Kind::Normal;
+    if (ok) m.a_s = *mean, m.b_s = *sd;
+  } else {  // histogram
+    const Value* list = args.positional(0);
+    m.kind = LatencyModel::Kind::Histogram;
+    if (!list || list->kind != Value::Kind::List || list->items.empty()) {
+      error(list ? list->where : v.where, "`histogram` needs a list of (latency, weight) pairs",
+            "write `histogram([(5 ms, 3), (20 ms, 1)])`");
+      ok = false;
+    } else {
+      double total = 0;
+      for (const auto& item : list->items) {
+        if (item.kind != Value::Kind::Tuple || item.items.size() != 2) {
+          error(item.where, "a histogram entry is a pair (latency, weight)", "write `(5 ms, 3)`");
+          ok = false;
+          break;
+        }
+        auto t = nonneg(&item.items[0], "a histogram latency");
+        auto wgt = quantity(item.items[1], Dim::none(), "a histogram weight");
+        if (!t || !wgt) {
+          ok = false;
+          break;
+        }
+        if (*wgt < 0) {
+          error(item.where, "a histogram weight cannot be negative");
+          ok = false;
+          break;
+        }
+        total += *wgt;
+        m.histogram.push_back({*t, *wgt});
+      }
+      if (ok && total <= 0) {
+        error(list->where, "the histogram weights sum to zero");
+        ok = false;
+      }
+    }
+  }
+  args.finish();
+  if (!ok) return std::nullopt;
+  return m;
+}
+
+void Evaluator::exec_radio_setting(const ast::Stmt& s, RadioProfile& r) {
+  const std::string& k = s.keyword;
+  if (k == "outage") {
+    const ast::Clause *from = nullptr, *to = nullptr;
+    for (const auto& c : s.clauses) (c.keyword == "from" ? from : c.keyword == "to" ? to : from) = &c;
+    if (s.main || !from || !to || s.clauses.size() != 2 || s.assign || s.has_block) {
+      error(s.where, "`outage` needs `from` and `to`", "write `outage from 5 s to 7 s`");
+      return;
+    }
+    auto a = time_value(eval(*from->value), "the start of the outage");
+    auto b = time_value(eval(*to->value), "the end of the outage");
+    if (!a || !b) return;
+    if (*b <= *a) {
+      error(to->value->where, "the outage ends before it starts");
+      return;
+    }
+    time_checks_.push_back({*a, from->value->where, file_, "the outage"});
+    r.outages.push_back({*a, *b});
+    return;
+  }
+  if (!one_value(s)) {
+    error(s.where, "`" + k + "` takes one value");
+    return;
+  }
+  if (k == "latency" || k == "uplink_latency" || k == "downlink_latency") {
+    auto m = latency_model(*s.main);
+    if (!m) return;
+    if (k != "downlink_latency") r.uplink = *m;
+    if (k != "uplink_latency") r.downlink = *m;
+  } else if (k == "loss") {
+    auto p = quantity(eval(*s.main), Dim::none(), "`loss`");
+    if (!p) return;
+    if (*p < 0 || *p > 1) {
+      error(s.main->where, "`loss` is a probability from 0 % to 100 %, got " +
+                               format_quantity(*p * 100, Dim::none()) + " %",
+            "write e.g. `loss 2 %`");
+      return;
+    }
+    r.loss = *p;
+  } else if (k == "retries") {
+    auto n = whole_number(eval(*s.main), "`retries`");
+    if (!n) return;
+    if (*n < 0 || *n > 100) {
+      error(s.main->where, "`retries` must be from 0 to 100");
+      return;
+    }
+    r.retries = *n;
+  } else if (k == "retry_interval") {
+    auto t = quantity(eval(*s.main), Dim::time(), "`retry_interval`");
+    if (!t) return;
+    if (*t <= 0 || *t > 1) {
+      error(s.main->where, "`retry_interval` must be above 0 s and at most 1 s");
+      return;
+    }
+    r.retry_interval_s = *t;
+  } else if (k == "bandwidth") {
+    auto b = quantity(eval(*s.main), Dim::rate(), "`bandwidth`");
+    if (!b) return;
+    if (*b < 0) {
+      error(s.main->where, "`bandwidth` cannot be negative");
+      return;
+    }
+    r.bandwidth_pps = *b;
+  } else if (k == "drones_per_radio") {
+    auto n = whole_number(eval(*s.main), "`drones_per_radio`");
+    if (!n) return;
+    if (*n < 1 || *n > 1000) {
+      error(s.main->where, "`drones_per_radio` must be at least 1");
+      return;
+    }
+    r.drones_per_radio = *n;
+  }
+}
+
+void Evaluator::exec_positioning(const ast::Stmt& s, PositioningSpec& p) {
+  std::string kind;
+  if (s.keyword == "mocap") {
+    if (s.main || !s.clauses.empty() || s.assign) {
+      error(s.where, "`mocap` takes a block", "write `mocap { rate 100 Hz; noise 1 mm }`");
+      return;
+    }
+    kind = "mocap";
+  } else {
+    if (!s.main || !s.clauses.empty() || s.assign) {
+      error(s.where, "`positioning` needs a kind", "write `positioning perfect`");
+      return;
+    }
+    auto w = word(*s.main, "`positioning`");
+    if (!w) return;
+    static const std::vector<std::string> kinds = {"mocap", "perfect", "flowdeck"};
+    if (std::find(kinds.begin(), kinds.end(), *w) == kinds.end()) {
+      std::string near = closest_name(*w, kinds);
+      error(s.main->where, "unknown positioning `" + *w + "`",
+            near.empty() ? "choose " + list_names(kinds) : "the closest known one is `" + near + "`");
+      return;
+    }
+    kind = *w;
+    if (s.has_block && kind != "mocap") {
+      error(s.where, "only `mocap` positioning takes a block");
+      return;
+    }
+  }
+  p.kind = kind == "mocap" ? PositioningSpec::Kind::Mocap
+           : kind == "perfect" ? PositioningSpec::Kind::Perfect
+                               : PositioningSpec::Kind::FlowDeck;
+  if (!s.has_block) return;
+  PositioningSpec* saved = block_positioning_;
+  block_positioning_ = &p;
+  scopes_.emplace_back();
+  exec_block(s.block, Context::Mocap);
+  scopes_.pop_back();
+  block_positioning_ = saved;
+}
+
+void Evaluator::exec_mocap_setting(const ast::Stmt& s, PositioningSpec& p) {
+  const std::string& k = s.keyword;
+  if (!one_value(s)) {
+    error(s.where, "`" + k + "` takes one value");
+    return;
+  }
+  if (k == "rate") {
+    auto r = quantity(eval(*s.main), Dim::rate(), "`rate`");
+    if (!r) return;
+    if (*r < 1 || *r > 1000) {
+      error(s.main->where, "`rate` must be from 1 Hz to 1000 Hz, got " + format_quantity(*r, Dim::rate()));
+      return;
+    }
+    p.rate_hz = *r;
+  } else if (k == "noise") {
+    auto n = quantity(eval(*s.main), Dim::length(), "`noise`");
+    if (!n) return;
+    if (*n < 0 || *n > 1) {
+      error(s.main->where, "`noise` must be from 0 m to 1 m");
+      return;
+    }
+    p.noise_m = *n;
+  } else if (k == "latency") {
+    auto t = quantity(eval(*s.main), Dim::time(), "`latency`");
+    if (!t) return;
+    if (*t < 0 || *t > 1) {
+      error(s.main->where, "`latency` must be from 0 s to 1 s");
+      return;
+    }
+    p.latency_s = *t;
+  } else if (k == "send") {
+    auto w = word(*s.main, "`send`");
+    if (!w) return;
+    if (*w != "pose" && *w != "position") {
+      error(s.main->where, "`send` is `pose` or `position`, got `" + *w + "`");
+      return;
+    }
+    p.send_pose = *w == "pose";
+  }
+}
+
+}  // namespace crazysim::dsl

@@ -1,0 +1,110 @@
+#include "dsl/frontend.h"
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <sstream>
+
+#include "dsl/evaluator.h"
+#include "dsl/lexer.h"
+#include "dsl/parser.h"
+#include "dsl/reporter.h"
+
+namespace crazysim::dsl {
+
+namespace {
+
+constexpr std::size_t kMaxFileBytes = 16 * 1024 * 1024;
+
+std::string directory_of(const std::string& path) {
+  auto slash = path.find_last_of('/');
+  return slash == std::string::npos ? "" : path.substr(0, slash + 1);
+}
+
+// Reads a whole file; nullopt with `why` set when it cannot.
+std::optional<std::string> read_file(const std::string& path, std::string& why) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    why = std::strerror(errno);
+    return std::nullopt;
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) {
+    why = "read error";
+    return std::nullopt;
+  }
+  std::string s = text.str();
+  if (s.size() > kMaxFileBytes) {
+    why = "the file is larger than 16 MB";
+    return std::nullopt;
+  }
+  return s;
+}
+
+std::unique_ptr<ParsedFile> parse_text(std::string text, const std::string& name, Reporter& reporter) {
+  auto parsed = std::make_unique<ParsedFile>();
+  parsed->source = std::make_unique<SourceFile>(name, std::move(text));
+  parsed->tokens = lex(*parsed->source, reporter);
+  parsed->syntax = parse(*parsed->source, parsed->tokens, reporter);
+  return parsed;
+}
+
+LoadResult finish(Reporter& reporter, std::vector<Scenario> variants) {
+  LoadResult result;
+  result.diagnostics = std::move(reporter.diagnostics());
+  if (result.ok()) result.variants = std::move(variants);
+  return result;
+}
+
+}  // namespace
+
+bool LoadResult::ok() const {
+  for (const auto& d : diagnostics)
+    if (d.severity == Diagnostic::Severity::Error) return false;
+  return true;
+}
+
+LoadResult load_scenario_text(std::string_view text, const std::string& file) {
+  Reporter reporter;
+  std::unique_ptr<ParsedFile> main = parse_text(std::string(text), file, reporter);
+  // Imported files are parsed once, however often the variants evaluate them.
+  std::map<std::string, std::unique_ptr<ParsedFile>> imports;
+  std::map<std::string, bool> failed;
+  ImportLoader loader = [&](const std::string& path, const SourceFile& from,
+                            SourceRange where) -> const ParsedFile* {
+    std::string full = (!path.empty() && path[0] == '/') ? path : directory_of(from.name()) + path;
+    auto it = imports.find(full);
+    if (it != imports.end()) return it->second.get();
+    if (failed.count(full)) return nullptr;
+    std::string why;
+    auto content = path.empty() ? std::nullopt : read_file(full, why);
+    if (!content) {
+      failed[full] = true;
+      reporter.error(from, where, "cannot import `" + path + "`: " + (path.empty() ? "empty name" : why),
+                     "the path is relative to the importing file");
+      return nullptr;
+    }
+    auto parsed = parse_text(std::move(*content), full, reporter);
+    const ParsedFile* raw = parsed.get();
+    imports[full] = std::move(parsed);
+    return raw;
+  };
+  std::vector<Scenario> variants = evaluate(*main, reporter, loader);
+  return finish(reporter, std::move(variants));
+}
+
+LoadResult load_scenario_file(const std::string& path) {
+  std::string why;
+  auto content = read_file(path, why);
+  if (!content) {
+    Reporter reporter;
+    reporter.file_error(path, "cannot read the file: " + why, "check the path");
+    return finish(reporter, {});
+  }
+  return load_scenario_text(*content, path);
+}
+
+}  // namespace crazysim::dsl

@@ -1,0 +1,775 @@
+#include "dsl/parser.h"
+
+#include <cmath>
+#include <set>
+#include <string>
+#include <utility>
+
+#include "dsl/names.h"
+
+namespace crazysim::dsl {
+
+namespace {
+
+using ast::Arg;
+using ast::Block;
+using ast::Clause;
+using ast::Expr;
+using ast::ExprPtr;
+using ast::Stmt;
+using ast::StmtPtr;
+
+// Thrown after a syntax error has been reported; caught at the statement level.
+struct SyntaxError {};
+
+// Words that end an expression: they may follow a value but never start one.
+const std::set<std::string>& stop_words() {
+  static const std::set<std::string> words = {"and", "or",     "implies", "during", "from",
+                                              "to",  "by",     "at",      "in",     "of",
+                                              "fails", "else", "seeds"};
+  return words;
+}
+
+// Keywords that introduce a clause of a setting: `drone cf1 at (..)`, `outage from A to B`.
+bool is_clause_keyword(const std::string& s) {
+  return s == "at" || s == "from" || s == "to" || s == "in";
+}
+
+bool is_terminator(Tok t) {
+  return t == Tok::Newline || t == Tok::Semicolon || t == Tok::RBrace || t == Tok::End;
+}
+
+std::string location(const Token& open, const Token& here) {
+  if (open.where.line == here.where.line) return "at column " + std::to_string(open.where.col);
+  return "on line " + std::to_string(open.where.line);
+}
+
+class Parser {
+ public:
+  Parser(const SourceFile& file, const std::vector<Token>& tokens, Reporter& reporter)
+      : file_(file), toks_(tokens), reporter_(reporter) {}
+
+  // file -> { statement terminator }
+  ast::File parse_file() {
+    ast::File f;
+    while (true) {
+      skip_terminators();
+      if (at(Tok::End)) break;
+      if (at(Tok::RBrace)) {
+        report(peek(), "unexpected `}` with no `{` to close", "remove it");
+        ++pos_;
+        continue;
+      }
+      parse_statement_into(f.statements);
+    }
+    return f;
+  }
+
+ private:
+  // ---- tokens ---------------------------------------------------------------
+  const Token& peek(std::size_t ahead = 0) const {
+    std::size_t i = pos_ + ahead;
+    return i < toks_.size() ? toks_[i] : toks_.back();
+  }
+  bool at(Tok t) const { return peek().kind == t; }
+  bool at_word(const char* w) const { return peek().kind == Tok::Ident && peek().text == w; }
+  const Token& take() {
+    const Token& t = peek();
+    if (pos_ < toks_.size() - 1) ++pos_;
+    last_end_ = t.offset + t.length;
+    last_ = &t;
+    return t;
+  }
+  void skip_terminators() {
+    while (at(Tok::Newline) || at(Tok::Semicolon)) take();
+  }
+  void skip_newlines() {
+    while (at(Tok::Newline)) take();
+  }
+
+  // ---- errors: every syntax error goes through here --------------------------
+  void report(const Token& t, const std::string& message, const std::string& help) {
+    if (t.kind == Tok::Bad) return;  // the lexer has already reported it
+    reporter_.error(file_, t.where, message, help);
+  }
+  [[noreturn]] void fail(const Token& t, const std::string& message, const std::string& help = "") {
+    report(t, message, help);
+    throw SyntaxError{};
+  }
+  std::string describe(const Token& t) const {
+    switch (t.kind) {
+      case Tok::Ident:
+        return "`" + t.text + "`";
+      case Tok::Number:
+      case Tok::String:
+        return tok_name(t.kind) + " `" + (t.text.size() > 40 ? t.text.substr(0, 40) + "..." : t.text) +
+               "`";
+      default:
+        return tok_name(t.kind);
+    }
+  }
+  const Token& expect(Tok kind, const std::string& what) {
+    if (!at(kind)) fail(peek(), "expected " + what + ", found " + describe(peek()));
+    return take();
+  }
+  // Closes a bracket opened at `open`.
+  void expect_close(Tok kind, const Token& open) {
+    if (at(kind)) {
+      take();
+      return;
+    }
+    const Token& here = peek();
+    fail(here, "expected " + tok_name(kind) + " to close the " + tok_name(open.kind) + " " +
+                   location(open, here) + ", found " + describe(here));
+  }
+
+  // Skips the rest of a broken statement: to its end, over whole `{ }` groups.
+  void sync() {
+    int braces = 0;
+    while (!at(Tok::End)) {
+      Tok k = peek().kind;
+      if (braces == 0 && (k == Tok::Newline || k == Tok::Semicolon || k == Tok::RBrace)) return;
+      if (k == Tok::LBrace) ++braces;
+      if (k == Tok::RBrace) --braces;
+      take();
+    }
+  }
+
+  struct Nest {
+    explicit Nest(Parser& p) : p_(p) {
+      if (++p_.depth_ > kMaxNesting) {
+        const Token& t = p_.peek();
+        --p_.depth_;
+        p_.fail(t, "nesting too deep (more than " + std::to_string(kMaxNesting) + " levels)",
+                "split the expression or the blocks with `let`");
+      }
+    }
+    ~Nest() { --p_.depth_; }
+    Parser& p_;
+  };
+
+  SourceRange span(const Token& first) const {
+    SourceRange r = first.where;
+    if (last_ && last_->where.line == first.where.line && last_->where.end_col > r.end_col)
+      r.end_col = last_->where.end_col;
+    if (last_ && last_->where.line != first.where.line)
+      r.end_col = static_cast<int>(file_.line(first.where.line).size()) + 1;
+    return r;
+  }
+  ExprPtr make(Expr::Kind kind, const Token& first) {
+    auto e = std::make_unique<Expr>();
+    e->kind = kind;
+    e->where = first.where;
+    e->begin = first.offset;
+    e->end = first.offset + first.length;
+    return e;
+  }
+  void finish(Expr& e, const Token& first) {
+    e.where = span(first);
+    e.end = last_end_;
+  }
+
+  // ---- statements -----------------------------------------------------------
+  // Parses one statement and its terminator; on error reports, skips it and goes on.
+  void parse_statement_into(Block& block) {
+    std::size_t start = pos_;
+    try {
+      StmtPtr s = parse_statement();
+      if (!is_terminator(peek().kind))
+        fail(peek(), "unexpected " + describe(peek()) + " after the end of the statement",
+             "put one statement on each line, or separate them with `;`");
+      block.push_back(std::move(s));
+    } catch (const SyntaxError&) {
+      if (pos_ == start) take();
+      sync();
+    }
+  }
+
+  // statement -> expect | at | if | command | setting
+  StmtPtr parse_statement() {
+    const Token& t = peek();
+    if (t.kind != Tok::Ident) {
+      std::string help = "a statement starts with a keyword such as `drone`, `at` or `expect`";
+      fail(t, "expected a statement, found " + describe(t), help);
+    }
+    if (t.text == "expect") return parse_expect();
+    if (t.text == "at") return parse_at();
+    if (t.text == "if") return parse_if();
+    if (t.text == "broadcast") return parse_command();
+    Tok next = peek(1).kind;
+    if (next == Tok::Dot || next == Tok::LBracket || next == Tok::LParen) return parse_command();
+    return parse_setting();
+  }
+
+  // block -> '{' { statement terminator } '}'
+  void parse_block(Block& block) {
+    Nest nest(*this);
+    const Token& open = expect(Tok::LBrace, "`{`");
+    while (true) {
+      skip_terminators();
+      if (at(Tok::RBrace)) {
+        take();
+        return;
+      }
+      if (at(Tok::End)) {
+        report(peek(), "expected `}` to close the `{` on line " + std::to_string(open.where.line),
+               "add `}` after the last statement of the block");
+        return;
+      }
+      parse_statement_into(block);
+    }
+  }
+
+  // setting -> NAME [expr] { ('at'|'from'|'to'|'in') expr } ['=' expr] [block]
+  StmtPtr parse_setting() {
+    auto s = std::make_unique<Stmt>();
+    s->kind = Stmt::Kind::Setting;
+    const Token& kw = take();
+    s->keyword = kw.text;
+    s->where = kw.where;
+    auto starts_value = [&] {
+      const Token& t = peek();
+      if (is_terminator(t.kind) || t.kind == Tok::Assign || t.kind == Tok::LBrace) return false;
+      return !(t.kind == Tok::Ident && is_clause_keyword(t.text));
+    };
+    if (starts_value()) s->main = parse_expr();
+    while (peek().kind == Tok::Ident && is_clause_keyword(peek().text)) {
+      Clause c;
+      const Token& ck = take();
+      c.keyword = ck.text;
+      c.where = ck.where;
+      c.value = parse_expr();
+      s->clauses.push_back(std::move(c));
+    }
+    if (at(Tok::Assign)) {
+      s->assign_where = take().where;
+      s->assign = parse_expr();
+    }
+    if (at(Tok::LBrace)) {
+      s->has_block = true;
+      parse_block(s->block);
+    }
+    return s;
+  }
+
+  // at -> 'at' expr ( ':' command | block )
+  StmtPtr parse_at() {
+    auto s = std::make_unique<Stmt>();
+    s->kind = Stmt::Kind::At;
+    const Token& kw = take();
+    s->keyword = kw.text;
+    s->where = kw.where;
+    s->main = parse_expr();
+    if (at(Tok::Colon)) {
+      take();
+      s->block.push_back(parse_command());
+    } else if (at(Tok::LBrace)) {
+      s->has_block = true;
+      parse_block(s->block);
+    } else {
+      fail(peek(), "expected `:` or `{` after the time, found " + describe(peek()),
+           "write `at 1 s: cf1.takeoff(height: 1 m, duration: 2 s)`");
+    }
+    return s;
+  }
+
+  // if -> 'if' expr block [ 'else' ( if | block ) ]
+  StmtPtr parse_if() {
+    Nest nest(*this);
+    auto s = std::make_unique<Stmt>();
+    s->kind = Stmt::Kind::If;
+    const Token& kw = take();
+    s->keyword = kw.text;
+    s->where = kw.where;
+    s->main = parse_expr();
+    if (!at(Tok::LBrace)) fail(peek(), "expected `{` after the condition, found " + describe(peek()));
+    s->has_block = true;
+    parse_block(s->block);
+    if (at_word("else")) {
+      take();
+      s->has_else = true;
+      if (at_word("if")) {
+        s->else_block.push_back(parse_if());
+      } else {
+        parse_block(s->else_block);
+      }
+    }
+    return s;
+  }
+
+  // command -> ['broadcast'] postfix [ STRING '=' expr ]
+  StmtPtr parse_command() {
+    auto s = std::make_unique<Stmt>();
+    s->kind = Stmt::Kind::Command;
+    const Token& first = peek();
+    if (at_word("broadcast")) {
+      take();
+      s->broadcast = true;
+    }
+    if (!at(Tok::Ident))
+      fail(peek(), "expected a command such as `cf1.land(duration: 2 s)`, found " + describe(peek()));
+    const Token& target_tok = peek();
+    s->call = parse_postfix();
+    s->keyword = "command";
+    if (at(Tok::String)) {
+      if (s->call->kind != Expr::Kind::Member || s->call->text != "set")
+        fail(peek(), "unexpected " + describe(peek()),
+             "a parameter is set with `cf1.set \"group.name\" = value`");
+      const Token& str = peek();
+      s->param = make(Expr::Kind::String, str);
+      s->param->text = str.text;
+      take();
+      if (!at(Tok::Assign))
+        fail(peek(), "expected `=` after the parameter name, found " + describe(peek()),
+             "write `cf1.set \"" + str.text + "\" = 2`");
+      s->assign_where = take().where;
+      s->assign = parse_expr();
+    } else if (s->call->kind != Expr::Kind::Call) {
+      std::string help = "write a command as a call on drones, e.g. `cf1.land(duration: 2 s)`";
+      if (s->call->kind == Expr::Kind::Member) help = "add `()` to call it: `" + s->call->text + "()`";
+      reporter_.error(file_, s->call->where, "expected a command, found a value", help);
+      throw SyntaxError{};
+    }
+    s->where = span(first);
+    (void)target_tok;
+    return s;
+  }
+
+  // expect -> 'expect' [NAME ':'] ['always'|'eventually'] expr
+  //           { window | 'fails' | 'in' expr 'of' 'seeds' }
+  // window -> 'during' expr | 'from' expr | 'by' expr | 'at' expr
+  StmtPtr parse_expect() {
+    auto s = std::make_unique<Stmt>();
+    s->kind = Stmt::Kind::Expect;
+    const Token& kw = take();
+    s->keyword = kw.text;
+    s->where = kw.where;
+    if (at(Tok::Ident) && peek(1).kind == Tok::Colon) {
+      s->name = peek().text;
+      s->name_where = take().where;
+      take();
+    }
+    if (at_word("always") || at_word("eventually")) {
+      s->temporal = peek().text;
+      s->temporal_where = take().where;
+    }
+    if (is_terminator(peek().kind))
+      fail(peek(), "expected a condition after `expect`, found " + describe(peek()),
+           "write e.g. `expect altitude(cf1) <= 2 m`");
+    s->predicate = parse_expr();
+    s->predicate_text = file_.text().substr(s->predicate->begin, s->predicate->end - s->predicate->begin);
+    while (at(Tok::Ident)) {
+      const Token& w = peek();
+      if (w.text == "during" || w.text == "from" || w.text == "by" || w.text == "at") {
+        if (!s->window.empty())
+          fail(w, "an expectation has one time window; this is a second one",
+               "keep one of `" + s->window + "` and `" + w.text + "`");
+        s->window = w.text;
+        s->window_where = take().where;
+        s->window_value = parse_expr();
+      } else if (w.text == "fails") {
+        s->fails = true;
+        s->fails_where = take().where;
+      } else if (w.text == "in") {
+        s->seed_share_where = take().where;
+        s->seed_share = parse_expr();
+        if (!at_word("of")) fail(peek(), "expected `of seeds` after the share, found " + describe(peek()),
+                                 "write `in 95 % of seeds`");
+        take();
+        if (!at_word("seeds")) fail(peek(), "expected `seeds` after `of`, found " + describe(peek()),
+                                    "write `in 95 % of seeds`");
+        take();
+      } else {
+        break;
+      }
+    }
+    return s;
+  }
+
+  // ---- expressions ----------------------------------------------------------
+  // expr -> implies
+  ExprPtr parse_expr() {
+    Nest nest(*this);
+    return parse_implies();
+  }
+
+  ExprPtr binary(ExprPtr lhs, const Token& op, ExprPtr rhs, const Token& first) {
+    auto e = std::make_unique<Expr>();
+    e->kind = Expr::Kind::Binary;
+    e->op = op.kind;
+    e->text = op.kind == Tok::Ident ? op.text : "";
+    e->text_where = op.where;
+    e->begin = lhs->begin;
+    e->items.push_back(std::move(lhs));
+    e->items.push_back(std::move(rhs));
+    finish(*e, first);
+    return e;
+  }
+
+  // implies -> or_expr [ 'implies' implies ]
+  ExprPtr parse_implies() {
+    const Token& first = peek();
+    ExprPtr lhs = parse_or();
+    if (at_word("implies")) {
+      const Token& op = take();
+      Nest nest(*this);
+      ExprPtr rhs = parse_implies();
+      return binary(std::move(lhs), op, std::move(rhs), first);
+    }
+    return lhs;
+  }
+
+  // or_expr -> and_expr { 'or' and_expr }
+  ExprPtr parse_or() {
+    const Token& first = peek();
+    ExprPtr lhs = parse_and();
+    while (at_word("or")) {
+      const Token& op = take();
+      lhs = binary(std::move(lhs), op, parse_and(), first);
+    }
+    return lhs;
+  }
+
+  // and_expr -> not_expr { 'and' not_expr }
+  ExprPtr parse_and() {
+    const Token& first = peek();
+    ExprPtr lhs = parse_not();
+    while (at_word("and")) {
+      const Token& op = take();
+      lhs = binary(std::move(lhs), op, parse_not(), first);
+    }
+    return lhs;
+  }
+
+  // not_expr -> 'not' not_expr | comparison
+  ExprPtr parse_not() {
+    if (at_word("not")) {
+      Nest nest(*this);
+      const Token& op = take();
+      ExprPtr e = make(Expr::Kind::Unary, op);
+      e->op = Tok::Ident;
+      e->text = "not";
+      e->text_where = op.where;
+      e->items.push_back(parse_not());
+      finish(*e, op);
+      return e;
+    }
+    return parse_comparison();
+  }
+
+  static bool is_compare(Tok t) {
+    return t == Tok::Less || t == Tok::LessEqual || t == Tok::Greater || t == Tok::GreaterEqual ||
+           t == Tok::Equal || t == Tok::NotEqual;
+  }
+
+  // comparison -> range [ ('<'|'<='|'>'|'>='|'=='|'!=') range ]
+  ExprPtr parse_comparison() {
+    const Token& first = peek();
+    ExprPtr lhs = parse_range();
+    if (is_compare(peek().kind)) {
+      const Token& op = take();
+      ExprPtr e = binary(std::move(lhs), op, parse_range(), first);
+      if (is_compare(peek().kind))
+        fail(peek(), "comparisons do not chain", "combine two comparisons with `and`");
+      return e;
+    }
+    return lhs;
+  }
+
+  // range -> additive [ '..' additive ]
+  ExprPtr parse_range() {
+    const Token& first = peek();
+    ExprPtr lhs = parse_additive();
+    if (at(Tok::DotDot)) {
+      const Token& op = take();
+      ExprPtr e = binary(std::move(lhs), op, parse_additive(), first);
+      e->kind = Expr::Kind::Range;
+      return e;
+    }
+    return lhs;
+  }
+
+  // additive -> term { ('+'|'-') term }
+  ExprPtr parse_additive() {
+    const Token& first = peek();
+    ExprPtr lhs = parse_term();
+    while (at(Tok::Plus) || at(Tok::Minus)) {
+      const Token& op = take();
+      lhs = binary(std::move(lhs), op, parse_term(), first);
+    }
+    return lhs;
+  }
+
+  // term -> unary { ('*'|'/') unary }
+  ExprPtr parse_term() {
+    const Token& first = peek();
+    ExprPtr lhs = parse_unary();
+    while (at(Tok::Star) || at(Tok::Slash)) {
+      const Token& op = take();
+      lhs = binary(std::move(lhs), op, parse_unary(), first);
+    }
+    return lhs;
+  }
+
+  // unary -> ('-'|'+') unary | postfix
+  ExprPtr parse_unary() {
+    if (at(Tok::Minus) || at(Tok::Plus)) {
+      Nest nest(*this);
+      const Token& op = take();
+      ExprPtr e = make(Expr::Kind::Unary, op);
+      e->op = op.kind;
+      e->items.push_back(parse_unary());
+      finish(*e, op);
+      return e;
+    }
+    return parse_postfix();
+  }
+
+  // postfix -> primary { '(' args ')' | '[' expr ']' | '.' NAME }
+  ExprPtr parse_postfix() {
+    const Token& first = peek();
+    ExprPtr e = parse_primary();
+    while (true) {
+      if (at(Tok::LParen)) {
+        const Token& open = take();
+        auto call = std::make_unique<Expr>();
+        call->kind = Expr::Kind::Call;
+        call->begin = e->begin;
+        call->items.push_back(std::move(e));
+        parse_args(call->args, open);
+        finish(*call, first);
+        e = std::move(call);
+      } else if (at(Tok::LBracket)) {
+        const Token& open = take();
+        auto index = std::make_unique<Expr>();
+        index->kind = Expr::Kind::Index;
+        index->begin = e->begin;
+        index->items.push_back(std::move(e));
+        skip_newlines();
+        index->items.push_back(parse_expr());
+        skip_newlines();
+        expect_close(Tok::RBracket, open);
+        finish(*index, first);
+        e = std::move(index);
+      } else if (at(Tok::Dot)) {
+        take();
+        if (!at(Tok::Ident)) fail(peek(), "expected a name after `.`, found " + describe(peek()));
+        const Token& name = take();
+        auto member = std::make_unique<Expr>();
+        member->kind = Expr::Kind::Member;
+        member->begin = e->begin;
+        member->text = name.text;
+        member->text_where = name.where;
+        member->items.push_back(std::move(e));
+        finish(*member, first);
+        e = std::move(member);
+      } else {
+        return e;
+      }
+    }
+  }
+
+  // args -> [ arg { ',' arg } [','] ]      arg -> [NAME ':'] expr
+  void parse_args(std::vector<Arg>& args, const Token& open) {
+    skip_newlines();
+    while (!at(Tok::RParen)) {
+      Arg a;
+      if (at(Tok::Ident) && peek(1).kind == Tok::Colon) {
+        const Token& name = take();
+        a.name = name.text;
+        a.name_where = name.where;
+        take();
+        for (const auto& other : args)
+          if (other.name == a.name)
+            fail(name, "argument `" + a.name + "` is given twice", "remove one of them");
+      } else if (!args.empty() && !args.back().name.empty()) {
+        fail(peek(), "a positional argument cannot follow named ones",
+             "name it, or move it first");
+      }
+      a.value = parse_expr();
+      args.push_back(std::move(a));
+      skip_newlines();
+      if (at(Tok::Comma)) {
+        take();
+        skip_newlines();
+        continue;
+      }
+      break;
+    }
+    expect_close(Tok::RParen, open);
+  }
+
+  // primary -> NUMBER [unit] | STRING | NAME | aggregate | '(' expr ')' [unit]
+  //          | '(' expr ',' expr {',' expr} ')' [unit] | '[' [expr {',' expr}] ']'
+  // aggregate -> ('rms'|'max'|'mean') postfix
+  ExprPtr parse_primary() {
+    const Token& t = peek();
+    switch (t.kind) {
+      case Tok::Number: {
+        take();
+        ExprPtr e = make(Expr::Kind::Number, t);
+        e->number = t.number;
+        e->text = t.text;
+        parse_unit_suffix(*e);
+        finish(*e, t);
+        return e;
+      }
+      case Tok::String: {
+        take();
+        ExprPtr e = make(Expr::Kind::String, t);
+        e->text = t.text;
+        return e;
+      }
+      case Tok::Ident: {
+        if ((t.text == "rms" || t.text == "max" || t.text == "mean") &&
+            peek(1).kind == Tok::Ident) {
+          Nest nest(*this);
+          take();
+          ExprPtr e = make(Expr::Kind::Aggregate, t);
+          e->text = t.text;
+          e->text_where = t.where;
+          e->items.push_back(parse_postfix());
+          finish(*e, t);
+          return e;
+        }
+        if (stop_words().count(t.text) || t.text == "not")
+          fail(t, "expected a value, found `" + t.text + "`");
+        if (is_unit_name(t.text))
+          fail(t, "`" + t.text + "` is a unit and needs a number before it",
+               "write e.g. `1 " + t.text + "`");
+        take();
+        ExprPtr e = make(Expr::Kind::Name, t);
+        e->text = t.text;
+        return e;
+      }
+      case Tok::LParen: {
+        const Token& open = take();
+        skip_newlines();
+        if (at(Tok::RParen)) fail(peek(), "expected a value inside `( )`, found `)`");
+        ExprPtr first = parse_expr();
+        skip_newlines();
+        ExprPtr e;
+        if (at(Tok::Comma)) {
+          e = make(Expr::Kind::Tuple, open);
+          e->items.push_back(std::move(first));
+          while (at(Tok::Comma)) {
+            take();
+            skip_newlines();
+            if (at(Tok::RParen)) break;
+            e->items.push_back(parse_expr());
+            skip_newlines();
+          }
+        } else {
+          e = make(Expr::Kind::Paren, open);
+          e->items.push_back(std::move(first));
+        }
+        expect_close(Tok::RParen, open);
+        parse_unit_suffix(*e);
+        finish(*e, open);
+        return e;
+      }
+      case Tok::LBracket: {
+        const Token& open = take();
+        ExprPtr e = make(Expr::Kind::List, open);
+        skip_newlines();
+        while (!at(Tok::RBracket)) {
+          e->items.push_back(parse_expr());
+          skip_newlines();
+          if (!at(Tok::Comma)) break;
+          take();
+          skip_newlines();
+        }
+        expect_close(Tok::RBracket, open);
+        finish(*e, open);
+        return e;
+      }
+      default:
+        fail(t, "expected a value, found " + describe(t));
+    }
+  }
+
+  bool unit_atom_ahead(std::size_t ahead = 0) const {
+    const Token& t = peek(ahead);
+    return (t.kind == Tok::Ident && is_unit_name(t.text)) || t.kind == Tok::Percent;
+  }
+
+  // unit -> ['/'] unit_atom { '/' unit_atom }     unit_atom -> UNIT ['^' ['-'] NUMBER] | '%'
+  void parse_unit_suffix(Expr& e) {
+    bool leading_slash = at(Tok::Slash) && unit_atom_ahead(1) && peek(1).kind != Tok::Percent;
+    if (!leading_slash && !unit_atom_ahead()) {
+      const Token& t = peek();
+      if (e.kind == Expr::Kind::Number && t.kind == Tok::Ident && !stop_words().count(t.text)) {
+        std::string near = closest_name(t.text, unit_names());
+        fail(t, "unknown unit `" + t.text + "`",
+             near.empty() ? "units are " + list_names(unit_names(), 20)
+                          : "the closest known unit is `" + near + "`");
+      }
+      return;
+    }
+    ast::Unit u;
+    const Token& first = peek();
+    u.where = first.where;
+    bool divide = false;
+    if (leading_slash) {
+      take();
+      u.text = "/";
+      divide = true;
+    }
+    while (true) {
+      const Token& atom = take();
+      std::string name = atom.kind == Tok::Percent ? "%" : atom.text;
+      UnitInfo info = *find_unit(name);
+      int power = 1;
+      u.text += name;
+      if (at(Tok::Caret)) {
+        take();
+        bool negative = false;
+        if (at(Tok::Minus)) {
+          take();
+          negative = true;
+        }
+        const Token& p = peek();
+        if (p.kind != Tok::Number || p.number != std::floor(p.number) || p.number > 4)
+          fail(p, "expected a small whole power after `^`, found " + describe(p), "write `m/s^2`");
+        take();
+        power = static_cast<int>(p.number) * (negative ? -1 : 1);
+        u.text += "^" + std::string(negative ? "-" : "") + p.text;
+      }
+      Dim d = info.dim.pow(power);
+      double factor = std::pow(info.to_si, power);
+      if (divide) {
+        u.dim = u.dim / d;
+        u.to_si /= factor;
+      } else {
+        u.dim = u.dim * d;
+        u.to_si *= factor;
+      }
+      if (at(Tok::Slash) && unit_atom_ahead(1) && peek(1).kind != Tok::Percent) {
+        take();
+        u.text += "/";
+        divide = true;
+        continue;
+      }
+      break;
+    }
+    u.where.end_col = last_ ? last_->where.end_col : u.where.end_col;
+    if (last_ && last_->where.line != first.where.line) u.where.end_col = first.where.end_col;
+    e.unit = std::move(u);
+  }
+
+  const SourceFile& file_;
+  const std::vector<Token>& toks_;
+  Reporter& reporter_;
+  std::size_t pos_ = 0;
+  std::size_t last_end_ = 0;
+  const Token* last_ = nullptr;
+  int depth_ = 0;
+};
+
+}  // namespace
+
+ast::File parse(const SourceFile& file, const std::vector<Token>& tokens, Reporter& reporter) {
+  return Parser(file, tokens, reporter).parse_file();
+}
+
+}  // namespace crazysim::dsl

@@ -1,0 +1,47 @@
+#include "dsl/reporter.h"
+
+#include <utility>
+
+namespace crazysim::dsl {
+
+void Reporter::error(const SourceFile& file, SourceRange where, const std::string& message,
+                     const std::string& help) {
+  Diagnostic d;
+  d.file = file.name();
+  d.where = where;
+  d.message = message;
+  d.help = help;
+  d.source_line = std::string(file.line(where.line));
+  add(std::move(d));
+}
+
+void Reporter::file_error(const std::string& file, const std::string& message,
+                          const std::string& help) {
+  Diagnostic d;
+  d.file = file;
+  d.message = message;
+  d.help = help;
+  add(std::move(d));
+}
+
+void Reporter::add(Diagnostic d) {
+  // The same error from two sweep variants (or a loop body) is one error.
+  for (const auto& old : diagnostics_)
+    if (old.file == d.file && old.where.line == d.where.line && old.where.col == d.where.col &&
+        old.message == d.message)
+      return;
+  if (capped_) return;
+  if (errors_ >= kMaxErrors) {
+    capped_ = true;
+    Diagnostic stop;
+    stop.severity = Diagnostic::Severity::Note;
+    stop.file = d.file;
+    stop.message = "too many errors; stopping after " + std::to_string(kMaxErrors);
+    diagnostics_.push_back(std::move(stop));
+    return;
+  }
+  if (d.severity == Diagnostic::Severity::Error) ++errors_;
+  diagnostics_.push_back(std::move(d));
+}
+
+}  // namespace crazysim::dsl

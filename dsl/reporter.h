@@ -1,0 +1,36 @@
+// The one path every error of the front end takes: located, de-duplicated, capped.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "dsl/diagnostic.h"
+#include "dsl/source_file.h"
+
+namespace crazysim::dsl {
+
+class Reporter {
+ public:
+  static constexpr int kMaxErrors = 50;
+
+  // Reports an error at `where` in `file`; `help` may be empty.
+  void error(const SourceFile& file, SourceRange where, const std::string& message,
+             const std::string& help = "");
+  // Reports a problem of the whole file (no location).
+  void file_error(const std::string& file, const std::string& message,
+                  const std::string& help = "");
+
+  int error_count() const { return errors_; }
+  bool has_errors() const { return errors_ > 0; }
+  bool full() const { return errors_ >= kMaxErrors; }
+  std::vector<Diagnostic>& diagnostics() { return diagnostics_; }
+
+ private:
+  void add(Diagnostic d);
+
+  std::vector<Diagnostic> diagnostics_;
+  int errors_ = 0;
+  bool capped_ = false;
+};
+
+}  // namespace crazysim::dsl

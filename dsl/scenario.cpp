@@ -1,0 +1,17 @@
+#include "dsl/scenario.h"
+
+namespace crazysim::dsl {
+
+bool signal_is_bool(SignalKind k) {
+  switch (k) {
+    case SignalKind::Landed:
+    case SignalKind::Crashed:
+    case SignalKind::Flying:
+    case SignalKind::Inside:
+      return true;
+    default:
+      return false;
+  }
+}
+
+}  // namespace crazysim::dsl
