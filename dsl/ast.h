@@ -52,10 +52,10 @@ struct Expr {
   SourceRange where;      // the whole expression (first line only when it spans lines)
   std::size_t begin = 0;  // byte offsets in the file: [begin, end)
   std::size_t end = 0;
-  double number = 0;      // Number: the value as written
-  std::string text;       // Name, String, Member (the member name), Aggregate (rms/max/mean)
+  double number = 0;       // Number: the value as written
+  std::string text;        // Name, String, Member (the member name), Aggregate (rms/max/mean)
   SourceRange text_where;  // Member: the member name; Aggregate: the keyword
-  Tok op = Tok::End;      // Unary, Binary (Ident for and/or/implies/not: see `text`)
+  Tok op = Tok::End;       // Unary, Binary (Ident for and/or/implies/not: see `text`)
   std::optional<Unit> unit;
   std::vector<ExprPtr> items;  // operands, elements, callee (Call: items[0]), base, index
   std::vector<Arg> args;       // Call
@@ -84,13 +84,13 @@ struct Stmt {
   SourceRange where;  // the keyword (Command: the whole call)
   std::string keyword;
 
-  ExprPtr main;                  // Setting: first operand; At: time; If: condition
-  std::vector<Clause> clauses;   // Setting
-  ExprPtr assign;                // Setting and Command (set): after `=`
-  SourceRange assign_where;      // the `=`
+  ExprPtr main;                 // Setting: first operand; At: time; If: condition
+  std::vector<Clause> clauses;  // Setting
+  ExprPtr assign;               // Setting and Command (set): after `=`
+  SourceRange assign_where;     // the `=`
   bool has_block = false;
-  Block block;                   // Setting, At, If (then)
-  Block else_block;              // If
+  Block block;       // Setting, At, If (then)
+  Block else_block;  // If
   bool has_else = false;
 
   // Command

@@ -9,7 +9,10 @@ namespace crazysim::dsl {
 
 CallArgs::CallArgs(Evaluator& ev, std::string callee, const std::vector<Value::Field>& fields,
                    SourceRange where)
-    : ev_(ev), callee_(std::move(callee)), fields_(fields), used_(fields.size(), false),
+    : ev_(ev),
+      callee_(std::move(callee)),
+      fields_(fields),
+      used_(fields.size(), false),
       where_(where) {}
 
 const Value* CallArgs::get(const std::string& name) {
@@ -25,7 +28,9 @@ const Value* CallArgs::get(const std::string& name) {
 
 const Value* CallArgs::require(const std::string& name, const std::string& example) {
   const Value* v = get(name);
-  if (!v) ev_.error(where_, "`" + callee_ + "` needs `" + name + "`", "add `" + name + ": " + example + "`");
+  if (!v)
+    ev_.error(where_, "`" + callee_ + "` needs `" + name + "`",
+              "add `" + name + ": " + example + "`");
   return v;
 }
 
@@ -51,9 +56,10 @@ void CallArgs::finish() {
       continue;
     }
     std::string near = closest_name(f.name, known_);
-    std::string help = near.empty() ? (known_.empty() ? "`" + callee_ + "` takes no arguments"
-                                                      : "`" + callee_ + "` takes " + list_names(known_))
-                                    : "the closest known argument is `" + near + "`";
+    std::string help = near.empty()
+                           ? (known_.empty() ? "`" + callee_ + "` takes no arguments"
+                                             : "`" + callee_ + "` takes " + list_names(known_))
+                           : "the closest known argument is `" + near + "`";
     ev_.error(f.name_where, "`" + callee_ + "` has no argument `" + f.name + "`", help);
   }
 }

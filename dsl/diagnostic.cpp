@@ -1,9 +1,9 @@
 #include "dsl/diagnostic.h"
 
-#include "dsl/utf8.h"
-
 #include <algorithm>
 #include <cstddef>
+
+#include "dsl/utf8.h"
 
 namespace crazysim::dsl {
 
@@ -20,7 +20,6 @@ const char* severity_name(Diagnostic::Severity s) {
   }
   return "error";
 }
-
 
 // One displayed character of the source line: its text and the byte it starts at.
 struct Cell {

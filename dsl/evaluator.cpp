@@ -16,52 +16,67 @@ namespace {
 // Names a variable cannot take: they already mean something.
 bool is_reserved(const std::string& name) {
   static const std::set<std::string> words = {
-      "and",   "or",    "not",   "implies", "during",    "from",       "to",   "by",
-      "at",    "in",    "of",    "fails",   "else",      "seeds",      "if",   "for",
-      "let",   "expect", "all",  "true",    "false",     "always",     "eventually",
-      "broadcast", "pi", "drone", "fleet",  "import",    "sweep"};
+      "and", "or",     "not",   "implies", "during", "from",   "to",         "by",
+      "at",  "in",     "of",    "fails",   "else",   "seeds",  "if",         "for",
+      "let", "expect", "all",   "true",    "false",  "always", "eventually", "broadcast",
+      "pi",  "drone",  "fleet", "import",  "sweep"};
   return words.count(name) > 0 || is_unit_name(name);
 }
 
 const std::vector<std::string>& keys_for(Context ctx) {
-  static const std::vector<std::string> top = {"scenario", "duration", "seed", "drone", "fleet",
-                                               "world", "radio", "mocap", "positioning", "let",
-                                               "for", "if", "at", "expect", "import", "sweep"};
-  static const std::vector<std::string> world = {"gravity", "wind", "gusts", "ground", "obstacle",
-                                                 "sensor_noise", "let", "for", "if"};
-  static const std::vector<std::string> radio = {"latency", "uplink_latency", "downlink_latency", "loss",
-                                                 "retries", "retry_interval", "bandwidth",
-                                                 "drones_per_radio", "outage", "let", "for", "if"};
+  static const std::vector<std::string> top = {
+      "scenario",    "duration", "seed", "drone", "fleet", "world",  "radio",  "mocap",
+      "positioning", "let",      "for",  "if",    "at",    "expect", "import", "sweep"};
+  static const std::vector<std::string> world = {
+      "gravity", "wind", "gusts", "ground", "obstacle", "sensor_noise", "let", "for", "if"};
+  static const std::vector<std::string> radio = {
+      "latency",   "uplink_latency",   "downlink_latency", "loss", "retries", "retry_interval",
+      "bandwidth", "drones_per_radio", "outage",           "let",  "for",     "if"};
   static const std::vector<std::string> mocap = {"rate", "noise", "latency", "send", "let"};
-  static const std::vector<std::string> drone = {"model", "controller", "estimator", "mass",
-                                                 "radio", "param", "yaw", "mocap", "positioning",
-                                                 "let", "for", "if"};
+  static const std::vector<std::string> drone = {"model",       "controller", "estimator", "mass",
+                                                 "radio",       "param",      "yaw",       "mocap",
+                                                 "positioning", "let",        "for",       "if"};
   static const std::vector<std::string> at = {"let", "for", "if"};
-  static const std::vector<std::string> import = {"let", "drone", "fleet", "world", "radio",
-                                                  "mocap", "positioning", "import", "for", "if"};
+  static const std::vector<std::string> import = {
+      "let", "drone", "fleet", "world", "radio", "mocap", "positioning", "import", "for", "if"};
   switch (ctx) {
-    case Context::Top: return top;
-    case Context::World: return world;
-    case Context::Radio: return radio;
-    case Context::Mocap: return mocap;
+    case Context::Top:
+      return top;
+    case Context::World:
+      return world;
+    case Context::Radio:
+      return radio;
+    case Context::Mocap:
+      return mocap;
     case Context::Drone:
-    case Context::Fleet: return drone;
-    case Context::At: return at;
-    case Context::Import: return import;
+    case Context::Fleet:
+      return drone;
+    case Context::At:
+      return at;
+    case Context::Import:
+      return import;
   }
   return top;
 }
 
 const char* context_name(Context ctx) {
   switch (ctx) {
-    case Context::Top: return "at the top of a scenario";
-    case Context::World: return "in a `world` block";
-    case Context::Radio: return "in a `radio` block";
-    case Context::Mocap: return "in a `mocap` block";
-    case Context::Drone: return "in a `drone` block";
-    case Context::Fleet: return "in a `fleet` block";
-    case Context::At: return "in an `at` block";
-    case Context::Import: return "in an imported file";
+    case Context::Top:
+      return "at the top of a scenario";
+    case Context::World:
+      return "in a `world` block";
+    case Context::Radio:
+      return "in a `radio` block";
+    case Context::Mocap:
+      return "in a `mocap` block";
+    case Context::Drone:
+      return "in a `drone` block";
+    case Context::Fleet:
+      return "in a `fleet` block";
+    case Context::At:
+      return "in an `at` block";
+    case Context::Import:
+      return "in an imported file";
   }
   return "here";
 }
@@ -83,16 +98,19 @@ std::string variant_text(const Value& v) {
       }
       return format_number(v.num) + si_symbol(v.dim);
     }
-    case Value::Kind::String: return v.str;
-    case Value::Kind::Bool: return v.boolean ? "true" : "false";
-    default: return "?";
+    case Value::Kind::String:
+      return v.str;
+    case Value::Kind::Bool:
+      return v.boolean ? "true" : "false";
+    default:
+      return "?";
   }
 }
 
 }  // namespace
 
-std::vector<Scenario> evaluate(const ParsedFile& file, Reporter& reporter, const ImportLoader& loader,
-                               const Limits& limits) {
+std::vector<Scenario> evaluate(const ParsedFile& file, Reporter& reporter,
+                               const ImportLoader& loader, const Limits& limits) {
   return Evaluator(file, reporter, loader, limits).run();
 }
 
@@ -108,8 +126,9 @@ bool Evaluator::step(SourceRange where) {
   if (out_of_steps_) return false;
   if (++steps_ > limits_.max_eval_steps) {
     out_of_steps_ = true;
-    error(where, "the scenario takes too many evaluation steps (more than " +
-                     std::to_string(limits_.max_eval_steps) + ")",
+    error(where,
+          "the scenario takes too many evaluation steps (more than " +
+              std::to_string(limits_.max_eval_steps) + ")",
           "shrink the loops or the sweeps");
     return false;
   }
@@ -160,16 +179,19 @@ std::vector<Scenario> Evaluator::run() {
       auto hi = whole_number(list.items[1], "a swept range");
       if (!lo || !hi) continue;
       if (*hi < *lo || static_cast<long>(*hi) - *lo >= limits_.max_variants) {
-        error(list.where, "a swept range needs between 1 and " + std::to_string(limits_.max_variants) +
-                              " values");
+        error(list.where, "a swept range needs between 1 and " +
+                              std::to_string(limits_.max_variants) + " values");
         continue;
       }
-      for (int i = *lo; i <= *hi; ++i) sw.values.push_back(Value::number(i, Dim::none(), list.where));
+      for (int i = *lo; i <= *hi; ++i)
+        sw.values.push_back(Value::number(i, Dim::none(), list.where));
     } else if (list.kind == Value::Kind::List && !list.items.empty()) {
       sw.values = list.items;
       for (const auto& v : sw.values) {
-        if (v.kind != Value::Kind::Number && v.kind != Value::Kind::String && v.kind != Value::Kind::Bool)
-          error(v.where, "a swept value is a number, a string or a truth value, got " + describe_value(v));
+        if (v.kind != Value::Kind::Number && v.kind != Value::Kind::String &&
+            v.kind != Value::Kind::Bool)
+          error(v.where,
+                "a swept value is a number, a string or a truth value, got " + describe_value(v));
       }
     } else {
       error(list.where, "`sweep` needs a non-empty list `[a, b]` or a range `1..10`, got " +
@@ -250,6 +272,7 @@ Scenario Evaluator::run_variant(const std::vector<Binding>& bindings, const std:
   time_checks_.clear();
   seen_settings_.clear();
   saw_statement_ = false;
+  duration_broken_ = false;
   saw_seed_share_ = false;
   exec_block(main_.syntax.statements, Context::Top);
   file_ = main_.source.get();
@@ -273,7 +296,7 @@ void Evaluator::finish_checks() {
                          "declare one: `drone cf1 at (0, 0, 0) m`");
   }
   for (const auto& check : time_checks_) {
-    if (check.time > sc.duration) {
+    if (!duration_broken_ && check.time > sc.duration) {
       file_ = check.file;
       error(check.where,
             check.what + " is after the end of the scenario (" +
@@ -308,7 +331,8 @@ void Evaluator::exec(const ast::Stmt& s, Context ctx) {
       if (ctx != Context::At) {
         error(s.where, "a command needs a time",
               "write it after `at`: `at 1 s: " +
-                  file_->text().substr(s.call->begin, std::min<std::size_t>(s.call->end - s.call->begin, 60)) +
+                  file_->text().substr(s.call->begin,
+                                       std::min<std::size_t>(s.call->end - s.call->begin, 60)) +
                   "`");
         return;
       }
@@ -369,13 +393,15 @@ void Evaluator::exec_setting(const ast::Stmt& s, Context ctx) {
     }
   }
   // Known elsewhere: say where it belongs.
-  for (Context other : {Context::Top, Context::World, Context::Radio, Context::Mocap, Context::Drone}) {
+  for (Context other :
+       {Context::Top, Context::World, Context::Radio, Context::Mocap, Context::Drone}) {
     const auto& ok = keys_for(other);
     if (std::find(ok.begin(), ok.end(), k) != ok.end()) {
       std::string help = other == Context::Top ? "move it to the top level"
                                                : std::string("it belongs ") + context_name(other);
       if (ctx == Context::Import && other == Context::Top)
-        help = "an imported file holds definitions; move `" + k + "` to the scenario that imports it";
+        help =
+            "an imported file holds definitions; move `" + k + "` to the scenario that imports it";
       error(s.where, "`" + k + "` cannot appear " + context_name(ctx), help);
       return;
     }
@@ -421,6 +447,7 @@ void Evaluator::exec_top_setting(const ast::Stmt& s) {
   }
   if (k == "duration") {
     if (!need_main("duration 10 s") || !once()) return;
+    duration_broken_ = true;
     Value v = eval(*s.main);
     auto t = quantity(v, Dim::time(), "a duration");
     if (!t) return;
@@ -435,6 +462,7 @@ void Evaluator::exec_top_setting(const ast::Stmt& s) {
       return;
     }
     scenario_->duration = seconds_to_time(*t);
+    duration_broken_ = false;
     return;
   }
   if (k == "seed") {
@@ -469,7 +497,8 @@ void Evaluator::exec_top_setting(const ast::Stmt& s) {
 void Evaluator::exec_let(const ast::Stmt& s) {
   if (!s.main || s.main->kind != ast::Expr::Kind::Name || !s.assign || !s.clauses.empty() ||
       s.has_block) {
-    error(s.main ? s.main->where : s.where, "`let` needs a name and a value", "write `let height = 1 m`");
+    error(s.main ? s.main->where : s.where, "`let` needs a name and a value",
+          "write `let height = 1 m`");
     return;
   }
   const std::string& name = s.main->text;
@@ -515,12 +544,14 @@ void Evaluator::exec_for(const ast::Stmt& s, Context ctx) {
     if (!lo || !hi) return;
     long n = static_cast<long>(*hi) - *lo + 1;
     if (n > limits_.max_loop_iterations) {
-      error(in->value->where, "the loop runs " + std::to_string(n) + " times, more than the limit of " +
-                                  std::to_string(limits_.max_loop_iterations),
+      error(in->value->where,
+            "the loop runs " + std::to_string(n) + " times, more than the limit of " +
+                std::to_string(limits_.max_loop_iterations),
             "loop over fewer values");
       return;
     }
-    for (int i = *lo; i <= *hi; ++i) items.push_back(Value::number(i, Dim::none(), in->value->where));
+    for (int i = *lo; i <= *hi; ++i)
+      items.push_back(Value::number(i, Dim::none(), in->value->where));
   } else if (over.kind == Value::Kind::List || over.kind == Value::Kind::Tuple) {
     items = over.items;
   } else if (over.kind == Value::Kind::Drones) {
@@ -533,11 +564,13 @@ void Evaluator::exec_for(const ast::Stmt& s, Context ctx) {
       items.push_back(v);
     }
   } else {
-    error(in->value->where, "`for` loops over a range, a list or drones, got " + describe_value(over));
+    error(in->value->where,
+          "`for` loops over a range, a list or drones, got " + describe_value(over));
     return;
   }
   if (static_cast<long>(items.size()) > limits_.max_loop_iterations) {
-    error(in->value->where, "the loop runs more than " + std::to_string(limits_.max_loop_iterations) + " times");
+    error(in->value->where,
+          "the loop runs more than " + std::to_string(limits_.max_loop_iterations) + " times");
     return;
   }
   for (auto& item : items) {
@@ -564,7 +597,8 @@ void Evaluator::exec_at(const ast::Stmt& s, Context ctx) {
   Value v = eval(*s.main);
   auto t = time_value(v, "the time of `at`");
   if (!t) return;
-  time_checks_.push_back({*t, s.main->where, file_, "`at " + format_quantity(time_to_seconds(*t), Dim::time()) + "`"});
+  time_checks_.push_back(
+      {*t, s.main->where, file_, "`at " + format_quantity(time_to_seconds(*t), Dim::time()) + "`"});
   auto saved = now_;
   now_ = *t;
   scopes_.emplace_back();
@@ -575,7 +609,8 @@ void Evaluator::exec_at(const ast::Stmt& s, Context ctx) {
 
 void Evaluator::exec_import(const ast::Stmt& s, Context ctx) {
   if (ctx != Context::Top && ctx != Context::Import) {
-    error(s.where, std::string("`import` cannot appear ") + context_name(ctx), "put it at top level");
+    error(s.where, std::string("`import` cannot appear ") + context_name(ctx),
+          "put it at top level");
     return;
   }
   if (!s.main || s.main->kind != ast::Expr::Kind::String || !s.clauses.empty() || s.assign ||
@@ -585,14 +620,16 @@ void Evaluator::exec_import(const ast::Stmt& s, Context ctx) {
     return;
   }
   if (import_depth_ >= limits_.max_import_depth) {
-    error(s.main->where, "imports nest too deeply (more than " + std::to_string(limits_.max_import_depth) + ")");
+    error(s.main->where,
+          "imports nest too deeply (more than " + std::to_string(limits_.max_import_depth) + ")");
     return;
   }
   const ParsedFile* imported = loader_ ? loader_(s.main->text, *file_, s.main->where) : nullptr;
   if (!imported) return;
   const std::string& name = imported->source->name();
   if (std::find(import_stack_.begin(), import_stack_.end(), name) != import_stack_.end()) {
-    error(s.main->where, "`" + s.main->text + "` imports itself (through " + import_stack_.back() + ")",
+    error(s.main->where,
+          "`" + s.main->text + "` imports itself (through " + import_stack_.back() + ")",
           "remove the circular import");
     return;
   }

@@ -40,13 +40,13 @@ struct ParsedFile {
 
 // Finds, reads and parses an imported file (path as written, relative to `from`);
 // returns nullptr after reporting when it cannot. The front end provides it.
-using ImportLoader = std::function<const ParsedFile*(const std::string& path, const SourceFile& from,
-                                                     SourceRange where)>;
+using ImportLoader = std::function<const ParsedFile*(const std::string& path,
+                                                     const SourceFile& from, SourceRange where)>;
 
 // Evaluates `file` into its variants (one when there is no sweep). Errors go to reporter;
 // when there are any, the returned scenarios must not be used.
-std::vector<Scenario> evaluate(const ParsedFile& file, Reporter& reporter, const ImportLoader& loader,
-                               const Limits& limits = Limits{});
+std::vector<Scenario> evaluate(const ParsedFile& file, Reporter& reporter,
+                               const ImportLoader& loader, const Limits& limits = Limits{});
 
 // What a block's statements configure; settings are looked up per context.
 enum class Context { Top, World, Radio, Mocap, Drone, Fleet, At, Import };
@@ -109,6 +109,7 @@ class Evaluator {
   static bool is_trajectory_name(const std::string& f);
   Value make_trajectory(const std::string& f, const std::vector<Value::Field>& fields,
                         SourceRange where);
+
  private:
   bool build_follow(CallArgs& args, Follow& f, SimTime now);
   std::vector<std::shared_ptr<TrajectorySpec>> trajectory_ids_;  // index = Scenario::trajectories
@@ -156,8 +157,8 @@ class Evaluator {
   const SourceFile* file_ = nullptr;  // the file of the statement being evaluated
   Scenario* scenario_ = nullptr;
   std::vector<Scope> scopes_;
-  std::optional<SimTime> now_;        // inside `at`
-  std::vector<int> block_drones_;     // inside a drone or fleet block
+  std::optional<SimTime> now_;     // inside `at`
+  std::vector<int> block_drones_;  // inside a drone or fleet block
   RadioProfile* block_radio_ = nullptr;
   PositioningSpec* block_positioning_ = nullptr;
   long steps_ = 0;
@@ -184,6 +185,7 @@ class Evaluator {
   };
   std::vector<SeenSetting> seen_settings_;
   bool saw_statement_ = false;
+  bool duration_broken_ = false;  // a bad `duration`: skip the checks against it
 };
 
 }  // namespace crazysim::dsl

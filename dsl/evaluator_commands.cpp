@@ -10,9 +10,9 @@ namespace crazysim::dsl {
 namespace {
 
 const std::vector<std::string>& command_names() {
-  static const std::vector<std::string> names = {
-      "takeoff", "land",  "go_to", "stop",  "hover",        "velocity", "follow",
-      "set",     "fault", "kill",  "battery", "radio_outage"};
+  static const std::vector<std::string> names = {"takeoff", "land",     "go_to",   "stop",
+                                                 "hover",   "velocity", "follow",  "set",
+                                                 "fault",   "kill",     "battery", "radio_outage"};
   return names;
 }
 
@@ -42,7 +42,8 @@ void Evaluator::exec_command(const ast::Stmt& s) {
   if (call.kind == ast::Expr::Kind::Call) {
     for (const auto& a : call.args) {
       // `by: onboard` names a way to follow, not a value.
-      bool word = a.name == "by" && a.value->kind == ast::Expr::Kind::Name && !lookup(a.value->text);
+      bool word =
+          a.name == "by" && a.value->kind == ast::Expr::Kind::Name && !lookup(a.value->text);
       Value v;
       if (word) {
         v.kind = Value::Kind::Object;
@@ -87,7 +88,8 @@ void Evaluator::exec_command(const ast::Stmt& s) {
     if (!v) return fallback;
     auto t = quantity(*v, Dim::time(), "`" + std::string(key) + "`");
     if (t && *t <= 0) {
-      error(v->where, "`" + std::string(key) + "` must be positive, got " + format_quantity(*t, Dim::time()));
+      error(v->where,
+            "`" + std::string(key) + "` must be positive, got " + format_quantity(*t, Dim::time()));
       return std::nullopt;
     }
     return t;
@@ -110,7 +112,8 @@ void Evaluator::exec_command(const ast::Stmt& s) {
     if (!v) return fallback;
     auto r = quantity(*v, Dim::rate(), "`rate`");
     if (r && (*r < 1 || *r > 1000)) {
-      error(v->where, "`rate` must be from 1 Hz to 1000 Hz, got " + format_quantity(*r, Dim::rate()));
+      error(v->where,
+            "`rate` must be from 1 Hz to 1000 Hz, got " + format_quantity(*r, Dim::rate()));
       return std::nullopt;
     }
     return r;
@@ -263,7 +266,8 @@ void Evaluator::exec_command(const ast::Stmt& s) {
     const Value* v = args.require("voltage", "3.3 V");
     auto volts = v ? quantity(*v, Dim::voltage(), "`voltage`") : std::nullopt;
     if (volts && (*volts < 2.5 || *volts > 4.5)) {
-      error(v->where, "`voltage` must be from 2.5 V to 4.5 V, got " + format_quantity(*volts, Dim::voltage()));
+      error(v->where, "`voltage` must be from 2.5 V to 4.5 V, got " +
+                          format_quantity(*volts, Dim::voltage()));
       volts.reset();
     }
     args.finish();

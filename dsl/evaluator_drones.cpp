@@ -14,12 +14,6 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-bool valid_identifier(const std::string& s) {
-  if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
-  return std::all_of(s.begin(), s.end(),
-                     [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
-}
-
 }  // namespace
 
 bool Evaluator::check_new_name(const std::string& name, SourceRange where, const char* what) {
@@ -57,7 +51,8 @@ int Evaluator::add_drone(const std::string& name, Vec3 position, SourceRange whe
 
 void Evaluator::exec_drone(const ast::Stmt& s) {
   if (!s.main || s.main->kind != ast::Expr::Kind::Name) {
-    error(s.main ? s.main->where : s.where, "`drone` needs a name", "write `drone cf1 at (0, 0, 0) m`");
+    error(s.main ? s.main->where : s.where, "`drone` needs a name",
+          "write `drone cf1 at (0, 0, 0) m`");
     return;
   }
   const ast::Clause* at = nullptr;
@@ -65,7 +60,8 @@ void Evaluator::exec_drone(const ast::Stmt& s) {
     if (c.keyword == "at" && !at) {
       at = &c;
     } else {
-      error(c.where, "unexpected `" + c.keyword + "` in `drone`", "write `drone cf1 at (0, 0, 0) m`");
+      error(c.where, "unexpected `" + c.keyword + "` in `drone`",
+            "write `drone cf1 at (0, 0, 0) m`");
       return;
     }
   }
@@ -116,7 +112,8 @@ void Evaluator::exec_fleet(const ast::Stmt& s) {
       std::find(layouts.begin(), layouts.end(), layout.str) == layouts.end()) {
     std::string near = layout.kind == Value::Kind::Object ? closest_name(layout.str, layouts) : "";
     error(s.assign->where, "a fleet needs a layout, got " + describe_value(layout),
-          near.empty() ? "layouts are " + list_names(layouts) : "the closest layout is `" + near + "`");
+          near.empty() ? "layouts are " + list_names(layouts)
+                       : "the closest layout is `" + near + "`");
     return;
   }
   CallArgs args(*this, layout.str, layout.fields, layout.where);
@@ -136,8 +133,8 @@ void Evaluator::exec_fleet(const ast::Stmt& s) {
     auto n = whole_number(*v, "`" + std::string(key) + "`");
     if (!n) return std::nullopt;
     if (*n < 1 || *n > limits_.max_drones) {
-      error(v->where, "`" + std::string(key) + "` must be from 1 to " + std::to_string(limits_.max_drones) +
-                          ", got " + std::to_string(*n));
+      error(v->where, "`" + std::string(key) + "` must be from 1 to " +
+                          std::to_string(limits_.max_drones) + ", got " + std::to_string(*n));
       return std::nullopt;
     }
     return n;
@@ -190,16 +187,19 @@ void Evaluator::exec_fleet(const ast::Stmt& s) {
     if (ok)
       for (int i = 0; i < *count; ++i) {
         double a = 2 * kPi * i / *count;
-        positions.push_back({origin.x + *radius * std::cos(a), origin.y + *radius * std::sin(a), origin.z});
+        positions.push_back(
+            {origin.x + *radius * std::cos(a), origin.y + *radius * std::sin(a), origin.z});
       }
   } else {  // points
     const Value* list = args.positional(0);
     if (!list) list = args.get("positions");
     if (!list) {
-      error(layout.where, "`points` needs a list of positions", "write `points([(0, 0, 0) m, (1, 0, 0) m])`");
+      error(layout.where, "`points` needs a list of positions",
+            "write `points([(0, 0, 0) m, (1, 0, 0) m])`");
       ok = false;
     } else if (list->kind != Value::Kind::List || list->items.empty()) {
-      error(list->where, "`points` needs a non-empty list of positions, got " + describe_value(*list),
+      error(list->where,
+            "`points` needs a non-empty list of positions, got " + describe_value(*list),
             "write `points([(0, 0, 0) m, (1, 0, 0) m])`");
       ok = false;
     } else {
@@ -220,7 +220,8 @@ void Evaluator::exec_fleet(const ast::Stmt& s) {
   fleet.where = s.main->where;
   for (std::size_t i = 0; i < positions.size(); ++i) {
     if (positions[i].z < 0) {
-      error(s.assign->where, "fleet member " + std::to_string(i + 1) + " starts below the ground (z < 0)");
+      error(s.assign->where,
+            "fleet member " + std::to_string(i + 1) + " starts below the ground (z < 0)");
       return;
     }
     std::string member = name + std::to_string(i + 1);
@@ -235,8 +236,9 @@ void Evaluator::exec_fleet(const ast::Stmt& s) {
       double dx = positions[i].x - positions[j].x, dy = positions[i].y - positions[j].y,
              dz = positions[i].z - positions[j].z;
       if (dx * dx + dy * dy + dz * dz < 0.1 * 0.1) {
-        error(s.assign->where, "members " + std::to_string(i + 1) + " and " + std::to_string(j + 1) +
-                                   " of `" + name + "` start closer than 0.1 m",
+        error(s.assign->where,
+              "members " + std::to_string(i + 1) + " and " + std::to_string(j + 1) + " of `" +
+                  name + "` start closer than 0.1 m",
               "space them further apart");
         return;
       }
@@ -274,7 +276,8 @@ void Evaluator::exec_drone_setting(const ast::Stmt& s) {
     }
     auto value = quantity(eval(*s.assign), Dim::none(), "a parameter value");
     if (!value) return;
-    for (int d : block_drones_) scenario_->drones[d].params.push_back({*name, *value, s.main->where});
+    for (int d : block_drones_)
+      scenario_->drones[d].params.push_back({*name, *value, s.main->where});
     return;
   }
   if (!s.main || !s.clauses.empty() || s.assign || s.has_block) {
@@ -287,7 +290,8 @@ void Evaluator::exec_drone_setting(const ast::Stmt& s) {
     if (std::find(options.begin(), options.end(), *w) == options.end()) {
       std::string near = closest_name(*w, options);
       error(s.main->where, "unknown " + k + " `" + *w + "`",
-            near.empty() ? "choose " + list_names(options) : "the closest known one is `" + near + "`");
+            near.empty() ? "choose " + list_names(options)
+                         : "the closest known one is `" + near + "`");
       return std::nullopt;
     }
     return w;
@@ -305,8 +309,9 @@ void Evaluator::exec_drone_setting(const ast::Stmt& s) {
     auto m = quantity(eval(*s.main), Dim::mass(), "a mass");
     if (!m) return;
     if (*m <= 0 || *m > 1) {
-      error(s.main->where, "a Crazyflie's mass must be above 0 and at most 1 kg, got " +
-                               format_quantity(*m, Dim::mass()),
+      error(s.main->where,
+            "a Crazyflie's mass must be above 0 and at most 1 kg, got " +
+                format_quantity(*m, Dim::mass()),
             "write e.g. `mass 32 g`");
       return;
     }

@@ -47,10 +47,14 @@ std::vector<std::string> signal_names() {
 
 CompareOp flip(CompareOp op) {
   switch (op) {
-    case CompareOp::Less: return CompareOp::Greater;
-    case CompareOp::LessEqual: return CompareOp::GreaterEqual;
-    case CompareOp::Greater: return CompareOp::Less;
-    case CompareOp::GreaterEqual: return CompareOp::LessEqual;
+    case CompareOp::Less:
+      return CompareOp::Greater;
+    case CompareOp::LessEqual:
+      return CompareOp::GreaterEqual;
+    case CompareOp::Greater:
+      return CompareOp::Less;
+    case CompareOp::GreaterEqual:
+      return CompareOp::LessEqual;
   }
   return op;
 }
@@ -67,7 +71,9 @@ std::optional<Signal> Evaluator::signal(const ast::Expr& e, Aggregate* aggregate
   const ast::Expr* call = &e;
   if (e.kind == ast::Expr::Kind::Aggregate) {
     call = e.items[0].get();
-    *aggregate = e.text == "rms" ? Aggregate::Rms : e.text == "max" ? Aggregate::Max : Aggregate::Mean;
+    *aggregate = e.text == "rms"   ? Aggregate::Rms
+                 : e.text == "max" ? Aggregate::Max
+                                   : Aggregate::Mean;
   }
   if (call->kind != ast::Expr::Kind::Call || call->items[0]->kind != ast::Expr::Kind::Name ||
       !find_signal(call->items[0]->text)) {
@@ -77,7 +83,8 @@ std::optional<Signal> Evaluator::signal(const ast::Expr& e, Aggregate* aggregate
   }
   const SignalInfo& info = *find_signal(call->items[0]->text);
   if (*aggregate != Aggregate::None && info.is_bool) {
-    error(e.text_where, "`" + e.text + "` needs a numeric signal; `" + info.name + "` is true or false");
+    error(e.text_where,
+          "`" + e.text + "` needs a numeric signal; `" + info.name + "` is true or false");
     return std::nullopt;
   }
   *dim = info.dim;
@@ -86,7 +93,8 @@ std::optional<Signal> Evaluator::signal(const ast::Expr& e, Aggregate* aggregate
   std::vector<Value> args;
   for (const auto& a : call->args) {
     if (!a.name.empty()) {
-      error(a.name_where, "signal arguments are not named", "write `" + std::string(info.name) + "(cf1)`");
+      error(a.name_where, "signal arguments are not named",
+            "write `" + std::string(info.name) + "(cf1)`");
       return std::nullopt;
     }
     Value v = eval(*a.value);
@@ -96,8 +104,9 @@ std::optional<Signal> Evaluator::signal(const ast::Expr& e, Aggregate* aggregate
   std::string name = info.name;
   auto arity = [&](std::size_t n, const std::string& example) {
     if (args.size() == n) return true;
-    error(call->where, "`" + name + "` takes " + std::to_string(n) + " argument" + (n == 1 ? "" : "s") +
-                           ", got " + std::to_string(args.size()),
+    error(call->where,
+          "`" + name + "` takes " + std::to_string(n) + " argument" + (n == 1 ? "" : "s") +
+              ", got " + std::to_string(args.size()),
           "write `" + example + "`");
     return false;
   };
@@ -107,7 +116,8 @@ std::optional<Signal> Evaluator::signal(const ast::Expr& e, Aggregate* aggregate
     auto b = drones(args[1], "`distance`");
     if (!a || !b) return std::nullopt;
     if (a->size() != 1 || b->size() != 1) {
-      error(call->where, "`distance` is between two single drones", "use `separation(cf)` for a fleet");
+      error(call->where, "`distance` is between two single drones",
+            "use `separation(cf)` for a fleet");
       return std::nullopt;
     }
     if ((*a)[0] == (*b)[0]) {
@@ -146,7 +156,8 @@ std::optional<Signal> Evaluator::signal(const ast::Expr& e, Aggregate* aggregate
   auto a = drones(args[0], "`" + name + "`");
   if (!a) return std::nullopt;
   if (info.kind == SignalKind::Separation && a->size() < 2) {
-    error(args[0].where, "`separation` needs at least two drones", "write `separation(all)` or a fleet");
+    error(args[0].where, "`separation` needs at least two drones",
+          "write `separation(all)` or a fleet");
     return std::nullopt;
   }
   sig.drones = *a;
@@ -169,7 +180,7 @@ PredicatePtr Evaluator::predicate(const ast::Expr& e) {
     auto a = predicate(*e.items[0]);
     auto b = predicate(*e.items[1]);
     if (!a || !b) return nullptr;
-    p->kind = e.text == "and" ? Predicate::Kind::And
+    p->kind = e.text == "and"  ? Predicate::Kind::And
               : e.text == "or" ? Predicate::Kind::Or
                                : Predicate::Kind::Implies;
     p->children = {a, b};
@@ -197,7 +208,8 @@ PredicatePtr Evaluator::predicate(const ast::Expr& e) {
     auto sig = signal(*sig_side, &agg, &dim);
     Value threshold = eval(*value_side);
     if (!sig || !threshold.ok()) return nullptr;
-    const ast::Expr* sig_call = sig_side->kind == K::Aggregate ? sig_side->items[0].get() : sig_side;
+    const ast::Expr* sig_call =
+        sig_side->kind == K::Aggregate ? sig_side->items[0].get() : sig_side;
     std::string sname = sig_call->items.empty() ? "" : sig_call->items[0]->text;
     if (signal_is_bool(sig->kind)) {
       error(sig_side->where, "`" + sname + "` is true or false and cannot be compared",
@@ -225,7 +237,8 @@ PredicatePtr Evaluator::predicate(const ast::Expr& e) {
     return p;
   }
   if (e.kind == K::Binary && (e.op == Tok::Equal || e.op == Tok::NotEqual)) {
-    error(e.text_where.line ? e.text_where : e.where, "`expect` compares with `<`, `<=`, `>` or `>=`",
+    error(e.text_where.line ? e.text_where : e.where,
+          "`expect` compares with `<`, `<=`, `>` or `>=`",
           "a measured signal is never exactly equal; bound it from both sides with `and`");
     return nullptr;
   }
@@ -234,8 +247,9 @@ PredicatePtr Evaluator::predicate(const ast::Expr& e) {
     Dim dim;
     const SignalInfo& info = *find_signal(e.items[0]->text);
     if (!info.is_bool) {
-      error(e.where, "`" + std::string(info.name) + "` is " + describe_dim(info.dim) + "; compare it",
-            "write e.g. `" + std::string(info.name) + "(...) <= " + example_quantity(info.dim) + "`");
+      error(
+          e.where, "`" + std::string(info.name) + "` is " + describe_dim(info.dim) + "; compare it",
+          "write e.g. `" + std::string(info.name) + "(...) <= " + example_quantity(info.dim) + "`");
       return nullptr;
     }
     auto sig = signal(e, &agg, &dim);
@@ -245,7 +259,8 @@ PredicatePtr Evaluator::predicate(const ast::Expr& e) {
     return p;
   }
   if (e.kind == K::Aggregate) {
-    error(e.where, "an aggregate needs a comparison", "write e.g. `rms tracking_error(cf) <= 0.05 m`");
+    error(e.where, "an aggregate needs a comparison",
+          "write e.g. `rms tracking_error(cf) <= 0.05 m`");
     return nullptr;
   }
   if (e.kind == K::Call && e.items[0]->kind == K::Name) {
@@ -280,8 +295,9 @@ void Evaluator::exec_expect(const ast::Stmt& s) {
   }
   for (const auto& other : scenario_->expectations) {
     if (other.name == x.name && !s.name.empty()) {
-      error(s.name_where, "an expectation named `" + x.name + "` already exists (line " +
-                              std::to_string(other.where.line) + ")",
+      error(s.name_where,
+            "an expectation named `" + x.name + "` already exists (line " +
+                std::to_string(other.where.line) + ")",
             "give each expectation its own name");
       ok = false;
     }
@@ -322,7 +338,8 @@ void Evaluator::exec_expect(const ast::Stmt& s) {
       } else if (s.window == "by") {
         x.from = 0;
         x.to = *t;
-        time_checks_.push_back({*t, s.window_value->where, file_, "`by " + format_quantity(time_to_seconds(*t), Dim::time()) + "`"});
+        time_checks_.push_back({*t, s.window_value->where, file_,
+                                "`by " + format_quantity(time_to_seconds(*t), Dim::time()) + "`"});
       } else {  // at
         x.from = *t;
         x.to = *t;

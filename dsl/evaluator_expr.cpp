@@ -108,8 +108,9 @@ Value Evaluator::eval(const ast::Expr& e) {
         return Value::invalid(e.where);
       }
       if (lo.dim != hi.dim) {
-        error(e.items[1]->where, "the ends of a range differ in units: " + describe_dim(lo.dim) +
-                                     " and " + describe_dim(hi.dim),
+        error(e.items[1]->where,
+              "the ends of a range differ in units: " + describe_dim(lo.dim) + " and " +
+                  describe_dim(hi.dim),
               "write both ends in " + describe_dim(lo.dim));
         return Value::invalid(e.where);
       }
@@ -188,7 +189,8 @@ Value Evaluator::eval_name(const ast::Expr& e) {
   if (e.text == "all") {
     Value v;
     v.kind = Value::Kind::Drones;
-    for (std::size_t i = 0; i < scenario_->drones.size(); ++i) v.drones.push_back(static_cast<int>(i));
+    for (std::size_t i = 0; i < scenario_->drones.size(); ++i)
+      v.drones.push_back(static_cast<int>(i));
     v.str = "all";
     v.where = e.where;
     return v;
@@ -237,7 +239,7 @@ Value Evaluator::eval_binary(const ast::Expr& e) {
         return Value::invalid(e.where);
       }
     }
-    bool r = e.text == "and" ? (a.boolean && b.boolean)
+    bool r = e.text == "and"  ? (a.boolean && b.boolean)
              : e.text == "or" ? (a.boolean || b.boolean)
                               : (!a.boolean || b.boolean);
     return Value::boolean_value(r, e.where);
@@ -264,8 +266,9 @@ Value Evaluator::eval_binary(const ast::Expr& e) {
       }
       if (is_number(a) && is_number(b)) {
         if (a.dim != b.dim) {
-          error(e.where, std::string("cannot ") + verb + " " + describe_dim(b.dim) +
-                             (e.op == Tok::Plus ? " to " : " from ") + describe_dim(a.dim),
+          error(e.where,
+                std::string("cannot ") + verb + " " + describe_dim(b.dim) +
+                    (e.op == Tok::Plus ? " to " : " from ") + describe_dim(a.dim),
                 "both sides need the same units");
           return Value::invalid(e.where);
         }
@@ -282,9 +285,9 @@ Value Evaluator::eval_binary(const ast::Expr& e) {
         r = a;
         for (std::size_t i = 0; i < a.items.size(); ++i) {
           if (a.items[i].dim != b.items[i].dim) {
-            error(e.where, std::string("cannot ") + verb + " " + describe_dim(b.items[i].dim) +
-                               (e.op == Tok::Plus ? " to " : " from ") +
-                               describe_dim(a.items[i].dim),
+            error(e.where,
+                  std::string("cannot ") + verb + " " + describe_dim(b.items[i].dim) +
+                      (e.op == Tok::Plus ? " to " : " from ") + describe_dim(a.items[i].dim),
                   "both sides need the same units");
             return Value::invalid(e.where);
           }
@@ -317,7 +320,8 @@ Value Evaluator::eval_binary(const ast::Expr& e) {
         }
         return Value::number(v, mul ? a.dim * b.dim : a.dim / b.dim, e.where);
       }
-      const Value* vec = a.kind == Value::Kind::Tuple ? &a : (mul && b.kind == Value::Kind::Tuple ? &b : nullptr);
+      const Value* vec =
+          a.kind == Value::Kind::Tuple ? &a : (mul && b.kind == Value::Kind::Tuple ? &b : nullptr);
       const Value* k = vec == &a ? &b : &a;
       if (vec && is_number(*k)) {
         if (!mul && k->num == 0) {
@@ -374,8 +378,9 @@ Value Evaluator::eval_binary(const ast::Expr& e) {
 std::optional<double> Evaluator::quantity(const Value& v, Dim dim, const std::string& what) {
   if (!v.ok()) return std::nullopt;
   if (v.kind != Value::Kind::Number) {
-    error(v.where, what + " needs " + (dim.dimensionless() ? "a number" : dim_kind(dim) + " units") +
-                       ", got " + describe_value(v),
+    error(v.where,
+          what + " needs " + (dim.dimensionless() ? "a number" : dim_kind(dim) + " units") +
+              ", got " + describe_value(v),
           dim.dimensionless() ? "" : "write e.g. `" + example_quantity(dim) + "`");
     return std::nullopt;
   }
@@ -389,10 +394,10 @@ std::optional<double> Evaluator::quantity(const Value& v, Dim dim, const std::st
             "drop the unit: write `" + format_quantity(shown, Dim::none()) + "`");
     } else {
       std::string kind = dim_kind(dim);
-      std::string article = (kind[0] == 'a' || kind[0] == 'e' || kind[0] == 'i' ||
-                             kind[0] == 'o' || kind[0] == 'u')
-                                ? "an "
-                                : "a ";
+      std::string article =
+          (kind[0] == 'a' || kind[0] == 'e' || kind[0] == 'i' || kind[0] == 'o' || kind[0] == 'u')
+              ? "an "
+              : "a ";
       error(v.where, what + " needs " + kind + " units, got " + describe_dim(v.dim),
             "write " + article + kind + " such as `" + example_quantity(dim, shown) + "`");
     }
@@ -472,8 +477,9 @@ std::optional<int> Evaluator::whole_number(const Value& v, const std::string& wh
 std::optional<DroneSet> Evaluator::drones(const Value& v, const std::string& what) {
   if (!v.ok()) return std::nullopt;
   if (v.kind != Value::Kind::Drones) {
-    error(v.where, what + " needs drones, got " + describe_value(v),
-          "name a drone (`cf1`), a fleet (`cf`), a member (`cf[2]`), a slice (`cf[1..4]`) or `all`");
+    error(
+        v.where, what + " needs drones, got " + describe_value(v),
+        "name a drone (`cf1`), a fleet (`cf`), a member (`cf[2]`), a slice (`cf[1..4]`) or `all`");
     return std::nullopt;
   }
   if (v.drones.empty()) {
@@ -541,7 +547,9 @@ Value Evaluator::eval_call(const ast::Expr& e) {
   if (f == "asin" || f == "acos" || f == "atan") {
     if (!need(1) || !quantity(args[0], Dim::none(), "`" + f + "`")) return Value::invalid(e.where);
     double x = args[0].num;
-    return result(f == "asin" ? std::asin(x) : f == "acos" ? std::acos(x) : std::atan(x),
+    return result(f == "asin"   ? std::asin(x)
+                  : f == "acos" ? std::acos(x)
+                                : std::atan(x),
                   Dim::angle());
   }
   if (f == "atan2") {
@@ -571,7 +579,10 @@ Value Evaluator::eval_call(const ast::Expr& e) {
   if (f == "abs" || f == "floor" || f == "ceil" || f == "round") {
     if (!need(1)) return Value::invalid(e.where);
     double x = args[0].num;
-    double v = f == "abs" ? std::fabs(x) : f == "floor" ? std::floor(x) : f == "ceil" ? std::ceil(x) : std::round(x);
+    double v = f == "abs"     ? std::fabs(x)
+               : f == "floor" ? std::floor(x)
+               : f == "ceil"  ? std::ceil(x)
+                              : std::round(x);
     return result(v, args[0].dim);
   }
   if (f == "exp" || f == "log") {
@@ -612,8 +623,9 @@ Value Evaluator::eval_call(const ast::Expr& e) {
     return result(acc, args[0].dim);
   }
   if (f == "len") {
-    if (args.size() != 1 || (args[0].kind != Value::Kind::List && args[0].kind != Value::Kind::Drones &&
-                             args[0].kind != Value::Kind::Tuple)) {
+    if (args.size() != 1 ||
+        (args[0].kind != Value::Kind::List && args[0].kind != Value::Kind::Drones &&
+         args[0].kind != Value::Kind::Tuple)) {
       error(e.where, "`len` takes one list, vector or set of drones");
       return Value::invalid(e.where);
     }
@@ -647,7 +659,8 @@ Value Evaluator::eval_index(const ast::Expr& e) {
       auto n = whole_number(iv, "an index");
       if (!n) return std::nullopt;
       if (*n < 1 || static_cast<std::size_t>(*n) > size) {
-        error(iv.where, "index " + std::to_string(*n) + " is out of range 1.." + std::to_string(size),
+        error(iv.where,
+              "index " + std::to_string(*n) + " is out of range 1.." + std::to_string(size),
               "counting starts at 1");
         return std::nullopt;
       }

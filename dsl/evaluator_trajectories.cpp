@@ -52,8 +52,10 @@ Value Evaluator::make_trajectory(const std::string& f, const std::vector<Value::
       error(v->where, "`" + std::string(key) + "` must be at most 100 m");
       q.reset();
     }
-    if (!q) ok = false;
-    else out = *q;
+    if (!q)
+      ok = false;
+    else
+      out = *q;
   };
   auto periodic = [&](bool rise, bool rise_required) {
     length("radius", spec->radius_m, true, true);
@@ -64,8 +66,10 @@ Value Evaluator::make_trajectory(const std::string& f, const std::vector<Value::
         error(v->where, "`omega` must be nonzero and at most 50 rad/s");
         q.reset();
       }
-      if (!q) ok = false;
-      else spec->omega_rps = *q;
+      if (!q)
+        ok = false;
+      else
+        spec->omega_rps = *q;
     }
     if (const Value* v = args.get("ramp")) {
       auto q = quantity(*v, Dim::rate(), "`ramp`");
@@ -73,20 +77,26 @@ Value Evaluator::make_trajectory(const std::string& f, const std::vector<Value::
         error(v->where, "`ramp` cannot be negative");
         q.reset();
       }
-      if (!q) ok = false;
-      else spec->ramp_per_s = *q;
+      if (!q)
+        ok = false;
+      else
+        spec->ramp_per_s = *q;
     }
     if (const Value* v = args.get("phase")) {
       auto q = quantity(*v, Dim::angle(), "`phase`");
-      if (!q) ok = false;
-      else spec->phase_rad = *q;
+      if (!q)
+        ok = false;
+      else
+        spec->phase_rad = *q;
     }
   };
   auto center = [&]() {
     if (const Value* v = args.get("center")) {
       auto p = vector3(*v, Dim::length(), "`center`");
-      if (!p) ok = false;
-      else spec->offset_m = *p;
+      if (!p)
+        ok = false;
+      else
+        spec->offset_m = *p;
     }
   };
   auto duration = [&]() {
@@ -96,8 +106,10 @@ Value Evaluator::make_trajectory(const std::string& f, const std::vector<Value::
       error(v->where, "`duration` must be positive");
       q.reset();
     }
-    if (!q) ok = false;
-    else spec->duration_s = *q;
+    if (!q)
+      ok = false;
+    else
+      spec->duration_s = *q;
   };
   if (f == "circle") {
     spec->kind = TrajectorySpec::Kind::Circle;
@@ -120,8 +132,10 @@ Value Evaluator::make_trajectory(const std::string& f, const std::vector<Value::
     for (const char* key : {"from", "to"}) {
       const Value* v = args.require(key, "(0, 0, 1) m");
       auto p = v ? vector3(*v, Dim::length(), "`" + std::string(key) + "`") : std::nullopt;
-      if (!p) ok = false;
-      else spec->points_m.push_back(*p);
+      if (!p)
+        ok = false;
+      else
+        spec->points_m.push_back(*p);
     }
     duration();
   } else if (f == "waypoints") {
@@ -150,7 +164,8 @@ Value Evaluator::make_trajectory(const std::string& f, const std::vector<Value::
     if (!name) {
       ok = false;
     } else {
-      std::string path = (!name->empty() && (*name)[0] == '/') ? *name : directory_of(file_->name()) + *name;
+      std::string path =
+          (!name->empty() && (*name)[0] == '/') ? *name : directory_of(file_->name()) + *name;
       std::ifstream in(path);
       if (!in) {
         error(v->where, "cannot read the trajectory file `" + path + "`",
@@ -173,7 +188,8 @@ bool Evaluator::build_follow(CallArgs& args, Follow& f, SimTime now) {
   const Value* t = args.positional(0);
   if (!t) t = args.get("trajectory");
   if (!t) {
-    error(args.where(), "`follow` needs a trajectory", "write `follow(circle(radius: 0.5 m), by: onboard)`");
+    error(args.where(), "`follow` needs a trajectory",
+          "write `follow(circle(radius: 0.5 m), by: onboard)`");
     return false;
   }
   if (t->kind == Value::Kind::Object && t->str == "line") {
@@ -183,11 +199,13 @@ bool Evaluator::build_follow(CallArgs& args, Follow& f, SimTime now) {
     return false;
   }
   if (t->kind != Value::Kind::Trajectory) {
-    std::string near = t->kind == Value::Kind::Object ? closest_name(t->str, trajectory_names()) : "";
+    std::string near =
+        t->kind == Value::Kind::Object ? closest_name(t->str, trajectory_names()) : "";
     error(t->where, "`follow` needs a trajectory, got " + describe_value(*t),
-          near.empty() ? "trajectories are `circle`, `tilted_circle`, `lemniscate`, `helix`, `path`, "
-                         "`waypoints` and `polynomial`"
-                       : "the closest trajectory is `" + near + "`");
+          near.empty()
+              ? "trajectories are `circle`, `tilted_circle`, `lemniscate`, `helix`, `path`, "
+                "`waypoints` and `polynomial`"
+              : "the closest trajectory is `" + near + "`");
     return false;
   }
   auto it = std::find(trajectory_ids_.begin(), trajectory_ids_.end(), t->trajectory);
@@ -203,7 +221,8 @@ bool Evaluator::build_follow(CallArgs& args, Follow& f, SimTime now) {
   if (by->kind != Value::Kind::Object ||
       std::find(ways.begin(), ways.end(), by->str) == ways.end()) {
     std::string near = by->kind == Value::Kind::Object ? closest_name(by->str, ways) : "";
-    error(by->where, "`by` is `onboard`, `stream(rate: ..)` or `mpc(..)`, got " + describe_value(*by),
+    error(by->where,
+          "`by` is `onboard`, `stream(rate: ..)` or `mpc(..)`, got " + describe_value(*by),
           near.empty() ? "" : "the closest known one is `" + near + "`");
     return false;
   }
@@ -219,8 +238,10 @@ bool Evaluator::build_follow(CallArgs& args, Follow& f, SimTime now) {
         error(r->where, "`rate` must be from 1 Hz to 1000 Hz");
         q.reset();
       }
-      if (!q) ok = false;
-      else f.rate_hz = *q;
+      if (!q)
+        ok = false;
+      else
+        f.rate_hz = *q;
     }
     if (by->str == "mpc") {
       if (const Value* h = how.get("horizon")) {
@@ -229,8 +250,10 @@ bool Evaluator::build_follow(CallArgs& args, Follow& f, SimTime now) {
           error(h->where, "`horizon` must be above 0 s and at most 60 s");
           q.reset();
         }
-        if (!q) ok = false;
-        else f.horizon_s = *q;
+        if (!q)
+          ok = false;
+        else
+          f.horizon_s = *q;
       }
       if (const Value* st = how.get("steps")) {
         auto n = whole_number(*st, "`steps`");
@@ -238,8 +261,10 @@ bool Evaluator::build_follow(CallArgs& args, Follow& f, SimTime now) {
           error(st->where, "`steps` must be from 1 to 200");
           n.reset();
         }
-        if (!n) ok = false;
-        else f.steps = *n;
+        if (!n)
+          ok = false;
+        else
+          f.steps = *n;
       }
     }
   }

@@ -11,7 +11,9 @@ namespace crazysim::dsl {
 
 namespace {
 
-bool one_value(const ast::Stmt& s) { return s.main && s.clauses.empty() && !s.assign && !s.has_block; }
+bool one_value(const ast::Stmt& s) {
+  return s.main && s.clauses.empty() && !s.assign && !s.has_block;
+}
 
 }  // namespace
 
@@ -24,7 +26,8 @@ void Evaluator::exec_world_setting(const ast::Stmt& s) {
       if (c.keyword == "from" && !from) {
         from = &c;
       } else {
-        error(c.where, "unexpected `" + c.keyword + "` in `wind`", "write `wind 2 m/s from 270 deg`");
+        error(c.where, "unexpected `" + c.keyword + "` in `wind`",
+              "write `wind 2 m/s from 270 deg`");
         return;
       }
     }
@@ -39,14 +42,16 @@ void Evaluator::exec_world_setting(const ast::Stmt& s) {
         return;
       }
       if (v.ok())
-        error(s.main->where, "`wind` needs a direction", "write `wind 2 m/s from 270 deg` or a vector");
+        error(s.main->where, "`wind` needs a direction",
+              "write `wind 2 m/s from 270 deg` or a vector");
       return;
     }
     auto speed = quantity(v, Dim::speed(), "`wind`");
     auto dir = quantity(eval(*from->value), Dim::angle(), "the wind direction");
     if (!speed || !dir) return;
     if (*speed < 0 || *speed > 30) {
-      error(s.main->where, "`wind` must be from 0 to 30 m/s, got " + format_quantity(*speed, Dim::speed()));
+      error(s.main->where,
+            "`wind` must be from 0 to 30 m/s, got " + format_quantity(*speed, Dim::speed()));
       return;
     }
     // A compass bearing the wind blows from (0 = from north, 90 = from east), x east, y north.
@@ -116,7 +121,8 @@ void Evaluator::exec_radio(const ast::Stmt& s) {
   RadioProfile* profile = &scenario_->radios[0];
   if (s.main) {
     if (s.main->kind != ast::Expr::Kind::Name) {
-      error(s.main->where, "a radio profile is named with a plain name", "write `radio slow { ... }`");
+      error(s.main->where, "a radio profile is named with a plain name",
+            "write `radio slow { ... }`");
       return;
     }
     const std::string& name = s.main->text;
@@ -135,7 +141,8 @@ void Evaluator::exec_radio(const ast::Stmt& s) {
   } else {
     for (const auto& seen : seen_settings_) {
       if (seen.key == "radio") {
-        error(s.where, "the default radio is already set on line " + std::to_string(seen.where.line),
+        error(s.where,
+              "the default radio is already set on line " + std::to_string(seen.where.line),
               "merge the blocks, or name this profile: `radio slow { ... }`");
         return;
       }
@@ -253,7 +260,8 @@ void Evaluator::exec_radio_setting(const ast::Stmt& s, RadioProfile& r) {
   const std::string& k = s.keyword;
   if (k == "outage") {
     const ast::Clause *from = nullptr, *to = nullptr;
-    for (const auto& c : s.clauses) (c.keyword == "from" ? from : c.keyword == "to" ? to : from) = &c;
+    for (const auto& c : s.clauses)
+      (c.keyword == "from" ? from : c.keyword == "to" ? to : from) = &c;
     if (s.main || !from || !to || s.clauses.size() != 2 || s.assign || s.has_block) {
       error(s.where, "`outage` needs `from` and `to`", "write `outage from 5 s to 7 s`");
       return;
@@ -282,8 +290,9 @@ void Evaluator::exec_radio_setting(const ast::Stmt& s, RadioProfile& r) {
     auto p = quantity(eval(*s.main), Dim::none(), "`loss`");
     if (!p) return;
     if (*p < 0 || *p > 1) {
-      error(s.main->where, "`loss` is a probability from 0 % to 100 %, got " +
-                               format_quantity(*p * 100, Dim::none()) + " %",
+      error(s.main->where,
+            "`loss` is a probability from 0 % to 100 %, got " +
+                format_quantity(*p * 100, Dim::none()) + " %",
             "write e.g. `loss 2 %`");
       return;
     }
@@ -341,8 +350,9 @@ void Evaluator::exec_positioning(const ast::Stmt& s, PositioningSpec& p) {
     static const std::vector<std::string> kinds = {"mocap", "perfect", "flowdeck"};
     if (std::find(kinds.begin(), kinds.end(), *w) == kinds.end()) {
       std::string near = closest_name(*w, kinds);
-      error(s.main->where, "unknown positioning `" + *w + "`",
-            near.empty() ? "choose " + list_names(kinds) : "the closest known one is `" + near + "`");
+      error(
+          s.main->where, "unknown positioning `" + *w + "`",
+          near.empty() ? "choose " + list_names(kinds) : "the closest known one is `" + near + "`");
       return;
     }
     kind = *w;
@@ -351,7 +361,7 @@ void Evaluator::exec_positioning(const ast::Stmt& s, PositioningSpec& p) {
       return;
     }
   }
-  p.kind = kind == "mocap" ? PositioningSpec::Kind::Mocap
+  p.kind = kind == "mocap"     ? PositioningSpec::Kind::Mocap
            : kind == "perfect" ? PositioningSpec::Kind::Perfect
                                : PositioningSpec::Kind::FlowDeck;
   if (!s.has_block) return;
@@ -373,7 +383,8 @@ void Evaluator::exec_mocap_setting(const ast::Stmt& s, PositioningSpec& p) {
     auto r = quantity(eval(*s.main), Dim::rate(), "`rate`");
     if (!r) return;
     if (*r < 1 || *r > 1000) {
-      error(s.main->where, "`rate` must be from 1 Hz to 1000 Hz, got " + format_quantity(*r, Dim::rate()));
+      error(s.main->where,
+            "`rate` must be from 1 Hz to 1000 Hz, got " + format_quantity(*r, Dim::rate()));
       return;
     }
     p.rate_hz = *r;

@@ -44,7 +44,8 @@ std::optional<std::string> read_file(const std::string& path, std::string& why) 
   return s;
 }
 
-std::unique_ptr<ParsedFile> parse_text(std::string text, const std::string& name, Reporter& reporter) {
+std::unique_ptr<ParsedFile> parse_text(std::string text, const std::string& name,
+                                       Reporter& reporter) {
   auto parsed = std::make_unique<ParsedFile>();
   parsed->source = std::make_unique<SourceFile>(name, std::move(text));
   parsed->tokens = lex(*parsed->source, reporter);
@@ -83,7 +84,8 @@ LoadResult load_scenario_text(std::string_view text, const std::string& file) {
     auto content = path.empty() ? std::nullopt : read_file(full, why);
     if (!content) {
       failed[full] = true;
-      reporter.error(from, where, "cannot import `" + path + "`: " + (path.empty() ? "empty name" : why),
+      reporter.error(from, where,
+                     "cannot import `" + path + "`: " + (path.empty() ? "empty name" : why),
                      "the path is relative to the importing file");
       return nullptr;
     }

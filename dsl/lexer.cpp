@@ -1,57 +1,84 @@
 #include "dsl/lexer.h"
 
-#include "dsl/utf8.h"
-
 #include <charconv>
 #include <cmath>
 #include <system_error>
+
+#include "dsl/utf8.h"
 
 namespace crazysim::dsl {
 
 std::string tok_name(Tok t) {
   switch (t) {
-    case Tok::Ident: return "a name";
-    case Tok::Number: return "a number";
-    case Tok::String: return "a string";
-    case Tok::LParen: return "`(`";
-    case Tok::RParen: return "`)`";
-    case Tok::LBracket: return "`[`";
-    case Tok::RBracket: return "`]`";
-    case Tok::LBrace: return "`{`";
-    case Tok::RBrace: return "`}`";
-    case Tok::Comma: return "`,`";
-    case Tok::Colon: return "`:`";
-    case Tok::Semicolon: return "`;`";
-    case Tok::Dot: return "`.`";
-    case Tok::DotDot: return "`..`";
-    case Tok::Plus: return "`+`";
-    case Tok::Minus: return "`-`";
-    case Tok::Star: return "`*`";
-    case Tok::Slash: return "`/`";
-    case Tok::Caret: return "`^`";
-    case Tok::Percent: return "`%`";
-    case Tok::Assign: return "`=`";
-    case Tok::Equal: return "`==`";
-    case Tok::NotEqual: return "`!=`";
-    case Tok::Less: return "`<`";
-    case Tok::LessEqual: return "`<=`";
-    case Tok::Greater: return "`>`";
-    case Tok::GreaterEqual: return "`>=`";
-    case Tok::Newline: return "the end of the line";
-    case Tok::Bad: return "a bad character";
-    case Tok::End: return "the end of the file";
+    case Tok::Ident:
+      return "a name";
+    case Tok::Number:
+      return "a number";
+    case Tok::String:
+      return "a string";
+    case Tok::LParen:
+      return "`(`";
+    case Tok::RParen:
+      return "`)`";
+    case Tok::LBracket:
+      return "`[`";
+    case Tok::RBracket:
+      return "`]`";
+    case Tok::LBrace:
+      return "`{`";
+    case Tok::RBrace:
+      return "`}`";
+    case Tok::Comma:
+      return "`,`";
+    case Tok::Colon:
+      return "`:`";
+    case Tok::Semicolon:
+      return "`;`";
+    case Tok::Dot:
+      return "`.`";
+    case Tok::DotDot:
+      return "`..`";
+    case Tok::Plus:
+      return "`+`";
+    case Tok::Minus:
+      return "`-`";
+    case Tok::Star:
+      return "`*`";
+    case Tok::Slash:
+      return "`/`";
+    case Tok::Caret:
+      return "`^`";
+    case Tok::Percent:
+      return "`%`";
+    case Tok::Assign:
+      return "`=`";
+    case Tok::Equal:
+      return "`==`";
+    case Tok::NotEqual:
+      return "`!=`";
+    case Tok::Less:
+      return "`<`";
+    case Tok::LessEqual:
+      return "`<=`";
+    case Tok::Greater:
+      return "`>`";
+    case Tok::GreaterEqual:
+      return "`>=`";
+    case Tok::Newline:
+      return "the end of the line";
+    case Tok::Bad:
+      return "a bad character";
+    case Tok::End:
+      return "the end of the file";
   }
   return "a token";
 }
 
 namespace {
 
-bool is_ident_start(char c) {
-  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_';
-}
+bool is_ident_start(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; }
 bool is_digit(char c) { return c >= '0' && c <= '9'; }
 bool is_ident_char(char c) { return is_ident_start(c) || is_digit(c); }
-
 
 class Lexer {
  public:
@@ -74,7 +101,10 @@ class Lexer {
       }
       if (c == '\n') {
         // One Newline token per run of line ends keeps the parser simple.
-        if (tokens_.empty() || tokens_.back().kind != Tok::Newline) emit(Tok::Newline, 1);
+        if (tokens_.empty() || tokens_.back().kind != Tok::Newline) {
+          emit(Tok::Newline, 1);
+          --pos_;  // newline() below consumes the '\n'
+        }
         newline();
         space = true;
         continue;
@@ -128,21 +158,51 @@ class Lexer {
     if (is_digit(c)) return lex_number();
     if (c == '"') return lex_string();
     switch (c) {
-      case '(': emit(Tok::LParen, 1); return;
-      case ')': emit(Tok::RParen, 1); return;
-      case '[': emit(Tok::LBracket, 1); return;
-      case ']': emit(Tok::RBracket, 1); return;
-      case '{': emit(Tok::LBrace, 1); return;
-      case '}': emit(Tok::RBrace, 1); return;
-      case ',': emit(Tok::Comma, 1); return;
-      case ':': emit(Tok::Colon, 1); return;
-      case ';': emit(Tok::Semicolon, 1); return;
-      case '+': emit(Tok::Plus, 1); return;
-      case '-': emit(Tok::Minus, 1); return;
-      case '*': emit(Tok::Star, 1); return;
-      case '/': emit(Tok::Slash, 1); return;
-      case '^': emit(Tok::Caret, 1); return;
-      case '%': emit(Tok::Percent, 1); return;
+      case '(':
+        emit(Tok::LParen, 1);
+        return;
+      case ')':
+        emit(Tok::RParen, 1);
+        return;
+      case '[':
+        emit(Tok::LBracket, 1);
+        return;
+      case ']':
+        emit(Tok::RBracket, 1);
+        return;
+      case '{':
+        emit(Tok::LBrace, 1);
+        return;
+      case '}':
+        emit(Tok::RBrace, 1);
+        return;
+      case ',':
+        emit(Tok::Comma, 1);
+        return;
+      case ':':
+        emit(Tok::Colon, 1);
+        return;
+      case ';':
+        emit(Tok::Semicolon, 1);
+        return;
+      case '+':
+        emit(Tok::Plus, 1);
+        return;
+      case '-':
+        emit(Tok::Minus, 1);
+        return;
+      case '*':
+        emit(Tok::Star, 1);
+        return;
+      case '/':
+        emit(Tok::Slash, 1);
+        return;
+      case '^':
+        emit(Tok::Caret, 1);
+        return;
+      case '%':
+        emit(Tok::Percent, 1);
+        return;
       case '.':
         if (peek() == '.') {
           emit(Tok::DotDot, 2);
@@ -287,8 +347,8 @@ class Lexer {
     }
     Token& t = emit(Tok::String, n);
     if (!closed) {
-      reporter_.error(file_, {t.where.line, t.where.col, t.where.col + 1},
-                      "unterminated string", "close the string with `\"` on the same line");
+      reporter_.error(file_, {t.where.line, t.where.col, t.where.col + 1}, "unterminated string",
+                      "close the string with `\"` on the same line");
       t.kind = Tok::Bad;
       return;
     }
@@ -296,7 +356,8 @@ class Lexer {
       unsigned char u = static_cast<unsigned char>(value[i]);
       std::size_t len = utf8_length(value, i);
       if (len == 0 || u == 0) {
-        reporter_.error(file_, t.where, u == 0 ? "NUL byte in a string" : "invalid UTF-8 in a string",
+        reporter_.error(file_, t.where,
+                        u == 0 ? "NUL byte in a string" : "invalid UTF-8 in a string",
                         "save the file as UTF-8 text");
         t.kind = Tok::Bad;
         return;

@@ -24,8 +24,8 @@ struct SyntaxError {};
 
 // Words that end an expression: they may follow a value but never start one.
 const std::set<std::string>& stop_words() {
-  static const std::set<std::string> words = {"and", "or",     "implies", "during", "from",
-                                              "to",  "by",     "at",      "in",     "of",
+  static const std::set<std::string> words = {"and",   "or",   "implies", "during", "from",
+                                              "to",    "by",   "at",      "in",     "of",
                                               "fails", "else", "seeds"};
   return words;
 }
@@ -102,8 +102,8 @@ class Parser {
         return "`" + t.text + "`";
       case Tok::Number:
       case Tok::String:
-        return tok_name(t.kind) + " `" + (t.text.size() > 40 ? t.text.substr(0, 40) + "..." : t.text) +
-               "`";
+        return tok_name(t.kind) + " `" +
+               (t.text.size() > 40 ? t.text.substr(0, 40) + "..." : t.text) + "`";
       default:
         return tok_name(t.kind);
     }
@@ -282,7 +282,8 @@ class Parser {
     s->keyword = kw.text;
     s->where = kw.where;
     s->main = parse_expr();
-    if (!at(Tok::LBrace)) fail(peek(), "expected `{` after the condition, found " + describe(peek()));
+    if (!at(Tok::LBrace))
+      fail(peek(), "expected `{` after the condition, found " + describe(peek()));
     s->has_block = true;
     parse_block(s->block);
     if (at_word("else")) {
@@ -307,7 +308,8 @@ class Parser {
       s->broadcast = true;
     }
     if (!at(Tok::Ident))
-      fail(peek(), "expected a command such as `cf1.land(duration: 2 s)`, found " + describe(peek()));
+      fail(peek(),
+           "expected a command such as `cf1.land(duration: 2 s)`, found " + describe(peek()));
     const Token& target_tok = peek();
     s->call = parse_postfix();
     s->keyword = "command";
@@ -326,7 +328,8 @@ class Parser {
       s->assign = parse_expr();
     } else if (s->call->kind != Expr::Kind::Call) {
       std::string help = "write a command as a call on drones, e.g. `cf1.land(duration: 2 s)`";
-      if (s->call->kind == Expr::Kind::Member) help = "add `()` to call it: `" + s->call->text + "()`";
+      if (s->call->kind == Expr::Kind::Member)
+        help = "add `()` to call it: `" + s->call->text + "()`";
       reporter_.error(file_, s->call->where, "expected a command, found a value", help);
       throw SyntaxError{};
     }
@@ -357,7 +360,8 @@ class Parser {
       fail(peek(), "expected a condition after `expect`, found " + describe(peek()),
            "write e.g. `expect altitude(cf1) <= 2 m`");
     s->predicate = parse_expr();
-    s->predicate_text = file_.text().substr(s->predicate->begin, s->predicate->end - s->predicate->begin);
+    s->predicate_text =
+        file_.text().substr(s->predicate->begin, s->predicate->end - s->predicate->begin);
     while (at(Tok::Ident)) {
       const Token& w = peek();
       if (w.text == "during" || w.text == "from" || w.text == "by" || w.text == "at") {
@@ -373,11 +377,13 @@ class Parser {
       } else if (w.text == "in") {
         s->seed_share_where = take().where;
         s->seed_share = parse_expr();
-        if (!at_word("of")) fail(peek(), "expected `of seeds` after the share, found " + describe(peek()),
-                                 "write `in 95 % of seeds`");
+        if (!at_word("of"))
+          fail(peek(), "expected `of seeds` after the share, found " + describe(peek()),
+               "write `in 95 % of seeds`");
         take();
-        if (!at_word("seeds")) fail(peek(), "expected `seeds` after `of`, found " + describe(peek()),
-                                    "write `in 95 % of seeds`");
+        if (!at_word("seeds"))
+          fail(peek(), "expected `seeds` after `of`, found " + describe(peek()),
+               "write `in 95 % of seeds`");
         take();
       } else {
         break;
@@ -583,8 +589,7 @@ class Parser {
           if (other.name == a.name)
             fail(name, "argument `" + a.name + "` is given twice", "remove one of them");
       } else if (!args.empty() && !args.back().name.empty()) {
-        fail(peek(), "a positional argument cannot follow named ones",
-             "name it, or move it first");
+        fail(peek(), "a positional argument cannot follow named ones", "name it, or move it first");
       }
       a.value = parse_expr();
       args.push_back(std::move(a));

@@ -29,15 +29,15 @@ enum class Tok {
   Slash,
   Caret,
   Percent,
-  Assign,     // =
-  Equal,      // ==
-  NotEqual,   // !=
+  Assign,    // =
+  Equal,     // ==
+  NotEqual,  // !=
   Less,
   LessEqual,
   Greater,
   GreaterEqual,
-  Newline,    // ends a statement; only outside ( ) and [ ]
-  Bad,        // bytes the lexer rejected (already reported)
+  Newline,  // ends a statement; only outside ( ) and [ ]
+  Bad,      // bytes the lexer rejected (already reported)
   End,
 };
 
@@ -46,8 +46,8 @@ std::string tok_name(Tok t);
 
 struct Token {
   Tok kind = Tok::End;
-  std::string text;    // identifier, number spelling, or the decoded string value
-  double number = 0;   // Tok::Number
+  std::string text;        // identifier, number spelling, or the decoded string value
+  double number = 0;       // Tok::Number
   std::size_t offset = 0;  // byte offset of the first character in the file
   std::size_t length = 0;  // bytes
   SourceRange where;

@@ -82,24 +82,15 @@ struct UnitRow {
 const std::vector<UnitRow>& unit_table() {
   const double kPi = 3.14159265358979323846;
   static const std::vector<UnitRow> table = {
-      {"m", {Dim::length(), 1}},
-      {"cm", {Dim::length(), 1e-2}},
-      {"mm", {Dim::length(), 1e-3}},
-      {"km", {Dim::length(), 1e3}},
-      {"s", {Dim::time(), 1}},
-      {"ms", {Dim::time(), 1e-3}},
-      {"us", {Dim::time(), 1e-6}},
-      {"min", {Dim::time(), 60}},
-      {"kg", {Dim::mass(), 1}},
-      {"g", {Dim::mass(), 1e-3}},
-      {"rad", {Dim::angle(), 1}},
-      {"deg", {Dim::angle(), kPi / 180}},
-      {"Hz", {Dim::rate(), 1}},
-      {"kHz", {Dim::rate(), 1e3}},
-      {"V", {Dim::voltage(), 1}},
-      {"mV", {Dim::voltage(), 1e-3}},
-      {"%", {Dim::none(), 1e-2}},
-      {"packets", {Dim::none(), 1}},
+      {"m", {Dim::length(), 1}},     {"cm", {Dim::length(), 1e-2}},
+      {"mm", {Dim::length(), 1e-3}}, {"km", {Dim::length(), 1e3}},
+      {"s", {Dim::time(), 1}},       {"ms", {Dim::time(), 1e-3}},
+      {"us", {Dim::time(), 1e-6}},   {"min", {Dim::time(), 60}},
+      {"kg", {Dim::mass(), 1}},      {"g", {Dim::mass(), 1e-3}},
+      {"rad", {Dim::angle(), 1}},    {"deg", {Dim::angle(), kPi / 180}},
+      {"Hz", {Dim::rate(), 1}},      {"kHz", {Dim::rate(), 1e3}},
+      {"V", {Dim::voltage(), 1}},    {"mV", {Dim::voltage(), 1e-3}},
+      {"%", {Dim::none(), 1e-2}},    {"packets", {Dim::none(), 1}},
   };
   return table;
 }

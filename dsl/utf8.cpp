@@ -6,11 +6,11 @@ std::size_t utf8_length(const std::string& s, std::size_t i) {
   if (i >= s.size()) return 0;
   auto byte = [&](std::size_t k) { return static_cast<unsigned char>(s[k]); };
   unsigned char c = byte(i);
-  std::size_t n = c < 0x80             ? 1
-                  : (c >> 5) == 0x6    ? 2
-                  : (c >> 4) == 0xE    ? 3
-                  : (c >> 3) == 0x1E   ? 4
-                                       : 0;
+  std::size_t n = c < 0x80           ? 1
+                  : (c >> 5) == 0x6  ? 2
+                  : (c >> 4) == 0xE  ? 3
+                  : (c >> 3) == 0x1E ? 4
+                                     : 0;
   if (n == 0 || i + n > s.size()) return 0;
   for (std::size_t k = 1; k < n; ++k)
     if ((byte(i + k) & 0xC0) != 0x80) return 0;

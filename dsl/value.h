@@ -13,8 +13,8 @@ namespace crazysim::dsl {
 
 struct Value {
   enum class Kind {
-    Invalid,     // an error was already reported: stay silent (no cascades)
-    Number,      // num in SI, dim
+    Invalid,  // an error was already reported: stay silent (no cascades)
+    Number,   // num in SI, dim
     Bool,
     String,
     Tuple,       // (x, y, z): items are Numbers
@@ -28,7 +28,7 @@ struct Value {
   double num = 0;
   Dim dim;
   bool boolean = false;
-  std::string str;  // String: text; Object: constructor name; Drones: how it was written
+  std::string str;        // String: text; Object: constructor name; Drones: how it was written
   std::string unit_text;  // Number: the unit as written ("ms"), for variant names
   std::vector<Value> items;
   DroneSet drones;
