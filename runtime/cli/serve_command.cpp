@@ -1,19 +1,28 @@
-// `crazysim serve`: placeholder until its issue lands; it says so and exits 3.
-#include <cstdio>
+// `crazysim serve FILE`: fly a scenario in real time for external clients (cflib, cfclient,
+// Crazyswarm2, the C++ client) over UDP; see runtime/serve/serve_session.h.
+#include <memory>
 
 #include "runtime/cli/commands.h"
+#include "runtime/serve/serve_session.h"
 
 namespace crazysim::cli {
 
 void add_serve_command(CLI::App& app, Runner& run) {
-  auto* cmd = app.add_subcommand("serve", "(not implemented yet)");
-  cmd->allow_extras();
-  cmd->callback([&run] {
-    run = [] {
-      std::fprintf(stderr, "crazysim serve: not implemented yet\n");
-      return 3;
-    };
-  });
+  auto* cmd = app.add_subcommand(
+      "serve", "Fly a scenario in real time; drones answer cflib on udp://127.0.0.1:19850 + k");
+  auto options = std::make_shared<rt::ServeOptions>();
+  cmd->add_option("FILE", options->file, "scenario file")->required();
+  cmd->add_option("--speed", options->speed, "simulated seconds per wall second (default 1)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_flag("--timeline", options->timeline,
+                "also play the scenario's timeline (default: only external clients fly)");
+  cmd->add_option("--base-port", options->base_port,
+                  "UDP port of the first drone; drone k listens on base + k (default 19850)")
+      ->check(CLI::Range(1, 65535));
+  cmd->add_option("--bind", options->bind, "address to bind (default 127.0.0.1)");
+  cmd->add_option("-j,--threads", options->threads, "worker threads (default 1)")
+      ->check(CLI::PositiveNumber);
+  cmd->callback([&run, options] { run = [options] { return rt::serve(*options); }; });
 }
 
 }  // namespace crazysim::cli
