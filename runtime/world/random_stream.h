@@ -9,7 +9,15 @@
 namespace crazysim::rt {
 
 // Which consumer a stream feeds; each gets its own sequence.
-enum class Stream : std::uint32_t { Imu = 1, Baro = 2, Flow = 3, Mocap = 4, Wind = 5, Bias = 6 };
+enum class Stream : std::uint32_t {
+  Imu = 1,
+  Baro = 2,
+  Flow = 3,
+  Mocap = 4,
+  Wind = 5,
+  Bias = 6,
+  BaroBias = 7,
+};
 
 class RandomStream {
  public:

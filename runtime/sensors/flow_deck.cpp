@@ -1,0 +1,71 @@
+#include "runtime/sensors/flow_deck.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace crazysim::rt {
+
+FlowDeck::FlowDeck(bool noise, std::uint64_t seed, int drone, const FlowDeckConfig& config)
+    : noise_(noise), config_(config), rng_(seed, drone, Stream::Flow) {}
+
+double FlowDeck::range_to_surface(const DroneTruth& truth, bool floor,
+                                  const std::vector<Aabb>& obstacles) {
+  const Eigen::Vector3d o = truth.position_m;
+  const Eigen::Vector3d dir = -(truth.attitude * Eigen::Vector3d::UnitZ());
+  double best = -1;
+  if (floor && dir.z() < -1e-6 && o.z() > 0) best = o.z() / -dir.z();
+  // Ray against each box (slabs).
+  for (const Aabb& b : obstacles) {
+    double t0 = 0, t1 = 1e300;
+    bool hit = true;
+    for (int a = 0; a < 3 && hit; ++a) {
+      if (std::abs(dir[a]) < 1e-12) {
+        hit = o[a] >= b.min_m[a] && o[a] <= b.max_m[a];
+        continue;
+      }
+      double lo = (b.min_m[a] - o[a]) / dir[a], hi = (b.max_m[a] - o[a]) / dir[a];
+      if (lo > hi) std::swap(lo, hi);
+      t0 = std::max(t0, lo);
+      t1 = std::min(t1, hi);
+      hit = t0 <= t1;
+    }
+    if (hit && t0 > 0 && (best < 0 || t0 < best)) best = t0;
+  }
+  return best;
+}
+
+void FlowDeck::sample(std::uint64_t tick, const DroneTruth& truth, bool floor,
+                      const std::vector<Aabb>& obstacles, fw::SensorInput& out) {
+  out.tof_fresh = tick % static_cast<std::uint64_t>(config_.tof_period_ticks) == 0;
+  out.flow_fresh = tick % static_cast<std::uint64_t>(config_.flow_period_ticks) == 0;
+  if (!out.tof_fresh && !out.flow_fresh) return;
+  const double range = range_to_surface(truth, floor, obstacles);
+  if (out.tof_fresh) {
+    if (range < 0 || range > config_.tof_max_range_m) {
+      out.tof_fresh = false;  // out of range: the driver reports nothing
+    } else {
+      double r = range;
+      if (noise_) r += (config_.tof_noise_m + config_.tof_noise_per_m * range) * rng_.normal();
+      out.tof_m = static_cast<float>(std::max(0.0, r));
+    }
+  }
+  if (out.flow_fresh) {
+    const Eigen::Matrix3d R = truth.attitude.toRotationMatrix();
+    const Eigen::Vector3d v_body = R.transpose() * truth.velocity_mps;
+    const double r22 = R(2, 2);
+    const double h = std::max(range > 0 ? range * std::max(r22, 0.0) : 0.0, 0.1);
+    const double dt = config_.flow_period_ticks * 1e-3;
+    const double k = dt * config_.npix / config_.thetapix_rad;
+    double px = k * (v_body.x() * r22 / h - truth.omega_body_rps.y());
+    double py = k * (v_body.y() * r22 / h + truth.omega_body_rps.x());
+    if (noise_) {
+      px += config_.flow_noise_px * rng_.normal();
+      py += config_.flow_noise_px * rng_.normal();
+    }
+    out.flow_dpixel_x = static_cast<float>(px);
+    out.flow_dpixel_y = static_cast<float>(py);
+    out.flow_dt_s = static_cast<float>(dt);
+  }
+}
+
+}  // namespace crazysim::rt

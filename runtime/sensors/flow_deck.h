@@ -1,0 +1,54 @@
+// The Flow deck v2: a downward ToF range sensor (VL53L1x-like, 40 Hz) and an optical-flow
+// sensor (PMW3901-like, 100 Hz) looking along the body's -z axis at the floor or at the
+// top of an obstacle.
+//
+// Flow convention (what SensorInput.flow_dpixel_* carry): the image motion in pixels
+// accumulated over flow_dt_s, as the Kalman flow model predicts it:
+//   dpixel_x = dt * Npix / thetapix * (vx_body * R22 / h - omega_y)
+//   dpixel_y = dt * Npix / thetapix * (vy_body * R22 / h + omega_x)
+// with Npix 35, thetapix 0.71674 rad, h the height above the surface (at least 0.1 m),
+// velocities in the body frame, rates in rad/s. (The real deck driver reports ten times
+// these counts and the firmware scales them by 0.1; here that factor is already applied.)
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "firmware/crazyflie.h"
+#include "runtime/world/drone_dynamics.h"
+#include "runtime/world/random_stream.h"
+#include "runtime/world/world.h"
+
+namespace crazysim::rt {
+
+struct FlowDeckConfig {
+  int tof_period_ticks = 25;       // 40 Hz
+  int flow_period_ticks = 10;      // 100 Hz
+  double tof_max_range_m = 4.0;    // no sample beyond (out of range)
+  double tof_noise_m = 0.002;      // std dev: this plus ...
+  double tof_noise_per_m = 0.005;  // ... this times the range
+  double flow_noise_px = 0.25;     // std dev per sample
+  double npix = 35;
+  double thetapix_rad = 0.71674;
+};
+
+class FlowDeck {
+ public:
+  FlowDeck(bool noise, std::uint64_t seed, int drone, const FlowDeckConfig& config = {});
+
+  // Sets tof_* and flow_* of `out` on their ticks (and clears their fresh flags between).
+  // `floor` says whether there is a floor at z = 0; `obstacles` are the boxes it can see.
+  void sample(std::uint64_t tick, const DroneTruth& truth, bool floor,
+              const std::vector<Aabb>& obstacles, fw::SensorInput& out);
+
+  // Distance along the body's -z axis from `truth` to the floor or a box top; < 0 if none.
+  static double range_to_surface(const DroneTruth& truth, bool floor,
+                                 const std::vector<Aabb>& obstacles);
+
+ private:
+  bool noise_;
+  FlowDeckConfig config_;
+  RandomStream rng_;
+};
+
+}  // namespace crazysim::rt

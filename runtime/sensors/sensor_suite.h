@@ -1,0 +1,35 @@
+// All the sensors of one drone, sampled once per 1 ms tick after the physics step into
+// the firmware's SensorInput: IMU (1 kHz), barometer (50 Hz), flow deck if fitted (ToF
+// 40 Hz, flow 100 Hz) and the battery voltage. Noise follows WorldSpec.sensor_noise.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "dsl/scenario.h"
+#include "firmware/crazyflie.h"
+#include "runtime/sensors/barometer.h"
+#include "runtime/sensors/flow_deck.h"
+#include "runtime/sensors/imu.h"
+#include "runtime/world/world.h"
+
+namespace crazysim::rt {
+
+class SensorSuite {
+ public:
+  SensorSuite(const dsl::WorldSpec& world, std::uint64_t seed, int drone, bool flow_deck);
+
+  // The sample the firmware reads at `tick` (ms since boot), from the truth after the
+  // last physics step.
+  void sample(std::uint64_t tick, const DroneTruth& truth, fw::SensorInput& out);
+
+ private:
+  bool floor_;
+  std::vector<Aabb> obstacles_;
+  Imu imu_;
+  Barometer baro_;
+  std::optional<FlowDeck> flow_;
+};
+
+}  // namespace crazysim::rt
