@@ -167,6 +167,7 @@ struct Follow {
   double rate_hz = 100;
   double horizon_s = 3;
   int steps = 20;
+  double tau_s = 0.08;  // mpc: the model's attitude time constant (paper: 0.08 s)
   SimTime until = 0;    // 0 = until the trajectory ends / the scenario ends
 };
 struct SetParam {

@@ -21,6 +21,12 @@ constexpr int kNu = 4;  // roll_c pitch_c yaw_c thrust
 using State = Eigen::Matrix<double, kNx, 1>;
 using Input = Eigen::Matrix<double, kNu, 1>;
 
+// The attitude time constant of this simulator's drone with the firmware's default PID gains,
+// identified from roll and pitch steps commanded by legacy setpoints (firmware + motors +
+// rigid body; tests/runtime/ground/mpc/tau_identification_test.cpp measures 0.15 s, close to
+// 1 / kp_attitude = 1/6 s). The paper's 0.08 s is faster than that loop.
+constexpr double kSimulatedAttitudeTau_s = 0.15;
+
 // Read-only model parameters.
 struct ModelConfig {
   double tau_roll_s = 0.08;  // attitude time constants (paper: 0.08 s)
