@@ -27,7 +27,7 @@ std::int32_t BatteryCompensation::compensate(std::int32_t pwm, float vbat_v) con
   if (!enabled) return pwm;
   if (vbat_v < 2.0f) return 0;
   const float thrust = static_cast<float>(pwm) / 65535.0f * static_cast<float>(props_.thrust_max_n);
-  if (thrust < static_cast<float>(props_.thrust_min_n)) return 0;
+  if (!(thrust >= static_cast<float>(props_.thrust_min_n))) return 0;  // also NaN
   const float v_motor = motor_voltage_for_thrust(thrust);
   return static_cast<std::int32_t>(65535.0f * v_motor / vbat_v);
 }

@@ -14,9 +14,11 @@ inline float degrees(float rad) { return rad * (180.0f / kPi); }
 
 // Wraps an angle in degrees to [-180, 180].
 inline float cap_angle_deg(float a) {
-  float r = a;
-  while (r > 180.0f) r -= 360.0f;
-  while (r < -180.0f) r += 360.0f;
+  if (a >= -180.0f && a <= 180.0f) return a;
+  if (!std::isfinite(a)) return 0.0f;  // a NaN or infinite yaw must not hang the loop
+  float r = std::fmod(a, 360.0f);
+  if (r > 180.0f) r -= 360.0f;
+  if (r < -180.0f) r += 360.0f;
   return r;
 }
 

@@ -121,7 +121,7 @@ int Planner::spiral_from(const TrajEval& curr, bool sideways, bool clockwise, fl
   const float alpha0 = to_center + kPi;  // angle of the drone seen from the centre
   const float yaw_offset = curr.yaw - tangent0;
   const int n = std::max(
-      1, std::min(kMaxPlannedPieces, static_cast<int>(std::ceil(std::fabs(phi) / (kPi / 2.0f)))));
+      1, std::min(kMaxPlannedPieces, static_cast<int>(std::ceil(std::fabs(phi) / (kPi / 4.0f)))));
   const float seg = duration / static_cast<float>(n);
   const float w = dir * std::fabs(phi) / duration;  // rad/s about +z
   const float dr = (rf - r0) / duration;

@@ -47,7 +47,7 @@ class Planner {
   bool reversed_ = false;
   bool uses_planned_ = true;
   PiecewiseTraj planned_;
-  static constexpr int kMaxPlannedPieces = 4;
+  static constexpr int kMaxPlannedPieces = 8;
   Poly4d piece_;
   Poly4d spiral_[kMaxPlannedPieces];
   PiecewiseTraj external_;

@@ -9,9 +9,14 @@ namespace crazysim::fw {
 
 void PowerDistribution::distribute(const control_t& control, motors_thrust_uncapped_t* out) const {
   if (control.controlMode == controlModeLegacy) {
+    if (!std::isfinite(control.thrust)) {
+      for (auto& m : out->list) m = 0;
+      return;
+    }
     const std::int16_t r = static_cast<std::int16_t>(control.roll / 2.0f);
     const std::int16_t p = static_cast<std::int16_t>(control.pitch / 2.0f);
-    const float t = control.thrust;
+    const float t =
+        control.thrust < -1e6f ? -1e6f : (control.thrust > 1e6f ? 1e6f : control.thrust);
     out->list[0] = static_cast<std::int32_t>(t - r + p + control.yaw);
     out->list[1] = static_cast<std::int32_t>(t - r - p - control.yaw);
     out->list[2] = static_cast<std::int32_t>(t + r - p + control.yaw);
@@ -34,7 +39,8 @@ void PowerDistribution::distribute(const control_t& control, motors_thrust_uncap
   }
   const float max_n = static_cast<float>(props_.thrust_max_n);
   for (int i = 0; i < 4; ++i) {
-    const float f = forces[i] < 0 ? 0.0f : forces[i];
+    float f = (forces[i] > 0 && std::isfinite(forces[i])) ? forces[i] : 0.0f;
+    if (f > 10.0f * max_n) f = 10.0f * max_n;  // far past the cap: keeps the cast defined
     out->list[i] = static_cast<std::int32_t>(f / max_n * 65535.0f);
   }
 }

@@ -104,7 +104,9 @@ void Supervisor::transition(std::uint32_t inactivity_ms, std::uint32_t now_ms) {
         enter(supervisorStateReadyToFly, now_ms);
       break;
     case supervisorStateReadyToFly:
-      if (!is_armed_)
+      if (is_tumbled_)
+        enter(supervisorStatePreFlChecksNotPassed, now_ms);
+      else if (!is_armed_)
         enter(supervisorStatePreFlChecksPassed, now_ms);
       else if (is_flying_)
         enter(supervisorStateFlying, now_ms);
@@ -130,7 +132,9 @@ void Supervisor::transition(std::uint32_t inactivity_ms, std::uint32_t now_ms) {
       enter(supervisorStateLocked, now_ms);
       break;
     case supervisorStateLanded:
-      if (!is_armed_)
+      if (is_tumbled_)
+        enter(supervisorStatePreFlChecksNotPassed, now_ms);
+      else if (!is_armed_)
         enter(supervisorStateReset, now_ms);
       else if (is_flying_)
         enter(supervisorStateFlying, now_ms);

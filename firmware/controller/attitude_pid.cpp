@@ -10,6 +10,7 @@ namespace {
 constexpr float kDt = 1.0f / kAttitudeRateHz;
 
 std::int16_t saturate_int16(float in) {
+  if (!(in == in)) return 0;  // NaN (e.g. a NaN gain written over CRTP)
   if (in > 32767.0f) return 32767;
   if (in < -32767.0f) return -32767;
   return static_cast<std::int16_t>(in);

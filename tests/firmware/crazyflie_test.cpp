@@ -8,113 +8,15 @@
 #include <cstring>
 #include <vector>
 
+#include "tests/firmware/toy_quad.h"
+
 namespace crazysim::fw {
 namespace {
 
-// A rigid quadrotor: motor i at (x, y), thrust by the prop cubic of V = pwm/65535 * vbat.
-struct ToyQuad {
-  double p[3] = {0, 0, 0}, v[3] = {0, 0, 0};
-  double q[4] = {0, 0, 0, 1};  // x y z w
-  double w[3] = {0, 0, 0};     // body rad/s
-  double acc_body_g[3] = {0, 0, 1};
-  PropTable t = prop_table(Propellers::Cf21Plus);
-  double mass = 0.029, J[3] = {16.57e-6, 16.66e-6, 29.26e-6}, vbat = 4.0;
-
-  void rot(double m[3][3]) const {
-    const double x = q[0], y = q[1], z = q[2], s = q[3];
-    m[0][0] = 1 - 2 * (y * y + z * z), m[0][1] = 2 * (x * y - s * z), m[0][2] = 2 * (x * z + s * y);
-    m[1][0] = 2 * (x * y + s * z), m[1][1] = 1 - 2 * (x * x + z * z), m[1][2] = 2 * (y * z - s * x);
-    m[2][0] = 2 * (x * z - s * y), m[2][1] = 2 * (y * z + s * x), m[2][2] = 1 - 2 * (x * x + y * y);
-  }
-
-  void step(const std::array<std::uint16_t, 4>& pwm, double dt) {
-    const double a = 0.046 / std::sqrt(2.0);
-    const double mx[4] = {a, -a, -a, a}, my[4] = {-a, -a, a, a};
-    const double spin[4] = {-1, 1, -1, 1};  // reaction torque sign: M1, M3 CCW props
-    double f[4], F = 0, tau[3] = {0, 0, 0};
-    for (int i = 0; i < 4; ++i) {
-      f[i] = pwm[i] == 0 ? 0.0 : std::max(0.0, motor_thrust_n(t, pwm[i] / 65535.0 * vbat));
-      F += f[i];
-      tau[0] += my[i] * f[i];
-      tau[1] += -mx[i] * f[i];
-      tau[2] += spin[i] * t.thrust2torque_m * f[i];
-    }
-    double R[3][3];
-    rot(R);
-    double acc[3];
-    for (int k = 0; k < 3; ++k) acc[k] = R[k][2] * F / mass - 0.01 * v[k];
-    acc[2] -= 9.81;
-    const bool on_ground = p[2] <= 0 && acc[2] <= 0;
-    if (on_ground) {
-      acc[0] = acc[1] = acc[2] = 0;
-      v[0] = v[1] = v[2] = 0;
-      w[0] = w[1] = w[2] = 0;
-      p[2] = 0;
-    } else {
-      for (int k = 0; k < 3; ++k) w[k] += tau[k] / J[k] * dt;
-      for (int k = 0; k < 3; ++k) {
-        v[k] += acc[k] * dt;
-        p[k] += v[k] * dt;
-      }
-      const double qx = q[0], qy = q[1], qz = q[2], qw = q[3];
-      const double dq[4] = {
-          0.5 * (qw * w[0] + qy * w[2] - qz * w[1]), 0.5 * (qw * w[1] + qz * w[0] - qx * w[2]),
-          0.5 * (qw * w[2] + qx * w[1] - qy * w[0]), -0.5 * (qx * w[0] + qy * w[1] + qz * w[2])};
-      double n = 0;
-      for (int k = 0; k < 4; ++k) {
-        q[k] += dq[k] * dt;
-        n += q[k] * q[k];
-      }
-      for (int k = 0; k < 4; ++k) q[k] /= std::sqrt(n);
-    }
-    // Specific force in body frame, in g.
-    double sw[3] = {acc[0], acc[1], acc[2] + 9.81};
-    for (int k = 0; k < 3; ++k)
-      acc_body_g[k] = (R[0][k] * sw[0] + R[1][k] * sw[1] + R[2][k] * sw[2]) / 9.81;
-  }
-
-  SensorInput sensors() const {
-    SensorInput s;
-    for (int k = 0; k < 3; ++k) {
-      s.acc_g[k] = static_cast<float>(acc_body_g[k]);
-      s.gyro_dps[k] = static_cast<float>(w[k] * 180.0 / M_PI);
-    }
-    s.vbat_v = static_cast<float>(vbat);
-    return s;
-  }
-  TruePose pose() const {
-    TruePose tp;
-    for (int k = 0; k < 3; ++k) {
-      tp.pos_m[k] = static_cast<float>(p[k]);
-      tp.vel_mps[k] = static_cast<float>(v[k]);
-    }
-    for (int k = 0; k < 4; ++k) tp.quat[k] = static_cast<float>(q[k]);
-    return tp;
-  }
-};
-
-CrtpPacket hl(std::initializer_list<float> floats, std::vector<std::uint8_t> head,
-              std::vector<std::uint8_t> tail_bytes_after_float_index = {}, int insert_at = -1) {
-  std::vector<std::uint8_t> b = head;
-  int i = 0;
-  for (float f : floats) {
-    if (i == insert_at)
-      b.insert(b.end(), tail_bytes_after_float_index.begin(), tail_bytes_after_float_index.end());
-    std::uint8_t t[4];
-    std::memcpy(t, &f, 4);
-    b.insert(b.end(), t, t + 4);
-    ++i;
-  }
-  return CrtpPacket::make(CrtpPort::HighLevelCommander, 0, b.data(), b.size());
-}
-
-// cflib takeoff/land: '<BBff?f' (cmd, group, height, yaw, useCurrentYaw, duration).
-CrtpPacket takeoff_or_land(std::uint8_t cmd, float h, float d) {
-  return hl({h, 0.0f, d}, {cmd, 0}, {1}, 2);
-}
-CrtpPacket go_to(float x, float y, float z, float d) {
-  return hl({x, y, z, 0.0f, d}, {12, 0, 0, 0});
-}
+using testing::go_to;
+using testing::hl;
+using testing::takeoff_or_land;
+using testing::ToyQuad;
 
 TEST(ClosedLoopToy, TakeoffGoToLandAndMotorsOff) {
   Crazyflie cf{PlatformConfig{}};

@@ -2,8 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <vector>
+
+#include "firmware/crazyflie.h"
+#include "firmware/stack.h"
 
 namespace crazysim::fw {
 namespace {
@@ -142,6 +147,100 @@ TEST(HlcSetpoint, IdleNullThenAbsoluteModes) {
   EXPECT_NEAR(sp.position.z, 1.0f, 1e-5);
   hlc.disable();
   EXPECT_FALSE(hlc.get_setpoint(&sp, st, 2030));
+}
+
+}  // namespace
+}  // namespace crazysim::fw
+
+namespace crazysim::fw {
+namespace {
+
+// Writes a poly4d piece into the trajectory memory via the memory port, as cflib does.
+void upload(Crazyflie& cf, const Poly4d* pieces, int n, std::uint32_t offset) {
+  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(n) * 132);
+  std::memcpy(bytes.data(), pieces, bytes.size());
+  for (std::size_t at = 0; at < bytes.size(); at += 25) {
+    const std::size_t len = std::min<std::size_t>(25, bytes.size() - at);
+    std::vector<std::uint8_t> p = {0};
+    const std::uint32_t addr = offset + static_cast<std::uint32_t>(at);
+    for (int i = 0; i < 4; ++i) p.push_back(static_cast<std::uint8_t>(addr >> (8 * i)));
+    p.insert(p.end(), bytes.begin() + static_cast<long>(at),
+             bytes.begin() + static_cast<long>(at + len));
+    cf.receive(CrtpPacket::make(CrtpPort::Mem, 2, p.data(), p.size()));
+  }
+}
+
+TEST(HlcTrajectory, DefineFromMemoryStartRelativeReversedTimescale) {
+  Crazyflie cf{PlatformConfig{}};
+  // One 2 s piece: x = 0.5 t (c1 = 0.5), z = 1.
+  Poly4d piece;
+  piece.p[0][1] = 0.5f;
+  piece.p[2][0] = 1.0f;
+  piece.duration = 2.0f;
+  upload(cf, &piece, 1, 0);
+  float c1;
+  std::memcpy(&c1, cf.stack().hlc.memory.bytes.data() + 4, 4);
+  EXPECT_FLOAT_EQ(c1, 0.5f);  // x c1 is the second float of the piece
+  // cflib: struct.pack('<BBBBIB', DEFINE_TRAJECTORY, id, location, type, offset, n_pieces)
+  Packer def;
+  def.u8(6).u8(3).u8(1).u8(0).u8(0).u8(0).u8(0).u8(0).u8(1);
+  EXPECT_EQ(def.size(), 9u);
+  cf.outbox().clear();
+  cf.receive(def.packet());
+  ASSERT_EQ(cf.outbox().size(), 1u);
+  EXPECT_EQ(cf.outbox()[0].data[3], 0);
+  HighLevelCommander& hlc = cf.stack().hlc;
+  hlc.pos = {1.0f, 1.0f, 1.0f};
+  // START_TRAJECTORY_2 '<BBBBBBf': cmd, group, relative, relYaw, reversed, id, timescale
+  Packer start;
+  start.u8(13).u8(0).u8(1).u8(0).u8(0).u8(3).f(2.0f);
+  EXPECT_EQ(start.size(), 10u);
+  EXPECT_EQ(hlc.handle(start.packet(), 10.0f), 0);
+  TrajEval e = hlc.planner.current_goal(12.0f);  // timescale 2: half-way at 2 s
+  EXPECT_NEAR(e.pos.x, 1.5f, 1e-5);              // shifted to start at the setpoint
+  EXPECT_NEAR(e.pos.z, 1.0f, 1e-5);
+  EXPECT_NEAR(e.vel.x, 0.25f, 1e-5);
+  EXPECT_FALSE(hlc.planner.is_finished(13.9f));
+  EXPECT_TRUE(hlc.planner.is_finished(14.0f));
+  // Reversed, absolute: runs from the end (x = 1) back to x = 0.
+  Packer rev;
+  rev.u8(13).u8(0).u8(0).u8(0).u8(1).u8(3).f(1.0f);
+  EXPECT_EQ(hlc.handle(rev.packet(), 20.0f), 0);
+  EXPECT_NEAR(hlc.planner.current_goal(20.0f).pos.x, 1.0f, 1e-5);
+  EXPECT_NEAR(hlc.planner.current_goal(21.0f).pos.x, 0.5f, 1e-5);
+  EXPECT_NEAR(hlc.planner.current_goal(21.0f).vel.x, -0.5f, 1e-5);
+}
+
+TEST(HlcTrajectory, ErrorCodes) {
+  HighLevelCommander hlc;
+  Packer def31;
+  def31.u8(6).u8(31).u8(1).u8(0).u8(0).u8(0).u8(0).u8(0).u8(1);
+  EXPECT_EQ(hlc.handle(def31.packet(), 0), kENOEXEC);
+  Packer undefined;  // START_TRAJECTORY with an undefined id: silently 0
+  undefined.u8(13).u8(0).u8(0).u8(0).u8(0).u8(7).f(1.0f);
+  EXPECT_EQ(hlc.handle(undefined.packet(), 0), 0);
+  EXPECT_TRUE(hlc.planner.is_stopped());
+  Packer too_long;  // 40 pieces do not fit in 4096 bytes
+  too_long.u8(6).u8(2).u8(1).u8(0).u8(0).u8(0).u8(0).u8(0).u8(40);
+  EXPECT_NE(hlc.handle(too_long.packet(), 0), 0);
+}
+
+TEST(HlcSpiral, QuarterTurnCounterClockwise) {
+  HighLevelCommander hlc;
+  ASSERT_EQ(hlc.handle(takeoff2(1.0f, 1.0f), 0.0f), 0);
+  hlc.pos = {0, 0, 1};
+  // '<BBBBfffff': cmd, group, sideways, clockwise, phi, r0, rf, dz, duration
+  Packer sp;
+  sp.u8(11).u8(0).u8(0).u8(0).f(3.14159265f / 2).f(1.0f).f(1.0f).f(0.5f).f(2.0f);
+  EXPECT_EQ(sp.size(), 24u);
+  EXPECT_EQ(hlc.handle(sp.packet(), 5.0f), 0);
+  const TrajEval end = hlc.planner.current_goal(7.0f);
+  // Heading +x, centre 1 m to the left (0, 1): a quarter turn ends at (1, 1), 0.5 m higher.
+  EXPECT_NEAR(end.pos.x, 1.0f, 1e-3);
+  EXPECT_NEAR(end.pos.y, 1.0f, 1e-3);
+  EXPECT_NEAR(end.pos.z, 1.5f, 1e-3);
+  const TrajEval mid = hlc.planner.current_goal(6.0f);
+  EXPECT_NEAR(std::hypot(mid.pos.x, mid.pos.y - 1.0f), 1.0f, 2e-3);
 }
 
 }  // namespace
