@@ -502,6 +502,10 @@ void Evaluator::exec_let(const ast::Stmt& s) {
     return;
   }
   const std::string& name = s.main->text;
+  if (is_unit_name(name)) {
+    error(s.main->where, "`" + name + "` is a unit and cannot name a value", "pick another name");
+    return;
+  }
   if (is_reserved(name)) {
     error(s.main->where, "`" + name + "` is reserved and cannot name a value", "pick another name");
     return;

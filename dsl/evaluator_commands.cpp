@@ -56,10 +56,10 @@ void Evaluator::exec_command(const ast::Stmt& s) {
       fields.push_back({a.name, a.name_where, std::make_shared<Value>(std::move(v))});
     }
   }
-  if (!targets || !args_ok) return;
+  if (!args_ok) return;
   Command cmd;
   cmd.time = *now_;
-  cmd.targets = *targets;
+  cmd.targets = targets.value_or(DroneSet{});
   cmd.broadcast = s.broadcast;
   cmd.where = s.where;
   SourceRange where = call.where;
@@ -78,7 +78,7 @@ void Evaluator::exec_command(const ast::Stmt& s) {
       return;
     }
     cmd.body = SetParam{*param, *value};
-    scenario_->timeline.push_back(cmd);
+    if (targets) scenario_->timeline.push_back(cmd);
     return;
   }
 
@@ -129,11 +129,11 @@ void Evaluator::exec_command(const ast::Stmt& s) {
     double height = takeoff ? 1.0 : 0.0;
     if (const Value* h = args.get("height")) {
       auto v = quantity(*h, Dim::length(), "`height`");
-      if (!v) return args.finish();
+      if (!v) return;
       if (*v < 0 || (takeoff && *v <= 0) || *v > 10) {
         error(h->where, std::string("`height` must be ") + (takeoff ? "above 0 m" : "from 0 m") +
                             " and at most 10 m, got " + format_quantity(*v, Dim::length()));
-        return args.finish();
+        return;
       }
       height = *v;
     }
@@ -141,15 +141,15 @@ void Evaluator::exec_command(const ast::Stmt& s) {
     const Value* dur = args.get("duration");
     if (vel && dur) {
       error(vel->where, "give `duration` or `velocity`, not both", "remove one of them");
-      return args.finish();
+      return;
     }
     std::optional<double> velocity;
     if (vel) {
       velocity = quantity(*vel, Dim::speed(), "`velocity`");
-      if (!velocity) return args.finish();
+      if (!velocity) return;
       if (*velocity <= 0) {
         error(vel->where, "`velocity` must be positive");
-        return args.finish();
+        return;
       }
     }
     auto duration = positive_time("duration", 2.0);
@@ -165,14 +165,14 @@ void Evaluator::exec_command(const ast::Stmt& s) {
     GoTo g;
     if (const Value* y = args.get("yaw")) {
       auto v = quantity(*y, Dim::angle(), "`yaw`");
-      if (!v) return args.finish();
+      if (!v) return;
       g.yaw_rad = *v;
     }
     auto duration = positive_time("duration", 2.0);
     for (const char* flag : {"relative", "linear"}) {
       if (const Value* f = args.get(flag)) {
         auto b = truth(*f, "`" + std::string(flag) + "`");
-        if (!b) return args.finish();
+        if (!b) return;
         (std::string(flag) == "relative" ? g.relative : g.linear) = *b;
       }
     }
@@ -192,7 +192,7 @@ void Evaluator::exec_command(const ast::Stmt& s) {
     Hover h;
     if (const Value* v = args.get("velocity")) {
       auto vv = vector3(*v, Dim::speed(), "`velocity`");
-      if (!vv) return args.finish();
+      if (!vv) return;
       h.velocity_mps = *vv;
     }
     const Value* z = args.require("z", "1 m");
@@ -203,7 +203,7 @@ void Evaluator::exec_command(const ast::Stmt& s) {
     }
     if (const Value* y = args.get("yaw_rate")) {
       auto v = quantity(*y, Dim::angular_rate(), "`yaw_rate`");
-      if (!v) return args.finish();
+      if (!v) return;
       h.yaw_rate_rps = *v;
     }
     auto r = rate(10);
@@ -221,7 +221,7 @@ void Evaluator::exec_command(const ast::Stmt& s) {
     auto vv = vel ? vector3(*vel, Dim::speed(), "`velocity`") : std::nullopt;
     if (const Value* y = args.get("yaw_rate")) {
       auto yr = quantity(*y, Dim::angular_rate(), "`yaw_rate`");
-      if (!yr) return args.finish();
+      if (!yr) return;
       v.yaw_rate_rps = *yr;
     }
     auto r = rate(10);
@@ -234,7 +234,7 @@ void Evaluator::exec_command(const ast::Stmt& s) {
     cmd.body = v;
   } else if (name == "follow") {
     Follow f;
-    if (!build_follow(args, f, *now_)) return args.finish();
+    if (!build_follow(args, f, *now_)) return;
     auto u = until(false);
     args.finish();
     if (!u) return;
@@ -294,7 +294,8 @@ void Evaluator::exec_command(const ast::Stmt& s) {
     if (!no_broadcast()) return;
     cmd.body = f;
   }
-  scenario_->timeline.push_back(cmd);
+  // A broken target was reported; the command was still checked, but is not kept.
+  if (targets) scenario_->timeline.push_back(cmd);
 }
 
 }  // namespace crazysim::dsl

@@ -199,6 +199,15 @@ PredicatePtr Evaluator::predicate(const ast::Expr& e) {
       op = flip(op);
     }
     if (!is_signal_expr(*sig_side)) {
+      for (const ast::Expr* side : {sig_side, value_side}) {
+        if (side->kind == K::Call && side->items[0]->kind == K::Name) {
+          std::string near = closest_name(side->items[0]->text, signal_names());
+          if (near.empty()) continue;
+          error(side->items[0]->where, "unknown signal `" + side->items[0]->text + "`",
+                "the closest known signal is `" + near + "`");
+          return nullptr;
+        }
+      }
       error(e.where, "a comparison in `expect` needs a signal on one side",
             "signals are " + list_names(signal_names(), 20));
       return nullptr;
@@ -207,11 +216,18 @@ PredicatePtr Evaluator::predicate(const ast::Expr& e) {
     Dim dim;
     auto sig = signal(*sig_side, &agg, &dim);
     Value threshold = eval(*value_side);
-    if (!sig || !threshold.ok()) return nullptr;
     const ast::Expr* sig_call =
         sig_side->kind == K::Aggregate ? sig_side->items[0].get() : sig_side;
-    std::string sname = sig_call->items.empty() ? "" : sig_call->items[0]->text;
-    if (signal_is_bool(sig->kind)) {
+    std::string sname = sig_call->kind == K::Call && sig_call->items[0]->kind == K::Name
+                            ? sig_call->items[0]->text
+                            : "";
+    const SignalInfo* info = find_signal(sname);
+    // The threshold is checked even when the signal's drones are broken: its own error.
+    if (!info || !threshold.ok()) return nullptr;
+    dim = info->dim;
+    if (!sig && (info->is_bool || threshold.kind != Value::Kind::Number || threshold.dim == dim))
+      return nullptr;
+    if (info->is_bool) {
       error(sig_side->where, "`" + sname + "` is true or false and cannot be compared",
             "use it alone: `expect " + sname + "(...)` or `expect not " + sname + "(...)`");
       return nullptr;
@@ -223,11 +239,12 @@ PredicatePtr Evaluator::predicate(const ast::Expr& e) {
       error(value_side->where,
             "`" + sname + "` is " + describe_dim(dim) + " and cannot be compared with " +
                 describe_dim(threshold.dim),
-            "write " + dim_kind(dim) + " such as `" + example_quantity(dim, shown) + "`");
+            "write " + with_article(dim_kind(dim)) + " such as `" + example_quantity(dim, shown) +
+                "`");
       return nullptr;
     }
     auto t = quantity(threshold, dim, "the threshold");
-    if (!t) return nullptr;
+    if (!t || !sig) return nullptr;
     p->kind = Predicate::Kind::Compare;
     p->signal = *sig;
     p->aggregate = agg;

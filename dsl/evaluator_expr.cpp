@@ -196,6 +196,8 @@ Value Evaluator::eval_name(const ast::Expr& e) {
     return v;
   }
   if (e.text == "true" || e.text == "false") return Value::boolean_value(e.text == "true", e.where);
+  // A drone or fleet whose declaration failed was reported there; stay silent.
+  if (drone_names_.count(e.text)) return Value::invalid(e.where);
   if (e.text == "pi") return Value::number(kPi, Dim::none(), e.where);
   std::string near = closest_name(e.text, known_names());
   error(e.where, "unknown name `" + e.text + "`",

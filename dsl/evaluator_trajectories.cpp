@@ -15,7 +15,7 @@ namespace {
 
 const std::vector<std::string>& trajectory_names() {
   static const std::vector<std::string> names = {"circle", "tilted_circle", "lemniscate", "helix",
-                                                 "path",   "waypoints",     "polynomial"};
+                                                 "line",   "waypoints",     "polynomial"};
   return names;
 }
 
@@ -28,7 +28,8 @@ std::string directory_of(const std::string& path) {
 
 bool Evaluator::is_trajectory_name(const std::string& f) {
   const auto& n = trajectory_names();
-  return std::find(n.begin(), n.end(), f) != n.end();
+  // `line` also names a fleet layout: it becomes a trajectory only in `follow`.
+  return f != "line" && std::find(n.begin(), n.end(), f) != n.end();
 }
 
 Value Evaluator::make_trajectory(const std::string& f, const std::vector<Value::Field>& fields,
@@ -127,7 +128,7 @@ Value Evaluator::make_trajectory(const std::string& f, const std::vector<Value::
     spec->kind = TrajectorySpec::Kind::Helix;
     periodic(true, true);
     center();
-  } else if (f == "path") {
+  } else if (f == "line") {
     spec->kind = TrajectorySpec::Kind::Line;
     for (const char* key : {"from", "to"}) {
       const Value* v = args.require(key, "(0, 0, 1) m");
@@ -192,18 +193,18 @@ bool Evaluator::build_follow(CallArgs& args, Follow& f, SimTime now) {
           "write `follow(circle(radius: 0.5 m), by: onboard)`");
     return false;
   }
+  Value converted;
   if (t->kind == Value::Kind::Object && t->str == "line") {
-    // `line` names a fleet layout; a straight trajectory is `path(from:, to:, duration:)`.
-    error(t->where, "`line` is a fleet layout; a straight trajectory is `path`",
-          "write `path(from: (0, 0, 1) m, to: (1, 0, 1) m, duration: 3 s)`");
-    return false;
+    converted = make_trajectory("line", t->fields, t->where);
+    if (!converted.ok()) return false;
+    t = &converted;
   }
   if (t->kind != Value::Kind::Trajectory) {
     std::string near =
         t->kind == Value::Kind::Object ? closest_name(t->str, trajectory_names()) : "";
     error(t->where, "`follow` needs a trajectory, got " + describe_value(*t),
           near.empty()
-              ? "trajectories are `circle`, `tilted_circle`, `lemniscate`, `helix`, `path`, "
+              ? "trajectories are `circle`, `tilted_circle`, `lemniscate`, `helix`, `line`, "
                 "`waypoints` and `polynomial`"
               : "the closest trajectory is `" + near + "`");
     return false;

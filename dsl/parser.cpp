@@ -119,8 +119,13 @@ class Parser {
       return;
     }
     const Token& here = peek();
-    fail(here, "expected " + tok_name(kind) + " to close the " + tok_name(open.kind) + " " +
-                   location(open, here) + ", found " + describe(here));
+    std::string help;
+    if (here.where.line != open.where.line)
+      help = "add " + tok_name(kind) + " at the end of line " + std::to_string(open.where.line);
+    fail(here,
+         "expected " + tok_name(kind) + " to close the " + tok_name(open.kind) + " " +
+             location(open, here) + ", found " + describe(here),
+         help);
   }
 
   // Skips the rest of a broken statement: to its end, over whole `{ }` groups.
@@ -212,8 +217,7 @@ class Parser {
         return;
       }
       if (at(Tok::End)) {
-        report(peek(), "expected `}` to close the `{` on line " + std::to_string(open.where.line),
-               "add `}` after the last statement of the block");
+        report(open, "this `{` is never closed", "add `}` after the last statement of the block");
         return;
       }
       parse_statement_into(block);
@@ -232,7 +236,17 @@ class Parser {
       if (is_terminator(t.kind) || t.kind == Tok::Assign || t.kind == Tok::LBrace) return false;
       return !(t.kind == Tok::Ident && is_clause_keyword(t.text));
     };
-    if (starts_value()) s->main = parse_expr();
+    // A name being declared is taken as written: `let s = ..` is then the evaluator's
+    // "reserved" error, not a unit without a number.
+    static const std::set<std::string> declares = {"let", "for", "sweep", "drone", "fleet"};
+    if (declares.count(s->keyword) && at(Tok::Ident) && peek(1).kind != Tok::LParen &&
+        peek(1).kind != Tok::Dot && peek(1).kind != Tok::LBracket) {
+      const Token& name = take();
+      s->main = make(Expr::Kind::Name, name);
+      s->main->text = name.text;
+    } else if (starts_value()) {
+      s->main = parse_expr();
+    }
     while (peek().kind == Tok::Ident && is_clause_keyword(peek().text)) {
       Clause c;
       const Token& ck = take();

@@ -107,6 +107,13 @@ std::string dim_kind(const Dim& d) {
   return formula(d);
 }
 
+std::string with_article(const std::string& kind) {
+  if (kind.empty()) return kind;
+  char c = kind[0];
+  bool vowel = c == 'a' || c == 'e' || c == 'i' || c == 'o' || c == 'u';
+  return (vowel ? "an " : "a ") + kind;
+}
+
 std::string si_symbol(const Dim& d) {
   if (const Named* n = find_named(d)) return n->symbol;
   return formula(d);

@@ -47,6 +47,9 @@ std::string describe_dim(const Dim& d);
 // The kind of quantity, for "needs time units": "time", "length", "speed", ...
 std::string dim_kind(const Dim& d);
 
+// "a length", "an angle": a kind with its article.
+std::string with_article(const std::string& kind);
+
 // The SI symbol of a dimension: "m", "s", "m/s", "rad/s", "" for none.
 std::string si_symbol(const Dim& d);
 

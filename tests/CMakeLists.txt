@@ -24,3 +24,6 @@ foreach(t ${CLI_TESTS})
     COMMAND ${CMAKE_COMMAND} -DCRAZYSIM=$<TARGET_FILE:crazysim> -DSRC=${PROJECT_SOURCE_DIR}
             -DOUT=${CMAKE_CURRENT_BINARY_DIR} -P ${t})
 endforeach()
+
+# The dsl front end's libFuzzer run builds its own small clang build (tests/dsl/fuzz).
+include(${CMAKE_CURRENT_SOURCE_DIR}/dsl/fuzz/tests.cmake)
