@@ -256,6 +256,17 @@ bool Evaluator::build_follow(CallArgs& args, Follow& f, SimTime now) {
         else
           f.horizon_s = *q;
       }
+      if (const Value* tau = how.get("tau")) {
+        auto q = quantity(*tau, Dim::time(), "`tau`");
+        if (q && (*q <= 0 || *q > 2)) {
+          error(tau->where, "`tau` must be above 0 s and at most 2 s");
+          q.reset();
+        }
+        if (!q)
+          ok = false;
+        else
+          f.tau_s = *q;
+      }
       if (const Value* st = how.get("steps")) {
         auto n = whole_number(*st, "`steps`");
         if (n && (*n < 1 || *n > 200)) {
