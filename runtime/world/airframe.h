@@ -26,7 +26,7 @@ struct ThrustCurve {
 
 // Everything the physics needs to know about one airframe.
 struct Airframe {
-  std::string model;  // cf21 | cf21_legacy | cf21_upgrade
+  std::string model;                                // cf21 | cf21_legacy | cf21_upgrade
   fw::Propellers props = fw::Propellers::Cf21Plus;  // the firmware's platform option
   double mass_kg = 0.029;
   Eigen::Vector3d inertia_kgm2{16.571710e-6, 16.655602e-6, 29.261652e-6};

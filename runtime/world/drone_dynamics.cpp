@@ -12,13 +12,18 @@ Eigen::Vector3d motor_position_body(const Airframe& af, int motor) {
 
 void step_motors(const Airframe& af, const std::array<double, 4>& motor_v,
                  const std::array<double, 4>& share, double dt_s, MotorState& motors) {
-  // Exact response of a first-order lag over one step with a constant command.
+  // Exact response of a first-order lag over one step with a constant command, and its
+  // exact mean over the step (so that the loads are not a half step ahead of the lag).
   const double a_up = 1 - std::exp(-dt_s / af.motor_tau_up_s);
   const double a_down = 1 - std::exp(-dt_s / af.motor_tau_down_s);
+  const double m_up = 1 - a_up * af.motor_tau_up_s / dt_s;
+  const double m_down = 1 - a_down * af.motor_tau_down_s / dt_s;
   for (int i = 0; i < 4; ++i) {
     const double target = share[i] * af.thrust.thrust_N(motor_v[i]);
     double& t = motors.thrust_N[i];
-    t += (target - t) * (target > t ? a_up : a_down);
+    const bool up = target > t;
+    motors.mean_thrust_N[i] = t + (target - t) * (up ? m_up : m_down);
+    t += (target - t) * (up ? a_up : a_down);
   }
 }
 
@@ -83,7 +88,7 @@ BodyLoads compute_loads(const Airframe& af, const Environment& env, const Ground
   double rotor_speed_sum = 0;
   const bool near_floor = env.ground && env.ground_effect && k.position_m.z() < 0.3;
   for (int i = 0; i < 4; ++i) {
-    double t = motors.thrust_N[i];
+    double t = motors.mean_thrust_N[i];
     const Eigen::Vector3d r = motor_position_body(af, i);
     rotor_speed_sum += std::sqrt(t / af.motor_constant_Ns2);
     if (near_floor && R(2, 2) > 0.5) {

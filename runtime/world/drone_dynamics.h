@@ -59,9 +59,11 @@ struct BodyLoads {
   double impact_speed_mps = 0;  // closing speed of a contact point that touched down now
 };
 
-// Motor state of one drone: the lagged thrust of each rotor.
+// Motor state of one drone: the lagged thrust of each rotor at the end of the last step,
+// and its mean over that step (what the step's loads use).
 struct MotorState {
   std::array<double, 4> thrust_N{};
+  std::array<double, 4> mean_thrust_N{};
 };
 
 // Advances the rotor thrusts one step toward the commanded motor voltages (first-order

@@ -33,7 +33,7 @@ constexpr double kImpactCrashSpeedMps = 3.0;
 constexpr double kCollisionRadiusM = 0.055;
 constexpr double kCollisionHalfHeightM = 0.02;
 // Grid columns: wide enough that a collision partner is in the 3 x 3 columns around.
-constexpr double kGridCellM = 0.25;
+constexpr double kGridCellM = 0.5;
 
 // Everything about one drone that lives across steps (apart from Simbody's state).
 struct DroneSlot {
@@ -263,7 +263,9 @@ void World::set_motor_share(int drone, int motor, double share) {
 }
 
 void World::set_battery_override(int drone, std::optional<double> voltage_v) {
-  impl_->fleet.drones.at(drone).battery_override_v = voltage_v;
+  DroneSlot& d = impl_->fleet.drones.at(drone);
+  d.battery_override_v = voltage_v;
+  d.truth.battery_v = voltage_v ? *voltage_v : d.battery.voltage_v();
 }
 
 void World::kill(int drone) { impl_->fleet.drones.at(drone).killed = true; }
@@ -280,7 +282,9 @@ void World::Impl::apply_downwash(int i) {
   grid.for_each_near(p, reach, [&](int j) {
     if (j == i) return;
     const Eigen::Vector3d d_ij = snap_position[j] - p;
-    down_N += downwash.force_N(snap_thrust_N[j], d_ij.z(), std::hypot(d_ij.x(), d_ij.y()));
+    if (d_ij.z() < downwash.min_depth_m || d_ij.z() > downwash.max_depth_m) return;
+    down_N += downwash.force_N(snap_thrust_N[j], d_ij.z(),
+                               std::sqrt(d_ij.x() * d_ij.x() + d_ij.y() * d_ij.y()));
   });
   d.air.downwash_force_N.z() = -down_N;
 }
@@ -316,8 +320,8 @@ void World::Impl::check_collisions(dsl::SimTime t) {
       DroneSlot& b = fleet.drones[j];
       if (a.truth.crashed && b.truth.crashed) return;
       const Eigen::Vector3d gap = b.truth.position_m - pi;
-      if (std::hypot(gap.x(), gap.y()) >= 2 * kCollisionRadiusM ||
-          std::abs(gap.z()) >= 2 * kCollisionHalfHeightM)
+      if (std::abs(gap.z()) >= 2 * kCollisionHalfHeightM ||
+          gap.x() * gap.x() + gap.y() * gap.y() >= 4 * kCollisionRadiusM * kCollisionRadiusM)
         return;
       const double speed = (b.truth.velocity_mps - a.truth.velocity_mps).norm();
       const std::string detail = format("closing speed %.2f m/s", speed);

@@ -43,7 +43,7 @@ TEST(DroneDynamics, ThrustCurveIsTheFirmwareCubic) {
 TEST(DroneDynamics, YawTorqueIsThrustToTorqueTimesThrust) {
   const Airframe& af = *find_airframe("cf21");
   MotorState m;
-  m.thrust_N = {0.1, 0, 0, 0};  // M1, counter-clockwise
+  m.mean_thrust_N = {0.1, 0, 0, 0};  // M1, counter-clockwise
   Environment env;
   env.ground = false;
   BodyKinematics k;
