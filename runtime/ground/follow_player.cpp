@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <type_traits>
 
+#include "runtime/ground/mocap_poses.h"
 #include "runtime/ground/stream_follower.h"
 
 namespace crazysim::rt {
@@ -84,6 +85,29 @@ void FollowPlayer::add_pose(int drone, dsl::SimTime t, const Eigen::Vector3d& po
   if (drone < 0 || drone >= static_cast<int>(active_.size())) return;
   latest_pose_[drone] = {true, t, position_m, attitude};
   if (active_[drone]) active_[drone]->add_pose(t, position_m, attitude);
+}
+
+void FollowPlayer::add_mocap(const MocapPacket& packet) {
+  for (const MocapPose& pose : decode_mocap_packet(packet.packet)) {
+    const MocapTarget* target = nullptr;
+    for (const auto& t : mocap_targets_) {
+      const bool match = pose.radio_id < 0
+                             ? (packet.drone >= 0 && t.drone == packet.drone)
+                             : (t.group == packet.group && t.radio_id == pose.radio_id);
+      if (match) {
+        target = &t;
+        break;
+      }
+    }
+    int drone = target ? target->drone : packet.drone;
+    if (drone < 0 || drone >= static_cast<int>(active_.size())) continue;
+    const dsl::SimTime latency = target ? dsl::seconds_to_time(target->spec.latency_s) : 0;
+    // Position-only forms: keep the last attitude known (level if none).
+    Eigen::Quaterniond q = pose.attitude;
+    if (!pose.has_attitude)
+      q = latest_pose_[drone].valid ? latest_pose_[drone].attitude : Eigen::Quaterniond::Identity();
+    add_pose(drone, packet.send_time - latency, pose.position_m, q);
+  }
 }
 
 void FollowPlayer::receive(int drone, dsl::SimTime now, const fw::CrtpPacket& packet) {

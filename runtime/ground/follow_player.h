@@ -13,6 +13,7 @@
 #include "dsl/diagnostic.h"
 #include "dsl/scenario.h"
 #include "runtime/ground/follower.h"
+#include "runtime/ground/mocap.h"
 #include "runtime/ground/mpc/follower.h"
 #include "runtime/radio/radio.h"
 
@@ -37,6 +38,12 @@ class FollowPlayer {
   // A motion-capture pose of `drone` as the ground station receives it (captured at `t`).
   void add_pose(int drone, dsl::SimTime t, const Eigen::Vector3d& position_m,
                 const Eigen::Quaterniond& attitude);
+  // The motion-capture targets (radio ids and groups), to read packed broadcasts.
+  void set_mocap_targets(const std::vector<MocapTarget>& targets) { mocap_targets_ = targets; }
+  // A motion-capture packet the ground station sends: its poses go to the followers of the
+  // drones it carries, stamped with their capture time (send time - mocap latency).
+  void add_mocap(const MocapPacket& packet);
+
   // A downlink packet of `drone`.
   void receive(int drone, dsl::SimTime now, const fw::CrtpPacket& packet);
 
@@ -65,7 +72,8 @@ class FollowPlayer {
     Eigen::Vector3d position_m;
     Eigen::Quaterniond attitude;
   };
-  std::vector<Pose> latest_pose_;  // per drone: handed to a follower when it starts
+  std::vector<Pose> latest_pose_;
+  std::vector<MocapTarget> mocap_targets_;  // per drone: handed to a follower when it starts
   std::vector<dsl::Diagnostic> diagnostics_;
   std::size_t next_ = 0;  // next timeline command to look at
 };

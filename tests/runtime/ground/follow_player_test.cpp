@@ -78,6 +78,42 @@ TEST(FollowPlayer, MpcUnlocksThenStreamsAttitudeSetpoints) {
   EXPECT_EQ(player.mpc_stats().failed_solves, 0);
 }
 
+TEST(FollowPlayer, PosesFromPackedMotionCaptureBroadcasts) {
+  dsl::Scenario s = one_drone_follow(dsl::Follow::By::Mpc);
+  dsl::DroneSpec second;
+  second.name = "cf2";
+  s.drones.push_back(second);
+  s.timeline[0].targets = {1};  // only cf2 follows
+  s.timeline[1].targets = {1};
+  FollowPlayer player(s, "", {FollowDroneInfo{}, FollowDroneInfo{}});
+  std::vector<MocapTarget> targets(2);
+  targets[0].drone = 0;
+  targets[0].radio_id = 10;
+  targets[1].drone = 1;
+  targets[1].radio_id = 11;
+  player.set_mocap_targets(targets);
+  Radio radio(s.radios, {0, 0}, 1);
+  const dsl::SimTime t0 = dsl::kUsPerSecond;
+  player.tick(t0, radio);  // the follow starts; no pose yet
+  EXPECT_EQ(player.mpc_stats().skipped_no_pose, 1);
+  const std::uint8_t ids[2] = {10, 11};
+  const float pos[2][3] = {{0, 0, 1}, {0.5f, 0, 1}};
+  const float quat[2][4] = {{0, 0, 0, 1}, {0, 0, 0, 1}};
+  MocapPacket m;
+  m.send_time = t0 + 5000;
+  m.group = 0;
+  m.packet = MotionCapture::ext_pose_packed(ids, pos, quat, 2);
+  player.add_mocap(m);
+  player.tick(t0 + 10000, radio);
+  EXPECT_EQ(player.mpc_stats().solves, 1);
+  int got = 0;
+  radio.deliver_uplink(t0 + 20000, [&](int d, const fw::CrtpPacket& p) {
+    EXPECT_EQ(d, 1);
+    ++got;
+  });
+  EXPECT_EQ(got, 2);  // zero-thrust unlock, then the first setpoint
+}
+
 TEST(FollowPlayer, BadTrajectoryIsALocatedError) {
   dsl::Scenario s = one_drone_follow(dsl::Follow::By::Mpc);
   s.trajectories[0].kind = dsl::TrajectorySpec::Kind::Polynomial;
