@@ -1,19 +1,162 @@
-// `crazysim bench`: placeholder until its issue lands; it says so and exits 3.
-#include <cstdio>
+// `crazysim bench`: flies hovering fleets of several sizes through the same lock-step loop
+// as `check` (full firmware at 1 kHz, Simbody physics, radio, motion capture, monitors)
+// and prints, per size, the real-time factor, the cost per drone per tick and the share
+// of each stage of the tick. `--json FILE` writes the same figures.
+#include <sys/resource.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "dsl/scenario.h"
 #include "runtime/cli/commands.h"
+#include "runtime/sim/simulation.h"
 
 namespace crazysim::cli {
 
-void add_bench_command(CLI::App& app, Runner& run) {
-  auto* cmd = app.add_subcommand("bench", "(not implemented yet)");
-  cmd->allow_extras();
-  cmd->callback([&run] {
-    run = [] {
-      std::fprintf(stderr, "crazysim bench: not implemented yet\n");
+namespace {
+
+struct BenchOptions {
+  std::string drones = "1,16,64,256,1024";
+  double seconds = 0;  // simulated seconds per size; 0 = chosen by size
+  std::string json;
+  int threads = 0;  // 0 = the number of cores
+};
+
+// A hovering fleet: a square grid 0.5 m apart (out of each other's downwash), all taking
+// off to 0.5 m at 0.2 s and holding there, positioned by motion capture over the radio.
+dsl::Scenario hovering_fleet(int n, double seconds) {
+  dsl::Scenario s;
+  s.file = "<bench>";
+  s.title = "bench: " + std::to_string(n) + " hovering drones";
+  s.duration = dsl::seconds_to_time(seconds);
+  s.seed = 1;
+  s.radios.emplace_back();
+  const int side = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n))));
+  dsl::FleetSpec fleet;
+  fleet.name = "cf";
+  for (int i = 0; i < n; ++i) {
+    dsl::DroneSpec d;
+    d.name = "cf" + std::to_string(i + 1);
+    d.position_m = {0.5 * (i % side), 0.5 * (i / side), 0};
+    d.estimator = "kalman";
+    s.drones.push_back(d);
+    fleet.members.push_back(i);
+  }
+  s.fleets.push_back(fleet);
+  dsl::Command takeoff;
+  takeoff.time = dsl::seconds_to_time(0.2);
+  takeoff.targets = fleet.members;
+  takeoff.body = dsl::Takeoff{0.5, 1.0, std::nullopt};
+  s.timeline.push_back(takeoff);
+  return s;
+}
+
+long peak_rss_kib() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_maxrss;
+}
+
+long current_rss_kib() {
+  std::ifstream f("/proc/self/status");
+  std::string line;
+  while (std::getline(f, line))
+    if (line.rfind("VmRSS:", 0) == 0) return std::stol(line.substr(6));
+  return 0;
+}
+
+int run_bench(const BenchOptions& o) {
+  std::vector<int> sizes;
+  std::stringstream list(o.drones);
+  for (std::string item; std::getline(list, item, ',');) {
+    char* end = nullptr;
+    const long v = std::strtol(item.c_str(), &end, 10);
+    if (item.empty() || *end != '\0' || v < 1 || v > 100000) {
+      std::fprintf(stderr, "crazysim bench: --drones: '%s' is not a fleet size (1..100000)\n",
+                   item.c_str());
+      return 2;
+    }
+    sizes.push_back(static_cast<int>(v));
+  }
+  if (o.seconds < 0) {
+    std::fprintf(stderr, "crazysim bench: --seconds must be positive\n");
+    return 2;
+  }
+  const int threads = o.threads > 0
+                          ? o.threads
+                          : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  std::printf("crazysim bench: hovering fleets, full firmware at 1 kHz, %d worker thread%s\n",
+              threads, threads == 1 ? "" : "s");
+  std::printf("%7s %8s %9s %12s %9s %9s %9s %9s %9s %10s\n", "drones", "sim s", "wall s", "RTF",
+              "us/dr/tk", "firmware", "physics", "radio", "monitors", "KiB/drone");
+  nlohmann::json results = nlohmann::json::array();
+  for (int n : sizes) {
+    // Long enough to be measured, short enough for a fleet of a thousand.
+    const double seconds = o.seconds > 0 ? o.seconds : std::clamp(60.0 / n, 2.0, 10.0);
+    const dsl::Scenario scenario = hovering_fleet(n, seconds);
+    rt::RunOptions options;
+    options.threads = threads;
+    options.profile_stages = true;
+    const long rss_before = current_rss_kib();
+    const rt::RunResult r = rt::run_scenario(scenario, options);
+    const long rss_peak = peak_rss_kib();
+    if (r.verdict == rt::Verdict::Error) {
+      std::fprintf(stderr, "crazysim bench: the %d-drone run failed\n", n);
+      for (const auto& d : r.diagnostics) std::fprintf(stderr, "  %s\n", d.message.c_str());
       return 3;
-    };
-  });
+    }
+    const rt::StageTiming& st = r.timing.stages;
+    const double staged = st.total_s();
+    auto share = [&](double s) { return staged > 0 ? s / staged : 0.0; };
+    const double ticks = r.sim_time_s * 1000;
+    const double us_per_drone_tick = r.timing.wall_s * 1e6 / (ticks * n);
+    const double kib_per_drone = std::max(0.0, double(rss_peak - rss_before)) / n;
+    std::printf("%7d %8.1f %9.2f %11.2fx %9.2f %8.1f%% %8.1f%% %8.1f%% %8.1f%% %10.1f\n", n,
+                r.sim_time_s, r.timing.wall_s, r.timing.rtf, us_per_drone_tick,
+                100 * share(st.firmware_s), 100 * share(st.physics_s),
+                100 * share(st.radio_s + st.ground_s), 100 * share(st.monitors_s), kib_per_drone);
+    std::fflush(stdout);
+    results.push_back({{"drones", n},
+                       {"sim_s", r.sim_time_s},
+                       {"wall_s", r.timing.wall_s},
+                       {"rtf", r.timing.rtf},
+                       {"us_per_drone_tick", us_per_drone_tick},
+                       {"threads", threads},
+                       {"share_firmware", share(st.firmware_s)},
+                       {"share_physics", share(st.physics_s)},
+                       {"share_radio", share(st.radio_s + st.ground_s)},
+                       {"share_monitors", share(st.monitors_s)},
+                       {"kib_per_drone", kib_per_drone}});
+  }
+  if (!o.json.empty()) {
+    std::ofstream f(o.json);
+    if (!f) {
+      std::fprintf(stderr, "crazysim bench: cannot write %s\n", o.json.c_str());
+      return 3;
+    }
+    f << nlohmann::json{{"results", results}}.dump(2) << "\n";
+  }
+  return 0;
+}
+
+}  // namespace
+
+void add_bench_command(CLI::App& app, Runner& run) {
+  auto opts = std::make_shared<BenchOptions>();
+  auto* cmd = app.add_subcommand("bench", "Measure speed on hovering fleets of several sizes");
+  cmd->add_option("--drones", opts->drones, "Fleet sizes, comma-separated")->capture_default_str();
+  cmd->add_option("--seconds", opts->seconds,
+                  "Simulated seconds per size (default: 60 / drones, within 2..10)");
+  cmd->add_option("--json", opts->json, "Also write the results as JSON to this file");
+  cmd->add_option("-j,--jobs", opts->threads, "Worker threads (default: the number of cores)");
+  cmd->callback([&run, opts] { run = [opts] { return run_bench(*opts); }; });
 }
 
 }  // namespace crazysim::cli

@@ -50,9 +50,20 @@ struct RadioStats {
   std::vector<std::uint64_t> latency_histogram_ms;  // uplink, bucket i = [i, i+1) ms
 };
 
+// Wall time spent in each stage of the tick (filled when RunOptions::profile_stages).
+struct StageTiming {
+  double radio_s = 0;     // radio delivery both ways
+  double ground_s = 0;    // ground station: timeline, motion capture, streams, MPC
+  double firmware_s = 0;  // every drone's stabilizer tick
+  double physics_s = 0;   // world step and sensor sampling
+  double monitors_s = 0;  // expectations, traces
+  double total_s() const { return radio_s + ground_s + firmware_s + physics_s + monitors_s; }
+};
+
 struct Timing {
   double wall_s = 0;
   double rtf = 0;  // simulated seconds per wall second
+  StageTiming stages;
 };
 
 struct RunResult {
