@@ -119,7 +119,13 @@ Evaluator::Evaluator(const ParsedFile& file, Reporter& reporter, const ImportLoa
     : main_(file), reporter_(reporter), loader_(loader), limits_(limits) {}
 
 void Evaluator::error(SourceRange where, const std::string& message, const std::string& help) {
-  reporter_.error(*file_, where, message, help);
+  // An error every variant shares is reported once, plainly; one that only some
+  // variants have says which.
+  if (variant_index_ == 0 || reporter_.has(file_->name(), where, message)) {
+    reporter_.error(*file_, where, message, help);
+    return;
+  }
+  reporter_.error(*file_, where, message + " (in variant " + variant_name_ + ")", help);
 }
 
 bool Evaluator::step(SourceRange where) {
@@ -240,6 +246,8 @@ std::vector<Scenario> Evaluator::run() {
       if (!name.empty()) name += ",";
       name += sweeps[i].name + "=" + variant_text(v);
     }
+    variant_index_ = static_cast<int>(k);
+    variant_name_ = name;
     out.push_back(run_variant(bindings, name));
     if (out_of_steps_ || reporter_.full()) break;
   }

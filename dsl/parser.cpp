@@ -202,7 +202,7 @@ class Parser {
     if (t.text == "if") return parse_if();
     if (t.text == "broadcast") return parse_command();
     Tok next = peek(1).kind;
-    if (next == Tok::Dot || next == Tok::LBracket || next == Tok::LParen) return parse_command();
+    if (next == Tok::Dot || next == Tok::LBracket) return parse_command();
     return parse_setting();
   }
 

@@ -24,6 +24,14 @@ void Reporter::file_error(const std::string& file, const std::string& message,
   add(std::move(d));
 }
 
+bool Reporter::has(const std::string& file, SourceRange where, const std::string& message) const {
+  for (const auto& old : diagnostics_)
+    if (old.file == file && old.where.line == where.line && old.where.col == where.col &&
+        old.message == message)
+      return true;
+  return false;
+}
+
 void Reporter::add(Diagnostic d) {
   // The same error from two sweep variants (or a loop body) is one error.
   for (const auto& old : diagnostics_)

@@ -20,6 +20,9 @@ class Reporter {
   void file_error(const std::string& file, const std::string& message,
                   const std::string& help = "");
 
+  // True when an error with this message was already reported at this place.
+  bool has(const std::string& file, SourceRange where, const std::string& message) const;
+
   int error_count() const { return errors_; }
   bool has_errors() const { return errors_ > 0; }
   bool full() const { return errors_ >= kMaxErrors; }

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 
 #include "dsl/frontend.h"
 
@@ -169,6 +170,90 @@ TEST(Evaluator, EvaluationStepLimit) {
   std::string nested = "for a in 1..10000 { for b in 1..10000 { let x = a } }\n";
   std::string out = errors(nested);
   EXPECT_NE(out.find("too many evaluation steps"), std::string::npos) << out;
+}
+
+}  // namespace
+}  // namespace crazysim::dsl
+
+namespace crazysim::dsl {
+namespace {
+
+TEST(Sweeps, ParameterSweepMakesNamedVariants) {
+  LoadResult r = load_scenario_text(
+      std::string(kHeader) + "sweep latency in [0 ms, 20 ms, 50 ms]\nradio { latency latency }\n",
+      "t.scn");
+  ASSERT_TRUE(r.ok()) << diagnostics_text(r);
+  ASSERT_EQ(r.variants.size(), 3u);
+  EXPECT_EQ(r.variants[0].variant, "latency=0ms");
+  EXPECT_EQ(r.variants[1].variant, "latency=20ms");
+  EXPECT_DOUBLE_EQ(r.variants[1].radios[0].uplink.a_s, 0.02);
+  EXPECT_DOUBLE_EQ(r.variants[2].radios[0].downlink.a_s, 0.05);
+}
+
+TEST(Sweeps, SeedSweepAndStatisticalExpectation) {
+  LoadResult r = load_scenario_text(std::string(kHeader) +
+                                        "sweep seed in 1..4\n"
+                                        "sweep ctrl in [\"pid\", \"mellinger\"]\n"
+                                        "drone cf2 at (1, 0, 0) m { controller ctrl }\n"
+                                        "expect altitude(cf1) <= 2 m in 95 % of seeds\n",
+                                    "t.scn");
+  ASSERT_TRUE(r.ok()) << diagnostics_text(r);
+  ASSERT_EQ(r.variants.size(), 8u);
+  EXPECT_EQ(r.variants[0].variant, "seed=1,ctrl=pid");
+  EXPECT_EQ(r.variants[1].variant, "seed=1,ctrl=mellinger");
+  EXPECT_EQ(r.variants[7].seed, 4u);
+  EXPECT_EQ(r.variants[1].drones[1].controller, "mellinger");
+  EXPECT_DOUBLE_EQ(*r.variants[0].expectations[0].seed_share, 0.95);
+}
+
+TEST(Sweeps, ErrorInOneVariantIsReportedOnce) {
+  LoadResult r = load_scenario_text(
+      std::string(kHeader) + "sweep h in [1 m, 20 m, 30 m]\nat 1 s: cf1.takeoff(height: h)\n",
+      "t.scn");
+  EXPECT_FALSE(r.ok());
+  ASSERT_EQ(r.diagnostics.size(), 2u) << diagnostics_text(r);
+  EXPECT_EQ(r.diagnostics[0].message,
+            "`height` must be above 0 m and at most 10 m, got 20 m (in variant h=20m)");
+  EXPECT_EQ(r.diagnostics[1].message,
+            "`height` must be above 0 m and at most 10 m, got 30 m (in variant h=30m)");
+  // An error all variants share is reported once, without a variant.
+  r = load_scenario_text(std::string(kHeader) + "sweep h in [1 m, 2 m]\nlet x = 1 m + 1 s\n",
+                         "t.scn");
+  ASSERT_EQ(r.diagnostics.size(), 1u);
+  EXPECT_EQ(r.diagnostics[0].message, "cannot add seconds to metres");
+}
+
+TEST(Imports, DefinitionsFromAnotherFile) {
+  std::string dir = ::testing::TempDir();
+  {
+    std::ofstream(dir + "common.scn") << "radio lossy { loss 5 % }\nlet hover_height = 1.2 m\n"
+                                         "fleet cf = line(count: 2, spacing: 1 m)\n";
+  }
+  LoadResult r = load_scenario_text(
+      "import \"common.scn\"\nscenario \"i\"\nduration 5 s\n"
+      "drone x at (5, 0, 0) m { radio lossy }\n"
+      "at 1 s: cf.takeoff(height: hover_height)\n",
+      dir + "main.scn");
+  ASSERT_TRUE(r.ok()) << diagnostics_text(r);
+  const Scenario& s = r.variants[0];
+  EXPECT_EQ(s.drones.size(), 3u);
+  EXPECT_EQ(s.radios[1].name, "lossy");
+  EXPECT_DOUBLE_EQ(std::get<Takeoff>(s.timeline[0].body).height_m, 1.2);
+}
+
+TEST(Imports, ErrorsPointIntoTheImportedFile) {
+  std::string dir = ::testing::TempDir();
+  { std::ofstream(dir + "bad_common.scn") << "let a = 1 m\nat 1 s: cf1.land()\n"; }
+  { std::ofstream(dir + "self.scn") << "import \"self.scn\"\n"; }
+  LoadResult r =
+      load_scenario_text("import \"bad_common.scn\"\n" + std::string(kHeader), dir + "m.scn");
+  ASSERT_EQ(r.diagnostics.size(), 1u) << diagnostics_text(r);
+  EXPECT_EQ(r.diagnostics[0].file, dir + "bad_common.scn");
+  EXPECT_EQ(r.diagnostics[0].where.line, 2);
+  EXPECT_EQ(r.diagnostics[0].message, "`at` cannot appear in an imported file");
+  r = load_scenario_text("import \"self.scn\"\n" + std::string(kHeader), dir + "m.scn");
+  ASSERT_EQ(r.diagnostics.size(), 1u) << diagnostics_text(r);
+  EXPECT_NE(r.diagnostics[0].message.find("imports itself"), std::string::npos);
 }
 
 }  // namespace

@@ -3,7 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <fstream>
+#include <random>
 #include <string>
 
 namespace crazysim::dsl {
@@ -141,6 +143,90 @@ TEST(Frontend, LoadsAFileFromDisk) {
   LoadResult r = load_scenario_file(path);
   ASSERT_TRUE(r.ok()) << all_text(r);
   EXPECT_EQ(r.variants.at(0).file, path);
+}
+
+// Hostile input: each must give errors, never a crash, a stack overflow or a hang.
+void expect_rejected(const std::string& text, const char* what) {
+  auto start = std::chrono::steady_clock::now();
+  LoadResult r = load_scenario_text(text, "bad.scn");
+  double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_FALSE(r.ok()) << what;
+  EXPECT_TRUE(r.variants.empty()) << what;
+  EXPECT_FALSE(r.diagnostics.empty()) << what;
+  EXPECT_LE(r.diagnostics.size(), 51u) << what;
+  EXPECT_LT(seconds, 5.0) << what;
+  for (const auto& d : r.diagnostics) EXPECT_FALSE(format_diagnostic(d).empty());
+}
+
+TEST(Frontend, WithstandsHostileBytes) {
+  expect_rejected(std::string(1000, '\0'), "NUL bytes");
+  expect_rejected(std::string(kShow) + std::string("\0", 1), "a trailing NUL");
+  expect_rejected("\xff\xfe\xfd scenario", "invalid UTF-8");
+  expect_rejected("scenario \"\xc3\x28\"\n", "invalid UTF-8 in a string");
+  expect_rejected(std::string(200000, 'a') + "\n", "a 200 kB name");
+  expect_rejected("let x = " + std::string(200000, '1') + "\n", "a 200 kB number");
+  expect_rejected("scenario \"" + std::string(200000, 'x'), "a 200 kB unterminated string");
+  expect_rejected(std::string(kShow) + "let x = " + std::string(200000, '+') + "\n",
+                  "200 kB of operators");
+  expect_rejected(std::string(20000, '(') + std::string(20000, ')'), "20000 parentheses");
+  expect_rejected("let x = " + std::string(20000, '(') + "1", "20000 unclosed parentheses");
+  expect_rejected("let x = " + std::string(20000, '['), "20000 brackets");
+  expect_rejected(std::string(20000, '{'), "20000 braces");
+  std::string ifs;
+  for (int i = 0; i < 20000; ++i) ifs += "if true {\n";
+  expect_rejected(ifs, "20000 nested ifs");
+  std::string lines;
+  for (int i = 0; i < 20000; ++i) lines += "duration 1 m\n";
+  expect_rejected(lines, "20000 errors");
+  expect_rejected(std::string(kShow) + "for i in 1..10000 { for j in 1..10000 { let x = i } }\n",
+                  "a runaway loop");
+  expect_rejected(std::string(kShow) + "sweep a in 1..1000\nsweep b in 1..1000\n",
+                  "a runaway sweep");
+}
+
+TEST(Frontend, WithstandsRandomGarbage) {
+  std::mt19937 gen(12345);
+  const std::string alphabet = "abcdefgimnostz0123456789 ().,:;[]{}+-*/^%=<>!\"#\n\t\x01\xff\xc3";
+  for (int round = 0; round < 300; ++round) {
+    std::string text;
+    std::size_t n = gen() % 400;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (gen() % 4 == 0)
+        text += static_cast<char>(gen() % 256);
+      else
+        text += alphabet[gen() % alphabet.size()];
+    }
+    LoadResult r = load_scenario_text(text, "garbage.scn");
+    EXPECT_EQ(r.ok(), !r.variants.empty());
+    for (const auto& d : r.diagnostics) format_diagnostic(d);
+  }
+}
+
+TEST(Frontend, MutatedShowcaseNeverCrashes) {
+  std::mt19937 gen(777);
+  std::string base = kShow;
+  for (int round = 0; round < 500; ++round) {
+    std::string text = base;
+    int edits = 1 + gen() % 4;
+    for (int e = 0; e < edits; ++e) {
+      std::size_t at = gen() % text.size();
+      switch (gen() % 3) {
+        case 0:
+          text.erase(at, 1 + gen() % 5);
+          break;
+        case 1:
+          text.insert(at, 1, "()[]{}.,:;\"#0m s-"[gen() % 17]);
+          break;
+        default:
+          text[at] = static_cast<char>(gen() % 128);
+          break;
+      }
+      if (text.empty()) text = "x";
+    }
+    LoadResult r = load_scenario_text(text, "mutated.scn");
+    EXPECT_EQ(r.ok(), !r.variants.empty());
+    for (const auto& d : r.diagnostics) format_diagnostic(d);
+  }
 }
 
 }  // namespace

@@ -1,0 +1,87 @@
+#include <cmath>
+
+#include "tests/dsl/scenario_fixture.h"
+
+namespace crazysim::dsl {
+namespace {
+
+using Drones = testing::ScenarioTest;
+
+TEST_F(Drones, DroneBlock) {
+  Scenario s =
+      ok("drone cf2 at (1, 0, 0) m {\n  model cf21_upgrade\n  controller mellinger\n"
+         "  estimator kalman\n  mass 35 g\n  yaw 90 deg\n  param \"posCtlPid.xKp\" = 2.5\n}\n");
+  const DroneSpec& d = s.drones[1];
+  EXPECT_EQ(d.model, "cf21_upgrade");
+  EXPECT_EQ(d.controller, "mellinger");
+  EXPECT_EQ(d.estimator, "kalman");
+  ASSERT_TRUE(d.mass_kg);
+  EXPECT_DOUBLE_EQ(*d.mass_kg, 0.035);
+  EXPECT_NEAR(d.yaw_rad, M_PI / 2, 1e-12);
+  ASSERT_EQ(d.params.size(), 1u);
+  EXPECT_EQ(d.params[0].name, "posCtlPid.xKp");
+  EXPECT_DOUBLE_EQ(d.params[0].value, 2.5);
+}
+
+TEST_F(Drones, Layouts) {
+  Scenario s =
+      ok("scenario \"l\"\nfleet a = line(count: 3, spacing: 50 cm, origin: (0, 1, 0) m)\n"
+         "fleet b = ring(count: 4, radius: 2 m, center: (10, 0, 0) m)\n"
+         "fleet c = points([(0, 5, 0) m, (1, 5, 0) m])\n"
+         "fleet d = line(count: 2, spacing: 1 m, direction: (0, 1, 0), origin: (20, 0, 0) m)\n",
+         false);
+  ASSERT_EQ(s.drones.size(), 11u);
+  EXPECT_EQ(s.drones[2].name, "a3");
+  EXPECT_DOUBLE_EQ(s.drones[2].position_m.x, 1.0);
+  EXPECT_DOUBLE_EQ(s.drones[2].position_m.y, 1.0);
+  EXPECT_NEAR(s.drones[4].position_m.y, 2, 1e-12);  // b2 at 90 degrees
+  EXPECT_NEAR(s.drones[4].position_m.x, 10, 1e-12);
+  EXPECT_EQ(s.drones[8].name, "c2");
+  EXPECT_DOUBLE_EQ(s.drones[10].position_m.y, 1);
+  ASSERT_EQ(s.fleets.size(), 4u);
+  EXPECT_EQ(s.fleets[1].members, (DroneSet{3, 4, 5, 6}));
+}
+
+TEST_F(Drones, FleetBlockConfiguresEveryMember) {
+  Scenario s =
+      ok("scenario \"f\"\nfleet cf = grid(rows: 1, cols: 3, spacing: 1 m) {\n  estimator kalman\n"
+         "  param \"stabilizer.controller\" = 2\n}\n",
+         false);
+  for (const auto& d : s.drones) {
+    EXPECT_EQ(d.estimator, "kalman");
+    ASSERT_EQ(d.params.size(), 1u);
+  }
+}
+
+TEST_F(Drones, NamesAndIteration) {
+  Scenario s =
+      ok("scenario \"f\"\nfleet cf = line(count: 4, spacing: 1 m)\n"
+         "for d in cf[2..3] {\n  at 1 s: d.takeoff(height: 1 m)\n}\n"
+         "at 2 s: cf3.land()\nat 3 s: cf[cf.count].land()\n"
+         "at 4 s: cf1.go_to(position: cf2.position + (0, 0, 1) m)\n",
+         false);
+  ASSERT_EQ(s.timeline.size(), 5u);
+  EXPECT_EQ(s.timeline[0].targets, DroneSet{1});
+  EXPECT_EQ(s.timeline[1].targets, DroneSet{2});
+  EXPECT_EQ(s.timeline[2].targets, DroneSet{2});
+  EXPECT_EQ(s.timeline[3].targets, DroneSet{3});
+  EXPECT_DOUBLE_EQ(std::get<GoTo>(s.timeline[4].body).position_m.x, 1);
+  EXPECT_DOUBLE_EQ(std::get<GoTo>(s.timeline[4].body).position_m.z, 1);
+}
+
+TEST_F(Drones, DroneLimit) {
+  EXPECT_EQ(errors("scenario \"f\"\nfleet cf = grid(rows: 30, cols: 30, spacing: 1 m)\n", false),
+            "2:12 the grid holds 900 drones, more than 500\n");
+}
+
+TEST_F(Drones, Errors) {
+  EXPECT_EQ(errors("drone cf2 at (1, 0, 0) m { mass 2 kg }\n"),
+            "4:33 a Crazyflie's mass must be above 0 and at most 1 kg, got 2 kg\n");
+  EXPECT_EQ(errors("drone cf2 at (1, 0, 0) m { model cf3 }\n"), "4:34 unknown model `cf3`\n");
+  EXPECT_EQ(errors("fleet cf = grid(rows: 2, spacing: 1 m)\n"), "4:12 `grid` needs `cols`\n");
+  EXPECT_EQ(errors("drone all at (1, 0, 0) m\n"),
+            "4:7 `all` is reserved and cannot name a drone\n");
+}
+
+}  // namespace
+}  // namespace crazysim::dsl

@@ -1,0 +1,58 @@
+#include "tests/dsl/scenario_fixture.h"
+
+namespace crazysim::dsl {
+namespace {
+
+using Expect = testing::ScenarioTest;
+
+TEST_F(Expect, SignalsAndAggregates) {
+  Scenario s =
+      ok("drone cf2 at (1, 0, 0) m\n"
+         "expect max speed(cf1) < 1 m/s\n"
+         "expect mean tilt(all) <= 5 deg\n"
+         "expect battery(cf1) > 3.2 V\n"
+         "expect inside(cf1, box(min: (-1, -1, 0) m, max: (1, 1, 2) m))\n"
+         "expect separation(all) >= 20 cm\n"
+         "expect (altitude(cf1) <= 2 m and not crashed(cf2))\n");
+  ASSERT_EQ(s.expectations.size(), 6u);
+  EXPECT_EQ(s.expectations[0].predicate->aggregate, Aggregate::Max);
+  EXPECT_EQ(s.expectations[0].predicate->op, CompareOp::Less);
+  EXPECT_EQ(s.expectations[0].predicate->unit, "m/s");
+  EXPECT_EQ(s.expectations[1].predicate->aggregate, Aggregate::Mean);
+  EXPECT_NEAR(s.expectations[1].predicate->threshold, 5 * 3.14159265358979 / 180, 1e-12);
+  EXPECT_EQ(s.expectations[1].predicate->unit, "rad");
+  EXPECT_EQ(s.expectations[1].predicate->signal.drones, (DroneSet{0, 1}));
+  EXPECT_EQ(s.expectations[2].predicate->unit, "V");
+  EXPECT_EQ(s.expectations[3].predicate->signal.kind, SignalKind::Inside);
+  EXPECT_DOUBLE_EQ(s.expectations[3].predicate->signal.box.max_m.z, 2);
+  EXPECT_DOUBLE_EQ(s.expectations[4].predicate->threshold, 0.2);
+  EXPECT_EQ(s.expectations[5].predicate->kind, Predicate::Kind::And);
+  EXPECT_EQ(s.expectations[5].text, "(altitude(cf1) <= 2 m and not crashed(cf2))");
+}
+
+TEST_F(Expect, DefaultNamesAreStableAndUnique) {
+  Scenario s = ok(
+      "for i in 1..2 {\n  expect altitude(cf1) <= i * 1 m\n}\nexpect hold: landed(cf1) at 20 s\n");
+  ASSERT_EQ(s.expectations.size(), 3u);
+  EXPECT_EQ(s.expectations[0].name, "line5");
+  EXPECT_EQ(s.expectations[1].name, "line5.2");
+  EXPECT_EQ(s.expectations[2].name, "hold");
+  EXPECT_EQ(s.expectations[1].predicate->threshold, 2);
+}
+
+TEST_F(Expect, Errors) {
+  EXPECT_EQ(errors("expect a: landed(cf1)\nexpect a: flying(cf1)\n"),
+            "5:8 an expectation named `a` already exists (line 4)\n");
+  EXPECT_EQ(errors("expect rms landed(cf1) <= 1 m\n"),
+            "4:8 `rms` needs a numeric signal; `landed` is true or false\n");
+  EXPECT_EQ(errors("expect distance(cf1) <= 1 m\n"), "4:8 `distance` takes 2 arguments, got 1\n");
+  EXPECT_EQ(errors("expect separation(cf1) >= 1 m\n"),
+            "4:19 `separation` needs at least two drones\n");
+  EXPECT_EQ(errors("expect altitude(cf1) <= 2 m by 30 s\n"),
+            "4:32 `by 30 s` is after the end of the scenario (20 s)\n");
+  EXPECT_EQ(errors("expect 3 m <= 4 m\n"),
+            "4:8 a comparison in `expect` needs a signal on one side\n");
+}
+
+}  // namespace
+}  // namespace crazysim::dsl

@@ -1,0 +1,78 @@
+#include <cmath>
+#include <fstream>
+
+#include "tests/dsl/scenario_fixture.h"
+
+namespace crazysim::dsl {
+namespace {
+
+using Trajectories = testing::ScenarioTest;
+
+TEST_F(Trajectories, FollowWaysAndShapes) {
+  Scenario s = ok(
+      "let c = tilted_circle(radius: 0.5 m, rise: 0.3 m, omega: 0.75 rad/s, ramp: 0.1 /s) + (0, 0, "
+      "1) m\n"
+      "at 1 s: cf1.follow(c, by: mpc(horizon: 2 s, steps: 15, rate: 50 Hz, tau: 0.15 s), until: 10 "
+      "s)\n"
+      "at 11 s: cf1.follow(lemniscate(radius: 1 m, phase: 90 deg, center: (0, 0, 1) m), by: "
+      "stream(rate: 30 Hz))\n"
+      "at 15 s: cf1.follow(helix(radius: 0.4 m, rise: 0.2 m))\n"
+      "at 16 s: cf1.follow(line(from: (0, 0, 1) m, to: (1, 0, 1) m, duration: 2 s), by: onboard)\n"
+      "at 18 s: cf1.follow(waypoints([(0, 0, 1) m, (1, 1, 1) m, (0, 1, 1) m], duration: 1 s))\n"
+      "at 19 s: cf1.follow(c)\n");
+  ASSERT_EQ(s.trajectories.size(), 5u);  // `c` is listed once
+  const TrajectorySpec& c = s.trajectories[0];
+  EXPECT_EQ(c.kind, TrajectorySpec::Kind::TiltedCircle);
+  EXPECT_DOUBLE_EQ(c.radius_m, 0.5);
+  EXPECT_DOUBLE_EQ(c.rise_m, 0.3);
+  EXPECT_DOUBLE_EQ(c.omega_rps, 0.75);
+  EXPECT_DOUBLE_EQ(c.ramp_per_s, 0.1);
+  EXPECT_DOUBLE_EQ(c.offset_m.z, 1);
+  const auto& f = std::get<Follow>(s.timeline[0].body);
+  EXPECT_EQ(f.by, Follow::By::Mpc);
+  EXPECT_EQ(f.trajectory, 0);
+  EXPECT_DOUBLE_EQ(f.horizon_s, 2);
+  EXPECT_EQ(f.steps, 15);
+  EXPECT_DOUBLE_EQ(f.rate_hz, 50);
+  EXPECT_DOUBLE_EQ(f.tau_s, 0.15);
+  EXPECT_EQ(f.until, 10000000);
+  const auto& st = std::get<Follow>(s.timeline[1].body);
+  EXPECT_EQ(st.by, Follow::By::Stream);
+  EXPECT_DOUBLE_EQ(st.rate_hz, 30);
+  EXPECT_EQ(st.until, 0);
+  EXPECT_NEAR(s.trajectories[1].phase_rad, M_PI / 2, 1e-12);
+  EXPECT_EQ(s.trajectories[2].kind, TrajectorySpec::Kind::Helix);
+  EXPECT_EQ(std::get<Follow>(s.timeline[2].body).by, Follow::By::Onboard);
+  EXPECT_EQ(s.trajectories[3].kind, TrajectorySpec::Kind::Line);
+  EXPECT_EQ(s.trajectories[3].points_m.size(), 2u);
+  EXPECT_DOUBLE_EQ(s.trajectories[3].duration_s, 2);
+  EXPECT_EQ(s.trajectories[4].points_m.size(), 3u);
+  EXPECT_EQ(std::get<Follow>(s.timeline[5].body).trajectory, 0);
+}
+
+TEST_F(Trajectories, PolynomialFileIsRelativeToTheScenario) {
+  std::string dir = ::testing::TempDir();
+  { std::ofstream(dir + "fig8.csv") << "duration,x^0\n1,0\n"; }
+  std::string text =
+      std::string(testing::kHeader) + "at 1 s: cf1.follow(polynomial(file: \"fig8.csv\"))\n";
+  LoadResult r = load_scenario_text(text, dir + "p.scn");
+  ASSERT_TRUE(r.ok()) << testing::diagnostics_text(r);
+  EXPECT_EQ(r.variants[0].trajectories[0].kind, TrajectorySpec::Kind::Polynomial);
+  EXPECT_EQ(r.variants[0].trajectories[0].file, dir + "fig8.csv");
+  EXPECT_EQ(errors("at 1 s: cf1.follow(polynomial(file: \"missing.csv\"))\n"),
+            "4:37 cannot read the trajectory file `missing.csv`\n");
+}
+
+TEST_F(Trajectories, Errors) {
+  EXPECT_EQ(errors("let c = circle(radius: 1 s)\n"),
+            "4:24 `radius` needs length units, got seconds\n");
+  EXPECT_EQ(errors("let c = circle(radius: 1 m, omega: 1 Hz)\n"),
+            "4:36 `omega` needs angular rate units, got a rate (per second)\n");
+  EXPECT_EQ(errors("at 1 s: cf1.follow(3 m)\n"),
+            "4:20 `follow` needs a trajectory, got a quantity in metres\n");
+  EXPECT_EQ(errors("at 1 s: cf1.follow(circle(radius: 1 m), by: mpc(steps: 500))\n"),
+            "4:56 `steps` must be from 1 to 200\n");
+}
+
+}  // namespace
+}  // namespace crazysim::dsl

@@ -1,0 +1,88 @@
+#include <cmath>
+
+#include "tests/dsl/scenario_fixture.h"
+
+namespace crazysim::dsl {
+namespace {
+
+using World = testing::ScenarioTest;
+
+TEST_F(World, WorldSettings) {
+  Scenario s =
+      ok("world {\n  gravity 9.8 m/s^2\n  wind 2 m/s from 270 deg\n  gusts 0.3 m/s\n  ground on\n"
+         "  obstacle box(min: (1, 1, 0) m, max: (2, 2, 1) m)\n  sensor_noise off\n}\n");
+  EXPECT_DOUBLE_EQ(s.world.gravity_mps2, 9.8);
+  EXPECT_NEAR(s.world.wind_mps.x, 2, 1e-12);  // from the west, blowing east
+  EXPECT_NEAR(s.world.wind_mps.y, 0, 1e-12);
+  EXPECT_DOUBLE_EQ(s.world.gust_mps, 0.3);
+  EXPECT_TRUE(s.world.ground);
+  ASSERT_EQ(s.world.obstacles.size(), 1u);
+  EXPECT_DOUBLE_EQ(s.world.obstacles[0].max_m.z, 1);
+  EXPECT_FALSE(s.world.sensor_noise);
+}
+
+TEST_F(World, WindAsAVector) {
+  Scenario s = ok("world { wind (0, 1, 0) m/s }\n");
+  EXPECT_DOUBLE_EQ(s.world.wind_mps.y, 1);
+}
+
+TEST_F(World, RadioProfiles) {
+  Scenario s = ok(
+      "radio {\n  latency normal(mean: 8 ms, stddev: 3 ms)\n  loss 1 %\n  retries 3\n"
+      "  bandwidth 1000 packets/s\n  outage from 2 s to 3 s\n}\n"
+      "radio slow {\n  uplink_latency uniform(low: 10 ms, high: 30 ms)\n  downlink_latency 5 ms\n"
+      "  drones_per_radio 4\n}\n"
+      "radio odd { latency histogram([(5 ms, 3), (40 ms, 1)]) }\n"
+      "drone cf2 at (1, 0, 0) m { radio slow }\n");
+  ASSERT_EQ(s.radios.size(), 3u);
+  const RadioProfile& d = s.radios[0];
+  EXPECT_EQ(d.name, "");
+  EXPECT_EQ(d.uplink.kind, LatencyModel::Kind::Normal);
+  EXPECT_DOUBLE_EQ(d.uplink.a_s, 0.008);
+  EXPECT_DOUBLE_EQ(d.downlink.b_s, 0.003);
+  EXPECT_DOUBLE_EQ(d.loss, 0.01);
+  EXPECT_EQ(d.retries, 3);
+  EXPECT_DOUBLE_EQ(d.bandwidth_pps, 1000);
+  ASSERT_EQ(d.outages.size(), 1u);
+  EXPECT_EQ(d.outages[0].from, 2000000);
+  EXPECT_EQ(d.outages[0].to, 3000000);
+  const RadioProfile& slow = s.radios[1];
+  EXPECT_EQ(slow.name, "slow");
+  EXPECT_EQ(slow.uplink.kind, LatencyModel::Kind::Uniform);
+  EXPECT_DOUBLE_EQ(slow.uplink.b_s, 0.03);
+  EXPECT_EQ(slow.downlink.kind, LatencyModel::Kind::Constant);
+  EXPECT_DOUBLE_EQ(slow.downlink.a_s, 0.005);
+  EXPECT_EQ(slow.drones_per_radio, 4);
+  EXPECT_EQ(s.radios[2].uplink.histogram.size(), 2u);
+  EXPECT_EQ(s.drones[1].radio, "slow");
+  EXPECT_EQ(s.drones[0].radio, "");
+}
+
+TEST_F(World, RadioErrors) {
+  EXPECT_EQ(errors("radio { loss 1 m }\n"), "4:14 `loss` is a plain number, got metres\n");
+  EXPECT_EQ(errors("radio { latency uniform(low: 30 ms, high: 10 ms) }\n"),
+            "4:17 `high` must not be below `low`\n");
+  EXPECT_EQ(errors("radio { }\nradio { }\n"), "5:1 the default radio is already set on line 4\n");
+  EXPECT_EQ(errors("radio a { }\nradio a { }\n"),
+            "5:7 radio profile `a` is already declared on line 4\n");
+}
+
+TEST_F(World, Positioning) {
+  Scenario s =
+      ok("mocap { rate 120 Hz; noise 1 mm; latency 6 ms; send position }\n"
+         "drone cf2 at (1, 0, 0) m { positioning perfect }\n"
+         "drone cf3 at (2, 0, 0) m { positioning flowdeck }\n");
+  EXPECT_EQ(s.positioning.kind, PositioningSpec::Kind::Mocap);
+  EXPECT_DOUBLE_EQ(s.positioning.rate_hz, 120);
+  EXPECT_DOUBLE_EQ(s.positioning.noise_m, 0.001);
+  EXPECT_DOUBLE_EQ(s.positioning.latency_s, 0.006);
+  EXPECT_FALSE(s.positioning.send_pose);
+  EXPECT_FALSE(s.drones[0].positioning);
+  ASSERT_TRUE(s.drones[1].positioning);
+  EXPECT_EQ(s.drones[1].positioning->kind, PositioningSpec::Kind::Perfect);
+  EXPECT_EQ(s.drones[2].positioning->kind, PositioningSpec::Kind::FlowDeck);
+  EXPECT_EQ(ok("positioning perfect\n").positioning.kind, PositioningSpec::Kind::Perfect);
+}
+
+}  // namespace
+}  // namespace crazysim::dsl
