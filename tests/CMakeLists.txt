@@ -22,7 +22,7 @@ foreach(t ${CLI_TESTS})
   get_filename_component(name ${t} NAME_WE)
   add_test(NAME cli.${name}
     COMMAND ${CMAKE_COMMAND} -DCRAZYSIM=$<TARGET_FILE:crazysim> -DSRC=${PROJECT_SOURCE_DIR}
-            -DOUT=${CMAKE_CURRENT_BINARY_DIR} -P ${t})
+            -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR} -P ${t})
 endforeach()
 
 # The dsl front end's libFuzzer run builds its own small clang build (tests/dsl/fuzz).

@@ -10,6 +10,10 @@
 #include "firmware/crtp.h"
 #include "runtime/sim/run_result.h"
 
+namespace crazysim::fw {
+class Crazyflie;
+}
+
 namespace crazysim::rt {
 
 class Radio;
@@ -32,7 +36,37 @@ struct RunOptions {
   std::function<bool(dsl::SimTime now)> after_tick;
 };
 
-// Flies a whole scenario and returns its result.
+// One scenario being flown, tick by tick. check runs it to the end as fast as it
+// can; serve paces the same ticks to wall time and adds external clients.
+class Simulation {
+ public:
+  // The scenario must outlive the simulation.
+  Simulation(const dsl::Scenario& scenario, const RunOptions& options);
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  // Errors found before flying (commands the runtime cannot fly); empty = ready.
+  const std::vector<dsl::Diagnostic>& diagnostics() const;
+
+  // Advances one tick; false once the scenario's duration is reached (or after_tick
+  // asked to stop).
+  bool step();
+  dsl::SimTime now() const;
+  int drone_count() const;
+
+  const World& world() const;
+  fw::Crazyflie& firmware(int drone);
+
+  // The result so far (final after the last step), with timing filled by the caller.
+  RunResult result() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// Flies a whole scenario and returns its result (timing included).
 RunResult run_scenario(const dsl::Scenario& scenario, const RunOptions& options);
 
 }  // namespace crazysim::rt

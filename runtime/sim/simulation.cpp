@@ -1,0 +1,308 @@
+#include "runtime/sim/simulation.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "firmware/crazyflie.h"
+#include "runtime/ground/timeline.h"
+#include "runtime/monitor/expectation_monitor.h"
+#include "runtime/radio/radio.h"
+#include "runtime/sim/worker_pool.h"
+#include "runtime/world/world.h"
+
+namespace crazysim::rt {
+namespace {
+
+constexpr dsl::SimTime kTick = World::kStep;  // 1 ms
+constexpr double kGravity = 9.81;             // m/s^2 per g, as the firmware scales
+constexpr double kRadToDeg = 180.0 / M_PI;
+
+std::vector<DroneBodyConfig> body_configs(const dsl::Scenario& s) {
+  std::vector<DroneBodyConfig> out;
+  for (const auto& d : s.drones) {
+    DroneBodyConfig c;
+    c.model = d.model;
+    if (d.mass_kg) c.mass_kg = *d.mass_kg;
+    c.position_m = {d.position_m.x, d.position_m.y, d.position_m.z};
+    c.yaw_rad = d.yaw_rad;
+    out.push_back(c);
+  }
+  return out;
+}
+
+// The 1 kHz sensor sample of a drone's true state (noise-free stand-in for the
+// sensor models of runtime/sensors/).
+fw::SensorInput sense(const DroneTruth& t, dsl::SimTime now) {
+  fw::SensorInput s;
+  for (int k = 0; k < 3; ++k) {
+    s.acc_g[k] = static_cast<float>(t.specific_force_body_mps2[k] / kGravity);
+    s.gyro_dps[k] = static_cast<float>(t.omega_body_rps[k] * kRadToDeg);
+  }
+  s.baro_fresh = now % 20000 == 0;  // 50 Hz
+  s.baro_asl_m = static_cast<float>(t.position_m.z());
+  s.vbat_v = static_cast<float>(t.battery_v);
+  return s;
+}
+
+fw::TruePose true_pose(const DroneTruth& t) {
+  fw::TruePose p;
+  for (int k = 0; k < 3; ++k) {
+    p.pos_m[k] = static_cast<float>(t.position_m[k]);
+    p.vel_mps[k] = static_cast<float>(t.velocity_mps[k]);
+    p.omega_rps[k] = static_cast<float>(t.omega_body_rps[k]);
+  }
+  p.quat[0] = static_cast<float>(t.attitude.x());
+  p.quat[1] = static_cast<float>(t.attitude.y());
+  p.quat[2] = static_cast<float>(t.attitude.z());
+  p.quat[3] = static_cast<float>(t.attitude.w());
+  return p;
+}
+
+}  // namespace
+
+struct Simulation::Impl {
+  const dsl::Scenario& scenario;
+  RunOptions options;
+  std::vector<std::string> names;
+  std::vector<std::unique_ptr<fw::Crazyflie>> firmware;
+  World world;
+  Radio radio;
+  Timeline timeline;
+  WorkerPool pool;
+  std::vector<ExpectationMonitor> monitors;
+  std::vector<DroneObservation> observations;
+  std::vector<dsl::Diagnostic> diagnostics;
+  dsl::SimTime now = 0;
+  bool stopped = false;  // after_tick asked to end the run
+
+  // Telemetry for plots, sampled every trace_every.
+  dsl::SimTime trace_every;
+  std::vector<DroneTrace> traces;
+  std::vector<std::pair<double, double>> separation_trace;
+  std::vector<Event> events;
+
+  Impl(const dsl::Scenario& s, const RunOptions& o)
+      : scenario(s),
+        options(o),
+        world(s.world, body_configs(s), s.seed),
+        radio(s.radios.empty() ? std::vector<dsl::RadioProfile>{dsl::RadioProfile{}} : s.radios,
+              radio_profiles(s), s.seed),
+        timeline(s),
+        pool(std::max(1, std::min(o.threads, world.partition_count()))) {
+    for (std::size_t i = 0; i < s.drones.size(); ++i) {
+      const auto& d = s.drones[i];
+      names.push_back(d.name);
+      fw::PlatformConfig pc;
+      pc.name = d.name;
+      pc.radio_id = static_cast<std::uint8_t>(i & 0xFF);
+      pc.flow_deck = s.positioning.kind == dsl::PositioningSpec::Kind::FlowDeck;
+      if (d.model == "cf21_legacy") pc.props = fw::Propellers::Legacy;
+      if (d.model == "cf21_upgrade") pc.props = fw::Propellers::ThrustUpgrade;
+      firmware.push_back(std::make_unique<fw::Crazyflie>(pc));
+      for (const auto& p : d.params) {
+        if (!firmware.back()->set_param(p.name, p.value)) {
+          dsl::Diagnostic diag;
+          diag.file = s.file;
+          diag.where = p.where;
+          diag.message = "the firmware has no writable param `" + p.name + "`";
+          diag.help = "`crazysim firmware params` lists every param";
+          diagnostics.push_back(std::move(diag));
+        }
+      }
+    }
+    for (const auto& d : timeline.unsupported()) diagnostics.push_back(d);
+    for (const auto& e : s.expectations) monitors.emplace_back(e, s.duration, names);
+    observations.resize(s.drones.size());
+
+    const dsl::SimTime by_size = s.duration / 1000 * static_cast<dsl::SimTime>(s.drones.size()) / 250;
+    trace_every = std::max<dsl::SimTime>(20000, by_size / 1000 * 1000);
+    traces.resize(s.drones.size());
+    for (std::size_t i = 0; i < traces.size(); ++i) traces[i].name = names[i];
+    observe();
+  }
+
+  static std::vector<int> radio_profiles(const dsl::Scenario& s) {
+    std::vector<int> out;
+    for (const auto& d : s.drones) {
+      int k = 0;
+      for (std::size_t j = 0; j < s.radios.size(); ++j)
+        if (s.radios[j].name == d.radio) k = static_cast<int>(j);
+      out.push_back(k);
+    }
+    return out;
+  }
+
+  // --- the stages of one tick -------------------------------------------------
+  void deliver_radio() {
+    radio.deliver_uplink(now, [this](int d, const fw::CrtpPacket& p) { firmware[d]->receive(p); });
+    radio.deliver_downlink(now, [this](int d, const fw::CrtpPacket& p) {
+      if (options.on_downlink) options.on_downlink(now, d, p);
+    });
+  }
+
+  void run_ground_station() {
+    if (options.play_timeline) timeline.fire_due(now, radio);
+  }
+
+  // Firmware and physics of one partition: independent of every other partition.
+  void run_partition(int p) {
+    auto [begin, end] = world.partition_range(p);
+    for (int i = begin; i < end; ++i) {
+      const DroneTruth& t = world.truth(i);
+      fw::Crazyflie& cf = *firmware[i];
+      // Stand-in until motion capture and the real estimators land: every
+      // positioning kind hands the true pose to the firmware ("perfect").
+      cf.set_true_pose(true_pose(t));
+      cf.tick(sense(t, now));
+      world.set_motor_pwm(i, cf.motor_pwm());
+    }
+    world.step_partition(p);
+  }
+
+  void run_firmware_and_physics() {
+    world.begin_tick(now);
+    pool.run(world.partition_count(), [this](int p) { run_partition(p); });
+    world.end_tick();
+    // Downlink packets enter the radio in drone order, after the parallel stage.
+    for (std::size_t i = 0; i < firmware.size(); ++i) {
+      auto& out = firmware[i]->outbox();
+      for (const auto& p : out) radio.send_downlink(now, static_cast<int>(i), p);
+      out.clear();
+    }
+    for (auto& e : world.take_events())
+      events.push_back({dsl::time_to_seconds(e.time), names.at(e.drone), e.kind, e.detail});
+  }
+
+  void observe() {
+    for (std::size_t i = 0; i < observations.size(); ++i) {
+      const DroneTruth& t = world.truth(static_cast<int>(i));
+      DroneObservation& o = observations[i];
+      o.position_m = t.position_m;
+      o.velocity_mps = t.velocity_mps;
+      const double r22 = t.attitude.toRotationMatrix()(2, 2);
+      o.tilt_rad = std::acos(std::clamp(r22, -1.0, 1.0));
+      o.battery_v = t.battery_v;
+      o.crashed = t.crashed;
+      const auto pwm = firmware[i]->motor_pwm();
+      o.flying = std::any_of(pwm.begin(), pwm.end(), [](std::uint16_t m) { return m > 0; });
+      o.landed = t.on_ground && t.velocity_mps.norm() < 0.05;
+    }
+    for (auto& m : monitors) m.observe(now, observations);
+    if (now % trace_every == 0) record_trace();
+  }
+
+  void record_trace() {
+    const double t_s = dsl::time_to_seconds(now);
+    const double nan = std::nan("");
+    for (std::size_t i = 0; i < traces.size(); ++i) {
+      DroneTrace& tr = traces[i];
+      const DroneObservation& o = observations[i];
+      tr.t_s.push_back(t_s);
+      tr.x_m.push_back(o.position_m.x());
+      tr.y_m.push_back(o.position_m.y());
+      tr.z_m.push_back(o.position_m.z());
+      tr.ref_x_m.push_back(o.has_reference ? o.reference_m.x() : nan);
+      tr.ref_y_m.push_back(o.has_reference ? o.reference_m.y() : nan);
+      tr.ref_z_m.push_back(o.has_reference ? o.reference_m.z() : nan);
+      tr.tracking_error_m.push_back(o.has_reference ? (o.position_m - o.reference_m).norm() : nan);
+    }
+    if (observations.size() >= 2) {
+      double best = std::numeric_limits<double>::infinity();
+      for (std::size_t i = 0; i < observations.size(); ++i)
+        for (std::size_t j = i + 1; j < observations.size(); ++j)
+          best = std::min(best, (observations[i].position_m - observations[j].position_m).norm());
+      separation_trace.emplace_back(t_s, best);
+    }
+  }
+
+  bool step() {
+    if (now >= scenario.duration || stopped) return false;
+    if (options.before_tick) options.before_tick(now, radio);
+    deliver_radio();
+    run_ground_station();
+    run_firmware_and_physics();
+    now += kTick;
+    observe();
+    if (options.after_tick && !options.after_tick(now)) stopped = true;
+    return now < scenario.duration && !stopped;
+  }
+};
+
+Simulation::Simulation(const dsl::Scenario& scenario, const RunOptions& options)
+    : impl_(std::make_unique<Impl>(scenario, options)) {}
+Simulation::~Simulation() = default;
+
+const std::vector<dsl::Diagnostic>& Simulation::diagnostics() const { return impl_->diagnostics; }
+bool Simulation::step() { return impl_->step(); }
+dsl::SimTime Simulation::now() const { return impl_->now; }
+int Simulation::drone_count() const { return static_cast<int>(impl_->firmware.size()); }
+const World& Simulation::world() const { return impl_->world; }
+fw::Crazyflie& Simulation::firmware(int drone) { return *impl_->firmware.at(drone); }
+
+RunResult Simulation::result() const {
+  const Impl& m = *impl_;
+  RunResult r;
+  r.file = m.scenario.file;
+  r.title = m.scenario.title;
+  r.variant = m.scenario.variant;
+  r.seed = m.scenario.seed;
+  r.drones = static_cast<int>(m.firmware.size());
+  r.sim_time_s = dsl::time_to_seconds(m.now);
+  r.diagnostics = m.diagnostics;
+  r.events = m.events;
+  r.traces = m.traces;
+  r.separation_trace = m.separation_trace;
+  r.verdict = Verdict::Pass;
+  for (const auto& mon : m.monitors) {
+    r.expectations.push_back(mon.result());
+    if (r.expectations.back().verdict == Verdict::Fail) r.verdict = Verdict::Fail;
+  }
+  for (const auto& d : m.diagnostics)
+    if (d.severity == dsl::Diagnostic::Severity::Error) r.verdict = Verdict::Error;
+  for (std::size_t i = 0; i < m.firmware.size(); ++i) {
+    const LinkCounters& up = m.radio.uplink_counters(static_cast<int>(i));
+    RadioStats s;
+    s.drone = m.names[i];
+    s.sent = up.sent;
+    s.delivered = up.delivered;
+    s.retried = up.retried;
+    s.lost = up.lost;
+    s.latency_histogram_ms = up.latency_histogram_ms;
+    r.radio.push_back(std::move(s));
+  }
+  return r;
+}
+
+RunResult run_scenario(const dsl::Scenario& scenario, const RunOptions& options) {
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
+  Simulation sim(scenario, options);
+  bool timed_out = false;
+  if (sim.diagnostics().empty()) {
+    while (sim.step()) {
+      if (sim.now() % 100000 != 0) continue;  // every 100 ms of simulated time
+      if (options.progress)
+        options.progress(dsl::time_to_seconds(sim.now()), dsl::time_to_seconds(scenario.duration));
+      if (options.timeout_s > 0 &&
+          std::chrono::duration<double>(Clock::now() - start).count() > options.timeout_s) {
+        timed_out = true;
+        break;
+      }
+    }
+  }
+  RunResult r = sim.result();
+  if (timed_out) {
+    dsl::Diagnostic d;
+    d.file = scenario.file;
+    d.message = "the run exceeded its wall-time limit of " + std::to_string(options.timeout_s) +
+                " s at " + std::to_string(r.sim_time_s) + " s of simulated time";
+    r.diagnostics.push_back(std::move(d));
+    r.verdict = Verdict::Error;
+  }
+  r.timing.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
+  r.timing.rtf = r.timing.wall_s > 0 ? r.sim_time_s / r.timing.wall_s : 0;
+  return r;
+}
+
+}  // namespace crazysim::rt

@@ -1,0 +1,80 @@
+#include "runtime/sim/simulation.h"
+
+#include <gtest/gtest.h>
+
+#include "tests/runtime/scenario_fixture.h"
+
+namespace crazysim::rt {
+namespace {
+
+using testing::at_time;
+using testing::fly;
+
+constexpr const char* kUpAcrossDown = R"(
+scenario "one drone, up, across and down"
+duration 12 s
+seed 3
+drone cf1 at (0, 0, 0) m
+at 1 s: cf1.takeoff(height: 1 m, duration: 2 s)
+at 5 s: cf1.go_to(position: (0.5, 0, 1) m, duration: 2 s)
+at 9 s: cf1.land(duration: 2 s)
+expect altitude(cf1) <= 1.2 m
+expect altitude(cf1) >= 0.97 m during 5 s .. 9 s
+expect eventually altitude(cf1) >= 0.95 m by 4 s
+expect eventually landed(cf1) by 12 s
+)";
+
+TEST(Simulation, FliesUpAcrossAndDown) {
+  RunResult r = fly(kUpAcrossDown);
+  ASSERT_EQ(r.traces.size(), 1u);
+  const DroneTrace& tr = r.traces[0];
+  // On the ground before takeoff.
+  EXPECT_LT(tr.z_m[at_time(tr, 0.9)], 0.05);
+  // At 1 m after the takeoff, over the start point.
+  std::size_t k = at_time(tr, 4.5);
+  EXPECT_NEAR(tr.z_m[k], 1.0, 0.05);
+  EXPECT_NEAR(tr.x_m[k], 0.0, 0.05);
+  EXPECT_NEAR(tr.y_m[k], 0.0, 0.05);
+  // Halfway across at 6 s (the planner's polynomial is symmetric), arrived by 8.5 s.
+  EXPECT_NEAR(tr.x_m[at_time(tr, 6.0)], 0.25, 0.08);
+  k = at_time(tr, 8.5);
+  EXPECT_NEAR(tr.x_m[k], 0.5, 0.05);
+  EXPECT_NEAR(tr.z_m[k], 1.0, 0.05);
+  // Down again at the end, where it landed.
+  k = at_time(tr, 11.9);
+  EXPECT_LT(tr.z_m[k], 0.05);
+  EXPECT_NEAR(tr.x_m[k], 0.5, 0.08);
+  // And the verdicts of the scenario's own expectations.
+  ASSERT_EQ(r.expectations.size(), 4u);
+  for (const auto& e : r.expectations) EXPECT_EQ(e.verdict, Verdict::Pass) << e.text;
+  EXPECT_EQ(r.verdict, Verdict::Pass);
+  EXPECT_TRUE(r.events.empty());
+}
+
+TEST(Simulation, AnExpectationThatCannotHoldFails) {
+  RunResult r = fly(R"(
+scenario "too low a ceiling"
+duration 5 s
+drone cf1 at (0, 0, 0) m
+at 1 s: cf1.takeoff(height: 1 m, duration: 2 s)
+expect altitude(cf1) <= 0.5 m
+)");
+  ASSERT_EQ(r.expectations.size(), 1u);
+  EXPECT_EQ(r.expectations[0].verdict, Verdict::Fail);
+  ASSERT_TRUE(r.expectations[0].margin);
+  EXPECT_NEAR(*r.expectations[0].margin, -0.5, 0.05);
+  EXPECT_EQ(r.verdict, Verdict::Fail);
+}
+
+TEST(Simulation, SameResultWhateverTheThreadCount) {
+  RunResult a = fly(kUpAcrossDown, 1);
+  RunResult b = fly(kUpAcrossDown, 2);
+  ASSERT_EQ(a.traces.size(), b.traces.size());
+  EXPECT_EQ(a.traces[0].x_m, b.traces[0].x_m);
+  EXPECT_EQ(a.traces[0].z_m, b.traces[0].z_m);
+  for (std::size_t i = 0; i < a.expectations.size(); ++i)
+    EXPECT_EQ(a.expectations[i].margin, b.expectations[i].margin);
+}
+
+}  // namespace
+}  // namespace crazysim::rt
