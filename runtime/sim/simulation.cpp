@@ -8,6 +8,7 @@
 #include "runtime/ground/timeline.h"
 #include "runtime/monitor/expectation_monitor.h"
 #include "runtime/radio/radio.h"
+#include "runtime/sensors/imu.h"
 #include "runtime/sim/worker_pool.h"
 #include "runtime/world/world.h"
 
@@ -15,34 +16,11 @@ namespace crazysim::rt {
 namespace {
 
 constexpr dsl::SimTime kTick = World::kStep;  // 1 ms
-constexpr double kGravity = 9.81;             // m/s^2 per g, as the firmware scales
-constexpr double kRadToDeg = 180.0 / M_PI;
 
 std::vector<DroneBodyConfig> body_configs(const dsl::Scenario& s) {
   std::vector<DroneBodyConfig> out;
-  for (const auto& d : s.drones) {
-    DroneBodyConfig c;
-    c.model = d.model;
-    if (d.mass_kg) c.mass_kg = *d.mass_kg;
-    c.position_m = {d.position_m.x, d.position_m.y, d.position_m.z};
-    c.yaw_rad = d.yaw_rad;
-    out.push_back(c);
-  }
+  for (const auto& d : s.drones) out.push_back(body_config(d));
   return out;
-}
-
-// The 1 kHz sensor sample of a drone's true state (noise-free stand-in for the
-// sensor models of runtime/sensors/).
-fw::SensorInput sense(const DroneTruth& t, dsl::SimTime now) {
-  fw::SensorInput s;
-  for (int k = 0; k < 3; ++k) {
-    s.acc_g[k] = static_cast<float>(t.specific_force_body_mps2[k] / kGravity);
-    s.gyro_dps[k] = static_cast<float>(t.omega_body_rps[k] * kRadToDeg);
-  }
-  s.baro_fresh = now % 20000 == 0;  // 50 Hz
-  s.baro_asl_m = static_cast<float>(t.position_m.z());
-  s.vbat_v = static_cast<float>(t.battery_v);
-  return s;
 }
 
 fw::TruePose true_pose(const DroneTruth& t) {
@@ -66,6 +44,7 @@ struct Simulation::Impl {
   RunOptions options;
   std::vector<std::string> names;
   std::vector<std::unique_ptr<fw::Crazyflie>> firmware;
+  std::vector<Imu> imus;
   World world;
   Radio radio;
   Timeline timeline;
@@ -100,6 +79,7 @@ struct Simulation::Impl {
       if (d.model == "cf21_legacy") pc.props = fw::Propellers::Legacy;
       if (d.model == "cf21_upgrade") pc.props = fw::Propellers::ThrustUpgrade;
       firmware.push_back(std::make_unique<fw::Crazyflie>(pc));
+      imus.emplace_back(s.world.sensor_noise, s.seed, static_cast<int>(i));
       for (const auto& p : d.params) {
         if (!firmware.back()->set_param(p.name, p.value)) {
           dsl::Diagnostic diag;
@@ -145,6 +125,16 @@ struct Simulation::Impl {
     if (options.play_timeline) timeline.fire_due(now, radio);
   }
 
+  // The sensor sample of drone i from its state after the last step.
+  fw::SensorInput sense(int i, const DroneTruth& t) {
+    fw::SensorInput s;
+    imus[i].sample(t, s);
+    s.baro_fresh = now % 20000 == 0;  // 50 Hz; noise-free stand-in for a barometer model
+    s.baro_asl_m = static_cast<float>(t.position_m.z());
+    s.vbat_v = static_cast<float>(t.battery_v);
+    return s;
+  }
+
   // Firmware and physics of one partition: independent of every other partition.
   void run_partition(int p) {
     auto [begin, end] = world.partition_range(p);
@@ -154,7 +144,7 @@ struct Simulation::Impl {
       // Stand-in until motion capture and the real estimators land: every
       // positioning kind hands the true pose to the firmware ("perfect").
       cf.set_true_pose(true_pose(t));
-      cf.tick(sense(t, now));
+      cf.tick(sense(i, t));
       world.set_motor_pwm(i, cf.motor_pwm());
     }
     world.step_partition(p);
