@@ -38,6 +38,8 @@ enum HlCommand : std::uint8_t {
   kDefineTrajectory = 6,
   kTakeoff2 = 7,
   kLand2 = 8,
+  kTakeoffWithVelocity = 9,
+  kLandWithVelocity = 10,
   kGoTo2 = 12,
   kStartTrajectory2 = 13,
 };
@@ -55,6 +57,18 @@ CrtpPacket takeoff_or_land(std::uint8_t cmd, double height_m, double duration_s,
                 .f32(duration_s));
 }
 
+CrtpPacket with_velocity(std::uint8_t cmd, double height_m, double velocity_mps, bool relative,
+                         std::optional<double> yaw_rad, std::uint8_t group_mask) {
+  return hl(Writer()
+                .u8(cmd)
+                .u8(group_mask)
+                .f32(height_m)
+                .u8(relative)
+                .f32(yaw_rad.value_or(0.0))
+                .u8(!yaw_rad.has_value())
+                .f32(velocity_mps));
+}
+
 CrtpPacket generic(const Writer& w) { return w.packet(CrtpPort::GenericSetpoint, 0); }
 
 }  // namespace
@@ -68,6 +82,14 @@ CrtpPacket hl_takeoff(double height_m, double duration_s, std::optional<double> 
 CrtpPacket hl_land(double height_m, double duration_s, std::optional<double> yaw_rad,
                    std::uint8_t group_mask) {
   return takeoff_or_land(kLand2, height_m, duration_s, yaw_rad, group_mask);
+}
+CrtpPacket hl_takeoff_with_velocity(double height_m, double velocity_mps, bool relative,
+                                    std::optional<double> yaw_rad, std::uint8_t group_mask) {
+  return with_velocity(kTakeoffWithVelocity, height_m, velocity_mps, relative, yaw_rad, group_mask);
+}
+CrtpPacket hl_land_with_velocity(double height_m, double velocity_mps, bool relative,
+                                 std::optional<double> yaw_rad, std::uint8_t group_mask) {
+  return with_velocity(kLandWithVelocity, height_m, velocity_mps, relative, yaw_rad, group_mask);
 }
 CrtpPacket hl_go_to(double x_m, double y_m, double z_m, double yaw_rad, double duration_s,
                     bool relative, bool linear, std::uint8_t group_mask) {

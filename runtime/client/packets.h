@@ -19,6 +19,13 @@ fw::CrtpPacket hl_takeoff(double height_m, double duration_s, std::optional<doub
                           std::uint8_t group_mask = 0);
 fw::CrtpPacket hl_land(double height_m, double duration_s, std::optional<double> yaw_rad = {},
                        std::uint8_t group_mask = 0);
+// The with-velocity forms: the duration follows from the distance to fly, |h - z| / v.
+fw::CrtpPacket hl_takeoff_with_velocity(double height_m, double velocity_mps, bool relative,
+                                        std::optional<double> yaw_rad = {},
+                                        std::uint8_t group_mask = 0);
+fw::CrtpPacket hl_land_with_velocity(double height_m, double velocity_mps, bool relative,
+                                     std::optional<double> yaw_rad = {},
+                                     std::uint8_t group_mask = 0);
 fw::CrtpPacket hl_go_to(double x_m, double y_m, double z_m, double yaw_rad, double duration_s,
                         bool relative = false, bool linear = false, std::uint8_t group_mask = 0);
 fw::CrtpPacket hl_start_trajectory(std::uint8_t id, double time_scale = 1, bool relative = false,

@@ -2,10 +2,12 @@
 
 #include <type_traits>
 
-#include "runtime/ground/cflib_packets.h"
+#include "runtime/client/packets.h"
 
 namespace crazysim::rt {
 namespace {
+
+namespace cflib = client::packets;
 
 // The packet for one command, or false if the runtime does not fly it yet.
 bool encode(const dsl::CommandBody& body, fw::CrtpPacket& out) {

@@ -40,19 +40,6 @@ bool fleet_signal(dsl::SignalKind k) {
   return k == dsl::SignalKind::Separation || k == dsl::SignalKind::Distance;
 }
 
-// Closest pair among `set` (brute force; the set is the signal's drones).
-double closest_pair(const dsl::DroneSet& set, const std::vector<DroneObservation>& d, int& a,
-                    int& b) {
-  double best = kInf;
-  a = b = -1;
-  for (std::size_t i = 0; i < set.size(); ++i)
-    for (std::size_t j = i + 1; j < set.size(); ++j) {
-      double dist = (d[set[i]].position_m - d[set[j]].position_m).norm();
-      if (dist < best) best = dist, a = set[i], b = set[j];
-    }
-  return best;
-}
-
 double robustness(dsl::CompareOp op, double value, double threshold) {
   switch (op) {
     case dsl::CompareOp::Less:
@@ -134,9 +121,10 @@ ExpectationMonitor::Value ExpectationMonitor::evaluate(const dsl::Predicate& p,
         if (r < out.r) out.r = r, out.a = a, out.b = b;
       };
       if (p.signal.kind == dsl::SignalKind::Separation) {
-        int a, b;
-        double v = closest_pair(p.signal.drones, drones, a, b);
-        if (a >= 0) judge(0, v, a, b);
+        points_.clear();
+        for (int i : p.signal.drones) points_.push_back(drones[i].position_m);
+        PointPair pair = closest_.find(points_);
+        if (pair.a >= 0) judge(0, pair.distance_m, p.signal.drones[pair.a], p.signal.drones[pair.b]);
       } else if (p.signal.kind == dsl::SignalKind::Distance) {
         if (!p.signal.drones.empty() && !p.signal.others.empty()) {
           int a = p.signal.drones[0], b = p.signal.others[0];

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "dsl/scenario.h"
+#include "runtime/monitor/closest_pair.h"
 #include "runtime/monitor/observation.h"
 #include "runtime/sim/run_result.h"
 
@@ -45,6 +46,8 @@ class ExpectationMonitor {
   dsl::SimTime from_, to_;
   bool has_aggregate_ = false;
   std::vector<Accumulator> accumulators_;
+  ClosestPairFinder closest_;            // separation, O(N) per tick
+  std::vector<Eigen::Vector3d> points_;  // scratch: the positions of a separation's drones
   bool any_sample_ = false;
   double folded_;           // min (always) or max (eventually) of robustness
   double folded_time_s_ = 0;

@@ -6,6 +6,7 @@
 
 #include "firmware/crazyflie.h"
 #include "runtime/ground/timeline.h"
+#include "runtime/monitor/closest_pair.h"
 #include "runtime/monitor/expectation_monitor.h"
 #include "runtime/radio/radio.h"
 #include "runtime/sensors/imu.h"
@@ -60,6 +61,8 @@ struct Simulation::Impl {
   std::vector<DroneTrace> traces;
   std::vector<std::pair<double, double>> separation_trace;
   std::vector<Event> events;
+  ClosestPairFinder closest;
+  std::vector<Eigen::Vector3d> positions;  // scratch for the separation trace
 
   Impl(const dsl::Scenario& s, const RunOptions& o)
       : scenario(s),
@@ -198,11 +201,9 @@ struct Simulation::Impl {
       tr.tracking_error_m.push_back(o.has_reference ? (o.position_m - o.reference_m).norm() : nan);
     }
     if (observations.size() >= 2) {
-      double best = std::numeric_limits<double>::infinity();
-      for (std::size_t i = 0; i < observations.size(); ++i)
-        for (std::size_t j = i + 1; j < observations.size(); ++j)
-          best = std::min(best, (observations[i].position_m - observations[j].position_m).norm());
-      separation_trace.emplace_back(t_s, best);
+      positions.clear();
+      for (const auto& o : observations) positions.push_back(o.position_m);
+      separation_trace.emplace_back(t_s, closest.find(positions).distance_m);
     }
   }
 
