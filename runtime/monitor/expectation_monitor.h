@@ -42,7 +42,7 @@ class ExpectationMonitor {
   void collect_accumulators(const dsl::Predicate& p);
 
   const dsl::Expectation& exp_;
-  const std::vector<std::string>& names_;
+  std::vector<std::string> names_;
   dsl::SimTime from_, to_;
   bool has_aggregate_ = false;
   std::vector<Accumulator> accumulators_;

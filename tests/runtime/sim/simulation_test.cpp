@@ -30,16 +30,23 @@ TEST(Simulation, FliesUpAcrossAndDown) {
   const DroneTrace& tr = r.traces[0];
   // On the ground before takeoff.
   EXPECT_LT(tr.z_m[at_time(tr, 0.9)], 0.05);
-  // At 1 m after the takeoff, over the start point.
+  // At 1 m after the takeoff (the real PID cascade overshoots a few cm: its integrators
+  // wind up while thrustBase is below hover thrust), over the start point.
   std::size_t k = at_time(tr, 4.5);
-  EXPECT_NEAR(tr.z_m[k], 1.0, 0.05);
-  EXPECT_NEAR(tr.x_m[k], 0.0, 0.05);
-  EXPECT_NEAR(tr.y_m[k], 0.0, 0.05);
-  // Halfway across at 6 s (the planner's polynomial is symmetric), arrived by 8.5 s.
-  EXPECT_NEAR(tr.x_m[at_time(tr, 6.0)], 0.25, 0.08);
+  EXPECT_NEAR(tr.z_m[k], 1.0, 0.1);
+  EXPECT_NEAR(tr.x_m[k], 0.0, 0.02);
+  EXPECT_NEAR(tr.y_m[k], 0.0, 0.02);
+  // Across during the go_to: moving forward behind the plan (the position loop has no
+  // velocity feed-forward, as on the real firmware), arrived by 8.5 s.
+  const double x6 = tr.x_m[at_time(tr, 6.0)], x65 = tr.x_m[at_time(tr, 6.5)],
+               x7 = tr.x_m[at_time(tr, 7.0)];
+  EXPECT_LT(0.01, x6);
+  EXPECT_LT(x6 + 0.05, x65);
+  EXPECT_LT(x65 + 0.05, x7);
   k = at_time(tr, 8.5);
-  EXPECT_NEAR(tr.x_m[k], 0.5, 0.05);
-  EXPECT_NEAR(tr.z_m[k], 1.0, 0.05);
+  EXPECT_NEAR(tr.x_m[k], 0.5, 0.03);
+  EXPECT_NEAR(tr.y_m[k], 0.0, 0.03);
+  EXPECT_NEAR(tr.z_m[k], 1.0, 0.1);
   // Down again at the end, where it landed.
   k = at_time(tr, 11.9);
   EXPECT_LT(tr.z_m[k], 0.05);
@@ -62,7 +69,7 @@ expect altitude(cf1) <= 0.5 m
   ASSERT_EQ(r.expectations.size(), 1u);
   EXPECT_EQ(r.expectations[0].verdict, Verdict::Fail);
   ASSERT_TRUE(r.expectations[0].margin);
-  EXPECT_NEAR(*r.expectations[0].margin, -0.5, 0.05);
+  EXPECT_NEAR(*r.expectations[0].margin, -0.5, 0.1);  // flew to 1 m, a few cm over
   EXPECT_EQ(r.verdict, Verdict::Fail);
 }
 
