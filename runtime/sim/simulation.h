@@ -16,6 +16,7 @@ class Crazyflie;
 
 namespace crazysim::rt {
 
+class World;
 class Radio;
 
 struct RunOptions {

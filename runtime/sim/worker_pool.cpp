@@ -2,8 +2,9 @@
 
 namespace crazysim::rt {
 
-WorkerPool::WorkerPool(int threads) : slots_(threads > 1 ? threads : 1) {
-  for (int k = 1; k < threads; ++k) workers_.emplace_back([this, k] { work(k); });
+WorkerPool::WorkerPool(int threads)
+    : threads_(threads > 1 ? threads : 1), slots_(threads_) {
+  for (int k = 1; k < threads_; ++k) workers_.emplace_back([this, k] { work(k); });
 }
 
 WorkerPool::~WorkerPool() {

@@ -18,7 +18,7 @@ class WorkerPool {
   WorkerPool(const WorkerPool&) = delete;
   WorkerPool& operator=(const WorkerPool&) = delete;
 
-  int threads() const { return static_cast<int>(workers_.size()) + 1; }
+  int threads() const { return threads_; }
 
   // Runs task(i) for i in [0, count), in any order and on any thread; returns when all ran.
   void run(int count, const std::function<void(int)>& task);
@@ -31,6 +31,7 @@ class WorkerPool {
   struct alignas(64) Slot {
     std::atomic<unsigned> done_generation{0};
   };
+  const int threads_;  // fixed before any worker starts
   std::vector<std::thread> workers_;
   std::vector<Slot> slots_;
   const std::function<void(int)>* task_ = nullptr;
