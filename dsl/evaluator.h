@@ -186,8 +186,9 @@ class Evaluator {
   std::vector<SeenSetting> seen_settings_;
   bool saw_statement_ = false;
   bool duration_broken_ = false;
-  int variant_index_ = 0;     // of the variant being evaluated
-  std::string variant_name_;  // "latency=20ms"  // a bad `duration`: skip the checks against it
+  bool aggregate_seen_ = false;  // in the predicate being evaluated
+  int variant_index_ = 0;        // of the variant being evaluated
+  std::string variant_name_;     // "latency=20ms"  // a bad `duration`: skip the checks against it
 };
 
 }  // namespace crazysim::dsl

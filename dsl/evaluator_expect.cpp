@@ -245,6 +245,7 @@ PredicatePtr Evaluator::predicate(const ast::Expr& e) {
     }
     auto t = quantity(threshold, dim, "the threshold");
     if (!t || !sig) return nullptr;
+    if (agg != Aggregate::None) aggregate_seen_ = true;
     p->kind = Predicate::Kind::Compare;
     p->signal = *sig;
     p->aggregate = agg;
@@ -319,8 +320,19 @@ void Evaluator::exec_expect(const ast::Stmt& s) {
       ok = false;
     }
   }
+  aggregate_seen_ = false;
   x.predicate = predicate(*s.predicate);
   if (!x.predicate) ok = false;
+  if (x.predicate && aggregate_seen_ && x.temporal == Temporal::Eventually) {
+    error(s.temporal_where, "`eventually` does not apply to an aggregate",
+          "an aggregate is one number over the whole window; remove `eventually`");
+    ok = false;
+  }
+  if (x.predicate && aggregate_seen_ && s.window == "at") {
+    error(s.window_where, "an aggregate needs a window longer than an instant",
+          "write `during A .. B`");
+    ok = false;
+  }
   if (!s.window.empty()) {
     Value w = eval(*s.window_value);
     if (s.window == "during") {

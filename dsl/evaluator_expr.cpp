@@ -275,6 +275,10 @@ Value Evaluator::eval_binary(const ast::Expr& e) {
           return Value::invalid(e.where);
         }
         r = Value::number(a.num + sign * b.num, a.dim, e.where);
+        if (!std::isfinite(r.num)) {
+          error(e.where, "the result is too large");
+          return Value::invalid(e.where);
+        }
         return r;
       }
       if (a.kind == Value::Kind::Tuple && b.kind == Value::Kind::Tuple) {
@@ -429,6 +433,17 @@ std::optional<Vec3> Evaluator::vector3(const Value& v, Dim dim, const std::strin
       return std::nullopt;
     }
     c[i] = item.num;
+  }
+  // Far-off places and speeds are typos, and would only make the physics blow up.
+  double limit = dim == Dim::length() ? 1000 : dim == Dim::speed() ? 50 : 1e9;
+  for (double x : c) {
+    if (std::fabs(x) > limit) {
+      error(v.where,
+            what + " is out of range: each component must be within " +
+                format_quantity(limit, dim) + " of zero",
+            "");
+      return std::nullopt;
+    }
   }
   return Vec3{c[0], c[1], c[2]};
 }

@@ -3,7 +3,9 @@
 // over time is the runtime's job; here only its parameters are checked.
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
+#include <istream>
 
 #include "dsl/call_args.h"
 #include "dsl/evaluator.h"
@@ -22,6 +24,46 @@ const std::vector<std::string>& trajectory_names() {
 std::string directory_of(const std::string& path) {
   auto slash = path.find_last_of('/');
   return slash == std::string::npos ? "" : path.substr(0, slash + 1);
+}
+
+// Checks a Crazyswarm-style CSV: an optional header, then rows of 33 numbers (duration
+// first, positive). Returns "" when it is fine, else what is wrong and where.
+std::string check_poly_csv(std::istream& in) {
+  std::string line;
+  int row = 0, pieces = 0;
+  while (std::getline(in, line)) {
+    ++row;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.find_first_not_of(" \t") == std::string::npos) continue;
+    std::vector<double> values;
+    std::size_t pos = 0;
+    bool numeric = true;
+    while (pos <= line.size()) {
+      std::size_t comma = line.find(',', pos);
+      std::string cell =
+          line.substr(pos, comma == std::string::npos ? std::string::npos : comma - pos);
+      char* end = nullptr;
+      double v = std::strtod(cell.c_str(), &end);
+      if (cell.empty() || end == cell.c_str() ||
+          std::string(end).find_first_not_of(" \t") != std::string::npos)
+        numeric = false;
+      values.push_back(v);
+      if (comma == std::string::npos) break;
+      pos = comma + 1;
+    }
+    if (!numeric) {
+      if (row == 1) continue;  // the header
+      return "line " + std::to_string(row) + " is not a row of numbers";
+    }
+    if (values.size() != 33)
+      return "line " + std::to_string(row) + " has " + std::to_string(values.size()) +
+             " numbers, a piece needs 33";
+    if (!(values[0] > 0) || !std::isfinite(values[0]))
+      return "line " + std::to_string(row) + ": a piece's duration must be positive";
+    ++pieces;
+  }
+  if (pieces == 0) return "the file has no pieces";
+  return "";
 }
 
 }  // namespace
@@ -165,15 +207,21 @@ Value Evaluator::make_trajectory(const std::string& f, const std::vector<Value::
     if (!name) {
       ok = false;
     } else {
-      std::string path =
-          (!name->empty() && (*name)[0] == '/') ? *name : directory_of(file_->name()) + *name;
-      std::ifstream in(path);
+      bool absolute = !name->empty() && (*name)[0] == '/';
+      std::string path = absolute ? *name : directory_of(file_->name()) + *name;
+      std::ifstream in(path, std::ios::binary);
       if (!in) {
         error(v->where, "cannot read the trajectory file `" + path + "`",
               "the path is relative to the scenario file");
         ok = false;
+      } else if (std::string problem = check_poly_csv(in); !problem.empty()) {
+        error(v->where, "`" + *name + "`: " + problem,
+              "each row is a duration and 8 coefficients for each of x, y, z and yaw");
+        ok = false;
       }
-      spec->file = path;
+      // The runtime resolves a relative path against the scenario's folder; a file named
+      // in an imported file is given as the path from the working directory instead.
+      spec->file = (absolute || file_ == main_.source.get()) ? *name : path;
     }
   }
   args.finish();

@@ -79,6 +79,10 @@ TEST_F(Drones, Errors) {
             "4:33 a Crazyflie's mass must be above 0 and at most 1 kg, got 2 kg\n");
   EXPECT_EQ(errors("drone cf2 at (1, 0, 0) m { model cf3 }\n"), "4:34 unknown model `cf3`\n");
   EXPECT_EQ(errors("fleet cf = grid(rows: 2, spacing: 1 m)\n"), "4:12 `grid` needs `cols`\n");
+  EXPECT_EQ(
+      errors("drone cf2 at (5000, 0, 0) m\n"),
+      "4:14 a drone position is out of range: each component must be within 1000 m of zero\n");
+  EXPECT_EQ(errors("let x = 1e308 m + 1e308 m\n"), "4:9 the result is too large\n");
   EXPECT_EQ(errors("drone all at (1, 0, 0) m\n"),
             "4:7 `all` is reserved and cannot name a drone\n");
 }

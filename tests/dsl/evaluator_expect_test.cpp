@@ -50,6 +50,10 @@ TEST_F(Expect, Errors) {
             "4:19 `separation` needs at least two drones\n");
   EXPECT_EQ(errors("expect altitude(cf1) <= 2 m by 30 s\n"),
             "4:32 `by 30 s` is after the end of the scenario (20 s)\n");
+  EXPECT_EQ(errors("expect eventually rms speed(cf1) <= 1 m/s\n"),
+            "4:8 `eventually` does not apply to an aggregate\n");
+  EXPECT_EQ(errors("expect max speed(cf1) <= 1 m/s at 3 s\n"),
+            "4:32 an aggregate needs a window longer than an instant\n");
   EXPECT_EQ(errors("expect 3 m <= 4 m\n"),
             "4:8 a comparison in `expect` needs a signal on one side\n");
 }

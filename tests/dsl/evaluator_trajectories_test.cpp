@@ -52,13 +52,25 @@ TEST_F(Trajectories, FollowWaysAndShapes) {
 
 TEST_F(Trajectories, PolynomialFileIsRelativeToTheScenario) {
   std::string dir = ::testing::TempDir();
-  { std::ofstream(dir + "fig8.csv") << "duration,x^0\n1,0\n"; }
+  {
+    std::ofstream out(dir + "fig8.csv");
+    out << "Duration,x^0,x^1,x^2,x^3,x^4,x^5,x^6,x^7,y^0,y^1,y^2,y^3,y^4,y^5,y^6,y^7,z^0,z^1,z^2,"
+           "z^3,z^4,z^5,z^6,z^7,yaw^0,yaw^1,yaw^2,yaw^3,yaw^4,yaw^5,yaw^6,yaw^7\n";
+    out << "1.5";
+    for (int i = 0; i < 32; ++i) out << ",0";
+    out << "\n";
+  }
+  { std::ofstream(dir + "short.csv") << "1,2,3\n"; }
   std::string text =
       std::string(testing::kHeader) + "at 1 s: cf1.follow(polynomial(file: \"fig8.csv\"))\n";
   LoadResult r = load_scenario_text(text, dir + "p.scn");
   ASSERT_TRUE(r.ok()) << testing::diagnostics_text(r);
   EXPECT_EQ(r.variants[0].trajectories[0].kind, TrajectorySpec::Kind::Polynomial);
-  EXPECT_EQ(r.variants[0].trajectories[0].file, dir + "fig8.csv");
+  EXPECT_EQ(r.variants[0].trajectories[0].file, "fig8.csv");  // the runtime resolves it
+  text = std::string(testing::kHeader) + "at 1 s: cf1.follow(polynomial(file: \"short.csv\"))\n";
+  r = load_scenario_text(text, dir + "p.scn");
+  ASSERT_EQ(r.diagnostics.size(), 1u);
+  EXPECT_EQ(r.diagnostics[0].message, "`short.csv`: line 1 has 3 numbers, a piece needs 33");
   EXPECT_EQ(errors("at 1 s: cf1.follow(polynomial(file: \"missing.csv\"))\n"),
             "4:37 cannot read the trajectory file `missing.csv`\n");
 }
