@@ -4,6 +4,7 @@
 #include <type_traits>
 
 #include "runtime/ground/mocap_poses.h"
+#include "runtime/ground/onboard_follower.h"
 #include "runtime/ground/stream_follower.h"
 
 namespace crazysim::rt {
@@ -39,10 +40,6 @@ FollowPlayer::FollowPlayer(const dsl::Scenario& scenario, const std::string& bas
       error(c.where, "follow names no trajectory", "");
       continue;
     }
-    if (f->by == dsl::Follow::By::Onboard) {
-      error(c.where, "the runtime cannot fly `follow(..., by: onboard)` yet",
-            "use `by: stream(rate: 50 Hz)` or `by: mpc(...)`");
-    }
     if (f->by == dsl::Follow::By::Mpc && (f->steps < 1 || !(f->horizon_s > 0) || !(f->rate_hz > 0)))
       error(c.where, "mpc needs a positive horizon, steps and rate", "");
     if (f->by == dsl::Follow::By::Stream && !(f->rate_hz > 0))
@@ -57,6 +54,41 @@ FollowPlayer::FollowPlayer(const dsl::Scenario& scenario, const std::string& bas
       error(scenario.trajectories[i].where, e.what(),
             "a polynomial file holds one piece per line: duration, then 8 coefficients each for "
             "x, y, z and yaw");
+    }
+  }
+  // Onboard follows: the pieces each uploads and where they go in each drone's memory.
+  constexpr std::uint32_t kMemoryBytes = 4096, kPieceBytes = 132;
+  std::vector<std::uint32_t> memory_used(scenario.drones.size(), 0);
+  std::vector<std::uint8_t> next_id(scenario.drones.size(), 1);
+  onboard_pieces_.resize(scenario.timeline.size());
+  for (std::size_t k = 0; k < scenario.timeline.size(); ++k) {
+    const dsl::Command& c = scenario.timeline[k];
+    const auto* f = std::get_if<dsl::Follow>(&c.body);
+    if (!f || f->by != dsl::Follow::By::Onboard || f->trajectory < 0 ||
+        f->trajectory >= static_cast<int>(trajectories_.size()) || !trajectories_[f->trajectory])
+      continue;
+    const Trajectory& traj = *trajectories_[f->trajectory];
+    const double flight_s =
+        f->until > c.time ? dsl::time_to_seconds(f->until - c.time) : traj.duration_s();
+    if (!(flight_s > 0)) {
+      error(c.where, "an onboard follow of a periodic trajectory needs `until`",
+            "write `follow(circle(..), by: onboard, until: 20 s)`");
+      continue;
+    }
+    onboard_pieces_[k] = pieces_for_onboard(traj, flight_s);
+    const std::uint32_t bytes = kPieceBytes * static_cast<std::uint32_t>(onboard_pieces_[k].size());
+    for (int d : c.targets) {
+      if (d < 0 || d >= static_cast<int>(scenario.drones.size())) continue;
+      if (memory_used[d] + bytes > kMemoryBytes || onboard_pieces_[k].size() > 255) {
+        error(c.where,
+              "the onboard trajectories of " + scenario.drones[d].name + " need " +
+                  std::to_string(memory_used[d] + bytes) + " bytes; the trajectory memory holds " +
+                  std::to_string(kMemoryBytes),
+              "shorten the trajectory or use fewer onboard follows per drone");
+        continue;
+      }
+      onboard_plans_.push_back({k, d, next_id[d]++, memory_used[d]});
+      memory_used[d] += bytes;
     }
   }
 }
@@ -121,11 +153,13 @@ void FollowPlayer::tick(dsl::SimTime now, Radio& radio) {
     for (const auto& p : f.tick(now)) radio.send_uplink(now, d, p);
     if (f.done()) {
       if (auto* m = dynamic_cast<mpc::MpcFollower*>(&f)) finished_stats_.push_back(m->stats());
+      if (auto* o = dynamic_cast<OnboardFollower*>(&f)) onboard_failures_ += o->failed();
       active_[d].reset();
     }
   };
   const auto& cmds = scenario_.timeline;
   while (next_ < cmds.size() && cmds[next_].time <= now) {
+    const std::size_t index = next_;
     const dsl::Command& c = cmds[next_++];
     if (!takes_over(c.body)) continue;
     const auto* f = std::get_if<dsl::Follow>(&c.body);
@@ -146,6 +180,11 @@ void FollowPlayer::tick(dsl::SimTime now, Radio& radio) {
         active_[d] = std::make_unique<mpc::MpcFollower>(mpc_config(d, *f), traj, c.time, end);
       else if (f->by == dsl::Follow::By::Stream)
         active_[d] = std::make_unique<StreamFollower>(traj, f->rate_hz, c.time, end);
+      else
+        for (const OnboardPlan& plan : onboard_plans_)
+          if (plan.command == index && plan.drone == d)
+            active_[d] = std::make_unique<OnboardFollower>(traj, onboard_pieces_[index], plan.id,
+                                                           plan.offset, c.time);
       const Pose& pose = latest_pose_[d];
       if (active_[d] && pose.valid) active_[d]->add_pose(pose.t, pose.position_m, pose.attitude);
     }

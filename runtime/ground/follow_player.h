@@ -73,7 +73,24 @@ class FollowPlayer {
     Eigen::Quaterniond attitude;
   };
   std::vector<Pose> latest_pose_;
-  std::vector<MocapTarget> mocap_targets_;  // per drone: handed to a follower when it starts
+  std::vector<MocapTarget> mocap_targets_;
+  // Onboard follows, prepared when the scenario is read: per timeline command, the pieces,
+  // and per (command, drone) the trajectory id and memory offset.
+  struct OnboardPlan {
+    std::size_t command = 0;
+    int drone = 0;
+    std::uint8_t id = 0;
+    std::uint32_t offset = 0;
+  };
+  std::vector<std::vector<PolyPiece>> onboard_pieces_;  // per timeline command
+  std::vector<OnboardPlan> onboard_plans_;
+  int onboard_failures_ = 0;
+
+ public:
+  // Onboard follows whose upload or definition failed.
+  int onboard_failures() const {
+    return onboard_failures_;
+  }  // per drone: handed to a follower when it starts
   std::vector<dsl::Diagnostic> diagnostics_;
   std::size_t next_ = 0;  // next timeline command to look at
 };

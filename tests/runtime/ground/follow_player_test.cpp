@@ -114,6 +114,29 @@ TEST(FollowPlayer, PosesFromPackedMotionCaptureBroadcasts) {
   EXPECT_EQ(got, 2);  // zero-thrust unlock, then the first setpoint
 }
 
+TEST(FollowPlayer, OnboardAsksForTheMemoryListFirst) {
+  dsl::Scenario s = one_drone_follow(dsl::Follow::By::Onboard);
+  FollowPlayer player(s, "", {FollowDroneInfo{}});
+  EXPECT_TRUE(player.diagnostics().empty());
+  Radio radio(s.radios, {0}, s.seed);
+  player.tick(dsl::kUsPerSecond, radio);
+  std::vector<fw::CrtpPacket> got;
+  radio.deliver_uplink(dsl::kUsPerSecond + 10000,
+                       [&](int, const fw::CrtpPacket& p) { got.push_back(p); });
+  ASSERT_EQ(got.size(), 1u);
+  EXPECT_EQ(got[0].port(), 4);
+  EXPECT_EQ(got[0].data[0], 1);  // memory count
+  EXPECT_TRUE(player.reference(0, dsl::kUsPerSecond).has_value());
+
+  // A periodic shape without `until` has no end to upload.
+  s.timeline[0].where = {5, 9, 30};
+  std::get<dsl::Follow>(s.timeline[0].body).until = 0;
+  FollowPlayer endless(s, "", {FollowDroneInfo{}});
+  ASSERT_EQ(endless.diagnostics().size(), 1u);
+  EXPECT_EQ(endless.diagnostics()[0].where.line, 5);
+  EXPECT_NE(endless.diagnostics()[0].message.find("until"), std::string::npos);
+}
+
 TEST(FollowPlayer, BadTrajectoryIsALocatedError) {
   dsl::Scenario s = one_drone_follow(dsl::Follow::By::Mpc);
   s.trajectories[0].kind = dsl::TrajectorySpec::Kind::Polynomial;

@@ -7,65 +7,15 @@
 #include <cstdio>
 #include <memory>
 
-#include "firmware/crazyflie.h"
 #include "runtime/client/packets.h"
 #include "runtime/ground/mpc/model.h"
 #include "runtime/ground/mpc/pose_filter.h"
 #include "runtime/ground/mpc/rpyt.h"
 #include "runtime/ground/mpc/solver.h"
-#include "runtime/sensors/imu.h"
-#include "runtime/world/world.h"
+#include "tests/runtime/ground/one_drone_bench.h"
 
 namespace crazysim::rt::mpc {
 namespace {
-
-fw::TruePose true_pose(const DroneTruth& t) {
-  fw::TruePose p;
-  for (int k = 0; k < 3; ++k) {
-    p.pos_m[k] = static_cast<float>(t.position_m[k]);
-    p.vel_mps[k] = static_cast<float>(t.velocity_mps[k]);
-    p.omega_rps[k] = static_cast<float>(t.omega_body_rps[k]);
-  }
-  p.quat[0] = static_cast<float>(t.attitude.x());
-  p.quat[1] = static_cast<float>(t.attitude.y());
-  p.quat[2] = static_cast<float>(t.attitude.z());
-  p.quat[3] = static_cast<float>(t.attitude.w());
-  return p;
-}
-
-// One drone, firmware + physics in lock-step, without the rest of the simulation.
-struct Bench {
-  dsl::WorldSpec spec;
-  std::unique_ptr<World> world;
-  std::unique_ptr<fw::Crazyflie> cf;
-  std::unique_ptr<Imu> imu;
-  dsl::SimTime now = 0;
-
-  Bench() {
-    spec.sensor_noise = false;
-    DroneBodyConfig body;
-    world = std::make_unique<World>(spec, std::vector<DroneBodyConfig>{body}, 1);
-    cf = std::make_unique<fw::Crazyflie>(fw::PlatformConfig{});
-    imu = std::make_unique<Imu>(false, 1, 0);
-  }
-  void tick() {
-    const DroneTruth& t = world->truth(0);
-    fw::SensorInput s;
-    imu->sample(t, s);
-    s.baro_fresh = now % 20000 == 0;
-    s.baro_asl_m = static_cast<float>(t.position_m.z());
-    s.vbat_v = static_cast<float>(t.battery_v);
-    cf->set_true_pose(true_pose(t));
-    cf->tick(s);
-    world->begin_tick(now);
-    world->set_motor_pwm(0, cf->motor_pwm());
-    for (int p = 0; p < world->partition_count(); ++p) world->step_partition(p);
-    world->end_tick();
-    cf->outbox().clear();
-    now += World::kStep;
-  }
-  const DroneTruth& truth() const { return world->truth(0); }
-};
 
 // Least-squares tau of a first-order step response y(t) = A (1 - exp(-t / tau)), with the
 // final value A taken from the data, over a grid of candidate taus.
@@ -94,9 +44,12 @@ struct StepResult {
 // Takes off with the high-level commander, then holds hover by legacy setpoints and steps
 // roll (axis 0) or pitch (axis 1) to `step_rad`.
 StepResult step_response(int axis, double step_rad) {
-  Bench b;
+  test_support::OneDroneBench b;
   b.cf->receive(client::packets::hl_takeoff(1.0, 2.0));
-  for (int i = 0; i < 4000; ++i) b.tick();
+  for (int i = 0; i < 4000; ++i) {
+    b.tick();
+    b.cf->outbox().clear();
+  }
   EXPECT_NEAR(b.truth().position_m.z(), 1.0, 0.1);
   const double mass = 0.029;  // the cf21 preset
   const ThrustMapConfig map;
@@ -112,6 +65,7 @@ StepResult step_response(int axis, double step_rad) {
     if (i % 10 == 0)  // 100 Hz, as the MPC sends
       b.cf->receive(attitude_setpoint(roll, pitch, 0, stepped ? thrust : hover));
     b.tick();
+    b.cf->outbox().clear();
     const Eigen::Vector3d rpy = euler_zyx(b.truth().attitude);
     if (stepped) {
       ts.push_back((i - 100 + 1) * 1e-3);

@@ -1,0 +1,61 @@
+// Test helper: one drone's firmware and physics in lock-step (no radio, no ground station,
+// no monitors), for tests of ground-station pieces against the real flight stack.
+#pragma once
+
+#include <memory>
+
+#include "firmware/crazyflie.h"
+#include "runtime/sensors/imu.h"
+#include "runtime/world/world.h"
+
+namespace crazysim::rt::test_support {
+
+inline fw::TruePose true_pose(const DroneTruth& t) {
+  fw::TruePose p;
+  for (int k = 0; k < 3; ++k) {
+    p.pos_m[k] = static_cast<float>(t.position_m[k]);
+    p.vel_mps[k] = static_cast<float>(t.velocity_mps[k]);
+    p.omega_rps[k] = static_cast<float>(t.omega_body_rps[k]);
+  }
+  p.quat[0] = static_cast<float>(t.attitude.x());
+  p.quat[1] = static_cast<float>(t.attitude.y());
+  p.quat[2] = static_cast<float>(t.attitude.z());
+  p.quat[3] = static_cast<float>(t.attitude.w());
+  return p;
+}
+
+struct OneDroneBench {
+  std::unique_ptr<World> world;
+  std::unique_ptr<fw::Crazyflie> cf;
+  std::unique_ptr<Imu> imu;
+  dsl::SimTime now = 0;
+
+  explicit OneDroneBench(const Eigen::Vector3d& start = Eigen::Vector3d::Zero()) {
+    dsl::WorldSpec spec;
+    spec.sensor_noise = false;
+    DroneBodyConfig body;
+    body.position_m = start;
+    world = std::make_unique<World>(spec, std::vector<DroneBodyConfig>{body}, 1);
+    cf = std::make_unique<fw::Crazyflie>(fw::PlatformConfig{});
+    imu = std::make_unique<Imu>(false, 1, 0);
+  }
+  // One 1 ms tick: the firmware on the true pose ("perfect positioning"), then physics.
+  void tick() {
+    const DroneTruth& t = world->truth(0);
+    fw::SensorInput s;
+    imu->sample(t, s);
+    s.baro_fresh = now % 20000 == 0;
+    s.baro_asl_m = static_cast<float>(t.position_m.z());
+    s.vbat_v = static_cast<float>(t.battery_v);
+    cf->set_true_pose(true_pose(t));
+    cf->tick(s);
+    world->begin_tick(now);
+    world->set_motor_pwm(0, cf->motor_pwm());
+    for (int p = 0; p < world->partition_count(); ++p) world->step_partition(p);
+    world->end_tick();
+    now += World::kStep;
+  }
+  const DroneTruth& truth() const { return world->truth(0); }
+};
+
+}  // namespace crazysim::rt::test_support
