@@ -16,6 +16,7 @@
 
 #include "dsl/scenario.h"
 #include "runtime/cli/commands.h"
+#include "runtime/ground/mpc/bench.h"
 #include "runtime/sim/simulation.h"
 
 namespace crazysim::cli {
@@ -26,8 +27,43 @@ struct BenchOptions {
   std::string drones = "1,16,64,256,1024";
   double seconds = 0;  // simulated seconds per size; 0 = chosen by size
   std::string json;
-  int threads = 0;  // 0 = the number of cores
+  int threads = 0;   // 0 = the number of cores
+  bool mpc = false;  // time the ground-station MPC's solves instead
 };
+
+// `--mpc`: the MPC's solve time per drone per control step, on the paper's lemniscate flown
+// on the MPC's own model (runtime/ground/mpc/bench.h): the paper's horizon (3 s, 20 steps)
+// and the authors' later one (1 s, 50 steps).
+int run_mpc_bench(const BenchOptions& o) {
+  const double seconds = o.seconds > 0 ? o.seconds : 30;
+  std::printf(
+      "crazysim bench --mpc: one solve per drone per control step (100 Hz), %.0f s of "
+      "the lemniscate\n",
+      seconds);
+  nlohmann::json results = nlohmann::json::array();
+  for (auto [steps, horizon] : {std::pair<int, double>{20, 3.0}, {50, 1.0}}) {
+    const rt::mpc::MpcBenchResult r = rt::mpc::bench_mpc(steps, horizon, seconds);
+    std::printf("%s\n", rt::mpc::format_bench(r).c_str());
+    std::fflush(stdout);
+    results.push_back({{"steps", r.steps},
+                       {"horizon_s", r.horizon_s},
+                       {"solves", r.solves},
+                       {"median_us", r.median_us},
+                       {"p99_us", r.p99_us},
+                       {"max_us", r.max_us},
+                       {"mean_evals", r.mean_evals},
+                       {"rms_error_m", r.rms_error_m}});
+  }
+  if (!o.json.empty()) {
+    std::ofstream f(o.json);
+    if (!f) {
+      std::fprintf(stderr, "crazysim bench: cannot write %s\n", o.json.c_str());
+      return 3;
+    }
+    f << nlohmann::json{{"mpc", results}}.dump(2) << "\n";
+  }
+  return 0;
+}
 
 // A hovering fleet: a square grid 0.5 m apart (out of each other's downwash), all taking
 // off to 0.5 m at 0.2 s and holding there, positioned by motion capture over the radio.
@@ -73,6 +109,7 @@ long current_rss_kib() {
 }
 
 int run_bench(const BenchOptions& o) {
+  if (o.mpc) return run_mpc_bench(o);
   std::vector<int> sizes;
   std::stringstream list(o.drones);
   for (std::string item; std::getline(list, item, ',');) {
@@ -156,6 +193,8 @@ void add_bench_command(CLI::App& app, Runner& run) {
                   "Simulated seconds per size (default: 60 / drones, within 2..10)");
   cmd->add_option("--json", opts->json, "Also write the results as JSON to this file");
   cmd->add_option("-j,--jobs", opts->threads, "Worker threads (default: the number of cores)");
+  cmd->add_flag("--mpc", opts->mpc,
+                "Time the ground-station MPC's solves instead (median and p99 per solve)");
   cmd->callback([&run, opts] { run = [opts] { return run_bench(*opts); }; });
 }
 
