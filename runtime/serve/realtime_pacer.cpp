@@ -8,6 +8,12 @@ namespace crazysim::rt {
 RealtimePacer::RealtimePacer(double speed) : speed_(speed > 0 ? speed : 1), start_(Clock::now()) {}
 
 void RealtimePacer::wait_until(dsl::SimTime t) {
+  if (!started_) {
+    // Setting up the simulation takes a while: its first tick, not construction, is t.
+    start_ = Clock::now() - std::chrono::duration_cast<Clock::duration>(
+                                std::chrono::duration<double>(dsl::time_to_seconds(t) / speed_));
+    started_ = true;
+  }
   const auto due = start_ + std::chrono::duration_cast<Clock::duration>(
                                 std::chrono::duration<double>(dsl::time_to_seconds(t) / speed_));
   if (Clock::now() < due) std::this_thread::sleep_until(due);

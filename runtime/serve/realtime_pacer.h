@@ -13,6 +13,7 @@ class RealtimePacer {
  public:
   explicit RealtimePacer(double speed);
   // Sleeps until the wall clock reaches simulated time `t`; returns at once when late.
+  // The first call sets the clock: simulated time `t` is now.
   void wait_until(dsl::SimTime t);
   // Simulated seconds per wall second since the start.
   double real_time_factor(dsl::SimTime t) const;
@@ -23,6 +24,7 @@ class RealtimePacer {
   using Clock = std::chrono::steady_clock;
   double speed_;
   Clock::time_point start_;
+  bool started_ = false;
 };
 
 }  // namespace crazysim::rt

@@ -133,6 +133,9 @@ int serve(const ServeOptions& options) {
   std::printf("  real-time factor %.2f (asked %g)\n", result.timing.rtf, options.speed);
   std::fflush(stdout);
   for (const auto& d : result.diagnostics) std::fputs(dsl::format_diagnostic(d).c_str(), stderr);
+  // Errors found before flying are the scenario's (exit 2), as check reports them.
+  if (result.verdict == Verdict::Error && !result.diagnostics.empty() && result.sim_time_s == 0)
+    return 2;
   switch (result.verdict) {
     case Verdict::Pass:
     case Verdict::XFail:
