@@ -17,7 +17,9 @@ class SpatialGrid {
   // Bins the points (one per drone); non-finite points are left out.
   void build(const std::vector<Eigen::Vector3d>& points) {
     const std::size_t n = points.size();
-    const std::size_t buckets = 2 * n + 1;
+    std::size_t buckets = 16;
+    while (buckets < 2 * n) buckets *= 2;
+    mask_ = buckets - 1;
     start_.assign(buckets + 1, 0);
     items_.resize(n);
     col_x_.resize(n);
@@ -61,10 +63,11 @@ class SpatialGrid {
     const std::uint64_t h =
         static_cast<std::uint64_t>(static_cast<std::uint32_t>(x)) * 0x9E3779B97F4A7C15ull ^
         static_cast<std::uint64_t>(static_cast<std::uint32_t>(y)) * 0xC2B2AE3D27D4EB4Full;
-    return static_cast<std::size_t>((h >> 17) % (start_.size() - 1));
+    return static_cast<std::size_t>(h >> 29) & mask_;
   }
 
   double cell_m_;
+  std::size_t mask_ = 0;
   std::vector<std::size_t> start_, fill_;
   std::vector<int> items_;
   std::vector<int> col_x_, col_y_;

@@ -81,6 +81,9 @@ struct World::Impl {
   // Snapshot of the tick's start, for what crosses drones.
   std::vector<Eigen::Vector3d> snap_position;
   std::vector<double> snap_thrust_N;
+  std::vector<Eigen::Vector3d> snap_velocity;
+  std::vector<char> snap_crashed, snap_frozen;
+  double snap_top_z = 0;  // highest drone: nothing is below a drone higher than the rest
   SpatialGrid grid{kGridCellM};
 
   Impl(const dsl::WorldSpec& s, std::uint64_t sd)
@@ -90,7 +93,7 @@ struct World::Impl {
 
   void apply_downwash(int i);
   void check_obstacles(int i, dsl::SimTime t, std::vector<PhysicsEvent>& out);
-  void check_collisions(dsl::SimTime t);
+  void check_collisions(int i, std::vector<PhysicsEvent>& out);
 };
 
 // One Simbody system and the drones [begin, end) it holds.
@@ -181,6 +184,9 @@ World::World(const dsl::WorldSpec& spec, const std::vector<DroneBodyConfig>& dro
   }
   w.snap_position.resize(drones.size());
   w.snap_thrust_N.resize(drones.size());
+  w.snap_crashed.resize(drones.size());
+  w.snap_velocity.resize(drones.size());
+  w.snap_frozen.resize(drones.size());
 
   for (const auto& [begin, end] : partition_fleet(static_cast<int>(drones.size()))) {
     auto part = std::make_unique<Partition>();
@@ -244,11 +250,16 @@ void World::begin_tick(dsl::SimTime now) {
   w.now = now;
   const Eigen::Vector3d& air = w.wind.step(kStepS);
   const auto n = w.fleet.drones.size();
+  w.snap_top_z = -1e300;
   for (std::size_t i = 0; i < n; ++i) {
     const DroneSlot& d = w.fleet.drones[i];
     w.snap_position[i] = d.truth.position_m;
+    w.snap_velocity[i] = d.truth.velocity_mps;
     const auto& t = d.motors.thrust_N;
     w.snap_thrust_N[i] = d.frozen ? 0 : t[0] + t[1] + t[2] + t[3];
+    w.snap_crashed[i] = d.truth.crashed;
+    w.snap_frozen[i] = d.frozen;
+    if (!d.frozen) w.snap_top_z = std::max(w.snap_top_z, d.truth.position_m.z());
   }
   if (n > 1) w.grid.build(w.snap_position);
   for (auto& d : w.fleet.drones) d.air.wind_mps = air;
@@ -277,6 +288,7 @@ void World::Impl::apply_downwash(int i) {
   d.air.downwash_force_N.setZero();
   if (fleet.drones.size() < 2) return;
   const Eigen::Vector3d& p = snap_position[i];
+  if (p.z() + downwash.min_depth_m > snap_top_z) return;  // nobody above
   const int reach = static_cast<int>(std::ceil(downwash.max_offset_m() / grid.cell_m()));
   double down_N = 0;
   grid.for_each_near(p, reach, [&](int j) {
@@ -308,28 +320,25 @@ void World::Impl::check_obstacles(int i, dsl::SimTime t, std::vector<PhysicsEven
   }
 }
 
-void World::Impl::check_collisions(dsl::SimTime t) {
-  const int n = static_cast<int>(fleet.drones.size());
-  if (n < 2) return;
-  for (int i = 0; i < n; ++i) {
-    const Eigen::Vector3d& pi = fleet.drones[i].truth.position_m;
-    if (fleet.drones[i].frozen) continue;
-    grid.for_each_near(snap_position[i], 1, [&](int j) {
-      if (j <= i || fleet.drones[j].frozen) return;
-      DroneSlot& a = fleet.drones[i];
-      DroneSlot& b = fleet.drones[j];
-      if (a.truth.crashed && b.truth.crashed) return;
-      const Eigen::Vector3d gap = b.truth.position_m - pi;
-      if (std::abs(gap.z()) >= 2 * kCollisionHalfHeightM ||
-          gap.x() * gap.x() + gap.y() * gap.y() >= 4 * kCollisionRadiusM * kCollisionRadiusM)
-        return;
-      const double speed = (b.truth.velocity_mps - a.truth.velocity_mps).norm();
-      const std::string detail = format("closing speed %.2f m/s", speed);
-      if (!a.truth.crashed) events.push_back({t, i, "collision", detail, j});
-      if (!b.truth.crashed) events.push_back({t, j, "collision", detail, i});
-      a.truth.crashed = b.truth.crashed = true;
-    });
-  }
+// Collisions are judged on the tick's snapshot (the state after the last step, at `now`),
+// each drone for itself: symmetric and independent of the partitions.
+void World::Impl::check_collisions(int i, std::vector<PhysicsEvent>& out) {
+  DroneSlot& a = fleet.drones[i];
+  if (a.frozen || snap_crashed[i] || fleet.drones.size() < 2) return;
+  const Eigen::Vector3d& pi = snap_position[i];
+  int hit = -1;
+  grid.for_each_near(pi, 1, [&](int j) {
+    if (j == i || hit >= 0 || snap_frozen[j]) return;
+    const Eigen::Vector3d gap = snap_position[j] - pi;
+    if (std::abs(gap.z()) >= 2 * kCollisionHalfHeightM ||
+        gap.x() * gap.x() + gap.y() * gap.y() >= 4 * kCollisionRadiusM * kCollisionRadiusM)
+      return;
+    hit = j;
+  });
+  if (hit < 0) return;
+  const double speed = (snap_velocity[hit] - snap_velocity[i]).norm();
+  a.truth.crashed = true;
+  out.push_back({now, i, "collision", format("closing speed %.2f m/s", speed), hit});
 }
 
 void World::step_partition(int pi) {
@@ -340,6 +349,7 @@ void World::step_partition(int pi) {
   for (int i = p.begin; i < p.end; ++i) {
     DroneSlot& d = w.fleet.drones[i];
     if (d.killed) d.truth.crashed = true;
+    w.check_collisions(i, p.events);
     std::array<double, 4> motor_v{};
     const double vbat = d.truth.battery_v;
     if (!d.truth.crashed)
@@ -423,7 +433,6 @@ void World::end_tick() {
     w.events.insert(w.events.end(), p->events.begin(), p->events.end());
     p->events.clear();
   }
-  w.check_collisions(w.now + kStep);
   std::stable_sort(w.events.begin(), w.events.end(),
                    [](const PhysicsEvent& a, const PhysicsEvent& b) {
                      return a.time != b.time ? a.time < b.time : a.drone < b.drone;

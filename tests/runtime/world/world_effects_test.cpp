@@ -103,6 +103,25 @@ TEST(WorldEffects, FallingOntoAnotherDroneIsACollisionAtTheRightTime) {
   for (double t : s.w.truth(0).motor_thrust_N) EXPECT_LT(t, 0.01);
 }
 
+TEST(WorldEffects, CollisionAcrossPartitionsIsReportedForBoth) {
+  dsl::WorldSpec spec;
+  std::vector<DroneBodyConfig> fleet;
+  for (int i = 0; i < 8; ++i) fleet.push_back(at(2.0 * i, 5, 0));
+  fleet[3] = at(0, 0, 0.5);
+  fleet[4] = at(0.02, 0, 1.0);  // falls onto drone 3, in the other partition
+  Sim s(spec, fleet);
+  ASSERT_EQ(s.w.partition_count(), 2);
+  ASSERT_EQ(s.w.partition_range(1).first, 4);
+  s.hover(3);
+  s.run(0.5);
+  ASSERT_EQ(s.events.size(), 2u);
+  EXPECT_EQ(s.events[0].drone, 3);
+  EXPECT_EQ(s.events[0].other, 4);
+  EXPECT_EQ(s.events[1].drone, 4);
+  EXPECT_EQ(s.events[1].other, 3);
+  EXPECT_EQ(s.events[0].time, s.events[1].time);
+}
+
 TEST(WorldEffects, ClippingAnObstacleCrashesLandingOnItsTopDoesNot) {
   dsl::WorldSpec spec;
   spec.obstacles.push_back({{0.03, -1, 0}, {1, 1, 0.5}});
