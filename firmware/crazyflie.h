@@ -25,7 +25,11 @@ struct SensorInput {
   bool tof_fresh = false;         // flow deck: new ToF range sample
   float tof_m = 0;                // range along the body -z axis, m
   bool flow_fresh = false;        // flow deck: new optical-flow sample
-  float flow_dpixel_x = 0;        // accumulated pixel counts since the last sample
+  // Accumulated counts since the last sample, in the deck's units (10 per pixel of motion).
+  // The Kalman filter expects, with k = 35 px * flow_dt_s / 0.71674 rad and z the height:
+  //   flow_dpixel_x / 10 = k (vx_body * R22 / z - omega_y),
+  //   flow_dpixel_y / 10 = k (vy_body * R22 / z + omega_x)   (omega: body rates, rad/s).
+  float flow_dpixel_x = 0;
   float flow_dpixel_y = 0;
   float flow_dt_s = 0;  // time the flow counts cover, s
   float vbat_v = 4.2f;  // battery terminal voltage, V
@@ -40,12 +44,23 @@ struct TruePose {
   float omega_rps[3] = {0, 0, 0};  // body frame
 };
 
+// The estimator a drone boots with.
+enum class BootEstimator {
+  TruePoseStandIn,  // STAND-IN: the state is the pose given to set_true_pose (skeleton)
+  Auto,             // the real automatic choice: Kalman with a flow deck, else complementary
+  Complementary,    // stabilizer.estimator = 1
+  Kalman,           // stabilizer.estimator = 2 (what mocap labs configure)
+};
+
 // Read-only description of the platform, fixed at boot.
 struct PlatformConfig {
   Propellers props = Propellers::Cf21Plus;
   std::uint8_t radio_id = 0;  // last byte of the radio address (packed localization id)
   std::string name = "cf";    // device name
   bool flow_deck = false;     // selects Kalman at boot, as a real flow deck does
+  // Until the runtime opts into a real estimator, the skeleton's stand-in runs. Writing
+  // `stabilizer.estimator` later switches to the real one (as on a real drone).
+  BootEstimator estimator = BootEstimator::TruePoseStandIn;
 };
 
 class Stack;  // the modules, in firmware/stack.h
@@ -63,7 +78,8 @@ class Crazyflie {
   // One 1 ms stabilizer tick.
   void tick(const SensorInput& sensors);
 
-  // Perfect-positioning stand-in: the estimator takes this pose at its next tick.
+  // Perfect-positioning stand-in: the estimator takes this pose at its next tick. Only
+  // the stand-in estimator reads it; the real ones take positions over CRTP (port 6).
   void set_true_pose(const TruePose& pose);
 
   // Motor PWM counts M1..M4 after the last tick (0..65535).

@@ -1,5 +1,7 @@
 #include "firmware/stack.h"
 
+#include <cmath>
+
 #include "firmware/crazyflie.h"
 #include "firmware/crtp/console.h"
 #include "firmware/crtp/link_service.h"
@@ -22,9 +24,32 @@ Stack::Stack(const PlatformConfig& config)
   controllers_.fill(&controller_pid);
   // Mellinger, INDI, Brescianini and Lee fall back to PID until they are implemented.
   // The automatic choice at boot, made once from the decks (as the real firmware).
-  estimator_param = config.flow_deck ? StateEstimatorTypeKalman : StateEstimatorTypeComplementary;
+  boot_auto_estimator_ =
+      config.flow_deck ? StateEstimatorTypeKalman : StateEstimatorTypeComplementary;
+  flow_deck_ = config.flow_deck;
   deck_flow_ = config.flow_deck ? 1 : 0;
-  estimator_ = &estimator_true_pose;  // STAND-IN until the real estimators land
+  switch (config.estimator) {
+    case BootEstimator::TruePoseStandIn:
+      estimator_param = boot_auto_estimator_;
+      estimator_ = &estimator_true_pose;  // STAND-IN: perfect positioning
+      break;
+    case BootEstimator::Auto:
+      estimator_param = boot_auto_estimator_;
+      break;
+    case BootEstimator::Complementary:
+      estimator_param = StateEstimatorTypeComplementary;
+      break;
+    case BootEstimator::Kalman:
+      estimator_param = StateEstimatorTypeKalman;
+      break;
+  }
+  if (estimator_ == nullptr) {
+    estimator_ = estimator_param == StateEstimatorTypeKalman
+                     ? static_cast<Estimator*>(&estimator_kalman)
+                     : static_cast<Estimator*>(&estimator_complementary);
+  }
+  estimator_->init();
+  last_estimator_param_ = estimator_param;
   controller_param = ControllerTypePID;
   apply_switch();
   register_all();
@@ -39,6 +64,8 @@ void Stack::register_all() {
   power.register_params(r);
   hlc.register_params(r);
   pm.register_params(r);
+  estimator_complementary.register_params(r);
+  estimator_kalman.register_params(r);
   supervisor.register_params(r);
   localization.register_params(r);
   r.add_param("deck", "bcFlow2", VarType::Uint8, &deck_flow_, kParamReadOnly);
@@ -102,6 +129,19 @@ void Stack::register_all() {
 }
 
 void Stack::apply_switch() {
+  // A written stabilizer.estimator switches estimators (0 = the boot-time choice).
+  if (estimator_param != last_estimator_param_) {
+    std::uint8_t wanted = estimator_param;
+    if (wanted == StateEstimatorTypeAutoSelect) wanted = boot_auto_estimator_;
+    if (wanted == StateEstimatorTypeComplementary || wanted == StateEstimatorTypeKalman) {
+      estimator_ = wanted == StateEstimatorTypeKalman
+                       ? static_cast<Estimator*>(&estimator_kalman)
+                       : static_cast<Estimator*>(&estimator_complementary);
+      measurements.clear();
+      estimator_->init();
+    }
+    last_estimator_param_ = estimator_param;
+  }
   std::uint8_t wanted = controller_param;
   if (wanted == ControllerTypeAutoSelect || wanted >= ControllerType_COUNT) {
     wanted = ControllerTypePID;
@@ -131,12 +171,13 @@ void Stack::tick(const SensorInput& in) {
   baro_asl_ = sensors.baro.asl;
   sensors.interruptTimestamp = static_cast<std::uint64_t>(step) * 1000u;
   pm.update(in.vbat_v);
+  if (flow_deck_) queue_deck_measurements(in);
 
   trace(StabilizerStage::ApplySwitch);
   apply_switch();
 
   trace(StabilizerStage::Estimator);
-  estimator_->update(&state, sensors, step);
+  estimator_->update(&state, sensors, measurements, supervisor.is_flying(), step);
 
   trace(StabilizerStage::SupervisorCanFly);
   const bool can_fly = supervisor.can_fly();
@@ -178,11 +219,35 @@ void Stack::tick(const SensorInput& in) {
   }
   for (int i = 0; i < 4; ++i) motor_ratios[i] = motor_pwm.list[i];
   if (rate_do_execute(kSupervisorRateHz, step)) supervisor.set_info(supervisor_bitfield());
-  // The stand-in estimator ignores measurements: keep the queue from filling up.
-  if (estimator_ == &estimator_true_pose) measurements.clear();
 
   log_service.tick(tick_count(), outbox);
   ++step_;
+}
+
+void Stack::queue_deck_measurements(const SensorInput& in) {
+  const std::uint32_t now_ms = tick_count();
+  if (in.tof_fresh && std::isfinite(in.tof_m)) {
+    // VL53L1x noise model of the zranger2 driver: grows exponentially with range.
+    constexpr float kPointA = 2.5f, kStdA = 0.0025f, kPointB = 4.0f, kStdB = 0.2f;
+    const float coeff = std::log(kStdB / kStdA) / (kPointB - kPointA);
+    Measurement m;
+    m.type = MeasurementType::Tof;
+    m.distance = in.tof_m;
+    m.std_dev = kStdA * (1.0f + std::exp(coeff * (in.tof_m - kPointA)));
+    m.timestamp_ms = now_ms;
+    measurements.push(m);
+  }
+  if (in.flow_fresh && std::isfinite(in.flow_dpixel_x) && std::isfinite(in.flow_dpixel_y) &&
+      in.flow_dt_s > 0) {
+    Measurement m;
+    m.type = MeasurementType::Flow;
+    m.dpixel_x = in.flow_dpixel_x;
+    m.dpixel_y = in.flow_dpixel_y;
+    m.dt = in.flow_dt_s;
+    m.std_dev_flow = 2.0f;  // the flow deck's fixed standard deviation (pixels)
+    m.timestamp_ms = now_ms;
+    measurements.push(m);
+  }
 }
 
 std::uint16_t Stack::supervisor_bitfield() const {

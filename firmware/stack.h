@@ -15,6 +15,8 @@
 #include "firmware/crtp/log_service.h"
 #include "firmware/crtp/param_service.h"
 #include "firmware/crtp/setpoint_decoders.h"
+#include "firmware/estimator/estimator_complementary.h"
+#include "firmware/estimator/estimator_kalman.h"
 #include "firmware/estimator/estimator_true_pose.h"
 #include "firmware/estimator/measurements.h"
 #include "firmware/high_level_commander.h"
@@ -64,6 +66,9 @@ class Stack {
   std::uint32_t tick_count() const { return step_ - 1; }
   float time_s() const { return static_cast<float>(step_) / 1000.0f; }
 
+  // The active estimator (the stand-in, complementary or Kalman).
+  const Estimator& estimator() const { return *estimator_; }
+
   // The stages the last tick ran, in order (for tests of the loop).
   const StabilizerStage* last_trace() const { return trace_.data(); }
   int last_trace_size() const { return trace_size_; }
@@ -78,6 +83,8 @@ class Stack {
   HighLevelCommander hlc;
   Supervisor supervisor;
   EstimatorTruePose estimator_true_pose;
+  EstimatorComplementary estimator_complementary;
+  EstimatorKalman estimator_kalman;
   ControllerPid controller_pid;
   PowerDistribution power;
   BatteryCompensation battery_compensation;
@@ -105,12 +112,16 @@ class Stack {
     if (trace_size_ < static_cast<int>(trace_.size())) trace_[trace_size_++] = s;
   }
   void apply_switch();
+  void queue_deck_measurements(const SensorInput& in);
   void register_all();
 
   std::array<Controller*, ControllerType_COUNT> controllers_{};
   Controller* controller_ = nullptr;
   std::uint8_t active_controller_ = 0xFF;
   Estimator* estimator_ = nullptr;
+  std::uint8_t last_estimator_param_ = 0;
+  std::uint8_t boot_auto_estimator_ = StateEstimatorTypeComplementary;
+  bool flow_deck_ = false;
 
   std::uint32_t step_ = 1;  // stabilizerStep, the real loop counts from 1
   std::array<StabilizerStage, 16> trace_{};

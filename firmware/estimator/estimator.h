@@ -3,6 +3,7 @@
 
 #include <cstdint>
 
+#include "firmware/estimator/measurements.h"
 #include "firmware/stabilizer_types.h"
 
 namespace crazysim::fw {
@@ -20,8 +21,10 @@ class Estimator {
   virtual ~Estimator() = default;
   virtual void init() = 0;
   virtual bool test() = 0;
-  // One 1 kHz call with the tick's sensor sample; writes the estimate.
-  virtual void update(state_t* state, const sensorData_t& sensors, std::uint32_t tick) = 0;
+  // One 1 kHz call with the tick's IMU sample and the queued measurements (which it
+  // consumes); `flying` is the supervisor's view. Writes the estimate.
+  virtual void update(state_t* state, const sensorData_t& sensors, MeasurementQueue& queue,
+                      bool flying, std::uint32_t tick) = 0;
   virtual const char* name() const = 0;
 };
 

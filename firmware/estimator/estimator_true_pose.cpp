@@ -4,7 +4,9 @@
 
 namespace crazysim::fw {
 
-void EstimatorTruePose::update(state_t* state, const sensorData_t& sensors, std::uint32_t tick) {
+void EstimatorTruePose::update(state_t* state, const sensorData_t& sensors, MeasurementQueue& queue,
+                               bool flying, std::uint32_t tick) {
+  queue.clear();  // perfect positioning: measurements are not needed
   const float qx = pose_.quat[0], qy = pose_.quat[1], qz = pose_.quat[2], qw = pose_.quat[3];
   state->position.x = pose_.pos_m[0];
   state->position.y = pose_.pos_m[1];

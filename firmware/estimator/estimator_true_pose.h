@@ -18,7 +18,8 @@ class EstimatorTruePose final : public Estimator {
  public:
   void init() override {}
   bool test() override { return true; }
-  void update(state_t* state, const sensorData_t& sensors, std::uint32_t tick) override;
+  void update(state_t* state, const sensorData_t& sensors, MeasurementQueue& queue, bool flying,
+              std::uint32_t tick) override;
   const char* name() const override { return "TruePose(stand-in)"; }
 
   void set_pose(const TruePoseSample& pose) { pose_ = pose; }

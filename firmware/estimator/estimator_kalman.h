@@ -1,0 +1,40 @@
+// The Kalman estimator task (estimator_kalman.c): IMU samples averaged between 100 Hz
+// predictions, process noise every tick, queued measurements (position, pose, ToF, flow,
+// height), then finalize and externalize. Resets itself when the state leaves bounds.
+#pragma once
+
+#include "firmware/estimator/estimator.h"
+#include "firmware/estimator/kalman_core.h"
+
+namespace crazysim::fw {
+
+class Registry;
+
+class EstimatorKalman final : public Estimator {
+ public:
+  void init() override;
+  bool test() override { return true; }
+  void update(state_t* state, const sensorData_t& sensors, MeasurementQueue& queue, bool flying,
+              std::uint32_t tick) override;
+  const char* name() const override { return "Kalman"; }
+  void register_params(Registry& r);
+
+  KalmanCoreParams params;
+  KalmanCore core;
+  std::uint8_t resetEstimation = 0;  // kalman.resetEstimation: write 1 to reset
+  std::uint8_t quadIsFlying = 0;
+
+ private:
+  void log_state();
+  bool initialised_ = false;
+  std::uint32_t next_prediction_ms_ = 0;
+  Axis3f acc_sum_, gyro_sum_;
+  int n_samples_ = 0;
+  Axis3f acc_latest_g_;
+  // Logged copies.
+  float var_[kcDim] = {};
+  float q_log_[4] = {1, 0, 0, 0};
+  float s_log_[kcDim] = {};
+};
+
+}  // namespace crazysim::fw
