@@ -82,6 +82,8 @@ struct ToyQuad {
       s.gyro_dps[k] = static_cast<float>(w[k] * 180.0 / M_PI);
     }
     s.vbat_v = static_cast<float>(vbat);
+    s.baro_fresh = true;  // a perfect barometer reading the height
+    s.baro_asl_m = static_cast<float>(p[2]);
     return s;
   }
   TruePose pose() const {
@@ -119,9 +121,27 @@ inline CrtpPacket go_to(float x, float y, float z, float d) {
   return hl({x, y, z, 0.0f, d}, {12, 0, 0, 0});
 }
 
+// EXT_POSE (port 6 ch 1 type 8) of the toy's true pose, as a motion-capture system sends.
+inline CrtpPacket ext_pose(const ToyQuad& quad) {
+  std::vector<std::uint8_t> b = {8};
+  const float v[7] = {static_cast<float>(quad.p[0]), static_cast<float>(quad.p[1]),
+                      static_cast<float>(quad.p[2]), static_cast<float>(quad.q[0]),
+                      static_cast<float>(quad.q[1]), static_cast<float>(quad.q[2]),
+                      static_cast<float>(quad.q[3])};
+  for (float f : v) {
+    std::uint8_t t[4];
+    std::memcpy(t, &f, 4);
+    b.insert(b.end(), t, t + 4);
+  }
+  return CrtpPacket::make(CrtpPort::Localization, 1, b.data(), b.size());
+}
+
 // Runs `ms` ticks of firmware and toy physics.
-inline void fly(Crazyflie& cf, ToyQuad& quad, int ms) {
+inline void fly(Crazyflie& cf, ToyQuad& quad, int ms, int mocap_period_ms = 0) {
   for (int i = 0; i < ms; ++i) {
+    if (mocap_period_ms > 0 && cf.tick_count() % static_cast<std::uint32_t>(mocap_period_ms) == 0) {
+      cf.receive(ext_pose(quad));
+    }
     cf.set_true_pose(quad.pose());
     cf.tick(quad.sensors());
     quad.step(cf.motor_pwm(), 0.001);

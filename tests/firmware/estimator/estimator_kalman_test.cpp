@@ -1,0 +1,90 @@
+// Closed loop on the toy rigid body with the real estimators (the Simbody closed-loop
+// tests are runtime's).
+#include "firmware/estimator/estimator_kalman.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "firmware/stack.h"
+#include "tests/firmware/toy_quad.h"
+
+namespace crazysim::fw {
+namespace {
+
+using testing::fly;
+using testing::go_to;
+using testing::takeoff_or_land;
+using testing::ToyQuad;
+
+struct Track {
+  double min_z = 1e9, max_z = -1e9;
+};
+
+TEST(KalmanClosedLoop, MocapHoverHoldsAndGoToSettles) {
+  PlatformConfig config;
+  config.estimator = BootEstimator::Kalman;
+  Crazyflie cf{config};
+  ASSERT_STREQ(cf.stack().estimator().name(), "Kalman");
+  ToyQuad quad;
+  quad.p[0] = 0.3;  // away from the origin: the first pose snaps the position
+  fly(cf, quad, 1000, 10);
+  EXPECT_NEAR(*cf.log_value("stateEstimate.x"), 0.3, 0.01);
+  cf.receive(takeoff_or_land(7, 1.0f, 2.0f));
+  // The PID's z integrator winds up while thrustBase (36000) is below this mass's hover
+  // thrust (about 38800), so the takeoff overshoots ~8 cm and settles over seconds.
+  fly(cf, quad, 9000, 10);
+  Track t;
+  for (int i = 0; i < 2000; ++i) {
+    fly(cf, quad, 1, 10);
+    t.min_z = std::min(t.min_z, quad.p[2]);
+    t.max_z = std::max(t.max_z, quad.p[2]);
+  }
+  EXPECT_GT(t.min_z, 0.97);
+  EXPECT_LT(t.max_z, 1.03);
+  cf.receive(go_to(0.8f, 0.0f, 1.0f, 2.0f));
+  fly(cf, quad, 4000, 10);
+  EXPECT_NEAR(quad.p[0], 0.8, 0.05);
+  EXPECT_NEAR(quad.p[2], 1.0, 0.05);
+  cf.receive(takeoff_or_land(8, 0.0f, 2.0f));
+  fly(cf, quad, 3000, 10);
+  EXPECT_LT(quad.p[2], 0.03);
+  for (auto m : cf.motor_pwm()) EXPECT_EQ(m, 0);
+}
+
+TEST(ComplementaryClosedLoop, HoldsAltitudeHasNoHorizontalPosition) {
+  PlatformConfig config;
+  config.estimator = BootEstimator::Auto;  // no deck: complementary
+  Crazyflie cf{config};
+  ASSERT_STREQ(cf.stack().estimator().name(), "Complementary");
+  ToyQuad quad;
+  fly(cf, quad, 1000);
+  cf.receive(takeoff_or_land(7, 0.5f, 2.0f));
+  fly(cf, quad, 5000);
+  EXPECT_NEAR(quad.p[2], 0.5, 0.05);
+  EXPECT_EQ(*cf.log_value("stateEstimate.x"), 0.0);
+  EXPECT_EQ(*cf.log_value("stateEstimate.y"), 0.0);
+  // Positions sent to it are thrown away.
+  cf.receive(testing::ext_pose(quad));
+  fly(cf, quad, 100);
+  EXPECT_EQ(*cf.log_value("stateEstimate.x"), 0.0);
+}
+
+TEST(EstimatorSwitch, ParamWriteSwitchesEstimator) {
+  Crazyflie cf{PlatformConfig{}};
+  EXPECT_STREQ(cf.stack().estimator().name(), "TruePose(stand-in)");
+  SensorInput in;
+  cf.tick(in);
+  ASSERT_TRUE(cf.set_param("stabilizer.estimator", 2));
+  cf.tick(in);
+  EXPECT_STREQ(cf.stack().estimator().name(), "Kalman");
+  ASSERT_TRUE(cf.set_param("stabilizer.estimator", 1));
+  cf.tick(in);
+  EXPECT_STREQ(cf.stack().estimator().name(), "Complementary");
+  ASSERT_TRUE(cf.set_param("stabilizer.estimator", 9));  // not an estimator: ignored
+  cf.tick(in);
+  EXPECT_STREQ(cf.stack().estimator().name(), "Complementary");
+}
+
+}  // namespace
+}  // namespace crazysim::fw

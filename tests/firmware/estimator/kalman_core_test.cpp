@@ -1,0 +1,125 @@
+#include "firmware/estimator/kalman_core.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "firmware/estimator/estimator_kalman.h"
+
+namespace crazysim::fw {
+namespace {
+
+TEST(KalmanCore, InitialCovarianceFromTheSpec) {
+  KalmanCore k;
+  k.init(KalmanCoreParams{}, 0);
+  EXPECT_FLOAT_EQ(k.P[kcX][kcX], 10000.0f);  // std 100 m, squared
+  EXPECT_FLOAT_EQ(k.P[kcZ][kcZ], 1.0f);
+  EXPECT_FLOAT_EQ(k.P[kcPX][kcPX], 1e-4f);
+  EXPECT_FLOAT_EQ(k.P[kcD2][kcD2], 1e-4f);
+  k.add_process_noise(KalmanCoreParams{}, 1);
+  EXPECT_FLOAT_EQ(k.P[kcX][kcX], 100.0f);  // bounded to 100 at the first enforcement
+}
+
+TEST(KalmanCore, RestingPredictionStaysPut) {
+  KalmanCore k;
+  KalmanCoreParams p;
+  k.init(p, 0);
+  const Axis3f acc{0, 0, 9.81f}, gyro{0, 0, 0};
+  for (std::uint32_t t = 10; t <= 2000; t += 10) {
+    k.predict(acc, gyro, t, false);
+    k.add_process_noise(p, t);
+    k.finalize();
+  }
+  EXPECT_NEAR(k.S[kcZ], 0.0f, 1e-3);
+  EXPECT_NEAR(k.S[kcPZ], 0.0f, 1e-3);
+}
+
+TEST(KalmanCore, PositionUpdatesConvergeAndShrinkVariance) {
+  KalmanCore k;
+  KalmanCoreParams p;
+  k.init(p, 0);
+  const float pos[3] = {1.0f, -2.0f, 0.5f};
+  for (std::uint32_t t = 10; t <= 1000; t += 10) {
+    k.predict({0, 0, 9.81f}, {0, 0, 0}, t, false);
+    k.add_process_noise(p, t);
+    k.update_with_position(pos, 0.01f);
+    k.finalize();
+  }
+  EXPECT_NEAR(k.S[kcX], 1.0f, 0.01f);
+  EXPECT_NEAR(k.S[kcY], -2.0f, 0.01f);
+  EXPECT_NEAR(k.S[kcZ], 0.5f, 0.01f);
+  EXPECT_LT(k.P[kcX][kcX], 1e-3f);
+}
+
+TEST(KalmanCore, PoseUpdateCorrectsYaw) {
+  KalmanCore k;
+  KalmanCoreParams p;
+  k.init(p, 0);
+  const float pos[3] = {0, 0, 0};
+  const float yaw = 0.5f;
+  const float q[4] = {0, 0, std::sin(yaw / 2), std::cos(yaw / 2)};
+  for (std::uint32_t t = 10; t <= 2000; t += 10) {
+    k.predict({0, 0, 9.81f}, {0, 0, 0}, t, true);
+    k.add_process_noise(p, t);
+    k.update_with_pose(pos, q, 0.01f, 4.5e-3f);
+    k.finalize();
+  }
+  state_t st;
+  k.externalize(&st, {0, 0, 1}, 2000);
+  EXPECT_NEAR(st.attitude.yaw, 0.5f * 180.0f / 3.14159265f, 0.5f);
+}
+
+TEST(KalmanCore, TofUpdatesHeightAndIgnoresSteepTilt) {
+  KalmanCore k;
+  KalmanCoreParams p;
+  k.init(p, 0);
+  for (std::uint32_t t = 10; t <= 1000; t += 10) {
+    k.predict({0, 0, 9.81f}, {0, 0, 0}, t, true);
+    k.add_process_noise(p, t);
+    k.update_with_tof(0.8f, 0.0025f);
+    k.finalize();
+  }
+  EXPECT_NEAR(k.S[kcZ], 0.8f, 0.01f);
+  const float z = k.S[kcZ];
+  k.R[2][2] = 0.05f;  // nearly on its side: no update
+  k.update_with_tof(3.0f, 0.0025f);
+  EXPECT_FLOAT_EQ(k.S[kcZ], z);
+}
+
+TEST(KalmanCore, FlowMeasuresBodyVelocity) {
+  KalmanCore k;
+  KalmanCoreParams p;
+  k.init(p, 0);
+  k.S[kcZ] = 1.0f;
+  // Moving at 0.3 m/s forward at 1 m: the deck counts k * vx / z (10 per pixel).
+  const float dt = 0.01f, kk = 35.0f * dt / 0.71674f;
+  for (std::uint32_t t = 10; t <= 3000; t += 10) {
+    // Not flying: the accelerometer's full vector keeps the tilt observable.
+    k.predict({0, 0, 9.81f}, {0, 0, 0}, t, false);
+    k.add_process_noise(p, t);
+    k.update_with_flow(10.0f * kk * 0.3f, 0.0f, dt, 2.0f, {0, 0, 0});
+    k.update_with_tof(1.0f, 0.0025f);
+    k.finalize();
+  }
+  EXPECT_NEAR(k.S[kcZ], 1.0f, 0.01f) << k.S[kcPZ];
+  // Not exact: with no accelerometer evidence, the flow also tilts the estimate a little
+  // and gravity then biases the velocity (the real filter does the same on these inputs).
+  EXPECT_NEAR(k.S[kcPX], 0.3f, 0.05f);
+  EXPECT_NEAR(k.S[kcPY], 0.0f, 0.02f);
+}
+
+TEST(EstimatorKalmanTask, ResetsWhenOutOfBounds) {
+  EstimatorKalman est;
+  est.init();
+  MeasurementQueue q;
+  state_t st;
+  sensorData_t s;
+  s.acc.z = 1;
+  for (std::uint32_t t = 1; t <= 50; ++t) est.update(&st, s, q, false, t);
+  est.core.S[kcX] = 500.0f;  // far outside the 100 m bound
+  for (std::uint32_t t = 51; t <= 80; ++t) est.update(&st, s, q, false, t);
+  EXPECT_NEAR(st.position.x, 0.0f, 1e-3);
+}
+
+}  // namespace
+}  // namespace crazysim::fw
