@@ -10,11 +10,7 @@
 
 namespace crazysim::dsl {
 
-namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-
-}  // namespace
+namespace {}  // namespace
 
 bool Evaluator::check_new_name(const std::string& name, SourceRange where, const char* what) {
   if (is_unit_name(name) || name == "all" || name == "true" || name == "false" || name == "pi") {

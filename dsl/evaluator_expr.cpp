@@ -10,8 +10,6 @@ namespace crazysim::dsl {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
 bool is_number(const Value& v) { return v.kind == Value::Kind::Number; }
 
 }  // namespace

@@ -21,11 +21,6 @@ const std::vector<std::string>& trajectory_names() {
   return names;
 }
 
-std::string directory_of(const std::string& path) {
-  auto slash = path.find_last_of('/');
-  return slash == std::string::npos ? "" : path.substr(0, slash + 1);
-}
-
 // Checks a Crazyswarm-style CSV: an optional header, then rows of 33 numbers (duration
 // first, positive). Returns "" when it is fine, else what is wrong and where.
 std::string check_poly_csv(std::istream& in) {

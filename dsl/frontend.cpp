@@ -18,11 +18,6 @@ namespace {
 
 constexpr std::size_t kMaxFileBytes = 16 * 1024 * 1024;
 
-std::string directory_of(const std::string& path) {
-  auto slash = path.find_last_of('/');
-  return slash == std::string::npos ? "" : path.substr(0, slash + 1);
-}
-
 // Reads a whole file; nullopt with `why` set when it cannot.
 std::optional<std::string> read_file(const std::string& path, std::string& why) {
   std::ifstream in(path, std::ios::binary);

@@ -7,6 +7,9 @@
 
 namespace crazysim::dsl {
 
+// The folder part of a path, with its trailing '/'; "" for a bare file name.
+std::string directory_of(const std::string& path);
+
 class SourceFile {
  public:
   SourceFile(std::string name, std::string text);

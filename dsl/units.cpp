@@ -80,7 +80,6 @@ struct UnitRow {
 };
 
 const std::vector<UnitRow>& unit_table() {
-  const double kPi = 3.14159265358979323846;
   static const std::vector<UnitRow> table = {
       {"m", {Dim::length(), 1}},     {"cm", {Dim::length(), 1e-2}},
       {"mm", {Dim::length(), 1e-3}}, {"km", {Dim::length(), 1e3}},

@@ -10,6 +10,8 @@
 
 namespace crazysim::dsl {
 
+constexpr double kPi = 3.14159265358979323846;
+
 // Exponents of the base dimensions the language knows. Angles and voltages are
 // their own bases: a yaw in metres or a battery in seconds is then an error.
 struct Dim {

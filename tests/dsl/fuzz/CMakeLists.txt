@@ -10,6 +10,8 @@ get_filename_component(CRAZYSIM_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../../.. ABSOLU
 file(GLOB DSL_SOURCES CONFIGURE_DEPENDS ${CRAZYSIM_ROOT}/dsl/*.cpp)
 
 add_library(dsl_fuzz_lib STATIC ${DSL_SOURCES})
+# One translation unit per few files: the sanitizer build is mostly header parsing.
+set_target_properties(dsl_fuzz_lib PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 6)
 target_include_directories(dsl_fuzz_lib PUBLIC ${CRAZYSIM_ROOT})
 target_compile_options(dsl_fuzz_lib PUBLIC -O1 -g0 -fsanitize=address,undefined
                        -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
