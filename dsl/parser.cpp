@@ -239,8 +239,7 @@ class Parser {
     // A name being declared is taken as written: `let s = ..` is then the evaluator's
     // "reserved" error, not a unit without a number.
     static const std::set<std::string> declares = {"let", "for", "sweep", "drone", "fleet"};
-    if (declares.count(s->keyword) && at(Tok::Ident) && peek(1).kind != Tok::LParen &&
-        peek(1).kind != Tok::Dot && peek(1).kind != Tok::LBracket) {
+    if (declares.count(s->keyword) && at(Tok::Ident)) {
       const Token& name = take();
       s->main = make(Expr::Kind::Name, name);
       s->main->text = name.text;
@@ -263,6 +262,9 @@ class Parser {
       s->has_block = true;
       parse_block(s->block);
     }
+    if (s->keyword == "drone" && at(Tok::LParen) && s->clauses.empty())
+      fail(peek(), "expected `at` before the position",
+           "write `drone " + (s->main ? s->main->text : std::string("cf1")) + " at (0, 0, 0) m`");
     return s;
   }
 
@@ -385,6 +387,8 @@ class Parser {
         s->window = w.text;
         s->window_where = take().where;
         s->window_value = parse_expr();
+        if (at_word("to"))
+          fail(peek(), "a time window is written `A .. B`", "write `during 5 s .. 9 s`");
       } else if (w.text == "fails") {
         s->fails = true;
         s->fails_where = take().where;

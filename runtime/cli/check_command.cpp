@@ -19,6 +19,7 @@ struct CheckArgs {
   std::vector<std::string> files;
   int threads = 0;
   double timeout_s = 0;
+  bool syntax_only = false;
 };
 
 std::string format_margin(const rt::ExpectationResult& e) {
@@ -44,12 +45,18 @@ int check(const CheckArgs& args) {
       exit_code = std::max(exit_code, 2);
       continue;
     }
+    if (args.syntax_only) {  // checked, not flown
+      std::printf("%s: OK (syntax; %zu variant%s)\n", file.c_str(), loaded.variants.size(),
+                  loaded.variants.size() == 1 ? "" : "s");
+      continue;
+    }
     for (const auto& scenario : loaded.variants) {
       rt::RunOptions opts;
       opts.threads = threads;
       opts.timeout_s = args.timeout_s;
       rt::RunResult r = rt::run_scenario(scenario, opts);
-      const std::string label = scenario.variant.empty() ? file : file + " [" + scenario.variant + "]";
+      const std::string label =
+          scenario.variant.empty() ? file : file + " [" + scenario.variant + "]";
       for (const auto& d : r.diagnostics) std::fputs(dsl::format_diagnostic(d).c_str(), stderr);
       for (const auto& e : r.expectations) {
         std::printf("%s:%d: %-5s %s  %s\n", file.c_str(), e.line, rt::verdict_name(e.verdict),
@@ -78,6 +85,8 @@ void add_check_command(CLI::App& app, Runner& run) {
   cmd->add_option("files", args->files, "Scenario files")->required();
   cmd->add_option("-j,--jobs", args->threads, "Worker threads in all (default: cores)");
   cmd->add_option("--timeout", args->timeout_s, "Wall-time limit per run, s");
+  cmd->add_flag("--syntax", args->syntax_only,
+                "Only check the files (language and units), do not fly");
   cmd->callback([&run, args] { run = [args] { return check(*args); }; });
 }
 
