@@ -22,7 +22,8 @@ Stack::Stack(const PlatformConfig& config)
       localization(config.radio_id) {
   outbox.reserve(64);
   controllers_.fill(&controller_pid);
-  // Mellinger, INDI, Brescianini and Lee fall back to PID until they are implemented.
+  // INDI, Brescianini and Lee fall back to PID: they are not implemented here.
+  controllers_[ControllerTypeMellinger] = &controller_mellinger;
   // The automatic choice at boot, made once from the decks (as the real firmware).
   boot_auto_estimator_ =
       config.flow_deck ? StateEstimatorTypeKalman : StateEstimatorTypeComplementary;
@@ -61,6 +62,7 @@ void Stack::register_all() {
   r.param_u8("stabilizer", "controller", &controller_param);
   r.param_u8("stabilizer", "stop", &stop_param);
   controller_pid.register_params(r);
+  controller_mellinger.register_params(r);
   power.register_params(r);
   hlc.register_params(r);
   pm.register_params(r);

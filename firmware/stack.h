@@ -9,6 +9,7 @@
 
 #include "firmware/battery_compensation.h"
 #include "firmware/commander.h"
+#include "firmware/controller/controller_mellinger.h"
 #include "firmware/controller/controller_pid.h"
 #include "firmware/crtp.h"
 #include "firmware/crtp/localization_service.h"
@@ -69,6 +70,9 @@ class Stack {
   // The active estimator (the stand-in, complementary or Kalman).
   const Estimator& estimator() const { return *estimator_; }
 
+  // The active controller.
+  const Controller& controller() const { return *controller_; }
+
   // The stages the last tick ran, in order (for tests of the loop).
   const StabilizerStage* last_trace() const { return trace_.data(); }
   int last_trace_size() const { return trace_size_; }
@@ -86,6 +90,7 @@ class Stack {
   EstimatorComplementary estimator_complementary;
   EstimatorKalman estimator_kalman;
   ControllerPid controller_pid;
+  ControllerMellinger controller_mellinger;
   PowerDistribution power;
   BatteryCompensation battery_compensation;
   MeasurementQueue measurements;
@@ -115,6 +120,7 @@ class Stack {
   void queue_deck_measurements(const SensorInput& in);
   void register_all();
 
+  // The controller table (controller.c): indexed by stabilizer.controller.
   std::array<Controller*, ControllerType_COUNT> controllers_{};
   Controller* controller_ = nullptr;
   std::uint8_t active_controller_ = 0xFF;

@@ -21,6 +21,10 @@ struct ToyQuad {
   double acc_body_g[3] = {0, 0, 1};
   PropTable t = prop_table(Propellers::Cf21Plus);
   double mass = 0.029, J[3] = {16.57e-6, 16.66e-6, 29.26e-6}, vbat = 4.0;
+  // First-order motor lag (s), up and down (CrazySim's values): without it the
+  // Mellinger controller's rate-derivative term has a loop gain above one per 2 ms step.
+  double tau_up_s = 0.0125, tau_down_s = 0.025;
+  double thrust_n[4] = {0, 0, 0, 0};
 
   void rot(double m[3][3]) const {
     const double x = q[0], y = q[1], z = q[2], s = q[3];
@@ -35,7 +39,11 @@ struct ToyQuad {
     const double spin[4] = {-1, 1, -1, 1};  // reaction torque sign: M1, M3 CCW props
     double f[4], F = 0, tau[3] = {0, 0, 0};
     for (int i = 0; i < 4; ++i) {
-      f[i] = pwm[i] == 0 ? 0.0 : std::max(0.0, motor_thrust_n(t, pwm[i] / 65535.0 * vbat));
+      const double target =
+          pwm[i] == 0 ? 0.0 : std::max(0.0, motor_thrust_n(t, pwm[i] / 65535.0 * vbat));
+      const double lag_s = target > thrust_n[i] ? tau_up_s : tau_down_s;
+      thrust_n[i] += (target - thrust_n[i]) * std::min(1.0, dt / lag_s);
+      f[i] = thrust_n[i];
       F += f[i];
       tau[0] += my[i] * f[i];
       tau[1] += -mx[i] * f[i];

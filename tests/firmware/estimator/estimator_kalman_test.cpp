@@ -88,3 +88,38 @@ TEST(EstimatorSwitch, ParamWriteSwitchesEstimator) {
 
 }  // namespace
 }  // namespace crazysim::fw
+
+namespace crazysim::fw {
+namespace {
+
+TEST(MellingerClosedLoop, KalmanMocapHoverAndGoTo) {
+  PlatformConfig config;
+  config.estimator = BootEstimator::Kalman;
+  Crazyflie cf{config};
+  ASSERT_TRUE(cf.set_param("stabilizer.controller", 2));
+  testing::ToyQuad quad;
+  testing::fly(cf, quad, 1000, 10);
+  EXPECT_STREQ(cf.stack().controller().name(), "Mellinger");
+  cf.receive(testing::takeoff_or_land(7, 1.0f, 2.0f));
+  testing::fly(cf, quad, 6000, 10);
+  double min_z = 1e9, max_z = -1e9;
+  for (int i = 0; i < 2000; ++i) {
+    testing::fly(cf, quad, 1, 10);
+    min_z = std::min(min_z, quad.p[2]);
+    max_z = std::max(max_z, quad.p[2]);
+  }
+  EXPECT_GT(min_z, 0.97);
+  EXPECT_LT(max_z, 1.03);
+  cf.receive(testing::go_to(0.5f, -0.3f, 1.0f, 2.0f));
+  testing::fly(cf, quad, 4000, 10);
+  EXPECT_NEAR(quad.p[0], 0.5, 0.05);
+  EXPECT_NEAR(quad.p[1], -0.3, 0.05);
+  EXPECT_NEAR(quad.p[2], 1.0, 0.05);
+  cf.receive(testing::takeoff_or_land(8, 0.0f, 2.0f));
+  testing::fly(cf, quad, 3000, 10);
+  EXPECT_LT(quad.p[2], 0.03);
+  for (auto m : cf.motor_pwm()) EXPECT_EQ(m, 0);
+}
+
+}  // namespace
+}  // namespace crazysim::fw
