@@ -185,7 +185,8 @@ class Parser {
              "put one statement on each line, or separate them with `;`");
       block.push_back(std::move(s));
     } catch (const SyntaxError&) {
-      if (pos_ == start) take();
+      // A stray `{` is not consumed: sync() then skips its whole block.
+      if (pos_ == start && !at(Tok::LBrace)) take();
       sync();
     }
   }
@@ -193,6 +194,11 @@ class Parser {
   // statement -> expect | at | if | command | setting
   StmtPtr parse_statement() {
     const Token& t = peek();
+    if (t.kind == Tok::LBrace)
+      fail(t, "a block cannot stand alone",
+           "put its `{` at the end of the line that opens it: `drone cf1 at (0, 0, 0) m {`");
+    if (t.kind == Tok::Ident && t.text == "else")
+      fail(t, "`else` without an `if`", "write `} else {` on the line that closes the `if` block");
     if (t.kind != Tok::Ident) {
       std::string help = "a statement starts with a keyword such as `drone`, `at` or `expect`";
       fail(t, "expected a statement, found " + describe(t), help);
