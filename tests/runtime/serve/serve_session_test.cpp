@@ -1,0 +1,192 @@
+// `crazysim serve` end to end: the real binary, real UDP sockets, the C++ client.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <future>
+#include <mutex>
+#include <thread>
+
+#include "runtime/client/crazyflie.h"
+#include "runtime/client/udp_link.h"
+#include "tests/runtime/serve/server_process.h"
+
+namespace crazysim {
+namespace {
+
+using client::Crazyflie;
+
+std::string fleet_scenario(int drones, const std::string& duration = "60 s") {
+  std::string s = "scenario \"served fleet\"\nduration " + duration + "\nseed 1\n";
+  for (int k = 0; k < drones; ++k)
+    s += "drone cf" + std::to_string(k + 1) + " at (" + std::to_string(k % 4) + ", " +
+         std::to_string(k / 4) + ", 0) m\n";
+  s += "expect altitude(cf1) <= 1.5 m\n";
+  return s;
+}
+
+void sleep_s(double s) { std::this_thread::sleep_for(std::chrono::duration<double>(s)); }
+
+TEST(Serve, SixteenDronesConnectAtOnceTakeOffAndLand) {
+  const int n = 16;
+  testing::ServerProcess server(fleet_scenario(n), n);
+  ASSERT_TRUE(server.ok()) << server.output();
+  client::ClientOptions options;
+  options.cache = std::make_shared<client::TocCache>();
+  std::vector<std::unique_ptr<Crazyflie>> fleet;
+  for (int k = 0; k < n; ++k) fleet.push_back(std::make_unique<Crazyflie>(server.uri(k), options));
+  // The first drone fills the TOC cache; the other 15 then connect all at once.
+  const auto t0 = std::chrono::steady_clock::now();
+  ASSERT_NO_THROW(fleet[0]->connect());
+  const auto t1 = std::chrono::steady_clock::now();
+  std::vector<std::future<void>> connecting;
+  for (int k = 1; k < n; ++k)
+    connecting.push_back(std::async(std::launch::async, [&fleet, k] { fleet[k]->connect(); }));
+  for (auto& c : connecting) ASSERT_NO_THROW(c.get());
+  const auto t2 = std::chrono::steady_clock::now();
+  std::printf("first connection %.2f s, the other 15 at once %.2f s\n",
+              std::chrono::duration<double>(t1 - t0).count(),
+              std::chrono::duration<double>(t2 - t1).count());
+  int from_cache = 0;
+  for (auto& cf : fleet) {
+    ASSERT_TRUE(cf->connected());
+    EXPECT_EQ(cf->protocol_version(), 12);
+    EXPECT_GT(cf->param_toc().elements.size(), 10u);
+    from_cache += cf->param_toc_from_cache();
+  }
+  EXPECT_EQ(from_cache, n - 1);  // the same firmware: its TOC CRC is known after the first
+
+  std::mutex mutex;
+  std::vector<double> z(n, -1), z_max(n, -1);
+  for (int k = 0; k < n; ++k)
+    fleet[k]->start_log_block({"stateEstimate.z"}, 100,
+                              [&, k](std::uint32_t, const std::vector<double>& v) {
+                                std::lock_guard<std::mutex> lock(mutex);
+                                z[k] = v[0];
+                                z_max[k] = std::max(z_max[k], v[0]);
+                              });
+  for (auto& cf : fleet) cf->takeoff(1.0, 2.0);
+  sleep_s(3.5);
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    for (int k = 0; k < n; ++k) EXPECT_NEAR(z[k], 1.0, 0.15) << "drone " << k;
+  }
+  for (auto& cf : fleet) cf->land(0.0, 2.0);
+  sleep_s(3.5);
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    for (int k = 0; k < n; ++k) {
+      EXPECT_LT(z[k], 0.15) << "drone " << k;
+      EXPECT_GT(z_max[k], 0.85) << "drone " << k;
+    }
+  }
+  EXPECT_TRUE(server.running());
+  fleet.clear();
+  const int code = server.interrupt();
+  EXPECT_EQ(code, 0) << server.output();
+  EXPECT_NE(server.output().find("pass"), std::string::npos) << server.output();
+}
+
+TEST(Serve, MalformedDatagramsAreDroppedCountedAndHarmless) {
+  testing::ServerProcess server(fleet_scenario(2), 2);
+  ASSERT_TRUE(server.ok()) << server.output();
+  {
+    client::UdpLink raw(server.uri(0));
+    std::vector<std::uint8_t> too_long(32, 0x2C), huge(1200, 0xFF);
+    raw.send_raw("", 0);
+    raw.send_raw(too_long.data(), too_long.size());
+    raw.send_raw(huge.data(), huge.size());
+    // Well-formed packets with bad content go to the firmware, which must survive them.
+    for (int i = 0; i < 200; ++i) {
+      std::uint8_t junk[31];
+      for (int b = 0; b < 31; ++b)
+        junk[b] = static_cast<std::uint8_t>((i * 131 + b * 17) ^ (b << 3));
+      junk[0] &= 0xF3;  // any port but the link's echo (so nothing floods back)
+      raw.send_raw(junk, 1 + (i % 31));
+    }
+  }
+  sleep_s(0.3);
+  ASSERT_TRUE(server.running()) << server.output();
+  Crazyflie cf0(server.uri(0)), cf1(server.uri(1));
+  ASSERT_NO_THROW(cf0.connect());
+  ASSERT_NO_THROW(cf1.connect());
+  EXPECT_TRUE(cf0.param("stabilizer.controller").has_value());
+  EXPECT_TRUE(server.running());
+  server.interrupt();
+  EXPECT_NE(server.output().find("cf1: 3 malformed"), std::string::npos) << server.output();
+  EXPECT_NE(server.output().find("cf2: 0 malformed"), std::string::npos) << server.output();
+}
+
+TEST(Serve, ScanFindsTheServedDrones) {
+  testing::ServerProcess server(fleet_scenario(2), 2);
+  ASSERT_TRUE(server.ok()) << server.output();
+  const auto found = client::scan_udp("127.0.0.1", server.base_port, 3, 200);
+  ASSERT_EQ(found.size(), 2u);
+  EXPECT_EQ(found[0], server.uri(0));
+  EXPECT_EQ(found[1], server.uri(1));
+  server.interrupt();
+}
+
+TEST(Serve, EndsAtTheScenarioDurationWithTheVerdict) {
+  testing::ServerProcess server(fleet_scenario(1, "1 s"), 1, {"--speed", "4"});
+  ASSERT_TRUE(server.ok()) << server.output();
+  const auto t0 = std::chrono::steady_clock::now();
+  EXPECT_EQ(server.wait(20000), 0) << server.output();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_LT(wall, 5.0);
+  EXPECT_NE(server.output().find("pass"), std::string::npos) << server.output();
+}
+
+TEST(Serve, PlaysTheTimelineOnlyWhenAsked) {
+  const std::string scenario = R"(scenario "timeline"
+duration 3 s
+seed 2
+drone cf1 at (0, 0, 0) m
+at 0.2 s: cf1.takeoff(height: 1 m, duration: 1.5 s)
+expect eventually altitude(cf1) >= 0.8 m by 2.5 s
+)";
+  {
+    testing::ServerProcess server(scenario, 1, {"--timeline", "--speed", "3"});
+    ASSERT_TRUE(server.ok()) << server.output();
+    EXPECT_EQ(server.wait(30000), 0) << server.output();
+    EXPECT_NE(server.output().find("playing the timeline"), std::string::npos);
+  }
+  {
+    testing::ServerProcess server(scenario, 1, {"--speed", "3"});
+    ASSERT_TRUE(server.ok()) << server.output();
+    EXPECT_EQ(server.wait(30000), 1) << server.output();  // nobody flew it
+  }
+}
+
+TEST(Serve, ClientPacketsCrossTheRadioModel) {
+  const std::string scenario = R"(scenario "slow radio"
+duration 60 s
+seed 3
+radio { latency constant(25 ms) }
+drone cf1 at (0, 0, 0) m
+)";
+  testing::ServerProcess server(scenario, 1);
+  ASSERT_TRUE(server.ok()) << server.output();
+  // cflib's first request (link source) answered over a 25 ms radio each way.
+  client::UdpLink link(server.uri(0));
+  std::vector<double> round_trips;
+  for (int i = 0; i < 5; ++i) {
+    const auto t0 = std::chrono::steady_clock::now();
+    link.send(fw::CrtpPacket::make(fw::CrtpPort::Link, 1, {0}));
+    fw::CrtpPacket reply;
+    ASSERT_TRUE(link.receive(reply, 2000));
+    round_trips.push_back(
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    EXPECT_EQ(reply.port(), 15);
+  }
+  for (double rt : round_trips) {
+    EXPECT_GE(rt, 0.050);  // 25 ms up + 25 ms down
+    EXPECT_LT(rt, 0.100);
+  }
+  server.interrupt();
+  EXPECT_NE(server.output().find("radio uplink"), std::string::npos) << server.output();
+}
+
+}  // namespace
+}  // namespace crazysim
