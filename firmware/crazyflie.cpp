@@ -48,6 +48,10 @@ std::optional<double> Crazyflie::log_value(const std::string& name) const {
 
 std::uint32_t Crazyflie::tick_count() const { return stack_->tick_count(); }
 
+void Crazyflie::set_out_of_tree_controller(const OutOfTreeController& controller) {
+  stack_->install_out_of_tree_controller(controller);
+}
+
 Stack& Crazyflie::stack() { return *stack_; }
 const Stack& Crazyflie::stack() const { return *stack_; }
 

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "firmware/controller/controller.h"  // OutOfTreeController
 #include "firmware/crtp.h"
 #include "firmware/platform/props.h"  // Propellers and the prop tables
 
@@ -94,6 +95,9 @@ class Crazyflie {
   std::optional<double> log_value(const std::string& name) const;
 
   std::uint32_t tick_count() const;  // ms since boot
+
+  // Installs an out-of-tree controller; `stabilizer.controller = 6` runs it.
+  void set_out_of_tree_controller(const OutOfTreeController& controller);
 
   // The modules themselves, for tests and tools inside the project (firmware/stack.h).
   Stack& stack();

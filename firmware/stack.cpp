@@ -155,6 +155,15 @@ void Stack::apply_switch() {
   }
 }
 
+void Stack::install_out_of_tree_controller(const OutOfTreeController& c) {
+  controller_oot.install(c);
+  controllers_[ControllerTypeOot] = &controller_oot;
+  if (active_controller_ == ControllerTypeOot) {
+    controller_ = &controller_oot;
+    controller_->init();
+  }
+}
+
 void Stack::set_setpoint(const setpoint_t& sp, int priority) {
   if (commander.set_setpoint(sp, priority, tick_count()) &&
       priority > kCommanderPriorityHighLevel) {

@@ -61,6 +61,9 @@ class Stack {
   // The supervisor bitfield as port 9 reports it.
   std::uint16_t supervisor_bitfield() const;
 
+  // Installs the out-of-tree controller (stabilizer.controller = 6 selects it).
+  void install_out_of_tree_controller(const OutOfTreeController& c);
+
   // A setpoint from a source at `priority`; a source above high-level stops the planner.
   void set_setpoint(const setpoint_t& sp, int priority);
 
@@ -91,6 +94,7 @@ class Stack {
   EstimatorKalman estimator_kalman;
   ControllerPid controller_pid;
   ControllerMellinger controller_mellinger;
+  ControllerOutOfTree controller_oot;
   PowerDistribution power;
   BatteryCompensation battery_compensation;
   MeasurementQueue measurements;

@@ -1,0 +1,53 @@
+#include "firmware/controller/controller.h"
+
+#include <gtest/gtest.h>
+
+#include "firmware/crazyflie.h"
+#include "firmware/stack.h"
+
+namespace crazysim::fw {
+namespace {
+
+// An out-of-tree controller written against the real entry points: a constant thrust.
+struct MyOot {
+  int inits = 0;
+  int updates = 0;
+  static void init(void* c) { ++static_cast<MyOot*>(c)->inits; }
+  static bool test(void*) { return true; }
+  static void update(void* c, control_t* control, const setpoint_t* setpoint,
+                     const sensorData_t* sensors, const state_t* state, std::uint32_t tick) {
+    ++static_cast<MyOot*>(c)->updates;
+    control->controlMode = controlModeLegacy;
+    control->thrust = 20000;
+    control->roll = control->pitch = control->yaw = 0;
+  }
+};
+
+TEST(ControllerTable, OutOfTreeControllerSelectedByParam) {
+  Crazyflie cf{PlatformConfig{}};
+  MyOot mine;
+  OutOfTreeController oot;
+  oot.init = &MyOot::init;
+  oot.test = &MyOot::test;
+  oot.update = &MyOot::update;
+  oot.context = &mine;
+  oot.name = "MyOot";
+  cf.set_out_of_tree_controller(oot);
+  EXPECT_STREQ(cf.stack().controller().name(), "PID");
+  ASSERT_TRUE(cf.set_param("stabilizer.controller", 6));
+  SensorInput in;
+  for (int i = 0; i < 100; ++i) cf.tick(in);
+  EXPECT_STREQ(cf.stack().controller().name(), "MyOot");
+  EXPECT_EQ(mine.inits, 1);
+  EXPECT_EQ(mine.updates, 100);
+  EXPECT_GT(cf.motor_pwm()[0], 0);  // its thrust reaches the motors (supervisor allows)
+  ASSERT_TRUE(cf.set_param("stabilizer.controller", 0));  // auto = PID
+  cf.tick(in);
+  EXPECT_STREQ(cf.stack().controller().name(), "PID");
+  ASSERT_TRUE(cf.set_param("stabilizer.controller", 3));  // INDI: not here, PID stands in
+  cf.tick(in);
+  EXPECT_STREQ(cf.stack().controller().name(), "PID");
+}
+
+}  // namespace
+}  // namespace crazysim::fw
