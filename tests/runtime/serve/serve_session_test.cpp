@@ -138,6 +138,62 @@ TEST(Serve, EndsAtTheScenarioDurationWithTheVerdict) {
   EXPECT_NE(server.output().find("pass"), std::string::npos) << server.output();
 }
 
+// A trajectory uploaded through the memory port and flown, then a position-setpoint
+// stream, as a cflib script would do it.
+TEST(Serve, UploadedTrajectoryAndSetpointStreamAreFlown) {
+  testing::ServerProcess server(fleet_scenario(1), 1);
+  ASSERT_TRUE(server.ok()) << server.output();
+  Crazyflie cf(server.uri(0));
+  ASSERT_NO_THROW(cf.connect());
+  std::mutex mutex;
+  double x = 0, y = 0, z = 0;
+  cf.start_log_block({"stateEstimate.x", "stateEstimate.y", "stateEstimate.z"}, 50,
+                     [&](std::uint32_t, const std::vector<double>& v) {
+                       std::lock_guard<std::mutex> lock(mutex);
+                       x = v[0], y = v[1], z = v[2];
+                     });
+  // x from 0 to 0.5 m in 2 s with zero velocity and acceleration at both ends, at 1 m.
+  client::Poly4dPiece piece;
+  piece.duration_s = 2.0f;
+  piece.x = {0, 0, 0, 0.625f, -0.46875f, 0.09375f, 0, 0};
+  piece.z[0] = 1.0f;
+  ASSERT_EQ(cf.upload_trajectory({piece}), 132u);
+  cf.define_trajectory(1, 0, 1);
+  cf.takeoff(1.0, 1.5);
+  sleep_s(2.0);
+  cf.start_trajectory(1, 1.0);
+  sleep_s(1.0);
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    EXPECT_GT(x, 0.02);  // on its way (the PID position loop lags the reference)
+    EXPECT_LT(x, 0.45);
+    EXPECT_NEAR(z, 1.0, 0.1);
+  }
+  sleep_s(1.5);
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    EXPECT_NEAR(x, 0.5, 0.05);
+  }
+  // Streamed setpoints take over from the high-level commander.
+  for (int i = 0; i < 40; ++i) {
+    cf.send_position_setpoint(0.5, 0.4, 0.7, 0);
+    sleep_s(0.05);
+  }
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    EXPECT_NEAR(y, 0.4, 0.08);
+    EXPECT_NEAR(z, 0.7, 0.08);
+  }
+  cf.send_notify_setpoints_stop();
+  cf.land(0.0, 1.5);
+  sleep_s(2.0);
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    EXPECT_LT(z, 0.1);
+  }
+  server.interrupt();
+}
+
 TEST(Serve, PlaysTheTimelineOnlyWhenAsked) {
   const std::string scenario = R"(scenario "timeline"
 duration 3 s
