@@ -40,6 +40,8 @@ std::optional<double> Crazyflie::param(const std::string& name) const {
   return stack_->registry.param_value(i);
 }
 
+const Registry& Crazyflie::registry() const { return stack_->registry; }
+
 std::optional<double> Crazyflie::log_value(const std::string& name) const {
   const int i = stack_->registry.find_log(name);
   if (i < 0) return std::nullopt;

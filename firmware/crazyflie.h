@@ -64,7 +64,8 @@ struct PlatformConfig {
   BootEstimator estimator = BootEstimator::TruePoseStandIn;
 };
 
-class Stack;  // the modules, in firmware/stack.h
+class Stack;     // the modules, in firmware/stack.h
+class Registry;  // params and logs, in firmware/registry.h
 
 class Crazyflie {
  public:
@@ -93,6 +94,8 @@ class Crazyflie {
   bool set_param(const std::string& name, double value);
   std::optional<double> param(const std::string& name) const;
   std::optional<double> log_value(const std::string& name) const;
+  // The param and log tables in TOC order (what a client's TOC download sees).
+  const Registry& registry() const;
 
   std::uint32_t tick_count() const;  // ms since boot
 

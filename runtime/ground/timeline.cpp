@@ -1,71 +1,143 @@
 #include "runtime/ground/timeline.h"
 
+#include <cmath>
+#include <cstring>
 #include <type_traits>
 
+#include "firmware/registry.h"
 #include "runtime/client/packets.h"
+#include "runtime/client/toc.h"
 
 namespace crazysim::rt {
 namespace {
 
 namespace cflib = client::packets;
+constexpr double kRadToDeg = 180.0 / M_PI;
 
-// The packet for one command, or false if the runtime does not fly it yet.
-bool encode(const dsl::CommandBody& body, fw::CrtpPacket& out) {
-  return std::visit(
-      [&](const auto& c) -> bool {
-        using T = std::decay_t<decltype(c)>;
-        if constexpr (std::is_same_v<T, dsl::Takeoff>) {
-          out = c.velocity_mps ? cflib::hl_takeoff_with_velocity(c.height_m, *c.velocity_mps, false)
-                               : cflib::hl_takeoff(c.height_m, c.duration_s);
-          return true;
-        } else if constexpr (std::is_same_v<T, dsl::Land>) {
-          out = c.velocity_mps ? cflib::hl_land_with_velocity(c.height_m, *c.velocity_mps, false)
-                               : cflib::hl_land(c.height_m, c.duration_s);
-          return true;
-        } else if constexpr (std::is_same_v<T, dsl::GoTo>) {
-          out = cflib::hl_go_to(c.position_m.x, c.position_m.y, c.position_m.z, c.yaw_rad,
-                                c.duration_s, c.relative, c.linear);
-          return true;
-        } else if constexpr (std::is_same_v<T, dsl::Stop>) {
-          out = cflib::hl_stop();
-          return true;
-        } else {
-          return false;
-        }
-      },
-      body);
+// The high-level commander packet of a command, if it is one.
+bool high_level(const dsl::CommandBody& body, fw::CrtpPacket& out) {
+  if (auto* c = std::get_if<dsl::Takeoff>(&body)) {
+    out = c->velocity_mps ? cflib::hl_takeoff_with_velocity(c->height_m, *c->velocity_mps, false)
+                          : cflib::hl_takeoff(c->height_m, c->duration_s);
+  } else if (auto* c = std::get_if<dsl::Land>(&body)) {
+    out = c->velocity_mps ? cflib::hl_land_with_velocity(c->height_m, *c->velocity_mps, false)
+                          : cflib::hl_land(c->height_m, c->duration_s);
+  } else if (auto* c = std::get_if<dsl::GoTo>(&body)) {
+    out = cflib::hl_go_to(c->position_m.x, c->position_m.y, c->position_m.z, c->yaw_rad,
+                          c->duration_s, c->relative, c->linear);
+  } else if (std::holds_alternative<dsl::Stop>(body)) {
+    out = cflib::hl_stop();
+  } else {
+    return false;
+  }
+  return true;
 }
 
-const char* command_name(const dsl::CommandBody& body) {
-  static const char* const names[] = {"takeoff", "land",   "go_to", "stop", "hover",
-                                      "velocity", "follow", "set",   "fault"};
-  return names[body.index()];
+// A param write [u16 id, value] as cflib sends it once it has the TOC.
+bool param_write(const fw::Crazyflie& cf, const std::string& name, double value,
+                 fw::CrtpPacket& out) {
+  const fw::Registry& reg = cf.registry();
+  const int id = reg.find_param(name);
+  if (id < 0) return false;
+  const fw::ParamEntry& e = reg.params()[id];
+  if (e.read_only()) return false;
+  std::uint8_t bytes[2 + 8] = {static_cast<std::uint8_t>(id & 0xFF),
+                               static_cast<std::uint8_t>(id >> 8)};
+  const std::uint8_t type = fw::param_toc_type(e);
+  if (!client::encode_param(type, value, bytes + 2)) return false;
+  out = fw::CrtpPacket::make(fw::CrtpPort::Param, 2, bytes, 2 + client::param_type_size(type));
+  return true;
+}
+
+dsl::Diagnostic located(const dsl::Scenario& s, const dsl::Command& c, std::string message,
+                        std::string help) {
+  dsl::Diagnostic d;
+  d.file = s.file;
+  d.where = c.where;
+  d.message = std::move(message);
+  d.help = std::move(help);
+  return d;
 }
 
 }  // namespace
 
-Timeline::Timeline(const dsl::Scenario& scenario) : scenario_(scenario) {
-  for (const auto& c : scenario.timeline) {
-    fw::CrtpPacket p;
-    if (!encode(c.body, p)) {
-      dsl::Diagnostic d;
-      d.file = scenario.file;
-      d.where = c.where;
-      d.message = std::string("the runtime cannot fly `") + command_name(c.body) + "` yet";
-      d.help = "see docs/architecture.md for what the runtime supports";
-      unsupported_.push_back(std::move(d));
+Timeline::Timeline(const dsl::Scenario& scenario,
+                   const std::vector<std::unique_ptr<fw::Crazyflie>>& firmware)
+    : scenario_(scenario),
+      streams_(static_cast<int>(scenario.drones.size())),
+      param_writes_(scenario.timeline.size()) {
+  for (std::size_t i = 0; i < scenario.timeline.size(); ++i) {
+    const dsl::Command& c = scenario.timeline[i];
+    if (std::holds_alternative<dsl::Follow>(c.body)) {
+      unsupported_.push_back(located(scenario, c, "the runtime cannot fly `follow` yet",
+                                     "docs/architecture.md lists what the runtime flies"));
+    } else if (auto* p = std::get_if<dsl::SetParam>(&c.body)) {
+      for (int d : c.targets) {
+        fw::CrtpPacket pkt;
+        if (!param_write(*firmware.at(d), p->name, p->value, pkt)) {
+          unsupported_.push_back(located(
+              scenario, c, "the firmware has no writable param `" + p->name + "`",
+              "`crazysim firmware params` lists every param with its type"));
+          break;
+        }
+        param_writes_[i].push_back(pkt);
+      }
     }
   }
 }
 
-void Timeline::fire_due(dsl::SimTime now, Radio& radio) {
+void Timeline::play(const dsl::Command& c, std::size_t index, dsl::SimTime now, Radio& radio,
+                    World& world) {
+  const dsl::SimTime end = scenario_.duration;
+  fw::CrtpPacket hl;
+  if (high_level(c.body, hl)) {
+    for (int d : c.targets) {
+      streams_.stop(now, d, radio);  // a script ends its stream before a high-level command
+      radio.send_uplink(now, d, hl, c.broadcast);
+    }
+  } else if (auto* h = std::get_if<dsl::Hover>(&c.body)) {
+    const dsl::Hover v = *h;
+    for (int d : c.targets)
+      streams_.start(now, d, dsl::seconds_to_time(1.0 / v.rate_hz), v.until > 0 ? v.until : end,
+                     [v](dsl::SimTime) {
+                       return cflib::setpoint_hover(v.velocity_mps.x, v.velocity_mps.y,
+                                                    v.yaw_rate_rps * kRadToDeg, v.z_m);
+                     },
+                     radio);
+  } else if (auto* vel = std::get_if<dsl::Velocity>(&c.body)) {
+    const dsl::Velocity v = *vel;
+    for (int d : c.targets)
+      streams_.start(now, d, dsl::seconds_to_time(1.0 / v.rate_hz), v.until > 0 ? v.until : end,
+                     [v](dsl::SimTime) {
+                       return cflib::setpoint_velocity_world(v.velocity_mps.x, v.velocity_mps.y,
+                                                             v.velocity_mps.z,
+                                                             v.yaw_rate_rps * kRadToDeg);
+                     },
+                     radio);
+  } else if (std::holds_alternative<dsl::SetParam>(c.body)) {
+    for (std::size_t k = 0; k < c.targets.size() && k < param_writes_[index].size(); ++k)
+      radio.send_uplink(now, c.targets[k], param_writes_[index][k], c.broadcast);
+  } else if (auto* f = std::get_if<dsl::Fault>(&c.body)) {
+    for (int d : c.targets) {
+      switch (f->kind) {
+        case dsl::Fault::Kind::Motor: world.set_motor_share(d, f->motor - 1, f->thrust_share); break;
+        case dsl::Fault::Kind::Battery: world.set_battery_override(d, f->voltage_v); break;
+        case dsl::Fault::Kind::Kill: world.kill(d); break;
+        case dsl::Fault::Kind::RadioOutage:
+          radio.add_outage(d, now, now + dsl::seconds_to_time(f->duration_s));
+          break;
+      }
+    }
+  }
+}
+
+void Timeline::fire_due(dsl::SimTime now, Radio& radio, World& world) {
   const auto& cmds = scenario_.timeline;
   while (next_ < cmds.size() && cmds[next_].time <= now) {
-    const dsl::Command& c = cmds[next_++];
-    fw::CrtpPacket p;
-    if (!encode(c.body, p)) continue;
-    for (int drone : c.targets) radio.send_uplink(now, drone, p, c.broadcast);
+    play(cmds[next_], next_, now, radio, world);
+    ++next_;
   }
+  streams_.fire_due(now, radio);
 }
 
 }  // namespace crazysim::rt

@@ -1,30 +1,44 @@
-// The timeline player: at each command's time, encodes it as the CRTP packets a
-// cflib script would send and hands them to the radio, one unicast per target drone
-// (or one broadcast when the command says so).
+// The timeline player: at each command's time, acts as the scenario's cflib script
+// would. High-level commands, setpoint streams and param writes become the CRTP packets
+// cflib sends, one unicast per target drone (or one broadcast when the command says so),
+// over the radio; faults act on the world or the radio directly.
 #pragma once
 
 #include <cstddef>
+#include <memory>
 #include <vector>
 
 #include "dsl/diagnostic.h"
 #include "dsl/scenario.h"
+#include "firmware/crazyflie.h"
+#include "runtime/ground/setpoint_stream.h"
 #include "runtime/radio/radio.h"
+#include "runtime/world/world.h"
 
 namespace crazysim::rt {
 
 class Timeline {
  public:
-  explicit Timeline(const dsl::Scenario& scenario);
+  // `firmware` gives each drone's param TOC, as a client that downloaded it knows it.
+  Timeline(const dsl::Scenario& scenario,
+           const std::vector<std::unique_ptr<fw::Crazyflie>>& firmware);
 
-  // Commands this runtime cannot fly yet, as located errors (empty = all supported).
+  // Commands this runtime cannot fly, as located errors (empty = all supported).
   const std::vector<dsl::Diagnostic>& unsupported() const { return unsupported_; }
 
-  // Sends every command due by `now` (time <= now) that was not sent yet.
-  void fire_due(dsl::SimTime now, Radio& radio);
+  // Acts on every command due by `now` (time <= now) not yet played, then sends the
+  // due setpoints of running streams.
+  void fire_due(dsl::SimTime now, Radio& radio, World& world);
 
  private:
+  void play(const dsl::Command& c, std::size_t index, dsl::SimTime now, Radio& radio,
+            World& world);
+
   const dsl::Scenario& scenario_;
   std::size_t next_ = 0;
+  SetpointStreams streams_;
+  // Param writes, encoded at load against each target's TOC: [command][target].
+  std::vector<std::vector<fw::CrtpPacket>> param_writes_;
   std::vector<dsl::Diagnostic> unsupported_;
 };
 

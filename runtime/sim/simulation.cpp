@@ -67,24 +67,18 @@ struct Simulation::Impl {
   Impl(const dsl::Scenario& s, const RunOptions& o)
       : scenario(s),
         options(o),
+        firmware(boot_firmware(s)),
         world(s.world, body_configs(s), s.seed),
         radio(s.radios.empty() ? std::vector<dsl::RadioProfile>{dsl::RadioProfile{}} : s.radios,
               radio_profiles(s), s.seed),
-        timeline(s),
+        timeline(s, firmware),
         pool(std::max(1, std::min(o.threads, world.partition_count()))) {
     for (std::size_t i = 0; i < s.drones.size(); ++i) {
       const auto& d = s.drones[i];
       names.push_back(d.name);
-      fw::PlatformConfig pc;
-      pc.name = d.name;
-      pc.radio_id = static_cast<std::uint8_t>(i & 0xFF);
-      pc.flow_deck = s.positioning.kind == dsl::PositioningSpec::Kind::FlowDeck;
-      if (d.model == "cf21_legacy") pc.props = fw::Propellers::Legacy;
-      if (d.model == "cf21_upgrade") pc.props = fw::Propellers::ThrustUpgrade;
-      firmware.push_back(std::make_unique<fw::Crazyflie>(pc));
       imus.emplace_back(s.world.sensor_noise, s.seed, static_cast<int>(i));
       for (const auto& p : d.params) {
-        if (!firmware.back()->set_param(p.name, p.value)) {
+        if (!firmware[i]->set_param(p.name, p.value)) {
           dsl::Diagnostic diag;
           diag.file = s.file;
           diag.where = p.where;
@@ -103,6 +97,22 @@ struct Simulation::Impl {
     traces.resize(s.drones.size());
     for (std::size_t i = 0; i < traces.size(); ++i) traces[i].name = names[i];
     observe();
+  }
+
+  // One firmware per drone, booted with its platform (props, radio id, decks).
+  static std::vector<std::unique_ptr<fw::Crazyflie>> boot_firmware(const dsl::Scenario& s) {
+    std::vector<std::unique_ptr<fw::Crazyflie>> out;
+    for (std::size_t i = 0; i < s.drones.size(); ++i) {
+      const auto& d = s.drones[i];
+      fw::PlatformConfig pc;
+      pc.name = d.name;
+      pc.radio_id = static_cast<std::uint8_t>(i & 0xFF);
+      pc.flow_deck = s.positioning.kind == dsl::PositioningSpec::Kind::FlowDeck;
+      if (d.model == "cf21_legacy") pc.props = fw::Propellers::Legacy;
+      if (d.model == "cf21_upgrade") pc.props = fw::Propellers::ThrustUpgrade;
+      out.push_back(std::make_unique<fw::Crazyflie>(pc));
+    }
+    return out;
   }
 
   static std::vector<int> radio_profiles(const dsl::Scenario& s) {
@@ -125,7 +135,7 @@ struct Simulation::Impl {
   }
 
   void run_ground_station() {
-    if (options.play_timeline) timeline.fire_due(now, radio);
+    if (options.play_timeline) timeline.fire_due(now, radio, world);
   }
 
   // The sensor sample of drone i from its state after the last step.

@@ -1,0 +1,91 @@
+#include "runtime/ground/timeline.h"
+
+#include <gtest/gtest.h>
+
+#include "firmware/crazyflie.h"
+#include "tests/runtime/scenario_fixture.h"
+
+namespace crazysim::rt {
+namespace {
+
+using testing::at_time;
+using testing::fly;
+using testing::load;
+
+// Flies a scenario to its end and returns the simulation, to look into the firmware.
+std::unique_ptr<Simulation> fly_sim(const dsl::Scenario& s) {
+  auto sim = std::make_unique<Simulation>(s, RunOptions{});
+  EXPECT_TRUE(sim->diagnostics().empty());
+  while (sim->step()) {
+  }
+  return sim;
+}
+
+TEST(Timeline, SetWritesTheParamOverTheRadio) {
+  dsl::Scenario s = load(R"(
+scenario "param write"
+duration 1 s
+drone cf1 at (0, 0, 0) m
+at 0.5 s: cf1.set "posCtlPid.thrustBase" = 38000
+)");
+  auto sim = fly_sim(s);
+  EXPECT_DOUBLE_EQ(*sim->firmware(0).param("posCtlPid.thrustBase"), 38000);
+}
+
+TEST(Timeline, AnUnknownParamIsALocatedError) {
+  dsl::Scenario s = load(R"(
+scenario "param write"
+duration 1 s
+drone cf1 at (0, 0, 0) m
+at 0.5 s: cf1.set "posCtlPid.noSuchGain" = 1
+)");
+  Simulation sim(s, RunOptions{});
+  ASSERT_EQ(sim.diagnostics().size(), 1u);
+  EXPECT_EQ(sim.diagnostics()[0].where.line, 5);
+  EXPECT_NE(sim.diagnostics()[0].message.find("posCtlPid.noSuchGain"), std::string::npos);
+}
+
+TEST(Timeline, AHoverStreamThatEndsHandsBackToTheHighLevelCommander) {
+  RunResult r = fly(R"(
+scenario "hover stream, then land"
+duration 9 s
+drone cf1 at (0, 0, 0) m
+at 0.5 s: cf1.takeoff(height: 1 m, duration: 1.5 s)
+at 3 s: cf1.hover(velocity: (0.3, 0, 0) m/s, z: 0.6 m, until: 5 s)
+at 6 s: cf1.land(duration: 1.5 s)
+)");
+  const DroneTrace& tr = r.traces.at(0);
+  EXPECT_NEAR(tr.z_m[at_time(tr, 4.9)], 0.6, 0.08);  // the stream's height
+  EXPECT_GT(tr.x_m[at_time(tr, 5.0)], 0.3);          // moved forward at 0.3 m/s for 2 s
+  // After notifySetpointsStop the land was obeyed: down on the floor at the end.
+  EXPECT_LT(tr.z_m[at_time(tr, 8.9)], 0.05);
+}
+
+TEST(Timeline, KillStopsTheMotorsAndTheDroneFalls) {
+  RunResult r = fly(R"(
+scenario "kill in flight"
+duration 5 s
+drone cf1 at (0, 0, 0) m
+at 0.5 s: cf1.takeoff(height: 1 m, duration: 1.5 s)
+at 3 s: cf1.kill()
+)");
+  const DroneTrace& tr = r.traces.at(0);
+  EXPECT_GT(tr.z_m[at_time(tr, 2.9)], 0.8);
+  EXPECT_LT(tr.z_m[at_time(tr, 4.9)], 0.05);
+}
+
+TEST(Timeline, AWeakMotorTiltsTheDrone) {
+  RunResult r = fly(R"(
+scenario "motor fault"
+duration 4 s
+drone cf1 at (0, 0, 0) m
+at 0.5 s: cf1.takeoff(height: 1 m, duration: 1.5 s)
+at 3 s: cf1.fault(motor: 1, thrust: 0 %)
+expect tilt(cf1) <= 30 deg
+)");
+  ASSERT_EQ(r.expectations.size(), 1u);
+  EXPECT_EQ(r.expectations[0].verdict, Verdict::Fail);  // a quad cannot fly on three motors
+}
+
+}  // namespace
+}  // namespace crazysim::rt
