@@ -179,7 +179,9 @@ struct Crazyflie::Impl {
       }
     }
     waiting_for = nullptr;
-    throw ClientError(what + ": no answer after " + std::to_string(options.attempts) + " tries");
+    throw ClientError(what + ": no answer after " + std::to_string(options.attempts) +
+                      (options.attempts == 1 ? " try" : " tries") + " of " +
+                      std::to_string(options.request_timeout_ms) + " ms");
   }
 
   // GET_INFO_V2, then (unless the cache knows the CRC) GET_ITEM_V2 for every id.

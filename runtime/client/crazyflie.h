@@ -3,8 +3,11 @@
 // log reset and log TOC, memory list, param TOC, every param value; TOCs by GET_INFO_V2
 // then GET_ITEM_V2 per id, cached by CRC32), then params by name, log blocks with
 // callbacks, the high-level commander, setpoints and trajectory upload through the
-// memory port. Requests are retried until their reply arrives, one at a time.
-// A receiver thread dispatches packets; log callbacks run on it.
+// memory port. Requests go one at a time, each waiting for its reply. Like cflib's UDP
+// driver (needs_resending = False) a request is sent once by default, so a test that
+// passes with the defaults would pass with cflib too; `attempts` > 1 resends after each
+// timeout, for lossy radio profiles. A receiver thread dispatches packets; log callbacks
+// run on it.
 #pragma once
 
 #include <array>
