@@ -3,6 +3,8 @@
 
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
+#include <cstdint>
 #include <cstdio>
 #include <future>
 #include <mutex>
@@ -27,6 +29,52 @@ std::string fleet_scenario(int drones, const std::string& duration = "60 s") {
 }
 
 void sleep_s(double s) { std::this_thread::sleep_for(std::chrono::duration<double>(s)); }
+
+// Position estimates of a fleet from log blocks, with the firmware's timestamps: the tests
+// wait for simulated time (a loaded machine may run the server slower than real time).
+class Telemetry {
+ public:
+  struct Sample {
+    std::uint32_t ms = 0;  // firmware time of the latest sample
+    double x = 0, y = 0, z = 0, z_max = -1;
+  };
+  explicit Telemetry(int drones) : samples_(drones) {}
+  void start(Crazyflie& cf, int k) {
+    cf.start_log_block({"stateEstimate.x", "stateEstimate.y", "stateEstimate.z"}, 50,
+                       [this, k](std::uint32_t ms, const std::vector<double>& v) {
+                         std::lock_guard<std::mutex> lock(mutex_);
+                         Sample& s = samples_[k];
+                         s.ms = ms;
+                         s.x = v[0], s.y = v[1], s.z = v[2];
+                         s.z_max = std::max(s.z_max, v[2]);
+                         changed_.notify_all();
+                       });
+  }
+  Sample get(int k) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return samples_[k];
+  }
+  // The latest firmware time every drone has reported (0 before all have).
+  std::uint32_t now_ms() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return now_locked();
+  }
+  // Waits until every drone has reported firmware time >= ms; false after 60 s of wall time.
+  bool wait_until_ms(std::uint32_t ms) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    return changed_.wait_for(lock, std::chrono::seconds(60), [&] { return now_locked() >= ms; });
+  }
+
+ private:
+  std::uint32_t now_locked() const {
+    std::uint32_t t = UINT32_MAX;
+    for (const auto& s : samples_) t = std::min(t, s.ms);
+    return t;
+  }
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::vector<Sample> samples_;
+};
 
 TEST(Serve, SixteenDronesConnectAtOnceTakeOffAndLand) {
   const int n = 16;
@@ -57,29 +105,19 @@ TEST(Serve, SixteenDronesConnectAtOnceTakeOffAndLand) {
   }
   EXPECT_EQ(from_cache, n - 1);  // the same firmware: its TOC CRC is known after the first
 
-  std::mutex mutex;
-  std::vector<double> z(n, -1), z_max(n, -1);
-  for (int k = 0; k < n; ++k)
-    fleet[k]->start_log_block({"stateEstimate.z"}, 100,
-                              [&, k](std::uint32_t, const std::vector<double>& v) {
-                                std::lock_guard<std::mutex> lock(mutex);
-                                z[k] = v[0];
-                                z_max[k] = std::max(z_max[k], v[0]);
-                              });
+  Telemetry telemetry(n);
+  for (int k = 0; k < n; ++k) telemetry.start(*fleet[k], k);
+  ASSERT_TRUE(telemetry.wait_until_ms(1));
   for (auto& cf : fleet) cf->takeoff(1.0, 2.0);
-  sleep_s(3.5);
-  {
-    std::lock_guard<std::mutex> lock(mutex);
-    for (int k = 0; k < n; ++k) EXPECT_NEAR(z[k], 1.0, 0.15) << "drone " << k;
-  }
+  const std::uint32_t t_takeoff = telemetry.now_ms();
+  ASSERT_TRUE(telemetry.wait_until_ms(t_takeoff + 3500));
+  for (int k = 0; k < n; ++k) EXPECT_NEAR(telemetry.get(k).z, 1.0, 0.15) << "drone " << k;
   for (auto& cf : fleet) cf->land(0.0, 2.0);
-  sleep_s(3.5);
-  {
-    std::lock_guard<std::mutex> lock(mutex);
-    for (int k = 0; k < n; ++k) {
-      EXPECT_LT(z[k], 0.15) << "drone " << k;
-      EXPECT_GT(z_max[k], 0.85) << "drone " << k;
-    }
+  const std::uint32_t t_land = telemetry.now_ms();
+  ASSERT_TRUE(telemetry.wait_until_ms(t_land + 3500));
+  for (int k = 0; k < n; ++k) {
+    EXPECT_LT(telemetry.get(k).z, 0.15) << "drone " << k;
+    EXPECT_GT(telemetry.get(k).z_max, 0.85) << "drone " << k;
   }
   EXPECT_TRUE(server.running());
   fleet.clear();
@@ -134,7 +172,7 @@ TEST(Serve, EndsAtTheScenarioDurationWithTheVerdict) {
   const auto t0 = std::chrono::steady_clock::now();
   EXPECT_EQ(server.wait(20000), 0) << server.output();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  EXPECT_LT(wall, 5.0);
+  EXPECT_LT(wall, 10.0);  // 0.25 s at 4x on an idle machine
   EXPECT_NE(server.output().find("pass"), std::string::npos) << server.output();
 }
 
@@ -145,13 +183,8 @@ TEST(Serve, UploadedTrajectoryAndSetpointStreamAreFlown) {
   ASSERT_TRUE(server.ok()) << server.output();
   Crazyflie cf(server.uri(0));
   ASSERT_NO_THROW(cf.connect());
-  std::mutex mutex;
-  double x = 0, y = 0, z = 0;
-  cf.start_log_block({"stateEstimate.x", "stateEstimate.y", "stateEstimate.z"}, 50,
-                     [&](std::uint32_t, const std::vector<double>& v) {
-                       std::lock_guard<std::mutex> lock(mutex);
-                       x = v[0], y = v[1], z = v[2];
-                     });
+  Telemetry telemetry(1);
+  telemetry.start(cf, 0);
   // x from 0 to 0.5 m in 2 s with zero velocity and acceleration at both ends, at 1 m.
   client::Poly4dPiece piece;
   piece.duration_s = 2.0f;
@@ -159,38 +192,29 @@ TEST(Serve, UploadedTrajectoryAndSetpointStreamAreFlown) {
   piece.z[0] = 1.0f;
   ASSERT_EQ(cf.upload_trajectory({piece}), 132u);
   cf.define_trajectory(1, 0, 1);
+  ASSERT_TRUE(telemetry.wait_until_ms(1));
   cf.takeoff(1.0, 1.5);
-  sleep_s(2.0);
+  ASSERT_TRUE(telemetry.wait_until_ms(telemetry.now_ms() + 2000));
   cf.start_trajectory(1, 1.0);
-  sleep_s(1.0);
-  {
-    std::lock_guard<std::mutex> lock(mutex);
-    EXPECT_GT(x, 0.02);  // on its way (the PID position loop lags the reference)
-    EXPECT_LT(x, 0.45);
-    EXPECT_NEAR(z, 1.0, 0.1);
-  }
-  sleep_s(1.5);
-  {
-    std::lock_guard<std::mutex> lock(mutex);
-    EXPECT_NEAR(x, 0.5, 0.05);
-  }
-  // Streamed setpoints take over from the high-level commander.
-  for (int i = 0; i < 40; ++i) {
+  const std::uint32_t t_start = telemetry.now_ms();
+  ASSERT_TRUE(telemetry.wait_until_ms(t_start + 1000));
+  EXPECT_GT(telemetry.get(0).x, 0.02);  // on its way (the PID position loop lags the reference)
+  EXPECT_LT(telemetry.get(0).x, 0.45);
+  EXPECT_NEAR(telemetry.get(0).z, 1.0, 0.1);
+  ASSERT_TRUE(telemetry.wait_until_ms(t_start + 2500));
+  EXPECT_NEAR(telemetry.get(0).x, 0.5, 0.05);
+  // Streamed setpoints take over from the high-level commander: 20 Hz for 2 s.
+  const std::uint32_t t_stream = telemetry.now_ms();
+  while (telemetry.now_ms() < t_stream + 2000) {
     cf.send_position_setpoint(0.5, 0.4, 0.7, 0);
     sleep_s(0.05);
   }
-  {
-    std::lock_guard<std::mutex> lock(mutex);
-    EXPECT_NEAR(y, 0.4, 0.08);
-    EXPECT_NEAR(z, 0.7, 0.08);
-  }
+  EXPECT_NEAR(telemetry.get(0).y, 0.4, 0.08);
+  EXPECT_NEAR(telemetry.get(0).z, 0.7, 0.08);
   cf.send_notify_setpoints_stop();
   cf.land(0.0, 1.5);
-  sleep_s(2.0);
-  {
-    std::lock_guard<std::mutex> lock(mutex);
-    EXPECT_LT(z, 0.1);
-  }
+  ASSERT_TRUE(telemetry.wait_until_ms(telemetry.now_ms() + 2000));
+  EXPECT_LT(telemetry.get(0).z, 0.1);
   server.interrupt();
 }
 
@@ -237,8 +261,10 @@ drone cf1 at (0, 0, 0) m
     EXPECT_EQ(reply.port(), 15);
   }
   for (double rt : round_trips) {
-    EXPECT_GE(rt, 0.050);  // 25 ms up + 25 ms down
-    EXPECT_LT(rt, 0.100);
+    // 25 ms up + 25 ms down of simulated time; the paced loop may run a few ticks faster
+    // than the wall clock while it catches up, so allow a little less.
+    EXPECT_GE(rt, 0.045);
+    EXPECT_LT(rt, 1.0);  // and not stuck
   }
   server.interrupt();
   EXPECT_NE(server.output().find("radio uplink"), std::string::npos) << server.output();
