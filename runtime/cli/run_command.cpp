@@ -1,19 +1,168 @@
-// `crazysim run`: placeholder until its issue lands; it says so and exits 3.
-#include <cstdio>
+// `crazysim run FILE [--csv OUT.csv] [--rate HZ] [--log VAR,VAR...]`: flies one scenario
+// (one variant of a sweep) and writes its telemetry at a chosen rate: the true state of
+// every drone plus any firmware log variable by its real name ("stateEstimate.z",
+// "ctrltarget.x", "pm.vbat"), read from each drone's log registry, one row per drone
+// and sample. Prints the run's verdict as `check` does and exits with the same codes.
+#include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "dsl/frontend.h"
+#include "firmware/crazyflie.h"
+#include "runtime/cli/check_terminal.h"
 #include "runtime/cli/commands.h"
+#include "runtime/report/telemetry_csv.h"
+#include "runtime/sim/simulation.h"
+#include "runtime/world/world.h"
 
 namespace crazysim::cli {
+namespace {
 
-void add_run_command(CLI::App& app, Runner& run) {
-  auto* cmd = app.add_subcommand("run", "(not implemented yet)");
-  cmd->allow_extras();
-  cmd->callback([&run] {
-    run = [] {
-      std::fprintf(stderr, "crazysim run: not implemented yet\n");
-      return 3;
-    };
-  });
+struct RunArgs {
+  std::string file;
+  std::string csv_path;
+  std::vector<std::string> log_vars;
+  double rate_hz = 100;
+  std::string variant;
+  std::optional<std::uint64_t> seed;
+  int threads = 1;
+};
+
+std::string csv_header(const std::vector<std::string>& log_vars) {
+  std::string h = "time_s,drone,x_m,y_m,z_m,vx_mps,vy_mps,vz_mps,qx,qy,qz,qw,roll_deg,pitch_deg,yaw_deg,"
+                  "battery_v,on_ground,crashed";
+  for (const auto& v : log_vars) h += "," + rt::report::csv_text(v);
+  return h + "\n";
+}
+
+std::string csv_row(double t_s, const std::string& name, const rt::DroneTruth& s,
+                    const std::vector<std::optional<double>>& logs) {
+  using rt::report::csv_number;
+  constexpr double kDeg = 180.0 / M_PI;
+  const Eigen::Quaterniond& q = s.attitude;
+  // ZYX Euler angles of the body-to-world rotation, as the firmware's stateEstimate reports.
+  double roll = std::atan2(2 * (q.w() * q.x() + q.y() * q.z()), 1 - 2 * (q.x() * q.x() + q.y() * q.y()));
+  double sinp = std::max(-1.0, std::min(1.0, 2 * (q.w() * q.y() - q.z() * q.x())));
+  double pitch = std::asin(sinp);
+  double yaw = std::atan2(2 * (q.w() * q.z() + q.x() * q.y()), 1 - 2 * (q.y() * q.y() + q.z() * q.z()));
+  std::string row = csv_number(t_s, 3) + "," + rt::report::csv_text(name);
+  for (double v : {s.position_m.x(), s.position_m.y(), s.position_m.z(), s.velocity_mps.x(),
+                   s.velocity_mps.y(), s.velocity_mps.z(), q.x(), q.y(), q.z(), q.w()})
+    row += "," + csv_number(v);
+  for (double v : {roll * kDeg, pitch * kDeg, yaw * kDeg}) row += "," + csv_number(v, 4);
+  row += "," + csv_number(s.battery_v, 4) + (s.on_ground ? ",1" : ",0") + (s.crashed ? ",1" : ",0");
+  for (const auto& v : logs) row += "," + (v ? csv_number(*v) : std::string());
+  return row + "\n";
+}
+
+ExitCode run(const RunArgs& args) {
+  dsl::LoadResult loaded = dsl::load_scenario_file(args.file);
+  for (const auto& d : loaded.diagnostics) std::fputs(dsl::format_diagnostic(d).c_str(), stderr);
+  if (!loaded.ok()) {
+    std::printf("%s: ERROR (the scenario has errors)\n", args.file.c_str());
+    return 2;
+  }
+  const dsl::Scenario* chosen = nullptr;
+  for (const auto& v : loaded.variants)
+    if (args.variant.empty() || v.variant == args.variant) {
+      chosen = &v;
+      break;
+    }
+  if (!chosen) {
+    std::fprintf(stderr, "crazysim run: %s has no variant '%s'; its variants are:\n", args.file.c_str(),
+                 args.variant.c_str());
+    for (const auto& v : loaded.variants) std::fprintf(stderr, "  %s\n", v.variant.c_str());
+    return 2;
+  }
+  if (args.variant.empty() && loaded.variants.size() > 1)
+    std::fprintf(stderr, "crazysim run: %s is a sweep of %zu variants; flying '%s' (choose with --variant)\n",
+                 args.file.c_str(), loaded.variants.size(), chosen->variant.c_str());
+  dsl::Scenario scenario = *chosen;
+  if (args.seed) scenario.seed = *args.seed;
+  if (!(args.rate_hz > 0) || args.rate_hz > 1000) {
+    std::fprintf(stderr, "crazysim run: --rate must be in (0, 1000] Hz (one sample per 1 ms tick at most)\n");
+    return 2;
+  }
+  const dsl::SimTime period =
+      std::max<dsl::SimTime>(1000, static_cast<dsl::SimTime>(std::llround(1e6 / args.rate_hz / 1000.0)) * 1000);
+
+  rt::RunOptions options;
+  options.threads = std::max(1, args.threads);
+  rt::Simulation sim(scenario, options);
+  if (!sim.diagnostics().empty()) {
+    for (const auto& d : sim.diagnostics()) std::fputs(dsl::format_diagnostic(d).c_str(), stderr);
+    std::printf("%s: ERROR (the scenario cannot be flown)\n", args.file.c_str());
+    return 2;
+  }
+  const int n = sim.drone_count();
+  for (const auto& var : args.log_vars) {
+    if (n > 0 && !sim.firmware(0).log_value(var)) {
+      std::fprintf(stderr,
+                   "crazysim run: '%s' is not a firmware log variable (use the real name, e.g. "
+                   "stateEstimate.z, ctrltarget.x, pm.vbat)\n",
+                   var.c_str());
+      return 2;
+    }
+  }
+  std::unique_ptr<std::ofstream> csv;
+  if (!args.csv_path.empty()) {
+    csv = std::make_unique<std::ofstream>(args.csv_path, std::ios::binary | std::ios::trunc);
+    if (!*csv) {
+      std::fprintf(stderr, "crazysim run: cannot write %s\n", args.csv_path.c_str());
+      return 2;
+    }
+    *csv << csv_header(args.log_vars);
+  }
+  auto sample = [&] {
+    if (!csv) return;
+    const double t = dsl::time_to_seconds(sim.now());
+    for (int k = 0; k < n; ++k) {
+      std::vector<std::optional<double>> logs;
+      for (const auto& var : args.log_vars) logs.push_back(sim.firmware(k).log_value(var));
+      *csv << csv_row(t, scenario.drones[k].name, sim.world().truth(k), logs);
+    }
+  };
+  sample();
+  while (sim.step())
+    if (sim.now() % period == 0) sample();
+  rt::RunResult result = sim.result();
+  if (csv) {
+    csv->close();
+    if (!*csv) {
+      std::fprintf(stderr, "crazysim run: writing %s failed\n", args.csv_path.c_str());
+      return 2;
+    }
+  }
+  TerminalStyle style;
+  style.verbose = true;
+  std::fputs(run_line(result, style).c_str(), stdout);
+  std::fputs(detail_lines(result, style).c_str(), stdout);
+  if (csv) std::printf("telemetry: %s (%d drones at %g Hz)\n", args.csv_path.c_str(), n, 1e6 / period);
+  for (const auto& d : result.diagnostics) std::fputs(dsl::format_diagnostic(d).c_str(), stderr);
+  return result.verdict == rt::Verdict::Error ? 2 : result.verdict == rt::Verdict::Fail ? 1 : 0;
+}
+
+}  // namespace
+
+void add_run_command(CLI::App& app, Runner& runner) {
+  auto args = std::make_shared<RunArgs>();
+  auto* cmd = app.add_subcommand("run", "Fly one scenario and write its telemetry as CSV");
+  cmd->add_option("file", args->file, "Scenario file")->required();
+  cmd->add_option("--csv", args->csv_path, "Write telemetry here (one row per drone and sample)");
+  cmd->add_option("--log", args->log_vars, "Firmware log variables to add, by real name (comma-separated)")
+      ->delimiter(',');
+  cmd->add_option("--rate", args->rate_hz, "Telemetry rate, Hz (default 100, at most 1000)");
+  cmd->add_option("--variant", args->variant, "Which variant of a sweep to fly");
+  cmd->add_option("--seed", args->seed, "Override the scenario's seed");
+  cmd->add_option("-j,--jobs", args->threads, "Worker threads for the fleet's partitions");
+  cmd->callback([&runner, args] { runner = [args] { return run(*args); }; });
 }
 
 }  // namespace crazysim::cli

@@ -1,0 +1,23 @@
+# The teaching labs: every scenario of tutorials/ gives its declared verdict, and every
+# file a lab's README names exists.
+execute_process(COMMAND ${CRAZYSIM} check tutorials/ -j 2 WORKING_DIRECTORY ${SRC}
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "crazysim check tutorials/: exit ${rc}\n${out}\n${err}")
+endif()
+file(GLOB readmes ${SRC}/tutorials/*/README.md)
+list(LENGTH readmes nlabs)
+if(nlabs LESS 1)
+  message(FATAL_ERROR "no lab under tutorials/")
+endif()
+foreach(readme ${readmes})
+  get_filename_component(lab ${readme} DIRECTORY)
+  file(READ ${readme} text)
+  string(REGEX MATCHALL "[a-z0-9_]+\\.scn" named "${text}")
+  foreach(f ${named})
+    if(NOT EXISTS ${lab}/${f})
+      message(FATAL_ERROR "${readme} names ${f}, which is not in ${lab}")
+    endif()
+  endforeach()
+endforeach()
+message(STATUS "tutorials: ${nlabs} labs pass")
