@@ -1,80 +1,301 @@
-// `crazysim check FILE...`: flies each scenario and prints, per expectation, its
-// line, verdict and margin, then the scenario's verdict. Exit: 2 errors, 1 a failure, 0.
-#include <fmt/core.h>
+// `crazysim check INPUTS...`: flies every run of a suite (files, directories, globs; each
+// variant of a sweep is its own run) on -j worker threads in all, and judges them.
+// Prints one line per run (in input order) with its verdict and time, the expectations
+// of a failed run (of every run with -v), a progress bar on a TTY; writes JSON, JUnit
+// and HTML reports and the artifacts of failing runs. Exit: 2 when any run has errors
+// (or the inputs are wrong), else 1 when any fails, else 0; 3 on an internal error.
+#include <fmt/format.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
+#include <condition_variable>
 #include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <filesystem>
+#include <memory>
+#include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "dsl/frontend.h"
+#include "runtime/cli/check_terminal.h"
 #include "runtime/cli/commands.h"
+#include "runtime/cli/suite_inputs.h"
+#include "runtime/report/html_report.h"
+#include "runtime/report/json_report.h"
+#include "runtime/report/junit_report.h"
+#include "runtime/report/suite_outcome.h"
+#include "runtime/report/telemetry_csv.h"
 #include "runtime/sim/simulation.h"
 
 namespace crazysim::cli {
 namespace {
 
 struct CheckArgs {
-  std::vector<std::string> files;
+  std::vector<std::string> inputs;
   int threads = 0;
   double timeout_s = 0;
-  bool syntax_only = false;
+  std::string shard;
+  std::string variant;
+  std::optional<std::uint64_t> seed;
+  std::string json_path, junit_path, report_path, artifacts_dir;
+  bool verbose = false;
+  bool quiet = false;
+  bool syntax_only = false;  // load and judge the language only, fly nothing
 };
 
-std::string format_margin(const rt::ExpectationResult& e) {
-  if (!e.margin) return "";
-  std::string s = fmt::format("margin {:+.3f} {}", *e.margin, e.unit);
-  if (e.worst_time_s) {
-    s += fmt::format(" (worst at {:.3f} s", *e.worst_time_s);
-    for (const auto& d : e.worst_drones) s += ", " + d;
-    s += ")";
-  }
+// One run of the suite: a scenario to fly, or a file that did not load.
+struct Job {
+  std::string file;
+  std::optional<dsl::Scenario> scenario;  // none: `result` already holds the load error
+  rt::RunResult result;
+  bool done = false;
+  bool flown = false;  // its diagnostics come from flying, not from loading
+};
+
+std::string run_label(const rt::RunResult& r) {
+  return r.variant.empty() ? r.file : r.file + " [" + r.variant + "]";
+}
+
+// A file name for a run's artifacts: its path and variant with anything unusual replaced.
+std::string artifact_stem(const rt::RunResult& r) {
+  std::string s = r.file;
+  if (s.size() > 4 && s.compare(s.size() - 4, 4, ".scn") == 0) s.resize(s.size() - 4);
+  while (s.rfind("./", 0) == 0) s.erase(0, 2);
+  if (!r.variant.empty()) s += "__" + r.variant;
+  for (char& c : s)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.' ||
+          c == '='))
+      c = '_';
   return s;
 }
 
-int check(const CheckArgs& args) {
-  int exit_code = 0;
-  const int threads =
-      args.threads > 0 ? args.threads : std::max(1u, std::thread::hardware_concurrency());
-  for (const auto& file : args.files) {
+bool is_tty(std::FILE* f) { return isatty(fileno(f)) == 1; }
+
+bool color_wanted() {
+  const char* no_color = std::getenv("NO_COLOR");
+  return (no_color == nullptr || *no_color == '\0') && is_tty(stdout);
+}
+
+// Loads every input file and turns it into jobs: one per variant in the shard (and of the
+// chosen variant); a file with errors is one job (its errors are shown once, by the shard
+// that owns (file, "")).
+bool collect_jobs(const CheckArgs& args, const Shard& shard, std::vector<Job>& jobs) {
+  ExpandedInputs inputs = expand_inputs(args.inputs);
+  bool ok = inputs.errors.empty();
+  for (const auto& e : inputs.errors) std::fprintf(stderr, "crazysim check: %s\n", e.c_str());
+  bool variant_seen = false;
+  for (const auto& file : inputs.files) {
     dsl::LoadResult loaded = dsl::load_scenario_file(file);
-    for (const auto& d : loaded.diagnostics) std::fputs(dsl::format_diagnostic(d).c_str(), stderr);
+    const bool owns_file = in_shard(shard, file, "");
+    if (owns_file)
+      for (const auto& d : loaded.diagnostics)
+        std::fputs(dsl::format_diagnostic(d).c_str(), stderr);
+    if (args.syntax_only) {
+      if (!owns_file) continue;
+      if (loaded.ok())
+        std::printf("%s: OK (syntax; %zu variant%s)\n", file.c_str(), loaded.variants.size(),
+                    loaded.variants.size() == 1 ? "" : "s");
+      else
+        std::printf("%s: ERROR (the scenario has errors)\n", file.c_str());
+      ok = ok && loaded.ok();
+      continue;
+    }
     if (!loaded.ok()) {
-      std::printf("%s: ERROR (the scenario has errors)\n", file.c_str());
-      exit_code = std::max(exit_code, 2);
+      if (!owns_file || !args.variant.empty()) continue;
+      Job job;
+      job.file = file;
+      job.result.file = file;
+      job.result.verdict = rt::Verdict::Error;
+      job.result.diagnostics = loaded.diagnostics;
+      job.done = true;
+      jobs.push_back(std::move(job));
       continue;
     }
-    if (args.syntax_only) {  // checked, not flown
-      std::printf("%s: OK (syntax; %zu variant%s)\n", file.c_str(), loaded.variants.size(),
-                  loaded.variants.size() == 1 ? "" : "s");
-      continue;
-    }
-    for (const auto& scenario : loaded.variants) {
-      rt::RunOptions opts;
-      opts.threads = threads;
-      opts.timeout_s = args.timeout_s;
-      rt::RunResult r = rt::run_scenario(scenario, opts);
-      const std::string label =
-          scenario.variant.empty() ? file : file + " [" + scenario.variant + "]";
-      for (const auto& d : r.diagnostics) std::fputs(dsl::format_diagnostic(d).c_str(), stderr);
-      for (const auto& e : r.expectations) {
-        std::printf("%s:%d: %-5s %s  %s\n", file.c_str(), e.line, rt::verdict_name(e.verdict),
-                    e.text.c_str(), format_margin(e).c_str());
-      }
-      for (const auto& ev : r.events)
-        std::printf("%s: event at %.3f s: %s %s %s\n", file.c_str(), ev.time_s, ev.drone.c_str(),
-                    ev.kind.c_str(), ev.detail.c_str());
-      std::string verdict = rt::verdict_name(r.verdict);
-      std::transform(verdict.begin(), verdict.end(), verdict.begin(), ::toupper);
-      std::printf("%s: %s (%zu expectations, %.1f s simulated in %.2f s, %.1fx real time)\n",
-                  label.c_str(), verdict.c_str(), r.expectations.size(), r.sim_time_s,
-                  r.timing.wall_s, r.timing.rtf);
-      if (r.verdict == rt::Verdict::Error) exit_code = std::max(exit_code, 2);
-      if (r.verdict == rt::Verdict::Fail) exit_code = std::max(exit_code, 1);
+    for (auto& scenario : loaded.variants) {
+      if (!args.variant.empty() && scenario.variant != args.variant) continue;
+      variant_seen = true;
+      if (!in_shard(shard, file, scenario.variant)) continue;
+      if (args.seed) scenario.seed = *args.seed;
+      scenario.file = file;
+      Job job;
+      job.file = file;
+      job.scenario = std::move(scenario);
+      jobs.push_back(std::move(job));
     }
   }
-  return exit_code;
+  if (!args.variant.empty() && !variant_seen && !args.syntax_only) {
+    std::fprintf(stderr, "crazysim check: no run has the variant '%s'\n", args.variant.c_str());
+    ok = false;
+  }
+  return ok;
+}
+
+rt::RunResult internal_error_result(const dsl::Scenario& s, const std::string& what) {
+  rt::RunResult r;
+  r.file = s.file;
+  r.title = s.title;
+  r.variant = s.variant;
+  r.seed = s.seed;
+  r.verdict = rt::Verdict::Error;
+  r.drones = static_cast<int>(s.drones.size());
+  dsl::Diagnostic d;
+  d.file = s.file;
+  d.message = "internal error: " + what;
+  r.diagnostics.push_back(d);
+  return r;
+}
+
+bool write_report(const std::string& path, const std::string& text) {
+  std::string error;
+  if (rt::report::write_text_file(path, text, &error)) return true;
+  std::fprintf(stderr, "crazysim check: %s\n", error.c_str());
+  return false;
+}
+
+int check(const CheckArgs& args) {
+  Shard shard;
+  if (!args.shard.empty()) {
+    auto parsed = parse_shard(args.shard);
+    if (!parsed) {
+      std::fprintf(stderr, "crazysim check: --shard wants K/N with 1 <= K <= N, not '%s'\n",
+                   args.shard.c_str());
+      return 2;
+    }
+    shard = *parsed;
+  }
+  std::vector<Job> jobs;
+  bool inputs_ok = collect_jobs(args, shard, jobs);
+  if (args.syntax_only) return inputs_ok ? 0 : 2;
+
+  const int threads = args.threads > 0
+                          ? args.threads
+                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  std::size_t to_fly = 0;
+  double total_sim_s = 0;
+  for (const auto& j : jobs)
+    if (j.scenario) {
+      ++to_fly;
+      total_sim_s += dsl::time_to_seconds(j.scenario->duration);
+    }
+  // -j is the number of threads in all: runs in parallel first, the rest to each
+  // run's fleet partitions.
+  const int concurrent =
+      static_cast<int>(std::max<std::size_t>(1, std::min<std::size_t>(threads, to_fly)));
+  const int per_run = std::max(1, threads / concurrent);
+  const bool keep_traces = !args.report_path.empty() || !args.artifacts_dir.empty();
+
+  TerminalStyle style;
+  style.color = color_wanted();
+  style.verbose = args.verbose;
+  std::unique_ptr<ProgressBar> bar;
+  if (!args.quiet && is_tty(stderr) && to_fly > 0)
+    bar = std::make_unique<ProgressBar>(stderr, static_cast<int>(to_fly), total_sim_s);
+
+  std::mutex mutex;
+  std::condition_variable cv;
+  std::atomic<std::size_t> next{0};
+  std::atomic<bool> internal{false};
+  auto worker = [&] {
+    for (;;) {
+      std::size_t i = next.fetch_add(1);
+      if (i >= jobs.size()) return;
+      Job& job = jobs[i];
+      if (!job.scenario) continue;
+      rt::RunResult result;
+      try {
+        rt::RunOptions opts;
+        opts.threads = per_run;
+        opts.timeout_s = args.timeout_s;
+        double flown = 0;
+        if (bar)
+          opts.progress = [&bar, &flown](double sim_s, double) {
+            bar->advance(sim_s - flown);
+            flown = sim_s;
+          };
+        result = rt::run_scenario(*job.scenario, opts);
+        if (bar) bar->advance(std::max(0.0, result.sim_time_s - flown));
+      } catch (const std::exception& e) {
+        result = internal_error_result(*job.scenario, e.what());
+        internal = true;
+      } catch (...) {
+        result = internal_error_result(*job.scenario, "unknown exception");
+        internal = true;
+      }
+      if (!keep_traces) {
+        result.traces.clear();
+        result.separation_trace.clear();
+        for (auto& e : result.expectations) e.margin_trace.clear();
+      }
+      if (bar) bar->run_done();
+      {
+        std::lock_guard<std::mutex> lock(mutex);
+        job.result = std::move(result);
+        job.scenario.reset();
+        job.done = true;
+        job.flown = true;
+      }
+      cv.notify_all();
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 0; t < concurrent && to_fly > 0; ++t) pool.emplace_back(worker);
+
+  // Lines in input order, each as soon as its run and all before it are done.
+  double sim_s = 0, wall_s = 0;
+  for (auto& job : jobs) {
+    {
+      std::unique_lock<std::mutex> lock(mutex);
+      cv.wait(lock, [&job] { return job.done; });
+    }
+    const rt::RunResult& r = job.result;
+    sim_s += r.sim_time_s;
+    wall_s += r.timing.wall_s;
+    if (bar) bar->clear();
+    bool quiet_pass =
+        args.quiet && (r.verdict == rt::Verdict::Pass || r.verdict == rt::Verdict::XFail);
+    if (!quiet_pass) {
+      std::fputs(run_line(r, style).c_str(), stdout);
+      std::fputs(detail_lines(r, style).c_str(), stdout);
+      std::fflush(stdout);
+    }
+    if (job.flown)
+      for (const auto& d : r.diagnostics) std::fputs(dsl::format_diagnostic(d).c_str(), stderr);
+  }
+  for (auto& t : pool) t.join();
+  if (bar) bar->clear();
+
+  std::vector<rt::RunResult> results;
+  results.reserve(jobs.size());
+  for (auto& j : jobs) results.push_back(std::move(j.result));
+  bool written = true;
+  if (!args.json_path.empty())
+    written &= write_report(args.json_path, rt::report::json_report(results));
+  if (!args.junit_path.empty())
+    written &= write_report(args.junit_path, rt::report::junit_report(results));
+  if (!args.report_path.empty())
+    written &= write_report(args.report_path, rt::report::html_report(results));
+  if (!args.artifacts_dir.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(args.artifacts_dir, ec);
+    for (const auto& r : results) {
+      if (r.verdict != rt::Verdict::Fail && r.verdict != rt::Verdict::Error) continue;
+      std::string stem = args.artifacts_dir + "/" + artifact_stem(r);
+      written &= write_report(stem + ".html", rt::report::html_report({r}));
+      if (!r.traces.empty()) written &= write_report(stem + ".csv", rt::report::traces_csv(r));
+    }
+  }
+  rt::report::SuiteOutcome outcome = rt::report::suite_outcome(results);
+  std::fputs(summary_line(outcome.pass, outcome.fail, outcome.error, sim_s, wall_s, style).c_str(),
+             stdout);
+  if (internal) return 3;
+  int code = outcome.exit_code();
+  if (!inputs_ok || !written) code = 2;
+  return code;
 }
 
 }  // namespace
@@ -82,9 +303,24 @@ int check(const CheckArgs& args) {
 void add_check_command(CLI::App& app, Runner& run) {
   auto args = std::make_shared<CheckArgs>();
   auto* cmd = app.add_subcommand("check", "Fly scenarios and judge their expectations");
-  cmd->add_option("files", args->files, "Scenario files")->required();
-  cmd->add_option("-j,--jobs", args->threads, "Worker threads in all (default: cores)");
-  cmd->add_option("--timeout", args->timeout_s, "Wall-time limit per run, s");
+  cmd->add_option("inputs", args->inputs, "Scenario files, directories (every .scn below) or globs")
+      ->required();
+  cmd->add_option("-j,--jobs", args->threads,
+                  "Worker threads in all, over runs and fleet partitions (default: cores)");
+  cmd->add_option("--timeout", args->timeout_s,
+                  "Wall-time limit per run, s (a run past it is an error)");
+  cmd->add_option("--shard", args->shard, "Run only shard K of N (K/N), stable under reordering");
+  cmd->add_option("--variant", args->variant,
+                  "Run only the variant of this name (e.g. latency=20ms)");
+  cmd->add_option("--seed", args->seed, "Override every run's seed");
+  cmd->add_option("--json", args->json_path, "Write the JSON report (schema 1) here");
+  cmd->add_option("--junit", args->junit_path, "Write a JUnit XML report here");
+  cmd->add_option("--report", args->report_path,
+                  "Write the HTML report (one self-contained file) here");
+  cmd->add_option("--artifacts", args->artifacts_dir,
+                  "Keep telemetry CSV and HTML of failing runs here");
+  cmd->add_flag("-v,--verbose", args->verbose, "Show the expectations of every run");
+  cmd->add_flag("-q,--quiet", args->quiet, "No progress bar, no lines for passing runs");
   cmd->add_flag("--syntax", args->syntax_only,
                 "Only check the files (language and units), do not fly");
   cmd->callback([&run, args] { run = [args] { return check(*args); }; });

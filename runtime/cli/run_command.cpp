@@ -36,8 +36,9 @@ struct RunArgs {
 };
 
 std::string csv_header(const std::vector<std::string>& log_vars) {
-  std::string h = "time_s,drone,x_m,y_m,z_m,vx_mps,vy_mps,vz_mps,qx,qy,qz,qw,roll_deg,pitch_deg,yaw_deg,"
-                  "battery_v,on_ground,crashed";
+  std::string h =
+      "time_s,drone,x_m,y_m,z_m,vx_mps,vy_mps,vz_mps,qx,qy,qz,qw,roll_deg,pitch_deg,yaw_deg,"
+      "battery_v,on_ground,crashed";
   for (const auto& v : log_vars) h += "," + rt::report::csv_text(v);
   return h + "\n";
 }
@@ -48,10 +49,12 @@ std::string csv_row(double t_s, const std::string& name, const rt::DroneTruth& s
   constexpr double kDeg = 180.0 / M_PI;
   const Eigen::Quaterniond& q = s.attitude;
   // ZYX Euler angles of the body-to-world rotation, as the firmware's stateEstimate reports.
-  double roll = std::atan2(2 * (q.w() * q.x() + q.y() * q.z()), 1 - 2 * (q.x() * q.x() + q.y() * q.y()));
+  double roll =
+      std::atan2(2 * (q.w() * q.x() + q.y() * q.z()), 1 - 2 * (q.x() * q.x() + q.y() * q.y()));
   double sinp = std::max(-1.0, std::min(1.0, 2 * (q.w() * q.y() - q.z() * q.x())));
   double pitch = std::asin(sinp);
-  double yaw = std::atan2(2 * (q.w() * q.z() + q.x() * q.y()), 1 - 2 * (q.y() * q.y() + q.z() * q.z()));
+  double yaw =
+      std::atan2(2 * (q.w() * q.z() + q.x() * q.y()), 1 - 2 * (q.y() * q.y() + q.z() * q.z()));
   std::string row = csv_number(t_s, 3) + "," + rt::report::csv_text(name);
   for (double v : {s.position_m.x(), s.position_m.y(), s.position_m.z(), s.velocity_mps.x(),
                    s.velocity_mps.y(), s.velocity_mps.z(), q.x(), q.y(), q.z(), q.w()})
@@ -76,22 +79,26 @@ ExitCode run(const RunArgs& args) {
       break;
     }
   if (!chosen) {
-    std::fprintf(stderr, "crazysim run: %s has no variant '%s'; its variants are:\n", args.file.c_str(),
-                 args.variant.c_str());
+    std::fprintf(stderr, "crazysim run: %s has no variant '%s'; its variants are:\n",
+                 args.file.c_str(), args.variant.c_str());
     for (const auto& v : loaded.variants) std::fprintf(stderr, "  %s\n", v.variant.c_str());
     return 2;
   }
   if (args.variant.empty() && loaded.variants.size() > 1)
-    std::fprintf(stderr, "crazysim run: %s is a sweep of %zu variants; flying '%s' (choose with --variant)\n",
-                 args.file.c_str(), loaded.variants.size(), chosen->variant.c_str());
+    std::fprintf(
+        stderr,
+        "crazysim run: %s is a sweep of %zu variants; flying '%s' (choose with --variant)\n",
+        args.file.c_str(), loaded.variants.size(), chosen->variant.c_str());
   dsl::Scenario scenario = *chosen;
   if (args.seed) scenario.seed = *args.seed;
   if (!(args.rate_hz > 0) || args.rate_hz > 1000) {
-    std::fprintf(stderr, "crazysim run: --rate must be in (0, 1000] Hz (one sample per 1 ms tick at most)\n");
+    std::fprintf(
+        stderr,
+        "crazysim run: --rate must be in (0, 1000] Hz (one sample per 1 ms tick at most)\n");
     return 2;
   }
-  const dsl::SimTime period =
-      std::max<dsl::SimTime>(1000, static_cast<dsl::SimTime>(std::llround(1e6 / args.rate_hz / 1000.0)) * 1000);
+  const dsl::SimTime period = std::max<dsl::SimTime>(
+      1000, static_cast<dsl::SimTime>(std::llround(1e6 / args.rate_hz / 1000.0)) * 1000);
 
   rt::RunOptions options;
   options.threads = std::max(1, args.threads);
@@ -120,8 +127,10 @@ ExitCode run(const RunArgs& args) {
     }
     *csv << csv_header(args.log_vars);
   }
+  dsl::SimTime last_sample = -1;
   auto sample = [&] {
-    if (!csv) return;
+    if (!csv || sim.now() == last_sample) return;
+    last_sample = sim.now();
     const double t = dsl::time_to_seconds(sim.now());
     for (int k = 0; k < n; ++k) {
       std::vector<std::optional<double>> logs;
@@ -130,8 +139,10 @@ ExitCode run(const RunArgs& args) {
     }
   };
   sample();
-  while (sim.step())
+  for (bool more = true; more;) {
+    more = sim.step();
     if (sim.now() % period == 0) sample();
+  }
   rt::RunResult result = sim.result();
   if (csv) {
     csv->close();
@@ -144,7 +155,8 @@ ExitCode run(const RunArgs& args) {
   style.verbose = true;
   std::fputs(run_line(result, style).c_str(), stdout);
   std::fputs(detail_lines(result, style).c_str(), stdout);
-  if (csv) std::printf("telemetry: %s (%d drones at %g Hz)\n", args.csv_path.c_str(), n, 1e6 / period);
+  if (csv)
+    std::printf("telemetry: %s (%d drones at %g Hz)\n", args.csv_path.c_str(), n, 1e6 / period);
   for (const auto& d : result.diagnostics) std::fputs(dsl::format_diagnostic(d).c_str(), stderr);
   return result.verdict == rt::Verdict::Error ? 2 : result.verdict == rt::Verdict::Fail ? 1 : 0;
 }
@@ -156,7 +168,8 @@ void add_run_command(CLI::App& app, Runner& runner) {
   auto* cmd = app.add_subcommand("run", "Fly one scenario and write its telemetry as CSV");
   cmd->add_option("file", args->file, "Scenario file")->required();
   cmd->add_option("--csv", args->csv_path, "Write telemetry here (one row per drone and sample)");
-  cmd->add_option("--log", args->log_vars, "Firmware log variables to add, by real name (comma-separated)")
+  cmd->add_option("--log", args->log_vars,
+                  "Firmware log variables to add, by real name (comma-separated)")
       ->delimiter(',');
   cmd->add_option("--rate", args->rate_hz, "Telemetry rate, Hz (default 100, at most 1000)");
   cmd->add_option("--variant", args->variant, "Which variant of a sweep to fly");

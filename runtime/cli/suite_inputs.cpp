@@ -76,7 +76,11 @@ ExpandedInputs expand_inputs(const std::vector<std::string>& inputs) {
       } else {
         std::vector<std::string> matches(g.gl_pathv, g.gl_pathv + g.gl_pathc);
         std::sort(matches.begin(), matches.end());
-        for (const auto& m : matches) add_path(m, true);
+        for (const auto& m : matches) {
+          std::error_code ec;
+          if (!fs::is_directory(m, ec) && !is_scenario_name(m)) continue;  // "_x.scn", "notes.txt"
+          add_path(m, true);
+        }
       }
       globfree(&g);
       continue;

@@ -1,8 +1,9 @@
 // Which scenario files and runs a `crazysim check` covers: inputs as files, directories
 // (every .scn below, recursively, in sorted order; files whose name starts with "_" are
 // left out, they are for `import`) and globs (shell patterns, quoted so that the shell
-// leaves them alone); a shard K/N keeps the runs whose hash of (file path, variant)
-// is K-1 modulo N, so it does not depend on the order of the inputs.
+// leaves them alone; they too keep only .scn files not starting with "_"); a shard K/N keeps the
+// runs whose hash of (file path, variant) is K-1 modulo N, so it does not depend on the order of
+// the inputs.
 #pragma once
 
 #include <cstdint>

@@ -1,7 +1,7 @@
 # crazysim check's options: globs, --variant, --seed, --timeout, --artifacts, --shard
 # errors, --quiet, -v, exit codes (2 errors > 1 fail > 0), no colour and no progress bar
-# when the output is not a terminal. Run by CTest with -DCRAZYSIM, -DSRC, -DOUT.
-set(dir ${OUT}/check_options)
+# when the output is not a terminal. Run by CTest with -DCRAZYSIM, -DSRC, -DOUT_DIR.
+set(dir ${OUT_DIR}/check_options)
 file(REMOVE_RECURSE ${dir})
 file(MAKE_DIRECTORY ${dir})
 

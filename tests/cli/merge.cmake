@@ -1,8 +1,8 @@
 # `crazysim merge`: joins shard reports in report order whatever the order of its inputs,
 # writes JUnit too, refuses overlapping shards and unreadable input (exit 2).
-# Run by CTest with -DCRAZYSIM=<binary> -DSRC=<source dir> -DOUT=<scratch dir>.
+# Run by CTest with -DCRAZYSIM=<binary> -DSRC=<source dir> -DOUT_DIR=<scratch dir>.
 set(data ${SRC}/tests/cli/data)
-set(dir ${OUT}/merge)
+set(dir ${OUT_DIR}/merge)
 file(REMOVE_RECURSE ${dir})
 file(MAKE_DIRECTORY ${dir})
 

@@ -1,6 +1,6 @@
 # crazysim run FILE --csv: telemetry at the chosen rate, true state plus firmware log
 # variables by their real names; an unknown variable is an error.
-set(dir ${OUT}/run_csv)
+set(dir ${OUT_DIR}/run_csv)
 file(REMOVE_RECURSE ${dir})
 file(MAKE_DIRECTORY ${dir})
 file(WRITE ${dir}/two.scn [=[

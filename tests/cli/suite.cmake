@@ -1,8 +1,8 @@
 # The regression suite: `crazysim check scenarios/` must pass (exit 0) with every run's line,
 # the deliberately unsafe plan as xfail, and JSON, JUnit and HTML reports written.
 # Then the same suite in 3 shards, merged, must give the same JSON as the single run
-# (timing aside). Run by CTest with -DCRAZYSIM, -DSRC, -DOUT.
-set(dir ${OUT}/suite)
+# (timing aside). Run by CTest with -DCRAZYSIM, -DSRC, -DOUT_DIR.
+set(dir ${OUT_DIR}/suite)
 file(REMOVE_RECURSE ${dir})
 file(MAKE_DIRECTORY ${dir})
 
