@@ -135,6 +135,15 @@ bool collect_jobs(const CheckArgs& args, const Shard& shard, std::vector<Job>& j
   return ok;
 }
 
+// The largest separation threshold among the scenario's comparisons, for the report's plot.
+void largest_separation_threshold(const dsl::Predicate& p, std::optional<double>& out) {
+  if (p.kind == dsl::Predicate::Kind::Compare && p.signal.kind == dsl::SignalKind::Separation &&
+      (p.op == dsl::CompareOp::Greater || p.op == dsl::CompareOp::GreaterEqual))
+    out = out ? std::max(*out, p.threshold) : p.threshold;
+  for (const auto& c : p.children)
+    if (c) largest_separation_threshold(*c, out);
+}
+
 rt::RunResult internal_error_result(const dsl::Scenario& s, const std::string& what) {
   rt::RunResult r;
   r.file = s.file;
@@ -218,6 +227,10 @@ int check(const CheckArgs& args) {
             flown = sim_s;
           };
         result = rt::run_scenario(*job.scenario, opts);
+        if (!result.separation_threshold_m)
+          for (const auto& e : job.scenario->expectations)
+            if (e.predicate)
+              largest_separation_threshold(*e.predicate, result.separation_threshold_m);
         if (bar) bar->advance(std::max(0.0, result.sim_time_s - flown));
       } catch (const std::exception& e) {
         result = internal_error_result(*job.scenario, e.what());
