@@ -278,6 +278,7 @@ Scenario Evaluator::run_variant(const std::vector<Binding>& bindings, const std:
   trajectory_ids_.clear();
   drone_names_.clear();
   time_checks_.clear();
+  all_uses_.clear();
   seen_settings_.clear();
   saw_statement_ = false;
   duration_broken_ = false;
@@ -310,6 +311,18 @@ void Evaluator::finish_checks() {
             check.what + " is after the end of the scenario (" +
                 format_quantity(time_to_seconds(sc.duration), Dim::time()) + ")",
             "lengthen `duration` or move it earlier");
+    }
+  }
+  for (const auto& use : all_uses_) {
+    if (use.drones < sc.drones.size()) {
+      const DroneSpec& later = sc.drones[use.drones];
+      file_ = use.file;
+      error(use.where,
+            "`all` here means the " + std::to_string(use.drones) + " drone" +
+                (use.drones == 1 ? "" : "s") + " declared so far, not `" + later.name +
+                "` declared on line " + std::to_string(later.where.line),
+            "declare every drone before the first use of `all`");
+      break;
     }
   }
   file_ = main_.source.get();
@@ -586,11 +599,15 @@ void Evaluator::exec_for(const ast::Stmt& s, Context ctx) {
     return;
   }
   for (auto& item : items) {
+    long before = reporter_.attempts();
     scopes_.emplace_back();
     scopes_.back().push_back({name, item});
     exec_block(s.block, ctx);
     scopes_.pop_back();
     if (out_of_steps_ || reporter_.full()) return;
+    // An iteration that went wrong would most likely go wrong the same way again: its
+    // errors are reported once, and a long loop does not spend its time repeating them.
+    if (reporter_.attempts() != before) return;
   }
 }
 

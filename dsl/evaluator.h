@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "dsl/ast.h"
+#include "dsl/limits.h"
 #include "dsl/reporter.h"
 #include "dsl/scenario.h"
 #include "dsl/source_file.h"
@@ -21,15 +22,6 @@ class CallArgs;
 }
 
 namespace crazysim::dsl {
-
-// Guards against runaway files: exceeding one is a diagnostic, never a hang.
-struct Limits {
-  int max_drones = 500;
-  int max_loop_iterations = 10000;  // per `for`
-  long max_eval_steps = 2000000;    // per file, summed over variants
-  int max_variants = 1000;
-  int max_import_depth = 8;
-};
 
 // One file after lexing and parsing.
 struct ParsedFile {
@@ -178,6 +170,12 @@ class Evaluator {
     std::string what;
   };
   std::vector<TimeCheck> time_checks_;
+  struct AllUse {  // `all` means the drones declared so far: later ones would be missed
+    std::size_t drones;
+    SourceRange where;
+    const SourceFile* file;
+  };
+  std::vector<AllUse> all_uses_;
   struct SeenSetting {
     std::string key;
     const void* owner;

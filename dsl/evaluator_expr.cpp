@@ -191,6 +191,7 @@ Value Evaluator::eval_name(const ast::Expr& e) {
       v.drones.push_back(static_cast<int>(i));
     v.str = "all";
     v.where = e.where;
+    all_uses_.push_back({scenario_->drones.size(), e.where, file_});
     return v;
   }
   if (e.text == "true" || e.text == "false") return Value::boolean_value(e.text == "true", e.where);

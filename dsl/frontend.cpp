@@ -64,6 +64,11 @@ bool LoadResult::ok() const {
 }
 
 LoadResult load_scenario_text(std::string_view text, const std::string& file) {
+  return load_scenario_text(text, file, Limits{});
+}
+
+LoadResult load_scenario_text(std::string_view text, const std::string& file,
+                              const Limits& limits) {
   Reporter reporter;
   std::unique_ptr<ParsedFile> main = parse_text(std::string(text), file, reporter);
   // Imported files are parsed once, however often the variants evaluate them.
@@ -89,7 +94,7 @@ LoadResult load_scenario_text(std::string_view text, const std::string& file) {
     imports[full] = std::move(parsed);
     return raw;
   };
-  std::vector<Scenario> variants = evaluate(*main, reporter, loader);
+  std::vector<Scenario> variants = evaluate(*main, reporter, loader, limits);
   return finish(reporter, std::move(variants));
 }
 

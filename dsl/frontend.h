@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "dsl/diagnostic.h"
+#include "dsl/limits.h"
 #include "dsl/scenario.h"
 
 namespace crazysim::dsl {
@@ -19,6 +20,9 @@ struct LoadResult {
 
 // Parses and evaluates scenario text; `file` names it in diagnostics.
 LoadResult load_scenario_text(std::string_view text, const std::string& file);
+
+// The same with other limits on drones, loops, steps and variants (tests, fuzzing).
+LoadResult load_scenario_text(std::string_view text, const std::string& file, const Limits& limits);
 
 // Reads and loads a file; an unreadable file is a diagnostic too.
 LoadResult load_scenario_file(const std::string& path);

@@ -7,25 +7,34 @@ namespace crazysim::dsl {
 
 namespace {
 
-// Optimal-string-alignment distance, case-insensitive, on short strings only.
+// Optimal-string-alignment distance, case-insensitive, on short strings only (at most
+// 64 characters each): three rows on the stack, no allocation.
 int edit_distance(std::string_view a, std::string_view b) {
-  const std::size_t n = a.size(), m = b.size();
-  std::vector<std::vector<int>> d(n + 1, std::vector<int>(m + 1));
-  for (std::size_t i = 0; i <= n; ++i) d[i][0] = static_cast<int>(i);
-  for (std::size_t j = 0; j <= m; ++j) d[0][j] = static_cast<int>(j);
+  constexpr std::size_t kMax = 64;
+  const std::size_t n = std::min(a.size(), kMax), m = std::min(b.size(), kMax);
+  int rows[3][kMax + 1];
+  int* before = rows[0];  // row i - 2
+  int* prev = rows[1];    // row i - 1
+  int* cur = rows[2];
   auto lower = [](char c) {
     return static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   };
+  for (std::size_t j = 0; j <= m; ++j) prev[j] = static_cast<int>(j);
   for (std::size_t i = 1; i <= n; ++i) {
+    cur[0] = static_cast<int>(i);
     for (std::size_t j = 1; j <= m; ++j) {
       int cost = lower(a[i - 1]) == lower(b[j - 1]) ? 0 : 1;
-      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + cost});
       if (i > 1 && j > 1 && lower(a[i - 1]) == lower(b[j - 2]) &&
           lower(a[i - 2]) == lower(b[j - 1]))
-        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+        cur[j] = std::min(cur[j], before[j - 2] + 1);
     }
+    int* t = before;
+    before = prev;
+    prev = cur;
+    cur = t;
   }
-  return d[n][m];
+  return prev[m];
 }
 
 }  // namespace

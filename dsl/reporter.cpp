@@ -33,6 +33,7 @@ bool Reporter::has(const std::string& file, SourceRange where, const std::string
 }
 
 void Reporter::add(Diagnostic d) {
+  ++attempts_;
   // The same error from two sweep variants (or a loop body) is one error.
   for (const auto& old : diagnostics_)
     if (old.file == d.file && old.where.line == d.where.line && old.where.col == d.where.col &&

@@ -24,6 +24,8 @@ class Reporter {
   bool has(const std::string& file, SourceRange where, const std::string& message) const;
 
   int error_count() const { return errors_; }
+  // Every error asked for, repeats included: it grows whenever something went wrong.
+  long attempts() const { return attempts_; }
   bool has_errors() const { return errors_ > 0; }
   bool full() const { return errors_ >= kMaxErrors; }
   std::vector<Diagnostic>& diagnostics() { return diagnostics_; }
@@ -34,6 +36,7 @@ class Reporter {
   std::vector<Diagnostic> diagnostics_;
   int errors_ = 0;
   bool capped_ = false;
+  long attempts_ = 0;
 };
 
 }  // namespace crazysim::dsl

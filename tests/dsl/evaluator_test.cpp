@@ -166,6 +166,15 @@ TEST(Evaluator, LoopLimit) {
             "4:10 the loop runs 100000 times, more than the limit of 10000\n");
 }
 
+TEST(Evaluator, AFailingLoopBodyIsReportedOnceAndStops) {
+  LoadResult r = load_scenario_text(
+      std::string(kHeader) +
+          "for a in 1..10000 {\n  for b in 1..10000 {\n    frobnicate a\n  }\n}\n",
+      "t.scn");
+  ASSERT_EQ(r.diagnostics.size(), 1u);
+  EXPECT_EQ(r.diagnostics[0].message, "unknown statement `frobnicate`");
+}
+
 TEST(Evaluator, EvaluationStepLimit) {
   std::string nested = "for a in 1..10000 { for b in 1..10000 { let x = a } }\n";
   std::string out = errors(nested);

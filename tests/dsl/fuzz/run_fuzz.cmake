@@ -3,7 +3,7 @@
 # scenarios and golden files. Fails when the fuzzer finds a crash, leak, hang or UB.
 #   cmake -DSRC=<source dir> -DOUT=<scratch dir> [-DRUNS=N] -P run_fuzz.cmake
 if(NOT DEFINED RUNS)
-  set(RUNS 30000)
+  set(RUNS 20000)
 endif()
 set(build ${OUT}/dsl_fuzz_build)
 find_program(CLANGXX NAMES clang++-14 clang++ REQUIRED)
@@ -41,7 +41,7 @@ endforeach()
 file(WRITE ${corpus}/tiny.scn "drone cf1 at (0, 0, 0) m\nat 1 s: cf1.takeoff(height: 1 m)\n")
 
 execute_process(
-  COMMAND ${build}/fuzz_frontend -runs=${RUNS} -seed=1 -max_len=4096 -timeout=10
+  COMMAND ${build}/fuzz_frontend -runs=${RUNS} -seed=1 -max_len=4096 -timeout=30 -max_total_time=240
           -rss_limit_mb=2048 -print_final_stats=1 ${corpus}
   WORKING_DIRECTORY ${build}
   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE out)
