@@ -1,0 +1,189 @@
+// The real flight stack closed around the Simbody world, with the real estimators: PID and
+// Mellinger on Kalman fed by motion capture (EXT_POSE, 100 Hz, noise and latency), and the
+// complementary estimator without positioning. The packets go straight from the motion
+// capture to the firmware (no radio), so what is tested is firmware + physics.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstring>
+#include <memory>
+#include <vector>
+
+#include "firmware/crazyflie.h"
+#include "firmware/stack.h"
+#include "runtime/ground/mocap.h"
+#include "runtime/sensors/imu.h"
+#include "runtime/world/world.h"
+
+namespace crazysim::rt {
+namespace {
+
+fw::CrtpPacket hl_packet(std::vector<std::uint8_t> head, std::initializer_list<float> floats,
+                         int bool_after_float = -1) {
+  std::vector<std::uint8_t> b = head;
+  int i = 0;
+  for (float f : floats) {
+    if (i == bool_after_float) b.push_back(1);  // useCurrentYaw
+    std::uint8_t t[4];
+    std::memcpy(t, &f, 4);
+    b.insert(b.end(), t, t + 4);
+    ++i;
+  }
+  return fw::CrtpPacket::make(fw::CrtpPort::HighLevelCommander, 0, b.data(), b.size());
+}
+// cflib: '<BBff?f' and '<BBBBfffff'.
+fw::CrtpPacket takeoff(float h, float d) { return hl_packet({7, 0}, {h, 0.0f, d}, 2); }
+fw::CrtpPacket land(float d) { return hl_packet({8, 0}, {0.0f, 0.0f, d}, 2); }
+fw::CrtpPacket go_to(float x, float y, float z, float d) {
+  return hl_packet({12, 0, 0, 0}, {x, y, z, 0.0f, d});
+}
+
+struct Rig {
+  std::unique_ptr<World> world;
+  std::unique_ptr<fw::Crazyflie> cf;
+  std::unique_ptr<Imu> imu;
+  std::unique_ptr<MotionCapture> mocap;
+  std::vector<MocapPacket> due;
+  dsl::SimTime now = 0;
+
+  Rig(fw::BootEstimator estimator, int controller, bool with_mocap) {
+    dsl::WorldSpec spec;  // sensor noise on: the real IMU model
+    DroneBodyConfig body;
+    world = std::make_unique<World>(spec, std::vector<DroneBodyConfig>{body}, 7);
+    fw::PlatformConfig pc;
+    pc.estimator = estimator;
+    cf = std::make_unique<fw::Crazyflie>(pc);
+    if (controller != 0) cf->set_param("stabilizer.controller", controller);
+    imu = std::make_unique<Imu>(spec.sensor_noise, 7, 0);
+    if (with_mocap) {
+      MocapTarget t;
+      t.drone = 0;
+      mocap = std::make_unique<MotionCapture>(std::vector<MocapTarget>{t}, 7);
+    }
+  }
+
+  void tick() {
+    if (mocap) {
+      due.clear();
+      mocap->take_due(now, due);
+      for (const auto& p : due) cf->receive(p.packet);
+    }
+    const DroneTruth& t = world->truth(0);
+    fw::SensorInput s;
+    imu->sample(t, s);
+    s.baro_fresh = now % 20000 == 0;
+    s.baro_asl_m = static_cast<float>(t.position_m.z());
+    s.vbat_v = static_cast<float>(t.battery_v);
+    cf->tick(s);
+    cf->outbox().clear();
+    world->begin_tick(now);
+    world->set_motor_pwm(0, cf->motor_pwm());
+    for (int p = 0; p < world->partition_count(); ++p) world->step_partition(p);
+    world->end_tick();
+    now += World::kStep;
+    if (mocap) mocap->capture(now, *world);
+  }
+  void run_s(double s) {
+    for (int i = 0; i < static_cast<int>(s * 1000); ++i) tick();
+  }
+  const DroneTruth& truth() const { return world->truth(0); }
+};
+
+struct Band {
+  double lo = 1e9, hi = -1e9;
+  void add(double v) {
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+  }
+};
+
+class KalmanMocap : public ::testing::TestWithParam<int> {};
+
+// After takeoff to 1 m the altitude holds within 3 cm; a 0.5 m go_to settles within 5 cm.
+TEST_P(KalmanMocap, TakeoffHoldGoToLand) {
+  Rig rig(fw::BootEstimator::Kalman, GetParam(), true);
+  rig.run_s(1.0);
+  ASSERT_STREQ(rig.cf->stack().estimator().name(), "Kalman");
+  rig.cf->receive(takeoff(1.0f, 2.0f));
+  // The PID overshoots the takeoff by about 8 cm and settles over seconds: thrustBase
+  // (36000) is below the hover thrust of this airframe, so the z integrators wind up while
+  // the takeoff lags. Mellinger (mass feed-forward) does not. Hold is judged after that.
+  rig.run_s(12.0);
+  Band z;
+  for (int i = 0; i < 3000; ++i) {
+    rig.tick();
+    z.add(rig.truth().position_m.z());
+  }
+  EXPECT_GT(z.lo, 0.97) << rig.cf->stack().controller().name();
+  EXPECT_LT(z.hi, 1.03) << rig.cf->stack().controller().name();
+  rig.cf->receive(go_to(0.5f, 0.0f, 1.0f, 2.0f));
+  rig.run_s(4.0);
+  Band x;
+  for (int i = 0; i < 1000; ++i) {
+    rig.tick();
+    x.add(rig.truth().position_m.x());
+  }
+  EXPECT_GT(x.lo, 0.45);
+  EXPECT_LT(x.hi, 0.55);
+  rig.cf->receive(land(2.0f));
+  rig.run_s(3.0);
+  EXPECT_LT(rig.truth().position_m.z(), 0.03);
+  for (auto m : rig.cf->motor_pwm()) EXPECT_EQ(m, 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(PidAndMellinger, KalmanMocap, ::testing::Values(1, 2),
+                         [](const auto& info) { return info.param == 1 ? "Pid" : "Mellinger"; });
+
+// Without positioning the complementary estimator holds altitude (barometer) but knows no
+// horizontal position: its estimate stays at x = y = 0 whatever the drone does.
+TEST(Complementary, HoldsAltitudeWithoutHorizontalPosition) {
+  Rig rig(fw::BootEstimator::Complementary, 1, false);
+  rig.run_s(1.0);
+  rig.cf->receive(takeoff(1.0f, 2.0f));
+  rig.run_s(6.0);
+  Band z;
+  for (int i = 0; i < 3000; ++i) {
+    rig.tick();
+    z.add(rig.truth().position_m.z());
+  }
+  EXPECT_GT(z.lo, 0.85);
+  EXPECT_LT(z.hi, 1.15);
+  EXPECT_EQ(*rig.cf->log_value("stateEstimate.x"), 0.0);
+  EXPECT_EQ(*rig.cf->log_value("stateEstimate.y"), 0.0);
+}
+
+// A setpoint stream that stops: level out at 500 ms, motors cut at 2 s (then Locked).
+TEST(CommanderWatchdog, StreamStopsLevelOutThenCut) {
+  Rig rig(fw::BootEstimator::Kalman, 1, true);
+  rig.run_s(1.0);
+  rig.cf->receive(takeoff(1.0f, 2.0f));
+  rig.run_s(4.0);
+  // Stream position setpoints (port 7 type 7) at 100 Hz for 1 s, then silence.
+  std::vector<std::uint8_t> b = {7};
+  for (float f : {0.0f, 0.0f, 1.0f, 0.0f}) {
+    std::uint8_t t[4];
+    std::memcpy(t, &f, 4);
+    b.insert(b.end(), t, t + 4);
+  }
+  const auto sp = fw::CrtpPacket::make(fw::CrtpPort::GenericSetpoint, 0, b.data(), b.size());
+  for (int i = 0; i < 100; ++i) {
+    rig.cf->receive(sp);
+    rig.run_s(0.01);
+  }
+  const auto& sup = rig.cf->stack().supervisor;
+  rig.run_s(0.45);
+  EXPECT_EQ(sup.state(), fw::supervisorStateFlying);
+  rig.run_s(0.1);
+  EXPECT_EQ(sup.state(), fw::supervisorStateWarningLevelOut);
+  EXPECT_NEAR(rig.truth().position_m.z(), 1.0, 0.1);  // z kept while levelling out
+  rig.run_s(1.4);
+  EXPECT_GT(rig.cf->motor_pwm()[0], 0);
+  rig.run_s(0.15);
+  for (auto m : rig.cf->motor_pwm()) EXPECT_EQ(m, 0);
+  EXPECT_TRUE(sup.is_locked());
+  rig.run_s(1.0);
+  EXPECT_LT(rig.truth().position_m.z(), 0.05);  // it fell
+}
+
+}  // namespace
+}  // namespace crazysim::rt
