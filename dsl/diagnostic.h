@@ -15,7 +15,7 @@ namespace crazysim::dsl {
 struct Diagnostic {
   enum class Severity { Error, Warning, Note } severity = Severity::Error;
   std::string file;
-  SourceRange where;        // line 0 = no location (e.g. unreadable file)
+  SourceRange where;  // line 0 = no location (e.g. unreadable file)
   std::string message;
   std::string help;         // "" = none
   std::string source_line;  // the text of `where.line`, for the caret display

@@ -492,6 +492,16 @@ std::optional<int> Evaluator::whole_number(const Value& v, const std::string& wh
 
 std::optional<DroneSet> Evaluator::drones(const Value& v, const std::string& what) {
   if (!v.ok()) return std::nullopt;
+  if (v.kind == Value::Kind::List && !v.items.empty() &&
+      std::all_of(v.items.begin(), v.items.end(),
+                  [](const Value& x) { return x.kind == Value::Kind::Drones; })) {
+    // A list of drones is their union, in the order written, each once.
+    DroneSet all;
+    for (const auto& x : v.items)
+      for (int d : x.drones)
+        if (std::find(all.begin(), all.end(), d) == all.end()) all.push_back(d);
+    return all;
+  }
   if (v.kind != Value::Kind::Drones) {
     error(
         v.where, what + " needs drones, got " + describe_value(v),

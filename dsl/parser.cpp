@@ -199,6 +199,7 @@ class Parser {
            "put its `{` at the end of the line that opens it: `drone cf1 at (0, 0, 0) m {`");
     if (t.kind == Tok::Ident && t.text == "else")
       fail(t, "`else` without an `if`", "write `} else {` on the line that closes the `if` block");
+    if (t.kind == Tok::LBracket) return parse_command();  // [cf1, cf3].land()
     if (t.kind != Tok::Ident) {
       std::string help = "a statement starts with a keyword such as `drone`, `at` or `expect`";
       fail(t, "expected a statement, found " + describe(t), help);
@@ -329,7 +330,7 @@ class Parser {
       take();
       s->broadcast = true;
     }
-    if (!at(Tok::Ident))
+    if (!at(Tok::Ident) && !at(Tok::LBracket))
       fail(peek(),
            "expected a command such as `cf1.land(duration: 2 s)`, found " + describe(peek()));
     const Token& target_tok = peek();

@@ -69,6 +69,16 @@ TEST_F(Drones, NamesAndIteration) {
   EXPECT_DOUBLE_EQ(std::get<GoTo>(s.timeline[4].body).position_m.z, 1);
 }
 
+TEST_F(Drones, AListOfDronesIsTheirUnion) {
+  Scenario s =
+      ok("drone cf2 at (1, 0, 0) m\ndrone cf3 at (2, 0, 0) m\n"
+         "at 1 s: [cf3, cf1, cf3].takeoff(height: 1 m)\nexpect separation([cf1, cf2]) >= 0.2 m\n");
+  ASSERT_EQ(s.timeline.size(), 1u);
+  ASSERT_EQ(s.expectations.size(), 1u);
+  EXPECT_EQ(s.timeline[0].targets, (DroneSet{2, 0}));
+  EXPECT_EQ(s.expectations[0].predicate->signal.drones, (DroneSet{0, 1}));
+}
+
 TEST_F(Drones, DroneLimit) {
   EXPECT_EQ(errors("scenario \"f\"\nfleet cf = grid(rows: 30, cols: 30, spacing: 1 m)\n", false),
             "2:12 the grid holds 900 drones, more than 500\n");
