@@ -51,6 +51,8 @@ int run_mpc_bench(const BenchOptions& o) {
                        {"median_us", r.median_us},
                        {"p99_us", r.p99_us},
                        {"max_us", r.max_us},
+                       {"cpu_median_us", r.cpu_median_us},
+                       {"cpu_p99_us", r.cpu_p99_us},
                        {"mean_evals", r.mean_evals},
                        {"rms_error_m", r.rms_error_m}});
   }

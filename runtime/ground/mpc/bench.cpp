@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 
 namespace crazysim::rt::mpc {
 namespace {
@@ -18,6 +19,12 @@ State rk4(const ModelConfig& m, State x, const Input& u, double dt, int n) {
     x += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
   }
   return x;
+}
+
+double thread_cpu_us() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec * 1e6 + ts.tv_nsec * 1e-3;
 }
 
 double percentile(std::vector<double> v, double q) {
@@ -41,9 +48,11 @@ ModelLoopResult fly_on_model(const MpcConfig& config, const Trajectory& traj, co
   for (int i = 0; i < n; ++i) {
     const double t = i * period;
     const MpcReference ref = make_reference(traj, t, config);
+    const double cpu0 = thread_cpu_us();
     const auto start = std::chrono::steady_clock::now();
     const MpcSolution& sol = solver.solve(x, ref, period);
     const auto stop = std::chrono::steady_clock::now();
+    out.solve_cpu_us.push_back(thread_cpu_us() - cpu0);
     out.solve_us.push_back(std::chrono::duration<double, std::micro>(stop - start).count());
     out.evals.push_back(sol.evals);
     if (!sol.ok) ++out.failed_solves;
@@ -82,6 +91,8 @@ MpcBenchResult bench_mpc(int steps, double horizon_s, double seconds) {
   r.median_us = percentile(loop.solve_us, 0.5);
   r.p99_us = percentile(loop.solve_us, 0.99);
   r.max_us = percentile(loop.solve_us, 1.0);
+  r.cpu_median_us = percentile(loop.solve_cpu_us, 0.5);
+  r.cpu_p99_us = percentile(loop.solve_cpu_us, 0.99);
   double e = 0;
   for (int v : loop.evals) e += v;
   r.mean_evals = loop.evals.empty() ? 0 : e / loop.evals.size();
@@ -92,10 +103,11 @@ MpcBenchResult bench_mpc(int steps, double horizon_s, double seconds) {
 std::string format_bench(const MpcBenchResult& r) {
   char buf[256];
   std::snprintf(buf, sizeof buf,
-                "mpc horizon %.2f s, %d steps: %d solves, median %.0f us, p99 %.0f us, max %.0f "
-                "us, %.1f evals/solve, rms tracking error %.4f m (on its own model)",
-                r.horizon_s, r.steps, r.solves, r.median_us, r.p99_us, r.max_us, r.mean_evals,
-                r.rms_error_m);
+                "mpc horizon %.2f s, %d steps: %d solves; wall median %.0f us, p99 %.0f us, max "
+                "%.0f us; cpu median %.0f us, p99 %.0f us; %.1f evals/solve; rms tracking error "
+                "%.4f m (on its own model)",
+                r.horizon_s, r.steps, r.solves, r.median_us, r.p99_us, r.max_us, r.cpu_median_us,
+                r.cpu_p99_us, r.mean_evals, r.rms_error_m);
   return buf;
 }
 

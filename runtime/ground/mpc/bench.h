@@ -13,9 +13,10 @@ namespace crazysim::rt::mpc {
 
 // What a closed loop on the model measured.
 struct ModelLoopResult {
-  std::vector<double> solve_us;  // wall time per solve
-  std::vector<double> error_m;   // position error to the reference, per control period
-  std::vector<int> evals;        // objective evaluations per solve
+  std::vector<double> solve_us;      // wall time per solve
+  std::vector<double> solve_cpu_us;  // this thread's CPU time per solve (no preemption)
+  std::vector<double> error_m;       // position error to the reference, per control period
+  std::vector<int> evals;            // objective evaluations per solve
   double final_error_m = 0;
   double rms_error_m = 0;  // over the second half of the run
   double max_error_m = 0;  // over the second half of the run
@@ -32,7 +33,8 @@ struct MpcBenchResult {
   int steps = 0;
   double horizon_s = 0;
   int solves = 0;
-  double median_us = 0, p99_us = 0, max_us = 0, mean_evals = 0;
+  double median_us = 0, p99_us = 0, max_us = 0, mean_evals = 0;  // wall time
+  double cpu_median_us = 0, cpu_p99_us = 0;  // thread CPU time (a loaded machine preempts)
   double rms_error_m = 0;
 };
 
