@@ -69,8 +69,7 @@ Timeline::Timeline(const dsl::Scenario& scenario,
   for (std::size_t i = 0; i < scenario.timeline.size(); ++i) {
     const dsl::Command& c = scenario.timeline[i];
     if (std::holds_alternative<dsl::Follow>(c.body)) {
-      unsupported_.push_back(located(scenario, c, "the runtime cannot fly `follow` yet",
-                                     "docs/architecture.md lists what the runtime flies"));
+      // Flown by the follow player (runtime/ground/follow_player.h), before the timeline.
     } else if (auto* p = std::get_if<dsl::SetParam>(&c.body)) {
       for (int d : c.targets) {
         fw::CrtpPacket pkt;

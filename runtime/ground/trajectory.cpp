@@ -82,7 +82,8 @@ std::vector<PolyPiece> parse_poly_csv(const std::string& text, const std::string
   while (std::getline(in, line)) {
     ++line_no;
     if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.find_first_not_of(" \t,") == std::string::npos) continue;
+    const auto first = line.find_first_not_of(" \t,");
+    if (first == std::string::npos || line[first] == '#') continue;  // blank or comment
     std::vector<double> values;
     std::string cell;
     std::istringstream cells(line);
@@ -100,7 +101,7 @@ std::vector<PolyPiece> parse_poly_csv(const std::string& text, const std::string
     }
     const std::string where = name + ":" + std::to_string(line_no) + ": ";
     if (!numeric) {
-      if (pieces.empty() && line_no == 1) continue;  // the header line
+      if (pieces.empty()) continue;  // header lines before the first piece
       throw TrajectoryError(where + "expected numbers, found '" + line.substr(0, 40) + "'");
     }
     if (values.size() != 33) {

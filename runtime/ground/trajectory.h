@@ -34,7 +34,8 @@ class TrajectoryError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Parses a Crazyswarm-style CSV: an optional header line, then one piece per row:
+// Parses a Crazyswarm-style CSV: header lines, then one piece per row (blank lines and
+// lines starting with '#' are skipped):
 // duration, x^0..x^7, y^0..y^7, z^0..z^7, yaw^0..yaw^7 (33 numbers). `name` names the
 // source in error messages ("file.csv:3: ...").
 std::vector<PolyPiece> parse_poly_csv(const std::string& text, const std::string& name);

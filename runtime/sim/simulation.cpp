@@ -5,6 +5,8 @@
 #include <cmath>
 
 #include "firmware/crazyflie.h"
+#include "runtime/ground/follow_player.h"
+#include "runtime/ground/mocap.h"
 #include "runtime/ground/timeline.h"
 #include "runtime/monitor/closest_pair.h"
 #include "runtime/monitor/expectation_monitor.h"
@@ -17,6 +19,38 @@ namespace crazysim::rt {
 namespace {
 
 constexpr dsl::SimTime kTick = World::kStep;  // 1 ms
+
+// What the ground station knows of each drone for its MPC: the nominal mass and THRUST_MAX.
+std::vector<FollowDroneInfo> follow_infos(const std::vector<DroneBodyConfig>& bodies) {
+  std::vector<FollowDroneInfo> out;
+  for (const auto& b : bodies) {
+    FollowDroneInfo f;
+    f.mass_kg = b.mass_kg;
+    f.thrust_max_per_motor_n = b.model == "cf21_upgrade" ? 0.18 : 0.12;
+    out.push_back(f);
+  }
+  return out;
+}
+
+// The poses the ground station's own controllers (MPC) see: every drone with positioning,
+// at its mocap rate, noise and latency ("perfect" positioning: exact and immediate).
+std::vector<MocapTarget> ground_mocap_targets(const dsl::Scenario& s) {
+  std::vector<MocapTarget> out;
+  for (std::size_t i = 0; i < s.drones.size(); ++i) {
+    MocapTarget t;
+    t.drone = static_cast<int>(i);
+    t.radio_id = static_cast<std::uint8_t>(i & 0xFF);
+    t.spec = s.drones[i].positioning ? *s.drones[i].positioning : s.positioning;
+    if (t.spec.kind == dsl::PositioningSpec::Kind::FlowDeck) continue;
+    if (t.spec.kind == dsl::PositioningSpec::Kind::Perfect) {
+      t.spec.noise_m = 0;
+      t.spec.latency_s = 0;
+    }
+    t.spec.send_pose = true;
+    out.push_back(t);
+  }
+  return out;
+}
 
 std::vector<DroneBodyConfig> body_configs(const dsl::Scenario& s) {
   std::vector<DroneBodyConfig> out;
@@ -49,6 +83,12 @@ struct Simulation::Impl {
   World world;
   Radio radio;
   Timeline timeline;
+  // Ground-station controllers of `follow` (mpc, stream, onboard) and the motion-capture
+  // frames they run on. The frames are the ground station's own copy (exact floats, unicast
+  // form); they do not go to the drones yet (the firmware still takes the true pose).
+  FollowPlayer follow;
+  MotionCapture ground_mocap;
+  std::vector<MocapPacket> mocap_due;  // scratch
   WorkerPool pool;
   std::vector<ExpectationMonitor> monitors;
   std::vector<DroneObservation> observations;
@@ -72,6 +112,8 @@ struct Simulation::Impl {
         radio(s.radios.empty() ? std::vector<dsl::RadioProfile>{dsl::RadioProfile{}} : s.radios,
               radio_profiles(s), s.seed),
         timeline(s, firmware),
+        follow(s, "", follow_infos(body_configs(s))),
+        ground_mocap(ground_mocap_targets(s), s.seed, MocapSending::Unicast),
         pool(std::max(1, std::min(o.threads, world.partition_count()))) {
     for (std::size_t i = 0; i < s.drones.size(); ++i) {
       const auto& d = s.drones[i];
@@ -89,10 +131,13 @@ struct Simulation::Impl {
       }
     }
     for (const auto& d : timeline.unsupported()) diagnostics.push_back(d);
+    for (const auto& d : follow.diagnostics()) diagnostics.push_back(d);
+    follow.set_mocap_targets(ground_mocap_targets(s));
     for (const auto& e : s.expectations) monitors.emplace_back(e, s.duration, names);
     observations.resize(s.drones.size());
 
-    const dsl::SimTime by_size = s.duration / 1000 * static_cast<dsl::SimTime>(s.drones.size()) / 250;
+    const dsl::SimTime by_size =
+        s.duration / 1000 * static_cast<dsl::SimTime>(s.drones.size()) / 250;
     trace_every = std::max<dsl::SimTime>(20000, by_size / 1000 * 1000);
     traces.resize(s.drones.size());
     for (std::size_t i = 0; i < traces.size(); ++i) traces[i].name = names[i];
@@ -130,11 +175,17 @@ struct Simulation::Impl {
   void deliver_radio() {
     radio.deliver_uplink(now, [this](int d, const fw::CrtpPacket& p) { firmware[d]->receive(p); });
     radio.deliver_downlink(now, [this](int d, const fw::CrtpPacket& p) {
+      follow.receive(d, now, p);
       if (options.on_downlink) options.on_downlink(now, d, p);
     });
   }
 
   void run_ground_station() {
+    mocap_due.clear();
+    ground_mocap.take_due(now, mocap_due);
+    for (const auto& m : mocap_due) follow.add_mocap(m);
+    // Before the timeline: a command that ends a follow goes out after its notifySetpointsStop.
+    if (options.play_timeline) follow.tick(now, radio);
     if (options.play_timeline) timeline.fire_due(now, radio, world);
   }
 
@@ -167,6 +218,7 @@ struct Simulation::Impl {
     world.begin_tick(now);
     pool.run(world.partition_count(), [this](int p) { run_partition(p); });
     world.end_tick();
+    ground_mocap.capture(now + kTick, world);
     // Downlink packets enter the radio in drone order, after the parallel stage.
     for (std::size_t i = 0; i < firmware.size(); ++i) {
       auto& out = firmware[i]->outbox();
@@ -190,6 +242,9 @@ struct Simulation::Impl {
       const auto pwm = firmware[i]->motor_pwm();
       o.flying = std::any_of(pwm.begin(), pwm.end(), [](std::uint16_t m) { return m > 0; });
       o.landed = t.on_ground && t.velocity_mps.norm() < 0.05;
+      const auto ref = follow.reference(static_cast<int>(i), now);
+      o.has_reference = ref.has_value();
+      if (ref) o.reference_m = *ref;
     }
     for (auto& m : monitors) m.observe(now, observations);
     if (now % trace_every == 0) record_trace();

@@ -205,6 +205,7 @@ TEST(Trajectory, CrazyswarmCsvPieces) {
               "z, yaw), found 3");
   }
   EXPECT_THROW(parse_poly_csv(piece_row(1, 1) + "\n1,abc\n", "bad.csv"), TrajectoryError);
+  EXPECT_EQ(parse_poly_csv("# file: figure8.csv\n" + csv + "\n# end\n", "c.csv").size(), 2u);
   EXPECT_THROW(parse_poly_csv(piece_row(0, 1) + "\n", "bad.csv"), TrajectoryError);
 }
 
