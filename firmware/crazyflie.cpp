@@ -19,6 +19,7 @@ void Crazyflie::set_true_pose(const TruePose& pose) {
   }
   for (int i = 0; i < 4; ++i) s.quat[i] = pose.quat[i];
   stack_->estimator_true_pose.set_pose(s);
+  stack_->offer_perfect_pose(s);
 }
 
 std::array<std::uint16_t, 4> Crazyflie::motor_pwm() const {

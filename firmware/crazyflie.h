@@ -62,6 +62,11 @@ struct PlatformConfig {
   // Until the runtime opts into a real estimator, the skeleton's stand-in runs. Writing
   // `stabilizer.estimator` later switches to the real one (as on a real drone).
   BootEstimator estimator = BootEstimator::TruePoseStandIn;
+  // "Perfect" positioning for the real estimators: every 10 ms the pose given to
+  // set_true_pose is queued as an external pose measurement (a noise-free motion capture
+  // without radio or latency; std devs locSrv.extPosStdDev / extQuatStdDev). The
+  // complementary estimator ignores it, as it ignores every position.
+  bool perfect_pose_to_estimator = false;
 };
 
 class Stack;     // the modules, in firmware/stack.h
@@ -80,8 +85,9 @@ class Crazyflie {
   // One 1 ms stabilizer tick.
   void tick(const SensorInput& sensors);
 
-  // Perfect-positioning stand-in: the estimator takes this pose at its next tick. Only
-  // the stand-in estimator reads it; the real ones take positions over CRTP (port 6).
+  // Perfect positioning: the stand-in estimator takes this pose as its state; the real ones
+  // read it only with PlatformConfig::perfect_pose_to_estimator, else take positions over
+  // CRTP (port 6) like a real drone.
   void set_true_pose(const TruePose& pose);
 
   // Motor PWM counts M1..M4 after the last tick (0..65535).

@@ -28,6 +28,7 @@ Stack::Stack(const PlatformConfig& config)
   boot_auto_estimator_ =
       config.flow_deck ? StateEstimatorTypeKalman : StateEstimatorTypeComplementary;
   flow_deck_ = config.flow_deck;
+  perfect_pose_to_estimator_ = config.perfect_pose_to_estimator;
   deck_flow_ = config.flow_deck ? 1 : 0;
   switch (config.estimator) {
     case BootEstimator::TruePoseStandIn:
@@ -153,6 +154,22 @@ void Stack::apply_switch() {
     controller_->init();
     active_controller_ = wanted;
   }
+}
+
+void Stack::offer_perfect_pose(const TruePoseSample& pose) {
+  if (!perfect_pose_to_estimator_ || estimator_ == &estimator_true_pose) return;
+  if (tick_count() % 10 != 0) return;  // 100 Hz, as a motion-capture system
+  Measurement m;
+  m.type = MeasurementType::Pose;
+  for (int i = 0; i < 3; ++i) m.pos[i] = pose.pos_m[i];
+  for (int i = 0; i < 4; ++i) m.quat[i] = pose.quat[i];
+  for (float v : m.pos) {
+    if (!std::isfinite(v)) return;
+  }
+  m.std_dev = localization.extPosStdDev;
+  m.std_dev_quat = localization.extQuatStdDev;
+  m.timestamp_ms = tick_count();
+  measurements.push(m);
 }
 
 void Stack::install_out_of_tree_controller(const OutOfTreeController& c) {

@@ -64,6 +64,9 @@ class Stack {
   // Installs the out-of-tree controller (stabilizer.controller = 6 selects it).
   void install_out_of_tree_controller(const OutOfTreeController& c);
 
+  // set_true_pose's pose, queued for a real estimator when the config asks for it.
+  void offer_perfect_pose(const TruePoseSample& pose);
+
   // A setpoint from a source at `priority`; a source above high-level stops the planner.
   void set_setpoint(const setpoint_t& sp, int priority);
 
@@ -132,6 +135,7 @@ class Stack {
   std::uint8_t last_estimator_param_ = 0;
   std::uint8_t boot_auto_estimator_ = StateEstimatorTypeComplementary;
   bool flow_deck_ = false;
+  bool perfect_pose_to_estimator_ = false;
 
   std::uint32_t step_ = 1;  // stabilizerStep, the real loop counts from 1
   std::array<StabilizerStage, 16> trace_{};

@@ -123,3 +123,32 @@ TEST(MellingerClosedLoop, KalmanMocapHoverAndGoTo) {
 
 }  // namespace
 }  // namespace crazysim::fw
+
+namespace crazysim::fw {
+namespace {
+
+TEST(PerfectPositioning, TruePoseFeedsKalmanWhenAsked) {
+  PlatformConfig config;
+  config.estimator = BootEstimator::Kalman;
+  config.perfect_pose_to_estimator = true;
+  Crazyflie cf{config};
+  testing::ToyQuad quad;
+  quad.p[0] = -0.4;
+  testing::fly(cf, quad, 500);  // no mocap packets: only set_true_pose
+  EXPECT_NEAR(*cf.log_value("stateEstimate.x"), -0.4, 0.01);
+  cf.receive(testing::takeoff_or_land(7, 0.8f, 2.0f));
+  testing::fly(cf, quad, 6000);
+  EXPECT_NEAR(quad.p[2], 0.8, 0.05);
+  EXPECT_NEAR(quad.p[0], -0.4, 0.03);
+
+  PlatformConfig plain;
+  plain.estimator = BootEstimator::Kalman;  // without the flag the pose is not used
+  Crazyflie cf2{plain};
+  testing::ToyQuad quad2;
+  quad2.p[0] = -0.4;
+  testing::fly(cf2, quad2, 500);
+  EXPECT_NEAR(*cf2.log_value("stateEstimate.x"), 0.0, 0.01);
+}
+
+}  // namespace
+}  // namespace crazysim::fw
