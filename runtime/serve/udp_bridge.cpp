@@ -75,7 +75,7 @@ void UdpBridge::poll(const Sink& sink) {
   std::uint8_t buffer[2048];
   for (int k = 0; k < static_cast<int>(impl_->sockets.size()); ++k) {
     auto& s = impl_->sockets[k];
-    for (;;) {
+    for (int read = 0; read < kMaxDatagramsPerPoll; ++read) {
       sockaddr_in from{};
       socklen_t from_len = sizeof from;
       // MSG_TRUNC: the real length even when it exceeds the buffer.

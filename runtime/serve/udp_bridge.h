@@ -32,9 +32,12 @@ class UdpBridge {
   UdpBridge& operator=(const UdpBridge&) = delete;
 
   using Sink = std::function<void(int drone, const fw::CrtpPacket&)>;
-  // Reads every datagram waiting on any socket, without blocking; hands the
-  // well-formed ones to `sink` in (drone, arrival) order and counts the others.
+  // Reads the datagrams waiting on every socket, without blocking, at most
+  // kMaxDatagramsPerPoll per socket (a flood on one port leaves the others' ticks alone;
+  // the rest wait in the kernel's buffer); hands the well-formed ones to `sink` in
+  // (drone, arrival) order and counts the others.
   void poll(const Sink& sink);
+  static constexpr int kMaxDatagramsPerPoll = 64;
   // Sends a packet to the drone's latest client; counted as unsent if there is none.
   void send(int drone, const fw::CrtpPacket& packet);
   // Blocks until a datagram is waiting on some socket or `timeout_us` has passed.

@@ -102,6 +102,24 @@ TEST(UdpBridge, MalformedDatagramsAreCountedAndChangeNothing) {
   EXPECT_EQ(in.data[0], 9);
 }
 
+TEST(UdpBridge, AFloodOnOnePortIsReadInBoundedBites) {
+  const int base = testing::free_udp_base_port(2);
+  ASSERT_GT(base, 0);
+  UdpBridge bridge("127.0.0.1", base, 2);
+  client::UdpLink flood("udp://127.0.0.1:" + std::to_string(base));
+  client::UdpLink calm("udp://127.0.0.1:" + std::to_string(base + 1));
+  for (int i = 0; i < 200; ++i) flood.send(fw::CrtpPacket::make(fw::CrtpPort::Console, 0, {1}));
+  calm.send(fw::CrtpPacket::make(fw::CrtpPort::Console, 0, {2}));
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  int flooded = 0, calm_seen = 0;
+  bridge.poll([&](int d, const fw::CrtpPacket&) { (d == 0 ? flooded : calm_seen)++; });
+  EXPECT_EQ(flooded, UdpBridge::kMaxDatagramsPerPoll);
+  EXPECT_EQ(calm_seen, 1);  // the other drone is served in the same poll
+  for (int i = 0; i < 10; ++i)
+    bridge.poll([&](int d, const fw::CrtpPacket&) { flooded += d == 0; });
+  EXPECT_EQ(flooded, 200);
+}
+
 TEST(UdpBridge, BusyPortIsAClearError) {
   const int base = testing::free_udp_base_port(2);
   ASSERT_GT(base, 0);
