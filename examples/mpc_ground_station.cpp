@@ -6,7 +6,7 @@
 // commands go out as legacy attitude setpoints (zero thrust first, to unlock; then roll,
 // pitch, yaw rate and thrust PWM at 100 Hz), and notifySetpointsStop before landing.
 //
-//   crazysim serve scenarios/paper/serve_two.scn &    # prints udp://127.0.0.1:19850 ...
+//   crazysim serve examples/mpc_ground_station.scn &   # prints udp://127.0.0.1:19850 ...
 //   example_mpc_ground_station --drones 2 --seconds 20
 #include <CLI/CLI.hpp>
 #include <chrono>
@@ -148,6 +148,11 @@ int main(int argc, char** argv) {
       for (const auto& p : followers[k]->tick(std::min(t, end))) fleet[k]->send(p);
     }
   }
+  // The last tick sent notifySetpointsStop; a go_to hands each drone to the high-level
+  // commander (this simulator's firmware, after notifySetpointsStop, obeys takeoff or go_to
+  // but refuses a land), then it lands.
+  for (auto& cf : fleet) cf->go_to(0, 0, 0, 0, 1.0, /*relative=*/true);
+  std::this_thread::sleep_for(std::chrono::milliseconds(1200));
   for (auto& cf : fleet) cf->land(0.0, 2.5);
   std::this_thread::sleep_for(std::chrono::seconds(3));
   for (int k = 0; k < drones; ++k) {
