@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <set>
 #include <string>
 
 #include "firmware/registry.h"
@@ -124,6 +125,26 @@ TEST(ParamMisc, SetByNameDefaultValueExtendedTypePush) {
   EXPECT_EQ(out[0].data[0], 1);
   EXPECT_EQ(u16_at(out[0], 1), id);
   EXPECT_EQ(u16_at(out[0], 3), 40000);
+}
+
+}  // namespace
+}  // namespace crazysim::fw
+
+namespace crazysim::fw {
+namespace {
+
+TEST(Toc, EveryItemFitsInOnePacketAndNamesAreUnique) {
+  Crazyflie cf{PlatformConfig{}};
+  const Registry& r = cf.stack().registry;
+  std::set<std::string> seen;
+  for (const auto& p : r.params()) {
+    EXPECT_LE(4 + p.group.size() + 1 + p.name.size() + 1, 30u) << p.full_name();
+    EXPECT_TRUE(seen.insert("p:" + p.full_name()).second) << p.full_name();
+  }
+  for (const auto& l : r.logs()) {
+    EXPECT_LE(4 + l.group.size() + 1 + l.name.size() + 1, 30u) << l.full_name();
+    EXPECT_TRUE(seen.insert("l:" + l.full_name()).second) << l.full_name();
+  }
 }
 
 }  // namespace
