@@ -53,7 +53,9 @@ int Planner::takeoff(Vec3 curr_pos, float curr_yaw, float hover_height, float ho
 
 int Planner::land(Vec3 curr_pos, float curr_yaw, float hover_height, float hover_yaw,
                   float duration, float t) {
-  if (state_ == TrajectoryState::Idle || state_ == TrajectoryState::Landing) return 1;
+  // From any state but Landing: also from Idle, after a setpoint stream handed the drone
+  // back with notifySetpointsStop (the spec's hand-over), so that a script's land is obeyed.
+  if (state_ == TrajectoryState::Landing) return 1;
   if (!valid_duration(duration) || !finite(curr_pos) || !std::isfinite(hover_height) ||
       !std::isfinite(hover_yaw))
     return 1;

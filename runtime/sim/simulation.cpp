@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <fstream>
 
 #include "firmware/crazyflie.h"
 #include "runtime/ground/follow_player.h"
@@ -50,6 +51,21 @@ std::vector<MocapTarget> ground_mocap_targets(const dsl::Scenario& s) {
     out.push_back(t);
   }
   return out;
+}
+
+// Diagnostics found after loading carry no source text: quote their lines from the file
+// (when it can be read), so they print with a caret like the front end's.
+void quote_source_lines(const std::string& file, std::vector<dsl::Diagnostic>& diagnostics) {
+  bool needed = false;
+  for (const auto& d : diagnostics) needed |= d.where.line > 0 && d.source_line.empty();
+  if (!needed) return;
+  std::ifstream in(file);
+  std::vector<std::string> lines;
+  for (std::string l; std::getline(in, l);) lines.push_back(l);
+  for (auto& d : diagnostics)
+    if (d.where.line > 0 && d.source_line.empty() &&
+        d.where.line <= static_cast<int>(lines.size()))
+      d.source_line = lines[d.where.line - 1];
 }
 
 std::vector<DroneBodyConfig> body_configs(const dsl::Scenario& s) {
@@ -133,6 +149,7 @@ struct Simulation::Impl {
     for (const auto& d : timeline.unsupported()) diagnostics.push_back(d);
     for (const auto& d : follow.diagnostics()) diagnostics.push_back(d);
     follow.set_mocap_targets(ground_mocap_targets(s));
+    quote_source_lines(s.file, diagnostics);
     for (const auto& e : s.expectations) monitors.emplace_back(e, s.duration, names);
     observations.resize(s.drones.size());
 

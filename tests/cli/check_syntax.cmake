@@ -11,7 +11,7 @@ function(expect_exit code)
   set(STDERR "${err}" PARENT_SCOPE)
 endfunction()
 
-set(dir ${OUT}/check_syntax)
+set(dir ${OUT_DIR}/check_syntax)
 file(MAKE_DIRECTORY ${dir})
 
 expect_exit(0 check --syntax ${SRC}/scenarios/show.scn)

@@ -85,7 +85,6 @@ TEST(HlcDecode, Land2StopAndStates) {
   HighLevelCommander hlc;
   Packer land;
   land.u8(8).u8(0).f(0.0f).f(0.0f).u8(1).f(2.0f);
-  EXPECT_EQ(hlc.handle(land.packet(), 0.0f), 1);  // planner refuses: idle
   ASSERT_EQ(hlc.handle(takeoff2(1.0f, 1.0f), 0.0f), 0);
   EXPECT_EQ(hlc.handle(takeoff2(1.0f, 1.0f), 0.5f), 1);  // takeoff only from idle
   EXPECT_EQ(hlc.handle(land.packet(), 2.0f), 0);

@@ -45,11 +45,19 @@ TEST(SeventhOrder, DerivativesMatchFiniteDifferences) {
   EXPECT_NEAR((b.acc.y - a.acc.y) / (2 * h), m.jerk.y, 2e-2);
 }
 
+TEST(PlannerStates, LandFromIdleAfterAHandOver) {
+  Planner p;
+  p.init();
+  EXPECT_EQ(p.land({0, 0, 0.8f}, 0, 0.0f, 0, 2.0f, 5.0f), 0);
+  EXPECT_EQ(p.state(), TrajectoryState::Landing);
+  EXPECT_NEAR(p.current_goal(5.0f).pos.z, 0.8f, 1e-6);
+  EXPECT_NEAR(p.current_goal(7.0f).pos.z, 0.0f, 1e-5);
+}
+
 TEST(PlannerStates, TakeoffOnlyFromIdleLandNotTwice) {
   Planner p;
   p.init();
   EXPECT_TRUE(p.is_stopped());
-  EXPECT_EQ(p.land({}, 0, 0, 0, 1, 0), 1);  // nothing to land from
   EXPECT_EQ(p.takeoff({0, 0, 0}, 0, 1.0f, 0, 2.0f, 10.0f), 0);
   EXPECT_EQ(p.state(), TrajectoryState::Flying);
   EXPECT_EQ(p.takeoff({0, 0, 0}, 0, 1.0f, 0, 2.0f, 10.0f), 1);

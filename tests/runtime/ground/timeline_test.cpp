@@ -45,20 +45,46 @@ at 0.5 s: cf1.set "posCtlPid.noSuchGain" = 1
   EXPECT_NE(sim.diagnostics()[0].message.find("posCtlPid.noSuchGain"), std::string::npos);
 }
 
-TEST(Timeline, AHoverStreamThatEndsHandsBackToTheHighLevelCommander) {
+// Fastest descent (m/s) in the trace between two times, by finite differences.
+double fastest_descent(const DroneTrace& tr, double from_s, double to_s) {
+  double worst = 0;
+  for (std::size_t i = at_time(tr, from_s) + 1; i <= at_time(tr, to_s); ++i)
+    worst = std::max(worst, -(tr.z_m[i] - tr.z_m[i - 1]) / (tr.t_s[i] - tr.t_s[i - 1]));
+  return worst;
+}
+
+TEST(Timeline, AHighLevelCommandAtTheStreamsEndIsObeyed) {
   RunResult r = fly(R"(
 scenario "hover stream, then land"
 duration 9 s
 drone cf1 at (0, 0, 0) m
 at 0.5 s: cf1.takeoff(height: 1 m, duration: 1.5 s)
 at 3 s: cf1.hover(velocity: (0.3, 0, 0) m/s, z: 0.6 m, until: 5 s)
-at 6 s: cf1.land(duration: 1.5 s)
+at 5 s: cf1.land(duration: 2 s)
 )");
   const DroneTrace& tr = r.traces.at(0);
   EXPECT_NEAR(tr.z_m[at_time(tr, 4.9)], 0.6, 0.08);  // the stream's height
   EXPECT_GT(tr.x_m[at_time(tr, 5.0)], 0.3);          // moved forward at 0.3 m/s for 2 s
-  // After notifySetpointsStop the land was obeyed: down on the floor at the end.
+  // notifySetpointsStop went out before the land in the same tick: a planned descent.
+  EXPECT_LT(fastest_descent(tr, 5.0, 8.9), 0.8);
   EXPECT_LT(tr.z_m[at_time(tr, 8.9)], 0.05);
+}
+
+TEST(Timeline, WithNothingAfterTheStreamTheIdleCommanderStopsTheMotors) {
+  // As on the real firmware: after notifySetpointsStop the high-level commander is idle
+  // and pushes null setpoints, so a drone left without a command falls.
+  RunResult r = fly(R"(
+scenario "hover stream, then nothing"
+duration 7 s
+drone cf1 at (0, 0, 0) m
+at 0.5 s: cf1.takeoff(height: 1 m, duration: 1.5 s)
+at 3 s: cf1.hover(z: 0.8 m, until: 5 s)
+at 6 s: cf1.land(duration: 1 s)
+)");
+  const DroneTrace& tr = r.traces.at(0);
+  EXPECT_NEAR(tr.z_m[at_time(tr, 4.9)], 0.8, 0.08);
+  EXPECT_LT(tr.z_m[at_time(tr, 5.8)], 0.05);      // on the floor before the late land
+  EXPECT_GT(fastest_descent(tr, 5.0, 5.8), 2.0);  // fell, not flown down
 }
 
 TEST(Timeline, KillStopsTheMotorsAndTheDroneFalls) {
