@@ -96,6 +96,12 @@ dsl::Scenario hovering_fleet(int n, double seconds) {
   return s;
 }
 
+double cpu_seconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_utime.tv_sec + u.ru_stime.tv_sec + 1e-6 * (u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
 long peak_rss_kib() {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
@@ -133,8 +139,8 @@ int run_bench(const BenchOptions& o) {
                           : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   std::printf("crazysim bench: hovering fleets, full firmware at 1 kHz, %d worker thread%s\n",
               threads, threads == 1 ? "" : "s");
-  std::printf("%7s %8s %9s %12s %9s %9s %9s %9s %9s %10s\n", "drones", "sim s", "wall s", "RTF",
-              "us/dr/tk", "firmware", "physics", "radio", "monitors", "KiB/drone");
+  std::printf("%7s %8s %9s %12s %9s %9s %9s %9s %9s %9s %10s\n", "drones", "sim s", "wall s", "RTF",
+              "us/dr/tk", "cpu us", "firmware", "physics", "radio", "monitors", "KiB/drone");
   nlohmann::json results = nlohmann::json::array();
   for (int n : sizes) {
     // Long enough to be measured, short enough for a fleet of a thousand.
@@ -144,22 +150,30 @@ int run_bench(const BenchOptions& o) {
     options.threads = threads;
     options.profile_stages = true;
     const long rss_before = current_rss_kib();
+    const double cpu_before = cpu_seconds();
     const rt::RunResult r = rt::run_scenario(scenario, options);
+    const double cpu_s = cpu_seconds() - cpu_before;
     const long rss_peak = peak_rss_kib();
     if (r.verdict == rt::Verdict::Error) {
       std::fprintf(stderr, "crazysim bench: the %d-drone run failed\n", n);
       for (const auto& d : r.diagnostics) std::fprintf(stderr, "  %s\n", d.message.c_str());
       return 3;
     }
+    if (!r.events.empty())
+      std::fprintf(stderr,
+                   "crazysim bench: %d drones: %zu physics events (the fleet should hover)\n", n,
+                   r.events.size());
     const rt::StageTiming& st = r.timing.stages;
     const double staged = st.total_s();
     auto share = [&](double s) { return staged > 0 ? s / staged : 0.0; };
     const double ticks = r.sim_time_s * 1000;
     const double us_per_drone_tick = r.timing.wall_s * 1e6 / (ticks * n);
+    // CPU time is what a loaded machine cannot inflate: the cost of the work itself.
+    const double cpu_us_per_drone_tick = cpu_s * 1e6 / (ticks * n);
     const double kib_per_drone = std::max(0.0, double(rss_peak - rss_before)) / n;
-    std::printf("%7d %8.1f %9.2f %11.2fx %9.2f %8.1f%% %8.1f%% %8.1f%% %8.1f%% %10.1f\n", n,
+    std::printf("%7d %8.1f %9.2f %11.2fx %9.2f %9.2f %8.1f%% %8.1f%% %8.1f%% %8.1f%% %10.1f\n", n,
                 r.sim_time_s, r.timing.wall_s, r.timing.rtf, us_per_drone_tick,
-                100 * share(st.firmware_s), 100 * share(st.physics_s),
+                cpu_us_per_drone_tick, 100 * share(st.firmware_s), 100 * share(st.physics_s),
                 100 * share(st.radio_s + st.ground_s), 100 * share(st.monitors_s), kib_per_drone);
     std::fflush(stdout);
     results.push_back({{"drones", n},
@@ -167,7 +181,10 @@ int run_bench(const BenchOptions& o) {
                        {"wall_s", r.timing.wall_s},
                        {"rtf", r.timing.rtf},
                        {"us_per_drone_tick", us_per_drone_tick},
+                       {"cpu_s", cpu_s},
+                       {"cpu_us_per_drone_tick", cpu_us_per_drone_tick},
                        {"threads", threads},
+                       {"events", r.events.size()},
                        {"share_firmware", share(st.firmware_s)},
                        {"share_physics", share(st.physics_s)},
                        {"share_radio", share(st.radio_s + st.ground_s)},

@@ -25,10 +25,15 @@ void put16(std::uint8_t*& p, std::int16_t v) {
 
 MotionCapture::MotionCapture(const std::vector<MocapTarget>& targets, std::uint64_t seed,
                              MocapSending sending) {
-  const bool packed = sending == MocapSending::PackedBroadcast ||
-                      (sending == MocapSending::Auto && targets.size() > 1);
+  auto group_size = [&](int group) {
+    return std::count_if(targets.begin(), targets.end(),
+                         [&](const MocapTarget& t) { return t.group == group; });
+  };
   for (std::size_t k = 0; k < targets.size(); ++k) {
     const MocapTarget& t = targets[k];
+    const auto size = sending == MocapSending::Auto ? group_size(t.group) : 0;
+    const bool packed = sending == MocapSending::PackedBroadcast ||
+                        (sending == MocapSending::Auto && size >= 2 && size <= kMaxBroadcastGroup);
     noise_.emplace_back(seed, t.drone, rt::Stream::Mocap);
     const double rate = t.spec.rate_hz > 0 ? t.spec.rate_hz : 100;
     Stream key;

@@ -1,9 +1,11 @@
 // Motion capture: frames of every tracked drone at the system's rate, with noise and a
 // capture-to-send latency, turned into the localization CRTP packets (port 6) that the
 // ground station sends over the radio, as cflib and Crazyswarm2 do:
-// - one drone: unicast EXT_POSE (or EXT_POSITION when `send_pose` is off);
-// - a fleet: broadcasts of EXT_POSE_PACKED (2 drones a packet) or EXT_POSITION_PACKED
-//   (4 a packet), each drone picking its own radio id, one broadcast per radio group.
+// - a drone alone on its radio: unicast EXT_POSE (or EXT_POSITION when `send_pose` is off);
+// - 2..16 drones on a radio (a Crazyswarm2 radio): broadcasts of EXT_POSE_PACKED (2 drones
+//   a packet) or EXT_POSITION_PACKED (4 a packet), each drone picking its own radio id;
+// - more on one radio: unicast again, as cflib's Swarm does (every drone would otherwise
+//   hear hundreds of broadcasts a frame, and 8-bit ids would repeat).
 //
 // Documented defaults (dsl::PositioningSpec): 100 Hz, 0.5 mm noise per axis, 4 ms latency,
 // poses with attitude. Attitude noise is the position noise over a 5 cm marker spread.
@@ -35,7 +37,9 @@ struct MocapPacket {
   fw::CrtpPacket packet;
 };
 
-enum class MocapSending { Auto, Unicast, PackedBroadcast };  // Auto: unicast for one drone
+// Auto: packed broadcasts for radio groups of 2..kMaxBroadcastGroup drones, else unicast.
+enum class MocapSending { Auto, Unicast, PackedBroadcast };
+constexpr int kMaxBroadcastGroup = 16;
 
 class MotionCapture {
  public:

@@ -12,7 +12,7 @@
 #include "runtime/monitor/closest_pair.h"
 #include "runtime/monitor/expectation_monitor.h"
 #include "runtime/radio/radio.h"
-#include "runtime/sensors/imu.h"
+#include "runtime/sensors/sensor_suite.h"
 #include "runtime/sim/worker_pool.h"
 #include "runtime/world/world.h"
 
@@ -74,6 +74,16 @@ std::vector<DroneBodyConfig> body_configs(const dsl::Scenario& s) {
   return out;
 }
 
+const dsl::PositioningSpec& positioning_of(const dsl::Scenario& s, const dsl::DroneSpec& d) {
+  return d.positioning ? *d.positioning : s.positioning;
+}
+
+// Stage timing for bench: wall seconds since `t0`, when profiling.
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
 fw::TruePose true_pose(const DroneTruth& t) {
   fw::TruePose p;
   for (int k = 0; k < 3; ++k) {
@@ -95,7 +105,7 @@ struct Simulation::Impl {
   RunOptions options;
   std::vector<std::string> names;
   std::vector<std::unique_ptr<fw::Crazyflie>> firmware;
-  std::vector<Imu> imus;
+  std::vector<SensorSuite> sensors;
   World world;
   Radio radio;
   Timeline timeline;
@@ -105,7 +115,15 @@ struct Simulation::Impl {
   FollowPlayer follow;
   MotionCapture ground_mocap;
   std::vector<MocapPacket> mocap_due;  // scratch
+  // Motion capture as the drones get it: localization packets over the radio (the same
+  // seeded frames as the ground station's copy).
+  MotionCapture mocap;
+  std::vector<MocapPacket> mocap_out;          // scratch
+  std::vector<std::vector<int>> mocap_groups;  // radio -> its motion-capture drones
   WorkerPool pool;
+  // Profiling (bench): per-partition firmware and physics seconds, and the stages.
+  std::vector<double> partition_firmware_s, partition_physics_s;
+  StageTiming stages;
   std::vector<ExpectationMonitor> monitors;
   std::vector<DroneObservation> observations;
   std::vector<dsl::Diagnostic> diagnostics;
@@ -130,11 +148,13 @@ struct Simulation::Impl {
         timeline(s, firmware),
         follow(s, "", follow_infos(body_configs(s))),
         ground_mocap(ground_mocap_targets(s), s.seed, MocapSending::Unicast),
+        mocap(mocap_targets(s, radio), s.seed),
         pool(std::max(1, std::min(o.threads, world.partition_count()))) {
     for (std::size_t i = 0; i < s.drones.size(); ++i) {
       const auto& d = s.drones[i];
       names.push_back(d.name);
-      imus.emplace_back(s.world.sensor_noise, s.seed, static_cast<int>(i));
+      const bool flow_deck = positioning_of(s, d).kind == dsl::PositioningSpec::Kind::FlowDeck;
+      sensors.emplace_back(s.world, s.seed, static_cast<int>(i), flow_deck);
       for (const auto& p : d.params) {
         if (!firmware[i]->set_param(p.name, p.value)) {
           dsl::Diagnostic diag;
@@ -152,6 +172,14 @@ struct Simulation::Impl {
     quote_source_lines(s.file, diagnostics);
     for (const auto& e : s.expectations) monitors.emplace_back(e, s.duration, names);
     observations.resize(s.drones.size());
+    for (std::size_t i = 0; i < s.drones.size(); ++i) {
+      if (positioning_of(s, s.drones[i]).kind != dsl::PositioningSpec::Kind::Mocap) continue;
+      const int r = radio.radio_of(static_cast<int>(i));
+      if (static_cast<int>(mocap_groups.size()) <= r) mocap_groups.resize(r + 1);
+      mocap_groups[r].push_back(static_cast<int>(i));
+    }
+    partition_firmware_s.assign(world.partition_count(), 0);
+    partition_physics_s.assign(world.partition_count(), 0);
 
     const dsl::SimTime by_size =
         s.duration / 1000 * static_cast<dsl::SimTime>(s.drones.size()) / 250;
@@ -169,10 +197,26 @@ struct Simulation::Impl {
       fw::PlatformConfig pc;
       pc.name = d.name;
       pc.radio_id = static_cast<std::uint8_t>(i & 0xFF);
-      pc.flow_deck = s.positioning.kind == dsl::PositioningSpec::Kind::FlowDeck;
+      pc.flow_deck = positioning_of(s, d).kind == dsl::PositioningSpec::Kind::FlowDeck;
       if (d.model == "cf21_legacy") pc.props = fw::Propellers::Legacy;
       if (d.model == "cf21_upgrade") pc.props = fw::Propellers::ThrustUpgrade;
       out.push_back(std::make_unique<fw::Crazyflie>(pc));
+    }
+    return out;
+  }
+
+  // Drones positioned by motion capture; a packed broadcast goes to the drones of a radio.
+  static std::vector<MocapTarget> mocap_targets(const dsl::Scenario& s, const Radio& radio) {
+    std::vector<MocapTarget> out;
+    for (std::size_t i = 0; i < s.drones.size(); ++i) {
+      const dsl::PositioningSpec& p = positioning_of(s, s.drones[i]);
+      if (p.kind != dsl::PositioningSpec::Kind::Mocap) continue;
+      MocapTarget t;
+      t.drone = static_cast<int>(i);
+      t.radio_id = static_cast<std::uint8_t>(i & 0xFF);  // as PlatformConfig::radio_id
+      t.group = radio.radio_of(t.drone);
+      t.spec = p;
+      out.push_back(t);
     }
     return out;
   }
@@ -204,21 +248,29 @@ struct Simulation::Impl {
     // Before the timeline: a command that ends a follow goes out after its notifySetpointsStop.
     if (options.play_timeline) follow.tick(now, radio);
     if (options.play_timeline) timeline.fire_due(now, radio, world);
+    // Motion capture: frames of the state after the last step, sent after their latency.
+    mocap.capture(now, world);
+    mocap_out.clear();
+    mocap.take_due(now, mocap_out);
+    for (const MocapPacket& m : mocap_out) {
+      if (m.drone >= 0)
+        radio.send_uplink(now, m.drone, m.packet);
+      else
+        radio.send_broadcast(now, mocap_groups.at(m.group), m.packet);
+    }
   }
 
   // The sensor sample of drone i from its state after the last step.
   fw::SensorInput sense(int i, const DroneTruth& t) {
     fw::SensorInput s;
-    imus[i].sample(t, s);
-    s.baro_fresh = now % 20000 == 0;  // 50 Hz; noise-free stand-in for a barometer model
-    s.baro_asl_m = static_cast<float>(t.position_m.z());
-    s.vbat_v = static_cast<float>(t.battery_v);
+    sensors[i].sample(static_cast<std::uint64_t>(now / kTick), t, s);
     return s;
   }
 
   // Firmware and physics of one partition: independent of every other partition.
   void run_partition(int p) {
     auto [begin, end] = world.partition_range(p);
+    const auto t0 = options.profile_stages ? Clock::now() : Clock::time_point{};
     for (int i = begin; i < end; ++i) {
       const DroneTruth& t = world.truth(i);
       fw::Crazyflie& cf = *firmware[i];
@@ -228,7 +280,14 @@ struct Simulation::Impl {
       cf.tick(sense(i, t));
       world.set_motor_pwm(i, cf.motor_pwm());
     }
+    if (!options.profile_stages) {
+      world.step_partition(p);
+      return;
+    }
+    const auto t1 = Clock::now();
     world.step_partition(p);
+    partition_firmware_s[p] += std::chrono::duration<double>(t1 - t0).count();
+    partition_physics_s[p] += since(t1);
   }
 
   void run_firmware_and_physics() {
@@ -292,15 +351,48 @@ struct Simulation::Impl {
   bool step() {
     if (now >= scenario.duration || stopped) return false;
     if (options.before_tick) options.before_tick(now, radio);
-    deliver_radio();
-    run_ground_station();
-    run_firmware_and_physics();
-    now += kTick;
-    observe();
+    if (options.profile_stages) {
+      profiled_tick();
+    } else {
+      deliver_radio();
+      run_ground_station();
+      run_firmware_and_physics();
+      now += kTick;
+      observe();
+    }
     if (options.after_tick && !options.after_tick(now)) stopped = true;
     return now < scenario.duration && !stopped;
   }
+  void profiled_tick();
 };
+
+// The same tick with each stage timed. The parallel stage's wall time is split between
+// firmware and physics by their CPU time summed over the partitions.
+void Simulation::Impl::profiled_tick() {
+  auto t = Clock::now();
+  deliver_radio();
+  stages.radio_s += since(t);
+  t = Clock::now();
+  run_ground_station();
+  stages.ground_s += since(t);
+  double fw0 = 0, ph0 = 0;
+  for (std::size_t p = 0; p < partition_firmware_s.size(); ++p)
+    fw0 += partition_firmware_s[p], ph0 += partition_physics_s[p];
+  t = Clock::now();
+  run_firmware_and_physics();
+  const double parallel_s = since(t);
+  double fw1 = 0, ph1 = 0;
+  for (std::size_t p = 0; p < partition_firmware_s.size(); ++p)
+    fw1 += partition_firmware_s[p], ph1 += partition_physics_s[p];
+  const double cpu = (fw1 - fw0) + (ph1 - ph0);
+  const double fw_share = cpu > 0 ? (fw1 - fw0) / cpu : 0.5;
+  stages.firmware_s += parallel_s * fw_share;
+  stages.physics_s += parallel_s * (1 - fw_share);
+  now += kTick;
+  t = Clock::now();
+  observe();
+  stages.monitors_s += since(t);
+}
 
 Simulation::Simulation(const dsl::Scenario& scenario, const RunOptions& options)
     : impl_(std::make_unique<Impl>(scenario, options)) {}
@@ -326,6 +418,7 @@ RunResult Simulation::result() const {
   r.events = m.events;
   r.traces = m.traces;
   r.separation_trace = m.separation_trace;
+  r.timing.stages = m.stages;
   r.verdict = Verdict::Pass;
   for (const auto& mon : m.monitors) {
     r.expectations.push_back(mon.result());
@@ -348,7 +441,6 @@ RunResult Simulation::result() const {
 }
 
 RunResult run_scenario(const dsl::Scenario& scenario, const RunOptions& options) {
-  using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
   Simulation sim(scenario, options);
   bool timed_out = false;
