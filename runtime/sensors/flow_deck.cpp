@@ -62,8 +62,8 @@ void FlowDeck::sample(std::uint64_t tick, const DroneTruth& truth, bool floor,
       px += config_.flow_noise_px * rng_.normal();
       py += config_.flow_noise_px * rng_.normal();
     }
-    out.flow_dpixel_x = static_cast<float>(px);
-    out.flow_dpixel_y = static_cast<float>(py);
+    out.flow_dpixel_x = static_cast<float>(config_.counts_per_pixel * px);
+    out.flow_dpixel_y = static_cast<float>(config_.counts_per_pixel * py);
     out.flow_dt_s = static_cast<float>(dt);
   }
 }

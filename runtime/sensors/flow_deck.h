@@ -2,13 +2,13 @@
 // sensor (PMW3901-like, 100 Hz) looking along the body's -z axis at the floor or at the
 // top of an obstacle.
 //
-// Flow convention (what SensorInput.flow_dpixel_* carry): the image motion in pixels
-// accumulated over flow_dt_s, as the Kalman flow model predicts it:
-//   dpixel_x = dt * Npix / thetapix * (vx_body * R22 / h - omega_y)
-//   dpixel_y = dt * Npix / thetapix * (vy_body * R22 / h + omega_x)
+// Flow convention (what SensorInput.flow_dpixel_* carry): the deck's raw counts
+// accumulated over flow_dt_s, which are ten times the motion pixels of the Kalman flow
+// model (the firmware scales them by its FLOW_RESOLUTION, 0.1):
+//   dpixel_x = 10 * dt * Npix / thetapix * (vx_body * R22 / h - omega_y)
+//   dpixel_y = 10 * dt * Npix / thetapix * (vy_body * R22 / h + omega_x)
 // with Npix 35, thetapix 0.71674 rad, h the height above the surface (at least 0.1 m),
-// velocities in the body frame, rates in rad/s. (The real deck driver reports ten times
-// these counts and the firmware scales them by 0.1; here that factor is already applied.)
+// velocities in the body frame, rates in rad/s.
 #pragma once
 
 #include <cstdint>
@@ -27,7 +27,8 @@ struct FlowDeckConfig {
   double tof_max_range_m = 4.0;    // no sample beyond (out of range)
   double tof_noise_m = 0.002;      // std dev: this plus ...
   double tof_noise_per_m = 0.005;  // ... this times the range
-  double flow_noise_px = 0.25;     // std dev per sample
+  double flow_noise_px = 0.25;     // std dev per sample, motion pixels
+  double counts_per_pixel = 10;    // raw deck counts per motion pixel
   double npix = 35;
   double thetapix_rad = 0.71674;
 };

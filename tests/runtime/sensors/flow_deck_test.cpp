@@ -33,7 +33,7 @@ TEST(FlowDeck, TofAndFlowOnTheirTicksWithTheFirmwareModel) {
   EXPECT_TRUE(in.tof_fresh);
   EXPECT_TRUE(in.flow_fresh);
   EXPECT_NEAR(in.tof_m, 0.5, 1e-6);
-  const double k = 0.01 * 35 / 0.71674;
+  const double k = 10 * 0.01 * 35 / 0.71674;  // raw counts: 10 per motion pixel
   EXPECT_NEAR(in.flow_dpixel_x, k * 0.2 / 0.5, 1e-5);
   EXPECT_NEAR(in.flow_dpixel_y, k * -0.1 / 0.5, 1e-5);
   EXPECT_NEAR(in.flow_dt_s, 0.01, 1e-9);
