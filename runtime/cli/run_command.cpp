@@ -103,8 +103,8 @@ ExitCode run(const RunArgs& args) {
   rt::RunOptions options;
   options.threads = std::max(1, args.threads);
   rt::Simulation sim(scenario, options);
-  if (!sim.diagnostics().empty()) {
-    for (const auto& d : sim.diagnostics()) std::fputs(dsl::format_diagnostic(d).c_str(), stderr);
+  for (const auto& d : sim.diagnostics()) std::fputs(dsl::format_diagnostic(d).c_str(), stderr);
+  if (!sim.ready()) {
     std::printf("%s: ERROR (the scenario cannot be flown)\n", args.file.c_str());
     return 2;
   }

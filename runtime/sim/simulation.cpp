@@ -169,6 +169,7 @@ struct Simulation::Impl {
     for (const auto& d : timeline.unsupported()) diagnostics.push_back(d);
     for (const auto& d : follow.diagnostics()) diagnostics.push_back(d);
     follow.set_mocap_targets(ground_mocap_targets(s));
+    estimator_warnings(s, diagnostics);
     quote_source_lines(s.file, diagnostics);
     for (const auto& e : s.expectations) monitors.emplace_back(e, s.duration, names);
     observations.resize(s.drones.size());
@@ -200,7 +201,13 @@ struct Simulation::Impl {
       pc.flow_deck = positioning_of(s, d).kind == dsl::PositioningSpec::Kind::FlowDeck;
       if (d.model == "cf21_legacy") pc.props = fw::Propellers::Legacy;
       if (d.model == "cf21_upgrade") pc.props = fw::Propellers::ThrustUpgrade;
+      // `estimator complementary` boots the real one (no horizontal position, as on a real
+      // drone). `kalman` and `auto` fly the true-pose stand-in for now: see
+      // estimator_warnings() and docs/architecture.md.
+      if (d.estimator == "complementary") pc.estimator = fw::BootEstimator::Complementary;
       out.push_back(std::make_unique<fw::Crazyflie>(pc));
+      // stabilizer.controller: 1 PID, 2 Mellinger, as a client would write it.
+      if (d.controller == "mellinger") out.back()->set_param("stabilizer.controller", 2);
     }
     return out;
   }
@@ -219,6 +226,24 @@ struct Simulation::Impl {
       out.push_back(t);
     }
     return out;
+  }
+
+  // A drone block that asks for Kalman gets the stand-in, and says so: motion capture
+  // reaches the drones over the radio, but Kalman on it is not yet trusted to fly
+  // (docs/architecture.md, Known stand-ins).
+  static void estimator_warnings(const dsl::Scenario& s, std::vector<dsl::Diagnostic>& out) {
+    for (const auto& d : s.drones) {
+      if (d.estimator != "kalman") continue;
+      dsl::Diagnostic w;
+      w.severity = dsl::Diagnostic::Severity::Warning;
+      w.file = s.file;
+      w.where = d.where;
+      w.message = "`estimator kalman` is not flown yet: " + d.name +
+                  " runs the true-pose stand-in estimator";
+      w.help = "docs/architecture.md, Known stand-ins";
+      out.push_back(std::move(w));
+      return;  // once per scenario is enough
+    }
   }
 
   static std::vector<int> radio_profiles(const dsl::Scenario& s) {
@@ -399,6 +424,11 @@ Simulation::Simulation(const dsl::Scenario& scenario, const RunOptions& options)
 Simulation::~Simulation() = default;
 
 const std::vector<dsl::Diagnostic>& Simulation::diagnostics() const { return impl_->diagnostics; }
+bool Simulation::ready() const {
+  for (const auto& d : impl_->diagnostics)
+    if (d.severity == dsl::Diagnostic::Severity::Error) return false;
+  return true;
+}
 bool Simulation::step() { return impl_->step(); }
 dsl::SimTime Simulation::now() const { return impl_->now; }
 int Simulation::drone_count() const { return static_cast<int>(impl_->firmware.size()); }
@@ -444,7 +474,7 @@ RunResult run_scenario(const dsl::Scenario& scenario, const RunOptions& options)
   const auto start = Clock::now();
   Simulation sim(scenario, options);
   bool timed_out = false;
-  if (sim.diagnostics().empty()) {
+  if (sim.ready()) {
     while (sim.step()) {
       if (sim.now() % 100000 != 0) continue;  // every 100 ms of simulated time
       if (options.progress)

@@ -49,6 +49,8 @@ class Simulation {
 
   // Errors found before flying (commands the runtime cannot fly); empty = ready.
   const std::vector<dsl::Diagnostic>& diagnostics() const;
+  // True when no diagnostic is an error (warnings do not stop a run).
+  bool ready() const;
 
   // Advances one tick; false once the scenario's duration is reached (or after_tick
   // asked to stop).

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "firmware/crazyflie.h"
 #include "tests/runtime/scenario_fixture.h"
 
 namespace crazysim::rt {
@@ -81,6 +82,24 @@ TEST(Simulation, SameResultWhateverTheThreadCount) {
   EXPECT_EQ(a.traces[0].z_m, b.traces[0].z_m);
   for (std::size_t i = 0; i < a.expectations.size(); ++i)
     EXPECT_EQ(a.expectations[i].margin, b.expectations[i].margin);
+}
+
+TEST(Simulation, DroneBlocksChooseControllerAndEstimator) {
+  dsl::Scenario s = testing::load(R"(
+scenario "settings"
+duration 0.1 s
+drone a at (0, 0, 0) m { controller mellinger }
+drone b at (1, 0, 0) m { estimator complementary }
+drone c at (2, 0, 0) m { estimator kalman }
+)");
+  Simulation sim(s, RunOptions{});
+  EXPECT_DOUBLE_EQ(*sim.firmware(0).param("stabilizer.controller"), 2);
+  EXPECT_DOUBLE_EQ(*sim.firmware(1).param("stabilizer.estimator"), 1);
+  // Kalman is not flown yet: a warning says so, and the run still flies.
+  ASSERT_EQ(sim.diagnostics().size(), 1u);
+  EXPECT_EQ(sim.diagnostics()[0].severity, dsl::Diagnostic::Severity::Warning);
+  EXPECT_EQ(sim.diagnostics()[0].where.line, 6);
+  EXPECT_TRUE(sim.ready());
 }
 
 }  // namespace
