@@ -16,7 +16,9 @@ namespace crazysim::dsl {
 // Simulated time: an integer count of microseconds, never a float sum.
 using SimTime = std::int64_t;  // us
 constexpr SimTime kUsPerSecond = 1000000;
-inline SimTime seconds_to_time(double s) { return static_cast<SimTime>(s * 1e6 + (s >= 0 ? 0.5 : -0.5)); }
+inline SimTime seconds_to_time(double s) {
+  return static_cast<SimTime>(s * 1e6 + (s >= 0 ? 0.5 : -0.5));
+}
 inline double time_to_seconds(SimTime t) { return static_cast<double>(t) * 1e-6; }
 
 struct Vec3 {
@@ -41,9 +43,9 @@ struct Box {
 
 struct WorldSpec {
   double gravity_mps2 = 9.81;
-  Vec3 wind_mps;             // steady wind, world frame (velocity of the air)
-  double gust_mps = 0;       // gust intensity (std dev of the gust speed)
-  bool ground = true;        // a floor at z = 0
+  Vec3 wind_mps;        // steady wind, world frame (velocity of the air)
+  double gust_mps = 0;  // gust intensity (std dev of the gust speed)
+  bool ground = true;   // a floor at z = 0
   std::vector<Box> obstacles;
   bool sensor_noise = true;  // IMU/baro noise, bias and scale errors
 };
@@ -64,11 +66,11 @@ struct Outage {
 struct RadioProfile {
   std::string name;  // "" is the default profile
   LatencyModel uplink, downlink;
-  double loss = 0;                // probability per attempt, 0..1
-  int retries = 10;               // unicast retries before the packet is dropped
+  double loss = 0;   // probability per attempt, 0..1
+  int retries = 10;  // unicast retries before the packet is dropped
   double retry_interval_s = 0.5e-3;
-  double bandwidth_pps = 0;       // packets per second one radio moves; 0 = no contention
-  int drones_per_radio = 0;       // how many drones share one radio; 0 = all of its users
+  double bandwidth_pps = 0;  // packets per second one radio moves; 0 = no contention
+  int drones_per_radio = 0;  // how many drones share one radio; 0 = all of its users
   std::vector<Outage> outages;
   SourceRange where;
 };
@@ -92,14 +94,14 @@ struct ParamSetting {
 };
 
 struct DroneSpec {
-  std::string name;                // "cf1"
-  Vec3 position_m;                 // initial position
-  double yaw_rad = 0;              // initial yaw
-  std::string model = "cf21";      // cf21 | cf21_legacy | cf21_upgrade
-  std::optional<double> mass_kg;   // override for decks and markers
-  std::string controller = "pid";  // pid | mellinger
-  std::string estimator = "auto";  // auto | complementary | kalman
-  std::string radio;               // radio profile name ("" = default)
+  std::string name;                            // "cf1"
+  Vec3 position_m;                             // initial position
+  double yaw_rad = 0;                          // initial yaw
+  std::string model = "cf21";                  // cf21 | cf21_legacy | cf21_upgrade
+  std::optional<double> mass_kg;               // override for decks and markers
+  std::string controller = "pid";              // pid | mellinger
+  std::string estimator = "auto";              // auto | complementary | kalman
+  std::string radio;                           // radio profile name ("" = default)
   std::optional<PositioningSpec> positioning;  // per-drone override
   std::vector<ParamSetting> params;
   SourceRange where;
@@ -114,17 +116,24 @@ struct FleetSpec {
 // ---------------------------------------------------------------------------
 // Trajectories (evaluated in runtime/; parameters only here)
 struct TrajectorySpec {
-  enum class Kind { Circle, TiltedCircle, Lemniscate, Helix, Line, Waypoints, Polynomial } kind =
-      Kind::Circle;
+  enum class Kind {
+    Circle,
+    TiltedCircle,
+    Lemniscate,
+    Helix,
+    Line,
+    Waypoints,
+    Polynomial
+  } kind = Kind::Circle;
   double radius_m = 1;
   double rise_m = 0;        // tilted circle z amplitude, helix climb per turn
   double omega_rps = 0.75;  // angular rate, rad/s
   double ramp_per_s = 0;    // tanh ramp rate a (0 = no ramp)
   double phase_rad = 0;
   Vec3 offset_m;
-  double duration_s = 0;    // line, waypoints
+  double duration_s = 0;  // line, waypoints
   std::vector<Vec3> points_m;
-  std::string file;         // polynomial CSV
+  std::string file;  // polynomial CSV
   SourceRange where;
 };
 
@@ -148,7 +157,7 @@ struct GoTo {
   bool linear = false;
 };
 struct Stop {};
-struct Hover {  // streamed hover setpoint until `until`
+struct Hover {        // streamed hover setpoint until `until`
   Vec3 velocity_mps;  // body vx, vy; z unused
   double z_m = 1;
   double yaw_rate_rps = 0;
@@ -176,13 +185,14 @@ struct SetParam {
 };
 struct Fault {
   enum class Kind { Motor, Battery, RadioOutage, Kill } kind = Fault::Kind::Kill;
-  int motor = 1;             // M1..M4
-  double thrust_share = 0;   // remaining share 0..1
+  int motor = 1;            // M1..M4
+  double thrust_share = 0;  // remaining share 0..1
   double voltage_v = 0;
   double duration_s = 0;
 };
 
-using CommandBody = std::variant<Takeoff, Land, GoTo, Stop, Hover, Velocity, Follow, SetParam, Fault>;
+using CommandBody =
+    std::variant<Takeoff, Land, GoTo, Stop, Hover, Velocity, Follow, SetParam, Fault>;
 
 struct Command {
   SimTime time = 0;
@@ -225,31 +235,31 @@ using PredicatePtr = std::shared_ptr<const Predicate>;
 
 struct Predicate {
   enum class Kind { Compare, Bool, And, Or, Not, Implies } kind = Kind::Compare;
-  Signal signal;                  // Compare, Bool
+  Signal signal;                          // Compare, Bool
   Aggregate aggregate = Aggregate::None;  // Compare: aggregate of the signal over the window
   CompareOp op = CompareOp::LessEqual;
-  double threshold = 0;           // SI, in `unit`
-  std::string unit;               // "m", "m/s", "rad", "V"
+  double threshold = 0;                // SI, in `unit`
+  std::string unit;                    // "m", "m/s", "rad", "V"
   std::vector<PredicatePtr> children;  // And/Or/Implies: 2, Not: 1
 };
 
 enum class Temporal { Always, Eventually };
 
 struct Expectation {
-  std::string name;       // given with `expect name: ...`, else derived from the line
-  std::string text;       // the predicate as written
+  std::string name;  // given with `expect name: ...`, else derived from the line
+  std::string text;  // the predicate as written
   Temporal temporal = Temporal::Always;
-  SimTime from = 0;       // window start
+  SimTime from = 0;           // window start
   std::optional<SimTime> to;  // window end; none = end of the run
   PredicatePtr predicate;
-  bool must_fail = false;                 // `... fails`
-  std::optional<double> seed_share;       // `in 95 % of seeds` -> 0.95
+  bool must_fail = false;            // `... fails`
+  std::optional<double> seed_share;  // `in 95 % of seeds` -> 0.95
   SourceRange where;
 };
 
 // ---------------------------------------------------------------------------
 struct Scenario {
-  std::string file;     // as given on the command line
+  std::string file;  // as given on the command line
   std::string title;
   std::string variant;  // "" or e.g. "latency=20ms"
   SimTime duration = 10 * kUsPerSecond;

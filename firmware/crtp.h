@@ -35,15 +35,18 @@ struct CrtpPacket {
 
   static CrtpPacket make(CrtpPort port, std::uint8_t channel, const void* payload, std::size_t n) {
     CrtpPacket p;
-    p.header = static_cast<std::uint8_t>((static_cast<std::uint8_t>(port) << 4) | 0x0C | (channel & 0x03));
+    p.header =
+        static_cast<std::uint8_t>((static_cast<std::uint8_t>(port) << 4) | 0x0C | (channel & 0x03));
     p.size = static_cast<std::uint8_t>(n > kCrtpMaxPayload ? kCrtpMaxPayload : n);
     if (p.size) std::memcpy(p.data.data(), payload, p.size);
     return p;
   }
-  static CrtpPacket make(CrtpPort port, std::uint8_t channel, std::initializer_list<std::uint8_t> bytes) {
+  static CrtpPacket make(CrtpPort port, std::uint8_t channel,
+                         std::initializer_list<std::uint8_t> bytes) {
     std::array<std::uint8_t, kCrtpMaxPayload> tmp{};
     std::size_t n = 0;
-    for (auto b : bytes) if (n < tmp.size()) tmp[n++] = b;
+    for (auto b : bytes)
+      if (n < tmp.size()) tmp[n++] = b;
     return make(port, channel, tmp.data(), n);
   }
 };

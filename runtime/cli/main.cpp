@@ -1,9 +1,8 @@
 // crazysim: the command line. Exit codes: 0 all hold, 1 an expectation fails,
 // 2 the input has errors, 3 internal error.
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
-
-#include <CLI/CLI.hpp>
 
 #include "runtime/cli/commands.h"
 

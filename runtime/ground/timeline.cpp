@@ -74,9 +74,9 @@ Timeline::Timeline(const dsl::Scenario& scenario,
       for (int d : c.targets) {
         fw::CrtpPacket pkt;
         if (!param_write(*firmware.at(d), p->name, p->value, pkt)) {
-          unsupported_.push_back(located(
-              scenario, c, "the firmware has no writable param `" + p->name + "`",
-              "`crazysim firmware params` lists every param with its type"));
+          unsupported_.push_back(
+              located(scenario, c, "the firmware has no writable param `" + p->name + "`",
+                      "`crazysim firmware params` lists every param with its type"));
           break;
         }
         param_writes_[i].push_back(pkt);
@@ -97,31 +97,38 @@ void Timeline::play(const dsl::Command& c, std::size_t index, dsl::SimTime now, 
   } else if (auto* h = std::get_if<dsl::Hover>(&c.body)) {
     const dsl::Hover v = *h;
     for (int d : c.targets)
-      streams_.start(now, d, dsl::seconds_to_time(1.0 / v.rate_hz), v.until > 0 ? v.until : end,
-                     [v](dsl::SimTime) {
-                       return cflib::setpoint_hover(v.velocity_mps.x, v.velocity_mps.y,
-                                                    v.yaw_rate_rps * kRadToDeg, v.z_m);
-                     },
-                     radio);
+      streams_.start(
+          now, d, dsl::seconds_to_time(1.0 / v.rate_hz), v.until > 0 ? v.until : end,
+          [v](dsl::SimTime) {
+            return cflib::setpoint_hover(v.velocity_mps.x, v.velocity_mps.y,
+                                         v.yaw_rate_rps * kRadToDeg, v.z_m);
+          },
+          radio);
   } else if (auto* vel = std::get_if<dsl::Velocity>(&c.body)) {
     const dsl::Velocity v = *vel;
     for (int d : c.targets)
-      streams_.start(now, d, dsl::seconds_to_time(1.0 / v.rate_hz), v.until > 0 ? v.until : end,
-                     [v](dsl::SimTime) {
-                       return cflib::setpoint_velocity_world(v.velocity_mps.x, v.velocity_mps.y,
-                                                             v.velocity_mps.z,
-                                                             v.yaw_rate_rps * kRadToDeg);
-                     },
-                     radio);
+      streams_.start(
+          now, d, dsl::seconds_to_time(1.0 / v.rate_hz), v.until > 0 ? v.until : end,
+          [v](dsl::SimTime) {
+            return cflib::setpoint_velocity_world(v.velocity_mps.x, v.velocity_mps.y,
+                                                  v.velocity_mps.z, v.yaw_rate_rps * kRadToDeg);
+          },
+          radio);
   } else if (std::holds_alternative<dsl::SetParam>(c.body)) {
     for (std::size_t k = 0; k < c.targets.size() && k < param_writes_[index].size(); ++k)
       radio.send_uplink(now, c.targets[k], param_writes_[index][k], c.broadcast);
   } else if (auto* f = std::get_if<dsl::Fault>(&c.body)) {
     for (int d : c.targets) {
       switch (f->kind) {
-        case dsl::Fault::Kind::Motor: world.set_motor_share(d, f->motor - 1, f->thrust_share); break;
-        case dsl::Fault::Kind::Battery: world.set_battery_override(d, f->voltage_v); break;
-        case dsl::Fault::Kind::Kill: world.kill(d); break;
+        case dsl::Fault::Kind::Motor:
+          world.set_motor_share(d, f->motor - 1, f->thrust_share);
+          break;
+        case dsl::Fault::Kind::Battery:
+          world.set_battery_override(d, f->voltage_v);
+          break;
+        case dsl::Fault::Kind::Kill:
+          world.kill(d);
+          break;
         case dsl::Fault::Kind::RadioOutage:
           radio.add_outage(d, now, now + dsl::seconds_to_time(f->duration_s));
           break;

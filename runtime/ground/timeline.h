@@ -31,8 +31,7 @@ class Timeline {
   void fire_due(dsl::SimTime now, Radio& radio, World& world);
 
  private:
-  void play(const dsl::Command& c, std::size_t index, dsl::SimTime now, Radio& radio,
-            World& world);
+  void play(const dsl::Command& c, std::size_t index, dsl::SimTime now, Radio& radio, World& world);
 
   const dsl::Scenario& scenario_;
   std::size_t next_ = 0;

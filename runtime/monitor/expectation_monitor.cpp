@@ -15,24 +15,34 @@ bool inside(const dsl::Box& b, const Eigen::Vector3d& p) {
 
 bool bool_signal(const dsl::Signal& s, const DroneObservation& d) {
   switch (s.kind) {
-    case dsl::SignalKind::Landed: return d.landed;
-    case dsl::SignalKind::Crashed: return d.crashed;
-    case dsl::SignalKind::Flying: return d.flying;
-    case dsl::SignalKind::Inside: return inside(s.box, d.position_m);
-    default: return false;
+    case dsl::SignalKind::Landed:
+      return d.landed;
+    case dsl::SignalKind::Crashed:
+      return d.crashed;
+    case dsl::SignalKind::Flying:
+      return d.flying;
+    case dsl::SignalKind::Inside:
+      return inside(s.box, d.position_m);
+    default:
+      return false;
   }
 }
 
 // A per-drone numeric signal; NaN when it has no value now (no reference to track).
 double drone_signal(dsl::SignalKind k, const DroneObservation& d) {
   switch (k) {
-    case dsl::SignalKind::Altitude: return d.position_m.z();
-    case dsl::SignalKind::Speed: return d.velocity_mps.norm();
-    case dsl::SignalKind::Tilt: return d.tilt_rad;
-    case dsl::SignalKind::Battery: return d.battery_v;
+    case dsl::SignalKind::Altitude:
+      return d.position_m.z();
+    case dsl::SignalKind::Speed:
+      return d.velocity_mps.norm();
+    case dsl::SignalKind::Tilt:
+      return d.tilt_rad;
+    case dsl::SignalKind::Battery:
+      return d.battery_v;
     case dsl::SignalKind::TrackingError:
       return d.has_reference ? (d.position_m - d.reference_m).norm() : std::nan("");
-    default: return std::nan("");
+    default:
+      return std::nan("");
   }
 }
 
@@ -43,9 +53,11 @@ bool fleet_signal(dsl::SignalKind k) {
 double robustness(dsl::CompareOp op, double value, double threshold) {
   switch (op) {
     case dsl::CompareOp::Less:
-    case dsl::CompareOp::LessEqual: return threshold - value;
+    case dsl::CompareOp::LessEqual:
+      return threshold - value;
     case dsl::CompareOp::Greater:
-    case dsl::CompareOp::GreaterEqual: return value - threshold;
+    case dsl::CompareOp::GreaterEqual:
+      return value - threshold;
   }
   return 0;
 }
@@ -111,10 +123,17 @@ ExpectationMonitor::Value ExpectationMonitor::evaluate(const dsl::Predicate& p,
           if (acc->n[slot] == 0) return;
           double n = static_cast<double>(acc->n[slot]);
           switch (p.aggregate) {
-            case dsl::Aggregate::Rms: v = std::sqrt(acc->sum_sq[slot] / n); break;
-            case dsl::Aggregate::Mean: v = acc->sum[slot] / n; break;
-            case dsl::Aggregate::Max: v = acc->max[slot]; break;
-            case dsl::Aggregate::None: break;
+            case dsl::Aggregate::Rms:
+              v = std::sqrt(acc->sum_sq[slot] / n);
+              break;
+            case dsl::Aggregate::Mean:
+              v = acc->sum[slot] / n;
+              break;
+            case dsl::Aggregate::Max:
+              v = acc->max[slot];
+              break;
+            case dsl::Aggregate::None:
+              break;
           }
         }
         double r = robustness(p.op, v, p.threshold);
@@ -124,7 +143,8 @@ ExpectationMonitor::Value ExpectationMonitor::evaluate(const dsl::Predicate& p,
         points_.clear();
         for (int i : p.signal.drones) points_.push_back(drones[i].position_m);
         PointPair pair = closest_.find(points_);
-        if (pair.a >= 0) judge(0, pair.distance_m, p.signal.drones[pair.a], p.signal.drones[pair.b]);
+        if (pair.a >= 0)
+          judge(0, pair.distance_m, p.signal.drones[pair.a], p.signal.drones[pair.b]);
       } else if (p.signal.kind == dsl::SignalKind::Distance) {
         if (!p.signal.drones.empty() && !p.signal.others.empty()) {
           int a = p.signal.drones[0], b = p.signal.others[0];

@@ -30,15 +30,15 @@ class ExpectationMonitor {
   // Robustness of a predicate node at the current instant, with the drones that set it.
   struct Value {
     double r = std::numeric_limits<double>::infinity();  // +inf: nothing to judge (vacuous)
-    int a = -1, b = -1;  // the drone (or pair) that set it
+    int a = -1, b = -1;                                  // the drone (or pair) that set it
   };
   struct Accumulator {  // per aggregate node, per drone
     std::vector<double> sum, sum_sq, max;
     std::vector<long> n;
   };
 
-  Value evaluate(const dsl::Predicate& p, const std::vector<DroneObservation>& drones, int& acc_index,
-                 bool accumulate);
+  Value evaluate(const dsl::Predicate& p, const std::vector<DroneObservation>& drones,
+                 int& acc_index, bool accumulate);
   void collect_accumulators(const dsl::Predicate& p);
 
   const dsl::Expectation& exp_;
@@ -49,7 +49,7 @@ class ExpectationMonitor {
   ClosestPairFinder closest_;            // separation, O(N) per tick
   std::vector<Eigen::Vector3d> points_;  // scratch: the positions of a separation's drones
   bool any_sample_ = false;
-  double folded_;           // min (always) or max (eventually) of robustness
+  double folded_;  // min (always) or max (eventually) of robustness
   double folded_time_s_ = 0;
   std::vector<int> folded_drones_;
   std::vector<std::pair<double, double>> trace_;

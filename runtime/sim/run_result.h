@@ -19,10 +19,10 @@ struct ExpectationResult {
   std::string name;
   int line = 0;
   std::string text;
-  Verdict verdict = Verdict::Pass;       // Pass, Fail or XFail
-  std::optional<double> margin;          // in `unit`; none when not a single comparison
+  Verdict verdict = Verdict::Pass;  // Pass, Fail or XFail
+  std::optional<double> margin;     // in `unit`; none when not a single comparison
   std::string unit;
-  std::optional<double> worst_time_s;    // when the margin was smallest
+  std::optional<double> worst_time_s;  // when the margin was smallest
   std::vector<std::string> worst_drones;
   // Margin over time, decimated, for plots: (t s, margin).
   std::vector<std::pair<double, double>> margin_trace;
@@ -39,9 +39,9 @@ struct Event {
 struct DroneTrace {
   std::string name;
   std::vector<double> t_s;
-  std::vector<double> x_m, y_m, z_m;           // true position
+  std::vector<double> x_m, y_m, z_m;              // true position
   std::vector<double> ref_x_m, ref_y_m, ref_z_m;  // reference (NaN when none)
-  std::vector<double> tracking_error_m;        // NaN when no reference
+  std::vector<double> tracking_error_m;           // NaN when no reference
 };
 
 struct RadioStats {

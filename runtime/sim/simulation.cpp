@@ -63,8 +63,7 @@ void quote_source_lines(const std::string& file, std::vector<dsl::Diagnostic>& d
   std::vector<std::string> lines;
   for (std::string l; std::getline(in, l);) lines.push_back(l);
   for (auto& d : diagnostics)
-    if (d.where.line > 0 && d.source_line.empty() &&
-        d.where.line <= static_cast<int>(lines.size()))
+    if (d.where.line > 0 && d.source_line.empty() && d.where.line <= static_cast<int>(lines.size()))
       d.source_line = lines[d.where.line - 1];
 }
 

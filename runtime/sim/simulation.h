@@ -20,8 +20,8 @@ class World;
 class Radio;
 
 struct RunOptions {
-  int threads = 1;            // worker threads for the fleet's partitions
-  double timeout_s = 0;       // wall-time bound; 0 = none (only check mode reads the clock)
+  int threads = 1;              // worker threads for the fleet's partitions
+  double timeout_s = 0;         // wall-time bound; 0 = none (only check mode reads the clock)
   bool profile_stages = false;  // time each stage into RunResult::timing.stages (bench)
   // Called about every 100 ms of simulated time with (sim s, duration s).
   std::function<void(double, double)> progress;

@@ -2,8 +2,7 @@
 
 namespace crazysim::rt {
 
-WorkerPool::WorkerPool(int threads)
-    : threads_(threads > 1 ? threads : 1), slots_(threads_) {
+WorkerPool::WorkerPool(int threads) : threads_(threads > 1 ? threads : 1), slots_(threads_) {
   for (int k = 1; k < threads_; ++k) workers_.emplace_back([this, k] { work(k); });
 }
 

@@ -77,8 +77,8 @@ TEST(ExpectationMonitor, DuringIgnoresSamplesOutsideTheWindow) {
 
 TEST(ExpectationMonitor, RmsIsJudgedOverTheWholeWindow) {
   dsl::Expectation e;
-  e.predicate = compare(dsl::SignalKind::Altitude, dsl::CompareOp::LessEqual, 0.5, {0},
-                        dsl::Aggregate::Rms);
+  e.predicate =
+      compare(dsl::SignalKind::Altitude, dsl::CompareOp::LessEqual, 0.5, {0}, dsl::Aggregate::Rms);
   auto r = fly(e, [](double) { return 0.3; });
   EXPECT_EQ(r.verdict, Verdict::Pass);
   EXPECT_NEAR(*r.margin, 0.2, 1e-9);
