@@ -2,19 +2,8 @@
 
 namespace crazysim::rt::report {
 
-const char* verdict_text(Verdict v) {
-  switch (v) {
-    case Verdict::Pass:
-      return "pass";
-    case Verdict::Fail:
-      return "fail";
-    case Verdict::XFail:
-      return "xfail";
-    case Verdict::Error:
-      return "error";
-  }
-  return "error";
-}
+// One spelling of the verdicts: the run result's own.
+const char* verdict_text(Verdict v) { return verdict_name(v); }
 
 std::optional<Verdict> parse_verdict(const std::string& text) {
   for (Verdict v : {Verdict::Pass, Verdict::Fail, Verdict::XFail, Verdict::Error})
