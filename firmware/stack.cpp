@@ -226,7 +226,8 @@ void Stack::tick(const SensorInput& in) {
   const std::uint32_t now_ms = tick_count();
   supervisor.update(sensors, motor_pwm.list, power.idleThrust, commander.inactivity_ms(now_ms),
                     now_ms, step);
-  if (supervisor.is_locked() || supervisor.is_crashed()) hlc.set_blocked(true);
+  // Blocked while crashed or locked, as on the real one; a crash recovery unblocks it.
+  hlc.set_blocked(supervisor.is_locked() || supervisor.is_crashed());
 
   trace(StabilizerStage::SupervisorOverride);
   supervisor.override_setpoint(&setpoint);

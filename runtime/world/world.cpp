@@ -281,6 +281,27 @@ void World::set_battery_override(int drone, std::optional<double> voltage_v) {
 
 void World::kill(int drone) { impl_->fleet.drones.at(drone).killed = true; }
 
+void World::place(int drone, const Eigen::Vector3d& position_m,
+                  const Eigen::Quaterniond& attitude) {
+  Impl& w = *impl_;
+  DroneSlot& d = w.fleet.drones.at(drone);
+  for (auto& part : w.partitions) {
+    if (drone < part->begin || drone >= part->end) continue;
+    const Eigen::Quaterniond a = attitude.normalized();
+    SimTK::Vector& q = part->state.updQ();
+    SimTK::Vector& u = part->state.updU();
+    q[d.q0] = a.w(), q[d.q0 + 1] = a.x(), q[d.q0 + 2] = a.y(), q[d.q0 + 3] = a.z();
+    for (int k = 0; k < 3; ++k) q[d.q0 + 4 + k] = position_m[k];
+    for (int k = 0; k < 6; ++k) u[d.u0 + k] = 0;
+  }
+  d.motors = MotorState{};
+  d.truth.position_m = position_m;
+  d.truth.attitude = attitude.normalized();
+  d.truth.velocity_mps.setZero();
+  d.truth.omega_body_rps.setZero();
+  d.truth.motor_thrust_N = {0, 0, 0, 0};
+}
+
 Eigen::Vector3d World::wind_mps() const { return impl_->wind.velocity_mps(); }
 
 void World::Impl::apply_downwash(int i) {

@@ -82,6 +82,10 @@ class World {
   void set_motor_share(int drone, int motor, double share);
   void set_battery_override(int drone, std::optional<double> voltage_v);
   void kill(int drone);
+  // A hand sets the drone down at rest with this pose, as a person rights a drone that
+  // crashed on its back (for crash-recovery tests and labs). A crash already reported by
+  // the world (an impact, a collision, a kill) stays: the drone's motors stay stopped.
+  void place(int drone, const Eigen::Vector3d& position_m, const Eigen::Quaterniond& attitude);
 
   // Air velocity (steady wind plus gusts) of the current tick, world frame.
   Eigen::Vector3d wind_mps() const;
