@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "runtime/random/xoshiro256.h"
+
 namespace crazysim::rt {
 namespace {
 
@@ -12,14 +14,6 @@ constexpr std::int64_t kMaxCoord = (std::int64_t{1} << kBits) - 1;
 std::uint64_t pack(std::int64_t x, std::int64_t y, std::int64_t z) {
   return (static_cast<std::uint64_t>(x) << (2 * kBits)) | (static_cast<std::uint64_t>(y) << kBits) |
          static_cast<std::uint64_t>(z);
-}
-
-std::uint64_t mix(std::uint64_t k) {  // splitmix64 finaliser
-  k ^= k >> 30;
-  k *= 0xbf58476d1ce4e5b9ULL;
-  k ^= k >> 27;
-  k *= 0x94d049bb133111ebULL;
-  return k ^ (k >> 31);
 }
 
 void consider(const std::vector<Eigen::Vector3d>& p, int i, int j, PointPair& best) {
@@ -37,7 +31,7 @@ void consider(const std::vector<Eigen::Vector3d>& p, int i, int j, PointPair& be
 
 std::int64_t ClosestPairFinder::slot_of(std::uint64_t key) const {
   const std::uint64_t mask = table_key_.size() - 1;
-  std::uint64_t s = mix(key) & mask;
+  std::uint64_t s = splitmix64_finalise(key) & mask;
   while (table_head_[s] != -1 && table_key_[s] != key) s = (s + 1) & mask;
   return static_cast<std::int64_t>(s);
 }

@@ -3,8 +3,11 @@
 // distributions, whose algorithms the standard leaves open).
 #pragma once
 
+#include <array>
 #include <cmath>
 #include <cstdint>
+
+#include "runtime/random/xoshiro256.h"
 
 namespace crazysim::rt {
 
@@ -21,26 +24,13 @@ enum class Stream : std::uint32_t {
 
 class RandomStream {
  public:
-  RandomStream(std::uint64_t seed, int drone, Stream stream) {
-    std::uint64_t x = seed ^ (0x9E3779B97F4A7C15ull * (static_cast<std::uint64_t>(drone) + 1)) ^
-                      (static_cast<std::uint64_t>(stream) << 48);
-    for (auto& s : s_) s = splitmix(x);
-  }
+  RandomStream(std::uint64_t seed, int drone, Stream stream)
+      : engine_(seed_state(seed, drone, stream)) {}
 
-  // Uniform 64-bit integer (xoshiro256**).
-  std::uint64_t next() {
-    const std::uint64_t result = rotl(s_[1] * 5, 7) * 9;
-    const std::uint64_t t = s_[1] << 17;
-    s_[2] ^= s_[0];
-    s_[3] ^= s_[1];
-    s_[1] ^= s_[2];
-    s_[0] ^= s_[3];
-    s_[2] ^= t;
-    s_[3] = rotl(s_[3], 45);
-    return result;
-  }
+  // Uniform 64-bit integer.
+  std::uint64_t next() { return engine_.next(); }
   // Uniform in [0, 1).
-  double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
+  double uniform() { return engine_.uniform(); }
   // Uniform in [lo, hi).
   double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
   // Standard normal (Box-Muller: two values per draw, the second kept for the next call).
@@ -59,14 +49,14 @@ class RandomStream {
   }
 
  private:
-  static std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
-  static std::uint64_t splitmix(std::uint64_t& x) {
-    std::uint64_t z = (x += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
+  static std::array<std::uint64_t, 4> seed_state(std::uint64_t seed, int drone, Stream stream) {
+    std::uint64_t x = seed ^ (0x9E3779B97F4A7C15ull * (static_cast<std::uint64_t>(drone) + 1)) ^
+                      (static_cast<std::uint64_t>(stream) << 48);
+    std::array<std::uint64_t, 4> s{};
+    for (auto& v : s) v = splitmix64_next(x);
+    return s;
   }
-  std::uint64_t s_[4];
+  Xoshiro256ss engine_;
   double spare_ = 0;
   bool has_spare_ = false;
 };
