@@ -33,22 +33,8 @@ TrajEval Planner::current_goal(float t) const {
 int Planner::takeoff(Vec3 curr_pos, float curr_yaw, float hover_height, float hover_yaw,
                      float duration, float t) {
   if (state_ != TrajectoryState::Idle) return 1;
-  if (!valid_duration(duration) || !finite(curr_pos) || !std::isfinite(hover_height) ||
-      !std::isfinite(hover_yaw))
-    return 1;
-  Vec3 hover = curr_pos;
-  hover.z = hover_height;
-  const float goal_yaw = curr_yaw + wrap_pi(hover_yaw - curr_yaw);
-  plan_7th_order_no_jerk(&piece_, duration, curr_pos, curr_yaw, {}, 0, {}, hover, goal_yaw, {}, 0,
-                         {});
-  planned_ = {};
-  planned_.pieces = &piece_;
-  planned_.n_pieces = 1;
-  planned_.t_begin = t;
-  uses_planned_ = true;
-  reversed_ = false;
-  state_ = TrajectoryState::Flying;
-  return 0;
+  return plan_vertical(curr_pos, curr_yaw, hover_height, hover_yaw, duration, t,
+                       TrajectoryState::Flying);
 }
 
 int Planner::land(Vec3 curr_pos, float curr_yaw, float hover_height, float hover_yaw,
@@ -56,12 +42,20 @@ int Planner::land(Vec3 curr_pos, float curr_yaw, float hover_height, float hover
   // From any state but Landing: also from Idle, after a setpoint stream handed the drone
   // back with notifySetpointsStop (the spec's hand-over), so that a script's land is obeyed.
   if (state_ == TrajectoryState::Landing) return 1;
-  if (!valid_duration(duration) || !finite(curr_pos) || !std::isfinite(hover_height) ||
-      !std::isfinite(hover_yaw))
+  return plan_vertical(curr_pos, curr_yaw, hover_height, hover_yaw, duration, t,
+                       TrajectoryState::Landing);
+}
+
+// Takeoff and land: one no-jerk 7th-order piece straight up or down to the height, turning
+// the short way to the yaw, from rest to rest.
+int Planner::plan_vertical(Vec3 curr_pos, float curr_yaw, float height, float yaw, float duration,
+                           float t, TrajectoryState next) {
+  if (!valid_duration(duration) || !finite(curr_pos) || !std::isfinite(height) ||
+      !std::isfinite(yaw))
     return 1;
   Vec3 hover = curr_pos;
-  hover.z = hover_height;
-  const float goal_yaw = curr_yaw + wrap_pi(hover_yaw - curr_yaw);
+  hover.z = height;
+  const float goal_yaw = curr_yaw + wrap_pi(yaw - curr_yaw);
   plan_7th_order_no_jerk(&piece_, duration, curr_pos, curr_yaw, {}, 0, {}, hover, goal_yaw, {}, 0,
                          {});
   planned_ = {};
@@ -70,7 +64,7 @@ int Planner::land(Vec3 curr_pos, float curr_yaw, float hover_height, float hover
   planned_.t_begin = t;
   uses_planned_ = true;
   reversed_ = false;
-  state_ = TrajectoryState::Landing;
+  state_ = next;
   return 0;
 }
 

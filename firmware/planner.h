@@ -43,6 +43,8 @@ class Planner {
   const PiecewiseTraj& trajectory() const { return uses_planned_ ? planned_ : external_; }
 
  private:
+  int plan_vertical(Vec3 curr_pos, float curr_yaw, float height, float yaw, float duration, float t,
+                    TrajectoryState next);
   TrajectoryState state_ = TrajectoryState::Idle;
   bool reversed_ = false;
   bool uses_planned_ = true;
