@@ -147,17 +147,29 @@ class FakeLink : public Link {
   std::deque<CrtpPacket> queue_;
 };
 
-ClientOptions fast(std::shared_ptr<TocCache> cache = nullptr) {
+// The fake drone answers inside send(), so a reply is always waiting when the client
+// starts to wait for it; only the client's receiver thread has to be scheduled. A short
+// timeout would then resend under load (2 busy cores), and the exact request counts the
+// tests assert would count the resends. So: patient options for the tests that count,
+// short timeouts only where replies are dropped on purpose.
+ClientOptions patient(std::shared_ptr<TocCache> cache = nullptr) {
   ClientOptions o;
-  o.request_timeout_ms = 5;
-  o.attempts = 10;
+  o.request_timeout_ms = 5000;
+  o.attempts = 2;
   o.cache = std::move(cache);
+  return o;
+}
+// For dropped replies: each drop costs one timeout.
+ClientOptions fast() {
+  ClientOptions o;
+  o.request_timeout_ms = 50;
+  o.attempts = 10;
   return o;
 }
 
 TEST(ClientCrazyflie, ConnectsAsCflibDoes) {
   FakeDrone drone;
-  Crazyflie cf(std::make_unique<FakeLink>(drone), fast());
+  Crazyflie cf(std::make_unique<FakeLink>(drone), patient());
   cf.connect();
   EXPECT_TRUE(cf.connected());
   EXPECT_EQ(cf.protocol_version(), 12);
@@ -178,9 +190,9 @@ TEST(ClientCrazyflie, ConnectsAsCflibDoes) {
 TEST(ClientCrazyflie, SecondConnectionTakesTheTocsFromTheCache) {
   auto cache = std::make_shared<TocCache>();
   FakeDrone a, b;
-  Crazyflie first(std::make_unique<FakeLink>(a), fast(cache));
+  Crazyflie first(std::make_unique<FakeLink>(a), patient(cache));
   first.connect();
-  Crazyflie second(std::make_unique<FakeLink>(b), fast(cache));
+  Crazyflie second(std::make_unique<FakeLink>(b), patient(cache));
   second.connect();
   EXPECT_EQ(a.requests["param item"], 3);
   EXPECT_EQ(b.requests["param item"], 0);
@@ -215,7 +227,7 @@ TEST(ClientCrazyflie, NamesTheStepThatGetsNoAnswer) {
 
 TEST(ClientCrazyflie, ParamsByName) {
   FakeDrone drone;
-  Crazyflie cf(std::make_unique<FakeLink>(drone), fast());
+  Crazyflie cf(std::make_unique<FakeLink>(drone), patient());
   cf.connect();
   cf.set_param("pid_rate.roll_kp", 300);
   EXPECT_EQ(cf.param("pid_rate.roll_kp"), 300.0);
@@ -230,7 +242,7 @@ TEST(ClientCrazyflie, ParamsByName) {
 
 TEST(ClientCrazyflie, LogBlocksDecodeIntoCallbacks) {
   FakeDrone drone;
-  Crazyflie cf(std::make_unique<FakeLink>(drone), fast());
+  Crazyflie cf(std::make_unique<FakeLink>(drone), patient());
   cf.connect();
   std::mutex m;
   std::condition_variable cv;
@@ -254,7 +266,7 @@ TEST(ClientCrazyflie, LogBlocksDecodeIntoCallbacks) {
 
 TEST(ClientCrazyflie, TrajectoryUploadThroughTheMemoryPort) {
   FakeDrone drone;
-  Crazyflie cf(std::make_unique<FakeLink>(drone), fast());
+  Crazyflie cf(std::make_unique<FakeLink>(drone), patient());
   cf.connect();
   Poly4dPiece piece;
   piece.x[0] = 1.0f;

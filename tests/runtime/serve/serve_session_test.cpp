@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <future>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #include "runtime/client/crazyflie.h"
@@ -239,32 +240,75 @@ expect eventually altitude(cf1) >= 0.8 m by 2.5 s
   }
 }
 
+// The round trip is measured in simulated time, not wall time: a loaded machine runs the
+// server slower than real time, and the paced loop then catches up faster than real time,
+// so wall-clock bounds on a 50 ms round trip are flaky. A log block streams the firmware's
+// clock (a sample every 10 ms) on the same downlink as the reply, which keeps its order:
+// if the last sample seen before sending the request was taken at t0, the request left
+// after t0 + 25 ms (that sample's own trip), reached the firmware 25 ms later, and the
+// first sample after the reply was taken no earlier than that: t_after >= t0 + 50 ms.
+// Without the radio's latency it would be t0 + 10 ms or so.
 TEST(Serve, ClientPacketsCrossTheRadioModel) {
   const std::string scenario = R"(scenario "slow radio"
-duration 60 s
+duration 120 s
 seed 3
 radio { latency constant(25 ms) }
 drone cf1 at (0, 0, 0) m
 )";
   testing::ServerProcess server(scenario, 1);
   ASSERT_TRUE(server.ok()) << server.output();
-  // cflib's first request (link source) answered over a 25 ms radio each way.
   client::UdpLink link(server.uri(0));
-  std::vector<double> round_trips;
+  constexpr int kWaitMs = 20000;  // wall time: only "not stuck", whatever the load
+  auto timestamp = [](const fw::CrtpPacket& p) {
+    return std::uint32_t(p.data[1] | (p.data[2] << 8) | (p.data[3] << 16));
+  };
+  auto is_log_data = [](const fw::CrtpPacket& p) {
+    return p.port() == 5 && p.channel() == 2 && p.size >= 4 && p.data[0] == 1;
+  };
+  // Waits for a packet `accept` takes; log samples seen on the way update `last_ms`.
+  auto await = [&](auto accept, std::uint32_t& last_ms) -> std::optional<fw::CrtpPacket> {
+    const auto end = std::chrono::steady_clock::now() + std::chrono::milliseconds(kWaitMs);
+    fw::CrtpPacket p;
+    while (std::chrono::steady_clock::now() < end) {
+      if (!link.receive(p, 100)) continue;
+      const bool log = is_log_data(p);
+      if (accept(p)) return p;
+      if (log) last_ms = timestamp(p);
+    }
+    return std::nullopt;
+  };
+  std::uint32_t last_ms = 0;
+  auto control_reply = [](std::uint8_t cmd) {
+    return [cmd](const fw::CrtpPacket& p) {
+      return p.port() == 5 && p.channel() == 1 && p.size >= 3 && p.data[0] == cmd;
+    };
+  };
+  // Block 1: log variable 0 as a u8 (only the timestamps matter), every 10 ms.
+  link.send(fw::CrtpPacket::make(fw::CrtpPort::Log, 1, {6, 1, 0x11, 0, 0}));
+  auto created = await(control_reply(6), last_ms);
+  ASSERT_TRUE(created) << server.output();
+  ASSERT_EQ(created->data[2], 0) << "create failed";
+  link.send(fw::CrtpPacket::make(fw::CrtpPort::Log, 1, {3, 1, 1}));
+  ASSERT_TRUE(await(control_reply(3), last_ms));
   for (int i = 0; i < 5; ++i) {
-    const auto t0 = std::chrono::steady_clock::now();
+    // A fresh sample, then at once cflib's first request (link source).
+    std::uint32_t t0 = 0;
+    auto sample = await(is_log_data, last_ms);
+    ASSERT_TRUE(sample);
+    t0 = timestamp(*sample);
+    for (fw::CrtpPacket queued; link.receive(queued, 0);)  // the latest one already here
+      if (is_log_data(queued)) t0 = timestamp(queued);
     link.send(fw::CrtpPacket::make(fw::CrtpPort::Link, 1, {0}));
-    fw::CrtpPacket reply;
-    ASSERT_TRUE(link.receive(reply, 2000));
-    round_trips.push_back(
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-    EXPECT_EQ(reply.port(), 15);
-  }
-  for (double rt : round_trips) {
-    // 25 ms up + 25 ms down of simulated time; the paced loop may run a few ticks faster
-    // than the wall clock while it catches up, so allow a little less.
-    EXPECT_GE(rt, 0.045);
-    EXPECT_LT(rt, 1.0);  // and not stuck
+    std::uint32_t before = t0;
+    auto reply = await([](const fw::CrtpPacket& p) { return p.port() == 15; }, before);
+    ASSERT_TRUE(reply) << "no link source reply";
+    std::uint32_t unused = 0;
+    auto after = await(is_log_data, unused);
+    ASSERT_TRUE(after);
+    const std::uint32_t t_after = timestamp(*after);
+    EXPECT_GE(t_after, t0 + 50) << "round " << i << ": sample at " << t0 << " ms, reply before "
+                                << t_after << " ms";
+    EXPECT_LT(before, t0 + 1000) << "round " << i;  // and not stuck (simulated time)
   }
   server.interrupt();
   EXPECT_NE(server.output().find("radio uplink"), std::string::npos) << server.output();
