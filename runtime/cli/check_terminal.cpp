@@ -66,6 +66,7 @@ std::string detail_lines(const rt::RunResult& r, const TerminalStyle& style) {
         line += (i ? ", " : "") + e.worst_drones[i];
       line += ")";
     }
+    if (!e.note.empty()) line += "  " + e.note;
     out += line + "\n";
   }
   std::size_t shown = 0, total = 0;

@@ -46,6 +46,13 @@ double drone_signal(dsl::SignalKind k, const DroneObservation& d) {
   }
 }
 
+bool mentions(const dsl::Predicate& p, dsl::SignalKind k) {
+  if (p.kind == dsl::Predicate::Kind::Compare && p.signal.kind == k) return true;
+  for (const auto& c : p.children)
+    if (c && mentions(*c, k)) return true;
+  return false;
+}
+
 bool fleet_signal(dsl::SignalKind k) {
   return k == dsl::SignalKind::Separation || k == dsl::SignalKind::Distance;
 }
@@ -209,8 +216,15 @@ ExpectationResult ExpectationMonitor::result() const {
   if (single) r.unit = p->unit;
   bool held;
   if (!any_sample_) {
-    // Nothing was judged: an `always` holds vacuously, an `eventually` never happened.
-    held = exp_.temporal == dsl::Temporal::Always;
+    // Never judged: its signals were undefined at every instant of the window (a
+    // tracking_error with nothing to track). A promise nobody could check is not kept,
+    // whichever its form, and `fails` does not turn that into an expected failure.
+    r.verdict = Verdict::Fail;
+    r.note = "never judged: its signals had no value in its window";
+    if (mentions(*p, dsl::SignalKind::TrackingError))
+      r.note += " (tracking_error needs a follow or a high-level command in flight)";
+    r.margin_trace = trace_;
+    return r;
   } else {
     held = single ? holds(p->op, folded_) : folded_ > 0;
     if (single && std::isfinite(folded_)) r.margin = folded_;

@@ -154,6 +154,7 @@ std::string run_label(const RunResult& r) {
 }
 
 std::string margin_text(const ExpectationResult& e) {
+  if (!e.note.empty()) return escape_xml(e.note);
   if (!e.margin) return "&mdash;";
   return escape_xml(short_number(*e.margin, 4) + (e.unit.empty() ? "" : " " + e.unit));
 }

@@ -47,6 +47,7 @@ Json expectation_json(const ExpectationResult& e) {
   j["unit"] = e.unit;
   j["worst_time_s"] = fixed(e.worst_time_s, 6);
   j["worst_drones"] = e.worst_drones;
+  if (!e.note.empty()) j["note"] = e.note;
   return j;
 }
 
@@ -192,6 +193,7 @@ RunResult parse_run(const Json& j, const std::string& where, Reader& in) {
     x.worst_time_s = in.opt_num(e, "worst_time_s", w);
     for (const auto& d : in.array(e, "worst_drones", w))
       if (d.is_string()) x.worst_drones.push_back(d.get<std::string>());
+    if (e.contains("note") && e["note"].is_string()) x.note = e["note"].get<std::string>();
     r.expectations.push_back(std::move(x));
   }
   const Json& events = in.array(j, "events", where);

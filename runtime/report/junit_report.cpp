@@ -24,6 +24,7 @@ std::string failure_message(const ExpectationResult& e) {
                : "failed (no single-comparison margin)";
   if (e.worst_time_s) m += " at " + short_number(*e.worst_time_s, 3) + " s";
   if (!e.worst_drones.empty()) m += " (" + join(e.worst_drones, ", ") + ")";
+  if (!e.note.empty()) m = e.note;
   return m;
 }
 

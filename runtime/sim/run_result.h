@@ -24,6 +24,8 @@ struct ExpectationResult {
   std::string unit;
   std::optional<double> worst_time_s;  // when the margin was smallest
   std::vector<std::string> worst_drones;
+  // Why the verdict is what it is where the margin cannot say (e.g. never judged).
+  std::string note;
   // Margin over time, decimated, for plots: (t s, margin).
   std::vector<std::pair<double, double>> margin_trace;
 };

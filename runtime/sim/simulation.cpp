@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "firmware/crazyflie.h"
+#include "firmware/stack.h"
 #include "runtime/ground/follow_player.h"
 #include "runtime/ground/mocap.h"
 #include "runtime/ground/timeline.h"
@@ -342,9 +343,16 @@ struct Simulation::Impl {
       const auto pwm = firmware[i]->motor_pwm();
       o.flying = std::any_of(pwm.begin(), pwm.end(), [](std::uint16_t m) { return m > 0; });
       o.landed = t.on_ground && t.velocity_mps.norm() < 0.05;
+      // The reference: the active follow's trajectory, else the setpoint of the drone's
+      // high-level commander while it flies a plan (takeoff, go_to, land, spiral, an
+      // onboard trajectory, and the hold after them), as its controller sees it.
       const auto ref = follow.reference(static_cast<int>(i), now);
-      o.has_reference = ref.has_value();
-      if (ref) o.reference_m = *ref;
+      const fw::HighLevelCommander& hlc = firmware[i]->stack().hlc;
+      o.has_reference = ref.has_value() || hlc.control_active();
+      if (ref)
+        o.reference_m = *ref;
+      else if (hlc.control_active())
+        o.reference_m = {hlc.pos.x, hlc.pos.y, hlc.pos.z};
     }
     for (auto& m : monitors) m.observe(now, observations);
     if (now % trace_every == 0) record_trace();

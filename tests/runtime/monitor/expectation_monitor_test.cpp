@@ -92,6 +92,21 @@ TEST(ExpectationMonitor, MustFailGivesXFailWhenItFails) {
   EXPECT_EQ(fly(e, [](double) { return 0.0; }).verdict, Verdict::Fail);
 }
 
+// tracking_error without a reference has no value: an expectation never judged fails with
+// a note, also when it is marked `fails` (nothing was shown to fail).
+TEST(ExpectationMonitor, NeverJudgedFailsWithANote) {
+  for (bool must_fail : {false, true}) {
+    dsl::Expectation e;
+    e.must_fail = must_fail;
+    e.predicate = compare(dsl::SignalKind::TrackingError, dsl::CompareOp::LessEqual, 0.1, {0});
+    const ExpectationResult r = fly(e, [](double) { return 1.0; });  // has_reference false
+    EXPECT_EQ(r.verdict, Verdict::Fail);
+    EXPECT_FALSE(r.margin);
+    EXPECT_NE(r.note.find("never judged"), std::string::npos) << r.note;
+    EXPECT_NE(r.note.find("tracking_error"), std::string::npos) << r.note;
+  }
+}
+
 TEST(ExpectationMonitor, SeparationNamesTheClosestPair) {
   dsl::Expectation e;
   e.predicate = compare(dsl::SignalKind::Separation, dsl::CompareOp::GreaterEqual, 0.3, {0, 1, 2});

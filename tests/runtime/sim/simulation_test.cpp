@@ -74,6 +74,29 @@ expect altitude(cf1) <= 0.5 m
   EXPECT_EQ(r.verdict, Verdict::Fail);
 }
 
+// Without a follow, tracking_error is the distance to the high-level commander's setpoint:
+// a go_to is judged against its plan. The PID (no velocity feed-forward, position gain 2)
+// lags a 0.5 m go_to in 2 s by tens of cm at mid-flight, then settles within centimetres.
+TEST(Simulation, TrackingErrorFollowsTheHighLevelPlan) {
+  RunResult r = fly(R"(
+scenario "go_to tracking"
+duration 9 s
+drone cf1 at (0, 0, 0) m
+at 1 s: cf1.takeoff(height: 1 m, duration: 2 s)
+at 5 s: cf1.go_to(position: (0.5, 0, 1) m, duration: 2 s)
+expect lag: max tracking_error(cf1) <= 0.5 m during 5 s .. 7 s
+expect settled: tracking_error(cf1) <= 0.05 m during 8 s .. 9 s
+)");
+  ASSERT_EQ(r.expectations.size(), 2u);
+  for (const auto& e : r.expectations) {
+    EXPECT_EQ(e.verdict, Verdict::Pass) << e.name;
+    ASSERT_TRUE(e.margin) << e.name << ": " << e.note;
+  }
+  const double max_lag = 0.5 - *r.expectations[0].margin;
+  EXPECT_GT(max_lag, 0.1);  // a real lag, not a copy of the position
+  EXPECT_LT(max_lag, 0.4);
+}
+
 TEST(Simulation, SameResultWhateverTheThreadCount) {
   RunResult a = fly(kUpAcrossDown, 1);
   RunResult b = fly(kUpAcrossDown, 2);
