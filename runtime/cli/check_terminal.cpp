@@ -59,6 +59,8 @@ std::string detail_lines(const rt::RunResult& r, const TerminalStyle& style) {
                                    paint(verdict_word(e.verdict, false), e.verdict, style), e.text);
     if (e.margin)
       line += fmt::format("  margin {:+.3f}{}{}", *e.margin, e.unit.empty() ? "" : " ", e.unit);
+    if (e.margin && e.unit == "rad")  // SI in reports; degrees too, as people write angles
+      line += fmt::format(" ({:+.1f} deg)", *e.margin * 57.29577951308232);
     if (e.worst_time_s) line += fmt::format(" at {:.3f} s", *e.worst_time_s);
     if (!e.worst_drones.empty()) {
       line += " (";

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -138,12 +139,17 @@ ExitCode run(const RunArgs& args) {
       *csv << csv_row(t, scenario.drones[k].name, sim.world().truth(k), logs);
     }
   };
+  const auto start = std::chrono::steady_clock::now();
   sample();
   for (bool more = true; more;) {
     more = sim.step();
     if (sim.now() % period == 0) sample();
   }
   rt::RunResult result = sim.result();
+  // Timing of the flight with its telemetry (the CSV rows are part of what `run` does).
+  result.timing.wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.timing.rtf = result.timing.wall_s > 0 ? result.sim_time_s / result.timing.wall_s : 0;
   if (csv) {
     csv->close();
     if (!*csv) {
