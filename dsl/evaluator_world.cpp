@@ -324,8 +324,12 @@ void Evaluator::exec_radio_setting(const ast::Stmt& s, RadioProfile& r) {
   } else if (k == "drones_per_radio") {
     auto n = whole_number(eval(*s.main), "`drones_per_radio`");
     if (!n) return;
-    if (*n < 1 || *n > 1000) {
-      error(s.main->where, "`drones_per_radio` must be at least 1");
+    if (*n < 1 || *n > 256) {
+      // The packed localization id (the last byte of the radio address) tells at most 256
+      // drones of one radio apart (runtime/radio/radio.h).
+      error(s.main->where, "`drones_per_radio` must be from 1 to 256, got " + std::to_string(*n),
+            "one radio addresses at most 256 drones (8-bit ids); leave `drones_per_radio` out "
+            "and a larger fleet is split evenly across as few radios as it needs");
       return;
     }
     r.drones_per_radio = *n;

@@ -5,7 +5,7 @@
 // - 2..16 drones on a radio (a Crazyswarm2 radio): broadcasts of EXT_POSE_PACKED (2 drones
 //   a packet) or EXT_POSITION_PACKED (4 a packet), each drone picking its own radio id;
 // - more on one radio: unicast again, as cflib's Swarm does (every drone would otherwise
-//   hear hundreds of broadcasts a frame, and 8-bit ids would repeat).
+//   hear hundreds of broadcasts a frame).
 //
 // Documented defaults (dsl::PositioningSpec): 100 Hz, 0.5 mm noise per axis, 4 ms latency,
 // poses with attitude. Attitude noise is the position noise over a 5 cm marker spread.

@@ -185,6 +185,41 @@ struct Radio::Impl {
   }
 };
 
+std::vector<RadioPlace> place_on_radios(const std::vector<dsl::RadioProfile>& profiles,
+                                        const std::vector<int>& profile_of_drone) {
+  const int n = static_cast<int>(profile_of_drone.size());
+  std::vector<RadioPlace> out(n);
+  int radios = 0;
+  // The default profile when none is given: an ideal link (what Radio uses then).
+  const int profile_count = std::max<int>(1, static_cast<int>(profiles.size()));
+  for (int p = 0; p < profile_count; ++p) {
+    std::vector<int> users;
+    for (int i = 0; i < n; ++i)
+      if (profile_of_drone[i] == p) users.push_back(i);
+    if (users.empty()) continue;
+    const int count = static_cast<int>(users.size());
+    const int asked = p < static_cast<int>(profiles.size()) ? profiles[p].drones_per_radio : 0;
+    // Radio r gets `size(r)` consecutive users: the first `larger` radios one more.
+    int groups = 0, base = 0, larger = 0;
+    if (asked > 0) {
+      const int per = std::min(asked, kMaxDronesPerRadio);
+      groups = (count + per - 1) / per;
+      base = per;  // all full but the last
+    } else {
+      groups = (count + kMaxDronesPerRadio - 1) / kMaxDronesPerRadio;
+      base = count / groups;
+      larger = count % groups;
+    }
+    int k = 0;
+    for (int g = 0; g < groups; ++g) {
+      const int size = asked > 0 ? std::min(base, count - k) : base + (g < larger ? 1 : 0);
+      for (int j = 0; j < size; ++j, ++k) out[users[k]] = RadioPlace{radios + g, j};
+    }
+    radios += groups;
+  }
+  return out;
+}
+
 Radio::Radio(const std::vector<dsl::RadioProfile>& profiles,
              const std::vector<int>& profile_of_drone, std::uint64_t seed)
     : impl_(std::make_unique<Impl>()) {
@@ -198,28 +233,25 @@ Radio::Radio(const std::vector<dsl::RadioProfile>& profiles,
   }
   const int n = static_cast<int>(profile_of_drone.size());
   m.drones.resize(n);
-  // Group each profile's drones, in drone order, into radios.
-  for (int p = 0; p < static_cast<int>(m.profiles.size()); ++p) {
-    const auto& prof = m.profiles[p];
-    const std::int64_t slot_ns =
-        prof.bandwidth_pps > 0 ? std::max<std::int64_t>(1, std::llround(1e9 / prof.bandwidth_pps))
-                               : 0;
-    int on_radio = 0, radio = -1;
-    for (int i = 0; i < n; ++i) {
-      if (profile_of_drone[i] != p) continue;
-      if (radio < 0 || (prof.drones_per_radio > 0 && on_radio == prof.drones_per_radio)) {
-        radio = static_cast<int>(m.radios.size());
-        m.radios.emplace_back();
-        m.radios.back().slot_ns = slot_ns;
-        on_radio = 0;
-      }
-      m.drones[i].radio = radio;
-      m.drones[i].index_on_radio = on_radio++;
-    }
-  }
   for (int i = 0; i < n; ++i) {
     const int p = profile_of_drone[i];
     if (p < 0 || p >= static_cast<int>(m.profiles.size())) fail("radio profile out of range", i);
+  }
+  const std::vector<RadioPlace> places = place_on_radios(m.profiles, profile_of_drone);
+  for (int i = 0; i < n; ++i) {
+    const RadioPlace& place = places[i];
+    if (place.radio >= static_cast<int>(m.radios.size())) {
+      m.radios.resize(place.radio + 1);
+      const auto& prof = m.profiles[profile_of_drone[i]];
+      m.radios[place.radio].slot_ns =
+          prof.bandwidth_pps > 0 ? std::max<std::int64_t>(1, std::llround(1e9 / prof.bandwidth_pps))
+                                 : 0;
+    }
+    m.drones[i].radio = place.radio;
+    m.drones[i].index_on_radio = place.index_on_radio;
+  }
+  for (int i = 0; i < n; ++i) {
+    const int p = profile_of_drone[i];
     m.drones[i].profile = p;
     m.drones[i].outages = m.profiles[p].outages;
     m.up.links.emplace_back(LinkRandom(seed, i, kUplinkStream));

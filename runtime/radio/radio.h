@@ -12,8 +12,8 @@
 //   held back, if need be, until the previous packet of that drone and direction has
 //   arrived (order is kept per direction, as on the real link).
 // - Airtime: without `bandwidth_pps` every drone has a link of its own and no airtime.
-//   With it, the drones of a profile are grouped, in drone order, into radios of
-//   `drones_per_radio` drones (0 = all of them on one radio); each radio moves one
+//   With it, the drones of a profile are grouped into radios (place_on_radios); each
+//   radio moves one
 //   packet (either direction) per 1 / bandwidth_pps seconds, first come first served,
 //   packets sent at the same instant in call order; the radio is also busy while it
 //   waits to retry. A broadcast sent to several drones of one radio at the same
@@ -30,6 +30,22 @@
 #include "firmware/crtp.h"
 
 namespace crazysim::rt {
+
+// Which physical radio serves a drone and its place on it. A radio addresses its drones
+// by the last byte of the radio address, the id in packed localization packets, so one
+// radio serves at most kMaxDronesPerRadio drones and a drone's id is its place (0..255):
+// ids are unique per radio, however large the fleet. The drones of each profile are
+// placed in drone order: `drones_per_radio` N > 0 fills radios of N (at most 256); 0
+// ("all of its users") puts them on one radio, or, past 256 drones, on the fewest radios
+// that can address them, as evenly as possible (300 drones: two radios of 150), as a lab
+// would split a fleet across Crazyradios.
+constexpr int kMaxDronesPerRadio = 256;
+struct RadioPlace {
+  int radio = 0;           // 0-based, over every profile
+  int index_on_radio = 0;  // 0..kMaxDronesPerRadio-1: the drone's packed-localization id
+};
+std::vector<RadioPlace> place_on_radios(const std::vector<dsl::RadioProfile>& profiles,
+                                        const std::vector<int>& profile_of_drone);
 
 struct LinkCounters {
   std::uint64_t sent = 0, delivered = 0, retried = 0, lost = 0;
@@ -70,8 +86,7 @@ class Radio {
   const LinkCounters& downlink_counters(int drone) const;
 
   int drone_count() const;
-  // Which radio serves the drone (drones of a profile, grouped by `drones_per_radio`),
-  // and its 0-based place among that radio's drones (for ids unique per radio).
+  // Which radio serves the drone and its place on it (place_on_radios).
   int radio_of(int drone) const;
   int index_on_radio(int drone) const;
   // Packets sent but not yet delivered, both directions.

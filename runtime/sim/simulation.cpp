@@ -40,8 +40,7 @@ std::vector<MocapTarget> ground_mocap_targets(const dsl::Scenario& s) {
   std::vector<MocapTarget> out;
   for (std::size_t i = 0; i < s.drones.size(); ++i) {
     MocapTarget t;
-    t.drone = static_cast<int>(i);
-    t.radio_id = static_cast<std::uint8_t>(i & 0xFF);
+    t.drone = static_cast<int>(i);  // unicast frames: the packed id is not used
     t.spec = s.drones[i].positioning ? *s.drones[i].positioning : s.positioning;
     if (t.spec.kind == dsl::PositioningSpec::Kind::FlowDeck) continue;
     if (t.spec.kind == dsl::PositioningSpec::Kind::Perfect) {
@@ -141,7 +140,7 @@ struct Simulation::Impl {
   Impl(const dsl::Scenario& s, const RunOptions& o)
       : scenario(s),
         options(o),
-        firmware(boot_firmware(s)),
+        firmware(boot_firmware(s, place_on_radios(s.radios, radio_profiles(s)))),
         world(s.world, body_configs(s), s.seed),
         radio(s.radios.empty() ? std::vector<dsl::RadioProfile>{dsl::RadioProfile{}} : s.radios,
               radio_profiles(s), s.seed),
@@ -190,14 +189,17 @@ struct Simulation::Impl {
     observe();
   }
 
-  // One firmware per drone, booted with its platform (props, radio id, decks).
-  static std::vector<std::unique_ptr<fw::Crazyflie>> boot_firmware(const dsl::Scenario& s) {
+  // One firmware per drone, booted with its platform (props, radio id, decks). The radio id
+  // (the last byte of its radio address, its id in packed localization packets) is its
+  // place on its radio: unique per radio (runtime/radio/radio.h, place_on_radios).
+  static std::vector<std::unique_ptr<fw::Crazyflie>> boot_firmware(
+      const dsl::Scenario& s, const std::vector<RadioPlace>& places) {
     std::vector<std::unique_ptr<fw::Crazyflie>> out;
     for (std::size_t i = 0; i < s.drones.size(); ++i) {
       const auto& d = s.drones[i];
       fw::PlatformConfig pc;
       pc.name = d.name;
-      pc.radio_id = static_cast<std::uint8_t>(i & 0xFF);
+      pc.radio_id = static_cast<std::uint8_t>(places[i].index_on_radio);
       pc.flow_deck = positioning_of(s, d).kind == dsl::PositioningSpec::Kind::FlowDeck;
       if (d.model == "cf21_legacy") pc.props = fw::Propellers::Legacy;
       if (d.model == "cf21_upgrade") pc.props = fw::Propellers::ThrustUpgrade;
@@ -220,7 +222,7 @@ struct Simulation::Impl {
       if (p.kind != dsl::PositioningSpec::Kind::Mocap) continue;
       MocapTarget t;
       t.drone = static_cast<int>(i);
-      t.radio_id = static_cast<std::uint8_t>(i & 0xFF);  // as PlatformConfig::radio_id
+      t.radio_id = static_cast<std::uint8_t>(radio.index_on_radio(t.drone));  // as the firmware's
       t.group = radio.radio_of(t.drone);
       t.spec = p;
       out.push_back(t);

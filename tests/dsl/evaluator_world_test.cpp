@@ -65,6 +65,10 @@ TEST_F(World, RadioErrors) {
   EXPECT_EQ(errors("radio { }\nradio { }\n"), "5:1 the default radio is already set on line 4\n");
   EXPECT_EQ(errors("radio a { }\nradio a { }\n"),
             "5:7 radio profile `a` is already declared on line 4\n");
+  // One radio tells at most 256 drones apart (8-bit packed localization ids).
+  EXPECT_EQ(errors("radio { drones_per_radio 300 }\n"),
+            "4:26 `drones_per_radio` must be from 1 to 256, got 300\n");
+  EXPECT_EQ(ok("radio { drones_per_radio 256 }\n").radios[0].drones_per_radio, 256);
 }
 
 TEST_F(World, Positioning) {

@@ -361,6 +361,58 @@ TEST(Radio, DronesAreGroupedIntoRadiosPerProfile) {
   EXPECT_EQ(radio.index_on_radio(4), 1);
 }
 
+// Ids are a drone's place on its radio: unique per radio at any fleet size.
+TEST(Radio, PlacesOnRadiosGiveIdsUniquePerRadio) {
+  auto check_unique = [](const std::vector<RadioPlace>& places) {
+    std::map<std::pair<int, int>, int> seen;
+    for (std::size_t i = 0; i < places.size(); ++i) {
+      EXPECT_GE(places[i].index_on_radio, 0);
+      EXPECT_LT(places[i].index_on_radio, kMaxDronesPerRadio);
+      EXPECT_EQ(seen.count({places[i].radio, places[i].index_on_radio}), 0u) << i;
+      seen[{places[i].radio, places[i].index_on_radio}] = int(i);
+    }
+  };
+  // 300 drones, no setting: the fewest radios that address them, evenly: 150 + 150.
+  auto all = place_on_radios({profile()}, std::vector<int>(300, 0));
+  check_unique(all);
+  EXPECT_EQ(all[0].radio, 0);
+  EXPECT_EQ(all[149].radio, 0);
+  EXPECT_EQ(all[149].index_on_radio, 149);
+  EXPECT_EQ(all[150].radio, 1);
+  EXPECT_EQ(all[150].index_on_radio, 0);
+  EXPECT_EQ(all[299].index_on_radio, 149);
+  // 256 still fit one radio; 513 need three (171 + 171 + 171).
+  EXPECT_EQ(place_on_radios({}, std::vector<int>(256, 0)).back().radio, 0);
+  auto big = place_on_radios({}, std::vector<int>(513, 0));
+  check_unique(big);
+  EXPECT_EQ(big.back().radio, 2);
+  EXPECT_EQ(big.back().index_on_radio, 170);
+  // Radios of 16: ids 0..15 on each.
+  auto p16 = profile();
+  p16.drones_per_radio = 16;
+  auto sixteen = place_on_radios({p16}, std::vector<int>(300, 0));
+  check_unique(sixteen);
+  EXPECT_EQ(sixteen[17].radio, 1);
+  EXPECT_EQ(sixteen[17].index_on_radio, 1);
+  EXPECT_EQ(sixteen.back().radio, 18);
+  // A profile whose drones are far apart in the fleet (0..7 and 256..263): before, ids were
+  // the drone index & 0xFF, and the two halves repeated 0..7 on one radio.
+  std::vector<int> of(300, 0);
+  for (int i = 0; i < 8; ++i) of[i] = of[256 + i] = 1;
+  auto pair = profile();
+  pair.drones_per_radio = 16;
+  auto mixed = place_on_radios({p16, pair}, of);
+  check_unique(mixed);
+  EXPECT_EQ(mixed[0].radio, mixed[263].radio);
+  EXPECT_EQ(mixed[256].index_on_radio, 8);
+  // The radio model agrees.
+  Radio radio({p16, pair}, of, 1);
+  for (int i = 0; i < 300; ++i) {
+    EXPECT_EQ(radio.radio_of(i), mixed[i].radio);
+    EXPECT_EQ(radio.index_on_radio(i), mixed[i].index_on_radio);
+  }
+}
+
 TEST(Radio, OutagesDropUnicastAfterRetriesAndSpareOthers) {
   auto p = profile(Kind::Constant, 1e-3);
   p.retries = 10;

@@ -2,7 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <set>
+#include <tuple>
+
 #include "firmware/crazyflie.h"
+#include "runtime/world/world.h"
 #include "tests/runtime/scenario_fixture.h"
 
 namespace crazysim::rt {
@@ -123,6 +128,41 @@ drone c at (2, 0, 0) m { estimator kalman }
   EXPECT_EQ(sim.diagnostics()[0].severity, dsl::Diagnostic::Severity::Warning);
   EXPECT_EQ(sim.diagnostics()[0].where.line, 6);
   EXPECT_TRUE(sim.ready());
+}
+
+// 300 drones, mocap sent as packed broadcasts on radios of 16, and one radio whose drones
+// are far apart in the fleet (0..7 and 256..263, whose indices & 0xFF repeat): every
+// drone's firmware ends up with its own position, never another drone's frame.
+TEST(Simulation, ThreeHundredDronesEachGetTheirOwnMocapPosition) {
+  dsl::Scenario s = testing::load(R"(
+scenario "ids unique per radio"
+duration 0.2 s
+seed 4
+radio { drones_per_radio 16 }
+radio pair { drones_per_radio 16 }
+fleet a = line(count: 8, spacing: 0.5 m) { radio pair }
+fleet b = grid(rows: 8, cols: 31, spacing: 0.5 m, origin: (0, 1, 0) m)
+fleet c = line(count: 8, spacing: 0.5 m, origin: (0, 6, 0) m) { radio pair }
+fleet d = grid(rows: 4, cols: 9, spacing: 0.5 m, origin: (0, 8, 0) m)
+)");
+  ASSERT_EQ(s.drones.size(), 300u);
+  Simulation sim(s, RunOptions{});
+  ASSERT_TRUE(sim.ready());
+  while (sim.step()) {
+  }
+  std::set<std::tuple<int, int, int>> distinct_mm;
+  for (int i = 0; i < 300; ++i) {
+    const auto& truth = sim.world().truth(i).position_m;
+    fw::Crazyflie& cf = sim.firmware(i);
+    const double x = *cf.log_value("locSrv.x"), y = *cf.log_value("locSrv.y"),
+                 z = *cf.log_value("locSrv.z");
+    // Its own frame: the true position up to 0.5 mm noise and mm rounding.
+    EXPECT_NEAR(x, truth.x(), 0.004) << s.drones[i].name;
+    EXPECT_NEAR(y, truth.y(), 0.004) << s.drones[i].name;
+    EXPECT_NEAR(z, truth.z(), 0.004) << s.drones[i].name;
+    distinct_mm.insert({int(std::lround(x * 100)), int(std::lround(y * 100)), 0});
+  }
+  EXPECT_EQ(distinct_mm.size(), 300u);  // no two drones were fed the same frame
 }
 
 }  // namespace
