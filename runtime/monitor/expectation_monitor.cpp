@@ -1,5 +1,7 @@
 #include "runtime/monitor/expectation_monitor.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -195,6 +197,11 @@ void ExpectationMonitor::observe(dsl::SimTime t, const std::vector<DroneObservat
   // Aggregates are judged once, on the whole window; other predicates at every instant.
   if (has_aggregate_ && t + 1000 <= to_) return;
   if (std::isinf(v.r) && v.r > 0) return;  // vacuous: nothing to judge now
+  if (!any_sample_) {
+    const dsl::Predicate& p = *exp_.predicate;
+    held_at_first_ = p.kind == dsl::Predicate::Kind::Compare ? holds(p.op, v.r) : v.r > 0;
+    first_time_s_ = t_s;
+  }
   any_sample_ = true;
   bool better_worst = exp_.temporal == dsl::Temporal::Always ? v.r < folded_ : v.r > folded_;
   if (better_worst) {
@@ -231,6 +238,11 @@ ExpectationResult ExpectationMonitor::result() const {
     r.worst_time_s = folded_time_s_;
     for (int i : folded_drones_) r.worst_drones.push_back(names_.at(i));
   }
+  // `eventually landed(cf1) by 12 s` holds at 0 s for a drone that starts on the floor:
+  // say so, since nothing had to happen for it to pass.
+  if (exp_.temporal == dsl::Temporal::Eventually && held && held_at_first_ && !has_aggregate_)
+    r.note =
+        fmt::format("held already at the first instant of its window ({:.3f} s)", first_time_s_);
   if (exp_.must_fail)
     r.verdict = held ? Verdict::Fail : Verdict::XFail;
   else

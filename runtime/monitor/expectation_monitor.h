@@ -49,6 +49,8 @@ class ExpectationMonitor {
   ClosestPairFinder closest_;            // separation, O(N) per tick
   std::vector<Eigen::Vector3d> points_;  // scratch: the positions of a separation's drones
   bool any_sample_ = false;
+  bool held_at_first_ = false;  // the first judged instant already satisfied it
+  double first_time_s_ = 0;
   double folded_;  // min (always) or max (eventually) of robustness
   double folded_time_s_ = 0;
   std::vector<int> folded_drones_;

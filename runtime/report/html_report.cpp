@@ -154,9 +154,9 @@ std::string run_label(const RunResult& r) {
 }
 
 std::string margin_text(const ExpectationResult& e) {
-  if (!e.note.empty()) return escape_xml(e.note);
-  if (!e.margin) return "&mdash;";
-  return escape_xml(short_number(*e.margin, 4) + (e.unit.empty() ? "" : " " + e.unit));
+  std::string m = e.margin ? short_number(*e.margin, 4) + (e.unit.empty() ? "" : " " + e.unit) : "";
+  if (!e.note.empty()) m += (m.empty() ? "" : "; ") + e.note;
+  return m.empty() ? "&mdash;" : escape_xml(m);
 }
 
 // Values of `v` at the decimated indices.

@@ -107,6 +107,19 @@ TEST(ExpectationMonitor, NeverJudgedFailsWithANote) {
   }
 }
 
+// `eventually` that holds at its window's first instant needed nothing to happen: noted.
+TEST(ExpectationMonitor, EventuallyHeldFromTheStartIsNoted) {
+  dsl::Expectation e;
+  e.temporal = dsl::Temporal::Eventually;
+  e.predicate = compare(dsl::SignalKind::Altitude, dsl::CompareOp::LessEqual, 0.05, {0});
+  const ExpectationResult on_floor = fly(e, [](double t) { return t < 1 ? 0.0 : 1.0; });
+  EXPECT_EQ(on_floor.verdict, Verdict::Pass);
+  EXPECT_NE(on_floor.note.find("first instant"), std::string::npos) << on_floor.note;
+  const ExpectationResult comes_down = fly(e, [](double t) { return t < 1 ? 1.0 : 0.0; });
+  EXPECT_EQ(comes_down.verdict, Verdict::Pass);
+  EXPECT_TRUE(comes_down.note.empty()) << comes_down.note;
+}
+
 TEST(ExpectationMonitor, SeparationNamesTheClosestPair) {
   dsl::Expectation e;
   e.predicate = compare(dsl::SignalKind::Separation, dsl::CompareOp::GreaterEqual, 0.3, {0, 1, 2});
