@@ -1,9 +1,10 @@
 // `crazysim check INPUTS...`: flies every run of a suite (files, directories, globs; each
 // variant of a sweep is its own run) on -j worker threads in all, and judges them.
 // Prints one line per run (in input order) with its verdict and time, the expectations
-// of a failed run (of every run with -v), a progress bar on a TTY; writes JSON, JUnit
-// and HTML reports and the artifacts of failing runs. Exit: 2 when any run has errors
-// (or the inputs are wrong), else 1 when any fails, else 0; 3 on an internal error.
+// of a failed run (of every run with -v), a progress bar on a TTY, then the statistical
+// expectations judged over seed sweeps; writes JSON, JUnit and HTML reports and the
+// artifacts of failing runs. Exit: 2 when any run has errors (or the inputs are wrong),
+// else 1 when any run or statistical expectation fails, else 0; 3 on an internal error.
 #include <fmt/format.h>
 #include <unistd.h>
 
@@ -28,6 +29,7 @@
 #include "runtime/report/html_report.h"
 #include "runtime/report/json_report.h"
 #include "runtime/report/junit_report.h"
+#include "runtime/report/seed_statistics.h"
 #include "runtime/report/suite_outcome.h"
 #include "runtime/report/telemetry_csv.h"
 #include "runtime/sim/simulation.h"
@@ -116,10 +118,17 @@ bool collect_jobs(const CheckArgs& args, const Shard& shard, std::vector<Job>& j
       jobs.push_back(std::move(job));
       continue;
     }
+    // A file with statistical expectations keeps each seed group on one shard, so that every
+    // shard's report judges them over all their seeds (see docs/scenario-language.md).
+    bool statistical = false;
+    for (const auto& scenario : loaded.variants)
+      for (const auto& e : scenario.expectations) statistical = statistical || e.seed_share;
     for (auto& scenario : loaded.variants) {
       if (!args.variant.empty() && scenario.variant != args.variant) continue;
       variant_seen = true;
-      if (!in_shard(shard, file, scenario.variant)) continue;
+      const std::string shard_key =
+          statistical ? rt::report::seed_group(scenario.variant) : scenario.variant;
+      if (!in_shard(shard, file, shard_key)) continue;
       if (args.seed) scenario.seed = *args.seed;
       scenario.file = file;
       Job job;
@@ -302,9 +311,16 @@ int check(const CheckArgs& args) {
       if (!r.traces.empty()) written &= write_report(stem + ".csv", rt::report::traces_csv(r));
     }
   }
+  std::vector<rt::report::SeedStatistic> stats = rt::report::seed_statistics(results);
+  if (args.quiet)
+    stats.erase(std::remove_if(stats.begin(), stats.end(),
+                               [](const rt::report::SeedStatistic& st) {
+                                 return st.verdict != rt::Verdict::Fail;
+                               }),
+                stats.end());
+  std::fputs(statistics_lines(stats, style).c_str(), stdout);
   rt::report::SuiteOutcome outcome = rt::report::suite_outcome(results);
-  std::fputs(summary_line(outcome.pass, outcome.fail, outcome.error, sim_s, wall_s, style).c_str(),
-             stdout);
+  std::fputs(summary_line(outcome, sim_s, wall_s, style).c_str(), stdout);
   if (internal) return 3;
   int code = outcome.exit_code();
   if (!inputs_ok || !written) code = 2;

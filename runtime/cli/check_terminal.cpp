@@ -69,6 +69,7 @@ std::string detail_lines(const rt::RunResult& r, const TerminalStyle& style) {
       line += ")";
     }
     if (!e.note.empty()) line += "  " + e.note;
+    if (e.seed_share) line += "  [this seed; judged " + rt::report::share_text(*e.seed_share) + "]";
     out += line + "\n";
   }
   std::size_t shown = 0, total = 0;
@@ -86,13 +87,54 @@ std::string detail_lines(const rt::RunResult& r, const TerminalStyle& style) {
   return out;
 }
 
+std::string statistics_lines(const std::vector<rt::report::SeedStatistic>& stats,
+                             const TerminalStyle& style) {
+  std::string out;
+  for (const auto& st : stats) {
+    std::string label = st.group.empty() ? st.file : st.file + " [" + st.group + "]";
+    out += fmt::format("{}:{}: {} over seeds  {}: {}{} {}\n", label, st.line,
+                       paint(verdict_word(st.verdict, true), st.verdict, style), st.name, st.text,
+                       st.must_fail ? " fails" : "", rt::report::share_text(st.share));
+    out += "  " + rt::report::statistic_summary(st) + "\n";
+    std::string seeds;
+    int listed = 0;
+    for (const auto& o : st.outcomes) {
+      bool ok = o.verdict == rt::Verdict::Pass || o.verdict == rt::Verdict::XFail;
+      if (ok && !style.verbose) continue;
+      std::string detail = o.verdict == rt::Verdict::Error
+                               ? "the run had errors"
+                               : rt::report::margin_phrase(o.margin, st.unit);
+      seeds += fmt::format("{}{} ({}{})", listed++ ? ", " : "", o.seed,
+                           style.verbose ? verdict_word(o.verdict, false) + ", " : "", detail);
+    }
+    if (listed) out += (style.verbose ? "  seeds: " : "  unsatisfied seeds: ") + seeds + "\n";
+  }
+  return out;
+}
+
 std::string summary_line(int pass, int fail, int error, double sim_s, double wall_s,
                          const TerminalStyle& style) {
-  int n = pass + fail + error;
-  rt::Verdict overall = error ? rt::Verdict::Error : fail ? rt::Verdict::Fail : rt::Verdict::Pass;
-  return fmt::format("{} run{}: {} pass, {} fail, {} error; {:.1f} s simulated in {:.2f} s -> {}\n",
-                     n, n == 1 ? "" : "s", pass, fail, error, sim_s, wall_s,
-                     paint(verdict_word(overall, true), overall, style));
+  rt::report::SuiteOutcome o;
+  o.pass = pass;
+  o.fail = fail;
+  o.error = error;
+  return summary_line(o, sim_s, wall_s, style);
+}
+
+std::string summary_line(const rt::report::SuiteOutcome& o, double sim_s, double wall_s,
+                         const TerminalStyle& style) {
+  int n = o.pass + o.fail + o.error;
+  rt::Verdict overall = o.error                   ? rt::Verdict::Error
+                        : (o.fail || o.stat_fail) ? rt::Verdict::Fail
+                                                  : rt::Verdict::Pass;
+  std::string stats;
+  if (o.stat_pass + o.stat_fail > 0)
+    stats = fmt::format("; {} over seeds: {} pass, {} fail", o.stat_pass + o.stat_fail, o.stat_pass,
+                        o.stat_fail);
+  return fmt::format(
+      "{} run{}: {} pass, {} fail, {} error{}; {:.1f} s simulated in {:.2f} s -> {}\n", n,
+      n == 1 ? "" : "s", o.pass, o.fail, o.error, stats, sim_s, wall_s,
+      paint(verdict_word(overall, true), overall, style));
 }
 
 ProgressBar::ProgressBar(std::FILE* out, int runs, double total_sim_s)

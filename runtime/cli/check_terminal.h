@@ -9,6 +9,8 @@
 #include <mutex>
 #include <string>
 
+#include "runtime/report/seed_statistics.h"
+#include "runtime/report/suite_outcome.h"
 #include "runtime/sim/run_result.h"
 
 namespace crazysim::cli {
@@ -27,8 +29,19 @@ std::string run_line(const rt::RunResult& r, const TerminalStyle& style);
 // then its notable events (crashes, collisions, numerical trouble), at most a few.
 std::string detail_lines(const rt::RunResult& r, const TerminalStyle& style);
 
+// The statistical expectations judged over seed sweeps, after the runs:
+// "scenarios/g.scn:9: FAIL over seeds  gusty: altitude(cf1) <= 1.02 m in 95 % of seeds"
+// "  14 of 20 seeds satisfy it (19 needed, in 95 % of seeds); worst margin ... (seed 7), ..."
+// "  failing seeds: 2 (margin -0.003 m), 7 (margin -0.012 m), ..." (every seed with -v).
+std::string statistics_lines(const std::vector<rt::report::SeedStatistic>& stats,
+                             const TerminalStyle& style);
+
 // The closing summary: "12 runs: 11 pass, 1 fail, 0 error; 96.0 s simulated in 8.1 s".
 std::string summary_line(int pass, int fail, int error, double sim_s, double wall_s,
+                         const TerminalStyle& style);
+// With statistical expectations: "...; 2 over seeds: 1 pass, 1 fail; ..." (and they count
+// in the overall verdict).
+std::string summary_line(const rt::report::SuiteOutcome& o, double sim_s, double wall_s,
                          const TerminalStyle& style);
 
 // A one-line progress bar redrawn in place on a terminal (thread-safe).

@@ -1,8 +1,11 @@
 // `crazysim merge A.json B.json ... [--json ALL.json] [--junit ALL.xml]`: joins the JSON
 // reports of the shards of a suite into one, in report order, exactly as one unsharded
 // run would have written it (timing aside). A run found in two reports (overlapping
-// shards) is an error. Exit code: 2 on unreadable or overlapping input, else that of the
-// merged runs (2 any error, 1 any fail, 0).
+// shards) is an error. The statistical expectations over seed sweeps are recomputed from
+// the merged runs (`check --shard` keeps each seed group on one shard, so each shard's
+// report judges them too, and the merged report says the same). Exit code: 2 on unreadable or
+// overlapping input, else that of the merged runs (2 any error, 1 any fail, statistical ones too,
+// 0).
 #include <cstdio>
 #include <map>
 #include <memory>

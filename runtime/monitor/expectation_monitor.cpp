@@ -218,6 +218,8 @@ ExpectationResult ExpectationMonitor::result() const {
   r.name = exp_.name;
   r.line = exp_.where.line;
   r.text = exp_.text;
+  r.seed_share = exp_.seed_share;
+  r.must_fail = exp_.must_fail;
   const dsl::Predicate* p = exp_.predicate.get();
   const bool single = p && p->kind == dsl::Predicate::Kind::Compare;
   if (single) r.unit = p->unit;

@@ -4,10 +4,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "runtime/report/markup.h"
 #include "runtime/report/run_order.h"
+#include "runtime/report/seed_statistics.h"
 #include "runtime/report/svg_plot.h"
 #include "runtime/report/verdict_text.h"
 
@@ -27,6 +29,7 @@ th{background:#f4f4f4}code{font-size:13px}
 pre{background:#f7f7f7;padding:8px;overflow:auto}#script-errors{color:#b00;background:#fee}
 .replay button{font-size:14px;min-width:70px}.replay input{width:360px;vertical-align:middle}
 .note{color:#666;font-size:12px}
+.seeds a{text-decoration:none;margin:0 2px}.seeds .v{padding:1px 5px;font-weight:400}
 )css";
 
 // Collects script errors into the page so a headless browser can read them back.
@@ -181,10 +184,16 @@ std::string expectations_table(const RunResult& r) {
     std::string drones;
     for (std::size_t i = 0; i < e.worst_drones.size(); ++i)
       drones += (i ? ", " : "") + escape_xml(e.worst_drones[i]);
+    // A statistical expectation's verdict here is this seed's; it is judged over the seeds.
+    std::string text = "<code>" + escape_xml(e.text) + "</code>";
+    if (e.seed_share)
+      text += " <span class=\"note\">" + escape_xml(share_text(*e.seed_share)) +
+              ": this seed's outcome, judged in <a href=\"#seed-statistics\">Seed "
+              "statistics</a></span>";
     s += fmt::format(
-        "<tr><td>{}</td><td>{}</td><td>{}</td><td><code>{}</code></td><td>{}</td><td>{}</td>"
+        "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>"
         "<td>{}</td></tr>\n",
-        verdict_badge(e.verdict), escape_xml(e.name), e.line, escape_xml(e.text), margin_text(e),
+        verdict_badge(e.verdict), escape_xml(e.name), e.line, text, margin_text(e),
         e.worst_time_s ? short_number(*e.worst_time_s, 3) + " s" : "&mdash;", drones);
   }
   return s + "</table>\n";
@@ -425,6 +434,55 @@ std::string replay_block(const RunResult& r, const HtmlLimits& lim, std::size_t 
   return s + "</div>\n";
 }
 
+// Every statistical expectation: its verdict over the seeds, the count, worst and median
+// margins, and each seed's outcome linked to its run.
+std::string statistics_section(const std::vector<RunResult>& runs,
+                               const std::vector<std::size_t>& order) {
+  std::vector<SeedStatistic> stats = seed_statistics(runs);
+  if (stats.empty()) return "";
+  std::map<std::pair<std::string, std::string>, std::size_t> anchor;
+  for (std::size_t k = 0; k < order.size(); ++k)
+    anchor.emplace(std::make_pair(runs[order[k]].file, runs[order[k]].variant), k);
+  std::string s =
+      "<h2 id=\"seed-statistics\">Seed statistics</h2>\n<p>" +
+      [&] {
+        int failed = 0;
+        for (const auto& st : stats) failed += st.verdict == Verdict::Fail;
+        return fmt::format("{} statistical expectation{} over seed sweeps: {} hold, {} fail.",
+                           stats.size(), stats.size() == 1 ? "" : "s",
+                           static_cast<int>(stats.size()) - failed, failed);
+      }() +
+      "</p>\n<table class=\"statistics\"><tr>"
+      "<th>verdict</th><th>file</th><th>group</th><th>name</th><th>expectation</th>"
+      "<th>seeds</th><th>worst margin</th><th>median margin</th><th>per seed</th></tr>\n";
+  for (const auto& st : stats) {
+    std::string seeds;
+    for (const auto& o : st.outcomes) {
+      auto it = anchor.find({st.file, o.variant});
+      std::string title = "seed " + std::to_string(o.seed) + ": " + verdict_text(o.verdict) + ", " +
+                          margin_phrase(o.margin, st.unit);
+      std::string badge = fmt::format("<span class=\"v v-{}\" title=\"{}\">{}</span>",
+                                      verdict_text(o.verdict), escape_xml(title), o.seed);
+      seeds +=
+          it == anchor.end() ? badge : fmt::format("<a href=\"#run-{}\">{}</a>", it->second, badge);
+    }
+    auto margin_cell = [&](const std::optional<double>& m) {
+      return m ? escape_xml(short_number(*m, 4) + (st.unit.empty() ? "" : " " + st.unit))
+               : std::string("&mdash;");
+    };
+    std::string worst = margin_cell(st.worst_margin);
+    if (st.worst_seed) worst += " (seed " + std::to_string(*st.worst_seed) + ")";
+    s += fmt::format(
+        "<tr><td>{}</td><td><code>{}</code></td><td>{}</td><td>{}</td><td><code>{}</code> {}{}</td>"
+        "<td>{} of {} ({} needed)</td><td>{}</td><td>{}</td><td class=\"seeds\">{}</td></tr>\n",
+        verdict_badge(st.verdict), escape_xml(st.file),
+        st.group.empty() ? "&mdash;" : escape_xml(st.group), escape_xml(st.name),
+        escape_xml(st.text), st.must_fail ? "fails " : "", escape_xml(share_text(st.share)),
+        st.satisfied, st.seeds, st.required, worst, margin_cell(st.median_margin), seeds);
+  }
+  return s + "</table>\n";
+}
+
 std::string run_section(const RunResult& r, const HtmlLimits& lim, std::size_t index) {
   std::string s =
       fmt::format("<section class=\"run\" id=\"run-{}\">\n<h2>{} {}</h2>\n", index,
@@ -479,7 +537,9 @@ std::string html_report(const std::vector<RunResult>& runs, const HtmlLimits& li
         static_cast<int>(r.expectations.size()) - failed, r.expectations.size(),
         short_number(r.timing.wall_s, 2));
   }
-  s += "</table>\n<pre id=\"selftest\" hidden></pre>\n";
+  s += "</table>\n";
+  s += statistics_section(runs, order);
+  s += "<pre id=\"selftest\" hidden></pre>\n";
   for (std::size_t k = 0; k < order.size(); ++k) s += run_section(runs[order[k]], limits, k);
   s += "<script>" + std::string(kReplayScript) + "</script>\n</body>\n</html>\n";
   return s;

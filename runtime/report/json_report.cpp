@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "runtime/report/run_order.h"
+#include "runtime/report/seed_statistics.h"
 #include "runtime/report/verdict_text.h"
 
 namespace crazysim::rt::report {
@@ -47,7 +48,34 @@ Json expectation_json(const ExpectationResult& e) {
   j["unit"] = e.unit;
   j["worst_time_s"] = fixed(e.worst_time_s, 6);
   j["worst_drones"] = e.worst_drones;
+  j["must_fail"] = e.must_fail;
+  j["seed_share"] = fixed(e.seed_share, 6);
   if (!e.note.empty()) j["note"] = e.note;
+  return j;
+}
+
+Json statistic_json(const SeedStatistic& s) {
+  Json j;
+  j["file"] = s.file;
+  j["group"] = s.group;
+  j["name"] = s.name;
+  j["line"] = s.line;
+  j["text"] = s.text;
+  j["share"] = fixed(s.share, 6);
+  j["verdict"] = verdict_text(s.verdict);
+  j["seeds"] = s.seeds;
+  j["satisfied"] = s.satisfied;
+  j["required"] = s.required;
+  j["unit"] = s.unit;
+  j["worst_margin"] = fixed(s.worst_margin, 6);
+  j["worst_seed"] = s.worst_seed ? Json(*s.worst_seed) : Json(nullptr);
+  j["median_margin"] = fixed(s.median_margin, 6);
+  j["outcomes"] = Json::array();
+  for (const auto& o : s.outcomes)
+    j["outcomes"].push_back({{"seed", o.seed},
+                             {"variant", o.variant},
+                             {"verdict", verdict_text(o.verdict)},
+                             {"margin", fixed(o.margin, 6)}});
   return j;
 }
 
@@ -194,6 +222,14 @@ RunResult parse_run(const Json& j, const std::string& where, Reader& in) {
     for (const auto& d : in.array(e, "worst_drones", w))
       if (d.is_string()) x.worst_drones.push_back(d.get<std::string>());
     if (e.contains("note") && e["note"].is_string()) x.note = e["note"].get<std::string>();
+    // Added later in schema 1: absent in older reports.
+    if (e.is_object() && e.contains("must_fail")) {
+      if (e["must_fail"].is_boolean())
+        x.must_fail = e["must_fail"].get<bool>();
+      else
+        in.fail(w + ": \"must_fail\" is not true or false");
+    }
+    if (e.is_object() && e.contains("seed_share")) x.seed_share = in.opt_num(e, "seed_share", w);
     r.expectations.push_back(std::move(x));
   }
   const Json& events = in.array(j, "events", where);
@@ -240,6 +276,9 @@ std::string json_report(const std::vector<RunResult>& runs) {
   root["crazysim"] = CRAZYSIM_VERSION;
   root["scenarios"] = Json::array();
   for (std::size_t i : report_order(runs)) root["scenarios"].push_back(run_json(runs[i]));
+  // Derived from the runs (a reader recomputes them): statistical expectations over seeds.
+  root["statistics"] = Json::array();
+  for (const auto& st : seed_statistics(runs)) root["statistics"].push_back(statistic_json(st));
   return root.dump(2) + "\n";
 }
 

@@ -4,6 +4,7 @@
 
 #include "runtime/report/markup.h"
 #include "runtime/report/run_order.h"
+#include "runtime/report/seed_statistics.h"
 #include "runtime/report/verdict_text.h"
 
 namespace crazysim::rt::report {
@@ -44,16 +45,71 @@ std::string diagnostics_text(const RunResult& r) {
   return out;
 }
 
+// One <testsuite> per seed group, one <testcase> per statistical expectation.
+std::string statistics_suites(const std::vector<RunResult>& runs, int& tests, int& failures) {
+  std::string out;
+  std::vector<SeedStatistic> stats = seed_statistics(runs);
+  for (std::size_t i = 0; i < stats.size();) {
+    std::size_t j = i;
+    while (j < stats.size() && stats[j].file == stats[i].file && stats[j].group == stats[i].group)
+      ++j;
+    const std::string cls = escape_xml(junit_classname(stats[i].file, stats[i].group));
+    int t = 0, f = 0;
+    std::string cases;
+    for (std::size_t k = i; k < j; ++k) {
+      const SeedStatistic& s = stats[k];
+      ++t;
+      std::string seeds;
+      for (const auto& o : s.outcomes)
+        seeds += fmt::format("seed {} [{}]: {}, {}\n", o.seed, o.variant, verdict_text(o.verdict),
+                             margin_phrase(o.margin, s.unit, 6));
+      std::string msg = statistic_summary(s);
+      cases += fmt::format(
+          "    <testcase classname=\"{}\" name=\"{}\" file=\"{}\" line=\"{}\" time=\"0\">\n", cls,
+          escape_xml(s.name), escape_xml(s.file), s.line);
+      if (s.verdict == Verdict::Fail) {
+        ++f;
+        cases += fmt::format(
+            "      <failure message=\"{}\" type=\"fail\">{}:{}: expect {} {}\n{}\n{}</failure>\n",
+            escape_xml(msg), escape_xml(s.file), s.line, escape_xml(s.text),
+            escape_xml(share_text(s.share)), escape_xml(msg), escape_xml(seeds));
+      } else {
+        cases += fmt::format("      <system-out>{}: {}\n{}</system-out>\n", verdict_text(s.verdict),
+                             escape_xml(msg), escape_xml(seeds));
+      }
+      cases += "    </testcase>\n";
+    }
+    const std::string label =
+        stats[i].group.empty() ? stats[i].file : stats[i].file + " [" + stats[i].group + "]";
+    out += fmt::format(
+        "  <testsuite name=\"{} (over seeds)\" tests=\"{}\" failures=\"{}\" errors=\"0\" "
+        "skipped=\"0\" time=\"0\">\n"
+        "    <properties>\n"
+        "      <property name=\"file\" value=\"{}\"/>\n"
+        "      <property name=\"variant\" value=\"{}\"/>\n"
+        "      <property name=\"seeds\" value=\"{}\"/>\n"
+        "    </properties>\n{}  </testsuite>\n",
+        escape_xml(label), t, f, escape_xml(stats[i].file), escape_xml(stats[i].group),
+        stats[i].seeds, cases);
+    tests += t;
+    failures += f;
+    i = j;
+  }
+  return out;
+}
+
 }  // namespace
 
-std::string junit_classname(const RunResult& run) {
-  std::string path = run.file;
+std::string junit_classname(const RunResult& run) { return junit_classname(run.file, run.variant); }
+
+std::string junit_classname(const std::string& file, const std::string& variant) {
+  std::string path = file;
   if (path.size() > 4 && path.compare(path.size() - 4, 4, ".scn") == 0)
     path.resize(path.size() - 4);
   while (path.rfind("./", 0) == 0) path.erase(0, 2);
   for (char& c : path)
     if (c == '/' || c == '\\') c = '.';
-  return run.variant.empty() ? path : path + "[" + run.variant + "]";
+  return variant.empty() ? path : path + "[" + variant + "]";
 }
 
 std::string junit_report(const std::vector<RunResult>& runs) {
@@ -96,7 +152,17 @@ std::string junit_report(const std::vector<RunResult>& runs) {
       std::string head = fmt::format(
           "    <testcase classname=\"{}\" name=\"{}\" file=\"{}\" line=\"{}\" time=\"0\"", cls,
           escape_xml(x.name), escape_xml(r.file), x.line);
-      if (x.verdict == Verdict::Fail) {
+      if (x.seed_share) {
+        // Judged over the seeds (the statistics suite); here only this seed's outcome.
+        cases +=
+            head + ">\n" +
+            fmt::format("      <system-out>this seed: {}; {}; judged {} as {}.{}</system-out>\n",
+                        verdict_text(x.verdict), escape_xml(failure_message(x)),
+                        escape_xml(share_text(*x.seed_share)),
+                        escape_xml(junit_classname(r.file, seed_group(r.variant))),
+                        escape_xml(x.name)) +
+            "    </testcase>\n";
+      } else if (x.verdict == Verdict::Fail) {
         ++f;
         std::string msg = failure_message(x);
         cases +=
@@ -142,6 +208,7 @@ std::string junit_report(const std::vector<RunResult>& runs) {
     errors += e;
     wall += r.timing.wall_s;
   }
+  suites += statistics_suites(runs, tests, failures);
   return fmt::format(
       "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
       "<testsuites name=\"crazysim\" tests=\"{}\" failures=\"{}\" errors=\"{}\" time=\"{:.3f}\">\n"

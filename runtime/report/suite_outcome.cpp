@@ -7,6 +7,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "runtime/report/seed_statistics.h"
+
 namespace crazysim::rt::report {
 
 SuiteOutcome suite_outcome(const std::vector<RunResult>& runs) {
@@ -19,13 +21,23 @@ SuiteOutcome suite_outcome(const std::vector<RunResult>& runs) {
     else
       ++o.pass;
   }
+  for (const auto& s : seed_statistics(runs)) {
+    if (s.verdict == Verdict::Fail)
+      ++o.stat_fail;
+    else
+      ++o.stat_pass;
+  }
   return o;
 }
 
 std::string outcome_line(const SuiteOutcome& o) {
   int n = o.pass + o.fail + o.error;
-  return fmt::format("{} run{}: {} pass, {} fail, {} error", n, n == 1 ? "" : "s", o.pass, o.fail,
-                     o.error);
+  std::string line = fmt::format("{} run{}: {} pass, {} fail, {} error", n, n == 1 ? "" : "s",
+                                 o.pass, o.fail, o.error);
+  if (o.stat_pass + o.stat_fail > 0)
+    line += fmt::format("; {} over seeds: {} pass, {} fail", o.stat_pass + o.stat_fail, o.stat_pass,
+                        o.stat_fail);
+  return line;
 }
 
 bool write_text_file(const std::string& path, const std::string& text, std::string* error) {

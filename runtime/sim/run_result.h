@@ -26,6 +26,10 @@ struct ExpectationResult {
   std::vector<std::string> worst_drones;
   // Why the verdict is what it is where the margin cannot say (e.g. never judged).
   std::string note;
+  // `in P % of seeds` (P/100): judged over the seeds of its sweep (report/seed_statistics.h);
+  // `verdict` is this seed's outcome and does not make the run fail.
+  std::optional<double> seed_share;
+  bool must_fail = false;  // `... fails`: xfail when it fails
   // Margin over time, decimated, for plots: (t s, margin).
   std::vector<std::pair<double, double>> margin_trace;
 };

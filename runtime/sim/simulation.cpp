@@ -461,7 +461,9 @@ RunResult Simulation::result() const {
   r.verdict = Verdict::Pass;
   for (const auto& mon : m.monitors) {
     r.expectations.push_back(mon.result());
-    if (r.expectations.back().verdict == Verdict::Fail) r.verdict = Verdict::Fail;
+    // A statistical expectation is judged over the seeds of its sweep, not per run.
+    const ExpectationResult& e = r.expectations.back();
+    if (e.verdict == Verdict::Fail && !e.seed_share) r.verdict = Verdict::Fail;
   }
   for (const auto& d : m.diagnostics)
     if (d.severity == dsl::Diagnostic::Severity::Error) r.verdict = Verdict::Error;

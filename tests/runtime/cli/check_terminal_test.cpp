@@ -49,5 +49,29 @@ TEST(CheckTerminal, ColourOnlyWhenAsked) {
             "4 runs: 3 pass, 1 fail, 0 error; 30.0 s simulated in 2.00 s -> FAIL\n");
 }
 
+TEST(CheckTerminal, StatisticsOverSeeds) {
+  auto runs = rt::report::testing::seed_sweep_runs("s/g.scn");
+  auto stats = rt::report::seed_statistics(runs);
+  EXPECT_EQ(
+      statistics_lines(stats, {}),
+      "s/g.scn:13: FAIL over seeds  low: altitude(cf) <= 2 m in 95 % of seeds\n"
+      "  2 of 3 seeds satisfy it (3 needed, in 95 % of seeds); worst margin -0.05 m (seed 2), "
+      "median margin 0.1 m\n"
+      "  unsatisfied seeds: 2 (margin -0.05 m)\n");
+  TerminalStyle verbose;
+  verbose.verbose = true;
+  EXPECT_NE(statistics_lines(stats, verbose)
+                .find("  seeds: 1 (pass, margin 0.1 m), 2 (fail, margin -0.05 m), 3 (pass, "
+                      "margin 0.3 m)\n"),
+            std::string::npos);
+  // Under a run, the seed's own outcome is marked as judged over the seeds.
+  EXPECT_NE(detail_lines(runs[1], verbose).find("[this seed; judged in 95 % of seeds]"),
+            std::string::npos);
+  rt::report::SuiteOutcome o = rt::report::suite_outcome(runs);
+  EXPECT_EQ(summary_line(o, 30, 1, {}),
+            "3 runs: 3 pass, 0 fail, 0 error; 1 over seeds: 0 pass, 1 fail; 30.0 s simulated in "
+            "1.00 s -> FAIL\n");
+}
+
 }  // namespace
 }  // namespace crazysim::cli

@@ -35,6 +35,22 @@ TEST(HtmlReport, ShowsEveryPartOfARun) {
   EXPECT_EQ(count(h, "<svg "), count(h, "</svg>"));
 }
 
+TEST(HtmlReport, ShowsStatisticsOverSeeds) {
+  std::string html = html_report(testing::seed_sweep_runs());
+  EXPECT_NE(html.find("<h2 id=\"seed-statistics\">Seed statistics</h2>"), std::string::npos);
+  EXPECT_NE(html.find("1 statistical expectation over seed sweeps: 0 hold, 1 fail."),
+            std::string::npos);
+  EXPECT_NE(html.find("<td>2 of 3 (3 needed)</td><td>-0.05 m (seed 2)</td><td>0.1 m</td>"),
+            std::string::npos)
+      << html;
+  // Each seed's outcome, linked to its run.
+  EXPECT_NE(html.find("<a href=\"#run-1\"><span class=\"v v-fail\" title=\"seed 2: fail, margin "
+                      "-0.05 m\">2</span></a>"),
+            std::string::npos);
+  EXPECT_NE(html.find("this seed's outcome"), std::string::npos);
+  EXPECT_EQ(html_report({testing::sample_run()}).find("Seed statistics"), std::string::npos);
+}
+
 TEST(HtmlReport, IsSelfContained) {
   std::string h = html_report({sample_run(), broken_run()});
   std::string no_ns = std::regex_replace(h, std::regex("xmlns=\"http://www.w3.org/2000/svg\""), "");

@@ -17,7 +17,8 @@ TEST(JsonReport, HasTheSchemaOfIssue6InOrder) {
   Json j = Json::parse(json_report({sample_run()}));
   std::vector<std::string> top;
   for (auto& [k, v] : j.items()) top.push_back(k);
-  EXPECT_EQ(top, (std::vector<std::string>{"schema", "crazysim", "scenarios"}));
+  EXPECT_EQ(top, (std::vector<std::string>{"schema", "crazysim", "scenarios", "statistics"}));
+  EXPECT_TRUE(j["statistics"].empty());  // no expectation `in P % of seeds`
   EXPECT_EQ(j["schema"], 1);
   EXPECT_EQ(j["crazysim"], CRAZYSIM_VERSION);
   ASSERT_EQ(j["scenarios"].size(), 1u);
@@ -33,8 +34,11 @@ TEST(JsonReport, HasTheSchemaOfIssue6InOrder) {
   const Json& e = s["expectations"][0];
   keys.clear();
   for (auto& [k, v] : e.items()) keys.push_back(k);
-  EXPECT_EQ(keys, (std::vector<std::string>{"name", "line", "text", "verdict", "margin", "unit",
-                                            "worst_time_s", "worst_drones"}));
+  EXPECT_EQ(keys,
+            (std::vector<std::string>{"name", "line", "text", "verdict", "margin", "unit",
+                                      "worst_time_s", "worst_drones", "must_fail", "seed_share"}));
+  EXPECT_TRUE(e["seed_share"].is_null());
+  EXPECT_EQ(s["expectations"][2]["must_fail"], true);
   EXPECT_DOUBLE_EQ(e["margin"].get<double>(), -0.042123);  // rounded to 1e-6
   EXPECT_EQ(e["worst_drones"], Json({"cf1", "cf2"}));
   EXPECT_TRUE(s["expectations"][2]["margin"].is_null());  // not a single comparison
@@ -82,6 +86,56 @@ TEST(JsonReport, ParseAndWriteAgainGivesTheSameBytes) {
   EXPECT_EQ(parsed.runs[0].diagnostics[0].help, "write a length in m, cm or mm");
   EXPECT_FALSE(parsed.runs[1].expectations[2].margin.has_value());
   EXPECT_EQ(json_report(parsed.runs), text);
+}
+
+// A seed sweep's statistical expectation: the report judges it over the seeds, and a
+// report read back (as `crazysim merge` does) gives the same statistics.
+TEST(JsonReport, StatisticsOverSeedsSurviveParsing) {
+  std::vector<RunResult> runs;
+  for (int seed : {3, 1, 2}) {
+    RunResult r = sample_run("s.scn", "seed=" + std::to_string(seed));
+    r.seed = seed;
+    r.expectations[1].seed_share = 0.5;
+    r.expectations[1].margin = seed == 2 ? -0.1 : 0.1 * seed;
+    r.expectations[1].verdict = seed == 2 ? Verdict::Fail : Verdict::Pass;
+    runs.push_back(r);
+  }
+  std::string text = json_report(runs);
+  Json j = Json::parse(text);
+  ASSERT_EQ(j["statistics"].size(), 1u);
+  const Json& st = j["statistics"][0];
+  EXPECT_EQ(st["name"], "low");
+  EXPECT_EQ(st["group"], "");
+  EXPECT_EQ(st["verdict"], "pass");
+  EXPECT_EQ(st["seeds"], 3);
+  EXPECT_EQ(st["satisfied"], 2);
+  EXPECT_EQ(st["required"], 2);
+  EXPECT_DOUBLE_EQ(st["worst_margin"].get<double>(), -0.1);
+  EXPECT_EQ(st["worst_seed"], 2);
+  EXPECT_DOUBLE_EQ(st["median_margin"].get<double>(), 0.1);
+  ASSERT_EQ(st["outcomes"].size(), 3u);
+  EXPECT_EQ(st["outcomes"][0]["seed"], 1);  // report order, not input order
+  EXPECT_EQ(st["outcomes"][1]["verdict"], "fail");
+  EXPECT_DOUBLE_EQ(j["scenarios"][0]["expectations"][1]["seed_share"].get<double>(), 0.5);
+  ParsedJsonReport parsed = parse_json_report(text);
+  ASSERT_EQ(parsed.error, "");
+  EXPECT_EQ(parsed.runs[0].expectations[1].seed_share, 0.5);
+  EXPECT_TRUE(parsed.runs[0].expectations[2].must_fail);
+  EXPECT_EQ(json_report(parsed.runs), text);
+}
+
+// Reports written before "must_fail" and "seed_share" existed still parse.
+TEST(JsonReport, ReadsReportsWithoutTheSeedFields) {
+  Json j = Json::parse(json_report({sample_run()}));
+  j.erase("statistics");
+  for (auto& e : j["scenarios"][0]["expectations"]) {
+    e.erase("must_fail");
+    e.erase("seed_share");
+  }
+  ParsedJsonReport parsed = parse_json_report(j.dump());
+  ASSERT_EQ(parsed.error, "");
+  EXPECT_FALSE(parsed.runs[0].expectations[0].seed_share.has_value());
+  EXPECT_FALSE(parsed.runs[0].expectations[2].must_fail);
 }
 
 TEST(JsonReport, BadReportsGiveAMessageNotACrash) {

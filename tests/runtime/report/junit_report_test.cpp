@@ -11,6 +11,7 @@ namespace {
 
 using testing::broken_run;
 using testing::sample_run;
+using testing::seed_sweep_runs;
 
 int count(const std::string& s, const std::string& what) {
   int n = 0;
@@ -67,6 +68,29 @@ TEST(JunitReport, OnlyTimeAttributesDependOnWallTime) {
   std::regex time_attr("time=\"[0-9.]+\"");
   EXPECT_EQ(std::regex_replace(junit_report({a}), time_attr, ""),
             std::regex_replace(junit_report({b}), time_attr, ""));
+}
+
+// A statistical expectation: one testcase over the seeds (classname without the seed,
+// so its id stays when seeds are added), and the per-seed testcases never fail.
+TEST(JunitReport, OneTestcasePerStatisticalExpectation) {
+  std::string xml = junit_report(seed_sweep_runs());
+  EXPECT_NE(xml.find("<testsuite name=\"scenarios/gust.scn (over seeds)\" tests=\"1\" "
+                     "failures=\"1\""),
+            std::string::npos)
+      << xml;
+  EXPECT_NE(
+      xml.find("<testcase classname=\"scenarios.gust\" name=\"low\" file=\"scenarios/gust.scn\" "
+               "line=\"13\""),
+      std::string::npos);
+  EXPECT_NE(xml.find("<failure message=\"2 of 3 seeds satisfy it (3 needed, in 95 % of seeds); "
+                     "worst margin -0.05 m (seed 2), median margin 0.1 m\""),
+            std::string::npos);
+  EXPECT_NE(xml.find("seed 2 [seed=2]: fail, margin -0.05 m"), std::string::npos);
+  EXPECT_NE(xml.find("this seed: fail"), std::string::npos);
+  // 3 runs x 2 expectations + 1 over the seeds; the only failure is over the seeds.
+  EXPECT_NE(xml.find("<testsuites name=\"crazysim\" tests=\"7\" failures=\"1\" errors=\"0\""),
+            std::string::npos);
+  EXPECT_EQ(count(xml, "<failure"), 1);
 }
 
 }  // namespace

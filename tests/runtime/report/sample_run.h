@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "runtime/sim/run_result.h"
 
@@ -42,6 +43,7 @@ inline RunResult sample_run(const std::string& file = "scenarios/circle.scn",
   crash.line = 14;
   crash.text = "not crashed(cf) fails";
   crash.verdict = Verdict::XFail;
+  crash.must_fail = true;
   crash.worst_time_s = 6.5;
   crash.worst_drones = {"cf1"};
   for (int i = 0; i <= 1000; ++i) {
@@ -86,6 +88,24 @@ inline RunResult sample_run(const std::string& file = "scenarios/circle.scn",
 }
 
 // A run whose scenario did not load.
+// Three seeds of a sweep ("seed=1".."seed=3") whose expectation "low" is statistical
+// (`in 95 % of seeds`); it fails for seed 2, so it fails over the seeds.
+inline std::vector<RunResult> seed_sweep_runs(const std::string& file = "scenarios/gust.scn") {
+  std::vector<RunResult> runs;
+  for (int seed = 1; seed <= 3; ++seed) {
+    RunResult r = sample_run(file, "seed=" + std::to_string(seed));
+    r.seed = seed;
+    r.verdict = Verdict::Pass;
+    r.expectations.erase(r.expectations.begin());  // drop the failing "apart"
+    ExpectationResult& low = r.expectations[0];
+    low.seed_share = 0.95;
+    low.margin = seed == 2 ? -0.05 : 0.1 * seed;
+    low.verdict = seed == 2 ? Verdict::Fail : Verdict::Pass;
+    runs.push_back(r);
+  }
+  return runs;
+}
+
 inline RunResult broken_run(const std::string& file = "scenarios/broken.scn") {
   RunResult r;
   r.file = file;
