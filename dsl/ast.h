@@ -47,6 +47,7 @@ struct Expr {
     Index,      // cf[3], cf[1..8]
     Member,     // cf1.position, cf.takeoff
     Aggregate,  // rms tracking_error(cf)
+    From,       // circle(..) from cf1.position: a trajectory moved to start at a position
   };
   Kind kind = Kind::Number;
   SourceRange where;      // the whole expression (first line only when it spans lines)

@@ -123,6 +123,24 @@ Value Evaluator::eval(const ast::Expr& e) {
       return eval_index(e);
     case K::Member:
       return eval_member(e);
+    case K::From: {
+      Value t = eval(*e.items[0]);
+      Value p = eval(*e.items[1]);
+      if (!t.ok() || !p.ok()) return Value::invalid(e.where);
+      if (t.kind != Value::Kind::Trajectory) {
+        error(e.items[0]->where,
+              "`from` places a trajectory at its start, got " + describe_value(t) + " before it",
+              "write e.g. `circle(radius: 0.5 m) from cf1.position + (0, 0, 1) m`");
+        return Value::invalid(e.where);
+      }
+      auto start = vector3(p, Dim::length(), "the start after `from`");
+      if (!start) return Value::invalid(e.where);
+      auto spec = std::make_shared<TrajectorySpec>(*t.trajectory);
+      spec->start_m = *start;
+      t.trajectory = spec;
+      t.where = e.where;
+      return t;
+    }
     case K::Aggregate:
       error(e.text_where, "`" + e.text + "` aggregates a signal and belongs in an `expect`",
             "write e.g. `expect rms tracking_error(cf1) <= 0.05 m`");
@@ -261,6 +279,11 @@ Value Evaluator::eval_binary(const ast::Expr& e) {
         spec->offset_m.x += sign * offset->x;
         spec->offset_m.y += sign * offset->y;
         spec->offset_m.z += sign * offset->z;
+        if (spec->start_m) {  // `(c from p) + d` starts at p + d
+          spec->start_m->x += sign * offset->x;
+          spec->start_m->y += sign * offset->y;
+          spec->start_m->z += sign * offset->z;
+        }
         a.trajectory = spec;
         a.where = e.where;
         return a;

@@ -263,6 +263,7 @@ class Parser {
     }
     if (at(Tok::Assign)) {
       s->assign_where = take().where;
+      FromOk from_ok(*this);
       s->assign = parse_expr();
     }
     if (at(Tok::LBrace)) {
@@ -507,7 +508,9 @@ class Parser {
     return lhs;
   }
 
-  // range -> additive [ '..' additive ]
+  // range -> additive [ '..' additive | 'from' additive ]
+  // `from` (a trajectory's start) only inside brackets and after `=`: elsewhere it is a
+  // clause (`wind 2 m/s from 90 deg`, `outage from A to B`) or a window (`expect .. from T`).
   ExprPtr parse_range() {
     const Token& first = peek();
     ExprPtr lhs = parse_additive();
@@ -517,8 +520,22 @@ class Parser {
       e->kind = Expr::Kind::Range;
       return e;
     }
+    if (from_ok_ && at_word("from")) {
+      const Token& op = take();
+      ExprPtr e = binary(std::move(lhs), op, parse_additive(), first);
+      e->kind = Expr::Kind::From;
+      return e;
+    }
     return lhs;
   }
+
+  // Inside brackets and after `=`, `from` is the trajectory operator (parse_range).
+  struct FromOk {
+    explicit FromOk(Parser& p) : p_(p), was_(p.from_ok_) { p_.from_ok_ = true; }
+    ~FromOk() { p_.from_ok_ = was_; }
+    Parser& p_;
+    bool was_;
+  };
 
   // additive -> term { ('+'|'-') term }
   ExprPtr parse_additive() {
@@ -577,6 +594,7 @@ class Parser {
         index->begin = e->begin;
         index->items.push_back(std::move(e));
         skip_newlines();
+        FromOk from_ok(*this);
         index->items.push_back(parse_expr());
         skip_newlines();
         expect_close(Tok::RBracket, open);
@@ -602,6 +620,7 @@ class Parser {
 
   // args -> [ arg { ',' arg } [','] ]      arg -> [NAME ':'] expr
   void parse_args(std::vector<Arg>& args, const Token& open) {
+    FromOk from_ok(*this);
     skip_newlines();
     while (!at(Tok::RParen)) {
       Arg a;
@@ -674,6 +693,7 @@ class Parser {
       }
       case Tok::LParen: {
         const Token& open = take();
+        FromOk from_ok(*this);
         skip_newlines();
         if (at(Tok::RParen)) fail(peek(), "expected a value inside `( )`, found `)`");
         ExprPtr first = parse_expr();
@@ -700,6 +720,7 @@ class Parser {
       }
       case Tok::LBracket: {
         const Token& open = take();
+        FromOk from_ok(*this);
         ExprPtr e = make(Expr::Kind::List, open);
         skip_newlines();
         while (!at(Tok::RBracket)) {
@@ -794,6 +815,7 @@ class Parser {
   std::size_t last_end_ = 0;
   const Token* last_ = nullptr;
   int depth_ = 0;
+  bool from_ok_ = false;  // see parse_range
 };
 
 }  // namespace

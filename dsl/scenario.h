@@ -130,7 +130,9 @@ struct TrajectorySpec {
   double omega_rps = 0.75;  // angular rate, rad/s
   double ramp_per_s = 0;    // tanh ramp rate a (0 = no ramp)
   double phase_rad = 0;
-  Vec3 offset_m;
+  Vec3 offset_m;  // `center:` and `+ (x, y, z) m`
+  // `TRAJECTORY from P`: moved (after the offset) so that it starts at P, whatever its shape
+  std::optional<Vec3> start_m;
   double duration_s = 0;  // line, waypoints
   std::vector<Vec3> points_m;
   std::string file;  // polynomial CSV

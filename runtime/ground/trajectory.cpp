@@ -137,7 +137,24 @@ TrajectoryPoint eval_piece(const PolyPiece& piece, double s) {
 }
 
 Trajectory::Trajectory(const dsl::TrajectorySpec& spec, const std::string& base_dir) : spec_(spec) {
+  build(base_dir);
+  if (spec.start_m) {
+    // `from P`: the same shape, moved so that it starts at P.
+    const Eigen::Vector3d shift = to_eigen(*spec.start_m) - at(0).position_m;
+    spec_.offset_m.x += shift.x();
+    spec_.offset_m.y += shift.y();
+    spec_.offset_m.z += shift.z();
+    points_m_.clear();
+    segment_end_s_.clear();
+    pieces_.clear();
+    duration_s_ = 0;
+    build(base_dir);
+  }
+}
+
+void Trajectory::build(const std::string& base_dir) {
   using K = dsl::TrajectorySpec::Kind;
+  const dsl::TrajectorySpec& spec = spec_;
   const Eigen::Vector3d offset = to_eigen(spec.offset_m);
   switch (spec.kind) {
     case K::Line:

@@ -40,7 +40,9 @@ class TrajectoryError : public std::runtime_error {
 // source in error messages ("file.csv:3: ...").
 std::vector<PolyPiece> parse_poly_csv(const std::string& text, const std::string& name);
 
-// Evaluates a trajectory. `offset` (the language's `center`, plus any `+ (x, y, z) m`) is
+// Evaluates a trajectory. `start_m` (the language's `from P`) moves it, offset included, so
+// that it starts at P: the offset becomes P minus the start it had. `offset` (the
+// language's `center`, plus any `+ (x, y, z) m`) is
 // the centre of the closed shapes: circle and tilted circle centre + (r cos a, r sin a,
 // rise sin a) (the paper's x = a cos(w t) - a is the same circle with its centre at
 // (-a, 0)), lemniscate centre + (r sin a, r sin a cos a) (eq. 3, starting at its crossing),
@@ -70,6 +72,7 @@ class Trajectory {
   const dsl::TrajectorySpec& spec() const { return spec_; }
 
  private:
+  void build(const std::string& base_dir);  // from spec_ (its offset as it is)
   TrajectoryPoint periodic(double t_s) const;
   TrajectoryPoint segments(double t_s) const;
   TrajectoryPoint polynomial(double t_s) const;

@@ -86,5 +86,40 @@ TEST_F(Trajectories, Errors) {
             "4:56 `steps` must be from 1 to 200\n");
 }
 
+// `TRAJECTORY from P` keeps the shape and records where it must start; `+` moves both.
+TEST_F(Trajectories, FromAPositionSetsTheStart) {
+  Scenario s =
+      ok("drone cf2 at (2, 1, 0) m\n"
+         "let c = circle(radius: 0.5 m) from cf2.position + (0, 0, 1) m\n"
+         "at 1 s: cf1.follow(helix(radius: 0.4 m, rise: 0.2 m) from (1, 2, 3) m)\n"
+         "at 2 s: cf2.follow(c)\n"
+         "at 3 s: cf2.follow((c) + (0, 0, 0.5) m, by: stream(rate: 50 Hz))\n"
+         "at 4 s: cf1.follow(circle(radius: 0.5 m, center: (0, 0, 1) m))\n");
+  ASSERT_EQ(s.trajectories.size(), 4u);
+  ASSERT_TRUE(s.trajectories[0].start_m.has_value());
+  EXPECT_EQ(s.trajectories[0].kind, TrajectorySpec::Kind::Helix);
+  EXPECT_DOUBLE_EQ(s.trajectories[0].start_m->z, 3);
+  const TrajectorySpec& c = s.trajectories[1];
+  EXPECT_DOUBLE_EQ(c.radius_m, 0.5);
+  EXPECT_DOUBLE_EQ(c.start_m->x, 2);
+  EXPECT_DOUBLE_EQ(c.start_m->y, 1);
+  EXPECT_DOUBLE_EQ(c.start_m->z, 1);
+  EXPECT_DOUBLE_EQ(s.trajectories[2].start_m->z, 1.5);
+  EXPECT_FALSE(s.trajectories[3].start_m.has_value());  // `center:` is the centre
+}
+
+TEST_F(Trajectories, FromErrors) {
+  EXPECT_EQ(errors("let c = 3 m from (0, 0, 1) m\n"),
+            "4:9 `from` places a trajectory at its start, got a quantity in metres before it\n");
+  EXPECT_EQ(errors("let c = circle(radius: 1 m) from (0, 0) m\n"),
+            "4:34 the start after `from` needs 3 components (x, y, z), got 2\n");
+  // Outside brackets and `=`, `from` is still a window and a clause.
+  Scenario s =
+      ok("world { wind 0.5 m/s from 270 deg }\n"
+         "radio { outage from 2 s to 3 s }\n"
+         "expect altitude(cf1) <= 2 m from 1 s\n");
+  EXPECT_EQ(s.expectations[0].from, kUsPerSecond);
+}
+
 }  // namespace
 }  // namespace crazysim::dsl

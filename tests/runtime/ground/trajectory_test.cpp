@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <fstream>
 
+#include "tests/runtime/scenario_fixture.h"
+
 namespace crazysim::rt {
 namespace {
 
@@ -137,6 +139,51 @@ TEST(Trajectory, LineAndWaypointsStartAndStopAtRest) {
   EXPECT_NEAR((wp.at(6).position_m - Eigen::Vector3d(1, 2, 1)).norm(), 0, 1e-12);
 }
 
+// `from P`: every shape starts at P, and keeps its form (a moved copy of the shape).
+TEST(Trajectory, FromStartsAtTheGivenPoint) {
+  const Eigen::Vector3d start(1, 2, 1.5);
+  for (Kind kind : {Kind::Circle, Kind::TiltedCircle, Kind::Lemniscate, Kind::Helix, Kind::Line,
+                    Kind::Waypoints}) {
+    dsl::TrajectorySpec s = spec_of(kind);
+    s.radius_m = 0.5;
+    s.rise_m = 0.3;
+    s.phase_rad = 0.4;
+    s.offset_m = {0, 0, 1};
+    s.duration_s = 2;
+    s.points_m = {{0, 0, 1}, {1, 0, 1}, {1, 1, 1}};
+    const Trajectory plain(s);
+    s.start_m = dsl::Vec3{start.x(), start.y(), start.z()};
+    const Trajectory moved(s);
+    EXPECT_LT((moved.at(0).position_m - start).norm(), 1e-12) << static_cast<int>(kind);
+    const Eigen::Vector3d shift = start - plain.at(0).position_m;
+    for (double t : {0.3, 1.1, 1.9}) {
+      EXPECT_LT((moved.at(t).position_m - plain.at(t).position_m - shift).norm(), 1e-12);
+      EXPECT_LT((moved.at(t).velocity_mps - plain.at(t).velocity_mps).norm(), 1e-12);
+    }
+  }
+}
+
+// The reference's example, flown: a circle `from` the drone's hover point starts where the
+// drone is (no jump); with `center:` there the drone first jumps out to the circle.
+TEST(Trajectory, FromTheDronesPositionFliesWithoutAJump) {
+  auto scenario = [](const std::string& shape) {
+    return "scenario \"from\"\nduration 9 s\ndrone cf1 at (1, 1, 0) m\n"
+           "at 0.5 s: cf1.takeoff(height: 1 m, duration: 2 s)\n"
+           "at 4 s: cf1.follow(" +
+           shape +
+           ", by: stream(rate: 50 Hz), until: 9 s)\n"
+           "expect start: tracking_error(cf1) <= 0.12 m during 4 s .. 4.2 s\n";
+  };
+  RunResult from = testing::fly(
+      scenario("circle(radius: 0.5 m, omega: 0.5 rad/s) from cf1.position + (0, 0, 1) m"));
+  ASSERT_EQ(from.expectations.size(), 1u);
+  EXPECT_EQ(from.expectations[0].verdict, Verdict::Pass) << *from.expectations[0].margin;
+  RunResult center = testing::fly(
+      scenario("circle(radius: 0.5 m, omega: 0.5 rad/s, center: cf1.position + (0, 0, 1) m)"));
+  EXPECT_EQ(center.expectations[0].verdict, Verdict::Fail);
+  EXPECT_LT(*center.expectations[0].margin, -0.3);  // about 0.5 m off at the start
+}
+
 TEST(Trajectory, BadInputIsAClearError) {
   auto s = spec_of(Kind::Line);
   EXPECT_THROW(Trajectory{s}, TrajectoryError);
@@ -181,7 +228,7 @@ TEST(Trajectory, CrazyswarmCsvPieces) {
   EXPECT_NEAR(p.velocity_mps.z(), 2, 1e-12);
   EXPECT_NEAR(p.acceleration_mps2.z(), 2, 1e-12);
 
-  const std::string path = testing::TempDir() + "crazysim_traj_test.csv";
+  const std::string path = ::testing::TempDir() + "crazysim_traj_test.csv";
   {
     std::ofstream out(path);
     out << csv;
