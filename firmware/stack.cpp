@@ -195,6 +195,7 @@ void Stack::tick(const SensorInput& in) {
   trace(StabilizerStage::SensorsAcquire);
   sensors.acc = {in.acc_g[0], in.acc_g[1], in.acc_g[2]};
   sensors.gyro = {in.gyro_dps[0], in.gyro_dps[1], in.gyro_dps[2]};
+  calibration.apply(&sensors.acc, &sensors.gyro);
   if (in.baro_fresh) sensors.baro.asl = in.baro_asl_m;
   baro_asl_ = sensors.baro.asl;
   sensors.interruptTimestamp = static_cast<std::uint64_t>(step) * 1000u;

@@ -25,6 +25,7 @@
 #include "firmware/pm.h"
 #include "firmware/power_distribution.h"
 #include "firmware/registry.h"
+#include "firmware/sensor_calibration.h"
 #include "firmware/stabilizer_types.h"
 #include "firmware/supervisor.h"
 
@@ -101,6 +102,7 @@ class Stack {
   PowerDistribution power;
   BatteryCompensation battery_compensation;
   MeasurementQueue measurements;
+  SensorCalibration calibration;  // gyro bias and accelerometer scale at rest
   ParamService param_service;
   LogService log_service;
   LocalizationService localization;

@@ -105,12 +105,13 @@ struct Simulation::Impl {
   std::vector<std::string> names;
   std::vector<std::unique_ptr<fw::Crazyflie>> firmware;
   std::vector<SensorSuite> sensors;
+  std::vector<bool> perfect;  // per drone: perfect positioning (the true pose to the estimator)
   World world;
   Radio radio;
   Timeline timeline;
   // Ground-station controllers of `follow` (mpc, stream, onboard) and the motion-capture
   // frames they run on. The frames are the ground station's own copy (exact floats, unicast
-  // form); they do not go to the drones yet (the firmware still takes the true pose).
+  // form), of the same captures the drones get over the radio.
   FollowPlayer follow;
   MotionCapture ground_mocap;
   std::vector<MocapPacket> mocap_due;  // scratch
@@ -153,6 +154,7 @@ struct Simulation::Impl {
       const auto& d = s.drones[i];
       names.push_back(d.name);
       const bool flow_deck = positioning_of(s, d).kind == dsl::PositioningSpec::Kind::FlowDeck;
+      perfect.push_back(positioning_of(s, d).kind == dsl::PositioningSpec::Kind::Perfect);
       sensors.emplace_back(s.world, s.seed, static_cast<int>(i), flow_deck);
       for (const auto& p : d.params) {
         if (!firmware[i]->set_param(p.name, p.value)) {
@@ -168,7 +170,6 @@ struct Simulation::Impl {
     for (const auto& d : timeline.unsupported()) diagnostics.push_back(d);
     for (const auto& d : follow.diagnostics()) diagnostics.push_back(d);
     follow.set_mocap_targets(ground_mocap_targets(s));
-    estimator_warnings(s, diagnostics);
     quote_source_lines(s.file, diagnostics);
     for (const auto& e : s.expectations) monitors.emplace_back(e, s.duration, names);
     observations.resize(s.drones.size());
@@ -189,7 +190,9 @@ struct Simulation::Impl {
     observe();
   }
 
-  // One firmware per drone, booted with its platform (props, radio id, decks). The radio id
+  // One firmware per drone, booted with its platform (props, radio id, decks) and its
+  // estimator: a drone with positioning (motion capture, perfect, flow deck) flies Kalman,
+  // as labs configure it, unless its block says `estimator complementary`. The radio id
   // (the last byte of its radio address, its id in packed localization packets) is its
   // place on its radio: unique per radio (runtime/radio/radio.h, place_on_radios).
   static std::vector<std::unique_ptr<fw::Crazyflie>> boot_firmware(
@@ -197,21 +200,38 @@ struct Simulation::Impl {
     std::vector<std::unique_ptr<fw::Crazyflie>> out;
     for (std::size_t i = 0; i < s.drones.size(); ++i) {
       const auto& d = s.drones[i];
+      const dsl::PositioningSpec::Kind kind = positioning_of(s, d).kind;
       fw::PlatformConfig pc;
       pc.name = d.name;
       pc.radio_id = static_cast<std::uint8_t>(places[i].index_on_radio);
-      pc.flow_deck = positioning_of(s, d).kind == dsl::PositioningSpec::Kind::FlowDeck;
+      pc.flow_deck = kind == dsl::PositioningSpec::Kind::FlowDeck;
       if (d.model == "cf21_legacy") pc.props = fw::Propellers::Legacy;
       if (d.model == "cf21_upgrade") pc.props = fw::Propellers::ThrustUpgrade;
-      // `estimator complementary` boots the real one (no horizontal position, as on a real
-      // drone). `kalman` and `auto` fly the true-pose stand-in for now: see
-      // estimator_warnings() and docs/architecture.md.
-      if (d.estimator == "complementary") pc.estimator = fw::BootEstimator::Complementary;
+      pc.estimator = boot_estimator(d);
+      // Perfect positioning: the true pose straight to the estimator (run_partition).
+      pc.perfect_pose_to_estimator = kind == dsl::PositioningSpec::Kind::Perfect;
       out.push_back(std::make_unique<fw::Crazyflie>(pc));
       // stabilizer.controller: 1 PID, 2 Mellinger, as a client would write it.
       if (d.controller == "mellinger") out.back()->set_param("stabilizer.controller", 2);
+      if (kind == dsl::PositioningSpec::Kind::FlowDeck) {
+        // A flow deck measures motion, not position: labs tell the Kalman filter where the
+        // drone starts (kalman.initialX/Y/Z/Yaw, as cflib's examples do).
+        out.back()->set_param("kalman.initialX", d.position_m.x);
+        out.back()->set_param("kalman.initialY", d.position_m.y);
+        out.back()->set_param("kalman.initialZ", d.position_m.z);
+        out.back()->set_param("kalman.initialYaw", d.yaw_rad);
+        out.back()->set_param("kalman.resetEstimation", 1);
+      }
     }
     return out;
+  }
+
+  // `estimator complementary | kalman` is honored; `auto` is Kalman for every positioning
+  // the language has (motion capture, perfect, flow deck). A drone without positioning
+  // would boot fw::BootEstimator::Auto, the real firmware's deck-based choice.
+  static fw::BootEstimator boot_estimator(const dsl::DroneSpec& d) {
+    if (d.estimator == "complementary") return fw::BootEstimator::Complementary;
+    return fw::BootEstimator::Kalman;
   }
 
   // Drones positioned by motion capture; a packed broadcast goes to the drones of a radio.
@@ -228,24 +248,6 @@ struct Simulation::Impl {
       out.push_back(t);
     }
     return out;
-  }
-
-  // A drone block that asks for Kalman gets the stand-in, and says so: motion capture
-  // reaches the drones over the radio, but Kalman on it is not yet trusted to fly
-  // (docs/architecture.md, Known stand-ins).
-  static void estimator_warnings(const dsl::Scenario& s, std::vector<dsl::Diagnostic>& out) {
-    for (const auto& d : s.drones) {
-      if (d.estimator != "kalman") continue;
-      dsl::Diagnostic w;
-      w.severity = dsl::Diagnostic::Severity::Warning;
-      w.file = s.file;
-      w.where = d.where;
-      w.message = "`estimator kalman` is not flown yet: " + d.name +
-                  " runs the true-pose stand-in estimator";
-      w.help = "docs/architecture.md, Known stand-ins";
-      out.push_back(std::move(w));
-      return;  // once per scenario is enough
-    }
   }
 
   static std::vector<int> radio_profiles(const dsl::Scenario& s) {
@@ -301,9 +303,9 @@ struct Simulation::Impl {
     for (int i = begin; i < end; ++i) {
       const DroneTruth& t = world.truth(i);
       fw::Crazyflie& cf = *firmware[i];
-      // Stand-in until motion capture and the real estimators land: every
-      // positioning kind hands the true pose to the firmware ("perfect").
-      cf.set_true_pose(true_pose(t));
+      // Perfect positioning: the true pose goes to the estimator. Every other drone's
+      // estimator sees only its sensors and the packets that reach it over the radio.
+      if (perfect[i]) cf.set_true_pose(true_pose(t));
       cf.tick(sense(i, t));
       world.set_motor_pwm(i, cf.motor_pwm());
     }

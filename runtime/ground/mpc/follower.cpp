@@ -58,8 +58,9 @@ std::vector<fw::CrtpPacket> MpcFollower::tick(dsl::SimTime now) {
     u << 0, 0, yaw_ref, config_.mpc.model.gravity_mps2;
   }
   stats_.max_cost = std::max(stats_.max_cost, sol.cost);
-  const double yaw_rate = std::clamp((u[2] - x0[8]) / config_.mpc.model.tau_yaw_s,
-                                     -config_.max_yaw_rate_rps, config_.max_yaw_rate_rps);
+  const double yaw_tau_s = std::max(config_.mpc.model.tau_yaw_s, config_.yaw_response_tau_s);
+  const double yaw_rate =
+      std::clamp((u[2] - x0[8]) / yaw_tau_s, -config_.max_yaw_rate_rps, config_.max_yaw_rate_rps);
   const std::uint16_t pwm = thrust_to_pwm(u[3] * config_.mpc.mass_kg, config_.thrust_map);
   if (!unlocked_) {
     out.push_back(cflib_setpoint(0, 0, 0, 0));  // unlocks the thrust

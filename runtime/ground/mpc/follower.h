@@ -26,6 +26,13 @@ struct FollowerConfig {
   ThrustMapConfig thrust_map;
   PoseFilterConfig pose_filter;
   double max_yaw_rate_rps = 3.5;  // clamp of the yaw rate derived from the yaw command
+  // Time constant of the yaw-rate command: the rate sent is (yaw_c - yaw) / max(tau_yaw,
+  // this). The firmware integrates a legacy yaw rate into a desired yaw that its yaw attitude
+  // loop tracks in about 1/6 s (pid_attitude.yaw_kp = 6), so the ground's proportional yaw
+  // loop must be slower than that: with the paper's 0.08 s it settles into a +-19 deg,
+  // 1.2 Hz yaw oscillation (measured, with either estimator); 0.15 s still oscillates at
+  // 50 ms of radio latency, 0.3 s does not (docs/paper.md).
+  double yaw_response_tau_s = 0.3;
 };
 
 // Counters for reports.

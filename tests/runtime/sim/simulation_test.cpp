@@ -7,6 +7,7 @@
 #include <tuple>
 
 #include "firmware/crazyflie.h"
+#include "firmware/stack.h"
 #include "runtime/world/world.h"
 #include "tests/runtime/scenario_fixture.h"
 
@@ -122,11 +123,15 @@ drone c at (2, 0, 0) m { estimator kalman }
 )");
   Simulation sim(s, RunOptions{});
   EXPECT_DOUBLE_EQ(*sim.firmware(0).param("stabilizer.controller"), 2);
+  // Motion capture (the default positioning) flies Kalman unless the block says otherwise;
+  // `estimator kalman` is honored without a warning.
+  EXPECT_DOUBLE_EQ(*sim.firmware(0).param("stabilizer.estimator"), 2);
   EXPECT_DOUBLE_EQ(*sim.firmware(1).param("stabilizer.estimator"), 1);
-  // Kalman is not flown yet: a warning says so, and the run still flies.
-  ASSERT_EQ(sim.diagnostics().size(), 1u);
-  EXPECT_EQ(sim.diagnostics()[0].severity, dsl::Diagnostic::Severity::Warning);
-  EXPECT_EQ(sim.diagnostics()[0].where.line, 6);
+  EXPECT_DOUBLE_EQ(*sim.firmware(2).param("stabilizer.estimator"), 2);
+  EXPECT_STREQ(sim.firmware(0).stack().estimator().name(), "Kalman");
+  EXPECT_STREQ(sim.firmware(1).stack().estimator().name(), "Complementary");
+  EXPECT_STREQ(sim.firmware(2).stack().estimator().name(), "Kalman");
+  EXPECT_TRUE(sim.diagnostics().empty());
   EXPECT_TRUE(sim.ready());
 }
 

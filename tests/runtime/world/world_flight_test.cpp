@@ -95,8 +95,9 @@ TEST(WorldFlight, TwoDronesFlownIntoEachOtherAreReportedAtTheTickTheyTouch) {
   while (sim.step())
     if (touch_s < 0 && overlap(sim.world().truth(0), sim.world().truth(1)))
       touch_s = dsl::time_to_seconds(sim.now());
+  // The go_to ends at 6 s; the PID on the Kalman estimate trails its setpoint a little.
   ASSERT_GT(touch_s, 4.0);
-  ASSERT_LT(touch_s, 6.0);
+  ASSERT_LT(touch_s, 6.5);
   const RunResult r = sim.result();
   int collisions = 0;
   for (const Event& e : r.events) {
