@@ -1,0 +1,201 @@
+// Scenario drones on the real estimators, closed through the whole simulation: motion
+// capture reaches Kalman only as localization packets over the simulated radio; a flow-deck
+// drone has only its ToF and flow; a complementary drone has no horizontal position.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "firmware/crazyflie.h"
+#include "firmware/stack.h"
+#include "runtime/sim/simulation.h"
+#include "runtime/world/world.h"
+#include "tests/runtime/scenario_fixture.h"
+
+namespace crazysim::rt {
+namespace {
+
+struct Band {
+  double lo = 1e9, hi = -1e9;
+  void add(double v) {
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+  }
+};
+
+// Steps `sim` until `t_s`, calling f() after every tick from `from_s` on.
+template <class F>
+void run_until(Simulation& sim, double t_s, double from_s, F f) {
+  while (dsl::time_to_seconds(sim.now()) < t_s - 1e-9 && sim.step())
+    if (dsl::time_to_seconds(sim.now()) >= from_s) f();
+}
+void run_until(Simulation& sim, double t_s) {
+  run_until(sim, t_s, 1e9, [] {});
+}
+
+std::string mocap_flight(const std::string& controller) {
+  return R"(
+scenario "Kalman on motion capture over the radio"
+duration 24 s
+seed 21
+radio { latency constant(2 ms) }
+drone cf1 at (0, 0, 0) m { controller )" +
+         controller + R"( }
+at 1 s: cf1.takeoff(height: 1 m, duration: 2 s)
+at 14 s: cf1.go_to(position: (0.5, 0, 1) m, duration: 2 s)
+at 21 s: cf1.land(duration: 2 s)
+)";
+}
+
+class KalmanOverRadio : public ::testing::TestWithParam<const char*> {};
+
+// After takeoff to 1 m the altitude holds within 3 cm; a 0.5 m go_to settles within 5 cm.
+TEST_P(KalmanOverRadio, TakeoffHoldGoToLand) {
+  dsl::Scenario s = testing::load(mocap_flight(GetParam()));
+  Simulation sim(s, RunOptions{});
+  ASSERT_TRUE(sim.diagnostics().empty());
+  fw::Crazyflie& cf = sim.firmware(0);
+  ASSERT_STREQ(cf.stack().estimator().name(), "Kalman");
+  const DroneTruth& truth = sim.world().truth(0);
+  // The PID overshoots the takeoff and its z integrator settles over seconds (thrustBase is
+  // below this airframe's hover thrust); the hold is judged after that, for 3 s.
+  Band z, est_err;
+  run_until(sim, 14.0, 11.0, [&] {
+    z.add(truth.position_m.z());
+    est_err.add(std::abs(*cf.log_value("stateEstimate.z") - truth.position_m.z()));
+  });
+  EXPECT_GT(z.lo, 0.97) << GetParam();
+  EXPECT_LT(z.hi, 1.03) << GetParam();
+  EXPECT_LT(est_err.hi, 0.01);  // the estimate follows the packets within a centimetre
+  // The last pose the localization service decoded is the drone's (packed, quantized to mm).
+  EXPECT_NEAR(*cf.log_value("locSrv.z"), truth.position_m.z(), 0.01);
+  Band x;
+  run_until(sim, 20.0, 18.0, [&] { x.add(truth.position_m.x()); });
+  EXPECT_GT(x.lo, 0.45) << GetParam();
+  EXPECT_LT(x.hi, 0.55) << GetParam();
+  run_until(sim, 24.0);
+  EXPECT_LT(truth.position_m.z(), 0.03);
+  EXPECT_FALSE(truth.crashed);
+  const RunResult r = sim.result();
+  EXPECT_GT(r.radio.at(0).delivered, 2000);  // 100 Hz of poses, plus the commands
+}
+
+INSTANTIATE_TEST_SUITE_P(PidAndMellinger, KalmanOverRadio, ::testing::Values("pid", "mellinger"),
+                         [](const auto& info) { return std::string(info.param); });
+
+// The estimator knows only what the radio delivers: in an outage the localization service
+// hears nothing and Kalman dead-reckons on the IMU, which drifts (a few cm over 2 s here,
+// with the IMU's bias and noise), and snaps back when the poses return.
+TEST(KalmanOverRadio, AnOutageLeavesTheEstimateOnTheImu) {
+  dsl::Scenario s = testing::load(R"(
+scenario "outage"
+duration 9 s
+seed 4
+radio { latency constant(2 ms); outage from 5 s to 7 s }
+drone cf1 at (0, 0, 0) m
+at 1 s: cf1.takeoff(height: 1 m, duration: 2 s)
+)");
+  Simulation sim(s, RunOptions{});
+  fw::Crazyflie& cf = sim.firmware(0);
+  const DroneTruth& truth = sim.world().truth(0);
+  run_until(sim, 5.05);
+  const double last_x = *cf.log_value("locSrv.x");
+  double drift = 0;
+  run_until(sim, 7.0, 5.05, [&] {
+    EXPECT_EQ(*cf.log_value("locSrv.x"), last_x);  // nothing arrives
+    const double ex = *cf.log_value("stateEstimate.x") - truth.position_m.x();
+    const double ez = *cf.log_value("stateEstimate.z") - truth.position_m.z();
+    drift = std::max(drift, std::hypot(ex, ez));
+  });
+  EXPECT_GT(drift, 0.002);  // the IMU alone is not the truth
+  EXPECT_LT(drift, 0.15);   // but it holds the drone for 2 s
+  run_until(sim, 8.0);
+  EXPECT_NEAR(*cf.log_value("stateEstimate.x"), truth.position_m.x(), 0.01);
+  EXPECT_NEAR(*cf.log_value("stateEstimate.z"), truth.position_m.z(), 0.01);
+  EXPECT_FALSE(truth.crashed);
+}
+
+// A flow-deck drone without motion capture (Kalman on ToF and optical flow only) holds its
+// position: altitude within 5 cm of 0.8 m (after the PID's takeoff overshoot) and within
+// 35 cm of where it took off over 10 s. Its horizontal position is integrated velocity,
+// so it has no bound in the long run. The drift is the sensors' noise (with
+// `sensor_noise off` it holds exactly); seeds 8..13 drift 0.21..0.42 m over 16 s, more than
+// a real Flow deck v2 over a textured floor (about 10-20 cm over 10 s), see docs/architecture.md.
+TEST(FlowDeckFlight, HoldsPositionWithoutMotionCapture) {
+  dsl::Scenario s = testing::load(R"(
+scenario "flow deck hover"
+duration 16 s
+seed 8
+positioning flowdeck
+drone cf1 at (0.5, -0.3, 0) m
+at 1 s: cf1.takeoff(height: 0.8 m, duration: 2 s)
+)");
+  Simulation sim(s, RunOptions{});
+  ASSERT_TRUE(sim.diagnostics().empty());
+  fw::Crazyflie& cf = sim.firmware(0);
+  ASSERT_STREQ(cf.stack().estimator().name(), "Kalman");
+  EXPECT_EQ(*cf.param("deck.bcFlow2"), 1);
+  const DroneTruth& truth = sim.world().truth(0);
+  Band z, horizontal;
+  run_until(sim, 16.0, 6.0, [&] {
+    z.add(truth.position_m.z());
+    horizontal.add(std::hypot(truth.position_m.x() - 0.5, truth.position_m.y() + 0.3));
+  });
+  EXPECT_GT(z.lo, 0.75);
+  EXPECT_LT(z.hi, 0.86);
+  EXPECT_LT(horizontal.hi, 0.35);
+  // It never heard a motion-capture packet: the estimate is its own.
+  EXPECT_EQ(*cf.log_value("locSrv.x"), 0.0);
+  EXPECT_FALSE(truth.crashed);
+}
+
+// On complementary the drone holds altitude while it drifts horizontally: the estimate has
+// no horizontal position (x = y = 0 whatever happens), so a push is never corrected.
+TEST(ComplementaryFlight, HoldsAltitudeButNotPosition) {
+  dsl::Scenario s = testing::load(R"(
+scenario "complementary"
+duration 12 s
+seed 5
+world { wind (0.3, 0, 0) m/s }
+drone cf1 at (0, 0, 0) m { estimator complementary }
+at 1 s: cf1.takeoff(height: 1 m, duration: 2 s)
+)");
+  Simulation sim(s, RunOptions{});
+  ASSERT_TRUE(sim.diagnostics().empty()) << sim.diagnostics()[0].message;
+  fw::Crazyflie& cf = sim.firmware(0);
+  ASSERT_STREQ(cf.stack().estimator().name(), "Complementary");
+  const DroneTruth& truth = sim.world().truth(0);
+  Band z;
+  run_until(sim, 12.0, 6.0, [&] {
+    z.add(truth.position_m.z());
+    EXPECT_EQ(*cf.log_value("stateEstimate.x"), 0.0);
+  });
+  EXPECT_GT(z.lo, 0.85);
+  EXPECT_LT(z.hi, 1.15);
+  EXPECT_GT(std::abs(truth.position_m.x()), 0.2);  // blown away, uncorrected
+}
+
+// Perfect positioning: the true pose goes straight to Kalman (no radio); the hold is tight.
+TEST(PerfectPositioning, KalmanOnTheTruePose) {
+  dsl::Scenario s = testing::load(R"(
+scenario "perfect"
+duration 14 s
+seed 6
+positioning perfect
+drone cf1 at (0, 0, 0) m
+at 1 s: cf1.takeoff(height: 1 m, duration: 2 s)
+)");
+  Simulation sim(s, RunOptions{});
+  fw::Crazyflie& cf = sim.firmware(0);
+  ASSERT_STREQ(cf.stack().estimator().name(), "Kalman");
+  const DroneTruth& truth = sim.world().truth(0);
+  Band z;
+  run_until(sim, 14.0, 11.0, [&] { z.add(truth.position_m.z()); });
+  EXPECT_GT(z.lo, 0.97);
+  EXPECT_LT(z.hi, 1.03);
+  EXPECT_EQ(sim.result().radio.at(0).delivered, 1);  // the takeoff; no motion capture
+}
+
+}  // namespace
+}  // namespace crazysim::rt
