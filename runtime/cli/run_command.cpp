@@ -1,8 +1,10 @@
-// `crazysim run FILE [--csv OUT.csv] [--rate HZ] [--log VAR,VAR...]`: flies one scenario
+// `crazysim run FILE [--csv OUT.csv] [--rate HZ] [--log VAR,VAR...] [--radio-csv R.csv]`:
+// flies one scenario
 // (one variant of a sweep) and writes its telemetry at a chosen rate: the true state of
 // every drone plus any firmware log variable by its real name ("stateEstimate.z",
 // "ctrltarget.x", "pm.vbat"), read from each drone's log registry, one row per drone
-// and sample. Prints the run's verdict as `check` does and exits with the same codes.
+// and sample; `--radio-csv` writes the radio's counters per drone and direction at the end.
+// Prints the run's verdict as `check` does and exits with the same codes.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -29,6 +31,7 @@ namespace {
 struct RunArgs {
   std::string file;
   std::string csv_path;
+  std::string radio_csv_path;
   std::vector<std::string> log_vars;
   double rate_hz = 100;
   std::string variant;
@@ -157,6 +160,15 @@ ExitCode run(const RunArgs& args) {
       return 2;
     }
   }
+  if (!args.radio_csv_path.empty()) {
+    std::ofstream radio(args.radio_csv_path, std::ios::binary | std::ios::trunc);
+    radio << rt::report::radio_csv(result);
+    radio.close();
+    if (!radio) {
+      std::fprintf(stderr, "crazysim run: cannot write %s\n", args.radio_csv_path.c_str());
+      return 2;
+    }
+  }
   TerminalStyle style;
   style.verbose = true;
   std::fputs(run_line(result, style).c_str(), stdout);
@@ -177,6 +189,8 @@ void add_run_command(CLI::App& app, Runner& runner) {
   cmd->add_option("--log", args->log_vars,
                   "Firmware log variables to add, by real name (comma-separated)")
       ->delimiter(',');
+  cmd->add_option("--radio-csv", args->radio_csv_path,
+                  "Write the radio's counters here (one row per drone and direction)");
   cmd->add_option("--rate", args->rate_hz, "Telemetry rate, Hz (default 100, at most 1000)");
   cmd->add_option("--variant", args->variant, "Which variant of a sweep to fly");
   cmd->add_option("--seed", args->seed, "Override the scenario's seed");

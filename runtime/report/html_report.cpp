@@ -290,18 +290,22 @@ std::string separation_plot(const RunResult& r, const HtmlLimits& lim) {
   return render_line_chart(c);
 }
 
-std::string latency_plot(const RunResult& r) {
-  if (r.radio.empty()) return "";
+// The fleet's latency histogram of one direction (every drone's buckets summed).
+std::vector<double> fleet_histogram(const RunResult& r, LinkStats RadioStats::*dir) {
   std::vector<double> counts;
   for (const auto& rs : r.radio) {
-    if (counts.size() < rs.latency_histogram_ms.size())
-      counts.resize(rs.latency_histogram_ms.size(), 0);
-    for (std::size_t i = 0; i < rs.latency_histogram_ms.size(); ++i)
-      counts[i] += static_cast<double>(rs.latency_histogram_ms[i]);
+    const auto& h = (rs.*dir).latency_histogram_ms;
+    if (counts.size() < h.size()) counts.resize(h.size(), 0);
+    for (std::size_t i = 0; i < h.size(); ++i) counts[i] += static_cast<double>(h[i]);
   }
   while (!counts.empty() && counts.back() == 0) counts.pop_back();
-  Histogram h{"Radio uplink latency", "latency (ms)", "packets"};
-  h.bin_width = 1;
+  return counts;
+}
+
+std::string latency_plot(const RunResult& r, LinkStats RadioStats::*dir, const char* title) {
+  const std::vector<double> counts = fleet_histogram(r, dir);
+  if (counts.empty()) return "";
+  Histogram h{title, "latency (ms)", "packets"};
   // Wide distributions are merged into at most 80 bars.
   std::size_t merge = std::max<std::size_t>(1, (counts.size() + 79) / 80);
   for (std::size_t i = 0; i < counts.size(); i += merge) {
@@ -313,25 +317,78 @@ std::string latency_plot(const RunResult& r) {
   return render_histogram(h);
 }
 
+std::string latency_plots(const RunResult& r) {
+  if (r.radio.empty()) return "";
+  return latency_plot(r, &RadioStats::uplink, "Radio uplink latency") +
+         latency_plot(r, &RadioStats::downlink, "Radio downlink latency");
+}
+
+// The 1 ms bucket holding quantile q of a histogram: "<1" for bucket 0, "-" when empty.
+template <typename Count>
+std::string quantile_ms(const std::vector<Count>& h, double q) {
+  double total = 0;
+  for (Count c : h) total += static_cast<double>(c);
+  if (total <= 0) return "&ndash;";
+  double seen = 0;
+  for (std::size_t i = 0; i < h.size(); ++i) {
+    seen += static_cast<double>(h[i]);
+    if (seen >= q * total) return i == 0 ? "&lt;1" : std::to_string(i);
+  }
+  return std::to_string(h.size() - 1);
+}
+
+std::string link_cells(const LinkStats& l, const std::vector<std::uint64_t>& h) {
+  return fmt::format("<td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>", l.sent,
+                     l.delivered, l.retried, l.lost, quantile_ms(h, 0.5), quantile_ms(h, 0.99));
+}
+
+void add(LinkStats& total, const LinkStats& l) {
+  total.sent += l.sent;
+  total.delivered += l.delivered;
+  total.retried += l.retried;
+  total.lost += l.lost;
+  if (total.latency_histogram_ms.size() < l.latency_histogram_ms.size())
+    total.latency_histogram_ms.resize(l.latency_histogram_ms.size(), 0);
+  for (std::size_t i = 0; i < l.latency_histogram_ms.size(); ++i)
+    total.latency_histogram_ms[i] += l.latency_histogram_ms[i];
+}
+
+// Per drone (the first max_drones_plotted) and for the whole fleet: packets sent,
+// delivered, retried (extra attempts), lost, and the median and 99th percentile latency.
 std::string radio_table(const RunResult& r, const HtmlLimits& lim) {
   if (r.radio.empty()) return "";
-  std::uint64_t sent = 0, delivered = 0, retried = 0, lost = 0;
+  LinkStats up, down;
   std::string rows;
+  int radios = 0;
   for (std::size_t i = 0; i < r.radio.size(); ++i) {
     const RadioStats& s = r.radio[i];
-    sent += s.sent;
-    delivered += s.delivered;
-    retried += s.retried;
-    lost += s.lost;
+    add(up, s.uplink);
+    add(down, s.downlink);
+    radios = std::max(radios, s.radio + 1);
     if (i < lim.max_drones_plotted)
-      rows += fmt::format("<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
-                          escape_xml(s.drone), s.sent, s.delivered, s.retried, s.lost);
+      rows += fmt::format("<tr><td>{}</td><td>{}</td>{}{}</tr>\n", escape_xml(s.drone), s.radio,
+                          link_cells(s.uplink, s.uplink.latency_histogram_ms),
+                          link_cells(s.downlink, s.downlink.latency_histogram_ms));
   }
-  return "<table class=\"radio\"><tr><th>drone</th><th>sent</th><th>delivered</th><th>retried</th>"
-         "<th>lost</th></tr>\n" +
-         rows +
-         fmt::format("<tr><th>all</th><th>{}</th><th>{}</th><th>{}</th><th>{}</th></tr></table>\n",
-                     sent, delivered, retried, lost);
+  const char* dir_cols =
+      "<th>sent</th><th>delivered</th><th>retried</th><th>lost</th><th>p50 ms</th><th>p99 ms</th>";
+  std::string s =
+      "<table class=\"radio\"><tr><th rowspan=\"2\">drone</th><th rowspan=\"2\">radio</th>"
+      "<th colspan=\"6\">uplink (to the drone)</th><th colspan=\"6\">downlink (from the "
+      "drone)</th></tr>\n<tr>" +
+      std::string(dir_cols) + dir_cols + "</tr>\n" + rows +
+      fmt::format("<tr class=\"fleet\"><th>all {}</th><th>{}</th>{}{}</tr></table>\n",
+                  r.radio.size(), radios, link_cells(up, up.latency_histogram_ms),
+                  link_cells(down, down.latency_histogram_ms));
+  if (r.radio.size() > lim.max_drones_plotted)
+    s += fmt::format(
+        "<p class=\"note\">Radio counters of the first {} of {} drones listed; the "
+        "last row sums the whole fleet.</p>\n",
+        lim.max_drones_plotted, r.radio.size());
+  s += "<p class=\"note\">Retried: extra attempts of acknowledged packets (loss shows up as "
+       "latency); lost: dropped after the last retry, or broadcasts not received. Latency in 1 "
+       "ms buckets.</p>\n";
+  return s;
 }
 
 std::string margin_plots(const RunResult& r, const HtmlLimits& lim) {
@@ -497,7 +554,7 @@ std::string run_section(const RunResult& r, const HtmlLimits& lim, std::size_t i
   s += diagnostics_block(r);
   s += "<h3>Expectations</h3>\n" + expectations_table(r);
   if (!r.traces.empty()) s += "<h3>Flight</h3>\n" + drone_plots(r, lim);
-  std::string sep = separation_plot(r, lim), lat = latency_plot(r);
+  std::string sep = separation_plot(r, lim), lat = latency_plots(r);
   if (!sep.empty() || !lat.empty())
     s += "<h3>Separation and radio</h3>\n<div class=\"plots\">\n" + sep + lat + "</div>\n" +
          radio_table(r, lim);

@@ -1,8 +1,9 @@
 // The HTML report (`--report FILE.html`): one self-contained file (inline CSS, inline SVG
 // plots drawn from decimated data, one small script, no network). Per run: the verdicts,
 // top and side views of every drone's path against its reference, altitude, closest
-// separation against its threshold, tracking error, the radio latency histogram, every
-// expectation's margin over time, and a replay of the flight (play, pause, scrub).
+// separation against its threshold, tracking error, the radio latency histograms (uplink and
+// downlink) and counters per drone and fleet, every expectation's margin over time, and a
+// replay of the flight (play, pause, scrub).
 // A window.onerror hook writes any script error into <pre id="script-errors">; opening
 // the file with "#selftest" exercises the replay and writes the outcome into
 // <pre id="selftest"> (the headless-browser test reads both back).

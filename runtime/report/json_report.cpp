@@ -101,6 +101,25 @@ Json diagnostic_json(const dsl::Diagnostic& d) {
   return j;
 }
 
+Json link_json(const LinkStats& l) {
+  Json j;
+  j["sent"] = l.sent;
+  j["delivered"] = l.delivered;
+  j["retried"] = l.retried;
+  j["lost"] = l.lost;
+  j["latency_histogram_ms"] = l.latency_histogram_ms;
+  return j;
+}
+
+Json radio_json(const RadioStats& s) {
+  Json j;
+  j["drone"] = s.drone;
+  j["radio"] = s.radio;
+  j["uplink"] = link_json(s.uplink);
+  j["downlink"] = link_json(s.downlink);
+  return j;
+}
+
 Json run_json(const RunResult& r) {
   Json j;
   j["file"] = r.file;
@@ -116,6 +135,8 @@ Json run_json(const RunResult& r) {
   for (const auto& e : r.events) j["events"].push_back(event_json(e));
   j["diagnostics"] = Json::array();
   for (const auto& d : r.diagnostics) j["diagnostics"].push_back(diagnostic_json(d));
+  j["radio"] = Json::array();
+  for (const auto& s : r.radio) j["radio"].push_back(radio_json(s));
   j["timing"] = {{"wall_s", fixed(r.timing.wall_s, 3)}, {"rtf", fixed(r.timing.rtf, 3)}};
   return j;
 }
@@ -180,6 +201,33 @@ struct Reader {
       return empty;
     }
     return *v;
+  }
+  std::uint64_t count(const Json& obj, const char* key, const std::string& where) {
+    const Json* v = field(obj, key, where);
+    if (!v) return 0;
+    if (!v->is_number_unsigned() && !(v->is_number_integer() && v->get<long long>() >= 0)) {
+      fail(where + ": \"" + key + "\" is not a count");
+      return 0;
+    }
+    return v->get<std::uint64_t>();
+  }
+  LinkStats link(const Json& obj, const char* key, const std::string& where) {
+    LinkStats l;
+    const Json* v = field(obj, key, where);
+    if (!v) return l;
+    const std::string w = where + "." + key;
+    l.sent = count(*v, "sent", w);
+    l.delivered = count(*v, "delivered", w);
+    l.retried = count(*v, "retried", w);
+    l.lost = count(*v, "lost", w);
+    const Json& h = array(*v, "latency_histogram_ms", w);
+    for (std::size_t i = 0; i < h.size(); ++i) {
+      if (!h[i].is_number_unsigned() && !(h[i].is_number_integer() && h[i].get<long long>() >= 0))
+        fail(w + ".latency_histogram_ms[" + std::to_string(i) + "] is not a count");
+      else
+        l.latency_histogram_ms.push_back(h[i].get<std::uint64_t>());
+    }
+    return l;
   }
   Verdict verdict(const Json& obj, const std::string& where) {
     std::string text = str(obj, "verdict", where);
@@ -259,6 +307,19 @@ RunResult parse_run(const Json& j, const std::string& where, Reader& in) {
     diag.help = in.str(d, "help", w);
     diag.source_line = in.str(d, "source_line", w);
     r.diagnostics.push_back(std::move(diag));
+  }
+  // Reports written before the radio counters have none: an empty list.
+  if (j.is_object() && j.contains("radio")) {
+    const Json& radio = in.array(j, "radio", where);
+    for (std::size_t i = 0; i < radio.size(); ++i) {
+      std::string w = where + ".radio[" + std::to_string(i) + "]";
+      RadioStats s;
+      s.drone = in.str(radio[i], "drone", w);
+      s.radio = static_cast<int>(in.integer(radio[i], "radio", w));
+      s.uplink = in.link(radio[i], "uplink", w);
+      s.downlink = in.link(radio[i], "downlink", w);
+      r.radio.push_back(std::move(s));
+    }
   }
   const Json* timing = in.field(j, "timing", where);
   if (timing) {

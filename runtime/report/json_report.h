@@ -1,7 +1,8 @@
 // The machine-readable report (`--json`), schema 1:
 //   {"schema": 1, "crazysim": version, "scenarios": [{"file", "title", "variant", "seed",
 //    "verdict", "drones", "sim_time_s", "expectations": [...], "events": [...],
-//    "diagnostics": [...], "timing": {"wall_s", "rtf"}}],
+//    "diagnostics": [...], "radio": [{"drone", "radio", "uplink": LINK, "downlink": LINK}],
+//    "timing": {"wall_s", "rtf"}}],
 //    "statistics": [{"file", "group", "name", "line", "text", "share", "verdict", "seeds",
 //    "satisfied", "required", "unit", "worst_margin", "worst_seed", "median_margin",
 //    "outcomes": [{"seed", "variant", "verdict", "margin"}]}]}
@@ -9,6 +10,8 @@
 // "worst_drones", "must_fail", "seed_share"} ("seed_share" null unless `in P % of seeds`).
 // "statistics" (runtime/report/seed_statistics.h) derive from the runs: a reader
 // recomputes them, so a merged report carries the statistics of all its shards' runs.
+// LINK = {"sent", "delivered", "retried", "lost", "latency_histogram_ms": [counts of
+// delivered packets, bucket i = [i, i+1) ms]}, one "radio" entry per drone in fleet order.
 // Runs in report order (runtime/report/run_order.h); keys in the order above; numbers
 // rounded to fixed decimals (times and margins to 1e-6, timing to 1e-3) and non-finite
 // values written as null, so that everything but "timing" is the same bytes on every

@@ -36,4 +36,36 @@ std::string traces_csv(const RunResult& run) {
   return out;
 }
 
+namespace {
+// The lower edge (ms) of the bucket holding quantile q; "" without packets.
+std::string bucket_quantile(const std::vector<std::uint64_t>& h, double q) {
+  std::uint64_t total = 0;
+  for (auto c : h) total += c;
+  if (total == 0) return "";
+  std::uint64_t seen = 0;
+  for (std::size_t i = 0; i < h.size(); ++i) {
+    seen += h[i];
+    if (static_cast<double>(seen) >= q * static_cast<double>(total)) return std::to_string(i);
+  }
+  return std::to_string(h.size() - 1);
+}
+}  // namespace
+
+std::string radio_csv(const RunResult& run) {
+  std::string out =
+      "drone,radio,direction,sent,delivered,retried,lost,latency_p50_ms,latency_p99_ms,"
+      "latency_max_ms\n";
+  for (const auto& s : run.radio) {
+    for (const auto& [dir, l] :
+         {std::pair<const char*, const LinkStats&>{"uplink", s.uplink}, {"downlink", s.downlink}}) {
+      out +=
+          fmt::format("{},{},{},{},{},{},{},{},{},{}\n", csv_text(s.drone), s.radio, dir, l.sent,
+                      l.delivered, l.retried, l.lost, bucket_quantile(l.latency_histogram_ms, 0.5),
+                      bucket_quantile(l.latency_histogram_ms, 0.99),
+                      bucket_quantile(l.latency_histogram_ms, 1.0));
+    }
+  }
+  return out;
+}
+
 }  // namespace crazysim::rt::report

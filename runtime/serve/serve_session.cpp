@@ -48,11 +48,13 @@ void print_counters(const dsl::Scenario& s, const RunResult& result, const UdpBr
                 static_cast<unsigned long long>(c.received),
                 static_cast<unsigned long long>(c.sent));
     if (k < static_cast<int>(result.radio.size())) {
-      const RadioStats& r = result.radio[k];
-      std::printf(
-          "; radio uplink %llu sent, %llu delivered, %llu retried, %llu lost",
-          static_cast<unsigned long long>(r.sent), static_cast<unsigned long long>(r.delivered),
-          static_cast<unsigned long long>(r.retried), static_cast<unsigned long long>(r.lost));
+      for (const auto& [name, l] :
+           {std::pair<const char*, const LinkStats&>{"uplink", result.radio[k].uplink},
+            {"downlink", result.radio[k].downlink}})
+        std::printf(
+            "; radio %s %llu sent, %llu delivered, %llu retried, %llu lost", name,
+            static_cast<unsigned long long>(l.sent), static_cast<unsigned long long>(l.delivered),
+            static_cast<unsigned long long>(l.retried), static_cast<unsigned long long>(l.lost));
     }
     std::printf("\n");
   }

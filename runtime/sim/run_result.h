@@ -50,10 +50,18 @@ struct DroneTrace {
   std::vector<double> tracking_error_m;           // NaN when no reference
 };
 
+// One direction of one drone's link, as the radio counted it. Every packet sent is
+// delivered, lost (unicast: after its last retry; broadcast: outright) or, at the end of
+// the run, still in flight. Retries count the extra attempts of unicast packets.
+struct LinkStats {
+  std::uint64_t sent = 0, delivered = 0, retried = 0, lost = 0;
+  std::vector<std::uint64_t> latency_histogram_ms;  // delivered packets, bucket i = [i, i+1) ms
+};
+
 struct RadioStats {
   std::string drone;
-  std::uint64_t sent = 0, delivered = 0, retried = 0, lost = 0;
-  std::vector<std::uint64_t> latency_histogram_ms;  // uplink, bucket i = [i, i+1) ms
+  int radio = 0;               // which radio serves it (runtime/radio/radio.h, place_on_radios)
+  LinkStats uplink, downlink;  // ground station -> drone, drone -> ground station
 };
 
 // Wall time spent in each stage of the tick (filled when RunOptions::profile_stages).

@@ -470,14 +470,21 @@ RunResult Simulation::result() const {
   for (const auto& d : m.diagnostics)
     if (d.severity == dsl::Diagnostic::Severity::Error) r.verdict = Verdict::Error;
   for (std::size_t i = 0; i < m.firmware.size(); ++i) {
-    const LinkCounters& up = m.radio.uplink_counters(static_cast<int>(i));
+    const int d = static_cast<int>(i);
+    auto stats = [](const LinkCounters& c) {
+      LinkStats s;
+      s.sent = c.sent;
+      s.delivered = c.delivered;
+      s.retried = c.retried;
+      s.lost = c.lost;
+      s.latency_histogram_ms = c.latency_histogram_ms;
+      return s;
+    };
     RadioStats s;
     s.drone = m.names[i];
-    s.sent = up.sent;
-    s.delivered = up.delivered;
-    s.retried = up.retried;
-    s.lost = up.lost;
-    s.latency_histogram_ms = up.latency_histogram_ms;
+    s.radio = m.radio.radio_of(d);
+    s.uplink = stats(m.radio.uplink_counters(d));
+    s.downlink = stats(m.radio.downlink_counters(d));
     r.radio.push_back(std::move(s));
   }
   return r;

@@ -31,7 +31,7 @@ if(NOT "${CMAKE_MATCH_1}" STREQUAL "")
   message(FATAL_ERROR "script errors in the report:\n${CMAKE_MATCH_1}")
 endif()
 foreach(part "data-replays=\"3\"" "selftest ok: 3 replays" "Closest separation" "threshold 0.3 m"
-             "Radio uplink latency" "Margins over time" "Top view (x, y)" "Side view (x, z)")
+             "Radio uplink latency" "Radio downlink latency" "p99 ms" "Margins over time" "Top view (x, y)" "Side view (x, z)")
   string(FIND "${dom}" "${part}" at)
   if(at EQUAL -1)
     message(FATAL_ERROR "the rendered report lacks '${part}'")

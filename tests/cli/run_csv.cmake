@@ -11,6 +11,7 @@ at 0.5 s: cf.takeoff(height: 0.6 m, duration: 1.5 s)
 expect up: eventually altitude(cf) >= 0.5 m by 3.5 s
 ]=])
 execute_process(COMMAND ${CRAZYSIM} run ${dir}/two.scn --csv ${dir}/t.csv --rate 50
+                        --radio-csv ${dir}/radio.csv
                         --log stateEstimate.z,ctrltarget.z
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
@@ -44,3 +45,22 @@ if(NOT rc EQUAL 2 OR NOT err MATCHES "'no.such_var' is not a firmware log variab
   message(FATAL_ERROR "unknown log variable: exit ${rc}\n${err}")
 endif()
 message(STATUS "run --csv: ok")
+# --radio-csv: the radio's counters, one row per drone and direction; motion capture
+# reaches both drones (one packed broadcast a frame, 100 Hz for 4 s) over an ideal link.
+file(STRINGS ${dir}/radio.csv radio)
+list(LENGTH radio n)
+if(NOT n EQUAL 5)
+  message(FATAL_ERROR "radio.csv: expected 5 lines, got ${n}")
+endif()
+list(GET radio 0 header)
+if(NOT header STREQUAL "drone,radio,direction,sent,delivered,retried,lost,latency_p50_ms,latency_p99_ms,latency_max_ms")
+  message(FATAL_ERROR "radio.csv header: ${header}")
+endif()
+list(GET radio 1 up)
+if(NOT up MATCHES "^cf1,0,uplink,40[0-9],40[0-9],0,0,0,0,0$")
+  message(FATAL_ERROR "radio.csv uplink of cf1: ${up}")
+endif()
+list(GET radio 4 down)
+if(NOT down MATCHES "^cf2,0,downlink,")
+  message(FATAL_ERROR "radio.csv last row: ${down}")
+endif()

@@ -51,6 +51,21 @@ TEST(HtmlReport, ShowsStatisticsOverSeeds) {
   EXPECT_EQ(html_report({testing::sample_run()}).find("Seed statistics"), std::string::npos);
 }
 
+// The radio's counters, both directions, per drone and summed over the fleet.
+TEST(HtmlReport, RadioCountersPerDroneAndFleet) {
+  std::string h = html_report({sample_run()});
+  EXPECT_NE(h.find("Radio downlink latency"), std::string::npos);
+  // cf1: uplink 1000 sent, 990 delivered, 25 retried, 10 lost, median in the 3 ms bucket,
+  // p99 in the 6 ms one; downlink 3000, 2997, 40, 2, median 3 ms, p99 4 ms.
+  EXPECT_NE(h.find("<tr><td>cf1</td><td>0</td><td>1000</td><td>990</td><td>25</td><td>10</td>"
+                   "<td>3</td><td>6</td><td>3000</td><td>2997</td><td>40</td><td>2</td>"
+                   "<td>3</td><td>4</td></tr>"),
+            std::string::npos);
+  EXPECT_NE(h.find("<tr class=\"fleet\"><th>all 2</th><th>1</th><td>2000</td><td>1980</td>"
+                   "<td>50</td><td>20</td>"),
+            std::string::npos);
+}
+
 TEST(HtmlReport, IsSelfContained) {
   std::string h = html_report({sample_run(), broken_run()});
   std::string no_ns = std::regex_replace(h, std::regex("xmlns=\"http://www.w3.org/2000/svg\""), "");
@@ -72,6 +87,10 @@ TEST(HtmlReport, DecimatesLargeFleets) {
   }
   std::string h = html_report({r});
   EXPECT_NE(h.find("first 32 of 100 drones"), std::string::npos);
+  for (int k = 2; k < 100; ++k) r.radio.push_back(r.radio[1]);
+  h = html_report({r});
+  EXPECT_NE(h.find("Radio counters of the first 32 of 100 drones"), std::string::npos);
+  EXPECT_NE(h.find("<th>all 100</th>"), std::string::npos);
   EXPECT_LT(h.size(), 3'000'000u);
 }
 

@@ -27,7 +27,7 @@ TEST(JsonReport, HasTheSchemaOfIssue6InOrder) {
   for (auto& [k, v] : s.items()) keys.push_back(k);
   EXPECT_EQ(keys, (std::vector<std::string>{"file", "title", "variant", "seed", "verdict", "drones",
                                             "sim_time_s", "expectations", "events", "diagnostics",
-                                            "timing"}));
+                                            "radio", "timing"}));
   EXPECT_EQ(s["verdict"], "fail");
   EXPECT_EQ(s["seed"], 7);
   EXPECT_EQ(s["drones"], 2);
@@ -46,6 +46,20 @@ TEST(JsonReport, HasTheSchemaOfIssue6InOrder) {
   EXPECT_EQ(s["events"][1]["detail"], "x < y & \"z\"");
   EXPECT_DOUBLE_EQ(s["timing"]["wall_s"].get<double>(), 1.235);
   EXPECT_EQ(s["timing"].size(), 2u);
+  // The radio's counters per drone, both directions.
+  ASSERT_EQ(s["radio"].size(), 2u);
+  const Json& cf2 = s["radio"][1];
+  keys.clear();
+  for (auto& [k, v] : cf2.items()) keys.push_back(k);
+  EXPECT_EQ(keys, (std::vector<std::string>{"drone", "radio", "uplink", "downlink"}));
+  EXPECT_EQ(cf2["drone"], "cf2");
+  keys.clear();
+  for (auto& [k, v] : cf2["downlink"].items()) keys.push_back(k);
+  EXPECT_EQ(keys, (std::vector<std::string>{"sent", "delivered", "retried", "lost",
+                                            "latency_histogram_ms"}));
+  EXPECT_EQ(cf2["uplink"]["retried"], 25);
+  EXPECT_EQ(cf2["downlink"]["lost"], 2);
+  EXPECT_EQ(cf2["downlink"]["latency_histogram_ms"], Json({0, 0, 1000, 1500, 497}));
 }
 
 TEST(JsonReport, SortsRunsByFileThenVariant) {
@@ -85,6 +99,9 @@ TEST(JsonReport, ParseAndWriteAgainGivesTheSameBytes) {
   EXPECT_EQ(parsed.runs[0].diagnostics[0].where.col, 9);
   EXPECT_EQ(parsed.runs[0].diagnostics[0].help, "write a length in m, cm or mm");
   EXPECT_FALSE(parsed.runs[1].expectations[2].margin.has_value());
+  ASSERT_EQ(parsed.runs[1].radio.size(), 2u);
+  EXPECT_EQ(parsed.runs[1].radio[1].downlink.latency_histogram_ms,
+            (std::vector<std::uint64_t>{0, 0, 1000, 1500, 497}));
   EXPECT_EQ(json_report(parsed.runs), text);
 }
 
@@ -154,6 +171,15 @@ TEST(JsonReport, BadReportsGiveAMessageNotACrash) {
           .error;
   EXPECT_NE(verdict.find("unknown verdict \"maybe\""), std::string::npos) << verdict;
   EXPECT_TRUE(parse_json_report(R"({"schema":1,"crazysim":"0","scenarios":[]})").error.empty());
+  std::string counts =
+      parse_json_report(
+          R"({"schema":1,"crazysim":"0","scenarios":[{"file":"a","title":"","variant":"","seed":1,
+          "verdict":"pass","drones":1,"sim_time_s":1,"expectations":[],"events":[],
+          "diagnostics":[],"radio":[{"drone":"cf1","radio":0,"uplink":{"sent":-1,"delivered":0,
+          "retried":0,"lost":0,"latency_histogram_ms":[]},"downlink":{}}],
+          "timing":{"wall_s":0,"rtf":0}}]})")
+          .error;
+  EXPECT_NE(counts.find("radio[0].uplink: \"sent\" is not a count"), std::string::npos) << counts;
 }
 
 }  // namespace

@@ -73,11 +73,17 @@ inline RunResult sample_run(const std::string& file = "scenarios/circle.scn",
     r.traces.push_back(std::move(d));
     RadioStats rs;
     rs.drone = "cf" + std::to_string(k + 1);
-    rs.sent = 1000;
-    rs.delivered = 990;
-    rs.retried = 25;
-    rs.lost = 10;
-    rs.latency_histogram_ms = {0, 5, 200, 400, 250, 100, 30, 5};
+    rs.radio = k / 2;
+    rs.uplink.sent = 1000;
+    rs.uplink.delivered = 990;
+    rs.uplink.retried = 25;
+    rs.uplink.lost = 10;
+    rs.uplink.latency_histogram_ms = {0, 5, 200, 400, 250, 100, 30, 5};
+    rs.downlink.sent = 3000;
+    rs.downlink.delivered = 2997;
+    rs.downlink.retried = 40;
+    rs.downlink.lost = 2;
+    rs.downlink.latency_histogram_ms = {0, 0, 1000, 1500, 497};
     r.radio.push_back(rs);
   }
   for (int i = 0; i <= 1000; ++i)

@@ -28,6 +28,17 @@ TEST(TelemetryCsv, OneRowPerDroneAndSample) {
   EXPECT_EQ(first, "0.000,cf1,0.500000,0.000000,0.000000,,,,");  // no reference before 2 s
 }
 
+TEST(TelemetryCsv, RadioCountersOneRowPerDroneAndDirection) {
+  const std::string csv = radio_csv(testing::sample_run());
+  EXPECT_EQ(csv,
+            "drone,radio,direction,sent,delivered,retried,lost,latency_p50_ms,latency_p99_ms,"
+            "latency_max_ms\n"
+            "cf1,0,uplink,1000,990,25,10,3,6,7\n"
+            "cf1,0,downlink,3000,2997,40,2,3,4,4\n"
+            "cf2,0,uplink,1000,990,25,10,3,6,7\n"
+            "cf2,0,downlink,3000,2997,40,2,3,4,4\n");
+}
+
 TEST(TelemetryCsv, CellsAreEscaped) {
   EXPECT_EQ(csv_text("a,b"), "\"a,b\"");
   EXPECT_EQ(csv_text("say \"hi\""), "\"say \"\"hi\"\"\"");

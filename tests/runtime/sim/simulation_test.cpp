@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <set>
 #include <tuple>
 
@@ -168,6 +169,72 @@ fleet d = grid(rows: 4, cols: 9, spacing: 0.5 m, origin: (0, 8, 0) m)
     distinct_mm.insert({int(std::lround(x * 100)), int(std::lround(y * 100)), 0});
   }
   EXPECT_EQ(distinct_mm.size(), 300u);  // no two drones were fed the same frame
+}
+
+// The counters a run reports are the radio's own, and honest: with loss p per attempt and
+// r retries, a unicast packet (motion capture to a drone alone on its radio) is retried
+// p + p^2 + ... + p^r times on average and lost with probability p^(r+1); a broadcast
+// (packed motion capture to the drones sharing a radio) is never retried and lost with
+// probability p. Bounds are 4 standard deviations.
+TEST(Simulation, RadioCountersMatchTheLossProfile) {
+  RunResult r = fly(R"(
+scenario "lossy counters"
+duration 10 s
+seed 5
+radio {
+  loss 30 %
+  retries 2
+  latency 2 ms
+}
+radio solo {
+  loss 30 %
+  retries 2
+  latency 2 ms
+  drones_per_radio 1
+}
+fleet u = line(count: 4, spacing: 0.5 m) { radio solo }
+fleet b = line(count: 4, spacing: 0.5 m, origin: (0, 2, 0) m)
+)");
+  ASSERT_EQ(r.radio.size(), 8u);
+  LinkStats unicast, broadcast;
+  std::set<int> radios;
+  for (int i = 0; i < 8; ++i) {
+    const RadioStats& s = r.radio[i];
+    EXPECT_EQ(s.drone, (i < 4 ? "u" : "b") + std::to_string(i % 4 + 1));
+    radios.insert(s.radio);
+    LinkStats& total = i < 4 ? unicast : broadcast;
+    total.sent += s.uplink.sent;
+    total.delivered += s.uplink.delivered;
+    total.retried += s.uplink.retried;
+    total.lost += s.uplink.lost;
+    std::uint64_t in_histogram = 0;
+    for (auto c : s.uplink.latency_histogram_ms) in_histogram += c;
+    EXPECT_EQ(in_histogram, s.uplink.delivered);
+    // Nothing is still in flight 2 ms before the end but the last frames.
+    EXPECT_LE(s.uplink.sent - s.uplink.delivered - s.uplink.lost, 4u);
+    // The downlink is counted too (nothing asks the drones for data here).
+    EXPECT_EQ(s.downlink.delivered + s.downlink.lost, s.downlink.sent);
+    if (i < 4) {
+      // 2 ms, 2.5 ms (one retry of 0.5 ms) or 3 ms (two): buckets 2 and 3 only.
+      const auto& h = s.uplink.latency_histogram_ms;
+      ASSERT_EQ(h.size(), 4u);
+      EXPECT_EQ(h[0] + h[1], 0u);
+      EXPECT_NEAR(double(h[3]) / s.uplink.delivered, 0.09 * 0.7 / (1 - 0.027), 0.025);
+    }
+  }
+  EXPECT_EQ(radios.size(), 5u);  // four solo radios and one shared
+  // Unicast: about 1000 frames per drone.
+  const double n = double(unicast.sent);
+  EXPECT_NEAR(n, 4000, 8);
+  EXPECT_NEAR(unicast.retried / n, 0.39, 4 * std::sqrt(0.418 / n));
+  EXPECT_NEAR(unicast.lost / n, 0.027, 4 * std::sqrt(0.027 * 0.973 / n));
+  // Broadcast: two EXT_POSE_PACKED packets a frame reach each of the 4 drones.
+  const double m = double(broadcast.sent);
+  EXPECT_NEAR(m, 8000, 16);
+  EXPECT_EQ(broadcast.retried, 0u);
+  EXPECT_NEAR(broadcast.lost / m, 0.3, 4 * std::sqrt(0.21 / m));
+  std::printf("unicast: %.0f sent, %.3f retries a packet, %.4f lost; broadcast: %.0f, %.4f lost\n",
+              n, unicast.retried / n, unicast.lost / n, m, broadcast.lost / m);
 }
 
 }  // namespace
