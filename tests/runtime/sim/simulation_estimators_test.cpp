@@ -78,7 +78,7 @@ TEST_P(KalmanOverRadio, TakeoffHoldGoToLand) {
   EXPECT_LT(truth.position_m.z(), 0.03);
   EXPECT_FALSE(truth.crashed);
   const RunResult r = sim.result();
-  EXPECT_GT(r.radio.at(0).delivered, 2000);  // 100 Hz of poses, plus the commands
+  EXPECT_GT(r.radio.at(0).uplink.delivered, 2000);  // 100 Hz of poses, plus the commands
 }
 
 INSTANTIATE_TEST_SUITE_P(PidAndMellinger, KalmanOverRadio, ::testing::Values("pid", "mellinger"),
@@ -194,7 +194,7 @@ at 1 s: cf1.takeoff(height: 1 m, duration: 2 s)
   run_until(sim, 14.0, 11.0, [&] { z.add(truth.position_m.z()); });
   EXPECT_GT(z.lo, 0.97);
   EXPECT_LT(z.hi, 1.03);
-  EXPECT_EQ(sim.result().radio.at(0).delivered, 1);  // the takeoff; no motion capture
+  EXPECT_EQ(sim.result().radio.at(0).uplink.delivered, 1);  // the takeoff; no motion capture
 }
 
 }  // namespace
