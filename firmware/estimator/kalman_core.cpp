@@ -15,25 +15,34 @@ constexpr float kEps = 1e-6f;
 constexpr float kMaxPosition = 100.0f;  // m
 constexpr float kMaxVelocity = 10.0f;   // m/s
 
-// C = A * B for 9x9.
-void mul(const float A[kcDim][kcDim], const float B[kcDim][kcDim], float C[kcDim][kcDim]) {
+// P = A P A^T for 9x9, summing only the non-zero entries of A. Every product with a zero of
+// A is a signed zero, and adding a zero changes no sum, so this gives the same floats as the
+// dense loops (sum over k of A_ik P_kj, then of (AP)_il A_jl, in increasing k and l) at a
+// fraction of the cost: the prediction's A has 48 non-zeros of 81, a scalar update's at most
+// 18 (the real firmware multiplies the dense matrices).
+void conjugate(const float A[kcDim][kcDim], float P[kcDim][kcDim]) {
+  int nz[kcDim][kcDim];
+  int count[kcDim];
+  for (int i = 0; i < kcDim; ++i) {
+    count[i] = 0;
+    for (int k = 0; k < kcDim; ++k)
+      if (A[i][k] != 0.0f) nz[i][count[i]++] = k;
+  }
+  float AP[kcDim][kcDim];
   for (int i = 0; i < kcDim; ++i) {
     for (int j = 0; j < kcDim; ++j) {
       float s = 0;
-      for (int k = 0; k < kcDim; ++k) s += A[i][k] * B[k][j];
-      C[i][j] = s;
+      for (int n = 0; n < count[i]; ++n) s += A[i][nz[i][n]] * P[nz[i][n]][j];
+      AP[i][j] = s;
     }
   }
-}
-
-// P = A P A^T.
-void conjugate(const float A[kcDim][kcDim], float P[kcDim][kcDim]) {
-  float AP[kcDim][kcDim], At[kcDim][kcDim];
-  mul(A, P, AP);
   for (int i = 0; i < kcDim; ++i) {
-    for (int j = 0; j < kcDim; ++j) At[i][j] = A[j][i];
+    for (int j = 0; j < kcDim; ++j) {
+      float s = 0;
+      for (int n = 0; n < count[j]; ++n) s += AP[i][nz[j][n]] * A[j][nz[j][n]];
+      P[i][j] = s;
+    }
   }
-  mul(AP, At, P);
 }
 
 void identity(float A[kcDim][kcDim]) {
@@ -316,6 +325,9 @@ void KalmanCore::update_with_height(float height, float std_dev) {
 }
 
 void KalmanCore::finalize() {
+  // As the real firmware: nothing to do when neither a prediction nor a measurement changed
+  // the state since the last finalize (the attitude error is zero, the covariance bounded).
+  if (!isUpdated) return;
   const float v0 = S[kcD0], v1 = S[kcD1], v2 = S[kcD2];
   if ((std::fabs(v0) > 0.1e-3f || std::fabs(v1) > 0.1e-3f || std::fabs(v2) > 0.1e-3f) &&
       (std::fabs(v0) < 10 && std::fabs(v1) < 10 && std::fabs(v2) < 10)) {
