@@ -494,8 +494,8 @@ std::string replay_block(const RunResult& r, const HtmlLimits& lim, std::size_t 
 // Every statistical expectation: its verdict over the seeds, the count, worst and median
 // margins, and each seed's outcome linked to its run.
 std::string statistics_section(const std::vector<RunResult>& runs,
-                               const std::vector<std::size_t>& order) {
-  std::vector<SeedStatistic> stats = seed_statistics(runs);
+                               const std::vector<std::size_t>& order,
+                               const std::vector<SeedStatistic>& stats) {
   if (stats.empty()) return "";
   std::map<std::pair<std::string, std::string>, std::size_t> anchor;
   for (std::size_t k = 0; k < order.size(); ++k)
@@ -510,8 +510,8 @@ std::string statistics_section(const std::vector<RunResult>& runs,
                            static_cast<int>(stats.size()) - failed, failed);
       }() +
       "</p>\n<table class=\"statistics\"><tr>"
-      "<th>verdict</th><th>file</th><th>group</th><th>name</th><th>expectation</th>"
-      "<th>seeds</th><th>worst margin</th><th>median margin</th><th>per seed</th></tr>\n";
+      "<th>verdict</th><th>expectation</th><th>seeds</th><th>worst margin</th>"
+      "<th>median margin</th></tr>\n";
   for (const auto& st : stats) {
     std::string seeds;
     for (const auto& o : st.outcomes) {
@@ -529,11 +529,13 @@ std::string statistics_section(const std::vector<RunResult>& runs,
     };
     std::string worst = margin_cell(st.worst_margin);
     if (st.worst_seed) worst += " (seed " + std::to_string(*st.worst_seed) + ")";
+    // The expectation (where, which group, its text), the counts; then a row of seeds.
     s += fmt::format(
-        "<tr><td>{}</td><td><code>{}</code></td><td>{}</td><td>{}</td><td><code>{}</code> {}{}</td>"
-        "<td>{} of {} ({} needed)</td><td>{}</td><td>{}</td><td class=\"seeds\">{}</td></tr>\n",
-        verdict_badge(st.verdict), escape_xml(st.file),
-        st.group.empty() ? "&mdash;" : escape_xml(st.group), escape_xml(st.name),
+        "<tr><td rowspan=\"2\">{}</td><td><code>{}:{}</code>{} <b>{}</b>: <code>{}</code> "
+        "{}{}</td><td>{} of {} ({} needed)</td><td>{}</td><td>{}</td></tr>\n"
+        "<tr><td colspan=\"4\" class=\"seeds\">seeds: {}</td></tr>\n",
+        verdict_badge(st.verdict), escape_xml(st.file), st.line,
+        st.group.empty() ? "" : " [" + escape_xml(st.group) + "]", escape_xml(st.name),
         escape_xml(st.text), st.must_fail ? "fails " : "", escape_xml(share_text(st.share)),
         st.satisfied, st.seeds, st.required, worst, margin_cell(st.median_margin), seeds);
   }
@@ -570,6 +572,14 @@ std::string html_report(const std::vector<RunResult>& runs, const HtmlLimits& li
   auto order = report_order(runs);
   int counts[4] = {0, 0, 0, 0};
   for (const auto& r : runs) ++counts[static_cast<int>(r.verdict)];
+  const std::vector<SeedStatistic> stats = seed_statistics(runs);
+  std::string stats_counts;
+  if (!stats.empty()) {
+    int failed = 0;
+    for (const auto& st : stats) failed += st.verdict == Verdict::Fail;
+    stats_counts = fmt::format("; {} over seeds: {} pass, {} fail", stats.size(),
+                               static_cast<int>(stats.size()) - failed, failed);
+  }
   std::string s =
       "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
       "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
@@ -577,10 +587,11 @@ std::string html_report(const std::vector<RunResult>& runs, const HtmlLimits& li
       std::string(kStyle) + "</style>\n</head>\n<body>\n" +
       "<pre id=\"script-errors\" hidden></pre>\n<script>" + kErrorHook + "</script>\n" +
       fmt::format(
-          "<h1>crazysim {} report</h1>\n<p>{} runs: {} pass, {} fail, {} error.</p>\n",
+          "<h1>crazysim {} report</h1>\n<p>{} runs: {} pass, {} fail, {} error{}.</p>\n",
           CRAZYSIM_VERSION, runs.size(),
           counts[static_cast<int>(Verdict::Pass)] + counts[static_cast<int>(Verdict::XFail)],
-          counts[static_cast<int>(Verdict::Fail)], counts[static_cast<int>(Verdict::Error)]);
+          counts[static_cast<int>(Verdict::Fail)], counts[static_cast<int>(Verdict::Error)],
+          stats_counts);
   s += "<table class=\"summary\"><tr><th>verdict</th><th>run</th><th>expectations</th><th>wall "
        "time</th></tr>\n";
   for (std::size_t k = 0; k < order.size(); ++k) {
@@ -595,7 +606,7 @@ std::string html_report(const std::vector<RunResult>& runs, const HtmlLimits& li
         short_number(r.timing.wall_s, 2));
   }
   s += "</table>\n";
-  s += statistics_section(runs, order);
+  s += statistics_section(runs, order, stats);
   s += "<pre id=\"selftest\" hidden></pre>\n";
   for (std::size_t k = 0; k < order.size(); ++k) s += run_section(runs[order[k]], limits, k);
   s += "<script>" + std::string(kReplayScript) + "</script>\n</body>\n</html>\n";

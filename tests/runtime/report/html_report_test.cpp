@@ -40,7 +40,11 @@ TEST(HtmlReport, ShowsStatisticsOverSeeds) {
   EXPECT_NE(html.find("<h2 id=\"seed-statistics\">Seed statistics</h2>"), std::string::npos);
   EXPECT_NE(html.find("1 statistical expectation over seed sweeps: 0 hold, 1 fail."),
             std::string::npos);
-  EXPECT_NE(html.find("<td>2 of 3 (3 needed)</td><td>-0.05 m (seed 2)</td><td>0.1 m</td>"),
+  EXPECT_NE(html.find("3 runs: 3 pass, 0 fail, 0 error; 1 over seeds: 0 pass, 1 fail."),
+            std::string::npos);
+  EXPECT_NE(html.find("<code>scenarios/gust.scn:13</code> <b>low</b>: <code>altitude(cf) &lt;= 2 "
+                      "m</code> in 95 % of seeds</td><td>2 of 3 (3 needed)</td><td>-0.05 m (seed "
+                      "2)</td><td>0.1 m</td>"),
             std::string::npos)
       << html;
   // Each seed's outcome, linked to its run.
