@@ -140,6 +140,25 @@ class Parser {
     }
   }
 
+  // Counts the links of a left-leaning chain (`a + b + c`, `f(x).y[1]`) while it is parsed;
+  // more than kMaxChain in all is an error, not a tree too deep to evaluate.
+  struct Chain {
+    explicit Chain(Parser& p) : p_(p) {}
+    void link() {
+      ++links_;
+      if (++p_.chain_ > kMaxChain) {
+        const Token& t = p_.peek();
+        p_.fail(t,
+                "the expression is too long (more than " + std::to_string(kMaxChain) +
+                    " operators in a row)",
+                "split it with `let`");
+      }
+    }
+    ~Chain() { p_.chain_ -= links_; }
+    Parser& p_;
+    int links_ = 0;
+  };
+
   struct Nest {
     explicit Nest(Parser& p) : p_(p) {
       if (++p_.depth_ > kMaxNesting) {
@@ -455,7 +474,9 @@ class Parser {
   ExprPtr parse_or() {
     const Token& first = peek();
     ExprPtr lhs = parse_and();
+    Chain chain(*this);
     while (at_word("or")) {
+      chain.link();
       const Token& op = take();
       lhs = binary(std::move(lhs), op, parse_and(), first);
     }
@@ -466,7 +487,9 @@ class Parser {
   ExprPtr parse_and() {
     const Token& first = peek();
     ExprPtr lhs = parse_not();
+    Chain chain(*this);
     while (at_word("and")) {
+      chain.link();
       const Token& op = take();
       lhs = binary(std::move(lhs), op, parse_not(), first);
     }
@@ -541,7 +564,9 @@ class Parser {
   ExprPtr parse_additive() {
     const Token& first = peek();
     ExprPtr lhs = parse_term();
+    Chain chain(*this);
     while (at(Tok::Plus) || at(Tok::Minus)) {
+      chain.link();
       const Token& op = take();
       lhs = binary(std::move(lhs), op, parse_term(), first);
     }
@@ -552,7 +577,9 @@ class Parser {
   ExprPtr parse_term() {
     const Token& first = peek();
     ExprPtr lhs = parse_unary();
+    Chain chain(*this);
     while (at(Tok::Star) || at(Tok::Slash)) {
+      chain.link();
       const Token& op = take();
       lhs = binary(std::move(lhs), op, parse_unary(), first);
     }
@@ -577,7 +604,9 @@ class Parser {
   ExprPtr parse_postfix() {
     const Token& first = peek();
     ExprPtr e = parse_primary();
+    Chain chain(*this);
     while (true) {
+      if (at(Tok::LParen) || at(Tok::LBracket) || at(Tok::Dot)) chain.link();
       if (at(Tok::LParen)) {
         const Token& open = take();
         auto call = std::make_unique<Expr>();
@@ -683,7 +712,8 @@ class Parser {
         }
         if (stop_words().count(t.text) || t.text == "not")
           fail(t, "expected a value, found `" + t.text + "`");
-        if (is_unit_name(t.text))
+        // `min(a, b)` is the function, `5 min` the unit.
+        if (is_unit_name(t.text) && peek(1).kind != Tok::LParen)
           fail(t, "`" + t.text + "` is a unit and needs a number before it",
                "write e.g. `1 " + t.text + "`");
         take();
@@ -815,6 +845,7 @@ class Parser {
   std::size_t last_end_ = 0;
   const Token* last_ = nullptr;
   int depth_ = 0;
+  int chain_ = 0;         // links of the chains being parsed (see Chain)
   bool from_ok_ = false;  // see parse_range
 };
 

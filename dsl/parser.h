@@ -14,6 +14,10 @@ namespace crazysim::dsl {
 // Deepest nesting of expressions and blocks the parser accepts; deeper is an error.
 constexpr int kMaxNesting = 100;
 
+// Most operators, calls, indices and members chained in one expression (`a + b + ...`,
+// `x.y.z`): each makes the tree one level deeper, so the evaluator's recursion stays bounded.
+constexpr int kMaxChain = 1000;
+
 // Parses the tokens of `file` (from lex()); errors go to `reporter`.
 ast::File parse(const SourceFile& file, const std::vector<Token>& tokens, Reporter& reporter);
 

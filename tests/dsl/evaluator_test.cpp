@@ -69,6 +69,13 @@ TEST(Evaluator, ArithmeticLetAndMath) {
   EXPECT_DOUBLE_EQ(std::get<Takeoff>(s.timeline[0].body).duration_s, 1);
 }
 
+// `min` is both a unit (minutes) and a function: a call is the function.
+TEST(Evaluator, MinIsAFunctionWhenCalled) {
+  Scenario s = ok("let t = min(3 s, 0.1 min)\nat t: cf1.takeoff(height: 1 m)\n");
+  ASSERT_EQ(s.timeline.size(), 1u);
+  EXPECT_EQ(s.timeline[0].time, 3000000);
+}
+
 TEST(Evaluator, ForLoopsAndIf) {
   Scenario s = ok(
       "for i in 1..3 {\n  if i != 2 {\n    at i * 1 s: cf1.go_to(position: (i, 0, 1) m)\n  }\n}\n");

@@ -172,6 +172,24 @@ TEST(Frontend, WithstandsHostileBytes) {
   expect_rejected("let x = " + std::string(20000, '(') + "1", "20000 unclosed parentheses");
   expect_rejected("let x = " + std::string(20000, '['), "20000 brackets");
   expect_rejected(std::string(20000, '{'), "20000 braces");
+  // Long chains build trees as deep as they are long: bounded, not a stack overflow.
+  auto repeat = [](const std::string& s, int n) {
+    std::string out;
+    for (int i = 0; i < n; ++i) out += s;
+    return out;
+  };
+  expect_rejected(std::string(kShow) + "let x = 1" + repeat(" + 1", 50000) + "\n", "a 200 kB sum");
+  expect_rejected(std::string(kShow) + "let x = 1" + repeat(" * 1", 50000) + "\n",
+                  "a 200 kB product");
+  expect_rejected(std::string(kShow) + "let x = cf1" + repeat(".x", 50000) + "\n", "50000 members");
+  expect_rejected(std::string(kShow) + "let x = cf1" + repeat("[1]", 50000) + "\n",
+                  "50000 indices");
+  expect_rejected(std::string(kShow) + "let x = f" + repeat("()", 50000) + "\n", "50000 calls");
+  expect_rejected(
+      std::string(kShow) + "expect landed(cf1)" + repeat(" and landed(cf1)", 20000) + "\n",
+      "20000 `and`s");
+  expect_rejected(std::string(kShow) + "if false {}" + repeat(" else if false {}", 30000) + "\n",
+                  "30000 `else if`s");
   std::string ifs;
   for (int i = 0; i < 20000; ++i) ifs += "if true {\n";
   expect_rejected(ifs, "20000 nested ifs");
@@ -182,6 +200,13 @@ TEST(Frontend, WithstandsHostileBytes) {
                   "a runaway loop");
   expect_rejected(std::string(kShow) + "sweep a in 1..1000\nsweep b in 1..1000\n",
                   "a runaway sweep");
+}
+
+TEST(Frontend, ALongButBoundedChainIsFine) {
+  std::string sum = "let n = 0";
+  for (int i = 0; i < 999; ++i) sum += " + 1";
+  LoadResult r = load_scenario_text(std::string(kShow) + sum + "\n", "ok.scn");
+  EXPECT_TRUE(r.ok()) << all_text(r);
 }
 
 TEST(Frontend, WithstandsRandomGarbage) {
