@@ -127,6 +127,11 @@ Value Evaluator::eval(const ast::Expr& e) {
       Value t = eval(*e.items[0]);
       Value p = eval(*e.items[1]);
       if (!t.ok() || !p.ok()) return Value::invalid(e.where);
+      // `line(from:, to:, duration:)` stays a layout-or-trajectory until it is used as one.
+      if (t.kind == Value::Kind::Object && t.str == "line") {
+        t = make_trajectory("line", t.fields, t.where);
+        if (!t.ok()) return Value::invalid(e.where);
+      }
       if (t.kind != Value::Kind::Trajectory) {
         error(e.items[0]->where,
               "`from` places a trajectory at its start, got " + describe_value(t) + " before it",
@@ -272,6 +277,12 @@ Value Evaluator::eval_binary(const ast::Expr& e) {
     case Tok::Minus: {
       double sign = e.op == Tok::Plus ? 1 : -1;
       const char* verb = e.op == Tok::Plus ? "add" : "subtract";
+      if (a.kind == Value::Kind::Object && a.str == "line" && b.kind == Value::Kind::Tuple &&
+          std::any_of(a.fields.begin(), a.fields.end(),
+                      [](const Value::Field& f) { return f.name == "to"; })) {
+        a = make_trajectory("line", a.fields, a.where);  // a trajectory line, moved
+        if (!a.ok()) return Value::invalid(e.where);
+      }
       if (a.kind == Value::Kind::Trajectory && b.kind == Value::Kind::Tuple) {
         auto offset = vector3(b, Dim::length(), "a trajectory offset");
         if (!offset) return Value::invalid(e.where);

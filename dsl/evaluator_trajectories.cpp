@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <istream>
+#include <sstream>
 
 #include "dsl/call_args.h"
 #include "dsl/evaluator.h"
@@ -19,6 +20,18 @@ const std::vector<std::string>& trajectory_names() {
   static const std::vector<std::string> names = {"circle", "tilted_circle", "lemniscate", "helix",
                                                  "line",   "waypoints",     "polynomial"};
   return names;
+}
+
+// At most this much of a trajectory file is read (a device such as /dev/zero never ends).
+constexpr std::size_t kMaxCsvBytes = 16 * 1024 * 1024;
+
+// The first kMaxCsvBytes + 1 bytes of `in`.
+std::string read_bounded(std::istream& in) {
+  std::string s;
+  char chunk[1 << 16];
+  while (s.size() <= kMaxCsvBytes && (in.read(chunk, sizeof chunk) || in.gcount() > 0))
+    s.append(chunk, static_cast<std::size_t>(in.gcount()));
+  return s;
 }
 
 // Checks a Crazyswarm-style CSV: an optional header, then rows of 33 numbers (duration
@@ -59,6 +72,14 @@ std::string check_poly_csv(std::istream& in) {
   }
   if (pieces == 0) return "the file has no pieces";
   return "";
+}
+
+// check_poly_csv over the file's first 16 MB; a larger file (or a device) is a problem.
+std::string check_poly_file(std::istream& in) {
+  std::string content = read_bounded(in);
+  if (content.size() > kMaxCsvBytes) return "the file is larger than 16 MB";
+  std::istringstream rows(content);
+  return check_poly_csv(rows);
 }
 
 }  // namespace
@@ -209,7 +230,7 @@ Value Evaluator::make_trajectory(const std::string& f, const std::vector<Value::
         error(v->where, "cannot read the trajectory file `" + path + "`",
               "the path is relative to the scenario file");
         ok = false;
-      } else if (std::string problem = check_poly_csv(in); !problem.empty()) {
+      } else if (std::string problem = check_poly_file(in); !problem.empty()) {
         error(v->where, "`" + *name + "`: " + problem,
               "each row is a duration and 8 coefficients for each of x, y, z and yaw");
         ok = false;

@@ -25,15 +25,18 @@ std::optional<std::string> read_file(const std::string& path, std::string& why) 
     why = std::strerror(errno);
     return std::nullopt;
   }
-  std::ostringstream text;
-  text << in.rdbuf();
+  // In chunks, stopping past the limit: a device such as /dev/zero never ends.
+  std::string s;
+  char chunk[1 << 16];
+  while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {
+    s.append(chunk, static_cast<std::size_t>(in.gcount()));
+    if (s.size() > kMaxFileBytes) {
+      why = "the file is larger than 16 MB";
+      return std::nullopt;
+    }
+  }
   if (in.bad()) {
     why = "read error";
-    return std::nullopt;
-  }
-  std::string s = text.str();
-  if (s.size() > kMaxFileBytes) {
-    why = "the file is larger than 16 MB";
     return std::nullopt;
   }
   return s;

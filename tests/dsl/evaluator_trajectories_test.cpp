@@ -108,6 +108,18 @@ TEST_F(Trajectories, FromAPositionSetsTheStart) {
   EXPECT_FALSE(s.trajectories[3].start_m.has_value());  // `center:` is the centre
 }
 
+TEST_F(Trajectories, ALineFromAndMoved) {
+  Scenario s = ok(
+      "at 1 s: cf1.follow(line(from: (0, 0, 1) m, to: (1, 0, 1) m, duration: 2 s) from (2, 2, 1) "
+      "m)\n"
+      "at 4 s: cf1.follow(line(from: (0, 0, 1) m, to: (1, 0, 1) m, duration: 2 s) + (0, 0, 0.5) "
+      "m)\n");
+  ASSERT_EQ(s.trajectories.size(), 2u);
+  EXPECT_EQ(s.trajectories[0].kind, TrajectorySpec::Kind::Line);
+  EXPECT_DOUBLE_EQ(s.trajectories[0].start_m->x, 2);
+  EXPECT_DOUBLE_EQ(s.trajectories[1].offset_m.z, 0.5);
+}
+
 TEST_F(Trajectories, FromErrors) {
   EXPECT_EQ(errors("let c = 3 m from (0, 0, 1) m\n"),
             "4:9 `from` places a trajectory at its start, got a quantity in metres before it\n");

@@ -202,6 +202,18 @@ TEST(Frontend, WithstandsHostileBytes) {
                   "a runaway sweep");
 }
 
+// A file that never ends (a device) is read up to the 16 MB limit, then refused.
+TEST(Frontend, AFileThatNeverEndsIsAnError) {
+  expect_rejected(std::string(kShow) + "import \"/dev/zero\"\n", "importing /dev/zero");
+  expect_rejected(std::string(kShow) + "at 1 s: cf1.follow(polynomial(file: \"/dev/zero\"))\n",
+                  "a trajectory from /dev/zero");
+  LoadResult r = load_scenario_file("/dev/zero");
+  EXPECT_FALSE(r.ok());
+  ASSERT_FALSE(r.diagnostics.empty());
+  EXPECT_NE(r.diagnostics[0].message.find("larger than 16 MB"), std::string::npos)
+      << r.diagnostics[0].message;
+}
+
 TEST(Frontend, ALongButBoundedChainIsFine) {
   std::string sum = "let n = 0";
   for (int i = 0; i < 999; ++i) sum += " + 1";
