@@ -535,11 +535,9 @@ void Evaluator::exec_let(const ast::Stmt& s) {
     error(s.main->where, "`" + name + "` already names a drone or fleet", "pick another name");
     return;
   }
-  for (const auto& b : scopes_.back()) {
-    if (b.name == name) {
-      error(s.main->where, "`" + name + "` is already defined", "pick another name");
-      return;
-    }
+  if (scopes_.back().find(name)) {
+    error(s.main->where, "`" + name + "` is already defined", "pick another name");
+    return;
   }
   Value v = eval(*s.assign);
   // An invalid value is bound too, so that later uses stay silent instead of cascading.

@@ -7,6 +7,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "dsl/ast.h"
@@ -57,7 +58,22 @@ class Evaluator {
     std::string name;
     Value value;
   };
-  using Scope = std::vector<Binding>;
+  // The names bound in one block, in order, with an index so that a file of many `let`s
+  // is not quadratic to evaluate.
+  struct Scope {
+    std::vector<Binding> items;
+    std::unordered_map<std::string, std::size_t> last;  // name -> its latest item
+    void push_back(Binding b) {
+      last[b.name] = items.size();
+      items.push_back(std::move(b));
+    }
+    const Binding* find(const std::string& name) const {
+      auto it = last.find(name);
+      return it == last.end() ? nullptr : &items[it->second];
+    }
+    std::vector<Binding>::const_iterator begin() const { return items.begin(); }
+    std::vector<Binding>::const_iterator end() const { return items.end(); }
+  };
 
   // Drone-block target: the drones a `drone`/`fleet` block configures.
   struct Target {

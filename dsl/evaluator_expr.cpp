@@ -23,8 +23,7 @@ std::string Evaluator::format_quantity(double si, Dim dim) const {
 
 const Value* Evaluator::lookup(const std::string& name) const {
   for (auto scope = scopes_.rbegin(); scope != scopes_.rend(); ++scope)
-    for (auto b = scope->rbegin(); b != scope->rend(); ++b)
-      if (b->name == name) return &b->value;
+    if (const Binding* b = scope->find(name)) return &b->value;
   return nullptr;
 }
 

@@ -87,6 +87,9 @@ class Lexer {
 
   std::vector<Token> run() {
     bool space = true;
+    // A UTF-8 byte-order mark (some editors write one) is not part of the text; columns
+    // count from after it, as the editor shows them.
+    if (text_.compare(0, 3, "\xEF\xBB\xBF") == 0) pos_ = 3;
     while (pos_ < text_.size()) {
       char c = text_[pos_];
       if (c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v') {

@@ -32,6 +32,15 @@ TEST(Lexer, CommandLine) {
   EXPECT_EQ(toks[10].where.end_col, 32);
 }
 
+TEST(Lexer, AByteOrderMarkIsSkipped) {
+  Reporter r;
+  auto toks = lex_text("\xEF\xBB\xBFscenario \"x\"", r);
+  EXPECT_FALSE(r.has_errors());
+  ASSERT_EQ(toks.size(), 3u);
+  EXPECT_EQ(toks[0].text, "scenario");
+  EXPECT_EQ(toks[0].where.col, 1);
+}
+
 TEST(Lexer, RangeIsNotADecimalPoint) {
   Reporter r;
   auto toks = lex_text("1..16 2.5 1e3 3.", r);
