@@ -249,6 +249,21 @@ std::optional<LatencyModel> Evaluator::latency_model(const ast::Expr& e) {
         error(list->where, "the histogram weights sum to zero");
         ok = false;
       }
+      // Bins: `bin:` wide, else as wide as the entries' smallest spacing (a recording's
+      // bins are equal); one entry alone is an exact value.
+      if (const Value* bin = args.get("bin")) {
+        auto w = nonneg(bin, "`bin`");
+        if (!w) ok = false;
+        if (w) m.histogram_bin_s = *w;
+      } else if (ok) {
+        std::vector<double> at;
+        for (const auto& [t, w] : m.histogram) at.push_back(t);
+        std::sort(at.begin(), at.end());
+        double gap = 0;
+        for (std::size_t i = 1; i < at.size(); ++i)
+          if (at[i] > at[i - 1] && (gap == 0 || at[i] - at[i - 1] < gap)) gap = at[i] - at[i - 1];
+        m.histogram_bin_s = gap;
+      }
     }
   }
   args.finish();

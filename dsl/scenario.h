@@ -56,7 +56,10 @@ struct LatencyModel {
   enum class Kind { Constant, Uniform, Normal, Histogram } kind = Kind::Constant;
   double a_s = 0;  // constant: value; uniform: low; normal: mean
   double b_s = 0;  // uniform: high; normal: std dev (clamped at zero)
-  std::vector<std::pair<double, double>> histogram;  // (latency s, weight)
+  // A recorded histogram: entry (latency s, weight) is the bin [latency, latency + bin);
+  // a draw picks a bin by weight, then a latency uniformly inside it (0 = exact values).
+  std::vector<std::pair<double, double>> histogram;
+  double histogram_bin_s = 0;
 };
 
 struct Outage {

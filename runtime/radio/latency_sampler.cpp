@@ -16,6 +16,7 @@ LatencySampler::LatencySampler(const dsl::LatencyModel& model) : kind_(model.kin
   a_us_ = model.a_s * 1e6;
   b_us_ = model.b_s * 1e6;
   if (kind_ == dsl::LatencyModel::Kind::Histogram) {
+    bin_us_ = std::max(0.0, model.histogram_bin_s * 1e6);
     double total = 0;
     for (const auto& [latency_s, weight] : model.histogram) {
       if (!(weight > 0)) continue;  // zero or negative weights never occur
@@ -40,11 +41,15 @@ dsl::SimTime LatencySampler::draw(LinkRandom& random) const {
     case dsl::LatencyModel::Kind::Normal:
       return to_us(a_us_ + b_us_ * random.normal());
     case dsl::LatencyModel::Kind::Histogram: {
-      if (values_us_.size() == 1) return to_us(values_us_[0]);
-      const double u = random.uniform() * cumulative_.back();
-      auto it = std::upper_bound(cumulative_.begin(), cumulative_.end(), u);
-      if (it == cumulative_.end()) --it;
-      return to_us(values_us_[static_cast<std::size_t>(it - cumulative_.begin())]);
+      std::size_t i = 0;
+      if (values_us_.size() > 1) {
+        const double u = random.uniform() * cumulative_.back();
+        auto it = std::upper_bound(cumulative_.begin(), cumulative_.end(), u);
+        if (it == cumulative_.end()) --it;
+        i = static_cast<std::size_t>(it - cumulative_.begin());
+      }
+      if (bin_us_ <= 0) return to_us(values_us_[i]);
+      return to_us(values_us_[i] + bin_us_ * random.uniform());
     }
   }
   return 0;

@@ -1,5 +1,6 @@
 // Draws one packet's latency from a profile's latency model (constant, uniform,
-// normal clamped at zero, or a recorded histogram), in whole microseconds.
+// normal clamped at zero, or a recorded histogram: a bin by weight, then uniformly
+// inside it), in whole microseconds.
 #pragma once
 
 #include <vector>
@@ -13,7 +14,8 @@ class LatencySampler {
  public:
   explicit LatencySampler(const dsl::LatencyModel& model);
 
-  // Draws consumed: constant 0, uniform 1, normal 2, histogram 1 (0 if it has one entry).
+  // Draws consumed: constant 0, uniform 1, normal 2, histogram 2 (a bin, a place in it;
+  // 1 with exact values, 0 with one exact value).
   dsl::SimTime draw(LinkRandom& random) const;
 
   // True when every draw is 0 (lets the radio skip work).
@@ -22,8 +24,9 @@ class LatencySampler {
  private:
   dsl::LatencyModel::Kind kind_;
   double a_us_ = 0, b_us_ = 0;
-  // Histogram: latencies and cumulative weights; a draw picks entry i with
-  // probability weight_i / total (each recorded latency is a value, not a bin).
+  // Histogram: bins' lower edges and cumulative weights; a draw picks bin i with
+  // probability weight_i / total, then a latency uniform in [edge_i, edge_i + bin).
+  double bin_us_ = 0;
   std::vector<double> values_us_;
   std::vector<double> cumulative_;
 };

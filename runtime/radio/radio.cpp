@@ -64,21 +64,32 @@ bool same_packet(const fw::CrtpPacket& a, const fw::CrtpPacket& b) {
          std::equal(a.data.begin(), a.data.begin() + a.size, b.data.begin());
 }
 
-// One physical radio shared by a group of drones.
+// A packet waiting for its turn on a shared radio.
+struct Waiting {
+  bool uplink = true;
+  SimTime sent = 0;  // us
+  fw::CrtpPacket packet;
+  std::vector<int> drones;  // a broadcast's receivers on this radio (empty: unicast)
+};
+
+// One physical radio shared by a group of drones. With a bandwidth it serves its drones in
+// turn: each drone has a queue (both directions, in sending order) and so does the radio's
+// broadcast traffic; whenever the radio is free it serves the head of the next queue, in
+// cyclic order after the last one served, among those with a packet sent by then.
 struct SharedRadio {
   std::int64_t slot_ns = 0;  // airtime of one packet; 0 = unlimited bandwidth
   std::int64_t free_at_ns = 0;
-  // The latest broadcast, so that one sent to many drones at once is one transmission.
-  bool has_broadcast = false;
-  SimTime broadcast_time = 0;
-  fw::CrtpPacket broadcast_packet;
-  std::int64_t broadcast_start_ns = 0;
+  std::vector<int> members;                 // drones, in drone order
+  std::vector<std::deque<Waiting>> queues;  // per member, then one for broadcasts
+  std::size_t waiting = 0;
+  std::size_t last_served = 0;  // index into queues
 };
 
 struct DroneLink {
   int profile = 0;
   int radio = 0;
   int index_on_radio = 0;
+  std::size_t member = 0;  // its queue on a shared radio
   std::vector<dsl::Outage> outages;
 };
 
@@ -121,53 +132,111 @@ struct Radio::Impl {
     dir.queue.push(InFlight{arrival, now, drone, dir.next_seq++, packet});
   }
 
-  bool send_unicast(Direction& dir, SimTime now, int drone, const fw::CrtpPacket& packet) {
-    check(drone);
+  // Attempts of a unicast packet from `start_ns`; enqueues it when one succeeds. Returns
+  // false when it is dropped after its last retry, and when the radio is free again.
+  bool transmit_unicast(Direction& dir, SimTime sent, int drone, const fw::CrtpPacket& packet,
+                        std::int64_t start_ns, std::int64_t& done_ns) {
     DirectionalLink& link = dir.links[drone];
     const DroneLink& d = drones[drone];
-    SharedRadio& radio = radios[d.radio];
+    const SharedRadio& radio = radios[d.radio];
     const int attempts = 1 + std::max(0, profiles[d.profile].retries);
     const std::int64_t step_ns = radio.slot_ns + retry_ns[d.profile];
-    std::int64_t start_ns = std::max<std::int64_t>(now * 1000, radio.free_at_ns);
-    ++link.counters.sent;
     int made = 0;
     bool ok = false;
     while (made < attempts && !ok) ok = attempt_ok(drone, link, start_ns + step_ns * made++);
     link.counters.retried += static_cast<std::uint64_t>(made - 1);
-    const std::int64_t done_ns = start_ns + step_ns * (made - 1) + radio.slot_ns;
-    if (radio.slot_ns > 0) radio.free_at_ns = done_ns;
+    done_ns = start_ns + step_ns * (made - 1) + radio.slot_ns;
     if (!ok) {
       ++link.counters.lost;
       return false;
     }
-    enqueue(dir, drone, now, done_ns, packet);
+    enqueue(dir, drone, sent, done_ns, packet);
     return true;
   }
 
-  void send_broadcast_one(SimTime now, int drone, const fw::CrtpPacket& packet) {
-    check(drone);
+  // A broadcast reaches each drone or not (one attempt, no ack).
+  void transmit_broadcast(SimTime sent, int drone, const fw::CrtpPacket& packet,
+                          std::int64_t start_ns, std::int64_t slot_ns) {
     DirectionalLink& link = up.links[drone];
-    SharedRadio& radio = radios[drones[drone].radio];
-    ++link.counters.sent;
-    std::int64_t start_ns = now * 1000;
-    if (radio.slot_ns > 0) {
-      if (radio.has_broadcast && radio.broadcast_time == now &&
-          same_packet(radio.broadcast_packet, packet)) {
-        start_ns = radio.broadcast_start_ns;  // the same transmission reaches this drone
-      } else {
-        start_ns = std::max(start_ns, radio.free_at_ns);
-        radio.free_at_ns = start_ns + radio.slot_ns;
-        radio.has_broadcast = true;
-        radio.broadcast_time = now;
-        radio.broadcast_packet = packet;
-        radio.broadcast_start_ns = start_ns;
-      }
-    }
     if (!attempt_ok(drone, link, start_ns)) {
       ++link.counters.lost;
       return;
     }
-    enqueue(up, drone, now, start_ns + radio.slot_ns, packet);
+    enqueue(up, drone, sent, start_ns + slot_ns, packet);
+  }
+
+  bool send_unicast(Direction& dir, SimTime now, int drone, const fw::CrtpPacket& packet) {
+    check(drone);
+    ++dir.links[drone].counters.sent;
+    const DroneLink& d = drones[drone];
+    SharedRadio& radio = radios[d.radio];
+    if (radio.slot_ns > 0) {  // waits for its turn; its fate is known when served
+      radio.queues[d.member].push_back(Waiting{&dir == &up, now, packet, {}});
+      ++radio.waiting;
+      return true;
+    }
+    std::int64_t done_ns = 0;
+    return transmit_unicast(dir, now, drone, packet, now * 1000, done_ns);
+  }
+
+  void send_broadcast_one(SimTime now, int drone, const fw::CrtpPacket& packet) {
+    check(drone);
+    ++up.links[drone].counters.sent;
+    SharedRadio& radio = radios[drones[drone].radio];
+    if (radio.slot_ns == 0) {
+      transmit_broadcast(now, drone, packet, now * 1000, 0);
+      return;
+    }
+    // The same packet sent to several drones of the radio at one instant: one transmission.
+    auto& q = radio.queues.back();
+    if (!q.empty() && q.back().sent == now && same_packet(q.back().packet, packet)) {
+      q.back().drones.push_back(drone);
+      return;
+    }
+    q.push_back(Waiting{true, now, packet, {drone}});
+    ++radio.waiting;
+  }
+
+  // Serves, in turn, every transmission of a shared radio that starts before `horizon` us
+  // (every packet sent before then is known by the time deliver_*(horizon) runs).
+  void advance(SharedRadio& radio, SimTime horizon) {
+    const std::size_t n = radio.queues.size();
+    while (radio.waiting > 0) {
+      SimTime first = 0;
+      bool any = false;
+      for (const auto& q : radio.queues)
+        if (!q.empty() && (!any || q.front().sent < first)) first = q.front().sent, any = true;
+      const std::int64_t start_ns = std::max(radio.free_at_ns, first * 1000);
+      if (start_ns >= horizon * 1000) return;
+      // The next queue after the last one served with a packet sent by `start_ns`.
+      std::size_t k = radio.last_served;
+      for (std::size_t step = 1; step <= n; ++step) {
+        const std::size_t c = (radio.last_served + step) % n;
+        if (!radio.queues[c].empty() && radio.queues[c].front().sent * 1000 <= start_ns) {
+          k = c;
+          break;
+        }
+      }
+      Waiting w = std::move(radio.queues[k].front());
+      radio.queues[k].pop_front();
+      --radio.waiting;
+      radio.last_served = k;
+      if (w.drones.empty()) {
+        const int drone = radio.members[k];
+        std::int64_t done_ns = 0;
+        transmit_unicast(w.uplink ? up : down, w.sent, drone, w.packet, start_ns, done_ns);
+        radio.free_at_ns = done_ns;
+      } else {
+        for (int drone : w.drones)
+          transmit_broadcast(w.sent, drone, w.packet, start_ns, radio.slot_ns);
+        radio.free_at_ns = start_ns + radio.slot_ns;
+      }
+    }
+  }
+
+  void advance_all(SimTime horizon) {
+    for (auto& r : radios)
+      if (r.waiting > 0) advance(r, horizon);
   }
 
   static void deliver(Direction& dir, SimTime now, const Sink& sink) {
@@ -240,16 +309,18 @@ Radio::Radio(const std::vector<dsl::RadioProfile>& profiles,
   const std::vector<RadioPlace> places = place_on_radios(m.profiles, profile_of_drone);
   for (int i = 0; i < n; ++i) {
     const RadioPlace& place = places[i];
-    if (place.radio >= static_cast<int>(m.radios.size())) {
-      m.radios.resize(place.radio + 1);
-      const auto& prof = m.profiles[profile_of_drone[i]];
-      m.radios[place.radio].slot_ns =
-          prof.bandwidth_pps > 0 ? std::max<std::int64_t>(1, std::llround(1e9 / prof.bandwidth_pps))
-                                 : 0;
-    }
+    // Radios are numbered per profile, so they may first appear out of order.
+    if (place.radio >= static_cast<int>(m.radios.size())) m.radios.resize(place.radio + 1);
+    const auto& prof = m.profiles[profile_of_drone[i]];
+    m.radios[place.radio].slot_ns =
+        prof.bandwidth_pps > 0 ? std::max<std::int64_t>(1, std::llround(1e9 / prof.bandwidth_pps))
+                               : 0;
     m.drones[i].radio = place.radio;
     m.drones[i].index_on_radio = place.index_on_radio;
+    m.drones[i].member = m.radios[place.radio].members.size();
+    m.radios[place.radio].members.push_back(i);
   }
+  for (auto& r : m.radios) r.queues.resize(r.members.size() + 1);  // + broadcasts
   for (int i = 0; i < n; ++i) {
     const int p = profile_of_drone[i];
     m.drones[i].profile = p;
@@ -281,10 +352,12 @@ void Radio::send_broadcast(dsl::SimTime now, const std::vector<int>& drones,
 }
 
 void Radio::deliver_uplink(dsl::SimTime now, const Sink& sink) {
+  impl_->advance_all(now);
   Impl::deliver(impl_->up, now, sink);
 }
 
 void Radio::deliver_downlink(dsl::SimTime now, const Sink& sink) {
+  impl_->advance_all(now);
   Impl::deliver(impl_->down, now, sink);
 }
 
@@ -320,6 +393,10 @@ int Radio::index_on_radio(int drone) const {
   return impl_->drones[drone].index_on_radio;
 }
 
-std::size_t Radio::in_flight() const { return impl_->up.queue.size() + impl_->down.queue.size(); }
+std::size_t Radio::in_flight() const {
+  std::size_t waiting = 0;
+  for (const auto& r : impl_->radios) waiting += r.waiting;
+  return waiting + impl_->up.queue.size() + impl_->down.queue.size();
+}
 
 }  // namespace crazysim::rt

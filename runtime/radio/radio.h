@@ -2,22 +2,28 @@
 // packet and direction, acknowledged unicast with retries, lossy broadcast, order
 // kept per direction, shared-radio bandwidth, outages, counters.
 //
-// The model, per packet (all of it decided when the packet is sent, from the random
-// stream of (seed, drone, direction), so the sender learns at once what happened):
+// The model, per packet (from the random stream of (seed, drone, direction)):
 // - Attempt j (0-based) of a unicast packet starts at s + j * (airtime + retry interval),
-//   where s is when the radio is free; it fails with probability `loss` or when the
+//   where s is when the radio serves it; it fails with probability `loss` or when the
 //   drone is in an outage at that moment. After 1 + retries failed attempts the packet
-//   is dropped and send_* returns false. Broadcast packets get one attempt, no ack.
+//   is dropped and counted as lost. Broadcast packets get one attempt, no ack.
 // - Arrival = end of the successful attempt + a latency drawn from the profile, then
 //   held back, if need be, until the previous packet of that drone and direction has
 //   arrived (order is kept per direction, as on the real link).
-// - Airtime: without `bandwidth_pps` every drone has a link of its own and no airtime.
-//   With it, the drones of a profile are grouped into radios (place_on_radios); each
-//   radio moves one
-//   packet (either direction) per 1 / bandwidth_pps seconds, first come first served,
-//   packets sent at the same instant in call order; the radio is also busy while it
-//   waits to retry. A broadcast sent to several drones of one radio at the same
-//   instant is one transmission.
+// - Airtime: without `bandwidth_pps` every drone has a link of its own and no airtime:
+//   a packet is served when sent, and send_* returns false at once when it is dropped.
+//   With it, the drones of a profile are grouped into radios (place_on_radios), and each
+//   radio serves its drones in turn, as a Crazyradio polls the drones on its channel:
+//   every drone has one queue (both directions, in sending order) and the radio's
+//   broadcasts another; whenever the radio is free it serves the head of the next queue,
+//   in cyclic order after the last one served, that holds a packet sent by then. One
+//   packet takes 1 / bandwidth_pps of airtime, and the radio stays busy while it waits to
+//   retry. So a drone that floods the link delays the others by at most one packet each
+//   turn, and latency grows with fleet size once the offered load passes the bandwidth.
+//   A packet waiting for its turn is decided when served (during deliver_*, for every
+//   transmission that starts before `now`): send_* returns true, and a drop shows in the
+//   counters. A broadcast sent to several drones of one radio at the same instant is one
+//   transmission.
 #pragma once
 
 #include <cstdint>

@@ -54,6 +54,16 @@ TEST_F(World, RadioProfiles) {
   EXPECT_DOUBLE_EQ(slow.downlink.a_s, 0.005);
   EXPECT_EQ(slow.drones_per_radio, 4);
   EXPECT_EQ(s.radios[2].uplink.histogram.size(), 2u);
+  // Bins as wide as the entries' spacing unless `bin:` says otherwise.
+  EXPECT_NEAR(s.radios[2].uplink.histogram_bin_s, 35e-3, 1e-12);
+  EXPECT_EQ(ok("radio { latency histogram([(5 ms, 3), (40 ms, 1)], bin: 0 ms) }\n")
+                .radios[0]
+                .uplink.histogram_bin_s,
+            0.0);
+  EXPECT_NEAR(ok("radio { latency histogram([(5 ms, 3), (6 ms, 1)], bin: 0.5 ms) }\n")
+                  .radios[0]
+                  .downlink.histogram_bin_s,
+              0.5e-3, 1e-12);
   EXPECT_EQ(s.drones[1].radio, "slow");
   EXPECT_EQ(s.drones[0].radio, "");
 }

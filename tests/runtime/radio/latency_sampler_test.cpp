@@ -66,10 +66,46 @@ TEST(LatencySampler, NormalIsClampedAtZero) {
   EXPECT_NEAR(m.mean, 4000 / std::sqrt(2 * M_PI), 20);
 }
 
+// A recorded histogram: 1 ms bins at 2, 3, 4 and 6 ms with weights 1, 4, 2, 1. Draws fall
+// in each bin by its weight, uniformly inside it: the mean is the weighted mean of the
+// bins' centres, the variance that of the centres plus bin^2 / 12.
+TEST(LatencySampler, RecordedHistogramDrawsInsideEachBinByWeight) {
+  dsl::LatencyModel h;
+  h.kind = dsl::LatencyModel::Kind::Histogram;
+  h.histogram = {{2e-3, 1}, {3e-3, 4}, {4e-3, 2}, {6e-3, 1}};
+  h.histogram_bin_s = 1e-3;
+  LatencySampler s(h);
+  LinkRandom r(5, 0, 1);
+  const int n = 200000;
+  std::map<int, int> per_bin;
+  double sum = 0, sum2 = 0;
+  for (int i = 0; i < n; ++i) {
+    const double x = double(s.draw(r));
+    ++per_bin[int(x / 1000)];
+    sum += x;
+    sum2 += x * x;
+  }
+  // Only bins 2, 3, 4 and 6, but for draws rounded up to a bin's upper edge (a whole us).
+  EXPECT_EQ(per_bin.begin()->first, 2);
+  EXPECT_EQ(per_bin.rbegin()->first, 7);
+  EXPECT_LT(per_bin[5] + per_bin[7], 80);  // 0.5 us of 1000: about 38 of 200000
+  EXPECT_NEAR(per_bin[2] / double(n), 1 / 8.0, 0.005);
+  EXPECT_NEAR(per_bin[3] / double(n), 4 / 8.0, 0.005);
+  EXPECT_NEAR(per_bin[6] / double(n), 1 / 8.0, 0.005);
+  const double mean = (2.5 * 1 + 3.5 * 4 + 4.5 * 2 + 6.5 * 1) / 8 * 1000;  // 4000 us
+  const double var_centres = (1 * std::pow(2500 - mean, 2) + 4 * std::pow(3500 - mean, 2) +
+                              2 * std::pow(4500 - mean, 2) + 1 * std::pow(6500 - mean, 2)) /
+                             8;
+  const double m = sum / n, sd = std::sqrt(sum2 / n - m * m);
+  EXPECT_NEAR(m, mean, 10);
+  EXPECT_NEAR(sd, std::sqrt(var_centres + 1e6 / 12), 10);
+}
+
 TEST(LatencySampler, HistogramPicksEachValueByWeight) {
   dsl::LatencyModel h;
   h.kind = dsl::LatencyModel::Kind::Histogram;
   h.histogram = {{1e-3, 1}, {5e-3, 2}, {20e-3, 1}, {30e-3, 0}};
+  h.histogram_bin_s = 0;  // exact values
   LatencySampler s(h);
   LinkRandom r(3, 0, 1);
   std::map<dsl::SimTime, int> count;

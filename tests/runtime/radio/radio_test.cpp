@@ -297,6 +297,50 @@ TEST(Radio, BroadcastToManyDronesIsOneTransmission) {
   for (int i = 0; i < 10; ++i) EXPECT_EQ(rig.up[i].at, 3000 + 1000 * i);
 }
 
+// A radio serves its drones in turn: a drone that floods it (a trajectory upload, say)
+// delays each other drone by at most one of its packets, not by its whole backlog.
+TEST(Radio, ASharedRadioServesItsDronesInTurn) {
+  auto p = profile();
+  p.bandwidth_pps = 1000;  // 1 ms per packet
+  Rig rig({p}, 3);
+  for (int k = 0; k < 50; ++k) rig.up_send(0, 0);
+  const std::uint32_t one = rig.up_send(0, 1);
+  rig.down_send(0, 2);  // either direction takes its turn
+  const std::uint32_t later = rig.up_send(10000, 1);
+  for (SimTime t = 0; t <= 100000; t += 1000) rig.deliver(t);
+  ASSERT_EQ(rig.up.size(), 52u);
+  ASSERT_EQ(rig.down.size(), 1u);
+  std::map<std::uint32_t, SimTime> at;
+  for (const auto& d : rig.up) at[d.number] = d.at;
+  EXPECT_LE(at[one], 3000);            // served in the first turn, not after 50 ms
+  EXPECT_LE(rig.down[0].at, 3000);     // so is drone 2's downlink packet
+  EXPECT_LE(at[later], 10000 + 2000);  // a turn comes round every other packet
+  SimTime last0 = 0;
+  for (std::uint32_t n = 0; n < 50; ++n) last0 = std::max(last0, at[n]);
+  EXPECT_EQ(last0, 53000);  // drone 0 still gets every free slot: 50 + 3 packets in 53 ms
+  EXPECT_EQ(rig.radio.in_flight(), 0u);
+}
+
+// On a shared radio a packet's fate is decided when the radio serves it: the send cannot
+// know, and a drop after the last retry shows in the counters once served.
+TEST(Radio, ASharedRadioCountsDropsWhenItServesThePacket) {
+  auto p = profile();
+  p.bandwidth_pps = 1000;
+  p.loss = 1.0;
+  p.retries = 3;
+  Rig rig({p}, 1);
+  bool ok = false;
+  rig.up_send(0, 0, &ok);
+  EXPECT_TRUE(ok);
+  EXPECT_EQ(rig.radio.uplink_counters(0).lost, 0u);
+  EXPECT_EQ(rig.radio.in_flight(), 1u);
+  rig.deliver(1000);
+  EXPECT_EQ(rig.radio.uplink_counters(0).lost, 1u);
+  EXPECT_EQ(rig.radio.uplink_counters(0).retried, 3u);
+  EXPECT_EQ(rig.radio.in_flight(), 0u);
+  EXPECT_TRUE(rig.up.empty());
+}
+
 // Each drone sends 50 packets a second, spread over the ticks. A radio moving 1000
 // packets a second carries 20 drones; past that its queue, and the latency, grows.
 double mean_latency_ms(int drones, double bandwidth_pps, int drones_per_radio,
