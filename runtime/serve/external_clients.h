@@ -15,10 +15,12 @@
 namespace crazysim::rt {
 
 struct ExternalCounters {
-  std::uint64_t uplink = 0;       // packets handed to the radio
-  std::uint64_t uplink_lost = 0;  // dropped by the radio after its retries
-  std::uint64_t polls = 0;        // null packets answered
-  std::uint64_t downlink = 0;     // packets sent back to clients
+  std::uint64_t uplink = 0;  // packets handed to the radio
+  // Dropped by the radio after its retries, as known when sent: on a radio with a
+  // bandwidth a packet's fate is decided when served, and shows in the radio's counters.
+  std::uint64_t uplink_lost = 0;
+  std::uint64_t polls = 0;     // null packets answered
+  std::uint64_t downlink = 0;  // packets sent back to clients
 };
 
 class ExternalClients {
