@@ -12,14 +12,7 @@ void Crazyflie::receive(const CrtpPacket& packet) { stack_->receive(packet); }
 void Crazyflie::tick(const SensorInput& sensors) { stack_->tick(sensors); }
 
 void Crazyflie::set_true_pose(const TruePose& pose) {
-  TruePoseSample s;
-  for (int i = 0; i < 3; ++i) {
-    s.pos_m[i] = pose.pos_m[i];
-    s.vel_mps[i] = pose.vel_mps[i];
-  }
-  for (int i = 0; i < 4; ++i) s.quat[i] = pose.quat[i];
-  stack_->estimator_true_pose.set_pose(s);
-  stack_->offer_perfect_pose(s);
+  stack_->offer_perfect_pose(pose.pos_m, pose.quat);
 }
 
 std::array<std::uint16_t, 4> Crazyflie::motor_pwm() const {

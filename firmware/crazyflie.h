@@ -36,8 +36,9 @@ struct SensorInput {
   float vbat_v = 4.2f;  // battery terminal voltage, V
 };
 
-// "Perfect positioning": the true pose handed to the estimator, as the reference
-// simulator does. World frame (x forward, y left, z up), SI.
+// "Perfect positioning": the true pose handed to the estimator (with
+// PlatformConfig::perfect_pose_to_estimator), as the reference simulator does. World frame
+// (x forward, y left, z up), SI.
 struct TruePose {
   float pos_m[3] = {0, 0, 0};
   float vel_mps[3] = {0, 0, 0};
@@ -47,10 +48,9 @@ struct TruePose {
 
 // The estimator a drone boots with.
 enum class BootEstimator {
-  TruePoseStandIn,  // STAND-IN: the state is the pose given to set_true_pose (skeleton)
-  Auto,             // the real automatic choice: Kalman with a flow deck, else complementary
-  Complementary,    // stabilizer.estimator = 1
-  Kalman,           // stabilizer.estimator = 2 (what mocap labs configure)
+  Auto,           // the real automatic choice: Kalman with a flow deck, else complementary
+  Complementary,  // stabilizer.estimator = 1
+  Kalman,         // stabilizer.estimator = 2 (what mocap labs configure)
 };
 
 // Read-only description of the platform, fixed at boot.
@@ -59,9 +59,8 @@ struct PlatformConfig {
   std::uint8_t radio_id = 0;  // last byte of the radio address (packed localization id)
   std::string name = "cf";    // device name
   bool flow_deck = false;     // selects Kalman at boot, as a real flow deck does
-  // Until the runtime opts into a real estimator, the skeleton's stand-in runs. Writing
-  // `stabilizer.estimator` later switches to the real one (as on a real drone).
-  BootEstimator estimator = BootEstimator::TruePoseStandIn;
+  // Writing `stabilizer.estimator` later switches estimators (as on a real drone).
+  BootEstimator estimator = BootEstimator::Auto;
   // "Perfect" positioning for the real estimators: every 10 ms the pose given to
   // set_true_pose is queued as an external pose measurement (a noise-free motion capture
   // without radio or latency; std devs locSrv.extPosStdDev / extQuatStdDev). The
@@ -85,9 +84,9 @@ class Crazyflie {
   // One 1 ms stabilizer tick.
   void tick(const SensorInput& sensors);
 
-  // Perfect positioning: the stand-in estimator takes this pose as its state; the real ones
-  // read it only with PlatformConfig::perfect_pose_to_estimator, else take positions over
-  // CRTP (port 6) like a real drone.
+  // Perfect positioning: with PlatformConfig::perfect_pose_to_estimator the pose is queued
+  // for the estimator every 10 ms; otherwise it is ignored and the estimators take positions
+  // over CRTP (port 6) like a real drone.
   void set_true_pose(const TruePose& pose);
 
   // Motor PWM counts M1..M4 after the last tick (0..65535).

@@ -31,10 +31,6 @@ Stack::Stack(const PlatformConfig& config)
   perfect_pose_to_estimator_ = config.perfect_pose_to_estimator;
   deck_flow_ = config.flow_deck ? 1 : 0;
   switch (config.estimator) {
-    case BootEstimator::TruePoseStandIn:
-      estimator_param = boot_auto_estimator_;
-      estimator_ = &estimator_true_pose;  // STAND-IN: perfect positioning
-      break;
     case BootEstimator::Auto:
       estimator_param = boot_auto_estimator_;
       break;
@@ -156,13 +152,13 @@ void Stack::apply_switch() {
   }
 }
 
-void Stack::offer_perfect_pose(const TruePoseSample& pose) {
-  if (!perfect_pose_to_estimator_ || estimator_ == &estimator_true_pose) return;
+void Stack::offer_perfect_pose(const float pos_m[3], const float quat_xyzw[4]) {
+  if (!perfect_pose_to_estimator_) return;
   if (tick_count() % 10 != 0) return;  // 100 Hz, as a motion-capture system
   Measurement m;
   m.type = MeasurementType::Pose;
-  for (int i = 0; i < 3; ++i) m.pos[i] = pose.pos_m[i];
-  for (int i = 0; i < 4; ++i) m.quat[i] = pose.quat[i];
+  for (int i = 0; i < 3; ++i) m.pos[i] = pos_m[i];
+  for (int i = 0; i < 4; ++i) m.quat[i] = quat_xyzw[i];
   for (float v : m.pos) {
     if (!std::isfinite(v)) return;
   }

@@ -18,7 +18,6 @@
 #include "firmware/crtp/setpoint_decoders.h"
 #include "firmware/estimator/estimator_complementary.h"
 #include "firmware/estimator/estimator_kalman.h"
-#include "firmware/estimator/estimator_true_pose.h"
 #include "firmware/estimator/measurements.h"
 #include "firmware/high_level_commander.h"
 #include "firmware/platform/props.h"
@@ -66,7 +65,7 @@ class Stack {
   void install_out_of_tree_controller(const OutOfTreeController& c);
 
   // set_true_pose's pose, queued for a real estimator when the config asks for it.
-  void offer_perfect_pose(const TruePoseSample& pose);
+  void offer_perfect_pose(const float pos_m[3], const float quat_xyzw[4]);
 
   // A setpoint from a source at `priority`; a source above high-level stops the planner.
   void set_setpoint(const setpoint_t& sp, int priority);
@@ -74,7 +73,7 @@ class Stack {
   std::uint32_t tick_count() const { return step_ - 1; }
   float time_s() const { return static_cast<float>(step_) / 1000.0f; }
 
-  // The active estimator (the stand-in, complementary or Kalman).
+  // The active estimator (complementary or Kalman).
   const Estimator& estimator() const { return *estimator_; }
 
   // The active controller.
@@ -93,7 +92,6 @@ class Stack {
   Commander commander;
   HighLevelCommander hlc;
   Supervisor supervisor;
-  EstimatorTruePose estimator_true_pose;
   EstimatorComplementary estimator_complementary;
   EstimatorKalman estimator_kalman;
   ControllerPid controller_pid;

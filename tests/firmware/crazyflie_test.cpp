@@ -19,7 +19,7 @@ using testing::takeoff_or_land;
 using testing::ToyQuad;
 
 TEST(ClosedLoopToy, TakeoffGoToLandAndMotorsOff) {
-  Crazyflie cf{PlatformConfig{}};
+  Crazyflie cf{testing::perfect_positioning()};
   ToyQuad quad;
   double max_z = 0, min_z_hold = 10, x_at_9 = 0;
   for (int ms = 0; ms < 13000; ++ms) {
@@ -45,7 +45,7 @@ TEST(ClosedLoopToy, TakeoffGoToLandAndMotorsOff) {
 }
 
 TEST(ClosedLoopToy, YawGoToTurnsTheRightWay) {
-  Crazyflie cf{PlatformConfig{}};
+  Crazyflie cf{testing::perfect_positioning()};
   ToyQuad quad;
   for (int ms = 0; ms < 6000; ++ms) {
     if (ms == 100) cf.receive(takeoff_or_land(7, 0.5f, 1.0f));

@@ -17,7 +17,7 @@ using testing::takeoff_or_land;
 using testing::ToyQuad;
 
 TEST(Supervisor, BootsArmedAndReadyOnItsOwn25HzTicks) {
-  Crazyflie cf{PlatformConfig{}};
+  Crazyflie cf{testing::perfect_positioning()};
   SensorInput in;
   for (int i = 0; i < 39; ++i) cf.tick(in);
   EXPECT_FALSE(cf.stack().supervisor.can_fly());
@@ -35,7 +35,7 @@ TEST(Supervisor, BootsArmedAndReadyOnItsOwn25HzTicks) {
 }
 
 TEST(SupervisorPort9, BitfieldInfoBitsArmAndRecover) {
-  Crazyflie cf{PlatformConfig{}};
+  Crazyflie cf{testing::perfect_positioning()};
   SensorInput in;
   for (int i = 0; i < 100; ++i) cf.tick(in);
   const std::uint16_t bits = cf.stack().supervisor_bitfield();
@@ -60,7 +60,7 @@ TEST(SupervisorPort9, BitfieldInfoBitsArmAndRecover) {
 }
 
 TEST(CommanderWatchdog, LevelOutAt500msShutdownAt2s) {
-  Crazyflie cf{PlatformConfig{}};
+  Crazyflie cf{testing::perfect_positioning()};
   ToyQuad quad;
   fly(cf, quad, 100);
   cf.receive(takeoff_or_land(7, 1.0f, 1.5f));
@@ -91,7 +91,7 @@ TEST(CommanderWatchdog, LevelOutAt500msShutdownAt2s) {
 }
 
 TEST(Supervisor, TumbleWhileFlyingCrashesAndNeedsRecovery) {
-  Crazyflie cf{PlatformConfig{}};
+  Crazyflie cf{testing::perfect_positioning()};
   ToyQuad quad;
   fly(cf, quad, 100);
   cf.receive(takeoff_or_land(7, 0.5f, 1.0f));
@@ -118,7 +118,7 @@ TEST(Supervisor, TumbleWhileFlyingCrashesAndNeedsRecovery) {
 }
 
 TEST(Supervisor, SlowTumbleNeedsOneSecond) {
-  Crazyflie cf{PlatformConfig{}};
+  Crazyflie cf{testing::perfect_positioning()};
   SensorInput tilted;
   tilted.acc_g[2] = 0.3f;  // on its side
   for (int i = 0; i < 900; ++i) cf.tick(tilted);
@@ -129,7 +129,7 @@ TEST(Supervisor, SlowTumbleNeedsOneSecond) {
 }
 
 TEST(Supervisor, EmergencyStopWatchdogTripsAfter1s) {
-  Crazyflie cf{PlatformConfig{}};
+  Crazyflie cf{testing::perfect_positioning()};
   SensorInput in;
   cf.receive(Pack().u8(0x04).to(CrtpPort::Supervisor, 1));
   for (int i = 0; i < 900; ++i) cf.tick(in);

@@ -13,6 +13,14 @@
 
 namespace crazysim::fw::testing {
 
+// "Perfect positioning": Kalman fed the pose given to set_true_pose at 100 Hz.
+inline PlatformConfig perfect_positioning() {
+  PlatformConfig c;
+  c.estimator = BootEstimator::Kalman;
+  c.perfect_pose_to_estimator = true;
+  return c;
+}
+
 // A rigid quadrotor: motor i at (x, y), thrust by the prop cubic of V = pwm/65535 * vbat.
 struct ToyQuad {
   double p[3] = {0, 0, 0}, v[3] = {0, 0, 0};

@@ -72,7 +72,8 @@ TEST(ComplementaryClosedLoop, HoldsAltitudeHasNoHorizontalPosition) {
 
 TEST(EstimatorSwitch, ParamWriteSwitchesEstimator) {
   Crazyflie cf{PlatformConfig{}};
-  EXPECT_STREQ(cf.stack().estimator().name(), "TruePose(stand-in)");
+  // No deck: the automatic choice at boot is complementary.
+  EXPECT_STREQ(cf.stack().estimator().name(), "Complementary");
   SensorInput in;
   cf.tick(in);
   ASSERT_TRUE(cf.set_param("stabilizer.estimator", 2));

@@ -36,10 +36,14 @@ struct OneDroneBench {
     DroneBodyConfig body;
     body.position_m = start;
     world = std::make_unique<World>(spec, std::vector<DroneBodyConfig>{body}, 1);
-    cf = std::make_unique<fw::Crazyflie>(fw::PlatformConfig{});
+    fw::PlatformConfig pc;  // perfect positioning: Kalman on the true pose at 100 Hz
+    pc.estimator = fw::BootEstimator::Kalman;
+    pc.perfect_pose_to_estimator = true;
+    cf = std::make_unique<fw::Crazyflie>(pc);
     imu = std::make_unique<Imu>(false, 1, 0);
   }
-  // One 1 ms tick: the firmware on the true pose ("perfect positioning"), then physics.
+  // One 1 ms tick: the firmware with perfect positioning (the true pose to Kalman), then
+  // physics.
   void tick() {
     const DroneTruth& t = world->truth(0);
     fw::SensorInput s;
