@@ -15,33 +15,31 @@ constexpr float kEps = 1e-6f;
 constexpr float kMaxPosition = 100.0f;  // m
 constexpr float kMaxVelocity = 10.0f;   // m/s
 
-// P = A P A^T for 9x9, summing only the non-zero entries of A. Every product with a zero of
-// A is a signed zero, and adding a zero changes no sum, so this gives the same floats as the
-// dense loops (sum over k of A_ik P_kj, then of (AP)_il A_jl, in increasing k and l) at a
-// fraction of the cost: the prediction's A has 48 non-zeros of 81, a scalar update's at most
-// 18 (the real firmware multiplies the dense matrices).
+// P = A P A^T for 9x9, the sums in the order of the dense loops (over k of A_ik P_kj, then
+// over l of (AP)_il A_jl, increasing k and l), written row by row so that the innermost
+// loops run over contiguous memory. Terms with a zero A_ik are skipped (adding a signed
+// zero changes no non-zero sum); the prediction's A has 48 non-zeros of 81. The real
+// firmware multiplies the dense matrices.
 void conjugate(const float A[kcDim][kcDim], float P[kcDim][kcDim]) {
-  int nz[kcDim][kcDim];
-  int count[kcDim];
+  float AP[kcDim][kcDim] = {};
   for (int i = 0; i < kcDim; ++i) {
-    count[i] = 0;
-    for (int k = 0; k < kcDim; ++k)
-      if (A[i][k] != 0.0f) nz[i][count[i]++] = k;
-  }
-  float AP[kcDim][kcDim];
-  for (int i = 0; i < kcDim; ++i) {
-    for (int j = 0; j < kcDim; ++j) {
-      float s = 0;
-      for (int n = 0; n < count[i]; ++n) s += A[i][nz[i][n]] * P[nz[i][n]][j];
-      AP[i][j] = s;
+    for (int k = 0; k < kcDim; ++k) {
+      const float a = A[i][k];
+      if (a == 0.0f) continue;
+      for (int j = 0; j < kcDim; ++j) AP[i][j] += a * P[k][j];
     }
   }
+  float At[kcDim][kcDim];
   for (int i = 0; i < kcDim; ++i) {
-    for (int j = 0; j < kcDim; ++j) {
-      float s = 0;
-      for (int n = 0; n < count[j]; ++n) s += AP[i][nz[j][n]] * A[j][nz[j][n]];
-      P[i][j] = s;
+    for (int j = 0; j < kcDim; ++j) At[j][i] = A[i][j];
+  }
+  for (int i = 0; i < kcDim; ++i) {
+    float row[kcDim] = {};
+    for (int l = 0; l < kcDim; ++l) {
+      const float c = AP[i][l];
+      for (int j = 0; j < kcDim; ++j) row[j] += c * At[l][j];
     }
+    for (int j = 0; j < kcDim; ++j) P[i][j] = row[j];
   }
 }
 
@@ -103,16 +101,22 @@ void KalmanCore::update_rotation() {
 }
 
 void KalmanCore::enforce_bounds() {
+  // Symmetrise, cap at the maximum (NaN too: `!(p <= max)`), floor the diagonal: the
+  // firmware's loop, whose (i, j) and (j, i) get the same value 0.5 P_ij + 0.5 P_ji, here
+  // over the whole matrix against its transpose, so that the loops run over contiguous
+  // memory without branches.
+  float T[kcDim][kcDim];
   for (int i = 0; i < kcDim; ++i) {
-    for (int j = i; j < kcDim; ++j) {
-      float p = 0.5f * P[i][j] + 0.5f * P[j][i];
-      if (std::isnan(p) || p > kMaxCovariance) {
-        p = kMaxCovariance;
-      } else if (i == j && p < kMinCovariance) {
-        p = kMinCovariance;
-      }
-      P[i][j] = P[j][i] = p;
+    for (int j = 0; j < kcDim; ++j) T[j][i] = P[i][j];
+  }
+  for (int i = 0; i < kcDim; ++i) {
+    for (int j = 0; j < kcDim; ++j) {
+      const float p = 0.5f * P[i][j] + 0.5f * T[i][j];
+      P[i][j] = p <= kMaxCovariance ? p : kMaxCovariance;
     }
+  }
+  for (int i = 0; i < kcDim; ++i) {
+    if (P[i][i] < kMinCovariance) P[i][i] = kMinCovariance;
   }
 }
 
@@ -241,14 +245,28 @@ void KalmanCore::scalar_update(const float h[kcDim], float error, float std_meas
     K[i] = PHt[i] / HPHR;
     S[i] += K[i] * error;
   }
-  // Joseph form: P = (KH - I) P (KH - I)^T + K r K^T.
-  float A[kcDim][kcDim];
-  for (int i = 0; i < kcDim; ++i) {
-    for (int j = 0; j < kcDim; ++j) A[i][j] = K[i] * h[j] - (i == j ? 1.0f : 0.0f);
+  // Joseph form, P = (I - K h^T) P (I - K h^T)^T + r K K^T, in O(n^2) instead of the
+  // firmware's dense 9x9 products: (I - K h^T) P = P - K (h^T P) = M, then
+  // M (I - K h^T)^T = M - (M h) K^T. The same two products, so the same numerics (P stays
+  // symmetric and positive), up to the rounding of the sums.
+  float hP[kcDim];
+  for (int j = 0; j < kcDim; ++j) {
+    float s = 0;
+    for (int k = 0; k < kcDim; ++k) s += h[k] * P[k][j];
+    hP[j] = s;
   }
-  conjugate(A, P);
+  float M[kcDim][kcDim];
   for (int i = 0; i < kcDim; ++i) {
-    for (int j = 0; j < kcDim; ++j) P[i][j] += K[i] * r * K[j];
+    for (int j = 0; j < kcDim; ++j) M[i][j] = P[i][j] - K[i] * hP[j];
+  }
+  float Mh[kcDim];
+  for (int i = 0; i < kcDim; ++i) {
+    float s = 0;
+    for (int k = 0; k < kcDim; ++k) s += M[i][k] * h[k];
+    Mh[i] = s;
+  }
+  for (int i = 0; i < kcDim; ++i) {
+    for (int j = 0; j < kcDim; ++j) P[i][j] = M[i][j] - Mh[i] * K[j] + K[i] * r * K[j];
   }
   enforce_bounds();
   isUpdated = true;
