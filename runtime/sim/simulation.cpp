@@ -13,6 +13,7 @@
 #include "runtime/monitor/closest_pair.h"
 #include "runtime/monitor/expectation_monitor.h"
 #include "runtime/radio/radio.h"
+#include "runtime/sensors/perfect_pose.h"
 #include "runtime/sensors/sensor_suite.h"
 #include "runtime/sim/worker_pool.h"
 #include "runtime/world/world.h"
@@ -81,20 +82,6 @@ const dsl::PositioningSpec& positioning_of(const dsl::Scenario& s, const dsl::Dr
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
-}
-
-fw::TruePose true_pose(const DroneTruth& t) {
-  fw::TruePose p;
-  for (int k = 0; k < 3; ++k) {
-    p.pos_m[k] = static_cast<float>(t.position_m[k]);
-    p.vel_mps[k] = static_cast<float>(t.velocity_mps[k]);
-    p.omega_rps[k] = static_cast<float>(t.omega_body_rps[k]);
-  }
-  p.quat[0] = static_cast<float>(t.attitude.x());
-  p.quat[1] = static_cast<float>(t.attitude.y());
-  p.quat[2] = static_cast<float>(t.attitude.z());
-  p.quat[3] = static_cast<float>(t.attitude.w());
-  return p;
 }
 
 }  // namespace
@@ -305,7 +292,7 @@ struct Simulation::Impl {
       fw::Crazyflie& cf = *firmware[i];
       // Perfect positioning: the true pose goes to the estimator. Every other drone's
       // estimator sees only its sensors and the packets that reach it over the radio.
-      if (perfect[i]) cf.set_true_pose(true_pose(t));
+      if (perfect[i]) cf.set_true_pose(perfect_pose(t));
       cf.tick(sense(i, t));
       world.set_motor_pwm(i, cf.motor_pwm());
     }

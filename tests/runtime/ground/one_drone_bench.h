@@ -6,23 +6,10 @@
 
 #include "firmware/crazyflie.h"
 #include "runtime/sensors/imu.h"
+#include "runtime/sensors/perfect_pose.h"
 #include "runtime/world/world.h"
 
 namespace crazysim::rt::test_support {
-
-inline fw::TruePose true_pose(const DroneTruth& t) {
-  fw::TruePose p;
-  for (int k = 0; k < 3; ++k) {
-    p.pos_m[k] = static_cast<float>(t.position_m[k]);
-    p.vel_mps[k] = static_cast<float>(t.velocity_mps[k]);
-    p.omega_rps[k] = static_cast<float>(t.omega_body_rps[k]);
-  }
-  p.quat[0] = static_cast<float>(t.attitude.x());
-  p.quat[1] = static_cast<float>(t.attitude.y());
-  p.quat[2] = static_cast<float>(t.attitude.z());
-  p.quat[3] = static_cast<float>(t.attitude.w());
-  return p;
-}
 
 struct OneDroneBench {
   std::unique_ptr<World> world;
@@ -51,7 +38,7 @@ struct OneDroneBench {
     s.baro_fresh = now % 20000 == 0;
     s.baro_asl_m = static_cast<float>(t.position_m.z());
     s.vbat_v = static_cast<float>(t.battery_v);
-    cf->set_true_pose(true_pose(t));
+    cf->set_true_pose(perfect_pose(t));
     cf->tick(s);
     world->begin_tick(now);
     world->set_motor_pwm(0, cf->motor_pwm());
