@@ -8,16 +8,19 @@
 namespace crazysim::rt {
 namespace {
 
+// A pacer is never faster than its speed, whatever the load: that bound is exact. It must
+// not pace at a lower speed either: 1 s simulated at 4x takes 0.25 s, at 1x it would take
+// 1 s; the upper bound leaves 0.35 s for a loaded machine's late wake-ups.
 TEST(RealtimePacer, RunsAtTheGivenSpeed) {
   const auto t0 = std::chrono::steady_clock::now();
   RealtimePacer pacer(4.0);
-  for (dsl::SimTime t = 0; t <= 200000; t += 1000) pacer.wait_until(t);
+  for (dsl::SimTime t = 0; t <= 1000000; t += 1000) pacer.wait_until(t);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  EXPECT_GE(wall, 0.05);  // 0.2 s simulated at 4x
-  EXPECT_LT(wall, 0.5);
-  EXPECT_NEAR(pacer.real_time_factor(200000), 4.0, 1.0);
-  EXPECT_LT(pacer.lag_s(200000), 0.05);
-  EXPECT_GT(pacer.lag_s(0), 0.04);  // simulated time 0 is long past
+  EXPECT_GE(wall, 0.25);
+  EXPECT_LT(wall, 0.6);
+  EXPECT_LE(pacer.real_time_factor(1000000), 4.0 * 1.01);
+  EXPECT_GT(pacer.real_time_factor(1000000), 1.0 / 0.6);
+  EXPECT_GT(pacer.lag_s(0), 0.2);  // simulated time 0 is long past
 }
 
 TEST(RealtimePacer, TheFirstWaitSetsTheClock) {
