@@ -2,14 +2,14 @@
 
 #include <algorithm>
 
-#include "dsl/evaluator.h"
+#include "dsl/evaluator_state.h"
 #include "dsl/names.h"
 
 namespace crazysim::dsl {
 
-CallArgs::CallArgs(Evaluator& ev, std::string callee, const std::vector<Value::Field>& fields,
+CallArgs::CallArgs(Diagnostics& diag, std::string callee, const std::vector<Value::Field>& fields,
                    SourceRange where)
-    : ev_(ev),
+    : diag_(diag),
       callee_(std::move(callee)),
       fields_(fields),
       used_(fields.size(), false),
@@ -29,8 +29,8 @@ const Value* CallArgs::get(const std::string& name) {
 const Value* CallArgs::require(const std::string& name, const std::string& example) {
   const Value* v = get(name);
   if (!v)
-    ev_.error(where_, "`" + callee_ + "` needs `" + name + "`",
-              "add `" + name + ": " + example + "`");
+    diag_.error(where_, "`" + callee_ + "` needs `" + name + "`",
+                "add `" + name + ": " + example + "`");
   return v;
 }
 
@@ -51,8 +51,8 @@ void CallArgs::finish() {
     if (used_[i]) continue;
     const auto& f = fields_[i];
     if (f.name.empty()) {
-      ev_.error(f.value->where, "`" + callee_ + "` takes named arguments",
-                known_.empty() ? "" : "name it: " + list_names(known_));
+      diag_.error(f.value->where, "`" + callee_ + "` takes named arguments",
+                  known_.empty() ? "" : "name it: " + list_names(known_));
       continue;
     }
     std::string near = closest_name(f.name, known_);
@@ -60,7 +60,7 @@ void CallArgs::finish() {
                            ? (known_.empty() ? "`" + callee_ + "` takes no arguments"
                                              : "`" + callee_ + "` takes " + list_names(known_))
                            : "the closest known argument is `" + near + "`";
-    ev_.error(f.name_where, "`" + callee_ + "` has no argument `" + f.name + "`", help);
+    diag_.error(f.name_where, "`" + callee_ + "` has no argument `" + f.name + "`", help);
   }
 }
 

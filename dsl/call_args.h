@@ -9,12 +9,12 @@
 
 namespace crazysim::dsl {
 
-class Evaluator;
+class Diagnostics;
 
 class CallArgs {
  public:
   // `callee` names the call in messages ("takeoff"); `fields` are its evaluated arguments.
-  CallArgs(Evaluator& ev, std::string callee, const std::vector<Value::Field>& fields,
+  CallArgs(Diagnostics& diag, std::string callee, const std::vector<Value::Field>& fields,
            SourceRange where);
 
   // The argument called `name`, or nullptr when it is not given.
@@ -28,7 +28,7 @@ class CallArgs {
   SourceRange where() const { return where_; }
 
  private:
-  Evaluator& ev_;
+  Diagnostics& diag_;
   std::string callee_;
   const std::vector<Value::Field>& fields_;
   std::vector<bool> used_;

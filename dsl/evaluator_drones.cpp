@@ -1,51 +1,49 @@
 // Drones and fleets: where they start and how each is built and configured.
+#include "dsl/evaluator_drones.h"
+
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <regex>
 
 #include "dsl/call_args.h"
-#include "dsl/evaluator.h"
 #include "dsl/names.h"
 
 namespace crazysim::dsl {
 
-namespace {}  // namespace
-
-bool Evaluator::check_new_name(const std::string& name, SourceRange where, const char* what) {
+bool DroneEvaluator::check_new_name(const std::string& name, SourceRange where, const char* what) {
   if (is_unit_name(name) || name == "all" || name == "true" || name == "false" || name == "pi") {
     error(where, "`" + name + "` is reserved and cannot name a " + what, "pick another name");
     return false;
   }
-  auto it = drone_names_.find(name);
-  if (it != drone_names_.end()) {
+  auto it = state_.drone_names.find(name);
+  if (it != state_.drone_names.end()) {
     error(where, "`" + name + "` is already declared on line " + std::to_string(it->second.line),
           "give each drone and fleet its own name");
     return false;
   }
-  if (lookup(name)) {
+  if (scopes_.lookup(name)) {
     error(where, "`" + name + "` already names a value", "pick another name");
     return false;
   }
   return true;
 }
 
-int Evaluator::add_drone(const std::string& name, Vec3 position, SourceRange where) {
-  if (static_cast<int>(scenario_->drones.size()) >= limits_.max_drones) {
-    error(where, "more than " + std::to_string(limits_.max_drones) + " drones",
-          "a scenario holds at most " + std::to_string(limits_.max_drones) + " drones");
+int DroneEvaluator::add_drone(const std::string& name, Vec3 position, SourceRange where) {
+  if (static_cast<int>(state_.scenario->drones.size()) >= diag_.limits().max_drones) {
+    error(where, "more than " + std::to_string(diag_.limits().max_drones) + " drones",
+          "a scenario holds at most " + std::to_string(diag_.limits().max_drones) + " drones");
     return -1;
   }
   DroneSpec d;
   d.name = name;
   d.position_m = position;
   d.where = where;
-  scenario_->drones.push_back(d);
-  drone_names_[name] = where;
-  return static_cast<int>(scenario_->drones.size()) - 1;
+  state_.scenario->drones.push_back(d);
+  state_.drone_names[name] = where;
+  return static_cast<int>(state_.scenario->drones.size()) - 1;
 }
 
-void Evaluator::exec_drone(const ast::Stmt& s) {
+void DroneEvaluator::exec_drone(const ast::Stmt& s) {
   if (!s.main || s.main->kind != ast::Expr::Kind::Name) {
     error(s.main ? s.main->where : s.where, "`drone` needs a name",
           "write `drone cf1 at (0, 0, 0) m`");
@@ -73,9 +71,9 @@ void Evaluator::exec_drone(const ast::Stmt& s) {
   }
   const std::string& name = s.main->text;
   if (!check_new_name(name, s.main->where, "drone")) return;
-  auto pos = vector3(eval(*at->value), Dim::length(), "a drone position");
+  auto pos = ex_.vector3(ex_.eval(*at->value), Dim::length(), "a drone position");
   if (!pos) {
-    drone_names_[name] = s.main->where;  // later uses of the name stay silent
+    state_.drone_names[name] = s.main->where;  // later uses of the name stay silent
     return;
   }
   if (pos->z < 0) {
@@ -84,15 +82,16 @@ void Evaluator::exec_drone(const ast::Stmt& s) {
   }
   int index = add_drone(name, *pos, s.main->where);
   if (index < 0 || !s.has_block) return;
-  auto saved = block_drones_;
-  block_drones_ = {index};
-  scopes_.emplace_back();
-  exec_block(s.block, Context::Drone);
-  scopes_.pop_back();
-  block_drones_ = saved;
+  auto saved = block_.drones;
+  block_.drones = {index};
+  {
+    Scopes::Block scope(scopes_);
+    blocks_.exec_block(s.block, Context::Drone);
+  }
+  block_.drones = saved;
 }
 
-void Evaluator::exec_fleet(const ast::Stmt& s) {
+void DroneEvaluator::exec_fleet(const ast::Stmt& s) {
   if (!s.main || s.main->kind != ast::Expr::Kind::Name || !s.assign || !s.clauses.empty()) {
     error(s.main ? s.main->where : s.where, "`fleet` needs a name and a layout",
           "write `fleet cf = grid(rows: 2, cols: 2, spacing: 1 m)`");
@@ -100,8 +99,8 @@ void Evaluator::exec_fleet(const ast::Stmt& s) {
   }
   const std::string& name = s.main->text;
   if (!check_new_name(name, s.main->where, "fleet")) return;
-  drone_names_[name] = s.main->where;
-  Value layout = eval(*s.assign);
+  state_.drone_names[name] = s.main->where;
+  Value layout = ex_.eval(*s.assign);
   if (!layout.ok()) return;
   static const std::vector<std::string> layouts = {"grid", "line", "ring", "points"};
   if (layout.kind != Value::Kind::Object ||
@@ -112,12 +111,12 @@ void Evaluator::exec_fleet(const ast::Stmt& s) {
                        : "the closest layout is `" + near + "`");
     return;
   }
-  CallArgs args(*this, layout.str, layout.fields, layout.where);
+  CallArgs args(diag_, layout.str, layout.fields, layout.where);
   std::vector<Vec3> positions;
   Vec3 origin;
   auto read_origin = [&](const char* key) {
     if (const Value* o = args.get(key)) {
-      auto v = vector3(*o, Dim::length(), "`" + std::string(key) + "`");
+      auto v = ex_.vector3(*o, Dim::length(), "`" + std::string(key) + "`");
       if (!v) return false;
       origin = *v;
     }
@@ -126,11 +125,12 @@ void Evaluator::exec_fleet(const ast::Stmt& s) {
   auto count_arg = [&](const char* key, const char* example) -> std::optional<int> {
     const Value* v = args.require(key, example);
     if (!v) return std::nullopt;
-    auto n = whole_number(*v, "`" + std::string(key) + "`");
+    auto n = ex_.whole_number(*v, "`" + std::string(key) + "`");
     if (!n) return std::nullopt;
-    if (*n < 1 || *n > limits_.max_drones) {
+    if (*n < 1 || *n > diag_.limits().max_drones) {
       error(v->where, "`" + std::string(key) + "` must be from 1 to " +
-                          std::to_string(limits_.max_drones) + ", got " + std::to_string(*n));
+                          std::to_string(diag_.limits().max_drones) + ", got " +
+                          std::to_string(*n));
       return std::nullopt;
     }
     return n;
@@ -138,7 +138,7 @@ void Evaluator::exec_fleet(const ast::Stmt& s) {
   auto length_arg = [&](const char* key, const char* example) -> std::optional<double> {
     const Value* v = args.require(key, example);
     if (!v) return std::nullopt;
-    auto d = quantity(*v, Dim::length(), "`" + std::string(key) + "`");
+    auto d = ex_.quantity(*v, Dim::length(), "`" + std::string(key) + "`");
     if (d && *d <= 0) {
       error(v->where, "`" + std::string(key) + "` must be positive");
       return std::nullopt;
@@ -151,9 +151,9 @@ void Evaluator::exec_fleet(const ast::Stmt& s) {
     auto cols = count_arg("cols", "4");
     auto spacing = length_arg("spacing", "1 m");
     ok = read_origin("origin") && rows && cols && spacing;
-    if (ok && static_cast<long>(*rows) * *cols > limits_.max_drones) {
+    if (ok && static_cast<long>(*rows) * *cols > diag_.limits().max_drones) {
       error(layout.where, "the grid holds " + std::to_string(static_cast<long>(*rows) * *cols) +
-                              " drones, more than " + std::to_string(limits_.max_drones));
+                              " drones, more than " + std::to_string(diag_.limits().max_drones));
       ok = false;
     }
     if (ok)
@@ -165,7 +165,7 @@ void Evaluator::exec_fleet(const ast::Stmt& s) {
     auto spacing = length_arg("spacing", "1 m");
     Vec3 dir{1, 0, 0};
     if (const Value* d = args.get("direction")) {
-      auto v = vector3(*d, Dim::none(), "`direction`");
+      auto v = ex_.vector3(*d, Dim::none(), "`direction`");
       double n = v ? std::sqrt(v->x * v->x + v->y * v->y + v->z * v->z) : 0;
       if (v && n == 0) error(d->where, "`direction` cannot be zero");
       if (!v || n == 0) ok = false;
@@ -200,7 +200,7 @@ void Evaluator::exec_fleet(const ast::Stmt& s) {
       ok = false;
     } else {
       for (const auto& item : list->items) {
-        auto p = vector3(item, Dim::length(), "a fleet position");
+        auto p = ex_.vector3(item, Dim::length(), "a fleet position");
         if (!p) {
           ok = false;
           break;
@@ -239,22 +239,23 @@ void Evaluator::exec_fleet(const ast::Stmt& s) {
         return;
       }
     }
-  scenario_->fleets.push_back(fleet);
+  state_.scenario->fleets.push_back(fleet);
   if (!s.has_block) return;
-  auto saved = block_drones_;
-  block_drones_ = fleet.members;
-  scopes_.emplace_back();
-  exec_block(s.block, Context::Fleet);
-  scopes_.pop_back();
-  block_drones_ = saved;
+  auto saved = block_.drones;
+  block_.drones = fleet.members;
+  {
+    Scopes::Block scope(scopes_);
+    blocks_.exec_block(s.block, Context::Fleet);
+  }
+  block_.drones = saved;
 }
 
-void Evaluator::exec_drone_setting(const ast::Stmt& s) {
+void DroneEvaluator::exec_drone_setting(const ast::Stmt& s) {
   const std::string& k = s.keyword;
   if (k == "mocap" || k == "positioning") {
-    PositioningSpec p = scenario_->positioning;
-    exec_positioning(s, p);
-    for (int d : block_drones_) scenario_->drones[d].positioning = p;
+    PositioningSpec p = state_.scenario->positioning;
+    world_.exec_positioning(s, p);
+    for (int d : block_.drones) state_.scenario->drones[d].positioning = p;
     return;
   }
   if (k == "param") {
@@ -262,7 +263,7 @@ void Evaluator::exec_drone_setting(const ast::Stmt& s) {
       error(s.where, "`param` needs a name and a value", "write `param \"posCtlPid.xKp\" = 2.5`");
       return;
     }
-    auto name = text(eval(*s.main), "a parameter name");
+    auto name = ex_.text(ex_.eval(*s.main), "a parameter name");
     if (!name) return;
     static const std::regex form("[A-Za-z_][A-Za-z0-9_]*\\.[A-Za-z_][A-Za-z0-9_]*");
     if (!std::regex_match(*name, form)) {
@@ -270,10 +271,10 @@ void Evaluator::exec_drone_setting(const ast::Stmt& s) {
             "parameters are named `group.name`, e.g. \"posCtlPid.xKp\"");
       return;
     }
-    auto value = quantity(eval(*s.assign), Dim::none(), "a parameter value");
+    auto value = ex_.quantity(ex_.eval(*s.assign), Dim::none(), "a parameter value");
     if (!value) return;
-    for (int d : block_drones_)
-      scenario_->drones[d].params.push_back({*name, *value, s.main->where});
+    for (int d : block_.drones)
+      state_.scenario->drones[d].params.push_back({*name, *value, s.main->where});
     return;
   }
   if (!s.main || !s.clauses.empty() || s.assign || s.has_block) {
@@ -281,7 +282,7 @@ void Evaluator::exec_drone_setting(const ast::Stmt& s) {
     return;
   }
   auto choose = [&](const std::vector<std::string>& options) -> std::optional<std::string> {
-    auto w = word(*s.main, "`" + k + "`");
+    auto w = ex_.word(*s.main, "`" + k + "`");
     if (!w) return std::nullopt;
     if (std::find(options.begin(), options.end(), *w) == options.end()) {
       std::string near = closest_name(*w, options);
@@ -294,15 +295,15 @@ void Evaluator::exec_drone_setting(const ast::Stmt& s) {
   };
   if (k == "model") {
     if (auto w = choose({"cf21", "cf21_legacy", "cf21_upgrade"}))
-      for (int d : block_drones_) scenario_->drones[d].model = *w;
+      for (int d : block_.drones) state_.scenario->drones[d].model = *w;
   } else if (k == "controller") {
     if (auto w = choose({"pid", "mellinger"}))
-      for (int d : block_drones_) scenario_->drones[d].controller = *w;
+      for (int d : block_.drones) state_.scenario->drones[d].controller = *w;
   } else if (k == "estimator") {
     if (auto w = choose({"auto", "complementary", "kalman"}))
-      for (int d : block_drones_) scenario_->drones[d].estimator = *w;
+      for (int d : block_.drones) state_.scenario->drones[d].estimator = *w;
   } else if (k == "mass") {
-    auto m = quantity(eval(*s.main), Dim::mass(), "a mass");
+    auto m = ex_.quantity(ex_.eval(*s.main), Dim::mass(), "a mass");
     if (!m) return;
     if (*m <= 0 || *m > 1) {
       error(s.main->where,
@@ -311,16 +312,16 @@ void Evaluator::exec_drone_setting(const ast::Stmt& s) {
             "write e.g. `mass 32 g`");
       return;
     }
-    for (int d : block_drones_) scenario_->drones[d].mass_kg = *m;
+    for (int d : block_.drones) state_.scenario->drones[d].mass_kg = *m;
   } else if (k == "yaw") {
-    auto y = quantity(eval(*s.main), Dim::angle(), "a yaw");
+    auto y = ex_.quantity(ex_.eval(*s.main), Dim::angle(), "a yaw");
     if (!y) return;
-    for (int d : block_drones_) scenario_->drones[d].yaw_rad = *y;
+    for (int d : block_.drones) state_.scenario->drones[d].yaw_rad = *y;
   } else if (k == "radio") {
-    auto w = word(*s.main, "`radio`");
+    auto w = ex_.word(*s.main, "`radio`");
     if (!w) return;
     std::vector<std::string> names;
-    for (const auto& r : scenario_->radios)
+    for (const auto& r : state_.scenario->radios)
       if (!r.name.empty()) names.push_back(r.name);
     if (std::find(names.begin(), names.end(), *w) == names.end()) {
       std::string near = closest_name(*w, names);
@@ -330,7 +331,7 @@ void Evaluator::exec_drone_setting(const ast::Stmt& s) {
                          : "the closest known profile is `" + near + "`");
       return;
     }
-    for (int d : block_drones_) scenario_->drones[d].radio = *w;
+    for (int d : block_.drones) state_.scenario->drones[d].radio = *w;
   }
 }
 

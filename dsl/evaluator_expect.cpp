@@ -1,8 +1,9 @@
 // Expectations: a predicate over signals, a temporal form and a window in time.
+#include "dsl/evaluator_expect.h"
+
 #include <algorithm>
 
 #include "dsl/call_args.h"
-#include "dsl/evaluator.h"
 #include "dsl/names.h"
 
 namespace crazysim::dsl {
@@ -67,7 +68,7 @@ bool is_signal_expr(const ast::Expr& e) {
 
 }  // namespace
 
-std::optional<Signal> Evaluator::signal(const ast::Expr& e, Aggregate* aggregate, Dim* dim) {
+std::optional<Signal> ExpectEvaluator::signal(const ast::Expr& e, Aggregate* aggregate, Dim* dim) {
   const ast::Expr* call = &e;
   if (e.kind == ast::Expr::Kind::Aggregate) {
     call = e.items[0].get();
@@ -97,7 +98,7 @@ std::optional<Signal> Evaluator::signal(const ast::Expr& e, Aggregate* aggregate
             "write `" + std::string(info.name) + "(cf1)`");
       return std::nullopt;
     }
-    Value v = eval(*a.value);
+    Value v = ex_.eval(*a.value);
     if (!v.ok()) return std::nullopt;
     args.push_back(std::move(v));
   }
@@ -112,8 +113,8 @@ std::optional<Signal> Evaluator::signal(const ast::Expr& e, Aggregate* aggregate
   };
   if (info.kind == SignalKind::Distance) {
     if (!arity(2, "distance(cf1, cf2)")) return std::nullopt;
-    auto a = drones(args[0], "`distance`");
-    auto b = drones(args[1], "`distance`");
+    auto a = ex_.drones(args[0], "`distance`");
+    auto b = ex_.drones(args[1], "`distance`");
     if (!a || !b) return std::nullopt;
     if (a->size() != 1 || b->size() != 1) {
       error(call->where, "`distance` is between two single drones",
@@ -130,19 +131,19 @@ std::optional<Signal> Evaluator::signal(const ast::Expr& e, Aggregate* aggregate
   }
   if (info.kind == SignalKind::Inside) {
     if (!arity(2, "inside(cf1, box(min: (-1, -1, 0) m, max: (1, 1, 2) m))")) return std::nullopt;
-    auto a = drones(args[0], "`inside`");
+    auto a = ex_.drones(args[0], "`inside`");
     if (!a) return std::nullopt;
     const Value& b = args[1];
     if (b.kind != Value::Kind::Object || b.str != "box") {
       error(b.where, "`inside` needs a `box(min: .., max: ..)`, got " + describe_value(b));
       return std::nullopt;
     }
-    CallArgs box(*this, "box", b.fields, b.where);
+    CallArgs box(diag_, "box", b.fields, b.where);
     const Value* lo = box.require("min", "(-1, -1, 0) m");
     const Value* hi = box.require("max", "(1, 1, 2) m");
     box.finish();
-    auto l = lo ? vector3(*lo, Dim::length(), "`min`") : std::nullopt;
-    auto h = hi ? vector3(*hi, Dim::length(), "`max`") : std::nullopt;
+    auto l = lo ? ex_.vector3(*lo, Dim::length(), "`min`") : std::nullopt;
+    auto h = hi ? ex_.vector3(*hi, Dim::length(), "`max`") : std::nullopt;
     if (!l || !h) return std::nullopt;
     if (l->x >= h->x || l->y >= h->y || l->z >= h->z) {
       error(b.where, "a box needs `min` below `max` on every axis");
@@ -153,7 +154,7 @@ std::optional<Signal> Evaluator::signal(const ast::Expr& e, Aggregate* aggregate
     return sig;
   }
   if (!arity(1, name + "(cf1)")) return std::nullopt;
-  auto a = drones(args[0], "`" + name + "`");
+  auto a = ex_.drones(args[0], "`" + name + "`");
   if (!a) return std::nullopt;
   if (info.kind == SignalKind::Separation && a->size() < 2) {
     error(args[0].where, "`separation` needs at least two drones",
@@ -164,9 +165,9 @@ std::optional<Signal> Evaluator::signal(const ast::Expr& e, Aggregate* aggregate
   return sig;
 }
 
-PredicatePtr Evaluator::predicate(const ast::Expr& e) {
+PredicatePtr ExpectEvaluator::predicate(const ast::Expr& e) {
   using K = ast::Expr::Kind;
-  if (!step(e.where)) return nullptr;
+  if (!diag_.step(e.where)) return nullptr;
   auto p = std::make_shared<Predicate>();
   if (e.kind == K::Paren) return predicate(*e.items[0]);
   if (e.kind == K::Unary && e.op == Tok::Ident) {  // not
@@ -215,7 +216,7 @@ PredicatePtr Evaluator::predicate(const ast::Expr& e) {
     Aggregate agg = Aggregate::None;
     Dim dim;
     auto sig = signal(*sig_side, &agg, &dim);
-    Value threshold = eval(*value_side);
+    Value threshold = ex_.eval(*value_side);
     const ast::Expr* sig_call =
         sig_side->kind == K::Aggregate ? sig_side->items[0].get() : sig_side;
     std::string sname = sig_call->kind == K::Call && sig_call->items[0]->kind == K::Name
@@ -243,7 +244,7 @@ PredicatePtr Evaluator::predicate(const ast::Expr& e) {
                 "`");
       return nullptr;
     }
-    auto t = quantity(threshold, dim, "the threshold");
+    auto t = ex_.quantity(threshold, dim, "the threshold");
     if (!t || !sig) return nullptr;
     if (agg != Aggregate::None) aggregate_seen_ = true;
     p->kind = Predicate::Kind::Compare;
@@ -288,14 +289,14 @@ PredicatePtr Evaluator::predicate(const ast::Expr& e) {
                        : "the closest known signal is `" + near + "`");
     return nullptr;
   }
-  Value v = eval(e);
+  Value v = ex_.eval(e);
   if (!v.ok()) return nullptr;
   error(e.where, "`expect` needs a condition on signals, got " + describe_value(v),
         "write e.g. `expect altitude(cf1) <= 2 m`");
   return nullptr;
 }
 
-void Evaluator::exec_expect(const ast::Stmt& s) {
+void ExpectEvaluator::exec_expect(const ast::Stmt& s) {
   Expectation x;
   x.text = s.predicate_text;
   x.where = s.predicate->where;
@@ -306,12 +307,12 @@ void Evaluator::exec_expect(const ast::Stmt& s) {
     x.name = s.name;
   } else {
     std::string base = "line" + std::to_string(s.where.line);
-    if (file_ != main_.source.get()) base = file_->name() + ":" + base;
-    int& n = expectation_lines_[base];
+    if (diag_.file_ptr() != main_) base = diag_.file().name() + ":" + base;
+    int& n = state_.expectation_lines[base];
     ++n;
     x.name = n == 1 ? base : base + "." + std::to_string(n);
   }
-  for (const auto& other : scenario_->expectations) {
+  for (const auto& other : state_.scenario->expectations) {
     if (other.name == x.name && !s.name.empty()) {
       error(s.name_where,
             "an expectation named `" + x.name + "` already exists (line " +
@@ -334,15 +335,15 @@ void Evaluator::exec_expect(const ast::Stmt& s) {
     ok = false;
   }
   if (!s.window.empty()) {
-    Value w = eval(*s.window_value);
+    Value w = ex_.eval(*s.window_value);
     if (s.window == "during") {
       if (w.ok() && w.kind != Value::Kind::Range) {
         error(s.window_value->where, "`during` needs a time range, got " + describe_value(w),
               "write `during 5 s .. 9 s`");
         ok = false;
       } else if (w.ok()) {
-        auto a = time_value(w.items[0], "the start of `during`");
-        auto b = time_value(w.items[1], "the end of `during`");
+        auto a = ex_.time_value(w.items[0], "the start of `during`");
+        auto b = ex_.time_value(w.items[1], "the end of `during`");
         if (!a || !b) {
           ok = false;
         } else if (*b <= *a) {
@@ -352,32 +353,35 @@ void Evaluator::exec_expect(const ast::Stmt& s) {
         } else {
           x.from = *a;
           x.to = *b;
-          time_checks_.push_back({*b, s.window_value->where, file_, "the end of the window"});
+          state_.time_checks.push_back(
+              {*b, s.window_value->where, diag_.file_ptr(), "the end of the window"});
         }
       } else {
         ok = false;
       }
     } else {
-      auto t = time_value(w, "`" + s.window + "`");
+      auto t = ex_.time_value(w, "`" + s.window + "`");
       if (!t) {
         ok = false;
       } else if (s.window == "from") {
         x.from = *t;
-        time_checks_.push_back({*t, s.window_value->where, file_, "the start of the window"});
+        state_.time_checks.push_back(
+            {*t, s.window_value->where, diag_.file_ptr(), "the start of the window"});
       } else if (s.window == "by") {
         x.from = 0;
         x.to = *t;
-        time_checks_.push_back({*t, s.window_value->where, file_,
-                                "`by " + format_quantity(time_to_seconds(*t), Dim::time()) + "`"});
+        state_.time_checks.push_back(
+            {*t, s.window_value->where, diag_.file_ptr(),
+             "`by " + format_quantity(time_to_seconds(*t), Dim::time()) + "`"});
       } else {  // at
         x.from = *t;
         x.to = *t;
-        time_checks_.push_back({*t, s.window_value->where, file_, "`at`"});
+        state_.time_checks.push_back({*t, s.window_value->where, diag_.file_ptr(), "`at`"});
       }
     }
   }
   if (s.seed_share) {
-    auto share = quantity(eval(*s.seed_share), Dim::none(), "the share of seeds");
+    auto share = ex_.quantity(ex_.eval(*s.seed_share), Dim::none(), "the share of seeds");
     if (!share) {
       ok = false;
     } else if (*share <= 0 || *share > 1) {
@@ -386,12 +390,12 @@ void Evaluator::exec_expect(const ast::Stmt& s) {
       ok = false;
     } else {
       x.seed_share = *share;
-      saw_seed_share_ = true;
-      seed_share_where_ = s.seed_share_where;
-      seed_share_file_ = file_;
+      state_.saw_seed_share = true;
+      state_.seed_share_where = s.seed_share_where;
+      state_.seed_share_file = diag_.file_ptr();
     }
   }
-  if (ok) scenario_->expectations.push_back(std::move(x));
+  if (ok) state_.scenario->expectations.push_back(std::move(x));
 }
 
 }  // namespace crazysim::dsl

@@ -1,9 +1,10 @@
 // Expressions: names, arithmetic with dimensions, vectors, lists, ranges, math functions.
+#include "dsl/evaluator_expr.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
-#include "dsl/evaluator.h"
 #include "dsl/names.h"
 
 namespace crazysim::dsl {
@@ -14,37 +15,17 @@ bool is_number(const Value& v) { return v.kind == Value::Kind::Number; }
 
 }  // namespace
 
-std::string Evaluator::format_quantity(double si, Dim dim) const {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%g", si);
-  std::string unit = si_symbol(dim);
-  return unit.empty() ? std::string(buf) : std::string(buf) + " " + unit;
-}
-
-const Value* Evaluator::lookup(const std::string& name) const {
-  for (auto scope = scopes_.rbegin(); scope != scopes_.rend(); ++scope)
-    if (const Binding* b = scope->find(name)) return &b->value;
-  return nullptr;
-}
-
-std::vector<std::string> Evaluator::known_names() const {
-  std::vector<std::string> names;
-  for (const auto& scope : scopes_)
-    for (const auto& b : scope) names.push_back(b.name);
-  for (const auto& d : scenario_->drones) names.push_back(d.name);
-  for (const auto& f : scenario_->fleets) names.push_back(f.name);
+std::vector<std::string> ExprEvaluator::known_names() const {
+  std::vector<std::string> names = scopes_.names();
+  for (const auto& d : state_.scenario->drones) names.push_back(d.name);
+  for (const auto& f : state_.scenario->fleets) names.push_back(f.name);
   for (const char* n : {"all", "true", "false", "pi"}) names.push_back(n);
   return names;
 }
 
-void Evaluator::bind(const std::string& name, Value v, SourceRange where) {
-  if (scopes_.empty()) scopes_.emplace_back();
-  scopes_.back().push_back({name, std::move(v)});
-}
-
-Value Evaluator::eval(const ast::Expr& e) {
+Value ExprEvaluator::eval(const ast::Expr& e) {
   using K = ast::Expr::Kind;
-  if (!step(e.where)) return Value::invalid(e.where);
+  if (!diag_.step(e.where)) return Value::invalid(e.where);
   Value v;
   switch (e.kind) {
     case K::Number:
@@ -153,7 +134,7 @@ Value Evaluator::eval(const ast::Expr& e) {
   return Value::invalid(e.where);
 }
 
-Value Evaluator::apply_unit(Value v, const ast::Unit& u, SourceRange where) {
+Value ExprEvaluator::apply_unit(Value v, const ast::Unit& u, SourceRange where) {
   if (!v.ok()) return v;
   auto scale = [&](Value& x) -> bool {
     if (!is_number(x)) {
@@ -180,14 +161,14 @@ Value Evaluator::apply_unit(Value v, const ast::Unit& u, SourceRange where) {
   return v;
 }
 
-Value Evaluator::eval_name(const ast::Expr& e) {
-  if (const Value* v = lookup(e.text)) {
+Value ExprEvaluator::eval_name(const ast::Expr& e) {
+  if (const Value* v = scopes_.lookup(e.text)) {
     Value copy = *v;
     copy.where = e.where;
     return copy;
   }
-  for (std::size_t i = 0; i < scenario_->drones.size(); ++i) {
-    if (scenario_->drones[i].name == e.text) {
+  for (std::size_t i = 0; i < state_.scenario->drones.size(); ++i) {
+    if (state_.scenario->drones[i].name == e.text) {
       Value v;
       v.kind = Value::Kind::Drones;
       v.drones = {static_cast<int>(i)};
@@ -196,7 +177,7 @@ Value Evaluator::eval_name(const ast::Expr& e) {
       return v;
     }
   }
-  for (const auto& f : scenario_->fleets) {
+  for (const auto& f : state_.scenario->fleets) {
     if (f.name == e.text) {
       Value v;
       v.kind = Value::Kind::Drones;
@@ -209,16 +190,16 @@ Value Evaluator::eval_name(const ast::Expr& e) {
   if (e.text == "all") {
     Value v;
     v.kind = Value::Kind::Drones;
-    for (std::size_t i = 0; i < scenario_->drones.size(); ++i)
+    for (std::size_t i = 0; i < state_.scenario->drones.size(); ++i)
       v.drones.push_back(static_cast<int>(i));
     v.str = "all";
     v.where = e.where;
-    all_uses_.push_back({scenario_->drones.size(), e.where, file_});
+    state_.all_uses.push_back({state_.scenario->drones.size(), e.where, diag_.file_ptr()});
     return v;
   }
   if (e.text == "true" || e.text == "false") return Value::boolean_value(e.text == "true", e.where);
   // A drone or fleet whose declaration failed was reported there; stay silent.
-  if (drone_names_.count(e.text)) return Value::invalid(e.where);
+  if (state_.drone_names.count(e.text)) return Value::invalid(e.where);
   if (e.text == "pi") return Value::number(kPi, Dim::none(), e.where);
   std::string near = closest_name(e.text, known_names());
   error(e.where, "unknown name `" + e.text + "`",
@@ -226,7 +207,7 @@ Value Evaluator::eval_name(const ast::Expr& e) {
   return Value::invalid(e.where);
 }
 
-Value Evaluator::eval_unary(const ast::Expr& e) {
+Value ExprEvaluator::eval_unary(const ast::Expr& e) {
   Value x = eval(*e.items[0]);
   if (!x.ok()) return Value::invalid(e.where);
   if (e.op == Tok::Ident) {  // not
@@ -249,7 +230,7 @@ Value Evaluator::eval_unary(const ast::Expr& e) {
   return x;
 }
 
-Value Evaluator::eval_binary(const ast::Expr& e) {
+Value ExprEvaluator::eval_binary(const ast::Expr& e) {
   const ast::Expr& le = *e.items[0];
   const ast::Expr& re = *e.items[1];
   if (e.op == Tok::Ident) {  // and, or, implies
@@ -413,7 +394,7 @@ Value Evaluator::eval_binary(const ast::Expr& e) {
   return Value::invalid(e.where);
 }
 
-std::optional<double> Evaluator::quantity(const Value& v, Dim dim, const std::string& what) {
+std::optional<double> ExprEvaluator::quantity(const Value& v, Dim dim, const std::string& what) {
   if (!v.ok()) return std::nullopt;
   if (v.kind != Value::Kind::Number) {
     error(v.where,
@@ -444,7 +425,7 @@ std::optional<double> Evaluator::quantity(const Value& v, Dim dim, const std::st
   return v.num;
 }
 
-std::optional<Vec3> Evaluator::vector3(const Value& v, Dim dim, const std::string& what) {
+std::optional<Vec3> ExprEvaluator::vector3(const Value& v, Dim dim, const std::string& what) {
   if (!v.ok()) return std::nullopt;
   if (v.kind != Value::Kind::Tuple) {
     error(v.where, what + " needs a vector (x, y, z), got " + describe_value(v),
@@ -480,7 +461,7 @@ std::optional<Vec3> Evaluator::vector3(const Value& v, Dim dim, const std::strin
   return Vec3{c[0], c[1], c[2]};
 }
 
-std::optional<SimTime> Evaluator::time_value(const Value& v, const std::string& what) {
+std::optional<SimTime> ExprEvaluator::time_value(const Value& v, const std::string& what) {
   auto s = quantity(v, Dim::time(), what);
   if (!s) return std::nullopt;
   if (*s < 0) {
@@ -495,7 +476,7 @@ std::optional<SimTime> Evaluator::time_value(const Value& v, const std::string& 
   return seconds_to_time(*s);
 }
 
-std::optional<bool> Evaluator::truth(const Value& v, const std::string& what) {
+std::optional<bool> ExprEvaluator::truth(const Value& v, const std::string& what) {
   if (!v.ok()) return std::nullopt;
   if (v.kind != Value::Kind::Bool) {
     error(v.where, what + " needs `true` or `false`, got " + describe_value(v));
@@ -504,7 +485,7 @@ std::optional<bool> Evaluator::truth(const Value& v, const std::string& what) {
   return v.boolean;
 }
 
-std::optional<std::string> Evaluator::text(const Value& v, const std::string& what) {
+std::optional<std::string> ExprEvaluator::text(const Value& v, const std::string& what) {
   if (!v.ok()) return std::nullopt;
   if (v.kind != Value::Kind::String) {
     error(v.where, what + " needs a string, got " + describe_value(v), "write it in double quotes");
@@ -513,7 +494,7 @@ std::optional<std::string> Evaluator::text(const Value& v, const std::string& wh
   return v.str;
 }
 
-std::optional<int> Evaluator::whole_number(const Value& v, const std::string& what) {
+std::optional<int> ExprEvaluator::whole_number(const Value& v, const std::string& what) {
   auto n = quantity(v, Dim::none(), what);
   if (!n) return std::nullopt;
   if (*n != std::floor(*n) || std::fabs(*n) > 1e9) {
@@ -523,7 +504,7 @@ std::optional<int> Evaluator::whole_number(const Value& v, const std::string& wh
   return static_cast<int>(*n);
 }
 
-std::optional<DroneSet> Evaluator::drones(const Value& v, const std::string& what) {
+std::optional<DroneSet> ExprEvaluator::drones(const Value& v, const std::string& what) {
   if (!v.ok()) return std::nullopt;
   if (v.kind == Value::Kind::List && !v.items.empty() &&
       std::all_of(v.items.begin(), v.items.end(),
@@ -548,8 +529,8 @@ std::optional<DroneSet> Evaluator::drones(const Value& v, const std::string& wha
   return v.drones;
 }
 
-std::optional<std::string> Evaluator::word(const ast::Expr& e, const std::string& what) {
-  if (e.kind == ast::Expr::Kind::Name && !lookup(e.text)) return e.text;
+std::optional<std::string> ExprEvaluator::word(const ast::Expr& e, const std::string& what) {
+  if (e.kind == ast::Expr::Kind::Name && !scopes_.lookup(e.text)) return e.text;
   Value v = eval(e);
   if (!v.ok()) return std::nullopt;
   if (v.kind == Value::Kind::String) return v.str;
@@ -557,7 +538,7 @@ std::optional<std::string> Evaluator::word(const ast::Expr& e, const std::string
   return std::nullopt;
 }
 
-Value Evaluator::eval_call(const ast::Expr& e) {
+Value ExprEvaluator::eval_call(const ast::Expr& e) {
   const ast::Expr& callee = *e.items[0];
   if (callee.kind != ast::Expr::Kind::Name) {
     error(callee.where, "only named functions can be called here",
@@ -708,7 +689,7 @@ Value Evaluator::eval_call(const ast::Expr& e) {
   return obj;
 }
 
-Value Evaluator::eval_index(const ast::Expr& e) {
+Value ExprEvaluator::eval_index(const ast::Expr& e) {
   Value base = eval(*e.items[0]);
   Value index = eval(*e.items[1]);
   if (!base.ok() || !index.ok()) return Value::invalid(e.where);
@@ -765,7 +746,7 @@ Value Evaluator::eval_index(const ast::Expr& e) {
   return Value::invalid(e.where);
 }
 
-Value Evaluator::eval_member(const ast::Expr& e) {
+Value ExprEvaluator::eval_member(const ast::Expr& e) {
   Value base = eval(*e.items[0]);
   if (!base.ok()) return Value::invalid(e.where);
   if (base.kind == Value::Kind::Drones) {
@@ -775,7 +756,7 @@ Value Evaluator::eval_member(const ast::Expr& e) {
               "pick one: `cf[1].position`");
         return Value::invalid(e.where);
       }
-      const Vec3& p = scenario_->drones[base.drones[0]].position_m;
+      const Vec3& p = state_.scenario->drones[base.drones[0]].position_m;
       Value v;
       v.kind = Value::Kind::Tuple;
       v.where = e.where;

@@ -1,6 +1,5 @@
-// Trajectories as values (`circle(..) + (1, 0, 0) m`) and the `follow` command that
-// flies them onboard, streamed or with a ground-station MPC. Evaluating a trajectory
-// over time is the runtime's job; here only its parameters are checked.
+// Trajectories as values (`circle(..) + (1, 0, 0) m`, `line(..) from p`). Evaluating a
+// trajectory over time is the runtime's job; here only its parameters are checked.
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -9,18 +8,12 @@
 #include <sstream>
 
 #include "dsl/call_args.h"
-#include "dsl/evaluator.h"
+#include "dsl/evaluator_expr.h"
 #include "dsl/names.h"
 
 namespace crazysim::dsl {
 
 namespace {
-
-const std::vector<std::string>& trajectory_names() {
-  static const std::vector<std::string> names = {"circle", "tilted_circle", "lemniscate", "helix",
-                                                 "line",   "waypoints",     "polynomial"};
-  return names;
-}
 
 // At most this much of a trajectory file is read (a device such as /dev/zero never ends).
 constexpr std::size_t kMaxCsvBytes = 16 * 1024 * 1024;
@@ -84,15 +77,21 @@ std::string check_poly_file(std::istream& in) {
 
 }  // namespace
 
-bool Evaluator::is_trajectory_name(const std::string& f) {
+const std::vector<std::string>& ExprEvaluator::trajectory_names() {
+  static const std::vector<std::string> names = {"circle", "tilted_circle", "lemniscate", "helix",
+                                                 "line",   "waypoints",     "polynomial"};
+  return names;
+}
+
+bool ExprEvaluator::is_trajectory_name(const std::string& f) {
   const auto& n = trajectory_names();
   // `line` also names a fleet layout: it becomes a trajectory only in `follow`.
   return f != "line" && std::find(n.begin(), n.end(), f) != n.end();
 }
 
-Value Evaluator::make_trajectory(const std::string& f, const std::vector<Value::Field>& fields,
-                                 SourceRange where) {
-  CallArgs args(*this, f, fields, where);
+Value ExprEvaluator::make_trajectory(const std::string& f, const std::vector<Value::Field>& fields,
+                                     SourceRange where) {
+  CallArgs args(diag_, f, fields, where);
   auto spec = std::make_shared<TrajectorySpec>();
   spec->where = where;
   bool ok = true;
@@ -224,7 +223,7 @@ Value Evaluator::make_trajectory(const std::string& f, const std::vector<Value::
       ok = false;
     } else {
       bool absolute = !name->empty() && (*name)[0] == '/';
-      std::string path = absolute ? *name : directory_of(file_->name()) + *name;
+      std::string path = absolute ? *name : directory_of(diag_.file().name()) + *name;
       std::ifstream in(path, std::ios::binary);
       if (!in) {
         error(v->where, "cannot read the trajectory file `" + path + "`",
@@ -237,7 +236,7 @@ Value Evaluator::make_trajectory(const std::string& f, const std::vector<Value::
       }
       // The runtime resolves a relative path against the scenario's folder; a file named
       // in an imported file is given as the path from the working directory instead.
-      spec->file = (absolute || file_ == main_.source.get()) ? *name : path;
+      spec->file = (absolute || diag_.file_ptr() == main_) ? *name : path;
     }
   }
   args.finish();
@@ -247,106 +246,6 @@ Value Evaluator::make_trajectory(const std::string& f, const std::vector<Value::
   out.trajectory = spec;
   out.where = where;
   return out;
-}
-
-bool Evaluator::build_follow(CallArgs& args, Follow& f, SimTime now) {
-  const Value* t = args.positional(0);
-  if (!t) t = args.get("trajectory");
-  if (!t) {
-    error(args.where(), "`follow` needs a trajectory",
-          "write `follow(circle(radius: 0.5 m), by: onboard)`");
-    return false;
-  }
-  Value converted;
-  if (t->kind == Value::Kind::Object && t->str == "line") {
-    converted = make_trajectory("line", t->fields, t->where);
-    if (!converted.ok()) return false;
-    t = &converted;
-  }
-  if (t->kind != Value::Kind::Trajectory) {
-    std::string near =
-        t->kind == Value::Kind::Object ? closest_name(t->str, trajectory_names()) : "";
-    error(t->where, "`follow` needs a trajectory, got " + describe_value(*t),
-          near.empty()
-              ? "trajectories are `circle`, `tilted_circle`, `lemniscate`, `helix`, `line`, "
-                "`waypoints` and `polynomial`"
-              : "the closest trajectory is `" + near + "`");
-    return false;
-  }
-  auto it = std::find(trajectory_ids_.begin(), trajectory_ids_.end(), t->trajectory);
-  if (it == trajectory_ids_.end()) {
-    trajectory_ids_.push_back(t->trajectory);
-    scenario_->trajectories.push_back(*t->trajectory);
-    it = trajectory_ids_.end() - 1;
-  }
-  f.trajectory = static_cast<int>(it - trajectory_ids_.begin());
-  const Value* by = args.get("by");
-  if (!by) return true;  // onboard
-  static const std::vector<std::string> ways = {"onboard", "stream", "mpc"};
-  if (by->kind != Value::Kind::Object ||
-      std::find(ways.begin(), ways.end(), by->str) == ways.end()) {
-    std::string near = by->kind == Value::Kind::Object ? closest_name(by->str, ways) : "";
-    error(by->where,
-          "`by` is `onboard`, `stream(rate: ..)` or `mpc(..)`, got " + describe_value(*by),
-          near.empty() ? "" : "the closest known one is `" + near + "`");
-    return false;
-  }
-  CallArgs how(*this, by->str, by->fields, by->where);
-  bool ok = true;
-  if (by->str == "onboard") {
-    f.by = Follow::By::Onboard;
-  } else {
-    f.by = by->str == "stream" ? Follow::By::Stream : Follow::By::Mpc;
-    if (const Value* r = how.get("rate")) {
-      auto q = quantity(*r, Dim::rate(), "`rate`");
-      if (q && (*q < 1 || *q > 1000)) {
-        error(r->where, "`rate` must be from 1 Hz to 1000 Hz");
-        q.reset();
-      }
-      if (!q)
-        ok = false;
-      else
-        f.rate_hz = *q;
-    }
-    if (by->str == "mpc") {
-      if (const Value* h = how.get("horizon")) {
-        auto q = quantity(*h, Dim::time(), "`horizon`");
-        if (q && (*q <= 0 || *q > 60)) {
-          error(h->where, "`horizon` must be above 0 s and at most 60 s");
-          q.reset();
-        }
-        if (!q)
-          ok = false;
-        else
-          f.horizon_s = *q;
-      }
-      if (const Value* tau = how.get("tau")) {
-        auto q = quantity(*tau, Dim::time(), "`tau`");
-        if (q && (*q <= 0 || *q > 2)) {
-          error(tau->where, "`tau` must be above 0 s and at most 2 s");
-          q.reset();
-        }
-        if (!q)
-          ok = false;
-        else
-          f.tau_s = *q;
-      }
-      if (const Value* st = how.get("steps")) {
-        auto n = whole_number(*st, "`steps`");
-        if (n && (*n < 1 || *n > 200)) {
-          error(st->where, "`steps` must be from 1 to 200");
-          n.reset();
-        }
-        if (!n)
-          ok = false;
-        else
-          f.steps = *n;
-      }
-    }
-  }
-  how.finish();
-  (void)now;
-  return ok;
 }
 
 }  // namespace crazysim::dsl

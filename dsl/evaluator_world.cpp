@@ -1,10 +1,11 @@
 // The world the drones fly in, the radio profiles between them and the ground
 // station, and how they learn their position.
+#include "dsl/evaluator_world.h"
+
 #include <algorithm>
 #include <cmath>
 
 #include "dsl/call_args.h"
-#include "dsl/evaluator.h"
 #include "dsl/names.h"
 
 namespace crazysim::dsl {
@@ -17,9 +18,9 @@ bool one_value(const ast::Stmt& s) {
 
 }  // namespace
 
-void Evaluator::exec_world_setting(const ast::Stmt& s) {
+void WorldEvaluator::exec_world_setting(const ast::Stmt& s) {
   const std::string& k = s.keyword;
-  WorldSpec& w = scenario_->world;
+  WorldSpec& w = state_.scenario->world;
   if (k == "wind") {
     const ast::Clause* from = nullptr;
     for (const auto& c : s.clauses) {
@@ -35,10 +36,10 @@ void Evaluator::exec_world_setting(const ast::Stmt& s) {
       error(s.where, "`wind` needs a speed and a direction", "write `wind 2 m/s from 270 deg`");
       return;
     }
-    Value v = eval(*s.main);
+    Value v = ex_.eval(*s.main);
     if (!from) {
       if (v.kind == Value::Kind::Tuple) {
-        if (auto vec = vector3(v, Dim::speed(), "`wind`")) w.wind_mps = *vec;
+        if (auto vec = ex_.vector3(v, Dim::speed(), "`wind`")) w.wind_mps = *vec;
         return;
       }
       if (v.ok())
@@ -46,8 +47,8 @@ void Evaluator::exec_world_setting(const ast::Stmt& s) {
               "write `wind 2 m/s from 270 deg` or a vector");
       return;
     }
-    auto speed = quantity(v, Dim::speed(), "`wind`");
-    auto dir = quantity(eval(*from->value), Dim::angle(), "the wind direction");
+    auto speed = ex_.quantity(v, Dim::speed(), "`wind`");
+    auto dir = ex_.quantity(ex_.eval(*from->value), Dim::angle(), "the wind direction");
     if (!speed || !dir) return;
     if (*speed < 0 || *speed > 30) {
       error(s.main->where,
@@ -63,7 +64,7 @@ void Evaluator::exec_world_setting(const ast::Stmt& s) {
     return;
   }
   if (k == "gravity") {
-    auto g = quantity(eval(*s.main), Dim::acceleration(), "`gravity`");
+    auto g = ex_.quantity(ex_.eval(*s.main), Dim::acceleration(), "`gravity`");
     if (!g) return;
     if (*g <= 0 || *g > 30) {
       error(s.main->where, "`gravity` must be above 0 and at most 30 m/s^2");
@@ -71,7 +72,7 @@ void Evaluator::exec_world_setting(const ast::Stmt& s) {
     }
     w.gravity_mps2 = *g;
   } else if (k == "gusts") {
-    auto g = quantity(eval(*s.main), Dim::speed(), "`gusts`");
+    auto g = ex_.quantity(ex_.eval(*s.main), Dim::speed(), "`gusts`");
     if (!g) return;
     if (*g < 0 || *g > 20) {
       error(s.main->where, "`gusts` must be from 0 to 20 m/s");
@@ -79,7 +80,7 @@ void Evaluator::exec_world_setting(const ast::Stmt& s) {
     }
     w.gust_mps = *g;
   } else if (k == "ground" || k == "sensor_noise") {
-    auto word_value = word(*s.main, "`" + k + "`");
+    auto word_value = ex_.word(*s.main, "`" + k + "`");
     if (!word_value) return;
     bool on;
     if (*word_value == "on" || *word_value == "true") {
@@ -92,18 +93,18 @@ void Evaluator::exec_world_setting(const ast::Stmt& s) {
     }
     (k == "ground" ? w.ground : w.sensor_noise) = on;
   } else if (k == "obstacle") {
-    Value b = eval(*s.main);
+    Value b = ex_.eval(*s.main);
     if (!b.ok()) return;
     if (b.kind != Value::Kind::Object || b.str != "box") {
       error(s.main->where, "`obstacle` needs a `box(min: .., max: ..)`, got " + describe_value(b));
       return;
     }
-    CallArgs args(*this, "box", b.fields, b.where);
+    CallArgs args(diag_, "box", b.fields, b.where);
     const Value* lo = args.require("min", "(0, 0, 0) m");
     const Value* hi = args.require("max", "(1, 1, 1) m");
     args.finish();
-    auto l = lo ? vector3(*lo, Dim::length(), "`min`") : std::nullopt;
-    auto h = hi ? vector3(*hi, Dim::length(), "`max`") : std::nullopt;
+    auto l = lo ? ex_.vector3(*lo, Dim::length(), "`min`") : std::nullopt;
+    auto h = hi ? ex_.vector3(*hi, Dim::length(), "`max`") : std::nullopt;
     if (!l || !h) return;
     if (l->x >= h->x || l->y >= h->y || l->z >= h->z) {
       error(s.main->where, "a box needs `min` below `max` on every axis");
@@ -113,12 +114,12 @@ void Evaluator::exec_world_setting(const ast::Stmt& s) {
   }
 }
 
-void Evaluator::exec_radio(const ast::Stmt& s) {
+void WorldEvaluator::exec_radio(const ast::Stmt& s) {
   if (!s.has_block || !s.clauses.empty() || s.assign) {
     error(s.where, "`radio` takes an optional name and a block", "write `radio { loss 1 % }`");
     return;
   }
-  RadioProfile* profile = &scenario_->radios[0];
+  RadioProfile* profile = &state_.scenario->radios[0];
   if (s.main) {
     if (s.main->kind != ast::Expr::Kind::Name) {
       error(s.main->where, "a radio profile is named with a plain name",
@@ -126,7 +127,7 @@ void Evaluator::exec_radio(const ast::Stmt& s) {
       return;
     }
     const std::string& name = s.main->text;
-    for (const auto& r : scenario_->radios) {
+    for (const auto& r : state_.scenario->radios) {
       if (r.name == name) {
         error(s.main->where, "radio profile `" + name + "` is already declared on line " +
                                  std::to_string(r.where.line));
@@ -136,10 +137,10 @@ void Evaluator::exec_radio(const ast::Stmt& s) {
     RadioProfile r;
     r.name = name;
     r.where = s.main->where;
-    scenario_->radios.push_back(r);
-    profile = &scenario_->radios.back();
+    state_.scenario->radios.push_back(r);
+    profile = &state_.scenario->radios.back();
   } else {
-    for (const auto& seen : seen_settings_) {
+    for (const auto& seen : state_.seen_settings) {
       if (seen.key == "radio") {
         error(s.where,
               "the default radio is already set on line " + std::to_string(seen.where.line),
@@ -147,27 +148,26 @@ void Evaluator::exec_radio(const ast::Stmt& s) {
         return;
       }
     }
-    seen_settings_.push_back({"radio", nullptr, s.where});
+    state_.seen_settings.push_back({"radio", nullptr, s.where});
     profile->where = s.where;
   }
   // The block may add more profiles (it cannot: radio is top level), so the pointer is stable.
-  RadioProfile* saved = block_radio_;
-  std::size_t index = static_cast<std::size_t>(profile - scenario_->radios.data());
-  block_radio_ = profile;
-  scopes_.emplace_back();
-  exec_block(s.block, Context::Radio);
-  scopes_.pop_back();
-  block_radio_ = saved;
-  (void)index;
+  RadioProfile* saved = block_.radio;
+  block_.radio = profile;
+  {
+    Scopes::Block scope(scopes_);
+    blocks_.exec_block(s.block, Context::Radio);
+  }
+  block_.radio = saved;
 }
 
-std::optional<LatencyModel> Evaluator::latency_model(const ast::Expr& e) {
-  Value v = eval(e);
+std::optional<LatencyModel> WorldEvaluator::latency_model(const ast::Expr& e) {
+  Value v = ex_.eval(e);
   if (!v.ok()) return std::nullopt;
   LatencyModel m;
   auto nonneg = [&](const Value* x, const std::string& what) -> std::optional<double> {
     if (!x) return std::nullopt;
-    auto t = quantity(*x, Dim::time(), what);
+    auto t = ex_.quantity(*x, Dim::time(), what);
     if (t && (*t < 0 || *t > 10)) {
       error(x->where, what + " must be from 0 s to 10 s, got " + format_quantity(*t, Dim::time()));
       return std::nullopt;
@@ -191,7 +191,7 @@ std::optional<LatencyModel> Evaluator::latency_model(const ast::Expr& e) {
                        : "the closest known model is `" + near + "`");
     return std::nullopt;
   }
-  CallArgs args(*this, v.str, v.fields, v.where);
+  CallArgs args(diag_, v.str, v.fields, v.where);
   bool ok = true;
   if (v.str == "constant") {
     const Value* x = args.positional(0);
@@ -232,7 +232,7 @@ std::optional<LatencyModel> Evaluator::latency_model(const ast::Expr& e) {
           break;
         }
         auto t = nonneg(&item.items[0], "a histogram latency");
-        auto wgt = quantity(item.items[1], Dim::none(), "a histogram weight");
+        auto wgt = ex_.quantity(item.items[1], Dim::none(), "a histogram weight");
         if (!t || !wgt) {
           ok = false;
           break;
@@ -271,7 +271,7 @@ std::optional<LatencyModel> Evaluator::latency_model(const ast::Expr& e) {
   return m;
 }
 
-void Evaluator::exec_radio_setting(const ast::Stmt& s, RadioProfile& r) {
+void WorldEvaluator::exec_radio_setting(const ast::Stmt& s, RadioProfile& r) {
   const std::string& k = s.keyword;
   if (k == "outage") {
     const ast::Clause *from = nullptr, *to = nullptr;
@@ -281,14 +281,14 @@ void Evaluator::exec_radio_setting(const ast::Stmt& s, RadioProfile& r) {
       error(s.where, "`outage` needs `from` and `to`", "write `outage from 5 s to 7 s`");
       return;
     }
-    auto a = time_value(eval(*from->value), "the start of the outage");
-    auto b = time_value(eval(*to->value), "the end of the outage");
+    auto a = ex_.time_value(ex_.eval(*from->value), "the start of the outage");
+    auto b = ex_.time_value(ex_.eval(*to->value), "the end of the outage");
     if (!a || !b) return;
     if (*b <= *a) {
       error(to->value->where, "the outage ends before it starts");
       return;
     }
-    time_checks_.push_back({*a, from->value->where, file_, "the outage"});
+    state_.time_checks.push_back({*a, from->value->where, diag_.file_ptr(), "the outage"});
     r.outages.push_back({*a, *b});
     return;
   }
@@ -302,7 +302,7 @@ void Evaluator::exec_radio_setting(const ast::Stmt& s, RadioProfile& r) {
     if (k != "downlink_latency") r.uplink = *m;
     if (k != "uplink_latency") r.downlink = *m;
   } else if (k == "loss") {
-    auto p = quantity(eval(*s.main), Dim::none(), "`loss`");
+    auto p = ex_.quantity(ex_.eval(*s.main), Dim::none(), "`loss`");
     if (!p) return;
     if (*p < 0 || *p > 1) {
       error(s.main->where,
@@ -313,7 +313,7 @@ void Evaluator::exec_radio_setting(const ast::Stmt& s, RadioProfile& r) {
     }
     r.loss = *p;
   } else if (k == "retries") {
-    auto n = whole_number(eval(*s.main), "`retries`");
+    auto n = ex_.whole_number(ex_.eval(*s.main), "`retries`");
     if (!n) return;
     if (*n < 0 || *n > 100) {
       error(s.main->where, "`retries` must be from 0 to 100");
@@ -321,7 +321,7 @@ void Evaluator::exec_radio_setting(const ast::Stmt& s, RadioProfile& r) {
     }
     r.retries = *n;
   } else if (k == "retry_interval") {
-    auto t = quantity(eval(*s.main), Dim::time(), "`retry_interval`");
+    auto t = ex_.quantity(ex_.eval(*s.main), Dim::time(), "`retry_interval`");
     if (!t) return;
     if (*t <= 0 || *t > 1) {
       error(s.main->where, "`retry_interval` must be above 0 s and at most 1 s");
@@ -329,7 +329,7 @@ void Evaluator::exec_radio_setting(const ast::Stmt& s, RadioProfile& r) {
     }
     r.retry_interval_s = *t;
   } else if (k == "bandwidth") {
-    auto b = quantity(eval(*s.main), Dim::rate(), "`bandwidth`");
+    auto b = ex_.quantity(ex_.eval(*s.main), Dim::rate(), "`bandwidth`");
     if (!b) return;
     if (*b < 0) {
       error(s.main->where, "`bandwidth` cannot be negative");
@@ -337,7 +337,7 @@ void Evaluator::exec_radio_setting(const ast::Stmt& s, RadioProfile& r) {
     }
     r.bandwidth_pps = *b;
   } else if (k == "drones_per_radio") {
-    auto n = whole_number(eval(*s.main), "`drones_per_radio`");
+    auto n = ex_.whole_number(ex_.eval(*s.main), "`drones_per_radio`");
     if (!n) return;
     if (*n < 1 || *n > 256) {
       // The packed localization id (the last byte of the radio address) tells at most 256
@@ -351,7 +351,7 @@ void Evaluator::exec_radio_setting(const ast::Stmt& s, RadioProfile& r) {
   }
 }
 
-void Evaluator::exec_positioning(const ast::Stmt& s, PositioningSpec& p) {
+void WorldEvaluator::exec_positioning(const ast::Stmt& s, PositioningSpec& p) {
   std::string kind;
   if (s.keyword == "mocap") {
     if (s.main || !s.clauses.empty() || s.assign) {
@@ -364,7 +364,7 @@ void Evaluator::exec_positioning(const ast::Stmt& s, PositioningSpec& p) {
       error(s.where, "`positioning` needs a kind", "write `positioning perfect`");
       return;
     }
-    auto w = word(*s.main, "`positioning`");
+    auto w = ex_.word(*s.main, "`positioning`");
     if (!w) return;
     static const std::vector<std::string> kinds = {"mocap", "perfect", "flowdeck"};
     if (std::find(kinds.begin(), kinds.end(), *w) == kinds.end()) {
@@ -384,22 +384,23 @@ void Evaluator::exec_positioning(const ast::Stmt& s, PositioningSpec& p) {
            : kind == "perfect" ? PositioningSpec::Kind::Perfect
                                : PositioningSpec::Kind::FlowDeck;
   if (!s.has_block) return;
-  PositioningSpec* saved = block_positioning_;
-  block_positioning_ = &p;
-  scopes_.emplace_back();
-  exec_block(s.block, Context::Mocap);
-  scopes_.pop_back();
-  block_positioning_ = saved;
+  PositioningSpec* saved = block_.positioning;
+  block_.positioning = &p;
+  {
+    Scopes::Block scope(scopes_);
+    blocks_.exec_block(s.block, Context::Mocap);
+  }
+  block_.positioning = saved;
 }
 
-void Evaluator::exec_mocap_setting(const ast::Stmt& s, PositioningSpec& p) {
+void WorldEvaluator::exec_mocap_setting(const ast::Stmt& s, PositioningSpec& p) {
   const std::string& k = s.keyword;
   if (!one_value(s)) {
     error(s.where, "`" + k + "` takes one value");
     return;
   }
   if (k == "rate") {
-    auto r = quantity(eval(*s.main), Dim::rate(), "`rate`");
+    auto r = ex_.quantity(ex_.eval(*s.main), Dim::rate(), "`rate`");
     if (!r) return;
     if (*r < 1 || *r > 1000) {
       error(s.main->where,
@@ -408,7 +409,7 @@ void Evaluator::exec_mocap_setting(const ast::Stmt& s, PositioningSpec& p) {
     }
     p.rate_hz = *r;
   } else if (k == "noise") {
-    auto n = quantity(eval(*s.main), Dim::length(), "`noise`");
+    auto n = ex_.quantity(ex_.eval(*s.main), Dim::length(), "`noise`");
     if (!n) return;
     if (*n < 0 || *n > 1) {
       error(s.main->where, "`noise` must be from 0 m to 1 m");
@@ -416,7 +417,7 @@ void Evaluator::exec_mocap_setting(const ast::Stmt& s, PositioningSpec& p) {
     }
     p.noise_m = *n;
   } else if (k == "latency") {
-    auto t = quantity(eval(*s.main), Dim::time(), "`latency`");
+    auto t = ex_.quantity(ex_.eval(*s.main), Dim::time(), "`latency`");
     if (!t) return;
     if (*t < 0 || *t > 1) {
       error(s.main->where, "`latency` must be from 0 s to 1 s");
@@ -424,7 +425,7 @@ void Evaluator::exec_mocap_setting(const ast::Stmt& s, PositioningSpec& p) {
     }
     p.latency_s = *t;
   } else if (k == "send") {
-    auto w = word(*s.main, "`send`");
+    auto w = ex_.word(*s.main, "`send`");
     if (!w) return;
     if (*w != "pose" && *w != "position") {
       error(s.main->where, "`send` is `pose` or `position`, got `" + *w + "`");

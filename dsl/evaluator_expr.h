@@ -1,0 +1,61 @@
+// Expressions: names, arithmetic with dimensions, vectors, lists, ranges, math
+// functions, trajectory values; and the checked conversions every statement uses to
+// read a value as what it needs (a duration, a position, a set of drones...).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "dsl/ast.h"
+#include "dsl/evaluator_state.h"
+#include "dsl/value.h"
+
+namespace crazysim::dsl {
+
+class ExprEvaluator {
+ public:
+  // `main` is the scenario file (a trajectory file named in an import is resolved apart).
+  ExprEvaluator(Diagnostics& diag, Scopes& scopes, VariantState& state, const SourceFile* main)
+      : diag_(diag), scopes_(scopes), state_(state), main_(main) {}
+
+  Value eval(const ast::Expr& e);
+
+  // Checks that v is a Number of dimension `dim`; reports and returns nullopt otherwise.
+  // `what` names it in the message ("a duration", "`height`").
+  std::optional<double> quantity(const Value& v, Dim dim, const std::string& what);
+  std::optional<Vec3> vector3(const Value& v, Dim dim, const std::string& what);
+  std::optional<SimTime> time_value(const Value& v, const std::string& what);
+  std::optional<bool> truth(const Value& v, const std::string& what);
+  std::optional<std::string> text(const Value& v, const std::string& what);
+  std::optional<int> whole_number(const Value& v, const std::string& what);
+  std::optional<DroneSet> drones(const Value& v, const std::string& what);
+  // A bare word (`pid`) or a string; reports otherwise.
+  std::optional<std::string> word(const ast::Expr& e, const std::string& what);
+
+  // evaluator_trajectories.cpp: trajectory values
+  static bool is_trajectory_name(const std::string& f);
+  static const std::vector<std::string>& trajectory_names();
+  Value make_trajectory(const std::string& f, const std::vector<Value::Field>& fields,
+                        SourceRange where);
+
+ private:
+  void error(SourceRange where, const std::string& message, const std::string& help = "") {
+    diag_.error(where, message, help);
+  }
+  Value eval_name(const ast::Expr& e);
+  Value eval_unary(const ast::Expr& e);
+  Value eval_binary(const ast::Expr& e);
+  Value eval_call(const ast::Expr& e);
+  Value eval_index(const ast::Expr& e);
+  Value eval_member(const ast::Expr& e);
+  Value apply_unit(Value v, const ast::Unit& u, SourceRange where);
+  std::vector<std::string> known_names() const;
+
+  Diagnostics& diag_;
+  Scopes& scopes_;
+  VariantState& state_;
+  const SourceFile* main_;
+};
+
+}  // namespace crazysim::dsl

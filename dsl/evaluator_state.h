@@ -1,0 +1,174 @@
+// The state the parts of the evaluator share, grouped by what it is about: the
+// diagnostics of the statement being evaluated, the names in scope, the block the
+// statement sits in, and what one variant has built so far. Each part of the evaluator
+// (dsl/evaluator_*.h) is handed the objects it needs, and nothing else.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "dsl/ast.h"
+#include "dsl/limits.h"
+#include "dsl/reporter.h"
+#include "dsl/scenario.h"
+#include "dsl/source_file.h"
+#include "dsl/value.h"
+
+namespace crazysim::dsl {
+
+// What a block's statements configure; settings are looked up per context.
+enum class Context { Top, World, Radio, Mocap, Drone, Fleet, At, Import };
+
+// "3 m", "0.02 s", "4": a value in SI with its unit, for messages.
+std::string format_quantity(double si, Dim dim);
+
+// Reports the errors of the file being evaluated and counts evaluation steps.
+class Diagnostics {
+ public:
+  Diagnostics(Reporter& reporter, const Limits& limits) : reporter_(reporter), limits_(limits) {}
+
+  // An error every variant shares is reported once, plainly; one that only some
+  // variants have says which.
+  void error(SourceRange where, const std::string& message, const std::string& help = "");
+  // Counts an evaluation step; false once over the limit (which is reported once).
+  bool step(SourceRange where);
+  // True once evaluation should stop: out of steps, or too many errors.
+  bool stopped() const { return out_of_steps_ || reporter_.full(); }
+  bool out_of_steps() const { return out_of_steps_; }
+
+  // The file of the statement being evaluated (the main file or an imported one).
+  const SourceFile& file() const { return *file_; }
+  const SourceFile* file_ptr() const { return file_; }
+  void set_file(const SourceFile* file) { file_ = file; }
+  void set_variant(int index, std::string name) {
+    variant_index_ = index;
+    variant_name_ = std::move(name);
+  }
+  Reporter& reporter() { return reporter_; }
+  const Limits& limits() const { return limits_; }
+
+ private:
+  Reporter& reporter_;
+  Limits limits_;
+  const SourceFile* file_ = nullptr;
+  long steps_ = 0;  // over all variants
+  bool out_of_steps_ = false;
+  int variant_index_ = 0;     // of the variant being evaluated
+  std::string variant_name_;  // "latency=20ms"
+};
+
+// The values bound by `let`, `for` and sweeps, innermost block last.
+class Scopes {
+ public:
+  struct Binding {
+    std::string name;
+    Value value;
+  };
+
+  const Value* lookup(const std::string& name) const;
+  // True when `name` is bound in the innermost block.
+  bool bound_here(const std::string& name) const { return scopes_.back().find(name); }
+  void bind(const std::string& name, Value v);
+  void push() { scopes_.emplace_back(); }
+  void pop() { scopes_.pop_back(); }
+  void reset() {
+    scopes_.clear();
+    scopes_.emplace_back();
+  }
+  std::size_t depth() const { return scopes_.size(); }
+  // Every bound name, outermost first, for "the closest known name" hints.
+  std::vector<std::string> names() const;
+
+  // Opens a block's scope for as long as it lives.
+  class Block {
+   public:
+    explicit Block(Scopes& s) : s_(s) { s_.push(); }
+    ~Block() { s_.pop(); }
+    Block(const Block&) = delete;
+    Block& operator=(const Block&) = delete;
+
+   private:
+    Scopes& s_;
+  };
+
+ private:
+  // The names bound in one block, in order, with an index so that a file of many `let`s
+  // is not quadratic to evaluate.
+  struct Scope {
+    std::vector<Binding> items;
+    std::unordered_map<std::string, std::size_t> last;  // name -> its latest item
+    void push_back(Binding b) {
+      last[b.name] = items.size();
+      items.push_back(std::move(b));
+    }
+    const Binding* find(const std::string& name) const {
+      auto it = last.find(name);
+      return it == last.end() ? nullptr : &items[it->second];
+    }
+  };
+  std::vector<Scope> scopes_{1};
+};
+
+// Where the statement being evaluated sits: the time of its `at`, the drones, radio
+// profile or positioning of the block around it.
+struct BlockTarget {
+  std::optional<SimTime> now;              // inside `at`
+  std::vector<int> drones;                 // inside a drone or fleet block
+  RadioProfile* radio = nullptr;           // inside a radio block
+  PositioningSpec* positioning = nullptr;  // inside a mocap block
+};
+
+// A time that must not be after the end of the scenario, checked once `duration` is known.
+struct TimeCheck {
+  SimTime time;
+  SourceRange where;
+  const SourceFile* file;
+  std::string what;
+};
+
+// `all` means the drones declared so far: later ones would be missed.
+struct AllUse {
+  std::size_t drones;
+  SourceRange where;
+  const SourceFile* file;
+};
+
+// A setting that may be given once (`duration`, the default `radio`).
+struct SeenSetting {
+  std::string key;
+  const void* owner;
+  SourceRange where;
+};
+
+// What one variant has built so far, and the checks left for its end.
+struct VariantState {
+  Scenario* scenario = nullptr;
+  std::map<std::string, SourceRange> drone_names;  // drones and fleets, declared or attempted
+  std::vector<std::shared_ptr<TrajectorySpec>> trajectory_ids;  // index = Scenario::trajectories
+  std::map<std::string, int> expectation_lines;                 // default names already used
+  std::vector<TimeCheck> time_checks;
+  std::vector<AllUse> all_uses;
+  std::vector<SeenSetting> seen_settings;
+  bool duration_broken = false;  // a bad `duration`: skip the checks against it
+  bool saw_seed_share = false;   // `in ... of seeds`, first seen at:
+  SourceRange seed_share_where;
+  const SourceFile* seed_share_file = nullptr;
+
+  Scenario& sc() { return *scenario; }
+};
+
+// Runs the statements of a block in a context (the statement part of the evaluator);
+// the world, radio, drone and fleet parts hand their blocks back to it.
+class BlockRunner {
+ public:
+  virtual void exec_block(const ast::Block& block, Context ctx) = 0;
+
+ protected:
+  ~BlockRunner() = default;
+};
+
+}  // namespace crazysim::dsl
