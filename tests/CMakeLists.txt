@@ -27,3 +27,14 @@ endforeach()
 
 # The dsl front end's libFuzzer run builds its own small clang build (tests/dsl/fuzz).
 include(${CMAKE_CURRENT_SOURCE_DIR}/dsl/fuzz/tests.cmake)
+
+# The documentation's examples and the teaching labs, run through the program as a reader
+# does (tests/docs/): they need the crazysim executable, not a library.
+file(GLOB DOCS_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/docs/*_test.cpp)
+add_executable(docs_tests ${DOCS_TESTS} ${CMAKE_CURRENT_SOURCE_DIR}/docs/markdown.cpp)
+target_link_libraries(docs_tests PRIVATE GTest::gtest GTest::gtest_main)
+target_include_directories(docs_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(docs_tests PRIVATE CRAZYSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  CRAZYSIM_BINARY="$<TARGET_FILE:crazysim>" BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+add_dependencies(docs_tests crazysim)
+gtest_discover_tests(docs_tests DISCOVERY_TIMEOUT 60)

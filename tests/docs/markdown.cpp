@@ -1,0 +1,189 @@
+#include "tests/docs/markdown.h"
+
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+namespace crazysim::docs {
+namespace fs = std::filesystem;
+
+std::vector<Block> fenced_blocks(const std::string& markdown) {
+  std::vector<Block> blocks;
+  std::istringstream in(markdown);
+  std::string line;
+  int n = 0;
+  bool open = false;
+  while (std::getline(in, line)) {
+    ++n;
+    if (line.rfind("```", 0) == 0) {
+      if (open) {
+        open = false;
+      } else {
+        std::string tag = line.substr(3);
+        while (!tag.empty() && tag.back() == ' ') tag.pop_back();
+        blocks.push_back({tag, "", n + 1});
+        open = true;
+      }
+      continue;
+    }
+    if (open) blocks.back().text += line + "\n";
+  }
+  return blocks;
+}
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void write_file(const std::string& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary) << text;
+}
+
+std::string source_dir() { return CRAZYSIM_SOURCE_DIR; }
+
+std::vector<std::string> lab_dirs() {
+  std::vector<std::string> labs;
+  for (const auto& e : fs::directory_iterator(source_dir() + "/tutorials")) {
+    std::string name = e.path().filename().string();
+    if (e.is_directory() && name.rfind("lab", 0) == 0) labs.push_back("tutorials/" + name);
+  }
+  std::sort(labs.begin(), labs.end());
+  return labs;
+}
+
+namespace {
+
+std::string shell_quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+}  // namespace
+
+std::string scratch_dir(const std::string& name) {
+  fs::path dir = fs::path(BINARY_DIR) / "docs_scratch" / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir / ".bin");
+  for (const char* d : {"tutorials", "scenarios", "docs"})
+    fs::create_directory_symlink(fs::path(source_dir()) / d, dir / d);
+  fs::create_symlink(CRAZYSIM_BINARY, dir / ".bin" / "crazysim");
+  return dir.string();
+}
+
+CommandResult run_in(const std::string& dir, const std::string& command, int previous_exit) {
+  std::string script = "cd " + shell_quote(dir) + " && export PATH=" + shell_quote(dir + "/.bin") +
+                       ":\"$PATH\" && (exit " + std::to_string(previous_exit) + "); " + command;
+  std::string full = "bash -c " + shell_quote(script) + " 2>&1";
+  CommandResult r;
+  FILE* p = popen(full.c_str(), "r");
+  if (!p) return r;
+  char buf[4096];
+  std::size_t got;
+  while ((got = fread(buf, 1, sizeof buf, p)) > 0) r.output.append(buf, got);
+  int status = pclose(p);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+namespace {
+
+std::string without_wall_clock(const std::string& line) {
+  static const std::regex simulated_in("simulated in [0-9.]+ s");
+  static const std::regex real_time("[0-9.]+x real time");
+  std::string s = std::regex_replace(line, simulated_in, "simulated in # s");
+  s = std::regex_replace(s, real_time, "#x real time");
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\r')) s.pop_back();
+  return s;
+}
+
+struct Token {
+  bool number = false;
+  std::string text;
+};
+
+// Text and numbers: a number starts at a digit (or a sign before one) that does not follow
+// a letter, digit, '_' or '.', so that `cf13` and `lab1` stay text.
+std::vector<Token> tokens(const std::string& s) {
+  std::vector<Token> out;
+  std::size_t i = 0;
+  auto is_word = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
+  while (i < s.size()) {
+    bool starts = false;
+    std::size_t j = i;
+    bool after_word = i > 0 && (is_word(s[i - 1]) || s[i - 1] == '.');
+    if (!after_word) {
+      if ((s[i] == '+' || s[i] == '-') && i + 1 < s.size() && std::isdigit(s[i + 1])) {
+        starts = true;
+        j = i + 1;
+      } else if (std::isdigit(static_cast<unsigned char>(s[i]))) {
+        starts = true;
+      }
+    }
+    if (starts) {
+      while (j < s.size() && std::isdigit(static_cast<unsigned char>(s[j]))) ++j;
+      if (j + 1 < s.size() && s[j] == '.' && std::isdigit(static_cast<unsigned char>(s[j + 1]))) {
+        ++j;
+        while (j < s.size() && std::isdigit(static_cast<unsigned char>(s[j]))) ++j;
+      }
+      out.push_back({true, s.substr(i, j - i)});
+      i = j;
+      continue;
+    }
+    if (out.empty() || out.back().number) out.push_back({false, ""});
+    out.back().text += s[i++];
+  }
+  return out;
+}
+
+bool numbers_match(const std::string& e, const std::string& a) {
+  if (e.find('.') == std::string::npos) return e == a;  // counts, lines, ids: exact
+  if ((e[0] == '+' || e[0] == '-' || a[0] == '+' || a[0] == '-') && e[0] != a[0]) return false;
+  double x = std::strtod(e.c_str(), nullptr), y = std::strtod(a.c_str(), nullptr);
+  return std::fabs(x - y) <= 0.1 * std::max(std::fabs(x), std::fabs(y)) + 0.01;
+}
+
+}  // namespace
+
+bool line_matches(const std::string& expected, const std::string& actual) {
+  std::vector<Token> e = tokens(without_wall_clock(expected));
+  std::vector<Token> a = tokens(without_wall_clock(actual));
+  if (e.size() != a.size()) return false;
+  for (std::size_t i = 0; i < e.size(); ++i) {
+    if (e[i].number != a[i].number) return false;
+    if (e[i].number ? !numbers_match(e[i].text, a[i].text) : e[i].text != a[i].text) return false;
+  }
+  return true;
+}
+
+bool transcript_matches(const std::string& expected, const std::string& actual,
+                        std::string* missing) {
+  std::vector<std::string> lines;
+  std::istringstream in(actual);
+  for (std::string l; std::getline(in, l);) lines.push_back(l);
+  std::size_t at = 0;
+  std::istringstream want(expected);
+  for (std::string w; std::getline(want, w);) {
+    if (w.find_first_not_of(" \t") == std::string::npos || w == "...") continue;
+    std::size_t k = at;
+    while (k < lines.size() && !line_matches(w, lines[k])) ++k;
+    if (k == lines.size()) {
+      if (missing) *missing = w;
+      return false;
+    }
+    at = k + 1;
+  }
+  return true;
+}
+
+}  // namespace crazysim::docs
