@@ -7,7 +7,11 @@ namespace crazysim::fw {
 Crazyflie::Crazyflie(const PlatformConfig& config) : stack_(std::make_unique<Stack>(config)) {}
 Crazyflie::~Crazyflie() = default;
 
-void Crazyflie::receive(const CrtpPacket& packet) { stack_->receive(packet); }
+void Crazyflie::receive(const CrtpPacket& packet, bool broadcast) {
+  stack_->receive(packet, broadcast);
+}
+
+void Crazyflie::set_link_rssi(std::uint8_t minus_dbm) { stack_->radio.rssi = minus_dbm; }
 
 void Crazyflie::tick(const SensorInput& sensors) { stack_->tick(sensors); }
 

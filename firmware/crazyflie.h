@@ -13,6 +13,7 @@
 
 #include "firmware/controller/controller.h"  // OutOfTreeController
 #include "firmware/crtp.h"
+#include "firmware/param_store.h"
 #include "firmware/platform/props.h"  // Propellers and the prop tables
 
 namespace crazysim::fw {
@@ -66,6 +67,10 @@ struct PlatformConfig {
   // without radio or latency; std devs locSrv.extPosStdDev / extQuatStdDev). The
   // complementary estimator ignores it, as it ignores every position.
   bool perfect_pose_to_estimator = false;
+  // The drone's persistent-param storage (its EEPROM). Shared so that a drone rebooted within
+  // a run keeps what was stored, and so that a scenario can preload it; null: a fresh, empty
+  // store of its own.
+  std::shared_ptr<ParamStore> storage;
 };
 
 class Stack;     // the modules, in firmware/stack.h
@@ -79,7 +84,10 @@ class Crazyflie {
   Crazyflie& operator=(const Crazyflie&) = delete;
 
   // A packet from the radio (uplink). Malformed packets get the real answer or none.
-  void receive(const CrtpPacket& packet);
+  // `broadcast`: it came as a radio broadcast (counted in radio.numRxBc, else numRxUc).
+  void receive(const CrtpPacket& packet, bool broadcast = false);
+  // The link's received signal strength as the nRF reports it (radio.rssi: -dBm, e.g. 40).
+  void set_link_rssi(std::uint8_t minus_dbm);
 
   // One 1 ms stabilizer tick.
   void tick(const SensorInput& sensors);

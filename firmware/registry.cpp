@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "firmware/crc32.h"
+#include "firmware/toc_docs.h"
 
 namespace crazysim::fw {
 
@@ -139,13 +140,38 @@ void write_var(VarType t, void* ptr, double v) {
   }
 }
 
-void Registry::add_param(const char* group, const char* name, VarType type, void* ptr,
-                         std::uint8_t flags) {
-  params_.push_back(ParamEntry{group, name, type, flags, ptr, read_var(type, ptr)});
+ParamEntry& Registry::add_param(const char* group, const char* name, VarType type, void* ptr,
+                                std::uint16_t flags) {
+  ParamEntry e{group, name, type, flags, ptr, read_var(type, ptr), "", ""};
+  params_.push_back(std::move(e));
+  return params_.back();
 }
 
-void Registry::add_log(const char* group, const char* name, VarType type, const void* ptr) {
-  logs_.push_back(LogEntry{group, name, type, ptr});
+LogEntry& Registry::add_log(const char* group, const char* name, VarType type, const void* ptr) {
+  logs_.push_back(LogEntry{group, name, type, ptr, "", ""});
+  return logs_.back();
+}
+
+void Registry::fill_docs() {
+  for (auto& p : params_) {
+    if (!p.description.empty()) continue;
+    if (const TocDoc* d = find_toc_doc(p.full_name())) {
+      p.unit = d->unit;
+      p.description = d->description;
+    }
+  }
+  for (auto& l : logs_) {
+    if (!l.description.empty()) continue;
+    if (const TocDoc* d = find_toc_doc(l.full_name())) {
+      l.unit = d->unit;
+      l.description = d->description;
+    }
+  }
+}
+
+void Registry::notify_changed(int index) const {
+  const auto& p = params_.at(static_cast<std::size_t>(index));
+  if (p.callback) p.callback(p.callback_context);
 }
 
 int Registry::find_param(const std::string& full_name) const {
@@ -179,11 +205,14 @@ bool Registry::set_param_value(int index, double v, bool force) {
   auto& p = params_.at(static_cast<std::size_t>(index));
   if (p.read_only() && !force) return false;
   write_var(p.type, p.ptr, v);
+  if (p.callback) p.callback(p.callback_context);
   return true;
 }
 
 std::uint8_t param_toc_type(const ParamEntry& e) {
-  return static_cast<std::uint8_t>(param_type_byte(e.type) | e.flags);
+  std::uint16_t t = param_type_byte(e.type) | (e.flags & (kParamCore | kParamReadOnly));
+  if (e.persistent()) t |= kParamExtended;
+  return static_cast<std::uint8_t>(t);
 }
 
 std::uint32_t Registry::param_toc_crc() const {

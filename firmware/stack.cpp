@@ -13,11 +13,12 @@
 namespace crazysim::fw {
 
 Stack::Stack(const PlatformConfig& config)
-    : device_name(config.name),
+    : storage(config.storage ? config.storage : std::make_shared<ParamStore>()),
+      device_name(config.name),
       props(prop_table(config.props)),
       power(props),
       battery_compensation(props),
-      param_service(registry),
+      param_service(registry, *storage),
       log_service(registry),
       localization(config.radio_id) {
   outbox.reserve(64);
@@ -49,15 +50,24 @@ Stack::Stack(const PlatformConfig& config)
   estimator_->init();
   last_estimator_param_ = estimator_param;
   controller_param = ControllerTypePID;
-  apply_switch();
   register_all();
+  registry.fill_docs();
+  // Stored values of persistent params replace the defaults (paramLogicStorageInit), then
+  // the boot-time switch takes the estimator and controller they name.
+  param_service.load_stored();
+  if (estimator_param != last_estimator_param_) {
+    last_estimator_param_ = 0xFF;  // force the switch below
+  }
+  apply_switch();
 }
 
 void Stack::register_all() {
   Registry& r = registry;
-  r.param_u8("stabilizer", "estimator", &estimator_param);
-  r.param_u8("stabilizer", "controller", &controller_param);
-  r.param_u8("stabilizer", "stop", &stop_param);
+  r.param_u8("stabilizer", "estimator", &estimator_param, kParamCore);
+  r.param_u8("stabilizer", "controller", &controller_param, kParamCore);
+  r.param_u8("stabilizer", "stop", &stop_param, kParamCore);
+  r.param_u8("commander", "enHighLevel", &en_high_level_, kParamCore);
+  rpyt.register_params(r);
   controller_pid.register_params(r);
   controller_mellinger.register_params(r);
   power.register_params(r);
@@ -67,10 +77,32 @@ void Stack::register_all() {
   estimator_kalman.register_params(r);
   supervisor.register_params(r);
   localization.register_params(r);
-  r.add_param("deck", "bcFlow2", VarType::Uint8, &deck_flow_, kParamReadOnly);
-  r.add_param("deck", "bcZRanger2", VarType::Uint8, &deck_flow_, kParamReadOnly);
-  r.add_param("deck", "bcLighthouse4", VarType::Uint8, &deck_none_, kParamReadOnly);
-  r.add_param("deck", "bcLoco", VarType::Uint8, &deck_none_, kParamReadOnly);
+  // deck.bc*: 1 for the decks this drone mounts (a flow deck v2 only, for now), 0 for the rest.
+  static const char* const kDecks[] = {
+      "bcACS37800", "bcAI",          "bcActiveMarker", "bcBuzzer",   "bcCPPM",        "bcCam",
+      "bcCamLink",  "bcColorLedBot", "bcColorLedTop",  "bcDWM1000",  "bcFlapperDeck", "bcFlow",
+      "bcFlow2",    "bcGTGPS",       "bcLedRing",      "bcLhTester", "bcLighthouse4", "bcLoadcell",
+      "bcLoco",     "bcMultiranger", "bcOA",           "bcServo",    "bcUSD",         "bcZRanger",
+      "bcZRanger2", "cpxOverUART2"};
+  for (const char* d : kDecks) {
+    const bool mounted = std::string(d) == "bcFlow2" && flow_deck_;
+    r.add_param("deck", d, VarType::Uint8, mounted ? &deck_flow_ : &deck_none_,
+                kParamCore | kParamReadOnly);
+  }
+  r.add_param("usd", "canLog", VarType::Uint8, &usd_can_log_, kParamCore | kParamReadOnly);
+  r.add_param("usd", "logging", VarType::Uint8, &usd_logging_, kParamCore);
+  r.add_param("led", "bitmask", VarType::Uint8, &led_bitmask_);
+  r.add_param("ring", "effect", VarType::Uint8, &ring_effect_, kParamCore | kParamPersistent);
+  r.add_param("ring", "neffect", VarType::Uint32, &ring_neffect_, kParamCore | kParamReadOnly);
+  r.add_param("ring", "solidRed", VarType::Uint8, &ring_solid_red_, kParamCore);
+  r.add_param("ring", "solidGreen", VarType::Uint8, &ring_solid_green_, kParamCore);
+  r.add_param("ring", "solidBlue", VarType::Uint8, &ring_solid_blue_, kParamCore);
+  r.add_param("ring", "headlightEnable", VarType::Uint8, &ring_headlight_, kParamCore);
+  r.add_param("ring", "emptyCharge", VarType::Float, &ring_empty_charge_, kParamCore);
+  r.add_param("ring", "fullCharge", VarType::Float, &ring_full_charge_, kParamCore);
+  r.add_param("ring", "fadeColor", VarType::Uint32, &ring_fade_color_, kParamCore);
+  r.add_param("ring", "fadeTime", VarType::Float, &ring_fade_time_, kParamCore);
+  r.log_float("ring", "fadeTime", &ring_fade_time_log_);
   r.add_param("firmware", "revision0", VarType::Uint32, &fw_revision0_, kParamReadOnly);
   r.add_param("firmware", "revision1", VarType::Uint16, &fw_revision1_, kParamReadOnly);
   r.add_param("firmware", "modified", VarType::Uint8, &fw_modified_, kParamReadOnly);
@@ -121,10 +153,21 @@ void Stack::register_all() {
   r.log_float("gyro", "z", &sensors.gyro.z);
   r.log_float("baro", "asl", &baro_asl_);
 
-  r.add_log("motor", "m1", VarType::Uint32, &motor_ratios[0]);
-  r.add_log("motor", "m2", VarType::Uint32, &motor_ratios[1]);
-  r.add_log("motor", "m3", VarType::Uint32, &motor_ratios[2]);
-  r.add_log("motor", "m4", VarType::Uint32, &motor_ratios[3]);
+  static const char* const kMotor[] = {"m1", "m2", "m3", "m4"};
+  static const char* const kMotorReq[] = {"m1req", "m2req", "m3req", "m4req"};
+  for (int i = 0; i < 4; ++i) {
+    r.add_log("motor", kMotor[i], VarType::Uint16, &motor_ratios[i]);
+    r.add_log("motor", kMotorReq[i], VarType::Int32, &motor_requested[i]);
+  }
+
+  r.add_log("radio", "rssi", VarType::Uint8, &radio.rssi);
+  r.add_log("radio", "isConnected", VarType::Uint8, &radio.isConnected);
+  r.add_log("radio", "numRxBc", VarType::Uint16, &radio.numRxBc);
+  r.add_log("radio", "numRxUc", VarType::Uint16, &radio.numRxUc);
+
+  r.add_log("sys", "canfly", VarType::Uint8, &sys_canfly);
+  r.add_log("sys", "isFlying", VarType::Uint8, &sys_isFlying);
+  r.add_log("sys", "isTumbled", VarType::Uint8, &sys_isTumbled);
 }
 
 void Stack::apply_switch() {
@@ -195,7 +238,9 @@ void Stack::tick(const SensorInput& in) {
   if (in.baro_fresh) sensors.baro.asl = in.baro_asl_m;
   baro_asl_ = sensors.baro.asl;
   sensors.interruptTimestamp = static_cast<std::uint64_t>(step) * 1000u;
-  pm.update(in.vbat_v);
+  pm.update(in.vbat_v, step - 1);
+  const std::uint32_t ms = step - 1;
+  radio.isConnected = radio.any_packet && ms - radio.last_packet_ms < kRadioActivityTimeoutMs;
   if (flow_deck_) queue_deck_measurements(in);
 
   trace(StabilizerStage::ApplySwitch);
@@ -236,14 +281,20 @@ void Stack::tick(const SensorInput& in) {
     trace(StabilizerStage::PowerDistribution);
     power.distribute(control, &motor_uncapped);
     trace(StabilizerStage::BatteryCompensation);
-    battery_compensation.apply(motor_uncapped, pm.battery_voltage(), &motor_compensated);
+    // stabilizer.c's batteryCompensation: the low-pass runs only while the motors do.
+    supply_voltage += 0.01f * (pm.vbat - supply_voltage);
+    battery_compensation.apply(motor_uncapped, supply_voltage, &motor_compensated);
     trace(StabilizerStage::Cap);
     power.cap(motor_compensated, &motor_pwm);
+    for (int i = 0; i < 4; ++i) motor_requested[i] = motor_compensated.list[i];
   } else {
     trace(StabilizerStage::MotorsStop);
     motor_pwm = motors_thrust_pwm_t{};
   }
   for (int i = 0; i < 4; ++i) motor_ratios[i] = motor_pwm.list[i];
+  sys_canfly = supervisor.can_fly() ? 1 : 0;
+  sys_isFlying = supervisor.is_flying() ? 1 : 0;
+  sys_isTumbled = supervisor.is_tumbled() ? 1 : 0;
   if (rate_do_execute(kSupervisorRateHz, step)) supervisor.set_info(supervisor_bitfield());
 
   log_service.tick(tick_count(), outbox);
@@ -281,10 +332,17 @@ std::uint16_t Stack::supervisor_bitfield() const {
                              hlc.control_disabled());
 }
 
-void Stack::receive(const CrtpPacket& packet) {
-  if (packet.is_null()) return;
+void Stack::receive(const CrtpPacket& packet, bool broadcast) {
   if (packet.size > kCrtpMaxPayload) return;  // cannot come off a real radio
   const std::uint32_t now_ms = tick_count();
+  // radiolink.c counts every packet the nRF hands over, null packets included.
+  radio.any_packet = true;
+  radio.last_packet_ms = now_ms;
+  if (broadcast)
+    ++radio.numRxBc;
+  else
+    ++radio.numRxUc;
+  if (packet.is_null()) return;
   switch (static_cast<CrtpPort>(packet.port())) {
     case CrtpPort::Console:
       break;  // the console is downlink only
@@ -293,7 +351,8 @@ void Stack::receive(const CrtpPacket& packet) {
       break;
     case CrtpPort::Setpoint: {
       setpoint_t sp;
-      if (packet.channel() == 0 && rpyt.decode(packet, &sp)) {
+      const bool disabled = commander.active_priority() == kCommanderPriorityDisable;
+      if (packet.channel() == 0 && rpyt.decode(packet, &sp, disabled)) {
         set_setpoint(sp, kCommanderPriorityCrtp);
       }
       break;

@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -57,7 +58,7 @@ class Stack {
   Stack& operator=(const Stack&) = delete;
 
   void tick(const SensorInput& in);
-  void receive(const CrtpPacket& packet);
+  void receive(const CrtpPacket& packet, bool broadcast = false);
   // The supervisor bitfield as port 9 reports it.
   std::uint16_t supervisor_bitfield() const;
 
@@ -83,7 +84,19 @@ class Stack {
   const StabilizerStage* last_trace() const { return trace_.data(); }
   int last_trace_size() const { return trace_size_; }
 
+  // radiolink.c's counters: packets in, the last one's time, and the nRF's RSSI.
+  struct RadioLink {
+    std::uint8_t rssi = 40;  // -dBm; the simulated link has no signal-strength model
+    std::uint8_t isConnected = 0;
+    std::uint16_t numRxBc = 0, numRxUc = 0;
+    std::uint32_t last_packet_ms = 0;
+    bool any_packet = false;
+  };
+  static constexpr std::uint32_t kRadioActivityTimeoutMs =
+      1000;  // CONFIG_RADIO_ACTIVITY_TIMEOUT_MS
+
   Registry registry;
+  std::shared_ptr<ParamStore> storage;  // before param_service, which holds a reference
   std::vector<CrtpPacket> outbox;
   std::string device_name;
 
@@ -113,7 +126,12 @@ class Stack {
   motors_thrust_uncapped_t motor_uncapped;
   motors_thrust_uncapped_t motor_compensated;
   motors_thrust_pwm_t motor_pwm;
-  std::uint32_t motor_ratios[4] = {0, 0, 0, 0};  // logged as motor.m1..m4
+  std::uint16_t motor_ratios[4] = {0, 0, 0, 0};    // logged as motor.m1..m4
+  std::int32_t motor_requested[4] = {0, 0, 0, 0};  // motor.m1req..m4req: before the cap
+  float supply_voltage = 4.2f;  // battery compensation's low-passed pm.vbat (stabilizer.c)
+  RadioLink radio;
+  // The sys group: the supervisor's flags as uint8 logs.
+  std::uint8_t sys_canfly = 0, sys_isFlying = 0, sys_isTumbled = 0;
 
   std::uint8_t controller_param = ControllerTypeAutoSelect;     // stabilizer.controller
   std::uint8_t estimator_param = StateEstimatorTypeAutoSelect;  // stabilizer.estimator
@@ -143,6 +161,16 @@ class Stack {
   // Logged copies and fixed facts.
   float baro_asl_ = 0;
   std::uint8_t deck_flow_ = 0, deck_none_ = 0;
+  // Inert: settings of hardware a simulated drone lacks (led, uSD, LED ring), stored and
+  // served with their real types and defaults.
+  std::uint8_t en_high_level_ = 0;  // commander.enHighLevel: deprecated, does nothing
+  std::uint8_t led_bitmask_ = 0;
+  std::uint8_t usd_logging_ = 0, usd_can_log_ = 0;
+  std::uint8_t ring_effect_ = 6, ring_solid_red_ = 20, ring_solid_green_ = 20,
+               ring_solid_blue_ = 20, ring_headlight_ = 0;
+  std::uint32_t ring_neffect_ = 0, ring_fade_color_ = 0;
+  float ring_empty_charge_ = 3.1f, ring_full_charge_ = 4.2f, ring_fade_time_ = 0.5f;
+  float ring_fade_time_log_ = 0;
   std::uint32_t fw_revision0_ = 0;
   std::uint16_t fw_revision1_ = 0;
   std::uint8_t fw_modified_ = 0;

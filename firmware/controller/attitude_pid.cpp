@@ -108,7 +108,7 @@ void AttitudePid::register_params(Registry& r) {
   r.param_float(g, "yaw_kd", &pidYaw.kd);
   r.param_float(g, "yaw_kff", &pidYaw.kff);
   r.param_float(g, "yawMaxDelta", &yawMaxDelta);
-  r.param_u8(g, "attFiltEn", &attFiltEnable);
+  r.add_param(g, "attFiltEn", VarType::Int8, &attFiltEnable);
   r.param_float(g, "attFiltCut", &attFiltCutoff);
 
   g = "pid_rate";
@@ -124,7 +124,7 @@ void AttitudePid::register_params(Registry& r) {
   r.param_float(g, "yaw_ki", &pidYawRate.ki);
   r.param_float(g, "yaw_kd", &pidYawRate.kd);
   r.param_float(g, "yaw_kff", &pidYawRate.kff);
-  r.param_u8(g, "rateFiltEn", &rateFiltEnable);
+  r.add_param(g, "rateFiltEn", VarType::Int8, &rateFiltEnable);
   r.param_float(g, "omxFiltCut", &omxFiltCutoff);
   r.param_float(g, "omyFiltCut", &omyFiltCutoff);
   r.param_float(g, "omzFiltCut", &omzFiltCutoff);

@@ -33,9 +33,9 @@ class AttitudePid {
   PidObject pidRollRate, pidPitchRate, pidYawRate;
   PidObject pidRoll, pidPitch, pidYaw;
   float yawMaxDelta = 0.0f;  // deg; 0 = no limit on the yaw setpoint lead
-  std::uint8_t attFiltEnable = 0;
+  std::int8_t attFiltEnable = 0;
   float attFiltCutoff = 15.0f;  // Hz
-  std::uint8_t rateFiltEnable = 0;
+  std::int8_t rateFiltEnable = 0;
   float omxFiltCutoff = 30.0f, omyFiltCutoff = 30.0f, omzFiltCutoff = 30.0f;  // Hz
 
  private:

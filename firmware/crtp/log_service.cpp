@@ -85,24 +85,16 @@ void LogService::toc(const CrtpPacket& p, std::vector<CrtpPacket>& out) {
   const auto& logs = registry_.logs();
   const std::size_t count = logs.size();
   WireWriter w(p.header);
-  if (cmd == 3 || cmd == 1) {  // GET_INFO_V2 / GET_INFO
-    w.u8(cmd);
-    if (cmd == 3)
-      w.u16(static_cast<std::uint16_t>(count));
-    else
-      w.u8(static_cast<std::uint8_t>(count > 255 ? 255 : count));
-    w.u32(crc_).u8(kMaxBlocks).u8(kMaxOps);
-  } else if (cmd == 2 || cmd == 0) {  // GET_ITEM_V2 / GET_ITEM
-    const std::uint32_t id = cmd == 2 ? r.u16() : r.u8();
+  // Only the v2 commands: the v1 ones (0, 1) are silence, as on the real firmware.
+  if (cmd == 3) {  // GET_INFO_V2
+    w.u8(cmd).u16(static_cast<std::uint16_t>(count)).u32(crc_).u8(kMaxBlocks).u8(kMaxOps);
+  } else if (cmd == 2) {  // GET_ITEM_V2
+    const std::uint16_t id = r.u16();
     if (!r.ok()) return;
     w.u8(cmd);
     if (id < count) {
       const LogEntry& e = logs[id];
-      if (cmd == 2)
-        w.u16(static_cast<std::uint16_t>(id));
-      else
-        w.u8(static_cast<std::uint8_t>(id));
-      w.u8(log_type_code(e.type)).str(e.group.c_str()).str(e.name.c_str());
+      w.u16(id).u8(log_type_code(e.type)).str(e.group.c_str()).str(e.name.c_str());
     }
   } else {
     return;
@@ -117,45 +109,38 @@ LogService::Block* LogService::find(std::uint8_t id) {
   return nullptr;
 }
 
-std::uint8_t LogService::add_ops(Block& b, const CrtpPacket& p, int offset, bool v2) {
-  const int op_len = v2 ? 3 : 2;
+std::uint8_t LogService::append(Block& b, const CrtpPacket& p) {
+  // logAppendBlockV2: [type, u16 id] triples after [cmd, block]; a trailing partial triple
+  // (cflib's stray type byte) is not one. Each variable is checked and added in turn.
   const auto& logs = registry_.logs();
-  // Validate everything first so a refused append leaves the block as it was.
-  int n_new = 0, bytes = b.bytes;
-  for (int i = offset; i + op_len <= p.size; i += op_len) {
-    const std::uint8_t type = p.data[i];
-    const std::uint32_t var =
-        v2 ? (p.data[i + 1] | (static_cast<std::uint32_t>(p.data[i + 2]) << 8)) : p.data[i + 1];
-    const std::uint8_t wire = type & 0x0F;
-    if (var >= logs.size() || wire_size(wire) == 0) return kENOENT;
-    bytes += wire_size(wire);
-    ++n_new;
-  }
-  if ((p.size - offset) % op_len != 0) return kEINVAL;
-  if (bytes > kMaxBlockBytes) return kE2BIG;
-  if (ops_used_ + n_new > kMaxOps) return kENOMEM;
-  for (int i = offset; i + op_len <= p.size; i += op_len) {
-    const std::uint32_t var =
-        v2 ? (p.data[i + 1] | (static_cast<std::uint32_t>(p.data[i + 2]) << 8)) : p.data[i + 1];
+  const int n = p.size > 2 ? (p.size - 2) / 3 : 0;
+  for (int i = 0; i < n; ++i) {
+    const int at = 2 + 3 * i;
+    const std::uint8_t wire = p.data[at] & 0x0F;
+    const std::uint32_t var = p.data[at + 1] | (static_cast<std::uint32_t>(p.data[at + 2]) << 8);
+    if (b.bytes + wire_size(wire) > kMaxBlockBytes) return kE2BIG;
+    if (ops_used_ >= kMaxOps) return kENOMEM;
+    // 0xFFFF would name a raw memory address (the next four bytes): a simulated drone has
+    // no such memory, so it is refused as an unknown variable.
+    if (var >= logs.size()) return kENOENT;
     Op& op = b.ops[b.n_ops++];
     op.ptr = logs[var].ptr;
     op.storage = logs[var].type;
-    op.wire = p.data[i] & 0x0F;
+    op.wire = wire;
+    b.bytes = static_cast<std::uint8_t>(b.bytes + wire_size(wire));
+    ++ops_used_;
   }
-  b.bytes = static_cast<std::uint8_t>(bytes);
-  ops_used_ += n_new;
   return 0;
 }
 
 void LogService::control(const CrtpPacket& p, std::uint32_t now_ms, std::vector<CrtpPacket>& out) {
   if (p.size < 1) return;
   const std::uint8_t cmd = p.data[0];
-  const std::uint8_t id = p.size >= 2 ? p.data[1] : 0;
-  std::uint8_t err = 0;
+  // Bytes a short packet lacks read as zero (the real one reads its stale buffer).
+  const std::uint8_t id = p.data[1];
+  std::uint8_t err = kENOEXEC;
   switch (cmd) {
-    case kCreateBlock:
     case kCreateBlockV2: {
-      if (p.size < 2) return;
       if (find(id)) {
         err = kEEXIST;
         break;
@@ -171,28 +156,18 @@ void LogService::control(const CrtpPacket& p, std::uint32_t now_ms, std::vector<
         err = kENOMEM;
         break;
       }
-      Block fresh;
-      fresh.id = id;
-      err = add_ops(fresh, p, 2, cmd == kCreateBlockV2);
-      if (err == 0) {
-        fresh.used = true;
-        *slot = fresh;
-      }
+      *slot = Block{};
+      slot->used = true;
+      slot->id = id;
+      err = append(*slot, p);  // the block stays, with what was added, even on an error
       break;
     }
-    case kAppendBlock:
     case kAppendBlockV2: {
-      if (p.size < 2) return;
       Block* b = find(id);
-      if (!b) {
-        err = kENOENT;
-        break;
-      }
-      err = add_ops(*b, p, 2, cmd == kAppendBlockV2);
+      err = b ? append(*b, p) : kENOENT;
       break;
     }
     case kDeleteBlock: {
-      if (p.size < 2) return;
       Block* b = find(id);
       if (!b) {
         err = kENOENT;
@@ -200,39 +175,45 @@ void LogService::control(const CrtpPacket& p, std::uint32_t now_ms, std::vector<
       }
       ops_used_ -= b->n_ops;
       *b = Block{};
+      err = 0;
       break;
     }
     case kStartBlock:
     case kStartBlockV2: {
       Block* b = find(id);
-      if (p.size < (cmd == kStartBlock ? 3 : 4)) return;
       if (!b) {
         err = kENOENT;
         break;
       }
       const std::uint32_t period =
           cmd == kStartBlock ? p.data[2] * 10u : (p.data[2] | (p.data[3] << 8u));
-      b->period_ms = period;
-      b->running = true;
-      b->next_ms = now_ms + (period == 0 ? 0 : period);
+      if (period == 0) {
+        b->one_shot = true;  // logRunBlock once, from the worker
+      } else {
+        b->period_ms = period;
+        b->running = true;  // a running timer restarts with the new period
+        b->next_ms = now_ms + period;
+      }
+      err = 0;
       break;
     }
     case kStopBlock: {
-      if (p.size < 2) return;
       Block* b = find(id);
       if (!b) {
         err = kENOENT;
         break;
       }
       b->running = false;
+      err = 0;
       break;
     }
     case kReset:
       for (auto& b : blocks_) b = Block{};
       ops_used_ = 0;
+      err = 0;
       break;
     default:
-      return;  // unknown control command: silence
+      break;  // ENOEXEC, v1 create/append included
   }
   WireWriter w(p.header);
   w.u8(cmd).u8(id).u8(err);
@@ -250,56 +231,32 @@ void LogService::send(const Block& b, std::uint32_t now_ms, std::vector<CrtpPack
   int n = 4;
   for (int i = 0; i < b.n_ops; ++i) {
     const Op& op = b.ops[i];
-    std::uint8_t buf[4];
-    int size = wire_size(op.wire);
-    if (op.storage == VarType::Float && op.wire == kFloat) {
-      std::memcpy(buf, op.ptr, 4);
+    // logRunBlock: the stored value as an int (a float truncated toward zero, saturating as
+    // the FPU's conversion does) and as a float; integer wire types take the int's low bytes.
+    std::int32_t vi;
+    float vf;
+    if (op.storage == VarType::Float) {
+      std::memcpy(&vf, op.ptr, 4);
+      vi = saturate<std::int32_t>(vf);
+    } else if (op.storage == VarType::Uint32) {
+      std::uint32_t u;
+      std::memcpy(&u, op.ptr, 4);
+      vi = static_cast<std::int32_t>(u);
+      vf = static_cast<float>(vi);
     } else {
-      const double v = read_var(op.storage, op.ptr);
-      switch (op.wire) {
-        case kU8:
-          buf[0] = saturate<std::uint8_t>(v);
-          break;
-        case kI8: {
-          std::int8_t t = saturate<std::int8_t>(v);
-          std::memcpy(buf, &t, 1);
-          break;
-        }
-        case kU16: {
-          std::uint16_t t = saturate<std::uint16_t>(v);
-          std::memcpy(buf, &t, 2);
-          break;
-        }
-        case kI16: {
-          std::int16_t t = saturate<std::int16_t>(v);
-          std::memcpy(buf, &t, 2);
-          break;
-        }
-        case kU32: {
-          std::uint32_t t = saturate<std::uint32_t>(v);
-          std::memcpy(buf, &t, 4);
-          break;
-        }
-        case kI32: {
-          std::int32_t t = saturate<std::int32_t>(v);
-          std::memcpy(buf, &t, 4);
-          break;
-        }
-        case kFloat: {
-          float t = static_cast<float>(v);
-          std::memcpy(buf, &t, 4);
-          break;
-        }
-        case kFp16: {
-          std::uint16_t t = float_to_half(static_cast<float>(v));
-          std::memcpy(buf, &t, 2);
-          break;
-        }
-        default:
-          size = 0;
-      }
+      vi = static_cast<std::int32_t>(read_var(op.storage, op.ptr));
+      vf = static_cast<float>(vi);
     }
-    std::memcpy(pk.data.data() + n, buf, static_cast<std::size_t>(size));
+    const int size = wire_size(op.wire);
+    if (op.wire == kFloat) {
+      std::memcpy(pk.data.data() + n, &vf, 4);
+    } else if (op.wire == kFp16) {
+      const std::uint16_t h = float_to_half(vf);
+      std::memcpy(pk.data.data() + n, &h, 2);
+    } else {
+      const std::uint32_t u = static_cast<std::uint32_t>(vi);
+      for (int k = 0; k < size; ++k) pk.data[n + k] = static_cast<std::uint8_t>(u >> (8 * k));
+    }
     n += size;
   }
   pk.size = static_cast<std::uint8_t>(n);
@@ -309,14 +266,15 @@ void LogService::send(const Block& b, std::uint32_t now_ms, std::vector<CrtpPack
 void LogService::tick(std::uint32_t now_ms, std::vector<CrtpPacket>& out) {
   now_ms_ = now_ms;
   for (auto& b : blocks_) {
-    if (!b.used || !b.running || now_ms < b.next_ms) continue;
-    send(b, now_ms, out);
-    if (b.period_ms == 0) {
-      b.running = false;  // one shot
-    } else {
-      b.next_ms += b.period_ms;
-      if (b.next_ms <= now_ms) b.next_ms = now_ms + b.period_ms;
+    if (!b.used) continue;
+    if (b.one_shot) {
+      send(b, now_ms, out);
+      b.one_shot = false;
     }
+    if (!b.running || now_ms < b.next_ms) continue;
+    send(b, now_ms, out);
+    b.next_ms += b.period_ms;
+    if (b.next_ms <= now_ms) b.next_ms = now_ms + b.period_ms;
   }
 }
 

@@ -1,6 +1,10 @@
-// CRTP port 5: the log TOC (v2) and up to 16 log blocks of at most 26 bytes, sent at
-// their period with a u24 millisecond timestamp. Blocks are fixed arrays: starting,
-// stopping and sending them allocates nothing.
+// CRTP port 5 as log.c: the log TOC (v2 commands only) and up to 16 log blocks of at most
+// 26 bytes from a shared pool of 128 variables, sent at their period with a u24 millisecond
+// timestamp. Control commands are answered [cmd, block id, error] with the real error codes
+// (ENOEXEC for an unknown command, EEXIST, ENOMEM, ENOENT, E2BIG); a create or append takes
+// (size - 2) / 3 variables, so the stray type byte cflib leaves when it fills a 30-byte
+// packet is ignored, and a refused append keeps the variables added before the refused one,
+// as the real one does. Blocks are fixed arrays: nothing allocates.
 #pragma once
 
 #include <array>
@@ -20,7 +24,7 @@ class LogService {
 
   enum Channel : std::uint8_t { kToc = 0, kControl = 1, kData = 2 };
   enum ControlCmd : std::uint8_t {
-    kCreateBlock = 0,
+    kCreateBlock = 0,  // v1 (u8 ids): gone from the real firmware, answered ENOEXEC
     kAppendBlock = 1,
     kDeleteBlock = 2,
     kStartBlock = 3,  // period in 10 ms units
@@ -58,18 +62,19 @@ class LogService {
   };
   struct Block {
     bool used = false;
-    bool running = false;
+    bool running = false;   // the period timer runs
+    bool one_shot = false;  // a start with period 0: sent once at the next tick
     std::uint8_t id = 0;
     std::uint8_t n_ops = 0;
     std::uint8_t bytes = 0;
-    std::uint32_t period_ms = 0;  // 0 = one shot
+    std::uint32_t period_ms = 0;
     std::uint32_t next_ms = 0;
     std::array<Op, kMaxBlockBytes> ops{};
   };
 
   void toc(const CrtpPacket& p, std::vector<CrtpPacket>& out);
   void control(const CrtpPacket& p, std::uint32_t now_ms, std::vector<CrtpPacket>& out);
-  std::uint8_t add_ops(Block& b, const CrtpPacket& p, int offset, bool v2);
+  std::uint8_t append(Block& b, const CrtpPacket& p);
   Block* find(std::uint8_t id);
   void send(const Block& b, std::uint32_t now_ms, std::vector<CrtpPacket>& out) const;
 

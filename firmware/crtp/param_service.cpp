@@ -4,6 +4,7 @@
 
 #include "firmware/crtp/errno_codes.h"
 #include "firmware/crtp/wire.h"
+#include "firmware/param_store.h"
 #include "firmware/registry.h"
 
 namespace crazysim::fw {
@@ -49,25 +50,17 @@ void ParamService::toc(const CrtpPacket& p, std::vector<CrtpPacket>& out) {
     case kTocInfoV2:
       w.u8(kTocInfoV2).u16(static_cast<std::uint16_t>(count)).u32(crc_);
       break;
-    case kTocInfoV1:
-      w.u8(kTocInfoV1).u8(static_cast<std::uint8_t>(count > 255 ? 255 : count)).u32(crc_);
-      break;
-    case kTocItemV2:
-    case kTocItemV1: {
-      const std::uint32_t id = cmd == kTocItemV2 ? r.u16() : r.u8();
+    case kTocItemV2: {
+      const std::uint16_t id = r.u16();
       if (!r.ok()) return;
       w.u8(cmd);
       if (id >= count) break;  // out of range: the command byte alone
       const ParamEntry& e = params[id];
-      if (cmd == kTocItemV2)
-        w.u16(static_cast<std::uint16_t>(id));
-      else
-        w.u8(static_cast<std::uint8_t>(id));
-      w.u8(param_toc_type(e)).str(e.group.c_str()).str(e.name.c_str());
+      w.u16(id).u8(param_toc_type(e)).str(e.group.c_str()).str(e.name.c_str());
       break;
     }
     default:
-      return;  // unknown TOC command: silence
+      return;  // the v1 commands and unknown ones: silence, as the real firmware
   }
   out.push_back(w.packet());
 }
@@ -90,13 +83,31 @@ void ParamService::read(const CrtpPacket& p, std::vector<CrtpPacket>& out) {
 void ParamService::write(const CrtpPacket& p, std::vector<CrtpPacket>& out) {
   WireReader r(p);
   const std::uint16_t id = r.u16();
-  if (!r.ok() || id >= registry_.params().size()) return;
+  if (!r.ok()) return;
+  if (id >= registry_.params().size()) {
+    WireWriter w(p.header);
+    w.u16(id).u8(kNotFound);  // PARAM_NOT_FOUND in place of the value
+    out.push_back(w.packet());
+    return;
+  }
   const ParamEntry& e = registry_.params()[id];
   if (e.read_only()) return;  // the real firmware answers a read-only write with silence
   const std::uint8_t* value = r.bytes(static_cast<int>(var_size(e.type)));
   if (value == nullptr) return;
   std::memcpy(e.ptr, value, var_size(e.type));
   out.push_back(p);  // echo
+  registry_.notify_changed(id);
+}
+
+void ParamService::load_stored() {
+  const auto& params = registry_.params();
+  for (std::size_t i = 0; i < params.size(); ++i) {
+    const ParamEntry& e = params[i];
+    if (!e.persistent()) continue;
+    const auto* v = store_.fetch(ParamStore::key_for(e.full_name()));
+    if (v == nullptr || v->size() < var_size(e.type)) continue;
+    std::memcpy(e.ptr, v->data(), var_size(e.type));
+  }
 }
 
 void ParamService::misc(const CrtpPacket& p, std::vector<CrtpPacket>& out) {
@@ -133,12 +144,14 @@ void ParamService::misc(const CrtpPacket& p, std::vector<CrtpPacket>& out) {
     } else {
       const ParamEntry& e = params[static_cast<std::size_t>(index)];
       const std::uint8_t* value = v.bytes(static_cast<int>(var_size(e.type)));
-      if (e.read_only()) {
-        err = kEACCES;
-      } else if (!v.ok() || value == nullptr || (type & 0x0F) != param_type_byte(e.type)) {
+      // The type first, then read-only, as paramWriteByNameProcess.
+      if (!v.ok() || value == nullptr || type != param_type_byte(e.type)) {
         err = kEINVAL;
+      } else if (e.read_only()) {
+        err = kEACCES;
       } else {
         std::memcpy(e.ptr, value, var_size(e.type));
+        registry_.notify_changed(index);
       }
     }
     w.bytes(p.data.data(), n_end + 1).u8(err);
@@ -149,27 +162,59 @@ void ParamService::misc(const CrtpPacket& p, std::vector<CrtpPacket>& out) {
   if (!r.ok()) return;
   w.u8(cmd).u16(id);
   const bool known = id < params.size();
+  const ParamEntry* e = known ? &params[id] : nullptr;
+  const int len = e ? static_cast<int>(var_size(e->type)) : 0;
+  std::uint8_t def[8] = {};
+  if (e) encode(e->type, e->default_value, def);
   switch (cmd) {
     case kGetExtendedType:
-      if (!known)
+      w.u8(e && e->persistent() ? kParamExtendedPersistent : kNotFound);
+      break;
+    case kGetExtendedTypeV2:
+      if (e && e->persistent())
+        w.u8(0).u8(kParamExtendedPersistent);
+      else
+        w.u8(kENOENT);
+      break;
+    case kGetDefaultValue:  // read-only params have no default
+      if (!e || e->read_only())
+        w.u8(kNotFound);
+      else
+        w.bytes(def, len);
+      break;
+    case kGetDefaultValueV2:
+      if (!e || e->read_only())
         w.u8(kENOENT);
       else
-        w.u8(0);  // no extended type (nothing is persistent here)
-      break;
-    case kGetDefaultValue:
-      if (!known) {
-        w.u8(kENOENT);
-      } else {
-        const ParamEntry& e = params[id];
-        std::uint8_t b[8];
-        encode(e.type, e.default_value, b);
-        w.bytes(b, static_cast<int>(var_size(e.type)));
-      }
+        w.u8(0).bytes(def, len);
       break;
     case kPersistentStore:
-    case kPersistentGetState:
+      if (!e) {
+        w.u8(kENOENT);
+      } else if (!e->persistent()) {
+        w.u8(kENOENT);  // paramPersistentStoreByVarId refuses a non-persistent param
+      } else {
+        store_.store(ParamStore::key_for(e->full_name()), e->ptr, var_size(e->type));
+        w.u8(0);
+      }
+      break;
+    case kPersistentGetState: {
+      if (!e) {
+        w.u8(kNotFound);
+        break;
+      }
+      const auto* stored = store_.fetch(ParamStore::key_for(e->full_name()));
+      const bool has = stored != nullptr && stored->size() >= static_cast<std::size_t>(len);
+      w.u8(has ? kStored : kNotStored).bytes(def, len);
+      if (has) w.bytes(stored->data(), len);
+      break;
+    }
     case kPersistentClear:
-      w.u8(kENOENT);  // no param is persistent in the simulator
+      if (!e) {
+        w.u8(kENOENT);
+      } else {
+        w.u8(store_.remove(ParamStore::key_for(e->full_name())) ? 0 : kENOENT);
+      }
       break;
     default:
       return;  // unknown misc command: silence

@@ -5,6 +5,7 @@
 #include "firmware/crtp/wire.h"
 #include "firmware/math_util.h"
 #include "firmware/quatcompress.h"
+#include "firmware/registry.h"
 
 namespace crazysim::fw {
 
@@ -180,13 +181,14 @@ bool decode_generic_setpoint(const CrtpPacket& p, setpoint_t* sp) {
   }
 }
 
-bool RpytDecoder::decode(const CrtpPacket& p, setpoint_t* sp) {
+bool RpytDecoder::decode(const CrtpPacket& p, setpoint_t* sp, bool commander_disabled) {
   *sp = setpoint_t{};
   if (p.size != 14) return false;
   WireReader r(p);
   const float roll = r.f32(), pitch = r.f32(), yaw = r.f32();
   const std::uint16_t thrust = r.u16();
   if (!std::isfinite(roll) || !std::isfinite(pitch) || !std::isfinite(yaw)) return false;
+  if (commander_disabled) thrust_locked_ = true;
   if (thrust == 0) thrust_locked_ = false;
   constexpr std::uint16_t kMinThrust = 1000, kMaxThrust = 60000;
   if (thrust_locked_ || thrust < kMinThrust) {
@@ -194,14 +196,74 @@ bool RpytDecoder::decode(const CrtpPacket& p, setpoint_t* sp) {
   } else {
     sp->thrust = thrust > kMaxThrust ? kMaxThrust : thrust;
   }
-  sp->mode.z = modeDisable;
-  sp->mode.x = sp->mode.y = modeDisable;
-  sp->mode.roll = sp->mode.pitch = modeAbs;
-  sp->attitude.roll = roll;
-  sp->attitude.pitch = pitch;  // cflib sends -pitch
-  sp->mode.yaw = modeVelocity;
-  sp->attitudeRate.yaw = -yaw;  // the firmware negates yawrate
+  if (althold) {
+    // Thrust becomes a climb rate of +-1 m/s around mid stick.
+    if (!alt_mode_set_) alt_mode_set_ = true;
+    sp->thrust = 0;
+    sp->mode.z = modeVelocity;
+    sp->velocity.z = (static_cast<float>(thrust) - 32767.0f) / 32767.0f;
+  } else {
+    sp->mode.z = modeDisable;
+    alt_mode_set_ = false;
+  }
+  if (poshold) {
+    sp->mode.x = sp->mode.y = modeVelocity;
+    sp->mode.roll = sp->mode.pitch = modeDisable;
+    sp->velocity.x = pitch / 30.0f;
+    sp->velocity.y = roll / 30.0f;
+  } else if (posSet && thrust != 0) {
+    sp->mode.x = sp->mode.y = sp->mode.z = modeAbs;
+    sp->mode.roll = sp->mode.pitch = modeDisable;
+    sp->mode.yaw = modeAbs;
+    sp->position.x = -pitch;
+    sp->position.y = roll;
+    sp->position.z = thrust / 1000.0f;
+    sp->attitude.yaw = yaw;
+    sp->thrust = 0;
+  } else {
+    sp->mode.x = sp->mode.y = modeDisable;
+    if (stabModeRoll == kRate) {
+      sp->mode.roll = modeVelocity;
+      sp->attitudeRate.roll = roll;
+    } else {
+      sp->mode.roll = modeAbs;
+      sp->attitude.roll = roll;
+    }
+    if (stabModePitch == kRate) {
+      sp->mode.pitch = modeVelocity;
+      sp->attitudeRate.pitch = pitch;  // cflib sends -pitch
+    } else {
+      sp->mode.pitch = modeAbs;
+      sp->attitude.pitch = pitch;
+    }
+  }
+  if (!posSet) {
+    if (stabModeYaw == kRate) {
+      sp->attitudeRate.yaw = -yaw;  // the legacy rate input is inverted
+      if (yawMode == kPlusMode) {
+        // M1 is the front: the roll/pitch command turns by 45 degrees.
+        const float c = std::cos(kPi / 4), s = std::sin(kPi / 4);
+        const float r0 = sp->attitude.roll, p0 = sp->attitude.pitch;
+        sp->attitude.roll = r0 * c - p0 * s;
+        sp->attitude.pitch = p0 * c + r0 * s;
+      }
+      sp->mode.yaw = modeVelocity;
+    } else {
+      sp->mode.yaw = modeAbs;
+      sp->attitude.yaw = yaw;
+    }
+  }
   return true;
+}
+
+void RpytDecoder::register_params(Registry& r) {
+  r.add_param("flightmode", "althold", VarType::Uint8, &althold, kParamCore);
+  r.add_param("flightmode", "poshold", VarType::Uint8, &poshold, kParamCore);
+  r.add_param("flightmode", "posSet", VarType::Uint8, &posSet, kParamCore);
+  r.add_param("flightmode", "yawMode", VarType::Uint8, &yawMode);
+  r.add_param("flightmode", "stabModeRoll", VarType::Uint8, &stabModeRoll, kParamCore);
+  r.add_param("flightmode", "stabModePitch", VarType::Uint8, &stabModePitch, kParamCore);
+  r.add_param("flightmode", "stabModeYaw", VarType::Uint8, &stabModeYaw, kParamCore);
 }
 
 }  // namespace crazysim::fw

@@ -88,7 +88,6 @@ void EstimatorKalman::log_state() {
 void EstimatorKalman::register_params(Registry& r) {
   const char* g = "kalman";
   r.param_u8(g, "resetEstimation", &resetEstimation);
-  r.param_u8(g, "quadIsFlying", &quadIsFlying);
   r.param_float(g, "pNAcc_xy", &params.procNoiseAcc_xy);
   r.param_float(g, "pNAcc_z", &params.procNoiseAcc_z);
   r.param_float(g, "pNVel", &params.procNoiseVel);

@@ -27,13 +27,13 @@ void PositionEstimatorAltitude::estimate(state_t* state, float baro_asl, float t
   if (useful) surface_following_ = true;  // latches: the barometer is not used again
   if (surface_following_) {
     if (useful) {
-      const float filtered = estAlpha * estimatedZ + (1.0f - estAlpha) * tof_m;
+      const float filtered = estAlphaZrange * estimatedZ + (1.0f - estAlphaZrange) * tof_m;
       estimatedZ = filtered + velocityFactor * velocityZ * dt;
     }
   } else {
     // The first barometer sample initialises the filter.
     const float filtered =
-        estimatedZ == 0.0f ? baro_asl : estAlpha * estimatedZ + (1.0f - estAlpha) * baro_asl;
+        estimatedZ == 0.0f ? baro_asl : estAlphaAsl * estimatedZ + (1.0f - estAlphaAsl) * baro_asl;
     estimatedZ = filtered + velocityFactor * velocityZ * dt;
   }
   state->position.x = 0.0f;
@@ -47,10 +47,11 @@ void PositionEstimatorAltitude::estimate(state_t* state, float baro_asl, float t
 }
 
 void PositionEstimatorAltitude::register_params(Registry& r) {
-  r.param_float("posEstAlt", "estAlpha", &estAlpha);
-  r.param_float("posEstAlt", "velFactor", &velocityFactor);
-  r.param_float("posEstAlt", "velZAlpha", &velZAlpha);
-  r.param_float("posEstAlt", "vAccDeadband", &vAccDeadband);
+  r.param_float("posEstAlt", "estAlphaAsl", &estAlphaAsl, kParamCore | kParamPersistent);
+  r.param_float("posEstAlt", "estAlphaZr", &estAlphaZrange, kParamCore | kParamPersistent);
+  r.param_float("posEstAlt", "velFactor", &velocityFactor, kParamPersistent);
+  r.param_float("posEstAlt", "velZAlpha", &velZAlpha, kParamPersistent);
+  r.param_float("posEstAlt", "vAccDeadband", &vAccDeadband, kParamCore | kParamPersistent);
   r.log_float("posEstAlt", "estimatedZ", &estimatedZ);
   r.log_float("posEstAlt", "estVZ", &estimatedVZ);
   r.log_float("posEstAlt", "velocityZ", &velocityZ);

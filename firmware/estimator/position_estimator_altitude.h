@@ -20,9 +20,10 @@ class PositionEstimatorAltitude {
   void estimate(state_t* state, float baro_asl, float tof_m, std::uint32_t tof_age_ms, float dt);
   void register_params(Registry& r);
 
-  float estimatedZ = 0;  // m
-  float velocityZ = 0;   // m/s
-  float estAlpha = 0.9f;
+  float estimatedZ = 0;         // m
+  float velocityZ = 0;          // m/s
+  float estAlphaAsl = 0.9f;     // posEstAlt.estAlphaAsl: IIR weight of the estimate vs baro
+  float estAlphaZrange = 0.9f;  // posEstAlt.estAlphaZr: the same vs the ToF range
   float velocityFactor = 1.0f;
   float vAccDeadband = 0.04f;  // g
   float velZAlpha = 0.995f;

@@ -124,7 +124,9 @@ std::vector<SeedStatistic> seed_statistics(const std::vector<RunResult>& runs) {
     for (const auto& o : s.outcomes) {
       if (satisfied(o.verdict)) ++s.satisfied;
       if (!o.margin || o.verdict == Verdict::Error) continue;
-      margins.push_back(*o.margin);
+      // As the JSON report prints it (6 decimals), so that a median computed by `merge` from
+      // shard reports is the same number as one computed from the runs themselves.
+      margins.push_back(std::round(*o.margin * 1e6) / 1e6);
       // The worst seed is the one closest to breaking the rule: the smallest margin, or
       // for `... fails` (which wants a negative margin) the largest.
       bool worse = !s.worst_margin ||

@@ -50,7 +50,10 @@ TEST(LogToc, InfoV2AndItem) {
                                                       'm', 0, 'v', 'b', 'a', 't', 0}));
   const std::uint16_t m1 = log_id(cf, "motor.m1");
   r = exchange(cf, Pack().u8(2).u16(m1).to(CrtpPort::Log, 0));
-  EXPECT_EQ(r[0].data[3], 3);  // uint32
+  EXPECT_EQ(r[0].data[3], 2);  // uint16, as motors.c
+  // The v1 TOC commands are gone from the real firmware: silence.
+  EXPECT_TRUE(exchange(cf, Pack().u8(1).to(CrtpPort::Log, 0)).empty());
+  EXPECT_TRUE(exchange(cf, Pack().u8(0).u8(0).to(CrtpPort::Log, 0)).empty());
 }
 
 TEST(LogBlocks, CreateStartDataStopDelete) {
@@ -100,9 +103,25 @@ TEST(LogBlocks, LimitsAndErrors) {
   big.u8(6).u8(1);
   for (int i = 0; i < 7; ++i) big.u8(7).u16(v);  // 28 bytes > 26
   auto r = exchange(cf, big.to(CrtpPort::Log, 1));
-  EXPECT_EQ(r[0].data[2], 7);  // E2BIG
+  EXPECT_EQ(r[0].data[2], 7);  // E2BIG at the seventh float
+  // As logAppendBlockV2: the block exists with the six floats added before the refusal.
+  EXPECT_EQ(cf.stack().log_service.block_count(), 1);
+  EXPECT_EQ(cf.stack().log_service.op_count(), 6);
+  r = exchange(cf, Pack().u8(6).u8(1).u8(7).u16(v).to(CrtpPort::Log, 1));
+  EXPECT_EQ(r[0].data[2], 17);  // EEXIST
+  r = exchange(cf, Pack().u8(2).u8(1).to(CrtpPort::Log, 1));
+  EXPECT_EQ(r[0].data[2], 0);
+  EXPECT_EQ(cf.stack().log_service.op_count(), 0);
   r = exchange(cf, Pack().u8(6).u8(1).u8(7).u16(0xFFFF).to(CrtpPort::Log, 1));
-  EXPECT_EQ(r[0].data[2], 2);  // ENOENT
+  EXPECT_EQ(r[0].data[2], 2);  // ENOENT (a raw memory address: no such memory here)
+  r = exchange(cf, Pack().u8(2).u8(1).to(CrtpPort::Log, 1));
+  EXPECT_EQ(r[0].data[2], 0);  // the refused create left an empty block
+  // Unknown control commands, the v1 create/append included, answer ENOEXEC.
+  for (std::uint8_t cmd : {0, 1, 9, 200}) {
+    r = exchange(cf, Pack().u8(cmd).u8(4).u8(7).u8(0).to(CrtpPort::Log, 1));
+    ASSERT_EQ(r.size(), 1u);
+    EXPECT_EQ(payload(r[0]), (std::vector<std::uint8_t>{cmd, 4, 8})) << int(cmd);
+  }
   for (int id = 0; id < 16; ++id) {
     r = exchange(cf,
                  Pack().u8(6).u8(static_cast<std::uint8_t>(id)).u8(7).u16(v).to(CrtpPort::Log, 1));
@@ -117,6 +136,35 @@ TEST(LogBlocks, LimitsAndErrors) {
   EXPECT_EQ(r[0].data[0], 5);
   EXPECT_EQ(cf.stack().log_service.block_count(), 0);
   EXPECT_EQ(cf.stack().log_service.op_count(), 0);
+}
+
+TEST(LogBlocks, CflibsStrayTypeByteIsIgnored) {
+  // cflib fills a 30-byte CREATE_BLOCK_V2 with nine variables and the tenth's type byte,
+  // then sends that variable again in an APPEND: the odom topic of Crazyswarm2 (12 FP16).
+  Crazyflie cf{PlatformConfig{}};
+  const char* names[12] = {"stateEstimate.x", "stateEstimate.y", "stateEstimate.z",
+                           "stabilizer.yaw",  "stabilizer.roll", "stabilizer.pitch",
+                           "kalman.statePX",  "kalman.statePY",  "kalman.statePZ",
+                           "gyro.z",          "gyro.x",          "gyro.y"};
+  Pack create;
+  create.u8(6).u8(3);
+  for (int i = 0; i < 9; ++i) create.u8(8).u16(log_id(cf, names[i]));
+  create.u8(8);  // the stray byte
+  const CrtpPacket c = create.to(CrtpPort::Log, 1);
+  ASSERT_EQ(c.size, 30);
+  auto r = exchange(cf, c);
+  ASSERT_EQ(r.size(), 1u);
+  EXPECT_EQ(payload(r[0]), (std::vector<std::uint8_t>{6, 3, 0}));
+  Pack append;
+  append.u8(7).u8(3);
+  for (int i = 9; i < 12; ++i) append.u8(8).u16(log_id(cf, names[i]));
+  r = exchange(cf, append.to(CrtpPort::Log, 1));
+  EXPECT_EQ(payload(r[0]), (std::vector<std::uint8_t>{7, 3, 0}));
+  EXPECT_EQ(cf.stack().log_service.op_count(), 12);
+  exchange(cf, Pack().u8(3).u8(3).u8(10).to(CrtpPort::Log, 1));
+  auto data = run_ms(cf, 150);
+  ASSERT_EQ(data.size(), 1u);
+  EXPECT_EQ(data[0].size, 4 + 24);
 }
 
 TEST(LogBlocks, WireTypeConversionAndOneShot) {
@@ -135,6 +183,13 @@ TEST(LogBlocks, WireTypeConversionAndOneShot) {
   ASSERT_EQ(data.size(), 1u);
   EXPECT_EQ(data[0].data[4], 4);          // 4.2 truncated
   EXPECT_EQ(u16_at(data[0], 5), 0x4433);  // 4.2 in fp16 (4.19921875)
+  // Integer wire types take the low bytes of the value as an int (no saturation):
+  // pm.vbatMV 4200 fetched as uint8 is 4200 & 0xFF.
+  exchange(cf, Pack().u8(6).u8(10).u8(1).u16(log_id(cf, "pm.vbatMV")).to(CrtpPort::Log, 1));
+  exchange(cf, Pack().u8(3).u8(10).u8(0).to(CrtpPort::Log, 1));
+  data = run_ms(cf, 5);
+  ASSERT_EQ(data.size(), 1u);
+  EXPECT_EQ(data[0].data[4], 4200 & 0xFF);
   EXPECT_EQ(float_to_half(1.0f), 0x3C00);
   EXPECT_EQ(float_to_half(-2.0f), 0xC000);
   EXPECT_EQ(float_to_half(1e6f), 0x7C00);

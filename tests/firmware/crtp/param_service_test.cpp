@@ -49,7 +49,12 @@ TEST(ParamToc, InfoV2AndItemsLikeCflibReadsThem) {
 
   const int ro = id_of(cf, "deck.bcFlow2");
   r = exchange(cf, Pack().u8(2).u16(static_cast<std::uint16_t>(ro)).to(CrtpPort::Param, 0));
-  EXPECT_EQ(r[0].data[3], 0x08 | 0x40);  // uint8, read-only
+  EXPECT_EQ(r[0].data[3], 0x08 | 0x20 | 0x40);  // uint8, core, read-only
+  const int pers = id_of(cf, "pm.lowVoltage");
+  r = exchange(cf, Pack().u8(2).u16(static_cast<std::uint16_t>(pers)).to(CrtpPort::Param, 0));
+  EXPECT_EQ(r[0].data[3], 0x06 | 0x10 | 0x20);  // float, extended (persistent), core
+  // The v1 TOC commands: silence.
+  EXPECT_TRUE(exchange(cf, Pack().u8(1).to(CrtpPort::Param, 0)).empty());
   const int fl = id_of(cf, "pid_rate.roll_kp");
   r = exchange(cf, Pack().u8(2).u16(static_cast<std::uint16_t>(fl)).to(CrtpPort::Param, 0));
   EXPECT_EQ(r[0].data[3], 0x06);  // float
@@ -94,7 +99,9 @@ TEST(ParamReadWrite, ReadWriteEchoReadOnlySilenceUnknownId) {
   r = exchange(cf, Pack().u16(0xFFF0).to(CrtpPort::Param, 1));
   ASSERT_EQ(r.size(), 1u);
   EXPECT_EQ(payload(r[0]), (std::vector<std::uint8_t>{0xF0, 0xFF, 2}));
-  EXPECT_TRUE(exchange(cf, Pack().u16(0xFFF0).u8(1).to(CrtpPort::Param, 2)).empty());
+  r = exchange(cf, Pack().u16(0xFFF0).u8(1).to(CrtpPort::Param, 2));
+  ASSERT_EQ(r.size(), 1u);  // an unknown id: [id, PARAM_NOT_FOUND]
+  EXPECT_EQ(payload(r[0]), (std::vector<std::uint8_t>{0xF0, 0xFF, 2}));
   EXPECT_TRUE(exchange(cf, Pack().u16(id).u8(1).to(CrtpPort::Param, 2)).empty());  // too short
 }
 
@@ -110,14 +117,31 @@ TEST(ParamMisc, SetByNameDefaultValueExtendedTypePush) {
   EXPECT_EQ(r[0].data[r[0].size - 1], 2);  // ENOENT
 
   const auto id = static_cast<std::uint16_t>(id_of(cf, "posCtlPid.thrustBase"));
+  const auto lo = static_cast<std::uint8_t>(id), hi = static_cast<std::uint8_t>(id >> 8);
+  // Default value: v2 with its status byte, v1 without.
   r = exchange(cf, Pack().u8(8).u16(id).to(CrtpPort::Param, 3));
   ASSERT_EQ(r.size(), 1u);
-  EXPECT_EQ(payload(r[0]), (std::vector<std::uint8_t>{8, static_cast<std::uint8_t>(id),
-                                                      static_cast<std::uint8_t>(id >> 8),
-                                                      36000 & 0xFF, 36000 >> 8}));
+  EXPECT_EQ(payload(r[0]), (std::vector<std::uint8_t>{8, lo, hi, 0, 36000 & 0xFF, 36000 >> 8}));
+  r = exchange(cf, Pack().u8(6).u16(id).to(CrtpPort::Param, 3));
+  EXPECT_EQ(payload(r[0]), (std::vector<std::uint8_t>{6, lo, hi, 36000 & 0xFF, 36000 >> 8}));
+  const auto ro = static_cast<std::uint16_t>(id_of(cf, "deck.bcFlow2"));
+  r = exchange(cf, Pack().u8(8).u16(ro).to(CrtpPort::Param, 3));  // read-only: no default
+  EXPECT_EQ(payload(r[0]), (std::vector<std::uint8_t>{8, static_cast<std::uint8_t>(ro),
+                                                      static_cast<std::uint8_t>(ro >> 8), 2}));
+  // Extended type: a param that is not persistent has none (ENOENT in v2, 2 in v1).
   r = exchange(cf, Pack().u8(7).u16(id).to(CrtpPort::Param, 3));
-  EXPECT_EQ(payload(r[0]), (std::vector<std::uint8_t>{7, static_cast<std::uint8_t>(id),
-                                                      static_cast<std::uint8_t>(id >> 8), 0}));
+  EXPECT_EQ(payload(r[0]), (std::vector<std::uint8_t>{7, lo, hi, 2}));
+  const auto pers = static_cast<std::uint16_t>(id_of(cf, "pm.lowVoltage"));
+  const auto plo = static_cast<std::uint8_t>(pers), phi = static_cast<std::uint8_t>(pers >> 8);
+  r = exchange(cf, Pack().u8(7).u16(pers).to(CrtpPort::Param, 3));
+  EXPECT_EQ(payload(r[0]), (std::vector<std::uint8_t>{7, plo, phi, 0, 1}));
+  r = exchange(cf, Pack().u8(2).u16(pers).to(CrtpPort::Param, 3));
+  EXPECT_EQ(payload(r[0]), (std::vector<std::uint8_t>{2, plo, phi, 1}));
+  // Set by name checks the exact type byte, then read-only.
+  r = exchange(cf, Pack().u8(0).str("deck").str("bcFlow2").u8(0x08).u8(1).to(CrtpPort::Param, 3));
+  EXPECT_EQ(r[0].data[r[0].size - 1], 13);  // EACCES
+  r = exchange(cf, Pack().u8(0).str("deck").str("bcFlow2").u8(0x09).u16(1).to(CrtpPort::Param, 3));
+  EXPECT_EQ(r[0].data[r[0].size - 1], 22);  // EINVAL
   std::vector<CrtpPacket> out;
   cf.stack().param_service.push_value_updated(id, out);
   ASSERT_EQ(out.size(), 1u);
@@ -125,6 +149,66 @@ TEST(ParamMisc, SetByNameDefaultValueExtendedTypePush) {
   EXPECT_EQ(out[0].data[0], 1);
   EXPECT_EQ(u16_at(out[0], 1), id);
   EXPECT_EQ(u16_at(out[0], 3), 40000);
+}
+
+TEST(ParamPersistent, StoreGetStateClearSurviveAReboot) {
+  auto store = std::make_shared<ParamStore>();
+  PlatformConfig config;
+  config.storage = store;
+  std::uint16_t id = 0;
+  {
+    Crazyflie cf{config};
+    id = static_cast<std::uint16_t>(id_of(cf, "pm.lowVoltage"));
+    const auto lo = static_cast<std::uint8_t>(id), hi = static_cast<std::uint8_t>(id >> 8);
+    auto r = exchange(cf, Pack().u8(4).u16(id).to(CrtpPort::Param, 3));  // get state
+    ASSERT_EQ(r.size(), 1u);
+    ASSERT_EQ(r[0].size, 8);
+    EXPECT_EQ(r[0].data[3], 0);  // not stored
+    EXPECT_FLOAT_EQ(f32_at(r[0], 4), 3.2f);
+    exchange(cf, Pack().u16(id).f(3.4f).to(CrtpPort::Param, 2));
+    r = exchange(cf, Pack().u8(3).u16(id).to(CrtpPort::Param, 3));  // store
+    EXPECT_EQ(payload(r[0]), (std::vector<std::uint8_t>{3, lo, hi, 0}));
+    r = exchange(cf, Pack().u8(4).u16(id).to(CrtpPort::Param, 3));
+    ASSERT_EQ(r[0].size, 12);
+    EXPECT_EQ(r[0].data[3], 1);  // stored: default then stored value
+    EXPECT_FLOAT_EQ(f32_at(r[0], 4), 3.2f);
+    EXPECT_FLOAT_EQ(f32_at(r[0], 8), 3.4f);
+    // A param that is not persistent cannot be stored.
+    const auto np = static_cast<std::uint16_t>(id_of(cf, "stabilizer.controller"));
+    r = exchange(cf, Pack().u8(3).u16(np).to(CrtpPort::Param, 3));
+    EXPECT_EQ(r[0].data[3], 2);
+    r = exchange(cf, Pack().u8(3).u16(0xFFFF).to(CrtpPort::Param, 3));
+    EXPECT_EQ(r[0].data[3], 2);
+  }
+  {
+    Crazyflie cf{config};  // rebooted on the same storage
+    EXPECT_FLOAT_EQ(static_cast<float>(*cf.param("pm.lowVoltage")), 3.4f);
+    auto r = exchange(cf, Pack().u8(8).u16(id).to(CrtpPort::Param, 3));
+    EXPECT_FLOAT_EQ(f32_at(r[0], 4), 3.2f);  // the default is still the firmware's
+    r = exchange(cf, Pack().u8(5).u16(id).to(CrtpPort::Param, 3));  // clear
+    EXPECT_EQ(r[0].data[3], 0);
+  }
+  Crazyflie cf{config};
+  EXPECT_FLOAT_EQ(static_cast<float>(*cf.param("pm.lowVoltage")), 3.2f);
+}
+
+TEST(ParamCallback, RunsOnWritesFromOutside) {
+  Registry r;
+  std::uint8_t x = 0;
+  int calls = 0;
+  r.add_param("g", "x", VarType::Uint8, &x)
+      .on_change([](void* c) { ++*static_cast<int*>(c); }, &calls);
+  EXPECT_TRUE(r.set_param_value(0, 3));
+  EXPECT_EQ(calls, 1);
+  ParamStore store;
+  ParamService service(r, store);
+  std::vector<CrtpPacket> out;
+  service.handle(Pack().u16(0).u8(5).to(CrtpPort::Param, 2), out);
+  EXPECT_EQ(x, 5);
+  EXPECT_EQ(calls, 2);
+  service.handle(Pack().u8(0).str("g").str("x").u8(0x08).u8(7).to(CrtpPort::Param, 3), out);
+  EXPECT_EQ(x, 7);
+  EXPECT_EQ(calls, 3);
 }
 
 }  // namespace

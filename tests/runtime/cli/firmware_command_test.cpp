@@ -77,7 +77,7 @@ TEST(FirmwareCommand, LogsListEveryVariableWithType) {
   }
   EXPECT_EQ(type["stateEstimate.z"], "float");
   EXPECT_EQ(type["ctrltarget.x"], "float");
-  EXPECT_EQ(type["motor.m1"], "uint32_t");
+  EXPECT_EQ(type["motor.m1"], "uint16_t");
   EXPECT_EQ(type["pm.vbat"], "float");
   EXPECT_EQ(type["supervisor.info"], "uint16_t");
 }

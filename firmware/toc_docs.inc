@@ -1,0 +1,1 @@
+{"pm.vbat", "V", "Battery voltage as measured, unfiltered"},
