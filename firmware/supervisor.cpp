@@ -79,7 +79,6 @@ void Supervisor::update(const sensorData_t& sensors, const std::uint16_t motor_p
 
   transition(inactivity_ms, now_ms);
   can_fly_ = motors_allowed();
-  state_log_ = state_;
 }
 
 void Supervisor::transition(std::uint32_t inactivity_ms, std::uint32_t now_ms) {
@@ -198,7 +197,6 @@ std::uint16_t Supervisor::bitfield(bool hl_active, bool hl_finished, bool hl_dis
 
 void Supervisor::register_params(Registry& r) {
   r.add_log("supervisor", "info", VarType::Uint16, &info_);
-  r.add_log("supervisor", "state", VarType::Uint8, &state_log_);
 }
 
 }  // namespace crazysim::fw

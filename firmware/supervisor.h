@@ -84,7 +84,6 @@ class Supervisor {
   void enter(SupervisorState s, std::uint32_t now_ms);
 
   SupervisorState state_ = supervisorStatePreFlChecksNotPassed;
-  std::uint8_t state_log_ = 0;
   bool is_armed_ = true;  // auto-arming platform: armed at boot
   bool auto_arm_ = true;
   bool can_fly_ = false;
