@@ -1,14 +1,52 @@
-# Everything between the scenario and the firmware: physics, radio, ground station,
-# monitors, reports, the lock-step loop and the crazysim command line.
-file(GLOB_RECURSE RUNTIME_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(FILTER RUNTIME_SOURCES EXCLUDE REGEX ".*/runtime/cli/main\\.cpp$")
-add_library(runtime STATIC ${RUNTIME_SOURCES})
-target_include_directories(runtime PUBLIC ${PROJECT_SOURCE_DIR})
-target_include_directories(runtime SYSTEM PUBLIC ${Simbody_INCLUDE_DIR})
-target_link_libraries(runtime PUBLIC firmware dsl ${Simbody_LIBRARIES} Eigen3::Eigen
-  NLopt::nlopt nlohmann_json::nlohmann_json fmt::fmt CLI11::CLI11 pthread)
-target_compile_definitions(runtime PUBLIC CRAZYSIM_VERSION="${PROJECT_VERSION}")
+# Everything between the scenario and the firmware, one static library per module
+# (runtime_world, runtime_sensors, ...). USES names the project modules a module may
+# include, exactly as the layering table in docs/architecture.md says (the CTest
+# cli.layering checks every #include against that table and this file against it too);
+# LIBS its outside libraries.
+function(runtime_module name)
+  cmake_parse_arguments(M "" "" "USES;LIBS" ${ARGN})
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
+  list(FILTER sources EXCLUDE REGEX ".*/runtime/cli/main\\.cpp$")
+  set(uses "")
+  foreach(u ${M_USES})
+    if(u STREQUAL "firmware" OR u STREQUAL "dsl")
+      list(APPEND uses ${u})
+    else()
+      list(APPEND uses runtime_${u})
+    endif()
+  endforeach()
+  if(sources)
+    add_library(runtime_${name} STATIC ${sources})
+    target_include_directories(runtime_${name} PUBLIC ${PROJECT_SOURCE_DIR})
+    target_link_libraries(runtime_${name} PUBLIC ${uses} ${M_LIBS})
+  else()  # header-only
+    add_library(runtime_${name} INTERFACE)
+    target_include_directories(runtime_${name} INTERFACE ${PROJECT_SOURCE_DIR})
+    target_link_libraries(runtime_${name} INTERFACE ${uses} ${M_LIBS})
+  endif()
+endfunction()
+
+runtime_module(random)
+runtime_module(world USES random firmware dsl LIBS ${Simbody_LIBRARIES} Eigen3::Eigen)
+target_include_directories(runtime_world SYSTEM PUBLIC ${Simbody_INCLUDE_DIR})
+runtime_module(sensors USES world random firmware dsl)
+runtime_module(radio USES random firmware dsl)
+runtime_module(client USES firmware LIBS nlohmann_json::nlohmann_json pthread)
+runtime_module(ground USES world radio client random firmware dsl LIBS NLopt::nlopt)
+runtime_module(monitor USES random dsl LIBS Eigen3::Eigen fmt::fmt)
+runtime_module(sim USES world sensors radio ground monitor random firmware dsl LIBS pthread)
+runtime_module(report USES sim monitor dsl LIBS nlohmann_json::nlohmann_json fmt::fmt)
+runtime_module(serve USES sim radio report firmware dsl LIBS pthread)
+runtime_module(cli USES serve report sim monitor ground client radio world firmware dsl
+  LIBS CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
+target_compile_definitions(runtime_report PUBLIC CRAZYSIM_VERSION="${PROJECT_VERSION}")
+
+# The whole runtime but the command line, for examples and tests.
+add_library(runtime INTERFACE)
+target_link_libraries(runtime INTERFACE runtime_random runtime_world runtime_sensors
+  runtime_radio runtime_client runtime_ground runtime_monitor runtime_sim runtime_report
+  runtime_serve)
 
 add_executable(crazysim cli/main.cpp)
-target_link_libraries(crazysim PRIVATE runtime)
+target_link_libraries(crazysim PRIVATE runtime_cli)
 set_target_properties(crazysim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -13,6 +13,7 @@ foreach(layer firmware dsl runtime)
   endif()
 endforeach()
 if(TARGET runtime_tests)
+  target_link_libraries(runtime_tests PRIVATE runtime_cli)  # tests/runtime/cli too
   add_dependencies(runtime_tests crazysim)
 endif()
 
@@ -38,3 +39,11 @@ target_compile_definitions(docs_tests PRIVATE CRAZYSIM_SOURCE_DIR="${PROJECT_SOU
   CRAZYSIM_BINARY="$<TARGET_FILE:crazysim>" BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 add_dependencies(docs_tests crazysim)
 gtest_discover_tests(docs_tests DISCOVERY_TIMEOUT 60)
+
+# The layering check fails where it should: a tree with a wrong-way include, an include of
+# no module, a folder without a row and a CMake declaration that disagrees with the table.
+add_test(NAME cli.layering_catches_wrong_way
+  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_CURRENT_SOURCE_DIR}/cli/data/layering
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/layering.cmake)
+set_tests_properties(cli.layering_catches_wrong_way PROPERTIES PASS_REGULAR_EXPRESSION
+  "runtime/stray/: a runtime folder without a row.*runtime/high/b.h:6: includes runtime/ghost/c.h, which is in no module.*runtime/low/a.h:4: wrong-way include: runtime/low does not use runtime/high.*runtime/low USES \"runtime/high\" but the table says \"\"")

@@ -16,7 +16,7 @@
 
 #include "dsl/scenario.h"
 #include "runtime/cli/commands.h"
-#include "runtime/ground/mpc/bench.h"
+#include "runtime/cli/mpc_bench.h"
 #include "runtime/sim/simulation.h"
 
 namespace crazysim::cli {
@@ -32,7 +32,7 @@ struct BenchOptions {
 };
 
 // `--mpc`: the MPC's solve time per drone per control step, on the paper's lemniscate flown
-// on the MPC's own model (runtime/ground/mpc/bench.h): the paper's horizon (3 s, 20 steps)
+// on the MPC's own model (runtime/cli/mpc_bench.h): the paper's horizon (3 s, 20 steps)
 // and the authors' later one (1 s, 50 steps).
 int run_mpc_bench(const BenchOptions& o) {
   const double seconds = o.seconds > 0 ? o.seconds : 30;

@@ -23,8 +23,8 @@
 #include <vector>
 
 #include "dsl/frontend.h"
-#include "runtime/cli/check_terminal.h"
 #include "runtime/cli/commands.h"
+#include "runtime/cli/progress_bar.h"
 #include "runtime/cli/suite_inputs.h"
 #include "runtime/report/html_report.h"
 #include "runtime/report/json_report.h"
@@ -32,6 +32,7 @@
 #include "runtime/report/seed_statistics.h"
 #include "runtime/report/suite_outcome.h"
 #include "runtime/report/telemetry_csv.h"
+#include "runtime/report/terminal_text.h"
 #include "runtime/sim/simulation.h"
 
 namespace crazysim::cli {
@@ -207,7 +208,7 @@ int check(const CheckArgs& args) {
   const int per_run = std::max(1, threads / concurrent);
   const bool keep_traces = !args.report_path.empty() || !args.artifacts_dir.empty();
 
-  TerminalStyle style;
+  rt::report::TerminalStyle style;
   style.color = color_wanted();
   style.verbose = args.verbose;
   std::unique_ptr<ProgressBar> bar;
@@ -281,8 +282,8 @@ int check(const CheckArgs& args) {
     bool quiet_pass =
         args.quiet && (r.verdict == rt::Verdict::Pass || r.verdict == rt::Verdict::XFail);
     if (!quiet_pass) {
-      std::fputs(run_line(r, style).c_str(), stdout);
-      std::fputs(detail_lines(r, style).c_str(), stdout);
+      std::fputs(rt::report::run_line(r, style).c_str(), stdout);
+      std::fputs(rt::report::detail_lines(r, style).c_str(), stdout);
       std::fflush(stdout);
     }
     if (job.flown)
@@ -318,9 +319,9 @@ int check(const CheckArgs& args) {
                                  return st.verdict != rt::Verdict::Fail;
                                }),
                 stats.end());
-  std::fputs(statistics_lines(stats, style).c_str(), stdout);
+  std::fputs(rt::report::statistics_lines(stats, style).c_str(), stdout);
   rt::report::SuiteOutcome outcome = rt::report::suite_outcome(results);
-  std::fputs(summary_line(outcome, sim_s, wall_s, style).c_str(), stdout);
+  std::fputs(rt::report::summary_line(outcome, sim_s, wall_s, style).c_str(), stdout);
   if (internal) return 3;
   int code = outcome.exit_code();
   if (!inputs_ok || !written) code = 2;

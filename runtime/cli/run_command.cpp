@@ -19,9 +19,9 @@
 
 #include "dsl/frontend.h"
 #include "firmware/crazyflie.h"
-#include "runtime/cli/check_terminal.h"
 #include "runtime/cli/commands.h"
 #include "runtime/report/telemetry_csv.h"
+#include "runtime/report/terminal_text.h"
 #include "runtime/sim/simulation.h"
 #include "runtime/world/world.h"
 
@@ -169,10 +169,10 @@ ExitCode run(const RunArgs& args) {
       return 2;
     }
   }
-  TerminalStyle style;
+  rt::report::TerminalStyle style;
   style.verbose = true;
-  std::fputs(run_line(result, style).c_str(), stdout);
-  std::fputs(detail_lines(result, style).c_str(), stdout);
+  std::fputs(rt::report::run_line(result, style).c_str(), stdout);
+  std::fputs(rt::report::detail_lines(result, style).c_str(), stdout);
   if (csv)
     std::printf("telemetry: %s (%d drones at %g Hz)\n", args.csv_path.c_str(), n, 1e6 / period);
   for (const auto& d : result.diagnostics) std::fputs(dsl::format_diagnostic(d).c_str(), stderr);

@@ -16,7 +16,7 @@
 
 #include "dsl/scenario.h"
 #include "firmware/crtp.h"
-#include "runtime/world/random_stream.h"
+#include "runtime/random/random_stream.h"
 #include "runtime/world/world.h"
 
 namespace crazysim::rt {

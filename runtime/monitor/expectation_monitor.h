@@ -11,7 +11,7 @@
 #include "dsl/scenario.h"
 #include "runtime/monitor/closest_pair.h"
 #include "runtime/monitor/observation.h"
-#include "runtime/sim/run_result.h"
+#include "runtime/monitor/expectation_result.h"
 
 namespace crazysim::rt {
 

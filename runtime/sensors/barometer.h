@@ -5,7 +5,7 @@
 #include <cstdint>
 
 #include "firmware/crazyflie.h"
-#include "runtime/world/random_stream.h"
+#include "runtime/random/random_stream.h"
 #include "runtime/world/world.h"
 
 namespace crazysim::rt {

@@ -15,8 +15,8 @@
 #include <vector>
 
 #include "firmware/crazyflie.h"
+#include "runtime/random/random_stream.h"
 #include "runtime/world/drone_dynamics.h"
-#include "runtime/world/random_stream.h"
 #include "runtime/world/world.h"
 
 namespace crazysim::rt {

@@ -8,8 +8,8 @@
 #include <stdexcept>
 
 #include "dsl/frontend.h"
-#include "runtime/cli/check_terminal.h"
 #include "runtime/radio/radio.h"
+#include "runtime/report/terminal_text.h"
 #include "runtime/serve/external_clients.h"
 #include "runtime/serve/realtime_pacer.h"
 #include "runtime/serve/udp_bridge.h"
@@ -127,10 +127,10 @@ int serve(const ServeOptions& options) {
         "crazysim serve: stopped by Ctrl-C at %.3f s; expectations judged over the "
         "time flown\n",
         result.sim_time_s);
-  cli::TerminalStyle style;
+  report::TerminalStyle style;
   style.verbose = true;
-  std::printf("%s\n", cli::run_line(result, style).c_str());
-  std::fputs(cli::detail_lines(result, style).c_str(), stdout);
+  std::printf("%s\n", report::run_line(result, style).c_str());
+  std::fputs(report::detail_lines(result, style).c_str(), stdout);
   print_counters(scenario, result, *bridge, external.counters());
   std::printf("  real-time factor %.2f (asked %g)\n", result.timing.rtf, options.speed);
   std::fflush(stdout);

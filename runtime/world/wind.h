@@ -6,7 +6,7 @@
 #include <cmath>
 #include <cstdint>
 
-#include "runtime/world/random_stream.h"
+#include "runtime/random/random_stream.h"
 
 namespace crazysim::rt {
 

@@ -4,7 +4,7 @@
 
 #include <algorithm>
 
-#include "runtime/world/random_stream.h"
+#include "runtime/random/random_stream.h"
 
 namespace crazysim::rt {
 namespace {

@@ -1,4 +1,4 @@
-#include "runtime/sim/run_result.h"
+#include "runtime/monitor/expectation_result.h"
 
 namespace crazysim::rt {
 

@@ -1,15 +1,15 @@
-#include "runtime/cli/check_terminal.h"
+#include "runtime/report/terminal_text.h"
 
 #include <gtest/gtest.h>
 
 #include "tests/runtime/report/sample_run.h"
 
-namespace crazysim::cli {
+namespace crazysim::rt::report {
 namespace {
 
-using rt::report::testing::sample_run;
+using testing::sample_run;
 
-TEST(CheckTerminal, RunLineHasVerdictAndTime) {
+TEST(TerminalText, RunLineHasVerdictAndTime) {
   rt::RunResult r = sample_run("s/a.scn", "latency=20ms");
   EXPECT_EQ(run_line(r, {}),
             "s/a.scn [latency=20ms]: FAIL (3 expectations, 10.0 s simulated in 1.23 s, 8.1x real "
@@ -18,7 +18,7 @@ TEST(CheckTerminal, RunLineHasVerdictAndTime) {
   EXPECT_NE(run_line(r, {}).find(": PASS ("), std::string::npos);
 }
 
-TEST(CheckTerminal, ExpectationsUnderAFailedRunOnly) {
+TEST(TerminalText, ExpectationsUnderAFailedRunOnly) {
   rt::RunResult r = sample_run("s/a.scn");
   std::string d = detail_lines(r, {});
   EXPECT_NE(
@@ -38,7 +38,7 @@ TEST(CheckTerminal, ExpectationsUnderAFailedRunOnly) {
   EXPECT_NE(detail_lines(r, verbose).find("s/a.scn:12:"), std::string::npos);
 }
 
-TEST(CheckTerminal, ColourOnlyWhenAsked) {
+TEST(TerminalText, ColourOnlyWhenAsked) {
   rt::RunResult r = sample_run();
   EXPECT_EQ(run_line(r, {}).find('\033'), std::string::npos);
   EXPECT_EQ(detail_lines(r, {}).find('\033'), std::string::npos);
@@ -49,7 +49,7 @@ TEST(CheckTerminal, ColourOnlyWhenAsked) {
             "4 runs: 3 pass, 1 fail, 0 error; 30.0 s simulated in 2.00 s -> FAIL\n");
 }
 
-TEST(CheckTerminal, StatisticsOverSeeds) {
+TEST(TerminalText, StatisticsOverSeeds) {
   auto runs = rt::report::testing::seed_sweep_runs("s/g.scn");
   auto stats = rt::report::seed_statistics(runs);
   EXPECT_EQ(
@@ -74,4 +74,4 @@ TEST(CheckTerminal, StatisticsOverSeeds) {
 }
 
 }  // namespace
-}  // namespace crazysim::cli
+}  // namespace crazysim::rt::report

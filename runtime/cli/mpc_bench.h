@@ -1,6 +1,7 @@
 // The MPC flying its own model (no firmware, no physics): a closed-loop check that the
 // controller converges to its reference, and the solve-time benchmark behind
-// `crazysim bench --mpc`. Reads the wall clock only to time solves.
+// `crazysim bench --mpc`. Reads the wall clock only to time solves, which is why it lives
+// with the command line rather than in the ground library.
 #pragma once
 
 #include <string>

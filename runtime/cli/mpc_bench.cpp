@@ -1,4 +1,4 @@
-#include "runtime/ground/mpc/bench.h"
+#include "runtime/cli/mpc_bench.h"
 
 #include <algorithm>
 #include <chrono>

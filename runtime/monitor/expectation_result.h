@@ -1,0 +1,34 @@
+// What one expectation came to: its verdict, margin and worst point, as the monitor
+// judged it (runtime/monitor/expectation_monitor.h) and the reports print it.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace crazysim::rt {
+
+enum class Verdict { Pass, Fail, XFail, Error };
+const char* verdict_name(Verdict v);  // "pass", "fail", "xfail", "error"
+
+struct ExpectationResult {
+  std::string name;
+  int line = 0;
+  std::string text;
+  Verdict verdict = Verdict::Pass;  // Pass, Fail or XFail
+  std::optional<double> margin;     // in `unit`; none when not a single comparison
+  std::string unit;
+  std::optional<double> worst_time_s;  // when the margin was smallest
+  std::vector<std::string> worst_drones;
+  // Why the verdict is what it is where the margin cannot say (e.g. never judged).
+  std::string note;
+  // `in P % of seeds` (P/100): judged over the seeds of its sweep (report/seed_statistics.h);
+  // `verdict` is this seed's outcome and does not make the run fail.
+  std::optional<double> seed_share;
+  bool must_fail = false;  // `... fails`: xfail when it fails
+  // Margin over time, decimated, for plots: (t s, margin).
+  std::vector<std::pair<double, double>> margin_trace;
+};
+
+}  // namespace crazysim::rt

@@ -1,0 +1,4 @@
+// Includes upwards.
+#pragma once
+
+#include "runtime/high/b.h"

@@ -1,0 +1,2 @@
+// In a folder without a row.
+#pragma once
