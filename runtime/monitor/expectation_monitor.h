@@ -10,8 +10,8 @@
 
 #include "dsl/scenario.h"
 #include "runtime/monitor/closest_pair.h"
-#include "runtime/monitor/observation.h"
 #include "runtime/monitor/expectation_result.h"
+#include "runtime/monitor/observation.h"
 
 namespace crazysim::rt {
 
