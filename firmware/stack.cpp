@@ -266,6 +266,8 @@ void Stack::tick(const SensorInput& in) {
 
   trace(StabilizerStage::SupervisorUpdate);
   const std::uint32_t now_ms = tick_count();
+  // stabilizer.stop is the supervisor's emergency stop (supervisor.c): it locks.
+  if (stop_param) supervisor.request_emergency_stop();
   supervisor.update(sensors, motor_pwm.list, power.idleThrust, commander.inactivity_ms(now_ms),
                     now_ms, step);
   // Blocked while crashed or locked, as on the real one; a crash recovery unblocks it.

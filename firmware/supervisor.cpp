@@ -1,5 +1,7 @@
 #include "firmware/supervisor.h"
 
+#include <cmath>
+
 #include "firmware/rate.h"
 #include "firmware/registry.h"
 
@@ -70,8 +72,15 @@ void Supervisor::update(const sensorData_t& sensors, const std::uint16_t motor_p
   } else {
     upside_down_ = false;
   }
-  is_tumbled_ = (below_half_ && now_ms - below_half_since_ms_ >= kTumbleTimeoutMs) ||
-                (upside_down_ && now_ms - upside_down_since_ms_ >= kTumbleUpsideDownMs);
+  // Crash detection by acceleration (isTumbledCheck): |acc| further than crashDetectGs
+  // from 1 g counts as tumbled at once.
+  accNorm = std::sqrt(sensors.acc.x * sensors.acc.x + sensors.acc.y * sensors.acc.y +
+                      sensors.acc.z * sensors.acc.z);
+  crash_by_acc_ = crashDetectGs > 0.0f && std::fabs(accNorm - 1.0f) > crashDetectGs;
+  const bool tumbled = crash_by_acc_ ||
+                       (below_half_ && now_ms - below_half_since_ms_ >= kTumbleTimeoutMs) ||
+                       (upside_down_ && now_ms - upside_down_since_ms_ >= kTumbleUpsideDownMs);
+  is_tumbled_ = tumbled && tmblChckEn != 0;  // the tumble check switch
 
   if (estop_watchdog_armed_ && now_ms - estop_watchdog_ms_ > kEmergencyStopWatchdogMs) {
     emergency_stop_ = true;
@@ -109,6 +118,8 @@ void Supervisor::transition(std::uint32_t inactivity_ms, std::uint32_t now_ms) {
         enter(supervisorStatePreFlChecksPassed, now_ms);
       else if (is_flying_)
         enter(supervisorStateFlying, now_ms);
+      else if (now_ms - state_since_ms_ > prefltTimeout)
+        enter(supervisorStateReset, now_ms);  // pre-flight timeout: disarm (auto re-arms)
       break;
     case supervisorStateFlying:
       if (!is_armed_)
@@ -137,7 +148,7 @@ void Supervisor::transition(std::uint32_t inactivity_ms, std::uint32_t now_ms) {
         enter(supervisorStateReset, now_ms);
       else if (is_flying_)
         enter(supervisorStateFlying, now_ms);
-      else if (now_ms - state_since_ms_ >= kSupervisorLandedTimeoutMs) {
+      else if (now_ms - state_since_ms_ >= landedTimeout) {
         enter(supervisorStateReset, now_ms);
       }
       break;
@@ -197,6 +208,14 @@ std::uint16_t Supervisor::bitfield(bool hl_active, bool hl_finished, bool hl_dis
 
 void Supervisor::register_params(Registry& r) {
   r.add_log("supervisor", "info", VarType::Uint16, &info_);
+  r.add_log("supervisor", "accNorm", VarType::Float, &accNorm);
+  const char* g = "supervisor";
+  r.add_param(g, "infdmp", VarType::Uint8, &infdmp);
+  r.add_param(g, "prefltTimeout", VarType::Uint16, &prefltTimeout, kParamPersistent);
+  r.add_param(g, "landedTimeout", VarType::Uint16, &landedTimeout, kParamPersistent);
+  r.add_param(g, "tmblChckEn", VarType::Uint8, &tmblChckEn, kParamPersistent);
+  r.add_param(g, "spinupTimeout", VarType::Uint16, &spinupTimeout, kParamPersistent);
+  r.add_param(g, "crashDetectGs", VarType::Float, &crashDetectGs, kParamPersistent);
 }
 
 }  // namespace crazysim::fw

@@ -79,6 +79,15 @@ class Supervisor {
   void set_info(std::uint16_t v) { info_ = v; }
   void register_params(Registry& r);
 
+  // The params of supervisor.c (real names, types and defaults).
+  std::uint8_t infdmp = 0;              // supervisor.infdmp: console dump (inert here)
+  std::uint16_t prefltTimeout = 30000;  // ms in ReadyToFly before a reset (re-arm)
+  std::uint16_t landedTimeout = 3000;   // ms in Landed before a reset
+  std::uint8_t tmblChckEn = 1;          // tumble detection on/off
+  std::uint16_t spinupTimeout = 2000;   // ms (brushless arming spin-up; inert: brushed)
+  float crashDetectGs = 0;              // |acc| - 1 g beyond this is a crash; 0 = off
+  float accNorm = 0;                    // supervisor.accNorm: |acc| (g)
+
  private:
   void transition(std::uint32_t inactivity_ms, std::uint32_t now_ms);
   void enter(SupervisorState s, std::uint32_t now_ms);
@@ -99,6 +108,7 @@ class Supervisor {
   std::uint32_t upside_down_since_ms_ = 0;
   bool below_half_ = false, upside_down_ = false;
   std::uint32_t state_since_ms_ = 0;
+  bool crash_by_acc_ = false;
   std::uint16_t info_ = 0;
 };
 
