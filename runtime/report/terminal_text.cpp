@@ -40,6 +40,14 @@ std::string paint(const std::string& text, Verdict v, const TerminalStyle& s) {
 
 bool notable(const Event& e) { return e.kind != "packet_lost" && e.kind != "retry"; }
 
+// "name: " for a name the scenario gave (`expect up: ...`), "" for the default `lineN`,
+// which the line number already says.
+std::string given_name(const std::string& name) {
+  bool by_line = name.rfind("line", 0) == 0 && name.size() > 4 &&
+                 name.find_first_not_of("0123456789.", 4) == std::string::npos;
+  return name.empty() || by_line ? "" : name + ": ";
+}
+
 }  // namespace
 
 std::string run_line(const RunResult& r, const TerminalStyle& style) {
@@ -55,8 +63,9 @@ std::string detail_lines(const RunResult& r, const TerminalStyle& style) {
   if (!show) return "";
   std::string out;
   for (const auto& e : r.expectations) {
-    std::string line = fmt::format("  {}:{}: {:<5} {}", r.file, e.line,
-                                   paint(verdict_word(e.verdict, false), e.verdict, style), e.text);
+    std::string line = fmt::format("  {}:{}: {:<5} {}{}", r.file, e.line,
+                                   paint(verdict_word(e.verdict, false), e.verdict, style),
+                                   given_name(e.name), e.text);
     if (e.margin)
       line += fmt::format("  margin {:+.3f}{}{}", *e.margin, e.unit.empty() ? "" : " ", e.unit);
     if (e.margin && e.unit == "rad")  // SI in reports; degrees too, as people write angles

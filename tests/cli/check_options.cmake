@@ -49,7 +49,7 @@ file(WRITE ${dir}/s/_lib.scn "let x = 1 m\n")
 crazysim(1 check s/sweep.scn)
 expect_in("${OUT_TEXT}" "s/sweep.scn [h=0.3m]: PASS")
 expect_in("${OUT_TEXT}" "s/sweep.scn [h=0.6m]: FAIL")
-expect_in("${OUT_TEXT}" "  s/sweep.scn:6: fail  altitude(cf1) <= 0.45 m  margin -")
+expect_in("${OUT_TEXT}" "  s/sweep.scn:6: fail  low: altitude(cf1) <= 0.45 m  margin -")
 string(ASCII 27 esc)
 expect_not_in("${OUT_TEXT}" "${esc}[")  # not a terminal: no colour
 expect_not_in("${ERR_TEXT}" "\r")      # ... and no progress bar
@@ -82,7 +82,7 @@ expect_not_in("${OUT_TEXT}" "ok.scn")
 expect_in("${OUT_TEXT}" "[h=0.6m]: FAIL")
 expect_in("${OUT_TEXT}" "3 runs: 2 pass, 1 fail, 0 error")
 crazysim(0 check s/ok.scn -v)
-expect_in("${OUT_TEXT}" "  s/ok.scn:5: pass  altitude(cf1) >= 0.4 m  margin +")
+expect_in("${OUT_TEXT}" "  s/ok.scn:5: pass  up: altitude(cf1) >= 0.4 m  margin +")
 crazysim(2 check "s/nothing*.scn")
 expect_in("${ERR_TEXT}" "nothing matches 's/nothing*.scn'")
 

@@ -21,14 +21,15 @@ TEST(TerminalText, RunLineHasVerdictAndTime) {
 TEST(TerminalText, ExpectationsUnderAFailedRunOnly) {
   rt::RunResult r = sample_run("s/a.scn");
   std::string d = detail_lines(r, {});
-  EXPECT_NE(
-      d.find(
-          "  s/a.scn:12: fail  separation(cf) >= 0.3 m  margin -0.042 m at 4.200 s (cf1, cf2)\n"),
-      std::string::npos)
+  EXPECT_NE(d.find("  s/a.scn:12: fail  apart: separation(cf) >= 0.3 m  margin -0.042 m at 4.200 s "
+                   "(cf1, cf2)\n"),
+            std::string::npos)
       << d;
-  EXPECT_NE(d.find("  s/a.scn:13: pass  altitude(cf) <= 2 m  margin +0.900 m"), std::string::npos)
+  EXPECT_NE(d.find("  s/a.scn:13: pass  low: altitude(cf) <= 2 m  margin +0.900 m"),
+            std::string::npos)
       << d;
-  EXPECT_NE(d.find("s/a.scn:14: xfail not crashed(cf) fails at 6.500 s (cf1)"), std::string::npos)
+  EXPECT_NE(d.find("s/a.scn:14: xfail crashes: not crashed(cf) fails at 6.500 s (cf1)"),
+            std::string::npos)
       << d;
   EXPECT_NE(d.find("event at 6.500 s: cf1 crash: hit the ground"), std::string::npos) << d;
   r.verdict = rt::Verdict::Pass;
