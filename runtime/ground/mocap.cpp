@@ -55,7 +55,10 @@ MotionCapture::MotionCapture(const std::vector<MocapTarget>& targets, std::uint6
 
 void MotionCapture::capture(dsl::SimTime now, const World& world) {
   for (const Stream& s : streams_) {
-    if (now % s.period != 0) continue;
+    // A frame is due at the first tick (1 ms) at or after each multiple of the period, so that
+    // a rate whose period is no whole number of ticks (30 Hz: 33.333 ms) still sends its frames
+    // (on average at the rate): `now % period == 0` held only every 33 s there.
+    if (now % s.period >= 1000) continue;
     seen_.clear();
     for (std::size_t m = 0; m < s.members.size(); ++m) {
       const MocapTarget& t = s.targets[m];

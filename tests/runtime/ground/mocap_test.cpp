@@ -51,6 +51,25 @@ TEST(Mocap, OneDroneGetsUnicastPosesAtTheRateAfterTheLatency) {
   EXPECT_FLOAT_EQ(f32(p, 25), 1.0f);  // qw
 }
 
+TEST(Mocap, ARateOfNoWholeTicksKeepsItsRate) {
+  World world(dsl::WorldSpec{}, {at(0, 0, 0)}, 1);
+  MocapTarget t;
+  t.spec.noise_m = 0;
+  t.spec.rate_hz = 30;  // a frame every 33.333 ms: at the tick at or after each
+  t.spec.latency_s = 0;
+  MotionCapture mocap({t}, 1);
+  std::vector<MocapPacket> out;
+  for (dsl::SimTime now = 0; now < 1000000; now += 1000) {
+    mocap.capture(now, world);
+    mocap.take_due(now, out);
+  }
+  ASSERT_EQ(out.size(), 30u);
+  EXPECT_EQ(out[0].send_time, 0);
+  EXPECT_EQ(out[1].send_time, 34000);
+  EXPECT_EQ(out[2].send_time, 67000);
+  EXPECT_EQ(out[3].send_time, 100000);
+}
+
 TEST(Mocap, AFleetGetsPackedBroadcastsWithCompressedQuaternions) {
   World world(dsl::WorldSpec{}, {at(0, 0, 0), at(1, 0, 0), at(2, 0, 0)}, 1);
   std::vector<MocapTarget> targets(3);
