@@ -20,20 +20,27 @@ std::vector<Block> fenced_blocks(const std::string& markdown) {
   std::string line;
   int n = 0;
   bool open = false;
+  std::size_t indent = 0;  // of the opening fence: a block inside a list item is indented
   while (std::getline(in, line)) {
     ++n;
-    if (line.rfind("```", 0) == 0) {
+    std::size_t lead = line.find_first_not_of(' ');
+    if (lead != std::string::npos && line.compare(lead, 3, "```") == 0) {
       if (open) {
         open = false;
       } else {
-        std::string tag = line.substr(3);
+        std::string tag = line.substr(lead + 3);
         while (!tag.empty() && tag.back() == ' ') tag.pop_back();
         blocks.push_back({tag, "", n + 1});
         open = true;
+        indent = lead;
       }
       continue;
     }
-    if (open) blocks.back().text += line + "\n";
+    if (!open) continue;
+    std::size_t cut = std::min(indent, line.find_first_not_of(' ') == std::string::npos
+                                           ? line.size()
+                                           : line.find_first_not_of(' '));
+    blocks.back().text += line.substr(cut) + "\n";
   }
   return blocks;
 }

@@ -13,7 +13,8 @@ struct Block {
   int line = 0;      // of the block's first line, in the markdown file (1-based)
 };
 
-// Every fenced block (``` at the start of a line opens and closes one), in file order.
+// Every fenced block (a line starting with ```, after any indentation, opens and closes one;
+// the opening fence's indentation is taken off the lines inside), in file order.
 std::vector<Block> fenced_blocks(const std::string& markdown);
 
 std::string read_file(const std::string& path);
