@@ -164,7 +164,7 @@ TEST(Course, AtLeastEightLabs) {
   std::size_t complete = 0;
   for (const std::string& lab : lab_dirs()) complete += !is_outline(lab);
   EXPECT_GE(lab_dirs().size(), 8u);
-  EXPECT_GE(complete, 7u) << "at most one lab of the course may be an outline";
+  EXPECT_GE(complete, 8u) << "eight labs, not counting an outline";
 }
 
 }  // namespace
