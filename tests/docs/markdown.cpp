@@ -24,7 +24,12 @@ std::vector<Block> fenced_blocks(const std::string& markdown) {
   while (std::getline(in, line)) {
     ++n;
     std::size_t lead = line.find_first_not_of(' ');
-    if (lead != std::string::npos && line.compare(lead, 3, "```") == 0) {
+    // As in CommonMark, a fence's info string has no backtick (a line that starts with a code
+    // span is text).
+    bool fence = lead != std::string::npos && line.compare(lead, 3, "```") == 0 &&
+                 (open || line.find('`', lead + 3) == std::string::npos ||
+                  line.find_first_not_of('`', lead) == std::string::npos);
+    if (fence) {
       if (open) {
         open = false;
       } else {
