@@ -31,6 +31,12 @@ find_package(fmt REQUIRED)
 find_package(benchmark QUIET)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+# A warning is an error by default, so that every build (each engineer's, CI's) keeps the
+# tree at zero warnings on GCC 12 and clang 14. -DCRAZYSIM_WERROR=OFF to look past them.
+option(CRAZYSIM_WERROR "Treat compiler warnings as errors" ON)
+if(CRAZYSIM_WERROR)
+  add_compile_options(-Werror)
+endif()
 
 # Layers: firmware and dsl depend on nothing of the project; runtime on both.
 add_subdirectory(firmware)

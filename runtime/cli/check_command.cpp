@@ -60,10 +60,6 @@ struct Job {
   bool flown = false;  // its diagnostics come from flying, not from loading
 };
 
-std::string run_label(const rt::RunResult& r) {
-  return r.variant.empty() ? r.file : r.file + " [" + r.variant + "]";
-}
-
 // A file name for a run's artifacts: its path and variant with anything unusual replaced.
 std::string artifact_stem(const rt::RunResult& r) {
   std::string s = r.file;

@@ -152,10 +152,6 @@ std::string verdict_badge(Verdict v) {
   return fmt::format("<span class=\"v v-{0}\">{0}</span>", verdict_text(v));
 }
 
-std::string run_label(const RunResult& r) {
-  return r.variant.empty() ? r.file : r.file + " [" + r.variant + "]";
-}
-
 std::string margin_text(const ExpectationResult& e) {
   std::string m = e.margin ? short_number(*e.margin, 4) + (e.unit.empty() ? "" : " " + e.unit) : "";
   if (!e.note.empty()) m += (m.empty() ? "" : "; ") + e.note;

@@ -29,10 +29,6 @@ std::string failure_message(const ExpectationResult& e) {
   return m;
 }
 
-std::string run_label(const RunResult& r) {
-  return r.variant.empty() ? r.file : r.file + " [" + r.variant + "]";
-}
-
 std::string diagnostics_text(const RunResult& r) {
   std::string out;
   for (const auto& d : r.diagnostics) {

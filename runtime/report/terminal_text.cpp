@@ -51,7 +51,7 @@ std::string given_name(const std::string& name) {
 }  // namespace
 
 std::string run_line(const RunResult& r, const TerminalStyle& style) {
-  std::string label = r.variant.empty() ? r.file : r.file + " [" + r.variant + "]";
+  std::string label = run_label(r);
   return fmt::format(
       "{}: {} ({} expectation{}, {:.1f} s simulated in {:.2f} s, {:.1f}x real time)\n", label,
       paint(verdict_word(r.verdict, true), r.verdict, style), r.expectations.size(),

@@ -77,4 +77,7 @@ struct RunResult {
   Timing timing;
 };
 
+// "file [variant]", or the file alone: how reports and the terminal name a run.
+std::string run_label(const RunResult& r);
+
 }  // namespace crazysim::rt

@@ -21,8 +21,6 @@
 namespace crazysim::rt {
 namespace {
 
-constexpr dsl::SimTime kTick = World::kStep;  // 1 ms
-
 // What the ground station knows of each drone for its MPC: the nominal mass and THRUST_MAX.
 std::vector<FollowDroneInfo> follow_infos(const std::vector<DroneBodyConfig>& bodies) {
   std::vector<FollowDroneInfo> out;
@@ -279,7 +277,7 @@ struct Simulation::Impl {
   // The sensor sample of drone i from its state after the last step.
   fw::SensorInput sense(int i, const DroneTruth& t) {
     fw::SensorInput s;
-    sensors[i].sample(static_cast<std::uint64_t>(now / kTick), t, s);
+    sensors[i].sample(static_cast<std::uint64_t>(now / World::kStep), t, s);
     return s;
   }
 
@@ -310,7 +308,7 @@ struct Simulation::Impl {
     world.begin_tick(now);
     pool.run(world.partition_count(), [this](int p) { run_partition(p); });
     world.end_tick();
-    ground_mocap.capture(now + kTick, world);
+    ground_mocap.capture(now + World::kStep, world);
     // Downlink packets enter the radio in drone order, after the parallel stage.
     for (std::size_t i = 0; i < firmware.size(); ++i) {
       auto& out = firmware[i]->outbox();
@@ -380,7 +378,7 @@ struct Simulation::Impl {
       deliver_radio();
       run_ground_station();
       run_firmware_and_physics();
-      now += kTick;
+      now += World::kStep;
       observe();
     }
     if (options.after_tick && !options.after_tick(now)) stopped = true;
@@ -411,7 +409,7 @@ void Simulation::Impl::profiled_tick() {
   const double fw_share = cpu > 0 ? (fw1 - fw0) / cpu : 0.5;
   stages.firmware_s += parallel_s * fw_share;
   stages.physics_s += parallel_s * (1 - fw_share);
-  now += kTick;
+  now += World::kStep;
   t = Clock::now();
   observe();
   stages.monitors_s += since(t);

@@ -1,6 +1,6 @@
 // The Simbody side of the world: one MultibodySystem per partition, a free body per
 // drone, one custom force element that computes every drone's loads, stepped by hand
-// (semi-implicit Euler at 1 ms). See ../shared/spec/simbody.md for why it is shaped so.
+// (semi-implicit Euler at 1 ms). docs/architecture.md ("Physics") says why it is shaped so.
 #include "runtime/world/world.h"
 
 #include <Simbody.h>
@@ -22,7 +22,6 @@ namespace crazysim::rt {
 
 namespace {
 
-constexpr double kStepS = static_cast<double>(World::kStep) * 1e-6;
 // Beyond these a state is numerical trouble, not flight.
 constexpr double kMaxPositionM = 1e4;
 constexpr double kMaxSpeedMps = 500;
@@ -248,7 +247,7 @@ std::pair<int, int> World::partition_range(int p) const {
 void World::begin_tick(dsl::SimTime now) {
   Impl& w = *impl_;
   w.now = now;
-  const Eigen::Vector3d& air = w.wind.step(kStepS);
+  const Eigen::Vector3d& air = w.wind.step(dsl::time_to_seconds(World::kStep));
   const auto n = w.fleet.drones.size();
   w.snap_top_z = -1e300;
   for (std::size_t i = 0; i < n; ++i) {
@@ -375,7 +374,7 @@ void World::step_partition(int pi) {
     const double vbat = d.truth.battery_v;
     if (!d.truth.crashed)
       for (int m = 0; m < 4; ++m) motor_v[m] = d.pwm[m] / 65535.0 * vbat;
-    step_motors(d.airframe, motor_v, d.motor_share, kStepS, d.motors);
+    step_motors(d.airframe, motor_v, d.motor_share, dsl::time_to_seconds(World::kStep), d.motors);
     d.truth.motor_thrust_N = d.motors.thrust_N;
     w.apply_downwash(i);
   }
@@ -395,11 +394,11 @@ void World::step_partition(int pi) {
       continue;
     }
     // Semi-implicit Euler: velocities first, then positions from the new velocities.
-    for (int k = 0; k < 6; ++k) ub[k] += kStepS * udot[d.u0 + k];
+    for (int k = 0; k < 6; ++k) ub[k] += dsl::time_to_seconds(World::kStep) * udot[d.u0 + k];
     const double wx = ub[0], wy = ub[1], wz = ub[2];
     const double qw = qb[0], qx = qb[1], qy = qb[2], qz = qb[3];
     // dq/dt = 1/2 (0, w) * q with w in the world frame (Free mobilizer convention).
-    const double hh = 0.5 * kStepS;
+    const double hh = 0.5 * dsl::time_to_seconds(World::kStep);
     const double nw = qw - hh * (wx * qx + wy * qy + wz * qz);
     const double nx = qx + hh * (wx * qw + wy * qz - wz * qy);
     const double ny = qy + hh * (wy * qw + wz * qx - wx * qz);
@@ -409,7 +408,7 @@ void World::step_partition(int pi) {
     qb[1] = nx * inv;
     qb[2] = ny * inv;
     qb[3] = nz * inv;
-    for (int k = 0; k < 3; ++k) qb[4 + k] += kStepS * ub[3 + k];
+    for (int k = 0; k < 3; ++k) qb[4 + k] += dsl::time_to_seconds(World::kStep) * ub[3 + k];
 
     DroneTruth next = d.truth;
     next.attitude = Eigen::Quaterniond(qb[0], qb[1], qb[2], qb[3]);
@@ -439,7 +438,8 @@ void World::step_partition(int pi) {
       p.events.push_back(
           {t_end, i, "impact", format("hit the ground at %.2f m/s", d.loads.impact_speed_mps), -1});
     }
-    d.battery.step(d.motors.thrust_N, d.airframe.rotor_radius_m, kStepS);
+    d.battery.step(d.motors.thrust_N, d.airframe.rotor_radius_m,
+                   dsl::time_to_seconds(World::kStep));
     next.battery_v = d.battery_override_v ? *d.battery_override_v : d.battery.voltage_v();
     next.battery_current_a = d.battery.current_a();
     next.battery_charge = d.battery.charge();

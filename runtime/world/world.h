@@ -62,6 +62,7 @@ class World {
   World& operator=(const World&) = delete;
 
   int drone_count() const;
+  // The physics step, which is also the tick of the lock-step loop (runtime/sim): 1 ms.
   static constexpr dsl::SimTime kStep = 1000;  // us
 
   // Partitions: drones [begin, end) share one Simbody system.

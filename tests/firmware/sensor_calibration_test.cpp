@@ -18,7 +18,9 @@ TEST(SensorCalibration, StillDroneGetsBiasAndScale) {
     const float n = (i % 2 == 0) ? 0.4f : -0.4f;
     Axis3f gyro{bias.x + n, bias.y - n, bias.z + n};
     c.apply(&acc, &gyro);
-    if (i == SensorCalibration::kAccScaleSamples - 2) EXPECT_FALSE(c.acc_scale_found());
+    if (i == SensorCalibration::kAccScaleSamples - 2) {
+      EXPECT_FALSE(c.acc_scale_found());
+    }
     if (i < SensorCalibration::kBiasSamples - 1) {
       EXPECT_FALSE(c.gyro_bias_found());
       EXPECT_FLOAT_EQ(gyro.x, bias.x + n);  // uncorrected until found

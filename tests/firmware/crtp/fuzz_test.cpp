@@ -106,7 +106,12 @@ TEST(CrtpFuzz, RandomAndMutatedPacketsKeepTheFirmwareSane) {
     EXPECT_EQ(*cf.param("deck.bcFlow2"), ro_before);
     EXPECT_LE(cf.stack().log_service.block_count(), LogService::kMaxBlocks);
     EXPECT_LE(cf.stack().log_service.op_count(), LogService::kMaxOps);
-    for (int k = 0; k < 4; ++k) EXPECT_LE(cf.motor_pwm()[k], 65535);
+    // Still listening after all that: a localization emergency stop stops every motor.
+    cf.receive(Pack()
+                   .u8(LocalizationService::kEmergencyStop)
+                   .to(CrtpPort::Localization, LocalizationService::kGeneric));
+    testing::fly(cf, quad, 1);
+    for (int k = 0; k < 4; ++k) EXPECT_EQ(cf.motor_pwm()[k], 0) << "motor " << k + 1;
     const auto& st = cf.stack().state;
     EXPECT_TRUE(std::isfinite(st.position.z));
   }

@@ -89,7 +89,8 @@ inline RunResult sample_run(const std::string& file = "scenarios/circle.scn",
   for (int i = 0; i <= 1000; ++i)
     r.separation_trace.push_back({i * 0.01, 1.0 - 0.3 * std::sin(i * 0.0037)});
   r.separation_threshold_m = 0.3;
-  r.timing = {1.234567, 8.1};
+  r.timing.wall_s = 1.234567;
+  r.timing.rtf = 8.1;
   return r;
 }
 

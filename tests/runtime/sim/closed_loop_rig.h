@@ -19,16 +19,17 @@ namespace crazysim::rt::closed_loop {
 
 inline fw::CrtpPacket hl_packet(std::vector<std::uint8_t> head, std::initializer_list<float> floats,
                                 int bool_after_float = -1) {
-  std::vector<std::uint8_t> b = head;
+  std::uint8_t b[fw::kCrtpMaxPayload] = {};
+  std::size_t n = 0;
+  for (std::uint8_t h : head) b[n++] = h;
   int i = 0;
   for (float f : floats) {
-    if (i == bool_after_float) b.push_back(1);  // useCurrentYaw
-    std::uint8_t t[4];
-    std::memcpy(t, &f, 4);
-    b.insert(b.end(), t, t + 4);
+    if (i == bool_after_float) b[n++] = 1;  // useCurrentYaw
+    std::memcpy(b + n, &f, 4);
+    n += 4;
     ++i;
   }
-  return fw::CrtpPacket::make(fw::CrtpPort::HighLevelCommander, 0, b.data(), b.size());
+  return fw::CrtpPacket::make(fw::CrtpPort::HighLevelCommander, 0, b, n);
 }
 // cflib: '<BBff?f' and '<BBBBfffff'.
 inline fw::CrtpPacket takeoff(float h, float d) { return hl_packet({7, 0}, {h, 0.0f, d}, 2); }
