@@ -52,6 +52,19 @@ void Crazyflie::set_out_of_tree_controller(const OutOfTreeController& controller
   stack_->install_out_of_tree_controller(controller);
 }
 
+Crazyflie::Observables Crazyflie::observables() const {
+  Observables o;
+  for (std::uint16_t m : motor_pwm()) o.motors_running |= m > 0;
+  const HighLevelCommander& hlc = stack_->hlc;
+  o.plan_active = hlc.control_active();
+  if (o.plan_active) {
+    o.plan_position_m[0] = hlc.pos.x;
+    o.plan_position_m[1] = hlc.pos.y;
+    o.plan_position_m[2] = hlc.pos.z;
+  }
+  return o;
+}
+
 Stack& Crazyflie::stack() { return *stack_; }
 const Stack& Crazyflie::stack() const { return *stack_; }
 

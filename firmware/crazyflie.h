@@ -100,6 +100,17 @@ class Crazyflie {
   // Motor PWM counts M1..M4 after the last tick (0..65535).
   std::array<std::uint16_t, 4> motor_pwm() const;
 
+  // What an observer outside the drone sees after a tick (the runtime's monitors and
+  // plots): whether any motor runs, and the high-level commander's position setpoint (m,
+  // world frame) while it flies a plan (takeoff, go_to, land, spiral, an uploaded
+  // trajectory, and the hold after them).
+  struct Observables {
+    bool motors_running = false;
+    bool plan_active = false;
+    float plan_position_m[3] = {0, 0, 0};
+  };
+  Observables observables() const;
+
   // Packets produced since the last call (downlink), oldest first; the caller clears it.
   std::vector<CrtpPacket>& outbox();
 

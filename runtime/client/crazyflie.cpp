@@ -288,30 +288,30 @@ Crazyflie::~Crazyflie() {
 }
 
 void Crazyflie::connect() {
-  Impl& m = *impl_;
+  Impl& impl = *impl_;
   // 1. Link source text: proves this is a Crazyflie that speaks protocol versioning.
-  const CrtpPacket source = m.request(
+  const CrtpPacket source = impl.request(
       CrtpPacket::make(CrtpPort::Link, 1, {0}),
       [](const CrtpPacket& p) { return on(p, CrtpPort::Link, 1); }, "link source request");
   const char kText[] = "Bitcraze Crazyflie";
   if (source.size < 18 || std::memcmp(source.data.data(), kText, 18) != 0)
     throw ClientError("link source: the reply is not 'Bitcraze Crazyflie'");
   // 2. Protocol version (cflib reads byte 1).
-  const CrtpPacket version = m.request(
+  const CrtpPacket version = impl.request(
       CrtpPacket::make(CrtpPort::Platform, 1, {0}),
       [](const CrtpPacket& p) {
         return on(p, CrtpPort::Platform, 1) && p.size >= 2 && p.data[0] == 0;
       },
       "protocol version request");
-  m.protocol = version.data[1];
-  if (m.protocol < 4)
-    throw ClientError("protocol version " + std::to_string(m.protocol) +
+  impl.protocol = version.data[1];
+  if (impl.protocol < 4)
+    throw ClientError("protocol version " + std::to_string(impl.protocol) +
                       " is too old for the v2 TOC protocol");
   // 3. Log: reset, then the TOC.
-  m.log_control({kLogReset}, "log reset");
-  Toc log_toc = m.fetch_toc(CrtpPort::Log, "log", m.log_cached);
+  impl.log_control({kLogReset}, "log reset");
+  Toc log_toc = impl.fetch_toc(CrtpPort::Log, "log", impl.log_cached);
   // 4. Memories: count, then the info of each.
-  const CrtpPacket count = m.request(
+  const CrtpPacket count = impl.request(
       CrtpPacket::make(CrtpPort::Mem, 0, {kMemCount}),
       [](const CrtpPacket& p) {
         return on(p, CrtpPort::Mem, 0) && p.size >= 2 && p.data[0] == kMemCount;
@@ -319,7 +319,7 @@ void Crazyflie::connect() {
       "memory count");
   std::vector<MemoryInfo> mems;
   for (std::uint8_t id = 0; id < count.data[1]; ++id) {
-    const CrtpPacket info = m.request(
+    const CrtpPacket info = impl.request(
         CrtpPacket::make(CrtpPort::Mem, 0, {kMemInfo, id}),
         [id](const CrtpPacket& p) {
           return on(p, CrtpPort::Mem, 0) && p.size >= 7 && p.data[0] == kMemInfo && p.data[1] == id;
@@ -328,30 +328,30 @@ void Crazyflie::connect() {
     mems.push_back(MemoryInfo{id, info.data[2], u32_at(info, 3)});
   }
   // 5. Params: the TOC, then every value.
-  Toc param_toc = m.fetch_toc(CrtpPort::Param, "param", m.param_cached);
+  Toc param_toc = impl.fetch_toc(CrtpPort::Param, "param", impl.param_cached);
   {
-    std::lock_guard<std::mutex> lock(m.mutex);
-    m.log_toc = std::move(log_toc);
-    m.param_toc = std::move(param_toc);
-    m.mems = std::move(mems);
+    std::lock_guard<std::mutex> lock(impl.mutex);
+    impl.log_toc = std::move(log_toc);
+    impl.param_toc = std::move(param_toc);
+    impl.mems = std::move(mems);
   }
-  for (auto& e : m.param_toc.elements) {
+  for (auto& e : impl.param_toc.elements) {
     if (e.type & kParamExtended) {
       // cflib asks for the extended type (persistence) of such params: misc cmd 7.
       std::vector<std::uint8_t> q = {7};
       push_u16(q, e.id);
       const std::uint16_t id = e.id;
-      m.request(
+      impl.request(
           bytes_packet(CrtpPort::Param, 3, q),
           [id](const CrtpPacket& p) {
             return on(p, CrtpPort::Param, 3) && p.size >= 3 && p.data[0] == 7 && u16_at(p, 1) == id;
           },
           "extended type of param " + e.full_name());
     }
-    m.read_param(e);
+    impl.read_param(e);
   }
-  std::lock_guard<std::mutex> lock(m.mutex);
-  m.is_connected = true;
+  std::lock_guard<std::mutex> lock(impl.mutex);
+  impl.is_connected = true;
 }
 
 bool Crazyflie::connected() const {
@@ -408,18 +408,18 @@ std::vector<std::string> Crazyflie::param_names() const {
 
 int Crazyflie::start_log_block(const std::vector<std::string>& variables, int period_ms,
                                LogCallback callback) {
-  Impl& m = *impl_;
+  Impl& impl = *impl_;
   auto block = std::make_shared<LogBlock>();
   block->callback = std::move(callback);
   int id;
   {
-    std::lock_guard<std::mutex> lock(m.mutex);
-    id = m.next_block++;
+    std::lock_guard<std::mutex> lock(impl.mutex);
+    id = impl.next_block++;
   }
   std::vector<std::uint8_t> q = {kLogCreateV2, static_cast<std::uint8_t>(id)};
   int bytes = 0;
   for (const auto& name : variables) {
-    const TocElement* e = m.log_toc.find(name);
+    const TocElement* e = impl.log_toc.find(name);
     if (!e) throw ClientError("no log variable named '" + name + "'");
     bytes += log_type_size(e->type);
     block->types.push_back(e->type & 0x0F);
@@ -431,15 +431,15 @@ int Crazyflie::start_log_block(const std::vector<std::string>& variables, int pe
   // cflib's period: 10 ms units, 1..255.
   const int period = std::max(1, std::min(255, period_ms / 10));
   {
-    std::lock_guard<std::mutex> lock(m.mutex);
-    m.blocks[id] = block;
+    std::lock_guard<std::mutex> lock(impl.mutex);
+    impl.blocks[id] = block;
   }
-  const std::uint8_t created = m.log_control(q, "creating log block " + std::to_string(id));
+  const std::uint8_t created = impl.log_control(q, "creating log block " + std::to_string(id));
   if (created != 0)
     throw ClientError("creating log block " + std::to_string(id) + ": " + errno_text(created));
-  const std::uint8_t started =
-      m.log_control({kLogStart, static_cast<std::uint8_t>(id), static_cast<std::uint8_t>(period)},
-                    "starting log block " + std::to_string(id));
+  const std::uint8_t started = impl.log_control(
+      {kLogStart, static_cast<std::uint8_t>(id), static_cast<std::uint8_t>(period)},
+      "starting log block " + std::to_string(id));
   if (started != 0)
     throw ClientError("starting log block " + std::to_string(id) + ": " + errno_text(started));
   return id;

@@ -86,7 +86,7 @@ Timeline::Timeline(const dsl::Scenario& scenario,
 }
 
 void Timeline::play(const dsl::Command& c, std::size_t index, dsl::SimTime now, Radio& radio,
-                    World& world) {
+                    std::vector<DueFault>& faults) {
   const dsl::SimTime end = scenario_.duration;
   fw::CrtpPacket hl;
   if (high_level(c.body, hl)) {
@@ -119,28 +119,18 @@ void Timeline::play(const dsl::Command& c, std::size_t index, dsl::SimTime now, 
       radio.send_uplink(now, c.targets[k], param_writes_[index][k], c.broadcast);
   } else if (auto* f = std::get_if<dsl::Fault>(&c.body)) {
     for (int d : c.targets) {
-      switch (f->kind) {
-        case dsl::Fault::Kind::Motor:
-          world.set_motor_share(d, f->motor - 1, f->thrust_share);
-          break;
-        case dsl::Fault::Kind::Battery:
-          world.set_battery_override(d, f->voltage_v);
-          break;
-        case dsl::Fault::Kind::Kill:
-          world.kill(d);
-          break;
-        case dsl::Fault::Kind::RadioOutage:
-          radio.add_outage(d, now, now + dsl::seconds_to_time(f->duration_s));
-          break;
-      }
+      if (f->kind == dsl::Fault::Kind::RadioOutage)
+        radio.add_outage(d, now, now + dsl::seconds_to_time(f->duration_s));
+      else
+        faults.push_back({d, *f});
     }
   }
 }
 
-void Timeline::fire_due(dsl::SimTime now, Radio& radio, World& world) {
+void Timeline::fire_due(dsl::SimTime now, Radio& radio, std::vector<DueFault>& faults) {
   const auto& cmds = scenario_.timeline;
   while (next_ < cmds.size() && cmds[next_].time <= now) {
-    play(cmds[next_], next_, now, radio, world);
+    play(cmds[next_], next_, now, radio, faults);
     ++next_;
   }
   streams_.fire_due(now, radio);

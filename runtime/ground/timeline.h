@@ -1,7 +1,8 @@
 // The timeline player: at each command's time, acts as the scenario's cflib script
 // would. High-level commands, setpoint streams and param writes become the CRTP packets
 // cflib sends, one unicast per target drone (or one broadcast when the command says so),
-// over the radio; faults act on the world or the radio directly.
+// over the radio. A radio outage acts on the radio at once; the faults that act on the
+// physics (motor, battery, kill) are handed to the tick, which applies them.
 #pragma once
 
 #include <cstddef>
@@ -13,9 +14,14 @@
 #include "firmware/crazyflie.h"
 #include "runtime/ground/setpoint_stream.h"
 #include "runtime/radio/radio.h"
-#include "runtime/world/world.h"
 
 namespace crazysim::rt {
+
+// A fault on the physics (motor, battery or kill) that is due, for drone `drone`.
+struct DueFault {
+  int drone = 0;
+  dsl::Fault fault;
+};
 
 class Timeline {
  public:
@@ -27,11 +33,12 @@ class Timeline {
   const std::vector<dsl::Diagnostic>& unsupported() const { return unsupported_; }
 
   // Acts on every command due by `now` (time <= now) not yet played, then sends the
-  // due setpoints of running streams.
-  void fire_due(dsl::SimTime now, Radio& radio, World& world);
+  // due setpoints of running streams. Due physics faults are appended to `faults`.
+  void fire_due(dsl::SimTime now, Radio& radio, std::vector<DueFault>& faults);
 
  private:
-  void play(const dsl::Command& c, std::size_t index, dsl::SimTime now, Radio& radio, World& world);
+  void play(const dsl::Command& c, std::size_t index, dsl::SimTime now, Radio& radio,
+            std::vector<DueFault>& faults);
 
   const dsl::Scenario& scenario_;
   std::size_t next_ = 0;

@@ -49,7 +49,7 @@ struct DirectionalLink {
   const LatencySampler* latency = nullptr;
   LinkRandom random;
   SimTime last_arrival = 0;
-  LinkCounters counters;
+  LinkStats counters;
   explicit DirectionalLink(LinkRandom r) : random(r) {}
 };
 
@@ -243,7 +243,7 @@ struct Radio::Impl {
     while (!dir.queue.empty() && dir.queue.top().arrival <= now) {
       const InFlight f = dir.queue.top();
       dir.queue.pop();
-      LinkCounters& c = dir.links[f.drone].counters;
+      LinkStats& c = dir.links[f.drone].counters;
       ++c.delivered;
       std::size_t bucket = static_cast<std::size_t>((f.arrival - f.sent) / 1000);
       bucket = std::min(bucket, kMaxHistogramBuckets - 1);
@@ -292,43 +292,43 @@ std::vector<RadioPlace> place_on_radios(const std::vector<dsl::RadioProfile>& pr
 Radio::Radio(const std::vector<dsl::RadioProfile>& profiles,
              const std::vector<int>& profile_of_drone, std::uint64_t seed)
     : impl_(std::make_unique<Impl>()) {
-  Impl& m = *impl_;
-  m.profiles = profiles;
-  if (m.profiles.empty()) m.profiles.emplace_back();  // an ideal link
-  for (const auto& p : m.profiles) {
-    m.uplink_latency.emplace_back(p.uplink);
-    m.downlink_latency.emplace_back(p.downlink);
-    m.retry_ns.push_back(std::max<std::int64_t>(0, std::llround(p.retry_interval_s * 1e9)));
+  Impl& impl = *impl_;
+  impl.profiles = profiles;
+  if (impl.profiles.empty()) impl.profiles.emplace_back();  // an ideal link
+  for (const auto& p : impl.profiles) {
+    impl.uplink_latency.emplace_back(p.uplink);
+    impl.downlink_latency.emplace_back(p.downlink);
+    impl.retry_ns.push_back(std::max<std::int64_t>(0, std::llround(p.retry_interval_s * 1e9)));
   }
   const int n = static_cast<int>(profile_of_drone.size());
-  m.drones.resize(n);
+  impl.drones.resize(n);
   for (int i = 0; i < n; ++i) {
     const int p = profile_of_drone[i];
-    if (p < 0 || p >= static_cast<int>(m.profiles.size())) fail("radio profile out of range", i);
+    if (p < 0 || p >= static_cast<int>(impl.profiles.size())) fail("radio profile out of range", i);
   }
-  const std::vector<RadioPlace> places = place_on_radios(m.profiles, profile_of_drone);
+  const std::vector<RadioPlace> places = place_on_radios(impl.profiles, profile_of_drone);
   for (int i = 0; i < n; ++i) {
     const RadioPlace& place = places[i];
     // Radios are numbered per profile, so they may first appear out of order.
-    if (place.radio >= static_cast<int>(m.radios.size())) m.radios.resize(place.radio + 1);
-    const auto& prof = m.profiles[profile_of_drone[i]];
-    m.radios[place.radio].slot_ns =
+    if (place.radio >= static_cast<int>(impl.radios.size())) impl.radios.resize(place.radio + 1);
+    const auto& prof = impl.profiles[profile_of_drone[i]];
+    impl.radios[place.radio].slot_ns =
         prof.bandwidth_pps > 0 ? std::max<std::int64_t>(1, std::llround(1e9 / prof.bandwidth_pps))
                                : 0;
-    m.drones[i].radio = place.radio;
-    m.drones[i].index_on_radio = place.index_on_radio;
-    m.drones[i].member = m.radios[place.radio].members.size();
-    m.radios[place.radio].members.push_back(i);
+    impl.drones[i].radio = place.radio;
+    impl.drones[i].index_on_radio = place.index_on_radio;
+    impl.drones[i].member = impl.radios[place.radio].members.size();
+    impl.radios[place.radio].members.push_back(i);
   }
-  for (auto& r : m.radios) r.queues.resize(r.members.size() + 1);  // + broadcasts
+  for (auto& r : impl.radios) r.queues.resize(r.members.size() + 1);  // + broadcasts
   for (int i = 0; i < n; ++i) {
     const int p = profile_of_drone[i];
-    m.drones[i].profile = p;
-    m.drones[i].outages = m.profiles[p].outages;
-    m.up.links.emplace_back(LinkRandom(seed, i, kUplinkStream));
-    m.up.links.back().latency = &m.uplink_latency[p];
-    m.down.links.emplace_back(LinkRandom(seed, i, kDownlinkStream));
-    m.down.links.back().latency = &m.downlink_latency[p];
+    impl.drones[i].profile = p;
+    impl.drones[i].outages = impl.profiles[p].outages;
+    impl.up.links.emplace_back(LinkRandom(seed, i, kUplinkStream));
+    impl.up.links.back().latency = &impl.uplink_latency[p];
+    impl.down.links.emplace_back(LinkRandom(seed, i, kDownlinkStream));
+    impl.down.links.back().latency = &impl.downlink_latency[p];
   }
 }
 
@@ -371,12 +371,12 @@ bool Radio::in_outage(int drone, dsl::SimTime t) const {
   return impl_->outage_at(drone, t);
 }
 
-const LinkCounters& Radio::uplink_counters(int drone) const {
+const LinkStats& Radio::uplink_counters(int drone) const {
   impl_->check(drone);
   return impl_->up.links[drone].counters;
 }
 
-const LinkCounters& Radio::downlink_counters(int drone) const {
+const LinkStats& Radio::downlink_counters(int drone) const {
   impl_->check(drone);
   return impl_->down.links[drone].counters;
 }

@@ -34,6 +34,7 @@
 
 #include "dsl/scenario.h"
 #include "firmware/crtp.h"
+#include "runtime/radio/link_stats.h"
 
 namespace crazysim::rt {
 
@@ -52,11 +53,6 @@ struct RadioPlace {
 };
 std::vector<RadioPlace> place_on_radios(const std::vector<dsl::RadioProfile>& profiles,
                                         const std::vector<int>& profile_of_drone);
-
-struct LinkCounters {
-  std::uint64_t sent = 0, delivered = 0, retried = 0, lost = 0;
-  std::vector<std::uint64_t> latency_histogram_ms;  // bucket i = [i, i+1) ms
-};
 
 class Radio {
  public:
@@ -88,8 +84,8 @@ class Radio {
   void add_outage(int drone, dsl::SimTime from, dsl::SimTime to);
   bool in_outage(int drone, dsl::SimTime t) const;
 
-  const LinkCounters& uplink_counters(int drone) const;
-  const LinkCounters& downlink_counters(int drone) const;
+  const LinkStats& uplink_counters(int drone) const;
+  const LinkStats& downlink_counters(int drone) const;
 
   int drone_count() const;
   // Which radio serves the drone and its place on it (place_on_radios).

@@ -42,21 +42,21 @@ struct UdpBridge::Impl {
 
 UdpBridge::UdpBridge(const std::string& bind_address, int base_port, int drones)
     : impl_(std::make_unique<Impl>()) {
-  Impl& m = *impl_;
-  m.bind_address = bind_address;
-  m.base_port = base_port;
+  Impl& impl = *impl_;
+  impl.bind_address = bind_address;
+  impl.base_port = base_port;
   in_addr address{};
   if (::inet_pton(AF_INET, bind_address.c_str(), &address) != 1)
     throw std::runtime_error("cannot bind to '" + bind_address + "': not an IPv4 address");
   if (base_port <= 0 || base_port + drones - 1 > 65535)
     throw std::runtime_error("ports " + std::to_string(base_port) + ".." +
                              std::to_string(base_port + drones - 1) + " are not valid UDP ports");
-  m.sockets.resize(drones);
+  impl.sockets.resize(drones);
   for (int k = 0; k < drones; ++k) {
     const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
     if (fd < 0)
       throw std::runtime_error(std::string("cannot open a UDP socket: ") + strerror(errno));
-    m.sockets[k].fd = fd;
+    impl.sockets[k].fd = fd;
     ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) | O_NONBLOCK);
     sockaddr_in sa{};
     sa.sin_family = AF_INET;
@@ -65,7 +65,7 @@ UdpBridge::UdpBridge(const std::string& bind_address, int base_port, int drones)
     if (::bind(fd, reinterpret_cast<sockaddr*>(&sa), sizeof sa) != 0)
       throw std::runtime_error("cannot bind udp://" + bind_address + ":" +
                                std::to_string(base_port + k) + ": " + strerror(errno));
-    m.pollfds.push_back(pollfd{fd, POLLIN, 0});
+    impl.pollfds.push_back(pollfd{fd, POLLIN, 0});
   }
 }
 

@@ -10,6 +10,7 @@
 #include "dsl/diagnostic.h"
 #include "dsl/scenario.h"
 #include "runtime/monitor/expectation_result.h"
+#include "runtime/radio/link_stats.h"
 
 namespace crazysim::rt {
 
@@ -27,14 +28,6 @@ struct DroneTrace {
   std::vector<double> x_m, y_m, z_m;              // true position
   std::vector<double> ref_x_m, ref_y_m, ref_z_m;  // reference (NaN when none)
   std::vector<double> tracking_error_m;           // NaN when no reference
-};
-
-// One direction of one drone's link, as the radio counted it. Every packet sent is
-// delivered, lost (unicast: after its last retry; broadcast: outright) or, at the end of
-// the run, still in flight. Retries count the extra attempts of unicast packets.
-struct LinkStats {
-  std::uint64_t sent = 0, delivered = 0, retried = 0, lost = 0;
-  std::vector<std::uint64_t> latency_histogram_ms;  // delivered packets, bucket i = [i, i+1) ms
 };
 
 struct RadioStats {

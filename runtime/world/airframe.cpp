@@ -17,7 +17,8 @@ ThrustCurve curve(fw::Propellers props) {
 
 Airframe make_cf21() {
   Airframe a;
-  a.model = "cf21";
+  a.model = DroneModel::Cf21;
+  a.name = "cf21";
   a.mass_kg = 0.029;
   a.props = fw::Propellers::Cf21Plus;
   a.thrust = curve(a.props);
@@ -26,7 +27,8 @@ Airframe make_cf21() {
 
 Airframe make_legacy() {
   Airframe a = make_cf21();
-  a.model = "cf21_legacy";
+  a.model = DroneModel::Cf21Legacy;
+  a.name = "cf21_legacy";
   a.props = fw::Propellers::Legacy;
   a.thrust = curve(a.props);
   a.rotor_radius_m = 0.023;
@@ -35,7 +37,8 @@ Airframe make_legacy() {
 
 Airframe make_upgrade() {
   Airframe a = make_cf21();
-  a.model = "cf21_upgrade";
+  a.model = DroneModel::Cf21Upgrade;
+  a.name = "cf21_upgrade";
   a.mass_kg = 0.0325;
   // The kit adds mass at the motors: scale the inertia with the mass (an estimate).
   a.inertia_kgm2 *= 0.0325 / 0.029;
@@ -45,16 +48,16 @@ Airframe make_upgrade() {
   return a;
 }
 
-const Airframe kCf21 = make_cf21();
-const Airframe kLegacy = make_legacy();
-const Airframe kUpgrade = make_upgrade();
+// Indexed by DroneModel.
+const Airframe kAirframes[] = {make_cf21(), make_legacy(), make_upgrade()};
 
 }  // namespace
 
-const Airframe* find_airframe(const std::string& model) {
-  if (model == "cf21") return &kCf21;
-  if (model == "cf21_legacy") return &kLegacy;
-  if (model == "cf21_upgrade") return &kUpgrade;
+const Airframe& airframe(DroneModel model) { return kAirframes[static_cast<int>(model)]; }
+
+const Airframe* find_airframe(const std::string& name) {
+  for (const Airframe& a : kAirframes)
+    if (name == a.name) return &a;
   return nullptr;
 }
 
@@ -66,7 +69,7 @@ DroneBodyConfig body_config(const dsl::DroneSpec& spec) {
     throw std::invalid_argument("unknown drone model '" + spec.model +
                                 "' (known: " + airframe_names() + ")");
   DroneBodyConfig c;
-  c.model = spec.model;
+  c.model = preset->model;
   c.mass_kg = preset->mass_kg;
   c.inertia_kgm2 = preset->inertia_kgm2;
   if (spec.mass_kg) {

@@ -24,9 +24,13 @@ struct ThrustCurve {
   }
 };
 
+// The drone models a scenario names (`model cf21 | cf21_legacy | cf21_upgrade`).
+enum class DroneModel { Cf21, Cf21Legacy, Cf21Upgrade };
+
 // Everything the physics needs to know about one airframe.
 struct Airframe {
-  std::string model;                                // cf21 | cf21_legacy | cf21_upgrade
+  DroneModel model = DroneModel::Cf21;
+  const char* name = "cf21";                        // as the language spells it
   fw::Propellers props = fw::Propellers::Cf21Plus;  // the firmware's platform option
   double mass_kg = 0.029;
   Eigen::Vector3d inertia_kgm2{16.571710e-6, 16.655602e-6, 29.261652e-6};
@@ -51,8 +55,11 @@ constexpr std::array<int, 4> kMotorSpin = {+1, -1, +1, -1};
 constexpr std::array<std::array<int, 2>, 4> kMotorQuadrant = {
     {{+1, -1}, {-1, -1}, {-1, +1}, {+1, +1}}};
 
-// The preset of a model name; nullptr when unknown.
-const Airframe* find_airframe(const std::string& model);
+// The one table of drone models: the preset of each (its thrust curve and THRUST_MAX are
+// the firmware's own, firmware/platform/props.h).
+const Airframe& airframe(DroneModel model);
+// The model a scenario names; nullptr when unknown.
+const Airframe* find_airframe(const std::string& name);
 // Names of the presets, for error messages.
 const char* airframe_names();
 

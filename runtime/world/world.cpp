@@ -152,40 +152,36 @@ bool finite_and_bounded(const DroneTruth& t) {
 World::World(const dsl::WorldSpec& spec, const std::vector<DroneBodyConfig>& drones,
              std::uint64_t seed)
     : impl_(std::make_unique<Impl>(spec, seed)) {
-  Impl& w = *impl_;
+  Impl& impl = *impl_;
   if (!std::isfinite(spec.gravity_mps2))
     throw std::invalid_argument("gravity must be a finite number");
-  w.fleet.env.gravity_mps2 = spec.gravity_mps2;
-  w.fleet.env.ground = spec.ground;
+  impl.fleet.env.gravity_mps2 = spec.gravity_mps2;
+  impl.fleet.env.ground = spec.ground;
   for (const dsl::Box& b : spec.obstacles) {
     Aabb a;
     a.min_m = {std::min(b.min_m.x, b.max_m.x), std::min(b.min_m.y, b.max_m.y),
                std::min(b.min_m.z, b.max_m.z)};
     a.max_m = {std::max(b.min_m.x, b.max_m.x), std::max(b.min_m.y, b.max_m.y),
                std::max(b.min_m.z, b.max_m.z)};
-    w.fleet.env.obstacles.push_back(a);
+    impl.fleet.env.obstacles.push_back(a);
   }
-  w.fleet.drones.resize(drones.size());
+  impl.fleet.drones.resize(drones.size());
   for (std::size_t i = 0; i < drones.size(); ++i) {
     const DroneBodyConfig& c = drones[i];
-    const Airframe* preset = find_airframe(c.model);
-    if (!preset)
-      throw std::invalid_argument("unknown drone model '" + c.model +
-                                  "' (known: " + airframe_names() + ")");
     if (!(c.mass_kg > 0) || !(c.inertia_kgm2.minCoeff() > 0))
       throw std::invalid_argument("drone mass and inertia must be positive");
     if (!c.position_m.allFinite() || !std::isfinite(c.yaw_rad))
       throw std::invalid_argument("drone position and yaw must be finite");
-    DroneSlot& d = w.fleet.drones[i];
-    d.airframe = *preset;
+    DroneSlot& d = impl.fleet.drones[i];
+    d.airframe = airframe(c.model);
     d.airframe.mass_kg = c.mass_kg;
     d.airframe.inertia_kgm2 = c.inertia_kgm2;
   }
-  w.snap_position.resize(drones.size());
-  w.snap_thrust_N.resize(drones.size());
-  w.snap_crashed.resize(drones.size());
-  w.snap_velocity.resize(drones.size());
-  w.snap_frozen.resize(drones.size());
+  impl.snap_position.resize(drones.size());
+  impl.snap_thrust_N.resize(drones.size());
+  impl.snap_crashed.resize(drones.size());
+  impl.snap_velocity.resize(drones.size());
+  impl.snap_frozen.resize(drones.size());
 
   for (const auto& [begin, end] : partition_fleet(static_cast<int>(drones.size()))) {
     auto part = std::make_unique<Partition>();
@@ -193,21 +189,21 @@ World::World(const dsl::WorldSpec& spec, const std::vector<DroneBodyConfig>& dro
     p.begin = begin;
     p.end = end;
     for (int i = begin; i < end; ++i) {
-      const Airframe& af = w.fleet.drones[i].airframe;
+      const Airframe& af = impl.fleet.drones[i].airframe;
       const Eigen::Vector3d& I = af.inertia_kgm2;
       SimTK::Body::Rigid body(SimTK::MassProperties(
           af.mass_kg, SimTK::Vec3(0),
           SimTK::UnitInertia(SimTK::Inertia(I.x(), I.y(), I.z()) / af.mass_kg)));
       SimTK::MobilizedBody::Free mobod(p.matter.Ground(), SimTK::Transform(), body,
                                        SimTK::Transform());
-      w.fleet.drones[i].body = mobod.getMobilizedBodyIndex();
+      impl.fleet.drones[i].body = mobod.getMobilizedBodyIndex();
     }
-    SimTK::Force::Custom(p.forces, new DroneForces(w.fleet, p));
+    SimTK::Force::Custom(p.forces, new DroneForces(impl.fleet, p));
     p.system.realizeTopology();
     p.state = p.system.getDefaultState();
     p.system.realizeModel(p.state);
     for (int i = begin; i < end; ++i) {
-      DroneSlot& d = w.fleet.drones[i];
+      DroneSlot& d = impl.fleet.drones[i];
       const DroneBodyConfig& c = drones[i];
       const SimTK::MobilizedBody& mobod = p.matter.getMobilizedBody(d.body);
       d.q0 = mobod.getFirstQIndex(p.state);
@@ -215,7 +211,7 @@ World::World(const dsl::WorldSpec& spec, const std::vector<DroneBodyConfig>& dro
       Eigen::Vector3d pos = c.position_m;
       // A drone placed on (or below) the floor rests on its feet at equilibrium depth.
       const double rest_z = d.airframe.foot_depth_m - d.airframe.mass_kg * spec.gravity_mps2 /
-                                                          (4 * w.fleet.contact.stiffness_Npm);
+                                                          (4 * impl.fleet.contact.stiffness_Npm);
       d.truth.on_ground = spec.ground && pos.z() <= d.airframe.foot_depth_m;
       if (d.truth.on_ground) pos.z() = rest_z;
       mobod.setQToFitTransform(p.state, SimTK::Transform(SimTK::Rotation(c.yaw_rad, SimTK::ZAxis),
@@ -229,7 +225,7 @@ World::World(const dsl::WorldSpec& spec, const std::vector<DroneBodyConfig>& dro
     }
     p.system.realize(p.state, SimTK::Stage::Position);
     p.events.reserve(16);
-    w.partitions.push_back(std::move(part));
+    impl.partitions.push_back(std::move(part));
   }
 }
 
@@ -245,23 +241,23 @@ std::pair<int, int> World::partition_range(int p) const {
 }
 
 void World::begin_tick(dsl::SimTime now) {
-  Impl& w = *impl_;
-  w.now = now;
-  const Eigen::Vector3d& air = w.wind.step(dsl::time_to_seconds(World::kStep));
-  const auto n = w.fleet.drones.size();
-  w.snap_top_z = -1e300;
+  Impl& impl = *impl_;
+  impl.now = now;
+  const Eigen::Vector3d& air = impl.wind.step(dsl::time_to_seconds(World::kStep));
+  const auto n = impl.fleet.drones.size();
+  impl.snap_top_z = -1e300;
   for (std::size_t i = 0; i < n; ++i) {
-    const DroneSlot& d = w.fleet.drones[i];
-    w.snap_position[i] = d.truth.position_m;
-    w.snap_velocity[i] = d.truth.velocity_mps;
+    const DroneSlot& d = impl.fleet.drones[i];
+    impl.snap_position[i] = d.truth.position_m;
+    impl.snap_velocity[i] = d.truth.velocity_mps;
     const auto& t = d.motors.thrust_N;
-    w.snap_thrust_N[i] = d.frozen ? 0 : t[0] + t[1] + t[2] + t[3];
-    w.snap_crashed[i] = d.truth.crashed;
-    w.snap_frozen[i] = d.frozen;
-    if (!d.frozen) w.snap_top_z = std::max(w.snap_top_z, d.truth.position_m.z());
+    impl.snap_thrust_N[i] = d.frozen ? 0 : t[0] + t[1] + t[2] + t[3];
+    impl.snap_crashed[i] = d.truth.crashed;
+    impl.snap_frozen[i] = d.frozen;
+    if (!d.frozen) impl.snap_top_z = std::max(impl.snap_top_z, d.truth.position_m.z());
   }
-  if (n > 1) w.grid.build(w.snap_position);
-  for (auto& d : w.fleet.drones) d.air.wind_mps = air;
+  if (n > 1) impl.grid.build(impl.snap_position);
+  for (auto& d : impl.fleet.drones) d.air.wind_mps = air;
 }
 
 void World::set_motor_pwm(int drone, const std::array<std::uint16_t, 4>& pwm) {
@@ -282,9 +278,9 @@ void World::kill(int drone) { impl_->fleet.drones.at(drone).killed = true; }
 
 void World::place(int drone, const Eigen::Vector3d& position_m,
                   const Eigen::Quaterniond& attitude) {
-  Impl& w = *impl_;
-  DroneSlot& d = w.fleet.drones.at(drone);
-  for (auto& part : w.partitions) {
+  Impl& impl = *impl_;
+  DroneSlot& d = impl.fleet.drones.at(drone);
+  for (auto& part : impl.partitions) {
     if (drone < part->begin || drone >= part->end) continue;
     const Eigen::Quaterniond a = attitude.normalized();
     SimTK::Vector& q = part->state.updQ();
@@ -362,31 +358,31 @@ void World::Impl::check_collisions(int i, std::vector<PhysicsEvent>& out) {
 }
 
 void World::step_partition(int pi) {
-  Impl& w = *impl_;
-  Partition& p = *w.partitions[pi];
-  const dsl::SimTime t_end = w.now + kStep;
+  Impl& impl = *impl_;
+  Partition& p = *impl.partitions[pi];
+  const dsl::SimTime t_end = impl.now + kStep;
 
   for (int i = p.begin; i < p.end; ++i) {
-    DroneSlot& d = w.fleet.drones[i];
+    DroneSlot& d = impl.fleet.drones[i];
     if (d.killed) d.truth.crashed = true;
-    w.check_collisions(i, p.events);
+    impl.check_collisions(i, p.events);
     std::array<double, 4> motor_v{};
     const double vbat = d.truth.battery_v;
     if (!d.truth.crashed)
       for (int m = 0; m < 4; ++m) motor_v[m] = d.pwm[m] / 65535.0 * vbat;
     step_motors(d.airframe, motor_v, d.motor_share, dsl::time_to_seconds(World::kStep), d.motors);
     d.truth.motor_thrust_N = d.motors.thrust_N;
-    w.apply_downwash(i);
+    impl.apply_downwash(i);
   }
 
   SimTK::State& s = p.state;
-  s.setTime(dsl::time_to_seconds(w.now));
+  s.setTime(dsl::time_to_seconds(impl.now));
   p.system.realize(s, SimTK::Stage::Acceleration);
   const SimTK::Vector& udot = s.getUDot();
   SimTK::Vector& u = s.updU();
   SimTK::Vector& q = s.updQ();
   for (int i = p.begin; i < p.end; ++i) {
-    DroneSlot& d = w.fleet.drones[i];
+    DroneSlot& d = impl.fleet.drones[i];
     double* ub = &u[d.u0];
     double* qb = &q[d.q0];
     if (d.frozen) {
@@ -444,17 +440,17 @@ void World::step_partition(int pi) {
     next.battery_current_a = d.battery.current_a();
     next.battery_charge = d.battery.charge();
     d.truth = next;
-    w.check_obstacles(i, t_end, p.events);
+    impl.check_obstacles(i, t_end, p.events);
   }
 }
 
 void World::end_tick() {
-  Impl& w = *impl_;
-  for (auto& p : w.partitions) {
-    w.events.insert(w.events.end(), p->events.begin(), p->events.end());
+  Impl& impl = *impl_;
+  for (auto& p : impl.partitions) {
+    impl.events.insert(impl.events.end(), p->events.begin(), p->events.end());
     p->events.clear();
   }
-  std::stable_sort(w.events.begin(), w.events.end(),
+  std::stable_sort(impl.events.begin(), impl.events.end(),
                    [](const PhysicsEvent& a, const PhysicsEvent& b) {
                      return a.time != b.time ? a.time < b.time : a.drone < b.drone;
                    });

@@ -14,12 +14,13 @@
 #include <vector>
 
 #include "dsl/scenario.h"
+#include "runtime/world/airframe.h"
 
 namespace crazysim::rt {
 
 // Read-only physical description of one drone.
 struct DroneBodyConfig {
-  std::string model = "cf21";  // cf21 | cf21_legacy | cf21_upgrade
+  DroneModel model = DroneModel::Cf21;
   double mass_kg = 0.029;
   Eigen::Vector3d inertia_kgm2{16.571710e-6, 16.655602e-6, 29.261652e-6};
   Eigen::Vector3d position_m = Eigen::Vector3d::Zero();

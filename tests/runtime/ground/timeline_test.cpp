@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <tuple>
+
 #include "firmware/crazyflie.h"
 #include "tests/runtime/scenario_fixture.h"
 
@@ -11,6 +13,68 @@ namespace {
 using testing::at_time;
 using testing::fly;
 using testing::load;
+
+// The timeline alone, without a simulation: two drones' firmware for their TOCs, a radio.
+struct Bench {
+  explicit Bench(const dsl::Scenario& s) : scenario(s) {
+    for (const auto& d : scenario.drones) {
+      fw::PlatformConfig pc;
+      pc.name = d.name;
+      firmware.push_back(std::make_unique<fw::Crazyflie>(pc));
+    }
+  }
+  // Every uplink packet delivered by `t`: (drone, port, channel).
+  std::vector<std::tuple<int, int, int>> delivered(dsl::SimTime t) {
+    std::vector<std::tuple<int, int, int>> out;
+    radio.deliver_uplink(t, [&](int d, const fw::CrtpPacket& p) {
+      out.emplace_back(d, int{p.port()}, int{p.channel()});
+    });
+    return out;
+  }
+  dsl::Scenario scenario;
+  std::vector<std::unique_ptr<fw::Crazyflie>> firmware;
+  Radio radio{{dsl::RadioProfile{}}, std::vector<int>(scenario.drones.size(), 0), 1};
+};
+
+TEST(Timeline, PlaysEachCommandAtItsTimeAsThePacketsCflibSends) {
+  Bench b(load(R"(
+scenario "timeline alone"
+duration 3 s
+drone cf1 at (0, 0, 0) m
+drone cf2 at (1, 0, 0) m
+at 0.5 s: cf1.takeoff(height: 1 m, duration: 1.5 s)
+at 0.5 s: cf2.set "posCtlPid.thrustBase" = 38000
+at 1 s: cf2.kill()
+at 1 s: cf1.fault(motor: 2, thrust: 50 %)
+)"));
+  Timeline timeline(b.scenario, b.firmware);
+  ASSERT_TRUE(timeline.unsupported().empty());
+  std::vector<DueFault> faults;
+  timeline.fire_due(dsl::seconds_to_time(0.499), b.radio, faults);
+  EXPECT_TRUE(b.delivered(dsl::seconds_to_time(0.6)).empty());
+  timeline.fire_due(dsl::seconds_to_time(0.5), b.radio, faults);
+  const auto sent = b.delivered(dsl::seconds_to_time(0.6));
+  ASSERT_EQ(sent.size(), 2u);
+  EXPECT_EQ(sent[0], std::make_tuple(0, static_cast<int>(fw::CrtpPort::HighLevelCommander), 0));
+  EXPECT_EQ(sent[1],
+            std::make_tuple(1, static_cast<int>(fw::CrtpPort::Param), 2));  // write by TOC id
+  // Physics faults are not the ground station's to apply: they are handed to the tick,
+  // in timeline order, when due.
+  EXPECT_TRUE(faults.empty());
+  timeline.fire_due(dsl::seconds_to_time(1.0), b.radio, faults);
+  ASSERT_EQ(faults.size(), 2u);
+  EXPECT_EQ(faults[0].drone, 1);
+  EXPECT_EQ(faults[0].fault.kind, dsl::Fault::Kind::Kill);
+  EXPECT_EQ(faults[1].drone, 0);
+  EXPECT_EQ(faults[1].fault.kind, dsl::Fault::Kind::Motor);
+  EXPECT_EQ(faults[1].fault.motor, 2);
+  EXPECT_DOUBLE_EQ(faults[1].fault.thrust_share, 0.5);
+  // Played once only.
+  faults.clear();
+  timeline.fire_due(dsl::seconds_to_time(2.0), b.radio, faults);
+  EXPECT_TRUE(faults.empty());
+  EXPECT_TRUE(b.delivered(dsl::seconds_to_time(3.0)).empty());
+}
 
 // Flies a scenario to its end and returns the simulation, to look into the firmware.
 std::unique_ptr<Simulation> fly_sim(const dsl::Scenario& s) {

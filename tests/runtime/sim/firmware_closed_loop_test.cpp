@@ -84,7 +84,7 @@ TEST(CommanderWatchdog, StreamStopsLevelOutThenCut) {
   for (float f : {0.0f, 0.0f, 1.0f, 0.0f}) {
     std::uint8_t t[4];
     std::memcpy(t, &f, 4);
-    b.insert(b.end(), t, t + 4);
+    for (std::uint8_t byte : t) b.push_back(byte);  // (insert: GCC 12 -Wstringop-overflow)
   }
   const auto sp = fw::CrtpPacket::make(fw::CrtpPort::GenericSetpoint, 0, b.data(), b.size());
   for (int i = 0; i < 100; ++i) {

@@ -20,7 +20,7 @@ fw::CrtpPacket manual(float roll, float pitch, float yawrate, std::uint16_t thru
   for (float f : {roll, pitch, yawrate}) {
     std::uint8_t t[4];
     std::memcpy(t, &f, 4);
-    b.insert(b.end(), t, t + 4);
+    for (std::uint8_t byte : t) b.push_back(byte);  // (insert: GCC 12 -Wstringop-overflow)
   }
   b.push_back(static_cast<std::uint8_t>(thrust & 0xFF));
   b.push_back(static_cast<std::uint8_t>(thrust >> 8));

@@ -178,12 +178,6 @@ TEST(World, PartitionsFollowTheFleetSize) {
   EXPECT_EQ(small.partition_count(), 1);
 }
 
-TEST(World, UnknownModelIsAClearError) {
-  DroneBodyConfig c;
-  c.model = "cf3";
-  EXPECT_THROW(World(dsl::WorldSpec{}, {c}, 1), std::invalid_argument);
-}
-
 TEST(World, BodyConfigAppliesPresetAndMassOverride) {
   dsl::DroneSpec d;
   d.model = "cf21_upgrade";

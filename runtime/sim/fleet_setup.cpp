@@ -1,0 +1,139 @@
+#include "runtime/sim/fleet_setup.h"
+
+namespace crazysim::rt {
+namespace {
+
+using Kind = dsl::PositioningSpec::Kind;
+
+std::vector<int> radio_profiles(const dsl::Scenario& s) {
+  std::vector<int> out;
+  for (const auto& d : s.drones) {
+    int k = 0;
+    for (std::size_t j = 0; j < s.radios.size(); ++j)
+      if (s.radios[j].name == d.radio) k = static_cast<int>(j);
+    out.push_back(k);
+  }
+  return out;
+}
+
+std::vector<MocapTarget> ground_mocap_targets(const dsl::Scenario& s) {
+  std::vector<MocapTarget> out;
+  for (std::size_t i = 0; i < s.drones.size(); ++i) {
+    MocapTarget t;
+    t.drone = static_cast<int>(i);  // unicast frames: the packed id is not used
+    t.spec = positioning_of(s, s.drones[i]);
+    if (t.spec.kind == Kind::FlowDeck) continue;
+    if (t.spec.kind == Kind::Perfect) {
+      t.spec.noise_m = 0;
+      t.spec.latency_s = 0;
+    }
+    t.spec.send_pose = true;
+    out.push_back(t);
+  }
+  return out;
+}
+
+// `estimator complementary | kalman` is honored; `auto` is Kalman for every positioning
+// the language has (motion capture, perfect, flow deck). A drone without positioning
+// would boot fw::BootEstimator::Auto, the real firmware's deck-based choice.
+fw::BootEstimator boot_estimator(const dsl::DroneSpec& d) {
+  if (d.estimator == "complementary") return fw::BootEstimator::Complementary;
+  return fw::BootEstimator::Kalman;
+}
+
+}  // namespace
+
+const dsl::PositioningSpec& positioning_of(const dsl::Scenario& s, const dsl::DroneSpec& d) {
+  return d.positioning ? *d.positioning : s.positioning;
+}
+
+FleetSetup::FleetSetup(const dsl::Scenario& s)
+    : radios(s.radios.empty() ? std::vector<dsl::RadioProfile>{dsl::RadioProfile{}} : s.radios),
+      radio_profile(radio_profiles(s)),
+      places(place_on_radios(s.radios, radio_profile)),
+      ground_mocap(ground_mocap_targets(s)) {
+  for (const auto& d : s.drones) bodies.push_back(body_config(d));
+  // What the ground station knows of each drone for its MPC: the nominal mass and the
+  // firmware's THRUST_MAX for its propellers.
+  for (const auto& b : bodies) {
+    FollowDroneInfo f;
+    f.mass_kg = b.mass_kg;
+    f.thrust_max_per_motor_n = airframe(b.model).thrust.thrust_max_N;
+    follow_info.push_back(f);
+  }
+}
+
+// The estimator: a drone with positioning (motion capture, perfect, flow deck) flies
+// Kalman, as labs configure it, unless its block says `estimator complementary`. The radio
+// id (the last byte of its radio address, its id in packed localization packets) is its
+// place on its radio: unique per radio (runtime/radio/radio.h, place_on_radios).
+std::vector<std::unique_ptr<fw::Crazyflie>> boot_firmware(
+    const dsl::Scenario& s, const FleetSetup& setup, std::vector<dsl::Diagnostic>& diagnostics) {
+  std::vector<std::unique_ptr<fw::Crazyflie>> out;
+  for (std::size_t i = 0; i < s.drones.size(); ++i) {
+    const auto& d = s.drones[i];
+    const Kind kind = positioning_of(s, d).kind;
+    fw::PlatformConfig pc;
+    pc.name = d.name;
+    pc.radio_id = static_cast<std::uint8_t>(setup.places[i].index_on_radio);
+    pc.flow_deck = kind == Kind::FlowDeck;
+    pc.props = airframe(setup.bodies[i].model).props;
+    pc.estimator = boot_estimator(d);
+    // Perfect positioning: the true pose straight to the estimator (the tick hands it over).
+    pc.perfect_pose_to_estimator = kind == Kind::Perfect;
+    out.push_back(std::make_unique<fw::Crazyflie>(pc));
+    fw::Crazyflie& cf = *out.back();
+    // stabilizer.controller: 1 PID, 2 Mellinger, as a client would write it.
+    if (d.controller == "mellinger") cf.set_param("stabilizer.controller", 2);
+    if (kind == Kind::FlowDeck) {
+      // A flow deck measures motion, not position: labs tell the Kalman filter where the
+      // drone starts (kalman.initialX/Y/Z/Yaw, as cflib's examples do).
+      cf.set_param("kalman.initialX", d.position_m.x);
+      cf.set_param("kalman.initialY", d.position_m.y);
+      cf.set_param("kalman.initialZ", d.position_m.z);
+      cf.set_param("kalman.initialYaw", d.yaw_rad);
+      cf.set_param("kalman.resetEstimation", 1);
+    }
+  }
+  // The params of each drone's block, after every drone has booted.
+  for (std::size_t i = 0; i < s.drones.size(); ++i) {
+    for (const auto& p : s.drones[i].params) {
+      if (out[i]->set_param(p.name, p.value)) continue;
+      dsl::Diagnostic diag;
+      diag.file = s.file;
+      diag.where = p.where;
+      diag.message = "the firmware has no writable param `" + p.name + "`";
+      diag.help = "`crazysim firmware params` lists every param";
+      diagnostics.push_back(std::move(diag));
+    }
+  }
+  return out;
+}
+
+std::vector<MocapTarget> radio_mocap_targets(const dsl::Scenario& s, const Radio& radio) {
+  std::vector<MocapTarget> out;
+  for (std::size_t i = 0; i < s.drones.size(); ++i) {
+    const dsl::PositioningSpec& p = positioning_of(s, s.drones[i]);
+    if (p.kind != Kind::Mocap) continue;
+    MocapTarget t;
+    t.drone = static_cast<int>(i);
+    t.radio_id = static_cast<std::uint8_t>(radio.index_on_radio(t.drone));  // as the firmware's
+    t.group = radio.radio_of(t.drone);
+    t.spec = p;
+    out.push_back(t);
+  }
+  return out;
+}
+
+std::vector<std::vector<int>> mocap_groups(const dsl::Scenario& s, const Radio& radio) {
+  std::vector<std::vector<int>> out;
+  for (std::size_t i = 0; i < s.drones.size(); ++i) {
+    if (positioning_of(s, s.drones[i]).kind != Kind::Mocap) continue;
+    const int r = radio.radio_of(static_cast<int>(i));
+    if (static_cast<int>(out.size()) <= r) out.resize(r + 1);
+    out[r].push_back(static_cast<int>(i));
+  }
+  return out;
+}
+
+}  // namespace crazysim::rt
