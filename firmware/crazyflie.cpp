@@ -54,7 +54,8 @@ void Crazyflie::set_out_of_tree_controller(const OutOfTreeController& controller
 
 Crazyflie::Observables Crazyflie::observables() const {
   Observables o;
-  for (std::uint16_t m : motor_pwm()) o.motors_running |= m > 0;
+  const auto& m = stack_->motor_pwm.list;
+  o.motors_running = (m[0] | m[1] | m[2] | m[3]) != 0;
   const HighLevelCommander& hlc = stack_->hlc;
   o.plan_active = hlc.control_active();
   if (o.plan_active) {

@@ -23,7 +23,7 @@ class Packer {
   Packer& f(float v) {
     std::uint8_t t[4];
     std::memcpy(t, &v, 4);
-    b_.insert(b_.end(), t, t + 4);
+    for (std::uint8_t byte : t) b_.push_back(byte);
     return *this;
   }
   CrtpPacket packet() const {

@@ -123,7 +123,7 @@ inline CrtpPacket hl(std::initializer_list<float> floats, std::vector<std::uint8
       b.insert(b.end(), tail_bytes_after_float_index.begin(), tail_bytes_after_float_index.end());
     std::uint8_t t[4];
     std::memcpy(t, &f, 4);
-    b.insert(b.end(), t, t + 4);
+    for (std::uint8_t byte : t) b.push_back(byte);  // (insert: GCC 12 -Wstringop-overflow)
     ++i;
   }
   return CrtpPacket::make(CrtpPort::HighLevelCommander, 0, b.data(), b.size());
@@ -147,7 +147,7 @@ inline CrtpPacket ext_pose(const ToyQuad& quad) {
   for (float f : v) {
     std::uint8_t t[4];
     std::memcpy(t, &f, 4);
-    b.insert(b.end(), t, t + 4);
+    for (std::uint8_t byte : t) b.push_back(byte);  // (insert: GCC 12 -Wstringop-overflow)
   }
   return CrtpPacket::make(CrtpPort::Localization, 1, b.data(), b.size());
 }
