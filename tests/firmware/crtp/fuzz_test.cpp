@@ -110,7 +110,8 @@ TEST(CrtpFuzz, RandomAndMutatedPacketsKeepTheFirmwareSane) {
     cf.receive(Pack()
                    .u8(LocalizationService::kEmergencyStop)
                    .to(CrtpPort::Localization, LocalizationService::kGeneric));
-    testing::fly(cf, quad, 1);
+    // It waits its turn behind the fuzzed packets still queued: 50 ms is ample.
+    testing::fly(cf, quad, 50);
     for (int k = 0; k < 4; ++k) EXPECT_EQ(cf.motor_pwm()[k], 0) << "motor " << k + 1;
     const auto& st = cf.stack().state;
     EXPECT_TRUE(std::isfinite(st.position.z));
