@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <regex>
+#include <type_traits>
 
 #include "dsl/call_args.h"
 #include "dsl/names.h"
@@ -281,27 +282,29 @@ void DroneEvaluator::exec_drone_setting(const ast::Stmt& s) {
     error(s.where, "`" + k + "` takes one value");
     return;
   }
-  auto choose = [&](const std::vector<std::string>& options) -> std::optional<std::string> {
+  // A word of a closed set (dsl/scenario.h's name tables), as its enum value.
+  auto choose = [&](const auto& table) -> std::optional<std::decay_t<decltype(table[0].first)>> {
+    std::vector<std::string> options;
+    for (const auto& entry : table) options.push_back(entry.second);
     auto w = ex_.word(*s.main, "`" + k + "`");
     if (!w) return std::nullopt;
-    if (std::find(options.begin(), options.end(), *w) == options.end()) {
-      std::string near = closest_name(*w, options);
-      error(s.main->where, "unknown " + k + " `" + *w + "`",
-            near.empty() ? "choose " + list_names(options)
-                         : "the closest known one is `" + near + "`");
-      return std::nullopt;
-    }
-    return w;
+    for (const auto& [value, name] : table)
+      if (*w == name) return value;
+    std::string near = closest_name(*w, options);
+    error(
+        s.main->where, "unknown " + k + " `" + *w + "`",
+        near.empty() ? "choose " + list_names(options) : "the closest known one is `" + near + "`");
+    return std::nullopt;
   };
   if (k == "model") {
-    if (auto w = choose({"cf21", "cf21_legacy", "cf21_upgrade"}))
-      for (int d : block_.drones) state_.scenario->drones[d].model = *w;
+    if (auto m = choose(drone_model_names()))
+      for (int d : block_.drones) state_.scenario->drones[d].model = *m;
   } else if (k == "controller") {
-    if (auto w = choose({"pid", "mellinger"}))
-      for (int d : block_.drones) state_.scenario->drones[d].controller = *w;
+    if (auto c = choose(controller_names()))
+      for (int d : block_.drones) state_.scenario->drones[d].controller = *c;
   } else if (k == "estimator") {
-    if (auto w = choose({"auto", "complementary", "kalman"}))
-      for (int d : block_.drones) state_.scenario->drones[d].estimator = *w;
+    if (auto e = choose(estimator_names()))
+      for (int d : block_.drones) state_.scenario->drones[d].estimator = *e;
   } else if (k == "mass") {
     auto m = ex_.quantity(ex_.eval(*s.main), Dim::mass(), "a mass");
     if (!m) return;

@@ -96,14 +96,30 @@ struct ParamSetting {
   SourceRange where;
 };
 
+// The closed sets a drone block chooses from; the word the language uses for each value
+// is in the tables below (name_of, *_names()), in the order messages list them.
+enum class DroneModel { Cf21, Cf21Legacy, Cf21Upgrade };   // cf21 | cf21_legacy | cf21_upgrade
+enum class ControllerKind { Pid, Mellinger };              // pid | mellinger
+enum class EstimatorKind { Auto, Complementary, Kalman };  // auto | complementary | kalman
+
+template <typename E>
+using NameTable = std::vector<std::pair<E, const char*>>;
+const NameTable<DroneModel>& drone_model_names();
+const NameTable<ControllerKind>& controller_names();
+const NameTable<EstimatorKind>& estimator_names();
+// The language's word for a value ("cf21_upgrade"); "?" for a value outside the table.
+const char* name_of(DroneModel m);
+const char* name_of(ControllerKind c);
+const char* name_of(EstimatorKind e);
+
 struct DroneSpec {
-  std::string name;                            // "cf1"
-  Vec3 position_m;                             // initial position
-  double yaw_rad = 0;                          // initial yaw
-  std::string model = "cf21";                  // cf21 | cf21_legacy | cf21_upgrade
-  std::optional<double> mass_kg;               // override for decks and markers
-  std::string controller = "pid";              // pid | mellinger
-  std::string estimator = "auto";              // auto | complementary | kalman
+  std::string name;    // "cf1"
+  Vec3 position_m;     // initial position
+  double yaw_rad = 0;  // initial yaw
+  DroneModel model = DroneModel::Cf21;
+  std::optional<double> mass_kg;  // override for decks and markers
+  ControllerKind controller = ControllerKind::Pid;
+  EstimatorKind estimator = EstimatorKind::Auto;
   std::string radio;                           // radio profile name ("" = default)
   std::optional<PositioningSpec> positioning;  // per-drone override
   std::vector<ParamSetting> params;

@@ -83,7 +83,7 @@ dsl::Scenario hovering_fleet(int n, double seconds) {
     dsl::DroneSpec d;
     d.name = "cf" + std::to_string(i + 1);
     d.position_m = {0.5 * (i % side), 0.5 * (i / side), 0};
-    d.estimator = "kalman";
+    d.estimator = dsl::EstimatorKind::Kalman;
     s.drones.push_back(d);
     fleet.members.push_back(i);
   }

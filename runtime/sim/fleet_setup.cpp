@@ -37,7 +37,7 @@ std::vector<MocapTarget> ground_mocap_targets(const dsl::Scenario& s) {
 // the language has (motion capture, perfect, flow deck). A drone without positioning
 // would boot fw::BootEstimator::Auto, the real firmware's deck-based choice.
 fw::BootEstimator boot_estimator(const dsl::DroneSpec& d) {
-  if (d.estimator == "complementary") return fw::BootEstimator::Complementary;
+  if (d.estimator == dsl::EstimatorKind::Complementary) return fw::BootEstimator::Complementary;
   return fw::BootEstimator::Kalman;
 }
 
@@ -84,7 +84,7 @@ std::vector<std::unique_ptr<fw::Crazyflie>> boot_firmware(
     out.push_back(std::make_unique<fw::Crazyflie>(pc));
     fw::Crazyflie& cf = *out.back();
     // stabilizer.controller: 1 PID, 2 Mellinger, as a client would write it.
-    if (d.controller == "mellinger") cf.set_param("stabilizer.controller", 2);
+    if (d.controller == dsl::ControllerKind::Mellinger) cf.set_param("stabilizer.controller", 2);
     if (kind == Kind::FlowDeck) {
       // A flow deck measures motion, not position: labs tell the Kalman filter where the
       // drone starts (kalman.initialX/Y/Z/Yaw, as cflib's examples do).

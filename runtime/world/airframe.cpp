@@ -64,9 +64,9 @@ const Airframe* find_airframe(const std::string& name) {
 const char* airframe_names() { return "cf21, cf21_legacy, cf21_upgrade"; }
 
 DroneBodyConfig body_config(const dsl::DroneSpec& spec) {
-  const Airframe* preset = find_airframe(spec.model);
+  const Airframe* preset = find_airframe(dsl::name_of(spec.model));
   if (!preset)
-    throw std::invalid_argument("unknown drone model '" + spec.model +
+    throw std::invalid_argument(std::string("unknown drone model '") + dsl::name_of(spec.model) +
                                 "' (known: " + airframe_names() + ")");
   DroneBodyConfig c;
   c.model = preset->model;

@@ -12,9 +12,9 @@ TEST_F(Drones, DroneBlock) {
       ok("drone cf2 at (1, 0, 0) m {\n  model cf21_upgrade\n  controller mellinger\n"
          "  estimator kalman\n  mass 35 g\n  yaw 90 deg\n  param \"posCtlPid.xKp\" = 2.5\n}\n");
   const DroneSpec& d = s.drones[1];
-  EXPECT_EQ(d.model, "cf21_upgrade");
-  EXPECT_EQ(d.controller, "mellinger");
-  EXPECT_EQ(d.estimator, "kalman");
+  EXPECT_EQ(d.model, DroneModel::Cf21Upgrade);
+  EXPECT_EQ(d.controller, ControllerKind::Mellinger);
+  EXPECT_EQ(d.estimator, EstimatorKind::Kalman);
   ASSERT_TRUE(d.mass_kg);
   EXPECT_DOUBLE_EQ(*d.mass_kg, 0.035);
   EXPECT_NEAR(d.yaw_rad, M_PI / 2, 1e-12);
@@ -48,7 +48,7 @@ TEST_F(Drones, FleetBlockConfiguresEveryMember) {
          "  param \"stabilizer.controller\" = 2\n}\n",
          false);
   for (const auto& d : s.drones) {
-    EXPECT_EQ(d.estimator, "kalman");
+    EXPECT_EQ(d.estimator, EstimatorKind::Kalman);
     ASSERT_EQ(d.params.size(), 1u);
   }
 }

@@ -94,7 +94,7 @@ TEST(Evaluator, FleetsNamesAndSlices) {
   EXPECT_EQ(s.drones[4].name, "cf5");
   EXPECT_DOUBLE_EQ(s.drones[4].position_m.x, 1);
   EXPECT_DOUBLE_EQ(s.drones[4].position_m.y, 1);
-  EXPECT_EQ(s.drones[0].controller, "mellinger");
+  EXPECT_EQ(s.drones[0].controller, ControllerKind::Mellinger);
   ASSERT_EQ(s.fleets.size(), 1u);
   EXPECT_EQ(s.fleets[0].members.size(), 6u);
   EXPECT_EQ(s.timeline[0].targets, (DroneSet{1, 2}));
@@ -218,7 +218,7 @@ TEST(Sweeps, SeedSweepAndStatisticalExpectation) {
   EXPECT_EQ(r.variants[0].variant, "seed=1,ctrl=pid");
   EXPECT_EQ(r.variants[1].variant, "seed=1,ctrl=mellinger");
   EXPECT_EQ(r.variants[7].seed, 4u);
-  EXPECT_EQ(r.variants[1].drones[1].controller, "mellinger");
+  EXPECT_EQ(r.variants[1].drones[1].controller, ControllerKind::Mellinger);
   EXPECT_DOUBLE_EQ(*r.variants[0].expectations[0].seed_share, 0.95);
 }
 

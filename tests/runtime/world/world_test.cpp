@@ -180,11 +180,11 @@ TEST(World, PartitionsFollowTheFleetSize) {
 
 TEST(World, BodyConfigAppliesPresetAndMassOverride) {
   dsl::DroneSpec d;
-  d.model = "cf21_upgrade";
+  d.model = dsl::DroneModel::Cf21Upgrade;
   EXPECT_DOUBLE_EQ(body_config(d).mass_kg, 0.0325);
   d.mass_kg = 0.034;
   EXPECT_DOUBLE_EQ(body_config(d).mass_kg, 0.034);
-  d.model = "nope";
+  d.model = static_cast<dsl::DroneModel>(99);  // a value no table names
   EXPECT_THROW(body_config(d), std::invalid_argument);
 }
 
