@@ -42,7 +42,7 @@ struct Expr {
     List,       // [ a, b ]
     Unary,      // -x, not x
     Binary,     // a + b, a and b, a <= b
-    Range,      // a .. b
+    Range,      // a .. b [step c]: items a, b [, c]
     Call,       // f(args), cf.takeoff(args)
     Index,      // cf[3], cf[1..8]
     Member,     // cf1.position, cf.takeoff

@@ -28,10 +28,26 @@ const Value* CallArgs::get(const std::string& name) {
 
 const Value* CallArgs::require(const std::string& name, const std::string& example) {
   const Value* v = get(name);
-  if (!v)
-    diag_.error(where_, "`" + callee_ + "` needs `" + name + "`",
-                "add `" + name + ": " + example + "`");
-  return v;
+  if (v || positional_reported_) return v;
+  // An argument given without its name is most likely this one: one error says both.
+  for (std::size_t i = 0; i < fields_.size(); ++i) {
+    if (used_[i] || !fields_[i].name.empty()) continue;
+    SourceRange at = fields_[i].value->where;
+    std::string_view line = diag_.file().line(at.line);
+    std::string text = example;
+    if (at.col >= 1 && at.end_col > at.col &&
+        static_cast<std::size_t>(at.end_col - 1) <= line.size())
+      text = std::string(line.substr(at.col - 1, at.end_col - at.col));
+    diag_.error(at, "`" + callee_ + "` takes named arguments",
+                "name it: `" + name + ": " + text + "`");
+    positional_reported_ = true;  // the other unnamed arguments are part of the same mistake
+    for (std::size_t k = 0; k < fields_.size(); ++k)
+      if (fields_[k].name.empty()) used_[k] = true;
+    return nullptr;
+  }
+  diag_.error(where_, "`" + callee_ + "` needs `" + name + "`",
+              "add `" + name + ": " + example + "`");
+  return nullptr;
 }
 
 const Value* CallArgs::positional(std::size_t i) {

@@ -19,7 +19,8 @@ class CallArgs {
 
   // The argument called `name`, or nullptr when it is not given.
   const Value* get(const std::string& name);
-  // The argument called `name`; reports its absence.
+  // The argument called `name`; reports its absence (once, as unnamed, when the call has
+  // an argument without a name: `go_to((1, 0, 1) m)`).
   const Value* require(const std::string& name, const std::string& example);
   // The i-th positional argument (0-based), or nullptr.
   const Value* positional(std::size_t i);
@@ -34,6 +35,7 @@ class CallArgs {
   std::vector<bool> used_;
   std::vector<std::string> known_;
   SourceRange where_;
+  bool positional_reported_ = false;
 };
 
 }  // namespace crazysim::dsl

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <variant>
 
 #include "dsl/evaluator_commands.h"
 #include "dsl/evaluator_drones.h"
@@ -113,6 +114,7 @@ class Evaluator final : public BlockRunner {
   void exec_at(const ast::Stmt& s, Context ctx);
   void exec_import(const ast::Stmt& s, Context ctx);
   void finish_checks();
+  void warn_untracked_setpoints();
   void error(SourceRange where, const std::string& message, const std::string& help = "") {
     diag_.error(where, message, help);
   }
@@ -147,7 +149,7 @@ std::vector<Scenario> Evaluator::run() {
   // Sweeps first: each one multiplies the variants.
   Scenario scratch;
   state_.scenario = &scratch;
-  plan_ = collect_sweeps(main_.syntax, diag_, expr_);
+  plan_ = collect_sweeps(main_.syntax, diag_, scopes_, expr_);
   std::vector<Scenario> out;
   for (std::size_t k = 0; k < plan_.variant_count; ++k) {
     std::string name;
@@ -220,11 +222,33 @@ void Evaluator::finish_checks() {
     }
   }
   diag_.set_file(main_.source.get());
+  warn_untracked_setpoints();
   if (state_.saw_seed_share && !plan_.seed_swept) {
     diag_.set_file(state_.seed_share_file);
     error(state_.seed_share_where, "`in ... of seeds` needs a sweep over the seed",
           "add `sweep seed in 1..20`");
     diag_.set_file(main_.source.get());
+  }
+}
+
+// The real firmware's Mellinger controller tracks position setpoints only: fed the
+// velocity setpoints of `hover` and `velocity`, it holds no position and drifts.
+void Evaluator::warn_untracked_setpoints() {
+  const Scenario& sc = *state_.scenario;
+  for (const auto& c : sc.timeline) {
+    const char* what = std::holds_alternative<Hover>(c.body)      ? "hover"
+                       : std::holds_alternative<Velocity>(c.body) ? "velocity"
+                                                                  : nullptr;
+    if (!what) continue;
+    std::vector<std::string> names;
+    for (int d : c.targets)
+      if (sc.drones[d].controller == ControllerKind::Mellinger) names.push_back(sc.drones[d].name);
+    if (names.empty()) continue;
+    diag_.warning(c.where,
+                  std::string("`") + what + "` streams velocity setpoints, which the Mellinger " +
+                      "controller of " + list_names(names, 4) + " does not track",
+                  "the firmware's Mellinger controller follows position setpoints only; fly "
+                  "these drones with `controller pid`, or use `go_to` or `follow`");
   }
 }
 
@@ -455,7 +479,11 @@ void Evaluator::exec_for(const ast::Stmt& s, Context ctx) {
   Value over = expr_.eval(*in->value);
   if (!over.ok()) return;
   std::vector<Value> items;
-  if (over.kind == Value::Kind::Range) {
+  if (over.kind == Value::Kind::Range && over.items.size() == 3) {
+    auto stepped = expr_.stepped_values(over, "the loop range", diag_.limits().max_loop_iterations);
+    if (!stepped) return;
+    items = std::move(*stepped);
+  } else if (over.kind == Value::Kind::Range) {
     auto lo = expr_.whole_number(over.items[0], "a loop range");
     auto hi = lo ? expr_.whole_number(over.items[1], "a loop range") : std::nullopt;
     if (!lo || !hi) return;

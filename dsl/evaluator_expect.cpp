@@ -298,7 +298,13 @@ PredicatePtr ExpectEvaluator::predicate(const ast::Expr& e) {
 
 void ExpectEvaluator::exec_expect(const ast::Stmt& s) {
   Expectation x;
+  // The text as reports show it: the predicate with its temporal form and its window.
   x.text = s.predicate_text;
+  if (!s.temporal.empty()) x.text = s.temporal + " " + x.text;
+  if (!s.window.empty() && s.window_value) {
+    const ast::Expr& w = *s.window_value;
+    x.text += " " + s.window + " " + diag_.file().text().substr(w.begin, w.end - w.begin);
+  }
   x.where = s.predicate->where;
   x.temporal = s.temporal == "eventually" ? Temporal::Eventually : Temporal::Always;
   x.must_fail = s.fails;
@@ -340,6 +346,9 @@ void ExpectEvaluator::exec_expect(const ast::Stmt& s) {
       if (w.ok() && w.kind != Value::Kind::Range) {
         error(s.window_value->where, "`during` needs a time range, got " + describe_value(w),
               "write `during 5 s .. 9 s`");
+        ok = false;
+      } else if (w.ok() && w.items.size() == 3) {
+        error(s.window_value->where, "a window takes no `step`", "write `during 5 s .. 9 s`");
         ok = false;
       } else if (w.ok()) {
         auto a = ex_.time_value(w.items[0], "the start of `during`");

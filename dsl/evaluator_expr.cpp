@@ -95,6 +95,23 @@ Value ExprEvaluator::eval(const ast::Expr& e) {
       v.kind = Value::Kind::Range;
       v.where = e.where;
       v.items = {lo, hi};
+      if (e.items.size() == 3) {  // `step`
+        Value st = eval(*e.items[2]);
+        if (!st.ok()) return Value::invalid(e.where);
+        if (!is_number(st) || st.dim != lo.dim) {
+          error(e.items[2]->where,
+                "the step of a range needs the units of its ends (" + describe_dim(lo.dim) +
+                    "), got " + (is_number(st) ? describe_dim(st.dim) : describe_value(st)),
+                "write e.g. `50 ms .. 100 ms step 10 ms`");
+          return Value::invalid(e.where);
+        }
+        if (!(st.num > 0)) {
+          error(e.items[2]->where,
+                "the step of a range must be positive, got " + format_quantity(st.num, st.dim));
+          return Value::invalid(e.where);
+        }
+        v.items.push_back(st);
+      }
       return v;
     }
     case K::Call:
@@ -132,6 +149,35 @@ Value ExprEvaluator::eval(const ast::Expr& e) {
       return Value::invalid(e.where);
   }
   return Value::invalid(e.where);
+}
+
+std::optional<std::vector<Value>> ExprEvaluator::stepped_values(const Value& range,
+                                                                const std::string& what,
+                                                                long limit) {
+  const Value& lo = range.items[0];
+  const Value& hi = range.items[1];
+  const Value& step = range.items[2];
+  if (hi.num < lo.num) {
+    error(range.where, what + " is empty (its end is before its start)",
+          "write the smaller end first");
+    return std::nullopt;
+  }
+  // A step that divides the span up to rounding still reaches the end.
+  double count = std::floor((hi.num - lo.num) / step.num + 1e-9) + 1;
+  if (count > static_cast<double>(limit)) {
+    error(range.where,
+          what + " has " + format_quantity(count, Dim::none()) +
+              " values, more than the limit of " + std::to_string(limit),
+          "take a larger step");
+    return std::nullopt;
+  }
+  std::vector<Value> out;
+  for (long i = 0; i < static_cast<long>(count); ++i) {
+    Value v = Value::number(lo.num + static_cast<double>(i) * step.num, lo.dim, range.where);
+    v.unit_text = lo.unit_text;
+    out.push_back(std::move(v));
+  }
+  return out;
 }
 
 Value ExprEvaluator::apply_unit(Value v, const ast::Unit& u, SourceRange where) {
@@ -709,6 +755,10 @@ Value ExprEvaluator::eval_index(const ast::Expr& e) {
     Value r;
     r.where = e.where;
     if (index.kind == Value::Kind::Range) {
+      if (index.items.size() == 3) {
+        error(index.where, "a slice takes no `step`", "write `cf[1..4]`");
+        return Value::invalid(e.where);
+      }
       auto lo = one(index.items[0]);
       auto hi = lo ? one(index.items[1]) : std::nullopt;
       if (!lo || !hi) return Value::invalid(e.where);

@@ -30,6 +30,10 @@ class ExprEvaluator {
   std::optional<std::string> text(const Value& v, const std::string& what);
   std::optional<int> whole_number(const Value& v, const std::string& what);
   std::optional<DroneSet> drones(const Value& v, const std::string& what);
+  // The values of a range with a step (`50 ms .. 100 ms step 10 ms`): at most `limit`,
+  // else reported; `what` names it ("a swept range").
+  std::optional<std::vector<Value>> stepped_values(const Value& range, const std::string& what,
+                                                   long limit);
   // A bare word (`pid`) or a string; reports otherwise.
   std::optional<std::string> word(const ast::Expr& e, const std::string& what);
 

@@ -12,6 +12,10 @@ std::string format_quantity(double si, Dim dim) {
 }
 
 void Diagnostics::error(SourceRange where, const std::string& message, const std::string& help) {
+  if (muted_) {
+    ++muted_errors_;
+    return;
+  }
   if (variant_index_ == 0 || reporter_.has(file_->name(), where, message)) {
     reporter_.error(*file_, where, message, help);
     return;
@@ -19,10 +23,20 @@ void Diagnostics::error(SourceRange where, const std::string& message, const std
   reporter_.error(*file_, where, message + " (in variant " + variant_name_ + ")", help);
 }
 
+void Diagnostics::warning(SourceRange where, const std::string& message, const std::string& help) {
+  if (muted_) return;
+  if (variant_index_ == 0 || reporter_.has(file_->name(), where, message)) {
+    reporter_.warning(*file_, where, message, help);
+    return;
+  }
+  reporter_.warning(*file_, where, message + " (in variant " + variant_name_ + ")", help);
+}
+
 bool Diagnostics::step(SourceRange where) {
   if (out_of_steps_) return false;
   if (++steps_ > limits_.max_eval_steps) {
     out_of_steps_ = true;
+    muted_ = false;  // the end of evaluation is always reported
     error(where,
           "the scenario takes too many evaluation steps (more than " +
               std::to_string(limits_.max_eval_steps) + ")",

@@ -34,6 +34,8 @@ class Diagnostics {
   // An error every variant shares is reported once, plainly; one that only some
   // variants have says which.
   void error(SourceRange where, const std::string& message, const std::string& help = "");
+  // A warning at `where`: reported, but the scenario still runs.
+  void warning(SourceRange where, const std::string& message, const std::string& help = "");
   // Counts an evaluation step; false once over the limit (which is reported once).
   bool step(SourceRange where);
   // True once evaluation should stop: out of steps, or too many errors.
@@ -51,12 +53,29 @@ class Diagnostics {
   Reporter& reporter() { return reporter_; }
   const Limits& limits() const { return limits_; }
 
+  // While one lives, errors are counted but not reported: for a trial evaluation whose
+  // errors the real one reports (the `let`s a sweep may read, before the variants run).
+  class Muted {
+   public:
+    explicit Muted(Diagnostics& d) : d_(d), was_(d.muted_) { d_.muted_ = true; }
+    ~Muted() { d_.muted_ = was_; }
+    Muted(const Muted&) = delete;
+    Muted& operator=(const Muted&) = delete;
+
+   private:
+    Diagnostics& d_;
+    bool was_;
+  };
+  long muted_errors() const { return muted_errors_; }
+
  private:
   Reporter& reporter_;
   Limits limits_;
   const SourceFile* file_ = nullptr;
   long steps_ = 0;  // over all variants
   bool out_of_steps_ = false;
+  bool muted_ = false;
+  long muted_errors_ = 0;
   int variant_index_ = 0;     // of the variant being evaluated
   std::string variant_name_;  // "latency=20ms"
 };

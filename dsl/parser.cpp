@@ -531,7 +531,7 @@ class Parser {
     return lhs;
   }
 
-  // range -> additive [ '..' additive | 'from' additive ]
+  // range -> additive [ '..' additive [ 'step' additive ] | 'from' additive ]
   // `from` (a trajectory's start) only inside brackets and after `=`: elsewhere it is a
   // clause (`wind 2 m/s from 90 deg`, `outage from A to B`) or a window (`expect .. from T`).
   ExprPtr parse_range() {
@@ -541,6 +541,11 @@ class Parser {
       const Token& op = take();
       ExprPtr e = binary(std::move(lhs), op, parse_additive(), first);
       e->kind = Expr::Kind::Range;
+      if (at_word("step")) {
+        take();
+        e->items.push_back(parse_additive());
+        finish(*e, first);
+      }
       return e;
     }
     if (from_ok_ && at_word("from")) {
@@ -779,7 +784,9 @@ class Parser {
     bool leading_slash = at(Tok::Slash) && unit_atom_ahead(1) && peek(1).kind != Tok::Percent;
     if (!leading_slash && !unit_atom_ahead()) {
       const Token& t = peek();
-      if (e.kind == Expr::Kind::Number && t.kind == Tok::Ident && !stop_words().count(t.text)) {
+      // `step` after a range's end (`0.5 .. 1.5 step 0.25`) is not a unit.
+      if (e.kind == Expr::Kind::Number && t.kind == Tok::Ident && !stop_words().count(t.text) &&
+          t.text != "step") {
         std::string near = closest_name(t.text, unit_names());
         fail(t, "unknown unit `" + t.text + "`",
              near.empty() ? "units are " + list_names(unit_names(), 20)

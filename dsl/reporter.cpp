@@ -15,6 +15,18 @@ void Reporter::error(const SourceFile& file, SourceRange where, const std::strin
   add(std::move(d));
 }
 
+void Reporter::warning(const SourceFile& file, SourceRange where, const std::string& message,
+                       const std::string& help) {
+  Diagnostic d;
+  d.severity = Diagnostic::Severity::Warning;
+  d.file = file.name();
+  d.where = where;
+  d.message = message;
+  d.help = help;
+  d.source_line = std::string(file.line(where.line));
+  add(std::move(d));
+}
+
 void Reporter::file_error(const std::string& file, const std::string& message,
                           const std::string& help) {
   Diagnostic d;
@@ -33,7 +45,7 @@ bool Reporter::has(const std::string& file, SourceRange where, const std::string
 }
 
 void Reporter::add(Diagnostic d) {
-  ++attempts_;
+  if (d.severity == Diagnostic::Severity::Error) ++attempts_;
   // The same error from two sweep variants (or a loop body) is one error.
   for (const auto& old : diagnostics_)
     if (old.file == d.file && old.where.line == d.where.line && old.where.col == d.where.col &&

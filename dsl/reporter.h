@@ -16,6 +16,10 @@ class Reporter {
   // Reports an error at `where` in `file`; `help` may be empty.
   void error(const SourceFile& file, SourceRange where, const std::string& message,
              const std::string& help = "");
+  // A warning at `where`: printed like an error, but the scenario still runs; it does not
+  // count among the errors nor the attempts.
+  void warning(const SourceFile& file, SourceRange where, const std::string& message,
+               const std::string& help = "");
   // Reports a problem of the whole file (no location).
   void file_error(const std::string& file, const std::string& message,
                   const std::string& help = "");

@@ -76,5 +76,27 @@ TEST_F(Commands, Errors) {
   EXPECT_EQ(errors("at -1 s: cf1.land()\n"), "4:4 the time of `at` cannot be negative, got -1 s\n");
 }
 
+TEST_F(Commands, AnUnnamedArgumentIsOneError) {
+  EXPECT_EQ(errors("at 1 s: cf1.go_to((1, 0, 1) m)\n"), "4:19 `go_to` takes named arguments\n");
+  EXPECT_EQ(errors("fleet cf = grid(2, 2, 1 m)\n"), "4:17 `grid` takes named arguments\n");
+}
+
+TEST_F(Commands, VelocitySetpointsToAMellingerDroneAreAWarning) {
+  LoadResult r = load_ok(
+      "drone cf2 at (1, 0, 0) m { controller mellinger }\n"
+      "at 1 s: cf2.takeoff(height: 1 m)\n"
+      "at 3 s: cf2.velocity((0.2, 0, 0) m/s, until: 4 s)\n"
+      "at 4 s: [cf1, cf2].hover(z: 1 m, until: 5 s)\n"
+      "at 5 s: cf1.hover(z: 1 m, until: 6 s)\n");
+  ASSERT_EQ(r.variants.size(), 1u);
+  ASSERT_EQ(r.diagnostics.size(), 2u) << testing::diagnostics_text(r);
+  for (const auto& d : r.diagnostics) EXPECT_EQ(d.severity, Diagnostic::Severity::Warning);
+  EXPECT_EQ(r.diagnostics[0].where.line, 6);
+  EXPECT_EQ(r.diagnostics[0].message,
+            "`velocity` streams velocity setpoints, which the Mellinger controller of `cf2` does "
+            "not track");
+  EXPECT_EQ(r.diagnostics[1].where.line, 7);
+}
+
 }  // namespace
 }  // namespace crazysim::dsl

@@ -58,5 +58,18 @@ TEST_F(Expect, Errors) {
             "4:8 a comparison in `expect` needs a signal on one side\n");
 }
 
+TEST_F(Expect, TheTextKeepsItsWindowAndTemporalForm) {
+  Scenario s =
+      ok("expect landed(cf1) during 9.5 s .. 10 s\n"
+         "expect eventually altitude(cf1) >= 0.9 m by 4 s\n"
+         "expect always altitude(cf1) <= 2 m\n"
+         "expect altitude(cf1) <= 2 m from 1 s fails\n");
+  ASSERT_EQ(s.expectations.size(), 4u);
+  EXPECT_EQ(s.expectations[0].text, "landed(cf1) during 9.5 s .. 10 s");
+  EXPECT_EQ(s.expectations[1].text, "eventually altitude(cf1) >= 0.9 m by 4 s");
+  EXPECT_EQ(s.expectations[2].text, "always altitude(cf1) <= 2 m");
+  EXPECT_EQ(s.expectations[3].text, "altitude(cf1) <= 2 m from 1 s");
+}
+
 }  // namespace
 }  // namespace crazysim::dsl

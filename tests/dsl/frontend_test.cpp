@@ -81,7 +81,8 @@ TEST(Frontend, LoadsTheWalkingSkeleton) {
 
   const Expectation& e1 = s.expectations[1];
   EXPECT_EQ(e1.name, "line9");
-  EXPECT_EQ(e1.text, "altitude(cf1) >= 0.97 m");
+  // The text in reports keeps the window and the temporal form as written.
+  EXPECT_EQ(e1.text, "altitude(cf1) >= 0.97 m during 5 s .. 9 s");
   EXPECT_EQ(e1.temporal, Temporal::Always);
   EXPECT_EQ(e1.from, 5 * kUsPerSecond);
   EXPECT_EQ(e1.to, 9 * kUsPerSecond);
@@ -96,7 +97,7 @@ TEST(Frontend, LoadsTheWalkingSkeleton) {
 
   const Expectation& e3 = s.expectations[3];
   EXPECT_EQ(e3.name, "line11");
-  EXPECT_EQ(e3.text, "landed(cf1)");
+  EXPECT_EQ(e3.text, "eventually landed(cf1) by 12 s");
   EXPECT_EQ(e3.temporal, Temporal::Eventually);
   EXPECT_EQ(e3.to, 12 * kUsPerSecond);
   EXPECT_EQ(e3.predicate->kind, Predicate::Kind::Bool);
