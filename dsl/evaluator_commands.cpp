@@ -137,6 +137,11 @@ bool CommandEvaluator::no_broadcast(Site& site) {
 
 bool CommandEvaluator::build_set(Site& site) {
   const ast::Stmt& s = site.s;
+  if (!s.param || !s.assign) {  // written as a call: `cf1.set("posCtlPid.xKp", 2)`
+    error(s.call->where, "`set` is written with the parameter's name and `=`",
+          "write `cf1.set \"posCtlPid.xKp\" = 2.5`");
+    return false;
+  }
   auto param = ex_.text(ex_.eval(*s.param), "a parameter name");
   auto value = ex_.quantity(ex_.eval(*s.assign), Dim::none(), "a parameter value");
   if (!param || !value) return false;

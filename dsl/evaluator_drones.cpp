@@ -13,7 +13,10 @@ namespace crazysim::dsl {
 
 bool DroneEvaluator::check_new_name(const std::string& name, SourceRange where, const char* what) {
   if (is_unit_name(name) || name == "all" || name == "true" || name == "false" || name == "pi") {
-    error(where, "`" + name + "` is reserved and cannot name a " + what, "pick another name");
+    error(where,
+          "`" + name + "` is " + (is_unit_name(name) ? "a unit" : "reserved") +
+              " and cannot name a " + what,
+          "pick another name");
     return false;
   }
   auto it = state_.drone_names.find(name);
@@ -25,6 +28,22 @@ bool DroneEvaluator::check_new_name(const std::string& name, SourceRange where, 
   if (scopes_.lookup(name)) {
     error(where, "`" + name + "` already names a value", "pick another name");
     return false;
+  }
+  return true;
+}
+
+bool DroneEvaluator::check_spacing(Vec3 p, SourceRange where, const std::string& what) {
+  for (const auto& other : state_.scenario->drones) {
+    double dx = p.x - other.position_m.x, dy = p.y - other.position_m.y,
+           dz = p.z - other.position_m.z;
+    double d = std::sqrt(dx * dx + dy * dy + dz * dz);
+    if (d < 0.1) {
+      error(where,
+            what + " starts " + format_quantity(d, Dim::length()) + " from `" + other.name +
+                "` (declared on line " + std::to_string(other.where.line) + "), closer than 0.1 m",
+            "drones that start this close collide on the ground; space them further apart");
+      return false;
+    }
   }
   return true;
 }
@@ -79,6 +98,10 @@ void DroneEvaluator::exec_drone(const ast::Stmt& s) {
   }
   if (pos->z < 0) {
     error(at->value->where, "a drone cannot start below the ground (z < 0)", "use z >= 0");
+    return;
+  }
+  if (!check_spacing(*pos, at->value->where, "`" + name + "`")) {
+    state_.drone_names[name] = s.main->where;
     return;
   }
   int index = add_drone(name, *pos, s.main->where);
@@ -212,6 +235,10 @@ void DroneEvaluator::exec_fleet(const ast::Stmt& s) {
   }
   args.finish();
   if (!ok) return;
+  for (std::size_t i = 0; i < positions.size(); ++i)
+    if (!check_spacing(positions[i], s.assign->where,
+                       "member " + std::to_string(i + 1) + " of `" + name + "`"))
+      return;
   FleetSpec fleet;
   fleet.name = name;
   fleet.where = s.main->where;
@@ -222,6 +249,14 @@ void DroneEvaluator::exec_fleet(const ast::Stmt& s) {
       return;
     }
     std::string member = name + std::to_string(i + 1);
+    auto taken = state_.drone_names.find(member);
+    if (taken != state_.drone_names.end()) {
+      error(s.main->where,
+            "fleet `" + name + "` names its members " + name + "1, " + name + "2, ...: `" + member +
+                "` is already declared on line " + std::to_string(taken->second.line),
+            "give the fleet another name");
+      return;
+    }
     if (!check_new_name(member, s.main->where, "drone")) return;
     int index = add_drone(member, positions[i], s.main->where);
     if (index < 0) return;

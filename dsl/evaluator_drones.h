@@ -32,6 +32,8 @@ class DroneEvaluator {
     diag_.error(where, message, help);
   }
   int add_drone(const std::string& name, Vec3 position, SourceRange where);
+  // False after reporting that a drone at `p` would start within 0.1 m of one declared.
+  bool check_spacing(Vec3 p, SourceRange where, const std::string& what);
   bool check_new_name(const std::string& name, SourceRange where, const char* what);
 
   Diagnostics& diag_;

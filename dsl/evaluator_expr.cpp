@@ -486,6 +486,16 @@ std::optional<Vec3> ExprEvaluator::vector3(const Value& v, Dim dim, const std::s
   double c[3];
   for (int i = 0; i < 3; ++i) {
     const Value& item = v.items[i];
+    bool some_right =
+        std::any_of(v.items.begin(), v.items.end(), [&](const Value& x) { return x.dim == dim; });
+    if (item.dim != dim && some_right) {
+      const char* axis[] = {"x", "y", "z"};
+      error(v.where,
+            what + " mixes units: its " + axis[i] + " is " + describe_dim(item.dim) + ", not " +
+                with_article(dim_kind(dim)),
+            "write the unit once, after the parentheses: `(1, 0, 1) " + si_symbol(dim) + "`");
+      return std::nullopt;
+    }
     if (item.dim != dim) {
       error(v.where, what + " needs " + dim_kind(dim) + " units, got " + describe_dim(item.dim),
             "write e.g. `(0, 0, 1) " + si_symbol(dim) + "`");

@@ -80,6 +80,9 @@ SweepPlan collect_sweeps(const ast::File& file, Diagnostics& diag, Scopes& scope
   // its first value, or to nothing (silently) when its values are the broken part.
   std::vector<std::string> fallback_names;
   auto fall_back = [&](const std::string& name, const Value& v) {
+    // Later sweeps and `let`s cannot read a swept value yet: bound to nothing, they stay
+    // quiet, and a sweep that needs one says so.
+    scopes.bind(name, Value::invalid());
     if (std::find(fallback_names.begin(), fallback_names.end(), name) != fallback_names.end())
       return;
     fallback_names.push_back(name);

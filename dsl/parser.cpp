@@ -372,7 +372,8 @@ class Parser {
     } else if (s->call->kind != Expr::Kind::Call) {
       std::string help = "write a command as a call on drones, e.g. `cf1.land(duration: 2 s)`";
       if (s->call->kind == Expr::Kind::Member)
-        help = "add `()` to call it: `" + s->call->text + "()`";
+        help = s->call->text == "set" ? "a parameter is set with `cf1.set \"group.name\" = value`"
+                                      : "add `()` to call it: `" + s->call->text + "()`";
       reporter_.error(file_, s->call->where, "expected a command, found a value", help);
       throw SyntaxError{};
     }
@@ -430,6 +431,14 @@ class Parser {
           fail(peek(), "expected `seeds` after `of`, found " + describe(peek()),
                "write `in 95 % of seeds`");
         take();
+      } else if (w.text == "for" || w.text == "until" || w.text == "after" || w.text == "before" ||
+                 w.text == "within" || w.text == "between") {
+        if (w.text == "between")
+          fail(w, "`between` is not a comparison",
+               "bound it from both sides: `" + s->predicate_text + " >= LOW and " +
+                   s->predicate_text + " <= HIGH`");
+        fail(w, "`" + w.text + "` does not start a window of an expectation",
+             "windows are `during A .. B`, `from A`, `by T` and `at T`");
       } else {
         break;
       }
@@ -666,6 +675,9 @@ class Parser {
         for (const auto& other : args)
           if (other.name == a.name)
             fail(name, "argument `" + a.name + "` is given twice", "remove one of them");
+      } else if (at(Tok::Ident) && peek(1).kind == Tok::Assign) {
+        fail(peek(1), "an argument is named with `:`, not `=`",
+             "write `" + peek().text + ":` instead of `" + peek().text + " =`");
       } else if (!args.empty() && !args.back().name.empty()) {
         fail(peek(), "a positional argument cannot follow named ones", "name it, or move it first");
       }
