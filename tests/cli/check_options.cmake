@@ -82,7 +82,7 @@ expect_not_in("${OUT_TEXT}" "ok.scn")
 expect_in("${OUT_TEXT}" "[h=0.6m]: FAIL")
 expect_in("${OUT_TEXT}" "3 runs: 2 pass, 1 fail, 0 error")
 crazysim(0 check s/ok.scn -v)
-expect_in("${OUT_TEXT}" "  s/ok.scn:5: pass  up: altitude(cf1) >= 0.4 m  margin +")
+expect_in("${OUT_TEXT}" "  s/ok.scn:5: pass  up: eventually altitude(cf1) >= 0.4 m by 4 s  margin +")
 crazysim(2 check "s/nothing*.scn")
 expect_in("${ERR_TEXT}" "nothing matches 's/nothing*.scn'")
 

@@ -74,10 +74,11 @@ TEST(Sweeps, LoopsTakeAStepToo) {
 }
 
 TEST(Sweeps, NoStepWhereItMeansNothing) {
-  LoadResult r = load_scenario_text(std::string(kHeader) +
-                                        "fleet f = line(count: 4, spacing: 1 m, origin: (0, 2, 0) m)\n"
-                                        "at 1 s: f[1..3 step 2].takeoff(height: 1 m)\n",
-                                    "t.scn");
+  LoadResult r =
+      load_scenario_text(std::string(kHeader) +
+                             "fleet f = line(count: 4, spacing: 1 m, origin: (0, 2, 0) m)\n"
+                             "at 1 s: f[1..3 step 2].takeoff(height: 1 m)\n",
+                         "t.scn");
   ASSERT_EQ(r.diagnostics.size(), 1u) << diagnostics_text(r);
   EXPECT_EQ(r.diagnostics[0].message, "a slice takes no `step`");
   r = load_scenario_text(
