@@ -267,9 +267,9 @@ bool HighLevelCommander::get_setpoint(setpoint_t* setpoint, const state_t& state
 }
 
 void HighLevelCommander::register_params(Registry& r) {
-  r.param_float("hlCommander", "vtoff", &vtoff);
-  r.param_float("hlCommander", "vland", &vland);
-  r.param_u8("hlCommander", "groupmask", &groupMask);
+  r.param_float("hlCommander", "vtoff", &vtoff, kParamCore);
+  r.param_float("hlCommander", "vland", &vland, kParamCore);
+  r.param_u8("hlCommander", "groupmask", &groupMask, kParamCore);
 }
 
 }  // namespace crazysim::fw

@@ -57,7 +57,8 @@ void PowerDistribution::cap(const motors_thrust_uncapped_t& in, motors_thrust_pw
 }
 
 void PowerDistribution::register_params(Registry& r) {
-  r.add_param("powerDist", "idleThrust", VarType::Uint32, &idleThrust);
+  r.add_param("powerDist", "idleThrust", VarType::Uint32, &idleThrust,
+              kParamCore | kParamPersistent);
 }
 
 }  // namespace crazysim::fw

@@ -8,6 +8,8 @@
 #include "firmware/crtp/mem_service.h"
 #include "firmware/crtp/platform_service.h"
 #include "firmware/crtp/supervisor_service.h"
+#include "firmware/math_util.h"
+#include "firmware/quatcompress.h"
 #include "firmware/rate.h"
 
 namespace crazysim::fw {
@@ -78,16 +80,25 @@ void Stack::register_all() {
   supervisor.register_params(r);
   localization.register_params(r);
   // deck.bc*: 1 for the decks this drone mounts (a flow deck v2 only, for now), 0 for the rest.
-  static const char* const kDecks[] = {
-      "bcACS37800", "bcAI",          "bcActiveMarker", "bcBuzzer",   "bcCPPM",        "bcCam",
-      "bcCamLink",  "bcColorLedBot", "bcColorLedTop",  "bcDWM1000",  "bcFlapperDeck", "bcFlow",
-      "bcFlow2",    "bcGTGPS",       "bcLedRing",      "bcLhTester", "bcLighthouse4", "bcLoadcell",
-      "bcLoco",     "bcMultiranger", "bcOA",           "bcServo",    "bcUSD",         "bcZRanger",
-      "bcZRanger2", "cpxOverUART2"};
-  for (const char* d : kDecks) {
-    const bool mounted = std::string(d) == "bcFlow2" && flow_deck_;
-    r.add_param("deck", d, VarType::Uint8, mounted ? &deck_flow_ : &deck_none_,
-                kParamCore | kParamReadOnly);
+  // Most drivers register theirs as core params; a few as plain ones.
+  struct Deck {
+    const char* name;
+    bool core;
+  };
+  static const Deck kDecks[] = {
+      {"bcACS37800", false}, {"bcAI", true},          {"bcActiveMarker", true},
+      {"bcBuzzer", true},    {"bcCPPM", false},       {"bcCam", true},
+      {"bcCamLink", false},  {"bcColorLedBot", true}, {"bcColorLedTop", true},
+      {"bcDWM1000", true},   {"bcFlapperDeck", true}, {"bcFlow", true},
+      {"bcFlow2", true},     {"bcGTGPS", false},      {"bcLedRing", true},
+      {"bcLhTester", false}, {"bcLighthouse4", true}, {"bcLoadcell", false},
+      {"bcLoco", true},      {"bcMultiranger", true}, {"bcOA", false},
+      {"bcServo", true},     {"bcUSD", true},         {"bcZRanger", true},
+      {"bcZRanger2", true},  {"cpxOverUART2", true}};
+  for (const Deck& d : kDecks) {
+    const bool mounted = std::string(d.name) == "bcFlow2" && flow_deck_;
+    r.add_param("deck", d.name, VarType::Uint8, mounted ? &deck_flow_ : &deck_none_,
+                static_cast<std::uint16_t>((d.core ? kParamCore : 0) | kParamReadOnly));
   }
   r.add_param("usd", "canLog", VarType::Uint8, &usd_can_log_, kParamCore | kParamReadOnly);
   r.add_param("usd", "logging", VarType::Uint8, &usd_logging_, kParamCore);
@@ -103,9 +114,12 @@ void Stack::register_all() {
   r.add_param("ring", "fadeColor", VarType::Uint32, &ring_fade_color_, kParamCore);
   r.add_param("ring", "fadeTime", VarType::Float, &ring_fade_time_, kParamCore);
   r.log_float("ring", "fadeTime", &ring_fade_time_log_);
-  r.add_param("firmware", "revision0", VarType::Uint32, &fw_revision0_, kParamReadOnly);
-  r.add_param("firmware", "revision1", VarType::Uint16, &fw_revision1_, kParamReadOnly);
-  r.add_param("firmware", "modified", VarType::Uint8, &fw_modified_, kParamReadOnly);
+  absent_hardware.register_params(r);
+  r.add_param("firmware", "revision0", VarType::Uint32, &fw_revision0_,
+              kParamCore | kParamReadOnly);
+  r.add_param("firmware", "revision1", VarType::Uint16, &fw_revision1_,
+              kParamCore | kParamReadOnly);
+  r.add_param("firmware", "modified", VarType::Uint8, &fw_modified_, kParamCore | kParamReadOnly);
 
   const char* g = "stateEstimate";
   r.log_float(g, "x", &state.position.x);
@@ -138,6 +152,15 @@ void Stack::register_all() {
   r.log_float(g, "roll", &setpoint.attitude.roll);
   r.log_float(g, "pitch", &setpoint.attitude.pitch);
   r.log_float(g, "yaw", &setpoint.attitude.yaw);
+  r.log_float(g, "thrust", &setpoint.thrust);
+  // stab_mode_t is one byte: the modes log as uint8.
+  r.add_log(g, "mode_x", VarType::Uint8, &setpoint.mode.x);
+  r.add_log(g, "mode_y", VarType::Uint8, &setpoint.mode.y);
+  r.add_log(g, "mode_z", VarType::Uint8, &setpoint.mode.z);
+  r.add_log(g, "mode_roll", VarType::Uint8, &setpoint.mode.roll);
+  r.add_log(g, "mode_pitch", VarType::Uint8, &setpoint.mode.pitch);
+  r.add_log(g, "mode_yaw", VarType::Uint8, &setpoint.mode.yaw);
+  r.add_log(g, "mode_quat", VarType::Uint8, &setpoint.mode.quat);
 
   g = "stabilizer";
   r.log_float(g, "roll", &state.attitude.roll);
@@ -152,6 +175,45 @@ void Stack::register_all() {
   r.log_float("gyro", "y", &sensors.gyro.y);
   r.log_float("gyro", "z", &sensors.gyro.z);
   r.log_float("baro", "asl", &baro_asl_);
+  r.log_float("baro", "temp", &baro_temp_c);
+  r.log_float("baro", "pressure", &baro_pressure_mbar);
+  r.add_log("range", "front", VarType::Uint16, &range_none_);
+  r.add_log("range", "back", VarType::Uint16, &range_none_);
+  r.add_log("range", "up", VarType::Uint16, &range_none_);
+  r.add_log("range", "left", VarType::Uint16, &range_none_);
+  r.add_log("range", "right", VarType::Uint16, &range_none_);
+  r.add_log("range", "zrange", VarType::Uint16, &range_zrange_mm);
+  r.add_param("motorPowerSet", "enable", VarType::Uint8, &motor_power_enable, kParamCore);
+  static const char* const kMotorSet[] = {"m1", "m2", "m3", "m4"};
+  for (int i = 0; i < 4; ++i)
+    r.add_param("motorPowerSet", kMotorSet[i], VarType::Uint16, &motor_power_set[i], kParamCore);
+  const char* gz = "stateEstimateZ";
+  r.add_log(gz, "x", VarType::Int16, &state_z.x);
+  r.add_log(gz, "y", VarType::Int16, &state_z.y);
+  r.add_log(gz, "z", VarType::Int16, &state_z.z);
+  r.add_log(gz, "vx", VarType::Int16, &state_z.vx);
+  r.add_log(gz, "vy", VarType::Int16, &state_z.vy);
+  r.add_log(gz, "vz", VarType::Int16, &state_z.vz);
+  r.add_log(gz, "ax", VarType::Int16, &state_z.ax);
+  r.add_log(gz, "ay", VarType::Int16, &state_z.ay);
+  r.add_log(gz, "az", VarType::Int16, &state_z.az);
+  r.add_log(gz, "quat", VarType::Uint32, &state_z.quat);
+  r.add_log(gz, "rateRoll", VarType::Int16, &state_z.rateRoll);
+  r.add_log(gz, "ratePitch", VarType::Int16, &state_z.ratePitch);
+  r.add_log(gz, "rateYaw", VarType::Int16, &state_z.rateYaw);
+  gz = "ctrltargetZ";
+  r.add_log(gz, "x", VarType::Int16, &setpoint_z.x);
+  r.add_log(gz, "y", VarType::Int16, &setpoint_z.y);
+  r.add_log(gz, "z", VarType::Int16, &setpoint_z.z);
+  r.add_log(gz, "vx", VarType::Int16, &setpoint_z.vx);
+  r.add_log(gz, "vy", VarType::Int16, &setpoint_z.vy);
+  r.add_log(gz, "vz", VarType::Int16, &setpoint_z.vz);
+  r.add_log(gz, "ax", VarType::Int16, &setpoint_z.ax);
+  r.add_log(gz, "ay", VarType::Int16, &setpoint_z.ay);
+  r.add_log(gz, "az", VarType::Int16, &setpoint_z.az);
+  r.log_float("ext_pos", "X", &localization.x);
+  r.log_float("ext_pos", "Y", &localization.y);
+  r.log_float("ext_pos", "Z", &localization.z);
 
   static const char* const kMotor[] = {"m1", "m2", "m3", "m4"};
   static const char* const kMotorReq[] = {"m1req", "m2req", "m3req", "m4req"};
@@ -235,8 +297,14 @@ void Stack::tick(const SensorInput& in) {
   sensors.acc = {in.acc_g[0], in.acc_g[1], in.acc_g[2]};
   sensors.gyro = {in.gyro_dps[0], in.gyro_dps[1], in.gyro_dps[2]};
   calibration.apply(&sensors.acc, &sensors.gyro);
-  if (in.baro_fresh) sensors.baro.asl = in.baro_asl_m;
+  if (in.baro_fresh) {
+    sensors.baro.asl = in.baro_asl_m;
+    // The pressure that altitude means in the standard atmosphere (the driver's inverse).
+    baro_pressure_mbar = 1013.25f * std::pow(1.0f - in.baro_asl_m / 44330.0f, 5.255f);
+  }
   baro_asl_ = sensors.baro.asl;
+  if (in.tof_fresh && std::isfinite(in.tof_m) && in.tof_m >= 0)
+    range_zrange_mm = static_cast<std::uint16_t>(std::fmin(in.tof_m * 1000.0f, 65535.0f));
   sensors.interruptTimestamp = static_cast<std::uint64_t>(step) * 1000u;
   pm.update(in.vbat_v, step - 1);
   const std::uint32_t ms = step - 1;
@@ -248,6 +316,8 @@ void Stack::tick(const SensorInput& in) {
 
   trace(StabilizerStage::Estimator);
   estimator_->update(&state, sensors, measurements, supervisor.is_flying(), step);
+
+  compress_state();
 
   trace(StabilizerStage::SupervisorCanFly);
   const bool can_fly = supervisor.can_fly();
@@ -263,6 +333,7 @@ void Stack::tick(const SensorInput& in) {
   trace(StabilizerStage::CommanderGetSetpoint);
   commander.get_setpoint(&setpoint, state);
   if (!can_fly) setpoint = setpoint_t{};
+  compress_setpoint();
 
   trace(StabilizerStage::SupervisorUpdate);
   const std::uint32_t now_ms = tick_count();
@@ -294,6 +365,13 @@ void Stack::tick(const SensorInput& in) {
     motor_pwm = motors_thrust_pwm_t{};
   }
   for (int i = 0; i < 4; ++i) motor_ratios[i] = motor_pwm.list[i];
+  // motorsSetRatio's override: the motors run what motorPowerSet says.
+  if (motor_power_enable == 1 || motor_power_enable == 2) {
+    for (int i = 0; i < 4; ++i) {
+      motor_ratios[i] = motor_power_set[motor_power_enable == 1 ? i : 0];
+      motor_pwm.list[i] = motor_ratios[i];
+    }
+  }
   sys_canfly = supervisor.can_fly() ? 1 : 0;
   sys_isFlying = supervisor.is_flying() ? 1 : 0;
   sys_isTumbled = supervisor.is_tumbled() ? 1 : 0;
@@ -301,6 +379,43 @@ void Stack::tick(const SensorInput& in) {
 
   log_service.tick(tick_count(), outbox);
   ++step_;
+}
+
+void Stack::compress_state() {
+  auto mm = [](float v) {
+    return static_cast<std::int16_t>(std::fmax(-32768.0f, std::fmin(32767.0f, v * 1000.0f)));
+  };
+  state_z.x = mm(state.position.x);
+  state_z.y = mm(state.position.y);
+  state_z.z = mm(state.position.z);
+  state_z.vx = mm(state.velocity.x);
+  state_z.vy = mm(state.velocity.y);
+  state_z.vz = mm(state.velocity.z);
+  state_z.ax = mm(state.acc.x * 9.81f);
+  state_z.ay = mm(state.acc.y * 9.81f);
+  state_z.az = mm((state.acc.z + 1.0f) * 9.81f);
+  const float q[4] = {state.attitudeQuaternion.x, state.attitudeQuaternion.y,
+                      state.attitudeQuaternion.z, state.attitudeQuaternion.w};
+  state_z.quat = quat_compress(q);
+  const float deg2mrad = kPi * 1000.0f / 180.0f / 1000.0f;  // mm() multiplies by 1000 again
+  state_z.rateRoll = mm(sensors.gyro.x * deg2mrad);
+  state_z.ratePitch = mm(-sensors.gyro.y * deg2mrad);
+  state_z.rateYaw = mm(sensors.gyro.z * deg2mrad);
+}
+
+void Stack::compress_setpoint() {
+  auto mm = [](float v) {
+    return static_cast<std::int16_t>(std::fmax(-32768.0f, std::fmin(32767.0f, v * 1000.0f)));
+  };
+  setpoint_z.x = mm(setpoint.position.x);
+  setpoint_z.y = mm(setpoint.position.y);
+  setpoint_z.z = mm(setpoint.position.z);
+  setpoint_z.vx = mm(setpoint.velocity.x);
+  setpoint_z.vy = mm(setpoint.velocity.y);
+  setpoint_z.vz = mm(setpoint.velocity.z);
+  setpoint_z.ax = mm(setpoint.acceleration.x);
+  setpoint_z.ay = mm(setpoint.acceleration.y);
+  setpoint_z.az = mm(setpoint.acceleration.z);
 }
 
 void Stack::queue_deck_measurements(const SensorInput& in) {

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "firmware/absent_hardware.h"
 #include "firmware/battery_compensation.h"
 #include "firmware/commander.h"
 #include "firmware/controller/controller_mellinger.h"
@@ -118,6 +119,7 @@ class Stack {
   LogService log_service;
   LocalizationService localization;
   RpytDecoder rpyt;
+  AbsentHardware absent_hardware;  // inert names of hardware a simulation lacks
 
   sensorData_t sensors;
   state_t state;
@@ -130,6 +132,22 @@ class Stack {
   std::int32_t motor_requested[4] = {0, 0, 0, 0};  // motor.m1req..m4req: before the cap
   float supply_voltage = 4.2f;  // battery compensation's low-passed pm.vbat (stabilizer.c)
   RadioLink radio;
+  // stabilizer.c's compressed state and setpoint (stateEstimateZ, ctrltargetZ): mm, mm/s,
+  // mm/s^2, milliradian/s, the quaternion in quatcompress form.
+  struct StateCompressed {
+    std::int16_t x = 0, y = 0, z = 0, vx = 0, vy = 0, vz = 0, ax = 0, ay = 0, az = 0;
+    std::uint32_t quat = 0;
+    std::int16_t rateRoll = 0, ratePitch = 0, rateYaw = 0;
+  } state_z;
+  struct SetpointCompressed {
+    std::int16_t x = 0, y = 0, z = 0, vx = 0, vy = 0, vz = 0, ax = 0, ay = 0, az = 0;
+  } setpoint_z;
+  // motors.c's motor power override (motorPowerSet.enable: 1 each motor its own, 2 all m1).
+  std::uint8_t motor_power_enable = 0;
+  std::uint16_t motor_power_set[4] = {0, 0, 0, 0};
+  std::uint16_t range_zrange_mm = 0;  // range.zrange: the flow deck's ToF range
+  std::uint16_t range_none_ = 0;      // range.front/back/left/right/up: no multi-ranger
+  float baro_pressure_mbar = 1013.25f, baro_temp_c = 25.0f;
   // The sys group: the supervisor's flags as uint8 logs.
   std::uint8_t sys_canfly = 0, sys_isFlying = 0, sys_isTumbled = 0;
 
@@ -142,6 +160,8 @@ class Stack {
     if (trace_size_ < static_cast<int>(trace_.size())) trace_[trace_size_++] = s;
   }
   void apply_switch();
+  void compress_state();
+  void compress_setpoint();
   void queue_deck_measurements(const SensorInput& in);
   void register_all();
 

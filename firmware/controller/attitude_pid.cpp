@@ -1,5 +1,7 @@
 #include "firmware/controller/attitude_pid.h"
 
+#include <string>
+
 #include "firmware/math_util.h"
 #include "firmware/rate.h"
 #include "firmware/registry.h"
@@ -95,39 +97,58 @@ void AttitudePid::actuator_output(std::int16_t* roll, std::int16_t* pitch,
 
 void AttitudePid::register_params(Registry& r) {
   const char* g = "pid_attitude";
-  r.param_float(g, "roll_kp", &pidRoll.kp);
-  r.param_float(g, "roll_ki", &pidRoll.ki);
-  r.param_float(g, "roll_kd", &pidRoll.kd);
-  r.param_float(g, "roll_kff", &pidRoll.kff);
-  r.param_float(g, "pitch_kp", &pidPitch.kp);
-  r.param_float(g, "pitch_ki", &pidPitch.ki);
-  r.param_float(g, "pitch_kd", &pidPitch.kd);
-  r.param_float(g, "pitch_kff", &pidPitch.kff);
-  r.param_float(g, "yaw_kp", &pidYaw.kp);
-  r.param_float(g, "yaw_ki", &pidYaw.ki);
-  r.param_float(g, "yaw_kd", &pidYaw.kd);
-  r.param_float(g, "yaw_kff", &pidYaw.kff);
-  r.param_float(g, "yawMaxDelta", &yawMaxDelta);
-  r.add_param(g, "attFiltEn", VarType::Int8, &attFiltEnable);
-  r.param_float(g, "attFiltCut", &attFiltCutoff);
+  r.param_float(g, "roll_kp", &pidRoll.kp, kParamPersistent);
+  r.param_float(g, "roll_ki", &pidRoll.ki, kParamPersistent);
+  r.param_float(g, "roll_kd", &pidRoll.kd, kParamPersistent);
+  r.param_float(g, "roll_kff", &pidRoll.kff, kParamPersistent);
+  r.param_float(g, "pitch_kp", &pidPitch.kp, kParamPersistent);
+  r.param_float(g, "pitch_ki", &pidPitch.ki, kParamPersistent);
+  r.param_float(g, "pitch_kd", &pidPitch.kd, kParamPersistent);
+  r.param_float(g, "pitch_kff", &pidPitch.kff, kParamPersistent);
+  r.param_float(g, "yaw_kp", &pidYaw.kp, kParamPersistent);
+  r.param_float(g, "yaw_ki", &pidYaw.ki, kParamPersistent);
+  r.param_float(g, "yaw_kd", &pidYaw.kd, kParamPersistent);
+  r.param_float(g, "yaw_kff", &pidYaw.kff, kParamPersistent);
+  r.param_float(g, "yawMaxDelta", &yawMaxDelta, kParamPersistent);
+  r.add_param(g, "attFiltEn", VarType::Int8, &attFiltEnable, kParamPersistent);
+  r.param_float(g, "attFiltCut", &attFiltCutoff, kParamPersistent);
 
   g = "pid_rate";
-  r.param_float(g, "roll_kp", &pidRollRate.kp);
-  r.param_float(g, "roll_ki", &pidRollRate.ki);
-  r.param_float(g, "roll_kd", &pidRollRate.kd);
-  r.param_float(g, "roll_kff", &pidRollRate.kff);
-  r.param_float(g, "pitch_kp", &pidPitchRate.kp);
-  r.param_float(g, "pitch_ki", &pidPitchRate.ki);
-  r.param_float(g, "pitch_kd", &pidPitchRate.kd);
-  r.param_float(g, "pitch_kff", &pidPitchRate.kff);
-  r.param_float(g, "yaw_kp", &pidYawRate.kp);
-  r.param_float(g, "yaw_ki", &pidYawRate.ki);
-  r.param_float(g, "yaw_kd", &pidYawRate.kd);
-  r.param_float(g, "yaw_kff", &pidYawRate.kff);
-  r.add_param(g, "rateFiltEn", VarType::Int8, &rateFiltEnable);
-  r.param_float(g, "omxFiltCut", &omxFiltCutoff);
-  r.param_float(g, "omyFiltCut", &omyFiltCutoff);
-  r.param_float(g, "omzFiltCut", &omzFiltCutoff);
+  r.param_float(g, "roll_kp", &pidRollRate.kp, kParamPersistent);
+  r.param_float(g, "roll_ki", &pidRollRate.ki, kParamPersistent);
+  r.param_float(g, "roll_kd", &pidRollRate.kd, kParamPersistent);
+  r.param_float(g, "roll_kff", &pidRollRate.kff, kParamPersistent);
+  r.param_float(g, "pitch_kp", &pidPitchRate.kp, kParamPersistent);
+  r.param_float(g, "pitch_ki", &pidPitchRate.ki, kParamPersistent);
+  r.param_float(g, "pitch_kd", &pidPitchRate.kd, kParamPersistent);
+  r.param_float(g, "pitch_kff", &pidPitchRate.kff, kParamPersistent);
+  r.param_float(g, "yaw_kp", &pidYawRate.kp, kParamPersistent);
+  r.param_float(g, "yaw_ki", &pidYawRate.ki, kParamPersistent);
+  r.param_float(g, "yaw_kd", &pidYawRate.kd, kParamPersistent);
+  r.param_float(g, "yaw_kff", &pidYawRate.kff, kParamPersistent);
+  r.add_param(g, "rateFiltEn", VarType::Int8, &rateFiltEnable, kParamPersistent);
+  r.param_float(g, "omxFiltCut", &omxFiltCutoff, kParamPersistent);
+  r.param_float(g, "omyFiltCut", &omyFiltCutoff, kParamPersistent);
+  r.param_float(g, "omzFiltCut", &omzFiltCutoff, kParamPersistent);
+  // The PID terms, as attitude_pid_controller.c logs them.
+  struct Term {
+    const char* axis;
+    const PidObject* pid;
+  };
+  static const char* const kOut[] = {"outP", "outI", "outD", "outFF"};
+  const Term att[] = {{"roll", &pidRoll}, {"pitch", &pidPitch}, {"yaw", &pidYaw}};
+  const Term rate[] = {{"roll", &pidRollRate}, {"pitch", &pidPitchRate}, {"yaw", &pidYawRate}};
+  for (const auto* set : {att, rate}) {
+    const char* group = set == att ? "pid_attitude" : "pid_rate";
+    for (int i = 0; i < 3; ++i) {
+      const PidObject* p = set[i].pid;
+      const float* out[] = {&p->outP, &p->outI, &p->outD, &p->outFF};
+      for (int k = 0; k < 4; ++k) {
+        const std::string name = std::string(set[i].axis) + "_" + kOut[k];
+        r.log_float(group, name.c_str(), out[k]);
+      }
+    }
+  }
 }
 
 }  // namespace crazysim::fw

@@ -1,6 +1,7 @@
 #include "firmware/controller/position_pid.h"
 
 #include <cmath>
+#include <string>
 
 #include "firmware/math_util.h"
 #include "firmware/rate.h"
@@ -128,41 +129,52 @@ void PositionPid::reset_all(float x_actual, float y_actual, float z_actual) {
 
 void PositionPid::register_params(Registry& r) {
   const char* g = "velCtlPid";
-  r.param_float(g, "vxKp", &pidVX.kp);
-  r.param_float(g, "vxKi", &pidVX.ki);
-  r.param_float(g, "vxKd", &pidVX.kd);
-  r.param_float(g, "vxKFF", &pidVX.kff);
-  r.param_float(g, "vyKp", &pidVY.kp);
-  r.param_float(g, "vyKi", &pidVY.ki);
-  r.param_float(g, "vyKd", &pidVY.kd);
-  r.param_float(g, "vyKFF", &pidVY.kff);
-  r.param_float(g, "vzKp", &pidVZ.kp);
-  r.param_float(g, "vzKi", &pidVZ.ki);
-  r.param_float(g, "vzKd", &pidVZ.kd);
-  r.param_float(g, "vzKFF", &pidVZ.kff);
+  r.param_float(g, "vxKp", &pidVX.kp, kParamPersistent);
+  r.param_float(g, "vxKi", &pidVX.ki, kParamPersistent);
+  r.param_float(g, "vxKd", &pidVX.kd, kParamPersistent);
+  r.param_float(g, "vxKFF", &pidVX.kff, kParamPersistent);
+  r.param_float(g, "vyKp", &pidVY.kp, kParamPersistent);
+  r.param_float(g, "vyKi", &pidVY.ki, kParamPersistent);
+  r.param_float(g, "vyKd", &pidVY.kd, kParamPersistent);
+  r.param_float(g, "vyKFF", &pidVY.kff, kParamPersistent);
+  r.param_float(g, "vzKp", &pidVZ.kp, kParamPersistent);
+  r.param_float(g, "vzKi", &pidVZ.ki, kParamPersistent);
+  r.param_float(g, "vzKd", &pidVZ.kd, kParamPersistent);
+  r.param_float(g, "vzKFF", &pidVZ.kff, kParamPersistent);
 
   g = "posCtlPid";
-  r.param_float(g, "xKp", &pidX.kp);
-  r.param_float(g, "xKi", &pidX.ki);
-  r.param_float(g, "xKd", &pidX.kd);
-  r.param_float(g, "xKff", &pidX.kff);
-  r.param_float(g, "yKp", &pidY.kp);
-  r.param_float(g, "yKi", &pidY.ki);
-  r.param_float(g, "yKd", &pidY.kd);
-  r.param_float(g, "yKff", &pidY.kff);
-  r.param_float(g, "zKp", &pidZ.kp);
-  r.param_float(g, "zKi", &pidZ.ki);
-  r.param_float(g, "zKd", &pidZ.kd);
-  r.param_float(g, "zKff", &pidZ.kff);
-  r.add_param(g, "thrustBase", VarType::Uint16, &thrustBase);
-  r.add_param(g, "thrustMin", VarType::Uint16, &thrustMin);
-  r.param_float(g, "rLimit", &rLimit);
-  r.param_float(g, "pLimit", &pLimit);
-  r.param_float(g, "xVelMax", &xVelMax);
-  r.param_float(g, "yVelMax", &yVelMax);
-  r.param_float(g, "zVelMax", &zVelMax);
+  r.param_float(g, "xKp", &pidX.kp, kParamPersistent);
+  r.param_float(g, "xKi", &pidX.ki, kParamPersistent);
+  r.param_float(g, "xKd", &pidX.kd, kParamPersistent);
+  r.param_float(g, "xKff", &pidX.kff, kParamPersistent);
+  r.param_float(g, "yKp", &pidY.kp, kParamPersistent);
+  r.param_float(g, "yKi", &pidY.ki, kParamPersistent);
+  r.param_float(g, "yKd", &pidY.kd, kParamPersistent);
+  r.param_float(g, "yKff", &pidY.kff, kParamPersistent);
+  r.param_float(g, "zKp", &pidZ.kp, kParamPersistent);
+  r.param_float(g, "zKi", &pidZ.ki, kParamPersistent);
+  r.param_float(g, "zKd", &pidZ.kd, kParamPersistent);
+  r.param_float(g, "zKff", &pidZ.kff, kParamPersistent);
+  r.add_param(g, "thrustBase", VarType::Uint16, &thrustBase, kParamPersistent);
+  r.add_param(g, "thrustMin", VarType::Uint16, &thrustMin, kParamPersistent);
+  r.param_float(g, "rLimit", &rLimit, kParamPersistent);
+  r.param_float(g, "pLimit", &pLimit, kParamPersistent);
+  r.param_float(g, "xVelMax", &xVelMax, kParamPersistent);
+  r.param_float(g, "yVelMax", &yVelMax, kParamPersistent);
+  r.param_float(g, "zVelMax", &zVelMax, kParamPersistent);
 
   g = "posCtl";
+  // The PID terms, as position_controller_pid.c logs them (posCtl.Xp ... VZff).
+  const PidObject* pids[] = {&pidX, &pidY, &pidZ, &pidVX, &pidVY, &pidVZ};
+  const char* const axes[] = {"X", "Y", "Z", "VX", "VY", "VZ"};
+  const char* const terms[] = {"p", "i", "d", "ff"};
+  for (int i = 0; i < 6; ++i) {
+    const float* out[] = {&pids[i]->outP, &pids[i]->outI, &pids[i]->outD, &pids[i]->outFF};
+    for (int k = 0; k < 4; ++k) {
+      const std::string name = std::string(axes[i]) + terms[k];
+      r.log_float("posCtl", name.c_str(), out[k]);
+    }
+  }
   r.log_float(g, "targetVX", &targetVX);
   r.log_float(g, "targetVY", &targetVY);
   r.log_float(g, "targetVZ", &targetVZ);

@@ -95,8 +95,8 @@ void LocalizationService::handle(const CrtpPacket& p, std::uint32_t now_ms, Meas
 }
 
 void LocalizationService::register_params(Registry& r) {
-  r.param_float("locSrv", "extPosStdDev", &extPosStdDev);
-  r.param_float("locSrv", "extQuatStdDev", &extQuatStdDev);
+  r.param_float("locSrv", "extPosStdDev", &extPosStdDev, kParamCore);
+  r.param_float("locSrv", "extQuatStdDev", &extQuatStdDev, kParamCore);
   r.log_float("locSrv", "x", &x);
   r.log_float("locSrv", "y", &y);
   r.log_float("locSrv", "z", &z);

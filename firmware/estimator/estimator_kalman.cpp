@@ -87,19 +87,20 @@ void EstimatorKalman::log_state() {
 
 void EstimatorKalman::register_params(Registry& r) {
   const char* g = "kalman";
-  r.param_u8(g, "resetEstimation", &resetEstimation);
-  r.param_float(g, "pNAcc_xy", &params.procNoiseAcc_xy);
-  r.param_float(g, "pNAcc_z", &params.procNoiseAcc_z);
-  r.param_float(g, "pNVel", &params.procNoiseVel);
-  r.param_float(g, "pNPos", &params.procNoisePos);
-  r.param_float(g, "pNAtt", &params.procNoiseAtt);
-  r.param_float(g, "mNBaro", &params.measNoiseBaro);
-  r.param_float(g, "mNGyro_rollpitch", &params.measNoiseGyro_rollpitch);
-  r.param_float(g, "mNGyro_yaw", &params.measNoiseGyro_yaw);
-  r.param_float(g, "initialX", &params.initialX);
-  r.param_float(g, "initialY", &params.initialY);
-  r.param_float(g, "initialZ", &params.initialZ);
-  r.param_float(g, "initialYaw", &params.initialYaw);
+  r.param_u8(g, "resetEstimation", &resetEstimation, kParamCore);
+  r.param_float(g, "pNAcc_xy", &params.procNoiseAcc_xy, kParamCore | kParamPersistent);
+  r.param_float(g, "pNAcc_z", &params.procNoiseAcc_z, kParamCore | kParamPersistent);
+  r.param_float(g, "pNVel", &params.procNoiseVel, kParamCore | kParamPersistent);
+  r.param_float(g, "pNPos", &params.procNoisePos, kParamCore | kParamPersistent);
+  r.param_float(g, "pNAtt", &params.procNoiseAtt, kParamCore | kParamPersistent);
+  r.param_float(g, "mNBaro", &params.measNoiseBaro, kParamCore | kParamPersistent);
+  r.param_float(g, "mNGyro_rollpitch", &params.measNoiseGyro_rollpitch,
+                kParamCore | kParamPersistent);
+  r.param_float(g, "mNGyro_yaw", &params.measNoiseGyro_yaw, kParamCore | kParamPersistent);
+  r.param_float(g, "initialX", &params.initialX, kParamCore);
+  r.param_float(g, "initialY", &params.initialY, kParamCore);
+  r.param_float(g, "initialZ", &params.initialZ, kParamCore);
+  r.param_float(g, "initialYaw", &params.initialYaw, kParamCore);
 
   r.log_float(g, "stateX", &s_log_[kcX]);
   r.log_float(g, "stateY", &s_log_[kcY]);

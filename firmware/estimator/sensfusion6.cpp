@@ -13,6 +13,7 @@ void Sensfusion6::init() {
   grav_x_ = grav_y_ = 0, grav_z_ = 1;
   baseZacc = 1.0f;
   calibrated_ = false;
+  calibrated_log_ = 0;
 }
 
 void Sensfusion6::update_q(float gx, float gy, float gz, float ax, float ay, float az, float dt) {
@@ -59,6 +60,7 @@ void Sensfusion6::update_q(float gx, float gy, float gz, float ax, float ay, flo
   if (!calibrated_) {
     baseZacc = acc_z(ax, ay, az);
     calibrated_ = true;
+    calibrated_log_ = 1;
   }
 }
 
@@ -79,9 +81,20 @@ float Sensfusion6::acc_z_without_gravity(float ax, float ay, float az) const {
 }
 
 void Sensfusion6::register_params(Registry& r) {
-  r.param_float("sensfusion6", "kp", &twoKp);
-  r.param_float("sensfusion6", "ki", &twoKi);
-  r.param_float("sensfusion6", "baseZacc", &baseZacc);
+  const char* g = "sensfusion6";
+  r.param_float(g, "kp", &twoKp, kParamCore | kParamPersistent);
+  r.param_float(g, "ki", &twoKi, kParamCore | kParamPersistent);
+  r.param_float(g, "baseZacc", &baseZacc);
+  r.log_float(g, "qw", &qw_);
+  r.log_float(g, "qx", &qx_);
+  r.log_float(g, "qy", &qy_);
+  r.log_float(g, "qz", &qz_);
+  r.log_float(g, "gravityX", &grav_x_);
+  r.log_float(g, "gravityY", &grav_y_);
+  r.log_float(g, "gravityZ", &grav_z_);
+  r.log_float(g, "accZbase", &baseZacc);
+  r.add_log(g, "isInit", VarType::Uint8, &is_init_);
+  r.add_log(g, "isCalibrated", VarType::Uint8, &calibrated_log_);
 }
 
 }  // namespace crazysim::fw

@@ -2,6 +2,8 @@
 // integral feedback from the accelerometer's gravity direction. Gyro in deg/s, acc in g.
 #pragma once
 
+#include <cstdint>
+
 namespace crazysim::fw {
 
 class Registry;
@@ -30,6 +32,7 @@ class Sensfusion6 {
   float int_fb_x_ = 0, int_fb_y_ = 0, int_fb_z_ = 0;
   float grav_x_ = 0, grav_y_ = 0, grav_z_ = 1;
   bool calibrated_ = false;
+  std::uint8_t is_init_ = 1, calibrated_log_ = 0;  // sensfusion6.isInit, .isCalibrated
 };
 
 }  // namespace crazysim::fw

@@ -36,7 +36,7 @@ TEST(ParamToc, InfoV2AndItemsLikeCflibReadsThem) {
   r = exchange(cf, Pack().u8(2).u16(static_cast<std::uint16_t>(id)).to(CrtpPort::Param, 0));
   ASSERT_EQ(r.size(), 1u);
   std::vector<std::uint8_t> want = {2, static_cast<std::uint8_t>(id),
-                                    static_cast<std::uint8_t>(id >> 8), 0x09};
+                                    static_cast<std::uint8_t>(id >> 8), 0x09 | 0x10};
   for (char c : std::string("posCtlPid")) want.push_back(static_cast<std::uint8_t>(c));
   want.push_back(0);
   for (char c : std::string("thrustBase")) want.push_back(static_cast<std::uint8_t>(c));
@@ -57,7 +57,7 @@ TEST(ParamToc, InfoV2AndItemsLikeCflibReadsThem) {
   EXPECT_TRUE(exchange(cf, Pack().u8(1).to(CrtpPort::Param, 0)).empty());
   const int fl = id_of(cf, "pid_rate.roll_kp");
   r = exchange(cf, Pack().u8(2).u16(static_cast<std::uint16_t>(fl)).to(CrtpPort::Param, 0));
-  EXPECT_EQ(r[0].data[3], 0x06);  // float
+  EXPECT_EQ(r[0].data[3], 0x06 | 0x10);  // float, persistent
 }
 
 TEST(ParamToc, CrcChangesWithTheToc) {
@@ -129,8 +129,10 @@ TEST(ParamMisc, SetByNameDefaultValueExtendedTypePush) {
   EXPECT_EQ(payload(r[0]), (std::vector<std::uint8_t>{8, static_cast<std::uint8_t>(ro),
                                                       static_cast<std::uint8_t>(ro >> 8), 2}));
   // Extended type: a param that is not persistent has none (ENOENT in v2, 2 in v1).
-  r = exchange(cf, Pack().u8(7).u16(id).to(CrtpPort::Param, 3));
-  EXPECT_EQ(payload(r[0]), (std::vector<std::uint8_t>{7, lo, hi, 2}));
+  const auto np = static_cast<std::uint16_t>(id_of(cf, "stabilizer.controller"));
+  r = exchange(cf, Pack().u8(7).u16(np).to(CrtpPort::Param, 3));
+  EXPECT_EQ(payload(r[0]), (std::vector<std::uint8_t>{7, static_cast<std::uint8_t>(np),
+                                                      static_cast<std::uint8_t>(np >> 8), 2}));
   const auto pers = static_cast<std::uint16_t>(id_of(cf, "pm.lowVoltage"));
   const auto plo = static_cast<std::uint8_t>(pers), phi = static_cast<std::uint8_t>(pers >> 8);
   r = exchange(cf, Pack().u8(7).u16(pers).to(CrtpPort::Param, 3));

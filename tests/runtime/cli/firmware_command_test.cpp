@@ -50,9 +50,12 @@ TEST(FirmwareCommand, ParamsListEveryParamWithTypeAndDefault) {
   ASSERT_EQ(table.size(), cf.stack().registry.params().size());
   std::map<std::string, std::vector<std::string>> by_name;
   for (const auto& r : table) {
-    ASSERT_EQ(r.size(), 3u);
+    ASSERT_EQ(r.size(), 6u);
+    EXPECT_FALSE(r[5].empty()) << r[0] << " has no description";
     by_name[r[0]] = r;
   }
+  EXPECT_EQ(by_name["pm.lowVoltage"][3], "core,persistent");
+  EXPECT_EQ(by_name["pm.lowVoltage"][4], "V");
   EXPECT_EQ(by_name["pid_rate.roll_kp"][1], "float");
   EXPECT_EQ(by_name["pid_rate.roll_kp"][2], "250");
   EXPECT_EQ(by_name["pid_rate.yaw_ki"][2], "16.7");
@@ -72,7 +75,8 @@ TEST(FirmwareCommand, LogsListEveryVariableWithType) {
   ASSERT_EQ(table.size(), cf.stack().registry.logs().size());
   std::map<std::string, std::string> type;
   for (const auto& r : table) {
-    ASSERT_EQ(r.size(), 2u);
+    ASSERT_EQ(r.size(), 4u);
+    EXPECT_FALSE(r[3].empty()) << r[0] << " has no description";
     type[r[0]] = r[1];
   }
   EXPECT_EQ(type["stateEstimate.z"], "float");
