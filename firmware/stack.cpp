@@ -507,7 +507,10 @@ void Stack::receive(const CrtpPacket& packet, bool broadcast) {
       SupervisorService::handle(packet, supervisor, supervisor_bitfield(), now_ms, outbox);
       break;
     case CrtpPort::Platform:
-      PlatformService::handle(packet, device_name, supervisor, outbox);
+      if (packet.channel() == PlatformService::kAppChannel)
+        app_channel.incoming(packet);
+      else
+        PlatformService::handle(packet, device_name, supervisor, outbox);
       break;
     case CrtpPort::Link:
       LinkService::handle(packet, outbox);

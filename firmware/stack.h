@@ -14,6 +14,7 @@
 #include "firmware/controller/controller_mellinger.h"
 #include "firmware/controller/controller_pid.h"
 #include "firmware/crtp.h"
+#include "firmware/crtp/app_channel.h"
 #include "firmware/crtp/localization_service.h"
 #include "firmware/crtp/log_service.h"
 #include "firmware/crtp/param_service.h"
@@ -119,6 +120,7 @@ class Stack {
   LogService log_service;
   LocalizationService localization;
   RpytDecoder rpyt;
+  AppChannel app_channel;          // port 13 channel 2, for on-board apps
   AbsentHardware absent_hardware;  // inert names of hardware a simulation lacks
 
   sensorData_t sensors;

@@ -29,11 +29,23 @@ void PlatformService::handle(const CrtpPacket& p, const std::string& device_name
     }
     out.push_back(w.packet());
   } else if (p.channel() == kPlatformCommand) {
-    if (cmd == kRequestArming && p.size >= 2) {
-      supervisor.request_arming(p.data[1] != 0);
+    // platformCommandProcess: every command is answered with the packet as it then is.
+    CrtpPacket reply = p;
+    if (cmd == kRequestArming) {
+      // [1, success, armed]; a packet without the argument only reports the state.
+      const bool ok = p.size >= 2 ? supervisor.request_arming(p.data[1] != 0) : false;
+      reply.data[1] = ok ? 1 : 0;
+      reply.data[2] = supervisor.is_armed() ? 1 : 0;
+      reply.size = 3;
     } else if (cmd == kRequestCrashRecovery) {
-      supervisor.request_crash_recovery();
+      const bool ok = supervisor.request_crash_recovery();  // [2, success, not crashed]
+      reply.data[1] = ok ? 1 : 0;
+      reply.data[2] = supervisor.is_crashed() ? 0 : 1;
+      reply.size = 3;
+    } else if (cmd == kUserNotification) {
+      reply.size = 0;  // the LED sequence is not simulated; the reply is empty
     }
+    out.push_back(reply);
   }
 }
 

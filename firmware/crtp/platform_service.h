@@ -1,5 +1,6 @@
-// CRTP port 13 (platform): ch 0 platform commands (arming, crash recovery), ch 1 version
-// queries (protocol 12, firmware version, device type name).
+// CRTP port 13 (platform) as platformservice.c: ch 0 platform commands (arming and crash
+// recovery answered [cmd, success, state], the others echoed), ch 1 version queries (protocol
+// 12, firmware version, device type name), ch 2 the app channel (crtp/app_channel.h).
 #pragma once
 
 #include <cstdint>
@@ -25,7 +26,8 @@ struct PlatformService {
   enum PlatformCmd : std::uint8_t {
     kSetContWave = 0,
     kRequestArming = 1,
-    kRequestCrashRecovery = 2
+    kRequestCrashRecovery = 2,
+    kUserNotification = 3
   };
   static void handle(const CrtpPacket& p, const std::string& device_name, Supervisor& supervisor,
                      std::vector<CrtpPacket>& out);
