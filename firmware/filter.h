@@ -1,4 +1,5 @@
-// Second-order Butterworth low-pass (the firmware's lpf2p), used on PID D terms.
+// The firmware's low-pass filters (filter.h): lpf2p, used on PID D terms, and the
+// second-order low-pass of the INDI controllers (init_butterworth_2_low_pass).
 #pragma once
 
 #include <cmath>
@@ -37,6 +38,38 @@ class Lpf2p {
  private:
   float b0_ = 1, b1_ = 0, b2_ = 0, a1_ = 0, a2_ = 0;
   float d1_ = 0, d2_ = 0;
+};
+
+// A second-order low-pass by the bilinear transform, with its input and output history
+// exposed (the INDI controllers difference o[0] - o[1] and log o[0]); the real
+// SecondOrderLowPass. Butterworth when Q = 1/sqrt(2).
+struct SecondOrderLowPass {
+  float a[2] = {0, 0};  // denominator
+  float b[2] = {0, 0};  // numerator
+  float i[2] = {0, 0};  // inputs, newest first
+  float o[2] = {0, 0};  // outputs, newest first
+
+  // tau: time constant (s), sample_time: period (s), value: the history's start.
+  void init(float tau, float q, float sample_time, float value) {
+    const float k = std::tan(sample_time / (2.0f * tau));
+    const float poly = k * k + k / q + 1.0f;
+    a[0] = 2.0f * (k * k - 1.0f) / poly;
+    a[1] = (k * k - k / q + 1.0f) / poly;
+    b[0] = k * k / poly;
+    b[1] = 2.0f * b[0];
+    i[0] = i[1] = o[0] = o[1] = value;
+  }
+  void init_butterworth(float tau, float sample_time, float value) {
+    init(tau, 0.7071f, sample_time, value);
+  }
+  float update(float value) {
+    const float out = b[0] * value + b[1] * i[0] + b[0] * i[1] - a[0] * o[0] - a[1] * o[1];
+    i[1] = i[0];
+    i[0] = value;
+    o[1] = o[0];
+    o[0] = out;
+    return out;
+  }
 };
 
 }  // namespace crazysim::fw

@@ -16,15 +16,24 @@ Stack::Stack(const PlatformConfig& config)
     : storage(config.storage ? config.storage : std::make_shared<ParamStore>()),
       device_name(config.name),
       props(prop_table(config.props)),
+      controller_mellinger(static_cast<float>(props.mass_kg)),
+      controller_indi(controller_pid.attitude, controller_pid.position),
+      controller_brescianini(static_cast<float>(props.mass_kg)),
+      controller_lee(static_cast<float>(props.mass_kg),
+                     4.0f * static_cast<float>(props.thrust_max_n)),  // CF_MASS, 4 THRUST_MAX
       power(props),
       battery_compensation(props),
       param_service(registry, *storage),
       log_service(registry),
       localization(config.radio_id) {
   outbox.reserve(64);
-  controllers_.fill(&controller_pid);
-  // INDI, Brescianini and Lee fall back to PID: they are not implemented here.
+  // The controller table; the out-of-tree slot stays empty until one is installed.
+  controllers_.fill(nullptr);
+  controllers_[ControllerTypePID] = &controller_pid;
   controllers_[ControllerTypeMellinger] = &controller_mellinger;
+  controllers_[ControllerTypeINDI] = &controller_indi;
+  controllers_[ControllerTypeBrescianini] = &controller_brescianini;
+  controllers_[ControllerTypeLee] = &controller_lee;
   // The automatic choice at boot, made once from the decks (as the real firmware).
   boot_auto_estimator_ =
       config.flow_deck ? StateEstimatorTypeKalman : StateEstimatorTypeComplementary;
@@ -70,6 +79,9 @@ void Stack::register_all() {
   rpyt.register_params(r);
   controller_pid.register_params(r);
   controller_mellinger.register_params(r);
+  controller_indi.register_params(r);
+  controller_brescianini.register_params(r);
+  controller_lee.register_params(r);
   power.register_params(r);
   hlc.register_params(r);
   pm.register_params(r);
@@ -184,14 +196,19 @@ void Stack::apply_switch() {
     }
     last_estimator_param_ = estimator_param;
   }
-  std::uint8_t wanted = controller_param;
-  if (wanted == ControllerTypeAutoSelect || wanted >= ControllerType_COUNT) {
-    wanted = ControllerTypePID;
-  }
-  if (wanted != active_controller_) {
-    controller_ = controllers_[wanted];
-    controller_->init();
-    active_controller_ = wanted;
+  // A written stabilizer.controller, as updateStateEstimatorAndControllerTypes and
+  // controllerInit: a change initialises the chosen controller (0 = the default, PID);
+  // an unknown value (or 6 with no out-of-tree controller installed) changes nothing,
+  // and the param reads back the controller that runs.
+  if (controller_param != active_controller_) {
+    std::uint8_t wanted = controller_param;
+    if (wanted == ControllerTypeAutoSelect) wanted = ControllerTypePID;
+    if (wanted < ControllerType_COUNT && controllers_[wanted] != nullptr) {
+      controller_ = controllers_[wanted];
+      controller_->init();
+      active_controller_ = wanted;
+    }
+    controller_param = active_controller_;
   }
 }
 

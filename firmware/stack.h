@@ -10,6 +10,9 @@
 
 #include "firmware/battery_compensation.h"
 #include "firmware/commander.h"
+#include "firmware/controller/controller_brescianini.h"
+#include "firmware/controller/controller_indi.h"
+#include "firmware/controller/controller_lee.h"
 #include "firmware/controller/controller_mellinger.h"
 #include "firmware/controller/controller_pid.h"
 #include "firmware/crtp.h"
@@ -109,6 +112,9 @@ class Stack {
   EstimatorKalman estimator_kalman;
   ControllerPid controller_pid;
   ControllerMellinger controller_mellinger;
+  ControllerIndi controller_indi;
+  ControllerBrescianini controller_brescianini;
+  ControllerLee controller_lee;
   ControllerOutOfTree controller_oot;
   PowerDistribution power;
   BatteryCompensation battery_compensation;

@@ -10,6 +10,7 @@ class Registry;
 
 class ControllerMellinger final : public Controller {
  public:
+  explicit ControllerMellinger(float mass_kg = 0.029f) : mass(mass_kg) {}
   void init() override;
   bool test() override { return true; }
   void update(control_t* control, setpoint_t* setpoint, const sensorData_t* sensors,
@@ -17,7 +18,7 @@ class ControllerMellinger final : public Controller {
   const char* name() const override { return "Mellinger"; }
   void register_params(Registry& r);
 
-  float mass = 0.027f;           // kg, the vehicle mass the feed-forward assumes
+  float mass;                    // kg, CF_MASS: the vehicle mass the feed-forward assumes
   float massThrust = 132000.0f;  // PWM counts per newton of collective thrust
   // Position (m) and its integral.
   float kp_xy = 0.4f, kd_xy = 0.2f, ki_xy = 0.05f, i_range_xy = 2.0f;

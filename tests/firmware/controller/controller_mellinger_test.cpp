@@ -21,7 +21,7 @@ TEST(Mellinger, DefaultsOfTheRealFirmware) {
         G{"ctrlMel.kd_z", 0.4}, G{"ctrlMel.ki_z", 0.05}, G{"ctrlMel.i_range_z", 0.4},
         G{"ctrlMel.kR_xy", 70000}, G{"ctrlMel.kw_xy", 20000}, G{"ctrlMel.ki_m_xy", 0},
         G{"ctrlMel.kR_z", 60000}, G{"ctrlMel.kw_z", 12000}, G{"ctrlMel.ki_m_z", 500},
-        G{"ctrlMel.i_range_m_z", 1500}, G{"ctrlMel.kd_omega_rp", 200}}) {
+        G{"ctrlMel.i_range_m_z", 1500}, G{"ctrlMel.kd_omega_rp", 200}, G{"ctrlMel.mass", 0.029}}) {
     ASSERT_TRUE(cf.param(g.name).has_value()) << g.name;
     EXPECT_NEAR(*cf.param(g.name), g.v, 1e-4) << g.name;
   }
@@ -37,7 +37,7 @@ TEST(Mellinger, HoverThrustAndSigns) {
   sensorData_t s;
   control_t c;
   m.update(&c, &sp, &s, &st, 2);
-  EXPECT_NEAR(c.thrust, 132000.0f * 0.027f * 9.81f, 1.0f);
+  EXPECT_NEAR(c.thrust, 132000.0f * 0.029f * 9.81f, 1.0f);  // CF_MASS
   EXPECT_EQ(c.roll, 0);
   EXPECT_EQ(c.pitch, 0);
   // Target ahead (+x): tilt nose down, which the legacy pitch command calls negative.

@@ -44,9 +44,36 @@ TEST(ControllerTable, OutOfTreeControllerSelectedByParam) {
   ASSERT_TRUE(cf.set_param("stabilizer.controller", 0));  // auto = PID
   cf.tick(in);
   EXPECT_STREQ(cf.stack().controller().name(), "PID");
-  ASSERT_TRUE(cf.set_param("stabilizer.controller", 3));  // INDI: not here, PID stands in
+  EXPECT_EQ(*cf.param("stabilizer.controller"), 1);  // reads back what runs
+}
+
+// stabilizer.controller as the real stabilizer and controllerInit treat it: each known
+// value selects its controller (reset on change); 0 is the default, PID; an unknown value
+// (and 6 without an out-of-tree controller) changes nothing and reads back the one running.
+TEST(ControllerTable, SelectsEveryRealControllerAndIgnoresUnknownValues) {
+  Crazyflie cf{PlatformConfig{}};
+  SensorInput in;
   cf.tick(in);
   EXPECT_STREQ(cf.stack().controller().name(), "PID");
+  const char* names[] = {"", "PID", "Mellinger", "INDI", "Brescianini", "Lee"};
+  for (int c : {2, 3, 4, 5, 1, 5, 4, 3, 2}) {
+    ASSERT_TRUE(cf.set_param("stabilizer.controller", c));
+    cf.tick(in);
+    EXPECT_STREQ(cf.stack().controller().name(), names[c]);
+    EXPECT_EQ(*cf.param("stabilizer.controller"), c);
+  }
+  ASSERT_TRUE(cf.set_param("stabilizer.controller", 5));
+  cf.tick(in);
+  for (int unknown : {6, 7, 200}) {
+    ASSERT_TRUE(cf.set_param("stabilizer.controller", unknown));
+    cf.tick(in);
+    EXPECT_STREQ(cf.stack().controller().name(), "Lee") << unknown;
+    EXPECT_EQ(*cf.param("stabilizer.controller"), 5) << unknown;
+  }
+  ASSERT_TRUE(cf.set_param("stabilizer.controller", 0));
+  cf.tick(in);
+  EXPECT_STREQ(cf.stack().controller().name(), "PID");
+  EXPECT_EQ(*cf.param("stabilizer.controller"), 1);
 }
 
 }  // namespace
