@@ -297,7 +297,7 @@ void DroneEvaluator::exec_drone_setting(const ast::Stmt& s) {
     if (auto w = choose({"cf21", "cf21_legacy", "cf21_upgrade"}))
       for (int d : block_.drones) state_.scenario->drones[d].model = *w;
   } else if (k == "controller") {
-    if (auto w = choose({"pid", "mellinger"}))
+    if (auto w = choose({"pid", "mellinger", "indi", "brescianini", "lee"}))
       for (int d : block_.drones) state_.scenario->drones[d].controller = *w;
   } else if (k == "estimator") {
     if (auto w = choose({"auto", "complementary", "kalman"}))

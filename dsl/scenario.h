@@ -102,7 +102,7 @@ struct DroneSpec {
   double yaw_rad = 0;                          // initial yaw
   std::string model = "cf21";                  // cf21 | cf21_legacy | cf21_upgrade
   std::optional<double> mass_kg;               // override for decks and markers
-  std::string controller = "pid";              // pid | mellinger
+  std::string controller = "pid";              // pid | mellinger | indi | brescianini | lee
   std::string estimator = "auto";              // auto | complementary | kalman
   std::string radio;                           // radio profile name ("" = default)
   std::optional<PositioningSpec> positioning;  // per-drone override

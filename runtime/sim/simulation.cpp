@@ -198,8 +198,12 @@ struct Simulation::Impl {
       // Perfect positioning: the true pose straight to the estimator (run_partition).
       pc.perfect_pose_to_estimator = kind == dsl::PositioningSpec::Kind::Perfect;
       out.push_back(std::make_unique<fw::Crazyflie>(pc));
-      // stabilizer.controller: 1 PID, 2 Mellinger, as a client would write it.
-      if (d.controller == "mellinger") out.back()->set_param("stabilizer.controller", 2);
+      // stabilizer.controller, as a client would write it: 1 PID (the default), 2 Mellinger,
+      // 3 INDI, 4 Brescianini, 5 Lee.
+      const char* const controllers[] = {"pid", "mellinger", "indi", "brescianini", "lee"};
+      for (int c = 1; c < 5; ++c) {
+        if (d.controller == controllers[c]) out.back()->set_param("stabilizer.controller", c + 1);
+      }
       if (kind == dsl::PositioningSpec::Kind::FlowDeck) {
         // A flow deck measures motion, not position: labs tell the Kalman filter where the
         // drone starts (kalman.initialX/Y/Z/Yaw, as cflib's examples do).

@@ -23,6 +23,13 @@ TEST_F(Drones, DroneBlock) {
   EXPECT_DOUBLE_EQ(d.params[0].value, 2.5);
 }
 
+TEST_F(Drones, EveryControllerOfTheFirmware) {
+  for (const char* c : {"pid", "mellinger", "indi", "brescianini", "lee"}) {
+    Scenario s = ok(std::string("drone cf2 at (1, 0, 0) m { controller ") + c + " }\n");
+    EXPECT_EQ(s.drones[1].controller, c);
+  }
+}
+
 TEST_F(Drones, Layouts) {
   Scenario s =
       ok("scenario \"l\"\nfleet a = line(count: 3, spacing: 50 cm, origin: (0, 1, 0) m)\n"

@@ -114,6 +114,26 @@ TEST(Simulation, SameResultWhateverTheThreadCount) {
     EXPECT_EQ(a.expectations[i].margin, b.expectations[i].margin);
 }
 
+// Every controller of the language boots as the value a client would write.
+TEST(Simulation, DroneBlockControllersBootTheirStabilizerControllerValue) {
+  dsl::Scenario s = testing::load(R"(
+scenario "controllers"
+duration 0.1 s
+drone a at (0, 0, 0) m { controller pid }
+drone b at (1, 0, 0) m { controller mellinger }
+drone c at (2, 0, 0) m { controller indi }
+drone d at (3, 0, 0) m { controller brescianini }
+drone e at (4, 0, 0) m { controller lee }
+)");
+  Simulation sim(s, RunOptions{});
+  const char* names[] = {"PID", "Mellinger", "INDI", "Brescianini", "Lee"};
+  for (int i = 0; i < 5; ++i) {
+    EXPECT_DOUBLE_EQ(*sim.firmware(i).param("stabilizer.controller"), i + 1);
+    sim.firmware(i).tick(fw::SensorInput{});  // the switch takes effect at the next tick
+    EXPECT_STREQ(sim.firmware(i).stack().controller().name(), names[i]);
+  }
+}
+
 TEST(Simulation, DroneBlocksChooseControllerAndEstimator) {
   dsl::Scenario s = testing::load(R"(
 scenario "settings"
