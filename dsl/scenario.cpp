@@ -22,7 +22,10 @@ const NameTable<DroneModel>& drone_model_names() {
 
 const NameTable<ControllerKind>& controller_names() {
   static const NameTable<ControllerKind> table = {{ControllerKind::Pid, "pid"},
-                                                  {ControllerKind::Mellinger, "mellinger"}};
+                                                  {ControllerKind::Mellinger, "mellinger"},
+                                                  {ControllerKind::Indi, "indi"},
+                                                  {ControllerKind::Brescianini, "brescianini"},
+                                                  {ControllerKind::Lee, "lee"}};
   return table;
 }
 

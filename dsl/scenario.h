@@ -98,8 +98,9 @@ struct ParamSetting {
 
 // The closed sets a drone block chooses from; the word the language uses for each value
 // is in the tables below (name_of, *_names()), in the order messages list them.
-enum class DroneModel { Cf21, Cf21Legacy, Cf21Upgrade };   // cf21 | cf21_legacy | cf21_upgrade
-enum class ControllerKind { Pid, Mellinger };              // pid | mellinger
+enum class DroneModel { Cf21, Cf21Legacy, Cf21Upgrade };  // cf21 | cf21_legacy | cf21_upgrade
+// pid | mellinger | indi | brescianini | lee: stabilizer.controller 1..5, in that order.
+enum class ControllerKind { Pid, Mellinger, Indi, Brescianini, Lee };
 enum class EstimatorKind { Auto, Complementary, Kalman };  // auto | complementary | kalman
 
 template <typename E>

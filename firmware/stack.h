@@ -11,6 +11,9 @@
 #include "firmware/absent_hardware.h"
 #include "firmware/battery_compensation.h"
 #include "firmware/commander.h"
+#include "firmware/controller/controller_brescianini.h"
+#include "firmware/controller/controller_indi.h"
+#include "firmware/controller/controller_lee.h"
 #include "firmware/controller/controller_mellinger.h"
 #include "firmware/controller/controller_pid.h"
 #include "firmware/crtp.h"
@@ -111,6 +114,9 @@ class Stack {
   EstimatorKalman estimator_kalman;
   ControllerPid controller_pid;
   ControllerMellinger controller_mellinger;
+  ControllerIndi controller_indi;
+  ControllerBrescianini controller_brescianini;
+  ControllerLee controller_lee;
   ControllerOutOfTree controller_oot;
   PowerDistribution power;
   BatteryCompensation battery_compensation;

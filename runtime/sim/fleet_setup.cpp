@@ -83,8 +83,10 @@ std::vector<std::unique_ptr<fw::Crazyflie>> boot_firmware(
     pc.perfect_pose_to_estimator = kind == Kind::Perfect;
     out.push_back(std::make_unique<fw::Crazyflie>(pc));
     fw::Crazyflie& cf = *out.back();
-    // stabilizer.controller: 1 PID, 2 Mellinger, as a client would write it.
-    if (d.controller == dsl::ControllerKind::Mellinger) cf.set_param("stabilizer.controller", 2);
+    // stabilizer.controller as a client would write it: 1 PID (the firmware's default),
+    // 2 Mellinger, 3 INDI, 4 Brescianini, 5 Lee.
+    if (d.controller != dsl::ControllerKind::Pid)
+      cf.set_param("stabilizer.controller", static_cast<int>(d.controller) + 1);
     if (kind == Kind::FlowDeck) {
       // A flow deck measures motion, not position: labs tell the Kalman filter where the
       // drone starts (kalman.initialX/Y/Z/Yaw, as cflib's examples do).
