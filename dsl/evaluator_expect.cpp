@@ -30,6 +30,7 @@ const std::vector<SignalInfo>& signal_table() {
       {"crashed", SignalKind::Crashed, Dim::none(), true},
       {"flying", SignalKind::Flying, Dim::none(), true},
       {"inside", SignalKind::Inside, Dim::none(), true},
+      {"outside", SignalKind::Outside, Dim::none(), true},
   };
   return table;
 }
@@ -98,7 +99,23 @@ std::optional<Signal> ExpectEvaluator::signal(const ast::Expr& e, Aggregate* agg
             "write `" + std::string(info.name) + "(cf1)`");
       return std::nullopt;
     }
-    Value v = ex_.eval(*a.value);
+    // `some(cf)` as the drones: for some drone of cf rather than for every drone.
+    const ast::Expr* arg = a.value.get();
+    if (args.empty() && arg->kind == ast::Expr::Kind::Call &&
+        arg->items[0]->kind == ast::Expr::Kind::Name && arg->items[0]->text == "some") {
+      if (arg->args.size() != 1 || !arg->args[0].name.empty()) {
+        error(arg->where, "`some` takes one set of drones", "write `some(cf)`");
+        return std::nullopt;
+      }
+      if (info.kind == SignalKind::Separation || info.kind == SignalKind::Distance) {
+        error(arg->where,
+              "`some` is for signals of one drone; `" + std::string(info.name) + "` is over pairs");
+        return std::nullopt;
+      }
+      sig.quantifier = Quantifier::Some;
+      arg = arg->args[0].value.get();
+    }
+    Value v = ex_.eval(*arg);
     if (!v.ok()) return std::nullopt;
     args.push_back(std::move(v));
   }
@@ -129,13 +146,13 @@ std::optional<Signal> ExpectEvaluator::signal(const ast::Expr& e, Aggregate* agg
     sig.others = *b;
     return sig;
   }
-  if (info.kind == SignalKind::Inside) {
-    if (!arity(2, "inside(cf1, box(min: (-1, -1, 0) m, max: (1, 1, 2) m))")) return std::nullopt;
-    auto a = ex_.drones(args[0], "`inside`");
+  if (info.kind == SignalKind::Inside || info.kind == SignalKind::Outside) {
+    if (!arity(2, name + "(cf1, box(min: (-1, -1, 0) m, max: (1, 1, 2) m))")) return std::nullopt;
+    auto a = ex_.drones(args[0], "`" + name + "`");
     if (!a) return std::nullopt;
     const Value& b = args[1];
     if (b.kind != Value::Kind::Object || b.str != "box") {
-      error(b.where, "`inside` needs a `box(min: .., max: ..)`, got " + describe_value(b));
+      error(b.where, "`" + name + "` needs a `box(min: .., max: ..)`, got " + describe_value(b));
       return std::nullopt;
     }
     CallArgs box(diag_, "box", b.fields, b.where);

@@ -8,6 +8,7 @@ bool signal_is_bool(SignalKind k) {
     case SignalKind::Crashed:
     case SignalKind::Flying:
     case SignalKind::Inside:
+    case SignalKind::Outside:
       return true;
     default:
       return false;

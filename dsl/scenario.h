@@ -220,14 +220,20 @@ enum class SignalKind {
   Landed,         // bool
   Crashed,        // bool
   Flying,         // bool
-  Inside,         // bool, inside `box`
+  Inside,         // inside `box`: signed distance to its surface, m (positive inside)
+  Outside,        // outside `box`: minus the signed distance, m
 };
 
 bool signal_is_bool(SignalKind k);
 
+// How a signal of several drones is judged: for every drone of the set (the default), or
+// for some drone of it (`some(cf)`). See runtime/monitor/predicate_plan.h.
+enum class Quantifier { Every, Some };
+
 struct Signal {
   SignalKind kind = SignalKind::Altitude;
   DroneSet drones;
+  Quantifier quantifier = Quantifier::Every;
   DroneSet others;
   Box box;
 };

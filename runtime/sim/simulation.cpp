@@ -157,8 +157,16 @@ struct Simulation::Impl {
     for (const auto& d : timeline.unsupported()) diagnostics.push_back(d);
     for (const auto& d : follow.diagnostics()) diagnostics.push_back(d);
     follow.set_mocap_targets(ground_mocap_targets(s));
+    for (const auto& e : s.expectations) {
+      monitors.emplace_back(e, s.duration, names);
+      if (monitors.back().problem().empty()) continue;
+      dsl::Diagnostic diag;
+      diag.file = s.file;
+      diag.where = e.where;
+      diag.message = monitors.back().problem();
+      diagnostics.push_back(std::move(diag));
+    }
     quote_source_lines(s.file, diagnostics);
-    for (const auto& e : s.expectations) monitors.emplace_back(e, s.duration, names);
     observations.resize(s.drones.size());
     for (std::size_t i = 0; i < s.drones.size(); ++i) {
       if (positioning_of(s, s.drones[i]).kind != dsl::PositioningSpec::Kind::Mocap) continue;
@@ -331,9 +339,11 @@ struct Simulation::Impl {
       o.tilt_rad = std::acos(std::clamp(r22, -1.0, 1.0));
       o.battery_v = t.battery_v;
       o.crashed = t.crashed;
+      // A crashed drone is neither flying nor landed, whatever its motors were told.
       const auto pwm = firmware[i]->motor_pwm();
-      o.flying = std::any_of(pwm.begin(), pwm.end(), [](std::uint16_t m) { return m > 0; });
-      o.landed = t.on_ground && t.velocity_mps.norm() < 0.05;
+      o.flying =
+          !t.crashed && std::any_of(pwm.begin(), pwm.end(), [](std::uint16_t m) { return m > 0; });
+      o.landed = !t.crashed && t.on_ground && t.velocity_mps.norm() < 0.05;
       // The reference: the active follow's trajectory, else the setpoint of the drone's
       // high-level commander while it flies a plan (takeoff, go_to, land, spiral, an
       // onboard trajectory, and the hold after them), as its controller sees it.

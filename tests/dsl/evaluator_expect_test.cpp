@@ -30,6 +30,22 @@ TEST_F(Expect, SignalsAndAggregates) {
   EXPECT_EQ(s.expectations[5].text, "(altitude(cf1) <= 2 m and not crashed(cf2))");
 }
 
+// `some(cf)`: for some drone of cf (the default is every drone); `outside` a box.
+TEST_F(Expect, SomeDroneAndOutside) {
+  Scenario s =
+      ok("drone cf2 at (1, 0, 0) m\n"
+         "expect eventually landed(some(all))\n"
+         "expect outside(all, box(min: (2, 2, 0) m, max: (3, 3, 2) m))\n"
+         "expect not crashed(all)\n");
+  ASSERT_EQ(s.expectations.size(), 3u);
+  EXPECT_EQ(s.expectations[0].predicate->signal.quantifier, Quantifier::Some);
+  EXPECT_EQ(s.expectations[0].predicate->signal.drones, (DroneSet{0, 1}));
+  EXPECT_EQ(s.expectations[1].predicate->signal.kind, SignalKind::Outside);
+  EXPECT_EQ(s.expectations[2].predicate->children[0]->signal.quantifier, Quantifier::Every);
+  EXPECT_NE(errors("drone cf2 at (1, 0, 0) m\nexpect separation(some(all)) >= 1 m\n").find("pairs"),
+            std::string::npos);
+}
+
 TEST_F(Expect, DefaultNamesAreStableAndUnique) {
   Scenario s = ok(
       "for i in 1..2 {\n  expect altitude(cf1) <= i * 1 m\n}\nexpect hold: landed(cf1) at 20 s\n");
