@@ -198,13 +198,14 @@ void ExpectationMonitor::leaf(int node, const std::vector<DroneObservation>& dro
   const dsl::Predicate& p = *n.p;
   std::vector<Cell>& out = values_[node];
   if (p.kind == dsl::Predicate::Kind::Bool) {
-    const bool box = p.signal.kind == dsl::SignalKind::Inside;
+    // On the surface is inside, not outside (true/false signals are never 0).
+    const bool zero_holds = p.signal.kind != dsl::SignalKind::Outside;
     for (std::size_t s = 0; s < out.size(); ++s) {
       const int i = p.signal.drones[s];
       Cell& c = out[s];
       c.r = bool_robustness(p.signal, drones[i]);
       c.a = i;
-      c.zero_holds = box;  // on the surface is inside, not outside
+      c.zero_holds = zero_holds;
     }
     return;
   }
