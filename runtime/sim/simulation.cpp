@@ -85,8 +85,16 @@ struct Simulation::Impl {
     for (const auto& d : timeline.unsupported()) diagnostics.push_back(d);
     for (const auto& d : follow.diagnostics()) diagnostics.push_back(d);
     follow.set_mocap_targets(setup.ground_mocap);
+    for (const auto& e : s.expectations) {
+      monitors.emplace_back(e, s.duration, names);
+      if (monitors.back().problem().empty()) continue;
+      dsl::Diagnostic diag;
+      diag.file = s.file;
+      diag.where = e.where;
+      diag.message = monitors.back().problem();
+      diagnostics.push_back(std::move(diag));
+    }
     quote_source_lines(s.file, diagnostics);
-    for (const auto& e : s.expectations) monitors.emplace_back(e, s.duration, names);
     observations.resize(s.drones.size());
     partition_firmware_s.assign(world.partition_count(), 0);
     partition_physics_s.assign(world.partition_count(), 0);
@@ -251,8 +259,9 @@ struct Simulation::Impl {
       o.battery_v = t.battery_v;
       o.crashed = t.crashed;
       const fw::Crazyflie::Observables fo = firmware[i]->observables();
-      o.flying = fo.motors_running;
-      o.landed = t.on_ground && t.velocity_mps.norm() < 0.05;
+      // A crashed drone is neither flying nor landed, whatever its motors were told.
+      o.flying = !t.crashed && fo.motors_running;
+      o.landed = !t.crashed && t.on_ground && t.velocity_mps.norm() < 0.05;
       // The reference: the active follow's trajectory, else the setpoint of the drone's
       // high-level commander while it flies a plan, as its controller sees it.
       const auto ref = follow.reference(static_cast<int>(i), now);
