@@ -1,0 +1,174 @@
+// The mutation suite: does the verifier catch one drone breaking a promise?
+//
+// Each case is a three-drone fleet (cf1, cf2, cf3 on a line 1 m apart) that takes off and
+// hovers, and one expectation over the whole fleet. In its mutant, exactly one drone (the
+// first, then the last) misbehaves in the way that expectation forbids: the mutant must
+// FAIL and name that drone in worst_drones (read back from the JSON report). In its twin
+// nobody misbehaves and the same expectation must PASS. Scenarios are generated here as
+// text, as a user would write them; the mutants are listed by the test names
+// (MutationSuite/Mutant.Breaks/altitude_upper_cf1, ...).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include "runtime/report/json_report.h"
+#include "tests/runtime/scenario_fixture.h"
+
+namespace crazysim::rt {
+namespace {
+
+struct Kind {
+  const char* name;
+  double duration_s;
+  // The misbehaviour of culprit C (its neighbour is always cf2): {C} is its name, {D} the
+  // direction toward cf2 (+1 for cf1, -1 for cf3). Several commands separated by '\n'.
+  const char* mutation;
+  // The expectation; {C} as above. Judged over the fleet `cf`.
+  const char* expectation;
+  // Commands every drone flies in both twins; {ALL} is each drone in turn, {OTHERS} each
+  // drone but the culprit in the mutant (all of them in the twin).
+  const char* plan = "";
+};
+
+const std::vector<Kind>& kinds() {
+  static const std::vector<Kind> k = {
+      {"altitude_upper", 4, "at 2 s: {C}.go_to(position: (0, 0, 0.6) m, relative: true, duration: 0.8 s)",
+       "altitude(cf) <= 1.3 m during 2 s .. 4 s"},
+      {"altitude_lower", 4, "at 2 s: {C}.go_to(position: (0, 0, -0.6) m, relative: true, duration: 0.8 s)",
+       "altitude(cf) >= 0.7 m during 2 s .. 4 s"},
+      {"inside", 4, "at 2 s: {C}.go_to(position: (0, 0, 0.6) m, relative: true, duration: 0.8 s)",
+       "inside(cf, box(min: (-0.5, -0.5, 0.5) m, max: (2.5, 0.5, 1.3) m)) during 2 s .. 4 s"},
+      {"outside", 4, "at 2 s: {C}.go_to(position: (0, 0.6, 0) m, relative: true, duration: 1 s)",
+       "outside(cf, box(min: (-0.5, 0.4, 0) m, max: (2.5, 1, 2) m))"},
+      {"not_inside", 4, "at 2 s: {C}.go_to(position: (0, 0.6, 0) m, relative: true, duration: 1 s)",
+       "not inside(cf, box(min: (-0.5, 0.4, 0) m, max: (2.5, 1, 2) m))"},
+      {"separation", 4.5,
+       "at 2 s: {C}.go_to(position: ({D} * 0.75, 0, 0) m, relative: true, duration: 1.5 s)",
+       "separation(cf) >= 0.4 m"},
+      {"distance", 4.5,
+       "at 2 s: {C}.go_to(position: ({D} * 0.75, 0, 0) m, relative: true, duration: 1.5 s)",
+       "distance({C}, cf2) >= 0.4 m"},
+      {"tracking_error", 3.5,
+       "at 2 s: {C}.go_to(position: (0, 0.8, 0) m, relative: true, duration: 0.25 s)",
+       "tracking_error(cf) <= 0.2 m during 2 s .. 3.5 s"},
+      {"rms", 3.5, "at 2 s: {C}.go_to(position: (0, 0.8, 0) m, relative: true, duration: 0.25 s)",
+       "rms tracking_error(cf) <= 0.1 m during 2 s .. 3.5 s"},
+      {"max", 3.5, "at 2 s: {C}.go_to(position: (0, 0.8, 0) m, relative: true, duration: 0.25 s)",
+       "max tracking_error(cf) <= 0.2 m during 2 s .. 3.5 s"},
+      {"mean", 4, "at 2 s: {C}.go_to(position: (0, 0, -0.6) m, relative: true, duration: 0.8 s)",
+       "mean altitude(cf) >= 0.8 m during 2 s .. 4 s"},
+      {"battery", 3.5, "at 2 s: {C}.battery(voltage: 3.2 V)", "battery(cf) >= 3.5 V during 2.5 s .. 3.5 s"},
+      {"and", 4, "at 2 s: {C}.go_to(position: (0, 0, 0.6) m, relative: true, duration: 0.8 s)",
+       "altitude(cf) >= 0.7 m and altitude(cf) <= 1.3 m during 2 s .. 4 s"},
+      {"or", 4, "at 2 s: {C}.kill()", "flying(cf) or landed(cf)"},
+      {"implies", 4, "at 2 s: {C}.go_to(position: (0, 0, 0.6) m, relative: true, duration: 0.8 s)",
+       "flying(cf) implies altitude(cf) <= 1.3 m"},
+      {"not", 4, "at 2 s: {C}.kill()", "not crashed(cf)"},
+      {"eventually", 3.5, "at 2 s: {C}.go_to(position: (0, 0, -0.6) m, relative: true, duration: 0.8 s)",
+       "eventually altitude(cf) >= 0.9 m during 2.9 s .. 3.5 s"},
+      {"crashed_by_motor_fault", 4, "at 2 s: {C}.fault(motor: 1, thrust: 0 %)", "not crashed(cf)"},
+      {"flying", 4, "at 2 s: {C}.land(duration: 1 s)", "flying(cf) during 3.5 s .. 4 s"},
+      {"flying_after_kill", 4, "at 2 s: {C}.kill()", "flying(cf) during 3 s .. 4 s"},
+      {"landed", 6, "", "landed(cf) during 5.5 s .. 6 s",
+       "at 2.5 s: {OTHERS}.land(duration: 1.5 s)\nat 4.5 s: {OTHERS}.stop()"},
+      {"landed_after_kill", 6, "at 2 s: {C}.kill()", "landed(cf) during 5.5 s .. 6 s",
+       "at 2.5 s: {ALL}.land(duration: 1.5 s)\nat 4.5 s: {ALL}.stop()"},
+  };
+  return k;
+}
+
+std::string replace_all(std::string s, const std::string& from, const std::string& to) {
+  for (std::size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size()))
+    s.replace(at, from.size(), to);
+  return s;
+}
+
+// The scenario text of a kind: its mutant (culprit "cf1" or "cf3") or its twin (culprit "").
+std::string scenario(const Kind& k, const std::string& culprit, const std::string& named) {
+  std::string s = "scenario \"mutation " + std::string(k.name) + "\"\n";
+  s += "duration " + std::to_string(k.duration_s) + " s\n";
+  s += "seed 3\npositioning perfect\n";
+  s += "fleet cf = line(count: 3, spacing: 1 m)\n";
+  s += "at 0.2 s: all.takeoff(height: 1 m, duration: 1.5 s)\n";
+  const std::vector<std::string> drones = {"cf1", "cf2", "cf3"};
+  std::string plan = k.plan;
+  if (!plan.empty()) {
+    // One line per drone for {ALL} and {OTHERS}.
+    std::string lines;
+    std::size_t start = 0;
+    while (start <= plan.size()) {
+      const std::size_t end = std::min(plan.find('\n', start), plan.size());
+      const std::string line = plan.substr(start, end - start);
+      for (const auto& d : drones) {
+        if (line.find("{OTHERS}") != std::string::npos && d == culprit) continue;
+        lines += replace_all(replace_all(line, "{ALL}", d), "{OTHERS}", d) + "\n";
+      }
+      start = end + 1;
+    }
+    s += lines;
+  }
+  if (!culprit.empty() && *k.mutation) {
+    const std::string dir = culprit == "cf1" ? "1" : "-1";
+    s += replace_all(replace_all(k.mutation, "{C}", culprit), "{D}", dir) + "\n";
+  }
+  s += "expect " + replace_all(k.expectation, "{C}", named) + "\n";
+  return s;
+}
+
+struct Case {
+  const Kind* kind;
+  std::string culprit;  // "" for the twin
+};
+
+void PrintTo(const Case& c, std::ostream* os) {
+  *os << c.kind->name << " " << (c.culprit.empty() ? "twin" : c.culprit);
+}
+
+std::vector<Case> cases() {
+  std::vector<Case> out;
+  for (const Kind& k : kinds())
+    for (const char* c : {"cf1", "cf3", ""}) out.push_back({&k, c});
+  return out;
+}
+
+class Mutant : public ::testing::TestWithParam<Case> {};
+
+TEST_P(Mutant, Breaks) {
+  const Case& c = GetParam();
+  // The twin of `distance(C, cf2)` keeps the pair the mutant names (cf1's, say).
+  const std::string named = c.culprit.empty() ? "cf1" : c.culprit;
+  const std::string text = scenario(*c.kind, c.culprit, named);
+  SCOPED_TRACE(text);
+  const RunResult r = testing::fly(text);
+  ASSERT_EQ(r.expectations.size(), 1u);
+  // Read back as every consumer does: from the JSON report.
+  const report::ParsedJsonReport parsed = report::parse_json_report(report::json_report({r}));
+  ASSERT_TRUE(parsed.error.empty()) << parsed.error;
+  ASSERT_EQ(parsed.runs.size(), 1u);
+  const ExpectationResult& e = parsed.runs[0].expectations.at(0);
+  std::string events;
+  for (const auto& ev : r.events) events += ev.drone + " " + ev.kind + " " + ev.detail + "\n";
+  if (c.culprit.empty()) {
+    EXPECT_EQ(e.verdict, Verdict::Pass) << e.note << "\n" << events;
+    return;
+  }
+  EXPECT_EQ(e.verdict, Verdict::Fail) << events;
+  ASSERT_FALSE(e.worst_drones.empty()) << e.note;
+  EXPECT_NE(std::find(e.worst_drones.begin(), e.worst_drones.end(), c.culprit),
+            e.worst_drones.end())
+      << "worst_drones: " << e.worst_drones.front();
+  // Nobody else is blamed, but for a pair the culprit's partner.
+  for (const auto& d : e.worst_drones) EXPECT_TRUE(d == c.culprit || d == "cf2") << d;
+}
+
+std::string case_name(const ::testing::TestParamInfo<Case>& info) {
+  return std::string(info.param.kind->name) + "_" +
+         (info.param.culprit.empty() ? std::string("twin") : info.param.culprit);
+}
+
+INSTANTIATE_TEST_SUITE_P(MutationSuite, Mutant, ::testing::ValuesIn(cases()), case_name);
+
+}  // namespace
+}  // namespace crazysim::rt
