@@ -31,9 +31,10 @@ const std::vector<std::string>& keys_for(Context ctx) {
       "latency",   "uplink_latency",   "downlink_latency", "loss", "retries", "retry_interval",
       "bandwidth", "drones_per_radio", "outage",           "let",  "for",     "if"};
   static const std::vector<std::string> mocap = {"rate", "noise", "latency", "send", "let"};
-  static const std::vector<std::string> drone = {"model",       "controller", "estimator", "mass",
-                                                 "radio",       "param",      "yaw",       "mocap",
-                                                 "positioning", "let",        "for",       "if"};
+  static const std::vector<std::string> drone = {
+      "model", "controller",  "estimator", "mass", "radio", "param", "yaw",
+      "mocap", "positioning", "battery",   "let",  "for",   "if"};
+  static const std::vector<std::string> battery = {"capacity", "charge", "let"};
   static const std::vector<std::string> at = {"let", "for", "if"};
   static const std::vector<std::string> import = {
       "let", "drone", "fleet", "world", "radio", "mocap", "positioning", "import", "for", "if"};
@@ -49,6 +50,8 @@ const std::vector<std::string>& keys_for(Context ctx) {
     case Context::Drone:
     case Context::Fleet:
       return drone;
+    case Context::Battery:
+      return battery;
     case Context::At:
       return at;
     case Context::Import:
@@ -71,6 +74,8 @@ const char* context_name(Context ctx) {
       return "in a `drone` block";
     case Context::Fleet:
       return "in a `fleet` block";
+    case Context::Battery:
+      return "in a `battery` block";
     case Context::At:
       return "in an `at` block";
     case Context::Import:
@@ -326,13 +331,15 @@ void Evaluator::exec_setting(const ast::Stmt& s, Context ctx) {
       case Context::Drone:
       case Context::Fleet:
         return drones_.exec_drone_setting(s);
+      case Context::Battery:
+        return drones_.exec_battery_setting(s);
       case Context::At:
         break;
     }
   }
   // Known elsewhere: say where it belongs.
-  for (Context other :
-       {Context::Top, Context::World, Context::Radio, Context::Mocap, Context::Drone}) {
+  for (Context other : {Context::Top, Context::World, Context::Radio, Context::Mocap,
+                        Context::Drone, Context::Battery}) {
     const auto& ok = keys_for(other);
     if (std::find(ok.begin(), ok.end(), k) != ok.end()) {
       std::string help = other == Context::Top ? "move it to the top level"

@@ -313,6 +313,16 @@ void DroneEvaluator::exec_drone_setting(const ast::Stmt& s) {
       state_.scenario->drones[d].params.push_back({*name, *value, s.main->where});
     return;
   }
+  if (k == "battery") {
+    if (s.main || !s.clauses.empty() || s.assign || !s.has_block) {
+      error(s.where, "`battery` takes a block",
+            "write `battery { capacity 250 mAh; charge 60 % }`");
+      return;
+    }
+    Scopes::Block scope(scopes_);
+    blocks_.exec_block(s.block, Context::Battery);
+    return;
+  }
   if (!s.main || !s.clauses.empty() || s.assign || s.has_block) {
     error(s.where, "`" + k + "` takes one value");
     return;
@@ -370,6 +380,40 @@ void DroneEvaluator::exec_drone_setting(const ast::Stmt& s) {
       return;
     }
     for (int d : block_.drones) state_.scenario->drones[d].radio = *w;
+  }
+}
+
+// `battery { capacity 250 mAh; charge 60 % }`: the cell of every drone of the block.
+void DroneEvaluator::exec_battery_setting(const ast::Stmt& s) {
+  const std::string& k = s.keyword;
+  if (!s.main || !s.clauses.empty() || s.assign || s.has_block) {
+    error(s.where, "`" + k + "` takes one value",
+          k == "capacity" ? "write `capacity 250 mAh`" : "write `charge 60 %`");
+    return;
+  }
+  if (k == "capacity") {
+    auto c = ex_.quantity(ex_.eval(*s.main), Dim::charge(), "a capacity");
+    if (!c) return;
+    // 10 mAh .. 10 Ah: from the smallest cell a Crazyflie could lift to far beyond it.
+    if (!(*c >= 36) || !(*c <= 36000)) {
+      error(s.main->where,
+            "a battery's capacity must be between 10 mAh and 10 Ah, got " +
+                format_quantity(*c / 3.6, Dim::none()) + " mAh",
+            "a Crazyflie 2.1's cell is `capacity 250 mAh`");
+      return;
+    }
+    for (int d : block_.drones) state_.scenario->drones[d].battery_capacity_C = *c;
+  } else if (k == "charge") {
+    auto c = ex_.quantity(ex_.eval(*s.main), Dim::none(), "a state of charge");
+    if (!c) return;
+    if (!(*c >= 0) || !(*c <= 1)) {
+      error(s.main->where,
+            "a battery's charge must be between 0 % and 100 %, got " +
+                format_quantity(*c * 100, Dim::none()) + " %",
+            "write e.g. `charge 60 %`");
+      return;
+    }
+    for (int d : block_.drones) state_.scenario->drones[d].battery_charge = *c;
   }
 }
 

@@ -23,9 +23,10 @@ class DroneEvaluator {
         world_(world),
         blocks_(blocks) {}
 
-  void exec_drone(const ast::Stmt& s);          // `drone cf1 at (x, y, z) m { ... }`
-  void exec_fleet(const ast::Stmt& s);          // `fleet cf = grid(...) { ... }`
-  void exec_drone_setting(const ast::Stmt& s);  // in a drone or fleet block
+  void exec_drone(const ast::Stmt& s);            // `drone cf1 at (x, y, z) m { ... }`
+  void exec_fleet(const ast::Stmt& s);            // `fleet cf = grid(...) { ... }`
+  void exec_drone_setting(const ast::Stmt& s);    // in a drone or fleet block
+  void exec_battery_setting(const ast::Stmt& s);  // in its `battery { ... }` block
 
  private:
   void error(SourceRange where, const std::string& message, const std::string& help = "") {

@@ -21,7 +21,7 @@
 namespace crazysim::dsl {
 
 // What a block's statements configure; settings are looked up per context.
-enum class Context { Top, World, Radio, Mocap, Drone, Fleet, At, Import };
+enum class Context { Top, World, Radio, Mocap, Drone, Fleet, Battery, At, Import };
 
 // "3 m", "0.02 s", "4": a value in SI with its unit, for messages.
 std::string format_quantity(double si, Dim dim);

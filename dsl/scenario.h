@@ -119,6 +119,10 @@ struct DroneSpec {
   double yaw_rad = 0;  // initial yaw
   DroneModel model = DroneModel::Cf21;
   std::optional<double> mass_kg;  // override for decks and markers
+  // `battery { capacity 250 mAh; charge 60 % }`: the cell's capacity (coulombs; 250 mAh is
+  // 900 C) and its state of charge at the start (0..1); unset: a full 250 mAh cell.
+  std::optional<double> battery_capacity_C;
+  std::optional<double> battery_charge;
   ControllerKind controller = ControllerKind::Pid;
   EstimatorKind estimator = EstimatorKind::Auto;
   std::string radio;                           // radio profile name ("" = default)

@@ -42,6 +42,8 @@ const std::vector<Named>& named_dims() {
       {Dim::mass(), "kilograms", "mass", "kg", "g"},
       {Dim::angle(), "an angle", "angle", "rad", "deg"},
       {Dim::voltage(), "volts", "voltage", "V", "V"},
+      {Dim::current(), "amperes", "current", "A", "mA"},
+      {Dim::charge(), "an electric charge", "charge", "A*s", "mAh"},
       {Dim::speed(), "metres per second", "speed", "m/s", "m/s"},
       {Dim::acceleration(), "metres per second squared", "acceleration", "m/s^2", "m/s^2"},
       {Dim::rate(), "a rate (per second)", "rate", "Hz", "Hz"},
@@ -58,7 +60,7 @@ const Named* find_named(const Dim& d) {
 }
 
 std::string formula(const Dim& d) {
-  static const char* const base_symbols[Dim::kBaseCount] = {"m", "s", "kg", "rad", "V"};
+  static const char* const base_symbols[Dim::kBaseCount] = {"m", "s", "kg", "rad", "V", "A"};
   std::string num, den;
   for (int i = 0; i < Dim::kBaseCount; ++i) {
     int e = d.exp[i];
@@ -81,15 +83,17 @@ struct UnitRow {
 
 const std::vector<UnitRow>& unit_table() {
   static const std::vector<UnitRow> table = {
-      {"m", {Dim::length(), 1}},     {"cm", {Dim::length(), 1e-2}},
-      {"mm", {Dim::length(), 1e-3}}, {"km", {Dim::length(), 1e3}},
-      {"s", {Dim::time(), 1}},       {"ms", {Dim::time(), 1e-3}},
-      {"us", {Dim::time(), 1e-6}},   {"min", {Dim::time(), 60}},
-      {"kg", {Dim::mass(), 1}},      {"g", {Dim::mass(), 1e-3}},
-      {"rad", {Dim::angle(), 1}},    {"deg", {Dim::angle(), kPi / 180}},
-      {"Hz", {Dim::rate(), 1}},      {"kHz", {Dim::rate(), 1e3}},
-      {"V", {Dim::voltage(), 1}},    {"mV", {Dim::voltage(), 1e-3}},
-      {"%", {Dim::none(), 1e-2}},    {"packets", {Dim::none(), 1}},
+      {"m", {Dim::length(), 1}},      {"cm", {Dim::length(), 1e-2}},
+      {"mm", {Dim::length(), 1e-3}},  {"km", {Dim::length(), 1e3}},
+      {"s", {Dim::time(), 1}},        {"ms", {Dim::time(), 1e-3}},
+      {"us", {Dim::time(), 1e-6}},    {"min", {Dim::time(), 60}},
+      {"kg", {Dim::mass(), 1}},       {"g", {Dim::mass(), 1e-3}},
+      {"rad", {Dim::angle(), 1}},     {"deg", {Dim::angle(), kPi / 180}},
+      {"Hz", {Dim::rate(), 1}},       {"kHz", {Dim::rate(), 1e3}},
+      {"V", {Dim::voltage(), 1}},     {"mV", {Dim::voltage(), 1e-3}},
+      {"mA", {Dim::current(), 1e-3}}, {"mAh", {Dim::charge(), 3.6}},
+      {"Ah", {Dim::charge(), 3600}},  {"%", {Dim::none(), 1e-2}},
+      {"packets", {Dim::none(), 1}},
   };
   return table;
 }

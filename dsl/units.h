@@ -13,9 +13,10 @@ namespace crazysim::dsl {
 constexpr double kPi = 3.14159265358979323846;
 
 // Exponents of the base dimensions the language knows. Angles and voltages are
-// their own bases: a yaw in metres or a battery in seconds is then an error.
+// their own bases: a yaw in metres or a battery in seconds is then an error. Current is
+// there for a cell's capacity (`250 mAh`: current times time).
 struct Dim {
-  enum Base { Length, Time, Mass, Angle, Voltage, kBaseCount };
+  enum Base { Length, Time, Mass, Angle, Voltage, Current, kBaseCount };
   std::array<int, kBaseCount> exp{};
 
   static Dim none() { return Dim{}; }
@@ -29,6 +30,8 @@ struct Dim {
   static Dim mass() { return base(Mass); }
   static Dim angle() { return base(Angle); }
   static Dim voltage() { return base(Voltage); }
+  static Dim current() { return base(Current); }
+  static Dim charge() { return current() * time(); }
   static Dim speed() { return length() / time(); }
   static Dim acceleration() { return length() / time().pow(2); }
   static Dim rate() { return none() / time(); }

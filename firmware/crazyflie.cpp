@@ -56,6 +56,7 @@ Crazyflie::Observables Crazyflie::observables() const {
   Observables o;
   const auto& m = stack_->motor_pwm.list;
   o.motors_running = (m[0] | m[1] | m[2] | m[3]) != 0;
+  o.tumbled = stack_->supervisor.is_tumbled();
   const HighLevelCommander& hlc = stack_->hlc;
   o.plan_active = hlc.control_active();
   if (o.plan_active) {

@@ -106,6 +106,7 @@ class Crazyflie {
   // trajectory, and the hold after them).
   struct Observables {
     bool motors_running = false;
+    bool tumbled = false;  // the supervisor's tumble detection fired (motors stopped)
     bool plan_active = false;
     float plan_position_m[3] = {0, 0, 0};
   };

@@ -13,6 +13,7 @@
 #include "runtime/radio/radio.h"
 #include "runtime/sensors/perfect_pose.h"
 #include "runtime/sensors/sensor_suite.h"
+#include "runtime/sim/drone_state.h"
 #include "runtime/sim/fleet_setup.h"
 #include "runtime/sim/source_quotes.h"
 #include "runtime/sim/stage_timer.h"
@@ -50,6 +51,7 @@ struct Simulation::Impl {
   StageTiming stages;
   std::vector<ExpectationMonitor> monitors;
   std::vector<DroneObservation> observations;
+  std::vector<DroneStateMachine> flight_states;  // per drone: idle, flying, landed, crashed...
   dsl::SimTime now = 0;
   bool stopped = false;  // after_tick asked to end the run
 
@@ -96,6 +98,8 @@ struct Simulation::Impl {
     }
     quote_source_lines(s.file, diagnostics);
     observations.resize(s.drones.size());
+    for (int i = 0; i < static_cast<int>(s.drones.size()); ++i)
+      flight_states.emplace_back(world.truth(i).on_ground);
     partition_firmware_s.assign(world.partition_count(), 0);
     partition_physics_s.assign(world.partition_count(), 0);
 
@@ -257,11 +261,24 @@ struct Simulation::Impl {
       const double r22 = t.attitude.toRotationMatrix()(2, 2);
       o.tilt_rad = std::acos(std::clamp(r22, -1.0, 1.0));
       o.battery_v = t.battery_v;
-      o.crashed = t.crashed;
       const fw::Crazyflie::Observables fo = firmware[i]->observables();
-      // A crashed drone is neither flying nor landed, whatever its motors were told.
-      o.flying = !t.crashed && fo.motors_running;
-      o.landed = !t.crashed && t.on_ground && t.velocity_mps.norm() < 0.05;
+      // One state per drone (runtime/sim/drone_state.h, docs/drone-states.md): exactly one
+      // of landed, flying and crashed holds.
+      DroneFacts f;
+      f.on_ground = t.on_ground;
+      f.tilt_rad = o.tilt_rad;
+      f.speed_mps = t.velocity_mps.norm();
+      f.motors_running = !t.crashed && fo.motors_running;
+      f.world_crash = t.crashed ? t.crash_cause : CrashCause::None;
+      f.firmware_tumbled = fo.tumbled;
+      DroneStateMachine& sm = flight_states[i];
+      if (sm.update(f) && sm.cause() == CrashCause::Tumbled)
+        events.push_back({dsl::time_to_seconds(now), names[i], "tumble",
+                          f.firmware_tumbled ? "the supervisor detected a tumble; motors stopped"
+                                             : "lying on its side or back"});
+      o.crashed = sm.crashed();
+      o.flying = sm.flying();
+      o.landed = sm.landed();
       // The reference: the active follow's trajectory, else the setpoint of the drone's
       // high-level commander while it flies a plan, as its controller sees it.
       const auto ref = follow.reference(static_cast<int>(i), now);

@@ -78,6 +78,8 @@ DroneBodyConfig body_config(const dsl::DroneSpec& spec) {
     c.inertia_kgm2 *= *spec.mass_kg / c.mass_kg;
     c.mass_kg = *spec.mass_kg;
   }
+  if (spec.battery_capacity_C) c.battery_capacity_Ah = *spec.battery_capacity_C / 3600;
+  if (spec.battery_charge) c.battery_charge = *spec.battery_charge;
   c.position_m = {spec.position_m.x, spec.position_m.y, spec.position_m.z};
   c.yaw_rad = spec.yaw_rad;
   return c;

@@ -12,6 +12,7 @@
 
 #include "runtime/world/airframe.h"
 #include "runtime/world/battery.h"
+#include "runtime/world/contact.h"
 #include "runtime/world/downwash.h"
 #include "runtime/world/drone_dynamics.h"
 #include "runtime/world/partitioning.h"
@@ -28,9 +29,12 @@ constexpr double kMaxSpeedMps = 500;
 constexpr double kMaxRateRps = 2000;
 // A contact point touching down faster than this is a crash.
 constexpr double kImpactCrashSpeedMps = 3.0;
-// Collision shape of a drone: an upright cylinder around the rotors' reach.
-constexpr double kCollisionRadiusM = 0.055;
-constexpr double kCollisionHalfHeightM = 0.02;
+// A rotor spins (a struck one crashes the drone) while it pushes more than this.
+constexpr double kSpinningThrustN = 1e-3;
+// The electronics brown out (the regulator drops out and the MCUs reset) when the
+// cell's terminal voltage stays below this for kBrownOutTime: the motors stop for good.
+constexpr double kBrownOutV = 2.0;
+constexpr dsl::SimTime kBrownOutTime = 20000;  // us
 // Grid columns: wide enough that a collision partner is in the 3 x 3 columns around.
 constexpr double kGridCellM = 0.5;
 
@@ -43,11 +47,13 @@ struct DroneSlot {
   std::array<double, 4> motor_share{1, 1, 1, 1};
   std::optional<double> battery_override_v;
   AirAtDrone air;
-  BodyLoads loads;  // computed by the force element during the last step
+  BodyLoads loads;       // computed by the force element during the last step
+  ContactLoads contact;  // from other drones and obstacles' sides, for the coming step
   DroneTruth truth;
   bool frozen = false;  // numerical trouble: the body no longer moves
   bool killed = false;
-  int q0 = 0, u0 = 0;  // first q and u of the body in its partition's state
+  dsl::SimTime below_brown_out_us = 0;  // how long the terminal voltage has been below it
+  int q0 = 0, u0 = 0;                   // first q and u of the body in its partition's state
   SimTK::MobilizedBodyIndex body;
 };
 
@@ -81,6 +87,8 @@ struct World::Impl {
   std::vector<Eigen::Vector3d> snap_position;
   std::vector<double> snap_thrust_N;
   std::vector<Eigen::Vector3d> snap_velocity;
+  std::vector<Eigen::Matrix3d> snap_rotation;     // body to world
+  std::vector<Eigen::Vector3d> snap_omega_world;  // rad/s, world frame
   std::vector<char> snap_crashed, snap_frozen;
   double snap_top_z = 0;  // highest drone: nothing is below a drone higher than the rest
   SpatialGrid grid{kGridCellM};
@@ -91,8 +99,7 @@ struct World::Impl {
         wind(Eigen::Vector3d(s.wind_mps.x, s.wind_mps.y, s.wind_mps.z), s.gust_mps, sd) {}
 
   void apply_downwash(int i);
-  void check_obstacles(int i, dsl::SimTime t, std::vector<PhysicsEvent>& out);
-  void check_collisions(int i, std::vector<PhysicsEvent>& out);
+  void compute_contacts(int i, std::vector<PhysicsEvent>& out);
 };
 
 // One Simbody system and the drones [begin, end) it holds.
@@ -127,8 +134,12 @@ class DroneForces : public SimTK::Force::Custom::Implementation {
       k.velocity_mps = {u[d.u0 + 3], u[d.u0 + 4], u[d.u0 + 5]};
       d.loads = compute_loads(d.airframe, world_.env, world_.contact, k, d.motors, d.air,
                               d.truth.on_ground);
-      const Eigen::Vector3d& f = d.loads.force_world_N;
-      const Eigen::Vector3d& t = d.loads.torque_world_Nm;
+      Eigen::Vector3d f = d.loads.force_world_N;
+      Eigen::Vector3d t = d.loads.torque_world_Nm;
+      if (d.contact.touching) {
+        f += d.contact.force_N;
+        t += d.contact.torque_Nm;
+      }
       body_forces[d.body] +=
           SimTK::SpatialVec(SimTK::Vec3(t.x(), t.y(), t.z()), SimTK::Vec3(f.x(), f.y(), f.z()));
     }
@@ -176,12 +187,20 @@ World::World(const dsl::WorldSpec& spec, const std::vector<DroneBodyConfig>& dro
     d.airframe = airframe(c.model);
     d.airframe.mass_kg = c.mass_kg;
     d.airframe.inertia_kgm2 = c.inertia_kgm2;
+    if (!(c.battery_capacity_Ah > 0) || !(c.battery_charge >= 0 && c.battery_charge <= 1))
+      throw std::invalid_argument("battery capacity must be positive and its charge 0..1");
+    BatteryConfig cell;
+    cell.capacity_Ah = c.battery_capacity_Ah;
+    cell.initial_charge = c.battery_charge;
+    d.battery = Battery(cell);
   }
   impl.snap_position.resize(drones.size());
   impl.snap_thrust_N.resize(drones.size());
   impl.snap_crashed.resize(drones.size());
   impl.snap_velocity.resize(drones.size());
   impl.snap_frozen.resize(drones.size());
+  impl.snap_rotation.resize(drones.size());
+  impl.snap_omega_world.resize(drones.size());
 
   for (const auto& [begin, end] : partition_fleet(static_cast<int>(drones.size()))) {
     auto part = std::make_unique<Partition>();
@@ -250,6 +269,8 @@ void World::begin_tick(dsl::SimTime now) {
     const DroneSlot& d = impl.fleet.drones[i];
     impl.snap_position[i] = d.truth.position_m;
     impl.snap_velocity[i] = d.truth.velocity_mps;
+    impl.snap_rotation[i] = d.truth.attitude.toRotationMatrix();
+    impl.snap_omega_world[i] = impl.snap_rotation[i] * d.truth.omega_body_rps;
     const auto& t = d.motors.thrust_N;
     impl.snap_thrust_N[i] = d.frozen ? 0 : t[0] + t[1] + t[2] + t[3];
     impl.snap_crashed[i] = d.truth.crashed;
@@ -317,44 +338,64 @@ void World::Impl::apply_downwash(int i) {
   d.air.downwash_force_N.z() = -down_N;
 }
 
-void World::Impl::check_obstacles(int i, dsl::SimTime t, std::vector<PhysicsEvent>& out) {
-  DroneSlot& d = fleet.drones[i];
-  if (d.truth.crashed) return;
-  const Eigen::Vector3d& c = d.truth.position_m;
-  for (std::size_t b = 0; b < fleet.env.obstacles.size(); ++b) {
-    const Aabb& box = fleet.env.obstacles[b];
-    const Eigen::Vector3d closest = c.cwiseMax(box.min_m).cwiseMin(box.max_m);
-    const Eigen::Vector3d gap = c - closest;
-    const double side = std::hypot(gap.x(), gap.y());
-    // Resting on or landing on the top is contact, judged by the impact speed.
-    const bool above_top = side == 0 && gap.z() > 0;
-    if (above_top || side >= kCollisionRadiusM || std::abs(gap.z()) >= kCollisionHalfHeightM)
-      continue;
-    d.truth.crashed = true;
-    out.push_back({t, i, "obstacle", "hit obstacle " + std::to_string(b + 1), -1});
-    return;
-  }
-}
-
-// Collisions are judged on the tick's snapshot (the state after the last step, at `now`),
-// each drone for itself: symmetric and independent of the partitions.
-void World::Impl::check_collisions(int i, std::vector<PhysicsEvent>& out) {
+// Contact with other drones and with the obstacles' sides (runtime/world/contact.h), from
+// the tick's snapshot (the state after the last step, at `now`), each drone for itself: the
+// loads on two touching drones are equal and opposite, whatever the partitions. A contact
+// that strikes a spinning rotor or closes too fast crashes the drone (`contact_crashes`).
+void World::Impl::compute_contacts(int i, std::vector<PhysicsEvent>& out) {
   DroneSlot& a = fleet.drones[i];
-  if (a.frozen || snap_crashed[i] || fleet.drones.size() < 2) return;
-  const Eigen::Vector3d& pi = snap_position[i];
-  int hit = -1;
-  grid.for_each_near(pi, 1, [&](int j) {
-    if (j == i || hit >= 0 || snap_frozen[j]) return;
-    const Eigen::Vector3d gap = snap_position[j] - pi;
-    if (std::abs(gap.z()) >= 2 * kCollisionHalfHeightM ||
-        gap.x() * gap.x() + gap.y() * gap.y() >= 4 * kCollisionRadiusM * kCollisionRadiusM)
-      return;
-    hit = j;
-  });
-  if (hit < 0) return;
-  const double speed = (snap_velocity[hit] - snap_velocity[i]).norm();
-  a.truth.crashed = true;
-  out.push_back({now, i, "collision", format("closing speed %.2f m/s", speed), hit});
+  a.contact = ContactLoads{};
+  if (a.frozen) return;
+  const BodyMotion me{snap_position[i], snap_rotation[i], snap_velocity[i], snap_omega_world[i]};
+  ContactLoads drones, boxes;
+  int other = -1;
+  if (fleet.drones.size() > 1) {
+    const double reach = 2 * contact_reach_m(a.airframe);
+    grid.for_each_near(snap_position[i], 1, [&](int j) {
+      if (j == i || snap_frozen[j]) return;
+      // Broad phase: bodies farther apart than both reaches do not touch.
+      if ((snap_position[j] - snap_position[i]).squaredNorm() >= reach * reach) return;
+      const BodyMotion them{snap_position[j], snap_rotation[j], snap_velocity[j],
+                            snap_omega_world[j]};
+      const bool was = drones.touching;
+      add_drone_contact(a.airframe, me, fleet.drones[j].airframe, them, ContactParams{}, drones);
+      if (drones.touching && !was) other = j;
+    });
+  }
+  std::size_t box_hit = 0;
+  for (std::size_t b = 0; b < fleet.env.obstacles.size(); ++b) {
+    const bool was = boxes.touching;
+    add_box_contact(a.airframe, me, fleet.env.obstacles[b], ContactParams{}, boxes);
+    if (boxes.touching && !was) box_hit = b;
+  }
+  a.contact = drones;
+  if (boxes.touching) {
+    a.contact.force_N += boxes.force_N;
+    a.contact.torque_Nm += boxes.torque_Nm;
+    a.contact.overlap_m = std::max(a.contact.overlap_m, boxes.overlap_m);
+    a.contact.closing_mps = std::max(a.contact.closing_mps, boxes.closing_mps);
+    a.contact.rotor_struck |= boxes.rotor_struck;
+    a.contact.touching = true;
+  }
+  if (a.truth.crashed) return;
+  const auto& th = a.motors.thrust_N;
+  const bool spinning = th[0] + th[1] + th[2] + th[3] > kSpinningThrustN;
+  if (contact_crashes(drones, spinning)) {
+    a.truth.crashed = true;
+    a.truth.crash_cause = CrashCause::Collision;
+    out.push_back({now, i, "collision",
+                   format("closing speed %.2f m/s", drones.closing_mps) +
+                       (drones.rotor_struck && spinning ? ", prop strike" : ""),
+                   other});
+  } else if (contact_crashes(boxes, spinning)) {
+    a.truth.crashed = true;
+    a.truth.crash_cause = CrashCause::Obstacle;
+    out.push_back({now, i, "obstacle",
+                   "hit obstacle " + std::to_string(box_hit + 1) +
+                       format(" at %.2f m/s", boxes.closing_mps) +
+                       (boxes.rotor_struck && spinning ? ", prop strike" : ""),
+                   -1});
+  }
 }
 
 void World::step_partition(int pi) {
@@ -364,8 +405,12 @@ void World::step_partition(int pi) {
 
   for (int i = p.begin; i < p.end; ++i) {
     DroneSlot& d = impl.fleet.drones[i];
-    if (d.killed) d.truth.crashed = true;
-    impl.check_collisions(i, p.events);
+    if (d.killed && !d.truth.crashed) {
+      d.truth.crashed = true;
+      d.truth.crash_cause = CrashCause::Killed;
+      p.events.push_back({impl.now, i, "kill", "motors stopped by a kill", -1});
+    }
+    impl.compute_contacts(i, p.events);
     std::array<double, 4> motor_v{};
     const double vbat = d.truth.battery_v;
     if (!d.truth.crashed)
@@ -417,6 +462,7 @@ void World::step_partition(int pi) {
       // The flight ends where the state was last sound.
       d.frozen = true;
       d.truth.crashed = true;
+      if (d.truth.crash_cause == CrashCause::None) d.truth.crash_cause = CrashCause::Numerical;
       d.truth.velocity_mps.setZero();
       d.truth.omega_body_rps.setZero();
       d.truth.motor_thrust_N = {0, 0, 0, 0};
@@ -431,16 +477,25 @@ void World::step_partition(int pi) {
     }
     if (d.loads.impact_speed_mps > kImpactCrashSpeedMps && !next.crashed) {
       next.crashed = true;
+      next.crash_cause = CrashCause::Impact;
       p.events.push_back(
           {t_end, i, "impact", format("hit the ground at %.2f m/s", d.loads.impact_speed_mps), -1});
     }
-    d.battery.step(d.motors.thrust_N, d.airframe.rotor_radius_m,
-                   dsl::time_to_seconds(World::kStep));
+    d.battery.step(d.motors.thrust_N, d.airframe.rotor_radius_m, dsl::time_to_seconds(World::kStep),
+                   next.crash_cause != CrashCause::BrownOut);
     next.battery_v = d.battery_override_v ? *d.battery_override_v : d.battery.voltage_v();
     next.battery_current_a = d.battery.current_a();
     next.battery_charge = d.battery.charge();
+    d.below_brown_out_us = next.battery_v < kBrownOutV ? d.below_brown_out_us + kStep : 0;
+    if (d.below_brown_out_us >= kBrownOutTime && !next.crashed) {
+      next.crashed = true;
+      next.crash_cause = CrashCause::BrownOut;
+      p.events.push_back({t_end, i, "brown_out",
+                          format("battery at %.2f V under load; electronics reset, motors stopped",
+                                 next.battery_v),
+                          -1});
+    }
     d.truth = next;
-    impl.check_obstacles(i, t_end, p.events);
   }
 }
 

@@ -15,6 +15,7 @@
 
 #include "dsl/scenario.h"
 #include "runtime/world/airframe.h"
+#include "runtime/world/crash_cause.h"
 
 namespace crazysim::rt {
 
@@ -25,6 +26,8 @@ struct DroneBodyConfig {
   Eigen::Vector3d inertia_kgm2{16.571710e-6, 16.655602e-6, 29.261652e-6};
   Eigen::Vector3d position_m = Eigen::Vector3d::Zero();
   double yaw_rad = 0;
+  double battery_capacity_Ah = 0.250;  // the cell: a Crazyflie 2.1's 250 mAh LiPo
+  double battery_charge = 1.0;         // state of charge at the start, 0..1
 };
 
 // The true state of one drone after the last step.
@@ -35,9 +38,10 @@ struct DroneTruth {
   Eigen::Vector3d omega_body_rps = Eigen::Vector3d::Zero();
   Eigen::Vector3d specific_force_body_mps2{0, 0, 9.81};  // what an accelerometer reads
   double battery_v = 4.2;
-  bool crashed = false;                    // motors stopped by a crash or numerical trouble
-  bool on_ground = true;                   // resting on the floor
-  std::array<double, 4> motor_thrust_N{};  // M1..M4 after the rotor lag
+  bool crashed = false;                       // motors stopped by a crash or numerical trouble
+  CrashCause crash_cause = CrashCause::None;  // why, once crashed
+  bool on_ground = true;                      // resting on the floor
+  std::array<double, 4> motor_thrust_N{};     // M1..M4 after the rotor lag
   double battery_current_a = 0;
   double battery_charge = 1;  // state of charge 0..1
 };
@@ -46,7 +50,7 @@ struct DroneTruth {
 struct PhysicsEvent {
   dsl::SimTime time = 0;
   int drone = 0;
-  std::string kind;  // "collision", "impact", "obstacle", "numerical"
+  std::string kind;  // "collision", "impact", "obstacle", "kill", "brown_out", "numerical"
   std::string detail;
   int other = -1;  // the other drone of a collision
 };

@@ -23,6 +23,23 @@ TEST_F(Drones, DroneBlock) {
   EXPECT_DOUBLE_EQ(d.params[0].value, 2.5);
 }
 
+TEST_F(Drones, BatteryBlockSetsTheCellOfEveryDroneOfTheBlock) {
+  Scenario s =
+      ok("fleet cf = line(count: 2, spacing: 1 m) {\n  battery { capacity 350 mAh; charge 60 % }\n"
+         "}\ndrone cf9 at (5, 0, 0) m { battery { charge 0.25 } }\n",
+         false);
+  ASSERT_EQ(s.drones.size(), 3u);
+  for (int i = 0; i < 2; ++i) {
+    ASSERT_TRUE(s.drones[i].battery_capacity_C);
+    EXPECT_NEAR(*s.drones[i].battery_capacity_C, 0.350 * 3600, 1e-9);
+    ASSERT_TRUE(s.drones[i].battery_charge);
+    EXPECT_NEAR(*s.drones[i].battery_charge, 0.6, 1e-12);
+  }
+  EXPECT_FALSE(s.drones[2].battery_capacity_C);  // unset: the model's 250 mAh
+  ASSERT_TRUE(s.drones[2].battery_charge);
+  EXPECT_NEAR(*s.drones[2].battery_charge, 0.25, 1e-12);
+}
+
 TEST_F(Drones, EveryControllerOfTheFirmware) {
   for (const char* c : {"pid", "mellinger", "indi", "brescianini", "lee"}) {
     Scenario s = ok(std::string("drone cf2 at (1, 0, 0) m { controller ") + c + " }\n");

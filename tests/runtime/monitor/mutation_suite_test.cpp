@@ -30,13 +30,18 @@ struct Kind {
   // Commands every drone flies in both twins; {ALL} is each drone in turn, {OTHERS} each
   // drone but the culprit in the mutant (all of them in the twin).
   const char* plan = "";
+  // Settings of the culprit's drone block (its cell, say); with them the drones are declared
+  // one by one (cf1, cf2, cf3 where the line puts them) and `cf` reads `all`.
+  const char* culprit_block = "";
 };
 
 const std::vector<Kind>& kinds() {
   static const std::vector<Kind> k = {
-      {"altitude_upper", 4, "at 2 s: {C}.go_to(position: (0, 0, 0.6) m, relative: true, duration: 0.8 s)",
+      {"altitude_upper", 4,
+       "at 2 s: {C}.go_to(position: (0, 0, 0.6) m, relative: true, duration: 0.8 s)",
        "altitude(cf) <= 1.3 m during 2 s .. 4 s"},
-      {"altitude_lower", 4, "at 2 s: {C}.go_to(position: (0, 0, -0.6) m, relative: true, duration: 0.8 s)",
+      {"altitude_lower", 4,
+       "at 2 s: {C}.go_to(position: (0, 0, -0.6) m, relative: true, duration: 0.8 s)",
        "altitude(cf) >= 0.7 m during 2 s .. 4 s"},
       {"inside", 4, "at 2 s: {C}.go_to(position: (0, 0, 0.6) m, relative: true, duration: 0.8 s)",
        "inside(cf, box(min: (-0.5, -0.5, 0.5) m, max: (2.5, 0.5, 1.3) m)) during 2 s .. 4 s"},
@@ -59,14 +64,16 @@ const std::vector<Kind>& kinds() {
        "max tracking_error(cf) <= 0.2 m during 2 s .. 3.5 s"},
       {"mean", 4, "at 2 s: {C}.go_to(position: (0, 0, -0.6) m, relative: true, duration: 0.8 s)",
        "mean altitude(cf) >= 0.8 m during 2 s .. 4 s"},
-      {"battery", 3.5, "at 2 s: {C}.battery(voltage: 3.2 V)", "battery(cf) >= 3.5 V during 2.5 s .. 3.5 s"},
+      {"battery", 3.5, "at 2 s: {C}.battery(voltage: 3.2 V)",
+       "battery(cf) >= 3.5 V during 2.5 s .. 3.5 s"},
       {"and", 4, "at 2 s: {C}.go_to(position: (0, 0, 0.6) m, relative: true, duration: 0.8 s)",
        "altitude(cf) >= 0.7 m and altitude(cf) <= 1.3 m during 2 s .. 4 s"},
       {"or", 4, "at 2 s: {C}.kill()", "flying(cf) or landed(cf)"},
       {"implies", 4, "at 2 s: {C}.go_to(position: (0, 0, 0.6) m, relative: true, duration: 0.8 s)",
        "flying(cf) implies altitude(cf) <= 1.3 m"},
       {"not", 4, "at 2 s: {C}.kill()", "not crashed(cf)"},
-      {"eventually", 3.5, "at 2 s: {C}.go_to(position: (0, 0, -0.6) m, relative: true, duration: 0.8 s)",
+      {"eventually", 3.5,
+       "at 2 s: {C}.go_to(position: (0, 0, -0.6) m, relative: true, duration: 0.8 s)",
        "eventually altitude(cf) >= 0.9 m during 2.9 s .. 3.5 s"},
       {"crashed_by_motor_fault", 4, "at 2 s: {C}.fault(motor: 1, thrust: 0 %)", "not crashed(cf)"},
       {"flying", 4, "at 2 s: {C}.land(duration: 1 s)", "flying(cf) during 3.5 s .. 4 s"},
@@ -75,6 +82,12 @@ const std::vector<Kind>& kinds() {
        "at 2.5 s: {OTHERS}.land(duration: 1.5 s)\nat 4.5 s: {OTHERS}.stop()"},
       {"landed_after_kill", 6, "at 2 s: {C}.kill()", "landed(cf) during 5.5 s .. 6 s",
        "at 2.5 s: {ALL}.land(duration: 1.5 s)\nat 4.5 s: {ALL}.stop()"},
+      // The battery to the end: the culprit's cell is nearly empty.
+      {"battery_empty_descends", 12, "", "altitude(cf) >= 0.7 m during 3 s .. 12 s", "",
+       "battery { charge 2 % }"},
+      {"battery_empty_brown_out", 12, "", "not crashed(cf)", "", "battery { charge 2 % }"},
+      {"battery_low_voltage", 4, "", "battery(cf) >= 3.3 V during 2 s .. 4 s", "",
+       "battery { capacity 250 mAh; charge 5 % }"},
   };
   return k;
 }
@@ -90,7 +103,17 @@ std::string scenario(const Kind& k, const std::string& culprit, const std::strin
   std::string s = "scenario \"mutation " + std::string(k.name) + "\"\n";
   s += "duration " + std::to_string(k.duration_s) + " s\n";
   s += "seed 3\npositioning perfect\n";
-  s += "fleet cf = line(count: 3, spacing: 1 m)\n";
+  const bool one_by_one = *k.culprit_block != 0;
+  if (!one_by_one) {
+    s += "fleet cf = line(count: 3, spacing: 1 m)\n";
+  } else {
+    for (int i = 1; i <= 3; ++i) {
+      const std::string name = "cf" + std::to_string(i);
+      s += "drone " + name + " at (" + std::to_string(i - 1) + ", 0, 0) m";
+      if (name == culprit) s += " { " + std::string(k.culprit_block) + " }";
+      s += "\n";
+    }
+  }
   s += "at 0.2 s: all.takeoff(height: 1 m, duration: 1.5 s)\n";
   const std::vector<std::string> drones = {"cf1", "cf2", "cf3"};
   std::string plan = k.plan;
@@ -113,7 +136,9 @@ std::string scenario(const Kind& k, const std::string& culprit, const std::strin
     const std::string dir = culprit == "cf1" ? "1" : "-1";
     s += replace_all(replace_all(k.mutation, "{C}", culprit), "{D}", dir) + "\n";
   }
-  s += "expect " + replace_all(k.expectation, "{C}", named) + "\n";
+  std::string expectation = replace_all(k.expectation, "{C}", named);
+  if (one_by_one) expectation = replace_all(expectation, "(cf)", "(all)");
+  s += "expect " + expectation + "\n";
   return s;
 }
 
