@@ -1,6 +1,7 @@
 # crazysim: lock-stepped, deterministic simulator for Crazyflie fleets.
 cmake_minimum_required(VERSION 3.25)
-project(crazysim VERSION 0.1.0 LANGUAGES CXX)
+project(crazysim VERSION 0.1.0 LANGUAGES C CXX)
+set(CMAKE_C_STANDARD 11)
 
 # Debian's Simbody 3.7 headers do not compile as C++20 with g++ 12 (docs/architecture.md).
 set(CMAKE_CXX_STANDARD 17)
@@ -17,6 +18,7 @@ endif()
 # from every build type, for every file, so the one-definition rule holds.
 foreach(cfg RELEASE RELWITHDEBINFO MINSIZEREL)
   string(REPLACE "-DNDEBUG" "" CMAKE_CXX_FLAGS_${cfg} "${CMAKE_CXX_FLAGS_${cfg}}")
+  string(REPLACE "-DNDEBUG" "" CMAKE_C_FLAGS_${cfg} "${CMAKE_C_FLAGS_${cfg}}")
 endforeach()
 
 option(CRAZYSIM_FUZZ "Build the libFuzzer targets (needs clang)" OFF)

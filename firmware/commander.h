@@ -28,6 +28,8 @@ class Commander {
   // The active setpoint; remembers the state for the high-level commander.
   void get_setpoint(setpoint_t* out, const state_t& state) const;
   int active_priority() const { return priority_; }
+  // commanderRelaxPriority: the lowest source (the high-level commander) may take over.
+  void relax_priority() { priority_ = kCommanderPriorityHighLevel; }
   // Time since the active setpoint was stamped (ms).
   std::uint32_t inactivity_ms(std::uint32_t now_ms) const { return now_ms - setpoint_.timestamp; }
   const setpoint_t& current() const { return setpoint_; }

@@ -46,6 +46,7 @@ class HighLevelCommander {
   // notifySetpointsStop hands over the last state so a following go_to starts there.
   void tell_state(const state_t& state);
   void set_blocked(bool b) { blocked_ = b; }
+  bool blocked() const { return blocked_; }
   // Supervisor bits: flying a plan, the plan has finished, a low-level source took over.
   bool control_active() const {
     return planner.state() == TrajectoryState::Flying ||

@@ -17,8 +17,8 @@ struct attitude_t {
   float yaw = 0;                // deg
 };
 
+// No timestamp, as in the real firmware (its union also names x..w q0..q3).
 struct quaternion_t {
-  std::uint32_t timestamp = 0;
   float x = 0, y = 0, z = 0, w = 1;
 };
 
@@ -56,6 +56,12 @@ struct state_t {
 
 enum stab_mode_t : std::uint8_t { modeDisable = 0, modeAbs, modeVelocity };
 
+struct setpoint_mode_t {
+  stab_mode_t x = modeDisable, y = modeDisable, z = modeDisable;
+  stab_mode_t roll = modeDisable, pitch = modeDisable, yaw = modeDisable;
+  stab_mode_t quat = modeDisable;
+};
+
 struct setpoint_t {
   std::uint32_t timestamp = 0;  // ms, set by the commander when taken
   attitude_t attitude;          // deg
@@ -67,11 +73,7 @@ struct setpoint_t {
   acc_t acceleration;          // m/s^2
   vec3_s jerk;                 // m/s^3
   bool velocity_body = false;  // velocity in the yaw-aligned body frame
-  struct {
-    stab_mode_t x = modeDisable, y = modeDisable, z = modeDisable;
-    stab_mode_t roll = modeDisable, pitch = modeDisable, yaw = modeDisable;
-    stab_mode_t quat = modeDisable;
-  } mode;
+  setpoint_mode_t mode;
 };
 
 enum control_mode_t : std::uint8_t {
@@ -80,12 +82,25 @@ enum control_mode_t : std::uint8_t {
   controlModeForce,        // per-motor force N
 };
 
+// The controller's output. As in the real firmware the three modes share their storage
+// (a union): read only the fields of `controlMode`.
 struct control_t {
-  std::int16_t roll = 0, pitch = 0, yaw = 0;    // legacy commands
-  float thrust = 0;                             // PWM counts (legacy)
-  float thrustSi = 0;                           // N
-  float torqueX = 0, torqueY = 0, torqueZ = 0;  // N m
-  float normalizedForces[4] = {0, 0, 0, 0};     // controlModeForce
+  union {
+    struct {                          // controlModeLegacy
+      std::int16_t roll, pitch, yaw;  // legacy commands
+      float thrust;                   // PWM counts
+    };
+    struct {           // controlModeForceTorque
+      float thrustSi;  // N
+      union {          // N m
+        float torque[3];
+        struct {
+          float torqueX, torqueY, torqueZ;
+        };
+      };
+    };
+    float normalizedForces[4] = {0, 0, 0, 0};  // controlModeForce, 0..1
+  };
   control_mode_t controlMode = controlModeLegacy;
 };
 

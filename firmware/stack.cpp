@@ -9,6 +9,7 @@
 #include "firmware/crtp/platform_service.h"
 #include "firmware/crtp/supervisor_service.h"
 #include "firmware/rate.h"
+#include "firmware/sdk/app_context.h"
 
 namespace crazysim::fw {
 
@@ -392,6 +393,10 @@ void Stack::receive(const CrtpPacket& packet, bool broadcast) {
       SupervisorService::handle(packet, supervisor, supervisor_bitfield(), now_ms, outbox);
       break;
     case CrtpPort::Platform:
+      if (packet.channel() == PlatformService::kAppChannel) {
+        if (app != nullptr) sdk::appchannel_incoming(*app, packet);
+        break;
+      }
       PlatformService::handle(packet, device_name, supervisor, outbox);
       break;
     case CrtpPort::Link:

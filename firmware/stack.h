@@ -31,6 +31,9 @@
 
 namespace crazysim::fw {
 
+namespace sdk {
+struct AppContext;
+}
 struct PlatformConfig;
 struct SensorInput;
 
@@ -77,8 +80,9 @@ class Stack {
   // The active estimator (complementary or Kalman).
   const Estimator& estimator() const { return *estimator_; }
 
-  // The active controller.
+  // The active controller and its `stabilizer.controller` value.
   const Controller& controller() const { return *controller_; }
+  std::uint8_t active_controller_type() const { return active_controller_; }
 
   // The stages the last tick ran, in order (for tests of the loop).
   const StabilizerStage* last_trace() const { return trace_.data(); }
@@ -136,6 +140,10 @@ class Stack {
   std::uint8_t controller_param = ControllerTypeAutoSelect;     // stabilizer.controller
   std::uint8_t estimator_param = StateEstimatorTypeAutoSelect;  // stabilizer.estimator
   std::uint8_t stop_param = 0;                                  // stabilizer.stop
+
+  // The app loaded into this drone (firmware/sdk/app_context.h), or null: it receives the
+  // app channel (port 13 channel 2).
+  sdk::AppContext* app = nullptr;
 
  private:
   void trace(StabilizerStage s) {

@@ -34,19 +34,25 @@ runtime_module(radio USES random firmware dsl)
 runtime_module(client USES firmware LIBS nlohmann_json::nlohmann_json pthread)
 runtime_module(ground USES world radio client random firmware dsl LIBS NLopt::nlopt)
 runtime_module(monitor USES random dsl LIBS Eigen3::Eigen fmt::fmt)
-runtime_module(sim USES world sensors radio ground monitor random firmware dsl LIBS pthread)
+runtime_module(apps USES firmware dsl LIBS ${CMAKE_DL_LIBS} pthread)
+# Apps compile against the SDK; the source tree's copy is the last resort after an
+# installed one (runtime/apps/app_build.h, find_sdk_dir).
+target_compile_definitions(runtime_apps PRIVATE
+  CRAZYSIM_SOURCE_SDK_DIR="${PROJECT_SOURCE_DIR}/firmware/sdk")
+runtime_module(sim USES world sensors radio ground monitor apps random firmware dsl LIBS pthread)
 runtime_module(report USES sim monitor dsl LIBS nlohmann_json::nlohmann_json fmt::fmt)
 runtime_module(serve USES sim radio report firmware dsl LIBS pthread)
-runtime_module(cli USES serve report sim monitor ground client radio world firmware dsl
+runtime_module(cli USES serve report sim monitor ground client radio world apps firmware dsl
   LIBS CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
 target_compile_definitions(runtime_report PUBLIC CRAZYSIM_VERSION="${PROJECT_VERSION}")
 
 # The whole runtime but the command line, for examples and tests.
 add_library(runtime INTERFACE)
 target_link_libraries(runtime INTERFACE runtime_random runtime_world runtime_sensors
-  runtime_radio runtime_client runtime_ground runtime_monitor runtime_sim runtime_report
-  runtime_serve)
+  runtime_radio runtime_client runtime_ground runtime_monitor runtime_apps runtime_sim
+  runtime_report runtime_serve)
 
 add_executable(crazysim cli/main.cpp)
 target_link_libraries(crazysim PRIVATE runtime_cli)
+crazysim_export_sdk(crazysim)
 set_target_properties(crazysim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

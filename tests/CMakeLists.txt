@@ -12,9 +12,15 @@ foreach(layer firmware dsl runtime)
       PROPERTIES ENVIRONMENT "CRAZYSIM_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
   endif()
 endforeach()
+# The SDK's struct layouts as C and C++ apps see them (tests/firmware/sdk/layout_test.cpp).
+add_library(sdk_layout_probes OBJECT firmware/sdk/layout_probe.c firmware/sdk/layout_probe_cxx.cpp)
+target_include_directories(sdk_layout_probes PRIVATE ${CRAZYSIM_SDK_INCLUDE_DIR}
+  ${CMAKE_CURRENT_SOURCE_DIR}/firmware/sdk)
+target_link_libraries(firmware_tests PRIVATE sdk_layout_probes)
 if(TARGET runtime_tests)
   target_link_libraries(runtime_tests PRIVATE runtime_cli)  # tests/runtime/cli too
   add_dependencies(runtime_tests crazysim)
+  crazysim_export_sdk(runtime_tests)  # the tests load apps (tests/runtime/apps)
 endif()
 
 # Scenario-level tests: every suite file must give its declared verdict.

@@ -394,7 +394,6 @@ void KalmanCore::externalize(state_t* state, const Axis3f& acc, std::uint32_t no
   state->attitude.roll = degrees(roll);
   state->attitude.pitch = -degrees(pitch);  // legacy sign
   state->attitude.yaw = degrees(yaw);
-  state->attitudeQuaternion.timestamp = now_ms;
   state->attitudeQuaternion.x = q[1];
   state->attitudeQuaternion.y = q[2];
   state->attitudeQuaternion.z = q[3];

@@ -16,5 +16,6 @@ void add_firmware_command(CLI::App& app, Runner& run);  // firmware_command.cpp
 void add_bench_command(CLI::App& app, Runner& run);     // bench_command.cpp
 void add_serve_command(CLI::App& app, Runner& run);     // serve_command.cpp
 void add_merge_command(CLI::App& app, Runner& run);     // merge_command.cpp
+void add_app_command(CLI::App& app, Runner& run);       // app_command.cpp
 
 }  // namespace crazysim::cli

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   add_bench_command(app, run);
   add_serve_command(app, run);
   add_merge_command(app, run);
+  add_app_command(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -5,7 +5,8 @@ if(NOT CLANG_FORMAT)
 endif()
 file(GLOB_RECURSE sources ${SRC}/dsl/*.cpp ${SRC}/dsl/*.h ${SRC}/firmware/*.cpp ${SRC}/firmware/*.h
      ${SRC}/runtime/*.cpp ${SRC}/runtime/*.h ${SRC}/tests/*.cpp ${SRC}/tests/*.h
-     ${SRC}/examples/*.cpp ${SRC}/examples/*.h)
+     ${SRC}/examples/*.cpp ${SRC}/examples/*.h ${SRC}/examples/*.c ${SRC}/firmware/*.c
+     ${SRC}/tests/*.c)
 set(bad "")
 foreach(f ${sources})
   execute_process(COMMAND ${CLANG_FORMAT} --dry-run --Werror ${f} RESULT_VARIABLE rc

@@ -1,0 +1,30 @@
+#include "firmware/sdk/app_context.h"
+
+#include "firmware/crtp/console.h"
+#include "firmware/stack.h"
+
+namespace crazysim::fw::sdk {
+
+namespace {
+thread_local AppContext* t_current = nullptr;
+}
+
+AppContext* current() { return t_current; }
+void set_current(AppContext* context) { t_current = context; }
+
+void console_flush(AppContext& c) {
+  if (c.console_pending.empty() || c.stack == nullptr) return;
+  Console::print(c.console_pending.c_str(), c.stack->outbox);
+  c.console_pending.clear();
+}
+
+bool appchannel_incoming(AppContext& c, const CrtpPacket& packet) {
+  if (c.appchannel_rx.size() >= AppContext::kAppChannelQueue) {
+    c.appchannel_overflow = true;
+    return false;
+  }
+  c.appchannel_rx.push_back(packet);
+  return true;
+}
+
+}  // namespace crazysim::fw::sdk

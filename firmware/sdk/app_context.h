@@ -1,0 +1,73 @@
+// What the C SDK's functions act on: the drone whose app is running. Every SDK call of an
+// app (vTaskDelay, paramSetInt, commanderSetSetpoint...) goes to the `current()` context,
+// which the host sets before it calls into that drone's copy of the app (a thread-local:
+// drones on other worker threads are unaffected).
+#pragma once
+
+#include <cstdint>
+#include <deque>
+#include <string>
+
+#include "firmware/crtp.h"
+
+namespace crazysim::fw {
+class Stack;
+}
+
+namespace crazysim::fw::sdk {
+
+// The drone's task scheduler (runtime/apps), reached from vTaskDelay and xTaskCreate.
+class TaskHost {
+ public:
+  virtual ~TaskHost() = default;
+  // Suspends the calling task until tick `wake_tick` (ms since boot).
+  virtual void delay_until(std::uint32_t wake_tick) = 0;
+  // True when called from a task (appMain or one it created), false from the stabilizer.
+  virtual bool in_task() const = 0;
+  // A further task, started on the next tick; false when no more can be created.
+  virtual bool create_task(void (*fn)(void*), void* arg, const char* name) = 0;
+  // Ends the calling task (vTaskDelete(NULL)); does not return.
+  virtual void end_task() = 0;
+};
+
+struct AppContext {
+  Stack* stack = nullptr;
+  TaskHost* tasks = nullptr;  // null: vTaskDelay is refused (no task machinery)
+  std::string drone;          // for messages
+
+  // Console characters not yet sent (the firmware sends at a newline or 30 bytes).
+  std::string console_pending;
+
+  // App channel (port 13 channel 2): at most 10 packets queued, as the real rxQueue.
+  static constexpr std::size_t kAppChannelQueue = 10;
+  std::deque<CrtpPacket> appchannel_rx;
+  bool appchannel_overflow = false;
+
+  // A call the SDK cannot honour in this context (vTaskDelay from a controller...): the
+  // host turns it into the run's error after the call returns.
+  std::string misuse;
+};
+
+// The context of the app code running on this thread, or null.
+AppContext* current();
+void set_current(AppContext* context);
+
+// Sets the current context for a scope.
+class ScopedContext {
+ public:
+  explicit ScopedContext(AppContext* c) : previous_(current()) { set_current(c); }
+  ~ScopedContext() { set_current(previous_); }
+  ScopedContext(const ScopedContext&) = delete;
+  ScopedContext& operator=(const ScopedContext&) = delete;
+
+ private:
+  AppContext* previous_;
+};
+
+// Writes the pending console text as console packets into the drone's outbox.
+void console_flush(AppContext& c);
+
+// Queues an app-channel packet from the ground (false when the queue was full).
+bool appchannel_incoming(AppContext& c, const CrtpPacket& packet);
+
+}  // namespace crazysim::fw::sdk

@@ -1,0 +1,84 @@
+// task.h, usec_time.h, system.h: time is the drone's simulated time since boot (1 tick =
+// 1 ms); vTaskDelay suspends the calling task until that tick (runtime/apps).
+#include <cstdint>
+
+#include "firmware/sdk/app_context.h"
+#include "firmware/stack.h"
+#include "system.h"
+#include "task.h"
+#include "usec_time.h"
+
+using crazysim::fw::sdk::AppContext;
+using crazysim::fw::sdk::current;
+
+namespace {
+
+std::uint32_t now_ticks() {
+  AppContext* c = current();
+  return c && c->stack ? c->stack->tick_count() : 0;
+}
+
+// Suspends the calling task; from the stabilizer (a controller) it is a misuse that ends
+// the run once the call returns, as it would hang the real stabilizer task.
+void delay_until(std::uint32_t wake) {
+  AppContext* c = current();
+  if (c == nullptr) return;
+  if (c->tasks == nullptr || !c->tasks->in_task()) {
+    if (c->misuse.empty()) c->misuse = "vTaskDelay called outside a task (from the stabilizer)";
+    return;
+  }
+  c->tasks->delay_until(wake);
+}
+
+}  // namespace
+
+extern "C" {
+
+TickType_t xTaskGetTickCount(void) { return now_ticks(); }
+TickType_t xTaskGetTickCountFromISR(void) { return now_ticks(); }
+
+uint64_t usecTimestamp(void) { return static_cast<std::uint64_t>(now_ticks()) * 1000u; }
+
+void vTaskDelay(const TickType_t ticks) {
+  if (ticks == 0) {
+    delay_until(now_ticks() + 1);  // a yield: the task resumes on the next tick
+    return;
+  }
+  delay_until(now_ticks() + ticks);
+}
+
+void vTaskYield(void) { delay_until(now_ticks() + 1); }
+
+BaseType_t xTaskDelayUntil(TickType_t* const previous_wake, const TickType_t increment) {
+  const std::uint32_t wake = *previous_wake + increment;
+  *previous_wake = wake;
+  const std::uint32_t now = now_ticks();
+  if (static_cast<std::int32_t>(wake - now) <= 0) return pdFALSE;  // already late: no delay
+  delay_until(wake);
+  return pdTRUE;
+}
+
+void vTaskDelayUntil(TickType_t* const previous_wake, const TickType_t increment) {
+  xTaskDelayUntil(previous_wake, increment);
+}
+
+BaseType_t xTaskCreate(TaskFunction_t fn, const char* const name, const uint32_t, void* const arg,
+                       UBaseType_t, TaskHandle_t* const created) {
+  AppContext* c = current();
+  if (c == nullptr || c->tasks == nullptr || fn == nullptr) return pdFAIL;
+  if (!c->tasks->create_task(fn, arg, name ? name : "task")) return pdFAIL;
+  if (created) *created = reinterpret_cast<TaskHandle_t>(fn);
+  return pdPASS;
+}
+
+void vTaskDelete(TaskHandle_t task) {
+  AppContext* c = current();
+  if (c == nullptr || c->tasks == nullptr || !c->tasks->in_task()) return;
+  if (task == nullptr) c->tasks->end_task();
+  // Deleting another task is not supported: it keeps running.
+}
+
+void systemWaitStart(void) {}
+bool systemTest(void) { return true; }
+
+}  // extern "C"

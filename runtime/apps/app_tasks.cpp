@@ -1,0 +1,99 @@
+#include "runtime/apps/app_tasks.h"
+
+#include <sys/mman.h>
+#include <unistd.h>
+
+namespace crazysim::rt::apps {
+
+namespace {
+std::size_t page_size() { return static_cast<std::size_t>(sysconf(_SC_PAGESIZE)); }
+}  // namespace
+
+TaskScheduler::~TaskScheduler() {
+  for (auto& t : tasks_) {
+    if (t->stack) munmap(t->stack, kStackBytes + page_size());
+  }
+}
+
+bool TaskScheduler::create_task(void (*fn)(void*), void* arg, const char* name) {
+  if (static_cast<int>(tasks_.size()) >= kMaxTasks) return false;
+  auto t = std::make_unique<Task>();
+  t->name = name;
+  t->fn = fn;
+  t->arg = arg;
+  const std::size_t guard = page_size();
+  void* mem = mmap(nullptr, kStackBytes + guard, PROT_READ | PROT_WRITE,
+                   MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE | MAP_STACK, -1, 0);
+  if (mem == MAP_FAILED) return false;
+  mprotect(mem, guard, PROT_NONE);  // an overflow faults instead of corrupting memory
+  t->stack = mem;
+  getcontext(&t->context);
+  t->context.uc_stack.ss_sp = static_cast<char*>(mem) + guard;
+  t->context.uc_stack.ss_size = kStackBytes;
+  t->context.uc_link = nullptr;
+  const auto self = reinterpret_cast<std::uintptr_t>(this);
+  makecontext(&t->context, reinterpret_cast<void (*)()>(&TaskScheduler::trampoline), 2,
+              static_cast<unsigned int>(self >> 32), static_cast<unsigned int>(self & 0xffffffffu));
+  tasks_.push_back(std::move(t));
+  return true;
+}
+
+void TaskScheduler::trampoline(unsigned int hi, unsigned int lo) {
+  auto* s = reinterpret_cast<TaskScheduler*>((static_cast<std::uintptr_t>(hi) << 32) | lo);
+  Task& t = *s->tasks_[static_cast<std::size_t>(s->running_)];
+  t.fn(t.arg);
+  // A task that returns ends (the firmware's app task then sleeps forever).
+  t.finished = true;
+  s->switch_to_host();
+}
+
+void TaskScheduler::switch_to_host() {
+  Task& t = *tasks_[static_cast<std::size_t>(running_)];
+  swapcontext(&t.context, &host_);
+}
+
+void TaskScheduler::delay_until(std::uint32_t wake_tick) {
+  if (running_ < 0) return;
+  tasks_[static_cast<std::size_t>(running_)]->wake_tick = wake_tick;
+  switch_to_host();
+  guard_progress();
+}
+
+void TaskScheduler::end_task() {
+  if (running_ < 0) return;
+  tasks_[static_cast<std::size_t>(running_)]->finished = true;
+  switch_to_host();
+}
+
+int TaskScheduler::live_tasks() const {
+  int n = 0;
+  for (const auto& t : tasks_) n += t->finished ? 0 : 1;
+  return n;
+}
+
+bool TaskScheduler::run(std::uint32_t now_tick) {
+  fw::sdk::ScopedContext scope(context_);
+  // Tasks created during this pass start on the next tick (index bound taken first).
+  const std::size_t n = tasks_.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    Task& t = *tasks_[i];
+    if (t.finished || static_cast<std::int32_t>(now_tick - t.wake_tick) < 0) continue;
+    if (!t.started) {
+      t.started = true;
+      t.wake_tick = now_tick;
+    }
+    running_ = static_cast<int>(i);
+    Fault fault;
+    const bool ok = guarded_call([&] { swapcontext(&host_, &t.context); }, &fault);
+    running_ = -1;
+    if (!ok) {
+      t.finished = true;  // its stack is abandoned
+      fault_ = fault;
+      faulted_task_ = t.name;
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace crazysim::rt::apps
