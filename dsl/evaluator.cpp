@@ -30,9 +30,9 @@ const std::vector<std::string>& keys_for(Context ctx) {
       "latency",   "uplink_latency",   "downlink_latency", "loss", "retries", "retry_interval",
       "bandwidth", "drones_per_radio", "outage",           "let",  "for",     "if"};
   static const std::vector<std::string> mocap = {"rate", "noise", "latency", "send", "let"};
-  static const std::vector<std::string> drone = {"model",       "controller", "estimator", "mass",
-                                                 "radio",       "param",      "yaw",       "mocap",
-                                                 "positioning", "let",        "for",       "if"};
+  static const std::vector<std::string> drone = {
+      "model", "controller", "estimator",   "mass", "radio", "param", "yaw",
+      "mocap", "app",        "positioning", "let",  "for",   "if"};
   static const std::vector<std::string> at = {"let", "for", "if"};
   static const std::vector<std::string> import = {
       "let", "drone", "fleet", "world", "radio", "mocap", "positioning", "import", "for", "if"};

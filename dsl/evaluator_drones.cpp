@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <regex>
 
 #include "dsl/call_args.h"
@@ -256,6 +257,29 @@ void DroneEvaluator::exec_drone_setting(const ast::Stmt& s) {
     PositioningSpec p = state_.scenario->positioning;
     world_.exec_positioning(s, p);
     for (int d : block_.drones) state_.scenario->drones[d].positioning = p;
+    return;
+  }
+  if (k == "app") {
+    if (!s.main || s.main->kind != ast::Expr::Kind::String || !s.clauses.empty() || s.assign ||
+        s.has_block) {
+      error(s.main ? s.main->where : s.where, "`app` needs the app's folder in quotes",
+            "write `app \"apps/my_controller\"` (relative to this file)");
+      return;
+    }
+    if (s.main->text.empty()) {
+      error(s.main->where, "`app` needs a folder name", "write `app \"apps/my_controller\"`");
+      return;
+    }
+    AppSpec app;
+    app.written = s.main->text;
+    app.file = diag_.file().name();
+    app.where = s.main->where;
+    const std::filesystem::path p(app.written);
+    app.path =
+        p.is_absolute()
+            ? p.lexically_normal().string()
+            : (std::filesystem::path(app.file).parent_path() / p).lexically_normal().string();
+    for (int d : block_.drones) state_.scenario->drones[d].app = app;
     return;
   }
   if (k == "param") {

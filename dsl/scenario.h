@@ -96,6 +96,15 @@ struct ParamSetting {
   SourceRange where;
 };
 
+// `app "apps/my_controller"`: a Crazyflie app folder (C sources, app-config) the drone
+// runs (runtime/apps).
+struct AppSpec {
+  std::string path;     // resolved: absolute, or relative to the working directory
+  std::string written;  // as the scenario wrote it
+  std::string file;     // the scenario (or imported) file of the `app` line
+  SourceRange where;
+};
+
 struct DroneSpec {
   std::string name;                            // "cf1"
   Vec3 position_m;                             // initial position
@@ -107,6 +116,7 @@ struct DroneSpec {
   std::string radio;                           // radio profile name ("" = default)
   std::optional<PositioningSpec> positioning;  // per-drone override
   std::vector<ParamSetting> params;
+  std::optional<AppSpec> app;
   SourceRange where;
 };
 

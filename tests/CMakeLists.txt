@@ -9,7 +9,8 @@ foreach(layer firmware dsl runtime)
     target_compile_definitions(${layer}_tests PRIVATE
       CRAZYSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" CRAZYSIM_BINARY="$<TARGET_FILE:crazysim>")
     gtest_discover_tests(${layer}_tests DISCOVERY_TIMEOUT 60
-      PROPERTIES ENVIRONMENT "CRAZYSIM_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+      PROPERTIES ENVIRONMENT
+      "CRAZYSIM_SOURCE_DIR=${PROJECT_SOURCE_DIR};CRAZYSIM_CACHE_DIR=${PROJECT_BINARY_DIR}/app_cache")
   endif()
 endforeach()
 # The SDK's struct layouts as C and C++ apps see them (tests/firmware/sdk/layout_test.cpp).

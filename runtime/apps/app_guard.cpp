@@ -27,8 +27,15 @@ struct ThreadSlot {
   std::atomic<std::uint64_t> progress{0};
 };
 
-std::mutex g_slots_mutex;
-std::vector<ThreadSlot*> g_slots;
+// Never destroyed: the watchdog thread and exiting threads use them until the very end.
+struct Slots {
+  std::mutex mutex;
+  std::vector<ThreadSlot*> list;
+};
+Slots& slots() {
+  static Slots* s = new Slots;
+  return *s;
+}
 std::once_flag g_install_once;
 
 struct ThreadState {
@@ -37,8 +44,8 @@ struct ThreadState {
   std::vector<char> alt_stack;
   ~ThreadState() {
     if (slot == nullptr) return;
-    std::lock_guard<std::mutex> lock(g_slots_mutex);
-    for (auto& s : g_slots) {
+    std::lock_guard<std::mutex> lock(slots().mutex);
+    for (auto& s : slots().list) {
       if (s == slot) s = nullptr;
     }
     delete slot;
@@ -73,10 +80,10 @@ void watchdog() {
   std::vector<std::pair<std::uint64_t, int>> seen;  // last progress, periods unchanged
   for (;;) {
     std::this_thread::sleep_for(period);
-    std::lock_guard<std::mutex> lock(g_slots_mutex);
-    seen.resize(g_slots.size(), {0, 0});
-    for (std::size_t i = 0; i < g_slots.size(); ++i) {
-      ThreadSlot* s = g_slots[i];
+    std::lock_guard<std::mutex> lock(slots().mutex);
+    seen.resize(slots().list.size(), {0, 0});
+    for (std::size_t i = 0; i < slots().list.size(); ++i) {
+      ThreadSlot* s = slots().list[i];
       if (s == nullptr || !s->active.load(std::memory_order_relaxed)) {
         seen[i] = {0, 0};
         continue;
@@ -116,8 +123,8 @@ void prepare_thread() {
   sigaltstack(&ss, nullptr);
   auto* slot = new ThreadSlot;
   slot->thread = pthread_self();
-  std::lock_guard<std::mutex> lock(g_slots_mutex);
-  g_slots.push_back(slot);
+  std::lock_guard<std::mutex> lock(slots().mutex);
+  slots().list.push_back(slot);
   t_state.slot = slot;
 }
 

@@ -1,11 +1,12 @@
 #include "runtime/apps/drone_app.h"
 
 #include <dlfcn.h>
-#include <sys/mman.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -182,31 +183,23 @@ std::unique_ptr<DroneApp> DroneApp::load(const BuildResult& build, const std::st
 }
 
 bool DroneApp::open(std::vector<std::string>* errors) {
-  // A private copy: dlopen loads a file once per process, so each drone gets its own file
-  // (an anonymous memory file with the shared object's bytes).
-  std::ifstream in(so_path_, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const std::string bytes = ss.str();
-  if (bytes.empty()) {
-    errors->push_back("cannot read " + so_path_);
+  // A private copy: dlopen loads a path once per process, so each drone loads its own file
+  // (a copy of the shared object under a unique name, removed once mapped).
+  static std::atomic<unsigned long> copies{0};
+  const std::string path = so_path_ + ".copy-" + std::to_string(getpid()) + "-" +
+                           std::to_string(copies.fetch_add(1)) + ".so";
+  std::error_code ec;
+  std::filesystem::copy_file(so_path_, path, std::filesystem::copy_options::overwrite_existing, ec);
+  if (ec) {
+    errors->push_back("cannot copy the app for drone " + drone_ + ": " + ec.message());
     return false;
   }
-  const int fd = memfd_create(("crazysim-app-" + drone_).c_str(), MFD_CLOEXEC);
-  if (fd < 0 || write(fd, bytes.data(), bytes.size()) != static_cast<ssize_t>(bytes.size())) {
-    if (fd >= 0) close(fd);
-    errors->push_back("cannot copy the app for drone " + drone_);
-    return false;
-  }
-  const std::string path = "/proc/self/fd/" + std::to_string(fd);
   handle_ = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
-  close(fd);
+  std::filesystem::remove(path, ec);
   if (handle_ == nullptr) {
     const char* e = dlerror();
     std::string why = e ? e : "dlopen failed";
-    if (const auto at = why.find(": "); at != std::string::npos && why.rfind("/proc/", 0) == 0) {
-      why = why.substr(at + 2);
-    }
+    if (const auto at = why.find(".so: "); at != std::string::npos) why = why.substr(at + 5);
     errors->push_back("cannot load the app: " + why +
                       (why.find("undefined symbol") != std::string::npos
                            ? " (not a function of crazysim's SDK: docs/apps.md lists them)"

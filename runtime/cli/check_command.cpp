@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "dsl/frontend.h"
+#include "runtime/apps/fleet_apps.h"
 #include "runtime/cli/commands.h"
 #include "runtime/cli/progress_bar.h"
 #include "runtime/cli/suite_inputs.h"
@@ -242,6 +243,13 @@ int check(const CheckArgs& args) {
             if (e.predicate)
               largest_separation_threshold(*e.predicate, result.separation_threshold_m);
         if (bar) bar->advance(std::max(0.0, result.sim_time_s - flown));
+      } catch (const rt::apps::AppFault& e) {
+        // The app's code crashed or ran away: the run ends in an error at its `app` line.
+        result = internal_error_result(*job.scenario, e.what());
+        result.diagnostics.back().message = std::string("app fault: ") + e.what();
+        result.diagnostics.back().file = e.app.file;
+        result.diagnostics.back().where = e.app.where;
+        internal = true;
       } catch (const std::exception& e) {
         result = internal_error_result(*job.scenario, e.what());
         internal = true;

@@ -7,6 +7,7 @@
 
 #include "firmware/crazyflie.h"
 #include "firmware/stack.h"
+#include "runtime/apps/fleet_apps.h"
 #include "runtime/ground/follow_player.h"
 #include "runtime/ground/mocap.h"
 #include "runtime/ground/timeline.h"
@@ -114,6 +115,8 @@ struct Simulation::Impl {
   std::vector<ExpectationMonitor> monitors;
   std::vector<DroneObservation> observations;
   std::vector<dsl::Diagnostic> diagnostics;
+  // The drones' apps (after `firmware`: destroyed before it).
+  apps::FleetApps apps;
   dsl::SimTime now = 0;
   bool stopped = false;  // after_tick asked to end the run
 
@@ -137,6 +140,7 @@ struct Simulation::Impl {
         ground_mocap(ground_mocap_targets(s), s.seed, MocapSending::Unicast),
         mocap(mocap_targets(s, radio), s.seed),
         pool(std::max(1, std::min(o.threads, world.partition_count()))) {
+    apps = apps::FleetApps(s, firmware, &diagnostics);
     for (std::size_t i = 0; i < s.drones.size(); ++i) {
       const auto& d = s.drones[i];
       names.push_back(d.name);
@@ -294,6 +298,7 @@ struct Simulation::Impl {
       // estimator sees only its sensors and the packets that reach it over the radio.
       if (perfect[i]) cf.set_true_pose(perfect_pose(t));
       cf.tick(sense(i, t));
+      apps.run_tasks(i);
       world.set_motor_pwm(i, cf.motor_pwm());
     }
     if (!options.profile_stages) {
@@ -309,6 +314,7 @@ struct Simulation::Impl {
   void run_firmware_and_physics() {
     world.begin_tick(now);
     pool.run(world.partition_count(), [this](int p) { run_partition(p); });
+    if (!apps.empty()) apps.check();  // a fault in app code ends the run (AppFault)
     world.end_tick();
     ground_mocap.capture(now + kTick, world);
     // Downlink packets enter the radio in drone order, after the parallel stage.

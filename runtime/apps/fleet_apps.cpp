@@ -1,0 +1,63 @@
+#include "runtime/apps/fleet_apps.h"
+
+#include <map>
+
+#include "firmware/crazyflie.h"
+
+namespace crazysim::rt::apps {
+
+namespace {
+
+dsl::Diagnostic at_app_line(const dsl::AppSpec& app, std::string message, std::string help) {
+  dsl::Diagnostic d;
+  d.file = app.file;
+  d.where = app.where;
+  d.message = std::move(message);
+  d.help = std::move(help);
+  return d;
+}
+
+}  // namespace
+
+FleetApps::FleetApps(const dsl::Scenario& s,
+                     const std::vector<std::unique_ptr<fw::Crazyflie>>& firmware,
+                     std::vector<dsl::Diagnostic>* diagnostics) {
+  apps_.resize(s.drones.size());
+  specs_.resize(s.drones.size());
+  std::map<std::string, BuildResult> builds;  // by folder: each built once
+  for (std::size_t i = 0; i < s.drones.size(); ++i) {
+    const auto& spec = s.drones[i].app;
+    if (!spec) continue;
+    specs_[i] = *spec;
+    auto it = builds.find(spec->path);
+    const bool first = it == builds.end();
+    if (first) it = builds.emplace(spec->path, build_app(spec->path)).first;
+    const BuildResult& b = it->second;
+    if (!b.ok) {
+      if (!first) continue;  // reported once, at the first drone's line
+      std::string help;
+      for (std::size_t e = 1; e < b.errors.size() && e < 4; ++e) help += b.errors[e] + "\n  ";
+      help += "`crazysim app build " + spec->path + "` shows the compiler's whole output";
+      diagnostics->push_back(at_app_line(
+          *spec, "the app `" + spec->written + "` does not build: " + b.errors.front(), help));
+      continue;
+    }
+    std::vector<std::string> errors;
+    apps_[i] = DroneApp::load(b, spec->written, *firmware[i], s.drones[i].name, &errors);
+    if (!apps_[i]) {
+      if (errors.empty()) errors.push_back("it cannot be loaded");
+      diagnostics->push_back(
+          at_app_line(*spec, "the app `" + spec->written + "`: " + errors.front(), "docs/apps.md"));
+      continue;
+    }
+    ++count_;
+  }
+}
+
+void FleetApps::check() const {
+  for (std::size_t i = 0; i < apps_.size(); ++i) {
+    if (apps_[i] && apps_[i]->failed()) throw AppFault(apps_[i]->error(), specs_[i]);
+  }
+}
+
+}  // namespace crazysim::rt::apps

@@ -1,0 +1,54 @@
+// The apps of a scenario's drones: each distinct app folder built once (a compile error is
+// a diagnostic at the drone's `app` line, quoting the compiler), a private copy loaded into
+// every drone that names it, its tasks run after the drone's tick, and its faults turned
+// into AppFault once the tick's parallel stage is over (in drone order, so the same drone is
+// named whatever the thread count).
+#pragma once
+
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "dsl/diagnostic.h"
+#include "dsl/scenario.h"
+#include "runtime/apps/drone_app.h"
+
+namespace crazysim::fw {
+class Crazyflie;
+}
+
+namespace crazysim::rt::apps {
+
+// A run stopped by a fault in app code: what() names the drone, the app, the signal or
+// runaway, the function and source line; `app` is the drone's `app` line.
+struct AppFault : std::runtime_error {
+  AppFault(const std::string& what, dsl::AppSpec app)
+      : std::runtime_error(what), app(std::move(app)) {}
+  dsl::AppSpec app;
+};
+
+class FleetApps {
+ public:
+  FleetApps() = default;
+  // Builds and loads every drone's app; problems go to `diagnostics` (errors: not ready).
+  FleetApps(const dsl::Scenario& s, const std::vector<std::unique_ptr<fw::Crazyflie>>& firmware,
+            std::vector<dsl::Diagnostic>* diagnostics);
+
+  bool empty() const { return count_ == 0; }
+  // Drone `i`'s tasks (call from the thread that ticks it, after its tick).
+  void run_tasks(int i) {
+    if (i < static_cast<int>(apps_.size()) && apps_[i]) apps_[i]->run_tasks();
+  }
+  // Throws AppFault for the first drone (in order) whose app failed.
+  void check() const;
+
+  DroneApp* app(int i) { return i < static_cast<int>(apps_.size()) ? apps_[i].get() : nullptr; }
+
+ private:
+  std::vector<std::unique_ptr<DroneApp>> apps_;  // per drone; null without an app
+  std::vector<dsl::AppSpec> specs_;
+  int count_ = 0;
+};
+
+}  // namespace crazysim::rt::apps

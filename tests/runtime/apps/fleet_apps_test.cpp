@@ -1,0 +1,129 @@
+// Apps in scenarios: every drone its own copy, tasks on simulated time, faults and misuse
+// ending the run with a message that names drone, app, function and line.
+#include "runtime/apps/fleet_apps.h"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <string>
+
+#include "firmware/crazyflie.h"
+#include "tests/runtime/scenario_fixture.h"
+
+namespace crazysim::rt::apps {
+namespace {
+
+using rt::testing::load;
+
+std::string data(const std::string& app) {
+  return std::string(CRAZYSIM_SOURCE_DIR) + "/tests/runtime/apps/data/" + app;
+}
+
+std::string one_drone(const std::string& app, const std::string& duration = "2 s") {
+  return "scenario \"app\"\nduration " + duration + "\ndrone cf1 at (0, 0, 0) m {\n  app \"" +
+         data(app) + "\"\n}\n";
+}
+
+TEST(FleetApps, EveryDroneHasItsOwnGlobals) {
+  const dsl::Scenario s = load(
+      "scenario \"two copies\"\nduration 1 s\n"
+      "drone cf1 at (0, 0, 0) m { app \"" +
+      data("counter") +
+      "\" }\n"
+      "drone cf2 at (1, 0, 0) m {\n  app \"" +
+      data("counter") +
+      "\"\n"
+      "  param \"counter.step\" = 3\n}\n");
+  Simulation sim(s, RunOptions{});
+  ASSERT_TRUE(sim.ready());
+  for (int i = 0; i < 1000; ++i) sim.step();
+  fw::Crazyflie& a = sim.firmware(0);
+  fw::Crazyflie& b = sim.firmware(1);
+  // appMain starts after the first tick (tick 1) and wakes every 10 ms of simulated time:
+  // at ticks 11, 21, ... 991 in the first 1000 ticks, on both drones.
+  EXPECT_EQ(*a.log_value("counter.wakeups"), 99);
+  EXPECT_EQ(*b.log_value("counter.wakeups"), 99);
+  EXPECT_EQ(*a.log_value("counter.lastTick"), 991);
+  EXPECT_EQ(*a.log_value("counter.total"), 99);   // step 1
+  EXPECT_EQ(*b.log_value("counter.total"), 297);  // step 3, on cf2 only
+  EXPECT_EQ(*a.log_value("counter.callbacks"), 0);
+  EXPECT_EQ(*b.log_value("counter.callbacks"), 1);  // PARAM_ADD_WITH_CALLBACK ran once
+  // Written by the scenario, the app's param is in the drone's TOC like a firmware one.
+  EXPECT_EQ(*b.param("counter.step"), 3);
+  EXPECT_TRUE(b.set_param("counter.step", 5));
+  EXPECT_EQ(*b.log_value("counter.callbacks"), 2);
+}
+
+TEST(FleetApps, ACrashingControllerEndsTheRunNamingWhere) {
+  try {
+    run_scenario(load(one_drone("crash_controller")), RunOptions{});
+    FAIL() << "the run went on";
+  } catch (const AppFault& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("drone cf1"), std::string::npos) << what;
+    EXPECT_NE(what.find("crash_controller"), std::string::npos) << what;
+    EXPECT_NE(what.find("segmentation fault"), std::string::npos) << what;
+    EXPECT_NE(what.find("in controllerOutOfTree"), std::string::npos) << what;
+    EXPECT_NE(what.find("crash.c:16"), std::string::npos) << what;
+    EXPECT_NE(what.find("at 0.50"), std::string::npos) << what;
+    EXPECT_EQ(e.app.where.line, 4);
+  }
+}
+
+TEST(FleetApps, ATaskThatNeverYieldsIsStopped) {
+  const auto t0 = std::chrono::steady_clock::now();
+  try {
+    run_scenario(load(one_drone("runaway_task")), RunOptions{});
+    FAIL() << "the run went on";
+  } catch (const AppFault& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("runaway"), std::string::npos) << what;
+    EXPECT_NE(what.find("in appMain"), std::string::npos) << what;
+    EXPECT_NE(what.find("runaway.c:10"), std::string::npos) << what;
+  }
+  const double wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_LT(wall_s, kRunawayLimit_s + 20);  // stopped, not hung
+}
+
+TEST(FleetApps, AnAbortIsAFault) {
+  try {
+    run_scenario(load(one_drone("abort_task")), RunOptions{});
+    FAIL() << "the run went on";
+  } catch (const AppFault& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("abort"), std::string::npos) << what;
+    EXPECT_NE(what.find("in appMain"), std::string::npos) << what;
+    EXPECT_NE(what.find("aborting.c"), std::string::npos) << what;
+  }
+}
+
+TEST(FleetApps, DelayingTheStabilizerIsAnError) {
+  try {
+    run_scenario(load(one_drone("delay_in_controller")), RunOptions{});
+    FAIL() << "the run went on";
+  } catch (const AppFault& e) {
+    EXPECT_NE(std::string(e.what()).find("vTaskDelay called outside a task"), std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(FleetApps, ACompileErrorIsADiagnosticAtTheAppLine) {
+  Simulation sim(load(one_drone("bad_syntax")), RunOptions{});
+  EXPECT_FALSE(sim.ready());
+  ASSERT_FALSE(sim.diagnostics().empty());
+  const dsl::Diagnostic& d = sim.diagnostics().front();
+  EXPECT_EQ(d.where.line, 4);
+  EXPECT_NE(d.message.find("does not build: src/bad.c:5:"), std::string::npos) << d.message;
+}
+
+TEST(FleetApps, AFunctionOutsideTheSdkIsADiagnostic) {
+  Simulation sim(load(one_drone("undefined_symbol")), RunOptions{});
+  EXPECT_FALSE(sim.ready());
+  ASSERT_FALSE(sim.diagnostics().empty());
+  EXPECT_NE(sim.diagnostics().front().message.find("ledseqRun"), std::string::npos)
+      << sim.diagnostics().front().message;
+}
+
+}  // namespace
+}  // namespace crazysim::rt::apps
