@@ -47,7 +47,8 @@ struct LogEntryC {
   char* name;
   void* address;
 };
-constexpr std::uint8_t kParamGroup = 0x80, kParamStart = 1, kParamCore = 0x20, kParamRonly = 0x40;
+constexpr std::uint8_t kParamGroup = 0x80, kParamStart = 1, kParamCore = 0x20, kParamRonly = 0x40,
+                       kParamPersistentExtended = 0x01;  // PARAM_PERSISTENT >> 8
 // CRAZYSIM_SDK_ABI_VERSION of firmware/sdk/include/crazysim_sdk.h.
 constexpr int kSdkAbiVersion = 1;
 constexpr std::uint8_t kLogGroup = 0x80, kLogStart = 1, kLogByFunction = 0x40;
