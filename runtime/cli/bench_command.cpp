@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -29,6 +30,7 @@ struct BenchOptions {
   std::string json;
   int threads = 0;   // 0 = the number of cores
   bool mpc = false;  // time the ground-station MPC's solves instead
+  std::string app;   // also fly each fleet on this app (docs/apps.md), side by side
 };
 
 // `--mpc`: the MPC's solve time per drone per control step, on the paper's lemniscate flown
@@ -69,7 +71,7 @@ int run_mpc_bench(const BenchOptions& o) {
 
 // A hovering fleet: a square grid 0.5 m apart (out of each other's downwash), all taking
 // off to 0.5 m at 0.2 s and holding there, positioned by motion capture over the radio.
-dsl::Scenario hovering_fleet(int n, double seconds) {
+dsl::Scenario hovering_fleet(int n, double seconds, const std::string& app = "") {
   dsl::Scenario s;
   s.file = "<bench>";
   s.title = "bench: " + std::to_string(n) + " hovering drones";
@@ -84,6 +86,7 @@ dsl::Scenario hovering_fleet(int n, double seconds) {
     d.name = "cf" + std::to_string(i + 1);
     d.position_m = {0.5 * (i % side), 0.5 * (i / side), 0};
     d.estimator = "kalman";
+    if (!app.empty()) d.app = dsl::AppSpec{app, app, "<bench>", {}};
     s.drones.push_back(d);
     fleet.members.push_back(i);
   }
@@ -142,10 +145,23 @@ int run_bench(const BenchOptions& o) {
   std::printf("%7s %8s %9s %12s %9s %9s %9s %9s %9s %9s %10s\n", "drones", "sim s", "wall s", "RTF",
               "us/dr/tk", "cpu us", "firmware", "physics", "radio", "monitors", "KiB/drone");
   nlohmann::json results = nlohmann::json::array();
+  std::string app;
+  if (!o.app.empty()) {
+    std::error_code ec;
+    app = std::filesystem::absolute(o.app, ec).lexically_normal().string();
+    std::printf("each size flown twice: on the built-in PID, then every drone on the app %s\n",
+                app.c_str());
+  }
+  std::vector<std::pair<int, std::string>> flights;  // (size, app or "")
   for (int n : sizes) {
+    flights.push_back({n, ""});
+    if (!app.empty()) flights.push_back({n, app});
+  }
+  double pid_rtf = 0;
+  for (const auto& [n, flight_app] : flights) {
     // Long enough to be measured, short enough for a fleet of a thousand.
     const double seconds = o.seconds > 0 ? o.seconds : std::clamp(60.0 / n, 2.0, 10.0);
-    const dsl::Scenario scenario = hovering_fleet(n, seconds);
+    const dsl::Scenario scenario = hovering_fleet(n, seconds, flight_app);
     rt::RunOptions options;
     options.threads = threads;
     options.profile_stages = true;
@@ -171,12 +187,20 @@ int run_bench(const BenchOptions& o) {
     // CPU time is what a loaded machine cannot inflate: the cost of the work itself.
     const double cpu_us_per_drone_tick = cpu_s * 1e6 / (ticks * n);
     const double kib_per_drone = std::max(0.0, double(rss_peak - rss_before)) / n;
-    std::printf("%7d %8.1f %9.2f %11.2fx %9.2f %9.2f %8.1f%% %8.1f%% %8.1f%% %8.1f%% %10.1f\n", n,
+    std::printf("%7d %8.1f %9.2f %11.2fx %9.2f %9.2f %8.1f%% %8.1f%% %8.1f%% %8.1f%% %10.1f%s\n", n,
                 r.sim_time_s, r.timing.wall_s, r.timing.rtf, us_per_drone_tick,
                 cpu_us_per_drone_tick, 100 * share(st.firmware_s), 100 * share(st.physics_s),
-                100 * share(st.radio_s + st.ground_s), 100 * share(st.monitors_s), kib_per_drone);
+                100 * share(st.radio_s + st.ground_s), 100 * share(st.monitors_s), kib_per_drone,
+                flight_app.empty() ? "" : "  app");
+    if (flight_app.empty()) {
+      pid_rtf = r.timing.rtf;
+    } else if (pid_rtf > 0) {
+      std::printf("%7d drones: the app flies at %.2fx the real-time factor of the built-in PID\n",
+                  n, r.timing.rtf / pid_rtf);
+    }
     std::fflush(stdout);
     results.push_back({{"drones", n},
+                       {"app", flight_app},
                        {"sim_s", r.sim_time_s},
                        {"wall_s", r.timing.wall_s},
                        {"rtf", r.timing.rtf},
@@ -212,6 +236,8 @@ void add_bench_command(CLI::App& app, Runner& run) {
                   "Simulated seconds per size (default: 60 / drones, within 2..10)");
   cmd->add_option("--json", opts->json, "Also write the results as JSON to this file");
   cmd->add_option("-j,--jobs", opts->threads, "Worker threads (default: the number of cores)");
+  cmd->add_option("--app", opts->app,
+                  "Also fly each fleet with every drone on this app folder (side by side)");
   cmd->add_flag("--mpc", opts->mpc,
                 "Time the ground-station MPC's solves instead (median and p99 per solve)");
   cmd->callback([&run, opts] { run = [opts] { return run_bench(*opts); }; });

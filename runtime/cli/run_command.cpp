@@ -37,6 +37,7 @@ struct RunArgs {
   std::string variant;
   std::optional<std::uint64_t> seed;
   int threads = 1;
+  bool console = false;
 };
 
 std::string csv_header(const std::vector<std::string>& log_vars) {
@@ -106,6 +107,15 @@ ExitCode run(const RunArgs& args) {
 
   rt::RunOptions options;
   options.threads = std::max(1, args.threads);
+  std::vector<std::string> drone_names;
+  for (const auto& d : scenario.drones) drone_names.push_back(d.name);
+  if (args.console) {
+    // TIME DRONE: text, as each line ends (simulated time, s).
+    options.on_console = [&drone_names](dsl::SimTime now, int drone, const std::string& line) {
+      std::printf("%.3f %s: %s\n", dsl::time_to_seconds(now),
+                  drone_names.at(static_cast<std::size_t>(drone)).c_str(), line.c_str());
+    };
+  }
   rt::Simulation sim(scenario, options);
   for (const auto& d : sim.diagnostics()) std::fputs(dsl::format_diagnostic(d).c_str(), stderr);
   if (!sim.ready()) {
@@ -195,6 +205,8 @@ void add_run_command(CLI::App& app, Runner& runner) {
   cmd->add_option("--variant", args->variant, "Which variant of a sweep to fly");
   cmd->add_option("--seed", args->seed, "Override the scenario's seed");
   cmd->add_option("-j,--jobs", args->threads, "Worker threads for the fleet's partitions");
+  cmd->add_flag("--console", args->console,
+                "Print every console line of every drone as `TIME DRONE: text` (DEBUG_PRINT)");
   cmd->callback([&runner, args] { runner = [args] { return run(*args); }; });
 }
 

@@ -216,6 +216,25 @@ std::string events_table(const RunResult& r, const HtmlLimits& lim) {
   return s;
 }
 
+// What the drones printed on their consoles, per drone (at most 200 lines each here; the
+// JSON report keeps them all).
+std::string console_block(const RunResult& r) {
+  if (r.console.empty()) return "";
+  constexpr std::size_t kShown = 200;
+  std::string s = "<h3>Console</h3>\n";
+  for (const auto& c : r.console) {
+    s += "<details><summary>" + escape_xml(c.drone) + " (" + std::to_string(c.lines.size()) +
+         " lines)</summary>\n<pre>";
+    for (std::size_t i = 0; i < c.lines.size() && i < kShown; ++i)
+      s += short_number(c.lines[i].time_s, 3) + " " + escape_xml(c.lines[i].text) + "\n";
+    s += "</pre>";
+    const std::size_t hidden = (c.lines.size() > kShown ? c.lines.size() - kShown : 0) + c.dropped;
+    if (hidden) s += fmt::format("<p class=\"note\">{} more lines not shown.</p>", hidden);
+    s += "</details>\n";
+  }
+  return s;
+}
+
 std::string diagnostics_block(const RunResult& r) {
   if (r.diagnostics.empty()) return "";
   std::string s = "<h3>Diagnostics</h3>\n<pre class=\"diagnostics\">";
@@ -563,6 +582,7 @@ std::string run_section(const RunResult& r, const HtmlLimits& lim, std::size_t i
   s += margin_plots(r, lim);
   s += replay_block(r, lim, index);
   s += events_table(r, lim);
+  s += console_block(r);
   return s + "</section>\n";
 }
 

@@ -137,6 +137,19 @@ Json run_json(const RunResult& r) {
   for (const auto& d : r.diagnostics) j["diagnostics"].push_back(diagnostic_json(d));
   j["radio"] = Json::array();
   for (const auto& s : r.radio) j["radio"].push_back(radio_json(s));
+  // Only runs whose drones printed have a console (reports stay as they were otherwise).
+  if (!r.console.empty()) {
+    j["console"] = Json::array();
+    for (const auto& c : r.console) {
+      Json d;
+      d["drone"] = c.drone;
+      d["lines"] = Json::array();
+      for (const auto& l : c.lines)
+        d["lines"].push_back({{"t_s", fixed(l.time_s, 3)}, {"text", l.text}});
+      if (c.dropped) d["dropped"] = c.dropped;
+      j["console"].push_back(std::move(d));
+    }
+  }
   j["timing"] = {{"wall_s", fixed(r.timing.wall_s, 3)}, {"rtf", fixed(r.timing.rtf, 3)}};
   return j;
 }
@@ -319,6 +332,22 @@ RunResult parse_run(const Json& j, const std::string& where, Reader& in) {
       s.uplink = in.link(radio[i], "uplink", w);
       s.downlink = in.link(radio[i], "downlink", w);
       r.radio.push_back(std::move(s));
+    }
+  }
+  if (j.is_object() && j.contains("console")) {
+    const Json& console = in.array(j, "console", where);
+    for (std::size_t i = 0; i < console.size(); ++i) {
+      std::string w = where + ".console[" + std::to_string(i) + "]";
+      DroneConsole c;
+      c.drone = in.str(console[i], "drone", w);
+      const Json& lines = in.array(console[i], "lines", w);
+      for (std::size_t k = 0; k < lines.size(); ++k) {
+        const std::string lw = w + ".lines[" + std::to_string(k) + "]";
+        c.lines.push_back({in.num(lines[k], "t_s", lw), in.str(lines[k], "text", lw)});
+      }
+      if (console[i].is_object() && console[i].contains("dropped"))
+        c.dropped = static_cast<std::uint64_t>(in.integer(console[i], "dropped", w));
+      r.console.push_back(std::move(c));
     }
   }
   const Json* timing = in.field(j, "timing", where);

@@ -59,6 +59,19 @@ struct Timing {
   StageTiming stages;
 };
 
+// What one drone printed on its console (CRTP port 0: DEBUG_PRINT of the firmware and its
+// app), line by line, stamped with the tick the line ended on.
+struct ConsoleLine {
+  double time_s = 0;
+  std::string text;  // without the newline
+};
+struct DroneConsole {
+  std::string drone;
+  std::vector<ConsoleLine> lines;
+  std::uint64_t dropped = 0;  // lines past the kept maximum (kMaxConsoleLines)
+};
+constexpr std::size_t kMaxConsoleLines = 2000;
+
 struct RunResult {
   std::string file;
   std::string title;
@@ -74,6 +87,7 @@ struct RunResult {
   std::vector<std::pair<double, double>> separation_trace;  // (t s, closest pair distance m)
   std::optional<double> separation_threshold_m;
   std::vector<RadioStats> radio;
+  std::vector<DroneConsole> console;  // the drones that printed, in drone order
   Timing timing;
 };
 

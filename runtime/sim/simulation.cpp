@@ -125,6 +125,8 @@ struct Simulation::Impl {
   std::vector<DroneTrace> traces;
   std::vector<std::pair<double, double>> separation_trace;
   std::vector<Event> events;
+  std::vector<DroneConsole> console;         // per drone, once one printed
+  std::vector<std::string> console_pending;  // the line each drone is printing
   ClosestPairFinder closest;
   std::vector<Eigen::Vector3d> positions;  // scratch for the separation trace
 
@@ -320,11 +322,41 @@ struct Simulation::Impl {
     // Downlink packets enter the radio in drone order, after the parallel stage.
     for (std::size_t i = 0; i < firmware.size(); ++i) {
       auto& out = firmware[i]->outbox();
-      for (const auto& p : out) radio.send_downlink(now, static_cast<int>(i), p);
+      for (const auto& p : out) {
+        if (p.port() == static_cast<std::uint8_t>(fw::CrtpPort::Console)) console_text(i, p);
+        radio.send_downlink(now, static_cast<int>(i), p);
+      }
       out.clear();
     }
     for (auto& e : world.take_events())
       events.push_back({dsl::time_to_seconds(e.time), names.at(e.drone), e.kind, e.detail});
+  }
+
+  // Console packets become lines (a line ends at '\n').
+  void console_text(std::size_t drone, const fw::CrtpPacket& p) {
+    if (console.size() < firmware.size()) {
+      console.resize(firmware.size());
+      console_pending.resize(firmware.size());
+      for (std::size_t i = 0; i < console.size(); ++i) console[i].drone = names.at(i);
+    }
+    std::string& pending = console_pending[drone];
+    for (int k = 0; k < p.size; ++k) {
+      const char c = static_cast<char>(p.data[static_cast<std::size_t>(k)]);
+      if (c != '\n') {
+        pending.push_back(c);
+        continue;
+      }
+      // Stamped with the end of the tick that printed it: the firmware's own clock then.
+      const dsl::SimTime at = now + kTick;
+      if (options.on_console) options.on_console(at, static_cast<int>(drone), pending);
+      DroneConsole& dc = console[drone];
+      if (dc.lines.size() < kMaxConsoleLines) {
+        dc.lines.push_back({dsl::time_to_seconds(at), pending});
+      } else {
+        ++dc.dropped;
+      }
+      pending.clear();
+    }
   }
 
   void observe() {
@@ -450,6 +482,8 @@ RunResult Simulation::result() const {
   r.sim_time_s = dsl::time_to_seconds(m.now);
   r.diagnostics = m.diagnostics;
   r.events = m.events;
+  for (const auto& c : m.console)
+    if (!c.lines.empty()) r.console.push_back(c);
   r.traces = m.traces;
   r.separation_trace = m.separation_trace;
   r.timing.stages = m.stages;

@@ -35,6 +35,8 @@ struct RunOptions {
   // End of every tick (wall-time pacing); returning false ends the run at `now` (Ctrl-C):
   // the expectations are then judged over the time flown.
   std::function<bool(dsl::SimTime now)> after_tick;
+  // Every console line a drone prints (before the radio: none is lost), in drone order.
+  std::function<void(dsl::SimTime now, int drone, const std::string& line)> on_console;
 };
 
 // One scenario being flown, tick by tick. check runs it to the end as fast as it

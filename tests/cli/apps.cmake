@@ -76,3 +76,22 @@ string(JSON v1 GET "${report}" scenarios 1 verdict)
 if(NOT n EQUAL 2 OR NOT v1 STREQUAL "pass")
   message(FATAL_ERROR "the suite's other run: ${n} runs, second ${v1}\n${report}")
 endif()
+
+# The console: `run --console` prints every line as TIME DRONE: text; JSON keeps them.
+execute_process(COMMAND ${CRAZYSIM} run ${SRC}/examples/apps/hello_world.scn --console
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT out MATCHES "0.001 cf1: HELLOWORLD: Waiting for activation ...\n"
+   OR NOT out MATCHES "\n2.001 cf1: HELLOWORLD: Hello World! \\(1 at 2001 ms\\)\n")
+  message(FATAL_ERROR "run --console: exit ${rc}\n${out}\n${err}")
+endif()
+execute_process(COMMAND ${CRAZYSIM} check ${SRC}/examples/apps/hello_world.scn --quiet
+                        --json ${dir}/console.json
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+file(READ ${dir}/console.json report)
+string(JSON drone GET "${report}" scenarios 0 console 0 drone)
+string(JSON text GET "${report}" scenarios 0 console 0 lines 1 text)
+string(JSON t GET "${report}" scenarios 0 console 0 lines 1 t_s)
+if(NOT rc EQUAL 0 OR NOT drone STREQUAL "cf1" OR NOT text STREQUAL "HELLOWORLD: Hello World! (1 at 2001 ms)"
+   OR NOT t STREQUAL "2.001")
+  message(FATAL_ERROR "the JSON report's console: ${drone} ${t} ${text}\n${report}")
+endif()

@@ -1,0 +1,102 @@
+// The example apps of examples/apps do what their comments say, in a simulated drone.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <string>
+
+#include "firmware/crazyflie.h"
+#include "firmware/param_store.h"
+#include "firmware/stack.h"
+#include "runtime/apps/fleet_apps.h"
+#include "tests/runtime/scenario_fixture.h"
+
+namespace crazysim::rt::apps {
+namespace {
+
+using rt::testing::load;
+
+std::string example(const std::string& app) {
+  return std::string(CRAZYSIM_SOURCE_DIR) + "/examples/apps/" + app;
+}
+
+std::string hover_with(const std::string& app, const std::string& duration) {
+  return "scenario \"example\"\nduration " + duration + "\ndrone cf1 at (0, 0, 0) m {\n  app \"" +
+         example(app) + "\"\n}\nat 1 s: cf1.takeoff(height: 0.6 m, duration: 2 s)\n";
+}
+
+// Flies until `ms` and collects the console text that reaches the ground.
+struct Flight {
+  std::unique_ptr<Simulation> sim;
+  std::string console;
+  std::vector<fw::CrtpPacket> appchannel;
+  Flight(const std::string& text, int ms) {
+    RunOptions o;
+    o.on_downlink = [this](dsl::SimTime, int, const fw::CrtpPacket& p) {
+      if (p.port() == 0) console.append(reinterpret_cast<const char*>(p.data.data()), p.size);
+      if (p.port() == 13 && p.channel() == 2) appchannel.push_back(p);
+    };
+    sim = std::make_unique<Simulation>(load(text), o);
+    EXPECT_TRUE(sim->ready());
+    for (int i = 0; i < ms; ++i) sim->step();
+  }
+};
+
+TEST(ExampleApps, HelloWorldGreetsEveryTwoSeconds) {
+  Flight f(hover_with("hello_world", "8 s"), 7000);
+  EXPECT_EQ(*f.sim->firmware(0).log_value("hello.greetings"), 3);
+  EXPECT_NE(f.console.find("HELLOWORLD: Waiting for activation ...\n"), std::string::npos);
+  EXPECT_NE(f.console.find("HELLOWORLD: Hello World! (3 at 6001 ms)\n"), std::string::npos)
+      << f.console;
+}
+
+TEST(ExampleApps, ParamsAndLogsFromAppMain) {
+  fw::Crazyflie reference{fw::PlatformConfig{}};
+  const double zkp = *reference.param("posCtlPid.zKp");
+  Flight f(hover_with("params_logs", "5 s"), 4000);
+  fw::Crazyflie& cf = f.sim->firmware(0);
+  EXPECT_EQ(*cf.log_value("paramlog.gainRaised"), 1);
+  EXPECT_NEAR(*cf.param("posCtlPid.zKp"), zkp * 1.25, 1e-4);
+  EXPECT_EQ(*cf.log_value("paramlog.estimator"), *cf.param("stabilizer.estimator"));
+  EXPECT_NEAR(*cf.log_value("paramlog.height"), *cf.log_value("stateEstimate.z"), 0.1);
+  EXPECT_NE(f.console.find("PARAMLOG: airborne at"), std::string::npos) << f.console;
+}
+
+TEST(ExampleApps, APersistentParamIsStored) {
+  Flight f(hover_with("persistent_param", "1 s"), 500);
+  fw::Crazyflie& cf = f.sim->firmware(0);
+  EXPECT_EQ(*cf.param("persist.boots"), 1);
+  EXPECT_EQ(*cf.param("persist.stored"), 1);
+  const auto* stored = cf.stack().storage->fetch(fw::ParamStore::key_for("persist.boots"));
+  ASSERT_NE(stored, nullptr);
+  ASSERT_EQ(stored->size(), 2u);
+  EXPECT_EQ((*stored)[0], 1);
+  EXPECT_NE(f.console.find("PERSIST: boot 1, stored"), std::string::npos) << f.console;
+}
+
+TEST(ExampleApps, AppChannelEchoAnswersTheSum) {
+  Flight f(hover_with("appchannel_echo", "2 s"), 100);
+  const float xyz[3] = {1.5f, 2.0f, -0.25f};
+  f.sim->firmware(0).receive(fw::CrtpPacket::make(fw::CrtpPort::Platform, 2, xyz, sizeof xyz));
+  for (int i = 0; i < 100; ++i) f.sim->step();
+  EXPECT_EQ(*f.sim->firmware(0).log_value("appchan.received"), 1);
+  ASSERT_EQ(f.appchannel.size(), 1u);
+  ASSERT_EQ(f.appchannel[0].size, 4);
+  float sum = 0;
+  std::memcpy(&sum, f.appchannel[0].data.data(), 4);
+  EXPECT_EQ(sum, 3.25f);
+}
+
+TEST(ExampleApps, AHighLevelSequenceFromAppMain) {
+  const std::string text =
+      "scenario \"sequence\"\nduration 14 s\ndrone cf1 at (0, 0, 0) m {\n"
+      "  app \"" +
+      example("hl_sequence") + "\"\n}\n";
+  Flight f(text, 5500);
+  EXPECT_GE(*f.sim->firmware(0).log_value("sequence.leg"), 1);
+  for (int i = 5500; i < 14000; ++i) f.sim->step();
+  EXPECT_EQ(*f.sim->firmware(0).log_value("sequence.leg"), 5);
+  EXPECT_NE(f.console.find("SEQUENCE: land\n"), std::string::npos) << f.console;
+}
+
+}  // namespace
+}  // namespace crazysim::rt::apps
