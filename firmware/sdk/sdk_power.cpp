@@ -1,4 +1,4 @@
-// pm.h: the simulated battery as the firmware filters it.
+// pm.h: the simulated battery as the firmware's pm measures it (raw, V).
 #include <algorithm>
 
 #include "firmware/sdk/app_context.h"
@@ -19,7 +19,9 @@ const crazysim::fw::PowerManagement* pm() {
 extern "C" {
 
 float pmGetBatteryVoltage(void) { return pm() ? pm()->battery_voltage() : 0.0f; }
-bool pmIsBatteryLow(void) { return pm() ? pm()->state == 3 : false; }  // lowPower
+float pmGetBatteryVoltageMin(void) { return pm() ? pm()->vbatMin : 0.0f; }
+float pmGetBatteryVoltageMax(void) { return pm() ? pm()->vbatMax : 0.0f; }
+bool pmIsBatteryLow(void) { return pm() ? pm()->is_battery_low() : false; }
 bool pmIsChargerConnected(void) { return false; }
 bool pmIsCharging(void) { return false; }
 bool pmIsDischarging(void) { return true; }

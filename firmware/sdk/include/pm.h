@@ -28,9 +28,11 @@ typedef enum {
   USBWallAdapter,
 } PMUSBPower;
 
-/* Battery voltage, V (low-passed as the firmware does). */
+/* Battery voltage, V (pm.vbat), and its extremes since boot. */
 float pmGetBatteryVoltage(void);
-/* pm.state is lowPower (crazysim does not model the low-battery transitions yet). */
+float pmGetBatteryVoltageMin(void);
+float pmGetBatteryVoltageMax(void);
+/* pm.state is lowPower (below pm.lowVoltage for 5 s). */
 bool pmIsBatteryLow(void);
 bool pmIsChargerConnected(void);
 bool pmIsCharging(void);
