@@ -26,6 +26,7 @@ std::string hover_with(const std::string& app, const std::string& duration) {
 
 // Flies until `ms` and collects the console text that reaches the ground.
 struct Flight {
+  dsl::Scenario scenario;  // the simulation keeps a reference to it
   std::unique_ptr<Simulation> sim;
   std::string console;
   std::vector<fw::CrtpPacket> appchannel;
@@ -35,7 +36,8 @@ struct Flight {
       if (p.port() == 0) console.append(reinterpret_cast<const char*>(p.data.data()), p.size);
       if (p.port() == 13 && p.channel() == 2) appchannel.push_back(p);
     };
-    sim = std::make_unique<Simulation>(load(text), o);
+    scenario = load(text);
+    sim = std::make_unique<Simulation>(scenario, o);
     EXPECT_TRUE(sim->ready());
     for (int i = 0; i < ms; ++i) sim->step();
   }
@@ -58,7 +60,8 @@ TEST(ExampleApps, ParamsAndLogsFromAppMain) {
   EXPECT_NEAR(*cf.param("posCtlPid.zKp"), zkp * 1.25, 1e-4);
   EXPECT_EQ(*cf.log_value("paramlog.estimator"), *cf.param("stabilizer.estimator"));
   EXPECT_NEAR(*cf.log_value("paramlog.height"), *cf.log_value("stateEstimate.z"), 0.1);
-  EXPECT_NE(f.console.find("PARAMLOG: airborne at"), std::string::npos) << f.console;
+  EXPECT_NE(f.console.find("PARAMLOG: airborne at"), std::string::npos)
+      << f.console << " z " << *cf.log_value("stateEstimate.z");
 }
 
 TEST(ExampleApps, APersistentParamIsStored) {

@@ -109,7 +109,8 @@ TEST(FleetApps, DelayingTheStabilizerIsAnError) {
 }
 
 TEST(FleetApps, ACompileErrorIsADiagnosticAtTheAppLine) {
-  Simulation sim(load(one_drone("bad_syntax")), RunOptions{});
+  const dsl::Scenario s = load(one_drone("bad_syntax"));
+  Simulation sim(s, RunOptions{});
   EXPECT_FALSE(sim.ready());
   ASSERT_FALSE(sim.diagnostics().empty());
   const dsl::Diagnostic& d = sim.diagnostics().front();
@@ -118,7 +119,8 @@ TEST(FleetApps, ACompileErrorIsADiagnosticAtTheAppLine) {
 }
 
 TEST(FleetApps, AFunctionOutsideTheSdkIsADiagnostic) {
-  Simulation sim(load(one_drone("undefined_symbol")), RunOptions{});
+  const dsl::Scenario s = load(one_drone("undefined_symbol"));
+  Simulation sim(s, RunOptions{});
   EXPECT_FALSE(sim.ready());
   ASSERT_FALSE(sim.diagnostics().empty());
   EXPECT_NE(sim.diagnostics().front().message.find("ledseqRun"), std::string::npos)
