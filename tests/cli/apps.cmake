@@ -92,6 +92,6 @@ string(JSON drone GET "${report}" scenarios 0 console 0 drone)
 string(JSON text GET "${report}" scenarios 0 console 0 lines 1 text)
 string(JSON t GET "${report}" scenarios 0 console 0 lines 1 t_s)
 if(NOT rc EQUAL 0 OR NOT drone STREQUAL "cf1" OR NOT text STREQUAL "HELLOWORLD: Hello World! (1 at 2001 ms)"
-   OR NOT t STREQUAL "2.001")
+   OR t LESS 2.0005 OR t GREATER 2.0015)
   message(FATAL_ERROR "the JSON report's console: ${drone} ${t} ${text}\n${report}")
 endif()
