@@ -67,8 +67,8 @@ FleetSetup::FleetSetup(const dsl::Scenario& s)
 // Kalman, as labs configure it, unless its block says `estimator complementary`. The radio
 // id (the last byte of its radio address, its id in packed localization packets) is its
 // place on its radio: unique per radio (runtime/radio/radio.h, place_on_radios).
-std::vector<std::unique_ptr<fw::Crazyflie>> boot_firmware(
-    const dsl::Scenario& s, const FleetSetup& setup, std::vector<dsl::Diagnostic>& diagnostics) {
+std::vector<std::unique_ptr<fw::Crazyflie>> boot_firmware(const dsl::Scenario& s,
+                                                          const FleetSetup& setup) {
   std::vector<std::unique_ptr<fw::Crazyflie>> out;
   for (std::size_t i = 0; i < s.drones.size(); ++i) {
     const auto& d = s.drones[i];
@@ -97,10 +97,15 @@ std::vector<std::unique_ptr<fw::Crazyflie>> boot_firmware(
       cf.set_param("kalman.resetEstimation", 1);
     }
   }
-  // The params of each drone's block, after every drone has booted.
+  return out;
+}
+
+void write_block_params(const dsl::Scenario& s,
+                        const std::vector<std::unique_ptr<fw::Crazyflie>>& firmware,
+                        std::vector<dsl::Diagnostic>& diagnostics) {
   for (std::size_t i = 0; i < s.drones.size(); ++i) {
     for (const auto& p : s.drones[i].params) {
-      if (out[i]->set_param(p.name, p.value)) continue;
+      if (firmware[i]->set_param(p.name, p.value)) continue;
       dsl::Diagnostic diag;
       diag.file = s.file;
       diag.where = p.where;
@@ -109,7 +114,6 @@ std::vector<std::unique_ptr<fw::Crazyflie>> boot_firmware(
       diagnostics.push_back(std::move(diag));
     }
   }
-  return out;
 }
 
 std::vector<MocapTarget> radio_mocap_targets(const dsl::Scenario& s, const Radio& radio) {

@@ -1,0 +1,21 @@
+#include "firmware/sdk/app_context.h"
+
+#include "firmware/crtp/console.h"
+#include "firmware/stack.h"
+
+namespace crazysim::fw::sdk {
+
+namespace {
+thread_local AppContext* t_current = nullptr;
+}
+
+AppContext* current() { return t_current; }
+void set_current(AppContext* context) { t_current = context; }
+
+void console_flush(AppContext& c) {
+  if (c.console_pending.empty() || c.stack == nullptr) return;
+  Console::print(c.console_pending.c_str(), c.stack->outbox);
+  c.console_pending.clear();
+}
+
+}  // namespace crazysim::fw::sdk
