@@ -35,10 +35,16 @@ struct FleetSetup {
 };
 
 // One firmware per drone, booted with its platform (props, radio id, decks) and its
-// estimator and controller, then the params its block writes. A param the firmware does
-// not have (or cannot write) is a located error in `diagnostics`.
-std::vector<std::unique_ptr<fw::Crazyflie>> boot_firmware(
-    const dsl::Scenario& s, const FleetSetup& setup, std::vector<dsl::Diagnostic>& diagnostics);
+// estimator and controller.
+std::vector<std::unique_ptr<fw::Crazyflie>> boot_firmware(const dsl::Scenario& s,
+                                                          const FleetSetup& setup);
+
+// The params each drone's block writes, once every drone has booted and loaded its app
+// (an app's PARAM_ADD names are the drone's too). A param the firmware does not have (or
+// cannot write) is a located error in `diagnostics`.
+void write_block_params(const dsl::Scenario& s,
+                        const std::vector<std::unique_ptr<fw::Crazyflie>>& firmware,
+                        std::vector<dsl::Diagnostic>& diagnostics);
 
 // The drones positioned by motion capture over the radio: unicast, or packed broadcasts
 // to the drones of one radio (runtime/ground/mocap.h).

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "firmware/crazyflie.h"
+#include "runtime/apps/fleet_apps.h"
 #include "runtime/ground/follow_player.h"
 #include "runtime/ground/mocap.h"
 #include "runtime/ground/timeline.h"
@@ -52,6 +53,8 @@ struct Simulation::Impl {
   std::vector<ExpectationMonitor> monitors;
   std::vector<DroneObservation> observations;
   std::vector<DroneStateMachine> flight_states;  // per drone: idle, flying, landed, crashed...
+  // The drones' apps (after `firmware`: destroyed before it).
+  apps::FleetApps apps;
   dsl::SimTime now = 0;
   bool stopped = false;  // after_tick asked to end the run
 
@@ -60,6 +63,8 @@ struct Simulation::Impl {
   std::vector<DroneTrace> traces;
   std::vector<std::pair<double, double>> separation_trace;
   std::vector<Event> events;
+  std::vector<DroneConsole> console;         // per drone, once one printed
+  std::vector<std::string> console_pending;  // the line each drone is printing
   ClosestPairFinder closest;
   std::vector<Eigen::Vector3d> positions;  // scratch for the separation trace
 
@@ -67,7 +72,7 @@ struct Simulation::Impl {
       : scenario(s),
         options(o),
         setup(s),
-        firmware(boot_firmware(s, setup, diagnostics)),
+        firmware(boot_firmware(s, setup)),
         world(s.world, setup.bodies, s.seed),
         radio(setup.radios, setup.radio_profile, s.seed),
         timeline(s, firmware),
@@ -76,6 +81,8 @@ struct Simulation::Impl {
         mocap(radio_mocap_targets(s, radio), s.seed),
         mocap_groups(rt::mocap_groups(s, radio)),
         pool(std::max(1, std::min(o.threads, world.partition_count()))) {
+    apps = apps::FleetApps(s, firmware, &diagnostics);
+    write_block_params(s, firmware, diagnostics);
     for (std::size_t i = 0; i < s.drones.size(); ++i) {
       const auto& d = s.drones[i];
       names.push_back(d.name);
@@ -226,6 +233,7 @@ struct Simulation::Impl {
       // estimator sees only its sensors and the packets that reach it over the radio.
       if (perfect[i]) cf.set_true_pose(perfect_pose(t));
       cf.tick(sense(i, t));
+      apps.run_tasks(i);
       world.set_motor_pwm(i, cf.motor_pwm());
     }
     if (!options.profile_stages) {
@@ -241,15 +249,46 @@ struct Simulation::Impl {
   void run_firmware_and_physics() {
     world.begin_tick(now);
     pool.run(world.partition_count(), [this](int p) { run_partition(p); });
+    if (!apps.empty()) apps.check();  // a fault in app code ends the run (AppFault)
     world.end_tick();
     // Downlink packets enter the radio in drone order, after the parallel stage.
     for (std::size_t i = 0; i < firmware.size(); ++i) {
       auto& out = firmware[i]->outbox();
-      for (const auto& p : out) radio.send_downlink(now, static_cast<int>(i), p);
+      for (const auto& p : out) {
+        if (p.port() == static_cast<std::uint8_t>(fw::CrtpPort::Console)) console_text(i, p);
+        radio.send_downlink(now, static_cast<int>(i), p);
+      }
       out.clear();
     }
     for (auto& e : world.take_events())
       events.push_back({dsl::time_to_seconds(e.time), names.at(e.drone), e.kind, e.detail});
+  }
+
+  // Console packets become lines (a line ends at '\n').
+  void console_text(std::size_t drone, const fw::CrtpPacket& p) {
+    if (console.size() < firmware.size()) {
+      console.resize(firmware.size());
+      console_pending.resize(firmware.size());
+      for (std::size_t i = 0; i < console.size(); ++i) console[i].drone = names.at(i);
+    }
+    std::string& pending = console_pending[drone];
+    for (int k = 0; k < p.size; ++k) {
+      const char c = static_cast<char>(p.data[static_cast<std::size_t>(k)]);
+      if (c != '\n') {
+        pending.push_back(c);
+        continue;
+      }
+      // Stamped with the end of the tick that printed it: the firmware's own clock then.
+      const dsl::SimTime at = now + World::kStep;
+      if (options.on_console) options.on_console(at, static_cast<int>(drone), pending);
+      DroneConsole& dc = console[drone];
+      if (dc.lines.size() < kMaxConsoleLines) {
+        dc.lines.push_back({dsl::time_to_seconds(at), pending});
+      } else {
+        ++dc.dropped;
+      }
+      pending.clear();
+    }
   }
 
   void observe() {
@@ -350,6 +389,8 @@ RunResult Simulation::result() const {
   r.sim_time_s = dsl::time_to_seconds(sim.now);
   r.diagnostics = sim.diagnostics;
   r.events = sim.events;
+  for (const auto& c : sim.console)
+    if (!c.lines.empty()) r.console.push_back(c);
   r.traces = sim.traces;
   r.separation_trace = sim.separation_trace;
   r.timing.stages = sim.stages;
