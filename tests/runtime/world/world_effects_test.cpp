@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "runtime/world/airframe.h"
+#include "runtime/world/contact.h"
 #include "runtime/world/world.h"
 
 namespace crazysim::rt {
@@ -75,19 +76,35 @@ TEST(WorldEffects, ADroneUnderAnotherSinks) {
   EXPECT_NEAR(side.w.truth(0).position_m.z(), alone.w.truth(0).position_m.z(), 1e-3);
 }
 
+// Where the contact model (runtime/world/contact.h) says a body is.
+BodyMotion motion(const DroneTruth& t) {
+  BodyMotion m;
+  m.position_m = t.position_m;
+  m.rotation = t.attitude.toRotationMatrix();
+  m.velocity_mps = t.velocity_mps;
+  return m;
+}
+
+bool drones_touch(const DroneTruth& a, const DroneTruth& b) {
+  ContactLoads c;
+  const Airframe& af = airframe(DroneModel::Cf21);
+  add_drone_contact(af, motion(a), af, motion(b), ContactParams{}, c);
+  return c.touching;
+}
+
 TEST(WorldEffects, FallingOntoAnotherDroneIsACollisionAtTheRightTime) {
   dsl::WorldSpec spec;
   Sim s(spec, {at(0, 0, 0.5), at(0.02, 0, 1.0)});
   s.hover(0);  // drone 1 falls onto it with its motors off
-  // Contact when the vertical gap closes to the collision height, 0.04 m.
+  // Contact when the rotor discs touch: the vertical gap closes to two rotor radii.
   double t_contact = -1;
   for (int i = 0; i < 500; ++i) {
     s.run(0.001);
-    const double gap = s.w.truth(1).position_m.z() - s.w.truth(0).position_m.z();
-    if (t_contact < 0 && gap < 0.04) t_contact = dsl::time_to_seconds(s.now);
+    if (t_contact < 0 && drones_touch(s.w.truth(0), s.w.truth(1)))
+      t_contact = dsl::time_to_seconds(s.now);
   }
   // About when free fall says (the lower one sags a little while its motors spin up).
-  EXPECT_NEAR(t_contact, std::sqrt(2 * (0.5 - 0.04) / kG), 0.02);
+  EXPECT_NEAR(t_contact, std::sqrt(2 * (0.5 - 2 * 0.0235) / kG), 0.02);
   ASSERT_EQ(s.events.size(), 2u);
   for (const auto& e : s.events) {
     EXPECT_EQ(e.kind, "collision");
@@ -124,13 +141,17 @@ TEST(WorldEffects, CollisionAcrossPartitionsIsReportedForBoth) {
 
 TEST(WorldEffects, ClippingAnObstacleCrashesLandingOnItsTopDoesNot) {
   dsl::WorldSpec spec;
-  spec.obstacles.push_back({{0.03, -1, 0}, {1, 1, 0.5}});
+  // The box's edge under drone 0's front rotors (they reach x = 0.056 m), not its feet.
+  spec.obstacles.push_back({{0.05, -1, 0}, {1, 1, 0.5}});
   Sim s(spec, {at(0, 0, 1.0), at(0.5, 0, 0.55)});
   s.run(1.0);
   ASSERT_EQ(s.events.size(), 1u);
   EXPECT_EQ(s.events[0].kind, "obstacle");
   EXPECT_EQ(s.events[0].drone, 0);
-  EXPECT_NEAR(dsl::time_to_seconds(s.events[0].time), std::sqrt(2 * (0.5 - 0.02) / kG), 0.005);
+  // A rotor disc (centre 3.25 cm ahead, 1.2 cm up, radius 2.35 cm) meets the edge when the
+  // centre of mass is 0.5 + sqrt(0.0235^2 - 0.0175^2) - 0.012 = 0.5037 m up.
+  const double z_hit = 0.5 + std::sqrt(0.0235 * 0.0235 - 0.0175 * 0.0175) - 0.012;
+  EXPECT_NEAR(dsl::time_to_seconds(s.events[0].time), std::sqrt(2 * (1.0 - z_hit) / kG), 0.005);
   EXPECT_TRUE(s.w.truth(0).crashed);
   // Drone 1 dropped 3.5 cm onto the box top and rests there.
   const DroneTruth& top = s.w.truth(1);

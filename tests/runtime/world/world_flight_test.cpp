@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "runtime/sim/simulation.h"
+#include "runtime/world/contact.h"
 #include "runtime/world/world.h"
 
 namespace crazysim::rt {
@@ -79,10 +80,26 @@ TEST(WorldFlight, ADroneFlyingUnderAnotherSinksMeasurably) {
   EXPECT_GT(under, 3 * beside);
 }
 
-// Overlap of two drones' collision cylinders (radius 0.055 m, half-height 0.02 m).
+// Where the contact model (runtime/world/contact.h) says a body is.
+BodyMotion motion(const DroneTruth& t) {
+  BodyMotion m;
+  m.position_m = t.position_m;
+  m.rotation = t.attitude.toRotationMatrix();
+  return m;
+}
+
+// Two drones' contact shapes (hub and rotor spheres) overlap.
 bool overlap(const DroneTruth& a, const DroneTruth& b) {
-  const Eigen::Vector3d d = a.position_m - b.position_m;
-  return std::hypot(d.x(), d.y()) < 0.11 && std::abs(d.z()) < 0.04;
+  ContactLoads c;
+  const Airframe& af = airframe(DroneModel::Cf21);
+  add_drone_contact(af, motion(a), af, motion(b), ContactParams{}, c);
+  return c.touching;
+}
+
+bool touches_box(const DroneTruth& a, const Aabb& box) {
+  ContactLoads c;
+  add_box_contact(airframe(DroneModel::Cf21), motion(a), box, ContactParams{}, c);
+  return c.touching;
 }
 
 TEST(WorldFlight, TwoDronesFlownIntoEachOtherAreReportedAtTheTickTheyTouch) {
@@ -121,7 +138,7 @@ TEST(WorldFlight, ADroneFlownIntoAnObstacleIsReportedAtTheTickItHits) {
   Simulation sim(s, RunOptions{});
   double hit_s = -1;
   while (sim.step())
-    if (hit_s < 0 && sim.world().truth(0).position_m.x() > 0.5 - 0.055)
+    if (hit_s < 0 && touches_box(sim.world().truth(0), Aabb{{0.5, -0.5, 0}, {0.7, 0.5, 2}}))
       hit_s = dsl::time_to_seconds(sim.now());
   ASSERT_GT(hit_s, 4.0);
   const RunResult r = sim.result();
