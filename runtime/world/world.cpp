@@ -49,6 +49,7 @@ struct DroneSlot {
   AirAtDrone air;
   BodyLoads loads;       // computed by the force element during the last step
   ContactLoads contact;  // from other drones and obstacles' sides, for the coming step
+  double reach_m = 0;    // centre of mass to the farthest point of its contact spheres
   DroneTruth truth;
   bool frozen = false;  // numerical trouble: the body no longer moves
   bool killed = false;
@@ -187,6 +188,7 @@ World::World(const dsl::WorldSpec& spec, const std::vector<DroneBodyConfig>& dro
     d.airframe = airframe(c.model);
     d.airframe.mass_kg = c.mass_kg;
     d.airframe.inertia_kgm2 = c.inertia_kgm2;
+    d.reach_m = contact_reach_m(d.airframe);
     if (!(c.battery_capacity_Ah > 0) || !(c.battery_charge >= 0 && c.battery_charge <= 1))
       throw std::invalid_argument("battery capacity must be positive and its charge 0..1");
     BatteryConfig cell;
@@ -344,28 +346,37 @@ void World::Impl::apply_downwash(int i) {
 // that strikes a spinning rotor or closes too fast crashes the drone (`contact_crashes`).
 void World::Impl::compute_contacts(int i, std::vector<PhysicsEvent>& out) {
   DroneSlot& a = fleet.drones[i];
-  a.contact = ContactLoads{};
+  a.contact.touching = false;  // the loads are read only when touching
   if (a.frozen) return;
-  const BodyMotion me{snap_position[i], snap_rotation[i], snap_velocity[i], snap_omega_world[i]};
+  // Broad phase first: the 3 x 3 columns around, then the centres' distance against both
+  // reaches; most drones of a sparse fleet stop here.
+  const Eigen::Vector3d& pi = snap_position[i];
+  // At most 8 bodies fit within two reaches of a drone without overlapping it.
+  std::array<int, 8> near{};
+  int n_near = 0;
+  if (fleet.drones.size() > 1)
+    grid.for_each_near(pi, 1, [&](int j) {
+      if (j == i || snap_frozen[j] || n_near == static_cast<int>(near.size())) return;
+      const double reach = a.reach_m + fleet.drones[j].reach_m;
+      if ((snap_position[j] - pi).squaredNorm() < reach * reach) near[n_near++] = j;
+    });
+  const auto& boxes_in_world = fleet.env.obstacles;
+  if (n_near == 0 && boxes_in_world.empty()) return;
+  const BodyMotion me{pi, snap_rotation[i], snap_velocity[i], snap_omega_world[i]};
   ContactLoads drones, boxes;
   int other = -1;
-  if (fleet.drones.size() > 1) {
-    const double reach = 2 * contact_reach_m(a.airframe);
-    grid.for_each_near(snap_position[i], 1, [&](int j) {
-      if (j == i || snap_frozen[j]) return;
-      // Broad phase: bodies farther apart than both reaches do not touch.
-      if ((snap_position[j] - snap_position[i]).squaredNorm() >= reach * reach) return;
-      const BodyMotion them{snap_position[j], snap_rotation[j], snap_velocity[j],
-                            snap_omega_world[j]};
-      const bool was = drones.touching;
-      add_drone_contact(a.airframe, me, fleet.drones[j].airframe, them, ContactParams{}, drones);
-      if (drones.touching && !was) other = j;
-    });
+  for (int k = 0; k < n_near; ++k) {
+    const int j = near[k];
+    const BodyMotion them{snap_position[j], snap_rotation[j], snap_velocity[j],
+                          snap_omega_world[j]};
+    const bool was = drones.touching;
+    add_drone_contact(a.airframe, me, fleet.drones[j].airframe, them, ContactParams{}, drones);
+    if (drones.touching && !was) other = j;
   }
   std::size_t box_hit = 0;
-  for (std::size_t b = 0; b < fleet.env.obstacles.size(); ++b) {
+  for (std::size_t b = 0; b < boxes_in_world.size(); ++b) {
     const bool was = boxes.touching;
-    add_box_contact(a.airframe, me, fleet.env.obstacles[b], ContactParams{}, boxes);
+    add_box_contact(a.airframe, me, boxes_in_world[b], ContactParams{}, boxes);
     if (boxes.touching && !was) box_hit = b;
   }
   a.contact = drones;
