@@ -40,11 +40,53 @@ if(CRAZYSIM_WERROR)
   add_compile_options(-Werror)
 endif()
 
+include(GNUInstallDirs)
+
 # Layers: firmware and dsl depend on nothing of the project; runtime on both.
 add_subdirectory(firmware)
 add_subdirectory(dsl)
 add_subdirectory(runtime)
 add_subdirectory(examples)
+
+# `cmake --install build --prefix P`: P/bin/crazysim, the SDK in P/share/crazysim/sdk, the
+# client library and a CMake package (find_package(crazysim) -> crazysim::client).
+# `cpack -G DEB` (in build/) makes a Debian package of the same.
+include(CMakePackageConfigHelpers)
+set(CRAZYSIM_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/crazysim)
+install(EXPORT crazysimTargets NAMESPACE crazysim:: DESTINATION ${CRAZYSIM_CMAKE_DIR}
+  COMPONENT dev)
+file(WRITE ${PROJECT_BINARY_DIR}/crazysimConfig.cmake.in [[
+@PACKAGE_INIT@
+include(CMakeFindDependencyMacro)
+find_dependency(nlohmann_json)
+include("${CMAKE_CURRENT_LIST_DIR}/crazysimTargets.cmake")
+set_and_check(crazysim_SDK_DIR "@PACKAGE_CMAKE_INSTALL_DATADIR@/crazysim/sdk")
+set(crazysim_EXECUTABLE "${PACKAGE_PREFIX_DIR}/@CMAKE_INSTALL_BINDIR@/crazysim")
+check_required_components(crazysim)
+]])
+configure_package_config_file(${PROJECT_BINARY_DIR}/crazysimConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/crazysimConfig.cmake INSTALL_DESTINATION ${CRAZYSIM_CMAKE_DIR}
+  PATH_VARS CMAKE_INSTALL_DATADIR)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/crazysimConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/crazysimConfig.cmake
+  ${PROJECT_BINARY_DIR}/crazysimConfigVersion.cmake DESTINATION ${CRAZYSIM_CMAKE_DIR}
+  COMPONENT dev)
+
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME crazysim)
+set(CPACK_PACKAGE_VENDOR "crazysim")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY
+  "Lock-stepped, deterministic simulator for Crazyflie fleets")
+set(CPACK_PACKAGE_CONTACT "crazysim maintainers <crazysim@localhost>")
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+# Its shared-library dependencies (Simbody, NLopt, fmt...) by dpkg-shlibdeps; apps need a
+# C compiler at run time.
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "gcc | c-compiler")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+include(CPack)
 
 enable_testing()
 add_subdirectory(tests)

@@ -1,7 +1,8 @@
 # One Crazyflie's flight stack. Includes nothing from dsl/, runtime/ or Simbody.
 file(GLOB_RECURSE FIRMWARE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(firmware STATIC ${FIRMWARE_SOURCES})
-target_include_directories(firmware PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(firmware PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/crazysim>)
 set_target_properties(firmware PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # The C SDK that apps compile against (firmware/sdk/include: the real header names). Only
@@ -26,3 +27,14 @@ set(CRAZYSIM_SDK_DYNLIST ${PROJECT_BINARY_DIR}/crazysim_sdk.dynlist CACHE INTERN
 function(crazysim_export_sdk target)
   target_link_options(${target} PRIVATE "LINKER:--dynamic-list=${CRAZYSIM_SDK_DYNLIST}")
 endfunction()
+
+# Installed: the SDK where an installed crazysim looks for it (<prefix>/share/crazysim/sdk,
+# runtime/apps/app_build.cpp), and the firmware's headers and library for the C++ client
+# library (the client speaks CRTP through firmware/crtp.h).
+install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/sdk/include ${CMAKE_CURRENT_SOURCE_DIR}/sdk/src
+  DESTINATION ${CMAKE_INSTALL_DATADIR}/crazysim/sdk COMPONENT sdk)
+install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/crazysim/firmware COMPONENT dev
+  FILES_MATCHING PATTERN "*.h" PATTERN "*.inc" PATTERN "sdk" EXCLUDE)
+install(TARGETS firmware EXPORT crazysimTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  COMPONENT dev)

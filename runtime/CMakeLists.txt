@@ -17,11 +17,13 @@ function(runtime_module name)
   endforeach()
   if(sources)
     add_library(runtime_${name} STATIC ${sources})
-    target_include_directories(runtime_${name} PUBLIC ${PROJECT_SOURCE_DIR})
+    target_include_directories(runtime_${name} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+      $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/crazysim>)
     target_link_libraries(runtime_${name} PUBLIC ${uses} ${M_LIBS})
   else()  # header-only
     add_library(runtime_${name} INTERFACE)
-    target_include_directories(runtime_${name} INTERFACE ${PROJECT_SOURCE_DIR})
+    target_include_directories(runtime_${name} INTERFACE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+      $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/crazysim>)
     target_link_libraries(runtime_${name} INTERFACE ${uses} ${M_LIBS})
   endif()
 endfunction()
@@ -56,3 +58,13 @@ add_executable(crazysim cli/main.cpp)
 target_link_libraries(crazysim PRIVATE runtime_cli)
 crazysim_export_sdk(crazysim)
 set_target_properties(crazysim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# Installed: the program, and the C++ client library (cflib's connection sequence, params,
+# logs, high-level commander over UDP) as crazysim::client for find_package(crazysim).
+install(TARGETS crazysim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
+set_target_properties(runtime_client PROPERTIES EXPORT_NAME client)
+install(TARGETS runtime_client EXPORT crazysimTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT dev)
+install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/client/
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/crazysim/runtime/client COMPONENT dev
+  FILES_MATCHING PATTERN "*.h")
