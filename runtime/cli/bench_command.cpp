@@ -2,6 +2,7 @@
 // as `check` (full firmware at 1 kHz, Simbody physics, radio, motion capture, monitors)
 // and prints, per size, the real-time factor, the cost per drone per tick and the share
 // of each stage of the tick. `--json FILE` writes the same figures.
+#include <malloc.h>
 #include <sys/resource.h>
 
 #include <algorithm>
@@ -105,12 +106,6 @@ double cpu_seconds() {
   return u.ru_utime.tv_sec + u.ru_stime.tv_sec + 1e-6 * (u.ru_utime.tv_usec + u.ru_stime.tv_usec);
 }
 
-long peak_rss_kib() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return u.ru_maxrss;
-}
-
 long current_rss_kib() {
   std::ifstream f("/proc/self/status");
   std::string line;
@@ -165,11 +160,21 @@ int run_bench(const BenchOptions& o) {
     rt::RunOptions options;
     options.threads = threads;
     options.profile_stages = true;
+    // Memory: resident size while the fleet flies (sampled at its last tick) over the size
+    // before, with the heap's free pages of earlier flights given back first, so that a
+    // flight is not credited with memory an earlier one left.
+    malloc_trim(0);
     const long rss_before = current_rss_kib();
+    long rss_flying = rss_before;
+    const dsl::SimTime last_tick = dsl::seconds_to_time(seconds) - 1000;
+    options.after_tick = [&rss_flying, last_tick](dsl::SimTime now) {
+      if (now >= last_tick && rss_flying == 0) rss_flying = current_rss_kib();
+      return true;
+    };
+    rss_flying = 0;
     const double cpu_before = cpu_seconds();
     const rt::RunResult r = rt::run_scenario(scenario, options);
     const double cpu_s = cpu_seconds() - cpu_before;
-    const long rss_peak = peak_rss_kib();
     if (r.verdict == rt::Verdict::Error) {
       std::fprintf(stderr, "crazysim bench: the %d-drone run failed\n", n);
       for (const auto& d : r.diagnostics) std::fprintf(stderr, "  %s\n", d.message.c_str());
@@ -186,7 +191,7 @@ int run_bench(const BenchOptions& o) {
     const double us_per_drone_tick = r.timing.wall_s * 1e6 / (ticks * n);
     // CPU time is what a loaded machine cannot inflate: the cost of the work itself.
     const double cpu_us_per_drone_tick = cpu_s * 1e6 / (ticks * n);
-    const double kib_per_drone = std::max(0.0, double(rss_peak - rss_before)) / n;
+    const double kib_per_drone = std::max(0.0, double(rss_flying - rss_before)) / n;
     std::printf("%7d %8.1f %9.2f %11.2fx %9.2f %9.2f %8.1f%% %8.1f%% %8.1f%% %8.1f%% %10.1f%s\n", n,
                 r.sim_time_s, r.timing.wall_s, r.timing.rtf, us_per_drone_tick,
                 cpu_us_per_drone_tick, 100 * share(st.firmware_s), 100 * share(st.physics_s),
