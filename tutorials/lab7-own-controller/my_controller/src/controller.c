@@ -8,16 +8,17 @@
  * the gyro in deg/s (as the firmware has them).
  *
  * Handed out: the attitude loop (attitude_torques below). Yours: steps 2 and 3. */
+#include "controller.h"
+
 #include <math.h>
 #include <stdbool.h>
 
-#include "controller.h"
 #include "log.h"
 #include "math3d.h"
 #include "param.h"
 
-static const float kGravity = 9.81f;  /* m/s^2 */
-static float mass = 0.029f;           /* kg: a Crazyflie 2.1 */
+static const float kGravity = 9.81f; /* m/s^2 */
+static float mass = 0.029f;          /* kg: a Crazyflie 2.1 */
 
 /* Position gains (1/s^2 and 1/s). Tune them as params: lab7.kpZ, ... */
 static float kpZ = 8.0f, kdZ = 4.0f;
