@@ -6,7 +6,6 @@
 #include "firmware/stack.h"
 
 using crazysim::fw::Measurement;
-using crazysim::fw::MeasurementType;
 using crazysim::fw::sdk::current;
 
 extern "C" {
@@ -30,12 +29,12 @@ void estimatorEnqueue(const measurement_t* m) {
   out.timestamp_ms = c->stack->tick_count();
   switch (m->type) {
     case MeasurementTypePosition:
-      out.type = MeasurementType::Position;
+      out.type = crazysim::fw::MeasurementType::Position;
       for (int i = 0; i < 3; ++i) out.pos[i] = m->data.position.pos[i];
       out.std_dev = m->data.position.stdDev;
       break;
     case MeasurementTypePose:
-      out.type = MeasurementType::Pose;
+      out.type = crazysim::fw::MeasurementType::Pose;
       for (int i = 0; i < 3; ++i) out.pos[i] = m->data.pose.pos[i];
       out.quat[0] = m->data.pose.quat.x;
       out.quat[1] = m->data.pose.quat.y;
@@ -45,17 +44,17 @@ void estimatorEnqueue(const measurement_t* m) {
       out.std_dev_quat = m->data.pose.stdDevQuat;
       break;
     case MeasurementTypeTOF:
-      out.type = MeasurementType::Tof;
+      out.type = crazysim::fw::MeasurementType::Tof;
       out.distance = m->data.tof.distance;
       out.std_dev = m->data.tof.stdDev;
       break;
     case MeasurementTypeAbsoluteHeight:
-      out.type = MeasurementType::Height;
+      out.type = crazysim::fw::MeasurementType::Height;
       out.distance = m->data.height.height;
       out.std_dev = m->data.height.stdDev;
       break;
     case MeasurementTypeFlow:
-      out.type = MeasurementType::Flow;
+      out.type = crazysim::fw::MeasurementType::Flow;
       out.dpixel_x = m->data.flow.dpixelx;
       out.dpixel_y = m->data.flow.dpixely;
       out.dt = m->data.flow.dt;
