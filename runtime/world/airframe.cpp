@@ -1,5 +1,6 @@
 #include "runtime/world/airframe.h"
 
+#include <iterator>
 #include <stdexcept>
 
 #include "firmware/platform/props.h"
@@ -18,7 +19,6 @@ ThrustCurve curve(fw::Propellers props) {
 Airframe make_cf21() {
   Airframe a;
   a.model = DroneModel::Cf21;
-  a.name = "cf21";
   a.mass_kg = 0.029;
   a.props = fw::Propellers::Cf21Plus;
   a.thrust = curve(a.props);
@@ -28,7 +28,6 @@ Airframe make_cf21() {
 Airframe make_legacy() {
   Airframe a = make_cf21();
   a.model = DroneModel::Cf21Legacy;
-  a.name = "cf21_legacy";
   a.props = fw::Propellers::Legacy;
   a.thrust = curve(a.props);
   a.rotor_radius_m = 0.023;
@@ -38,7 +37,6 @@ Airframe make_legacy() {
 Airframe make_upgrade() {
   Airframe a = make_cf21();
   a.model = DroneModel::Cf21Upgrade;
-  a.name = "cf21_upgrade";
   a.mass_kg = 0.0325;
   // The kit adds mass at the motors: scale the inertia with the mass (an estimate).
   a.inertia_kgm2 *= 0.0325 / 0.029;
@@ -53,21 +51,16 @@ const Airframe kAirframes[] = {make_cf21(), make_legacy(), make_upgrade()};
 
 }  // namespace
 
-const Airframe& airframe(DroneModel model) { return kAirframes[static_cast<int>(model)]; }
-
-const Airframe* find_airframe(const std::string& name) {
-  for (const Airframe& a : kAirframes)
-    if (name == a.name) return &a;
-  return nullptr;
+const Airframe& airframe(DroneModel model) {
+  const auto i = static_cast<std::size_t>(model);
+  if (i >= std::size(kAirframes) || kAirframes[i].model != model)
+    throw std::invalid_argument(std::string("no airframe for drone model '") +
+                                dsl::name_of(model) + "'");
+  return kAirframes[i];
 }
 
-const char* airframe_names() { return "cf21, cf21_legacy, cf21_upgrade"; }
-
 DroneBodyConfig body_config(const dsl::DroneSpec& spec) {
-  const Airframe* preset = find_airframe(dsl::name_of(spec.model));
-  if (!preset)
-    throw std::invalid_argument(std::string("unknown drone model '") + dsl::name_of(spec.model) +
-                                "' (known: " + airframe_names() + ")");
+  const Airframe* preset = &airframe(spec.model);
   DroneBodyConfig c;
   c.model = preset->model;
   c.mass_kg = preset->mass_kg;

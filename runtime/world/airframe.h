@@ -6,6 +6,7 @@
 #include <array>
 #include <string>
 
+#include "dsl/scenario.h"
 #include "firmware/platform/props.h"
 
 namespace crazysim::rt {
@@ -24,13 +25,13 @@ struct ThrustCurve {
   }
 };
 
-// The drone models a scenario names (`model cf21 | cf21_legacy | cf21_upgrade`).
-enum class DroneModel { Cf21, Cf21Legacy, Cf21Upgrade };
+// The drone models a scenario names (`model cf21 | cf21_legacy | cf21_upgrade`): the
+// scenario's enum, whose words are in dsl::drone_model_names().
+using DroneModel = dsl::DroneModel;
 
 // Everything the physics needs to know about one airframe.
 struct Airframe {
   DroneModel model = DroneModel::Cf21;
-  const char* name = "cf21";                        // as the language spells it
   fw::Propellers props = fw::Propellers::Cf21Plus;  // the firmware's platform option
   double mass_kg = 0.029;
   Eigen::Vector3d inertia_kgm2{16.571710e-6, 16.655602e-6, 29.261652e-6};
@@ -58,9 +59,5 @@ constexpr std::array<std::array<int, 2>, 4> kMotorQuadrant = {
 // The one table of drone models: the preset of each (its thrust curve and THRUST_MAX are
 // the firmware's own, firmware/platform/props.h).
 const Airframe& airframe(DroneModel model);
-// The model a scenario names; nullptr when unknown.
-const Airframe* find_airframe(const std::string& name);
-// Names of the presets, for error messages.
-const char* airframe_names();
 
 }  // namespace crazysim::rt

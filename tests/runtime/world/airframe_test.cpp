@@ -5,13 +5,13 @@
 namespace crazysim::rt {
 namespace {
 
-TEST(Airframe, OneRowPerModelFoundByItsName) {
-  for (DroneModel m : {DroneModel::Cf21, DroneModel::Cf21Legacy, DroneModel::Cf21Upgrade}) {
+TEST(Airframe, OneRowPerModelOfTheScenario) {
+  // Every model the language names has its row, found by the scenario's enum.
+  for (const auto& [m, word] : dsl::drone_model_names()) {
     const Airframe& a = airframe(m);
-    EXPECT_EQ(a.model, m);
-    EXPECT_EQ(find_airframe(a.name), &a) << a.name;
+    EXPECT_EQ(a.model, m) << word;
   }
-  EXPECT_EQ(find_airframe("cf3"), nullptr);
+  EXPECT_THROW(airframe(static_cast<DroneModel>(7)), std::invalid_argument);
 }
 
 TEST(Airframe, ThrustLimitsAreTheFirmwares) {
@@ -23,8 +23,8 @@ TEST(Airframe, ThrustLimitsAreTheFirmwares) {
   for (DroneModel m : {DroneModel::Cf21, DroneModel::Cf21Legacy, DroneModel::Cf21Upgrade}) {
     const Airframe& a = airframe(m);
     const fw::PropTable t = fw::prop_table(a.props);
-    EXPECT_EQ(a.thrust.thrust_max_N, t.thrust_max_n) << a.name;
-    EXPECT_EQ(a.thrust.thrust_min_N, t.thrust_min_n) << a.name;
+    EXPECT_EQ(a.thrust.thrust_max_N, t.thrust_max_n) << dsl::name_of(m);
+    EXPECT_EQ(a.thrust.thrust_min_N, t.thrust_min_n) << dsl::name_of(m);
   }
   EXPECT_EQ(airframe(DroneModel::Cf21Legacy).props, fw::Propellers::Legacy);
   EXPECT_EQ(airframe(DroneModel::Cf21Upgrade).props, fw::Propellers::ThrustUpgrade);

@@ -20,7 +20,7 @@ double step_response_share(const Airframe& af, double from_v, double to_v, doubl
 }
 
 TEST(DroneDynamics, RotorLagStepResponseHasItsTimeConstants) {
-  const Airframe& af = *find_airframe("cf21");
+  const Airframe& af = airframe(DroneModel::Cf21);
   // After t a first-order lag has covered 1 - exp(-t / tau) of the step.
   for (double t : {0.005, 0.0125, 0.025, 0.05}) {
     EXPECT_NEAR(step_response_share(af, 1.0, 3.0, t), 1 - std::exp(-t / 0.0125), 1e-9) << t;
@@ -33,7 +33,7 @@ TEST(DroneDynamics, RotorLagStepResponseHasItsTimeConstants) {
 }
 
 TEST(DroneDynamics, ThrustCurveIsTheFirmwareCubic) {
-  const Airframe& af = *find_airframe("cf21");
+  const Airframe& af = airframe(DroneModel::Cf21);
   const double v = 3.0;
   EXPECT_NEAR(af.thrust.thrust_N(v),
               -0.024765 + 0.065238 * v - 0.026793 * v * v + 0.0067768 * v * v * v, 1e-12);
@@ -41,7 +41,7 @@ TEST(DroneDynamics, ThrustCurveIsTheFirmwareCubic) {
 }
 
 TEST(DroneDynamics, YawTorqueIsThrustToTorqueTimesThrust) {
-  const Airframe& af = *find_airframe("cf21");
+  const Airframe& af = airframe(DroneModel::Cf21);
   MotorState m;
   m.mean_thrust_N = {0.1, 0, 0, 0};  // M1, counter-clockwise
   Environment env;
@@ -70,7 +70,7 @@ TEST(DroneDynamics, GroundEffectAddsThrustCloseToTheFloorOnly) {
 }
 
 TEST(DroneDynamics, ObstacleTopCarriesTheDrone) {
-  const Airframe& af = *find_airframe("cf21");
+  const Airframe& af = airframe(DroneModel::Cf21);
   Environment env;
   env.ground = false;
   env.obstacles.push_back({{-1, -1, 0}, {1, 1, 0.5}});

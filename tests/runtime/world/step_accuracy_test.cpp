@@ -98,7 +98,7 @@ struct Error {
 };
 
 Error compare(const Profile& pwm, double T) {
-  const Airframe& af = *find_airframe("cf21");
+  const Airframe& af = airframe(DroneModel::Cf21);
   dsl::WorldSpec spec;
   spec.ground = false;
   DroneBodyConfig c;
@@ -130,7 +130,7 @@ Error compare(const Profile& pwm, double T) {
 }
 
 std::uint16_t pwm_at(double thrust_N) {
-  const Airframe& af = *find_airframe("cf21");
+  const Airframe& af = airframe(DroneModel::Cf21);
   double lo = 0.5, hi = kVbat;
   for (int i = 0; i < 60; ++i) {
     const double mid = 0.5 * (lo + hi);

@@ -14,7 +14,7 @@ constexpr double kG = 9.81;
 constexpr double kVbat = 3.9;
 
 std::uint16_t hover_pwm(double vbat = kVbat) {
-  const Airframe& af = *find_airframe("cf21");
+  const Airframe& af = airframe(DroneModel::Cf21);
   double lo = 0.5, hi = vbat;
   for (int i = 0; i < 60; ++i) {
     const double mid = 0.5 * (lo + hi);
@@ -136,7 +136,7 @@ TEST(WorldEffects, ClippingAnObstacleCrashesLandingOnItsTopDoesNot) {
   const DroneTruth& top = s.w.truth(1);
   EXPECT_FALSE(top.crashed);
   EXPECT_TRUE(top.on_ground);
-  EXPECT_NEAR(top.position_m.z(), 0.5 + find_airframe("cf21")->foot_depth_m, 1e-3);
+  EXPECT_NEAR(top.position_m.z(), 0.5 + airframe(DroneModel::Cf21).foot_depth_m, 1e-3);
   EXPECT_LT(top.velocity_mps.norm(), 1e-3);
 }
 

@@ -38,7 +38,7 @@ DroneBodyConfig at_height(double z) {
 TEST(World, HoverThrustEqualsWeight) {
   dsl::WorldSpec spec;
   World w(spec, {at_height(1.0)}, 1);
-  const Airframe& af = *find_airframe("cf21");
+  const Airframe& af = airframe(DroneModel::Cf21);
   // A fixed terminal voltage: the cell's sag is tested on its own.
   w.set_battery_override(0, 3.9);
   const auto pwm = pwm_for_thrust(af, af.mass_kg * kG / 4, 3.9);
@@ -59,7 +59,7 @@ TEST(World, HoverThrustEqualsWeight) {
 TEST(World, DropFromOneMetreFallsAsGravityPredictsThenRests) {
   dsl::WorldSpec spec;
   World w(spec, {at_height(1.0)}, 1);
-  const Airframe& af = *find_airframe("cf21");
+  const Airframe& af = airframe(DroneModel::Cf21);
   // Reference: gravity and the body's quadratic drag, integrated with 1 us steps.
   const double drag_per_kg = 0.5 * 1.225 * af.body_drag_z_m2 / af.mass_kg;
   double ref_z = 1.0, ref_v = 0;
@@ -130,7 +130,7 @@ TEST(World, GentleLandingIsNoCrash) {
 TEST(World, DifferentialThrustTurnsTheRightWay) {
   dsl::WorldSpec spec;
   spec.ground = false;
-  const Airframe& af = *find_airframe("cf21");
+  const Airframe& af = airframe(DroneModel::Cf21);
   const auto hi = pwm_for_thrust(af, 0.08, 4.2), lo = pwm_for_thrust(af, 0.06, 4.2);
   // Right side (M1, M2) stronger: rolls left side down, negative roll rate.
   // Front (M1, M4) stronger: pitches nose up, negative pitch rate about y.
