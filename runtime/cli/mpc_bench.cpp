@@ -9,18 +9,6 @@
 namespace crazysim::rt::mpc {
 namespace {
 
-State rk4(const ModelConfig& m, State x, const Input& u, double dt, int n) {
-  const double h = dt / n;
-  for (int i = 0; i < n; ++i) {
-    const State k1 = dynamics(m, x, u);
-    const State k2 = dynamics(m, x + h / 2 * k1, u);
-    const State k3 = dynamics(m, x + h / 2 * k2, u);
-    const State k4 = dynamics(m, x + h * k3, u);
-    x += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
-  }
-  return x;
-}
-
 double thread_cpu_us() {
   timespec ts{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
@@ -56,7 +44,7 @@ ModelLoopResult fly_on_model(const MpcConfig& config, const Trajectory& traj, co
     out.solve_us.push_back(std::chrono::duration<double, std::micro>(stop - start).count());
     out.evals.push_back(sol.evals);
     if (!sol.ok) ++out.failed_solves;
-    x = rk4(config.model, x, sol.inputs[0], period, 10);
+    x = integrate_rk4(config.model, x, sol.inputs[0], period, 10);
     const double e = (x.segment<3>(0) - traj.at(t + period).position_m).norm();
     out.error_m.push_back(e);
     if (i >= n / 2) {

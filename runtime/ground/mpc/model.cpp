@@ -42,6 +42,18 @@ Eigen::Matrix3d thrust_axis_jacobian(double roll, double pitch, double yaw) {
   return d;
 }
 
+State integrate_rk4(const ModelConfig& m, State x, const Input& u, double dt_s, int substeps) {
+  const double h = dt_s / substeps;
+  for (int i = 0; i < substeps; ++i) {
+    const State k1 = dynamics(m, x, u);
+    const State k2 = dynamics(m, x + h / 2 * k1, u);
+    const State k3 = dynamics(m, x + h / 2 * k2, u);
+    const State k4 = dynamics(m, x + h * k3, u);
+    x += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+  }
+  return x;
+}
+
 State dynamics(const ModelConfig& m, const State& x, const Input& u) {
   State f;
   f.segment<3>(0) = x.segment<3>(3);

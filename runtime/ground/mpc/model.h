@@ -38,6 +38,11 @@ struct ModelConfig {
 // Continuous dynamics x' = f(x, u) of eq. (1).
 State dynamics(const ModelConfig& model, const State& x, const Input& u);
 
+// x after `dt_s` seconds of constant input u: classic Runge-Kutta 4 in `substeps` equal
+// steps (the plant of the model-only closed loop, and the reference the tests compare the
+// discretisation against).
+State integrate_rk4(const ModelConfig& model, State x, const Input& u, double dt_s, int substeps);
+
 // Body z axis of R = Rz(yaw) Ry(pitch) Rx(roll) (the thrust direction) and its
 // derivatives by roll, pitch and yaw (columns).
 Eigen::Vector3d thrust_axis(double roll, double pitch, double yaw);

@@ -2,26 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/runtime/ground/mpc/mpc_fixture.h"
+
 namespace crazysim::rt::mpc {
 namespace {
 
-using Kind = dsl::TrajectorySpec::Kind;
-
-Trajectory lemniscate() {
-  dsl::TrajectorySpec s;
-  s.kind = Kind::Lemniscate;
-  s.radius_m = 1;
-  s.omega_rps = 0.75;
-  s.ramp_per_s = 0.1;
-  s.offset_m = {0, 0, 1};
-  return Trajectory(s);
-}
-
-State hover_at(double x, double y, double z) {
-  State s = State::Zero();
-  s.segment<3>(0) = Eigen::Vector3d(x, y, z);
-  return s;
-}
+using testing::hover_at;
+using testing::lemniscate;
 
 TEST(MpcBench, ClosedLoopOnItsOwnModelConvergesToTheReference) {
   MpcConfig c;

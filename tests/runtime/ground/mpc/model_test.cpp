@@ -22,19 +22,6 @@ Input random_input(std::mt19937& rng) {
   return u;
 }
 
-// Classic RK4 on the continuous model with many small steps: the reference solution.
-State integrate_fine(const ModelConfig& m, State x, const Input& u, double dt, int n) {
-  const double h = dt / n;
-  for (int i = 0; i < n; ++i) {
-    const State k1 = dynamics(m, x, u);
-    const State k2 = dynamics(m, x + h / 2 * k1, u);
-    const State k3 = dynamics(m, x + h / 2 * k2, u);
-    const State k4 = dynamics(m, x + h * k3, u);
-    x += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
-  }
-  return x;
-}
-
 TEST(MpcModel, HoverIsAnEquilibrium) {
   ModelConfig m;
   State x = State::Zero();
@@ -74,7 +61,7 @@ TEST(MpcModel, DiscreteStepMatchesFineIntegration) {
       const Input u = random_input(rng);
       worst = std::max(
           worst,
-          (d.step(x, u, nullptr) - integrate_fine(m, x, u, 0.15, 2000)).cwiseAbs().maxCoeff());
+          (d.step(x, u, nullptr) - integrate_rk4(m, x, u, 0.15, 2000)).cwiseAbs().maxCoeff());
     }
     // Attitude exact; p and v within millimetres over a 0.15 s step with attitude jumps of
     // up to 0.5 rad, and fourth order in the sub-interval (about 11x better for 2).
