@@ -4,6 +4,7 @@
 
 #include "firmware/crazyflie.h"
 #include "firmware/registry.h"
+#include "tests/firmware/controller/controller_fixture.h"
 #include "tests/firmware/controller/toy_flight.h"
 
 namespace crazysim::fw {
@@ -11,16 +12,15 @@ namespace {
 
 TEST(Brescianini, ParamsOfTheRealFirmwareWithItsDefaults) {
   Crazyflie cf{PlatformConfig{}};
-  struct G {
-    const char* name;
-    double v;
-  };
-  for (const G& g : {G{"ctrlAtt.tau_xy", 0.3}, G{"ctrlAtt.zeta_xy", 0.85}, G{"ctrlAtt.tau_z", 0.3},
-                     G{"ctrlAtt.zeta_z", 0.85}, G{"ctrlAtt.tau_rp", 0.25},
-                     G{"ctrlAtt.mixing_factor", 1.0}, G{"ctrlAtt.coll_fairness", 0.25}}) {
-    ASSERT_TRUE(cf.param(g.name).has_value()) << g.name;
-    EXPECT_NEAR(*cf.param(g.name), g.v, 1e-7) << g.name;
-  }
+  testing::expect_param_defaults(cf,
+                                 {{"ctrlAtt.tau_xy", 0.3},
+                                  {"ctrlAtt.zeta_xy", 0.85},
+                                  {"ctrlAtt.tau_z", 0.3},
+                                  {"ctrlAtt.zeta_z", 0.85},
+                                  {"ctrlAtt.tau_rp", 0.25},
+                                  {"ctrlAtt.mixing_factor", 1.0},
+                                  {"ctrlAtt.coll_fairness", 0.25}},
+                                 1e-7);
   int params = 0, logs = 0;
   for (const ParamEntry& e : cf.registry().params()) params += e.group == "ctrlAtt";
   for (const LogEntry& e : cf.registry().logs()) logs += e.group == "ctrlAtt";
@@ -83,14 +83,8 @@ TEST(Brescianini, ThrustReductionAtTheCollectiveLimit) {
 
 // Noise-free toy quad with motion capture (exact here: hold within 0.1 mm, go_to 3.6 mm).
 TEST(Brescianini, ToyQuadTakeoffHoldGoToLand) {
-  const testing::ToyFlight f = testing::toy_flight(ControllerTypeBrescianini);
-  EXPECT_EQ(f.controller, "Brescianini");
-  EXPECT_GT(f.hold_z_lo, 0.995);
-  EXPECT_LT(f.hold_z_hi, 1.005);
-  EXPECT_LT(f.hold_xy_max, 0.005);
-  EXPECT_LT(f.goto_err_m, 0.01);
-  EXPECT_LT(f.landed_z_m, 0.03);
-  EXPECT_TRUE(f.motors_off);
+  testing::expect_flies_toy_plan(testing::toy_flight(ControllerTypeBrescianini), "Brescianini",
+                                 0.005, 0.01);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 
 #include "firmware/crazyflie.h"
 #include "firmware/registry.h"
+#include "tests/firmware/controller/controller_fixture.h"
 #include "tests/firmware/controller/toy_flight.h"
 
 namespace crazysim::fw {
@@ -13,26 +14,21 @@ namespace {
 
 TEST(Indi, ParamsAndLogsOfTheRealFirmwareWithItsDefaults) {
   Crazyflie cf{PlatformConfig{}};
-  struct G {
-    const char* name;
-    double v;
-  };
-  for (const G& g : {G{"ctrlINDI.thrust_threshold", 300}, G{"ctrlINDI.bound_ctrl_input", 32000},
-                     G{"ctrlINDI.g1_p", 0.0066146},       G{"ctrlINDI.g1_q", 0.0052125},
-                     G{"ctrlINDI.g1_r", 0.001497},        G{"ctrlINDI.g2", 0.000043475},
-                     G{"ctrlINDI.ref_err_p", 5},          G{"ctrlINDI.ref_err_q", 5},
-                     G{"ctrlINDI.ref_err_r", 5},          G{"ctrlINDI.ref_rate_p", 24},
-                     G{"ctrlINDI.ref_rate_q", 24},        G{"ctrlINDI.ref_rate_r", 24},
-                     G{"ctrlINDI.act_dyn_p", 0.03149},    G{"ctrlINDI.act_dyn_q", 0.03149},
-                     G{"ctrlINDI.act_dyn_r", 0.03149},    G{"ctrlINDI.filt_cutoff", 8},
-                     G{"ctrlINDI.filt_cutoff_r", 8},      G{"ctrlINDI.outerLoopActive", 1},
-                     G{"posCtrlIndi.K_xi_x", 1},          G{"posCtrlIndi.K_xi_y", 1},
-                     G{"posCtrlIndi.K_xi_z", 1},          G{"posCtrlIndi.K_dxi_x", 5},
-                     G{"posCtrlIndi.K_dxi_y", 5},         G{"posCtrlIndi.K_dxi_z", 5},
-                     G{"posCtrlIndi.pq_clamping", 10}}) {
-    ASSERT_TRUE(cf.param(g.name).has_value()) << g.name;
-    EXPECT_NEAR(*cf.param(g.name), g.v, 1e-7) << g.name;
-  }
+  testing::expect_param_defaults(
+      cf, {{"ctrlINDI.thrust_threshold", 300}, {"ctrlINDI.bound_ctrl_input", 32000},
+           {"ctrlINDI.g1_p", 0.0066146},       {"ctrlINDI.g1_q", 0.0052125},
+           {"ctrlINDI.g1_r", 0.001497},        {"ctrlINDI.g2", 0.000043475},
+           {"ctrlINDI.ref_err_p", 5},          {"ctrlINDI.ref_err_q", 5},
+           {"ctrlINDI.ref_err_r", 5},          {"ctrlINDI.ref_rate_p", 24},
+           {"ctrlINDI.ref_rate_q", 24},        {"ctrlINDI.ref_rate_r", 24},
+           {"ctrlINDI.act_dyn_p", 0.03149},    {"ctrlINDI.act_dyn_q", 0.03149},
+           {"ctrlINDI.act_dyn_r", 0.03149},    {"ctrlINDI.filt_cutoff", 8},
+           {"ctrlINDI.filt_cutoff_r", 8},      {"ctrlINDI.outerLoopActive", 1},
+           {"posCtrlIndi.K_xi_x", 1},          {"posCtrlIndi.K_xi_y", 1},
+           {"posCtrlIndi.K_xi_z", 1},          {"posCtrlIndi.K_dxi_x", 5},
+           {"posCtrlIndi.K_dxi_y", 5},         {"posCtrlIndi.K_dxi_z", 5},
+           {"posCtrlIndi.pq_clamping", 10}},
+      1e-7);
   const Registry& r = cf.registry();
   EXPECT_EQ(r.params()[static_cast<std::size_t>(r.find_param("ctrlINDI.outerLoopActive"))].type,
             VarType::Uint8);
@@ -96,14 +92,7 @@ TEST(Indi, AttitudeModeSignsAndThrustThreshold) {
 // On the toy quad with motion capture: take off, hold, go_to, land (noise-free, so the
 // numbers are exact for this build: hold within 0.3 cm, go_to 1.9 cm off after 4 s).
 TEST(Indi, ToyQuadTakeoffHoldGoToLand) {
-  const testing::ToyFlight f = testing::toy_flight(ControllerTypeINDI);
-  EXPECT_EQ(f.controller, "INDI");
-  EXPECT_GT(f.hold_z_lo, 0.99);
-  EXPECT_LT(f.hold_z_hi, 1.01);
-  EXPECT_LT(f.hold_xy_max, 0.01);
-  EXPECT_LT(f.goto_err_m, 0.03);
-  EXPECT_LT(f.landed_z_m, 0.03);
-  EXPECT_TRUE(f.motors_off);
+  testing::expect_flies_toy_plan(testing::toy_flight(ControllerTypeINDI), "INDI", 0.01, 0.03);
 }
 
 // ctrlINDI.outerLoopActive = 0: the PID position loop at 100 Hz feeds the inner loop. As on

@@ -4,6 +4,7 @@
 
 #include "firmware/crazyflie.h"
 #include "firmware/registry.h"
+#include "tests/firmware/controller/controller_fixture.h"
 #include "tests/firmware/controller/toy_flight.h"
 
 namespace crazysim::fw {
@@ -11,26 +12,18 @@ namespace {
 
 TEST(Lee, ParamsAndLogsOfTheRealFirmwareWithItsDefaults) {
   Crazyflie cf{PlatformConfig{}};
-  struct G {
-    const char* name;
-    double v;
-  };
-  for (const G& g : {G{"ctrlLee.KR_x", 0.007},       G{"ctrlLee.KR_y", 0.007},
-                     G{"ctrlLee.KR_z", 0.008},       G{"ctrlLee.KI_x", 0.03},
-                     G{"ctrlLee.KI_y", 0.03},        G{"ctrlLee.KI_z", 0.03},
-                     G{"ctrlLee.Kw_x", 0.00115},     G{"ctrlLee.Kw_y", 0.00115},
-                     G{"ctrlLee.Kw_z", 0.002},       G{"ctrlLee.J_x", 16.571710e-6},
-                     G{"ctrlLee.J_y", 16.655602e-6}, G{"ctrlLee.J_z", 29.261652e-6},
-                     G{"ctrlLee.Kpos_Px", 7},        G{"ctrlLee.Kpos_Py", 7},
-                     G{"ctrlLee.Kpos_Pz", 7},        G{"ctrlLee.Kpos_P_limit", 100},
-                     G{"ctrlLee.Kpos_Dx", 4},        G{"ctrlLee.Kpos_Dy", 4},
-                     G{"ctrlLee.Kpos_Dz", 4},        G{"ctrlLee.Kpos_D_limit", 100},
-                     G{"ctrlLee.Kpos_Ix", 0},        G{"ctrlLee.Kpos_Iy", 0},
-                     G{"ctrlLee.Kpos_Iz", 0},        G{"ctrlLee.Kpos_I_limit", 2},
-                     G{"ctrlLee.mass", 0.029}}) {
-    ASSERT_TRUE(cf.param(g.name).has_value()) << g.name;
-    EXPECT_NEAR(*cf.param(g.name), g.v, 1e-9) << g.name;
-  }
+  testing::expect_param_defaults(
+      cf,
+      {{"ctrlLee.KR_x", 0.007},       {"ctrlLee.KR_y", 0.007},       {"ctrlLee.KR_z", 0.008},
+       {"ctrlLee.KI_x", 0.03},        {"ctrlLee.KI_y", 0.03},        {"ctrlLee.KI_z", 0.03},
+       {"ctrlLee.Kw_x", 0.00115},     {"ctrlLee.Kw_y", 0.00115},     {"ctrlLee.Kw_z", 0.002},
+       {"ctrlLee.J_x", 16.571710e-6}, {"ctrlLee.J_y", 16.655602e-6}, {"ctrlLee.J_z", 29.261652e-6},
+       {"ctrlLee.Kpos_Px", 7},        {"ctrlLee.Kpos_Py", 7},        {"ctrlLee.Kpos_Pz", 7},
+       {"ctrlLee.Kpos_P_limit", 100}, {"ctrlLee.Kpos_Dx", 4},        {"ctrlLee.Kpos_Dy", 4},
+       {"ctrlLee.Kpos_Dz", 4},        {"ctrlLee.Kpos_D_limit", 100}, {"ctrlLee.Kpos_Ix", 0},
+       {"ctrlLee.Kpos_Iy", 0},        {"ctrlLee.Kpos_Iz", 0},        {"ctrlLee.Kpos_I_limit", 2},
+       {"ctrlLee.mass", 0.029}},
+      1e-9);
   const Registry& r = cf.registry();
   int params = 0, logs = 0;
   for (const ParamEntry& e : r.params()) params += e.group == "ctrlLee";
@@ -92,14 +85,7 @@ TEST(Lee, HoverForceAndTorqueSigns) {
 
 // Noise-free toy quad with motion capture (exact here: hold within 0.1 mm, go_to 0.2 mm).
 TEST(Lee, ToyQuadTakeoffHoldGoToLand) {
-  const testing::ToyFlight f = testing::toy_flight(ControllerTypeLee);
-  EXPECT_EQ(f.controller, "Lee");
-  EXPECT_GT(f.hold_z_lo, 0.995);
-  EXPECT_LT(f.hold_z_hi, 1.005);
-  EXPECT_LT(f.hold_xy_max, 0.005);
-  EXPECT_LT(f.goto_err_m, 0.01);
-  EXPECT_LT(f.landed_z_m, 0.03);
-  EXPECT_TRUE(f.motors_off);
+  testing::expect_flies_toy_plan(testing::toy_flight(ControllerTypeLee), "Lee", 0.005, 0.01);
 }
 
 }  // namespace

@@ -5,26 +5,33 @@
 #include <cmath>
 
 #include "firmware/crazyflie.h"
+#include "tests/firmware/controller/controller_fixture.h"
 
 namespace crazysim::fw {
 namespace {
 
 TEST(Mellinger, DefaultsOfTheRealFirmware) {
   Crazyflie cf{PlatformConfig{}};
-  struct G {
-    const char* name;
-    double v;
-  };
-  for (const G& g :
-       {G{"ctrlMel.massThrust", 132000}, G{"ctrlMel.kp_xy", 0.4}, G{"ctrlMel.kd_xy", 0.2},
-        G{"ctrlMel.ki_xy", 0.05}, G{"ctrlMel.i_range_xy", 2}, G{"ctrlMel.kp_z", 1.25},
-        G{"ctrlMel.kd_z", 0.4}, G{"ctrlMel.ki_z", 0.05}, G{"ctrlMel.i_range_z", 0.4},
-        G{"ctrlMel.kR_xy", 70000}, G{"ctrlMel.kw_xy", 20000}, G{"ctrlMel.ki_m_xy", 0},
-        G{"ctrlMel.kR_z", 60000}, G{"ctrlMel.kw_z", 12000}, G{"ctrlMel.ki_m_z", 500},
-        G{"ctrlMel.i_range_m_z", 1500}, G{"ctrlMel.kd_omega_rp", 200}, G{"ctrlMel.mass", 0.029}}) {
-    ASSERT_TRUE(cf.param(g.name).has_value()) << g.name;
-    EXPECT_NEAR(*cf.param(g.name), g.v, 1e-4) << g.name;
-  }
+  testing::expect_param_defaults(cf,
+                                 {{"ctrlMel.massThrust", 132000},
+                                  {"ctrlMel.kp_xy", 0.4},
+                                  {"ctrlMel.kd_xy", 0.2},
+                                  {"ctrlMel.ki_xy", 0.05},
+                                  {"ctrlMel.i_range_xy", 2},
+                                  {"ctrlMel.kp_z", 1.25},
+                                  {"ctrlMel.kd_z", 0.4},
+                                  {"ctrlMel.ki_z", 0.05},
+                                  {"ctrlMel.i_range_z", 0.4},
+                                  {"ctrlMel.kR_xy", 70000},
+                                  {"ctrlMel.kw_xy", 20000},
+                                  {"ctrlMel.ki_m_xy", 0},
+                                  {"ctrlMel.kR_z", 60000},
+                                  {"ctrlMel.kw_z", 12000},
+                                  {"ctrlMel.ki_m_z", 500},
+                                  {"ctrlMel.i_range_m_z", 1500},
+                                  {"ctrlMel.kd_omega_rp", 200},
+                                  {"ctrlMel.mass", 0.029}},
+                                 1e-4);
 }
 
 TEST(Mellinger, HoverThrustAndSigns) {
