@@ -52,6 +52,10 @@ void Crazyflie::set_out_of_tree_controller(const OutOfTreeController& controller
   stack_->install_out_of_tree_controller(controller);
 }
 
+void Crazyflie::set_out_of_tree_estimator(const OutOfTreeEstimator& estimator) {
+  stack_->install_out_of_tree_estimator(estimator);
+}
+
 Crazyflie::Observables Crazyflie::observables() const {
   Observables o;
   const auto& m = stack_->motor_pwm.list;

@@ -13,6 +13,7 @@
 
 #include "firmware/controller/controller.h"  // OutOfTreeController
 #include "firmware/crtp.h"
+#include "firmware/estimator/estimator_out_of_tree.h"  // OutOfTreeEstimator
 #include "firmware/param_store.h"
 #include "firmware/platform/props.h"  // Propellers and the prop tables
 
@@ -125,6 +126,9 @@ class Crazyflie {
 
   // Installs an out-of-tree controller; `stabilizer.controller = 6` runs it.
   void set_out_of_tree_controller(const OutOfTreeController& controller);
+  // CONFIG_ESTIMATOR_OOT: an app's estimator replaces the built-in ones (an empty one
+  // removes it).
+  void set_out_of_tree_estimator(const OutOfTreeEstimator& estimator);
 
   // The modules themselves, for tests and tools inside the project (firmware/stack.h).
   Stack& stack();

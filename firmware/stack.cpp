@@ -249,7 +249,13 @@ void Stack::apply_switch() {
   if (estimator_param != last_estimator_param_) {
     std::uint8_t wanted = estimator_param;
     if (wanted == StateEstimatorTypeAutoSelect) wanted = boot_auto_estimator_;
-    if (wanted == StateEstimatorTypeComplementary || wanted == StateEstimatorTypeKalman) {
+    if (estimator_forced_oot_) wanted = StateEstimatorTypeOutOfTree;
+    if (wanted == StateEstimatorTypeOutOfTree && estimator_oot.installed()) {
+      estimator_ = &estimator_oot;
+      measurements.clear();
+      estimator_->init();
+      estimator_param = StateEstimatorTypeOutOfTree;
+    } else if (wanted == StateEstimatorTypeComplementary || wanted == StateEstimatorTypeKalman) {
       estimator_ = wanted == StateEstimatorTypeKalman
                        ? static_cast<Estimator*>(&estimator_kalman)
                        : static_cast<Estimator*>(&estimator_complementary);
@@ -299,6 +305,22 @@ void Stack::install_out_of_tree_controller(const OutOfTreeController& c) {
   }
 }
 
+void Stack::install_out_of_tree_estimator(const OutOfTreeEstimator& e) {
+  estimator_oot.install(e);
+  estimator_forced_oot_ = e.update != nullptr;
+  if (!estimator_forced_oot_) {
+    if (estimator_ == &estimator_oot) {
+      estimator_ = &estimator_complementary;
+      estimator_param = StateEstimatorTypeComplementary;
+      estimator_->init();
+      last_estimator_param_ = estimator_param;
+    }
+    return;
+  }
+  estimator_param = StateEstimatorTypeOutOfTree;
+  last_estimator_param_ = 0xFF;  // the next tick's switch initialises it
+}
+
 void Stack::set_setpoint(const setpoint_t& sp, int priority) {
   if (commander.set_setpoint(sp, priority, tick_count()) &&
       priority > kCommanderPriorityHighLevel) {
@@ -332,6 +354,7 @@ void Stack::tick(const SensorInput& in) {
   apply_switch();
 
   trace(StabilizerStage::Estimator);
+  if (estimator_ == &estimator_oot) estimator_oot.set_baro_fresh(in.baro_fresh);
   estimator_->update(&state, sensors, measurements, supervisor.is_flying(), step);
 
   compress_state();

@@ -24,6 +24,7 @@
 #include "firmware/crtp/setpoint_decoders.h"
 #include "firmware/estimator/estimator_complementary.h"
 #include "firmware/estimator/estimator_kalman.h"
+#include "firmware/estimator/estimator_out_of_tree.h"
 #include "firmware/estimator/measurements.h"
 #include "firmware/high_level_commander.h"
 #include "firmware/platform/props.h"
@@ -69,6 +70,9 @@ class Stack {
 
   // Installs the out-of-tree controller (stabilizer.controller = 6 selects it).
   void install_out_of_tree_controller(const OutOfTreeController& c);
+  // CONFIG_ESTIMATOR_OOT: the app's estimator, from now on the only one (the Kconfig choice
+  // forces it: a written stabilizer.estimator still ends up in it, as in estimator.c).
+  void install_out_of_tree_estimator(const OutOfTreeEstimator& e);
 
   // set_true_pose's pose, queued for a real estimator when the config asks for it.
   void offer_perfect_pose(const float pos_m[3], const float quat_xyzw[4]);
@@ -113,6 +117,7 @@ class Stack {
   Supervisor supervisor;
   EstimatorComplementary estimator_complementary;
   EstimatorKalman estimator_kalman;
+  EstimatorOutOfTree estimator_oot;
   ControllerPid controller_pid;
   ControllerMellinger controller_mellinger;
   ControllerIndi controller_indi;
@@ -181,6 +186,7 @@ class Stack {
   Estimator* estimator_ = nullptr;
   std::uint8_t last_estimator_param_ = 0;
   std::uint8_t boot_auto_estimator_ = StateEstimatorTypeComplementary;
+  bool estimator_forced_oot_ = false;  // CONFIG_ESTIMATOR_OOT
   bool flow_deck_ = false;
   bool perfect_pose_to_estimator_ = false;
 

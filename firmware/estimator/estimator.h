@@ -13,6 +13,7 @@ enum StateEstimatorType : std::uint8_t {
   StateEstimatorTypeAutoSelect = 0,
   StateEstimatorTypeComplementary,
   StateEstimatorTypeKalman,
+  StateEstimatorTypeOutOfTree = 4,  // CONFIG_ESTIMATOR_OOT (3 is the UKF's)
   StateEstimatorType_COUNT,
 };
 

@@ -140,6 +140,7 @@ DroneApp::DroneApp(fw::Crazyflie& cf, std::string drone, std::string label, std:
 DroneApp::~DroneApp() {
   // The drone's firmware may outlive this object: its controller slot must not point here.
   if (controller_ != nullptr) cf_.set_out_of_tree_controller(fw::OutOfTreeController{});
+  if (estimator_ != nullptr) cf_.set_out_of_tree_estimator(fw::OutOfTreeEstimator{});
   for (auto& e : const_cast<std::vector<fw::ParamEntry>&>(cf_.stack().registry.params())) {
     if (e.callback == &DroneApp::on_param_write) e.on_change(nullptr, nullptr);
   }
@@ -157,8 +158,9 @@ std::unique_ptr<DroneApp> DroneApp::load(const BuildResult& build, const std::st
   if (oot && app->controller_ == nullptr) {
     errors->push_back("CONFIG_CONTROLLER_OOT=y but the app defines no controllerOutOfTree");
   }
-  if (build.config.enabled("CONFIG_ESTIMATOR_OOT")) {
-    errors->push_back("CONFIG_ESTIMATOR_OOT: out-of-tree estimators are not supported yet");
+  const bool oot_estimator = build.config.enabled("CONFIG_ESTIMATOR_OOT");
+  if (oot_estimator && app->estimator_ == nullptr) {
+    errors->push_back("CONFIG_ESTIMATOR_OOT=y but the app defines no estimatorOutOfTree");
   }
   if (!errors->empty()) return nullptr;
   if (oot) {
@@ -171,6 +173,14 @@ std::unique_ptr<DroneApp> DroneApp::load(const BuildResult& build, const std::st
     cf.set_out_of_tree_controller(c);
     // The default-controller choice of the firmware's Kconfig.
     cf.set_param("stabilizer.controller", fw::ControllerTypeOot);
+  }
+  if (oot_estimator) {
+    fw::OutOfTreeEstimator e;
+    e.init = &DroneApp::est_init;
+    e.test = &DroneApp::est_test;
+    e.update = &DroneApp::est_update;
+    e.context = app.get();
+    cf.set_out_of_tree_estimator(e);  // the Kconfig choice: the estimator from boot on
   }
   if (app->app_main_ != nullptr && build.config.enabled("CONFIG_APP_ENABLE")) {
     auto* main_fn = app->app_main_;
@@ -213,6 +223,9 @@ bool DroneApp::open(std::vector<std::string>* errors) {
   controller_init_ = reinterpret_cast<void (*)(void)>(dlsym(handle_, "controllerOutOfTreeInit"));
   controller_test_ = reinterpret_cast<bool (*)(void)>(dlsym(handle_, "controllerOutOfTreeTest"));
   controller_ = reinterpret_cast<ControllerFn>(dlsym(handle_, "controllerOutOfTree"));
+  estimator_init_ = reinterpret_cast<void (*)(void)>(dlsym(handle_, "estimatorOutOfTreeInit"));
+  estimator_test_ = reinterpret_cast<bool (*)(void)>(dlsym(handle_, "estimatorOutOfTreeTest"));
+  estimator_ = reinterpret_cast<EstimatorFn>(dlsym(handle_, "estimatorOutOfTree"));
   return true;
 }
 
@@ -358,6 +371,24 @@ void DroneApp::oot_update(void* self, fw::control_t* control, const fw::setpoint
                  [&] { app->controller_(control, setpoint, sensors, state, tick); })) {
     *control = fw::control_t{};  // a stopped controller commands nothing
   }
+}
+
+void DroneApp::est_init(void* self) {
+  auto* app = static_cast<DroneApp*>(self);
+  if (app->estimator_init_) app->call("estimatorOutOfTreeInit", [app] { app->estimator_init_(); });
+}
+
+bool DroneApp::est_test(void* self) {
+  auto* app = static_cast<DroneApp*>(self);
+  if (app->estimator_test_ == nullptr) return true;
+  bool ok = false;
+  app->call("estimatorOutOfTreeTest", [app, &ok] { ok = app->estimator_test_(); });
+  return ok;
+}
+
+void DroneApp::est_update(void* self, fw::state_t* state, std::uint32_t tick) {
+  auto* app = static_cast<DroneApp*>(self);
+  app->call("estimatorOutOfTree", [&] { app->estimator_(state, tick); });
 }
 
 void DroneApp::on_param_write(void* callback) {

@@ -42,12 +42,14 @@ class DroneApp {
   const std::string& error() const { return error_; }
 
   bool has_controller() const { return controller_ != nullptr; }
+  bool has_estimator() const { return estimator_ != nullptr; }
   bool has_app_main() const { return app_main_ != nullptr; }
   const TaskScheduler& tasks() const { return tasks_; }
 
  private:
   using ControllerFn = void (*)(fw::control_t*, const fw::setpoint_t*, const fw::sensorData_t*,
                                 const fw::state_t*, std::uint32_t);
+  using EstimatorFn = void (*)(fw::state_t*, std::uint32_t);
   struct ParamCallback {
     DroneApp* app;
     void (*fn)(void);
@@ -68,6 +70,9 @@ class DroneApp {
   static void oot_update(void* self, fw::control_t* control, const fw::setpoint_t* setpoint,
                          const fw::sensorData_t* sensors, const fw::state_t* state,
                          std::uint32_t tick);
+  static void est_init(void* self);
+  static bool est_test(void* self);
+  static void est_update(void* self, fw::state_t* state, std::uint32_t tick);
   static void on_param_write(void* callback);
 
   fw::Crazyflie& cf_;
@@ -79,6 +84,9 @@ class DroneApp {
   void (*controller_init_)(void) = nullptr;
   bool (*controller_test_)(void) = nullptr;
   ControllerFn controller_ = nullptr;
+  void (*estimator_init_)(void) = nullptr;
+  bool (*estimator_test_)(void) = nullptr;
+  EstimatorFn estimator_ = nullptr;
   std::vector<std::unique_ptr<ParamCallback>> callbacks_;
   std::string error_;
 };

@@ -8,6 +8,7 @@
 #include "firmware/param_store.h"
 #include "firmware/stack.h"
 #include "runtime/apps/fleet_apps.h"
+#include "runtime/world/world.h"
 #include "tests/runtime/scenario_fixture.h"
 
 namespace crazysim::rt::apps {
@@ -99,6 +100,32 @@ TEST(ExampleApps, AHighLevelSequenceFromAppMain) {
   for (int i = 5500; i < 14000; ++i) f.sim->step();
   EXPECT_EQ(*f.sim->firmware(0).log_value("sequence.leg"), 5);
   EXPECT_NE(f.console.find("SEQUENCE: land\n"), std::string::npos) << f.console;
+}
+
+// CONFIG_ESTIMATOR_OOT: the app's estimator is the drone's from boot on, is forced (a
+// written stabilizer.estimator still ends up in it, as the Kconfig choice does in
+// estimator.c), reads the IMU and the motion-capture poses through estimatorDequeue, and
+// its estimate is what the drone flies on: it flies the takeoff as the built-in Kalman
+// filter does (the PID holds 0.64 m for a 0.6 m setpoint 2 s after the takeoff on both).
+TEST(ExampleApps, AnOutOfTreeEstimatorOnMotionCapture) {
+  Flight f(hover_with("oot_estimator", "6 s"), 5000);
+  fw::Crazyflie& cf = f.sim->firmware(0);
+  EXPECT_STREQ(cf.stack().estimator().name(), "OutOfTree");
+  EXPECT_EQ(*cf.param("stabilizer.estimator"), 4);
+  // Motion capture at 100 Hz over the radio: about 500 poses in 5 s.
+  EXPECT_GT(*cf.log_value("mocapEst.poses"), 450);
+  EXPECT_LT(*cf.log_value("mocapEst.innovation"), 0.01);
+  Flight kalman(
+      "scenario \"kalman\"\nduration 6 s\ndrone cf1 at (0, 0, 0) m { estimator kalman }\n"
+      "at 1 s: cf1.takeoff(height: 0.6 m, duration: 2 s)\n",
+      5000);
+  EXPECT_NEAR(f.sim->world().truth(0).position_m.z(),
+              kalman.sim->world().truth(0).position_m.z(), 0.005);
+  EXPECT_NEAR(*cf.log_value("stateEstimate.z"), f.sim->world().truth(0).position_m.z(), 0.01);
+  EXPECT_TRUE(cf.set_param("stabilizer.estimator", 2));
+  f.sim->step();
+  EXPECT_STREQ(cf.stack().estimator().name(), "OutOfTree");
+  EXPECT_EQ(*cf.param("stabilizer.estimator"), 4);
 }
 
 }  // namespace
