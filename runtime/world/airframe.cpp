@@ -54,8 +54,8 @@ const Airframe kAirframes[] = {make_cf21(), make_legacy(), make_upgrade()};
 const Airframe& airframe(DroneModel model) {
   const auto i = static_cast<std::size_t>(model);
   if (i >= std::size(kAirframes) || kAirframes[i].model != model)
-    throw std::invalid_argument(std::string("no airframe for drone model '") +
-                                dsl::name_of(model) + "'");
+    throw std::invalid_argument(std::string("no airframe for drone model '") + dsl::name_of(model) +
+                                "'");
   return kAirframes[i];
 }
 

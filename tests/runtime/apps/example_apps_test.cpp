@@ -119,8 +119,8 @@ TEST(ExampleApps, AnOutOfTreeEstimatorOnMotionCapture) {
       "scenario \"kalman\"\nduration 6 s\ndrone cf1 at (0, 0, 0) m { estimator kalman }\n"
       "at 1 s: cf1.takeoff(height: 0.6 m, duration: 2 s)\n",
       5000);
-  EXPECT_NEAR(f.sim->world().truth(0).position_m.z(),
-              kalman.sim->world().truth(0).position_m.z(), 0.005);
+  EXPECT_NEAR(f.sim->world().truth(0).position_m.z(), kalman.sim->world().truth(0).position_m.z(),
+              0.005);
   EXPECT_NEAR(*cf.log_value("stateEstimate.z"), f.sim->world().truth(0).position_m.z(), 0.01);
   EXPECT_TRUE(cf.set_param("stabilizer.estimator", 2));
   f.sim->step();
