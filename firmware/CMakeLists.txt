@@ -26,6 +26,7 @@ file(CONFIGURE OUTPUT ${PROJECT_BINARY_DIR}/crazysim_sdk.dynlist CONTENT "${SDK_
 set(CRAZYSIM_SDK_DYNLIST ${PROJECT_BINARY_DIR}/crazysim_sdk.dynlist CACHE INTERNAL "")
 function(crazysim_export_sdk target)
   target_link_options(${target} PRIVATE "LINKER:--dynamic-list=${CRAZYSIM_SDK_DYNLIST}")
+  set_property(TARGET ${target} APPEND PROPERTY LINK_DEPENDS ${CRAZYSIM_SDK_DYNLIST})
 endfunction()
 
 # Installed: the SDK where an installed crazysim looks for it (<prefix>/share/crazysim/sdk,

@@ -1,7 +1,10 @@
-// controller.h, controller_pid.h, controller_mellinger.h: the drone's own controllers,
+// controller.h and controller_{pid,mellinger,indi,brescianini,lee}.h: the drone's own controllers,
 // callable from an out-of-tree controller. The setpoint is copied before a built-in
 // controller sees it (crazysim's PID writes its position loop's velocities into it).
 #include "controller.h"
+#include "controller_brescianini.h"
+#include "controller_indi.h"
+#include "controller_lee.h"
 #include "controller_mellinger.h"
 #include "controller_pid.h"
 #include "firmware/sdk/app_context.h"
@@ -54,6 +57,45 @@ void controllerMellingerFirmware(control_t* control, const setpoint_t* setpoint,
                                  const sensorData_t* sensors, const state_t* state,
                                  const stabilizerStep_t step) {
   if (Stack* s = stack()) run(s->controller_mellinger, control, setpoint, sensors, state, step);
+}
+
+void controllerINDIInit(void) {
+  if (Stack* s = stack()) s->controller_indi.init();
+}
+
+bool controllerINDITest(void) { return stack() ? stack()->controller_indi.test() : false; }
+
+void controllerINDI(control_t* control, const setpoint_t* setpoint, const sensorData_t* sensors,
+                    const state_t* state, const stabilizerStep_t step) {
+  if (Stack* s = stack()) run(s->controller_indi, control, setpoint, sensors, state, step);
+}
+
+void controllerINDIEnterPreciseLand(void) {}
+void controllerINDIExitPreciseLand(void) {}
+
+void controllerBrescianiniInit(void) {
+  if (Stack* s = stack()) s->controller_brescianini.init();
+}
+
+bool controllerBrescianiniTest(void) {
+  return stack() ? stack()->controller_brescianini.test() : false;
+}
+
+void controllerBrescianini(control_t* control, const setpoint_t* setpoint,
+                           const sensorData_t* sensors, const state_t* state,
+                           const stabilizerStep_t step) {
+  if (Stack* s = stack()) run(s->controller_brescianini, control, setpoint, sensors, state, step);
+}
+
+void controllerLeeFirmwareInit(void) {
+  if (Stack* s = stack()) s->controller_lee.init();
+}
+
+bool controllerLeeFirmwareTest(void) { return stack() ? stack()->controller_lee.test() : false; }
+
+void controllerLeeFirmware(control_t* control, const setpoint_t* setpoint,
+                           const sensorData_t* sensors, const state_t* state, const uint32_t tick) {
+  if (Stack* s = stack()) run(s->controller_lee, control, setpoint, sensors, state, tick);
 }
 
 void controllerInit(ControllerType type) {

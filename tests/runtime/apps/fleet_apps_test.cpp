@@ -8,6 +8,7 @@
 #include <string>
 
 #include "firmware/crazyflie.h"
+#include "runtime/world/world.h"
 #include "tests/runtime/scenario_fixture.h"
 
 namespace crazysim::rt::apps {
@@ -52,6 +53,40 @@ TEST(FleetApps, EveryDroneHasItsOwnGlobals) {
   EXPECT_EQ(*b.param("counter.step"), 3);
   EXPECT_TRUE(b.set_param("counter.step", 5));
   EXPECT_EQ(*b.log_value("counter.callbacks"), 2);
+}
+
+// An out-of-tree controller can call every built-in controller through its C entry points
+// (controllerPid, controllerMellingerFirmware, controllerINDI, controllerBrescianini,
+// controllerLeeFirmware): wrapped, each flies the takeoff exactly as when the drone block
+// selects it (`controller pid`, ...), to the micrometre.
+TEST(FleetApps, AnAppFliesEachBuiltInControllerThroughItsCEntryPoints) {
+  const char* names[] = {"pid", "mellinger", "indi", "brescianini", "lee"};
+  std::string wrapped = "scenario \"wrapped\"\nduration 6 s\n";
+  std::string direct = "scenario \"direct\"\nduration 6 s\n";
+  for (int k = 1; k <= 5; ++k) {
+    const std::string at = " at (" + std::to_string(k) + ", 0, 0) m {\n";
+    wrapped += "drone cf" + std::to_string(k) + at + "  app \"" + data("wrap_builtin") +
+               "\"\n  param \"wrap.which\" = " + std::to_string(k) + "\n}\n";
+    direct += "drone cf" + std::to_string(k) + at + "  controller " + names[k - 1] + "\n}\n";
+  }
+  const std::string plan =
+      "at 1 s: [cf1, cf2, cf3, cf4, cf5].takeoff(height: 1 m, duration: 2 s)\n";
+  const dsl::Scenario sw = load(wrapped + plan), sd = load(direct + plan);
+  Simulation a(sw, RunOptions{}), b(sd, RunOptions{});
+  ASSERT_TRUE(a.ready());
+  ASSERT_TRUE(b.ready());
+  for (int i = 0; i < 6000; ++i) {
+    a.step();
+    b.step();
+  }
+  for (int k = 0; k < 5; ++k) {
+    fw::Crazyflie& cf = a.firmware(k);
+    EXPECT_EQ(*cf.param("stabilizer.controller"), 6) << names[k];
+    EXPECT_GT(*cf.log_value("wrap.calls"), 5000) << names[k];
+    const double z = a.world().truth(k).position_m.z();
+    EXPECT_NEAR(z, 1.0, 0.1) << names[k];
+    EXPECT_NEAR(z, b.world().truth(k).position_m.z(), 1e-6) << names[k];
+  }
 }
 
 TEST(FleetApps, ACrashingControllerEndsTheRunNamingWhere) {
