@@ -11,8 +11,7 @@ CRAZYSIM_EXTERN_C_BEGIN
 void controllerLeeFirmwareInit(void);
 bool controllerLeeFirmwareTest(void);
 void controllerLeeFirmware(control_t *control, const setpoint_t *setpoint,
-                           const sensorData_t *sensors, const state_t *state,
-                           const uint32_t tick);
+                           const sensorData_t *sensors, const state_t *state, const uint32_t tick);
 
 CRAZYSIM_EXTERN_C_END
 

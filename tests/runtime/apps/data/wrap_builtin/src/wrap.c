@@ -18,11 +18,21 @@ static uint32_t calls = 0;
 
 static void init_which(void) {
   switch (which) {
-    case 2: controllerMellingerFirmwareInit(); break;
-    case 3: controllerINDIInit(); break;
-    case 4: controllerBrescianiniInit(); break;
-    case 5: controllerLeeFirmwareInit(); break;
-    default: controllerPidInit(); break;
+    case 2:
+      controllerMellingerFirmwareInit();
+      break;
+    case 3:
+      controllerINDIInit();
+      break;
+    case 4:
+      controllerBrescianiniInit();
+      break;
+    case 5:
+      controllerLeeFirmwareInit();
+      break;
+    default:
+      controllerPidInit();
+      break;
   }
   initialised = which;
 }
@@ -37,11 +47,21 @@ void controllerOutOfTree(control_t *control, const setpoint_t *setpoint,
   if (initialised != which) init_which();
   calls++;
   switch (which) {
-    case 2: controllerMellingerFirmware(control, setpoint, sensors, state, tick); break;
-    case 3: controllerINDI(control, setpoint, sensors, state, tick); break;
-    case 4: controllerBrescianini(control, setpoint, sensors, state, tick); break;
-    case 5: controllerLeeFirmware(control, setpoint, sensors, state, tick); break;
-    default: controllerPid(control, setpoint, sensors, state, tick); break;
+    case 2:
+      controllerMellingerFirmware(control, setpoint, sensors, state, tick);
+      break;
+    case 3:
+      controllerINDI(control, setpoint, sensors, state, tick);
+      break;
+    case 4:
+      controllerBrescianini(control, setpoint, sensors, state, tick);
+      break;
+    case 5:
+      controllerLeeFirmware(control, setpoint, sensors, state, tick);
+      break;
+    default:
+      controllerPid(control, setpoint, sensors, state, tick);
+      break;
   }
 }
 
