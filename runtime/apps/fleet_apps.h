@@ -36,6 +36,10 @@ class FleetApps {
             std::vector<dsl::Diagnostic>* diagnostics);
 
   bool empty() const { return count_ == 0; }
+  // Drone i names an app that did not build or load (its error is already reported).
+  bool failed_to_load(int i) const {
+    return i < static_cast<int>(specs_.size()) && !specs_[i].path.empty() && !apps_[i];
+  }
   // Drone `i`'s tasks (call from the thread that ticks it, after its tick).
   void run_tasks(int i) {
     if (i < static_cast<int>(apps_.size()) && apps_[i]) apps_[i]->run_tasks();

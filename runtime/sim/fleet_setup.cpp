@@ -102,8 +102,10 @@ std::vector<std::unique_ptr<fw::Crazyflie>> boot_firmware(const dsl::Scenario& s
 
 void write_block_params(const dsl::Scenario& s,
                         const std::vector<std::unique_ptr<fw::Crazyflie>>& firmware,
+                        const std::function<bool(int drone)>& skip,
                         std::vector<dsl::Diagnostic>& diagnostics) {
   for (std::size_t i = 0; i < s.drones.size(); ++i) {
+    if (skip && skip(static_cast<int>(i))) continue;
     for (const auto& p : s.drones[i].params) {
       if (firmware[i]->set_param(p.name, p.value)) continue;
       dsl::Diagnostic diag;

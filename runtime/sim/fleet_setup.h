@@ -4,6 +4,7 @@
 // station's own copy), and what the ground station knows of each airframe.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -41,9 +42,11 @@ std::vector<std::unique_ptr<fw::Crazyflie>> boot_firmware(const dsl::Scenario& s
 
 // The params each drone's block writes, once every drone has booted and loaded its app
 // (an app's PARAM_ADD names are the drone's too). A param the firmware does not have (or
-// cannot write) is a located error in `diagnostics`.
+// cannot write) is a located error in `diagnostics`. A drone whose app failed to load
+// (`skip`) is passed over: its error says why, a missing app param would only repeat it.
 void write_block_params(const dsl::Scenario& s,
                         const std::vector<std::unique_ptr<fw::Crazyflie>>& firmware,
+                        const std::function<bool(int drone)>& skip,
                         std::vector<dsl::Diagnostic>& diagnostics);
 
 // The drones positioned by motion capture over the radio: unicast, or packed broadcasts

@@ -82,7 +82,8 @@ struct Simulation::Impl {
         mocap_groups(rt::mocap_groups(s, radio)),
         pool(std::max(1, std::min(o.threads, world.partition_count()))) {
     apps = apps::FleetApps(s, firmware, &diagnostics);
-    write_block_params(s, firmware, diagnostics);
+    write_block_params(
+        s, firmware, [this](int i) { return apps.failed_to_load(i); }, diagnostics);
     for (std::size_t i = 0; i < s.drones.size(); ++i) {
       const auto& d = s.drones[i];
       names.push_back(d.name);

@@ -162,5 +162,16 @@ TEST(FleetApps, AFunctionOutsideTheSdkIsADiagnostic) {
       << sim.diagnostics().front().message;
 }
 
+// One error per cause: a param of an app that failed to load is not reported as missing too.
+TEST(FleetApps, AnAppThatFailsToLoadIsItsOnlyError) {
+  const dsl::Scenario s =
+      load("scenario \"one error\"\nduration 1 s\ndrone cf1 at (0, 0, 0) m {\n  app \"" +
+           data("undefined_symbol") + "\"\n  param \"mine.gain\" = 2\n}\n");
+  Simulation sim(s, RunOptions{});
+  EXPECT_FALSE(sim.ready());
+  ASSERT_EQ(sim.diagnostics().size(), 1u);
+  EXPECT_NE(sim.diagnostics().front().message.find("ledseqRun"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace crazysim::rt::apps
