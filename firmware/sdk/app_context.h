@@ -5,7 +5,10 @@
 #pragma once
 
 #include <cstdint>
+#include <deque>
+#include <memory>
 #include <string>
+#include <vector>
 
 #include "firmware/crtp.h"
 
@@ -29,6 +32,13 @@ class TaskHost {
   virtual void end_task() = 0;
 };
 
+// A FreeRTOS queue of the drone's app (queue.h; semaphores are queues of empty items).
+struct SdkQueue {
+  std::size_t length = 0;     // items it holds at most
+  std::size_t item_size = 0;  // bytes per item (0: a semaphore)
+  std::deque<std::vector<unsigned char>> items;
+};
+
 struct AppContext {
   Stack* stack = nullptr;
   TaskHost* tasks = nullptr;  // null: vTaskDelay is refused (no task machinery)
@@ -36,6 +46,9 @@ struct AppContext {
 
   // Console characters not yet sent (the firmware sends at a newline or 30 bytes).
   std::string console_pending;
+
+  // The app's queues and semaphores, freed with the app (vQueueDelete frees one early).
+  std::vector<std::unique_ptr<SdkQueue>> queues;
 
   // A call the SDK cannot honour in this context (vTaskDelay from a controller...): the
   // host turns it into the run's error after the call returns.

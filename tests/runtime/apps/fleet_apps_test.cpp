@@ -162,6 +162,24 @@ TEST(FleetApps, AFunctionOutsideTheSdkIsADiagnostic) {
       << sim.diagnostics().front().message;
 }
 
+// FreeRTOS queues and semaphores between a drone's tasks, on simulated time: 20 numbers
+// through a queue of 4 (the producer blocks when it is full), a binary semaphore, a full
+// queue refusing, a receive timing out after its 30 ticks, a mutex taken once.
+TEST(FleetApps, QueuesAndSemaphoresBetweenTasks) {
+  const dsl::Scenario s = load(one_drone("queues", "1 s"));
+  Simulation sim(s, RunOptions{});
+  ASSERT_TRUE(sim.ready());
+  for (int i = 0; i < 500; ++i) sim.step();
+  fw::Crazyflie& cf = sim.firmware(0);
+  EXPECT_EQ(*cf.log_value("queues.sum"), 210);
+  EXPECT_EQ(*cf.log_value("queues.received"), 20);
+  // 20 sends 5 ms apart from tick 2 on; the semaphore wakes appMain a tick after the last.
+  EXPECT_NEAR(*cf.log_value("queues.doneAt"), 103, 3);
+  EXPECT_EQ(*cf.log_value("queues.fullRefused"), 1);
+  EXPECT_EQ(*cf.log_value("queues.timeoutTicks"), 30);
+  EXPECT_EQ(*cf.log_value("queues.mutexOk"), 1);
+}
+
 // One error per cause: a param of an app that failed to load is not reported as missing too.
 TEST(FleetApps, AnAppThatFailsToLoadIsItsOnlyError) {
   const dsl::Scenario s =
