@@ -5,10 +5,12 @@
 // leaves the app stopped with error() saying what, where and when.
 #pragma once
 
+#include <deque>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "firmware/registry.h"
 #include "firmware/sdk/app_context.h"
 #include "firmware/stabilizer_types.h"
 #include "runtime/apps/app_build.h"
@@ -54,6 +56,23 @@ class DroneApp {
     DroneApp* app;
     void (*fn)(void);
   };
+  // A LOG_ADD_BY_FUNCTION variable: the TOC entry points at `value`, which the app's
+  // acquire function refreshes after every tick (log.h's logByFunction_t).
+  struct ByFunctionLog {
+    fw::VarType type;
+    void (*acquire)(void);  // one of logByFunction_t's function pointers, by `type`
+    void* data;
+    union {
+      std::uint8_t u8;
+      std::uint16_t u16;
+      std::uint32_t u32;
+      std::int8_t i8;
+      std::int16_t i16;
+      std::int32_t i32;
+      float f;
+    } value{};
+  };
+  void refresh_by_function_logs();
 
   DroneApp(fw::Crazyflie& cf, std::string drone, std::string label, std::string so_path);
   bool open(std::vector<std::string>* errors);
@@ -88,6 +107,7 @@ class DroneApp {
   bool (*estimator_test_)(void) = nullptr;
   EstimatorFn estimator_ = nullptr;
   std::vector<std::unique_ptr<ParamCallback>> callbacks_;
+  std::deque<ByFunctionLog> by_function_;  // stable addresses: the TOC points into them
   std::string error_;
 };
 

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "firmware/crazyflie.h"
+#include "firmware/stack.h"
 #include "runtime/world/world.h"
 #include "tests/runtime/scenario_fixture.h"
 
@@ -178,6 +179,20 @@ TEST(FleetApps, QueuesAndSemaphoresBetweenTasks) {
   EXPECT_EQ(*cf.log_value("queues.fullRefused"), 1);
   EXPECT_EQ(*cf.log_value("queues.timeoutTicks"), 30);
   EXPECT_EQ(*cf.log_value("queues.mutexOk"), 1);
+}
+
+// LOG_ADD_BY_FUNCTION: the function runs after every tick; the TOC serves what it returned.
+TEST(FleetApps, LogVariablesComputedByFunctions) {
+  const dsl::Scenario s = load(one_drone("by_function", "1 s"));
+  Simulation sim(s, RunOptions{});
+  ASSERT_TRUE(sim.ready());
+  for (int i = 0; i < 10; ++i) sim.step();
+  fw::Crazyflie& cf = sim.firmware(0);
+  EXPECT_EQ(*cf.log_value("byfn.tick"), cf.stack().tick_count());
+  EXPECT_FLOAT_EQ(static_cast<float>(*cf.log_value("byfn.twice")), 3.0f);
+  ASSERT_TRUE(cf.set_param("byfn.gain", 2.25));
+  sim.step();
+  EXPECT_FLOAT_EQ(static_cast<float>(*cf.log_value("byfn.twice")), 4.5f);
 }
 
 // One error per cause: a param of an app that failed to load is not reported as missing too.
