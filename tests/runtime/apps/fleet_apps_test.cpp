@@ -8,6 +8,7 @@
 #include <string>
 
 #include "firmware/crazyflie.h"
+#include "firmware/stack.h"
 #include "runtime/world/world.h"
 #include "tests/runtime/scenario_fixture.h"
 
@@ -160,6 +161,49 @@ TEST(FleetApps, AFunctionOutsideTheSdkIsADiagnostic) {
   ASSERT_FALSE(sim.diagnostics().empty());
   EXPECT_NE(sim.diagnostics().front().message.find("ledseqRun"), std::string::npos)
       << sim.diagnostics().front().message;
+}
+
+// FreeRTOS queues and semaphores between a drone's tasks, on simulated time: 20 numbers
+// through a queue of 4 (the producer blocks when it is full), a binary semaphore, a full
+// queue refusing, a receive timing out after its 30 ticks, a mutex taken once.
+TEST(FleetApps, QueuesAndSemaphoresBetweenTasks) {
+  const dsl::Scenario s = load(one_drone("queues", "1 s"));
+  Simulation sim(s, RunOptions{});
+  ASSERT_TRUE(sim.ready());
+  for (int i = 0; i < 500; ++i) sim.step();
+  fw::Crazyflie& cf = sim.firmware(0);
+  EXPECT_EQ(*cf.log_value("queues.sum"), 210);
+  EXPECT_EQ(*cf.log_value("queues.received"), 20);
+  // 20 sends 5 ms apart from tick 2 on; the semaphore wakes appMain a tick after the last.
+  EXPECT_NEAR(*cf.log_value("queues.doneAt"), 103, 3);
+  EXPECT_EQ(*cf.log_value("queues.fullRefused"), 1);
+  EXPECT_EQ(*cf.log_value("queues.timeoutTicks"), 30);
+  EXPECT_EQ(*cf.log_value("queues.mutexOk"), 1);
+}
+
+// LOG_ADD_BY_FUNCTION: the function runs after every tick; the TOC serves what it returned.
+TEST(FleetApps, LogVariablesComputedByFunctions) {
+  const dsl::Scenario s = load(one_drone("by_function", "1 s"));
+  Simulation sim(s, RunOptions{});
+  ASSERT_TRUE(sim.ready());
+  for (int i = 0; i < 10; ++i) sim.step();
+  fw::Crazyflie& cf = sim.firmware(0);
+  EXPECT_EQ(*cf.log_value("byfn.tick"), cf.stack().tick_count());
+  EXPECT_FLOAT_EQ(static_cast<float>(*cf.log_value("byfn.twice")), 3.0f);
+  ASSERT_TRUE(cf.set_param("byfn.gain", 2.25));
+  sim.step();
+  EXPECT_FLOAT_EQ(static_cast<float>(*cf.log_value("byfn.twice")), 4.5f);
+}
+
+// One error per cause: a param of an app that failed to load is not reported as missing too.
+TEST(FleetApps, AnAppThatFailsToLoadIsItsOnlyError) {
+  const dsl::Scenario s =
+      load("scenario \"one error\"\nduration 1 s\ndrone cf1 at (0, 0, 0) m {\n  app \"" +
+           data("undefined_symbol") + "\"\n  param \"mine.gain\" = 2\n}\n");
+  Simulation sim(s, RunOptions{});
+  EXPECT_FALSE(sim.ready());
+  ASSERT_EQ(sim.diagnostics().size(), 1u);
+  EXPECT_NE(sim.diagnostics().front().message.find("ledseqRun"), std::string::npos);
 }
 
 }  // namespace
