@@ -366,7 +366,7 @@ void WorldEvaluator::exec_positioning(const ast::Stmt& s, PositioningSpec& p) {
     }
     auto w = ex_.word(*s.main, "`positioning`");
     if (!w) return;
-    static const std::vector<std::string> kinds = {"mocap", "perfect", "flowdeck"};
+    static const std::vector<std::string> kinds = {"mocap", "perfect", "flowdeck", "none"};
     if (std::find(kinds.begin(), kinds.end(), *w) == kinds.end()) {
       std::string near = closest_name(*w, kinds);
       error(
@@ -380,9 +380,10 @@ void WorldEvaluator::exec_positioning(const ast::Stmt& s, PositioningSpec& p) {
       return;
     }
   }
-  p.kind = kind == "mocap"     ? PositioningSpec::Kind::Mocap
-           : kind == "perfect" ? PositioningSpec::Kind::Perfect
-                               : PositioningSpec::Kind::FlowDeck;
+  p.kind = kind == "mocap"      ? PositioningSpec::Kind::Mocap
+           : kind == "perfect"  ? PositioningSpec::Kind::Perfect
+           : kind == "flowdeck" ? PositioningSpec::Kind::FlowDeck
+                                : PositioningSpec::Kind::None;
   if (!s.has_block) return;
   PositioningSpec* saved = block_.positioning;
   block_.positioning = &p;

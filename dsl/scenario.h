@@ -81,7 +81,9 @@ struct RadioProfile {
 // ---------------------------------------------------------------------------
 // Positioning
 struct PositioningSpec {
-  enum class Kind { Mocap, Perfect, FlowDeck } kind = Kind::Mocap;
+  // None: no positioning deck or system (the firmware then boots its automatic estimator
+  // choice, complementary without a deck).
+  enum class Kind { Mocap, Perfect, FlowDeck, None } kind = Kind::Mocap;
   double rate_hz = 100;     // mocap frame rate
   double noise_m = 0.5e-3;  // std dev per axis
   double latency_s = 4e-3;  // capture to send

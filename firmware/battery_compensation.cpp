@@ -1,26 +1,41 @@
 #include "firmware/battery_compensation.h"
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 namespace crazysim::fw {
 
-float BatteryCompensation::motor_voltage_for_thrust(float thrust_n) const {
-  // The cubics are increasing over 0..10 V: safeguarded Newton inside a bisection bracket.
-  double lo = 0.0, hi = 10.0, v = 3.0;
-  const double target = thrust_n;
-  for (int i = 0; i < 40; ++i) {
-    const double f = motor_thrust_n(props_, v) - target;
-    if (std::fabs(f) < 1e-9) break;
-    if (f > 0)
-      hi = v;
-    else
-      lo = v;
-    const double df = props_.c1 + v * (2.0 * props_.c2 + 3.0 * props_.c3 * v);
-    double next = df > 0 ? v - f / df : 0.5 * (lo + hi);
-    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-    v = next;
+float cube_root(float xf) {
+  if (xf == 0.0f || !std::isfinite(xf)) return xf;  // +-0, +-inf and NaN as they are
+  const double x = std::fabs(static_cast<double>(xf));
+  // A first guess within a few per cent from the exponent bits divided by 3, then two
+  // Halley steps (cubic convergence) in double: the float it rounds to is within an ulp
+  // of the exact root, as libm's cbrtf.
+  std::uint64_t bits;
+  std::memcpy(&bits, &x, sizeof bits);
+  bits = bits / 3 + 0x2A9F7893782DA1CEull;
+  double y;
+  std::memcpy(&y, &bits, sizeof y);
+  for (int i = 0; i < 2; ++i) {
+    const double y3 = y * y * y;
+    y *= (y3 + 2.0 * x) / (2.0 * y3 + x);
   }
-  return static_cast<float>(v);
+  const float r = static_cast<float>(y);
+  return xf < 0 ? -r : r;
+}
+
+float BatteryCompensation::motor_voltage_for_thrust(float thrust_n) const {
+  // motorsCompensateBatteryVoltage: the cubic inverted in closed form (Cardano), in float
+  // as the real firmware computes it; p and r depend on the table only, q on the thrust.
+  const float c0 = static_cast<float>(props_.c0), c1 = static_cast<float>(props_.c1),
+              c2 = static_cast<float>(props_.c2), c3 = static_cast<float>(props_.c3);
+  const float p = -c2 / (3 * c3);
+  const float q = p * p * p + (c2 * c1 - 3 * c3 * (c0 - thrust_n)) / (6 * c3 * c3);
+  const float r = c1 / (3 * c3);
+  const float rp = r - p * p;
+  const float qrp = std::sqrt(q * q + rp * rp * rp);
+  return cube_root(q + qrp) + cube_root(q - qrp) + p;
 }
 
 std::int32_t BatteryCompensation::compensate(std::int32_t pwm, float vbat_v) const {

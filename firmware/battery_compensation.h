@@ -10,6 +10,9 @@
 
 namespace crazysim::fw {
 
+// The real cube root of x (float in, float out, within an ulp of the exact value).
+float cube_root(float x);
+
 class BatteryCompensation {
  public:
   explicit BatteryCompensation(const PropTable& props) : props_(props) {}

@@ -43,6 +43,7 @@ const Registry& Crazyflie::registry() const { return stack_->registry; }
 std::optional<double> Crazyflie::log_value(const std::string& name) const {
   const int i = stack_->registry.find_log(name);
   if (i < 0) return std::nullopt;
+  stack_->refresh_logs();
   return stack_->registry.log_value(i);
 }
 

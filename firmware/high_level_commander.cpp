@@ -31,7 +31,29 @@ std::uint8_t HighLevelCommander::handle(const CrtpPacket& packet, float t) {
   std::uint8_t buf[kCrtpMaxPayload + 1] = {};
   std::memcpy(buf, packet.data.data(), packet.size);
   const std::uint8_t* d = buf + 1;
-  if (blocked_) return kEBUSY;
+  switch (buf[0]) {
+    // Obeyed while blocked.
+    case kHlcSetGroupMask:
+    case kHlcStop:
+    case kHlcDefineTrajectory:
+      break;
+    // The rest are refused while blocked; unknown commands answer ENOEXEC either way.
+    case kHlcTakeoff:
+    case kHlcLand:
+    case kHlcGoTo:
+    case kHlcGoTo2:
+    case kHlcTakeoff2:
+    case kHlcLand2:
+    case kHlcTakeoffWithVelocity:
+    case kHlcLandWithVelocity:
+    case kHlcSpiral:
+    case kHlcStartTrajectory:
+    case kHlcStartTrajectory2:
+      if (blocked_) return kEBUSY;
+      break;
+    default:
+      return kENOEXEC;
+  }
   switch (buf[0]) {
     case kHlcSetGroupMask:
       groupMask = d[0];
@@ -42,6 +64,10 @@ std::uint8_t HighLevelCommander::handle(const CrtpPacket& packet, float t) {
       return go_to(d, false, t);
     case kHlcGoTo2:
       return go_to(d, true, t);
+    case kHlcTakeoff:
+      return takeoff_deprecated(d, false, t);
+    case kHlcLand:
+      return takeoff_deprecated(d, true, t);
     case kHlcTakeoff2:
       return takeoff(d, t);
     case kHlcLand2:
@@ -67,6 +93,17 @@ std::uint8_t HighLevelCommander::handle(const CrtpPacket& packet, float t) {
 std::uint8_t HighLevelCommander::stop(const std::uint8_t* d) {
   if (is_in_group(d[0])) planner.stop();
   return 0;
+}
+
+// TAKEOFF (1) and LAND (2), deprecated: u8 groupMask, f height (absolute), f duration; the
+// hover yaw is 0.
+std::uint8_t HighLevelCommander::takeoff_deprecated(const std::uint8_t* d, bool land_cmd, float t) {
+  if (!is_in_group(d[0])) return 0;
+  const float height = f32(d + 1);
+  const float duration = f32(d + 5);
+  const int r = land_cmd ? planner.land(pos, yaw, height, 0.0f, duration, t)
+                         : planner.takeoff(pos, yaw, height, 0.0f, duration, t);
+  return static_cast<std::uint8_t>(r);
 }
 
 // TAKEOFF_2: u8 groupMask, f height (absolute), f yaw (rad), bool useCurrentYaw, f duration.
@@ -124,11 +161,11 @@ std::uint8_t HighLevelCommander::go_to(const std::uint8_t* d, bool has_linear, f
   const float duration = f32(f + 16);
   int result;
   if (planner.is_stopped() || planner.is_disabled()) {
-    // Start from the last setpoint (the state while idle or after a hand-over).
+    // Start from the last setpoint (the state while idle or after a hand-over), with no
+    // acceleration or turn rate.
     TrajEval ev;
     ev.pos = pos;
     ev.vel = vel;
-    ev.acc = acc;
     ev.yaw = yaw;
     result = planner.go_to_from(ev, relative, linear, goal, goal_yaw, duration, t);
   } else {
@@ -143,15 +180,11 @@ std::uint8_t HighLevelCommander::spiral(const std::uint8_t* d, float t) {
   const bool sideways = d[1] != 0, clockwise = d[2] != 0;
   const float phi = f32(d + 3), r0 = f32(d + 7), rf = f32(d + 11), dz = f32(d + 15),
               duration = f32(d + 19);
+  // Always from the last setpoint handed out, with no acceleration or turn rate.
   TrajEval ev;
-  if (planner.is_stopped() || planner.is_disabled()) {
-    ev.pos = pos;
-    ev.vel = vel;
-    ev.acc = acc;
-    ev.yaw = yaw;
-  } else {
-    ev = planner.current_goal(t);
-  }
+  ev.pos = pos;
+  ev.vel = vel;
+  ev.yaw = yaw;
   return static_cast<std::uint8_t>(
       planner.spiral_from(ev, sideways, clockwise, phi, r0, rf, dz, duration, t));
 }
@@ -165,12 +198,10 @@ std::uint8_t HighLevelCommander::define_trajectory(const std::uint8_t* d) {
   desc.type = d[2];
   std::memcpy(&desc.offset, d + 3, 4);
   desc.n_pieces = d[7];
-  if (desc.location != kTrajectoryLocationMem) return kENOEXEC;
-  if (desc.type != kTrajectoryTypePoly4d && desc.type != kTrajectoryTypePoly4dCompressed) {
-    return kENOEXEC;
-  }
-  // The real firmware does not check the bounds (and would read past its memory).
-  if (desc.type == kTrajectoryTypePoly4d &&
+  // Any location and type is stored, as the real one does; starting one that is not a
+  // trajectory in memory then does nothing. The real firmware does not check the bounds
+  // (and would read past its memory).
+  if (desc.location == kTrajectoryLocationMem && desc.type == kTrajectoryTypePoly4d &&
       static_cast<std::uint64_t>(desc.offset) + desc.n_pieces * kPoly4dBytes >
           kTrajectoryMemorySize)
     return kE2BIG;
@@ -178,8 +209,9 @@ std::uint8_t HighLevelCommander::define_trajectory(const std::uint8_t* d) {
   return 0;
 }
 
-// START_TRAJECTORY_2: u8 groupMask, u8 relative, u8 relativeYaw, u8 reversed, u8 id,
-// f timescale. START_TRAJECTORY (protocol < 10): the same without relativeYaw.
+// START_TRAJECTORY_2: u8 groupMask, u8 relativePosition, u8 relativeYaw, u8 reversed, u8 id,
+// f timescale. START_TRAJECTORY (deprecated): the same without relativeYaw. An id out of
+// range or undefined answers 0 and does nothing, as the real one.
 std::uint8_t HighLevelCommander::start_trajectory(const std::uint8_t* d, bool v2, float t) {
   if (!is_in_group(d[0])) return 0;
   const bool relative = d[1] != 0;
@@ -190,25 +222,24 @@ std::uint8_t HighLevelCommander::start_trajectory(const std::uint8_t* d, bool v2
   const float timescale = f32(rest + 2);
   if (id >= kNumTrajectoryDefinitions) return 0;
   const TrajectoryDescription& desc = memory.definitions[id];
-  if (desc.location != kTrajectoryLocationMem) return 0;  // undefined: silently 0
+  if (desc.location != kTrajectoryLocationMem) return 0;
   if (desc.type == kTrajectoryTypePoly4dCompressed) {
-    // Compressed trajectories are not evaluated here yet; the real one refuses these.
-    return kENOEXEC;
+    // Compressed: only forwards at timescale 1; relative shifts the position only.
+    if (timescale != 1.0f || reversed) return kENOEXEC;
+    CompressedTraj traj;
+    compressed_load(&traj, memory.bytes.data(), kTrajectoryMemorySize, desc.offset);
+    return static_cast<std::uint8_t>(planner.start_compressed_trajectory(traj, relative, pos, t));
   }
+  if (desc.type != kTrajectoryTypePoly4d) return 0;
   if (!std::isfinite(timescale) || !(timescale > 0)) return 1;
   const int n = memory.load_poly4d(desc, pieces_);
   if (n <= 0) return 1;
   PiecewiseTraj traj;
-  traj.t_begin = t;
   traj.timescale = timescale;
   traj.n_pieces = static_cast<std::uint8_t>(n);
   traj.pieces = pieces_;
-  if (relative || relative_yaw) {
-    const TrajEval init = reversed ? piecewise_eval_reversed(traj, t) : piecewise_eval(traj, t);
-    if (relative) traj.shift = pos - init.pos;
-    if (relative_yaw) traj.shift_yaw = yaw - init.yaw;
-  }
-  return static_cast<std::uint8_t>(planner.start_trajectory(traj, reversed, t));
+  return static_cast<std::uint8_t>(
+      planner.start_trajectory(traj, reversed, relative, relative_yaw, pos, yaw, t));
 }
 
 void HighLevelCommander::tell_state(const state_t& state) {
@@ -234,9 +265,9 @@ bool HighLevelCommander::get_setpoint(setpoint_t* setpoint, const state_t& state
   const TrajEval ev = planner.current_goal(t);
   if (!std::isfinite(ev.pos.x) || !std::isfinite(ev.pos.y) || !std::isfinite(ev.pos.z) ||
       !std::isfinite(ev.yaw)) {
-    planner.stop();
-    *setpoint = setpoint_t{};
-    return true;
+    // An invalid evaluation while flying a plan: the real one disables the planner.
+    planner.disable();
+    return false;
   }
   *setpoint = setpoint_t{};
   setpoint->position.x = ev.pos.x;

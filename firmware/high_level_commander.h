@@ -45,7 +45,14 @@ class HighLevelCommander {
   void disable() { planner.disable(); }
   // notifySetpointsStop hands over the last state so a following go_to starts there.
   void tell_state(const state_t& state);
-  void set_blocked(bool b) { blocked_ = b; }
+  // crtpCommanderBlock: blocked while the supervisor says the drone cannot fly; becoming
+  // blocked stops a running plan. Blocked, only SET_GROUP_MASK, STOP and DEFINE_TRAJECTORY
+  // are obeyed; the rest answer EBUSY.
+  void set_blocked(bool b) {
+    if (b && !blocked_ && !planner.is_disabled() && !planner.is_stopped()) planner.stop();
+    blocked_ = b;
+  }
+  bool is_blocked() const { return blocked_; }
   // Supervisor bits: flying a plan, the plan has finished, a low-level source took over.
   bool control_active() const {
     return planner.state() == TrajectoryState::Flying ||
@@ -67,6 +74,7 @@ class HighLevelCommander {
   float yaw = 0;  // rad
 
  private:
+  std::uint8_t takeoff_deprecated(const std::uint8_t* d, bool land_cmd, float t);
   std::uint8_t takeoff(const std::uint8_t* d, float t);
   std::uint8_t land(const std::uint8_t* d, float t);
   std::uint8_t takeoff_with_velocity(const std::uint8_t* d, float t);

@@ -14,6 +14,7 @@ void Planner::init() {
   state_ = TrajectoryState::Idle;
   reversed_ = false;
   uses_planned_ = true;
+  type_ = Type::Piecewise;
   planned_ = {};
   planned_.n_pieces = 1;
   planned_.pieces = &piece_;
@@ -21,10 +22,12 @@ void Planner::init() {
 }
 
 bool Planner::is_finished(float t) const {
+  if (type_ == Type::Compressed) return compressed_is_finished(compressed_, t);
   return piecewise_is_finished(uses_planned_ ? planned_ : external_, t);
 }
 
 TrajEval Planner::current_goal(float t) const {
+  if (type_ == Type::Compressed) return compressed_eval(&compressed_, t);
   const PiecewiseTraj& traj = uses_planned_ ? planned_ : external_;
   if (traj.pieces == nullptr) return {};
   return reversed_ ? piecewise_eval_reversed(traj, t) : piecewise_eval(traj, t);
@@ -63,6 +66,7 @@ int Planner::plan_vertical(Vec3 curr_pos, float curr_yaw, float height, float ya
   planned_.n_pieces = 1;
   planned_.t_begin = t;
   uses_planned_ = true;
+  type_ = Type::Piecewise;
   reversed_ = false;
   state_ = next;
   return 0;
@@ -91,6 +95,7 @@ int Planner::go_to_from(const TrajEval& curr, bool relative, bool linear, Vec3 h
   planned_.n_pieces = 1;
   planned_.t_begin = t;
   uses_planned_ = true;
+  type_ = Type::Piecewise;
   reversed_ = false;
   state_ = TrajectoryState::Flying;
   return 0;
@@ -102,63 +107,91 @@ int Planner::go_to(bool relative, bool linear, Vec3 hover_pos, float hover_yaw, 
   return go_to_from(curr, relative, linear, hover_pos, hover_yaw, duration, t);
 }
 
+// plan_spiral_from: one 7th-order piece over the whole duration from the spiral's state at
+// the start (position, velocity, acceleration, yaw rate) to its state at the end; the
+// angle saturates at +-2 pi and negative radii at 0. Forward, the heading is the tangent;
+// sideways, the heading points at the centre's far side (the centre is on the drone's left
+// or right, depending on the sense).
 int Planner::spiral_from(const TrajEval& curr, bool sideways, bool clockwise, float phi, float r0,
                          float rf, float dz, float duration, float t) {
-  if (!valid_duration(duration) || !std::isfinite(phi) || !(r0 > 0) || !(rf > 0) ||
-      !std::isfinite(r0) || !std::isfinite(rf) || !std::isfinite(dz) ||
-      std::fabs(phi) > 2.0f * kPi + 1e-6f)
-    return 1;
-  const float dir = clockwise ? -1.0f : 1.0f;
-  // Forward: the tangent is the heading; sideways: the heading points away from the centre.
-  const float tangent0 = sideways ? curr.yaw + dir * kPi / 2.0f : curr.yaw;
-  const float to_center = tangent0 + dir * kPi / 2.0f;
-  const Vec3 center{curr.pos.x + r0 * std::cos(to_center), curr.pos.y + r0 * std::sin(to_center),
-                    curr.pos.z};
-  const float alpha0 = to_center + kPi;  // angle of the drone seen from the centre
-  const float yaw_offset = curr.yaw - tangent0;
-  const int n = std::max(
-      1, std::min(kMaxPlannedPieces, static_cast<int>(std::ceil(std::fabs(phi) / (kPi / 4.0f)))));
-  const float seg = duration / static_cast<float>(n);
-  const float w = dir * std::fabs(phi) / duration;  // rad/s about +z
-  const float dr = (rf - r0) / duration;
+  if (phi > 2.0f * kPi) phi = 2.0f * kPi;
+  if (phi < -2.0f * kPi) phi = -2.0f * kPi;
+  if (r0 < 0) r0 = 0;
+  if (rf < 0) rf = 0;
+  const float sense = clockwise ? 1.0f : -1.0f;
+  const float omz = -sense * phi / duration;
   const float vz = dz / duration;
-  auto at = [&](float tau, Vec3* p, Vec3* v, Vec3* a, float* yaw) {
-    const float r = r0 + dr * tau;
-    const float ang = alpha0 + w * tau;
-    const float c = std::cos(ang), s = std::sin(ang);
-    *p = {center.x + r * c, center.y + r * s, curr.pos.z + vz * tau};
-    *v = {dr * c - r * w * s, dr * s + r * w * c, vz};
-    *a = {-2.0f * dr * w * s - r * w * w * c, 2.0f * dr * w * c - r * w * w * s, 0.0f};
-    *yaw = ang + dir * kPi / 2.0f + yaw_offset;
-  };
-  for (int i = 0; i < n; ++i) {
-    Vec3 p0, v0, a0, p1, v1, a1;
-    float y0, y1;
-    at(seg * static_cast<float>(i), &p0, &v0, &a0, &y0);
-    at(seg * static_cast<float>(i + 1), &p1, &v1, &a1, &y1);
-    if (i == 0) {
-      p0 = curr.pos;  // start exactly at the current goal
-      y0 = curr.yaw;
-    }
-    y1 = y0 + w * seg;
-    plan_7th_order_no_jerk(&spiral_[i], seg, p0, y0, v0, w, a0, p1, y1, v1, w, a1);
+  const float dr = (rf - r0) / duration;
+  const Vec3 p0 = curr.pos;
+  const float yaw0 = wrap_pi(curr.yaw);
+  const float yaw1 = yaw0 - sense * phi;
+  const float c0 = std::cos(yaw0), s0 = std::sin(yaw0);
+  const float c1 = std::cos(yaw1), s1 = std::sin(yaw1);
+  const float w2 = omz * omz;
+  Vec3 centre, v0, a0, rel1, v1, a1;
+  if (sideways) {
+    centre = {p0.x + sense * r0 * c0, p0.y + sense * r0 * s0, p0.z};
+    v0 = {sense * (r0 * s0 * omz - dr * c0), sense * (-r0 * c0 * omz - dr * s0), vz};
+    a0 = {sense * (r0 * c0 * w2 + 2 * dr * s0 * omz), sense * (r0 * s0 * w2 - 2 * dr * c0 * omz),
+          0};
+    rel1 = {-sense * rf * c1, -sense * rf * s1, 0};
+    v1 = {sense * (rf * s1 * omz - dr * c1), sense * (-rf * c1 * omz - dr * s1), vz};
+    a1 = {sense * (rf * c1 * w2 + 2 * dr * s1 * omz), sense * (rf * s1 * w2 - 2 * dr * c1 * omz),
+          0};
+  } else {
+    centre = {p0.x + sense * r0 * s0, p0.y - sense * r0 * c0, p0.z};
+    v0 = {-sense * (r0 * c0 * omz + dr * s0), sense * (-r0 * s0 * omz + dr * c0), vz};
+    a0 = {sense * (r0 * s0 * w2 - 2 * dr * c0 * omz), sense * (-r0 * c0 * w2 - 2 * dr * s0 * omz),
+          0};
+    rel1 = {-sense * rf * s1, sense * rf * c1, 0};
+    v1 = {-sense * (rf * c1 * omz + dr * s1), sense * (-rf * s1 * omz + dr * c1), vz};
+    a1 = {sense * (rf * s1 * w2 - 2 * dr * c1 * omz), sense * (-rf * c1 * w2 - 2 * dr * s1 * omz),
+          0};
   }
+  const Vec3 p1{centre.x + rel1.x, centre.y + rel1.y, p0.z + dz};
+  plan_7th_order_no_jerk(&piece_, duration, p0, yaw0, v0, omz, a0, p1, yaw1, v1, omz, a1);
   planned_ = {};
-  planned_.pieces = spiral_;
-  planned_.n_pieces = static_cast<std::uint8_t>(n);
+  planned_.pieces = &piece_;
+  planned_.n_pieces = 1;
   planned_.t_begin = t;
   uses_planned_ = true;
+  type_ = Type::Piecewise;
   reversed_ = false;
   state_ = TrajectoryState::Flying;
   return 0;
 }
 
-int Planner::start_trajectory(const PiecewiseTraj& traj, bool reversed, float t) {
+int Planner::start_trajectory(const PiecewiseTraj& traj, bool reversed, bool relative,
+                              bool relative_yaw, Vec3 start_from, float start_yaw, float t) {
   if (traj.n_pieces == 0 || traj.pieces == nullptr || !(traj.timescale > 0)) return 1;
   external_ = traj;
   external_.t_begin = t;
+  external_.shift = {};
+  external_.shift_yaw = 0;
+  if (relative) {
+    const TrajEval init =
+        reversed ? piecewise_eval_reversed(external_, t) : piecewise_eval(external_, t);
+    external_.shift = start_from - init.pos;
+    if (relative_yaw) external_.shift_yaw = wrap_pi(wrap_pi(start_yaw) - wrap_pi(init.yaw));
+  }
   uses_planned_ = false;
+  type_ = Type::Piecewise;
   reversed_ = reversed;
+  state_ = TrajectoryState::Flying;
+  return 0;
+}
+
+int Planner::start_compressed_trajectory(const CompressedTraj& traj, bool relative, Vec3 start_from,
+                                         float t) {
+  compressed_ = traj;
+  compressed_.t_begin = t;
+  compressed_.shift = {};
+  if (relative) {
+    const TrajEval init = compressed_eval(&compressed_, t);
+    compressed_.shift = start_from - init.pos;
+  }
+  type_ = Type::Compressed;
+  reversed_ = false;
   state_ = TrajectoryState::Flying;
   return 0;
 }

@@ -1,5 +1,6 @@
 #include "firmware/pm.h"
 
+#include "firmware/rate.h"
 #include "firmware/registry.h"
 
 namespace crazysim::fw {
@@ -18,18 +19,25 @@ int pm_charge_tenths(float v) {
   return charge;
 }
 
-void PowerManagement::update(float vbat_raw_v, std::uint32_t now_ms) {
+void PowerManagement::update(float vbat_raw_v, std::uint32_t now_ms, std::uint32_t tick) {
+  if (!rate_do_execute(kPmSyslinkRateHz, tick)) return;
+  syslink_update(vbat_raw_v);
+  if (rate_do_execute(kPmTaskRateHz, tick)) task(now_ms);
+}
+
+void PowerManagement::syslink_update(float vbat_raw_v) {
   vbat = vbat_raw_v;
   vbatMV = static_cast<std::uint16_t>(vbat_raw_v * 1000.0f);
   if (vbat > vbatMax) vbatMax = vbat;
   if (vbat < vbatMin) vbatMin = vbat;
+}
+
+void PowerManagement::task(std::uint32_t now_ms) {
   if (!started_) {
+    // The task takes its time stamps when it starts.
     started_ = true;
     low_since_ms_ = critical_since_ms_ = now_ms;
-    next_task_ms_ = now_ms;
   }
-  if (now_ms < next_task_ms_) return;
-  next_task_ms_ = now_ms + kPmTaskPeriodMs;
   batteryLevel = static_cast<std::uint8_t>(pm_charge_tenths(vbat) * 10);
   // The time stamps follow the voltage while it is above each threshold.
   if (vbat > lowVoltage) low_since_ms_ = now_ms;

@@ -1,9 +1,10 @@
-// Power management (pm_stm32f4.c). The battery voltage as the nRF reports it, raw (pm.vbat,
-// pm.vbatMV; the low-pass belongs to battery compensation, in the stabilizer), and the pm
-// task at 10 Hz: the battery level from the LiPo charge table (0..90 %, steps of 10), the
-// state (battery, charging, charged, lowPower, shutDown) with pm.lowVoltage held for 5 s
-// entering lowPower. A simulated drone has no USB, so it is never charging or charged, and
-// auto-shutdown is off as in the default build (CONFIG_PM_AUTO_SHUTDOWN=n): lowPower stays.
+// Power management (pm_stm32f4.c). The battery voltage as the nRF reports it over syslink
+// every 10 ms (SYSLINK_SEND_PERIOD_MS), raw (pm.vbat, pm.vbatMV; the low-pass belongs to
+// battery compensation, in the stabilizer), and the pm task every 100 ms (vTaskDelay(100)): the
+// battery level from the LiPo charge table (0..90 %, steps of 10), the state (battery, charging,
+// charged, lowPower, shutDown) with pm.lowVoltage held for 5 s entering lowPower. A simulated drone
+// has no USB, so it is never charging or charged, and auto-shutdown is off as in the default build
+// (CONFIG_PM_AUTO_SHUTDOWN=n): lowPower stays.
 #pragma once
 
 #include <cstdint>
@@ -14,7 +15,8 @@ class Registry;
 
 enum PMStates : std::int8_t { pmBattery = 0, pmCharging, pmCharged, pmLowPower, pmShutDown };
 
-constexpr std::uint32_t kPmTaskPeriodMs = 100;
+constexpr int kPmSyslinkRateHz = 100;               // the nRF's battery-state packets
+constexpr int kPmTaskRateHz = 10;                   // pmTask
 constexpr std::uint32_t kPmBatLowTimeoutMs = 5000;  // DEFAULT_BAT_LOW_DURATION_TO_TRIGGER_SEC
 constexpr std::uint32_t kPmBatCriticalLowTimeoutMs = 5000;  // the same, for critical
 constexpr float kPmDefaultLowVoltage = 3.2f;                // DEFAULT_BAT_LOW_VOLTAGE (cf2)
@@ -25,8 +27,13 @@ int pm_charge_tenths(float v);
 
 class PowerManagement {
  public:
-  // One 1 kHz sample of the battery terminal voltage (V), at `now_ms`.
-  void update(float vbat_raw_v, std::uint32_t now_ms);
+  // Called every 1 kHz tick `tick` (stabilizer step) at `now_ms`; does work only on the
+  // ticks of the nRF's report (100 Hz: takes `vbat_raw_v`) and of the pm task (10 Hz).
+  void update(float vbat_raw_v, std::uint32_t now_ms, std::uint32_t tick);
+  // pmSyslinkUpdate: one battery-state report from the nRF.
+  void syslink_update(float vbat_raw_v);
+  // One run of pmTask at `now_ms`.
+  void task(std::uint32_t now_ms);
   float battery_voltage() const { return vbat; }
   bool is_battery_low() const { return state == pmLowPower; }
   // The critical-low timeout has passed in lowPower (what would shut a drone down).
@@ -47,7 +54,6 @@ class PowerManagement {
  private:
   bool started_ = false;
   bool critical_expired_ = false;
-  std::uint32_t next_task_ms_ = 0;
   std::uint32_t low_since_ms_ = 0, critical_since_ms_ = 0;
 };
 

@@ -84,11 +84,25 @@ bool piecewise_is_finished(const PiecewiseTraj& traj, float t) {
 }
 
 namespace {
-// Scales the derivatives of an evaluation by 1/timescale and shifts it.
-TrajEval finish(TrajEval ev, const PiecewiseTraj& traj, float sign) {
+// traj_eval_transform: position, velocity and acceleration turned about the world z axis
+// by the (wrapped) yaw shift, the yaw shifted, then the position shifted. The jerk and the
+// body rates stay as evaluated (the real one leaves them so).
+void transform(TrajEval* ev, Vec3 shift, float rotation) {
+  const float r = wrap_pi(rotation);
+  if (r != 0.0f) {
+    const float c = std::cos(r), s = std::sin(r);
+    auto rot = [c, s](Vec3 v) { return Vec3{c * v.x - s * v.y, s * v.x + c * v.y, v.z}; };
+    ev->pos = rot(ev->pos);
+    ev->vel = rot(ev->vel);
+    ev->acc = rot(ev->acc);
+  }
+  ev->yaw += r;
+  ev->pos = ev->pos + shift;
+}
+
+// Scales the derivatives of an evaluation by 1/timescale (sign -1: run backwards).
+TrajEval scale_time(TrajEval ev, const PiecewiseTraj& traj, float sign) {
   const float s = sign / traj.timescale;
-  ev.pos = ev.pos + traj.shift;
-  ev.yaw += traj.shift_yaw;
   ev.vel = s * ev.vel;
   ev.acc = (s * s) * ev.acc;
   ev.jerk = (s * s * s) * ev.jerk;
@@ -97,9 +111,7 @@ TrajEval finish(TrajEval ev, const PiecewiseTraj& traj, float sign) {
   return ev;
 }
 
-TrajEval at_rest(TrajEval ev, const PiecewiseTraj& traj) {
-  ev.pos = ev.pos + traj.shift;
-  ev.yaw += traj.shift_yaw;
+TrajEval at_rest(TrajEval ev) {
   ev.vel = ev.acc = ev.jerk = ev.omega = Vec3{};
   ev.dyaw = 0;
   return ev;
@@ -112,13 +124,20 @@ TrajEval piecewise_eval(const PiecewiseTraj& traj, float t) {
   if (local < 0) local = 0;
   for (int i = 0; i < traj.n_pieces; ++i) {
     const Poly4d& piece = traj.pieces[i];
-    if (local <= piece.duration) return finish(poly4d_eval(piece, local), traj, 1.0f);
+    if (local <= piece.duration) {
+      TrajEval ev = scale_time(poly4d_eval(piece, local), traj, 1.0f);
+      transform(&ev, traj.shift, traj.shift_yaw);
+      return ev;
+    }
     local -= piece.duration;
   }
   const Poly4d& end = traj.pieces[traj.n_pieces - 1];
-  return at_rest(poly4d_eval(end, end.duration), traj);
+  TrajEval ev = poly4d_eval(end, end.duration);
+  transform(&ev, traj.shift, traj.shift_yaw);
+  return at_rest(ev);
 }
 
+// Backwards: shifted in position only (the real one applies no yaw shift here).
 TrajEval piecewise_eval_reversed(const PiecewiseTraj& traj, float t) {
   if (traj.n_pieces == 0 || traj.pieces == nullptr || !(traj.timescale > 0)) return {};
   float local = (t - traj.t_begin) / traj.timescale;
@@ -126,11 +145,15 @@ TrajEval piecewise_eval_reversed(const PiecewiseTraj& traj, float t) {
   for (int i = traj.n_pieces - 1; i >= 0; --i) {
     const Poly4d& piece = traj.pieces[i];
     if (local <= piece.duration) {
-      return finish(poly4d_eval(piece, piece.duration - local), traj, -1.0f);
+      TrajEval ev = scale_time(poly4d_eval(piece, piece.duration - local), traj, -1.0f);
+      ev.pos = ev.pos + traj.shift;
+      return ev;
     }
     local -= piece.duration;
   }
-  return at_rest(poly4d_eval(traj.pieces[0], 0.0f), traj);
+  TrajEval ev = poly4d_eval(traj.pieces[0], 0.0f);
+  ev.pos = ev.pos + traj.shift;
+  return at_rest(ev);
 }
 
 void plan_7th_order_no_jerk(Poly4d* piece, float duration, Vec3 p0, float y0, Vec3 v0, float dy0,

@@ -76,7 +76,7 @@ void Stack::register_all() {
   Registry& r = registry;
   r.param_u8("stabilizer", "estimator", &estimator_param, kParamCore);
   r.param_u8("stabilizer", "controller", &controller_param, kParamCore);
-  r.param_u8("stabilizer", "stop", &stop_param, kParamCore);
+  r.param_u8("stabilizer", "stop", &supervisor.paramEmergencyStop, kParamCore);
   r.param_u8("commander", "enHighLevel", &en_high_level_, kParamCore);
   rpyt.register_params(r);
   controller_pid.register_params(r);
@@ -323,7 +323,7 @@ void Stack::tick(const SensorInput& in) {
   if (in.tof_fresh && std::isfinite(in.tof_m) && in.tof_m >= 0)
     range_zrange_mm = static_cast<std::uint16_t>(std::fmin(in.tof_m * 1000.0f, 65535.0f));
   sensors.interruptTimestamp = static_cast<std::uint64_t>(step) * 1000u;
-  pm.update(in.vbat_v, step - 1);
+  pm.update(in.vbat_v, step - 1, step);
   const std::uint32_t ms = step - 1;
   radio.isConnected = radio.any_packet && ms - radio.last_packet_ms < kRadioActivityTimeoutMs;
   if (flow_deck_) queue_deck_measurements(in);
@@ -334,10 +334,16 @@ void Stack::tick(const SensorInput& in) {
   trace(StabilizerStage::Estimator);
   estimator_->update(&state, sensors, measurements, supervisor.is_flying(), step);
 
-  compress_state();
+  // stateEstimateZ is read only by log blocks: compressed each tick while one exists,
+  // otherwise when read (refresh_logs); the state does not change after the estimator.
+  if (log_service.any_block())
+    compress_state();
+  else
+    state_z_stale_ = true;
 
   trace(StabilizerStage::SupervisorCanFly);
   const bool can_fly = supervisor.can_fly();
+  hlc.set_blocked(!can_fly);  // crtpCommanderBlock(!canFly)
 
   if (can_fly && rate_do_execute(kHighLevelCommanderRateHz, step)) {
     trace(StabilizerStage::HighLevelCommander);
@@ -354,12 +360,8 @@ void Stack::tick(const SensorInput& in) {
 
   trace(StabilizerStage::SupervisorUpdate);
   const std::uint32_t now_ms = tick_count();
-  // stabilizer.stop is the supervisor's emergency stop (supervisor.c): it locks.
-  if (stop_param) supervisor.request_emergency_stop();
   supervisor.update(sensors, motor_pwm.list, power.idleThrust, commander.inactivity_ms(now_ms),
                     now_ms, step);
-  // Blocked while crashed or locked, as on the real one; a crash recovery unblocks it.
-  hlc.set_blocked(supervisor.is_locked() || supervisor.is_crashed());
 
   trace(StabilizerStage::SupervisorOverride);
   supervisor.override_setpoint(&setpoint);
@@ -367,7 +369,7 @@ void Stack::tick(const SensorInput& in) {
   trace(StabilizerStage::Controller);
   controller_->update(&control, &setpoint, &sensors, &state, step);
 
-  if (supervisor.motors_allowed() && !stop_param) {
+  if (supervisor.motors_allowed()) {
     trace(StabilizerStage::PowerDistribution);
     power.distribute(control, &motor_uncapped);
     trace(StabilizerStage::BatteryCompensation);
@@ -399,6 +401,7 @@ void Stack::tick(const SensorInput& in) {
 }
 
 void Stack::compress_state() {
+  state_z_stale_ = false;
   auto mm = [](float v) {
     return static_cast<std::int16_t>(std::fmax(-32768.0f, std::fmin(32767.0f, v * 1000.0f)));
   };

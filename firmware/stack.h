@@ -64,6 +64,10 @@ class Stack {
 
   void tick(const SensorInput& in);
   void receive(const CrtpPacket& packet, bool broadcast = false);
+  // Brings the values computed only when read (stateEstimateZ) up to date.
+  void refresh_logs() {
+    if (state_z_stale_) compress_state();
+  }
   // The supervisor bitfield as port 9 reports it.
   std::uint16_t supervisor_bitfield() const;
 
@@ -161,7 +165,6 @@ class Stack {
 
   std::uint8_t controller_param = ControllerTypeAutoSelect;     // stabilizer.controller
   std::uint8_t estimator_param = StateEstimatorTypeAutoSelect;  // stabilizer.estimator
-  std::uint8_t stop_param = 0;                                  // stabilizer.stop
 
  private:
   void trace(StabilizerStage s) {
@@ -182,6 +185,7 @@ class Stack {
   std::uint8_t boot_auto_estimator_ = StateEstimatorTypeComplementary;
   bool flow_deck_ = false;
   bool perfect_pose_to_estimator_ = false;
+  bool state_z_stale_ = false;
 
   std::uint32_t step_ = 1;  // stabilizerStep, the real loop counts from 1
   std::array<StabilizerStage, 16> trace_{};

@@ -7,183 +7,309 @@
 
 namespace crazysim::fw {
 
-bool Supervisor::motors_allowed() const {
-  return state_ == supervisorStateReadyToFly || state_ == supervisorStateFlying ||
-         state_ == supervisorStateWarningLevelOut || state_ == supervisorStateLanded;
+namespace {
+
+using C = SupervisorCombiner;
+constexpr SupervisorConditionBits kNone = 0;
+constexpr SupervisorConditionBits kArmed = supervisor_cb(supervisorConditionArmed);
+constexpr SupervisorConditionBits kFlying = supervisor_cb(supervisorConditionIsFlying);
+constexpr SupervisorConditionBits kTumbled = supervisor_cb(supervisorConditionIsTumbled);
+constexpr SupervisorConditionBits kWdtWarning =
+    supervisor_cb(supervisorConditionCommanderWdtWarning);
+constexpr SupervisorConditionBits kWdtTimeout =
+    supervisor_cb(supervisorConditionCommanderWdtTimeout);
+constexpr SupervisorConditionBits kEStop = supervisor_cb(supervisorConditionEmergencyStop);
+constexpr SupervisorConditionBits kCrashed = supervisor_cb(supervisorConditionIsCrashed);
+constexpr SupervisorConditionBits kPreflightTimeout =
+    supervisor_cb(supervisorConditionPreflightTimeout);
+constexpr SupervisorConditionBits kLandingTimeout =
+    supervisor_cb(supervisorConditionLandingTimeout);
+constexpr SupervisorConditionBits kDeckFault = supervisor_cb(supervisorConditionDeckFault);
+constexpr SupervisorConditionBits kRpmValid = supervisor_cb(supervisorConditionRPMatArmingValid);
+constexpr SupervisorConditionBits kSpinupTimeout = supervisor_cb(supervisorConditionSpinupTimeout);
+constexpr SupervisorConditionBits kNotResponding =
+    supervisor_cb(supervisorConditionMotorsNotResponding);
+
+// A transition taken on any of `t` (or any of `nt` clear), never blocked.
+constexpr SupervisorTransition on_any(SupervisorState s, SupervisorConditionBits t,
+                                      SupervisorConditionBits nt = kNone) {
+  return {s, t, nt, C::Any, kNone, kNone, C::Never};
+}
+// Taken when all of `t` are set and none of `nt`, never blocked.
+constexpr SupervisorTransition on_all(SupervisorState s, SupervisorConditionBits t,
+                                      SupervisorConditionBits nt = kNone) {
+  return {s, t, nt, C::All, kNone, kNone, C::Never};
+}
+constexpr SupervisorTransition always(SupervisorState s) {
+  return {s, kNone, kNone, C::Always, kNone, kNone, C::Never};
 }
 
-bool Supervisor::can_be_armed() const {
-  return state_ == supervisorStatePreFlChecksPassed || state_ == supervisorStateReadyToFly;
+// The transition lists, per state, in the order they are tried.
+const SupervisorTransition kNotInitialized[] = {always(supervisorStatePreFlChecksNotPassed)};
+const SupervisorTransition kPreFlChecksNotPassed[] = {
+    on_any(supervisorStateExceptFreeFall, kEStop),
+    {supervisorStatePreFlChecksPassed, kNone, kNone, C::Always, kTumbled | kDeckFault, kNone,
+     C::Any},
+};
+const SupervisorTransition kPreFlChecksPassed[] = {
+    on_any(supervisorStateExceptFreeFall, kEStop),
+    on_any(supervisorStatePreFlChecksNotPassed, kTumbled | kDeckFault),
+    {supervisorStateArming, kArmed, kNone, C::All, kTumbled, kNone, C::Any},
+};
+const SupervisorTransition kArming[] = {
+    on_any(supervisorStateExceptFreeFall, kEStop),
+    on_any(supervisorStatePreFlChecksNotPassed, kTumbled | kSpinupTimeout, kArmed),
+    on_all(supervisorStateReadyToFly, kRpmValid),
+};
+const SupervisorTransition kReadyToFly[] = {
+    on_any(supervisorStateExceptFreeFall, kEStop | kNotResponding),
+    on_any(supervisorStatePreFlChecksNotPassed, kTumbled | kPreflightTimeout | kDeckFault, kArmed),
+    on_all(supervisorStateFlying, kFlying),
+};
+const SupervisorTransition kFlyingList[] = {
+    on_any(supervisorStateExceptFreeFall, kWdtTimeout | kEStop | kDeckFault | kNotResponding),
+    on_any(supervisorStateCrashed, kTumbled),
+    on_all(supervisorStateReset, kNone, kArmed),
+    on_all(supervisorStateWarningLevelOut, kWdtWarning),
+    on_all(supervisorStateLanded, kNone, kFlying),
+};
+const SupervisorTransition kLanded[] = {
+    on_any(supervisorStateReset, kLandingTimeout, kArmed),
+    on_all(supervisorStateExceptFreeFall, kNotResponding),
+    on_all(supervisorStateFlying, kFlying),
+};
+const SupervisorTransition kReset[] = {always(supervisorStatePreFlChecksNotPassed)};
+const SupervisorTransition kWarningLevelOut[] = {
+    on_any(supervisorStateExceptFreeFall, kWdtTimeout | kTumbled | kEStop | kDeckFault),
+    on_all(supervisorStateExceptFreeFall, kNotResponding),
+    on_all(supervisorStateFlying, kNone, kWdtWarning | kWdtTimeout),
+};
+const SupervisorTransition kExceptFreeFall[] = {always(supervisorStateLocked)};
+const SupervisorTransition kLocked[] = {
+    {supervisorStateLocked, kNone, kNone, C::Never, kNone, kNone, C::Always}};
+const SupervisorTransition kCrashedList[] = {
+    on_all(supervisorStatePreFlChecksNotPassed, kNone, kCrashed | kTumbled),
+    on_all(supervisorStateLocked, kEStop),
+};
+
+struct TransitionList {
+  const SupervisorTransition* list;
+  int length;
+};
+template <int N>
+constexpr TransitionList entry(const SupervisorTransition (&l)[N]) {
+  return {l, N};
+}
+const TransitionList kTransitions[supervisorState_NrOfStates] = {
+    entry(kNotInitialized),
+    entry(kPreFlChecksNotPassed),
+    entry(kPreFlChecksPassed),
+    entry(kArming),
+    entry(kReadyToFly),
+    entry(kFlyingList),
+    entry(kLanded),
+    entry(kReset),
+    entry(kWarningLevelOut),
+    entry(kExceptFreeFall),
+    entry(kLocked),
+    entry(kCrashedList),
+};
+
+bool all_set(SupervisorConditionBits c, SupervisorConditionBits req) { return (~c & req) == 0; }
+bool any_set(SupervisorConditionBits c, SupervisorConditionBits req) { return (c & req) != 0; }
+
+bool met(SupervisorConditionBits c, SupervisorConditionBits req, SupervisorConditionBits neg,
+         SupervisorCombiner how) {
+  switch (how) {
+    case C::All:
+      return all_set(c, req) && !any_set(c, neg);
+    case C::Any:
+      // Any required bit set, or any negated bit clear.
+      return any_set(c, req) || !all_set(c, neg);
+    case C::Always:
+      return true;
+    case C::Never:
+    default:
+      return false;
+  }
+}
+
+const char* const kStateNames[supervisorState_NrOfStates] = {
+    "Not initialized",
+    "Pre-flight checks not passed",
+    "Pre-flight checks passed",
+    "Arming",
+    "Ready to fly",
+    "Flying",
+    "Landed",
+    "Reset",
+    "Warning, level out",
+    "Exception, free fall",
+    "Locked",
+    "Crashed",
+};
+const char* const kConditionNames[supervisorCondition_NrOfConditions] = {
+    "armed",
+    "isFlying",
+    "isTumbled",
+    "commanderWdtWarning",
+    "commanderWdtTimeout",
+    "emergencyStop",
+    "isCrashed",
+    "preflightTimeout",
+    "landingTimeout",
+    "deckFault",
+    "rpmAtArmingValid",
+    "spinupTimeout",
+    "motorsNotResponding",
+};
+
+}  // namespace
+
+SupervisorState supervisor_state_update(SupervisorState current,
+                                        SupervisorConditionBits conditions) {
+  if (current >= supervisorState_NrOfStates) return current;
+  const TransitionList& l = kTransitions[current];
+  for (int i = 0; i < l.length; ++i) {
+    const SupervisorTransition& t = l.list[i];
+    if (met(conditions, t.triggers, t.negated_triggers, t.trigger_combiner) &&
+        !met(conditions, t.blockers, t.negated_blockers, t.blocker_combiner)) {
+      return t.new_state;
+    }
+  }
+  return current;
+}
+
+const char* supervisor_state_name(SupervisorState s) {
+  return s < supervisorState_NrOfStates ? kStateNames[s] : "?";
+}
+const char* supervisor_condition_name(SupervisorCondition c) {
+  return c < supervisorCondition_NrOfConditions ? kConditionNames[c] : "?";
 }
 
 bool Supervisor::request_arming(bool arm) {
-  if (!arm) {
-    is_armed_ = false;
-    return true;
-  }
-  if (state_ == supervisorStateLocked || state_ == supervisorStateCrashed || is_tumbled_) {
-    return false;
-  }
-  is_armed_ = true;
+  if (arm == is_armed_) return true;
+  if (arm && !can_be_armed()) return false;
+  is_armed_ = arm;
   return true;
 }
 
 bool Supervisor::request_crash_recovery() {
-  if (state_ != supervisorStateCrashed) return state_ != supervisorStateLocked;
+  if (!is_crashed_) return true;
   if (is_tumbled_) return false;
-  recovery_requested_ = true;
+  is_crashed_ = false;
   return true;
 }
 
-void Supervisor::renew_emergency_stop_watchdog(std::uint32_t now_ms) {
-  estop_watchdog_armed_ = true;
-  estop_watchdog_ms_ = now_ms;
+// isFlyingCheck: a motor above idle thrust within the last 2 s.
+bool Supervisor::is_flying_check(const std::uint16_t motor_ratio[4], std::uint32_t idle_thrust,
+                                 std::uint32_t now) {
+  for (int i = 0; i < 4; ++i) {
+    if (motor_ratio[i] > idle_thrust) {
+      latest_thrust_tick_ = now;
+      break;
+    }
+  }
+  return latest_thrust_tick_ != 0 && now - latest_thrust_tick_ < kSupervisorIsFlyingHysteresisMs;
 }
 
-void Supervisor::enter(SupervisorState s, std::uint32_t now_ms) {
-  state_ = s;
-  state_since_ms_ = now_ms;
+// isTumbledCheck: a crash by acceleration, or tilted past 60 degrees for 1 s, or upside down
+// for 0.1 s (one clock for both, started at the first tilted sample; free fall resets it).
+bool Supervisor::is_tumbled_check(const sensorData_t& s, std::uint32_t now) {
+  accNorm = std::sqrt(s.acc.x * s.acc.x + s.acc.y * s.acc.y + s.acc.z * s.acc.z);
+  if (crashDetectGs > 0.0f && std::fabs(accNorm - 1.0f) > crashDetectGs) return true;
+  const bool free_falling = std::fabs(s.acc.z) < kTumbleFreeFallThresholdG &&
+                            std::fabs(s.acc.y) < kTumbleFreeFallThresholdG &&
+                            std::fabs(s.acc.x) < kTumbleFreeFallThresholdG;
+  if (free_falling) initial_tumble_tick_ = 0;
+  if (s.acc.z < kTumbleAcceptedTiltAccZ) {
+    if (initial_tumble_tick_ == 0) initial_tumble_tick_ = now;
+    const std::uint32_t tumbled_for = now - initial_tumble_tick_;
+    if (s.acc.z < kTumbleAcceptedUpsideDownAccZ && tumbled_for > kTumbleAcceptedUpsideDownMs)
+      return true;
+    if (tumbled_for > kTumbleAcceptedTiltMs) return true;
+  } else {
+    initial_tumble_tick_ = 0;
+  }
+  return false;
 }
 
-void Supervisor::update(const sensorData_t& sensors, const std::uint16_t motor_pwm[4],
-                        std::uint32_t idle_thrust, std::uint32_t inactivity_ms,
+SupervisorConditionBits Supervisor::gather(const sensorData_t& sensors,
+                                           const std::uint16_t motor_ratio[4],
+                                           std::uint32_t idle_thrust, std::uint32_t setpoint_age_ms,
+                                           std::uint32_t now) {
+  SupervisorConditionBits c = 0;
+  if (is_armed_) c |= kArmed;
+  if (is_flying_check(motor_ratio, idle_thrust, now)) c |= kFlying;
+  if (is_tumbled_check(sensors, now) && tmblChckEn) c |= kTumbled;
+  if (setpoint_age_ms > kCommanderWdtStabilizeMs) c |= kWdtWarning;
+  if (setpoint_age_ms > kCommanderWdtShutdownMs) c |= kWdtTimeout;
+  if (estop_watchdog_tick_ != 0 && !(now < estop_watchdog_tick_ + kEmergencyStopWatchdogMs))
+    c |= kEStop;
+  if (emergency_stop_requested_ || paramEmergencyStop) c |= kEStop;
+  if (is_crashed_) c |= kCrashed;
+  if (state_ == supervisorStateReadyToFly && now - latest_arming_tick_ > prefltTimeout)
+    c |= kPreflightTimeout;
+  if (latest_landing_tick_ != 0 && now - latest_landing_tick_ > landedTimeout) c |= kLandingTimeout;
+  // Brushed motors report no RPM: the arming check passes at once (no DSHOT telemetry).
+  c |= kRpmValid;
+  if (state_ == supervisorStateArming && arming_spinup_start_tick_ != 0 &&
+      now - arming_spinup_start_tick_ > spinupTimeout)
+    c |= kSpinupTimeout;
+  return c;
+}
+
+void Supervisor::post_transition(SupervisorState previous, std::uint32_t now) {
+  (void)previous;
+  const SupervisorState s = state_;
+  arming_spinup_start_tick_ = s == supervisorStateArming ? now : 0;
+  if (s == supervisorStateReadyToFly) latest_arming_tick_ = now;
+  if (s == supervisorStateLanded) latest_landing_tick_ = now;
+  if (s == supervisorStateCrashed) is_crashed_ = true;  // supervisorRequestCrashRecovery(false)
+  const bool armed_state = s == supervisorStateArming || s == supervisorStateReadyToFly ||
+                           s == supervisorStateFlying || s == supervisorStateWarningLevelOut ||
+                           s == supervisorStateLanded;
+  if (!armed_state) request_arming(false);
+  if (kAutoArming && s == supervisorStatePreFlChecksPassed) request_arming(true);
+}
+
+void Supervisor::update(const sensorData_t& sensors, const std::uint16_t motor_ratio[4],
+                        std::uint32_t idle_thrust, std::uint32_t setpoint_age_ms,
                         std::uint32_t now_ms, std::uint32_t tick) {
   if (!rate_do_execute(kSupervisorRateHz, tick)) return;
-
-  bool any_above_idle = false;
-  for (int i = 0; i < 4; ++i) any_above_idle |= motor_pwm[i] > idle_thrust;
-  if (any_above_idle) {
-    last_flying_ms_ = now_ms;
-    ever_flew_ = true;
+  conditions_ = gather(sensors, motor_ratio, idle_thrust, setpoint_age_ms, now_ms);
+  const SupervisorState next = supervisor_state_update(state_, conditions_);
+  if (next != state_) {
+    const SupervisorState previous = state_;
+    state_ = next;
+    post_transition(previous, now_ms);
   }
-  is_flying_ = ever_flew_ && (now_ms - last_flying_ms_) < kSupervisorIsFlyingTimeoutMs;
-
-  // Tumble: the raw body z acceleration (g, gravity included) stays low or negative.
-  const float acc_z = sensors.acc.z;
-  if (acc_z < 0.5f) {
-    if (!below_half_) below_half_since_ms_ = now_ms;
-    below_half_ = true;
-  } else {
-    below_half_ = false;
-  }
-  if (acc_z < -0.2f) {
-    if (!upside_down_) upside_down_since_ms_ = now_ms;
-    upside_down_ = true;
-  } else {
-    upside_down_ = false;
-  }
-  // Crash detection by acceleration (isTumbledCheck): |acc| further than crashDetectGs
-  // from 1 g counts as tumbled at once.
-  accNorm = std::sqrt(sensors.acc.x * sensors.acc.x + sensors.acc.y * sensors.acc.y +
-                      sensors.acc.z * sensors.acc.z);
-  crash_by_acc_ = crashDetectGs > 0.0f && std::fabs(accNorm - 1.0f) > crashDetectGs;
-  const bool tumbled = crash_by_acc_ ||
-                       (below_half_ && now_ms - below_half_since_ms_ >= kTumbleTimeoutMs) ||
-                       (upside_down_ && now_ms - upside_down_since_ms_ >= kTumbleUpsideDownMs);
-  is_tumbled_ = tumbled && tmblChckEn != 0;  // the tumble check switch
-
-  if (estop_watchdog_armed_ && now_ms - estop_watchdog_ms_ > kEmergencyStopWatchdogMs) {
-    emergency_stop_ = true;
-  }
-
-  transition(inactivity_ms, now_ms);
-  can_fly_ = motors_allowed();
-}
-
-void Supervisor::transition(std::uint32_t inactivity_ms, std::uint32_t now_ms) {
-  if (emergency_stop_ && state_ != supervisorStateLocked) {
-    enter(supervisorStateLocked, now_ms);
-    return;
-  }
-  const bool flying_state =
-      state_ == supervisorStateFlying || state_ == supervisorStateWarningLevelOut;
-  if (flying_state && is_tumbled_) {
-    enter(supervisorStateCrashed, now_ms);
-    return;
-  }
-  switch (state_) {
-    case supervisorStatePreFlChecksNotPassed:
-      if (!is_tumbled_) enter(supervisorStatePreFlChecksPassed, now_ms);
-      break;
-    case supervisorStatePreFlChecksPassed:
-      if (is_tumbled_)
-        enter(supervisorStatePreFlChecksNotPassed, now_ms);
-      else if (is_armed_)
-        enter(supervisorStateReadyToFly, now_ms);
-      break;
-    case supervisorStateReadyToFly:
-      if (is_tumbled_)
-        enter(supervisorStatePreFlChecksNotPassed, now_ms);
-      else if (!is_armed_)
-        enter(supervisorStatePreFlChecksPassed, now_ms);
-      else if (is_flying_)
-        enter(supervisorStateFlying, now_ms);
-      else if (now_ms - state_since_ms_ > prefltTimeout)
-        enter(supervisorStateReset, now_ms);  // pre-flight timeout: disarm (auto re-arms)
-      break;
-    case supervisorStateFlying:
-      if (!is_armed_)
-        enter(supervisorStateExceptFreeFall, now_ms);
-      else if (!is_flying_)
-        enter(supervisorStateLanded, now_ms);
-      else if (inactivity_ms > 500)
-        enter(supervisorStateWarningLevelOut, now_ms);
-      break;
-    case supervisorStateWarningLevelOut:
-      if (!is_armed_)
-        enter(supervisorStateExceptFreeFall, now_ms);
-      else if (inactivity_ms > 2000)
-        enter(supervisorStateExceptFreeFall, now_ms);
-      else if (inactivity_ms <= 500)
-        enter(supervisorStateFlying, now_ms);
-      break;
-    case supervisorStateExceptFreeFall:
-      // Motors are off; the commander timed out or the drone was disarmed in the air.
-      enter(supervisorStateLocked, now_ms);
-      break;
-    case supervisorStateLanded:
-      if (is_tumbled_)
-        enter(supervisorStatePreFlChecksNotPassed, now_ms);
-      else if (!is_armed_)
-        enter(supervisorStateReset, now_ms);
-      else if (is_flying_)
-        enter(supervisorStateFlying, now_ms);
-      else if (now_ms - state_since_ms_ >= landedTimeout) {
-        enter(supervisorStateReset, now_ms);
-      }
-      break;
-    case supervisorStateReset:
-      is_armed_ = auto_arm_;
-      ever_flew_ = false;
-      enter(supervisorStatePreFlChecksNotPassed, now_ms);
-      break;
-    case supervisorStateCrashed:
-      if (recovery_requested_ && !is_tumbled_) {
-        recovery_requested_ = false;
-        ever_flew_ = false;
-        is_flying_ = false;
-        enter(supervisorStatePreFlChecksNotPassed, now_ms);
-      }
-      break;
-    case supervisorStateLocked:
-    default:
-      break;  // locked until reboot
-  }
+  is_flying_ = state_ == supervisorStateFlying || state_ == supervisorStateWarningLevelOut;
+  is_tumbled_ = (conditions_ & kTumbled) != 0;
+  infdmp = 0;  // the dump goes to a console a simulated drone does not print
 }
 
 void Supervisor::override_setpoint(setpoint_t* setpoint) const {
-  if (!motors_allowed()) {
-    *setpoint = setpoint_t{};
-  } else if (state_ == supervisorStateWarningLevelOut) {
-    // Level out: hold no horizontal position, wings level, stop turning, keep z.
-    setpoint->mode.x = modeDisable;
-    setpoint->mode.y = modeDisable;
-    setpoint->mode.roll = modeAbs;
-    setpoint->mode.pitch = modeAbs;
-    setpoint->mode.yaw = modeVelocity;
-    setpoint->attitude.roll = 0;
-    setpoint->attitude.pitch = 0;
-    setpoint->attitudeRate.yaw = 0;
+  switch (state_) {
+    case supervisorStateArming:
+    case supervisorStateReadyToFly:
+    case supervisorStateLanded:
+    case supervisorStateFlying:
+      break;
+    case supervisorStateWarningLevelOut:
+      // Level out: no horizontal position, wings level, stop turning, keep z.
+      setpoint->mode.x = modeDisable;
+      setpoint->mode.y = modeDisable;
+      setpoint->mode.roll = modeAbs;
+      setpoint->mode.pitch = modeAbs;
+      setpoint->mode.yaw = modeVelocity;
+      setpoint->attitude.roll = 0;
+      setpoint->attitude.pitch = 0;
+      setpoint->attitudeRate.yaw = 0;
+      break;
+    default:
+      *setpoint = setpoint_t{};
+      break;
   }
 }
 
@@ -194,12 +320,12 @@ std::uint16_t Supervisor::bitfield(bool hl_active, bool hl_finished, bool hl_dis
   };
   set(kBitCanBeArmed, can_be_armed());
   set(kBitIsArmed, is_armed_);
-  set(kBitIsAutoArmed, auto_arm_);
-  set(kBitCanFly, can_fly_);
+  set(kBitIsAutoArmed, kAutoArming);
+  set(kBitCanFly, can_fly());
   set(kBitIsFlying, is_flying_);
   set(kBitIsTumbled, is_tumbled_);
   set(kBitIsLocked, is_locked());
-  set(kBitIsCrashed, is_crashed());
+  set(kBitIsCrashed, is_crashed_);
   set(kBitHlControlActive, hl_active);
   set(kBitHlTrajFinished, hl_finished);
   set(kBitHlControlDisabled, hl_disabled);

@@ -52,6 +52,12 @@ class LogService {
   void tick(std::uint32_t now_ms, std::vector<CrtpPacket>& out);
 
   int block_count() const;
+  // Whether any block exists (only then can a logged value be read over the radio).
+  bool any_block() const {
+    for (const auto& b : blocks_)
+      if (b.used) return true;
+    return false;
+  }
   int op_count() const { return ops_used_; }
 
  private:

@@ -64,6 +64,7 @@ void attitude_block(float A[kcDim][kcDim], float d0, float d1, float d2) {
 void KalmanCore::init(const KalmanCoreParams& params, std::uint32_t now_ms) {
   std::memset(S, 0, sizeof(S));
   std::memset(P, 0, sizeof(P));
+  bounds_clean_ = false;
   S[kcX] = params.initialX;
   S[kcY] = params.initialY;
   S[kcZ] = params.initialZ;
@@ -116,6 +117,30 @@ void KalmanCore::enforce_bounds() {
     }
   }
   for (int i = 0; i < kcDim; ++i) {
+    if (P[i][i] < kMinCovariance) P[i][i] = kMinCovariance;
+  }
+  // Symmetric and capped now: the next pass changes nothing off the diagonal, unless an
+  // entry's half is inexact (0.5 x + 0.5 x != x): a subnormal or smallest-exponent value
+  // with an odd last bit.
+  std::uint32_t w[kcDim * kcDim];
+  std::memcpy(w, P, sizeof w);
+  std::uint32_t subnormal = 0;
+  for (int k = 0; k < kcDim * kcDim; ++k) {
+    subnormal |= static_cast<std::uint32_t>((w[k] & 0x7F800000u) <= 0x00800000u) & w[k];
+  }
+  subnormal &= 1u;
+  bounds_clean_ = subnormal == 0;
+}
+
+void KalmanCore::enforce_bounds_after_diagonal_change() {
+  if (!bounds_clean_) {
+    enforce_bounds();
+    return;
+  }
+  // Exactly what the full pass would do to a clean matrix whose diagonal alone changed.
+  for (int i = 0; i < kcDim; ++i) {
+    const float p = P[i][i];
+    P[i][i] = p <= kMaxCovariance ? p : kMaxCovariance;
     if (P[i][i] < kMinCovariance) P[i][i] = kMinCovariance;
   }
 }
@@ -226,7 +251,7 @@ void KalmanCore::add_process_noise(const KalmanCoreParams& p, std::uint32_t now_
     P[kcD2][kcD2] += att_y * att_y;
     lastProcessNoiseUpdateMs = now_ms;
   }
-  enforce_bounds();
+  enforce_bounds_after_diagonal_change();
 }
 
 void KalmanCore::scalar_update(const float h[kcDim], float error, float std_meas_noise) {

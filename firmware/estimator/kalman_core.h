@@ -59,9 +59,18 @@ struct KalmanCore {
   void externalize(state_t* state, const Axis3f& acc_g, std::uint32_t now_ms) const;
   bool state_within_bounds() const;
 
- private:
+  // The firmware's symmetrise-and-bound pass over P (after every change of P).
   void enforce_bounds();
+  // The same pass after a change of the diagonal only (the process noise, every tick): on
+  // a matrix the last full pass left symmetric, capped and with no entry whose half is
+  // inexact, only the diagonal can change, so only it is visited (bit for bit the full
+  // pass's result). P written from outside between the two must be followed by
+  // enforce_bounds().
+  void enforce_bounds_after_diagonal_change();
+
+ private:
   void update_rotation();
+  bool bounds_clean_ = false;  // set by enforce_bounds(), cleared by init()
 };
 
 }  // namespace crazysim::fw

@@ -22,7 +22,7 @@ std::vector<MocapTarget> ground_mocap_targets(const dsl::Scenario& s) {
     MocapTarget t;
     t.drone = static_cast<int>(i);  // unicast frames: the packed id is not used
     t.spec = positioning_of(s, s.drones[i]);
-    if (t.spec.kind == Kind::FlowDeck) continue;
+    if (t.spec.kind == Kind::FlowDeck || t.spec.kind == Kind::None) continue;
     if (t.spec.kind == Kind::Perfect) {
       t.spec.noise_m = 0;
       t.spec.latency_s = 0;
@@ -33,11 +33,12 @@ std::vector<MocapTarget> ground_mocap_targets(const dsl::Scenario& s) {
   return out;
 }
 
-// `estimator complementary | kalman` is honored; `auto` is Kalman for every positioning
-// the language has (motion capture, perfect, flow deck). A drone without positioning
-// would boot fw::BootEstimator::Auto, the real firmware's deck-based choice.
-fw::BootEstimator boot_estimator(const dsl::DroneSpec& d) {
+// `estimator complementary | kalman` is honored; `auto` is Kalman for motion capture,
+// perfect positioning and the flow deck, and for `positioning none` the real firmware's
+// own choice at boot (fw::BootEstimator::Auto: complementary, as no deck asks for Kalman).
+fw::BootEstimator boot_estimator(const dsl::DroneSpec& d, Kind kind) {
   if (d.estimator == dsl::EstimatorKind::Complementary) return fw::BootEstimator::Complementary;
+  if (d.estimator == dsl::EstimatorKind::Auto && kind == Kind::None) return fw::BootEstimator::Auto;
   return fw::BootEstimator::Kalman;
 }
 
@@ -78,7 +79,7 @@ std::vector<std::unique_ptr<fw::Crazyflie>> boot_firmware(
     pc.radio_id = static_cast<std::uint8_t>(setup.places[i].index_on_radio);
     pc.flow_deck = kind == Kind::FlowDeck;
     pc.props = airframe(setup.bodies[i].model).props;
-    pc.estimator = boot_estimator(d);
+    pc.estimator = boot_estimator(d, kind);
     // Perfect positioning: the true pose straight to the estimator (the tick hands it over).
     pc.perfect_pose_to_estimator = kind == Kind::Perfect;
     out.push_back(std::make_unique<fw::Crazyflie>(pc));

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace crazysim::fw {
 namespace {
 
@@ -29,6 +31,27 @@ TEST(CompensationLimits, BelowMinThrustAndDeadBattery) {
   EXPECT_EQ(bc.compensate(1000, 4.2f), 0);  // 1000/65535*0.12 N < 0.012818 N
   EXPECT_EQ(bc.compensate(40000, 1.9f), 0);
   EXPECT_GT(bc.compensate(40000, 3.7f), bc.compensate(40000, 4.2f));  // lower battery, more duty
+}
+
+// Within an ulp of libm's cbrtf, and the correctly rounded root (of the double cbrt) nearly
+// always: libm's float cube root itself is not always correctly rounded.
+TEST(CubeRoot, WithinAnUlpOfLibm) {
+  int exact = 0, n = 0;
+  for (float x = -50.0f; x < 50.0f; x += 0.0137f) {
+    for (float scale : {1e-6f, 1e-3f, 1.0f, 1e3f}) {
+      const float v = x * scale;
+      const float ref = std::cbrt(v);
+      const float got = cube_root(v);
+      EXPECT_LE(std::fabs(got - ref), std::fabs(std::nextafter(ref, 2 * ref + 1) - ref)) << v;
+      exact += got == static_cast<float>(std::cbrt(static_cast<double>(v)));
+      ++n;
+    }
+  }
+  EXPECT_GE(exact, n - n / 1000);
+  EXPECT_EQ(cube_root(0.0f), 0.0f);
+  EXPECT_EQ(cube_root(-27.0f), -3.0f);
+  EXPECT_TRUE(std::isnan(cube_root(NAN)));
+  EXPECT_EQ(cube_root(INFINITY), INFINITY);
 }
 
 TEST(PropTables, SpecValues) {

@@ -42,8 +42,8 @@ TEST(StabilizerLoop, StepOrderBeforeAndAfterCanFly) {
             (std::vector<S>{S::SensorsAcquire, S::ApplySwitch, S::Estimator, S::SupervisorCanFly,
                             S::CommanderGetSetpoint, S::SupervisorUpdate, S::SupervisorOverride,
                             S::Controller, S::MotorsStop}));
-  while (stack.tick_count() < 99) stack.tick(in);
-  stack.tick(in);  // step 100: 100 Hz high-level commander runs, motors allowed
+  while (stack.tick_count() < 199) stack.tick(in);
+  stack.tick(in);  // step 200: ready to fly (from step 160), the 100 Hz commander runs
   EXPECT_EQ(trace_of(stack),
             (std::vector<S>{S::SensorsAcquire, S::ApplySwitch, S::Estimator, S::SupervisorCanFly,
                             S::HighLevelCommander, S::CommanderGetSetpoint, S::SupervisorUpdate,

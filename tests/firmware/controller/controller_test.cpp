@@ -36,10 +36,10 @@ TEST(ControllerTable, OutOfTreeControllerSelectedByParam) {
   EXPECT_STREQ(cf.stack().controller().name(), "PID");
   ASSERT_TRUE(cf.set_param("stabilizer.controller", 6));
   SensorInput in;
-  for (int i = 0; i < 100; ++i) cf.tick(in);
+  for (int i = 0; i < 200; ++i) cf.tick(in);  // ready to fly from step 160
   EXPECT_STREQ(cf.stack().controller().name(), "MyOot");
   EXPECT_EQ(mine.inits, 1);
-  EXPECT_EQ(mine.updates, 100);
+  EXPECT_EQ(mine.updates, 200);
   EXPECT_GT(cf.motor_pwm()[0], 0);  // its thrust reaches the motors (supervisor allows)
   ASSERT_TRUE(cf.set_param("stabilizer.controller", 0));  // auto = PID
   cf.tick(in);

@@ -92,7 +92,7 @@ TEST(Localization, EmergencyStopLocks) {
   for (int i = 0; i < 200; ++i) cf.tick(in);
   EXPECT_TRUE(cf.stack().supervisor.can_fly());
   cf.receive(Pack().u8(3).to(CrtpPort::Localization, 1));
-  for (int i = 0; i < 50; ++i) cf.tick(in);
+  for (int i = 0; i < 80; ++i) cf.tick(in);  // two 25 Hz runs: free fall, then Locked
   EXPECT_TRUE(cf.stack().supervisor.is_locked());
   EXPECT_FALSE(cf.stack().supervisor.can_fly());
 }

@@ -4,6 +4,7 @@
 
 #include "firmware/stack.h"
 #include "tests/firmware/crtp/crtp_test_util.h"
+#include "tests/firmware/toy_quad.h"
 
 namespace crazysim::fw {
 namespace {
@@ -167,8 +168,40 @@ TEST(LogBlocks, CflibsStrayTypeByteIsIgnored) {
   EXPECT_EQ(data[0].size, 4 + 24);
 }
 
+// stateEstimateZ is compressed only while a block exists or when read by name: either way
+// it is this tick's state.
+TEST(LogBlocks, CompressedStateReadByBlockOrByName) {
+  Crazyflie cf{testing::perfect_positioning()};
+  TruePose pose;
+  pose.pos_m[2] = 0.75f;
+  for (int i = 0; i < 50; ++i) {
+    cf.set_true_pose(pose);
+    run_ms(cf, 1);
+  }
+  const float z = cf.stack().state.position.z;
+  ASSERT_GT(z, 0.3f);
+  EXPECT_EQ(*cf.log_value("stateEstimateZ.z"), static_cast<std::int16_t>(z * 1000.0f));
+  // '<BBBHBH': create block 2 with stateEstimateZ.z (int16) and stateEstimate.z (float).
+  exchange(cf, Pack()
+                   .u8(6)
+                   .u8(2)
+                   .u8(5)
+                   .u16(log_id(cf, "stateEstimateZ.z"))
+                   .u8(7)
+                   .u16(log_id(cf, "stateEstimate.z"))
+                   .to(CrtpPort::Log, 1));
+  exchange(cf, Pack().u8(3).u8(2).u8(1).to(CrtpPort::Log, 1));  // every 10 ms
+  cf.set_true_pose(pose);
+  auto data = run_ms(cf, 20);
+  ASSERT_GE(data.size(), 1u);
+  const float zb = f32_at(data.back(), 6);
+  EXPECT_EQ(static_cast<std::int16_t>(u16_at(data.back(), 4)),
+            static_cast<std::int16_t>(zb * 1000.0f));
+}
+
 TEST(LogBlocks, WireTypeConversionAndOneShot) {
   Crazyflie cf{PlatformConfig{}};
+  run_ms(cf, 20);  // the nRF's first battery report (10 ms) replaces the boot value 3.7
   // pm.vbat (float) fetched as uint8 and fp16; one shot with period 0.
   exchange(cf, Pack()
                    .u8(6)

@@ -25,6 +25,10 @@ TEST(PlatformService, ArmingAndRecoveryRepliesCarrySuccessAndState) {
   auto r = exchange(cf, Pack().u8(1).u8(0).to(CrtpPort::Platform, 0));
   ASSERT_EQ(r.size(), 1u);
   EXPECT_EQ(payload(r[0]), (std::vector<std::uint8_t>{1, 1, 0}));
+  // Arming is refused outside PreFlChecksPassed; the supervisor re-arms on its own there.
+  r = exchange(cf, Pack().u8(1).u8(1).to(CrtpPort::Platform, 0));
+  EXPECT_EQ(payload(r[0]), (std::vector<std::uint8_t>{1, 0, 0}));
+  run_ms(cf, 80);
   r = exchange(cf, Pack().u8(1).u8(1).to(CrtpPort::Platform, 0));
   EXPECT_EQ(payload(r[0]), (std::vector<std::uint8_t>{1, 1, 1}));
   // Without the argument: no request, the state reported.

@@ -114,7 +114,7 @@ TEST(Rpyt, ThrustLockedUntilZeroThenCapped) {
 TEST(SetpointPriority, CrtpSetpointDisablesHighLevelNotifyStopHandsBack) {
   Crazyflie cf{PlatformConfig{}};
   SensorInput in;
-  for (int i = 0; i < 100; ++i) cf.tick(in);
+  for (int i = 0; i < 200; ++i) cf.tick(in);
   Stack& s = cf.stack();
   EXPECT_EQ(s.commander.active_priority(), kCommanderPriorityHighLevel);
   cf.receive(Pack().u8(7).f(0).f(0).f(0.5f).f(0).to(CrtpPort::GenericSetpoint, 0));

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 
 #include "firmware/estimator/estimator_kalman.h"
 
@@ -18,6 +19,34 @@ TEST(KalmanCore, InitialCovarianceFromTheSpec) {
   EXPECT_FLOAT_EQ(k.P[kcD2][kcD2], 1e-4f);
   k.add_process_noise(KalmanCoreParams{}, 1);
   EXPECT_FLOAT_EQ(k.P[kcX][kcX], 100.0f);  // bounded to 100 at the first enforcement
+}
+
+// The per-tick pass after the process noise visits only the diagonal when the last full
+// pass left nothing else to change: bit for bit the full pass, subnormals included.
+TEST(KalmanCore, DiagonalOnlyBoundsPassEqualsTheFullOne) {
+  const float odd_subnormal = std::ldexp(3.0f, -149);   // 0.5 x + 0.5 x != x
+  const float even_subnormal = std::ldexp(4.0f, -149);  // exact
+  const float specials[] = {0.3f,           -1e-20f, even_subnormal, odd_subnormal,
+                            -odd_subnormal, 1e-38f,  250.0f,         0.0f};
+  for (int round = 0; round < 8; ++round) {
+    KalmanCore a;
+    a.init(KalmanCoreParams{}, 0);
+    for (int i = 0; i < kcDim; ++i)
+      for (int j = 0; j < kcDim; ++j)
+        if (i != j) a.P[i][j] = specials[(i * 7 + j * 3 + round) % 8] * (i < j ? 1.0f : 0.5f);
+    a.enforce_bounds();
+    KalmanCore b = a;
+    const float diag[] = {1e-9f, 5.0f, 150.0f, INFINITY, NAN, 1e-3f, 0.25f, -1.0f, 1.0f};
+    for (int i = 0; i < kcDim; ++i) {
+      a.P[i][i] += diag[(i + round) % 9];
+      b.P[i][i] += diag[(i + round) % 9];
+    }
+    a.enforce_bounds_after_diagonal_change();
+    b.enforce_bounds();
+    for (int i = 0; i < kcDim; ++i)
+      for (int j = 0; j < kcDim; ++j)
+        EXPECT_EQ(std::memcmp(&a.P[i][j], &b.P[i][j], 4), 0) << round << " " << i << " " << j;
+  }
 }
 
 TEST(KalmanCore, RestingPredictionStaysPut) {

@@ -77,7 +77,10 @@ TEST(Tumble, FlipIsDetectedStopsMotorsAndNeedsRecovery) {
   // Set upright by hand: the tumble clears, recovery is accepted, and it flies again.
   const Eigen::Vector3d p = rig.truth().position_m;
   rig.world->place(0, {p.x(), p.y(), 0.0}, Eigen::Quaterniond::Identity());
-  rig.run_s(0.5);
+  // Wait out the supervisor's 2 s thrust hysteresis: a drone recovered sooner counts as
+  // flying at once (as the real one), and with no fresh setpoint its commander watchdog
+  // would take it from Flying through free fall to Locked.
+  rig.run_s(2.0);
   EXPECT_FALSE(sup.is_tumbled());
   EXPECT_TRUE(sup.is_crashed());
   rig.cf->receive(recover());

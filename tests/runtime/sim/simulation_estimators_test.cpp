@@ -197,5 +197,32 @@ at 1 s: cf1.takeoff(height: 1 m, duration: 2 s)
   EXPECT_EQ(sim.result().radio.at(0).uplink.delivered, 1);  // the takeoff; no motion capture
 }
 
+// No positioning at all: the firmware's automatic choice at boot (complementary: no deck
+// asks for Kalman), stabilizer.estimator reads 1, and no motion capture is sent to it.
+TEST(NoPositioning, FirmwareChoosesTheComplementaryEstimator) {
+  dsl::Scenario s = testing::load(R"(
+scenario "bare"
+duration 4 s
+seed 6
+drone cf1 at (0, 0, 0) m { positioning none }
+drone cf2 at (1, 0, 0) m { positioning none; estimator kalman }
+drone cf3 at (2, 0, 0) m
+at 1 s: cf1.takeoff(height: 0.5 m, duration: 2 s)
+)");
+  Simulation sim(s, RunOptions{});
+  ASSERT_TRUE(sim.diagnostics().empty());
+  EXPECT_STREQ(sim.firmware(0).stack().estimator().name(), "Complementary");
+  EXPECT_EQ(*sim.firmware(0).param("stabilizer.estimator"), 1);
+  EXPECT_STREQ(sim.firmware(1).stack().estimator().name(), "Kalman");  // asked for
+  EXPECT_STREQ(sim.firmware(2).stack().estimator().name(), "Kalman");  // motion capture
+  run_until(sim, 4.0);
+  const RunResult r = sim.result();
+  EXPECT_EQ(r.radio.at(0).uplink.delivered, 1);  // the takeoff only
+  EXPECT_EQ(r.radio.at(1).uplink.delivered, 0);
+  EXPECT_GT(r.radio.at(2).uplink.delivered, 100);  // 100 Hz poses
+  // It climbs on the barometer-and-accelerometer altitude estimate.
+  EXPECT_GT(sim.world().truth(0).position_m.z(), 0.2);
+}
+
 }  // namespace
 }  // namespace crazysim::rt

@@ -45,6 +45,11 @@ struct StepResult {
 // roll (axis 0) or pitch (axis 1) to `step_rad`.
 StepResult step_response(int axis, double step_rad) {
   test_support::OneDroneBench b;
+  // The high-level commander is blocked until the supervisor is ready to fly (160 ms).
+  for (int i = 0; i < 200; ++i) {
+    b.tick();
+    b.cf->outbox().clear();
+  }
   b.cf->receive(client::packets::hl_takeoff(1.0, 2.0));
   for (int i = 0; i < 4000; ++i) {
     b.tick();
