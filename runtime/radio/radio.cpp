@@ -11,6 +11,12 @@
 
 namespace crazysim::rt {
 
+std::uint8_t link_rssi_minus_dbm(double distance_m) {
+  const double d = std::max(distance_m, 0.1);
+  const double loss = 40.0 + 20.0 * std::log10(d);
+  return static_cast<std::uint8_t>(std::clamp(std::lround(loss), 0L, 127L));
+}
+
 namespace {
 
 using dsl::SimTime;

@@ -54,6 +54,12 @@ struct RadioPlace {
 std::vector<RadioPlace> place_on_radios(const std::vector<dsl::RadioProfile>& profiles,
                                         const std::vector<int>& profile_of_drone);
 
+// The signal strength a drone's nRF reports for a packet from the ground station's radio
+// (radio.rssi, in -dBm, 0..127): a log-distance model in free space (exponent 2), -40 dBm at
+// 1 m, with the radio at the world origin; 0.1 m is the closest distance it resolves. The
+// simulated link's losses do not depend on it.
+std::uint8_t link_rssi_minus_dbm(double distance_m);
+
 class Radio {
  public:
   // profile_of_drone[i] indexes `profiles` (profiles[0] = default).

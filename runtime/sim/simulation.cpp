@@ -150,7 +150,11 @@ struct Simulation::Impl {
   }
 
   void deliver_radio() {
-    radio.deliver_uplink(now, [this](int d, const fw::CrtpPacket& p) { firmware[d]->receive(p); });
+    radio.deliver_uplink(now, [this](int d, const fw::CrtpPacket& p) {
+      // The nRF measures the signal strength of each packet it receives (radio.rssi).
+      firmware[d]->set_link_rssi(link_rssi_minus_dbm(world.truth(d).position_m.norm()));
+      firmware[d]->receive(p);
+    });
     radio.deliver_downlink(now, [this](int d, const fw::CrtpPacket& p) {
       follow.receive(d, now, p);
       if (options.on_downlink) options.on_downlink(now, d, p);
