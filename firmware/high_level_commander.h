@@ -52,7 +52,7 @@ class HighLevelCommander {
     if (b && !blocked_ && !planner.is_disabled() && !planner.is_stopped()) planner.stop();
     blocked_ = b;
   }
-  bool is_blocked() const { return blocked_; }
+  bool blocked() const { return blocked_; }
   // Supervisor bits: flying a plan, the plan has finished, a low-level source took over.
   bool control_active() const {
     return planner.state() == TrajectoryState::Flying ||

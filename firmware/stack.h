@@ -86,8 +86,9 @@ class Stack {
   // The active estimator (complementary or Kalman).
   const Estimator& estimator() const { return *estimator_; }
 
-  // The active controller.
+  // The active controller and its `stabilizer.controller` value.
   const Controller& controller() const { return *controller_; }
+  std::uint8_t active_controller_type() const { return active_controller_; }
 
   // The stages the last tick ran, in order (for tests of the loop).
   const StabilizerStage* last_trace() const { return trace_.data(); }

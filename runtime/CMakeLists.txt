@@ -17,11 +17,13 @@ function(runtime_module name)
   endforeach()
   if(sources)
     add_library(runtime_${name} STATIC ${sources})
-    target_include_directories(runtime_${name} PUBLIC ${PROJECT_SOURCE_DIR})
+    target_include_directories(runtime_${name} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+      $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/crazysim>)
     target_link_libraries(runtime_${name} PUBLIC ${uses} ${M_LIBS})
   else()  # header-only
     add_library(runtime_${name} INTERFACE)
-    target_include_directories(runtime_${name} INTERFACE ${PROJECT_SOURCE_DIR})
+    target_include_directories(runtime_${name} INTERFACE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+      $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/crazysim>)
     target_link_libraries(runtime_${name} INTERFACE ${uses} ${M_LIBS})
   endif()
 endfunction()
@@ -34,19 +36,35 @@ runtime_module(radio USES random firmware dsl)
 runtime_module(client USES firmware LIBS nlohmann_json::nlohmann_json pthread)
 runtime_module(ground USES world radio client random firmware dsl LIBS NLopt::nlopt)
 runtime_module(monitor USES random dsl LIBS Eigen3::Eigen fmt::fmt)
-runtime_module(sim USES world sensors radio ground monitor random firmware dsl LIBS pthread)
+runtime_module(apps USES firmware dsl LIBS ${CMAKE_DL_LIBS} pthread)
+# Apps compile against the SDK; the source tree's copy is the last resort after an
+# installed one (runtime/apps/app_build.h, find_sdk_dir).
+target_compile_definitions(runtime_apps PRIVATE
+  CRAZYSIM_SOURCE_SDK_DIR="${PROJECT_SOURCE_DIR}/firmware/sdk")
+runtime_module(sim USES world sensors radio ground monitor apps random firmware dsl LIBS pthread)
 runtime_module(report USES sim monitor dsl LIBS nlohmann_json::nlohmann_json fmt::fmt)
 runtime_module(serve USES sim radio report firmware dsl LIBS pthread)
-runtime_module(cli USES serve report sim monitor ground client radio world firmware dsl
+runtime_module(cli USES serve report sim monitor ground client radio world apps firmware dsl
   LIBS CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
 target_compile_definitions(runtime_report PUBLIC CRAZYSIM_VERSION="${PROJECT_VERSION}")
 
 # The whole runtime but the command line, for examples and tests.
 add_library(runtime INTERFACE)
 target_link_libraries(runtime INTERFACE runtime_random runtime_world runtime_sensors
-  runtime_radio runtime_client runtime_ground runtime_monitor runtime_sim runtime_report
-  runtime_serve)
+  runtime_radio runtime_client runtime_ground runtime_monitor runtime_apps runtime_sim
+  runtime_report runtime_serve)
 
 add_executable(crazysim cli/main.cpp)
 target_link_libraries(crazysim PRIVATE runtime_cli)
+crazysim_export_sdk(crazysim)
 set_target_properties(crazysim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# Installed: the program, and the C++ client library (cflib's connection sequence, params,
+# logs, high-level commander over UDP) as crazysim::client for find_package(crazysim).
+install(TARGETS crazysim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
+set_target_properties(runtime_client PROPERTIES EXPORT_NAME client)
+install(TARGETS runtime_client EXPORT crazysimTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT dev)
+install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/client/
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/crazysim/runtime/client COMPONENT dev
+  FILES_MATCHING PATTERN "*.h")
