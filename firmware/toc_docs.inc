@@ -144,6 +144,8 @@
 {"kalman.q2", "", "Kalman attitude quaternion component 2 (w first)"},
 {"kalman.q3", "", "Kalman attitude quaternion component 3 (w first)"},
 {"kalman.resetEstimation", "", "Set to 1 to reset the Kalman filter (clears itself)"},
+{"kalman.maxPos", "m", "Largest position estimate on any axis before the filter resets itself (<= 0: no check)"},
+{"kalman.maxVel", "m/s", "Largest velocity estimate on any axis before the filter resets itself (<= 0: no check)"},
 {"kalman.stateD0", "rad", "Kalman state D0 (attitude error)"},
 {"kalman.stateD1", "rad", "Kalman state D1 (attitude error)"},
 {"kalman.stateD2", "rad", "Kalman state D2 (attitude error)"},

@@ -44,7 +44,7 @@ void EstimatorKalman::update(state_t* state, const sensorData_t& sensors, Measur
     acc_sum_ = gyro_sum_ = Axis3f{};
     n_samples_ = 0;
     next_prediction_ms_ = now_ms + kPredictionPeriodMs;
-    if (!core.state_within_bounds()) resetEstimation = 1;  // reset on the next tick
+    if (!core.state_within_bounds(maxPos, maxVel)) resetEstimation = 1;  // reset on the next tick
   }
 
   core.add_process_noise(params, now_ms);
@@ -88,6 +88,8 @@ void EstimatorKalman::log_state() {
 void EstimatorKalman::register_params(Registry& r) {
   const char* g = "kalman";
   r.param_u8(g, "resetEstimation", &resetEstimation, kParamCore);
+  r.param_float(g, "maxPos", &maxPos, kParamCore);  // kalman_supervisor.c
+  r.param_float(g, "maxVel", &maxVel, kParamCore);
   r.param_float(g, "pNAcc_xy", &params.procNoiseAcc_xy, kParamCore | kParamPersistent);
   r.param_float(g, "pNAcc_z", &params.procNoiseAcc_z, kParamCore | kParamPersistent);
   r.param_float(g, "pNVel", &params.procNoiseVel, kParamCore | kParamPersistent);

@@ -22,6 +22,8 @@ class EstimatorKalman final : public Estimator {
   KalmanCoreParams params;
   KalmanCore core;
   std::uint8_t resetEstimation = 0;  // kalman.resetEstimation: write 1 to reset
+  float maxPos = 100.0f;  // kalman.maxPos (m): a larger estimate resets the filter; <= 0: off
+  float maxVel = 10.0f;   // kalman.maxVel (m/s), likewise
   std::uint8_t quadIsFlying = 0;
 
  private:

@@ -12,8 +12,6 @@ constexpr float kMaxCovariance = 100.0f;
 constexpr float kMinCovariance = 1e-6f;
 constexpr float kRollPitchZeroReversion = 0.001f;
 constexpr float kEps = 1e-6f;
-constexpr float kMaxPosition = 100.0f;  // m
-constexpr float kMaxVelocity = 10.0f;   // m/s
 
 // P = A P A^T for 9x9, the sums in the order of the dense loops (over k of A_ik P_kj, then
 // over l of (AP)_il A_jl, increasing k and l), written row by row so that the innermost
@@ -425,10 +423,11 @@ void KalmanCore::externalize(state_t* state, const Axis3f& acc, std::uint32_t no
   state->attitudeQuaternion.w = q[0];
 }
 
-bool KalmanCore::state_within_bounds() const {
+bool KalmanCore::state_within_bounds(float max_pos, float max_vel) const {
+  // As the real one: a NaN state passes (neither comparison holds).
   for (int i = 0; i < 3; ++i) {
-    if (!(std::fabs(S[kcX + i]) <= kMaxPosition)) return false;
-    if (!(std::fabs(S[kcPX + i]) <= kMaxVelocity)) return false;
+    if (max_pos > 0.0f && (S[kcX + i] > max_pos || S[kcX + i] < -max_pos)) return false;
+    if (max_vel > 0.0f && (S[kcPX + i] > max_vel || S[kcPX + i] < -max_vel)) return false;
   }
   return true;
 }

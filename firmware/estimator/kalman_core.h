@@ -57,7 +57,9 @@ struct KalmanCore {
   // Moves the attitude error into the quaternion and rotates the covariance.
   void finalize();
   void externalize(state_t* state, const Axis3f& acc_g, std::uint32_t now_ms) const;
-  bool state_within_bounds() const;
+  // kalmanSupervisorIsStateWithinBounds: |position| <= max_pos (m) and |velocity| <= max_vel
+  // (m/s) on every axis; a bound <= 0 is not checked (kalman.maxPos, kalman.maxVel).
+  bool state_within_bounds(float max_pos, float max_vel) const;
 
   // The firmware's symmetrise-and-bound pass over P (after every change of P).
   void enforce_bounds();

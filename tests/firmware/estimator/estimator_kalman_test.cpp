@@ -151,5 +151,25 @@ TEST(PerfectPositioning, TruePoseFeedsKalmanWhenAsked) {
   EXPECT_NEAR(*cf2.log_value("stateEstimate.x"), 0.0, 0.01);
 }
 
+// kalman.maxPos (kalman_supervisor.c): an estimate beyond it resets the filter, which then
+// starts over from its initial position; 0 switches the check off.
+TEST(KalmanSupervisor, EstimateBeyondMaxPosResetsTheFilter) {
+  for (float max_pos : {0.5f, 0.0f}) {
+    PlatformConfig config;
+    config.estimator = BootEstimator::Kalman;
+    config.perfect_pose_to_estimator = true;
+    Crazyflie cf{config};
+    ASSERT_TRUE(cf.set_param("kalman.maxPos", max_pos));
+    EXPECT_FLOAT_EQ(*cf.param("kalman.maxVel"), 10.0f);
+    testing::ToyQuad quad;
+    quad.p[0] = 2.0;  // the pose says 2 m: beyond 0.5 m the estimate is thrown away
+    testing::fly(cf, quad, 500);
+    if (max_pos > 0)
+      EXPECT_LT(std::fabs(*cf.log_value("stateEstimate.x")), 0.6) << max_pos;
+    else
+      EXPECT_NEAR(*cf.log_value("stateEstimate.x"), 2.0, 0.01) << max_pos;
+  }
+}
+
 }  // namespace
 }  // namespace crazysim::fw
