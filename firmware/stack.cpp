@@ -249,7 +249,13 @@ void Stack::apply_switch() {
   if (estimator_param != last_estimator_param_) {
     std::uint8_t wanted = estimator_param;
     if (wanted == StateEstimatorTypeAutoSelect) wanted = boot_auto_estimator_;
-    if (wanted == StateEstimatorTypeComplementary || wanted == StateEstimatorTypeKalman) {
+    if (estimator_forced_oot_) wanted = StateEstimatorTypeOutOfTree;
+    if (wanted == StateEstimatorTypeOutOfTree && estimator_oot.installed()) {
+      estimator_ = &estimator_oot;
+      measurements.clear();
+      estimator_->init();
+      estimator_param = StateEstimatorTypeOutOfTree;
+    } else if (wanted == StateEstimatorTypeComplementary || wanted == StateEstimatorTypeKalman) {
       estimator_ = wanted == StateEstimatorTypeKalman
                        ? static_cast<Estimator*>(&estimator_kalman)
                        : static_cast<Estimator*>(&estimator_complementary);
@@ -299,6 +305,22 @@ void Stack::install_out_of_tree_controller(const OutOfTreeController& c) {
   }
 }
 
+void Stack::install_out_of_tree_estimator(const OutOfTreeEstimator& e) {
+  estimator_oot.install(e);
+  estimator_forced_oot_ = e.update != nullptr;
+  if (!estimator_forced_oot_) {
+    if (estimator_ == &estimator_oot) {
+      estimator_ = &estimator_complementary;
+      estimator_param = StateEstimatorTypeComplementary;
+      estimator_->init();
+      last_estimator_param_ = estimator_param;
+    }
+    return;
+  }
+  estimator_param = StateEstimatorTypeOutOfTree;
+  last_estimator_param_ = 0xFF;  // the next tick's switch initialises it
+}
+
 void Stack::set_setpoint(const setpoint_t& sp, int priority) {
   if (commander.set_setpoint(sp, priority, tick_count()) &&
       priority > kCommanderPriorityHighLevel) {
@@ -332,6 +354,7 @@ void Stack::tick(const SensorInput& in) {
   apply_switch();
 
   trace(StabilizerStage::Estimator);
+  if (estimator_ == &estimator_oot) estimator_oot.set_baro_fresh(in.baro_fresh);
   estimator_->update(&state, sensors, measurements, supervisor.is_flying(), step);
 
   // stateEstimateZ is read only by log blocks: compressed each tick while one exists,
@@ -356,7 +379,14 @@ void Stack::tick(const SensorInput& in) {
   trace(StabilizerStage::CommanderGetSetpoint);
   commander.get_setpoint(&setpoint, state);
   if (!can_fly) setpoint = setpoint_t{};
-  compress_setpoint();
+  // ctrltargetZ likewise: the setpoint as the commander gave it, compressed now or when read.
+  setpoint_for_z_ = {setpoint.position.x,     setpoint.position.y,     setpoint.position.z,
+                     setpoint.velocity.x,     setpoint.velocity.y,     setpoint.velocity.z,
+                     setpoint.acceleration.x, setpoint.acceleration.y, setpoint.acceleration.z};
+  if (log_service.any_block())
+    compress_setpoint();
+  else
+    setpoint_z_stale_ = true;
 
   trace(StabilizerStage::SupervisorUpdate);
   const std::uint32_t now_ms = tick_count();
@@ -424,18 +454,20 @@ void Stack::compress_state() {
 }
 
 void Stack::compress_setpoint() {
+  setpoint_z_stale_ = false;
   auto mm = [](float v) {
     return static_cast<std::int16_t>(std::fmax(-32768.0f, std::fmin(32767.0f, v * 1000.0f)));
   };
-  setpoint_z.x = mm(setpoint.position.x);
-  setpoint_z.y = mm(setpoint.position.y);
-  setpoint_z.z = mm(setpoint.position.z);
-  setpoint_z.vx = mm(setpoint.velocity.x);
-  setpoint_z.vy = mm(setpoint.velocity.y);
-  setpoint_z.vz = mm(setpoint.velocity.z);
-  setpoint_z.ax = mm(setpoint.acceleration.x);
-  setpoint_z.ay = mm(setpoint.acceleration.y);
-  setpoint_z.az = mm(setpoint.acceleration.z);
+  const auto& f = setpoint_for_z_;
+  setpoint_z.x = mm(f[0]);
+  setpoint_z.y = mm(f[1]);
+  setpoint_z.z = mm(f[2]);
+  setpoint_z.vx = mm(f[3]);
+  setpoint_z.vy = mm(f[4]);
+  setpoint_z.vz = mm(f[5]);
+  setpoint_z.ax = mm(f[6]);
+  setpoint_z.ay = mm(f[7]);
+  setpoint_z.az = mm(f[8]);
 }
 
 void Stack::queue_deck_measurements(const SensorInput& in) {

@@ -5,10 +5,12 @@
 // leaves the app stopped with error() saying what, where and when.
 #pragma once
 
+#include <deque>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "firmware/registry.h"
 #include "firmware/sdk/app_context.h"
 #include "firmware/stabilizer_types.h"
 #include "runtime/apps/app_build.h"
@@ -42,16 +44,35 @@ class DroneApp {
   const std::string& error() const { return error_; }
 
   bool has_controller() const { return controller_ != nullptr; }
+  bool has_estimator() const { return estimator_ != nullptr; }
   bool has_app_main() const { return app_main_ != nullptr; }
   const TaskScheduler& tasks() const { return tasks_; }
 
  private:
   using ControllerFn = void (*)(fw::control_t*, const fw::setpoint_t*, const fw::sensorData_t*,
                                 const fw::state_t*, std::uint32_t);
+  using EstimatorFn = void (*)(fw::state_t*, std::uint32_t);
   struct ParamCallback {
     DroneApp* app;
     void (*fn)(void);
   };
+  // A LOG_ADD_BY_FUNCTION variable: the TOC entry points at `value`, which the app's
+  // acquire function refreshes after every tick (log.h's logByFunction_t).
+  struct ByFunctionLog {
+    fw::VarType type;
+    void (*acquire)(void);  // one of logByFunction_t's function pointers, by `type`
+    void* data;
+    union {
+      std::uint8_t u8;
+      std::uint16_t u16;
+      std::uint32_t u32;
+      std::int8_t i8;
+      std::int16_t i16;
+      std::int32_t i32;
+      float f;
+    } value{};
+  };
+  void refresh_by_function_logs();
 
   DroneApp(fw::Crazyflie& cf, std::string drone, std::string label, std::string so_path);
   bool open(std::vector<std::string>* errors);
@@ -68,6 +89,9 @@ class DroneApp {
   static void oot_update(void* self, fw::control_t* control, const fw::setpoint_t* setpoint,
                          const fw::sensorData_t* sensors, const fw::state_t* state,
                          std::uint32_t tick);
+  static void est_init(void* self);
+  static bool est_test(void* self);
+  static void est_update(void* self, fw::state_t* state, std::uint32_t tick);
   static void on_param_write(void* callback);
 
   fw::Crazyflie& cf_;
@@ -79,7 +103,11 @@ class DroneApp {
   void (*controller_init_)(void) = nullptr;
   bool (*controller_test_)(void) = nullptr;
   ControllerFn controller_ = nullptr;
+  void (*estimator_init_)(void) = nullptr;
+  bool (*estimator_test_)(void) = nullptr;
+  EstimatorFn estimator_ = nullptr;
   std::vector<std::unique_ptr<ParamCallback>> callbacks_;
+  std::deque<ByFunctionLog> by_function_;  // stable addresses: the TOC points into them
   std::string error_;
 };
 

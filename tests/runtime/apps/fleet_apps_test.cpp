@@ -8,6 +8,8 @@
 #include <string>
 
 #include "firmware/crazyflie.h"
+#include "firmware/stack.h"
+#include "runtime/world/world.h"
 #include "tests/runtime/scenario_fixture.h"
 
 namespace crazysim::rt::apps {
@@ -52,6 +54,40 @@ TEST(FleetApps, EveryDroneHasItsOwnGlobals) {
   EXPECT_EQ(*b.param("counter.step"), 3);
   EXPECT_TRUE(b.set_param("counter.step", 5));
   EXPECT_EQ(*b.log_value("counter.callbacks"), 2);
+}
+
+// An out-of-tree controller can call every built-in controller through its C entry points
+// (controllerPid, controllerMellingerFirmware, controllerINDI, controllerBrescianini,
+// controllerLeeFirmware): wrapped, each flies the takeoff exactly as when the drone block
+// selects it (`controller pid`, ...), to the micrometre.
+TEST(FleetApps, AnAppFliesEachBuiltInControllerThroughItsCEntryPoints) {
+  const char* names[] = {"pid", "mellinger", "indi", "brescianini", "lee"};
+  std::string wrapped = "scenario \"wrapped\"\nduration 6 s\n";
+  std::string direct = "scenario \"direct\"\nduration 6 s\n";
+  for (int k = 1; k <= 5; ++k) {
+    const std::string at = " at (" + std::to_string(k) + ", 0, 0) m {\n";
+    wrapped += "drone cf" + std::to_string(k) + at + "  app \"" + data("wrap_builtin") +
+               "\"\n  param \"wrap.which\" = " + std::to_string(k) + "\n}\n";
+    direct += "drone cf" + std::to_string(k) + at + "  controller " + names[k - 1] + "\n}\n";
+  }
+  const std::string plan =
+      "at 1 s: [cf1, cf2, cf3, cf4, cf5].takeoff(height: 1 m, duration: 2 s)\n";
+  const dsl::Scenario sw = load(wrapped + plan), sd = load(direct + plan);
+  Simulation a(sw, RunOptions{}), b(sd, RunOptions{});
+  ASSERT_TRUE(a.ready());
+  ASSERT_TRUE(b.ready());
+  for (int i = 0; i < 6000; ++i) {
+    a.step();
+    b.step();
+  }
+  for (int k = 0; k < 5; ++k) {
+    fw::Crazyflie& cf = a.firmware(k);
+    EXPECT_EQ(*cf.param("stabilizer.controller"), 6) << names[k];
+    EXPECT_GT(*cf.log_value("wrap.calls"), 5000) << names[k];
+    const double z = a.world().truth(k).position_m.z();
+    EXPECT_NEAR(z, 1.0, 0.1) << names[k];
+    EXPECT_NEAR(z, b.world().truth(k).position_m.z(), 1e-6) << names[k];
+  }
 }
 
 TEST(FleetApps, ACrashingControllerEndsTheRunNamingWhere) {
@@ -125,6 +161,49 @@ TEST(FleetApps, AFunctionOutsideTheSdkIsADiagnostic) {
   ASSERT_FALSE(sim.diagnostics().empty());
   EXPECT_NE(sim.diagnostics().front().message.find("ledseqRun"), std::string::npos)
       << sim.diagnostics().front().message;
+}
+
+// FreeRTOS queues and semaphores between a drone's tasks, on simulated time: 20 numbers
+// through a queue of 4 (the producer blocks when it is full), a binary semaphore, a full
+// queue refusing, a receive timing out after its 30 ticks, a mutex taken once.
+TEST(FleetApps, QueuesAndSemaphoresBetweenTasks) {
+  const dsl::Scenario s = load(one_drone("queues", "1 s"));
+  Simulation sim(s, RunOptions{});
+  ASSERT_TRUE(sim.ready());
+  for (int i = 0; i < 500; ++i) sim.step();
+  fw::Crazyflie& cf = sim.firmware(0);
+  EXPECT_EQ(*cf.log_value("queues.sum"), 210);
+  EXPECT_EQ(*cf.log_value("queues.received"), 20);
+  // 20 sends 5 ms apart from tick 2 on; the semaphore wakes appMain a tick after the last.
+  EXPECT_NEAR(*cf.log_value("queues.doneAt"), 103, 3);
+  EXPECT_EQ(*cf.log_value("queues.fullRefused"), 1);
+  EXPECT_EQ(*cf.log_value("queues.timeoutTicks"), 30);
+  EXPECT_EQ(*cf.log_value("queues.mutexOk"), 1);
+}
+
+// LOG_ADD_BY_FUNCTION: the function runs after every tick; the TOC serves what it returned.
+TEST(FleetApps, LogVariablesComputedByFunctions) {
+  const dsl::Scenario s = load(one_drone("by_function", "1 s"));
+  Simulation sim(s, RunOptions{});
+  ASSERT_TRUE(sim.ready());
+  for (int i = 0; i < 10; ++i) sim.step();
+  fw::Crazyflie& cf = sim.firmware(0);
+  EXPECT_EQ(*cf.log_value("byfn.tick"), cf.stack().tick_count());
+  EXPECT_FLOAT_EQ(static_cast<float>(*cf.log_value("byfn.twice")), 3.0f);
+  ASSERT_TRUE(cf.set_param("byfn.gain", 2.25));
+  sim.step();
+  EXPECT_FLOAT_EQ(static_cast<float>(*cf.log_value("byfn.twice")), 4.5f);
+}
+
+// One error per cause: a param of an app that failed to load is not reported as missing too.
+TEST(FleetApps, AnAppThatFailsToLoadIsItsOnlyError) {
+  const dsl::Scenario s =
+      load("scenario \"one error\"\nduration 1 s\ndrone cf1 at (0, 0, 0) m {\n  app \"" +
+           data("undefined_symbol") + "\"\n  param \"mine.gain\" = 2\n}\n");
+  Simulation sim(s, RunOptions{});
+  EXPECT_FALSE(sim.ready());
+  ASSERT_EQ(sim.diagnostics().size(), 1u);
+  EXPECT_NE(sim.diagnostics().front().message.find("ledseqRun"), std::string::npos);
 }
 
 }  // namespace
