@@ -76,7 +76,7 @@ void Stack::register_all() {
   Registry& r = registry;
   r.param_u8("stabilizer", "estimator", &estimator_param, kParamCore);
   r.param_u8("stabilizer", "controller", &controller_param, kParamCore);
-  r.param_u8("stabilizer", "stop", &stop_param, kParamCore);
+  r.param_u8("stabilizer", "stop", &supervisor.paramEmergencyStop, kParamCore);
   r.param_u8("commander", "enHighLevel", &en_high_level_, kParamCore);
   rpyt.register_params(r);
   controller_pid.register_params(r);
@@ -345,7 +345,7 @@ void Stack::tick(const SensorInput& in) {
   if (in.tof_fresh && std::isfinite(in.tof_m) && in.tof_m >= 0)
     range_zrange_mm = static_cast<std::uint16_t>(std::fmin(in.tof_m * 1000.0f, 65535.0f));
   sensors.interruptTimestamp = static_cast<std::uint64_t>(step) * 1000u;
-  pm.update(in.vbat_v, step - 1);
+  pm.update(in.vbat_v, step - 1, step);
   const std::uint32_t ms = step - 1;
   radio.isConnected = radio.any_packet && ms - radio.last_packet_ms < kRadioActivityTimeoutMs;
   if (flow_deck_) queue_deck_measurements(in);
@@ -357,10 +357,16 @@ void Stack::tick(const SensorInput& in) {
   if (estimator_ == &estimator_oot) estimator_oot.set_baro_fresh(in.baro_fresh);
   estimator_->update(&state, sensors, measurements, supervisor.is_flying(), step);
 
-  compress_state();
+  // stateEstimateZ is read only by log blocks: compressed each tick while one exists,
+  // otherwise when read (refresh_logs); the state does not change after the estimator.
+  if (log_service.any_block())
+    compress_state();
+  else
+    state_z_stale_ = true;
 
   trace(StabilizerStage::SupervisorCanFly);
   const bool can_fly = supervisor.can_fly();
+  hlc.set_blocked(!can_fly);  // crtpCommanderBlock(!canFly)
 
   if (can_fly && rate_do_execute(kHighLevelCommanderRateHz, step)) {
     trace(StabilizerStage::HighLevelCommander);
@@ -373,16 +379,19 @@ void Stack::tick(const SensorInput& in) {
   trace(StabilizerStage::CommanderGetSetpoint);
   commander.get_setpoint(&setpoint, state);
   if (!can_fly) setpoint = setpoint_t{};
-  compress_setpoint();
+  // ctrltargetZ likewise: the setpoint as the commander gave it, compressed now or when read.
+  setpoint_for_z_ = {setpoint.position.x,     setpoint.position.y,     setpoint.position.z,
+                     setpoint.velocity.x,     setpoint.velocity.y,     setpoint.velocity.z,
+                     setpoint.acceleration.x, setpoint.acceleration.y, setpoint.acceleration.z};
+  if (log_service.any_block())
+    compress_setpoint();
+  else
+    setpoint_z_stale_ = true;
 
   trace(StabilizerStage::SupervisorUpdate);
   const std::uint32_t now_ms = tick_count();
-  // stabilizer.stop is the supervisor's emergency stop (supervisor.c): it locks.
-  if (stop_param) supervisor.request_emergency_stop();
   supervisor.update(sensors, motor_pwm.list, power.idleThrust, commander.inactivity_ms(now_ms),
                     now_ms, step);
-  // Blocked while crashed or locked, as on the real one; a crash recovery unblocks it.
-  hlc.set_blocked(supervisor.is_locked() || supervisor.is_crashed());
 
   trace(StabilizerStage::SupervisorOverride);
   supervisor.override_setpoint(&setpoint);
@@ -390,7 +399,7 @@ void Stack::tick(const SensorInput& in) {
   trace(StabilizerStage::Controller);
   controller_->update(&control, &setpoint, &sensors, &state, step);
 
-  if (supervisor.motors_allowed() && !stop_param) {
+  if (supervisor.motors_allowed()) {
     trace(StabilizerStage::PowerDistribution);
     power.distribute(control, &motor_uncapped);
     trace(StabilizerStage::BatteryCompensation);
@@ -422,6 +431,7 @@ void Stack::tick(const SensorInput& in) {
 }
 
 void Stack::compress_state() {
+  state_z_stale_ = false;
   auto mm = [](float v) {
     return static_cast<std::int16_t>(std::fmax(-32768.0f, std::fmin(32767.0f, v * 1000.0f)));
   };
@@ -444,18 +454,20 @@ void Stack::compress_state() {
 }
 
 void Stack::compress_setpoint() {
+  setpoint_z_stale_ = false;
   auto mm = [](float v) {
     return static_cast<std::int16_t>(std::fmax(-32768.0f, std::fmin(32767.0f, v * 1000.0f)));
   };
-  setpoint_z.x = mm(setpoint.position.x);
-  setpoint_z.y = mm(setpoint.position.y);
-  setpoint_z.z = mm(setpoint.position.z);
-  setpoint_z.vx = mm(setpoint.velocity.x);
-  setpoint_z.vy = mm(setpoint.velocity.y);
-  setpoint_z.vz = mm(setpoint.velocity.z);
-  setpoint_z.ax = mm(setpoint.acceleration.x);
-  setpoint_z.ay = mm(setpoint.acceleration.y);
-  setpoint_z.az = mm(setpoint.acceleration.z);
+  const auto& f = setpoint_for_z_;
+  setpoint_z.x = mm(f[0]);
+  setpoint_z.y = mm(f[1]);
+  setpoint_z.z = mm(f[2]);
+  setpoint_z.vx = mm(f[3]);
+  setpoint_z.vy = mm(f[4]);
+  setpoint_z.vz = mm(f[5]);
+  setpoint_z.ax = mm(f[6]);
+  setpoint_z.ay = mm(f[7]);
+  setpoint_z.az = mm(f[8]);
 }
 
 void Stack::queue_deck_measurements(const SensorInput& in) {
