@@ -165,13 +165,12 @@ int run_bench(const BenchOptions& o) {
     // flight is not credited with memory an earlier one left.
     malloc_trim(0);
     const long rss_before = current_rss_kib();
-    long rss_flying = rss_before;
+    long rss_flying = 0;  // sampled once, at the last tick
     const dsl::SimTime last_tick = dsl::seconds_to_time(seconds) - 1000;
     options.after_tick = [&rss_flying, last_tick](dsl::SimTime now) {
       if (now >= last_tick && rss_flying == 0) rss_flying = current_rss_kib();
       return true;
     };
-    rss_flying = 0;
     const double cpu_before = cpu_seconds();
     const rt::RunResult r = rt::run_scenario(scenario, options);
     const double cpu_s = cpu_seconds() - cpu_before;
@@ -191,6 +190,7 @@ int run_bench(const BenchOptions& o) {
     const double us_per_drone_tick = r.timing.wall_s * 1e6 / (ticks * n);
     // CPU time is what a loaded machine cannot inflate: the cost of the work itself.
     const double cpu_us_per_drone_tick = cpu_s * 1e6 / (ticks * n);
+    if (rss_flying == 0) rss_flying = current_rss_kib();  // a run that ended early
     const double kib_per_drone = std::max(0.0, double(rss_flying - rss_before)) / n;
     std::printf("%7d %8.1f %9.2f %11.2fx %9.2f %9.2f %8.1f%% %8.1f%% %8.1f%% %8.1f%% %10.1f%s\n", n,
                 r.sim_time_s, r.timing.wall_s, r.timing.rtf, us_per_drone_tick,
