@@ -318,9 +318,11 @@ void DroneEvaluator::exec_drone_setting(const ast::Stmt& s) {
     for (int d : block_.drones) state_.scenario->drones[d].app = app;
     return;
   }
-  if (k == "param") {
+  if (k == "param" || k == "stored") {
     if (!s.main || !s.assign || !s.clauses.empty() || s.has_block) {
-      error(s.where, "`param` needs a name and a value", "write `param \"posCtlPid.xKp\" = 2.5`");
+      error(s.where, "`" + k + "` needs a name and a value",
+            k == "param" ? "write `param \"posCtlPid.xKp\" = 2.5`"
+                         : "write `stored \"pm.lowVoltage\" = 3.3`");
       return;
     }
     auto name = ex_.text(ex_.eval(*s.main), "a parameter name");
@@ -334,7 +336,7 @@ void DroneEvaluator::exec_drone_setting(const ast::Stmt& s) {
     auto value = ex_.quantity(ex_.eval(*s.assign), Dim::none(), "a parameter value");
     if (!value) return;
     for (int d : block_.drones)
-      state_.scenario->drones[d].params.push_back({*name, *value, s.main->where});
+      state_.scenario->drones[d].params.push_back({*name, *value, s.main->where, k == "stored"});
     return;
   }
   if (k == "battery") {

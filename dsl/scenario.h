@@ -96,6 +96,10 @@ struct ParamSetting {
   std::string name;  // real firmware name, "group.name"
   double value = 0;  // in the firmware's own units
   SourceRange where;
+  // `stored "pm.lowVoltage" = 3.3`: the value is in the drone's persistent storage (its
+  // EEPROM) before the flight, as if a client had set and stored it; only for persistent
+  // params.
+  bool stored = false;
 };
 
 // The closed sets a drone block chooses from; the word the language uses for each value

@@ -32,6 +32,16 @@ bool Crazyflie::set_param(const std::string& name, double value) {
   return stack_->registry.set_param_value(i, value);
 }
 
+bool Crazyflie::store_param(const std::string& name, double value) {
+  Registry& r = stack_->registry;
+  const int i = r.find_param(name);
+  if (i < 0) return false;
+  const ParamEntry& e = r.params()[static_cast<std::size_t>(i)];
+  if (!e.persistent() || !r.set_param_value(i, value)) return false;
+  stack_->storage->store(ParamStore::key_for(name), e.ptr, var_size(e.type));
+  return true;
+}
+
 std::optional<double> Crazyflie::param(const std::string& name) const {
   const int i = stack_->registry.find_param(name);
   if (i < 0) return std::nullopt;

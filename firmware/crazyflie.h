@@ -118,6 +118,9 @@ class Crazyflie {
 
   // Introspection by real name, for the runtime and tests (not via CRTP).
   bool set_param(const std::string& name, double value);
+  // Sets a persistent param and stores it in the drone's storage, as a client's set then
+  // persistent_store would; false for a name that is not a persistent param.
+  bool store_param(const std::string& name, double value);
   std::optional<double> param(const std::string& name) const;
   std::optional<double> log_value(const std::string& name) const;
   // The param and log tables in TOC order (what a client's TOC download sees).

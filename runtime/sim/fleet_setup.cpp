@@ -108,12 +108,20 @@ void write_block_params(const dsl::Scenario& s,
   for (std::size_t i = 0; i < s.drones.size(); ++i) {
     if (skip && skip(static_cast<int>(i))) continue;
     for (const auto& p : s.drones[i].params) {
-      if (firmware[i]->set_param(p.name, p.value)) continue;
+      fw::Crazyflie& cf = *firmware[i];
+      if (p.stored ? cf.store_param(p.name, p.value) : cf.set_param(p.name, p.value)) continue;
       dsl::Diagnostic diag;
       diag.file = s.file;
       diag.where = p.where;
-      diag.message = "the firmware has no writable param `" + p.name + "`";
-      diag.help = "`crazysim firmware params` lists every param";
+      if (p.stored && cf.param(p.name)) {
+        diag.message = "`" + p.name + "` is not a persistent param: it cannot be stored";
+        diag.help =
+            "`stored` is for persistent params (`crazysim firmware params` marks them); "
+            "use `param` to set it for this flight";
+      } else {
+        diag.message = "the firmware has no writable param `" + p.name + "`";
+        diag.help = "`crazysim firmware params` lists every param";
+      }
       diagnostics.push_back(std::move(diag));
     }
   }

@@ -4,10 +4,12 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <set>
 #include <tuple>
 
 #include "firmware/crazyflie.h"
+#include "firmware/param_store.h"
 #include "firmware/stack.h"
 #include "runtime/world/world.h"
 #include "tests/runtime/scenario_fixture.h"
@@ -132,6 +134,54 @@ drone e at (4, 0, 0) m { controller lee }
     sim.firmware(i).tick(fw::SensorInput{});  // the switch takes effect at the next tick
     EXPECT_STREQ(sim.firmware(i).stack().controller().name(), names[i]);
   }
+}
+
+// `stored` preloads the drone's persistent storage: the value is live and stored (its
+// stored state reads back from the storage, a reboot keeps it); only persistent params.
+TEST(Simulation, StoredParamsPreloadThePersistentStorage) {
+  dsl::Scenario s = testing::load(R"(
+scenario "stored"
+duration 0.1 s
+drone cf1 at (0, 0, 0) m {
+  stored "pm.lowVoltage" = 3.4
+  param "pm.criticalLowVoltage" = 3.1
+}
+)");
+  Simulation sim(s, RunOptions{});
+  ASSERT_TRUE(sim.ready());
+  fw::Crazyflie& cf = sim.firmware(0);
+  EXPECT_NEAR(*cf.param("pm.lowVoltage"), 3.4, 1e-6);
+  EXPECT_NEAR(*cf.param("pm.criticalLowVoltage"), 3.1, 1e-6);
+  const fw::ParamStore& store = *cf.stack().storage;
+  const auto* low = store.fetch(fw::ParamStore::key_for("pm.lowVoltage"));
+  ASSERT_NE(low, nullptr);
+  float v = 0;
+  ASSERT_EQ(low->size(), sizeof v);
+  std::memcpy(&v, low->data(), sizeof v);
+  EXPECT_FLOAT_EQ(v, 3.4f);
+  // `param` sets for this flight only.
+  EXPECT_EQ(store.fetch(fw::ParamStore::key_for("pm.criticalLowVoltage")), nullptr);
+  // A drone booted on the same storage (a reboot within the run) starts from the stored value.
+  fw::PlatformConfig again;
+  again.storage = cf.stack().storage;
+  fw::Crazyflie rebooted{again};
+  EXPECT_NEAR(*rebooted.param("pm.lowVoltage"), 3.4, 1e-6);
+}
+
+TEST(Simulation, StoringAParamThatIsNotPersistentIsALocatedError) {
+  dsl::Scenario s = testing::load(R"(
+scenario "stored"
+duration 0.1 s
+drone cf1 at (0, 0, 0) m {
+  stored "stabilizer.controller" = 2
+}
+)");
+  Simulation sim(s, RunOptions{});
+  EXPECT_FALSE(sim.ready());
+  ASSERT_EQ(sim.diagnostics().size(), 1u);
+  EXPECT_EQ(sim.diagnostics()[0].where.line, 5);
+  EXPECT_NE(sim.diagnostics()[0].message.find("not a persistent param"), std::string::npos)
+      << sim.diagnostics()[0].message;
 }
 
 TEST(Simulation, DroneBlocksChooseControllerAndEstimator) {
