@@ -36,10 +36,9 @@ bool Crazyflie::store_param(const std::string& name, double value) {
   Registry& r = stack_->registry;
   const int i = r.find_param(name);
   if (i < 0) return false;
-  const ParamEntry& e = r.params()[static_cast<std::size_t>(i)];
-  if (!e.persistent() || !r.set_param_value(i, value)) return false;
-  stack_->storage->store(ParamStore::key_for(name), e.ptr, var_size(e.type));
-  return true;
+  if (!r.params()[static_cast<std::size_t>(i)].persistent() || !r.set_param_value(i, value))
+    return false;
+  return stack_->param_service.store_persistent(i);
 }
 
 std::optional<double> Crazyflie::param(const std::string& name) const {

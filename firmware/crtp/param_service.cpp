@@ -99,6 +99,14 @@ void ParamService::write(const CrtpPacket& p, std::vector<CrtpPacket>& out) {
   registry_.notify_changed(id);
 }
 
+bool ParamService::store_persistent(int index) {
+  if (index < 0 || index >= static_cast<int>(registry_.params().size())) return false;
+  const ParamEntry& e = registry_.params()[static_cast<std::size_t>(index)];
+  if (!e.persistent()) return false;
+  store_.store(ParamStore::key_for(e.full_name()), e.ptr, var_size(e.type));
+  return true;
+}
+
 void ParamService::load_stored() {
   const auto& params = registry_.params();
   for (std::size_t i = 0; i < params.size(); ++i) {
@@ -189,14 +197,8 @@ void ParamService::misc(const CrtpPacket& p, std::vector<CrtpPacket>& out) {
         w.u8(0).bytes(def, len);
       break;
     case kPersistentStore:
-      if (!e) {
-        w.u8(kENOENT);
-      } else if (!e->persistent()) {
-        w.u8(kENOENT);  // paramPersistentStoreByVarId refuses a non-persistent param
-      } else {
-        store_.store(ParamStore::key_for(e->full_name()), e->ptr, var_size(e->type));
-        w.u8(0);
-      }
+      // paramPersistentStoreByVarId refuses an unknown id and a non-persistent param.
+      w.u8(store_persistent(id) ? 0 : kENOENT);
       break;
     case kPersistentGetState: {
       if (!e) {

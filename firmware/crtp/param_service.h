@@ -36,6 +36,9 @@ class ParamService {
   ParamService(Registry& registry, ParamStore& store) : registry_(registry), store_(store) {}
   // At boot: every persistent param takes its stored value (paramLogicStorageInit).
   void load_stored();
+  // paramPersistentStoreByVarId: stores param `index`'s current value; false for an unknown
+  // index or a param that is not persistent (the firmware stores only PARAM_PERSISTENT ones).
+  bool store_persistent(int index);
   // Handles one port-2 packet; replies go to `out`.
   void handle(const CrtpPacket& p, std::vector<CrtpPacket>& out);
   // The firmware changed a param itself: push [1, u16 id, value] to the client.

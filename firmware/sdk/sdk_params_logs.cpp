@@ -139,12 +139,8 @@ void paramSetFloat(paramVarId_t varid, float valuef) {
 bool paramPersistentStoreByVarId(paramVarId_t varid) {
   const int i = param_index(varid);
   auto* c = current();
-  if (i < 0 || !c->stack->storage) return false;
-  const auto& e = registry()->params()[static_cast<std::size_t>(i)];
-  if (!e.persistent()) return false;  // as the firmware: only PARAM_PERSISTENT ones
-  c->stack->storage->store(crazysim::fw::ParamStore::key_for(e.full_name()), e.ptr,
-                           crazysim::fw::var_size(e.type));
-  return true;
+  if (i < 0 || c == nullptr || c->stack == nullptr) return false;
+  return c->stack->param_service.store_persistent(i);
 }
 
 logVarId_t logGetVarId(const char* group, const char* name) {
