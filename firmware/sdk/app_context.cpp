@@ -9,8 +9,11 @@ namespace {
 thread_local AppContext* t_current = nullptr;
 }
 
-AppContext* current() { return t_current; }
-void set_current(AppContext* context) { t_current = context; }
+// Never inlined: an app task suspended in vTaskDelay may resume on another worker thread
+// (runtime/sim/worker_pool.h), so every read must find this thread's variable afresh
+// instead of an address a caller computed before the switch.
+[[gnu::noinline]] AppContext* current() { return t_current; }
+[[gnu::noinline]] void set_current(AppContext* context) { t_current = context; }
 
 void console_flush(AppContext& c) {
   if (c.console_pending.empty() || c.stack == nullptr) return;

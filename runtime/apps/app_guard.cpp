@@ -184,7 +184,8 @@ void leave(GuardFrame* f) {
 
 }  // namespace detail
 
-void guard_progress() {
+// Never inlined: called by a task just resumed, maybe on another thread than it left.
+[[gnu::noinline]] void guard_progress() {
   if (t_state.slot) t_state.slot->progress.fetch_add(1, std::memory_order_relaxed);
 }
 

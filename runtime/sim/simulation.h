@@ -43,8 +43,10 @@ struct RunOptions {
 // can; serve paces the same ticks to wall time and adds external clients.
 class Simulation {
  public:
-  // The scenario must outlive the simulation.
+  // The scenario must outlive the simulation: it is kept by reference, so a temporary
+  // is refused at compile time.
   Simulation(const dsl::Scenario& scenario, const RunOptions& options);
+  Simulation(dsl::Scenario&& scenario, const RunOptions& options) = delete;
   ~Simulation();
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;

@@ -1,49 +1,80 @@
 #include "runtime/sim/worker_pool.h"
 
+#include <stdexcept>
+
 namespace crazysim::rt {
 
-WorkerPool::WorkerPool(int threads) : threads_(threads > 1 ? threads : 1), slots_(threads_) {
-  for (int k = 1; k < threads_; ++k) workers_.emplace_back([this, k] { work(k); });
+namespace {
+
+constexpr std::uint32_t round_of(std::uint64_t w) { return static_cast<std::uint32_t>(w >> 32); }
+constexpr int count_of(std::uint64_t w) { return static_cast<int>((w >> 16) & 0xffff); }
+constexpr int next_of(std::uint64_t w) { return static_cast<int>(w & 0xffff); }
+
+// Spins, then yields the core: a round lasts microseconds, a sleep would cost more.
+template <class Ready>
+void wait_until(Ready ready) {
+  int spins = 0;
+  while (!ready()) {
+    if (++spins > 4000) std::this_thread::yield();
+  }
+}
+
+}  // namespace
+
+WorkerPool::WorkerPool(int threads) : threads_(threads > 1 ? threads : 1) {
+  for (int k = 1; k < threads_; ++k) workers_.emplace_back([this] { work(); });
 }
 
 WorkerPool::~WorkerPool() {
   stop_.store(true, std::memory_order_release);
-  generation_.fetch_add(1, std::memory_order_acq_rel);
-  for (auto& w : workers_) w.join();
+  // A new round with no task wakes every worker, which then sees stop_.
+  const std::uint64_t w = claim_.load(std::memory_order_relaxed);
+  claim_.store((static_cast<std::uint64_t>(round_of(w) + 1) << 32), std::memory_order_release);
+  for (auto& t : workers_) t.join();
+}
+
+int WorkerPool::drain(std::uint32_t round) {
+  int ran = 0;
+  std::uint64_t w = claim_.load(std::memory_order_acquire);
+  for (;;) {
+    if (round_of(w) != round || next_of(w) >= count_of(w)) return ran;
+    // Success means index next_of(w) of this round is ours; the caller cannot start
+    // another round (and rewrite task_) before we report it done.
+    if (!claim_.compare_exchange_weak(w, w + 1, std::memory_order_acq_rel,
+                                      std::memory_order_acquire))
+      continue;
+    (*task_)(next_of(w));
+    done_.fetch_add(1, std::memory_order_release);
+    ++ran;
+    w = claim_.load(std::memory_order_acquire);
+  }
 }
 
 void WorkerPool::run(int count, const std::function<void(int)>& task) {
-  const int t = threads();
-  if (t == 1 || count <= 1) {
+  if (count > kMaxTasks) throw std::length_error("WorkerPool::run: too many tasks");
+  if (threads_ == 1 || count <= 1) {
     for (int i = 0; i < count; ++i) task(i);
     return;
   }
   task_ = &task;
-  count_ = count;
-  // The release increment publishes task_ and count_ to the workers.
-  const unsigned g = generation_.fetch_add(1, std::memory_order_acq_rel) + 1;
-  for (int i = 0; i < count; i += t) task(i);
-  for (int k = 1; k < t; ++k) {
-    int spins = 0;
-    while (slots_[k].done_generation.load(std::memory_order_acquire) != g) {
-      if (++spins > 4000) std::this_thread::yield();
-    }
-  }
+  done_.store(0, std::memory_order_relaxed);
+  const std::uint32_t round = round_of(claim_.load(std::memory_order_relaxed)) + 1;
+  // The release store publishes task_ and done_ = 0 with the round.
+  claim_.store(
+      (static_cast<std::uint64_t>(round) << 32) | (static_cast<std::uint64_t>(count) << 16),
+      std::memory_order_release);
+  drain(round);
+  wait_until([&] { return done_.load(std::memory_order_acquire) == count; });
 }
 
-void WorkerPool::work(int k) {
-  const int t = threads();
-  unsigned seen = 0;
+void WorkerPool::work() {
+  std::uint32_t seen = 0;
   for (;;) {
-    unsigned g;
-    int spins = 0;
-    while ((g = generation_.load(std::memory_order_acquire)) == seen) {
-      if (++spins > 4000) std::this_thread::yield();
-    }
-    seen = g;
+    std::uint32_t round;
+    wait_until([&] { return (round = round_of(claim_.load(std::memory_order_acquire))) != seen; });
+    seen = round;
     if (stop_.load(std::memory_order_acquire)) return;
-    for (int i = k; i < count_; i += t) (*task_)(i);
-    slots_[k].done_generation.store(g, std::memory_order_release);
+    drain(round);
   }
 }
 

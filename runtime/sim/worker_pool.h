@@ -1,9 +1,16 @@
 // A fixed set of worker threads that run the tasks of one tick (the fleet's
 // partitions) and wait for all of them. Spins briefly instead of sleeping, since a
 // tick lasts microseconds; the caller's thread takes part in the work.
+//
+// Tasks are claimed, not assigned: whichever thread is running takes the next
+// unclaimed task, so a worker the OS has descheduled (the other core busy with a
+// compile) delays the tick by at most the one task it holds, never by a fixed share.
+// A task may therefore run on a different thread from one round to the next; what it
+// runs must not keep a thread-local's address across rounds (docs/architecture.md).
 #pragma once
 
 #include <atomic>
+#include <cstdint>
 #include <functional>
 #include <thread>
 #include <vector>
@@ -20,23 +27,25 @@ class WorkerPool {
 
   int threads() const { return threads_; }
 
+  // Most tasks one run() takes (the claim word's field width).
+  static constexpr int kMaxTasks = 0xffff;
+
   // Runs task(i) for i in [0, count), in any order and on any thread; returns when all ran.
+  // count must not exceed kMaxTasks.
   void run(int count, const std::function<void(int)>& task);
 
  private:
-  // Thread k (0 = the caller) runs tasks k, k + T, k + 2T, ...: a static share,
-  // so no index is shared between generations.
-  void work(int k);
+  void work();
+  // Claims and runs tasks of round `round` until none is left; returns how many it ran.
+  int drain(std::uint32_t round);
 
-  struct alignas(64) Slot {
-    std::atomic<unsigned> done_generation{0};
-  };
   const int threads_;  // fixed before any worker starts
   std::vector<std::thread> workers_;
-  std::vector<Slot> slots_;
-  const std::function<void(int)>* task_ = nullptr;
-  int count_ = 0;
-  std::atomic<unsigned> generation_{0};
+  const std::function<void(int)>* task_ = nullptr;  // written only between rounds
+  // round (32 bits) | count (16 bits) | next unclaimed index (16 bits): one word, so a
+  // claim by a thread that saw an earlier round fails instead of taking a task of this one.
+  alignas(64) std::atomic<std::uint64_t> claim_{0};
+  alignas(64) std::atomic<int> done_{0};  // tasks of the current round finished
   std::atomic<bool> stop_{false};
 };
 

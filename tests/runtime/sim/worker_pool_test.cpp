@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
+#include <stdexcept>
+#include <thread>
 #include <vector>
 
 namespace crazysim::rt {
@@ -22,6 +25,37 @@ TEST(WorkerPool, RunsEveryTaskExactlyOnceAcrossManyRounds) {
     for (int round = 0; round < 2000; ++round) expected += 1 + round % 7;
     EXPECT_EQ(total, expected) << threads << " threads";
   }
+}
+
+// A thread held up inside one task (as by the OS descheduling it) must not hold back the
+// rest: the other thread claims them. With a fixed share per thread this round never ends.
+TEST(WorkerPool, AHeldThreadDelaysOnlyTheTaskItHolds) {
+  WorkerPool pool(2);
+  for (int round = 0; round < 200; ++round) {
+    std::atomic<int> finished{0};
+    std::atomic<bool> gave_up{false};
+    pool.run(6, [&](int i) {
+      if (i == 0) {
+        const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+        while (finished.load() < 5) {
+          if (std::chrono::steady_clock::now() > deadline) {
+            gave_up = true;
+            return;
+          }
+          std::this_thread::yield();
+        }
+      } else {
+        finished.fetch_add(1);
+      }
+    });
+    ASSERT_FALSE(gave_up) << "round " << round << ": tasks 1..5 waited for the thread holding 0";
+    ASSERT_EQ(finished.load(), 5);
+  }
+}
+
+TEST(WorkerPool, RefusesMoreTasksThanTheClaimWordHolds) {
+  WorkerPool pool(2);
+  EXPECT_THROW(pool.run(WorkerPool::kMaxTasks + 1, [](int) {}), std::length_error);
 }
 
 }  // namespace
