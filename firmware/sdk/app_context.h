@@ -26,10 +26,16 @@ class TaskHost {
   virtual void delay_until(std::uint32_t wake_tick) = 0;
   // True when called from a task (appMain or one it created), false from the stabilizer.
   virtual bool in_task() const = 0;
-  // A further task, started on the next tick; false when no more can be created.
-  virtual bool create_task(void (*fn)(void*), void* arg, const char* name) = 0;
+  // A further task, started on the next tick: its number (0 = the first created), or -1
+  // when no more can be created.
+  virtual int create_task(void (*fn)(void*), void* arg, const char* name) = 0;
   // Ends the calling task (vTaskDelete(NULL)); does not return.
   virtual void end_task() = 0;
+  // The calling task's number, or -1 outside a task.
+  virtual int running_task() const = 0;
+  // Task `task`'s name and the bytes of its stack it has never touched (-1: no such task).
+  virtual const char* task_name(int task) const = 0;
+  virtual long stack_never_used_bytes(int task) const = 0;
 };
 
 // A FreeRTOS queue of the drone's app (queue.h; semaphores are queues of empty items).
@@ -37,6 +43,33 @@ struct SdkQueue {
   std::size_t length = 0;     // items it holds at most
   std::size_t item_size = 0;  // bytes per item (0: a semaphore)
   std::deque<std::vector<unsigned char>> items;
+  // A recursive mutex's holder (a task number, -1 free) and how often it took it.
+  int holder = -1;
+  unsigned depth = 0;
+};
+
+// A FreeRTOS software timer (timers.h): its callback runs in the timer service task.
+struct SdkTimer {
+  std::string name;
+  std::uint32_t period_ticks = 1;
+  bool auto_reload = false;
+  void* id = nullptr;
+  void (*callback)(void*) = nullptr;  // called with the timer's handle
+  bool active = false;
+  std::uint32_t expiry_tick = 0;  // when active
+};
+
+// A FreeRTOS event group (event_groups.h). A task blocked in xEventGroupWaitBits is a
+// waiter that xEventGroupSetBits releases, as the kernel does, before any bit is cleared.
+struct SdkEventGroup {
+  struct Waiter {
+    std::uint32_t bits = 0;
+    bool all = false, clear = false;
+    bool released = false, group_deleted = false;
+    std::uint32_t value = 0;  // the group's bits when released
+  };
+  std::uint32_t bits = 0;
+  std::vector<Waiter*> waiters;  // on the blocked tasks' stacks
 };
 
 struct AppContext {
@@ -49,6 +82,9 @@ struct AppContext {
 
   // The app's queues and semaphores, freed with the app (vQueueDelete frees one early).
   std::vector<std::unique_ptr<SdkQueue>> queues;
+  std::vector<std::unique_ptr<SdkTimer>> timers;
+  int timer_task = -1;  // the timer service task, created with the first timer
+  std::vector<std::unique_ptr<SdkEventGroup>> event_groups;
 
   // A call the SDK cannot honour in this context (vTaskDelay from a controller...): the
   // host turns it into the run's error after the call returns.

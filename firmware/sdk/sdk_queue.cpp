@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "firmware/sdk/app_context.h"
+#include "firmware/sdk/sdk_wait.h"
 #include "firmware/stack.h"
 #include "queue.h"
 #include "semphr.h"
@@ -13,6 +14,7 @@
 using crazysim::fw::sdk::AppContext;
 using crazysim::fw::sdk::current;
 using crazysim::fw::sdk::SdkQueue;
+using crazysim::fw::sdk::wait_for;
 
 namespace {
 
@@ -27,21 +29,6 @@ QueueHandle_t create(UBaseType_t length, UBaseType_t item_size, UBaseType_t init
   for (UBaseType_t i = 0; i < initial && i < length; ++i) q->items.emplace_back();
   c->queues.push_back(std::move(q));
   return c->queues.back().get();
-}
-
-// Waits, a tick at a time, until `ready()` or `wait` ticks have passed; false when it
-// cannot wait (not in a task, or a wait of 0) or the wait ran out.
-template <class Ready>
-bool wait_for(TickType_t wait, Ready ready) {
-  if (ready()) return true;
-  AppContext* c = current();
-  if (wait == 0 || c == nullptr || c->tasks == nullptr || !c->tasks->in_task()) return false;
-  const TickType_t start = xTaskGetTickCount();
-  while (!ready()) {
-    if (wait != portMAX_DELAY && xTaskGetTickCount() - start >= wait) return false;
-    vTaskDelay(1);
-  }
-  return true;
 }
 
 BaseType_t send(QueueHandle_t handle, const void* item, TickType_t wait, bool front) {
@@ -74,6 +61,11 @@ BaseType_t receive(QueueHandle_t handle, void* buffer, TickType_t wait, bool rem
 extern "C" {
 
 QueueHandle_t xQueueCreate(const UBaseType_t length, const UBaseType_t item_size) {
+  return create(length, item_size, 0);
+}
+
+QueueHandle_t xQueueCreateStatic(const UBaseType_t length, const UBaseType_t item_size, uint8_t*,
+                                 StaticQueue_t*) {
   return create(length, item_size, 0);
 }
 
@@ -142,6 +134,42 @@ SemaphoreHandle_t xSemaphoreCreateMutex(void) { return create(1, 0, 1); }
 SemaphoreHandle_t xSemaphoreCreateCounting(const UBaseType_t max_count,
                                            const UBaseType_t initial_count) {
   return create(max_count, 0, initial_count);
+}
+SemaphoreHandle_t xSemaphoreCreateRecursiveMutex(void) { return create(1, 0, 1); }
+SemaphoreHandle_t xSemaphoreCreateBinaryStatic(StaticSemaphore_t*) { return create(1, 0, 0); }
+SemaphoreHandle_t xSemaphoreCreateMutexStatic(StaticSemaphore_t*) { return create(1, 0, 1); }
+SemaphoreHandle_t xSemaphoreCreateRecursiveMutexStatic(StaticSemaphore_t*) {
+  return create(1, 0, 1);
+}
+SemaphoreHandle_t xSemaphoreCreateCountingStatic(const UBaseType_t max_count,
+                                                 const UBaseType_t initial_count,
+                                                 StaticSemaphore_t*) {
+  return create(max_count, 0, initial_count);
+}
+
+BaseType_t xSemaphoreTakeRecursive(SemaphoreHandle_t m, TickType_t wait) {
+  SdkQueue* q = as_queue(m);
+  AppContext* c = current();
+  if (q == nullptr || c == nullptr || c->tasks == nullptr) return pdFALSE;
+  const int me = c->tasks->running_task();
+  if (me >= 0 && q->holder == me) {
+    ++q->depth;
+    return pdTRUE;
+  }
+  if (receive(m, nullptr, wait, true) != pdTRUE) return pdFALSE;
+  q->holder = me;
+  q->depth = 1;
+  return pdTRUE;
+}
+
+BaseType_t xSemaphoreGiveRecursive(SemaphoreHandle_t m) {
+  SdkQueue* q = as_queue(m);
+  AppContext* c = current();
+  if (q == nullptr || c == nullptr || c->tasks == nullptr) return pdFALSE;
+  if (q->depth == 0 || q->holder != c->tasks->running_task()) return pdFALSE;  // not its holder
+  if (--q->depth > 0) return pdTRUE;
+  q->holder = -1;
+  return send(m, nullptr, 0, false);
 }
 
 BaseType_t xSemaphoreTake(SemaphoreHandle_t s, TickType_t wait) {

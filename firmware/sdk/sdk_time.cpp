@@ -62,22 +62,6 @@ void vTaskDelayUntil(TickType_t* const previous_wake, const TickType_t increment
   xTaskDelayUntil(previous_wake, increment);
 }
 
-BaseType_t xTaskCreate(TaskFunction_t fn, const char* const name, const uint32_t, void* const arg,
-                       UBaseType_t, TaskHandle_t* const created) {
-  AppContext* c = current();
-  if (c == nullptr || c->tasks == nullptr || fn == nullptr) return pdFAIL;
-  if (!c->tasks->create_task(fn, arg, name ? name : "task")) return pdFAIL;
-  if (created) *created = reinterpret_cast<TaskHandle_t>(fn);
-  return pdPASS;
-}
-
-void vTaskDelete(TaskHandle_t task) {
-  AppContext* c = current();
-  if (c == nullptr || c->tasks == nullptr || !c->tasks->in_task()) return;
-  if (task == nullptr) c->tasks->end_task();
-  // Deleting another task is not supported: it keeps running.
-}
-
 void systemWaitStart(void) {}
 bool systemTest(void) { return true; }
 

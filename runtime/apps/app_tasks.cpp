@@ -15,8 +15,8 @@ TaskScheduler::~TaskScheduler() {
   }
 }
 
-bool TaskScheduler::create_task(void (*fn)(void*), void* arg, const char* name) {
-  if (static_cast<int>(tasks_.size()) >= kMaxTasks) return false;
+int TaskScheduler::create_task(void (*fn)(void*), void* arg, const char* name) {
+  if (static_cast<int>(tasks_.size()) >= kMaxTasks) return -1;
   auto t = std::make_unique<Task>();
   t->name = name;
   t->fn = fn;
@@ -24,7 +24,7 @@ bool TaskScheduler::create_task(void (*fn)(void*), void* arg, const char* name) 
   const std::size_t guard = page_size();
   void* mem = mmap(nullptr, kStackBytes + guard, PROT_READ | PROT_WRITE,
                    MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE | MAP_STACK, -1, 0);
-  if (mem == MAP_FAILED) return false;
+  if (mem == MAP_FAILED) return -1;
   mprotect(mem, guard, PROT_NONE);  // an overflow faults instead of corrupting memory
   t->stack = mem;
   getcontext(&t->context);
@@ -35,7 +35,26 @@ bool TaskScheduler::create_task(void (*fn)(void*), void* arg, const char* name) 
   makecontext(&t->context, reinterpret_cast<void (*)()>(&TaskScheduler::trampoline), 2,
               static_cast<unsigned int>(self >> 32), static_cast<unsigned int>(self & 0xffffffffu));
   tasks_.push_back(std::move(t));
-  return true;
+  return static_cast<int>(tasks_.size()) - 1;
+}
+
+const char* TaskScheduler::task_name(int task) const {
+  if (task < 0 || task >= static_cast<int>(tasks_.size())) return nullptr;
+  return tasks_[static_cast<std::size_t>(task)]->name.c_str();
+}
+
+// The stack grows down from its top; its pages start zeroed, so the lowest non-zero word
+// marks the deepest it has been (a frame that wrote only zeros there is missed, as
+// FreeRTOS's fill-pattern check misses one that wrote its pattern).
+long TaskScheduler::stack_never_used_bytes(int task) const {
+  if (task < 0 || task >= static_cast<int>(tasks_.size())) return -1;
+  const Task& t = *tasks_[static_cast<std::size_t>(task)];
+  const auto* bottom =
+      reinterpret_cast<const std::uint64_t*>(static_cast<const char*>(t.stack) + page_size());
+  const std::size_t words = kStackBytes / sizeof(std::uint64_t);
+  std::size_t i = 0;
+  while (i < words && bottom[i] == 0) ++i;
+  return static_cast<long>(i * sizeof(std::uint64_t));
 }
 
 void TaskScheduler::trampoline(unsigned int hi, unsigned int lo) {

@@ -27,8 +27,8 @@ class TaskScheduler final : public fw::sdk::TaskHost {
   TaskScheduler(const TaskScheduler&) = delete;
   TaskScheduler& operator=(const TaskScheduler&) = delete;
 
-  // Adds a task that starts at the next run().
-  bool create_task(void (*fn)(void*), void* arg, const char* name) override;
+  // Adds a task that starts at the next run(); its number, or -1 past kMaxTasks.
+  int create_task(void (*fn)(void*), void* arg, const char* name) override;
 
   // Resumes every task whose wake-up tick <= `now_tick`, each until it delays or ends.
   // Returns false when one faulted: `fault` and `faulted_task` say which and how.
@@ -37,6 +37,9 @@ class TaskScheduler final : public fw::sdk::TaskHost {
   void delay_until(std::uint32_t wake_tick) override;
   bool in_task() const override { return running_ >= 0; }
   void end_task() override;
+  int running_task() const override { return running_; }
+  const char* task_name(int task) const override;
+  long stack_never_used_bytes(int task) const override;
 
   const Fault& fault() const { return fault_; }
   const std::string& faulted_task() const { return faulted_task_; }

@@ -38,4 +38,20 @@ typedef uint32_t StackType_t;
 
 #define configASSERT(x) ((void)0)
 
+/* The buffers of the static-allocation forms (xTaskCreateStatic, xQueueCreateStatic...):
+ * the simulation keeps its own objects, so an app's buffer is only its address. */
+typedef struct {
+  void *crazysim_reserved[4];
+} StaticTask_t;
+typedef struct {
+  void *crazysim_reserved[4];
+} StaticQueue_t;
+typedef StaticQueue_t StaticSemaphore_t;
+typedef struct {
+  void *crazysim_reserved[4];
+} StaticTimer_t;
+typedef struct {
+  void *crazysim_reserved[4];
+} StaticEventGroup_t;
+
 #endif /* INC_FREERTOS_H */

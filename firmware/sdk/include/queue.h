@@ -15,6 +15,9 @@ typedef QueueHandle_t xQueueHandle;
 
 /* NULL when the length is 0. Freed with the app, or by vQueueDelete. */
 QueueHandle_t xQueueCreate(const UBaseType_t uxQueueLength, const UBaseType_t uxItemSize);
+/* The storage and queue buffers are not used: the queue keeps its own. */
+QueueHandle_t xQueueCreateStatic(const UBaseType_t uxQueueLength, const UBaseType_t uxItemSize,
+                                 uint8_t *pucQueueStorageBuffer, StaticQueue_t *pxQueueBuffer);
 void vQueueDelete(QueueHandle_t xQueue);
 
 BaseType_t xQueueSend(QueueHandle_t xQueue, const void *const pvItemToQueue,

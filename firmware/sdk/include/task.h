@@ -30,7 +30,18 @@ BaseType_t xTaskCreate(TaskFunction_t pxTaskCode, const char *const pcName,
                        const uint32_t usStackDepth, void *const pvParameters,
                        UBaseType_t uxPriority, TaskHandle_t *const pxCreatedTask);
 /* vTaskDelete(NULL) ends the calling task. */
+/* The stack buffer is not used: every task runs on a stack of its own (256 KiB). */
+TaskHandle_t xTaskCreateStatic(TaskFunction_t pxTaskCode, const char *const pcName,
+                               const uint32_t ulStackDepth, void *const pvParameters,
+                               UBaseType_t uxPriority, StackType_t *const puxStackBuffer,
+                               StaticTask_t *const pxTaskBuffer);
+/* NULL or the calling task's handle ends the calling task; another task is not ended. */
 void vTaskDelete(TaskHandle_t xTaskToDelete);
+TaskHandle_t xTaskGetCurrentTaskHandle(void);
+char *pcTaskGetName(TaskHandle_t xTaskToQuery);
+/* Words (StackType_t) of the task's stack it has never used: of its own 256 KiB stack, not
+ * of the depth it was created with. */
+UBaseType_t uxTaskGetStackHighWaterMark(TaskHandle_t xTask);
 
 #define taskENTER_CRITICAL() ((void)0)
 #define taskEXIT_CRITICAL() ((void)0)

@@ -181,6 +181,39 @@ TEST(FleetApps, QueuesAndSemaphoresBetweenTasks) {
   EXPECT_EQ(*cf.log_value("queues.mutexOk"), 1);
 }
 
+// The rest of the FreeRTOS API apps use (tests/runtime/apps/data/rtos/src/rtos.c): the
+// firmware's STATIC_MEM_* macros, software timers (a periodic one without drift, a
+// one-shot one deleting itself, callbacks in the timer service task), event groups (one set
+// releases two waiters before the bit is cleared, a three-task rendezvous, a timed-out
+// wait), a recursive mutex, task names, handles and stack use.
+TEST(FleetApps, TimersEventGroupsAndStaticAllocation) {
+  const dsl::Scenario s = load(one_drone("rtos", "1 s"));
+  Simulation sim(s, RunOptions{});
+  ASSERT_TRUE(sim.ready());
+  for (int i = 0; i < 400; ++i) sim.step();
+  fw::Crazyflie& cf = sim.firmware(0);
+  auto log = [&](const char* name) { return *cf.log_value(std::string("rtos.") + name); };
+  EXPECT_EQ(log("queueSum"), 55);
+  EXPECT_EQ(log("handleOk"), 1);
+  EXPECT_EQ(log("periodicFires"), 10);  // stopped by its 10th call
+  EXPECT_EQ(log("periodicFirst"), 10);
+  EXPECT_EQ(log("periodicLast"), 100);  // reloaded from its expiry: no drift
+  EXPECT_EQ(log("oneShotFires"), 1);
+  EXPECT_EQ(log("oneShotAt"), 25);
+  EXPECT_EQ(log("oneShotIdOk"), 1);
+  EXPECT_EQ(log("serviceNameOk"), 1);
+  EXPECT_EQ(log("released"), 2);  // both waiters, though each clears the bit
+  EXPECT_EQ(log("goCleared"), 1);
+  EXPECT_EQ(log("syncDone"), 3);
+  EXPECT_EQ(log("syncValue"), 0xe);  // the three tasks' bits, before the last one cleared them
+  EXPECT_EQ(log("timeoutTicks"), 30);
+  EXPECT_EQ(log("timeoutValue"), 0);
+  EXPECT_EQ(log("recursiveOk"), 1);
+  // appMain has used a few KiB of its 256 KiB stack (64 Ki words of 4 bytes).
+  EXPECT_GT(log("stackWords"), 60000);
+  EXPECT_LT(log("stackWords"), 65536);
+}
+
 // LOG_ADD_BY_FUNCTION: the function runs after every tick; the TOC serves what it returned.
 TEST(FleetApps, LogVariablesComputedByFunctions) {
   const dsl::Scenario s = load(one_drone("by_function", "1 s"));
