@@ -123,6 +123,7 @@
     {false, "outlierf.errD", VarType::Float, 0, 0.0, "m", "TDoA outlier filter error distance", "Loco (UWB) positioning: no UWB anchors in the simulation"},
     {false, "outlierf.lhWin", VarType::Int32, 0, 0.0, "", "Lighthouse outlier filter window", "Loco (UWB) positioning: no UWB anchors in the simulation"},
     {false, "sys.testLogParam", VarType::Int8, 0, 0.0, "", "Copy of system.testLogParam (test)", "no test variable"},
+    {false, "stabilizer.intToOut", VarType::Uint32, 0, 0.0, "us", "Time from the IMU sample interrupt to the motor output", "no MCU: a simulated tick takes no simulated time, so the latency is 0"},
     {false, "tdoaEngine.cc", VarType::Float, 0, 0.0, "", "TDoA clock correction", "Loco (UWB) positioning: no UWB anchors in the simulation"},
     {false, "tdoaEngine.stCc", VarType::Float, 0, 0.0, "1/s", "Clock corrections", "Loco (UWB) positioning: no UWB anchors in the simulation"},
     {false, "tdoaEngine.stEst", VarType::Float, 0, 0.0, "1/s", "Samples to the estimator", "Loco (UWB) positioning: no UWB anchors in the simulation"},

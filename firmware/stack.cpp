@@ -179,6 +179,17 @@ void Stack::register_all() {
   r.log_float(g, "pitch", &state.attitude.pitch);
   r.log_float(g, "yaw", &state.attitude.yaw);
   r.log_float(g, "thrust", &control.thrust);
+  r.log_float(g, "rtStab", stabilizer_rate_.rate_ptr())
+      .describe("1/s", "Stabilizer loop runs per second (over 500 ms)");
+  // The yaw command as stabilizer.c logs it: control.yaw, whose bytes in force/torque mode
+  // (Brescianini, Lee) are part of the thrust, as on the real firmware.
+  r.add_log("controller", "ctr_yaw", VarType::Int16, &control.yaw)
+      .describe("", "Yaw command of a legacy-output controller (meaningless otherwise)");
+  r.log_float("estimator", "rtApnd", measurements.appended.rate_ptr())
+      .describe("1/s", "Measurements queued for the estimator per second (over 1 s)");
+  r.log_float("estimator", "rtRej", measurements.rejected.rate_ptr())
+      .describe("1/s", "Measurements refused by the full estimator queue per second (over 1 s)");
+  crtp_stats.register_logs(r);
 
   r.log_float("acc", "x", &sensors.acc.x);
   r.log_float("acc", "y", &sensors.acc.y);
@@ -331,6 +342,7 @@ void Stack::set_setpoint(const setpoint_t& sp, int priority) {
 void Stack::tick(const SensorInput& in) {
   trace_size_ = 0;
   const std::uint32_t step = step_;
+  const std::size_t outbox_before = outbox.size();
 
   trace(StabilizerStage::SensorsAcquire);
   sensors.acc = {in.acc_g[0], in.acc_g[1], in.acc_g[2]};
@@ -426,7 +438,16 @@ void Stack::tick(const SensorInput& in) {
   sys_isTumbled = supervisor.is_tumbled() ? 1 : 0;
   if (rate_do_execute(kSupervisorRateHz, step)) supervisor.set_info(supervisor_bitfield());
 
+  // The rate logs, recomputed every tick (the real ones when a log block reads them: the
+  // same rates, over windows of the interval + 1 ms here).
+  stabilizer_rate_.event();
+  stabilizer_rate_.update(now_ms);
+  measurements.appended.update(now_ms);
+  measurements.rejected.update(now_ms);
+  estimator_kalman.update_rates(now_ms);
+
   log_service.tick(tick_count(), outbox);
+  count_sent(outbox_before);
   ++step_;
 }
 
@@ -503,6 +524,13 @@ std::uint16_t Stack::supervisor_bitfield() const {
 
 void Stack::receive(const CrtpPacket& packet, bool broadcast) {
   if (packet.size > kCrtpMaxPayload) return;  // cannot come off a real radio
+  const std::size_t outbox_before = outbox.size();
+  dispatch(packet, broadcast);
+  crtp_stats.on_rx(tick_count());
+  count_sent(outbox_before);
+}
+
+void Stack::dispatch(const CrtpPacket& packet, bool broadcast) {
   const std::uint32_t now_ms = tick_count();
   // radiolink.c counts every packet the nRF hands over, null packets included.
   radio.any_packet = true;

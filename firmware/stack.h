@@ -18,6 +18,7 @@
 #include "firmware/controller/controller_pid.h"
 #include "firmware/crtp.h"
 #include "firmware/crtp/app_channel.h"
+#include "firmware/crtp/crtp_stats.h"
 #include "firmware/crtp/localization_service.h"
 #include "firmware/crtp/log_service.h"
 #include "firmware/crtp/param_service.h"
@@ -33,6 +34,7 @@
 #include "firmware/registry.h"
 #include "firmware/sensor_calibration.h"
 #include "firmware/stabilizer_types.h"
+#include "firmware/stats_counter.h"
 #include "firmware/supervisor.h"
 
 namespace crazysim::fw {
@@ -69,6 +71,12 @@ class Stack {
   void refresh_logs() {
     if (state_z_stale_) compress_state();
     if (setpoint_z_stale_) compress_setpoint();
+  }
+  // crtp.c's tx count: the packets put in the outbox since it held `outbox_before` (each
+  // leaves at the end of the tick). Called by whatever queues packets: the tick, receive(),
+  // an app's console and app channel.
+  void count_sent(std::size_t outbox_before) {
+    crtp_stats.on_tx(static_cast<std::uint32_t>(outbox.size() - outbox_before), tick_count());
   }
   // The supervisor bitfield as port 9 reports it.
   std::uint16_t supervisor_bitfield() const;
@@ -138,6 +146,7 @@ class Stack {
   LocalizationService localization;
   RpytDecoder rpyt;
   AppChannel app_channel;          // port 13 channel 2, for on-board apps
+  CrtpStats crtp_stats;            // crtp.rxRate, crtp.txRate
   AbsentHardware absent_hardware;  // inert names of hardware a simulation lacks
 
   sensorData_t sensors;
@@ -181,6 +190,7 @@ class Stack {
   void compress_state();
   void compress_setpoint();
   void queue_deck_measurements(const SensorInput& in);
+  void dispatch(const CrtpPacket& packet, bool broadcast);
   void register_all();
 
   // The controller table (controller.c): indexed by stabilizer.controller.
@@ -197,7 +207,8 @@ class Stack {
   bool setpoint_z_stale_ = false;
   std::array<float, 9> setpoint_for_z_{};  // the setpoint's position, velocity, acceleration
 
-  std::uint32_t step_ = 1;  // stabilizerStep, the real loop counts from 1
+  std::uint32_t step_ = 1;            // stabilizerStep, the real loop counts from 1
+  RateCounter stabilizer_rate_{500};  // stabilizer.rtStab: loop runs, over 500 ms
   std::array<StabilizerStage, 16> trace_{};
   int trace_size_ = 0;
   // Logged copies and fixed facts.

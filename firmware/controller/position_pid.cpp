@@ -65,19 +65,19 @@ void PositionPid::position_controller(float* thrust, attitude_t* attitude, setpo
 
   const float setp_body_x = setpoint->position.x * cosyaw + setpoint->position.y * sinyaw;
   const float setp_body_y = -setpoint->position.x * sinyaw + setpoint->position.y * cosyaw;
-  const float state_body_x = state->position.x * cosyaw + state->position.y * sinyaw;
-  const float state_body_y = -state->position.x * sinyaw + state->position.y * cosyaw;
+  bodyX = state->position.x * cosyaw + state->position.y * sinyaw;
+  bodyY = -state->position.x * sinyaw + state->position.y * cosyaw;
 
   const float globalvx = setpoint->velocity.x;
   const float globalvy = setpoint->velocity.y;
 
   if (setpoint->mode.x == modeAbs) {
-    setpoint->velocity.x = run_pid(state_body_x, pidX, setp_body_x);
+    setpoint->velocity.x = run_pid(bodyX, pidX, setp_body_x);
   } else if (!setpoint->velocity_body) {
     setpoint->velocity.x = globalvx * cosyaw + globalvy * sinyaw;
   }
   if (setpoint->mode.y == modeAbs) {
-    setpoint->velocity.y = run_pid(state_body_y, pidY, setp_body_y);
+    setpoint->velocity.y = run_pid(bodyY, pidY, setp_body_y);
   } else if (!setpoint->velocity_body) {
     setpoint->velocity.y = globalvy * cosyaw - globalvx * sinyaw;
   }
@@ -99,16 +99,16 @@ void PositionPid::velocity_controller(float* thrust, attitude_t* attitude,
 
   const float cosyaw = std::cos(radians(state->attitude.yaw));
   const float sinyaw = std::sin(radians(state->attitude.yaw));
-  const float state_body_vx = state->velocity.x * cosyaw + state->velocity.y * sinyaw;
-  const float state_body_vy = -state->velocity.x * sinyaw + state->velocity.y * cosyaw;
+  bodyVX = state->velocity.x * cosyaw + state->velocity.y * sinyaw;
+  bodyVY = -state->velocity.x * sinyaw + state->velocity.y * cosyaw;
 
   targetVX = setpoint->velocity.x;
   targetVY = setpoint->velocity.y;
   targetVZ = setpoint->velocity.z;
 
   // Legacy pitch sign: a positive body-x velocity error asks for nose down = negative pitch.
-  attitude->pitch = -run_pid(state_body_vx, pidVX, setpoint->velocity.x);
-  attitude->roll = -run_pid(state_body_vy, pidVY, setpoint->velocity.y);
+  attitude->pitch = -run_pid(bodyVX, pidVX, setpoint->velocity.x);
+  attitude->roll = -run_pid(bodyVY, pidVY, setpoint->velocity.y);
   attitude->roll = constrain(attitude->roll, -rLimit, rLimit);
   attitude->pitch = constrain(attitude->pitch, -pLimit, pLimit);
 
@@ -181,6 +181,10 @@ void PositionPid::register_params(Registry& r) {
   r.log_float(g, "targetX", &targetX);
   r.log_float(g, "targetY", &targetY);
   r.log_float(g, "targetZ", &targetZ);
+  r.log_float(g, "bodyVX", &bodyVX).describe("m/s", "PID position loop: velocity x, yaw-aligned");
+  r.log_float(g, "bodyVY", &bodyVY).describe("m/s", "PID position loop: velocity y, yaw-aligned");
+  r.log_float(g, "bodyX", &bodyX).describe("m", "PID position loop: position x, yaw-aligned");
+  r.log_float(g, "bodyY", &bodyY).describe("m", "PID position loop: position y, yaw-aligned");
 }
 
 }  // namespace crazysim::fw

@@ -41,6 +41,9 @@ class PositionPid {
   // Logged targets (posCtl.*).
   float targetX = 0, targetY = 0, targetZ = 0;
   float targetVX = 0, targetVY = 0, targetVZ = 0;
+  // The state in the yaw-aligned body frame the x/y loops run in (posCtl.body*): position
+  // (m) from the position loop, velocity (m/s) from the velocity loop.
+  float bodyX = 0, bodyY = 0, bodyVX = 0, bodyVY = 0;
 };
 
 }  // namespace crazysim::fw

@@ -17,6 +17,8 @@ bool finite3(float a, float b, float c) {
 
 void LocalizationService::position(float px, float py, float pz, std::uint32_t now_ms,
                                    MeasurementQueue& q) {
+  // Stamped as received even if unusable: the real handler queues it whatever it holds.
+  tickOfLastPacket = static_cast<std::uint16_t>(now_ms);
   if (!finite3(px, py, pz)) return;
   x = px, y = py, z = pz;
   Measurement m;
@@ -29,6 +31,7 @@ void LocalizationService::position(float px, float py, float pz, std::uint32_t n
 
 void LocalizationService::pose(float px, float py, float pz, const float quat[4],
                                std::uint32_t now_ms, MeasurementQueue& q) {
+  tickOfLastPacket = static_cast<std::uint16_t>(now_ms);
   if (!finite3(px, py, pz) || !finite3(quat[0], quat[1], quat[2]) || !std::isfinite(quat[3])) {
     return;
   }
@@ -104,6 +107,8 @@ void LocalizationService::register_params(Registry& r) {
   r.log_float("locSrv", "qy", &qy);
   r.log_float("locSrv", "qz", &qz);
   r.log_float("locSrv", "qw", &qw);
+  r.add_log("locSrvZ", "tick", VarType::Uint16, &tickOfLastPacket)
+      .describe("ms", "Time of the last own position or pose received (low 16 bits)");
 }
 
 }  // namespace crazysim::fw

@@ -37,6 +37,9 @@ class LocalizationService {
   float extQuatStdDev = 4.5e-3f;  // rad
   // Last external pose received (logged as locSrv.*).
   float x = 0, y = 0, z = 0, qx = 0, qy = 0, qz = 0, qw = 1;
+  // locSrvZ.tick: the drone's clock (ms, the low 16 bits) at the last position or pose of
+  // its own that came in.
+  std::uint16_t tickOfLastPacket = 0;
 
  private:
   void position(float px, float py, float pz, std::uint32_t now_ms, MeasurementQueue& q);

@@ -44,6 +44,7 @@ void EstimatorKalman::update(state_t* state, const sensorData_t& sensors, Measur
     acc_sum_ = gyro_sum_ = Axis3f{};
     n_samples_ = 0;
     next_prediction_ms_ = now_ms + kPredictionPeriodMs;
+    prediction_counter_.event();
     if (!core.state_within_bounds(maxPos, maxVel)) resetEstimation = 1;  // reset on the next tick
   }
 
@@ -72,9 +73,10 @@ void EstimatorKalman::update(state_t* state, const sensorData_t& sensors, Measur
     }
   }
 
-  core.finalize();
+  if (core.finalize()) finalize_counter_.event();
   core.externalize(state, acc_latest_g_, now_ms);
   log_state();
+  update_counter_.event();
 }
 
 void EstimatorKalman::log_state() {
@@ -126,6 +128,22 @@ void EstimatorKalman::register_params(Registry& r) {
   r.log_float(g, "q1", &q_log_[1]);
   r.log_float(g, "q2", &q_log_[2]);
   r.log_float(g, "q3", &q_log_[3]);
+  r.log_float(g, "rtUpdate", update_counter_.rate_ptr())
+      .describe("1/s", "Kalman task runs per second (over 1 s)");
+  r.log_float(g, "rtPred", prediction_counter_.rate_ptr())
+      .describe("1/s", "Kalman predictions per second (over 1 s)");
+  r.log_float(g, "rtFinal", finalize_counter_.rate_ptr())
+      .describe("1/s", "Kalman finalizes (after a prediction or measurement) per second");
+
+  g = "kalman_pred";
+  r.log_float(g, "predNX", &core.predictedNX)
+      .describe("px", "Flow the Kalman filter predicted for the last flow sample, x");
+  r.log_float(g, "predNY", &core.predictedNY)
+      .describe("px", "Flow the Kalman filter predicted for the last flow sample, y");
+  r.log_float(g, "measNX", &core.measuredNX)
+      .describe("px", "Flow the deck measured in the last flow sample, x");
+  r.log_float(g, "measNY", &core.measuredNY)
+      .describe("px", "Flow the deck measured in the last flow sample, y");
 }
 
 }  // namespace crazysim::fw

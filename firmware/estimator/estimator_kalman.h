@@ -5,6 +5,7 @@
 
 #include "firmware/estimator/estimator.h"
 #include "firmware/estimator/kalman_core.h"
+#include "firmware/stats_counter.h"
 
 namespace crazysim::fw {
 
@@ -18,6 +19,13 @@ class EstimatorKalman final : public Estimator {
               std::uint32_t tick) override;
   const char* name() const override { return "Kalman"; }
   void register_params(Registry& r);
+  // The task's rate logs (kalman.rtUpdate, rtPred, rtFinal) at the drone's time: called
+  // every tick, whichever estimator runs (a stopped filter's rates fall to 0).
+  void update_rates(std::uint32_t now_ms) {
+    update_counter_.update(now_ms);
+    prediction_counter_.update(now_ms);
+    finalize_counter_.update(now_ms);
+  }
 
   KalmanCoreParams params;
   KalmanCore core;
@@ -33,6 +41,8 @@ class EstimatorKalman final : public Estimator {
   Axis3f acc_sum_, gyro_sum_;
   int n_samples_ = 0;
   Axis3f acc_latest_g_;
+  // Task runs, predictions, and finalizes that had something to do, as rates over 1 s.
+  RateCounter update_counter_{1000}, prediction_counter_{1000}, finalize_counter_{1000};
   // Logged copies.
   float var_[kcDim] = {};
   float q_log_[4] = {1, 0, 0, 0};

@@ -346,17 +346,17 @@ void KalmanCore::update_with_flow(float dpixel_x, float dpixel_y, float dt, floa
   const float z_g = S[kcZ] < 0.1f ? 0.1f : S[kcZ];  // avoid the singularity on the ground
   const float k = kNpix * dt / kThetaPix;
   float hx[kcDim] = {0};
-  const float predicted_nx = k * ((dx_g * R[2][2] / z_g) - omegay_b);
-  const float measured_nx = dpixel_x * kFlowResolution;
+  predictedNX = k * ((dx_g * R[2][2] / z_g) - omegay_b);
+  measuredNX = dpixel_x * kFlowResolution;
   hx[kcZ] = k * ((R[2][2] * dx_g) / (-z_g * z_g));
   hx[kcPX] = k * (R[2][2] / z_g);
-  scalar_update(hx, measured_nx - predicted_nx, std_dev * kFlowResolution);
+  scalar_update(hx, measuredNX - predictedNX, std_dev * kFlowResolution);
   float hy[kcDim] = {0};
-  const float predicted_ny = k * ((dy_g * R[2][2] / z_g) + omegax_b);
-  const float measured_ny = dpixel_y * kFlowResolution;
+  predictedNY = k * ((dy_g * R[2][2] / z_g) + omegax_b);
+  measuredNY = dpixel_y * kFlowResolution;
   hy[kcZ] = k * ((R[2][2] * dy_g) / (-z_g * z_g));
   hy[kcPY] = k * (R[2][2] / z_g);
-  scalar_update(hy, measured_ny - predicted_ny, std_dev * kFlowResolution);
+  scalar_update(hy, measuredNY - predictedNY, std_dev * kFlowResolution);
 }
 
 void KalmanCore::update_with_height(float height, float std_dev) {
@@ -365,10 +365,10 @@ void KalmanCore::update_with_height(float height, float std_dev) {
   scalar_update(h, height - S[kcZ], std_dev);
 }
 
-void KalmanCore::finalize() {
+bool KalmanCore::finalize() {
   // As the real firmware: nothing to do when neither a prediction nor a measurement changed
   // the state since the last finalize (the attitude error is zero, the covariance bounded).
-  if (!isUpdated) return;
+  if (!isUpdated) return false;
   const float v0 = S[kcD0], v1 = S[kcD1], v2 = S[kcD2];
   if ((std::fabs(v0) > 0.1e-3f || std::fabs(v1) > 0.1e-3f || std::fabs(v2) > 0.1e-3f) &&
       (std::fabs(v0) < 10 && std::fabs(v1) < 10 && std::fabs(v2) < 10)) {
@@ -392,6 +392,7 @@ void KalmanCore::finalize() {
   S[kcD0] = S[kcD1] = S[kcD2] = 0;
   enforce_bounds();
   isUpdated = false;
+  return true;
 }
 
 void KalmanCore::externalize(state_t* state, const Axis3f& acc, std::uint32_t now_ms) const {

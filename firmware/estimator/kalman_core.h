@@ -39,6 +39,9 @@ struct KalmanCore {
   std::uint32_t lastPredictionMs = 0;
   std::uint32_t lastProcessNoiseUpdateMs = 0;
   bool isUpdated = false;
+  // The last flow update's predicted and measured flow (mm_flow.c, kalman_pred.*): pixels
+  // over the sample's dt, in the deck's x and y; kept across resets, as the real statics.
+  float predictedNX = 0, predictedNY = 0, measuredNX = 0, measuredNY = 0;
 
   void init(const KalmanCoreParams& params, std::uint32_t now_ms);
   // acc in m/s^2 and gyro in rad/s, averaged over the interval since the last prediction.
@@ -54,8 +57,9 @@ struct KalmanCore {
   void update_with_flow(float dpixel_x, float dpixel_y, float dt, float std_dev,
                         const Axis3f& gyro_dps);
   void update_with_height(float height_m, float std_dev);
-  // Moves the attitude error into the quaternion and rotates the covariance.
-  void finalize();
+  // Moves the attitude error into the quaternion and rotates the covariance. Returns
+  // whether there was anything to finalize (a prediction or measurement since the last).
+  bool finalize();
   void externalize(state_t* state, const Axis3f& acc_g, std::uint32_t now_ms) const;
   // kalmanSupervisorIsStateWithinBounds: |position| <= max_pos (m) and |velocity| <= max_vel
   // (m/s) on every axis; a bound <= 0 is not checked (kalman.maxPos, kalman.maxVel).

@@ -5,6 +5,8 @@
 #include <array>
 #include <cstdint>
 
+#include "firmware/stats_counter.h"
+
 namespace crazysim::fw {
 
 enum class MeasurementType : std::uint8_t { Position, Pose, Tof, Flow, Height, Yaw };
@@ -25,9 +27,13 @@ class MeasurementQueue {
   static constexpr int kCapacity = 20;
   // Adds a measurement; a full queue drops it (as the real queue does without blocking).
   bool push(const Measurement& m) {
-    if (count_ == kCapacity) return false;
+    if (count_ == kCapacity) {
+      rejected.event();
+      return false;
+    }
     items_[static_cast<std::size_t>((head_ + count_) % kCapacity)] = m;
     ++count_;
+    appended.event();
     return true;
   }
   bool pop(Measurement* m) {
@@ -39,6 +45,10 @@ class MeasurementQueue {
   }
   void clear() { head_ = count_ = 0; }
   int size() const { return count_; }
+
+  // estimatorEnqueue's counters (estimator.rtApnd, estimator.rtRej): measurements taken and
+  // refused, as rates over 1 s.
+  RateCounter appended{1000}, rejected{1000};
 
  private:
   std::array<Measurement, kCapacity> items_{};

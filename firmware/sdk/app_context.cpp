@@ -14,7 +14,9 @@ void set_current(AppContext* context) { t_current = context; }
 
 void console_flush(AppContext& c) {
   if (c.console_pending.empty() || c.stack == nullptr) return;
+  const std::size_t before = c.stack->outbox.size();
   Console::print(c.console_pending.c_str(), c.stack->outbox);
+  c.stack->count_sent(before);
   c.console_pending.clear();
 }
 

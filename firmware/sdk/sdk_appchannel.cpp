@@ -21,7 +21,9 @@ namespace {
 int send(void* data, std::size_t length) {
   AppContext* c = current();
   if (c == nullptr || c->stack == nullptr || data == nullptr) return 0;
+  const std::size_t before = c->stack->outbox.size();
   c->stack->app_channel.send(data, length, c->stack->outbox);
+  c->stack->count_sent(before);
   return 1;
 }
 

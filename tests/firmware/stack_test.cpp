@@ -86,6 +86,44 @@ TEST(StabilizerLoop, IdleOnTheGroundMotorsOff) {
   EXPECT_NEAR(*cf.log_value("pm.vbat"), 4.2, 1e-5);
 }
 
+TEST(StabilizerLoop, RtStabCountsLoopRuns) {
+  Crazyflie cf{PlatformConfig{}};
+  SensorInput in;
+  for (int i = 0; i < 500; ++i) cf.tick(in);
+  EXPECT_EQ(*cf.log_value("stabilizer.rtStab"), 0.0);  // the first 500 ms window is not over
+  for (int i = 0; i < 1500; ++i) cf.tick(in);
+  EXPECT_NEAR(*cf.log_value("stabilizer.rtStab"), 1000.0, 0.01);  // one run per 1 kHz tick
+  // No MCU: a tick takes no simulated time from the sensor sample to the motors.
+  EXPECT_EQ(*cf.log_value("stabilizer.intToOut"), 0.0);
+}
+
+// controller.ctr_yaw is the yaw command the controller hands to the motors (control.yaw).
+TEST(StabilizerLoop, CtrYawIsTheYawCommand) {
+  for (float yaw_deg : {30.0f, -30.0f}) {
+    Crazyflie cf{PlatformConfig{}};
+    SensorInput in;
+    in.acc_g[2] = 1.0f;
+    for (int i = 0; i < 200; ++i) cf.tick(in);  // ready to fly from step 160
+    setpoint_t sp;
+    sp.mode.z = modeDisable;
+    sp.thrust = 30000;
+    sp.mode.roll = sp.mode.pitch = sp.mode.yaw = modeAbs;
+    sp.attitude.yaw = yaw_deg;
+    for (int i = 0; i < 10; ++i) {
+      cf.stack().set_setpoint(sp, kCommanderPriorityCrtp);
+      cf.tick(in);
+    }
+    const double ctr_yaw = *cf.log_value("controller.ctr_yaw");
+    EXPECT_EQ(ctr_yaw, cf.stack().control.yaw);
+    EXPECT_EQ(ctr_yaw, *cf.log_value("controller.cmd_yaw"));
+    // The legacy command's sign: a turn to the left (positive yaw) is a negative command.
+    if (yaw_deg > 0)
+      EXPECT_LT(ctr_yaw, -1000.0);
+    else
+      EXPECT_GT(ctr_yaw, 1000.0);
+  }
+}
+
 TEST(Registry, NamesTypesAndReadOnly) {
   Crazyflie cf{PlatformConfig{}};
   EXPECT_EQ(*cf.param("stabilizer.controller"), 1);

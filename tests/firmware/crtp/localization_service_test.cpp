@@ -86,6 +86,27 @@ TEST(Localization, ExtPositionAndPoseQueueMeasurements) {
   EXPECT_EQ(s.measurements.size(), 0);
 }
 
+TEST(Localization, TickOfTheLastOwnPosition) {
+  PlatformConfig config;
+  config.radio_id = 0xE7;
+  Crazyflie cf{config};
+  SensorInput in;
+  EXPECT_EQ(*cf.log_value("locSrvZ.tick"), 0.0);
+  while (cf.tick_count() < 1234) cf.tick(in);
+  cf.receive(Pack().f(1.0f).f(2.0f).f(0.5f).to(CrtpPort::Localization, 0));
+  EXPECT_EQ(*cf.log_value("locSrvZ.tick"), 1234.0);  // the drone's clock, ms
+  // Another drone's packed position does not count; this drone's does.
+  while (cf.tick_count() < 2000) cf.tick(in);
+  cf.receive(Pack().u8(1).i16(100).i16(200).i16(300).to(CrtpPort::Localization, 2));
+  EXPECT_EQ(*cf.log_value("locSrvZ.tick"), 1234.0);
+  cf.receive(Pack().u8(0xE7).i16(100).i16(200).i16(300).to(CrtpPort::Localization, 2));
+  EXPECT_EQ(*cf.log_value("locSrvZ.tick"), 2000.0);
+  // A pose too, and the real log is 16 bits wide: 70000 ms reads 70000 - 65536.
+  while (cf.tick_count() < 70000) cf.tick(in);
+  cf.receive(Pack().u8(8).f(1).f(2).f(3).f(0).f(0).f(0).f(1).to(CrtpPort::Localization, 1));
+  EXPECT_EQ(*cf.log_value("locSrvZ.tick"), 70000.0 - 65536.0);
+}
+
 TEST(Localization, EmergencyStopLocks) {
   Crazyflie cf{PlatformConfig{}};
   SensorInput in;

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "firmware/stack.h"
+#include "tests/firmware/crtp/crtp_test_util.h"
 #include "tests/firmware/toy_quad.h"
 
 namespace crazysim::fw {
@@ -68,6 +69,34 @@ TEST(ComplementaryClosedLoop, HoldsAltitudeHasNoHorizontalPosition) {
   cf.receive(testing::ext_pose(quad));
   fly(cf, quad, 100);
   EXPECT_EQ(*cf.log_value("stateEstimate.x"), 0.0);
+}
+
+TEST(KalmanTask, RateLogs) {
+  PlatformConfig config;
+  config.estimator = BootEstimator::Kalman;
+  Crazyflie cf{config};
+  SensorInput in;
+  in.acc_g[2] = 1.0f;
+  for (int i = 0; i < 2500; ++i) cf.tick(in);  // past the first window (from boot)
+  // The task runs every tick, predicts at 100 Hz, and with no measurement finalizes only
+  // after a prediction.
+  EXPECT_NEAR(*cf.log_value("kalman.rtUpdate"), 1000.0, 1.0);
+  EXPECT_NEAR(*cf.log_value("kalman.rtPred"), 100.0, 1.0);
+  EXPECT_NEAR(*cf.log_value("kalman.rtFinal"), 100.0, 1.0);
+  // Positions at 100 Hz on the ticks between predictions: a finalize after each as well.
+  const CrtpPacket position = testing::Pack().f(0.0f).f(0.0f).f(0.0f).to(CrtpPort::Localization, 0);
+  for (int i = 0; i < 2000; ++i) {
+    if (cf.tick_count() % 10 == 5) cf.receive(position);
+    cf.tick(in);
+  }
+  EXPECT_NEAR(*cf.log_value("kalman.rtPred"), 100.0, 1.0);
+  EXPECT_NEAR(*cf.log_value("kalman.rtFinal"), 200.0, 1.0);
+  // Another estimator: the filter no longer runs, its rates fall to 0.
+  ASSERT_TRUE(cf.set_param("stabilizer.estimator", 1));
+  for (int i = 0; i < 2100; ++i) cf.tick(in);
+  EXPECT_EQ(*cf.log_value("kalman.rtUpdate"), 0.0);
+  EXPECT_EQ(*cf.log_value("kalman.rtPred"), 0.0);
+  EXPECT_EQ(*cf.log_value("kalman.rtFinal"), 0.0);
 }
 
 TEST(EstimatorSwitch, ParamWriteSwitchesEstimator) {

@@ -137,6 +137,36 @@ TEST(KalmanCore, FlowMeasuresBodyVelocity) {
   EXPECT_NEAR(k.S[kcPY], 0.0f, 0.02f);
 }
 
+// kalman_pred.*: the flow the filter expects and the flow the deck measured, in pixels over
+// the sample: k * (vx R22 / z - wy) for x, k * (vy R22 / z + wx) for y, k = Npix dt / aperture.
+TEST(KalmanCore, FlowPredictionAndMeasurementLogged) {
+  KalmanCore k;
+  KalmanCoreParams p;
+  k.init(p, 0);
+  k.S[kcZ] = 0.5f;
+  k.S[kcPX] = 0.3f;   // forward
+  k.S[kcPY] = -0.2f;  // to the right
+  const float dt = 0.01f, kk = 35.0f * dt / 0.71674f;
+  k.update_with_flow(12.0f, -7.0f, dt, 2.0f, {0, 0, 0});
+  EXPECT_NEAR(k.predictedNX, kk * 0.3f / 0.5f, 1e-5f);  // 0.293 px: forward is +x flow
+  EXPECT_NEAR(k.predictedNY, -kk * 0.2f / 0.5f, 1e-5f);
+  EXPECT_FLOAT_EQ(k.measuredNX, 1.2f);  // the deck counts tenths of a pixel
+  EXPECT_FLOAT_EQ(k.measuredNY, -0.7f);
+  // Hovering still while pitching at 10 deg/s: the rotation alone moves the image.
+  k.init(p, 0);
+  k.S[kcZ] = 1.0f;
+  k.update_with_flow(0.0f, 0.0f, dt, 2.0f, {0, 10.0f, 0});
+  EXPECT_NEAR(k.predictedNX, -kk * 10.0f * 3.14159265f / 180.0f, 1e-5f);
+  EXPECT_NEAR(k.predictedNY, 0.0f, 1e-6f);
+  k.update_with_flow(0.0f, 0.0f, dt, 2.0f, {-10.0f, 0, 0});
+  EXPECT_NEAR(k.predictedNY, -kk * 10.0f * 3.14159265f / 180.0f, 1e-5f);
+  // Below 10 cm the height is taken as 10 cm.
+  k.init(p, 0);
+  k.S[kcPX] = 0.1f;
+  k.update_with_flow(0.0f, 0.0f, dt, 2.0f, {0, 0, 0});
+  EXPECT_NEAR(k.predictedNX, kk * 0.1f / 0.1f, 1e-5f);
+}
+
 TEST(EstimatorKalmanTask, ResetsWhenOutOfBounds) {
   EstimatorKalman est;
   est.init();

@@ -1,0 +1,43 @@
+// crtp.c's link statistics (crtp.rxRate, crtp.txRate): packets the CRTP layer took from the
+// link and handed to it, as packets per second. Both rates are taken together, at a packet
+// in either direction once more than 500 ms passed since the last ones (the first at the
+// first packet), so a silent link keeps its last rates, as on the real firmware.
+#pragma once
+
+#include <cstdint>
+
+#include "firmware/stats_counter.h"
+
+namespace crazysim::fw {
+
+class Registry;
+
+class CrtpStats {
+ public:
+  static constexpr std::uint32_t kIntervalMs = 500;  // crtp.c's STATS_INTERVAL
+
+  // A packet received from the link (null packets included: the nRF hands them over).
+  void on_rx(std::uint32_t now_ms) {
+    rx_.event();
+    update(now_ms);
+  }
+  // `n` packets sent to the link at `now_ms`, one after the other.
+  void on_tx(std::uint32_t n, std::uint32_t now_ms) {
+    if (n == 0) return;
+    tx_.event();
+    update(now_ms);
+    tx_.events(n - 1);  // the same millisecond: the rates, if just taken, are not due again
+  }
+  void register_logs(Registry& r);
+
+  std::uint16_t rxRate = 0, txRate = 0;  // packets/s
+
+ private:
+  void update(std::uint32_t now_ms) {
+    if (rx_.update(now_ms)) rxRate = static_cast<std::uint16_t>(rx_.rate());
+    if (tx_.update(now_ms)) txRate = static_cast<std::uint16_t>(tx_.rate());
+  }
+  RateCounter rx_{kIntervalMs, 0}, tx_{kIntervalMs, 0};
+};
+
+}  // namespace crazysim::fw

@@ -1,0 +1,60 @@
+// The PID position controller's yaw-aligned body frame (position_controller_pid.c):
+// posCtl.bodyX/Y and bodyVX/VY are the state turned by the estimated yaw.
+#include "firmware/controller/position_pid.h"
+
+#include <gtest/gtest.h>
+
+#include "firmware/crazyflie.h"
+#include "firmware/stack.h"
+
+namespace crazysim::fw {
+namespace {
+
+struct Body {
+  float bx, by, bvx, bvy;
+};
+
+Body body_at(float yaw_deg) {
+  PositionPid pid;
+  state_t state;
+  state.position.x = 1.0f, state.position.y = 2.0f, state.position.z = 0.5f;
+  state.velocity.x = 0.3f, state.velocity.y = -0.4f;
+  state.attitude.yaw = yaw_deg;
+  setpoint_t sp;
+  sp.mode.x = sp.mode.y = sp.mode.z = modeAbs;
+  float thrust = 0;
+  attitude_t att;
+  pid.position_controller(&thrust, &att, &sp, &state);
+  return {pid.bodyX, pid.bodyY, pid.bodyVX, pid.bodyVY};
+}
+
+TEST(PositionPid, BodyFrameTurnsWithYaw) {
+  const Body r0 = body_at(0);
+  EXPECT_FLOAT_EQ(r0.bx, 1.0f);
+  EXPECT_FLOAT_EQ(r0.by, 2.0f);
+  EXPECT_FLOAT_EQ(r0.bvx, 0.3f);
+  EXPECT_FLOAT_EQ(r0.bvy, -0.4f);
+  // Facing +y (yaw 90 deg): world +y is body forward, world +x is body right (-y).
+  const Body r90 = body_at(90);
+  EXPECT_NEAR(r90.bx, 2.0f, 1e-6f);
+  EXPECT_NEAR(r90.by, -1.0f, 1e-6f);
+  EXPECT_NEAR(r90.bvx, -0.4f, 1e-6f);
+  EXPECT_NEAR(r90.bvy, -0.3f, 1e-6f);
+  // Any yaw: a rotation, so the lengths stay.
+  const Body r = body_at(-37);
+  EXPECT_NEAR(r.bx * r.bx + r.by * r.by, 5.0f, 1e-5f);
+  EXPECT_NEAR(r.bvx * r.bvx + r.bvy * r.bvy, 0.25f, 1e-6f);
+}
+
+TEST(PositionPid, BodyValuesAreTheLogs) {
+  Crazyflie cf{PlatformConfig{}};
+  PositionPid& pid = cf.stack().controller_pid.position;
+  pid.bodyX = 1.5f, pid.bodyY = -2.5f, pid.bodyVX = 0.25f, pid.bodyVY = -0.75f;
+  EXPECT_EQ(*cf.log_value("posCtl.bodyX"), 1.5);
+  EXPECT_EQ(*cf.log_value("posCtl.bodyY"), -2.5);
+  EXPECT_EQ(*cf.log_value("posCtl.bodyVX"), 0.25);
+  EXPECT_EQ(*cf.log_value("posCtl.bodyVY"), -0.75);
+}
+
+}  // namespace
+}  // namespace crazysim::fw
