@@ -29,6 +29,11 @@ Stack::Stack(const PlatformConfig& config)
       log_service(registry),
       localization(config.radio_id) {
   outbox.reserve(64);
+  log_service.set_read_hook(
+      [](void* stack, std::uint32_t now_ms) {
+        static_cast<Stack*>(stack)->update_rate_logs(now_ms);
+      },
+      this);
   // The controller table; the out-of-tree slot stays empty until one is installed.
   controllers_.fill(nullptr);
   controllers_[ControllerTypePID] = &controller_pid;
@@ -438,17 +443,18 @@ void Stack::tick(const SensorInput& in) {
   sys_isTumbled = supervisor.is_tumbled() ? 1 : 0;
   if (rate_do_execute(kSupervisorRateHz, step)) supervisor.set_info(supervisor_bitfield());
 
-  // The rate logs, recomputed every tick (the real ones when a log block reads them: the
-  // same rates, over windows of the interval + 1 ms here).
   stabilizer_rate_.event();
-  stabilizer_rate_.update(now_ms);
-  measurements.appended.update(now_ms);
-  measurements.rejected.update(now_ms);
-  estimator_kalman.update_rates(now_ms);
 
   log_service.tick(tick_count(), outbox);
   count_sent(outbox_before);
   ++step_;
+}
+
+void Stack::update_rate_logs(std::uint32_t now_ms) {
+  stabilizer_rate_.update(now_ms);
+  measurements.appended.update(now_ms);
+  measurements.rejected.update(now_ms);
+  estimator_kalman.update_rates(now_ms);
 }
 
 void Stack::compress_state() {

@@ -67,10 +67,12 @@ class Stack {
 
   void tick(const SensorInput& in);
   void receive(const CrtpPacket& packet, bool broadcast = false);
-  // Brings the values computed only when read (stateEstimateZ) up to date.
+  // Brings the values computed only when read (stateEstimateZ, ctrltargetZ, the rate
+  // counters) up to date.
   void refresh_logs() {
     if (state_z_stale_) compress_state();
     if (setpoint_z_stale_) compress_setpoint();
+    update_rate_logs(tick_count());
   }
   // crtp.c's tx count: the packets put in the outbox since it held `outbox_before` (each
   // leaves at the end of the tick). Called by whatever queues packets: the tick, receive(),
@@ -191,6 +193,8 @@ class Stack {
   void compress_setpoint();
   void queue_deck_measurements(const SensorInput& in);
   void dispatch(const CrtpPacket& packet, bool broadcast);
+  // The statsCnt.c rate logs take a new rate when read (by a log block or by name).
+  void update_rate_logs(std::uint32_t now_ms);
   void register_all();
 
   // The controller table (controller.c): indexed by stabilizer.controller.

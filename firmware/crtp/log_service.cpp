@@ -265,13 +265,16 @@ void LogService::send(const Block& b, std::uint32_t now_ms, std::vector<CrtpPack
 
 void LogService::tick(std::uint32_t now_ms, std::vector<CrtpPacket>& out) {
   now_ms_ = now_ms;
+  bool read = false;
   for (auto& b : blocks_) {
     if (!b.used) continue;
     if (b.one_shot) {
+      before_send(now_ms, &read);
       send(b, now_ms, out);
       b.one_shot = false;
     }
     if (!b.running || now_ms < b.next_ms) continue;
+    before_send(now_ms, &read);
     send(b, now_ms, out);
     b.next_ms += b.period_ms;
     if (b.next_ms <= now_ms) b.next_ms = now_ms + b.period_ms;

@@ -47,6 +47,13 @@ class LogService {
   };
 
   explicit LogService(const Registry& registry) : registry_(registry) {}
+  // Called at a tick that sends a block, before the first one: log.c's by-function
+  // variables (the rate counters) take their values when a block reads them.
+  using ReadHook = void (*)(void* context, std::uint32_t now_ms);
+  void set_read_hook(ReadHook hook, void* context) {
+    read_hook_ = hook;
+    read_context_ = context;
+  }
   void handle(const CrtpPacket& p, std::vector<CrtpPacket>& out);
   // At every 1 ms tick: sends the blocks that are due.
   void tick(std::uint32_t now_ms, std::vector<CrtpPacket>& out);
@@ -84,7 +91,15 @@ class LogService {
   Block* find(std::uint8_t id);
   void send(const Block& b, std::uint32_t now_ms, std::vector<CrtpPacket>& out) const;
 
+  void before_send(std::uint32_t now_ms, bool* done) const {
+    if (*done || read_hook_ == nullptr) return;
+    read_hook_(read_context_, now_ms);
+    *done = true;
+  }
+
   const Registry& registry_;
+  ReadHook read_hook_ = nullptr;
+  void* read_context_ = nullptr;
   std::array<Block, kMaxBlocks> blocks_{};
   int ops_used_ = 0;
   std::uint32_t now_ms_ = 0;

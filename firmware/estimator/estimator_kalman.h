@@ -19,8 +19,8 @@ class EstimatorKalman final : public Estimator {
               std::uint32_t tick) override;
   const char* name() const override { return "Kalman"; }
   void register_params(Registry& r);
-  // The task's rate logs (kalman.rtUpdate, rtPred, rtFinal) at the drone's time: called
-  // every tick, whichever estimator runs (a stopped filter's rates fall to 0).
+  // The task's rate logs (kalman.rtUpdate, rtPred, rtFinal) take a new rate when read
+  // (Stack::update_rate_logs), whichever estimator runs: a stopped filter's fall to 0.
   void update_rates(std::uint32_t now_ms) {
     update_counter_.update(now_ms);
     prediction_counter_.update(now_ms);

@@ -35,6 +35,13 @@ int log_index(logVarId_t id) {
   return id;
 }
 
+// A log value as a read by the app sees it: the values computed when read brought up to
+// date first (log.c's by-function variables).
+double log_read(int index) {
+  current()->stack->refresh_logs();
+  return registry()->log_value(index);
+}
+
 paramVarId_t param_id(int index) {
   paramVarId_t id;
   id.id = index < 0 ? kInvalid : static_cast<std::uint16_t>(index);
@@ -194,14 +201,14 @@ uint8_t logVarSize(int type) {
 
 float logGetFloat(logVarId_t varid) {
   const int i = log_index(varid);
-  return i < 0 ? 0.0f : static_cast<float>(registry()->log_value(i));
+  return i < 0 ? 0.0f : static_cast<float>(log_read(i));
 }
 
 int logGetInt(logVarId_t varid) {
   const int i = log_index(varid);
   if (i < 0) return 0;
   const auto& e = registry()->logs()[static_cast<std::size_t>(i)];
-  const double v = registry()->log_value(i);
+  const double v = log_read(i);
   if (is_float(e.type)) return static_cast<int>(static_cast<float>(v));
   return e.type == VarType::Uint32 ? static_cast<int>(static_cast<unsigned int>(v))
                                    : static_cast<int>(v);

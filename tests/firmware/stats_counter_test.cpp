@@ -9,7 +9,8 @@ namespace {
 
 TEST(RateCounter, ReadsTheEventRateAfterEachWindow) {
   RateCounter c{1000};
-  // 100 events a second (one every 10 ms), updated every millisecond as the stack does.
+  // 100 events a second (one every 10 ms), read every millisecond (as by a
+  // 1 ms log block).
   for (std::uint32_t ms = 0; ms <= 1000; ++ms) {
     if (ms % 10 == 0) c.event();
     EXPECT_FALSE(c.update(ms)) << ms;  // the first window is not over before 1000 ms

@@ -228,5 +228,21 @@ TEST(LogBlocks, WireTypeConversionAndOneShot) {
   EXPECT_EQ(float_to_half(1e6f), 0x7C00);
 }
 
+// A rate log takes its rate when a block reads it (log.c's by-function variables).
+TEST(LogBlocks, RateLogsTakeTheirRateWhenABlockReadsThem) {
+  Crazyflie cf{PlatformConfig{}};
+  auto r = exchange(
+      cf, Pack().u8(6).u8(3).u8(7).u16(log_id(cf, "stabilizer.rtStab")).to(CrtpPort::Log, 1));
+  ASSERT_EQ(payload(r[0]), (std::vector<std::uint8_t>{6, 3, 0}));
+  r = exchange(cf, Pack().u8(8).u8(3).u16(100).to(CrtpPort::Log, 1));  // every 100 ms
+  const auto data = run_ms(cf, 1550);
+  ASSERT_EQ(data.size(), 15u);  // at 100 .. 1500 ms
+  // Over 500 ms, taken at the first read past it: 0 until 600 ms, then the loop runs since
+  // the last rate (the first window from boot holds the tick at 0 ms too: 601 in 600 ms).
+  EXPECT_EQ(f32_at(data[4], 4), 0.0f);  // 500 ms: the window is not over
+  for (std::size_t k = 5; k < 11; ++k) EXPECT_FLOAT_EQ(f32_at(data[k], 4), 601.0f / 0.6f) << k;
+  for (std::size_t k = 11; k < data.size(); ++k) EXPECT_FLOAT_EQ(f32_at(data[k], 4), 1000.0f) << k;
+}
+
 }  // namespace
 }  // namespace crazysim::fw

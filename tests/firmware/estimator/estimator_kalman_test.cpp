@@ -91,9 +91,12 @@ TEST(KalmanTask, RateLogs) {
   }
   EXPECT_NEAR(*cf.log_value("kalman.rtPred"), 100.0, 1.0);
   EXPECT_NEAR(*cf.log_value("kalman.rtFinal"), 200.0, 1.0);
-  // Another estimator: the filter no longer runs, its rates fall to 0.
+  // Another estimator: the filter no longer runs, its rates fall to 0 (a read takes the
+  // rate since the last one, so the window after the switch).
   ASSERT_TRUE(cf.set_param("stabilizer.estimator", 1));
-  for (int i = 0; i < 2100; ++i) cf.tick(in);
+  for (int i = 0; i < 10; ++i) cf.tick(in);
+  EXPECT_GT(*cf.log_value("kalman.rtUpdate"), 900.0);  // up to the switch
+  for (int i = 0; i < 1100; ++i) cf.tick(in);
   EXPECT_EQ(*cf.log_value("kalman.rtUpdate"), 0.0);
   EXPECT_EQ(*cf.log_value("kalman.rtPred"), 0.0);
   EXPECT_EQ(*cf.log_value("kalman.rtFinal"), 0.0);
