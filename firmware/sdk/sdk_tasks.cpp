@@ -66,7 +66,12 @@ UBaseType_t uxTaskGetStackHighWaterMark(TaskHandle_t task) {
   AppContext* c = current();
   if (c == nullptr || c->tasks == nullptr) return 0;
   const long bytes = c->tasks->stack_never_used_bytes(task_or_self(task));
-  return bytes < 0 ? 0 : static_cast<UBaseType_t>(bytes) / sizeof(StackType_t);
+  if (bytes < 0) return 0;
+  // Rounded down to whole KiB: the host's own frames under the app's (the C library's
+  // allocator, the task switch) vary by a few words with the thread a task last ran on,
+  // and the answer must not depend on the thread count.
+  constexpr long kGrain = 1024;
+  return static_cast<UBaseType_t>(bytes / kGrain * kGrain) / sizeof(StackType_t);
 }
 
 }  // extern "C"

@@ -3,6 +3,8 @@
 #include <sys/mman.h>
 #include <unistd.h>
 
+#include <algorithm>
+
 namespace crazysim::rt::apps {
 
 namespace {
@@ -27,6 +29,12 @@ int TaskScheduler::create_task(void (*fn)(void*), void* arg, const char* name) {
   if (mem == MAP_FAILED) return -1;
   mprotect(mem, guard, PROT_NONE);  // an overflow faults instead of corrupting memory
   t->stack = mem;
+  // The top page, which every task touches, is filled with a pattern (as FreeRTOS fills a
+  // whole stack), so that a zero a shallow task wrote still counts as used; the pages below
+  // stay untouched (zero) until a deeper task reaches them.
+  auto* top =
+      reinterpret_cast<std::uint64_t*>(static_cast<char*>(mem) + guard + kStackBytes - page_size());
+  std::fill(top, top + page_size() / sizeof(std::uint64_t), kStackFill);
   getcontext(&t->context);
   t->context.uc_stack.ss_sp = static_cast<char*>(mem) + guard;
   t->context.uc_stack.ss_size = kStackBytes;
@@ -43,9 +51,10 @@ const char* TaskScheduler::task_name(int task) const {
   return tasks_[static_cast<std::size_t>(task)]->name.c_str();
 }
 
-// The stack grows down from its top; its pages start zeroed, so the lowest non-zero word
-// marks the deepest it has been (a frame that wrote only zeros there is missed, as
-// FreeRTOS's fill-pattern check misses one that wrote its pattern).
+// The stack grows down from its top: the lowest word that is neither the fill pattern (top
+// page) nor zero (the untouched pages below) marks the deepest it has been. Below the top
+// page a frame that wrote only zeros there is missed, as FreeRTOS's check misses one that
+// wrote its fill pattern.
 long TaskScheduler::stack_never_used_bytes(int task) const {
   if (task < 0 || task >= static_cast<int>(tasks_.size())) return -1;
   const Task& t = *tasks_[static_cast<std::size_t>(task)];
@@ -53,7 +62,8 @@ long TaskScheduler::stack_never_used_bytes(int task) const {
       reinterpret_cast<const std::uint64_t*>(static_cast<const char*>(t.stack) + page_size());
   const std::size_t words = kStackBytes / sizeof(std::uint64_t);
   std::size_t i = 0;
-  while (i < words && bottom[i] == 0) ++i;
+  const std::size_t top_page = words - page_size() / sizeof(std::uint64_t);
+  while (i < words && bottom[i] == (i < top_page ? 0 : kStackFill)) ++i;
   return static_cast<long>(i * sizeof(std::uint64_t));
 }
 

@@ -21,6 +21,8 @@ class TaskScheduler final : public fw::sdk::TaskHost {
   // Bytes of stack per task (mapped lazily: only the pages a task touches cost memory).
   static constexpr std::size_t kStackBytes = 256 * 1024;
   static constexpr int kMaxTasks = 8;
+  // What a task's stack holds where it has never been (FreeRTOS fills with 0xa5 bytes).
+  static constexpr std::uint64_t kStackFill = 0xa5a5a5a5a5a5a5a5ull;
 
   explicit TaskScheduler(fw::sdk::AppContext* context) : context_(context) {}
   ~TaskScheduler() override;

@@ -40,7 +40,7 @@ void vTaskDelete(TaskHandle_t xTaskToDelete);
 TaskHandle_t xTaskGetCurrentTaskHandle(void);
 char *pcTaskGetName(TaskHandle_t xTaskToQuery);
 /* Words (StackType_t) of the task's stack it has never used: of its own 256 KiB stack, not
- * of the depth it was created with. */
+ * of the depth it was created with, in whole KiB (256 words). */
 UBaseType_t uxTaskGetStackHighWaterMark(TaskHandle_t xTask);
 
 #define taskENTER_CRITICAL() ((void)0)

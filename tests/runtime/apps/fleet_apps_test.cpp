@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <string>
+#include <vector>
 
 #include "firmware/crazyflie.h"
 #include "firmware/stack.h"
@@ -209,9 +210,38 @@ TEST(FleetApps, TimersEventGroupsAndStaticAllocation) {
   EXPECT_EQ(log("timeoutTicks"), 30);
   EXPECT_EQ(log("timeoutValue"), 0);
   EXPECT_EQ(log("recursiveOk"), 1);
-  // appMain has used a few KiB of its 256 KiB stack (64 Ki words of 4 bytes).
-  EXPECT_GT(log("stackWords"), 60000);
-  EXPECT_LT(log("stackWords"), 65536);
+  // appMain has used under 1 KiB of its 256 KiB stack (64 Ki words of 4 bytes), counted in
+  // whole KiB.
+  EXPECT_EQ(log("stackWords"), 65536 - 256);
+}
+
+// The worker pool lets any thread claim a partition, so a drone's app tasks (coroutines
+// blocked in vTaskDelay, queues, event groups) may resume on another thread than the one
+// they left. Eight drones (two partitions) on two threads must end exactly as on one.
+TEST(FleetApps, TasksResumedOnAnotherThreadEndAsOnOne) {
+  const dsl::Scenario s = load(
+      "scenario \"eight apps\"\nduration 1 s\nfleet cf = line(count: 8, "
+      "spacing: 1 m) {\n  app \"" +
+      data("rtos") + "\"\n}\n");
+  auto fly = [&](int threads) {
+    RunOptions o;
+    o.threads = threads;
+    Simulation sim(s, o);
+    EXPECT_TRUE(sim.ready());
+    for (int i = 0; i < 400; ++i) sim.step();
+    std::vector<double> out;
+    for (int d = 0; d < 8; ++d) {
+      fw::Crazyflie& cf = sim.firmware(d);
+      for (const char* name : {"rtos.queueSum", "rtos.periodicLast", "rtos.syncValue",
+                               "rtos.released", "rtos.recursiveOk", "rtos.stackWords"})
+        out.push_back(*cf.log_value(name));
+    }
+    return out;
+  };
+  const std::vector<double> one = fly(1);
+  EXPECT_EQ(one[0], 55);
+  EXPECT_EQ(one[2], 0xe);
+  for (int round = 0; round < 3; ++round) EXPECT_EQ(fly(2), one) << "round " << round;
 }
 
 // LOG_ADD_BY_FUNCTION: the function runs after every tick; the TOC serves what it returned.
