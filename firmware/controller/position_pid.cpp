@@ -84,10 +84,6 @@ void PositionPid::position_controller(float* thrust, attitude_t* attitude, setpo
   if (setpoint->mode.z == modeAbs) {
     setpoint->velocity.z = run_pid(state->position.z, pidZ, setpoint->position.z);
   }
-  targetX = setpoint->position.x;
-  targetY = setpoint->position.y;
-  targetZ = setpoint->position.z;
-
   velocity_controller(thrust, attitude, setpoint, state);
 }
 
@@ -178,9 +174,11 @@ void PositionPid::register_params(Registry& r) {
   r.log_float(g, "targetVX", &targetVX);
   r.log_float(g, "targetVY", &targetVY);
   r.log_float(g, "targetVZ", &targetVZ);
-  r.log_float(g, "targetX", &targetX);
-  r.log_float(g, "targetY", &targetY);
-  r.log_float(g, "targetZ", &targetZ);
+  // The position loops' targets as the real ones log them: the PIDs' desired values, so x
+  // and y in the yaw-aligned body frame, and held while an axis is not in position mode.
+  r.log_float(g, "targetX", &pidX.desired);
+  r.log_float(g, "targetY", &pidY.desired);
+  r.log_float(g, "targetZ", &pidZ.desired);
   r.log_float(g, "bodyVX", &bodyVX).describe("m/s", "PID position loop: velocity x, yaw-aligned");
   r.log_float(g, "bodyVY", &bodyVY).describe("m/s", "PID position loop: velocity y, yaw-aligned");
   r.log_float(g, "bodyX", &bodyX).describe("m", "PID position loop: position x, yaw-aligned");

@@ -38,8 +38,7 @@ class PositionPid {
   float posFiltCutoff = 20.0f, velFiltCutoff = 20.0f;  // Hz
   float posZFiltCutoff = 20.0f, velZFiltCutoff = 20.0f;
 
-  // Logged targets (posCtl.*).
-  float targetX = 0, targetY = 0, targetZ = 0;
+  // Logged velocity targets (posCtl.targetV*; the position targets are the PIDs' desired).
   float targetVX = 0, targetVY = 0, targetVZ = 0;
   // The state in the yaw-aligned body frame the x/y loops run in (posCtl.body*): position
   // (m) from the position loop, velocity (m/s) from the velocity loop.

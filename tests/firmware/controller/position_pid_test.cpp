@@ -56,5 +56,26 @@ TEST(PositionPid, BodyValuesAreTheLogs) {
   EXPECT_EQ(*cf.log_value("posCtl.bodyVY"), -0.75);
 }
 
+// posCtl.targetX/Y are the position PIDs' desired values: the setpoint turned into the same
+// yaw-aligned frame as the state.
+TEST(PositionPid, TargetsAreInTheBodyFrame) {
+  Crazyflie cf{PlatformConfig{}};
+  PositionPid& pid = cf.stack().controller_pid.position;
+  state_t state;
+  state.attitude.yaw = 90;
+  setpoint_t sp;
+  sp.mode.x = sp.mode.y = sp.mode.z = modeAbs;
+  sp.position.x = 0.2f, sp.position.y = 0.4f, sp.position.z = 0.5f;
+  float thrust = 0;
+  attitude_t att;
+  pid.position_controller(&thrust, &att, &sp, &state);
+  EXPECT_NEAR(*cf.log_value("posCtl.targetX"), 0.4, 1e-6);
+  EXPECT_NEAR(*cf.log_value("posCtl.targetY"), -0.2, 1e-6);
+  EXPECT_NEAR(*cf.log_value("posCtl.targetZ"), 0.5, 1e-6);
+  // The velocity the position loop asks for, in the same frame (P gain 2, at the origin).
+  EXPECT_NEAR(*cf.log_value("posCtl.targetVX"), 0.8, 1e-5);
+  EXPECT_NEAR(*cf.log_value("posCtl.targetVY"), -0.4, 1e-5);
+}
+
 }  // namespace
 }  // namespace crazysim::fw
