@@ -221,6 +221,7 @@ void LogService::control(const CrtpPacket& p, std::uint32_t now_ms, std::vector<
 }
 
 void LogService::send(const Block& b, std::uint32_t now_ms, std::vector<CrtpPacket>& out) const {
+  if (read_hook_ != nullptr) read_hook_(read_context_, now_ms);
   CrtpPacket pk;
   pk.header =
       static_cast<std::uint8_t>((static_cast<std::uint8_t>(CrtpPort::Log) << 4) | 0x0C | kData);
@@ -265,16 +266,13 @@ void LogService::send(const Block& b, std::uint32_t now_ms, std::vector<CrtpPack
 
 void LogService::tick(std::uint32_t now_ms, std::vector<CrtpPacket>& out) {
   now_ms_ = now_ms;
-  bool read = false;
   for (auto& b : blocks_) {
     if (!b.used) continue;
     if (b.one_shot) {
-      before_send(now_ms, &read);
       send(b, now_ms, out);
       b.one_shot = false;
     }
     if (!b.running || now_ms < b.next_ms) continue;
-    before_send(now_ms, &read);
     send(b, now_ms, out);
     b.next_ms += b.period_ms;
     if (b.next_ms <= now_ms) b.next_ms = now_ms + b.period_ms;

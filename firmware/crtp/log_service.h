@@ -47,8 +47,8 @@ class LogService {
   };
 
   explicit LogService(const Registry& registry) : registry_(registry) {}
-  // Called at a tick that sends a block, before the first one: log.c's by-function
-  // variables (the rate counters) take their values when a block reads them.
+  // Called before a block is sent: log.c's by-function variables (the rate counters) take
+  // their values when a block reads them.
   using ReadHook = void (*)(void* context, std::uint32_t now_ms);
   void set_read_hook(ReadHook hook, void* context) {
     read_hook_ = hook;
@@ -90,12 +90,6 @@ class LogService {
   std::uint8_t append(Block& b, const CrtpPacket& p);
   Block* find(std::uint8_t id);
   void send(const Block& b, std::uint32_t now_ms, std::vector<CrtpPacket>& out) const;
-
-  void before_send(std::uint32_t now_ms, bool* done) const {
-    if (*done || read_hook_ == nullptr) return;
-    read_hook_(read_context_, now_ms);
-    *done = true;
-  }
 
   const Registry& registry_;
   ReadHook read_hook_ = nullptr;

@@ -73,7 +73,8 @@ void EstimatorKalman::update(state_t* state, const sensorData_t& sensors, Measur
     }
   }
 
-  if (core.finalize()) finalize_counter_.event();
+  if (core.isUpdated) finalize_counter_.event();  // kalmanCoreFinalize's answer
+  core.finalize();
   core.externalize(state, acc_latest_g_, now_ms);
   log_state();
   update_counter_.event();

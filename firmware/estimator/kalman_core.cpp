@@ -365,10 +365,10 @@ void KalmanCore::update_with_height(float height, float std_dev) {
   scalar_update(h, height - S[kcZ], std_dev);
 }
 
-bool KalmanCore::finalize() {
+void KalmanCore::finalize() {
   // As the real firmware: nothing to do when neither a prediction nor a measurement changed
   // the state since the last finalize (the attitude error is zero, the covariance bounded).
-  if (!isUpdated) return false;
+  if (!isUpdated) return;
   const float v0 = S[kcD0], v1 = S[kcD1], v2 = S[kcD2];
   if ((std::fabs(v0) > 0.1e-3f || std::fabs(v1) > 0.1e-3f || std::fabs(v2) > 0.1e-3f) &&
       (std::fabs(v0) < 10 && std::fabs(v1) < 10 && std::fabs(v2) < 10)) {
@@ -392,7 +392,6 @@ bool KalmanCore::finalize() {
   S[kcD0] = S[kcD1] = S[kcD2] = 0;
   enforce_bounds();
   isUpdated = false;
-  return true;
 }
 
 void KalmanCore::externalize(state_t* state, const Axis3f& acc, std::uint32_t now_ms) const {

@@ -57,9 +57,9 @@ struct KalmanCore {
   void update_with_flow(float dpixel_x, float dpixel_y, float dt, float std_dev,
                         const Axis3f& gyro_dps);
   void update_with_height(float height_m, float std_dev);
-  // Moves the attitude error into the quaternion and rotates the covariance. Returns
-  // whether there was anything to finalize (a prediction or measurement since the last).
-  bool finalize();
+  // Moves the attitude error into the quaternion and rotates the covariance (only when a
+  // prediction or measurement came since the last: isUpdated).
+  void finalize();
   void externalize(state_t* state, const Axis3f& acc_g, std::uint32_t now_ms) const;
   // kalmanSupervisorIsStateWithinBounds: |position| <= max_pos (m) and |velocity| <= max_vel
   // (m/s) on every axis; a bound <= 0 is not checked (kalman.maxPos, kalman.maxVel).
