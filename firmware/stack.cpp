@@ -29,9 +29,13 @@ Stack::Stack(const PlatformConfig& config)
       log_service(registry),
       localization(config.radio_id) {
   outbox.reserve(64);
-  log_service.set_read_hook(
+  // A block about to be sent: the rate logs take their rates (read by the block) and the
+  // packet counts as sent (the tick sends nothing else).
+  log_service.set_send_hook(
       [](void* stack, std::uint32_t now_ms) {
-        static_cast<Stack*>(stack)->update_rate_logs(now_ms);
+        auto* s = static_cast<Stack*>(stack);
+        s->update_rate_logs(now_ms);
+        s->crtp_stats.on_tx(1, now_ms);
       },
       this);
   // The controller table; the out-of-tree slot stays empty until one is installed.
@@ -347,7 +351,6 @@ void Stack::set_setpoint(const setpoint_t& sp, int priority) {
 void Stack::tick(const SensorInput& in) {
   trace_size_ = 0;
   const std::uint32_t step = step_;
-  const std::size_t outbox_before = outbox.size();
 
   trace(StabilizerStage::SensorsAcquire);
   sensors.acc = {in.acc_g[0], in.acc_g[1], in.acc_g[2]};
@@ -445,8 +448,7 @@ void Stack::tick(const SensorInput& in) {
 
   stabilizer_rate_.event();
 
-  log_service.tick(tick_count(), outbox);
-  count_sent(outbox_before);
+  log_service.tick(tick_count(), outbox);  // its blocks count as sent through its hook
   ++step_;
 }
 

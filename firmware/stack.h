@@ -75,8 +75,9 @@ class Stack {
     update_rate_logs(tick_count());
   }
   // crtp.c's tx count: the packets put in the outbox since it held `outbox_before` (each
-  // leaves at the end of the tick). Called by whatever queues packets: the tick, receive(),
-  // an app's console and app channel.
+  // leaves at the end of the tick). Called by what queues packets outside the tick:
+  // receive() and an app's console and app channel (the tick's log blocks count through
+  // the log service's send hook).
   void count_sent(std::size_t outbox_before) {
     crtp_stats.on_tx(static_cast<std::uint32_t>(outbox.size() - outbox_before), tick_count());
   }

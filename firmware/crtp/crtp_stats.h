@@ -29,6 +29,9 @@ class CrtpStats {
     tx_.events(n - 1);  // the same millisecond: the rates, if just taken, are not due again
   }
   void register_logs(Registry& r);
+  // Packets counted so far each way.
+  std::uint32_t rx_count() const { return rx_.count(); }
+  std::uint32_t tx_count() const { return tx_.count(); }
 
   std::uint16_t rxRate = 0, txRate = 0;  // packets/s
 

@@ -221,7 +221,7 @@ void LogService::control(const CrtpPacket& p, std::uint32_t now_ms, std::vector<
 }
 
 void LogService::send(const Block& b, std::uint32_t now_ms, std::vector<CrtpPacket>& out) const {
-  if (read_hook_ != nullptr) read_hook_(read_context_, now_ms);
+  if (send_hook_ != nullptr) send_hook_(send_context_, now_ms);
   CrtpPacket pk;
   pk.header =
       static_cast<std::uint8_t>((static_cast<std::uint8_t>(CrtpPort::Log) << 4) | 0x0C | kData);

@@ -47,12 +47,12 @@ class LogService {
   };
 
   explicit LogService(const Registry& registry) : registry_(registry) {}
-  // Called before a block is sent: log.c's by-function variables (the rate counters) take
-  // their values when a block reads them.
-  using ReadHook = void (*)(void* context, std::uint32_t now_ms);
-  void set_read_hook(ReadHook hook, void* context) {
-    read_hook_ = hook;
-    read_context_ = context;
+  // Called before each block is read and sent: log.c's by-function variables (the rate
+  // counters) take their values when a block reads them, and crtp.c counts the packet.
+  using SendHook = void (*)(void* context, std::uint32_t now_ms);
+  void set_send_hook(SendHook hook, void* context) {
+    send_hook_ = hook;
+    send_context_ = context;
   }
   void handle(const CrtpPacket& p, std::vector<CrtpPacket>& out);
   // At every 1 ms tick: sends the blocks that are due.
@@ -92,8 +92,8 @@ class LogService {
   void send(const Block& b, std::uint32_t now_ms, std::vector<CrtpPacket>& out) const;
 
   const Registry& registry_;
-  ReadHook read_hook_ = nullptr;
-  void* read_context_ = nullptr;
+  SendHook send_hook_ = nullptr;
+  void* send_context_ = nullptr;
   std::array<Block, kMaxBlocks> blocks_{};
   int ops_used_ = 0;
   std::uint32_t now_ms_ = 0;

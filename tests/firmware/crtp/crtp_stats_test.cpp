@@ -71,5 +71,39 @@ TEST(CrtpStats, NullPacketsCountAsReceived) {
   EXPECT_EQ(*cf.log_value("crtp.txRate"), 0.0);
 }
 
+// Every packet the drone queues is counted once: replies to packets, log blocks, and what an
+// app sends (the tick itself sends only log blocks, counted as the log service sends them).
+TEST(CrtpStats, EveryQueuedPacketIsCounted) {
+  PlatformConfig config;
+  config.estimator = BootEstimator::Kalman;
+  Crazyflie cf{config};
+  const auto id = static_cast<std::uint16_t>(cf.stack().registry.find_log("stateEstimate.z"));
+  cf.receive(Pack().u8(6).u8(1).u8(7).u16(id).to(CrtpPort::Log, 1));
+  cf.receive(Pack().u8(8).u8(1).u16(7).to(CrtpPort::Log, 1));
+  cf.receive(Pack().u8(6).u8(2).u8(7).u16(id).to(CrtpPort::Log, 1));
+  cf.receive(Pack().u8(8).u8(2).u16(20).to(CrtpPort::Log, 1));
+  std::uint32_t queued = static_cast<std::uint32_t>(cf.outbox().size());
+  std::uint32_t received = 4;
+  cf.outbox().clear();
+  SensorInput in;
+  in.acc_g[2] = 1.0f;
+  for (int i = 0; i < 3000; ++i) {
+    if (i % 3 == 0) {
+      cf.receive(echo());
+      ++received;
+    }
+    if (i % 50 == 0) {
+      cf.receive(Pack().u8(0).to(CrtpPort::Param, 0));  // param TOC info
+      ++received;
+    }
+    cf.tick(in);
+    queued += static_cast<std::uint32_t>(cf.outbox().size());
+    cf.outbox().clear();
+  }
+  EXPECT_GT(queued, 1000u + 560u);
+  EXPECT_EQ(cf.stack().crtp_stats.tx_count(), queued);
+  EXPECT_EQ(cf.stack().crtp_stats.rx_count(), received);
+}
+
 }  // namespace
 }  // namespace crazysim::fw
