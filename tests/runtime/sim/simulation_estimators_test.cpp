@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "firmware/crazyflie.h"
@@ -148,6 +149,48 @@ at 1 s: cf1.takeoff(height: 0.8 m, duration: 2 s)
   // It never heard a motion-capture packet: the estimate is its own.
   EXPECT_EQ(*cf.log_value("locSrv.x"), 0.0);
   EXPECT_FALSE(truth.crashed);
+}
+
+// kalman_pred.* in flight: moving forward over the floor, the flow the deck measures
+// (measNX, pixels per 10 ms sample) is k (vx R22 / h - wy) with k = Npix dt / aperture
+// (35 x 0.01 / 0.71674), positive for +x; the filter's prediction (predNX) follows it.
+TEST(FlowDeckFlight, PredictedFlowFollowsTheMeasuredFlow) {
+  dsl::Scenario s = testing::load(R"(
+scenario "flow deck move"
+duration 9 s
+seed 8
+world { sensor_noise off }
+positioning flowdeck
+drone cf1 at (0, 0, 0) m
+at 1 s: cf1.takeoff(height: 0.8 m, duration: 2 s)
+at 5 s: cf1.go_to(position: (1, 0, 0.8) m, duration: 3 s)
+)");
+  Simulation sim(s, RunOptions{});
+  ASSERT_TRUE(sim.diagnostics().empty());
+  fw::Crazyflie& cf = sim.firmware(0);
+  const DroneTruth& truth = sim.world().truth(0);
+  double meas_x = 0, pred_x = 0, expected_x = 0, meas_y = 0, expected_y = 0;
+  int n = 0;
+  run_until(sim, 7.0, 6.0, [&] {  // mid-move: about 0.5 m/s
+    meas_x += *cf.log_value("kalman_pred.measNX");
+    pred_x += *cf.log_value("kalman_pred.predNX");
+    meas_y += *cf.log_value("kalman_pred.measNY");
+    const Eigen::Matrix3d r = truth.attitude.toRotationMatrix();
+    const Eigen::Vector3d v_body = r.transpose() * truth.velocity_mps;
+    expected_x += 35.0 * 0.01 / 0.71674 *
+                  (v_body.x() * r(2, 2) / truth.position_m.z() - truth.omega_body_rps.y());
+    expected_y += 35.0 * 0.01 / 0.71674 *
+                  (v_body.y() * r(2, 2) / truth.position_m.z() + truth.omega_body_rps.x());
+    ++n;
+  });
+  ASSERT_GT(n, 900);
+  meas_x /= n, pred_x /= n, expected_x /= n, meas_y /= n, expected_y /= n;
+  std::printf("flow x: measured %.4f px, from the truth %.4f, predicted %.4f; y %.4f, %.4f\n",
+              meas_x, expected_x, pred_x, meas_y, expected_y);
+  EXPECT_GT(expected_x, 0.2);  // it moves: 0.5 m/s at 0.8 m is 0.3 px a sample
+  EXPECT_NEAR(meas_x, expected_x, 0.05 * expected_x);
+  EXPECT_NEAR(meas_y, expected_y, 0.01);
+  EXPECT_NEAR(pred_x, meas_x, 0.1 * meas_x);
 }
 
 // On complementary the drone holds altitude while it drifts horizontally: the estimate has
