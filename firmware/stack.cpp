@@ -191,7 +191,7 @@ void Stack::register_all() {
   r.log_float(g, "rtStab", stabilizer_rate_.rate_ptr())
       .describe("1/s", "Stabilizer loop runs per second (over 500 ms)");
   // The yaw command as stabilizer.c logs it: control.yaw, whose bytes in force/torque mode
-  // (Brescianini, Lee) are part of the thrust, as on the real firmware.
+  // (Brescianini, Lee) are half of torqueX (the union), as on the real firmware.
   r.add_log("controller", "ctr_yaw", VarType::Int16, &control.yaw)
       .describe("", "Yaw command of a legacy-output controller (meaningless otherwise)");
   r.log_float("estimator", "rtApnd", measurements.appended.rate_ptr())
