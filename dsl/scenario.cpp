@@ -32,7 +32,8 @@ const NameTable<ControllerKind>& controller_names() {
 const NameTable<EstimatorKind>& estimator_names() {
   static const NameTable<EstimatorKind> table = {{EstimatorKind::Auto, "auto"},
                                                  {EstimatorKind::Complementary, "complementary"},
-                                                 {EstimatorKind::Kalman, "kalman"}};
+                                                 {EstimatorKind::Kalman, "kalman"},
+                                                 {EstimatorKind::Ukf, "ukf"}};
   return table;
 }
 

@@ -107,7 +107,8 @@ struct ParamSetting {
 enum class DroneModel { Cf21, Cf21Legacy, Cf21Upgrade };  // cf21 | cf21_legacy | cf21_upgrade
 // pid | mellinger | indi | brescianini | lee: stabilizer.controller 1..5, in that order.
 enum class ControllerKind { Pid, Mellinger, Indi, Brescianini, Lee };
-enum class EstimatorKind { Auto, Complementary, Kalman };  // auto | complementary | kalman
+// auto | complementary | kalman | ukf (stabilizer.estimator 0, 1, 2, 3 at boot).
+enum class EstimatorKind { Auto, Complementary, Kalman, Ukf };
 
 template <typename E>
 using NameTable = std::vector<std::pair<E, const char*>>;

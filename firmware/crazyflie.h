@@ -53,6 +53,7 @@ enum class BootEstimator {
   Auto,           // the real automatic choice: Kalman with a flow deck, else complementary
   Complementary,  // stabilizer.estimator = 1
   Kalman,         // stabilizer.estimator = 2 (what mocap labs configure)
+  Ukf,            // stabilizer.estimator = 3 (the error-state UKF: flow deck, not mocap)
 };
 
 // Read-only description of the platform, fixed at boot.

@@ -52,12 +52,11 @@ Stack::Stack(const PlatformConfig& config)
     case BootEstimator::Kalman:
       estimator_param = StateEstimatorTypeKalman;
       break;
+    case BootEstimator::Ukf:
+      estimator_param = StateEstimatorTypeUkf;
+      break;
   }
-  if (estimator_ == nullptr) {
-    estimator_ = estimator_param == StateEstimatorTypeKalman
-                     ? static_cast<Estimator*>(&estimator_kalman)
-                     : static_cast<Estimator*>(&estimator_complementary);
-  }
+  if (estimator_ == nullptr) estimator_ = estimator_of(estimator_param);
   estimator_->init();
   last_estimator_param_ = estimator_param;
   controller_param = ControllerTypePID;
@@ -89,6 +88,7 @@ void Stack::register_all() {
   pm.register_params(r);
   estimator_complementary.register_params(r);
   estimator_kalman.register_params(r);
+  estimator_ukf.register_params(r);
   supervisor.register_params(r);
   localization.register_params(r);
   // deck.bc*: 1 for the decks this drone mounts (a flow deck v2 only, for now), 0 for the rest.
@@ -255,10 +255,8 @@ void Stack::apply_switch() {
       measurements.clear();
       estimator_->init();
       estimator_param = StateEstimatorTypeOutOfTree;
-    } else if (wanted == StateEstimatorTypeComplementary || wanted == StateEstimatorTypeKalman) {
-      estimator_ = wanted == StateEstimatorTypeKalman
-                       ? static_cast<Estimator*>(&estimator_kalman)
-                       : static_cast<Estimator*>(&estimator_complementary);
+    } else if (Estimator* e = estimator_of(wanted)) {
+      estimator_ = e;
       measurements.clear();
       estimator_->init();
     }
@@ -278,6 +276,39 @@ void Stack::apply_switch() {
     }
     controller_param = active_controller_;
   }
+}
+
+Estimator* Stack::estimator_of(std::uint8_t type) {
+  switch (type) {
+    case StateEstimatorTypeComplementary:
+      return &estimator_complementary;
+    case StateEstimatorTypeKalman:
+      return &estimator_kalman;
+    case StateEstimatorTypeUkf:
+      return &estimator_ukf;
+    default:
+      return nullptr;
+  }
+}
+
+// The UKF's share of the tick. The sensors task queues every new barometer sample for it
+// (it fuses the sea-level altitude; the other estimators read sensors.baro, so nothing is
+// queued for them). The real stabilizer loop starts only once the gyro bias is found and
+// the UKF's own bias average assumes calibrated samples, so it waits for that here too
+// (the other estimators run from boot: sensor_calibration.h).
+void Stack::update_ukf(const SensorInput& in) {
+  if (!calibration.gyro_bias_found()) {
+    measurements.clear();
+    return;
+  }
+  if (in.baro_fresh) {
+    Measurement m;
+    m.type = MeasurementType::Barometer;
+    m.distance = in.baro_asl_m;
+    m.timestamp_ms = tick_count();
+    measurements.push(m);
+  }
+  estimator_ukf.update(&state, sensors, measurements, supervisor.is_flying(), step_);
 }
 
 void Stack::offer_perfect_pose(const float pos_m[3], const float quat_xyzw[4]) {
@@ -355,7 +386,11 @@ void Stack::tick(const SensorInput& in) {
 
   trace(StabilizerStage::Estimator);
   if (estimator_ == &estimator_oot) estimator_oot.set_baro_fresh(in.baro_fresh);
-  estimator_->update(&state, sensors, measurements, supervisor.is_flying(), step);
+  if (estimator_ != &estimator_ukf) {
+    estimator_->update(&state, sensors, measurements, supervisor.is_flying(), step);
+  } else {
+    update_ukf(in);
+  }
 
   // stateEstimateZ is read only by log blocks: compressed each tick while one exists,
   // otherwise when read (refresh_logs); the state does not change after the estimator.

@@ -25,6 +25,7 @@
 #include "firmware/estimator/estimator_complementary.h"
 #include "firmware/estimator/estimator_kalman.h"
 #include "firmware/estimator/estimator_out_of_tree.h"
+#include "firmware/estimator/estimator_ukf.h"
 #include "firmware/estimator/measurements.h"
 #include "firmware/high_level_commander.h"
 #include "firmware/platform/props.h"
@@ -123,6 +124,7 @@ class Stack {
   EstimatorComplementary estimator_complementary;
   EstimatorKalman estimator_kalman;
   EstimatorOutOfTree estimator_oot;
+  EstimatorUkf estimator_ukf;
   ControllerPid controller_pid;
   ControllerMellinger controller_mellinger;
   ControllerIndi controller_indi;
@@ -182,6 +184,8 @@ class Stack {
   void compress_setpoint();
   void queue_deck_measurements(const SensorInput& in);
   void register_all();
+  Estimator* estimator_of(std::uint8_t type);  // nullptr for an unknown value
+  void update_ukf(const SensorInput& in);
 
   // The controller table (controller.c): indexed by stabilizer.controller.
   std::array<Controller*, ControllerType_COUNT> controllers_{};

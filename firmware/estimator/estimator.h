@@ -13,7 +13,8 @@ enum StateEstimatorType : std::uint8_t {
   StateEstimatorTypeAutoSelect = 0,
   StateEstimatorTypeComplementary,
   StateEstimatorTypeKalman,
-  StateEstimatorTypeOutOfTree = 4,  // CONFIG_ESTIMATOR_OOT (3 is the UKF's)
+  StateEstimatorTypeUkf,            // estimator_ukf.c (CONFIG_ESTIMATOR_UKF_ENABLE)
+  StateEstimatorTypeOutOfTree = 4,  // CONFIG_ESTIMATOR_OOT
   StateEstimatorType_COUNT,
 };
 

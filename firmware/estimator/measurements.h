@@ -7,7 +7,7 @@
 
 namespace crazysim::fw {
 
-enum class MeasurementType : std::uint8_t { Position, Pose, Tof, Flow, Height, Yaw };
+enum class MeasurementType : std::uint8_t { Position, Pose, Tof, Flow, Height, Yaw, Barometer };
 
 struct Measurement {
   MeasurementType type = MeasurementType::Position;
@@ -15,7 +15,7 @@ struct Measurement {
   float quat[4] = {0, 0, 0, 1};  // x, y, z, w (Pose)
   float std_dev = 0;             // m (Position/Pose position, Tof, Height)
   float std_dev_quat = 0;        // rad (Pose)
-  float distance = 0;            // m (Tof) or height (Height)
+  float distance = 0;            // m (Tof), height (Height) or sea-level altitude (Barometer)
   float dpixel_x = 0, dpixel_y = 0, dt = 0, std_dev_flow = 0;  // Flow: pixels, s
   std::uint32_t timestamp_ms = 0;
 };

@@ -137,6 +137,10 @@ bool estimatorDequeue(measurement_t* m) {
       m->data.flow.stdDevY = q.std_dev_flow;
       m->data.flow.timestamp = q.timestamp_ms;
       break;
+    case crazysim::fw::MeasurementType::Barometer:  // queued for the UKF only
+      m->type = MeasurementTypeBarometer;
+      m->data.barometer.baro.asl = q.distance;
+      break;
     case crazysim::fw::MeasurementType::Yaw:
       m->type = MeasurementTypeYawError;
       m->data.yawError.yawError = q.distance;

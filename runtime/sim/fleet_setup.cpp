@@ -33,11 +33,12 @@ std::vector<MocapTarget> ground_mocap_targets(const dsl::Scenario& s) {
   return out;
 }
 
-// `estimator complementary | kalman` is honored; `auto` is Kalman for motion capture,
+// `estimator complementary | kalman | ukf` is honored; `auto` is Kalman for motion capture,
 // perfect positioning and the flow deck, and for `positioning none` the real firmware's
 // own choice at boot (fw::BootEstimator::Auto: complementary, as no deck asks for Kalman).
 fw::BootEstimator boot_estimator(const dsl::DroneSpec& d, Kind kind) {
   if (d.estimator == dsl::EstimatorKind::Complementary) return fw::BootEstimator::Complementary;
+  if (d.estimator == dsl::EstimatorKind::Ukf) return fw::BootEstimator::Ukf;
   if (d.estimator == dsl::EstimatorKind::Auto && kind == Kind::None) return fw::BootEstimator::Auto;
   return fw::BootEstimator::Kalman;
 }

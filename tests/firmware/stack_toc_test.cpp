@@ -69,7 +69,7 @@ std::string flag_words(const ParamEntry& p) {
 }
 
 // The share of the real names served; raise it as names land (the target is 95 %).
-constexpr double kParamFloor = 0.93, kLogFloor = 0.86;
+constexpr double kParamFloor = 1.0, kLogFloor = 0.95;
 
 TEST(StackToc, ParamsHaveTheRealTypesAndFlags) {
   const auto real = load("firmware_toc_params.tsv");
