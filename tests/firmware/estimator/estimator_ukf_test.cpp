@@ -63,6 +63,233 @@ TEST(Ukf, SelectedByParamAndBoot) {
   EXPECT_STREQ(booted.stack().estimator().name(), "Error State UKF");
 }
 
+// The filter alone, fed by hand: a still IMU (1 g up, no rotation) at 1 kHz, the barometer
+// at 50 Hz reading 100 m above sea level, and whatever a test queues.
+struct Bench {
+  EstimatorUkf ukf;
+  Registry reg;
+  MeasurementQueue queue;
+  state_t state;
+  sensorData_t imu;
+  std::uint32_t tick = 1;  // the stabilizer's step; the filter's clock is tick - 1 ms
+  float baro_asl_m = 100.0f;
+
+  Bench() {
+    ukf.register_params(reg);
+    imu.acc = {0, 0, 1};
+    ukf.init();
+  }
+  double log(const char* name) const { return reg.log_value(reg.find_log(name)); }
+  void run(int ms) {
+    for (int i = 0; i < ms; ++i) {
+      if ((tick - 1) % 20 == 0) {
+        Measurement b;
+        b.type = MeasurementType::Barometer;
+        b.distance = baro_asl_m;
+        queue.push(b);
+      }
+      ukf.update(&state, imu, queue, false, tick++);
+    }
+  }
+  // The boot reset, then the bias average over 1000 still samples.
+  void initialize() {
+    for (int i = 0; i < 1100 && !ukf.initializedNav; ++i) run(1);
+  }
+  void push_tof(float m) {
+    Measurement t;
+    t.type = MeasurementType::Tof;
+    t.distance = m;
+    t.std_dev = 0.0025f;  // the zranger2 model below 2.5 m
+    queue.push(t);
+  }
+  void push_flow(float dx, float dy) {
+    Measurement f;
+    f.type = MeasurementType::Flow;
+    f.dpixel_x = dx;
+    f.dpixel_y = dy;
+    f.dt = 0.01f;
+    f.std_dev_flow = 2.0f;
+    queue.push(f);
+  }
+  // A ToF sample at `m` every 25 ms (40 Hz) for `ms`.
+  void hold_tof(float m, int ms) {
+    for (int i = 0; i < ms; i += 25) {
+      push_tof(m);
+      run(25);
+    }
+  }
+};
+
+TEST(UkfFilter, AveragesItsBiasesOverTheFirstThousandSamplesThenRests) {
+  Bench b;
+  b.imu.gyro = {0.5f, -0.3f, 0.2f};  // deg/s left over after the sensor calibration
+  b.imu.acc = {0.01f, 0, 1.02f};     // g
+  b.run(1000);
+  EXPECT_FALSE(b.ukf.initializedNav);
+  EXPECT_EQ(b.log("ukf.rtPred"), 0.0);  // no second has passed yet
+  b.run(2);
+  EXPECT_TRUE(b.ukf.initializedNav);
+  EXPECT_EQ(b.ukf.resetNavigation, 0);  // the boot reset ran and cleared the param
+  b.run(3000);
+  // The offsets were biases: 3 s later the estimate is still at rest, level, at 0.
+  EXPECT_NEAR(b.state.position.x, 0, 1e-3);
+  EXPECT_NEAR(b.state.position.z, 0, 0.02);  // the barometer's zero is its own average
+  EXPECT_NEAR(b.state.attitude.roll, 0, 0.01);
+  EXPECT_NEAR(b.state.attitude.yaw, 0, 0.01);
+  EXPECT_NEAR(b.log("navFilter.omegaX"), 0, 1e-4);
+  EXPECT_NEAR(b.log("navFilter.accZ"), kGravity, 1e-3);  // m/s^2, gravity included
+  // statsCnt: the predictions of the last second, at 100 Hz.
+  EXPECT_NEAR(b.log("ukf.rtPred"), 100, 1);
+  EXPECT_EQ(b.log("ukf.rtUpdate"), 0);  // the real module never reports an update
+  EXPECT_FLOAT_EQ(b.log("navFilter.procTimeFilter"), 0.001f);  // s, one pass a tick
+  EXPECT_EQ(b.log("navFilter.nanCounter"), 0);
+}
+
+TEST(UkfFilter, PredictionIntegratesAccelerationAndRateAndGrowsTheCovariance) {
+  Bench b;
+  b.initialize();
+  const float p_vel0 = b.ukf.covNavFilter[3][3];
+  b.imu.acc = {0.1f, 0, 1};    // 0.981 m/s^2 forward
+  b.imu.gyro = {0, 0, 10.0f};  // 10 deg/s yaw
+  b.run(1000);
+  // Forward in the turning body frame: about 0.98 m/s along a 10 deg arc.
+  const double v = std::hypot(b.ukf.stateNav[3], b.ukf.stateNav[4]);
+  EXPECT_NEAR(v, 0.981, 0.02);
+  EXPECT_NEAR(std::hypot(b.ukf.stateNav[0], b.ukf.stateNav[1]), 0.49, 0.02);
+  EXPECT_NEAR(b.state.attitude.yaw, 10.0, 0.15);        // deg
+  EXPECT_GT(b.ukf.covNavFilter[3][3], p_vel0 + 4e-6f);  // procNoiseA_h over 1 s
+  EXPECT_GT(b.ukf.covNavFilter[8][8], b.ukf.stdDevInitialAtt * b.ukf.stdDevInitialAtt);
+}
+
+TEST(UkfFilter, TofPullsTheHeightAndItsGateRejectsAnOutlierAndTheNextFlow) {
+  Bench b;
+  b.initialize();
+  b.hold_tof(0.5f, 500);
+  EXPECT_NEAR(b.ukf.stateNav[2], 0.5, 0.005);
+  EXPECT_LT(b.ukf.covNavFilter[2][2], 1e-4f);               // from 1 m^2
+  EXPECT_FLOAT_EQ(b.log("sensorFilter.distPred"), 0.5f);    // the measured range (real name)
+  EXPECT_NEAR(b.log("sensorFilter.distMeas"), 0.5, 0.005);  // the predicted one
+  EXPECT_LT(b.log("sensorFilter.innoChTof"), b.ukf.qualGateTof);
+  // A 2 m reading is an outlier: not fused, and the flow after it is kept out.
+  b.push_tof(2.0f);
+  b.push_flow(40, 0);
+  b.run(1);
+  EXPECT_GT(b.log("sensorFilter.innoChTof"), b.ukf.qualGateTof);
+  EXPECT_NEAR(b.ukf.stateNav[2], 0.5, 0.005);
+  EXPECT_NEAR(b.ukf.stateNav[3], 0, 1e-3);
+  // A good ToF lets the flow in again: 40 counts forward at 0.5 m is forward motion.
+  b.push_tof(0.5f);
+  b.push_flow(40, 0);
+  b.run(1);
+  EXPECT_GT(b.ukf.stateNav[3], 0.05);  // m/s
+  EXPECT_NEAR(b.ukf.stateNav[4], 0, 0.01);
+  EXPECT_FLOAT_EQ(b.log("sensorFilter.dxPx"), 40.0f);
+}
+
+TEST(UkfFilter, FlowMovesTheVelocityOnEachAxisWithItsSign) {
+  for (int axis = 0; axis < 2; ++axis) {
+    for (float sign : {1.0f, -1.0f}) {
+      Bench b;
+      b.initialize();
+      b.hold_tof(0.8f, 300);
+      for (int i = 0; i < 20; ++i) {  // 0.2 s of 100 Hz flow
+        b.push_flow(axis == 0 ? 10 * sign : 0, axis == 1 ? 10 * sign : 0);
+        if (i % 3 == 0) b.push_tof(0.8f);
+        b.run(10);
+      }
+      // 10 counts in 10 ms at 0.8 m is about 0.47 m/s by the UKF's model (30 px / 4.2 deg).
+      const float v_along = b.ukf.stateNav[3 + axis], v_across = b.ukf.stateNav[4 - axis];
+      EXPECT_GT(sign * v_along, 0.2f) << axis << " " << sign;
+      EXPECT_LT(sign * v_along, 0.6f) << axis << " " << sign;
+      EXPECT_NEAR(v_across, 0, 0.02) << axis << " " << sign;
+    }
+  }
+}
+
+TEST(UkfFilter, BarometerFusesAroundItsZeroAndItsGateRejectsAJump) {
+  Bench b;
+  b.initialize();  // the zero: 100 m
+  b.baro_asl_m = 101.0f;
+  b.run(40);  // two samples 1 m up: well inside the gate (1 m^2 / (1 + 6.25 m^2))
+  EXPECT_GT(b.ukf.stateNav[2], 0.15);
+  EXPECT_LT(b.ukf.stateNav[2], 0.6);
+  const float z = b.ukf.stateNav[2];
+  b.baro_asl_m = 110.0f;  // a 10 m jump: (10 m)^2 / Pyy is far above 3.64
+  b.run(40);
+  EXPECT_NEAR(b.ukf.stateNav[2], z, 0.01);
+}
+
+TEST(UkfFilter, ResetEstimationStartsOverWithANewBiasAverage) {
+  Bench b;
+  b.initialize();
+  b.hold_tof(0.5f, 200);
+  ASSERT_NEAR(b.ukf.stateNav[2], 0.5, 0.01);
+  const int i = b.reg.find_param("ukf.resetEstimation");
+  ASSERT_TRUE(b.reg.set_param_value(i, 1));
+  b.run(1);
+  EXPECT_EQ(b.reg.param_value(i), 0);  // it clears itself
+  EXPECT_FALSE(b.ukf.initializedNav);
+  EXPECT_EQ(b.ukf.stateNav[2], 0.0f);
+  EXPECT_EQ(b.ukf.covNavFilter[2][2], 1.0f);  // sigmaInitPos_z^2
+  b.hold_tof(0.5f, 500);                      // ignored while it averages
+  EXPECT_EQ(b.ukf.stateNav[2], 0.0f);
+  b.hold_tof(0.5f, 600);
+  EXPECT_TRUE(b.ukf.initializedNav);
+  EXPECT_NEAR(b.ukf.stateNav[2], 0.5, 0.01);
+}
+
+TEST(UkfFilter, ANaNMeasurementIsCountedAndDropped) {
+  Bench b;
+  b.initialize();
+  b.hold_tof(0.5f, 200);
+  float before[EstimatorUkf::kNav];
+  for (int k = 0; k < EstimatorUkf::kNav; ++k) before[k] = b.ukf.stateNav[k];
+  b.push_flow(std::nanf(""), 0);
+  b.run(1);
+  EXPECT_EQ(b.log("navFilter.nanCounter"), 1);
+  for (int k = 0; k < EstimatorUkf::kNav; ++k) {
+    EXPECT_TRUE(std::isfinite(b.ukf.stateNav[k])) << k;
+    EXPECT_NEAR(b.ukf.stateNav[k], before[k], 1e-3) << k;
+  }
+  for (const auto& row : b.ukf.covNavFilter)
+    for (float c : row) EXPECT_TRUE(std::isfinite(c));
+  b.hold_tof(0.51f, 200);  // and it keeps working (a 1 cm step is inside the ToF gate)
+  EXPECT_GT(b.ukf.stateNav[2], 0.503);
+  EXPECT_EQ(b.log("navFilter.nanCounter"), 1);
+}
+
+// The one deviation in the filter's order: the real module keeps the sigma points of the
+// covariance before the bias average (grown by a second of predictions) until its next
+// prediction, and a measurement in that gap turns the covariance NaN for good.
+TEST(UkfFilter, SigmaPointsFollowTheCovarianceRestartedAfterTheBiasAverage) {
+  for (bool recompute : {false, true}) {
+    Bench b;
+    b.ukf.recomputeSigmaAtInit = recompute;
+    b.initialize();  // the tick where the average ended; the next prediction is up to 9 ms on
+    b.push_tof(0.3f);
+    b.push_flow(1, 0);
+    b.run(1);
+    b.hold_tof(0.3f, 500);
+    b.push_tof(0.3f);
+    b.push_flow(40, 0);  // forward motion at 0.3 m
+    b.run(1);
+    bool finite = true;
+    for (const auto& row : b.ukf.covNavFilter)
+      for (float c : row) finite = finite && std::isfinite(c);
+    EXPECT_EQ(finite, recompute);
+    if (recompute) {
+      EXPECT_NEAR(b.ukf.stateNav[2], 0.3, 0.01);
+      EXPECT_GT(b.ukf.stateNav[3], 0.05);
+      EXPECT_EQ(b.log("navFilter.nanCounter"), 0);
+    } else {
+      // Every update is dropped as NaN (or gated out by a NaN gate value): the flow no
+      // longer reaches the velocity.
+      EXPECT_GT(b.log("navFilter.nanCounter"), 0);
+      EXPECT_NEAR(b.ukf.stateNav[3], 0, 1e-3);
+    }
+  }
+}
+
 // The toy quad with a flow deck whose ToF and flow samples follow the deck's convention
 // (tests/firmware/toy_quad.h has none): ToF 40 Hz, flow 100 Hz, barometer 50 Hz.
 SensorInput flow_deck_sample(const ToyQuad& q, std::uint32_t tick) {

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "firmware/crazyflie.h"
@@ -222,6 +223,96 @@ at 1 s: cf1.takeoff(height: 0.5 m, duration: 2 s)
   EXPECT_GT(r.radio.at(2).uplink.delivered, 100);  // 100 Hz poses
   // It climbs on the barometer-and-accelerometer altitude estimate.
   EXPECT_GT(sim.world().truth(0).position_m.z(), 0.2);
+}
+
+// The error-state UKF (stabilizer.estimator = 3) on the flow deck, on the Simbody world:
+// it averages its biases over the still second after the gyro calibration (about 2 s from
+// boot), then takes off on its ToF, holds, steps 0.5 m and lands. Its flow model (30 pixels
+// over 4.2 deg) reads the deck's counts 1.19 times larger than Kalman's model, which the
+// simulated deck follows, so it believes it moves 1.19 times farther than it does and a
+// go_to comes up short by that factor, as on a real drone with a Flow deck v2.
+std::string ukf_flight(int seed) {
+  return R"(
+scenario "ukf on a flow deck"
+duration 16 s
+seed )" + std::to_string(seed) +
+         R"(
+drone cf1 at (0, 0, 0) m { positioning flowdeck; estimator ukf }
+at 3 s: cf1.takeoff(height: 0.8 m, duration: 2 s)
+at 8 s: cf1.go_to(position: (0.5, 0, 0.8) m, duration: 2 s)
+at 13 s: cf1.land(duration: 2 s)
+)";
+}
+
+class UkfFlowDeckFlight : public ::testing::TestWithParam<int> {};
+
+TEST_P(UkfFlowDeckFlight, TakeoffHoldStepLand) {
+  dsl::Scenario s = testing::load(ukf_flight(GetParam()));
+  Simulation sim(s, RunOptions{});
+  ASSERT_TRUE(sim.diagnostics().empty());
+  fw::Crazyflie& cf = sim.firmware(0);
+  ASSERT_STREQ(cf.stack().estimator().name(), "Error State UKF");
+  EXPECT_EQ(*cf.param("stabilizer.estimator"), 3);
+  const fw::EstimatorUkf& ukf = cf.stack().estimator_ukf;
+  const DroneTruth& truth = sim.world().truth(0);
+  run_until(sim, 2.9);
+  EXPECT_TRUE(ukf.initializedNav);
+  Band z, z_err, xy;
+  run_until(sim, 8.0, 6.0, [&] {
+    z.add(truth.position_m.z());
+    z_err.add(std::abs(*cf.log_value("stateEstimate.z") - truth.position_m.z()));
+    xy.add(std::hypot(truth.position_m.x(), truth.position_m.y()));
+  });
+  Band x, x_est;
+  run_until(sim, 13.0, 11.5, [&] {
+    x.add(truth.position_m.x());
+    x_est.add(*cf.log_value("stateEstimate.x"));
+  });
+  std::printf("seed %d: z %.3f..%.3f err %.3f xy %.3f x %.3f..%.3f est %.3f..%.3f\n", GetParam(),
+              z.lo, z.hi, z_err.hi, xy.hi, x.lo, x.hi, x_est.lo, x_est.hi);
+  run_until(sim, 16.0);
+  std::printf("end z %.3f nan %g rtPred %g\n", truth.position_m.z(),
+              *cf.log_value("navFilter.nanCounter"), *cf.log_value("ukf.rtPred"));
+  EXPECT_FALSE(truth.crashed);
+}
+
+INSTANTIATE_TEST_SUITE_P(Seeds, UkfFlowDeckFlight, ::testing::Values(3, 4, 5));
+
+// stabilizer.estimator written at run time, as a client does: Kalman to the UKF on the
+// ground (it averages its biases, then flies), and back to Kalman after landing.
+TEST(UkfFlowDeckFlight, SwitchToThreeAndBackAtRunTime) {
+  dsl::Scenario s = testing::load(R"(
+scenario "switch to the ukf and back"
+duration 26 s
+seed 3
+drone cf1 at (0, 0, 0) m { positioning flowdeck }
+at 4 s: cf1.takeoff(height: 0.8 m, duration: 2 s)
+at 9 s: cf1.land(duration: 2 s)
+at 17 s: cf1.takeoff(height: 0.8 m, duration: 2 s)
+at 23 s: cf1.land(duration: 2 s)
+)");
+  Simulation sim(s, RunOptions{});
+  ASSERT_TRUE(sim.diagnostics().empty());
+  fw::Crazyflie& cf = sim.firmware(0);
+  ASSERT_STREQ(cf.stack().estimator().name(), "Kalman");
+  const DroneTruth& truth = sim.world().truth(0);
+  run_until(sim, 1.5);
+  ASSERT_TRUE(cf.set_param("stabilizer.estimator", 3));
+  run_until(sim, 1.6);
+  EXPECT_STREQ(cf.stack().estimator().name(), "Error State UKF");
+  Band z_ukf;
+  run_until(sim, 9.0, 7.0, [&] { z_ukf.add(truth.position_m.z()); });
+  run_until(sim, 13.0);
+  const double x_landed = truth.position_m.x(), y_landed = truth.position_m.y();
+  ASSERT_TRUE(cf.set_param("stabilizer.estimator", 2));
+  run_until(sim, 13.1);
+  EXPECT_STREQ(cf.stack().estimator().name(), "Kalman");
+  Band z_kalman;
+  run_until(sim, 23.0, 21.0, [&] { z_kalman.add(truth.position_m.z()); });
+  std::printf("ukf z %.3f..%.3f kalman z %.3f..%.3f landed %.3f %.3f\n", z_ukf.lo, z_ukf.hi,
+              z_kalman.lo, z_kalman.hi, x_landed, y_landed);
+  run_until(sim, 26.0);
+  EXPECT_FALSE(truth.crashed);
 }
 
 }  // namespace
