@@ -5,7 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
+#include <iterator>
 #include <string>
 
 #include "firmware/crazyflie.h"
@@ -227,16 +227,13 @@ at 1 s: cf1.takeoff(height: 0.5 m, duration: 2 s)
 
 // The error-state UKF (stabilizer.estimator = 3) on the flow deck, on the Simbody world:
 // it averages its biases over the still second after the gyro calibration (about 2 s from
-// boot), then takes off on its ToF, holds, steps 0.5 m and lands. Its flow model (30 pixels
-// over 4.2 deg) reads the deck's counts 1.19 times larger than Kalman's model, which the
-// simulated deck follows, so it believes it moves 1.19 times farther than it does and a
-// go_to comes up short by that factor, as on a real drone with a Flow deck v2.
-std::string ukf_flight(int seed) {
+// boot), then takes off on its ToF, holds, steps 0.5 m and lands.
+std::string ukf_flight(int seed, bool sensor_noise) {
   return R"(
 scenario "ukf on a flow deck"
 duration 16 s
 seed )" + std::to_string(seed) +
-         R"(
+         (sensor_noise ? "" : "\nworld { sensor_noise off }") + R"(
 drone cf1 at (0, 0, 0) m { positioning flowdeck; estimator ukf }
 at 3 s: cf1.takeoff(height: 0.8 m, duration: 2 s)
 at 8 s: cf1.go_to(position: (0.5, 0, 0.8) m, duration: 2 s)
@@ -244,42 +241,88 @@ at 13 s: cf1.land(duration: 2 s)
 )";
 }
 
-class UkfFlowDeckFlight : public ::testing::TestWithParam<int> {};
+struct UkfFlight {
+  Band z, z_err, xy, x, x_est;
+  double landed_z = 0, nan = 0, rt_pred = 0;
+  bool initialized_before_takeoff = false, crashed = false;
+};
 
-TEST_P(UkfFlowDeckFlight, TakeoffHoldStepLand) {
-  dsl::Scenario s = testing::load(ukf_flight(GetParam()));
+UkfFlight fly_ukf(int seed, bool sensor_noise) {
+  UkfFlight f;
+  dsl::Scenario s = testing::load(ukf_flight(seed, sensor_noise));
   Simulation sim(s, RunOptions{});
-  ASSERT_TRUE(sim.diagnostics().empty());
+  EXPECT_TRUE(sim.diagnostics().empty());
   fw::Crazyflie& cf = sim.firmware(0);
-  ASSERT_STREQ(cf.stack().estimator().name(), "Error State UKF");
+  EXPECT_STREQ(cf.stack().estimator().name(), "Error State UKF");
   EXPECT_EQ(*cf.param("stabilizer.estimator"), 3);
-  const fw::EstimatorUkf& ukf = cf.stack().estimator_ukf;
   const DroneTruth& truth = sim.world().truth(0);
   run_until(sim, 2.9);
-  EXPECT_TRUE(ukf.initializedNav);
-  Band z, z_err, xy;
+  f.initialized_before_takeoff = cf.stack().estimator_ukf.initializedNav;
   run_until(sim, 8.0, 6.0, [&] {
-    z.add(truth.position_m.z());
-    z_err.add(std::abs(*cf.log_value("stateEstimate.z") - truth.position_m.z()));
-    xy.add(std::hypot(truth.position_m.x(), truth.position_m.y()));
+    f.z.add(truth.position_m.z());
+    f.z_err.add(std::abs(*cf.log_value("stateEstimate.z") - truth.position_m.z()));
+    f.xy.add(std::hypot(truth.position_m.x(), truth.position_m.y()));
   });
-  Band x, x_est;
   run_until(sim, 13.0, 11.5, [&] {
-    x.add(truth.position_m.x());
-    x_est.add(*cf.log_value("stateEstimate.x"));
+    f.x.add(truth.position_m.x());
+    f.x_est.add(*cf.log_value("stateEstimate.x"));
   });
-  std::printf("seed %d: z %.3f..%.3f err %.3f xy %.3f x %.3f..%.3f est %.3f..%.3f\n", GetParam(),
-              z.lo, z.hi, z_err.hi, xy.hi, x.lo, x.hi, x_est.lo, x_est.hi);
   run_until(sim, 16.0);
-  std::printf("end z %.3f nan %g rtPred %g\n", truth.position_m.z(),
-              *cf.log_value("navFilter.nanCounter"), *cf.log_value("ukf.rtPred"));
-  EXPECT_FALSE(truth.crashed);
+  f.landed_z = truth.position_m.z();
+  f.nan = *cf.log_value("navFilter.nanCounter");
+  f.rt_pred = *cf.log_value("ukf.rtPred");
+  f.crashed = truth.crashed;
+  return f;
 }
 
-INSTANTIATE_TEST_SUITE_P(Seeds, UkfFlowDeckFlight, ::testing::Values(3, 4, 5));
+// Without sensor noise the flight shows the UKF's flow model: 30 pixels over 4.2 deg reads
+// the deck's counts 1.19 times larger than Kalman's model (35 pixels over 41 deg, 10 counts
+// a pixel), which the simulated deck follows (as the real deck's counts do, by Kalman's
+// calibration), so it believes it moves 1.19 times farther than it does and the 0.5 m step
+// comes up short: measured 0.419 m flown while it believes 0.497 m. Height is the ToF's.
+TEST(UkfFlowDeckFlight, WithoutNoiseAStepComesUpShortByItsFlowScale) {
+  const UkfFlight f = fly_ukf(3, false);
+  EXPECT_TRUE(f.initialized_before_takeoff);
+  EXPECT_GT(f.z.lo, 0.84);  // the PID settles from its takeoff overshoot: 0.849..0.860
+  EXPECT_LT(f.z.hi, 0.87);
+  EXPECT_LT(f.z_err.hi, 0.002);
+  EXPECT_LT(f.xy.hi, 0.002);
+  EXPECT_NEAR(f.x_est.hi, 0.5, 0.01);
+  EXPECT_NEAR(f.x.hi, 0.5 / 1.19, 0.015);
+  EXPECT_LT(f.landed_z, 0.03);
+  EXPECT_EQ(f.nan, 0);
+  EXPECT_NEAR(f.rt_pred, 100, 1);  // Hz
+  EXPECT_FALSE(f.crashed);
+}
+
+class UkfFlowDeckNoisy : public ::testing::TestWithParam<int> {};
+
+// With the sensors' noise the flow deck makes the hover wander, as it does Kalman's (the
+// same seed flies Kalman within about the same bands). Measured over seeds 3, 4, 5: height
+// 0.850..0.865 m with the estimate within 6 mm of it, 4..9 cm from the start during the
+// hold, and after the step 0.29..0.49 m flown while it believes 0.41..0.58 m.
+TEST_P(UkfFlowDeckNoisy, TakeoffHoldStepLand) {
+  const UkfFlight f = fly_ukf(GetParam(), true);
+  EXPECT_TRUE(f.initialized_before_takeoff);
+  EXPECT_GT(f.z.lo, 0.83);
+  EXPECT_LT(f.z.hi, 0.89);
+  EXPECT_LT(f.z_err.hi, 0.012);
+  EXPECT_LT(f.xy.hi, 0.15);
+  EXPECT_GT(f.x.lo, 0.2);
+  EXPECT_LT(f.x.hi, 0.6);
+  EXPECT_GT(f.x_est.lo, 0.35);
+  EXPECT_LT(f.x_est.hi, 0.65);
+  EXPECT_LT(f.landed_z, 0.03);
+  EXPECT_EQ(f.nan, 0);
+  EXPECT_FALSE(f.crashed);
+}
+
+INSTANTIATE_TEST_SUITE_P(Seeds, UkfFlowDeckNoisy, ::testing::Values(3, 4, 5));
 
 // stabilizer.estimator written at run time, as a client does: Kalman to the UKF on the
-// ground (it averages its biases, then flies), and back to Kalman after landing.
+// ground (it restarts, averages its biases, then flies), and back to Kalman after landing
+// (which restarts at kalman.initialX/Y/Z; the UKF no longer runs). Measured: the UKF holds
+// 0.850..0.861 m, Kalman after it 0.842..0.854 m.
 TEST(UkfFlowDeckFlight, SwitchToThreeAndBackAtRunTime) {
   dsl::Scenario s = testing::load(R"(
 scenario "switch to the ukf and back"
@@ -294,24 +337,34 @@ at 23 s: cf1.land(duration: 2 s)
   Simulation sim(s, RunOptions{});
   ASSERT_TRUE(sim.diagnostics().empty());
   fw::Crazyflie& cf = sim.firmware(0);
+  const fw::EstimatorUkf& ukf = cf.stack().estimator_ukf;
   ASSERT_STREQ(cf.stack().estimator().name(), "Kalman");
   const DroneTruth& truth = sim.world().truth(0);
   run_until(sim, 1.5);
   ASSERT_TRUE(cf.set_param("stabilizer.estimator", 3));
   run_until(sim, 1.6);
   EXPECT_STREQ(cf.stack().estimator().name(), "Error State UKF");
+  EXPECT_FALSE(ukf.initializedNav);  // averaging its biases
+  run_until(sim, 3.9);
+  EXPECT_TRUE(ukf.initializedNav);
   Band z_ukf;
   run_until(sim, 9.0, 7.0, [&] { z_ukf.add(truth.position_m.z()); });
   run_until(sim, 13.0);
-  const double x_landed = truth.position_m.x(), y_landed = truth.position_m.y();
   ASSERT_TRUE(cf.set_param("stabilizer.estimator", 2));
   run_until(sim, 13.1);
   EXPECT_STREQ(cf.stack().estimator().name(), "Kalman");
+  EXPECT_EQ(*cf.param("stabilizer.estimator"), 2);
+  float frozen[fw::EstimatorUkf::kNav];
+  std::copy(std::begin(ukf.stateNav), std::end(ukf.stateNav), frozen);
   Band z_kalman;
   run_until(sim, 23.0, 21.0, [&] { z_kalman.add(truth.position_m.z()); });
-  std::printf("ukf z %.3f..%.3f kalman z %.3f..%.3f landed %.3f %.3f\n", z_ukf.lo, z_ukf.hi,
-              z_kalman.lo, z_kalman.hi, x_landed, y_landed);
+  EXPECT_GT(z_ukf.lo, 0.82);
+  EXPECT_LT(z_ukf.hi, 0.89);
+  EXPECT_GT(z_kalman.lo, 0.82);
+  EXPECT_LT(z_kalman.hi, 0.89);
+  EXPECT_TRUE(std::equal(std::begin(frozen), std::end(frozen), std::begin(ukf.stateNav)));
   run_until(sim, 26.0);
+  EXPECT_LT(truth.position_m.z(), 0.03);
   EXPECT_FALSE(truth.crashed);
 }
 
