@@ -5,11 +5,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <iterator>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "firmware/crazyflie.h"
 #include "firmware/stack.h"
+#include "runtime/report/json_report.h"
 #include "runtime/sim/simulation.h"
 #include "runtime/world/world.h"
 #include "tests/runtime/scenario_fixture.h"
@@ -366,6 +370,53 @@ at 23 s: cf1.land(duration: 2 s)
   run_until(sim, 26.0);
   EXPECT_LT(truth.position_m.z(), 0.03);
   EXPECT_FALSE(truth.crashed);
+}
+
+// scenarios/estimators/ukf_flowdeck.scn, the suite's UKF flight: it passes, flies the same
+// report twice (byte for byte, timing aside), and fails, naming cf1, when cf1 breaks it:
+// with its ToF gate shut (no ToF and so no flow fused: it dead-reckons on the IMU and the
+// barometer) or its error state never folded back (ukf.useNavFilter = 0), it misses the
+// step box and leaves the fence; sent too far, likewise.
+std::string ukf_scenario_file() {
+  std::ifstream in(std::string(CRAZYSIM_SOURCE_DIR) + "/scenarios/estimators/ukf_flowdeck.scn");
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+std::string replaced(std::string s, const std::string& from, const std::string& to) {
+  const std::size_t at = s.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) s.replace(at, from.size(), to);
+  return s;
+}
+
+TEST(UkfFlowDeckScenario, PassesAndFailsWhenItsDroneBreaksIt) {
+  const std::string text = ukf_scenario_file();
+  ASSERT_FALSE(text.empty());
+  const RunResult r = testing::fly(text);
+  ASSERT_EQ(r.expectations.size(), 6u);
+  for (const auto& e : r.expectations) EXPECT_EQ(e.verdict, Verdict::Pass) << e.name;
+  RunResult again = testing::fly(text);
+  again.timing = r.timing;
+  EXPECT_EQ(report::json_report({r}), report::json_report({again}));
+
+  const std::string mutants[] = {
+      replaced(text, "  estimator ukf\n", "  estimator ukf\n  param \"ukf.qualityGateTof\" = 0\n"),
+      replaced(text, "  estimator ukf\n", "  estimator ukf\n  param \"ukf.useNavFilter\" = 0\n"),
+      replaced(text, "go_to(position: (0.5, 0, 0.8) m", "go_to(position: (0.9, 0, 0.8) m"),
+  };
+  for (const std::string& m : mutants) {
+    const RunResult broken = testing::fly(m);
+    int failed = 0;
+    for (const auto& e : broken.expectations) {
+      if (e.verdict != Verdict::Fail) continue;
+      ++failed;
+      EXPECT_EQ(e.worst_drones, std::vector<std::string>{"cf1"}) << e.name;
+    }
+    EXPECT_GE(failed, 2) << m;
+    EXPECT_EQ(broken.verdict, Verdict::Fail) << m;
+  }
 }
 
 }  // namespace
