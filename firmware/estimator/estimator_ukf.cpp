@@ -63,15 +63,6 @@ void quat_to_euler(const float* q, float* e) {  // rad: roll, pitch (standard si
 }
 }  // namespace
 
-void EstimatorUkf::RateCounter::update(std::uint32_t now_ms) {
-  const std::uint32_t dt_ms = now_ms - latestAveragingMs;
-  if (dt_ms > 1000) {  // ONE_SECOND
-    latestRate = static_cast<float>(count - latestCount) / (static_cast<float>(dt_ms) / 1000.0f);
-    latestCount = count;
-    latestAveragingMs = now_ms;
-  }
-}
-
 EstimatorUkf::EstimatorUkf() { navigation_init(); }
 
 void EstimatorUkf::init() {
@@ -184,7 +175,7 @@ void EstimatorUkf::task(const sensorData_t& sensors, MeasurementQueue& queue,
       gyroAverage_[k] = gyro[k];
     }
     lastPrediction_ = now_ms;
-    ++predictionCounter_.count;
+    predictionCounter_.event();
     nextPrediction_ = now_ms + kPredictionPeriodMs;
   }
 
@@ -205,9 +196,6 @@ void EstimatorUkf::task(const sensorData_t& sensors, MeasurementQueue& queue,
   procTime_ = taskRan_ ? static_cast<float>(now_ms - lastTaskMs_) / 1000.0f : 0.0f;
   lastTaskMs_ = now_ms;
   taskRan_ = true;
-  for (RateCounter* c : {&updateCounter_, &predictionCounter_, &baroUpdateCounter_,
-                         &finalizeCounter_, &appendedCounter_, &notAppendedCounter_})
-    c->update(now_ms);
 }
 
 void EstimatorUkf::update_queued_measurements(MeasurementQueue& queue) {
@@ -562,18 +550,18 @@ void EstimatorUkf::register_params(Registry& r) {
 
   // Rate counters (statsCnt): events per second over the last second.
   g = "ukf";
-  r.log_float(g, "rtUpdate", &updateCounter_.latestRate)
-      .describe("Hz", "UKF update passes that report an update (the module never reports one: 0)");
-  r.log_float(g, "rtPred", &predictionCounter_.latestRate)
-      .describe("Hz", "UKF predictions per second");
-  r.log_float(g, "rtBaro", &baroUpdateCounter_.latestRate)
-      .describe("Hz", "UKF barometer updates counter (never counted: 0)");
-  r.log_float(g, "rtFinal", &finalizeCounter_.latestRate)
-      .describe("Hz", "UKF finalize counter (never counted: 0)");
-  r.log_float(g, "rtApnd", &appendedCounter_.latestRate)
-      .describe("Hz", "UKF queued-measurement counter (never counted: 0)");
-  r.log_float(g, "rtRej", &notAppendedCounter_.latestRate)
-      .describe("Hz", "UKF rejected-measurement counter (never counted: 0)");
+  r.log_float(g, "rtUpdate", updateCounter_.rate_ptr())
+      .describe("1/s", "UKF update passes that report an update (the module never reports one: 0)");
+  r.log_float(g, "rtPred", predictionCounter_.rate_ptr())
+      .describe("1/s", "UKF predictions per second");
+  r.log_float(g, "rtBaro", baroUpdateCounter_.rate_ptr())
+      .describe("1/s", "UKF barometer updates counter (never counted: 0)");
+  r.log_float(g, "rtFinal", finalizeCounter_.rate_ptr())
+      .describe("1/s", "UKF finalize counter (never counted: 0)");
+  r.log_float(g, "rtApnd", appendedCounter_.rate_ptr())
+      .describe("1/s", "UKF queued-measurement counter (never counted: 0)");
+  r.log_float(g, "rtRej", notAppendedCounter_.rate_ptr())
+      .describe("1/s", "UKF rejected-measurement counter (never counted: 0)");
 }
 
 }  // namespace crazysim::fw

@@ -15,13 +15,13 @@
 //
 // Deviations (firmware/README.md lists them): the sigma points are recomputed when the
 // bias average ends (see task()); the flow model reads the last prediction's gyro average
-// (the real one reads a stack variable that is only set on prediction ticks); the rate
-// logs are updated on the task's ticks rather than when read.
+// (the real one reads a stack variable that is only set on prediction ticks).
 #pragma once
 
 #include <cstdint>
 
 #include "firmware/estimator/estimator.h"
+#include "firmware/stats_counter.h"
 
 namespace crazysim::fw {
 
@@ -43,6 +43,13 @@ class EstimatorUkf final : public Estimator {
               std::uint32_t tick) override;
   const char* name() const override { return "Error State UKF"; }
   void register_params(Registry& r);
+  // The rate logs (ukf.rt*) take a new rate when read (Stack::update_rate_logs), whichever
+  // estimator runs: a stopped filter's fall to 0, as statsCnt's.
+  void update_rates(std::uint32_t now_ms) {
+    for (RateCounter* c : {&updateCounter_, &predictionCounter_, &baroUpdateCounter_,
+                           &finalizeCounter_, &appendedCounter_, &notAppendedCounter_})
+      c->update(now_ms);
+  }
 
   // ukf.* params, the real defaults.
   std::uint8_t resetNavigation = 1;  // ukf.resetEstimation: the task resets and clears it
@@ -72,13 +79,6 @@ class EstimatorUkf final : public Estimator {
   bool recomputeSigmaAtInit = true;
 
  private:
-  // statsCntRateCounter_t: events per second, recomputed once more than a second passed.
-  struct RateCounter {
-    std::uint32_t count = 0, latestCount = 0, latestAveragingMs = 0;
-    float latestRate = 0;
-    void update(std::uint32_t now_ms);
-  };
-
   void task(const sensorData_t& sensors, MeasurementQueue& queue, std::uint32_t now_ms);
   void navigation_init();
   void init_state_and_covariance();  // the strapdown state at rest, the initial covariance
@@ -119,8 +119,10 @@ class EstimatorUkf final : public Estimator {
   float meas_NX_ = 0, meas_NY_ = 0, pred_NX_ = 0, pred_NY_ = 0, predDist_ = 0, measDist_ = 0;
   float baroOut_ = 0, innoCheckFlow_x_ = 0, innoCheckFlow_y_ = 0, innoCheckTof_ = 0;
   float distanceTWR_ = 0;
-  RateCounter updateCounter_, predictionCounter_, baroUpdateCounter_, finalizeCounter_,
-      appendedCounter_, notAppendedCounter_;
+  // The module's own statsCnt counters, over 1 s. Only predictions are counted; the update
+  // pass never reports an update, and the other four have no events in the module.
+  RateCounter updateCounter_{1000}, predictionCounter_{1000}, baroUpdateCounter_{1000},
+      finalizeCounter_{1000}, appendedCounter_{1000}, notAppendedCounter_{1000};
 };
 
 }  // namespace crazysim::fw

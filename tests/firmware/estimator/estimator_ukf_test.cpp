@@ -79,7 +79,11 @@ struct Bench {
     imu.acc = {0, 0, 1};
     ukf.init();
   }
-  double log(const char* name) const { return reg.log_value(reg.find_log(name)); }
+  // A read by name, as a client's: the rate logs take their rate first.
+  double log(const char* name) {
+    ukf.update_rates(tick - 1);
+    return reg.log_value(reg.find_log(name));
+  }
   void run(int ms) {
     for (int i = 0; i < ms; ++i) {
       if ((tick - 1) % 20 == 0) {
@@ -339,8 +343,17 @@ TEST(Ukf, AtRestBiasesThenAStillEstimate) {
   EXPECT_NEAR(*cf.log_value("stateEstimate.z"), 0, 0.02);
   EXPECT_NEAR(*cf.log_value("stateEstimate.roll"), 0, 0.1);
   EXPECT_NEAR(*cf.log_value("stateEstimate.qw"), 1, 1e-4);
-  EXPECT_NEAR(*cf.log_value("ukf.rtPred"), 100, 1);  // predictions per second
   EXPECT_EQ(*cf.log_value("navFilter.nanCounter"), 0);
+  // statsCnt's rule: a read takes the rate over the time since the last rate.
+  cf.log_value("ukf.rtPred");
+  fly_flow(cf, q, 1100);
+  EXPECT_NEAR(*cf.log_value("ukf.rtPred"), 100, 1);  // predictions per second
+  // Switched away, the UKF stops: its rate falls to 0 when read, its estimate stays.
+  ASSERT_TRUE(cf.set_param("stabilizer.estimator", 2));
+  const float z = cf.stack().estimator_ukf.stateNav[2];
+  fly_flow(cf, q, 1100);
+  EXPECT_EQ(*cf.log_value("ukf.rtPred"), 0);
+  EXPECT_EQ(cf.stack().estimator_ukf.stateNav[2], z);
 }
 
 // Closed loop on the flow deck: takeoff, hold, a go_to, land. The UKF's flow model
