@@ -120,6 +120,7 @@ class Evaluator final : public BlockRunner {
   void exec_import(const ast::Stmt& s, Context ctx);
   void finish_checks();
   void warn_untracked_setpoints();
+  void warn_ukf_drones();
   void error(SourceRange where, const std::string& message, const std::string& help = "") {
     diag_.error(where, message, help);
   }
@@ -228,6 +229,7 @@ void Evaluator::finish_checks() {
   }
   diag_.set_file(main_.source.get());
   warn_untracked_setpoints();
+  warn_ukf_drones();
   if (state_.saw_seed_share && !plan_.seed_swept) {
     diag_.set_file(state_.seed_share_file);
     error(state_.seed_share_where, "`in ... of seeds` needs a sweep over the seed",
@@ -255,6 +257,39 @@ void Evaluator::warn_untracked_setpoints() {
                   "the firmware's Mellinger controller follows position setpoints only; fly "
                   "these drones with `controller pid`, or use `go_to` or `follow`");
   }
+}
+
+// The real firmware's UKF fuses only a flow deck's ToF and flow and the barometer (no
+// motion capture), and starts its estimate at the origin, level, facing +x (it has no
+// initial-position params): elsewhere its drone flies wherever its dead reckoning takes it.
+void Evaluator::warn_ukf_drones() {
+  const Scenario& sc = *state_.scenario;
+  std::vector<std::string> no_deck, off_origin;
+  SourceRange first_no_deck, first_off_origin;
+  for (const auto& d : sc.drones) {
+    if (d.estimator != EstimatorKind::Ukf) continue;
+    const PositioningSpec& p = d.positioning ? *d.positioning : sc.positioning;
+    if (p.kind != PositioningSpec::Kind::FlowDeck) {
+      if (no_deck.empty()) first_no_deck = d.where;
+      no_deck.push_back(d.name);
+    }
+    if (d.position_m.x != 0 || d.position_m.y != 0 || d.position_m.z != 0 || d.yaw_rad != 0) {
+      if (off_origin.empty()) first_off_origin = d.where;
+      off_origin.push_back(d.name);
+    }
+  }
+  if (!no_deck.empty())
+    diag_.warning(first_no_deck,
+                  "the UKF of " + list_names(no_deck, 4) +
+                      " fuses no motion capture or perfect positioning: it dead-reckons",
+                  "the firmware's UKF fuses a flow deck's ToF and flow and the barometer only; "
+                  "give these drones `positioning flowdeck`, or fly them with `estimator kalman`");
+  if (!off_origin.empty())
+    diag_.warning(first_off_origin,
+                  "the UKF of " + list_names(off_origin, 4) +
+                      " starts its estimate at (0, 0, 0) m, yaw 0, not where the drone starts",
+                  "the firmware's UKF has no initial position (Kalman has kalman.initialX/Y/Z): "
+                  "its positions are relative to its start; start it at the origin with yaw 0");
 }
 
 void Evaluator::exec_block(const ast::Block& block, Context ctx) {

@@ -121,5 +121,27 @@ TEST_F(Drones, Errors) {
             "4:7 `all` is reserved and cannot name a drone\n");
 }
 
+// The UKF fuses only a flow deck (and the barometer) and starts its estimate at the origin:
+// a UKF drone without the deck, or starting elsewhere, gets a warning (it still flies).
+TEST_F(Drones, AUkfDroneWithoutAFlowDeckOrAwayFromTheOriginIsAWarning) {
+  const std::string head = "scenario \"t\"\nduration 20 s\n";
+  LoadResult fine =
+      load_ok(head + "drone cf9 at (0, 0, 0) m { positioning flowdeck; estimator ukf }\n", false);
+  EXPECT_TRUE(fine.diagnostics.empty()) << testing::diagnostics_text(fine);
+  LoadResult r = load_ok(head +
+                             "drone cf8 at (0, 0, 0) m { estimator ukf }\n"
+                             "drone cf9 at (1, 0, 0) m { positioning flowdeck; estimator ukf }\n",
+                         false);
+  ASSERT_EQ(r.diagnostics.size(), 2u) << testing::diagnostics_text(r);
+  for (const auto& d : r.diagnostics) EXPECT_EQ(d.severity, Diagnostic::Severity::Warning);
+  EXPECT_EQ(r.diagnostics[0].message,
+            "the UKF of `cf8` fuses no motion capture or perfect positioning: it dead-reckons");
+  EXPECT_EQ(r.diagnostics[1].message,
+            "the UKF of `cf9` starts its estimate at (0, 0, 0) m, yaw 0, not where the drone "
+            "starts");
+  EXPECT_EQ(r.diagnostics[0].where.line, 3);
+  EXPECT_EQ(r.diagnostics[1].where.line, 4);
+}
+
 }  // namespace
 }  // namespace crazysim::dsl
