@@ -26,6 +26,7 @@
 #include "firmware/estimator/estimator_complementary.h"
 #include "firmware/estimator/estimator_kalman.h"
 #include "firmware/estimator/estimator_out_of_tree.h"
+#include "firmware/estimator/estimator_ukf.h"
 #include "firmware/estimator/measurements.h"
 #include "firmware/high_level_commander.h"
 #include "firmware/platform/props.h"
@@ -134,6 +135,7 @@ class Stack {
   EstimatorComplementary estimator_complementary;
   EstimatorKalman estimator_kalman;
   EstimatorOutOfTree estimator_oot;
+  EstimatorUkf estimator_ukf;
   ControllerPid controller_pid;
   ControllerMellinger controller_mellinger;
   ControllerIndi controller_indi;
@@ -197,6 +199,8 @@ class Stack {
   // The statsCnt.c rate logs take a new rate when read (by a log block or by name).
   void update_rate_logs(std::uint32_t now_ms);
   void register_all();
+  Estimator* estimator_of(std::uint8_t type);  // nullptr for an unknown value
+  void update_ukf(const SensorInput& in);
 
   // The controller table (controller.c): indexed by stabilizer.controller.
   std::array<Controller*, ControllerType_COUNT> controllers_{};

@@ -6,10 +6,15 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <iterator>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "firmware/crazyflie.h"
 #include "firmware/stack.h"
+#include "runtime/report/json_report.h"
 #include "runtime/sim/simulation.h"
 #include "runtime/world/world.h"
 #include "tests/runtime/scenario_fixture.h"
@@ -265,6 +270,196 @@ at 1 s: cf1.takeoff(height: 0.5 m, duration: 2 s)
   EXPECT_GT(r.radio.at(2).uplink.delivered, 100);  // 100 Hz poses
   // It climbs on the barometer-and-accelerometer altitude estimate.
   EXPECT_GT(sim.world().truth(0).position_m.z(), 0.2);
+}
+
+// The error-state UKF (stabilizer.estimator = 3) on the flow deck, on the Simbody world:
+// it averages its biases over the still second after the gyro calibration (about 2 s from
+// boot), then takes off on its ToF, holds, steps 0.5 m and lands.
+std::string ukf_flight(int seed, bool sensor_noise) {
+  return R"(
+scenario "ukf on a flow deck"
+duration 16 s
+seed )" + std::to_string(seed) +
+         (sensor_noise ? "" : "\nworld { sensor_noise off }") + R"(
+drone cf1 at (0, 0, 0) m { positioning flowdeck; estimator ukf }
+at 3 s: cf1.takeoff(height: 0.8 m, duration: 2 s)
+at 8 s: cf1.go_to(position: (0.5, 0, 0.8) m, duration: 2 s)
+at 13 s: cf1.land(duration: 2 s)
+)";
+}
+
+struct UkfFlight {
+  Band z, z_err, xy, x, x_est;
+  double landed_z = 0, nan = 0, rt_pred = 0;
+  bool initialized_before_takeoff = false, crashed = false;
+};
+
+UkfFlight fly_ukf(int seed, bool sensor_noise) {
+  UkfFlight f;
+  dsl::Scenario s = testing::load(ukf_flight(seed, sensor_noise));
+  Simulation sim(s, RunOptions{});
+  EXPECT_TRUE(sim.diagnostics().empty());
+  fw::Crazyflie& cf = sim.firmware(0);
+  EXPECT_STREQ(cf.stack().estimator().name(), "Error State UKF");
+  EXPECT_EQ(*cf.param("stabilizer.estimator"), 3);
+  const DroneTruth& truth = sim.world().truth(0);
+  run_until(sim, 2.9);
+  f.initialized_before_takeoff = cf.stack().estimator_ukf.initializedNav;
+  run_until(sim, 8.0, 6.0, [&] {
+    f.z.add(truth.position_m.z());
+    f.z_err.add(std::abs(*cf.log_value("stateEstimate.z") - truth.position_m.z()));
+    f.xy.add(std::hypot(truth.position_m.x(), truth.position_m.y()));
+  });
+  run_until(sim, 13.0, 11.5, [&] {
+    f.x.add(truth.position_m.x());
+    f.x_est.add(*cf.log_value("stateEstimate.x"));
+  });
+  run_until(sim, 16.0);
+  f.landed_z = truth.position_m.z();
+  f.nan = *cf.log_value("navFilter.nanCounter");
+  f.rt_pred = *cf.log_value("ukf.rtPred");
+  f.crashed = truth.crashed;
+  return f;
+}
+
+// Without sensor noise the flight shows the UKF's flow model: 30 pixels over 4.2 deg reads
+// the deck's counts 1.19 times larger than Kalman's model (35 pixels over 41 deg, 10 counts
+// a pixel), which the simulated deck follows (as the real deck's counts do, by Kalman's
+// calibration), so it believes it moves 1.19 times farther than it does and the 0.5 m step
+// comes up short: measured 0.419 m flown while it believes 0.497 m. Height is the ToF's.
+TEST(UkfFlowDeckFlight, WithoutNoiseAStepComesUpShortByItsFlowScale) {
+  const UkfFlight f = fly_ukf(3, false);
+  EXPECT_TRUE(f.initialized_before_takeoff);
+  EXPECT_GT(f.z.lo, 0.84);  // the PID settles from its takeoff overshoot: 0.849..0.860
+  EXPECT_LT(f.z.hi, 0.87);
+  EXPECT_LT(f.z_err.hi, 0.002);
+  EXPECT_LT(f.xy.hi, 0.002);
+  EXPECT_NEAR(f.x_est.hi, 0.5, 0.01);
+  EXPECT_NEAR(f.x.hi, 0.5 / 1.19, 0.015);
+  EXPECT_LT(f.landed_z, 0.03);
+  EXPECT_EQ(f.nan, 0);
+  EXPECT_NEAR(f.rt_pred, 100, 1);  // Hz
+  EXPECT_FALSE(f.crashed);
+}
+
+class UkfFlowDeckNoisy : public ::testing::TestWithParam<int> {};
+
+// With the sensors' noise the flow deck makes the hover wander, as it does Kalman's (the
+// same seed flies Kalman within about the same bands). Measured over seeds 3, 4, 5: height
+// 0.850..0.865 m with the estimate within 6 mm of it, 4..9 cm from the start during the
+// hold, and after the step 0.29..0.49 m flown while it believes 0.41..0.58 m.
+TEST_P(UkfFlowDeckNoisy, TakeoffHoldStepLand) {
+  const UkfFlight f = fly_ukf(GetParam(), true);
+  EXPECT_TRUE(f.initialized_before_takeoff);
+  EXPECT_GT(f.z.lo, 0.83);
+  EXPECT_LT(f.z.hi, 0.89);
+  EXPECT_LT(f.z_err.hi, 0.012);
+  EXPECT_LT(f.xy.hi, 0.15);
+  EXPECT_GT(f.x.lo, 0.2);
+  EXPECT_LT(f.x.hi, 0.6);
+  EXPECT_GT(f.x_est.lo, 0.35);
+  EXPECT_LT(f.x_est.hi, 0.65);
+  EXPECT_LT(f.landed_z, 0.03);
+  EXPECT_EQ(f.nan, 0);
+  EXPECT_FALSE(f.crashed);
+}
+
+INSTANTIATE_TEST_SUITE_P(Seeds, UkfFlowDeckNoisy, ::testing::Values(3, 4, 5));
+
+// stabilizer.estimator written at run time, as a client does: Kalman to the UKF on the
+// ground (it restarts, averages its biases, then flies), and back to Kalman after landing
+// (which restarts at kalman.initialX/Y/Z; the UKF no longer runs). Measured: the UKF holds
+// 0.850..0.861 m, Kalman after it 0.842..0.854 m.
+TEST(UkfFlowDeckFlight, SwitchToThreeAndBackAtRunTime) {
+  dsl::Scenario s = testing::load(R"(
+scenario "switch to the ukf and back"
+duration 26 s
+seed 3
+drone cf1 at (0, 0, 0) m { positioning flowdeck }
+at 4 s: cf1.takeoff(height: 0.8 m, duration: 2 s)
+at 9 s: cf1.land(duration: 2 s)
+at 17 s: cf1.takeoff(height: 0.8 m, duration: 2 s)
+at 23 s: cf1.land(duration: 2 s)
+)");
+  Simulation sim(s, RunOptions{});
+  ASSERT_TRUE(sim.diagnostics().empty());
+  fw::Crazyflie& cf = sim.firmware(0);
+  const fw::EstimatorUkf& ukf = cf.stack().estimator_ukf;
+  ASSERT_STREQ(cf.stack().estimator().name(), "Kalman");
+  const DroneTruth& truth = sim.world().truth(0);
+  run_until(sim, 1.5);
+  ASSERT_TRUE(cf.set_param("stabilizer.estimator", 3));
+  run_until(sim, 1.6);
+  EXPECT_STREQ(cf.stack().estimator().name(), "Error State UKF");
+  EXPECT_FALSE(ukf.initializedNav);  // averaging its biases
+  run_until(sim, 3.9);
+  EXPECT_TRUE(ukf.initializedNav);
+  Band z_ukf;
+  run_until(sim, 9.0, 7.0, [&] { z_ukf.add(truth.position_m.z()); });
+  run_until(sim, 13.0);
+  ASSERT_TRUE(cf.set_param("stabilizer.estimator", 2));
+  run_until(sim, 13.1);
+  EXPECT_STREQ(cf.stack().estimator().name(), "Kalman");
+  EXPECT_EQ(*cf.param("stabilizer.estimator"), 2);
+  float frozen[fw::EstimatorUkf::kNav];
+  std::copy(std::begin(ukf.stateNav), std::end(ukf.stateNav), frozen);
+  Band z_kalman;
+  run_until(sim, 23.0, 21.0, [&] { z_kalman.add(truth.position_m.z()); });
+  EXPECT_GT(z_ukf.lo, 0.82);
+  EXPECT_LT(z_ukf.hi, 0.89);
+  EXPECT_GT(z_kalman.lo, 0.82);
+  EXPECT_LT(z_kalman.hi, 0.89);
+  EXPECT_TRUE(std::equal(std::begin(frozen), std::end(frozen), std::begin(ukf.stateNav)));
+  run_until(sim, 26.0);
+  EXPECT_LT(truth.position_m.z(), 0.03);
+  EXPECT_FALSE(truth.crashed);
+}
+
+// scenarios/estimators/ukf_flowdeck.scn, the suite's UKF flight: it passes, flies the same
+// report twice (byte for byte, timing aside), and fails, naming cf1, when cf1 breaks it:
+// with its ToF gate shut (no ToF and so no flow fused: it dead-reckons on the IMU and the
+// barometer) or its error state never folded back (ukf.useNavFilter = 0), it misses the
+// step box and leaves the fence; sent too far, likewise.
+std::string ukf_scenario_file() {
+  std::ifstream in(std::string(CRAZYSIM_SOURCE_DIR) + "/scenarios/estimators/ukf_flowdeck.scn");
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+std::string replaced(std::string s, const std::string& from, const std::string& to) {
+  const std::size_t at = s.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) s.replace(at, from.size(), to);
+  return s;
+}
+
+TEST(UkfFlowDeckScenario, PassesAndFailsWhenItsDroneBreaksIt) {
+  const std::string text = ukf_scenario_file();
+  ASSERT_FALSE(text.empty());
+  const RunResult r = testing::fly(text);
+  ASSERT_EQ(r.expectations.size(), 6u);
+  for (const auto& e : r.expectations) EXPECT_EQ(e.verdict, Verdict::Pass) << e.name;
+  RunResult again = testing::fly(text);
+  again.timing = r.timing;
+  EXPECT_EQ(report::json_report({r}), report::json_report({again}));
+
+  const std::string mutants[] = {
+      replaced(text, "  estimator ukf\n", "  estimator ukf\n  param \"ukf.qualityGateTof\" = 0\n"),
+      replaced(text, "  estimator ukf\n", "  estimator ukf\n  param \"ukf.useNavFilter\" = 0\n"),
+      replaced(text, "go_to(position: (0.5, 0, 0.8) m", "go_to(position: (0.9, 0, 0.8) m"),
+  };
+  for (const std::string& m : mutants) {
+    const RunResult broken = testing::fly(m);
+    int failed = 0;
+    for (const auto& e : broken.expectations) {
+      if (e.verdict != Verdict::Fail) continue;
+      ++failed;
+      EXPECT_EQ(e.worst_drones, std::vector<std::string>{"cf1"}) << e.name;
+    }
+    EXPECT_GE(failed, 2) << m;
+    EXPECT_EQ(broken.verdict, Verdict::Fail) << m;
+  }
 }
 
 }  // namespace
