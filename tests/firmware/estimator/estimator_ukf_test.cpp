@@ -45,6 +45,20 @@ TEST(Ukf, ParamsAndLogsOfTheRealFirmwareWithItsDefaults) {
             VarType::Uint32);
   EXPECT_EQ(r.logs()[static_cast<std::size_t>(r.find_log("navFilter.recAnchorId"))].type,
             VarType::Uint8);
+  // Units: the firmware's, on every physical quantity.
+  auto param_unit = [&](const char* n) { return r.params()[r.find_param(n)].unit; };
+  auto log_unit = [&](const char* n) { return r.logs()[r.find_log(n)].unit; };
+  EXPECT_EQ(param_unit("ukf.sigmaInitPos_xy"), "m");
+  EXPECT_EQ(param_unit("ukf.sigmaInitAtt"), "rad");
+  EXPECT_EQ(param_unit("ukf.procNoiseA_h"), "m^2/s^3");
+  EXPECT_EQ(param_unit("ukf.baroNoise"), "m^2");
+  EXPECT_EQ(log_unit("navFilter.posZ"), "m");
+  EXPECT_EQ(log_unit("navFilter.accX"), "m/s^2");
+  EXPECT_EQ(log_unit("navFilter.omegaZ"), "rad/s");
+  EXPECT_EQ(log_unit("navFilter.Psi"), "deg");
+  EXPECT_EQ(log_unit("navFilter.procTimeFilter"), "s");
+  EXPECT_EQ(log_unit("sensorFilter.dxPx"), "counts");
+  EXPECT_EQ(log_unit("ukf.rtPred"), "1/s");
 }
 
 TEST(Ukf, SelectedByParamAndBoot) {
