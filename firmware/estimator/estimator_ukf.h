@@ -19,6 +19,7 @@
 #pragma once
 
 #include <cstdint>
+#include <initializer_list>
 
 #include "firmware/estimator/estimator.h"
 #include "firmware/stats_counter.h"
@@ -58,7 +59,7 @@ class EstimatorUkf final : public Estimator {
   float stdDevInitialPosition_z = 1.0f;                    // m
   float stdDevInitialVelocity = 0.0001f;                   // m/s
   float stdDevInitialAtt = 0.01f;                          // rad
-  float procA_h = 4.4755e-6f, procA_z = 3.4137e-5f;        // (m/s^2)^2 s
+  float procA_h = 4.4755e-6f, procA_z = 3.4137e-5f;        // m^2/s^3
   float procVel_h = 0.0f, procVel_z = 0.0f;                // registered, unused (as the real)
   float procRate_h = 9.2495e-7f, procRate_z = 2.3124e-7f;  // rad^2/s
   float measNoiseBaro = 6.25f;                             // m^2
