@@ -135,9 +135,9 @@ void EstimatorUkf::end_bias_average(std::uint32_t now_ms) {
   init_state_and_covariance();
   lastPrediction_ = now_ms;
   // Deviation: the sigma points follow the restarted covariance at once. The real module
-  // keeps those of the grown pre-average covariance until its next prediction, and a flow
-  // sample in between (up to 9 ms, flow comes at 100 Hz) then drives the velocity variance
-  // negative: the covariance turns NaN for good (measured: tests/firmware/estimator).
+  // keeps those of the grown pre-average covariance until its next prediction (up to 9 ms
+  // on), and a ToF or flow sample in between then drives a variance negative: the
+  // covariance turns NaN for good (UkfFilter.SigmaPointsFollowTheCovariance... shows it).
   if (recomputeSigmaAtInit) compute_sigma_points();
 }
 
