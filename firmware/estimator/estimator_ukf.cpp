@@ -136,8 +136,9 @@ void EstimatorUkf::end_bias_average(std::uint32_t now_ms) {
   lastPrediction_ = now_ms;
   // Deviation: the sigma points follow the restarted covariance at once. The real module
   // keeps those of the grown pre-average covariance until its next prediction (up to 9 ms
-  // on), and a ToF or flow sample in between then drives a variance negative: the
-  // covariance turns NaN for good (UkfFilter.SigmaPointsFollowTheCovariance... shows it).
+  // on), and a measurement in between (the test queues a ToF and a flow sample) then
+  // drives a variance negative: the covariance turns NaN for good
+  // (UkfFilter.SigmaPointsFollowTheCovarianceRestartedAfterTheBiasAverage shows it).
   if (recomputeSigmaAtInit) compute_sigma_points();
 }
 
