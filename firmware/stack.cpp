@@ -265,7 +265,8 @@ void Stack::register_all() {
 }
 
 void Stack::apply_switch() {
-  // A written stabilizer.estimator switches estimators (0 = the boot-time choice).
+  // A written stabilizer.estimator switches estimators (0 = the boot-time choice) at the
+  // next tick.
   if (estimator_param != last_estimator_param_) {
     std::uint8_t wanted = estimator_param;
     if (wanted == StateEstimatorTypeAutoSelect) wanted = boot_auto_estimator_;
@@ -279,6 +280,10 @@ void Stack::apply_switch() {
       estimator_ = e;
       measurements.clear();
       estimator_->init();
+    } else {
+      // Not an estimator of this build: nothing changes and the param reads back the one
+      // that runs (stabilizer.c: estimatorType = stateEstimatorGetType()).
+      estimator_param = running_estimator_type();
     }
     last_estimator_param_ = estimator_param;
   }
@@ -296,6 +301,13 @@ void Stack::apply_switch() {
     }
     controller_param = active_controller_;
   }
+}
+
+std::uint8_t Stack::running_estimator_type() const {
+  if (estimator_ == &estimator_kalman) return StateEstimatorTypeKalman;
+  if (estimator_ == &estimator_ukf) return StateEstimatorTypeUkf;
+  if (estimator_ == &estimator_oot) return StateEstimatorTypeOutOfTree;
+  return StateEstimatorTypeComplementary;
 }
 
 Estimator* Stack::estimator_of(std::uint8_t type) {

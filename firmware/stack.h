@@ -200,6 +200,7 @@ class Stack {
   void update_rate_logs(std::uint32_t now_ms);
   void register_all();
   Estimator* estimator_of(std::uint8_t type);  // nullptr for an unknown value
+  std::uint8_t running_estimator_type() const;
   void update_ukf(const SensorInput& in);
 
   // The controller table (controller.c): indexed by stabilizer.controller.

@@ -117,6 +117,7 @@ TEST(EstimatorSwitch, ParamWriteSwitchesEstimator) {
   ASSERT_TRUE(cf.set_param("stabilizer.estimator", 9));  // not an estimator: ignored
   cf.tick(in);
   EXPECT_STREQ(cf.stack().estimator().name(), "Complementary");
+  EXPECT_EQ(*cf.param("stabilizer.estimator"), 1);  // and it reads back the one that runs
 }
 
 }  // namespace

@@ -70,6 +70,7 @@ TEST(Ukf, SelectedByParamAndBoot) {
   ASSERT_TRUE(cf.set_param("stabilizer.estimator", 7));  // unknown: nothing changes
   cf.tick(in);
   EXPECT_STREQ(cf.stack().estimator().name(), "Error State UKF");
+  EXPECT_EQ(*cf.param("stabilizer.estimator"), 3);  // it reads back the one that runs
   PlatformConfig c;
   c.estimator = BootEstimator::Ukf;
   Crazyflie booted{c};
