@@ -265,11 +265,13 @@ void Stack::register_all() {
 }
 
 void Stack::apply_switch() {
-  // A written stabilizer.estimator switches estimators (0 = the boot-time choice) at the
-  // next tick.
+  // A written stabilizer.estimator switches estimators at the next tick, and then reads
+  // back the one that runs (stabilizer.c: estimatorType = stateEstimatorGetType()). 0 is
+  // stateEstimatorSwitchTo's default, complementary: the deck's required estimator counts
+  // only at boot.
   if (estimator_param != last_estimator_param_) {
     std::uint8_t wanted = estimator_param;
-    if (wanted == StateEstimatorTypeAutoSelect) wanted = boot_auto_estimator_;
+    if (wanted == StateEstimatorTypeAutoSelect) wanted = StateEstimatorTypeComplementary;
     if (estimator_forced_oot_) wanted = StateEstimatorTypeOutOfTree;
     if (wanted == StateEstimatorTypeOutOfTree && estimator_oot.installed()) {
       estimator_ = &estimator_oot;
@@ -280,6 +282,7 @@ void Stack::apply_switch() {
       estimator_ = e;
       measurements.clear();
       estimator_->init();
+      estimator_param = wanted;
     } else {
       // Not an estimator of this build: nothing changes and the param reads back the one
       // that runs (stabilizer.c: estimatorType = stateEstimatorGetType()).

@@ -120,6 +120,26 @@ TEST(EstimatorSwitch, ParamWriteSwitchesEstimator) {
   EXPECT_EQ(*cf.param("stabilizer.estimator"), 1);  // and it reads back the one that runs
 }
 
+// 0 at run time is stateEstimatorSwitchTo's default, complementary, even on a flow-deck
+// drone that booted on Kalman (the deck's requirement counts at boot only); the param then
+// reads back 1.
+TEST(EstimatorSwitch, ZeroAtRunTimeIsComplementaryAndReadsBackOne) {
+  PlatformConfig config;
+  config.flow_deck = true;
+  Crazyflie cf{config};
+  EXPECT_STREQ(cf.stack().estimator().name(), "Kalman");
+  SensorInput in;
+  cf.tick(in);
+  ASSERT_TRUE(cf.set_param("stabilizer.estimator", 0));
+  cf.tick(in);
+  EXPECT_STREQ(cf.stack().estimator().name(), "Complementary");
+  EXPECT_EQ(*cf.param("stabilizer.estimator"), 1);
+  ASSERT_TRUE(cf.set_param("stabilizer.estimator", 2));
+  cf.tick(in);
+  EXPECT_STREQ(cf.stack().estimator().name(), "Kalman");
+  EXPECT_EQ(*cf.param("stabilizer.estimator"), 2);
+}
+
 }  // namespace
 }  // namespace crazysim::fw
 
