@@ -402,6 +402,11 @@ void Stack::tick(const SensorInput& in) {
   sensors.acc = {in.acc_g[0], in.acc_g[1], in.acc_g[2]};
   sensors.gyro = {in.gyro_dps[0], in.gyro_dps[1], in.gyro_dps[2]};
   calibration.apply(&sensors.acc, &sensors.gyro);
+  // The sensors task enqueues every IMU sample (gyro, then acceleration) and each fresh
+  // barometer reading for the estimator; here the estimators read them from sensorData, but
+  // estimator.rtApnd counts them as the real one does (the UKF's own barometer push counts
+  // itself).
+  measurements.appended.events(in.baro_fresh && estimator_ != &estimator_ukf ? 3 : 2);
   if (in.baro_fresh) {
     sensors.baro.asl = in.baro_asl_m;
     // The pressure that altitude means in the standard atmosphere (the driver's inverse).

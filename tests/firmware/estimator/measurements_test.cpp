@@ -22,6 +22,18 @@ TEST(MeasurementQueue, HoldsTwentyAndCountsWhatItRefuses) {
   EXPECT_EQ(q.rejected.count(), 1u);
 }
 
+// A fresh barometer reading counts too, as the sensors task enqueues it.
+TEST(MeasurementQueue, TheSensorsSamplesCountAsAppended) {
+  Crazyflie cf{PlatformConfig{}};
+  SensorInput in;
+  in.acc_g[2] = 1.0f;
+  for (int i = 0; i < 2000; ++i) {
+    in.baro_fresh = cf.tick_count() % 20 == 0;  // 50 Hz
+    cf.tick(in);
+  }
+  EXPECT_NEAR(*cf.log_value("estimator.rtApnd"), 2050.0, 3.0);
+}
+
 TEST(MeasurementQueue, RatesOfAppendedAndRejected) {
   PlatformConfig config;
   config.estimator = BootEstimator::Kalman;
@@ -29,12 +41,13 @@ TEST(MeasurementQueue, RatesOfAppendedAndRejected) {
   SensorInput in;
   in.acc_g[2] = 1.0f;
   const CrtpPacket position = Pack().f(0.0f).f(0.0f).f(0.0f).to(CrtpPort::Localization, 0);
-  // 50 positions a second, one every 20 ms: all taken (Kalman empties the queue each tick).
+  // 50 positions a second, one every 20 ms: all taken (Kalman empties the queue each tick),
+  // besides the sensors task's gyro and acceleration samples, 1000 each a second.
   for (int i = 0; i < 2000; ++i) {
     if (cf.tick_count() % 20 == 0) cf.receive(position);
     cf.tick(in);
   }
-  EXPECT_NEAR(*cf.log_value("estimator.rtApnd"), 50.0, 1.0);
+  EXPECT_NEAR(*cf.log_value("estimator.rtApnd"), 2050.0, 3.0);
   EXPECT_EQ(*cf.log_value("estimator.rtRej"), 0.0);
   // Bursts of 25 in one millisecond, ten a second: 20 fit, 5 are refused each time.
   for (int i = 0; i < 2000; ++i) {
@@ -42,7 +55,7 @@ TEST(MeasurementQueue, RatesOfAppendedAndRejected) {
       for (int k = 0; k < 25; ++k) cf.receive(position);
     cf.tick(in);
   }
-  EXPECT_NEAR(*cf.log_value("estimator.rtApnd"), 200.0, 21.0);
+  EXPECT_NEAR(*cf.log_value("estimator.rtApnd"), 2200.0, 23.0);
   EXPECT_NEAR(*cf.log_value("estimator.rtRej"), 50.0, 6.0);
 }
 
