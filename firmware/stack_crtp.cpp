@@ -1,11 +1,10 @@
 // A packet off the radio link: counted, then handed to the service of its CRTP port
 // (crtp.c's dispatch), as the real firmware's CRTP layer does.
-#include "firmware/stack.h"
-
 #include "firmware/crtp/link_service.h"
 #include "firmware/crtp/mem_service.h"
 #include "firmware/crtp/platform_service.h"
 #include "firmware/crtp/supervisor_service.h"
+#include "firmware/stack.h"
 
 namespace crazysim::fw {
 
