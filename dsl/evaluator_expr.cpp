@@ -13,6 +13,23 @@ namespace {
 
 bool is_number(const Value& v) { return v.kind == Value::Kind::Number; }
 
+// `5 .. 6 s`: a unit written after the second end belongs to it alone; the help writes
+// the range with the unit on both ends.
+std::string range_units_help(const std::string& text, const ast::Expr& e, const Value& lo,
+                             const Value& hi) {
+  const ast::Expr& a = *e.items[0];
+  const ast::Expr& b = *e.items[1];
+  if (lo.dim.dimensionless() && a.kind == ast::Expr::Kind::Number && !a.unit &&
+      b.kind == ast::Expr::Kind::Number && b.unit)
+    return "a unit applies to one number only: write `" + text.substr(a.begin, a.end - a.begin) +
+           " " + b.unit->text + " .. " + text.substr(b.begin, b.end - b.begin) + "`";
+  if (hi.dim.dimensionless() && b.kind == ast::Expr::Kind::Number && !b.unit &&
+      a.kind == ast::Expr::Kind::Number && a.unit)
+    return "a unit applies to one number only: write `" + text.substr(a.begin, a.end - a.begin) +
+           " .. " + text.substr(b.begin, b.end - b.begin) + " " + a.unit->text + "`";
+  return "write both ends in " + describe_dim(lo.dim);
+}
+
 }  // namespace
 
 std::vector<std::string> ExprEvaluator::known_names() const {
@@ -89,7 +106,7 @@ Value ExprEvaluator::eval(const ast::Expr& e) {
         error(e.items[1]->where,
               "the ends of a range differ in units: " + describe_dim(lo.dim) + " and " +
                   describe_dim(hi.dim),
-              "write both ends in " + describe_dim(lo.dim));
+              range_units_help(diag_.file().text(), e, lo, hi));
         return Value::invalid(e.where);
       }
       v.kind = Value::Kind::Range;
