@@ -35,6 +35,13 @@ bool is_clause_keyword(const std::string& s) {
   return s == "at" || s == "from" || s == "to" || s == "in";
 }
 
+// Words that may follow an expectation's predicate.
+bool is_window_word(const std::string& s) {
+  return s == "during" || s == "from" || s == "by" || s == "at" || s == "fails" || s == "in" ||
+         s == "for" || s == "until" || s == "after" || s == "before" || s == "within" ||
+         s == "between";
+}
+
 bool is_terminator(Tok t) {
   return t == Tok::Newline || t == Tok::Semicolon || t == Tok::RBrace || t == Tok::End;
 }
@@ -85,6 +92,21 @@ class Parser {
   }
   void skip_newlines() {
     while (at(Tok::Newline)) take();
+  }
+
+  // The source text of the tokens from peek(i) on, up to the end of the statement, an
+  // expectation's `fails` or `in`, or the word `stop`; leaves i at the token that ended it.
+  std::string text_ahead(std::size_t& i, const char* stop) const {
+    std::size_t begin = peek(i).offset, end = begin;
+    while (!is_terminator(peek(i).kind)) {
+      const Token& t = peek(i);
+      if (t.kind == Tok::Ident && (t.text == "fails" || t.text == "in" || (stop && t.text == stop)))
+        break;
+      end = t.offset + t.length;
+      ++i;
+      if (pos_ + i >= toks_.size()) break;
+    }
+    return end > begin ? file_.text().substr(begin, end - begin) : "";
   }
 
   // ---- errors: every syntax error goes through here --------------------------
@@ -406,6 +428,21 @@ class Parser {
     s->predicate = parse_expr();
     s->predicate_text =
         file_.text().substr(s->predicate->begin, s->predicate->end - s->predicate->begin);
+    if (s->predicate->kind == Expr::Kind::Name && at(Tok::Ident) && !is_window_word(peek().text))
+      // `expect altitude cf1 >= 1 m`: the drone belongs in parentheses.
+      fail(peek(), "unexpected " + describe(peek()) + " after `" + s->predicate->text + "`",
+           "a signal takes its drones in parentheses: `" + s->predicate->text + "(" + peek().text +
+               ")`");
+    if (at(Tok::Assign)) {
+      // `=`, `=<`, `=>`: a student's comparison, not the end of the statement.
+      const Token& eq = peek();
+      const Token& next = peek(1);
+      bool adjacent = !next.space_before && next.offset == eq.offset + eq.length;
+      if (adjacent && next.kind == Tok::Less) fail(eq, "`=<` is not a comparison", "write `<=`");
+      if (adjacent && next.kind == Tok::Greater) fail(eq, "`=>` is not a comparison", "write `>=`");
+      fail(eq, "`=` is not a comparison",
+           "compare with `<`, `<=`, `>` or `>=` (a measured signal is never exactly equal)");
+    }
     while (at(Tok::Ident)) {
       const Token& w = peek();
       if (w.text == "during" || w.text == "from" || w.text == "by" || w.text == "at") {
@@ -415,8 +452,16 @@ class Parser {
         s->window = w.text;
         s->window_where = take().where;
         s->window_value = parse_expr();
-        if (at_word("to"))
-          fail(peek(), "a time window is written `A .. B`", "write `during 5 s .. 9 s`");
+        if (at_word("to")) {
+          // Quote the user's own times: `from 4 s to 8 s` -> `during 4 s .. 8 s`.
+          const Token& to = peek();
+          std::string a = file_.text().substr(s->window_value->begin,
+                                              s->window_value->end - s->window_value->begin);
+          std::size_t i = 1;
+          std::string b = text_ahead(i, nullptr);
+          fail(to, "a time window is written `A .. B`",
+               "write `during " + a + " .. " + (b.empty() ? "B" : b) + "`");
+        }
       } else if (w.text == "fails") {
         s->fails = true;
         s->fails_where = take().where;
@@ -433,6 +478,16 @@ class Parser {
         take();
       } else if (w.text == "for" || w.text == "until" || w.text == "after" || w.text == "before" ||
                  w.text == "within" || w.text == "between") {
+        if (w.text == "between" && s->predicate->kind == Expr::Kind::Binary &&
+            is_compare(s->predicate->op)) {
+          // `altitude(cf1) >= 0.9 m between 4 s and 8 s`: meant as a time window.
+          std::size_t i = 1;
+          std::string a = text_ahead(i, "and");
+          std::string b =
+              peek(i).kind == Tok::Ident && peek(i).text == "and" ? text_ahead(++i, nullptr) : "";
+          fail(w, "`between` does not start a window of an expectation",
+               "write `during " + (a.empty() ? "A" : a) + " .. " + (b.empty() ? "B" : b) + "`");
+        }
         if (w.text == "between")
           fail(w, "`between` is not a comparison",
                "bound it from both sides: `" + s->predicate_text + " >= LOW and " +
