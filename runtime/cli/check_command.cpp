@@ -325,11 +325,10 @@ int check(const CheckArgs& args) {
                 stats.end());
   std::fputs(rt::report::statistics_lines(stats, style).c_str(), stdout);
   rt::report::SuiteOutcome outcome = rt::report::suite_outcome(results);
+  outcome.other_error = !inputs_ok || !written;  // the summary must not say PASS then exit 2
   std::fputs(rt::report::summary_line(outcome, sim_s, wall_s, style).c_str(), stdout);
   if (internal) return 3;
-  int code = outcome.exit_code();
-  if (!inputs_ok || !written) code = 2;
-  return code;
+  return outcome.exit_code();
 }
 
 }  // namespace

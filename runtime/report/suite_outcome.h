@@ -13,7 +13,10 @@ namespace crazysim::rt::report {
 struct SuiteOutcome {
   int pass = 0, fail = 0, error = 0;  // runs (an all-xfail run counts as pass)
   int stat_pass = 0, stat_fail = 0;   // statistical expectations (xfail counts as pass)
-  int exit_code() const { return error ? 2 : (fail || stat_fail) ? 1 : 0; }
+  // An error outside the runs, already printed: an input that names no scenario (an empty
+  // folder, a glob matching nothing), an unknown --variant, a report that was not written.
+  bool other_error = false;
+  int exit_code() const { return (error || other_error) ? 2 : (fail || stat_fail) ? 1 : 0; }
 };
 
 SuiteOutcome suite_outcome(const std::vector<RunResult>& runs);

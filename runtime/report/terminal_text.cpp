@@ -131,13 +131,14 @@ std::string summary_line(int pass, int fail, int error, double sim_s, double wal
 std::string summary_line(const SuiteOutcome& o, double sim_s, double wall_s,
                          const TerminalStyle& style) {
   int n = o.pass + o.fail + o.error;
-  Verdict overall = o.error                   ? Verdict::Error
-                    : (o.fail || o.stat_fail) ? Verdict::Fail
-                                              : Verdict::Pass;
+  Verdict overall = (o.error || o.other_error) ? Verdict::Error
+                    : (o.fail || o.stat_fail)  ? Verdict::Fail
+                                               : Verdict::Pass;
   std::string stats;
   if (o.stat_pass + o.stat_fail > 0)
     stats = fmt::format("; {} over seeds: {} pass, {} fail", o.stat_pass + o.stat_fail, o.stat_pass,
                         o.stat_fail);
+  if (o.other_error) stats += "; errors above";
   return fmt::format(
       "{} run{}: {} pass, {} fail, {} error{}; {:.1f} s simulated in {:.2f} s -> {}\n", n,
       n == 1 ? "" : "s", o.pass, o.fail, o.error, stats, sim_s, wall_s,

@@ -59,6 +59,8 @@ crazysim(0 check s/sweep.scn --variant h=0.3m)
 expect_not_in("${OUT_TEXT}" "h=0.6m")
 crazysim(2 check s/sweep.scn --variant h=9m)
 expect_in("${ERR_TEXT}" "no run has the variant 'h=9m'")
+expect_in("${OUT_TEXT}" "errors above; ")
+expect_not_in("${OUT_TEXT}" "-> PASS")
 
 # A directory: every .scn below, "_" files left out; the broken one makes it exit 2.
 crazysim(2 check s --json all.json)
@@ -85,6 +87,12 @@ crazysim(0 check s/ok.scn -v)
 expect_in("${OUT_TEXT}" "  s/ok.scn:5: pass  up: eventually altitude(cf1) >= 0.4 m by 4 s  margin +")
 crazysim(2 check "s/nothing*.scn")
 expect_in("${ERR_TEXT}" "nothing matches 's/nothing*.scn'")
+expect_in("${OUT_TEXT}" "-> ERROR")
+file(MAKE_DIRECTORY ${dir}/empty)
+crazysim(2 check empty)
+expect_in("${ERR_TEXT}" "no .scn files below 'empty'")
+expect_in("${OUT_TEXT}" "0 runs: 0 pass, 0 fail, 0 error; errors above; ")
+expect_in("${OUT_TEXT}" "-> ERROR")
 
 # --seed goes into the report; the same seed gives the same bytes.
 crazysim(0 check s/ok.scn --seed 42 --json a.json)

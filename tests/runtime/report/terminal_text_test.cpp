@@ -50,6 +50,15 @@ TEST(TerminalText, ColourOnlyWhenAsked) {
             "4 runs: 3 pass, 1 fail, 0 error; 30.0 s simulated in 2.00 s -> FAIL\n");
 }
 
+TEST(TerminalText, AnErrorOutsideTheRunsIsNoPass) {
+  // `crazysim check empty_folder/` printed "0 runs: ... -> PASS" and exited 2.
+  SuiteOutcome o;
+  o.other_error = true;
+  EXPECT_EQ(summary_line(o, 0, 0, {}),
+            "0 runs: 0 pass, 0 fail, 0 error; errors above; 0.0 s simulated in 0.00 s -> ERROR\n");
+  EXPECT_EQ(o.exit_code(), 2);
+}
+
 TEST(TerminalText, StatisticsOverSeeds) {
   auto runs = rt::report::testing::seed_sweep_runs("s/g.scn");
   auto stats = rt::report::seed_statistics(runs);
