@@ -18,7 +18,10 @@
 #include <vector>
 
 #include "dsl/frontend.h"
+#include "dsl/names.h"
 #include "firmware/crazyflie.h"
+#include "firmware/registry.h"
+#include "firmware/stack.h"
 #include "runtime/cli/commands.h"
 #include "runtime/report/telemetry_csv.h"
 #include "runtime/report/terminal_text.h"
@@ -125,10 +128,16 @@ ExitCode run(const RunArgs& args) {
   const int n = sim.drone_count();
   for (const auto& var : args.log_vars) {
     if (n > 0 && !sim.firmware(0).log_value(var)) {
+      std::vector<std::string> names;
+      for (const auto& l : sim.firmware(0).stack().registry.logs())
+        names.push_back(l.group + "." + l.name);
+      std::string near = dsl::closest_name(var, names);
       std::fprintf(stderr,
-                   "crazysim run: '%s' is not a firmware log variable (use the real name, e.g. "
-                   "stateEstimate.z, ctrltarget.x, pm.vbat)\n",
-                   var.c_str());
+                   "crazysim run: '%s' is not a firmware log variable (%s; "
+                   "`crazysim firmware logs` lists them all)\n",
+                   var.c_str(),
+                   near.empty() ? "use the real name, e.g. stateEstimate.z, ctrltarget.x, pm.vbat"
+                                : ("the closest is " + near).c_str());
       return 2;
     }
   }

@@ -44,6 +44,12 @@ execute_process(COMMAND ${CRAZYSIM} run ${dir}/two.scn --csv ${dir}/u.csv --log 
 if(NOT rc EQUAL 2 OR NOT err MATCHES "'no.such_var' is not a firmware log variable")
   message(FATAL_ERROR "unknown log variable: exit ${rc}\n${err}")
 endif()
+# A typo gets the closest real name.
+execute_process(COMMAND ${CRAZYSIM} run ${dir}/two.scn --csv ${dir}/u.csv --log pm.vbatt
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "'pm.vbatt' is not a firmware log variable \\(the closest is pm.vbat;")
+  message(FATAL_ERROR "log variable typo: exit ${rc}\n${err}")
+endif()
 message(STATUS "run --csv: ok")
 # --radio-csv: the radio's counters, one row per drone and direction; motion capture
 # reaches both drones (one packed broadcast a frame, 100 Hz for 4 s) over an ideal link.
