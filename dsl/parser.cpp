@@ -230,6 +230,9 @@ class Parser {
       if (pos_ == start && !at(Tok::LBrace)) take();
       sync();
     }
+    // Statements that an unclosed block gave back (see parse_block) follow this one.
+    for (auto& spilled : spill_) block.push_back(std::move(spilled));
+    spill_.clear();
   }
 
   // statement -> expect | at | if | command | setting
@@ -265,7 +268,28 @@ class Parser {
         return;
       }
       if (at(Tok::End)) {
-        report(open, "this `{` is never closed", "add `}` after the last statement of the block");
+        // A forgotten `}`: it most likely belongs before the first statement indented no
+        // deeper than the line that opened the block, when the statements before it are
+        // indented deeper (a file that indents its blocks). The block ends there; the statements
+        // from it on go back to the enclosing block (no errors for `at` in a `drone` block).
+        std::string_view opening = file_.line(open.where.line);
+        int indent =
+            1 + static_cast<int>(std::min(opening.find_first_not_of(" \t"), opening.size()));
+        std::size_t cut = block.size();
+        for (std::size_t i = 0; i < block.size(); ++i)
+          if (block[i]->where.line > open.where.line && block[i]->where.col <= indent) {
+            cut = i;
+            break;
+          }
+        if (cut == 0 || cut == block.size()) {  // cut 0: the file is not indented
+          report(open, "this `{` is never closed", "add `}` after the last statement of the block");
+          return;
+        }
+        report(open, "this `{` is never closed",
+               "add `}` before line " + std::to_string(block[cut]->where.line) +
+                   ", which is indented as the line of the `{`");
+        for (std::size_t i = cut; i < block.size(); ++i) spill_.push_back(std::move(block[i]));
+        block.resize(cut);
         return;
       }
       parse_statement_into(block);
@@ -919,6 +943,7 @@ class Parser {
   std::size_t last_end_ = 0;
   const Token* last_ = nullptr;
   int depth_ = 0;
+  Block spill_;           // statements after a forgotten `}`, for the enclosing block
   int chain_ = 0;         // links of the chains being parsed (see Chain)
   bool from_ok_ = false;  // see parse_range
 };
