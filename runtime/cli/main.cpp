@@ -1,9 +1,13 @@
 // crazysim: the command line. Exit codes: 0 all hold, 1 an expectation fails,
 // 2 the input has errors, 3 internal error.
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cstdio>
 #include <exception>
+#include <string>
+#include <vector>
 
+#include "dsl/names.h"
 #include "runtime/cli/commands.h"
 
 int main(int argc, char** argv) {
@@ -19,6 +23,24 @@ int main(int argc, char** argv) {
   add_serve_command(app, run);
   add_merge_command(app, run);
   add_app_command(app, run);
+  // `crazysim chek FILE`: CLI11 would say only "A subcommand is required".
+  if (argc >= 2 && argv[1][0] != '-') {
+    std::vector<std::string> names;
+    for (const CLI::App* sub : app.get_subcommands({})) names.push_back(sub->get_name());
+    if (std::string(argv[1]) == "help") {  // as git and cargo answer it
+      std::fputs(app.help().c_str(), stdout);
+      return 0;
+    }
+    if (std::find(names.begin(), names.end(), argv[1]) == names.end()) {
+      std::string near = crazysim::dsl::closest_name(argv[1], names);
+      std::string list;
+      for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+      std::fprintf(
+          stderr, "crazysim: unknown subcommand '%s'%s\nsubcommands: %s (crazysim --help)\n",
+          argv[1], near.empty() ? "" : (" (the closest is '" + near + "')").c_str(), list.c_str());
+      return 2;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -54,6 +54,13 @@ string(ASCII 27 esc)
 expect_not_in("${OUT_TEXT}" "${esc}[")  # not a terminal: no colour
 expect_not_in("${ERR_TEXT}" "\r")      # ... and no progress bar
 
+# A misspelt subcommand is named, with the closest one.
+crazysim(2 chek s/ok.scn)
+expect_in("${ERR_TEXT}" "crazysim: unknown subcommand 'chek' (the closest is 'check')")
+expect_in("${ERR_TEXT}" "subcommands: check, run, firmware, bench, serve, merge, app")
+crazysim(0 help)
+expect_in("${OUT_TEXT}" "Subcommands:")
+
 # --variant picks one run; an unknown variant is an error.
 crazysim(0 check s/sweep.scn --variant h=0.3m)
 expect_not_in("${OUT_TEXT}" "h=0.6m")
