@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
     std::vector<std::string> names;
     for (const CLI::App* sub : app.get_subcommands({})) names.push_back(sub->get_name());
     if (std::string(argv[1]) == "help") {  // as git and cargo answer it
+      app.name(argv[0]);
       std::fputs(app.help().c_str(), stdout);
       return 0;
     }
