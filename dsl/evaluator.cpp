@@ -121,6 +121,7 @@ class Evaluator final : public BlockRunner {
   void finish_checks();
   void warn_untracked_setpoints();
   void warn_ukf_drones();
+  void warn_plan_past_the_end();
   void error(SourceRange where, const std::string& message, const std::string& help = "") {
     diag_.error(where, message, help);
   }
@@ -230,6 +231,7 @@ void Evaluator::finish_checks() {
   diag_.set_file(main_.source.get());
   warn_untracked_setpoints();
   warn_ukf_drones();
+  warn_plan_past_the_end();
   if (state_.saw_seed_share && !plan_.seed_swept) {
     diag_.set_file(state_.seed_share_file);
     error(state_.seed_share_where, "`in ... of seeds` needs a sweep over the seed",
@@ -256,6 +258,39 @@ void Evaluator::warn_untracked_setpoints() {
                       "controller of " + list_names(names, 4) + " does not track",
                   "the firmware's Mellinger controller follows position setpoints only; fly "
                   "these drones with `controller pid`, or use `go_to` or `follow`");
+  }
+}
+
+// A takeoff, go_to or land that is still under way when the scenario ends: the flight is
+// cut short (a student's `duration` too short for the plan), and what it was meant to reach
+// is never judged.
+void Evaluator::warn_plan_past_the_end() {
+  const Scenario& sc = *state_.scenario;
+  if (state_.duration_broken) return;
+  const double end_s = time_to_seconds(sc.duration);
+  for (const auto& c : sc.timeline) {
+    const char* what = nullptr;
+    double takes_s = 0;
+    if (const auto* t = std::get_if<Takeoff>(&c.body); t && !t->velocity_mps) {
+      what = "takeoff";
+      takes_s = t->duration_s;
+    } else if (const auto* l = std::get_if<Land>(&c.body); l && !l->velocity_mps) {
+      what = "land";
+      takes_s = l->duration_s;
+    } else if (const auto* g = std::get_if<GoTo>(&c.body)) {
+      what = "go_to";
+      takes_s = g->duration_s;
+    }
+    const double at_s = time_to_seconds(c.time);
+    if (!what || at_s > end_s || at_s + takes_s <= end_s + 1e-9) continue;
+    diag_.warning(c.where,
+                  std::string("`") + what + "` at " + format_quantity(at_s, Dim::time()) +
+                      " takes " + format_quantity(takes_s, Dim::time()) + " and ends at " +
+                      format_quantity(at_s + takes_s, Dim::time()) +
+                      ", after the end of the scenario (" + format_quantity(end_s, Dim::time()) +
+                      ")",
+                  "the flight stops at the end, mid-command: lengthen `duration` to at least " +
+                      format_quantity(at_s + takes_s, Dim::time()) + ", or start it earlier");
   }
 }
 

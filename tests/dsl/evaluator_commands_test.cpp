@@ -98,5 +98,30 @@ TEST_F(Commands, VelocitySetpointsToAMellingerDroneAreAWarning) {
   EXPECT_EQ(r.diagnostics[1].where.line, 7);
 }
 
+// A `duration` too short for the plan: a takeoff, go_to or land still under way at the end
+// is a warning at its line (the run still flies, and is cut short).
+TEST_F(Commands, APlanPastTheEndIsAWarning) {
+  const std::string head = "scenario \"t\"\nduration 5 s\ndrone cf1 at (0, 0, 0) m\n";
+  LoadResult fine = load_ok(head +
+                                "at 1 s: cf1.takeoff(height: 1 m, duration: 2 s)\n"
+                                "at 3 s: cf1.land(duration: 2 s)\n",
+                            false);
+  EXPECT_TRUE(fine.diagnostics.empty()) << testing::diagnostics_text(fine);
+  LoadResult r = load_ok(head +
+                             "at 1 s: cf1.takeoff(height: 1 m, velocity: 0.1 m/s)\n"
+                             "at 2 s: cf1.go_to(position: (1, 0, 1) m, duration: 4 s)\n"
+                             "at 3.5 s: cf1.land(duration: 2 s)\n",
+                         false);
+  ASSERT_EQ(r.diagnostics.size(), 2u) << testing::diagnostics_text(r);
+  for (const auto& d : r.diagnostics) EXPECT_EQ(d.severity, Diagnostic::Severity::Warning);
+  EXPECT_EQ(r.diagnostics[0].where.line, 5);
+  EXPECT_EQ(r.diagnostics[0].message,
+            "`go_to` at 2 s takes 4 s and ends at 6 s, after the end of the scenario (5 s)");
+  EXPECT_EQ(r.diagnostics[1].where.line, 6);
+  EXPECT_EQ(r.diagnostics[1].help,
+            "the flight stops at the end, mid-command: lengthen `duration` to at least 5.5 s, or "
+            "start it earlier");
+}
+
 }  // namespace
 }  // namespace crazysim::dsl
