@@ -361,8 +361,17 @@ void ExpectEvaluator::exec_expect(const ast::Stmt& s) {
     Value w = ex_.eval(*s.window_value);
     if (s.window == "during") {
       if (w.ok() && w.kind != Value::Kind::Range) {
-        error(s.window_value->where, "`during` needs a time range, got " + describe_value(w),
-              "write `during 5 s .. 9 s`");
+        // `during 2 s - 10 s`: a range is written with `..`.
+        const ast::Expr& wv = *s.window_value;
+        std::string help = "write `during 5 s .. 9 s`";
+        if (wv.kind == ast::Expr::Kind::Binary && wv.op == Tok::Minus && wv.items.size() == 2) {
+          const std::string& text = diag_.file().text();
+          const ast::Expr& a = *wv.items[0];
+          const ast::Expr& b = *wv.items[1];
+          help = "a range is written with `..`: `during " + text.substr(a.begin, a.end - a.begin) +
+                 " .. " + text.substr(b.begin, b.end - b.begin) + "`";
+        }
+        error(s.window_value->where, "`during` needs a time range, got " + describe_value(w), help);
         ok = false;
       } else if (w.ok() && w.items.size() == 3) {
         error(s.window_value->where, "a window takes no `step`", "write `during 5 s .. 9 s`");

@@ -264,9 +264,34 @@ Value ExprEvaluator::eval_name(const ast::Expr& e) {
   // A drone or fleet whose declaration failed was reported there; stay silent.
   if (state_.drone_names.count(e.text)) return Value::invalid(e.where);
   if (e.text == "pi") return Value::number(kPi, Dim::none(), e.where);
-  std::string near = closest_name(e.text, known_names());
-  error(e.where, "unknown name `" + e.text + "`",
-        near.empty() ? "" : "the closest known name is `" + near + "`");
+  // `cf4` of a fleet `cf` of 3 drones, or of a fleet whose declaration failed.
+  std::size_t digits = e.text.find_last_not_of("0123456789");
+  if (digits != std::string::npos && digits + 1 < e.text.size()) {
+    std::string base = e.text.substr(0, digits + 1);
+    bool declared = false;  // a drone or fleet `base` exists (its declaration did not fail)
+    for (const auto& d : state_.scenario->drones) declared = declared || d.name == base;
+    for (const auto& f : state_.scenario->fleets) declared = declared || f.name == base;
+    if (state_.drone_names.count(base) && !declared) return Value::invalid(e.where);
+    for (const auto& f : state_.scenario->fleets)
+      if (f.name == base) {
+        error(e.where, "unknown name `" + e.text + "`",
+              "fleet `" + f.name + "` has " + std::to_string(f.members.size()) + " drone" +
+                  (f.members.size() == 1 ? "" : "s") + ": `" + f.name + "1` .. `" + f.name +
+                  std::to_string(f.members.size()) + "`");
+        return Value::invalid(e.where);
+      }
+  }
+  std::string help;
+  if (e.text == "north" || e.text == "east" || e.text == "south" || e.text == "west") {
+    help =
+        "a compass bearing is an angle: 0 deg from north, 90 deg from east, 180 deg from "
+        "south, 270 deg from west";
+  } else {
+    std::string near = closest_name(e.text, known_names());
+    help = near.empty() ? "declare it before its use (`let`, `drone` or `fleet`)"
+                        : "the closest known name is `" + near + "`";
+  }
+  error(e.where, "unknown name `" + e.text + "`", help);
   return Value::invalid(e.where);
 }
 
