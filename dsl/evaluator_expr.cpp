@@ -505,8 +505,13 @@ std::optional<double> ExprEvaluator::quantity(const Value& v, Dim dim, const std
           (kind[0] == 'a' || kind[0] == 'e' || kind[0] == 'i' || kind[0] == 'o' || kind[0] == 'u')
               ? "an "
               : "a ";
+      std::string example = example_quantity(dim, shown);
+      // Radio latencies and intervals are milliseconds: `latency 20` means 20 ms, not 20 s.
+      if (dim == Dim::time() && v.dim.dimensionless() &&
+          (what.find("latency") != std::string::npos || what.find("interval") != std::string::npos))
+        example = format_quantity(shown, Dim::none()) + " ms";
       error(v.where, what + " needs " + kind + " units, got " + describe_dim(v.dim),
-            "write " + article + kind + " such as `" + example_quantity(dim, shown) + "`");
+            "write " + article + kind + " such as `" + example + "`");
     }
     return std::nullopt;
   }
