@@ -1,6 +1,8 @@
 // `crazysim serve FILE`: fly a scenario in real time for external clients (cflib, cfclient,
 // Crazyswarm2, the C++ client) over UDP; see runtime/serve/serve_session.h.
+#include <cmath>
 #include <memory>
+#include <string>
 
 #include "runtime/cli/commands.h"
 #include "runtime/serve/serve_session.h"
@@ -10,18 +12,29 @@ namespace crazysim::cli {
 void add_serve_command(CLI::App& app, Runner& run) {
   auto* cmd = app.add_subcommand(
       "serve", "Fly a scenario in real time; drones answer cflib on udp://127.0.0.1:19850 + k");
+  // CLI::PositiveNumber said "Value 0 not in range 0.000000 to 1797693134862315708...".
+  const CLI::Validator positive(
+      [](std::string& text) -> std::string {
+        try {
+          std::size_t used = 0;
+          double v = std::stod(text, &used);
+          if (used == text.size() && std::isfinite(v) && v > 0) return "";
+        } catch (const std::exception&) {
+        }
+        return "must be a number above 0, got '" + text + "'";
+      },
+      "POSITIVE");
   auto options = std::make_shared<rt::ServeOptions>();
-  cmd->add_option("FILE", options->file, "scenario file")->required();
-  cmd->add_option("--speed", options->speed, "simulated seconds per wall second (default 1)")
-      ->check(CLI::PositiveNumber);
+  cmd->add_option("FILE", options->file, "Scenario file")->required();
+  cmd->add_option("--speed", options->speed, "Simulated seconds per wall second (default 1)")
+      ->check(positive);
   cmd->add_flag("--timeline", options->timeline,
-                "also play the scenario's timeline (default: only external clients fly)");
+                "Also play the scenario's timeline (default: only external clients fly)");
   cmd->add_option("--base-port", options->base_port,
                   "UDP port of the first drone; drone k listens on base + k (default 19850)")
       ->check(CLI::Range(1, 65535));
-  cmd->add_option("--bind", options->bind, "address to bind (default 127.0.0.1)");
-  cmd->add_option("-j,--threads", options->threads, "worker threads (default 1)")
-      ->check(CLI::PositiveNumber);
+  cmd->add_option("--bind", options->bind, "Address to bind (default 127.0.0.1)");
+  cmd->add_option("-j,--threads", options->threads, "Worker threads (default 1)")->check(positive);
   cmd->callback([&run, options] { run = [options] { return rt::serve(*options); }; });
 }
 

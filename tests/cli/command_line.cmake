@@ -1,0 +1,20 @@
+# The command line's own errors a newcomer meets: a wrong option value is named with what it
+# must be, in one line (CLI11's PositiveNumber printed the largest double in full).
+# Run by CTest with -DCRAZYSIM, -DSRC, -DOUT_DIR.
+function(expect_exit code)
+  execute_process(COMMAND ${CRAZYSIM} ${ARGN} WORKING_DIRECTORY ${SRC} RESULT_VARIABLE rc
+                  OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 60)
+  if(NOT rc EQUAL code)
+    message(FATAL_ERROR "crazysim ${ARGN}: exit ${rc}, expected ${code}\n${out}\n${err}")
+  endif()
+  set(STDERR "${err}" PARENT_SCOPE)
+endfunction()
+
+expect_exit(2 serve scenarios/show.scn --speed 0)
+if(NOT STDERR MATCHES "--speed: must be a number above 0, got '0'" OR STDERR MATCHES "17976931")
+  message(FATAL_ERROR "serve --speed 0 printed:\n${STDERR}")
+endif()
+expect_exit(2 serve scenarios/show.scn -j 0)
+if(NOT STDERR MATCHES "--threads: must be a number above 0, got '0'")
+  message(FATAL_ERROR "serve -j 0 printed:\n${STDERR}")
+endif()
