@@ -4,6 +4,7 @@
 #include <cstring>
 #include <type_traits>
 
+#include "dsl/names.h"
 #include "firmware/registry.h"
 #include "runtime/client/packets.h"
 #include "runtime/client/toc.h"
@@ -49,6 +50,20 @@ bool param_write(const fw::Crazyflie& cf, const std::string& name, double value,
   return true;
 }
 
+}  // namespace
+
+std::string unwritable_param_help(const fw::Crazyflie& cf, const std::string& name,
+                                  const std::string& tail) {
+  const fw::Registry& reg = cf.registry();
+  if (reg.find_param(name) >= 0) return "`" + name + "` is read-only; " + tail;
+  std::vector<std::string> names;
+  for (const auto& e : reg.params()) names.push_back(e.group + "." + e.name);
+  std::string near = dsl::closest_name(name, names);
+  return near.empty() ? tail : "the closest is `" + near + "`; " + tail;
+}
+
+namespace {
+
 dsl::Diagnostic located(const dsl::Scenario& s, const dsl::Command& c, std::string message,
                         std::string help) {
   dsl::Diagnostic d;
@@ -76,7 +91,9 @@ Timeline::Timeline(const dsl::Scenario& scenario,
         if (!param_write(*firmware.at(d), p->name, p->value, pkt)) {
           unsupported_.push_back(
               located(scenario, c, "the firmware has no writable param `" + p->name + "`",
-                      "`crazysim firmware params` lists every param with its type"));
+                      unwritable_param_help(*firmware.at(d), p->name,
+                                            "`crazysim firmware params` lists every param "
+                                            "with its type")));
           break;
         }
         param_writes_[i].push_back(pkt);

@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "dsl/diagnostic.h"
@@ -16,6 +17,11 @@
 #include "runtime/radio/radio.h"
 
 namespace crazysim::rt {
+
+// The help for a param the firmware has no writable entry for: "`X` is read-only", or the
+// closest real name (`posCtlPid.xkp` -> `posCtlPid.xKp`) when one is close; then `tail`.
+std::string unwritable_param_help(const fw::Crazyflie& cf, const std::string& name,
+                                  const std::string& tail);
 
 // A fault on the physics (motor, battery or kill) that is due, for drone `drone`.
 struct DueFault {

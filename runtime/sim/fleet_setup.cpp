@@ -1,5 +1,7 @@
 #include "runtime/sim/fleet_setup.h"
 
+#include "runtime/ground/timeline.h"
+
 namespace crazysim::rt {
 namespace {
 
@@ -121,7 +123,8 @@ void write_block_params(const dsl::Scenario& s,
             "use `param` to set it for this flight";
       } else {
         diag.message = "the firmware has no writable param `" + p.name + "`";
-        diag.help = "`crazysim firmware params` lists every param";
+        diag.help =
+            unwritable_param_help(cf, p.name, "`crazysim firmware params` lists every param");
       }
       diagnostics.push_back(std::move(diag));
     }

@@ -184,6 +184,30 @@ drone cf1 at (0, 0, 0) m {
       << sim.diagnostics()[0].message;
 }
 
+// A misspelt param (in a block or a `set`) names the closest real one; a read-only one says so.
+TEST(Simulation, AMisspeltParamNamesTheClosestRealOne) {
+  dsl::Scenario s = testing::load(R"(
+scenario "typos"
+duration 3 s
+drone cf1 at (0, 0, 0) m {
+  param "posCtlPid.xkp" = 2.5
+  param "deck.bcACS37800" = 1
+}
+at 1 s: cf1.set "ring.efect" = 3
+)");
+  Simulation sim(s, RunOptions{});
+  EXPECT_FALSE(sim.ready());
+  ASSERT_EQ(sim.diagnostics().size(), 3u);
+  EXPECT_EQ(sim.diagnostics()[0].message, "the firmware has no writable param `posCtlPid.xkp`");
+  EXPECT_EQ(sim.diagnostics()[0].help,
+            "the closest is `posCtlPid.xKp`; `crazysim firmware params` lists every param");
+  EXPECT_EQ(sim.diagnostics()[1].help,
+            "`deck.bcACS37800` is read-only; `crazysim firmware params` lists every param");
+  EXPECT_EQ(sim.diagnostics()[2].where.line, 8);
+  EXPECT_EQ(sim.diagnostics()[2].help.rfind("the closest is `ring.effect`; ", 0), 0u)
+      << sim.diagnostics()[2].help;
+}
+
 TEST(Simulation, DroneBlocksChooseControllerAndEstimator) {
   dsl::Scenario s = testing::load(R"(
 scenario "settings"
