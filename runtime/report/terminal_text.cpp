@@ -52,6 +52,10 @@ std::string given_name(const std::string& name) {
 
 std::string run_line(const RunResult& r, const TerminalStyle& style) {
   std::string label = run_label(r);
+  // A run that never flew (its file, or its setup, has errors): no "0.0x real time".
+  if (r.verdict == Verdict::Error && r.expectations.empty() && r.sim_time_s == 0)
+    return fmt::format("{}: {} (the scenario has errors)\n", label,
+                       paint(verdict_word(r.verdict, true), r.verdict, style));
   return fmt::format(
       "{}: {} ({} expectation{}, {:.1f} s simulated in {:.2f} s, {:.1f}x real time)\n", label,
       paint(verdict_word(r.verdict, true), r.verdict, style), r.expectations.size(),

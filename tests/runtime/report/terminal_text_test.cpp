@@ -50,6 +50,14 @@ TEST(TerminalText, ColourOnlyWhenAsked) {
             "4 runs: 3 pass, 1 fail, 0 error; 30.0 s simulated in 2.00 s -> FAIL\n");
 }
 
+TEST(TerminalText, ARunThatNeverFlewSaysItHasErrors) {
+  // It printed "ERROR (0 expectations, 0.0 s simulated in 0.00 s, 0.0x real time)".
+  rt::RunResult r;
+  r.file = "s/broken.scn";
+  r.verdict = rt::Verdict::Error;
+  EXPECT_EQ(run_line(r, {}), "s/broken.scn: ERROR (the scenario has errors)\n");
+}
+
 TEST(TerminalText, AnErrorOutsideTheRunsIsNoPass) {
   // `crazysim check empty_folder/` printed "0 runs: ... -> PASS" and exited 2.
   SuiteOutcome o;
