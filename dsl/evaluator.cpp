@@ -354,8 +354,10 @@ void Evaluator::exec(const ast::Stmt& s, Context ctx) {
     case ast::Stmt::Kind::At:
       if (ctx != Context::Top) {
         error(s.where, std::string("`at` cannot appear ") + context_name(ctx),
-              ctx == Context::At ? "one `at` holds commands; put the inner ones at top level"
-                                 : "put `at` at top level");
+              ctx == Context::At       ? "one `at` holds commands; put the inner ones at top level"
+              : ctx == Context::Import ? "an imported file holds definitions; move `at` to the "
+                                         "scenario that imports it"
+                                       : "put `at` at top level");
         return;
       }
       exec_at(s, ctx);
@@ -366,7 +368,9 @@ void Evaluator::exec(const ast::Stmt& s, Context ctx) {
     case ast::Stmt::Kind::Expect:
       if (ctx != Context::Top) {
         error(s.where, std::string("`expect` cannot appear ") + context_name(ctx),
-              "put expectations at top level");
+              ctx == Context::Import ? "an imported file holds definitions; move `expect` to "
+                                       "the scenario that imports it"
+                                     : "put expectations at top level");
         return;
       }
       expect_.exec_expect(s);

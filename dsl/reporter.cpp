@@ -52,17 +52,19 @@ void Reporter::add(Diagnostic d) {
         old.message == d.message)
       return;
   if (capped_) return;
-  if (errors_ >= kMaxErrors) {
+  if (d.severity == Diagnostic::Severity::Error) ++errors_;
+  const std::string file = d.file;
+  diagnostics_.push_back(std::move(d));
+  if (errors_ == kMaxErrors) {
+    // The front end stops at the limit, so no later error would bring the note.
     capped_ = true;
     Diagnostic stop;
     stop.severity = Diagnostic::Severity::Note;
-    stop.file = d.file;
-    stop.message = "too many errors; stopping after " + std::to_string(kMaxErrors);
+    stop.file = file;
+    stop.message = "stopping after " + std::to_string(kMaxErrors) +
+                   " errors; later errors, if any, are not shown";
     diagnostics_.push_back(std::move(stop));
-    return;
   }
-  if (d.severity == Diagnostic::Severity::Error) ++errors_;
-  diagnostics_.push_back(std::move(d));
 }
 
 }  // namespace crazysim::dsl

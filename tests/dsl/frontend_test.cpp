@@ -30,6 +30,18 @@ std::string all_text(const LoadResult& r) {
   return s;
 }
 
+// At most 50 errors are shown, and the user is told that later ones are not: the front end
+// stops at the limit, so the note comes with the 50th error.
+TEST(Frontend, FiftyErrorsEndWithANote) {
+  std::string text = "scenario \"many\"\nduration 10 s\ndrone cf1 at (0, 0, 0) m\n";
+  for (int i = 1; i <= 60; ++i) text += "let x" + std::to_string(i) + " = 1 m + 1 s\n";
+  LoadResult r = load_scenario_text(text, "many.scn");
+  ASSERT_EQ(r.diagnostics.size(), 51u) << all_text(r);
+  EXPECT_EQ(r.diagnostics.back().severity, Diagnostic::Severity::Note);
+  EXPECT_EQ(format_diagnostic(r.diagnostics.back()),
+            "many.scn: note: stopping after 50 errors; later errors, if any, are not shown\n");
+}
+
 TEST(Frontend, LoadsTheWalkingSkeleton) {
   LoadResult r = load_scenario_text(kShow, "show.scn");
   ASSERT_TRUE(r.ok()) << all_text(r);
