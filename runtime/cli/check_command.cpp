@@ -355,7 +355,7 @@ void add_check_command(CLI::App& app, Runner& run) {
   cmd->add_flag("-v,--verbose", args->verbose, "Show the expectations of every run");
   cmd->add_flag("-q,--quiet", args->quiet, "No progress bar, no lines for passing runs");
   cmd->add_flag("--syntax", args->syntax_only,
-                "Only check the files (language and units), do not fly");
+                "Only check the files (language and units; params and apps are checked in flight)");
   cmd->callback([&run, args] { run = [args] { return check(*args); }; });
 }
 
