@@ -384,6 +384,10 @@ bool CommandEvaluator::follow_trajectory(CallArgs& args, Follow& f) {
     std::string near = t->kind == Value::Kind::Object
                            ? closest_name(t->str, ExprEvaluator::trajectory_names())
                            : "";
+    // A figure eight, as the Crazyflie demos call it, is the paper's lemniscate.
+    if (t->kind == Value::Kind::Object && (t->str == "figure8" || t->str == "figure_eight" ||
+                                           t->str == "figure_8" || t->str == "eight"))
+      near = "lemniscate` (a figure eight), e.g. `lemniscate(radius: 1 m)";
     error(t->where, "`follow` needs a trajectory, got " + describe_value(*t),
           near.empty()
               ? "trajectories are `circle`, `tilted_circle`, `lemniscate`, `helix`, `line`, "
