@@ -97,7 +97,8 @@ std::optional<double> CommandEvaluator::positive_time(Site& site, const char* ke
   auto t = ex_.quantity(*v, Dim::time(), "`" + std::string(key) + "`");
   if (t && *t <= 0) {
     error(v->where,
-          "`" + std::string(key) + "` must be positive, got " + format_quantity(*t, Dim::time()));
+          "`" + std::string(key) + "` must be positive, got " + format_quantity(*t, Dim::time()),
+          "write e.g. `" + std::string(key) + ": 2 s`");
     return std::nullopt;
   }
   return t;
@@ -110,8 +111,11 @@ std::optional<SimTime> CommandEvaluator::until(Site& site, bool required) {
   if (!t) return std::nullopt;
   SimTime now = *block_.now;
   if (*t <= now) {
-    error(v->where, "`until` must be after the command's time (" +
-                        format_quantity(time_to_seconds(now), Dim::time()) + ")");
+    error(v->where,
+          "`until` must be after the command's time (" +
+              format_quantity(time_to_seconds(now), Dim::time()) + ")",
+          "`until` is the time the command ends, not its length: e.g. `until: " +
+              format_quantity(time_to_seconds(now) + 2, Dim::time()) + "`");
     return std::nullopt;
   }
   state_.time_checks.push_back({*t, v->where, diag_.file_ptr(), "`until`"});
@@ -123,7 +127,8 @@ std::optional<double> CommandEvaluator::rate(Site& site, double fallback) {
   if (!v) return fallback;
   auto r = ex_.quantity(*v, Dim::rate(), "`rate`");
   if (r && (*r < 1 || *r > 1000)) {
-    error(v->where, "`rate` must be from 1 Hz to 1000 Hz, got " + format_quantity(*r, Dim::rate()));
+    error(v->where, "`rate` must be from 1 Hz to 1000 Hz, got " + format_quantity(*r, Dim::rate()),
+          "write e.g. `rate: 50 Hz`");
     return std::nullopt;
   }
   return r;
@@ -168,8 +173,11 @@ bool CommandEvaluator::build_takeoff_or_land(Site& site, bool takeoff) {
     auto v = ex_.quantity(*h, Dim::length(), "`height`");
     if (!v) return false;
     if (*v < 0 || (takeoff && *v <= 0) || *v > 10) {
-      error(h->where, std::string("`height` must be ") + (takeoff ? "above 0 m" : "from 0 m") +
-                          " and at most 10 m, got " + format_quantity(*v, Dim::length()));
+      error(h->where,
+            std::string("`height` must be ") + (takeoff ? "above 0 m" : "from 0 m") +
+                " and at most 10 m, got " + format_quantity(*v, Dim::length()),
+            takeoff ? "the height above the ground to climb to: e.g. `height: 1 m`"
+                    : "the height to land to, 0 m for the ground: e.g. `height: 0 m`");
       return false;
     }
     height = *v;
@@ -185,7 +193,7 @@ bool CommandEvaluator::build_takeoff_or_land(Site& site, bool takeoff) {
     velocity = ex_.quantity(*vel, Dim::speed(), "`velocity`");
     if (!velocity) return false;
     if (*velocity <= 0) {
-      error(vel->where, "`velocity` must be positive");
+      error(vel->where, "`velocity` must be positive", "write a speed such as `0.5 m/s`");
       return false;
     }
   }
@@ -220,7 +228,8 @@ bool CommandEvaluator::build_go_to(Site& site) {
   args.finish();
   if (!pos || !duration) return false;
   if (!g.relative && pos->z < 0) {
-    error(p->where, "`position` is below the ground (z < 0)");
+    error(p->where, "`position` is below the ground (z < 0)",
+          "z is the height above the ground: e.g. `(0, 0, 1) m`");
     return false;
   }
   g.position_m = *pos;
@@ -246,7 +255,7 @@ bool CommandEvaluator::build_hover(Site& site) {
   const Value* z = args.require("z", "1 m");
   auto zz = z ? ex_.quantity(*z, Dim::length(), "`z`") : std::nullopt;
   if (zz && (*zz <= 0 || *zz > 10)) {
-    error(z->where, "`z` must be above 0 m and at most 10 m");
+    error(z->where, "`z` must be above 0 m and at most 10 m", "write e.g. `z: 1 m`");
     zz.reset();
   }
   if (const Value* y = args.get("yaw_rate")) {
@@ -311,7 +320,8 @@ bool CommandEvaluator::build_motor_fault(Site& site) {
   const Value* t = args.require("thrust", "50 %");
   auto share = t ? ex_.quantity(*t, Dim::none(), "`thrust`") : std::nullopt;
   if (share && (*share < 0 || *share > 1)) {
-    error(t->where, "`thrust` must be from 0 % to 100 %");
+    error(t->where, "`thrust` must be from 0 % to 100 %",
+          "the share of thrust the motor keeps: e.g. `thrust: 50 %`");
     share.reset();
   }
   args.finish();
@@ -347,7 +357,7 @@ bool CommandEvaluator::build_radio_outage(Site& site) {
   const Value* v = args.require("for", "2 s");
   auto d = v ? ex_.quantity(*v, Dim::time(), "`for`") : std::nullopt;
   if (d && *d <= 0) {
-    error(v->where, "`for` must be positive");
+    error(v->where, "`for` must be positive", "write e.g. `for: 2 s`");
     d.reset();
   }
   args.finish();
@@ -422,7 +432,7 @@ bool CommandEvaluator::follow_trajectory(CallArgs& args, Follow& f) {
     if (const Value* r = how.get("rate")) {
       auto q = ex_.quantity(*r, Dim::rate(), "`rate`");
       if (q && (*q < 1 || *q > 1000)) {
-        error(r->where, "`rate` must be from 1 Hz to 1000 Hz");
+        error(r->where, "`rate` must be from 1 Hz to 1000 Hz", "write e.g. `rate: 100 Hz`");
         q.reset();
       }
       if (!q)
@@ -434,7 +444,8 @@ bool CommandEvaluator::follow_trajectory(CallArgs& args, Follow& f) {
       if (const Value* h = how.get("horizon")) {
         auto q = ex_.quantity(*h, Dim::time(), "`horizon`");
         if (q && (*q <= 0 || *q > 60)) {
-          error(h->where, "`horizon` must be above 0 s and at most 60 s");
+          error(h->where, "`horizon` must be above 0 s and at most 60 s",
+                "write e.g. `horizon: 3 s`");
           q.reset();
         }
         if (!q)
@@ -445,7 +456,7 @@ bool CommandEvaluator::follow_trajectory(CallArgs& args, Follow& f) {
       if (const Value* tau = how.get("tau")) {
         auto q = ex_.quantity(*tau, Dim::time(), "`tau`");
         if (q && (*q <= 0 || *q > 2)) {
-          error(tau->where, "`tau` must be above 0 s and at most 2 s");
+          error(tau->where, "`tau` must be above 0 s and at most 2 s", "write e.g. `tau: 0.08 s`");
           q.reset();
         }
         if (!q)
@@ -456,7 +467,7 @@ bool CommandEvaluator::follow_trajectory(CallArgs& args, Follow& f) {
       if (const Value* st = how.get("steps")) {
         auto n = ex_.whole_number(*st, "`steps`");
         if (n && (*n < 1 || *n > 200)) {
-          error(st->where, "`steps` must be from 1 to 200");
+          error(st->where, "`steps` must be from 1 to 200", "write e.g. `steps: 20`");
           n.reset();
         }
         if (!n)

@@ -381,9 +381,16 @@ void ExpectEvaluator::exec_expect(const ast::Stmt& s) {
         auto b = ex_.time_value(w.items[1], "the end of `during`");
         if (!a || !b) {
           ok = false;
-        } else if (*b <= *a) {
+        } else if (*b == *a) {
+          error(s.window_value->where, "the window is empty: it ends where it starts",
+                "for one instant write `at " + format_quantity(time_to_seconds(*a), Dim::time()) +
+                    "`");
+          ok = false;
+        } else if (*b < *a) {
           error(s.window_value->where, "the window ends before it starts",
-                "write the earlier time first: `during 5 s .. 9 s`");
+                "write the earlier time first: `during " +
+                    format_quantity(time_to_seconds(*b), Dim::time()) + " .. " +
+                    format_quantity(time_to_seconds(*a), Dim::time()) + "`");
           ok = false;
         } else {
           x.from = *a;

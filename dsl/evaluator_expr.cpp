@@ -568,7 +568,8 @@ std::optional<SimTime> ExprEvaluator::time_value(const Value& v, const std::stri
   auto s = quantity(v, Dim::time(), what);
   if (!s) return std::nullopt;
   if (*s < 0) {
-    error(v.where, what + " cannot be negative, got " + format_quantity(*s, Dim::time()));
+    error(v.where, what + " cannot be negative, got " + format_quantity(*s, Dim::time()),
+          "times count from the start of the scenario, 0 s");
     return std::nullopt;
   }
   if (*s > 1e7) {
