@@ -153,9 +153,10 @@ void DroneEvaluator::exec_fleet(const ast::Stmt& s) {
     auto n = ex_.whole_number(*v, "`" + std::string(key) + "`");
     if (!n) return std::nullopt;
     if (*n < 1 || *n > diag_.limits().max_drones) {
-      error(v->where, "`" + std::string(key) + "` must be from 1 to " +
-                          std::to_string(diag_.limits().max_drones) + ", got " +
-                          std::to_string(*n));
+      error(v->where,
+            "`" + std::string(key) + "` must be from 1 to " +
+                std::to_string(diag_.limits().max_drones) + ", got " + std::to_string(*n),
+            "write e.g. `" + std::string(key) + ": " + std::string(example) + "`");
       return std::nullopt;
     }
     return n;
@@ -165,7 +166,8 @@ void DroneEvaluator::exec_fleet(const ast::Stmt& s) {
     if (!v) return std::nullopt;
     auto d = ex_.quantity(*v, Dim::length(), "`" + std::string(key) + "`");
     if (d && *d <= 0) {
-      error(v->where, "`" + std::string(key) + "` must be positive");
+      error(v->where, "`" + std::string(key) + "` must be positive",
+            "write e.g. `" + std::string(key) + ": " + std::string(example) + "`");
       return std::nullopt;
     }
     return d;

@@ -124,7 +124,8 @@ Value ExprEvaluator::eval(const ast::Expr& e) {
         }
         if (!(st.num > 0)) {
           error(e.items[2]->where,
-                "the step of a range must be positive, got " + format_quantity(st.num, st.dim));
+                "the step of a range must be positive, got " + format_quantity(st.num, st.dim),
+                "a range counts up from its start: write the smaller end first");
           return Value::invalid(e.where);
         }
         v.items.push_back(st);
