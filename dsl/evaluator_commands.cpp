@@ -314,7 +314,8 @@ bool CommandEvaluator::build_motor_fault(Site& site) {
   const Value* m = args.require("motor", "2");
   auto motor = m ? ex_.whole_number(*m, "`motor`") : std::nullopt;
   if (motor && (*motor < 1 || *motor > 4)) {
-    error(m->where, "`motor` must be 1 to 4 (M1..M4), got " + std::to_string(*motor));
+    error(m->where, "`motor` must be 1 to 4 (M1..M4), got " + std::to_string(*motor),
+          "the firmware numbers the motors M1 to M4: e.g. `motor: 2`");
     motor.reset();
   }
   const Value* t = args.require("thrust", "50 %");

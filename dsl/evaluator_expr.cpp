@@ -418,7 +418,8 @@ Value ExprEvaluator::eval_binary(const ast::Expr& e) {
       bool mul = e.op == Tok::Star;
       if (is_number(a) && is_number(b)) {
         if (!mul && b.num == 0) {
-          error(re.where, "division by zero");
+          error(re.where, "division by zero",
+                "the divisor is zero here; check the values it is made of");
           return Value::invalid(e.where);
         }
         double v = mul ? a.num * b.num : a.num / b.num;
@@ -433,7 +434,8 @@ Value ExprEvaluator::eval_binary(const ast::Expr& e) {
       const Value* k = vec == &a ? &b : &a;
       if (vec && is_number(*k)) {
         if (!mul && k->num == 0) {
-          error(re.where, "division by zero");
+          error(re.where, "division by zero",
+                "the divisor is zero here; check the values it is made of");
           return Value::invalid(e.where);
         }
         r = *vec;

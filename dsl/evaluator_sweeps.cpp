@@ -175,7 +175,9 @@ SweepPlan collect_sweeps(const ast::File& file, Diagnostics& diag, Scopes& scope
         if (v.kind != Value::Kind::Number && v.kind != Value::Kind::String &&
             v.kind != Value::Kind::Bool) {
           error(v.where,
-                "a swept value is a number, a string or a truth value, got " + describe_value(v));
+                "a swept value is a number, a string or a truth value, got " + describe_value(v),
+                "to sweep over lists, sweep an index and pick the item: `sweep i in 1..3`, "
+                "then `lists[i]`");
           broken = true;
         }
       }

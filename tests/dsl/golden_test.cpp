@@ -69,5 +69,28 @@ TEST(GoldenSet, PinsAtLeastFortyDiagnostics) {
   EXPECT_GE(count, 40);
 }
 
+// Every error a golden file pins says how to fix it: a `help:` line before the next one.
+TEST(GoldenSet, EveryErrorHasAHelpLine) {
+  for (const auto& name : golden_names()) {
+    std::istringstream text(read(golden_dir() / (name + ".txt")));
+    std::string line, open_error;
+    auto close = [&] {
+      EXPECT_TRUE(open_error.empty()) << name << ": no help for " << open_error;
+      open_error.clear();
+    };
+    while (std::getline(text, line)) {
+      if (line.rfind("golden/", 0) == 0 && (line.find(": error: ") != std::string::npos ||
+                                            line.find(": warning: ") != std::string::npos ||
+                                            line.find(": note: ") != std::string::npos)) {
+        close();
+        if (line.find(": error: ") != std::string::npos) open_error = line;
+      } else if (line.rfind("help: ", 0) == 0) {
+        open_error.clear();
+      }
+    }
+    close();
+  }
+}
+
 }  // namespace
 }  // namespace crazysim::dsl
