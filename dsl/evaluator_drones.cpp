@@ -194,7 +194,8 @@ void DroneEvaluator::exec_fleet(const ast::Stmt& s) {
     if (const Value* d = args.get("direction")) {
       auto v = ex_.vector3(*d, Dim::none(), "`direction`");
       double n = v ? std::sqrt(v->x * v->x + v->y * v->y + v->z * v->z) : 0;
-      if (v && n == 0) error(d->where, "`direction` cannot be zero");
+      if (v && n == 0)
+        error(d->where, "`direction` cannot be zero", "write e.g. `direction: (1, 0, 0)`");
       if (!v || n == 0) ok = false;
       if (ok) dir = {v->x / n, v->y / n, v->z / n};
     }

@@ -139,7 +139,8 @@ std::optional<Signal> ExpectEvaluator::signal(const ast::Expr& e, Aggregate* agg
       return std::nullopt;
     }
     if ((*a)[0] == (*b)[0]) {
-      error(call->where, "`distance` needs two different drones");
+      error(call->where, "`distance` needs two different drones",
+            "write e.g. `distance(cf1, cf2)`");
       return std::nullopt;
     }
     sig.drones = *a;
@@ -163,7 +164,8 @@ std::optional<Signal> ExpectEvaluator::signal(const ast::Expr& e, Aggregate* agg
     auto h = hi ? ex_.vector3(*hi, Dim::length(), "`max`") : std::nullopt;
     if (!l || !h) return std::nullopt;
     if (l->x >= h->x || l->y >= h->y || l->z >= h->z) {
-      error(b.where, "a box needs `min` below `max` on every axis");
+      error(b.where, "a box needs `min` below `max` on every axis",
+            "write e.g. `box(min: (-1, -1, 0) m, max: (1, 1, 2) m)`");
       return std::nullopt;
     }
     sig.drones = *a;

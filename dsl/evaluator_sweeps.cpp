@@ -194,7 +194,8 @@ SweepPlan collect_sweeps(const ast::File& file, Diagnostics& diag, Scopes& scope
       plan.seed_swept = true;
       for (const auto& v : sw.values) {
         auto n = expr.whole_number(v, "a seed");
-        if (n && *n < 0) error(v.where, "a seed cannot be negative");
+        if (n && *n < 0)
+          error(v.where, "a seed cannot be negative", "write e.g. `sweep seed in 1..20`");
       }
     }
     fall_back(name, sw.values.front());

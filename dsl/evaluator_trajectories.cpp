@@ -103,11 +103,13 @@ Value ExprEvaluator::make_trajectory(const std::string& f, const std::vector<Val
     }
     auto q = quantity(*v, Dim::length(), "`" + std::string(key) + "`");
     if (q && positive && *q <= 0) {
-      error(v->where, "`" + std::string(key) + "` must be positive");
+      error(v->where, "`" + std::string(key) + "` must be positive",
+            "write e.g. `" + std::string(key) + ": 0.5 m`");
       q.reset();
     }
     if (q && std::fabs(*q) > 100) {
-      error(v->where, "`" + std::string(key) + "` must be at most 100 m");
+      error(v->where, "`" + std::string(key) + "` must be at most 100 m",
+            "write e.g. `" + std::string(key) + ": 0.5 m`");
       q.reset();
     }
     if (!q)
@@ -121,7 +123,8 @@ Value ExprEvaluator::make_trajectory(const std::string& f, const std::vector<Val
     if (const Value* v = args.get("omega")) {
       auto q = quantity(*v, Dim::angular_rate(), "`omega`");
       if (q && (*q == 0 || std::fabs(*q) > 50)) {
-        error(v->where, "`omega` must be nonzero and at most 50 rad/s");
+        error(v->where, "`omega` must be nonzero and at most 50 rad/s",
+              "the angular rate around the shape: e.g. `omega: 0.75 rad/s`");
         q.reset();
       }
       if (!q)
@@ -132,7 +135,8 @@ Value ExprEvaluator::make_trajectory(const std::string& f, const std::vector<Val
     if (const Value* v = args.get("ramp")) {
       auto q = quantity(*v, Dim::rate(), "`ramp`");
       if (q && *q < 0) {
-        error(v->where, "`ramp` cannot be negative");
+        error(v->where, "`ramp` cannot be negative",
+              "write e.g. `ramp: 0.1 /s`, or `0 /s` for none");
         q.reset();
       }
       if (!q)
@@ -161,7 +165,7 @@ Value ExprEvaluator::make_trajectory(const std::string& f, const std::vector<Val
     const Value* v = args.require("duration", "5 s");
     auto q = v ? quantity(*v, Dim::time(), "`duration`") : std::nullopt;
     if (q && *q <= 0) {
-      error(v->where, "`duration` must be positive");
+      error(v->where, "`duration` must be positive", "write e.g. `duration: 5 s`");
       q.reset();
     }
     if (!q)

@@ -67,7 +67,8 @@ void WorldEvaluator::exec_world_setting(const ast::Stmt& s) {
     auto g = ex_.quantity(ex_.eval(*s.main), Dim::acceleration(), "`gravity`");
     if (!g) return;
     if (*g <= 0 || *g > 30) {
-      error(s.main->where, "`gravity` must be above 0 and at most 30 m/s^2");
+      error(s.main->where, "`gravity` must be above 0 and at most 30 m/s^2",
+            "write e.g. `gravity 9.81 m/s^2`");
       return;
     }
     w.gravity_mps2 = *g;
@@ -75,7 +76,8 @@ void WorldEvaluator::exec_world_setting(const ast::Stmt& s) {
     auto g = ex_.quantity(ex_.eval(*s.main), Dim::speed(), "`gusts`");
     if (!g) return;
     if (*g < 0 || *g > 20) {
-      error(s.main->where, "`gusts` must be from 0 to 20 m/s");
+      error(s.main->where, "`gusts` must be from 0 to 20 m/s",
+            "the standard deviation of the gust speed: e.g. `gusts 0.3 m/s`");
       return;
     }
     w.gust_mps = *g;
@@ -88,7 +90,8 @@ void WorldEvaluator::exec_world_setting(const ast::Stmt& s) {
     } else if (*word_value == "off" || *word_value == "false") {
       on = false;
     } else {
-      error(s.main->where, "`" + k + "` is `on` or `off`, got `" + *word_value + "`");
+      error(s.main->where, "`" + k + "` is `on` or `off`, got `" + *word_value + "`",
+            "write `" + k + " on` or `" + k + " off`");
       return;
     }
     (k == "ground" ? w.ground : w.sensor_noise) = on;
@@ -107,7 +110,8 @@ void WorldEvaluator::exec_world_setting(const ast::Stmt& s) {
     auto h = hi ? ex_.vector3(*hi, Dim::length(), "`max`") : std::nullopt;
     if (!l || !h) return;
     if (l->x >= h->x || l->y >= h->y || l->z >= h->z) {
-      error(s.main->where, "a box needs `min` below `max` on every axis");
+      error(s.main->where, "a box needs `min` below `max` on every axis",
+            "write e.g. `obstacle box(min: (2, -1, 0) m, max: (2.5, 1, 1.5) m)`");
       return;
     }
     w.obstacles.push_back({*l, *h});
@@ -285,7 +289,8 @@ void WorldEvaluator::exec_radio_setting(const ast::Stmt& s, RadioProfile& r) {
     auto b = ex_.time_value(ex_.eval(*to->value), "the end of the outage");
     if (!a || !b) return;
     if (*b <= *a) {
-      error(to->value->where, "the outage ends before it starts");
+      error(to->value->where, "the outage ends before it starts",
+            "write the earlier time first: e.g. `outage from 10 s to 12 s`");
       return;
     }
     state_.time_checks.push_back({*a, from->value->where, diag_.file_ptr(), "the outage"});
@@ -316,7 +321,7 @@ void WorldEvaluator::exec_radio_setting(const ast::Stmt& s, RadioProfile& r) {
     auto n = ex_.whole_number(ex_.eval(*s.main), "`retries`");
     if (!n) return;
     if (*n < 0 || *n > 100) {
-      error(s.main->where, "`retries` must be from 0 to 100");
+      error(s.main->where, "`retries` must be from 0 to 100", "write e.g. `retries 10`");
       return;
     }
     r.retries = *n;
@@ -324,7 +329,8 @@ void WorldEvaluator::exec_radio_setting(const ast::Stmt& s, RadioProfile& r) {
     auto t = ex_.quantity(ex_.eval(*s.main), Dim::time(), "`retry_interval`");
     if (!t) return;
     if (*t <= 0 || *t > 1) {
-      error(s.main->where, "`retry_interval` must be above 0 s and at most 1 s");
+      error(s.main->where, "`retry_interval` must be above 0 s and at most 1 s",
+            "write e.g. `retry_interval 1 ms`");
       return;
     }
     r.retry_interval_s = *t;
@@ -332,7 +338,8 @@ void WorldEvaluator::exec_radio_setting(const ast::Stmt& s, RadioProfile& r) {
     auto b = ex_.quantity(ex_.eval(*s.main), Dim::rate(), "`bandwidth`");
     if (!b) return;
     if (*b < 0) {
-      error(s.main->where, "`bandwidth` cannot be negative");
+      error(s.main->where, "`bandwidth` cannot be negative",
+            "write e.g. `bandwidth 1000 packets/s`, or 0 for no contention");
       return;
     }
     r.bandwidth_pps = *b;
@@ -376,7 +383,8 @@ void WorldEvaluator::exec_positioning(const ast::Stmt& s, PositioningSpec& p) {
     }
     kind = *w;
     if (s.has_block && kind != "mocap") {
-      error(s.where, "only `mocap` positioning takes a block");
+      error(s.where, "only `mocap` positioning takes a block",
+            "remove the block, or write `mocap { rate 100 Hz }`");
       return;
     }
   }
@@ -413,7 +421,7 @@ void WorldEvaluator::exec_mocap_setting(const ast::Stmt& s, PositioningSpec& p) 
     auto n = ex_.quantity(ex_.eval(*s.main), Dim::length(), "`noise`");
     if (!n) return;
     if (*n < 0 || *n > 1) {
-      error(s.main->where, "`noise` must be from 0 m to 1 m");
+      error(s.main->where, "`noise` must be from 0 m to 1 m", "write e.g. `noise 0.5 mm`");
       return;
     }
     p.noise_m = *n;
@@ -421,7 +429,7 @@ void WorldEvaluator::exec_mocap_setting(const ast::Stmt& s, PositioningSpec& p) 
     auto t = ex_.quantity(ex_.eval(*s.main), Dim::time(), "`latency`");
     if (!t) return;
     if (*t < 0 || *t > 1) {
-      error(s.main->where, "`latency` must be from 0 s to 1 s");
+      error(s.main->where, "`latency` must be from 0 s to 1 s", "write e.g. `latency 4 ms`");
       return;
     }
     p.latency_s = *t;
@@ -429,7 +437,8 @@ void WorldEvaluator::exec_mocap_setting(const ast::Stmt& s, PositioningSpec& p) 
     auto w = ex_.word(*s.main, "`send`");
     if (!w) return;
     if (*w != "pose" && *w != "position") {
-      error(s.main->where, "`send` is `pose` or `position`, got `" + *w + "`");
+      error(s.main->where, "`send` is `pose` or `position`, got `" + *w + "`",
+            "write `send pose` (EXT_POSE) or `send position` (EXT_POSITION)");
       return;
     }
     p.send_pose = *w == "pose";
