@@ -44,6 +44,20 @@ int main(int argc, char** argv) {
   }
   try {
     app.parse(argc, argv);
+  } catch (const CLI::RequiredError& e) {
+    // `crazysim firmware` alone: CLI11 says only "A subcommand is required".
+    for (const CLI::App* sub : app.get_subcommands()) {
+      std::string list;
+      for (const CLI::App* inner : sub->get_subcommands({}))
+        list += (list.empty() ? "" : ", ") + inner->get_name();
+      if (!list.empty() && sub->get_subcommands().empty()) {
+        std::fprintf(stderr, "crazysim %s: which one? %s (crazysim %s --help)\n",
+                     sub->get_name().c_str(), list.c_str(), sub->get_name().c_str());
+        return 2;
+      }
+    }
+    int code = app.exit(e);
+    return code == 0 ? 0 : 2;
   } catch (const CLI::ParseError& e) {
     int code = app.exit(e);
     return code == 0 ? 0 : 2;

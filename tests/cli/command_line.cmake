@@ -18,3 +18,13 @@ expect_exit(2 serve scenarios/show.scn -j 0)
 if(NOT STDERR MATCHES "--threads: must be a number above 0, got '0'")
   message(FATAL_ERROR "serve -j 0 printed:\n${STDERR}")
 endif()
+
+# A subcommand that needs one of its own names them (CLI11: "A subcommand is required").
+expect_exit(2 firmware)
+if(NOT STDERR MATCHES "crazysim firmware: which one\\? params, logs, markdown")
+  message(FATAL_ERROR "crazysim firmware printed:\n${STDERR}")
+endif()
+expect_exit(2 app)
+if(NOT STDERR MATCHES "crazysim app: which one\\? build, sdk")
+  message(FATAL_ERROR "crazysim app printed:\n${STDERR}")
+endif()
