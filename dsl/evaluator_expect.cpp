@@ -139,7 +139,8 @@ std::optional<Signal> ExpectEvaluator::signal(const ast::Expr& e, Aggregate* agg
       return std::nullopt;
     }
     if ((*a)[0] == (*b)[0]) {
-      error(call->where, "`distance` needs two different drones");
+      error(call->where, "`distance` needs two different drones",
+            "write e.g. `distance(cf1, cf2)`");
       return std::nullopt;
     }
     sig.drones = *a;
@@ -163,7 +164,8 @@ std::optional<Signal> ExpectEvaluator::signal(const ast::Expr& e, Aggregate* agg
     auto h = hi ? ex_.vector3(*hi, Dim::length(), "`max`") : std::nullopt;
     if (!l || !h) return std::nullopt;
     if (l->x >= h->x || l->y >= h->y || l->z >= h->z) {
-      error(b.where, "a box needs `min` below `max` on every axis");
+      error(b.where, "a box needs `min` below `max` on every axis",
+            "write e.g. `box(min: (-1, -1, 0) m, max: (1, 1, 2) m)`");
       return std::nullopt;
     }
     sig.drones = *a;
@@ -361,8 +363,17 @@ void ExpectEvaluator::exec_expect(const ast::Stmt& s) {
     Value w = ex_.eval(*s.window_value);
     if (s.window == "during") {
       if (w.ok() && w.kind != Value::Kind::Range) {
-        error(s.window_value->where, "`during` needs a time range, got " + describe_value(w),
-              "write `during 5 s .. 9 s`");
+        // `during 2 s - 10 s`: a range is written with `..`.
+        const ast::Expr& wv = *s.window_value;
+        std::string help = "write `during 5 s .. 9 s`";
+        if (wv.kind == ast::Expr::Kind::Binary && wv.op == Tok::Minus && wv.items.size() == 2) {
+          const std::string& text = diag_.file().text();
+          const ast::Expr& a = *wv.items[0];
+          const ast::Expr& b = *wv.items[1];
+          help = "a range is written with `..`: `during " + text.substr(a.begin, a.end - a.begin) +
+                 " .. " + text.substr(b.begin, b.end - b.begin) + "`";
+        }
+        error(s.window_value->where, "`during` needs a time range, got " + describe_value(w), help);
         ok = false;
       } else if (w.ok() && w.items.size() == 3) {
         error(s.window_value->where, "a window takes no `step`", "write `during 5 s .. 9 s`");
@@ -372,9 +383,16 @@ void ExpectEvaluator::exec_expect(const ast::Stmt& s) {
         auto b = ex_.time_value(w.items[1], "the end of `during`");
         if (!a || !b) {
           ok = false;
-        } else if (*b <= *a) {
+        } else if (*b == *a) {
+          error(s.window_value->where, "the window is empty: it ends where it starts",
+                "for one instant write `at " + format_quantity(time_to_seconds(*a), Dim::time()) +
+                    "`");
+          ok = false;
+        } else if (*b < *a) {
           error(s.window_value->where, "the window ends before it starts",
-                "write the earlier time first: `during 5 s .. 9 s`");
+                "write the earlier time first: `during " +
+                    format_quantity(time_to_seconds(*b), Dim::time()) + " .. " +
+                    format_quantity(time_to_seconds(*a), Dim::time()) + "`");
           ok = false;
         } else {
           x.from = *a;

@@ -13,6 +13,23 @@ namespace {
 
 bool is_number(const Value& v) { return v.kind == Value::Kind::Number; }
 
+// `5 .. 6 s`: a unit written after the second end belongs to it alone; the help writes
+// the range with the unit on both ends.
+std::string range_units_help(const std::string& text, const ast::Expr& e, const Value& lo,
+                             const Value& hi) {
+  const ast::Expr& a = *e.items[0];
+  const ast::Expr& b = *e.items[1];
+  if (lo.dim.dimensionless() && a.kind == ast::Expr::Kind::Number && !a.unit &&
+      b.kind == ast::Expr::Kind::Number && b.unit)
+    return "a unit applies to one number only: write `" + text.substr(a.begin, a.end - a.begin) +
+           " " + b.unit->text + " .. " + text.substr(b.begin, b.end - b.begin) + "`";
+  if (hi.dim.dimensionless() && b.kind == ast::Expr::Kind::Number && !b.unit &&
+      a.kind == ast::Expr::Kind::Number && a.unit)
+    return "a unit applies to one number only: write `" + text.substr(a.begin, a.end - a.begin) +
+           " .. " + text.substr(b.begin, b.end - b.begin) + " " + a.unit->text + "`";
+  return "write both ends in " + describe_dim(lo.dim);
+}
+
 }  // namespace
 
 std::vector<std::string> ExprEvaluator::known_names() const {
@@ -89,7 +106,7 @@ Value ExprEvaluator::eval(const ast::Expr& e) {
         error(e.items[1]->where,
               "the ends of a range differ in units: " + describe_dim(lo.dim) + " and " +
                   describe_dim(hi.dim),
-              "write both ends in " + describe_dim(lo.dim));
+              range_units_help(diag_.file().text(), e, lo, hi));
         return Value::invalid(e.where);
       }
       v.kind = Value::Kind::Range;
@@ -107,7 +124,8 @@ Value ExprEvaluator::eval(const ast::Expr& e) {
         }
         if (!(st.num > 0)) {
           error(e.items[2]->where,
-                "the step of a range must be positive, got " + format_quantity(st.num, st.dim));
+                "the step of a range must be positive, got " + format_quantity(st.num, st.dim),
+                "a range counts up from its start: write the smaller end first");
           return Value::invalid(e.where);
         }
         v.items.push_back(st);
@@ -247,9 +265,34 @@ Value ExprEvaluator::eval_name(const ast::Expr& e) {
   // A drone or fleet whose declaration failed was reported there; stay silent.
   if (state_.drone_names.count(e.text)) return Value::invalid(e.where);
   if (e.text == "pi") return Value::number(kPi, Dim::none(), e.where);
-  std::string near = closest_name(e.text, known_names());
-  error(e.where, "unknown name `" + e.text + "`",
-        near.empty() ? "" : "the closest known name is `" + near + "`");
+  // `cf4` of a fleet `cf` of 3 drones, or of a fleet whose declaration failed.
+  std::size_t digits = e.text.find_last_not_of("0123456789");
+  if (digits != std::string::npos && digits + 1 < e.text.size()) {
+    std::string base = e.text.substr(0, digits + 1);
+    bool declared = false;  // a drone or fleet `base` exists (its declaration did not fail)
+    for (const auto& d : state_.scenario->drones) declared = declared || d.name == base;
+    for (const auto& f : state_.scenario->fleets) declared = declared || f.name == base;
+    if (state_.drone_names.count(base) && !declared) return Value::invalid(e.where);
+    for (const auto& f : state_.scenario->fleets)
+      if (f.name == base) {
+        error(e.where, "unknown name `" + e.text + "`",
+              "fleet `" + f.name + "` has " + std::to_string(f.members.size()) + " drone" +
+                  (f.members.size() == 1 ? "" : "s") + ": `" + f.name + "1` .. `" + f.name +
+                  std::to_string(f.members.size()) + "`");
+        return Value::invalid(e.where);
+      }
+  }
+  std::string help;
+  if (e.text == "north" || e.text == "east" || e.text == "south" || e.text == "west") {
+    help =
+        "a compass bearing is an angle: 0 deg from north, 90 deg from east, 180 deg from "
+        "south, 270 deg from west";
+  } else {
+    std::string near = closest_name(e.text, known_names());
+    help = near.empty() ? "declare it before its use (`let`, `drone` or `fleet`)"
+                        : "the closest known name is `" + near + "`";
+  }
+  error(e.where, "unknown name `" + e.text + "`", help);
   return Value::invalid(e.where);
 }
 
@@ -375,7 +418,8 @@ Value ExprEvaluator::eval_binary(const ast::Expr& e) {
       bool mul = e.op == Tok::Star;
       if (is_number(a) && is_number(b)) {
         if (!mul && b.num == 0) {
-          error(re.where, "division by zero");
+          error(re.where, "division by zero",
+                "the divisor is zero here; check the values it is made of");
           return Value::invalid(e.where);
         }
         double v = mul ? a.num * b.num : a.num / b.num;
@@ -390,7 +434,8 @@ Value ExprEvaluator::eval_binary(const ast::Expr& e) {
       const Value* k = vec == &a ? &b : &a;
       if (vec && is_number(*k)) {
         if (!mul && k->num == 0) {
-          error(re.where, "division by zero");
+          error(re.where, "division by zero",
+                "the divisor is zero here; check the values it is made of");
           return Value::invalid(e.where);
         }
         r = *vec;
@@ -463,8 +508,13 @@ std::optional<double> ExprEvaluator::quantity(const Value& v, Dim dim, const std
           (kind[0] == 'a' || kind[0] == 'e' || kind[0] == 'i' || kind[0] == 'o' || kind[0] == 'u')
               ? "an "
               : "a ";
+      std::string example = example_quantity(dim, shown);
+      // Radio latencies and intervals are milliseconds: `latency 20` means 20 ms, not 20 s.
+      if (dim == Dim::time() && v.dim.dimensionless() &&
+          (what.find("latency") != std::string::npos || what.find("interval") != std::string::npos))
+        example = format_quantity(shown, Dim::none()) + " ms";
       error(v.where, what + " needs " + kind + " units, got " + describe_dim(v.dim),
-            "write " + article + kind + " such as `" + example_quantity(dim, shown) + "`");
+            "write " + article + kind + " such as `" + example + "`");
     }
     return std::nullopt;
   }
@@ -521,7 +571,8 @@ std::optional<SimTime> ExprEvaluator::time_value(const Value& v, const std::stri
   auto s = quantity(v, Dim::time(), what);
   if (!s) return std::nullopt;
   if (*s < 0) {
-    error(v.where, what + " cannot be negative, got " + format_quantity(*s, Dim::time()));
+    error(v.where, what + " cannot be negative, got " + format_quantity(*s, Dim::time()),
+          "times count from the start of the scenario, 0 s");
     return std::nullopt;
   }
   if (*s > 1e7) {

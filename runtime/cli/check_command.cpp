@@ -325,11 +325,10 @@ int check(const CheckArgs& args) {
                 stats.end());
   std::fputs(rt::report::statistics_lines(stats, style).c_str(), stdout);
   rt::report::SuiteOutcome outcome = rt::report::suite_outcome(results);
+  outcome.other_error = !inputs_ok || !written;  // the summary must not say PASS then exit 2
   std::fputs(rt::report::summary_line(outcome, sim_s, wall_s, style).c_str(), stdout);
   if (internal) return 3;
-  int code = outcome.exit_code();
-  if (!inputs_ok || !written) code = 2;
-  return code;
+  return outcome.exit_code();
 }
 
 }  // namespace
@@ -356,7 +355,7 @@ void add_check_command(CLI::App& app, Runner& run) {
   cmd->add_flag("-v,--verbose", args->verbose, "Show the expectations of every run");
   cmd->add_flag("-q,--quiet", args->quiet, "No progress bar, no lines for passing runs");
   cmd->add_flag("--syntax", args->syntax_only,
-                "Only check the files (language and units), do not fly");
+                "Only check the files (language and units; params and apps are checked in flight)");
   cmd->callback([&run, args] { run = [args] { return check(*args); }; });
 }
 
