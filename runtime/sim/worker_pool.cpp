@@ -1,6 +1,8 @@
 #include "runtime/sim/worker_pool.h"
 
+#include <mutex>
 #include <stdexcept>
+#include <utility>
 
 namespace crazysim::rt {
 
@@ -43,7 +45,14 @@ int WorkerPool::drain(std::uint32_t round) {
     if (!claim_.compare_exchange_weak(w, w + 1, std::memory_order_acq_rel,
                                       std::memory_order_acquire))
       continue;
-    (*task_)(next_of(w));
+    try {
+      (*task_)(next_of(w));
+    } catch (...) {
+      // Kept for the caller, which rethrows once every task of the round has ended: a
+      // worker must not die, nor the caller leave while others still run `task`.
+      std::lock_guard<std::mutex> lock(error_mutex_);
+      if (!error_) error_ = std::current_exception();
+    }
     done_.fetch_add(1, std::memory_order_release);
     ++ran;
     w = claim_.load(std::memory_order_acquire);
@@ -65,6 +74,11 @@ void WorkerPool::run(int count, const std::function<void(int)>& task) {
       std::memory_order_release);
   drain(round);
   wait_until([&] { return done_.load(std::memory_order_acquire) == count; });
+  if (error_) {
+    std::exception_ptr e;
+    std::swap(e, error_);
+    std::rethrow_exception(e);
+  }
 }
 
 void WorkerPool::work() {

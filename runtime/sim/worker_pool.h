@@ -11,7 +11,9 @@
 
 #include <atomic>
 #include <cstdint>
+#include <exception>
 #include <functional>
+#include <mutex>
 #include <thread>
 #include <vector>
 
@@ -31,7 +33,8 @@ class WorkerPool {
   static constexpr int kMaxTasks = 0xffff;
 
   // Runs task(i) for i in [0, count), in any order and on any thread; returns when all ran.
-  // count must not exceed kMaxTasks.
+  // count must not exceed kMaxTasks. If tasks throw, the first exception is rethrown here
+  // once every task of the round has ended.
   void run(int count, const std::function<void(int)>& task);
 
  private:
@@ -47,6 +50,8 @@ class WorkerPool {
   alignas(64) std::atomic<std::uint64_t> claim_{0};
   alignas(64) std::atomic<int> done_{0};  // tasks of the current round finished
   std::atomic<bool> stop_{false};
+  std::mutex error_mutex_;
+  std::exception_ptr error_;  // the round's first exception, read by the caller after it
 };
 
 }  // namespace crazysim::rt

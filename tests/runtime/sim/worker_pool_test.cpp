@@ -53,6 +53,25 @@ TEST(WorkerPool, AHeldThreadDelaysOnlyTheTaskItHolds) {
   }
 }
 
+// A task that throws, on whichever thread: the round still ends, every other task runs,
+// the caller gets the exception, and the pool keeps working.
+TEST(WorkerPool, AThrowingTaskReachesTheCallerAfterTheRound) {
+  WorkerPool pool(2);
+  for (int round = 0; round < 50; ++round) {
+    std::atomic<int> ran{0};
+    EXPECT_THROW(pool.run(8,
+                          [&](int i) {
+                            if (i == round % 8) throw std::runtime_error("task failed");
+                            ran.fetch_add(1);
+                          }),
+                 std::runtime_error);
+    EXPECT_EQ(ran.load(), 7);
+  }
+  std::atomic<int> ran{0};
+  pool.run(8, [&](int) { ran.fetch_add(1); });
+  EXPECT_EQ(ran.load(), 8);
+}
+
 TEST(WorkerPool, RefusesMoreTasksThanTheClaimWordHolds) {
   WorkerPool pool(2);
   EXPECT_THROW(pool.run(WorkerPool::kMaxTasks + 1, [](int) {}), std::length_error);
