@@ -106,9 +106,19 @@ std::vector<std::string> scan_udp(const std::string& host, int first_port, int c
                                   int timeout_ms) {
   std::vector<std::string> found;
   const int fd = open_socket();
+  // The scanning socket's own port (the kernel's pick) may lie in the range: polling it
+  // would read its own poll back as an answer.
+  sockaddr_in self{};
+  self.sin_family = AF_INET;
+  self.sin_addr.s_addr = htonl(INADDR_ANY);
+  socklen_t self_len = sizeof self;
+  ::bind(fd, reinterpret_cast<sockaddr*>(&self), sizeof self);  // port 0: the kernel's pick
+  ::getsockname(fd, reinterpret_cast<sockaddr*>(&self), &self_len);
+  const std::uint8_t poll_byte = 0xFF;
   for (int port = first_port; port < first_port + count; ++port) {
     sockaddr_in sa = resolve(host, port);
-    const std::uint8_t poll_byte = 0xFF;
+    const bool local = (ntohl(sa.sin_addr.s_addr) >> 24) == 127;
+    if (local && sa.sin_port == self.sin_port) continue;
     ::sendto(fd, &poll_byte, 1, 0, reinterpret_cast<sockaddr*>(&sa), sizeof sa);
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeout_ms);
     for (;;) {
