@@ -1,5 +1,9 @@
 // `crazysim serve` end to end: the real binary, real UDP sockets, the C++ client.
+#include <arpa/inet.h>
 #include <gtest/gtest.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
 
 #include <atomic>
 #include <chrono>
@@ -160,7 +164,19 @@ TEST(Serve, MalformedDatagramsAreDroppedCountedAndHarmless) {
 TEST(Serve, ScanFindsTheServedDrones) {
   testing::ServerProcess server(fleet_scenario(2), 2);
   ASSERT_TRUE(server.ok()) << server.output();
+  // The third port scanned is held by a silent socket of this test, so that no other test's
+  // server (or client) can answer there meanwhile.
+  const int silent = ::socket(AF_INET, SOCK_DGRAM, 0);
+  sockaddr_in at{};
+  at.sin_family = AF_INET;
+  at.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  at.sin_port = htons(static_cast<std::uint16_t>(server.base_port + 2));
+  if (::bind(silent, reinterpret_cast<sockaddr*>(&at), sizeof at) != 0) {
+    ::close(silent);
+    GTEST_SKIP() << "port " << server.base_port + 2 << " is taken by another process";
+  }
   const auto found = client::scan_udp("127.0.0.1", server.base_port, 3, 200);
+  ::close(silent);
   ASSERT_EQ(found.size(), 2u);
   EXPECT_EQ(found[0], server.uri(0));
   EXPECT_EQ(found[1], server.uri(1));
