@@ -27,6 +27,7 @@
 #include "runtime/cli/commands.h"
 #include "runtime/cli/progress_bar.h"
 #include "runtime/cli/suite_inputs.h"
+#include "runtime/cli/validators.h"
 #include "runtime/report/html_report.h"
 #include "runtime/report/json_report.h"
 #include "runtime/report/junit_report.h"
@@ -341,7 +342,8 @@ void add_check_command(CLI::App& app, Runner& run) {
   cmd->add_option("-j,--jobs", args->threads,
                   "Worker threads in all, over runs and fleet partitions (default: cores)");
   cmd->add_option("--timeout", args->timeout_s,
-                  "Wall-time limit per run, s (a run past it is an error)");
+                  "Wall-time limit per run, s (a run past it is an error; default: none)")
+      ->check(positive_number());
   cmd->add_option("--shard", args->shard, "Run only shard K of N (K/N), stable under reordering");
   cmd->add_option("--variant", args->variant,
                   "Run only the variant of this name (e.g. latency=20ms)");

@@ -1,10 +1,10 @@
 // `crazysim serve FILE`: fly a scenario in real time for external clients (cflib, cfclient,
 // Crazyswarm2, the C++ client) over UDP; see runtime/serve/serve_session.h.
-#include <cmath>
 #include <memory>
 #include <string>
 
 #include "runtime/cli/commands.h"
+#include "runtime/cli/validators.h"
 #include "runtime/serve/serve_session.h"
 
 namespace crazysim::cli {
@@ -12,18 +12,7 @@ namespace crazysim::cli {
 void add_serve_command(CLI::App& app, Runner& run) {
   auto* cmd = app.add_subcommand(
       "serve", "Fly a scenario in real time; drones answer cflib on udp://127.0.0.1:19850 + k");
-  // CLI::PositiveNumber said "Value 0 not in range 0.000000 to 1797693134862315708...".
-  const CLI::Validator positive(
-      [](std::string& text) -> std::string {
-        try {
-          std::size_t used = 0;
-          double v = std::stod(text, &used);
-          if (used == text.size() && std::isfinite(v) && v > 0) return "";
-        } catch (const std::exception&) {
-        }
-        return "must be a number above 0, got '" + text + "'";
-      },
-      "POSITIVE");
+  const CLI::Validator positive = positive_number();
   auto options = std::make_shared<rt::ServeOptions>();
   cmd->add_option("FILE", options->file, "Scenario file")->required();
   cmd->add_option("--speed", options->speed, "Simulated seconds per wall second (default 1)")

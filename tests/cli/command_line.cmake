@@ -18,6 +18,10 @@ expect_exit(2 serve scenarios/show.scn -j 0)
 if(NOT STDERR MATCHES "--threads: must be a number above 0, got '0'")
   message(FATAL_ERROR "serve -j 0 printed:\n${STDERR}")
 endif()
+expect_exit(2 check scenarios/show.scn --timeout 0)
+if(NOT STDERR MATCHES "--timeout: must be a number above 0, got '0'")
+  message(FATAL_ERROR "check --timeout 0 printed:\n${STDERR}")
+endif()
 
 # A subcommand that needs one of its own names them (CLI11: "A subcommand is required").
 expect_exit(2 firmware)
