@@ -11,6 +11,7 @@ import signal
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 
 SKIP = 77
@@ -107,6 +108,20 @@ def wait_for(pred, timeout_s, step_s=0.05):
             return True
         time.sleep(step_s)
     return pred()
+
+
+def call(fn, *a, timeout_s=5):
+    """Runs a cflib call that answers through a callback (passed last); returns the
+    callback's arguments, or None when it did not answer within timeout_s."""
+    done = threading.Event()
+    out = []
+
+    def cb(*r):
+        out.extend(r)
+        done.set()
+    fn(*a, cb)
+    done.wait(timeout_s)
+    return out if done.is_set() else None
 
 
 def cache_dir(out_dir):

@@ -2,7 +2,6 @@
 12-variable log block, and cfclient's flight-tab log blocks by their variable lists (its
 Motors block and its pose logger) with the params its flight tab sets."""
 import math
-import threading
 import time
 
 import cflib_harness as h
@@ -28,19 +27,6 @@ server = h.Server(args.crazysim, args.out, 'params_and_logs', SCENARIO, args.por
 scf = None
 
 
-def call(fn, *a):
-    """Runs a cflib call that answers through a callback; returns the callback's args."""
-    done = threading.Event()
-    out = []
-
-    def cb(*r):
-        out.extend(r)
-        done.set()
-    fn(*a, cb)
-    done.wait(5)
-    return out if done.is_set() else None
-
-
 try:
     scf = SyncCrazyflie(server.uri(0), cf=Crazyflie(rw_cache=h.cache_dir(args.out)))
     scf.open_link()
@@ -56,23 +42,23 @@ try:
     c.check('stabilizer.controller' not in persistent, 'stabilizer.controller is not')
 
     name = 'pm.lowVoltage'
-    r = call(cf.param.persistent_get_state, name)
+    r = h.call(cf.param.persistent_get_state, name)
     c.check(r is not None and not r[1].is_stored and math.isclose(r[1].default_value, 3.2,
                                                                   rel_tol=1e-6),
             f'{name}: not stored, default 3.2: {r and r[1]}')
-    r = call(cf.param.get_default_value, name)
+    r = h.call(cf.param.get_default_value, name)
     c.check(r is not None and math.isclose(r[1], 3.2, rel_tol=1e-6), f'default value {r}')
     cf.param.set_value(name, 3.4)
     time.sleep(0.3)
-    r = call(cf.param.persistent_store, name)
+    r = h.call(cf.param.persistent_store, name)
     c.check(r == [name, True], f'persistent_store: {r}')
-    r = call(cf.param.persistent_get_state, name)
+    r = h.call(cf.param.persistent_get_state, name)
     c.check(r is not None and r[1].is_stored and math.isclose(r[1].stored_value, 3.4,
                                                               rel_tol=1e-6),
             f'{name}: stored 3.4: {r and r[1]}')
-    r = call(cf.param.persistent_clear, name)
+    r = h.call(cf.param.persistent_clear, name)
     c.check(r == [name, True], f'persistent_clear: {r}')
-    r = call(cf.param.persistent_get_state, name)
+    r = h.call(cf.param.persistent_get_state, name)
     c.check(r is not None and not r[1].is_stored, f'{name}: cleared: {r and r[1]}')
 
     # A 12-variable block: 6 FP16, 4 uint16, an int8 and a uint8 (22 bytes).

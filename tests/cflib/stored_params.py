@@ -32,19 +32,6 @@ server = h.Server(args.crazysim, args.out, 'stored_params', SCENARIO, args.port)
 links = []
 
 
-def call(fn, *a):
-    """Runs a cflib call that answers through a callback; returns the callback's args."""
-    done = threading.Event()
-    out = []
-
-    def cb(*r):
-        out.extend(r)
-        done.set()
-    fn(*a, cb)
-    done.wait(5)
-    return out if done.is_set() else None
-
-
 def fresh_value(cf, name):
     """The param read from the drone now (a READ request), not cflib's cached copy."""
     done = threading.Event()
@@ -62,7 +49,7 @@ def fresh_value(cf, name):
 
 
 def state(cf, name):
-    r = call(cf.param.persistent_get_state, name)
+    r = h.call(cf.param.persistent_get_state, name)
     return r[1] if r is not None and len(r) == 2 else None
 
 
@@ -97,7 +84,7 @@ try:
     c.check(v == 38000, f'posCtlPid.thrustBase read: {v}')
 
     # Cleared: nothing stored, the default unchanged, the live value kept until a reboot.
-    r = call(cf.param.persistent_clear, 'pm.lowVoltage')
+    r = h.call(cf.param.persistent_clear, 'pm.lowVoltage')
     c.check(r == ['pm.lowVoltage', True], f'persistent_clear: {r}')
     s = state(cf, 'pm.lowVoltage')
     c.check(s is not None and not s.is_stored and s.stored_value is None
