@@ -246,61 +246,127 @@ struct Command {
 };
 
 // ---------------------------------------------------------------------------
-// Expectations
+// Expectations: formulas of signal temporal logic over the sampled run, with quantifiers
+// over drones. docs/verification.md ("What a verdict means") is the semantics; the
+// runtime's monitor (runtime/monitor) and the tests' reference evaluator implement it.
 enum class SignalKind {
-  Altitude,       // m
-  Separation,     // m, closest distance between any two drones of the set
-  Distance,       // m, between two drones (drones[0], others[0])
-  Speed,          // m/s
-  Tilt,           // rad
-  TrackingError,  // m, distance to the reference of the active follow/go_to
+  // Numeric signals of one drone (`drone`; `other` for Distance).
+  Altitude,       // m, z of the drone
+  Speed,          // m/s, |v|
+  VerticalSpeed,  // m/s, v_z (positive up)
+  HorizontalSpeed,  // m/s, |(v_x, v_y)|
+  Acceleration,   // m/s^2, |dv/dt| of the true velocity (no value at the first sample)
+  Tilt,           // rad, angle between body z and world z
+  Yaw,            // rad, in (-pi, pi]
+  TrackingError,  // m, distance to the reference of the active follow/go_to; no value without one
+  EstimatorError,  // m, |estimated position - true position|
   Battery,        // V
-  Landed,         // bool
-  Crashed,        // bool
-  Flying,         // bool
-  Inside,         // inside `box`: signed distance to its surface, m (positive inside)
-  Outside,        // outside `box`: minus the signed distance, m
+  Distance,       // m, between `drone` and `other`
+  DistanceTo,     // m, between `drone` and `point_m`
+  TouchdownSpeed,  // m/s, the descent speed at the drone's latest touchdown; no value before one
+  Log,            // a firmware log variable `name` of the drone, in the TOC's unit ("" if none)
+  Param,          // a firmware param `name` of the drone
+  Latency,        // s, latency of the latest uplink packet delivered to the drone; no value before one
+  Loss,           // share 0..1 of the uplink packets sent to the drone so far that were lost
+  // Numeric signals of a set of drones (`set`): the smallest over its pairs, +inf with fewer
+  // than two drones (with `among_flying`, fewer than two flying).
+  Separation,            // m, 3-D distance
+  HorizontalSeparation,  // m, distance in the x-y plane
+  VerticalSeparation,    // m, |z_a - z_b|
+  // True/false signals of one drone: robustness +1 / -1, or a signed distance.
+  Landed,
+  Crashed,
+  Flying,
+  Inside,   // inside `box`: signed distance to its surface, m (positive inside)
+  Outside,  // outside `box`: minus that distance
 };
 
 bool signal_is_bool(SignalKind k);
+// Separation, HorizontalSeparation, VerticalSeparation.
+bool signal_is_of_set(SignalKind k);
 
-// How a signal of several drones is judged: for every drone of the set (the default), or
-// for some drone of it (`some(cf)`). See runtime/monitor/predicate_plan.h.
-enum class Quantifier { Every, Some };
+// A drone argument of a signal: one named drone, or a drone variable bound by a quantifier
+// (written as a set of drones: `altitude(cf)` inside `all cf: ...`, or implicitly).
+struct DroneTerm {
+  int drone = -1;     // index into Scenario::drones, or -1
+  int variable = -1;  // index into Expectation::variables, or -1
+};
 
 struct Signal {
   SignalKind kind = SignalKind::Altitude;
-  DroneSet drones;
-  Quantifier quantifier = Quantifier::Every;
-  DroneSet others;
-  Box box;
+  DroneTerm drone;  // signals of one drone
+  DroneTerm other;  // Distance
+  DroneSet set;     // signals of a set, sorted, no repeats
+  bool among_flying = false;  // separation among the drones that are flying at that instant
+  Box box;                    // Inside, Outside
+  Vec3 point_m;               // DistanceTo
+  std::string name;           // Log, Param: the firmware's "group.name"
 };
 
-enum class Aggregate { None, Rms, Max, Mean };
+enum class Aggregate { None, Rms, Max, Min, Mean };
 enum class CompareOp { Less, LessEqual, Greater, GreaterEqual };
 
-struct Predicate;
-using PredicatePtr = std::shared_ptr<const Predicate>;
-
-struct Predicate {
-  enum class Kind { Compare, Bool, And, Or, Not, Implies } kind = Kind::Compare;
-  Signal signal;                          // Compare, Bool
-  Aggregate aggregate = Aggregate::None;  // Compare: aggregate of the signal over the window
-  CompareOp op = CompareOp::LessEqual;
-  double threshold = 0;                // SI, in `unit`
-  std::string unit;                    // "m", "m/s", "rad", "V"
-  std::vector<PredicatePtr> children;  // And/Or/Implies: 2, Not: 1
+// A time window. Absolute: [from, to] from the run's start. Relative: [t + from, t + to] at
+// the instant t where the formula is judged. Anchored: [e + from, e + to] where e is the
+// first instant the formula's `anchor` holds (no instant: the window is empty). `to_end`:
+// up to the end of the run (then `to` is unused).
+struct Window {
+  enum class Base { Absolute, Relative, Anchored } base = Base::Absolute;
+  SimTime from = 0, to = 0;
+  bool to_end = true;
 };
 
-enum class Temporal { Always, Eventually };
+enum class Quantifier { All, Some, AtLeast, AtMost };
+
+struct Formula;
+using FormulaPtr = std::shared_ptr<const Formula>;
+
+struct Formula {
+  enum class Kind {
+    Compare,     // signal op threshold (an aggregate of the signal over `window`)
+    Bool,        // a true/false signal
+    Not,         // children[0]
+    And,         // children[0], children[1]
+    Or,          //
+    Implies,     //
+    Always,      // children[0] at every instant of `window`
+    Eventually,  // children[0] at some instant of `window`
+    Until,       // children[0] holds until children[1] does, at an instant of `window`
+    Dwell,       // children[0] holds throughout some stretch of `dwell` inside `window`
+    Quantified,  // children[0] for all/some/at least k/at most k drones of `variable`
+  } kind = Kind::Compare;
+  // Compare, Bool
+  Signal signal;
+  Aggregate aggregate = Aggregate::None;  // Compare: over `window` (absolute), one number
+  CompareOp op = CompareOp::LessEqual;
+  double threshold = 0;  // SI, in `unit`
+  std::string unit;      // "m", "m/s", "rad", "V", ... ("" for a plain number)
+  // Always, Eventually, Until, Dwell; an aggregate's window (absolute)
+  Window window;
+  FormulaPtr anchor;  // Window::Base::Anchored: the event (a formula with no temporal operator)
+  SimTime dwell = 0;  // Dwell: the stretch's length
+  // Quantified
+  Quantifier quantifier = Quantifier::All;
+  int count = 0;       // AtLeast, AtMost: k
+  int variable = -1;   // index into Expectation::variables
+  std::vector<FormulaPtr> children;
+  SourceRange where;
+};
+
+// A drone variable: ranges over `set` (sorted, no repeats, at least one drone).
+struct DroneVariable {
+  DroneSet set;
+  std::string written;  // as the scenario wrote the set ("cf", "cf - cf3")
+};
 
 struct Expectation {
   std::string name;  // given with `expect name: ...`, else derived from the line
-  std::string text;  // the predicate as written
-  Temporal temporal = Temporal::Always;
-  SimTime from = 0;           // window start
-  std::optional<SimTime> to;  // window end; none = end of the run
-  PredicatePtr predicate;
+  std::string text;  // the formula as written, with its window
+  // The formula, judged at time 0. A set of drones that no quantifier binds is bound by one
+  // around the whole formula (all, or some for `some(cf)`): the parser makes those nodes, so
+  // `formula` is closed.
+  FormulaPtr formula;
+  std::vector<DroneVariable> variables;
   bool must_fail = false;            // `... fails`
   std::optional<double> seed_share;  // `in 95 % of seeds` -> 0.95
   SourceRange where;

@@ -18,6 +18,15 @@ struct ExpectationResult {
   std::string text;
   Verdict verdict = Verdict::Pass;  // Pass, Fail or XFail
   std::optional<double> margin;     // in `unit`; none when not a single comparison
+  // The formula's robustness at time 0 (docs/verification.md, "What a verdict means"): r
+  // (+-inf possible) and whether r = 0 holds; `margin` is r when it has a unit and is finite.
+  double robustness = 0;
+  bool zero_holds = true;
+  // The robustness came from a signal with no value (then `note` says which).
+  bool no_value = false;
+  // Nothing was judged: every window the formula looked in was empty (the value is +-inf
+  // without any signal deciding it), e.g. `after crashed(cf3)` when cf3 never crashed.
+  bool vacuous = false;
   std::string unit;
   std::optional<double> worst_time_s;  // when the margin was smallest
   std::vector<std::string> worst_drones;
