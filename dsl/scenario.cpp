@@ -54,4 +54,9 @@ bool signal_is_bool(SignalKind k) {
   }
 }
 
+bool signal_is_of_set(SignalKind k) {
+  return k == SignalKind::Separation || k == SignalKind::HorizontalSeparation ||
+         k == SignalKind::VerticalSeparation;
+}
+
 }  // namespace crazysim::dsl

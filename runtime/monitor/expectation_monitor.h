@@ -38,6 +38,8 @@ class ExpectationMonitor {
 
  private:
   std::unique_ptr<FormulaProgram> program_;
+  const dsl::Expectation* exp_;
+  std::vector<std::string> names_;
 };
 
 // Every firmware variable the expectations read (log(d, ...) and param(d, ...)), each once,
