@@ -32,6 +32,18 @@ struct Arg {
   ExprPtr value;
 };
 
+// The time window written after a formula (Group): `during A .. B`, `from A`, `by T`, `at T`,
+// `within D`, `within D after E`, `after E`; and a dwell, `for at least D`.
+struct WindowSyntax {
+  std::string word;  // "" (none), "during", "from", "by", "at", "within", "after"
+  SourceRange where;
+  ExprPtr value;  // during: a range; from, by, at: a time; within: a duration
+  ExprPtr event;  // after E
+  SourceRange event_where;  // the word `after`
+  ExprPtr dwell;  // for at least D
+  SourceRange dwell_where;
+};
+
 struct Expr {
   enum class Kind {
     Number,     // number [unit]
@@ -48,6 +60,9 @@ struct Expr {
     Member,     // cf1.position, cf.takeoff
     Aggregate,  // rms tracking_error(cf)
     From,       // circle(..) from cf1.position: a trajectory moved to start at a position
+    // Expectations only:
+    Group,       // [always|eventually] formula [for at least D] [window]: text = the keyword
+    Quantifier,  // all|some|at least|at most: text; items: count (or null), set, body
   };
   Kind kind = Kind::Number;
   SourceRange where;      // the whole expression (first line only when it spans lines)
@@ -60,6 +75,7 @@ struct Expr {
   std::optional<Unit> unit;
   std::vector<ExprPtr> items;  // operands, elements, callee (Call: items[0]), base, index
   std::vector<Arg> args;       // Call
+  std::unique_ptr<WindowSyntax> window;  // Group
 };
 
 struct Stmt;
@@ -79,7 +95,7 @@ struct Stmt {
     Command,  // ['broadcast'] target.name(args) | target.set "param" = value
     At,       // at T: command | at T { commands }
     If,       // if cond { } [else { }]
-    Expect,   // expect [name:] [always|eventually] predicate [window] [fails] [in P of seeds]
+    Expect,   // expect [name:] formula [fails] [in P of seeds]
   };
   Kind kind = Kind::Setting;
   SourceRange where;  // the keyword (Command: the whole call)
@@ -102,13 +118,8 @@ struct Stmt {
   // Expect
   std::string name;  // "" = derived from the line
   SourceRange name_where;
-  std::string temporal;  // "", "always", "eventually"
-  SourceRange temporal_where;
-  ExprPtr predicate;
-  std::string predicate_text;
-  std::string window;  // "", "during", "from", "by", "at"
-  SourceRange window_where;
-  ExprPtr window_value;
+  ExprPtr predicate;  // a Group: the formula with its temporal keyword and window
+  std::string predicate_text;  // as written, keyword and window included
   bool fails = false;
   SourceRange fails_where;
   ExprPtr seed_share;  // in P of seeds

@@ -186,6 +186,7 @@ Scenario Evaluator::run_variant(const std::vector<Scopes::Binding>& bindings,
   block_ = BlockTarget{};
   imports_ = Imports{0, {main_.source->name()}};
   exec_block(main_.syntax.statements, Context::Top);
+  expect_.finish();
   diag_.set_file(main_.source.get());
   finish_checks();
   std::stable_sort(sc.timeline.begin(), sc.timeline.end(),

@@ -90,6 +90,11 @@ Value ExprEvaluator::eval(const ast::Expr& e) {
       }
       return v;
     }
+    case K::Group:
+    case K::Quantifier:
+      error(e.where, "a time window or a quantifier belongs to an expectation's formula",
+            "use it in `expect`");
+      return Value::invalid(e.where);
     case K::Unary:
       return eval_unary(e);
     case K::Binary:
@@ -346,6 +351,27 @@ Value ExprEvaluator::eval_binary(const ast::Expr& e) {
     case Tok::Minus: {
       double sign = e.op == Tok::Plus ? 1 : -1;
       const char* verb = e.op == Tok::Plus ? "add" : "subtract";
+      auto is_drones = [](const Value& x) {
+        return x.kind == Value::Kind::Drones ||
+               (x.kind == Value::Kind::List && !x.items.empty() &&
+                std::all_of(x.items.begin(), x.items.end(),
+                            [](const Value& i) { return i.kind == Value::Kind::Drones; }));
+      };
+      if (e.op == Tok::Minus && is_drones(a) && is_drones(b)) {
+        // `cf - cf3`, `cf - [cf1, cf2]`: the drones of a that are not in b, in a's order.
+        auto left = drones(a, "the left of `-`");
+        auto right = drones(b, "the right of `-`");
+        if (!left || !right) return Value::invalid(e.where);
+        r.kind = Value::Kind::Drones;
+        for (int d : *left)
+          if (std::find(right->begin(), right->end(), d) == right->end()) r.drones.push_back(d);
+        r.str = diag_.file().text().substr(e.begin, e.end - e.begin);
+        if (r.drones.empty()) {
+          error(e.where, "`" + r.str + "` leaves no drone", "take fewer drones away");
+          return Value::invalid(e.where);
+        }
+        return r;
+      }
       if (a.kind == Value::Kind::Object && a.str == "line" && b.kind == Value::Kind::Tuple &&
           std::any_of(a.fields.begin(), a.fields.end(),
                       [](const Value::Field& f) { return f.name == "to"; })) {

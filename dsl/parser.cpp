@@ -428,9 +428,7 @@ class Parser {
     return s;
   }
 
-  // expect -> 'expect' [NAME ':'] ['always'|'eventually'] expr
-  //           { window | 'fails' | 'in' expr 'of' 'seeds' }
-  // window -> 'during' expr | 'from' expr | 'by' expr | 'at' expr
+  // expect -> 'expect' [NAME ':'] group { 'fails' | 'in' expr 'of' 'seeds' }
   StmtPtr parse_expect() {
     auto s = std::make_unique<Stmt>();
     s->kind = Stmt::Kind::Expect;
@@ -442,21 +440,20 @@ class Parser {
       s->name_where = take().where;
       take();
     }
-    if (at_word("always") || at_word("eventually")) {
-      s->temporal = peek().text;
-      s->temporal_where = take().where;
-    }
     if (is_terminator(peek().kind))
       fail(peek(), "expected a condition after `expect`, found " + describe(peek()),
            "write e.g. `expect altitude(cf1) <= 2 m`");
-    s->predicate = parse_expr();
+    {
+      Formula formula(*this, true);
+      s->predicate = parse_group(true);
+    }
     s->predicate_text =
         file_.text().substr(s->predicate->begin, s->predicate->end - s->predicate->begin);
-    if (s->predicate->kind == Expr::Kind::Name && at(Tok::Ident) && !is_window_word(peek().text))
+    const Expr& body = *s->predicate->items[0];
+    if (body.kind == Expr::Kind::Name && at(Tok::Ident) && !is_window_word(peek().text))
       // `expect altitude cf1 >= 1 m`: the drone belongs in parentheses.
-      fail(peek(), "unexpected " + describe(peek()) + " after `" + s->predicate->text + "`",
-           "a signal takes its drones in parentheses: `" + s->predicate->text + "(" + peek().text +
-               ")`");
+      fail(peek(), "unexpected " + describe(peek()) + " after `" + body.text + "`",
+           "a signal takes its drones in parentheses: `" + body.text + "(" + peek().text + ")`");
     if (at(Tok::Assign)) {
       // `=`, `=<`, `=>`: a student's comparison, not the end of the statement.
       const Token& eq = peek();
@@ -469,23 +466,12 @@ class Parser {
     }
     while (at(Tok::Ident)) {
       const Token& w = peek();
-      if (w.text == "during" || w.text == "from" || w.text == "by" || w.text == "at") {
-        if (!s->window.empty())
-          fail(w, "an expectation has one time window; this is a second one",
-               "keep one of `" + s->window + "` and `" + w.text + "`");
-        s->window = w.text;
-        s->window_where = take().where;
-        s->window_value = parse_expr();
-        if (at_word("to")) {
-          // Quote the user's own times: `from 4 s to 8 s` -> `during 4 s .. 8 s`.
-          const Token& to = peek();
-          std::string a = file_.text().substr(s->window_value->begin,
-                                              s->window_value->end - s->window_value->begin);
-          std::size_t i = 1;
-          std::string b = text_ahead(i, nullptr);
-          fail(to, "a time window is written `A .. B`",
-               "write `during " + a + " .. " + (b.empty() ? "B" : b) + "`");
-        }
+      if (is_window_start()) {
+        const std::string had = s->predicate->window ? s->predicate->window->word : "";
+        fail(w, "an expectation has one time window; this is a second one",
+             had.empty() ? "put the clause in parentheses with its own window"
+                         : "keep one of `" + had + "` and `" + w.text +
+                               "`, or put a clause in parentheses with its own window");
       } else if (w.text == "fails") {
         s->fails = true;
         s->fails_where = take().where;
@@ -500,10 +486,8 @@ class Parser {
           fail(peek(), "expected `seeds` after `of`, found " + describe(peek()),
                "write `in 95 % of seeds`");
         take();
-      } else if (w.text == "for" || w.text == "until" || w.text == "after" || w.text == "before" ||
-                 w.text == "within" || w.text == "between") {
-        if (w.text == "between" && s->predicate->kind == Expr::Kind::Binary &&
-            is_compare(s->predicate->op)) {
+      } else if (w.text == "before" || w.text == "between" || w.text == "for") {
+        if (w.text == "between" && body.kind == Expr::Kind::Binary && is_compare(body.op)) {
           // `altitude(cf1) >= 0.9 m between 4 s and 8 s`: meant as a time window.
           std::size_t i = 1;
           std::string a = text_ahead(i, "and");
@@ -516,13 +500,137 @@ class Parser {
           fail(w, "`between` is not a comparison",
                "bound it from both sides: `" + s->predicate_text + " >= LOW and " +
                    s->predicate_text + " <= HIGH`");
+        if (w.text == "for")
+          fail(w, "`for` after a formula is a dwell: `for at least D`",
+               "write e.g. `altitude(cf1) >= 0.9 m for at least 2 s`");
         fail(w, "`" + w.text + "` does not start a window of an expectation",
-             "windows are `during A .. B`, `from A`, `by T` and `at T`");
+             "windows are `during A .. B`, `from A`, `by T`, `at T`, `within D` and `after E`");
       } else {
         break;
       }
     }
     return s;
+  }
+
+  // Inside an expectation's formula (not inside a signal's arguments or a list): the
+  // temporal keywords, windows, quantifiers and `until` are words of the formula.
+  struct Formula {
+    Formula(Parser& p, bool on) : p_(p), was_(p.formula_) { p_.formula_ = on; }
+    ~Formula() { p_.formula_ = was_; }
+    Parser& p_;
+    bool was_;
+  };
+
+  bool at_quantity_word(std::size_t ahead) const {
+    const Token& t = peek(ahead);
+    return t.kind == Tok::Ident && (t.text == "least" || t.text == "most");
+  }
+
+  // A window word here (not `at least` / `at most`, a quantifier).
+  bool is_window_start() const {
+    if (!at(Tok::Ident)) return false;
+    const std::string& w = peek().text;
+    if (w == "at") return !at_quantity_word(1);
+    return w == "during" || w == "from" || w == "by" || w == "within" || w == "after";
+  }
+
+  // group -> ['always' | 'eventually'] expr ['for' 'at' 'least' D] [window]
+  // window -> 'during' A '..' B | 'from' A | 'by' T | 'at' T | 'within' D ['after' E]
+  //         | 'after' E
+  // A group without a keyword, dwell or window is its formula (`(P or Q)`), unless `top`.
+  ExprPtr parse_group(bool top) {
+    Nest nest(*this);
+    const Token& first = peek();
+    auto g = make(Expr::Kind::Group, first);
+    if (at_word("always") || at_word("eventually")) {
+      g->text = peek().text;
+      g->text_where = take().where;
+      if (is_terminator(peek().kind) || at(Tok::RParen))
+        fail(peek(), "expected a formula after `" + g->text + "`, found " + describe(peek()),
+             "write e.g. `" + g->text + " altitude(cf1) >= 1 m`");
+    }
+    g->items.push_back(parse_expr());
+    auto w = std::make_unique<ast::WindowSyntax>();
+    if (at_word("for") && peek(1).kind == Tok::Ident && peek(1).text == "at" &&
+        at_quantity_word(2)) {
+      w->dwell_where = take().where;
+      take();
+      const Token& least = take();
+      if (least.text != "least")
+        fail(least, "a dwell is `for at least D`", "write `for at least 2 s`");
+      w->dwell = parse_additive();
+    }
+    if (is_window_start()) {
+      const Token& word = take();
+      w->word = word.text;
+      w->where = word.where;
+      if (word.text == "after") {
+        w->event_where = word.where;
+        w->event = parse_comparison();
+      } else if (word.text == "within") {
+        w->value = parse_additive();
+        if (at_word("after")) {
+          w->event_where = take().where;
+          w->event = parse_comparison();
+        }
+      } else {
+        w->value = parse_range();
+        if (at_word("to")) {
+          // Quote the user's own times: `from 4 s to 8 s` -> `during 4 s .. 8 s`.
+          const Token& to = peek();
+          std::string a = file_.text().substr(w->value->begin, w->value->end - w->value->begin);
+          std::size_t i = 1;
+          std::string b = text_ahead(i, nullptr);
+          fail(to, "a time window is written `A .. B`",
+               "write `during " + a + " .. " + (b.empty() ? "B" : b) + "`");
+        }
+      }
+    }
+    if (!top && g->text.empty() && !w->dwell && w->word.empty()) return std::move(g->items[0]);
+    g->window = std::move(w);
+    finish(*g, first);
+    return g;
+  }
+
+  // quantifier -> ('all' | 'some') SET [':'] expr | 'at' ('least'|'most') K 'of' SET [':'] expr
+  bool at_quantifier() const {
+    if (!formula_ || !at(Tok::Ident)) return false;
+    const std::string& w = peek().text;
+    const Tok next = peek(1).kind;
+    if (w == "all") return next == Tok::Ident || next == Tok::LBracket;
+    if (w == "some") return next == Tok::Ident || next == Tok::LBracket;
+    return w == "at" && at_quantity_word(1);
+  }
+
+  ExprPtr parse_quantifier() {
+    Nest nest(*this);
+    const Token& first = take();
+    auto q = make(Expr::Kind::Quantifier, first);
+    q->text = first.text;
+    q->text_where = first.where;
+    if (first.text == "at") {
+      const Token& word = take();
+      q->text = "at " + word.text;
+      Formula off(*this, false);
+      q->items.push_back(parse_additive());
+      if (!at_word("of"))
+        fail(peek(), "expected `of` after the count, found " + describe(peek()),
+             "write `" + q->text + " 2 of cf: ...`");
+      take();
+    } else {
+      q->items.push_back(nullptr);
+    }
+    {
+      Formula off(*this, false);
+      q->items.push_back(parse_additive());
+    }
+    if (at(Tok::Colon)) take();
+    if (is_terminator(peek().kind) || at(Tok::RParen))
+      fail(peek(), "expected what the drones satisfy after the set, found " + describe(peek()),
+           "write e.g. `" + q->text + (q->items[0] ? " 1 of" : "") + " cf: crashed(cf)`");
+    q->items.push_back(parse_implies());
+    finish(*q, first);
+    return q;
   }
 
   // ---- expressions ----------------------------------------------------------
@@ -571,21 +679,37 @@ class Parser {
     return lhs;
   }
 
-  // and_expr -> not_expr { 'and' not_expr }
+  // and_expr -> until_expr { 'and' until_expr }
   ExprPtr parse_and() {
     const Token& first = peek();
-    ExprPtr lhs = parse_not();
+    ExprPtr lhs = parse_until();
     Chain chain(*this);
     while (at_word("and")) {
       chain.link();
       const Token& op = take();
-      lhs = binary(std::move(lhs), op, parse_not(), first);
+      lhs = binary(std::move(lhs), op, parse_until(), first);
     }
     return lhs;
   }
 
-  // not_expr -> 'not' not_expr | comparison
+  // until_expr -> not_expr [ 'until' not_expr ]   (in a formula)
+  ExprPtr parse_until() {
+    const Token& first = peek();
+    ExprPtr lhs = parse_not();
+    if (formula_ && at_word("until")) {
+      const Token& op = take();
+      Nest nest(*this);
+      ExprPtr rhs = parse_not();
+      if (at_word("until"))
+        fail(peek(), "`until` does not chain", "put one of them in parentheses");
+      return binary(std::move(lhs), op, std::move(rhs), first);
+    }
+    return lhs;
+  }
+
+  // not_expr -> 'not' not_expr | quantifier | comparison
   ExprPtr parse_not() {
+    if (at_quantifier()) return parse_quantifier();
     if (at_word("not")) {
       Nest nest(*this);
       const Token& op = take();
@@ -743,6 +867,7 @@ class Parser {
   // args -> [ arg { ',' arg } [','] ]      arg -> [NAME ':'] expr
   void parse_args(std::vector<Arg>& args, const Token& open) {
     FromOk from_ok(*this);
+    Formula off(*this, false);
     skip_newlines();
     while (!at(Tok::RParen)) {
       Arg a;
@@ -795,8 +920,8 @@ class Parser {
         return e;
       }
       case Tok::Ident: {
-        if ((t.text == "rms" || t.text == "max" || t.text == "mean") &&
-            peek(1).kind == Tok::Ident) {
+        if ((t.text == "rms" || t.text == "max" || t.text == "mean" || t.text == "min") &&
+            peek(1).kind == Tok::Ident && peek(1).text != "of") {
           Nest nest(*this);
           take();
           ExprPtr e = make(Expr::Kind::Aggregate, t);
@@ -822,7 +947,7 @@ class Parser {
         FromOk from_ok(*this);
         skip_newlines();
         if (at(Tok::RParen)) fail(peek(), "expected a value inside `( )`, found `)`");
-        ExprPtr first = parse_expr();
+        ExprPtr first = formula_ ? parse_group(false) : parse_expr();
         skip_newlines();
         ExprPtr e;
         if (at(Tok::Comma)) {
@@ -847,6 +972,7 @@ class Parser {
       case Tok::LBracket: {
         const Token& open = take();
         FromOk from_ok(*this);
+        Formula off(*this, false);
         ExprPtr e = make(Expr::Kind::List, open);
         skip_newlines();
         while (!at(Tok::RBracket)) {
@@ -946,6 +1072,7 @@ class Parser {
   Block spill_;           // statements after a forgotten `}`, for the enclosing block
   int chain_ = 0;         // links of the chains being parsed (see Chain)
   bool from_ok_ = false;  // see parse_range
+  bool formula_ = false;  // see Formula
 };
 
 }  // namespace

@@ -144,8 +144,8 @@ bool collect_jobs(const CheckArgs& args, const Shard& shard, std::vector<Job>& j
 }
 
 // The largest separation threshold among the scenario's comparisons, for the report's plot.
-void largest_separation_threshold(const dsl::Predicate& p, std::optional<double>& out) {
-  if (p.kind == dsl::Predicate::Kind::Compare && p.signal.kind == dsl::SignalKind::Separation &&
+void largest_separation_threshold(const dsl::Formula& p, std::optional<double>& out) {
+  if (p.kind == dsl::Formula::Kind::Compare && p.signal.kind == dsl::SignalKind::Separation &&
       (p.op == dsl::CompareOp::Greater || p.op == dsl::CompareOp::GreaterEqual))
     out = out ? std::max(*out, p.threshold) : p.threshold;
   for (const auto& c : p.children)
@@ -237,8 +237,8 @@ int check(const CheckArgs& args) {
         result = rt::run_scenario(*job.scenario, opts);
         if (!result.separation_threshold_m)
           for (const auto& e : job.scenario->expectations)
-            if (e.predicate)
-              largest_separation_threshold(*e.predicate, result.separation_threshold_m);
+            if (e.formula)
+              largest_separation_threshold(*e.formula, result.separation_threshold_m);
         if (bar) bar->advance(std::max(0.0, result.sim_time_s - flown));
       } catch (const rt::apps::AppFault& e) {
         // The app's code crashed or ran away: the run ends in an error at its `app` line.

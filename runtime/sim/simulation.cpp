@@ -51,6 +51,7 @@ struct Simulation::Impl {
   std::vector<double> partition_firmware_s, partition_physics_s;
   StageTiming stages;
   std::vector<ExpectationMonitor> monitors;
+  ObservedVariables observed;  // the firmware variables the expectations read
   std::vector<DroneObservation> observations;
   std::vector<DroneStateMachine> flight_states;  // per drone: idle, flying, landed, crashed...
   // The drones' apps (after `firmware`: destroyed before it).
@@ -95,8 +96,9 @@ struct Simulation::Impl {
     for (const auto& d : timeline.unsupported()) diagnostics.push_back(d);
     for (const auto& d : follow.diagnostics()) diagnostics.push_back(d);
     follow.set_mocap_targets(setup.ground_mocap);
+    observed = observed_variables(s.expectations);
     for (const auto& e : s.expectations) {
-      monitors.emplace_back(e, s.duration, names);
+      monitors.emplace_back(e, s.duration, names, observed);
       if (monitors.back().problem().empty()) continue;
       dsl::Diagnostic diag;
       diag.file = s.file;
