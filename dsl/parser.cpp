@@ -710,6 +710,8 @@ class Parser {
   // not_expr -> 'not' not_expr | quantifier | comparison
   ExprPtr parse_not() {
     if (at_quantifier()) return parse_quantifier();
+    // `P implies eventually Q within 2 s`: a clause with its keyword, to its window.
+    if (formula_ && (at_word("always") || at_word("eventually"))) return parse_group(false);
     if (at_word("not")) {
       Nest nest(*this);
       const Token& op = take();
