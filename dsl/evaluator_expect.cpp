@@ -103,6 +103,17 @@ bool has_temporal(const Formula& f) {
   return false;
 }
 
+// An aggregate taken over the window of the clause this formula is the body of.
+bool aggregates_here(const Formula& f) {
+  using K = Formula::Kind;
+  if (f.kind == K::Compare) return f.aggregate != Aggregate::None;
+  if (f.kind == K::Always || f.kind == K::Eventually || f.kind == K::Until || f.kind == K::Dwell)
+    return false;
+  for (const auto& c : f.children)
+    if (c && aggregates_here(*c)) return true;
+  return false;
+}
+
 std::string source_of(const SourceFile& file, const ast::Expr& e) {
   return file.text().substr(e.begin, e.end - e.begin);
 }
@@ -722,9 +733,6 @@ std::shared_ptr<Formula> ExpectEvaluator::group(const ast::Expr& g, Context& ctx
   } else {
     inner.aggregate_blocker = w.word.empty() ? "a clause without a window" : "`" + w.word + "`";
   }
-  if (w.word == "at" && op->kind != Formula::Kind::Dwell) inner.aggregate_blocker = "`at` (one instant)";
-  if (op->kind == Formula::Kind::Eventually && absolute)
-    inner.aggregate_blocker = "`eventually`";
   if (body_until) {
     auto a = formula(*body.items[0], inner);
     auto b = formula(*body.items[1], inner);
@@ -734,6 +742,18 @@ std::shared_ptr<Formula> ExpectEvaluator::group(const ast::Expr& g, Context& ctx
     auto child = formula(body, inner);
     if (!child) return nullptr;
     op->children = {child};
+  }
+  if (absolute && aggregates_here(*op->children[0])) {
+    if (op->kind == Formula::Kind::Eventually) {
+      error(g.text_where.line ? g.text_where : g.where,
+            "`eventually` does not apply to an aggregate",
+            "an aggregate is one number over the whole window; remove `eventually`");
+      return nullptr;
+    }
+    if (w.word == "at") {
+      error(w.where, "an aggregate needs a window longer than an instant", "write `during A .. B`");
+      return nullptr;
+    }
   }
   return op;
 }

@@ -500,9 +500,14 @@ class Parser {
           fail(w, "`between` is not a comparison",
                "bound it from both sides: `" + s->predicate_text + " >= LOW and " +
                    s->predicate_text + " <= HIGH`");
-        if (w.text == "for")
-          fail(w, "`for` after a formula is a dwell: `for at least D`",
-               "write e.g. `altitude(cf1) >= 0.9 m for at least 2 s`");
+        if (w.text == "for") {
+          std::size_t i = 1;
+          std::string d = text_ahead(i, nullptr);
+          if (d.empty()) d = "2 s";
+          fail(w, "a dwell is written `for at least D`",
+               "write `for at least " + d + "` (some stretch of " + d +
+                   " where it holds throughout), or `during A .. B` for a window");
+        }
         fail(w, "`" + w.text + "` does not start a window of an expectation",
              "windows are `during A .. B`, `from A`, `by T`, `at T`, `within D` and `after E`");
       } else {

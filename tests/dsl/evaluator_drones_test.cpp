@@ -1,3 +1,4 @@
+#include "tests/dsl/formula_access.h"
 #include <cmath>
 
 #include "tests/dsl/scenario_fixture.h"
@@ -100,7 +101,7 @@ TEST_F(Drones, AListOfDronesIsTheirUnion) {
   ASSERT_EQ(s.timeline.size(), 1u);
   ASSERT_EQ(s.expectations.size(), 1u);
   EXPECT_EQ(s.timeline[0].targets, (DroneSet{2, 0}));
-  EXPECT_EQ(s.expectations[0].predicate->signal.drones, (DroneSet{0, 1}));
+  EXPECT_EQ(testing::body(s.expectations[0]).signal.set, (DroneSet{0, 1}));
 }
 
 TEST_F(Drones, DroneLimit) {

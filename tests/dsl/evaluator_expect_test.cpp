@@ -1,9 +1,13 @@
+#include "tests/dsl/formula_access.h"
 #include "tests/dsl/scenario_fixture.h"
 
 namespace crazysim::dsl {
 namespace {
 
 using Expect = testing::ScenarioTest;
+using testing::body;
+using testing::clause;
+using testing::drones_of;
 
 TEST_F(Expect, SignalsAndAggregates) {
   Scenario s =
@@ -15,18 +19,18 @@ TEST_F(Expect, SignalsAndAggregates) {
          "expect separation(all) >= 20 cm\n"
          "expect (altitude(cf1) <= 2 m and not crashed(cf2))\n");
   ASSERT_EQ(s.expectations.size(), 6u);
-  EXPECT_EQ(s.expectations[0].predicate->aggregate, Aggregate::Max);
-  EXPECT_EQ(s.expectations[0].predicate->op, CompareOp::Less);
-  EXPECT_EQ(s.expectations[0].predicate->unit, "m/s");
-  EXPECT_EQ(s.expectations[1].predicate->aggregate, Aggregate::Mean);
-  EXPECT_NEAR(s.expectations[1].predicate->threshold, 5 * 3.14159265358979 / 180, 1e-12);
-  EXPECT_EQ(s.expectations[1].predicate->unit, "rad");
-  EXPECT_EQ(s.expectations[1].predicate->signal.drones, (DroneSet{0, 1}));
-  EXPECT_EQ(s.expectations[2].predicate->unit, "V");
-  EXPECT_EQ(s.expectations[3].predicate->signal.kind, SignalKind::Inside);
-  EXPECT_DOUBLE_EQ(s.expectations[3].predicate->signal.box.max_m.z, 2);
-  EXPECT_DOUBLE_EQ(s.expectations[4].predicate->threshold, 0.2);
-  EXPECT_EQ(s.expectations[5].predicate->kind, Predicate::Kind::And);
+  EXPECT_EQ(body(s.expectations[0]).aggregate, Aggregate::Max);
+  EXPECT_EQ(body(s.expectations[0]).op, CompareOp::Less);
+  EXPECT_EQ(body(s.expectations[0]).unit, "m/s");
+  EXPECT_EQ(body(s.expectations[1]).aggregate, Aggregate::Mean);
+  EXPECT_NEAR(body(s.expectations[1]).threshold, 5 * 3.14159265358979 / 180, 1e-12);
+  EXPECT_EQ(body(s.expectations[1]).unit, "rad");
+  EXPECT_EQ(drones_of(s.expectations[1], body(s.expectations[1]).signal.drone), (DroneSet{0, 1}));
+  EXPECT_EQ(body(s.expectations[2]).unit, "V");
+  EXPECT_EQ(body(s.expectations[3]).signal.kind, SignalKind::Inside);
+  EXPECT_DOUBLE_EQ(body(s.expectations[3]).signal.box.max_m.z, 2);
+  EXPECT_DOUBLE_EQ(body(s.expectations[4]).threshold, 0.2);
+  EXPECT_EQ(body(s.expectations[5]).kind, Formula::Kind::And);
   EXPECT_EQ(s.expectations[5].text, "(altitude(cf1) <= 2 m and not crashed(cf2))");
 }
 
@@ -38,10 +42,11 @@ TEST_F(Expect, SomeDroneAndOutside) {
          "expect outside(all, box(min: (2, 2, 0) m, max: (3, 3, 2) m))\n"
          "expect not crashed(all)\n");
   ASSERT_EQ(s.expectations.size(), 3u);
-  EXPECT_EQ(s.expectations[0].predicate->signal.quantifier, Quantifier::Some);
-  EXPECT_EQ(s.expectations[0].predicate->signal.drones, (DroneSet{0, 1}));
-  EXPECT_EQ(s.expectations[1].predicate->signal.kind, SignalKind::Outside);
-  EXPECT_EQ(s.expectations[2].predicate->children[0]->signal.quantifier, Quantifier::Every);
+  ASSERT_EQ(s.expectations[0].formula->kind, Formula::Kind::Quantified);
+  EXPECT_EQ(s.expectations[0].formula->quantifier, Quantifier::Some);
+  EXPECT_EQ(drones_of(s.expectations[0], body(s.expectations[0]).signal.drone), (DroneSet{0, 1}));
+  EXPECT_EQ(body(s.expectations[1]).signal.kind, SignalKind::Outside);
+  EXPECT_EQ(s.expectations[2].formula->quantifier, Quantifier::All);
   EXPECT_NE(errors("drone cf2 at (1, 0, 0) m\nexpect separation(some(all)) >= 1 m\n").find("pairs"),
             std::string::npos);
 }
@@ -53,7 +58,7 @@ TEST_F(Expect, DefaultNamesAreStableAndUnique) {
   EXPECT_EQ(s.expectations[0].name, "line5");
   EXPECT_EQ(s.expectations[1].name, "line5.2");
   EXPECT_EQ(s.expectations[2].name, "hold");
-  EXPECT_EQ(s.expectations[1].predicate->threshold, 2);
+  EXPECT_EQ(body(s.expectations[1]).threshold, 2);
 }
 
 TEST_F(Expect, Errors) {

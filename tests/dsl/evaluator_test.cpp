@@ -1,4 +1,5 @@
 // The evaluator through the front end: scenario text in, model or diagnostics out.
+#include "tests/dsl/formula_access.h"
 #include "dsl/evaluator.h"
 
 #include <gtest/gtest.h>
@@ -101,7 +102,7 @@ TEST(Evaluator, FleetsNamesAndSlices) {
   EXPECT_EQ(s.timeline[1].targets, (DroneSet{3}));
   EXPECT_EQ(s.timeline[2].targets.size(), 6u);
   EXPECT_TRUE(s.timeline[3].broadcast);
-  EXPECT_EQ(s.expectations[0].predicate->signal.kind, SignalKind::Separation);
+  EXPECT_EQ(testing::body(s.expectations[0]).signal.kind, SignalKind::Separation);
 }
 
 TEST(Evaluator, OutOfRangeIndex) {
@@ -136,19 +137,25 @@ TEST(Evaluator, ExpectationDetails) {
          "expect distance(cf1, cf2) >= 0.1 m fails\n");
   ASSERT_EQ(s.expectations.size(), 5u);
   EXPECT_EQ(s.expectations[0].name, "a");
-  EXPECT_EQ(s.expectations[0].from, 3000000);
-  EXPECT_FALSE(s.expectations[0].to);
-  EXPECT_EQ(s.expectations[1].from, 5000000);
-  EXPECT_EQ(s.expectations[1].to, 5000000);
-  EXPECT_EQ(s.expectations[1].predicate->kind, Predicate::Kind::Not);
-  EXPECT_EQ(s.expectations[2].predicate->aggregate, Aggregate::Rms);
-  EXPECT_DOUBLE_EQ(s.expectations[2].predicate->threshold, 0.05);
-  const auto& imp = *s.expectations[3].predicate;
-  EXPECT_EQ(imp.kind, Predicate::Kind::Implies);
+  using testing::body;
+  using testing::clause;
+  EXPECT_EQ(clause(s.expectations[0]).kind, Formula::Kind::Always);
+  EXPECT_EQ(clause(s.expectations[0]).window.from, 3000000);
+  EXPECT_TRUE(clause(s.expectations[0]).window.to_end);
+  EXPECT_EQ(clause(s.expectations[1]).kind, Formula::Kind::Eventually);
+  EXPECT_EQ(clause(s.expectations[1]).window.from, 5000000);
+  EXPECT_EQ(clause(s.expectations[1]).window.to, 5000000);
+  EXPECT_FALSE(clause(s.expectations[1]).window.to_end);
+  EXPECT_EQ(body(s.expectations[1]).kind, Formula::Kind::Not);
+  EXPECT_EQ(body(s.expectations[2]).aggregate, Aggregate::Rms);
+  EXPECT_DOUBLE_EQ(body(s.expectations[2]).threshold, 0.05);
+  EXPECT_EQ(body(s.expectations[2]).window.to, 2000000);  // the aggregate's window
+  const auto& imp = body(s.expectations[3]);
+  EXPECT_EQ(imp.kind, Formula::Kind::Implies);
   EXPECT_EQ(imp.children[0]->op, CompareOp::LessEqual);  // flipped: altitude <= 1 m
-  EXPECT_EQ(imp.children[1]->kind, Predicate::Kind::Or);
+  EXPECT_EQ(imp.children[1]->kind, Formula::Kind::Or);
   EXPECT_TRUE(s.expectations[4].must_fail);
-  EXPECT_EQ(s.expectations[4].predicate->signal.others, DroneSet{1});
+  EXPECT_EQ(body(s.expectations[4]).signal.other.drone, 1);
 }
 
 TEST(Evaluator, TimesAfterTheEnd) {

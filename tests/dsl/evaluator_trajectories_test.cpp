@@ -1,3 +1,4 @@
+#include "tests/dsl/formula_access.h"
 #include <cmath>
 #include <fstream>
 
@@ -130,7 +131,7 @@ TEST_F(Trajectories, FromErrors) {
       ok("world { wind 0.5 m/s from 270 deg }\n"
          "radio { outage from 2 s to 3 s }\n"
          "expect altitude(cf1) <= 2 m from 1 s\n");
-  EXPECT_EQ(s.expectations[0].from, kUsPerSecond);
+  EXPECT_EQ(testing::clause(s.expectations[0]).window.from, kUsPerSecond);
 }
 
 }  // namespace

@@ -1,4 +1,5 @@
 // The front end end to end: the walking-skeleton scenario and the file-level errors.
+#include "tests/dsl/formula_access.h"
 #include "dsl/frontend.h"
 
 #include <gtest/gtest.h>
@@ -79,42 +80,44 @@ TEST(Frontend, LoadsTheWalkingSkeleton) {
   const Expectation& e0 = s.expectations[0];
   EXPECT_EQ(e0.name, "line8");
   EXPECT_EQ(e0.text, "altitude(cf1) <= 1.2 m");
-  EXPECT_EQ(e0.temporal, Temporal::Always);
-  EXPECT_EQ(e0.from, 0);
-  EXPECT_FALSE(e0.to.has_value());
+  using testing::body;
+  using testing::clause;
+  ASSERT_TRUE(e0.formula);
+  EXPECT_EQ(clause(e0).kind, Formula::Kind::Always);
+  EXPECT_EQ(clause(e0).window.from, 0);
+  EXPECT_TRUE(clause(e0).window.to_end);
   EXPECT_EQ(e0.where.line, 8);
-  ASSERT_TRUE(e0.predicate);
-  EXPECT_EQ(e0.predicate->kind, Predicate::Kind::Compare);
-  EXPECT_EQ(e0.predicate->signal.kind, SignalKind::Altitude);
-  EXPECT_EQ(e0.predicate->signal.drones, DroneSet{0});
-  EXPECT_EQ(e0.predicate->op, CompareOp::LessEqual);
-  EXPECT_DOUBLE_EQ(e0.predicate->threshold, 1.2);
-  EXPECT_EQ(e0.predicate->unit, "m");
+  EXPECT_EQ(body(e0).kind, Formula::Kind::Compare);
+  EXPECT_EQ(body(e0).signal.kind, SignalKind::Altitude);
+  EXPECT_EQ(body(e0).signal.drone.drone, 0);
+  EXPECT_EQ(body(e0).op, CompareOp::LessEqual);
+  EXPECT_DOUBLE_EQ(body(e0).threshold, 1.2);
+  EXPECT_EQ(body(e0).unit, "m");
 
   const Expectation& e1 = s.expectations[1];
   EXPECT_EQ(e1.name, "line9");
   // The text in reports keeps the window and the temporal form as written.
   EXPECT_EQ(e1.text, "altitude(cf1) >= 0.97 m during 5 s .. 9 s");
-  EXPECT_EQ(e1.temporal, Temporal::Always);
-  EXPECT_EQ(e1.from, 5 * kUsPerSecond);
-  EXPECT_EQ(e1.to, 9 * kUsPerSecond);
-  EXPECT_EQ(e1.predicate->op, CompareOp::GreaterEqual);
-  EXPECT_DOUBLE_EQ(e1.predicate->threshold, 0.97);
+  EXPECT_EQ(clause(e1).kind, Formula::Kind::Always);
+  EXPECT_EQ(clause(e1).window.from, 5 * kUsPerSecond);
+  EXPECT_EQ(clause(e1).window.to, 9 * kUsPerSecond);
+  EXPECT_EQ(body(e1).op, CompareOp::GreaterEqual);
+  EXPECT_DOUBLE_EQ(body(e1).threshold, 0.97);
 
   const Expectation& e2 = s.expectations[2];
-  EXPECT_EQ(e2.temporal, Temporal::Eventually);
-  EXPECT_EQ(e2.from, 0);
-  EXPECT_EQ(e2.to, 4 * kUsPerSecond);
-  EXPECT_DOUBLE_EQ(e2.predicate->threshold, 0.95);
+  EXPECT_EQ(clause(e2).kind, Formula::Kind::Eventually);
+  EXPECT_EQ(clause(e2).window.from, 0);
+  EXPECT_EQ(clause(e2).window.to, 4 * kUsPerSecond);
+  EXPECT_DOUBLE_EQ(body(e2).threshold, 0.95);
 
   const Expectation& e3 = s.expectations[3];
   EXPECT_EQ(e3.name, "line11");
   EXPECT_EQ(e3.text, "eventually landed(cf1) by 12 s");
-  EXPECT_EQ(e3.temporal, Temporal::Eventually);
-  EXPECT_EQ(e3.to, 12 * kUsPerSecond);
-  EXPECT_EQ(e3.predicate->kind, Predicate::Kind::Bool);
-  EXPECT_EQ(e3.predicate->signal.kind, SignalKind::Landed);
-  EXPECT_TRUE(signal_is_bool(e3.predicate->signal.kind));
+  EXPECT_EQ(clause(e3).kind, Formula::Kind::Eventually);
+  EXPECT_EQ(clause(e3).window.to, 12 * kUsPerSecond);
+  EXPECT_EQ(body(e3).kind, Formula::Kind::Bool);
+  EXPECT_EQ(body(e3).signal.kind, SignalKind::Landed);
+  EXPECT_TRUE(signal_is_bool(body(e3).signal.kind));
   EXPECT_FALSE(signal_is_bool(SignalKind::Altitude));
 }
 

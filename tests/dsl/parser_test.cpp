@@ -73,10 +73,12 @@ TEST(Parser, ExpectationParts) {
   const ast::Stmt& s = *p->syntax.statements[0];
   EXPECT_EQ(s.kind, ast::Stmt::Kind::Expect);
   EXPECT_EQ(s.name, "hold");
-  EXPECT_EQ(s.temporal, "eventually");
-  EXPECT_EQ(s.predicate_text, "altitude(cf1) >= 0.97 m");
-  EXPECT_EQ(s.window, "during");
-  EXPECT_EQ(s.window_value->kind, K::Range);
+  EXPECT_EQ(s.predicate->kind, K::Group);
+  EXPECT_EQ(s.predicate->text, "eventually");
+  EXPECT_EQ(s.predicate_text, "eventually altitude(cf1) >= 0.97 m during 5 s .. 9 s");
+  ASSERT_TRUE(s.predicate->window);
+  EXPECT_EQ(s.predicate->window->word, "during");
+  EXPECT_EQ(s.predicate->window->value->kind, K::Range);
   EXPECT_TRUE(s.fails);
 }
 
@@ -87,7 +89,7 @@ TEST(Parser, Precedence) {
   EXPECT_EQ(r.kind, K::Range);
   EXPECT_EQ(r.items[0]->op, Tok::Plus);
   EXPECT_EQ(r.items[0]->items[1]->op, Tok::Star);
-  const ast::Expr& b = *p->syntax.statements[1]->predicate;
+  const ast::Expr& b = *p->syntax.statements[1]->predicate->items[0];
   EXPECT_EQ(b.text, "implies");
   EXPECT_EQ(b.items[0]->text, "or");
   EXPECT_EQ(b.items[0]->items[0]->text, "and");
