@@ -133,7 +133,8 @@ ExpectationResult ExpectationMonitor::result() const {
     r.worst_time_s.reset();
   }
   if (e.must_fail)
-    r.verdict = held ? Verdict::Fail : Verdict::XFail;
+    // A failure that came from a missing value was never shown: not the failure expected.
+    r.verdict = held || r.no_value ? Verdict::Fail : Verdict::XFail;
   else
     r.verdict = held ? Verdict::Pass : Verdict::Fail;
   return r;

@@ -1,41 +1,56 @@
+// The monitor on hand-made observations, expectations written in the language. The
+// semantics these check is docs/verification.md ("What a verdict means"); the randomised
+// differential test (stl_differential_test.cpp) holds the monitor to a reference of it.
 #include "runtime/monitor/expectation_monitor.h"
 
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+
+#include "dsl/frontend.h"
 
 namespace crazysim::rt {
 namespace {
 
 using dsl::kUsPerSecond;
+using Set = std::function<void(double t_s, std::vector<DroneObservation>&)>;
 
-dsl::PredicatePtr compare(dsl::SignalKind k, dsl::CompareOp op, double threshold,
-                          dsl::DroneSet drones, dsl::Aggregate agg = dsl::Aggregate::None) {
-  auto p = std::make_shared<dsl::Predicate>();
-  p->kind = dsl::Predicate::Kind::Compare;
-  p->signal.kind = k;
-  p->signal.drones = std::move(drones);
-  p->op = op;
-  p->threshold = threshold;
-  p->unit = "m";
-  p->aggregate = agg;
-  return p;
-}
-
-// Feeds altitudes z(t) for one drone at 1 kHz over [0, 2 s].
-ExpectationResult fly(const dsl::Expectation& e, double (*z)(double),
-                      const std::vector<std::string>& names = {"cf1"}) {
-  ExpectationMonitor m(e, 2 * kUsPerSecond, names);
+// Loads `expect LINE` over drones named `names` (a 2 s scenario) and feeds observations
+// from `set` at 1 kHz over [0, 2 s].
+ExpectationResult judge(const std::string& line, const std::vector<std::string>& names,
+                        const Set& set, double seconds = 2) {
+  std::string text = "scenario \"t\"\nduration " + std::to_string(static_cast<int>(seconds)) +
+                     " s\n";
+  for (std::size_t i = 0; i < names.size(); ++i)
+    text += "drone " + names[i] + " at (" + std::to_string(i) + ", 0, 0) m\n";
+  text += "expect " + line + "\n";
+  dsl::LoadResult loaded = dsl::load_scenario_text(text, "t.scn");
+  EXPECT_TRUE(loaded.ok()) << (loaded.diagnostics.empty() ? "" : loaded.diagnostics[0].message);
+  if (!loaded.ok()) return {};
+  static std::vector<dsl::Scenario> keep;  // the monitor refers to its expectation
+  keep.push_back(loaded.variants.at(0));
+  const dsl::Scenario& s = keep.back();
+  ExpectationMonitor m(s.expectations.at(0), s.duration, names);
+  EXPECT_EQ(m.problem(), "");
   std::vector<DroneObservation> obs(names.size());
-  for (dsl::SimTime t = 0; t <= 2 * kUsPerSecond; t += 1000) {
-    for (auto& o : obs) o.position_m.z() = z(dsl::time_to_seconds(t));
+  for (dsl::SimTime t = 0; t <= s.duration; t += 1000) {
+    set(dsl::time_to_seconds(t), obs);
     m.observe(t, obs);
   }
   return m.result();
 }
 
+ExpectationResult one(const std::string& line, double (*z)(double)) {
+  return judge(line, {"cf1"}, [z](double t, std::vector<DroneObservation>& o) {
+    o[0].position_m.z() = z(t);
+  });
+}
+
+const std::vector<std::string> kFleet = {"a", "b", "c"};
+
 TEST(ExpectationMonitor, AlwaysMarginIsTheWorstDistanceToTheThreshold) {
-  dsl::Expectation e;
-  e.predicate = compare(dsl::SignalKind::Altitude, dsl::CompareOp::LessEqual, 1.2, {0});
-  auto r = fly(e, [](double t) { return 0.5 * t; });  // peaks at 1.0 m at t = 2 s
+  auto r = one("altitude(cf1) <= 1.2 m", [](double t) { return 0.5 * t; });  // 1.0 m at 2 s
   EXPECT_EQ(r.verdict, Verdict::Pass);
   ASSERT_TRUE(r.margin);
   EXPECT_NEAR(*r.margin, 0.2, 1e-9);
@@ -44,264 +59,211 @@ TEST(ExpectationMonitor, AlwaysMarginIsTheWorstDistanceToTheThreshold) {
 }
 
 TEST(ExpectationMonitor, AlwaysFailsWithNegativeMargin) {
-  dsl::Expectation e;
-  e.predicate = compare(dsl::SignalKind::Altitude, dsl::CompareOp::LessEqual, 0.8, {0});
-  auto r = fly(e, [](double t) { return 0.5 * t; });
+  auto r = one("altitude(cf1) <= 0.8 m", [](double t) { return 0.5 * t; });
   EXPECT_EQ(r.verdict, Verdict::Fail);
   EXPECT_NEAR(*r.margin, -0.2, 1e-9);
 }
 
 TEST(ExpectationMonitor, EventuallyTakesTheBestInstantInItsWindow) {
-  dsl::Expectation e;
-  e.temporal = dsl::Temporal::Eventually;
-  e.to = kUsPerSecond;  // by 1 s
-  e.predicate = compare(dsl::SignalKind::Altitude, dsl::CompareOp::GreaterEqual, 0.4, {0});
-  auto r = fly(e, [](double t) { return 0.5 * t; });  // 0.5 m at 1 s
+  auto r = one("eventually altitude(cf1) >= 0.4 m by 1 s", [](double t) { return 0.5 * t; });
   EXPECT_EQ(r.verdict, Verdict::Pass);
   EXPECT_NEAR(*r.margin, 0.1, 1e-9);
-  e.predicate = compare(dsl::SignalKind::Altitude, dsl::CompareOp::GreaterEqual, 0.6, {0});
-  r = fly(e, [](double t) { return 0.5 * t; });
+  r = one("eventually altitude(cf1) >= 0.6 m by 1 s", [](double t) { return 0.5 * t; });
   EXPECT_EQ(r.verdict, Verdict::Fail);
   EXPECT_NEAR(*r.margin, -0.1, 1e-9);
 }
 
 TEST(ExpectationMonitor, DuringIgnoresSamplesOutsideTheWindow) {
-  dsl::Expectation e;
-  e.from = kUsPerSecond;
-  e.to = 2 * kUsPerSecond;
-  e.predicate = compare(dsl::SignalKind::Altitude, dsl::CompareOp::GreaterEqual, 0.5, {0});
-  auto r = fly(e, [](double t) { return 0.5 * t; });
-  EXPECT_EQ(r.verdict, Verdict::Pass);
+  auto r = one("altitude(cf1) >= 0.5 m during 1 s .. 2 s", [](double t) { return 0.5 * t; });
+  EXPECT_EQ(r.verdict, Verdict::Pass);  // exactly 0 at 1 s: `>=` holds there
   EXPECT_NEAR(*r.margin, 0.0, 1e-9);
+  EXPECT_EQ(one("altitude(cf1) > 0.5 m during 1 s .. 2 s", [](double t) { return 0.5 * t; })
+                .verdict,
+            Verdict::Fail);
+}
+
+// `at T` between two ticks judges the sample that holds at T (sample and hold).
+TEST(ExpectationMonitor, AnInstantBetweenTicksIsTheSampleBeforeIt) {
+  auto r = one("altitude(cf1) <= 1 m at 10 s / 3 / 2", [](double t) { return t; });
+  EXPECT_EQ(r.verdict, Verdict::Fail);  // 1.666.. s: the tick at 1.666 s
+  EXPECT_NEAR(*r.margin, 1 - 1.666, 1e-9);
+  EXPECT_NEAR(*r.worst_time_s, 1.666, 1e-9);
 }
 
 TEST(ExpectationMonitor, RmsIsJudgedOverTheWholeWindow) {
-  dsl::Expectation e;
-  e.predicate =
-      compare(dsl::SignalKind::Altitude, dsl::CompareOp::LessEqual, 0.5, {0}, dsl::Aggregate::Rms);
-  auto r = fly(e, [](double) { return 0.3; });
+  auto r = one("rms altitude(cf1) <= 0.5 m", [](double) { return 0.3; });
   EXPECT_EQ(r.verdict, Verdict::Pass);
   EXPECT_NEAR(*r.margin, 0.2, 1e-9);
+  r = one("min altitude(cf1) >= 0.5 m during 1 s .. 2 s", [](double t) { return t; });
+  EXPECT_EQ(r.verdict, Verdict::Pass);
+  EXPECT_NEAR(*r.margin, 0.5, 1e-9);
+  EXPECT_NEAR(*r.worst_time_s, 1.0, 1e-9);
 }
 
 TEST(ExpectationMonitor, MustFailGivesXFailWhenItFails) {
-  dsl::Expectation e;
-  e.must_fail = true;
-  e.predicate = compare(dsl::SignalKind::Altitude, dsl::CompareOp::LessEqual, 0.1, {0});
-  EXPECT_EQ(fly(e, [](double t) { return t; }).verdict, Verdict::XFail);
-  EXPECT_EQ(fly(e, [](double) { return 0.0; }).verdict, Verdict::Fail);
+  EXPECT_EQ(one("altitude(cf1) <= 0.1 m fails", [](double t) { return t; }).verdict,
+            Verdict::XFail);
+  EXPECT_EQ(one("altitude(cf1) <= 0.1 m fails", [](double) { return 0.0; }).verdict,
+            Verdict::Fail);
 }
 
-// tracking_error without a reference has no value: an expectation never judged fails with
-// a note, also when it is marked `fails` (nothing was shown to fail).
-TEST(ExpectationMonitor, NeverJudgedFailsWithANote) {
-  for (bool must_fail : {false, true}) {
-    dsl::Expectation e;
-    e.must_fail = must_fail;
-    e.predicate = compare(dsl::SignalKind::TrackingError, dsl::CompareOp::LessEqual, 0.1, {0});
-    const ExpectationResult r = fly(e, [](double) { return 1.0; });  // has_reference false
-    EXPECT_EQ(r.verdict, Verdict::Fail);
+// tracking_error without a reference has no value: under `always` that is the worst value,
+// so the expectation fails with a note naming the signal, drone and time; also when it is
+// marked `fails` (nothing was shown to fail).
+TEST(ExpectationMonitor, NoValueFailsWithANote) {
+  for (const char* line : {"tracking_error(cf1) <= 0.1 m", "tracking_error(cf1) <= 0.1 m fails",
+                           "not (tracking_error(cf1) > 0.1 m)"}) {
+    const ExpectationResult r = one(line, [](double) { return 1.0; });  // no reference
+    EXPECT_EQ(r.verdict, Verdict::Fail) << line;
     EXPECT_FALSE(r.margin);
-    EXPECT_NE(r.note.find("never judged"), std::string::npos) << r.note;
-    EXPECT_NE(r.note.find("tracking_error"), std::string::npos) << r.note;
+    EXPECT_TRUE(r.no_value);
+    EXPECT_NE(r.note.find("no value: tracking_error of cf1 at 0.000 s"), std::string::npos)
+        << r.note;
   }
+  // Under `eventually` the instants without a value cannot help: the one with a value decides.
+  auto r = judge("eventually tracking_error(cf1) <= 0.1 m", {"cf1"},
+                 [](double t, std::vector<DroneObservation>& o) {
+                   o[0].has_reference = t >= 1;
+                   o[0].reference_m = {0, 0, 0.05};
+                 });
+  EXPECT_EQ(r.verdict, Verdict::Pass);
+  EXPECT_NEAR(*r.margin, 0.05, 1e-9);
 }
 
-// `eventually` that holds at its window's first instant needed nothing to happen: noted.
-TEST(ExpectationMonitor, EventuallyHeldFromTheStartIsNoted) {
-  dsl::Expectation e;
-  e.temporal = dsl::Temporal::Eventually;
-  e.predicate = compare(dsl::SignalKind::Altitude, dsl::CompareOp::LessEqual, 0.05, {0});
-  const ExpectationResult on_floor = fly(e, [](double t) { return t < 1 ? 0.0 : 1.0; });
-  EXPECT_EQ(on_floor.verdict, Verdict::Pass);
-  EXPECT_NE(on_floor.note.find("first instant"), std::string::npos) << on_floor.note;
-  const ExpectationResult comes_down = fly(e, [](double t) { return t < 1 ? 1.0 : 0.0; });
-  EXPECT_EQ(comes_down.verdict, Verdict::Pass);
-  EXPECT_TRUE(comes_down.note.empty()) << comes_down.note;
+// A side with no value is not dropped from `and`/`or`: `P and Q` fails where P fails.
+TEST(ExpectationMonitor, ASideWithNoValueIsNotDropped) {
+  auto low = [](double t, std::vector<DroneObservation>& o) {
+    o[0].position_m.z() = t;  // breaks altitude <= 1 m after 1 s
+  };
+  auto r = judge("altitude(cf1) <= 1 m and tracking_error(cf1) <= 1 m", {"cf1"}, low);
+  EXPECT_EQ(r.verdict, Verdict::Fail);
+  r = judge("altitude(cf1) <= 3 m or tracking_error(cf1) <= 1 m", {"cf1"}, low);
+  EXPECT_EQ(r.verdict, Verdict::Pass);  // P alone passes: so does P or Q
 }
 
 TEST(ExpectationMonitor, SeparationNamesTheClosestPair) {
-  dsl::Expectation e;
-  e.predicate = compare(dsl::SignalKind::Separation, dsl::CompareOp::GreaterEqual, 0.3, {0, 1, 2});
-  ExpectationMonitor m(e, kUsPerSecond, {"a", "b", "c"});
-  std::vector<DroneObservation> obs(3);
-  obs[0].position_m = {0, 0, 1};
-  obs[1].position_m = {1, 0, 1};
-  obs[2].position_m = {1.25, 0, 1};
-  m.observe(0, obs);
-  auto r = m.result();
+  auto r = judge("separation(all) >= 0.3 m", kFleet, [](double, std::vector<DroneObservation>& o) {
+    o[0].position_m = {0, 0, 1};
+    o[1].position_m = {1, 0, 1};
+    o[2].position_m = {1.25, 0, 1};
+  });
   EXPECT_EQ(r.verdict, Verdict::Fail);
   EXPECT_NEAR(*r.margin, -0.05, 1e-9);
   EXPECT_EQ(r.worst_drones, (std::vector<std::string>{"b", "c"}));
 }
 
 TEST(ExpectationMonitor, BooleanCombinationHasNoMargin) {
-  auto landed = std::make_shared<dsl::Predicate>();
-  landed->kind = dsl::Predicate::Kind::Bool;
-  landed->signal.kind = dsl::SignalKind::Landed;
-  landed->signal.drones = {0};
-  auto notp = std::make_shared<dsl::Predicate>();
-  notp->kind = dsl::Predicate::Kind::Not;
-  notp->children = {landed};
-  dsl::Expectation e;
-  e.temporal = dsl::Temporal::Eventually;
-  e.predicate = notp;
-  ExpectationMonitor m(e, kUsPerSecond, {"cf1"});
-  std::vector<DroneObservation> obs(1);
-  m.observe(0, obs);
-  EXPECT_EQ(m.result().verdict, Verdict::Fail);  // landed the whole time
-  obs[0].landed = false;
-  m.observe(1000, obs);
-  auto r = m.result();
+  auto r = judge("eventually not landed(cf1)", {"cf1"},
+                 [](double t, std::vector<DroneObservation>& o) { o[0].landed = t < 1; });
   EXPECT_EQ(r.verdict, Verdict::Pass);
   EXPECT_FALSE(r.margin);
+  r = judge("eventually not landed(cf1)", {"cf1"},
+            [](double, std::vector<DroneObservation>& o) { o[0].landed = true; });
+  EXPECT_EQ(r.verdict, Verdict::Fail);
 }
 
-// --- fleets: judged per drone, "for every drone" outermost -----------------------------
-
-dsl::PredicatePtr boolean(dsl::SignalKind k, dsl::DroneSet drones,
-                          dsl::Quantifier q = dsl::Quantifier::Every) {
-  auto p = std::make_shared<dsl::Predicate>();
-  p->kind = dsl::Predicate::Kind::Bool;
-  p->signal.kind = k;
-  p->signal.drones = std::move(drones);
-  p->signal.quantifier = q;
-  return p;
-}
-
-dsl::PredicatePtr node(dsl::Predicate::Kind k, std::vector<dsl::PredicatePtr> children) {
-  auto p = std::make_shared<dsl::Predicate>();
-  p->kind = k;
-  p->children = std::move(children);
-  return p;
-}
-
-dsl::PredicatePtr box_signal(dsl::SignalKind k, dsl::DroneSet drones, dsl::Box b) {
-  auto p = std::make_shared<dsl::Predicate>(*boolean(k, std::move(drones)));
-  p->signal.box = b;
-  return p;
-}
-
-// Runs e over three drones "a", "b", "c" for 2 s at 1 kHz; `set` fills the observations.
-template <typename F>
-ExpectationResult fleet(const dsl::Expectation& e, F set) {
-  const std::vector<std::string> names = {"a", "b", "c"};
-  ExpectationMonitor m(e, 2 * kUsPerSecond, names);
-  EXPECT_EQ(m.problem(), "");
-  std::vector<DroneObservation> obs(names.size());
-  for (dsl::SimTime t = 0; t <= 2 * kUsPerSecond; t += 1000) {
-    set(dsl::time_to_seconds(t), obs);
-    m.observe(t, obs);
-  }
-  return m.result();
-}
+// --- fleets: a set no quantifier binds is "for every drone", outermost ----------------
 
 TEST(ExpectationMonitorFleet, NotCrashedMeansNoDroneCrashed) {
-  dsl::Expectation e;
-  e.predicate = node(dsl::Predicate::Kind::Not, {boolean(dsl::SignalKind::Crashed, {0, 1, 2})});
   for (int culprit : {0, 2}) {
-    auto r = fleet(e, [&](double t, std::vector<DroneObservation>& o) {
+    auto r = judge("not crashed(all)", kFleet, [&](double t, std::vector<DroneObservation>& o) {
       for (auto& d : o) d.crashed = false;
-      o[culprit].crashed = t >= 1.0;
+      o[static_cast<std::size_t>(culprit)].crashed = t >= 1.0;
     });
     EXPECT_EQ(r.verdict, Verdict::Fail);
     EXPECT_EQ(r.worst_drones, std::vector<std::string>{culprit == 0 ? "a" : "c"});
     EXPECT_NEAR(*r.worst_time_s, 1.0, 1e-9);
   }
-  auto r = fleet(e, [](double, std::vector<DroneObservation>& o) {
+  auto r = judge("not crashed(all)", kFleet, [](double, std::vector<DroneObservation>& o) {
     for (auto& d : o) d.crashed = false;
   });
   EXPECT_EQ(r.verdict, Verdict::Pass);
 }
 
 TEST(ExpectationMonitorFleet, NotInsideIsNoDroneInsideWithTheDepthAsMargin) {
-  const dsl::Box keep_out{{1, 1, 0}, {2, 2, 2}};
-  dsl::Expectation e;
-  e.predicate =
-      node(dsl::Predicate::Kind::Not, {box_signal(dsl::SignalKind::Inside, {0, 1, 2}, keep_out)});
-  auto r = fleet(e, [](double t, std::vector<DroneObservation>& o) {
+  const std::string box = "box(min: (1, 1, 0) m, max: (2, 2, 2) m)";
+  auto into = [](double t, std::vector<DroneObservation>& o) {
     o[0].position_m = {0, 0, 1};
     o[1].position_m = {-1, 0, 1};
     o[2].position_m = {t < 1 ? 0.0 : 1.2, 1.5, 1};  // 0.2 m deep in the box after 1 s
-  });
-  EXPECT_EQ(r.verdict, Verdict::Fail);
-  EXPECT_EQ(r.worst_drones, std::vector<std::string>{"c"});
-  ASSERT_TRUE(r.margin);
-  EXPECT_EQ(r.unit, "m");
-  EXPECT_NEAR(*r.margin, -0.2, 1e-9);
-  // outside(...) is the same promise with the same margin.
-  e.predicate = box_signal(dsl::SignalKind::Outside, {0, 1, 2}, keep_out);
-  auto r2 = fleet(e, [](double t, std::vector<DroneObservation>& o) {
-    o[0].position_m = {0, 0, 1};
-    o[1].position_m = {-1, 0, 1};
-    o[2].position_m = {t < 1 ? 0.0 : 1.2, 1.5, 1};
-  });
-  EXPECT_EQ(r2.verdict, Verdict::Fail);
-  EXPECT_NEAR(*r2.margin, -0.2, 1e-9);
-  // Outside the box by 0.5 m at the closest: the margin says how far.
-  auto r3 = fleet(e, [](double, std::vector<DroneObservation>& o) {
-    o[0].position_m = {0.5, 1.5, 1};
-    o[1].position_m = {-1, 0, 1};
-    o[2].position_m = {3, 3, 3};
-  });
+  };
+  for (const std::string& line : {"not inside(all, " + box + ")", "outside(all, " + box + ")"}) {
+    auto r = judge(line, kFleet, into);
+    EXPECT_EQ(r.verdict, Verdict::Fail) << line;
+    EXPECT_EQ(r.worst_drones, std::vector<std::string>{"c"});
+    ASSERT_TRUE(r.margin);
+    EXPECT_EQ(r.unit, "m");
+    EXPECT_NEAR(*r.margin, -0.2, 1e-9);
+  }
+  auto r3 = judge("outside(all, " + box + ")", kFleet,
+                  [](double, std::vector<DroneObservation>& o) {
+                    o[0].position_m = {0.5, 1.5, 1};
+                    o[1].position_m = {-1, 0, 1};
+                    o[2].position_m = {3, 3, 3};
+                  });
   EXPECT_EQ(r3.verdict, Verdict::Pass);
   EXPECT_NEAR(*r3.margin, 0.5, 1e-9);
   EXPECT_EQ(r3.worst_drones, std::vector<std::string>{"a"});
 }
 
-// `eventually` is per drone: each must reach 1 m at some instant, not all at once.
+// `eventually` under the implicit `all`: each drone must reach 1 m at some instant, not all
+// at once; `eventually (all D: ...)` is "all at the same instant".
 TEST(ExpectationMonitorFleet, EventuallyIsJudgedForEachDroneOnItsOwn) {
-  dsl::Expectation e;
-  e.temporal = dsl::Temporal::Eventually;
-  e.predicate = compare(dsl::SignalKind::Altitude, dsl::CompareOp::GreaterEqual, 1.0, {0, 1, 2});
   auto up_in_turn = [](double t, std::vector<DroneObservation>& o) {
-    for (int i = 0; i < 3; ++i) o[i].position_m.z() = std::abs(t - 0.5 * (i + 1)) < 0.1 ? 1.2 : 0;
+    for (int i = 0; i < 3; ++i)
+      o[static_cast<std::size_t>(i)].position_m.z() = std::abs(t - 0.5 * (i + 1)) < 0.1 ? 1.2 : 0;
   };
-  EXPECT_EQ(fleet(e, up_in_turn).verdict, Verdict::Pass);
-  auto b_stays = [](double t, std::vector<DroneObservation>& o) {
-    for (int i = 0; i < 3; ++i) o[i].position_m.z() = std::abs(t - 0.5 * (i + 1)) < 0.1 ? 1.2 : 0;
+  EXPECT_EQ(judge("eventually altitude(all) >= 1 m", kFleet, up_in_turn).verdict, Verdict::Pass);
+  EXPECT_EQ(judge("eventually (all all: altitude(all) >= 1 m)", kFleet, up_in_turn).verdict,
+            Verdict::Fail);
+  auto b_stays = [&](double t, std::vector<DroneObservation>& o) {
+    up_in_turn(t, o);
     o[1].position_m.z() = 0.9;
   };
-  auto r = fleet(e, b_stays);
+  auto r = judge("eventually altitude(all) >= 1 m", kFleet, b_stays);
   EXPECT_EQ(r.verdict, Verdict::Fail);
   EXPECT_EQ(r.worst_drones, std::vector<std::string>{"b"});
   EXPECT_NEAR(*r.margin, -0.1, 1e-9);
 }
 
-// `or` takes each drone's own values: a low drone that landed keeps `altitude > 1 or landed`.
 TEST(ExpectationMonitorFleet, OrIsPerDrone) {
-  dsl::Expectation e;
-  e.predicate = node(dsl::Predicate::Kind::Or,
-                     {compare(dsl::SignalKind::Altitude, dsl::CompareOp::Greater, 1.0, {0, 1, 2}),
-                      boolean(dsl::SignalKind::Landed, {0, 1, 2})});
-  auto r = fleet(e, [](double, std::vector<DroneObservation>& o) {
-    o[0].position_m.z() = 0, o[0].landed = true;
-    o[1].position_m.z() = 1.5, o[1].landed = false;
-    o[2].position_m.z() = 1.5, o[2].landed = false;
-  });
+  auto r = judge("altitude(all) > 1 m or landed(all)", kFleet,
+                 [](double, std::vector<DroneObservation>& o) {
+                   o[0].position_m.z() = 0, o[0].landed = true;
+                   o[1].position_m.z() = 1.5, o[1].landed = false;
+                   o[2].position_m.z() = 1.5, o[2].landed = false;
+                 });
   EXPECT_EQ(r.verdict, Verdict::Pass);
-  r = fleet(e, [](double, std::vector<DroneObservation>& o) {
-    o[0].position_m.z() = 0, o[0].landed = true;
-    o[1].position_m.z() = 1.5, o[1].landed = false;
-    o[2].position_m.z() = 0.5, o[2].landed = false;  // neither high nor down
-  });
+  r = judge("altitude(all) > 1 m or landed(all)", kFleet,
+            [](double, std::vector<DroneObservation>& o) {
+              o[0].position_m.z() = 0, o[0].landed = true;
+              o[1].position_m.z() = 1.5, o[1].landed = false;
+              o[2].position_m.z() = 0.5, o[2].landed = false;  // neither high nor down
+            });
   EXPECT_EQ(r.verdict, Verdict::Fail);
   EXPECT_EQ(r.worst_drones, std::vector<std::string>{"c"});
 }
 
+// The same set written in another order, or with repeats, is the same drone.
+TEST(ExpectationMonitorFleet, TheSameSetInAnotherOrderIsTheSameDrone) {
+  auto r = judge("altitude([c, a, b]) > 1 m or landed([a, b, c, a])", kFleet,
+                 [](double, std::vector<DroneObservation>& o) {
+                   o[0].position_m.z() = 0, o[0].landed = true;
+                   o[1].position_m.z() = 1.5, o[1].landed = false;
+                   o[2].position_m.z() = 1.5, o[2].landed = false;
+                 });
+  EXPECT_EQ(r.verdict, Verdict::Pass);
+}
+
 TEST(ExpectationMonitorFleet, ImpliesIsPerDrone) {
-  dsl::Expectation e;  // flying(cf) implies altitude(cf) >= 0.05 m
-  e.predicate =
-      node(dsl::Predicate::Kind::Implies,
-           {boolean(dsl::SignalKind::Flying, {0, 1, 2}),
-            compare(dsl::SignalKind::Altitude, dsl::CompareOp::GreaterEqual, 0.05, {0, 1, 2})});
-  auto r = fleet(e, [](double, std::vector<DroneObservation>& o) {
+  const std::string line = "flying(all) implies altitude(all) >= 0.05 m";
+  auto r = judge(line, kFleet, [](double, std::vector<DroneObservation>& o) {
     o[0].flying = false, o[0].position_m.z() = 0;
     o[1].flying = true, o[1].position_m.z() = 1;
     o[2].flying = true, o[2].position_m.z() = 1;
   });
   EXPECT_EQ(r.verdict, Verdict::Pass);
-  r = fleet(e, [](double t, std::vector<DroneObservation>& o) {
+  r = judge(line, kFleet, [](double t, std::vector<DroneObservation>& o) {
     o[0].flying = true, o[0].position_m.z() = t < 1 ? 1 : 0.01;  // flying on the floor
     o[1].flying = false, o[1].position_m.z() = 0;
     o[2].flying = true, o[2].position_m.z() = 1;
@@ -311,49 +273,57 @@ TEST(ExpectationMonitorFleet, ImpliesIsPerDrone) {
 }
 
 TEST(ExpectationMonitorFleet, SomeDroneIsTheExplicitExistential) {
-  dsl::Expectation e;
-  e.predicate = boolean(dsl::SignalKind::Landed, {0, 1, 2}, dsl::Quantifier::Some);
-  auto r = fleet(e, [](double, std::vector<DroneObservation>& o) {
+  auto one_down = [](double, std::vector<DroneObservation>& o) {
     for (auto& d : o) d.landed = false;
     o[1].landed = true;
-  });
+  };
+  auto r = judge("landed(some(all))", kFleet, one_down);
   EXPECT_EQ(r.verdict, Verdict::Pass);
   EXPECT_EQ(r.worst_drones, std::vector<std::string>{"b"});
-  r = fleet(e, [](double, std::vector<DroneObservation>& o) {
+  EXPECT_EQ(judge("some all: landed(all)", kFleet, one_down).verdict, Verdict::Pass);
+  r = judge("landed(some(all))", kFleet, [](double, std::vector<DroneObservation>& o) {
     for (auto& d : o) d.landed = false;
   });
   EXPECT_EQ(r.verdict, Verdict::Fail);
-  // not landed(some(cf)): some drone is not down.
-  e.predicate = node(dsl::Predicate::Kind::Not, {e.predicate});
-  r = fleet(e, [](double, std::vector<DroneObservation>& o) {
+  r = judge("not landed(some(all))", kFleet, [](double, std::vector<DroneObservation>& o) {
     for (auto& d : o) d.landed = true;
     o[2].landed = false;
   });
   EXPECT_EQ(r.verdict, Verdict::Pass);
 }
 
-// Two fleets meet where one value per drone of each would be needed at once: refused.
-TEST(ExpectationMonitorFleet, TwoFleetsInOneNodeAreRefused) {
-  auto both = [](dsl::SignalKind k) {
-    return node(dsl::Predicate::Kind::And, {boolean(k, {0, 1}), boolean(k, {2, 3})});
+TEST(ExpectationMonitorFleet, CountingQuantifiers) {
+  auto crash_after = [](std::vector<double> at) {
+    return [at](double t, std::vector<DroneObservation>& o) {
+      for (std::size_t i = 0; i < o.size(); ++i) o[i].crashed = t >= at[i];
+    };
   };
-  dsl::Expectation e;
-  e.predicate = node(dsl::Predicate::Kind::Or,
-                     {both(dsl::SignalKind::Flying), both(dsl::SignalKind::Landed)});
-  ExpectationMonitor m(e, kUsPerSecond, {"a", "b", "c", "d"});
-  EXPECT_NE(m.problem(), "");
-  EXPECT_EQ(m.result().verdict, Verdict::Error);
-  // Two fleets that each appear once are independent: judged.
-  e.predicate = both(dsl::SignalKind::Flying);
-  ExpectationMonitor ok(e, kUsPerSecond, {"a", "b", "c", "d"});
-  EXPECT_EQ(ok.problem(), "");
+  EXPECT_EQ(judge("at most 1 of all crashed", kFleet, crash_after({9, 1, 9})).verdict,
+            Verdict::Pass);
+  auto r = judge("at most 1 of all crashed", kFleet, crash_after({9, 1, 1.5}));
+  EXPECT_EQ(r.verdict, Verdict::Fail);
+  EXPECT_NEAR(*r.worst_time_s, 1.5, 1e-9);  // when the second one crashed
+  // b and c attain the value (+1, crashed) alike: the tie goes to the smaller place, b.
+  EXPECT_EQ(r.worst_drones, std::vector<std::string>{"b"});
+  EXPECT_EQ(judge("at least 2 of all: not crashed(all)", kFleet, crash_after({9, 1, 9})).verdict,
+            Verdict::Pass);
+  EXPECT_EQ(judge("at least 2 of all: not crashed(all)", kFleet, crash_after({1, 1, 9})).verdict,
+            Verdict::Fail);
+}
+
+// Two fleets in one formula: every drone of each, the cross product where both occur.
+TEST(ExpectationMonitorFleet, TwoFleetsInOneClause) {
+  const std::vector<std::string> four = {"a", "b", "c", "d"};
+  auto r = judge("(flying([a, b]) and flying([c, d])) or (landed([a, b]) and landed([c, d]))",
+                 four, [](double, std::vector<DroneObservation>& o) {
+                   for (auto& d : o) d.flying = true, d.landed = false;
+                   o[3].flying = false, o[3].landed = true;  // d is down while a b c fly
+                 });
+  EXPECT_EQ(r.verdict, Verdict::Fail);
 }
 
 TEST(ExpectationMonitorFleet, RmsNamesTheDroneAndWhenItsWorstSampleWas) {
-  dsl::Expectation e;
-  e.predicate = compare(dsl::SignalKind::Altitude, dsl::CompareOp::LessEqual, 0.2, {0, 1, 2},
-                        dsl::Aggregate::Rms);
-  auto r = fleet(e, [](double t, std::vector<DroneObservation>& o) {
+  auto r = judge("rms altitude(all) <= 0.2 m", kFleet, [](double t, std::vector<DroneObservation>& o) {
     o[0].position_m.z() = 0.1;
     o[1].position_m.z() = std::abs(t - 1.25) < 1e-6 ? 5.0 : 0.2;  // one wild sample
     o[2].position_m.z() = 0.15;
@@ -364,10 +334,7 @@ TEST(ExpectationMonitorFleet, RmsNamesTheDroneAndWhenItsWorstSampleWas) {
 }
 
 TEST(ExpectationMonitorFleet, MeanLowerBoundNamesTheLowestSample) {
-  dsl::Expectation e;
-  e.predicate = compare(dsl::SignalKind::Altitude, dsl::CompareOp::GreaterEqual, 0.5, {0, 1, 2},
-                        dsl::Aggregate::Mean);
-  auto r = fleet(e, [](double t, std::vector<DroneObservation>& o) {
+  auto r = judge("mean altitude(all) >= 0.5 m", kFleet, [](double t, std::vector<DroneObservation>& o) {
     o[0].position_m.z() = 1;
     o[1].position_m.z() = 1;
     o[2].position_m.z() = t < 0.5 ? 0.0 : 0.4 + 0.01 * t;  // mean below 0.5, lowest early
@@ -377,39 +344,46 @@ TEST(ExpectationMonitorFleet, MeanLowerBoundNamesTheLowestSample) {
   EXPECT_LT(*r.worst_time_s, 0.5);
 }
 
-// `separation(D) <= d` asks every pair to be close: its worst pair is the farthest.
-TEST(ExpectationMonitorFleet, SeparationUpperBoundIsTheFarthestPair) {
-  dsl::Expectation e;
-  e.predicate = compare(dsl::SignalKind::Separation, dsl::CompareOp::LessEqual, 2.0, {0, 1, 2});
-  auto r = fleet(e, [](double, std::vector<DroneObservation>& o) {
+// An aggregate is one number over its window; beside it the other comparisons are judged at
+// every instant (a max with an altitude bound is not judged at the window's end only).
+TEST(ExpectationMonitorFleet, AnAggregateBesideAComparisonKeepsEveryInstant) {
+  auto r = judge("max speed(all) <= 3 m/s and altitude(all) <= 1.3 m", kFleet,
+                 [](double t, std::vector<DroneObservation>& o) {
+                   for (auto& d : o) d.position_m.z() = 1;
+                   o[1].position_m.z() = t > 0.5 && t < 1 ? 1.6 : 1;  // b too high for a while
+                 });
+  EXPECT_EQ(r.verdict, Verdict::Fail);
+  EXPECT_EQ(r.worst_drones, std::vector<std::string>{"b"});
+}
+
+// `separation(D) <= d` bounds the closest pair: some pair within d.
+TEST(ExpectationMonitorFleet, SeparationIsTheClosestPairsDistance) {
+  auto r = judge("separation(all) <= 2 m", kFleet, [](double, std::vector<DroneObservation>& o) {
     o[0].position_m = {0, 0, 1};
     o[1].position_m = {0.5, 0, 1};
     o[2].position_m = {3, 0, 1};
   });
-  EXPECT_EQ(r.verdict, Verdict::Fail);
-  EXPECT_NEAR(*r.margin, -1.0, 1e-9);
-  EXPECT_EQ(r.worst_drones, (std::vector<std::string>{"a", "c"}));
+  EXPECT_EQ(r.verdict, Verdict::Pass);
+  EXPECT_NEAR(*r.margin, 1.5, 1e-9);
+  EXPECT_EQ(r.worst_drones, (std::vector<std::string>{"a", "b"}));
 }
 
-// Two mentions of one fleet's separation are the same pair: each pair is close or far.
-TEST(ExpectationMonitorFleet, SeparationMentionedTwiceIsPerPair) {
-  dsl::Expectation e;
-  e.predicate =
-      node(dsl::Predicate::Kind::Or,
-           {compare(dsl::SignalKind::Separation, dsl::CompareOp::Less, 0.1, {0, 1, 2}),
-            compare(dsl::SignalKind::Separation, dsl::CompareOp::Greater, 1.0, {0, 1, 2})});
-  auto r = fleet(e, [](double, std::vector<DroneObservation>& o) {
-    o[0].position_m = {0, 0, 1};
-    o[1].position_m = {0.05, 0, 1};
-    o[2].position_m = {3, 0, 1};
-  });
-  EXPECT_EQ(r.verdict, Verdict::Pass);  // a-b close, a-c and b-c far
-  r = fleet(e, [](double, std::vector<DroneObservation>& o) {
-    o[0].position_m = {0, 0, 1};
-    o[1].position_m = {0.05, 0, 1};
-    o[2].position_m = {0.5, 0, 1};
-  });
-  EXPECT_EQ(r.verdict, Verdict::Fail);
+TEST(ExpectationMonitorFleet, SeparationAmongFlyingDrones) {
+  auto r = judge("separation(all, among: flying) >= 1 m", kFleet,
+                 [](double, std::vector<DroneObservation>& o) {
+                   o[0].position_m = {0, 0, 0}, o[0].flying = false;  // parked beside b
+                   o[1].position_m = {0.2, 0, 0.1}, o[1].flying = true;
+                   o[2].position_m = {3, 0, 1}, o[2].flying = true;
+                 });
+  EXPECT_EQ(r.verdict, Verdict::Pass);
+  EXPECT_EQ(judge("separation(all) >= 1 m", kFleet,
+                  [](double, std::vector<DroneObservation>& o) {
+                    o[0].position_m = {0, 0, 0};
+                    o[1].position_m = {0.2, 0, 0.1};
+                    o[2].position_m = {3, 0, 1};
+                  })
+                .verdict,
+            Verdict::Fail);
 }
 
 }  // namespace
