@@ -37,10 +37,10 @@ struct Arg {
 struct WindowSyntax {
   std::string word;  // "" (none), "during", "from", "by", "at", "within", "after"
   SourceRange where;
-  ExprPtr value;  // during: a range; from, by, at: a time; within: a duration
-  ExprPtr event;  // after E
+  ExprPtr value;            // during: a range; from, by, at: a time; within: a duration
+  ExprPtr event;            // after E
   SourceRange event_where;  // the word `after`
-  ExprPtr dwell;  // for at least D
+  ExprPtr dwell;            // for at least D
   SourceRange dwell_where;
 };
 
@@ -73,8 +73,8 @@ struct Expr {
   SourceRange text_where;  // Member: the member name; Aggregate: the keyword
   Tok op = Tok::End;       // Unary, Binary (Ident for and/or/implies/not: see `text`)
   std::optional<Unit> unit;
-  std::vector<ExprPtr> items;  // operands, elements, callee (Call: items[0]), base, index
-  std::vector<Arg> args;       // Call
+  std::vector<ExprPtr> items;            // operands, elements, callee (Call: items[0]), base, index
+  std::vector<Arg> args;                 // Call
   std::unique_ptr<WindowSyntax> window;  // Group
 };
 
@@ -118,7 +118,7 @@ struct Stmt {
   // Expect
   std::string name;  // "" = derived from the line
   SourceRange name_where;
-  ExprPtr predicate;  // a Group: the formula with its temporal keyword and window
+  ExprPtr predicate;           // a Group: the formula with its temporal keyword and window
   std::string predicate_text;  // as written, keyword and window included
   bool fails = false;
   SourceRange fails_where;

@@ -13,12 +13,12 @@ namespace {
 
 // How a signal takes its arguments.
 enum class Shape {
-  OneDrone,   // name(D)
-  Pair,       // distance(a, b)
-  Point,      // distance_to(D, (x, y, z) m)
-  Box,        // inside(D, box(...))
-  Named,      // log(D, "group.name"), param(D, "group.name")
-  Set,        // separation(D [, among: flying])
+  OneDrone,  // name(D)
+  Pair,      // distance(a, b)
+  Point,     // distance_to(D, (x, y, z) m)
+  Box,       // inside(D, box(...))
+  Named,     // log(D, "group.name"), param(D, "group.name")
+  Set,       // separation(D [, among: flying])
 };
 
 struct SignalInfo {
@@ -49,8 +49,7 @@ const std::vector<SignalInfo>& signal_table() {
       {"log", SignalKind::Log, Dim::none(), false, Shape::Named},
       {"param", SignalKind::Param, Dim::none(), false, Shape::Named},
       {"separation", SignalKind::Separation, Dim::length(), false, Shape::Set},
-      {"horizontal_separation", SignalKind::HorizontalSeparation, Dim::length(), false,
-       Shape::Set},
+      {"horizontal_separation", SignalKind::HorizontalSeparation, Dim::length(), false, Shape::Set},
       {"vertical_separation", SignalKind::VerticalSeparation, Dim::length(), false, Shape::Set},
       {"landed", SignalKind::Landed, Dim::none(), true, Shape::OneDrone},
       {"crashed", SignalKind::Crashed, Dim::none(), true, Shape::OneDrone},
@@ -139,9 +138,9 @@ bool command_is(const Command& c, const std::string& name) {
 }
 
 const std::vector<std::string>& command_words() {
-  static const std::vector<std::string> words = {
-      "takeoff", "land", "go_to", "stop",  "hover",   "velocity",    "follow",
-      "set",     "fault", "kill", "battery", "radio_outage"};
+  static const std::vector<std::string> words = {"takeoff", "land",     "go_to",   "stop",
+                                                 "hover",   "velocity", "follow",  "set",
+                                                 "fault",   "kill",     "battery", "radio_outage"};
   return words;
 }
 
@@ -207,8 +206,9 @@ std::optional<Signal> ExpectEvaluator::signal(const ast::Expr& e, Aggregate* agg
     return std::nullopt;
   }
   if (*aggregate != Aggregate::None && !ctx.aggregate_blocker.empty()) {
-    error(e.text_where, "`" + e.text + "` is taken over an absolute window; " +
-                            ctx.aggregate_blocker + " is relative",
+    error(e.text_where,
+          "`" + e.text + "` is taken over an absolute window; " + ctx.aggregate_blocker +
+              " is relative",
           "write the aggregate in a clause of its own with `during A .. B`");
     return std::nullopt;
   }
@@ -233,9 +233,9 @@ std::optional<Signal> ExpectEvaluator::signal(const ast::Expr& e, Aggregate* agg
       error(a.name_where,
             info.shape == Shape::Set ? "`" + name + "` takes a set of drones and `among:`"
                                      : "signal arguments are not named",
-            info.shape == Shape::Set ? "write `" + name + "(cf)` or `" + name +
-                                           "(cf, among: flying)`"
-                                     : "write `" + name + "(cf1)`");
+            info.shape == Shape::Set
+                ? "write `" + name + "(cf)` or `" + name + "(cf, among: flying)`"
+                : "write `" + name + "(cf1)`");
       return std::nullopt;
     }
     const ast::Expr* arg = a.value.get();
@@ -248,8 +248,7 @@ std::optional<Signal> ExpectEvaluator::signal(const ast::Expr& e, Aggregate* agg
         return std::nullopt;
       }
       if (info.shape == Shape::Set || info.shape == Shape::Pair) {
-        error(arg->where,
-              "`some` is for signals of one drone; `" + name + "` is over pairs",
+        error(arg->where, "`some` is for signals of one drone; `" + name + "` is over pairs",
               "write `some cf: ...` around the clause");
         return std::nullopt;
       }
@@ -325,8 +324,9 @@ std::optional<Signal> ExpectEvaluator::signal(const ast::Expr& e, Aggregate* agg
       auto text = ex_.text(n, "the firmware variable's name");
       if (!text) return std::nullopt;
       if (text->find('.') == std::string::npos || text->front() == '.' || text->back() == '.') {
-        error(args[1]->where, "a firmware " + std::string(name == "log" ? "log variable" : "param") +
-                                  " is named `group.name`",
+        error(args[1]->where,
+              "a firmware " + std::string(name == "log" ? "log variable" : "param") +
+                  " is named `group.name`",
               name == "log" ? "write e.g. `log(cf1, \"stateEstimate.z\")`"
                             : "write e.g. `param(cf1, \"stabilizer.controller\")`");
         return std::nullopt;
@@ -433,10 +433,11 @@ std::shared_ptr<Formula> ExpectEvaluator::comparison(const ast::Expr& e, Context
                 "`");
       return nullptr;
     }
-    error(value_side->where,
-          "`" + sname + "` is " + describe_dim(dim) + " and cannot be compared with " +
-              describe_dim(threshold.dim),
-          "write " + with_article(dim_kind(dim)) + " such as `" + example_quantity(dim, shown) + "`");
+    error(
+        value_side->where,
+        "`" + sname + "` is " + describe_dim(dim) + " and cannot be compared with " +
+            describe_dim(threshold.dim),
+        "write " + with_article(dim_kind(dim)) + " such as `" + example_quantity(dim, shown) + "`");
     return nullptr;
   }
   auto t = ex_.quantity(threshold, dim, "the threshold");
@@ -592,7 +593,8 @@ bool ExpectEvaluator::window(const ast::WindowSyntax& w, Context& ctx, Formula& 
     } else if (word == "by") {
       win.to = *t;
       win.to_end = false;
-      check_time(*t, w.value->where, "`by " + format_quantity(time_to_seconds(*t), Dim::time()) + "`");
+      check_time(*t, w.value->where,
+                 "`by " + format_quantity(time_to_seconds(*t), Dim::time()) + "`");
     } else {
       win.from = win.to = *t;
       win.to_end = false;
@@ -645,8 +647,8 @@ bool ExpectEvaluator::window(const ast::WindowSyntax& w, Context& ctx, Formula& 
       if (who) {
         auto set = sorted_set(ex_.eval(*who), "the event");
         if (!set) return false;
-        PendingAnchor p{&op, *set, command, win.from, win.to, win.to_end, ev.where,
-                        diag_.file_ptr(), 0};
+        PendingAnchor p{&op,        *set,     command,          win.from, win.to,
+                        win.to_end, ev.where, diag_.file_ptr(), 0};
         pending_here_.push_back(p);
         win.base = Window::Base::Absolute;  // until finish() gives it the command's time
       } else {
@@ -676,8 +678,8 @@ std::shared_ptr<Formula> ExpectEvaluator::group(const ast::Expr& g, Context& ctx
     return nullptr;
   }
   const ast::Expr& body = *g.items[0];
-  const bool body_until = body.kind == ast::Expr::Kind::Binary && body.op == Tok::Ident &&
-                          body.text == "until";
+  const bool body_until =
+      body.kind == ast::Expr::Kind::Binary && body.op == Tok::Ident && body.text == "until";
   auto op = std::make_shared<Formula>();
   op->where = g.where;
   if (w.dwell) {
@@ -717,8 +719,8 @@ std::shared_ptr<Formula> ExpectEvaluator::group(const ast::Expr& g, Context& ctx
     op->window.base = Window::Base::Relative;
   }
   if (op->kind == Formula::Kind::Dwell && !op->window.to_end &&
-      op->window.base != Window::Base::Anchored &&
-      op->window.to - op->window.from < op->dwell && pending_here_.empty()) {
+      op->window.base != Window::Base::Anchored && op->window.to - op->window.from < op->dwell &&
+      pending_here_.empty()) {
     error(w.dwell->where, "the window is shorter than the stretch it must hold for",
           "lengthen the window or shorten `for at least`");
     return nullptr;
@@ -793,8 +795,8 @@ std::shared_ptr<Formula> ExpectEvaluator::formula(const ast::Expr& e, Context& c
     f->children = {a, b};
     return f;
   }
-  if (e.kind == K::Binary && (e.op == Tok::Less || e.op == Tok::LessEqual ||
-                              e.op == Tok::Greater || e.op == Tok::GreaterEqual))
+  if (e.kind == K::Binary && (e.op == Tok::Less || e.op == Tok::LessEqual || e.op == Tok::Greater ||
+                              e.op == Tok::GreaterEqual))
     return comparison(e, ctx);
   if (e.kind == K::Binary && (e.op == Tok::Equal || e.op == Tok::NotEqual)) {
     const ast::Expr* l = e.items[0].get();
@@ -830,8 +832,8 @@ std::shared_ptr<Formula> ExpectEvaluator::formula(const ast::Expr& e, Context& c
     }
     error(e.text_where.line ? e.text_where : e.where,
           named ? "`!=` is `not (... == ...)`" : "`expect` compares with `<`, `<=`, `>` or `>=`",
-          named ? "write `not (" + source_of(diag_.file(), *l) + " == " +
-                      source_of(diag_.file(), *r) + ")`"
+          named ? "write `not (" + source_of(diag_.file(), *l) +
+                      " == " + source_of(diag_.file(), *r) + ")`"
                 : "a measured signal is never exactly equal; bound it from both sides with `and` "
                   "(`==` is for firmware variables: `param(cf1, \"stabilizer.controller\") == 1`)");
     return nullptr;

@@ -251,23 +251,23 @@ struct Command {
 // runtime's monitor (runtime/monitor) and the tests' reference evaluator implement it.
 enum class SignalKind {
   // Numeric signals of one drone (`drone`; `other` for Distance).
-  Altitude,       // m, z of the drone
-  Speed,          // m/s, |v|
-  VerticalSpeed,  // m/s, v_z (positive up)
+  Altitude,         // m, z of the drone
+  Speed,            // m/s, |v|
+  VerticalSpeed,    // m/s, v_z (positive up)
   HorizontalSpeed,  // m/s, |(v_x, v_y)|
-  Acceleration,   // m/s^2, |dv/dt| of the true velocity (no value at the first sample)
-  Tilt,           // rad, angle between body z and world z
-  Yaw,            // rad, in (-pi, pi]
-  TrackingError,  // m, distance to the reference of the active follow/go_to; no value without one
-  EstimatorError,  // m, |estimated position - true position|
-  Battery,        // V
-  Distance,       // m, between `drone` and `other`
-  DistanceTo,     // m, between `drone` and `point_m`
-  TouchdownSpeed,  // m/s, the descent speed at the drone's latest touchdown; no value before one
-  Log,            // a firmware log variable `name` of the drone, in the TOC's unit ("" if none)
-  Param,          // a firmware param `name` of the drone
-  Latency,        // s, latency of the latest uplink packet delivered to the drone; no value before one
-  Loss,           // share 0..1 of the uplink packets sent to the drone so far that were lost
+  Acceleration,     // m/s^2, |dv/dt| of the true velocity (no value at the first sample)
+  Tilt,             // rad, angle between body z and world z
+  Yaw,              // rad, in (-pi, pi]
+  TrackingError,    // m, distance to the reference of the active follow/go_to; no value without one
+  EstimatorError,   // m, |estimated position - true position|
+  Battery,          // V
+  Distance,         // m, between `drone` and `other`
+  DistanceTo,       // m, between `drone` and `point_m`
+  TouchdownSpeed,   // m/s, the descent speed at the drone's latest touchdown; no value before one
+  Log,              // a firmware log variable `name` of the drone, in the TOC's unit ("" if none)
+  Param,            // a firmware param `name` of the drone
+  Latency,  // s, latency of the latest uplink packet delivered to the drone; no value before one
+  Loss,     // share 0..1 of the uplink packets sent to the drone so far that were lost
   // Numeric signals of a set of drones (`set`): the smallest over its pairs, +inf with fewer
   // than two drones (with `among_flying`, fewer than two flying).
   Separation,            // m, 3-D distance
@@ -294,9 +294,9 @@ struct DroneTerm {
 
 struct Signal {
   SignalKind kind = SignalKind::Altitude;
-  DroneTerm drone;  // signals of one drone
-  DroneTerm other;  // Distance
-  DroneSet set;     // signals of a set, sorted, no repeats
+  DroneTerm drone;            // signals of one drone
+  DroneTerm other;            // Distance
+  DroneSet set;               // signals of a set, sorted, no repeats
   bool among_flying = false;  // separation among the drones that are flying at that instant
   Box box;                    // Inside, Outside
   Vec3 point_m;               // DistanceTo
@@ -347,8 +347,8 @@ struct Formula {
   SimTime dwell = 0;  // Dwell: the stretch's length
   // Quantified
   Quantifier quantifier = Quantifier::All;
-  int count = 0;       // AtLeast, AtMost: k
-  int variable = -1;   // index into Expectation::variables
+  int count = 0;      // AtLeast, AtMost: k
+  int variable = -1;  // index into Expectation::variables
   std::vector<FormulaPtr> children;
   SourceRange where;
 };

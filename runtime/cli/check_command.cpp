@@ -237,8 +237,7 @@ int check(const CheckArgs& args) {
         result = rt::run_scenario(*job.scenario, opts);
         if (!result.separation_threshold_m)
           for (const auto& e : job.scenario->expectations)
-            if (e.formula)
-              largest_separation_threshold(*e.formula, result.separation_threshold_m);
+            if (e.formula) largest_separation_threshold(*e.formula, result.separation_threshold_m);
         if (bar) bar->advance(std::max(0.0, result.sim_time_s - flown));
       } catch (const rt::apps::AppFault& e) {
         // The app's code crashed or ran away: the run ends in an error at its `app` line.

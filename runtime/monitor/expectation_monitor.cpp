@@ -12,31 +12,56 @@ namespace {
 const char* signal_word(dsl::SignalKind k) {
   using K = dsl::SignalKind;
   switch (k) {
-    case K::Altitude: return "altitude";
-    case K::Speed: return "speed";
-    case K::VerticalSpeed: return "vertical_speed";
-    case K::HorizontalSpeed: return "horizontal_speed";
-    case K::Acceleration: return "acceleration";
-    case K::Tilt: return "tilt";
-    case K::Yaw: return "yaw";
-    case K::TrackingError: return "tracking_error";
-    case K::EstimatorError: return "estimator_error";
-    case K::Battery: return "battery";
-    case K::Distance: return "distance";
-    case K::DistanceTo: return "distance_to";
-    case K::TouchdownSpeed: return "touchdown_speed";
-    case K::Log: return "log";
-    case K::Param: return "param";
-    case K::Latency: return "latency";
-    case K::Loss: return "loss";
-    case K::Separation: return "separation";
-    case K::HorizontalSeparation: return "horizontal_separation";
-    case K::VerticalSeparation: return "vertical_separation";
-    case K::Landed: return "landed";
-    case K::Crashed: return "crashed";
-    case K::Flying: return "flying";
-    case K::Inside: return "inside";
-    case K::Outside: return "outside";
+    case K::Altitude:
+      return "altitude";
+    case K::Speed:
+      return "speed";
+    case K::VerticalSpeed:
+      return "vertical_speed";
+    case K::HorizontalSpeed:
+      return "horizontal_speed";
+    case K::Acceleration:
+      return "acceleration";
+    case K::Tilt:
+      return "tilt";
+    case K::Yaw:
+      return "yaw";
+    case K::TrackingError:
+      return "tracking_error";
+    case K::EstimatorError:
+      return "estimator_error";
+    case K::Battery:
+      return "battery";
+    case K::Distance:
+      return "distance";
+    case K::DistanceTo:
+      return "distance_to";
+    case K::TouchdownSpeed:
+      return "touchdown_speed";
+    case K::Log:
+      return "log";
+    case K::Param:
+      return "param";
+    case K::Latency:
+      return "latency";
+    case K::Loss:
+      return "loss";
+    case K::Separation:
+      return "separation";
+    case K::HorizontalSeparation:
+      return "horizontal_separation";
+    case K::VerticalSeparation:
+      return "vertical_separation";
+    case K::Landed:
+      return "landed";
+    case K::Crashed:
+      return "crashed";
+    case K::Flying:
+      return "flying";
+    case K::Inside:
+      return "inside";
+    case K::Outside:
+      return "outside";
   }
   return "?";
 }
@@ -116,7 +141,7 @@ ExpectationResult ExpectationMonitor::result() const {
   r.worst_time_s = dsl::time_to_seconds(static_cast<dsl::SimTime>(v.tick) * FormulaProgram::kTick);
   auto name = [&](int i) {
     return i >= 0 && i < static_cast<int>(names_.size()) ? names_[static_cast<std::size_t>(i)]
-                                                        : std::string("?");
+                                                         : std::string("?");
   };
   if (v.a >= 0) r.worst_drones.push_back(name(v.a));
   if (v.b >= 0) r.worst_drones.push_back(name(v.b));

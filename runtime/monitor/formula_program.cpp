@@ -224,13 +224,15 @@ int FormulaProgram::build(const dsl::Formula& f, int parent, int polarity) {
   }
   std::sort(vars.begin(), vars.end());
   vars.erase(std::unique(vars.begin(), vars.end()), vars.end());
-  if (f.kind == Kind::Quantified) vars.erase(std::remove(vars.begin(), vars.end(), f.variable), vars.end());
+  if (f.kind == Kind::Quantified)
+    vars.erase(std::remove(vars.begin(), vars.end(), f.variable), vars.end());
   Node& n = nodes_[id];
   n.vars = vars;
   n.size = 1;
   for (int v : vars) n.size *= std::max(1, var_size_.at(static_cast<std::size_t>(v)));
   // Each child's assignment for each of ours (a quantifier's child: for each slot too).
-  const int slots = f.kind == Kind::Quantified ? var_size_.at(static_cast<std::size_t>(f.variable)) : 1;
+  const int slots =
+      f.kind == Kind::Quantified ? var_size_.at(static_cast<std::size_t>(f.variable)) : 1;
   n.kid_assign.resize(n.kids.size());
   std::vector<int> mine(vars.size());
   for (std::size_t c = 0; c < n.kids.size(); ++c) {
@@ -451,8 +453,7 @@ void FormulaProgram::observe(dsl::SimTime t, const std::vector<DroneObservation>
   }
 }
 
-void FormulaProgram::window_ticks(const dsl::Window& w, int k, int anchor, int& lo,
-                                  int& hi) const {
+void FormulaProgram::window_ticks(const dsl::Window& w, int k, int anchor, int& lo, int& hi) const {
   const int last = ticks_ - 1;
   const int a = static_cast<int>(w.from / kTick);
   const long b = w.to / kTick;
@@ -480,7 +481,8 @@ void FormulaProgram::window_ticks(const dsl::Window& w, int k, int anchor, int& 
 
 int FormulaProgram::anchor_tick(int node, int assign) const {
   const Node& n = nodes_[node];
-  const int c = static_cast<int>(std::find(n.kids.begin(), n.kids.end(), n.anchor) - n.kids.begin());
+  const int c =
+      static_cast<int>(std::find(n.kids.begin(), n.kids.end(), n.anchor) - n.kids.begin());
   const int ka = n.kid_assign[static_cast<std::size_t>(c)][static_cast<std::size_t>(assign)];
   const std::vector<Robustness> v = signal(n.anchor, ka, 0, ticks_ - 1);
   for (std::size_t k = 0; k < v.size(); ++k)
@@ -594,8 +596,8 @@ std::vector<Robustness> FormulaProgram::signal(int node, int assign, int lo, int
       const int slots = var_size_[static_cast<std::size_t>(n.f->variable)];
       std::vector<std::vector<Robustness>> kids;
       for (int s = 0; s < slots; ++s)
-        kids.push_back(signal(n.kids[0], n.kid_assign[0][static_cast<std::size_t>(assign * slots + s)],
-                              lo, hi));
+        kids.push_back(signal(
+            n.kids[0], n.kid_assign[0][static_cast<std::size_t>(assign * slots + s)], lo, hi));
       std::vector<Robustness> values(static_cast<std::size_t>(slots));
       out.resize(width);
       for (std::size_t i = 0; i < width; ++i) {
@@ -637,7 +639,8 @@ std::vector<Robustness> FormulaProgram::signal(int node, int assign, int lo, int
       return out;
     }
     const int a = static_cast<int>(w.from / kTick);
-    const std::vector<Robustness> x = signal(child, ca, lo + a, w.to_end ? last : hi + static_cast<int>(w.to / kTick));
+    const std::vector<Robustness> x =
+        signal(child, ca, lo + a, w.to_end ? last : hi + static_cast<int>(w.to / kTick));
     SlidingExtreme ext(x, lo + a, always);
     for (int k = lo; k <= hi; ++k) {
       int wlo = 0, whi = 0;

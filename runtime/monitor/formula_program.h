@@ -67,8 +67,7 @@ class FormulaProgram {
   // The drone a term stands for under an assignment of `node`.
   int drone_of(const dsl::DroneTerm& t, int node, int assign) const;
   int slot_of_var(int node, int var, int assign) const;
-  Robustness atom_now(int node, int assign, int tick,
-                      const std::vector<DroneObservation>& drones);
+  Robustness atom_now(int node, int assign, int tick, const std::vector<DroneObservation>& drones);
   Robustness pointwise_now(int node, int assign, int tick);
   Robustness compare_value(const Node& n, double x, int a, int b, int tick) const;
   Robustness no_value(const Node& n, int node, int a, int tick) const;
@@ -89,10 +88,10 @@ class FormulaProgram {
   int ticks_ = 0;       // observed
 
   // Online state.
-  std::vector<std::vector<Robustness>> now_;  // per node, per assignment: this tick's value
-  std::vector<std::vector<Robustness>> fold_;   // folding nodes: per assignment
+  std::vector<std::vector<Robustness>> now_;   // per node, per assignment: this tick's value
+  std::vector<std::vector<Robustness>> fold_;  // folding nodes: per assignment
   std::vector<std::vector<char>> folded_any_;
-  std::vector<std::vector<Signal>> kept_;     // recording nodes: per assignment, per tick
+  std::vector<std::vector<Signal>> kept_;  // recording nodes: per assignment, per tick
   // Aggregate atoms: per assignment, per tick of the run: the raw sample.
   std::vector<std::vector<std::vector<SignalSample>>> raw_;
   std::vector<SetSignal> set_signals_;  // per node

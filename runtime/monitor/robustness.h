@@ -12,11 +12,11 @@ struct Robustness {
   static constexpr double kInf = std::numeric_limits<double>::infinity();
 
   double r = 0;
-  std::int32_t tick = 0;           // where it was attained
-  std::int16_t a = -1, b = -1;     // the drone(s) there, -1 none
-  std::int16_t atom = -1;          // the atom node that gave it (for notes)
-  std::int8_t s = 1;               // +1: r = 0 holds; -1: it does not
-  std::uint8_t flags = 0;          // kNoValue, kVacuous
+  std::int32_t tick = 0;        // where it was attained
+  std::int16_t a = -1, b = -1;  // the drone(s) there, -1 none
+  std::int16_t atom = -1;       // the atom node that gave it (for notes)
+  std::int8_t s = 1;            // +1: r = 0 holds; -1: it does not
+  std::uint8_t flags = 0;       // kNoValue, kVacuous
 
   static constexpr std::uint8_t kNoValue = 1;  // from a signal with no value
   static constexpr std::uint8_t kVacuous = 2;  // from an empty window

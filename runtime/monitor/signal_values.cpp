@@ -43,8 +43,8 @@ SignalSample drone_signal(const dsl::Signal& s, const std::vector<DroneObservati
       out.value = d.yaw_rad;
       break;
     case K::TrackingError:
-      out.value = d.has_reference ? (d.position_m - d.reference_m).norm()
-                                  : DroneObservation::kNoValue;
+      out.value =
+          d.has_reference ? (d.position_m - d.reference_m).norm() : DroneObservation::kNoValue;
       break;
     case K::EstimatorError:
       out.value = (d.estimate_m - d.position_m).norm();

@@ -1,6 +1,6 @@
-#include "tests/dsl/formula_access.h"
 #include <cmath>
 
+#include "tests/dsl/formula_access.h"
 #include "tests/dsl/scenario_fixture.h"
 
 namespace crazysim::dsl {

@@ -1,5 +1,4 @@
 // The evaluator through the front end: scenario text in, model or diagnostics out.
-#include "tests/dsl/formula_access.h"
 #include "dsl/evaluator.h"
 
 #include <gtest/gtest.h>
@@ -8,6 +7,7 @@
 #include <fstream>
 
 #include "dsl/frontend.h"
+#include "tests/dsl/formula_access.h"
 
 namespace crazysim::dsl {
 namespace {

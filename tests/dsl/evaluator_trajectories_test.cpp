@@ -1,7 +1,7 @@
-#include "tests/dsl/formula_access.h"
 #include <cmath>
 #include <fstream>
 
+#include "tests/dsl/formula_access.h"
 #include "tests/dsl/scenario_fixture.h"
 
 namespace crazysim::dsl {

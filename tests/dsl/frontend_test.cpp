@@ -1,5 +1,4 @@
 // The front end end to end: the walking-skeleton scenario and the file-level errors.
-#include "tests/dsl/formula_access.h"
 #include "dsl/frontend.h"
 
 #include <gtest/gtest.h>
@@ -8,6 +7,8 @@
 #include <fstream>
 #include <random>
 #include <string>
+
+#include "tests/dsl/formula_access.h"
 
 namespace crazysim::dsl {
 namespace {

@@ -20,8 +20,8 @@ using Set = std::function<void(double t_s, std::vector<DroneObservation>&)>;
 // from `set` at 1 kHz over [0, 2 s].
 ExpectationResult judge(const std::string& line, const std::vector<std::string>& names,
                         const Set& set, double seconds = 2) {
-  std::string text = "scenario \"t\"\nduration " + std::to_string(static_cast<int>(seconds)) +
-                     " s\n";
+  std::string text =
+      "scenario \"t\"\nduration " + std::to_string(static_cast<int>(seconds)) + " s\n";
   for (std::size_t i = 0; i < names.size(); ++i)
     text += "drone " + names[i] + " at (" + std::to_string(i) + ", 0, 0) m\n";
   text += "expect " + line + "\n";
@@ -42,9 +42,8 @@ ExpectationResult judge(const std::string& line, const std::vector<std::string>&
 }
 
 ExpectationResult one(const std::string& line, double (*z)(double)) {
-  return judge(line, {"cf1"}, [z](double t, std::vector<DroneObservation>& o) {
-    o[0].position_m.z() = z(t);
-  });
+  return judge(line, {"cf1"},
+               [z](double t, std::vector<DroneObservation>& o) { o[0].position_m.z() = z(t); });
 }
 
 const std::vector<std::string> kFleet = {"a", "b", "c"};
@@ -77,9 +76,9 @@ TEST(ExpectationMonitor, DuringIgnoresSamplesOutsideTheWindow) {
   auto r = one("altitude(cf1) >= 0.5 m during 1 s .. 2 s", [](double t) { return 0.5 * t; });
   EXPECT_EQ(r.verdict, Verdict::Pass);  // exactly 0 at 1 s: `>=` holds there
   EXPECT_NEAR(*r.margin, 0.0, 1e-9);
-  EXPECT_EQ(one("altitude(cf1) > 0.5 m during 1 s .. 2 s", [](double t) { return 0.5 * t; })
-                .verdict,
-            Verdict::Fail);
+  EXPECT_EQ(
+      one("altitude(cf1) > 0.5 m during 1 s .. 2 s", [](double t) { return 0.5 * t; }).verdict,
+      Verdict::Fail);
 }
 
 // `at T` between two ticks judges the sample that holds at T (sample and hold).
@@ -103,8 +102,7 @@ TEST(ExpectationMonitor, RmsIsJudgedOverTheWholeWindow) {
 TEST(ExpectationMonitor, MustFailGivesXFailWhenItFails) {
   EXPECT_EQ(one("altitude(cf1) <= 0.1 m fails", [](double t) { return t; }).verdict,
             Verdict::XFail);
-  EXPECT_EQ(one("altitude(cf1) <= 0.1 m fails", [](double) { return 0.0; }).verdict,
-            Verdict::Fail);
+  EXPECT_EQ(one("altitude(cf1) <= 0.1 m fails", [](double) { return 0.0; }).verdict, Verdict::Fail);
 }
 
 // tracking_error without a reference has no value: under `always` that is the worst value,
@@ -195,12 +193,12 @@ TEST(ExpectationMonitorFleet, NotInsideIsNoDroneInsideWithTheDepthAsMargin) {
     EXPECT_EQ(r.unit, "m");
     EXPECT_NEAR(*r.margin, -0.2, 1e-9);
   }
-  auto r3 = judge("outside(all, " + box + ")", kFleet,
-                  [](double, std::vector<DroneObservation>& o) {
-                    o[0].position_m = {0.5, 1.5, 1};
-                    o[1].position_m = {-1, 0, 1};
-                    o[2].position_m = {3, 3, 3};
-                  });
+  auto r3 =
+      judge("outside(all, " + box + ")", kFleet, [](double, std::vector<DroneObservation>& o) {
+        o[0].position_m = {0.5, 1.5, 1};
+        o[1].position_m = {-1, 0, 1};
+        o[2].position_m = {3, 3, 3};
+      });
   EXPECT_EQ(r3.verdict, Verdict::Pass);
   EXPECT_NEAR(*r3.margin, 0.5, 1e-9);
   EXPECT_EQ(r3.worst_drones, std::vector<std::string>{"a"});
@@ -314,8 +312,8 @@ TEST(ExpectationMonitorFleet, CountingQuantifiers) {
 // Two fleets in one formula: every drone of each, the cross product where both occur.
 TEST(ExpectationMonitorFleet, TwoFleetsInOneClause) {
   const std::vector<std::string> four = {"a", "b", "c", "d"};
-  auto r = judge("(flying([a, b]) and flying([c, d])) or (landed([a, b]) and landed([c, d]))",
-                 four, [](double, std::vector<DroneObservation>& o) {
+  auto r = judge("(flying([a, b]) and flying([c, d])) or (landed([a, b]) and landed([c, d]))", four,
+                 [](double, std::vector<DroneObservation>& o) {
                    for (auto& d : o) d.flying = true, d.landed = false;
                    o[3].flying = false, o[3].landed = true;  // d is down while a b c fly
                  });
@@ -323,22 +321,24 @@ TEST(ExpectationMonitorFleet, TwoFleetsInOneClause) {
 }
 
 TEST(ExpectationMonitorFleet, RmsNamesTheDroneAndWhenItsWorstSampleWas) {
-  auto r = judge("rms altitude(all) <= 0.2 m", kFleet, [](double t, std::vector<DroneObservation>& o) {
-    o[0].position_m.z() = 0.1;
-    o[1].position_m.z() = std::abs(t - 1.25) < 1e-6 ? 5.0 : 0.2;  // one wild sample
-    o[2].position_m.z() = 0.15;
-  });
+  auto r =
+      judge("rms altitude(all) <= 0.2 m", kFleet, [](double t, std::vector<DroneObservation>& o) {
+        o[0].position_m.z() = 0.1;
+        o[1].position_m.z() = std::abs(t - 1.25) < 1e-6 ? 5.0 : 0.2;  // one wild sample
+        o[2].position_m.z() = 0.15;
+      });
   EXPECT_EQ(r.verdict, Verdict::Fail);  // rms of b: sqrt((2000 * 0.04 + 25) / 2001) = 0.229 m
   EXPECT_EQ(r.worst_drones, std::vector<std::string>{"b"});
   EXPECT_NEAR(*r.worst_time_s, 1.25, 1e-9);
 }
 
 TEST(ExpectationMonitorFleet, MeanLowerBoundNamesTheLowestSample) {
-  auto r = judge("mean altitude(all) >= 0.5 m", kFleet, [](double t, std::vector<DroneObservation>& o) {
-    o[0].position_m.z() = 1;
-    o[1].position_m.z() = 1;
-    o[2].position_m.z() = t < 0.5 ? 0.0 : 0.4 + 0.01 * t;  // mean below 0.5, lowest early
-  });
+  auto r =
+      judge("mean altitude(all) >= 0.5 m", kFleet, [](double t, std::vector<DroneObservation>& o) {
+        o[0].position_m.z() = 1;
+        o[1].position_m.z() = 1;
+        o[2].position_m.z() = t < 0.5 ? 0.0 : 0.4 + 0.01 * t;  // mean below 0.5, lowest early
+      });
   EXPECT_EQ(r.verdict, Verdict::Fail);
   EXPECT_EQ(r.worst_drones, std::vector<std::string>{"c"});
   EXPECT_LT(*r.worst_time_s, 0.5);
