@@ -268,8 +268,10 @@ int FormulaProgram::build(const dsl::Formula& f, int parent, int polarity) {
 
 void FormulaProgram::plan_needs(int node, long lo, long hi) {
   Node& n = nodes_[node];
-  lo = std::clamp<long>(lo, 0, run_ticks_);
-  hi = std::clamp<long>(hi, 0, run_ticks_);
+  // Clipped to the run; a range that starts after it stays empty (lo > hi).
+  lo = std::max<long>(lo, 0);
+  hi = std::min<long>(hi, run_ticks_);
+  if (lo > hi) lo = hi + 1;
   n.need_lo = static_cast<int>(lo);
   n.need_hi = static_cast<int>(hi);
   const dsl::Window& w = n.f->window;
@@ -567,9 +569,15 @@ std::vector<Robustness> FormulaProgram::signal(int node, int assign, int lo, int
     return out;
   }
   switch (n.kind) {
-    case Kind::Compare:
-      out.assign(width, aggregate_value(node, assign));
+    case Kind::Compare: {
+      // One number over its window, the same at every tick; without a sample it has no
+      // value, attained at the tick judged.
+      const Robustness v = aggregate_value(node, assign);
+      out.assign(width, v);
+      if (v.flags & Robustness::kNoValue)
+        for (int k = lo; k <= hi; ++k) out[static_cast<std::size_t>(k - lo)].tick = k;
       return out;
+    }
     case Kind::Bool:
       return out;  // always online
     case Kind::Not: {

@@ -2,9 +2,9 @@
 //
 // Each case is a three-drone fleet (cf1, cf2, cf3 on a line 1 m apart) that takes off and
 // hovers, and one expectation over the whole fleet. In its mutant, exactly one drone (the
-// first, then the last) misbehaves in the way that expectation forbids: the mutant must
-// FAIL and name that drone in worst_drones (read back from the JSON report). In its twin
-// nobody misbehaves and the same expectation must PASS. Scenarios are generated here as
+// first, the middle one, then the last) misbehaves in the way that expectation forbids: the
+// mutant must FAIL and name that drone in worst_drones (read back from the JSON report). In
+// its twin nobody misbehaves and the same expectation must PASS. Scenarios are generated here as
 // text, as a user would write them; the mutants are listed by the test names
 // (MutationSuite/Mutant.Breaks/altitude_upper_cf1, ...).
 #include <gtest/gtest.h>
@@ -22,10 +22,11 @@ namespace {
 struct Kind {
   const char* name;
   double duration_s;
-  // The misbehaviour of culprit C (its neighbour is always cf2): {C} is its name, {D} the
-  // direction toward cf2 (+1 for cf1, -1 for cf3). Several commands separated by '\n'.
+  // The misbehaviour of culprit C: {C} is its name, {P} its partner (the neighbour it may
+  // approach: cf2, or cf3 for cf2), {D} the direction toward {P} along x (+1 for cf1 and
+  // cf2, -1 for cf3). Several commands separated by '\n'.
   const char* mutation;
-  // The expectation; {C} as above. Judged over the fleet `cf`.
+  // The expectation; {C} and {P} as above. Judged over the fleet `cf`.
   const char* expectation;
   // Commands every drone flies in both twins; {ALL} is each drone in turn, {OTHERS} each
   // drone but the culprit in the mutant (all of them in the twin).
@@ -54,7 +55,7 @@ const std::vector<Kind>& kinds() {
        "separation(cf) >= 0.4 m"},
       {"distance", 4.5,
        "at 2 s: {C}.go_to(position: ({D} * 0.75, 0, 0) m, relative: true, duration: 1.5 s)",
-       "distance({C}, cf2) >= 0.4 m"},
+       "distance({C}, {P}) >= 0.4 m"},
       {"tracking_error", 3.5,
        "at 2 s: {C}.go_to(position: (0, 0.8, 0) m, relative: true, duration: 0.25 s)",
        "tracking_error(cf) <= 0.2 m during 2 s .. 3.5 s"},
@@ -88,6 +89,43 @@ const std::vector<Kind>& kinds() {
       {"battery_empty_brown_out", 12, "", "not crashed(cf)", "", "battery { charge 2 % }"},
       {"battery_low_voltage", 4, "", "battery(cf) >= 3.3 V during 2 s .. 4 s", "",
        "battery { capacity 250 mAh; charge 5 % }"},
+      // Quantifiers, temporal operators and signals of the logic (docs/verification.md).
+      {"at_most", 4, "at 2 s: {C}.go_to(position: (0, 0, 0.6) m, relative: true, duration: 0.8 s)",
+       "at most 0 of cf: altitude(cf) > 1.3 m"},
+      {"at_least", 4,
+       "at 2 s: {C}.go_to(position: (0, 0, -0.6) m, relative: true, duration: 0.8 s)",
+       "at least 3 of cf: altitude(cf) >= 0.7 m during 2 s .. 4 s"},
+      {"at_most_crashed", 4, "at 2 s: {C}.kill()", "at most 0 of cf crashed"},
+      {"until", 6, "at 2 s: {C}.go_to(position: (0, 0, 0.6) m, relative: true, duration: 0.8 s)",
+       "altitude(cf) <= 1.3 m until landed(cf) during 3 s .. 6 s",
+       "at 3 s: {ALL}.land(duration: 1.5 s)\nat 4.6 s: {ALL}.stop()"},
+      {"dwell", 4, "at 2 s: {C}.go_to(position: (0, 0, -0.6) m, relative: true, duration: 0.8 s)",
+       "altitude(cf) >= 0.9 m for at least 1.5 s during 2 s .. 4 s"},
+      {"within_after_command", 6, "", "landed(cf) within 3 s after cf.land",
+       "at 2.5 s: {OTHERS}.land(duration: 1.5 s)\nat 4.5 s: {OTHERS}.stop()"},
+      {"after_fault", 4, "at 2 s: {C}.fault(motor: 1, thrust: 0 %)", "not crashed(cf) after fault(cf)",
+       "at 1.9 s: {ALL}.battery(voltage: 3.8 V)"},
+      {"after_event", 4,
+       "at 2 s: {C}.go_to(position: (0, 0, -0.6) m, relative: true, duration: 0.8 s)",
+       "altitude(cf) >= 0.7 m after altitude(cf) >= 0.9 m"},
+      {"eventually_within", 4,
+       "at 2 s: {C}.go_to(position: (0, 0, -0.6) m, relative: true, duration: 0.8 s)",
+       "always (altitude(cf) >= 0.5 m implies eventually altitude(cf) >= 0.9 m within 1 s) "
+       "during 1 s .. 3 s"},
+      {"horizontal_separation", 4.5,
+       "at 2 s: {C}.go_to(position: ({D} * 0.75, 0, 0) m, relative: true, duration: 1.5 s)",
+       "horizontal_separation(cf) >= 0.4 m"},
+      {"separation_among_flying", 4.5,
+       "at 2 s: {C}.go_to(position: ({D} * 0.75, 0, 0) m, relative: true, duration: 1.5 s)",
+       "separation(cf, among: flying) >= 0.4 m"},
+      {"vertical_speed", 4,
+       "at 2 s: {C}.go_to(position: (0, 0, -0.6) m, relative: true, duration: 0.4 s)",
+       "vertical_speed(cf) >= -0.8 m/s during 2 s .. 4 s"},
+      {"horizontal_speed", 4,
+       "at 2 s: {C}.go_to(position: (0, 0.8, 0) m, relative: true, duration: 0.5 s)",
+       "horizontal_speed(cf) <= 1 m/s during 2 s .. 4 s"},
+      {"min", 4, "at 2 s: {C}.go_to(position: (0, 0, -0.6) m, relative: true, duration: 0.8 s)",
+       "min altitude(cf) >= 0.7 m during 2 s .. 4 s"},
   };
   return k;
 }
@@ -98,7 +136,11 @@ std::string replace_all(std::string s, const std::string& from, const std::strin
   return s;
 }
 
-// The scenario text of a kind: its mutant (culprit "cf1" or "cf3") or its twin (culprit "").
+// The neighbour a culprit may approach: cf2, or cf3 for cf2 itself.
+std::string partner(const std::string& culprit) { return culprit == "cf2" ? "cf3" : "cf2"; }
+
+// The scenario text of a kind: its mutant (culprit "cf1", "cf2" or "cf3") or its twin
+// (culprit "").
 std::string scenario(const Kind& k, const std::string& culprit, const std::string& named) {
   std::string s = "scenario \"mutation " + std::string(k.name) + "\"\n";
   s += "duration " + std::to_string(k.duration_s) + " s\n";
@@ -133,10 +175,13 @@ std::string scenario(const Kind& k, const std::string& culprit, const std::strin
     s += lines;
   }
   if (!culprit.empty() && *k.mutation) {
-    const std::string dir = culprit == "cf1" ? "1" : "-1";
-    s += replace_all(replace_all(k.mutation, "{C}", culprit), "{D}", dir) + "\n";
+    const std::string dir = culprit == "cf3" ? "-1" : "1";
+    s += replace_all(replace_all(replace_all(k.mutation, "{C}", culprit), "{D}", dir), "{P}",
+                     partner(culprit)) +
+         "\n";
   }
-  std::string expectation = replace_all(k.expectation, "{C}", named);
+  std::string expectation =
+      replace_all(replace_all(k.expectation, "{C}", named), "{P}", partner(named));
   if (one_by_one) expectation = replace_all(expectation, "(cf)", "(all)");
   s += "expect " + expectation + "\n";
   return s;
@@ -154,7 +199,7 @@ void PrintTo(const Case& c, std::ostream* os) {
 std::vector<Case> cases() {
   std::vector<Case> out;
   for (const Kind& k : kinds())
-    for (const char* c : {"cf1", "cf3", ""}) out.push_back({&k, c});
+    for (const char* c : {"cf1", "cf2", "cf3", ""}) out.push_back({&k, c});
   return out;
 }
 
@@ -185,7 +230,7 @@ TEST_P(Mutant, Breaks) {
             e.worst_drones.end())
       << "worst_drones: " << e.worst_drones.front();
   // Nobody else is blamed, but for a pair the culprit's partner.
-  for (const auto& d : e.worst_drones) EXPECT_TRUE(d == c.culprit || d == "cf2") << d;
+  for (const auto& d : e.worst_drones) EXPECT_TRUE(d == c.culprit || d == partner(c.culprit)) << d;
 }
 
 std::string case_name(const ::testing::TestParamInfo<Case>& info) {
