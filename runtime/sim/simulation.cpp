@@ -333,6 +333,7 @@ struct Simulation::Impl {
         o.reference_m = {fo.plan_position_m[0], fo.plan_position_m[1], fo.plan_position_m[2]};
     }
     for (auto& m : monitors) m.observe(now, observations);
+    if (options.on_observe) options.on_observe(now, observations);
     if (now % trace_every == 0) record_trace();
   }
 
