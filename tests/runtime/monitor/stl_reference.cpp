@@ -369,10 +369,16 @@ std::pair<long, long> ReferenceEvaluator::window_ticks(const dsl::Formula& f, lo
 
 RefValue ReferenceEvaluator::rho(const dsl::Formula& f, long k,
                                  const std::vector<int>& assignment, int polarity) {
+  // An always / eventually / dwell over an absolute or anchored window has, by its
+  // definition, the same value at every tick: it is cached once (at the tick first asked).
+  const bool same_at_every_tick =
+      (f.kind == Kind::Always || f.kind == Kind::Eventually || f.kind == Kind::Dwell) &&
+      f.window.base != dsl::Window::Base::Relative;
   auto& slots = cache_[Key{&f, assignment, polarity}];
   if (slots.empty()) slots.resize(trace_.size());
-  if (!slots[k]) slots[k] = rho_uncached(f, k, assignment, polarity);
-  return *slots[k];
+  const long slot = same_at_every_tick ? 0 : k;
+  if (!slots[slot]) slots[slot] = rho_uncached(f, k, assignment, polarity);
+  return *slots[slot];
 }
 
 RefValue ReferenceEvaluator::rho_uncached(const dsl::Formula& f, long k,
@@ -410,9 +416,15 @@ RefValue ReferenceEvaluator::rho_uncached(const dsl::Formula& f, long k,
       // max over j in W(k) of min(Q at j, min of P over k..j); k..j is empty when j < k.
       const auto [lo, hi] = window_ticks(f, k, assignment, polarity);
       RefValue best = empty_default(false);
+      // min of P over k..j, grown with j (none yet while j < k).
+      std::optional<RefValue> p_since_k;
+      for (long i = k; i < lo; ++i)
+        p_since_k = p_since_k ? min_value(*p_since_k, child(0, i, polarity)) : child(0, i, polarity);
       for (long j = lo; j <= hi; ++j) {
+        if (j >= k)
+          p_since_k = p_since_k ? min_value(*p_since_k, child(0, j, polarity)) : child(0, j, polarity);
         RefValue v = child(1, j, polarity);
-        for (long i = k; i <= j; ++i) v = min_value(v, child(0, i, polarity));
+        if (j >= k) v = min_value(v, *p_since_k);
         best = j == lo ? v : max_value(best, v);
       }
       return best;
