@@ -22,6 +22,11 @@ if(TARGET runtime_tests)
   target_link_libraries(runtime_tests PRIVATE runtime_cli)  # tests/runtime/cli too
   add_dependencies(runtime_tests crazysim)
   crazysim_export_sdk(runtime_tests)  # the tests load apps (tests/runtime/apps)
+  # The STL differential test's reference evaluator and its helpers (tests/runtime/monitor).
+  target_sources(runtime_tests PRIVATE
+    runtime/monitor/stl_reference.cpp runtime/monitor/stl_formula_printer.cpp
+    runtime/monitor/stl_formula_generator.cpp runtime/monitor/stl_shrink.cpp
+    runtime/monitor/stl_traces.cpp)
 endif()
 
 # Scenario-level tests: every suite file must give its declared verdict.

@@ -57,12 +57,12 @@ dsl::Expectation FormulaGenerator::generate(int max_depth) {
 
 dsl::SimTime FormulaGenerator::time_us() {
   const dsl::SimTime span_us = (last_tick_ + last_tick_ / 8 + 1) * kTickUs;
-  switch (pick(4)) {
-    case 0:  // on the ms grid
+  switch (pick(8)) {
+    case 0: case 1: case 2:  // on the ms grid
       return std::uniform_int_distribution<dsl::SimTime>(0, span_us / kTickUs)(rng_) * kTickUs;
-    case 1:  // anywhere, floored by the semantics
+    case 3: case 4: case 5:  // anywhere, floored by the semantics
       return std::uniform_int_distribution<dsl::SimTime>(0, span_us)(rng_);
-    case 2:  // early: windows around the start
+    case 6:  // early: windows around the start
       return std::uniform_int_distribution<dsl::SimTime>(0, 20)(rng_) * kTickUs / (1 + pick(3));
     default:  // a third of the run, like `at 10 s / 3`
       return last_tick_ * kTickUs / 3;
@@ -95,7 +95,7 @@ dsl::Window FormulaGenerator::window(bool allow_relative, bool allow_anchored) {
 }
 
 dsl::DroneTerm FormulaGenerator::drone_term() {
-  if (!scope_.empty() && chance(0.7)) return var(scope_[pick(static_cast<int>(scope_.size()))]);
+  if (!scope_.empty() && chance(0.8)) return var(scope_[pick(static_cast<int>(scope_.size()))]);
   return drone(pick(drones_));
 }
 

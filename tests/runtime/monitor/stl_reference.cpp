@@ -418,7 +418,7 @@ RefValue ReferenceEvaluator::rho_uncached(const dsl::Formula& f, long k,
       RefValue best = empty_default(false);
       // min of P over k..j, grown with j (none yet while j < k).
       std::optional<RefValue> p_since_k;
-      for (long i = k; i < lo; ++i)
+      for (long i = k; i < lo && lo <= hi; ++i)
         p_since_k = p_since_k ? min_value(*p_since_k, child(0, i, polarity)) : child(0, i, polarity);
       for (long j = lo; j <= hi; ++j) {
         if (j >= k)
