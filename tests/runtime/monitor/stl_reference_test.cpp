@@ -54,13 +54,16 @@ FormulaPtr alt_var(int v, CompareOp op, double c) {
 
 void expect_value(const RefResult& r, double robustness, bool zero_holds,
                   std::optional<double> time_s, std::vector<std::string> drones) {
-  if (std::isinf(robustness))
+  if (std::isinf(robustness)) {
     EXPECT_EQ(r.robustness, robustness);
-  else
+  } else {
     EXPECT_NEAR(r.robustness, robustness, 1e-12);
+  }
   EXPECT_EQ(r.zero_holds, zero_holds);
   ASSERT_EQ(r.worst_time_s.has_value(), time_s.has_value());
-  if (time_s) EXPECT_NEAR(*r.worst_time_s, *time_s, 1e-12);
+  if (time_s) {
+    EXPECT_NEAR(*r.worst_time_s, *time_s, 1e-12);
+  }
   EXPECT_EQ(r.worst_drones, drones);
 }
 
