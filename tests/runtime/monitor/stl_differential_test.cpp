@@ -4,7 +4,11 @@
 // robustness (r, s), the worst time and drones, and the no-value / vacuous flags. A
 // disagreement is shrunk and printed with the seed and case index that reproduce it:
 //   CRAZYSIM_STL_SEED=<seed> CRAZYSIM_STL_CASE=<index> runtime_tests --gtest_filter='StlDifferential.*'
-// CRAZYSIM_STL_CASES sets the number of cases (default 10000).
+// CRAZYSIM_STL_CASES sets the number of cases (default 10000). CRAZYSIM_STL_AVOID steers
+// clear of known disagreements to look for others: a comma-separated list of
+//   past_end         no absolute window starts after the last tick
+//   anchor_polarity  no anchored window under an odd number of negations
+//   margin           margins are not compared
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -29,6 +33,36 @@ constexpr long kDefaultCases = 10000;
 constexpr int kRecordEvery = 12;     // ticks of the simulation per trace tick
 constexpr int kShrinkBudget = 3000;  // still_fails calls per printed disagreement
 constexpr int kPrintedClasses = 12;
+
+struct Avoid {
+  GeneratorOptions generator;
+  bool margin = false;
+};
+
+Avoid avoid_from_env() {
+  Avoid a;
+  const char* v = std::getenv("CRAZYSIM_STL_AVOID");
+  const std::string list = v ? v : "";
+  a.generator.avoid_absolute_windows_past_end = list.find("past_end") != std::string::npos;
+  a.generator.avoid_anchors_under_negation = list.find("anchor_polarity") != std::string::npos;
+  a.margin = list.find("margin") != std::string::npos;
+  return a;
+}
+
+// An always / eventually / dwell / until or aggregate window with an absolute start after
+// the last tick (the shrinker's shorter traces must not bring those back when avoided).
+bool absolute_window_past_end(const dsl::Formula& f, long last_tick) {
+  const bool windowed = f.kind == dsl::Formula::Kind::Always ||
+                        f.kind == dsl::Formula::Kind::Eventually ||
+                        f.kind == dsl::Formula::Kind::Until ||
+                        f.kind == dsl::Formula::Kind::Dwell || f.aggregate != dsl::Aggregate::None;
+  if (windowed && f.window.base == dsl::Window::Base::Absolute &&
+      f.window.from / kTickUs > last_tick)
+    return true;
+  for (const auto& c : f.children)
+    if (absolute_window_past_end(*c, last_tick)) return true;
+  return f.anchor && absolute_window_past_end(*f.anchor, last_tick);
+}
 
 std::uint64_t env_number(const char* name, std::uint64_t fallback) {
   const char* v = std::getenv(name);
@@ -76,7 +110,7 @@ bool same_number(double a, double b) {
 
 // The names of the fields that differ, "+"-joined ("" when they agree): the class of the
 // disagreement.
-std::string differences(const Outcome& o, bool must_fail) {
+std::string differences(const Outcome& o, bool must_fail, const Avoid& avoid) {
   if (!o.problem.empty()) return o.problem.substr(0, o.problem.find(':'));
   const RefResult& r = o.ref;
   const ExpectationResult& m = o.monitor;
@@ -92,8 +126,8 @@ std::string differences(const Outcome& o, bool must_fail) {
   if (r.worst_drones != m.worst_drones) diff.push_back("worst_drones");
   if (r.no_value != m.no_value) diff.push_back("no_value");
   if (r.vacuous != m.vacuous) diff.push_back("vacuous");
-  if (r.margin.has_value() != m.margin.has_value() ||
-      (r.margin && !same_number(*r.margin, *m.margin)))
+  if (!avoid.margin && (r.margin.has_value() != m.margin.has_value() ||
+                        (r.margin && !same_number(*r.margin, *m.margin))))
     diff.push_back("margin");
   std::string joined;
   for (const auto& d : diff) joined += (joined.empty() ? "" : "+") + d;
@@ -171,8 +205,11 @@ TEST_F(StlDifferential, MonitorAgreesWithTheReference) {
   const std::uint64_t seed = env_number("CRAZYSIM_STL_SEED", kDefaultSeed);
   const long cases = static_cast<long>(env_number("CRAZYSIM_STL_CASES", kDefaultCases));
   const long only = static_cast<long>(env_number("CRAZYSIM_STL_CASE", ~0ULL >> 1));
+  const Avoid avoid = avoid_from_env();
   std::cout << "[ STL      ] seed " << seed << ", " << cases << " cases over " << traces_->size()
-            << " traces\n";
+            << " traces" << (std::getenv("CRAZYSIM_STL_AVOID") ? ", avoiding " : "")
+            << (std::getenv("CRAZYSIM_STL_AVOID") ? std::getenv("CRAZYSIM_STL_AVOID") : "")
+            << "\n";
   const auto start = std::chrono::steady_clock::now();
   std::map<std::string, long> classes;  // disagreement class -> count
   std::map<std::string, long> first_case;
@@ -181,12 +218,12 @@ TEST_F(StlDifferential, MonitorAgreesWithTheReference) {
     if (only != static_cast<long>(~0ULL >> 1) && i != only) continue;
     std::mt19937_64 pick_rng(case_seed(seed, static_cast<std::uint64_t>(i)));
     const NamedTrace& t = (*traces_)[pick_rng() % traces_->size()];
-    FormulaGenerator generator(t.trace, t.observed, pick_rng());
+    FormulaGenerator generator(t.trace, t.observed, pick_rng(), avoid.generator);
     const dsl::Expectation e = generator.generate(4);
     const Outcome o = judge(e, t.trace, t);
     ++judged;
     held += o.ref.holds;
-    const std::string diff = differences(o, e.must_fail);
+    const std::string diff = differences(o, e.must_fail, avoid);
     if (diff.empty()) continue;
     if (classes[diff]++ > 0 || static_cast<int>(first_case.size()) >= kPrintedClasses) continue;
     first_case[diff] = i;
@@ -194,7 +231,12 @@ TEST_F(StlDifferential, MonitorAgreesWithTheReference) {
     const ShrinkCase small = shrink(
         ShrinkCase{e, t.trace},
         [&](const ShrinkCase& c) {
-          return differences(judge(c.expectation, c.trace, t), c.expectation.must_fail) == diff;
+          if (avoid.generator.avoid_absolute_windows_past_end &&
+              absolute_window_past_end(*c.expectation.formula,
+                                       static_cast<long>(c.trace.size()) - 1))
+            return false;
+          return differences(judge(c.expectation, c.trace, t), c.expectation.must_fail,
+                             avoid) == diff;
         },
         kShrinkBudget);
     const Outcome so = judge(small.expectation, small.trace, t);

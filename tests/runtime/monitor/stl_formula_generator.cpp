@@ -33,8 +33,9 @@ bool has_temporal(const dsl::Formula& f) {
 }  // namespace
 
 FormulaGenerator::FormulaGenerator(const Trace& trace, const ObservedVariables& observed,
-                                   std::uint64_t seed)
-    : trace_(trace),
+                                   std::uint64_t seed, GeneratorOptions options)
+    : options_(options),
+      trace_(trace),
       observed_(observed),
       rng_(seed),
       drones_(static_cast<int>(trace.front().size())),
@@ -46,6 +47,7 @@ dsl::Expectation FormulaGenerator::generate(int max_depth) {
   current_ = dsl::Expectation{};
   current_.name = "random";
   scope_.clear();
+  polarity_ = +1;
   dsl::FormulaPtr f = formula(1 + pick(max_depth), true, absolute_to_end(0));
   // Mostly an explicit temporal operator at the top (the parser's implicit `always` is not
   // the monitor's business); a few bare formulas judged at tick 0 stay as they are.
@@ -75,6 +77,7 @@ dsl::Window FormulaGenerator::window(bool allow_relative, bool allow_anchored) {
   if (kind < 5) {  // absolute: during, from, by, at
     w.base = dsl::Window::Base::Absolute;
     dsl::SimTime a = time_us(), b = time_us();
+    if (options_.avoid_absolute_windows_past_end) a = std::min(a, last_tick_ * kTickUs);
     if (a > b && chance(0.9)) std::swap(a, b);  // now and then an empty window
     switch (kind) {
       case 0: case 1: w.from = a; w.to = b; w.to_end = false; break;
@@ -195,13 +198,24 @@ dsl::FormulaPtr FormulaGenerator::formula(int depth, bool aggregate_allowed,
   if (depth <= 0 || chance(0.2)) return atom(aggregate_allowed, aggregate_window);
   const dsl::Window none = absolute_to_end(0);
   switch (pick(11)) {
-    case 0: return not_(formula(depth - 1, false, none));
+    case 0: {
+      polarity_ = -polarity_;
+      auto p = formula(depth - 1, false, none);
+      polarity_ = -polarity_;
+      return not_(p);
+    }
     case 1: return and_(formula(depth - 1, false, none), formula(depth - 1, false, none));
     case 2: return or_(formula(depth - 1, false, none), formula(depth - 1, false, none));
-    case 3: return implies(formula(depth - 1, false, none), formula(depth - 1, false, none));
+    case 3: {
+      polarity_ = -polarity_;  // the left side of implies counts one negation
+      auto p = formula(depth - 1, false, none);
+      polarity_ = -polarity_;
+      return implies(p, formula(depth - 1, false, none));
+    }
     case 4: case 5: case 6: case 7: case 8: {
       const int which = pick(4);
-      const dsl::Window w = window(true, true);
+      const dsl::Window w =
+          window(true, !options_.avoid_anchors_under_negation || polarity_ > 0);
       const bool absolute = w.base == dsl::Window::Base::Absolute;
       dsl::FormulaPtr anchor = w.base == dsl::Window::Base::Anchored ? anchor_event() : nullptr;
       // Aggregates only right under an operator with an absolute window, over that window.
@@ -234,7 +248,9 @@ dsl::FormulaPtr FormulaGenerator::formula(int depth, bool aggregate_allowed,
       if (q == dsl::Quantifier::AtLeast) count = 1 + pick(n);
       if (q == dsl::Quantifier::AtMost) count = pick(n);
       scope_.push_back(v);
+      if (q == dsl::Quantifier::AtMost) polarity_ = -polarity_;
       auto body = formula(depth - 1, aggregate_allowed, aggregate_window);
+      if (q == dsl::Quantifier::AtMost) polarity_ = -polarity_;
       scope_.pop_back();
       return quantified(q, v, body, count);
     }

@@ -14,10 +14,20 @@
 
 namespace crazysim::rt::stl_ref {
 
+// Ways to steer clear of a known class of disagreement while it is being fixed, so that
+// the test can look for others (CRAZYSIM_STL_AVOID in stl_differential_test.cpp).
+struct GeneratorOptions {
+  // Absolute windows start at or before the last tick.
+  bool avoid_absolute_windows_past_end = false;
+  // Anchored windows only where the anchor is under an even number of negations.
+  bool avoid_anchors_under_negation = false;
+};
+
 class FormulaGenerator {
  public:
-  // `trace` and `observed` must outlive the generator; `drones` = trace[0].size().
-  FormulaGenerator(const Trace& trace, const ObservedVariables& observed, std::uint64_t seed);
+  // `trace` and `observed` must outlive the generator.
+  FormulaGenerator(const Trace& trace, const ObservedVariables& observed, std::uint64_t seed,
+                   GeneratorOptions options = {});
 
   dsl::Expectation generate(int max_depth = 4);
 
@@ -33,6 +43,7 @@ class FormulaGenerator {
   int pick(int n) { return std::uniform_int_distribution<int>(0, n - 1)(rng_); }
   bool chance(double p) { return std::bernoulli_distribution(p)(rng_); }
 
+  GeneratorOptions options_;
   const Trace& trace_;
   const ObservedVariables& observed_;
   std::mt19937_64 rng_;
@@ -40,6 +51,7 @@ class FormulaGenerator {
   long last_tick_;
   dsl::Expectation current_;      // the variables of the expectation being built
   std::vector<int> scope_;        // the variables bound around the node being built
+  int polarity_ = +1;             // -1 under an odd number of negations
   std::vector<std::string> names_;  // placeholder names for the signal sampler
 };
 
