@@ -9,6 +9,10 @@
 //   past_end         no absolute window starts after the last tick
 //   anchor_polarity  no anchored window under an odd number of negations
 //   margin           margins are not compared
+// CRAZYSIM_STL_READING makes the reference take the other reading where the semantics
+// draft is ambiguous (ReferenceReadings in stl_reference.h), a comma-separated list of
+//   empty_at_judged_tick, empty_aggregate_at_window_start, anchor_on_its_own,
+//   margin_without_anchors
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -37,6 +41,7 @@ constexpr int kPrintedClasses = 12;
 struct Avoid {
   GeneratorOptions generator;
   bool margin = false;
+  ReferenceReadings readings;
 };
 
 Avoid avoid_from_env() {
@@ -46,6 +51,13 @@ Avoid avoid_from_env() {
   a.generator.avoid_absolute_windows_past_end = list.find("past_end") != std::string::npos;
   a.generator.avoid_anchors_under_negation = list.find("anchor_polarity") != std::string::npos;
   a.margin = list.find("margin") != std::string::npos;
+  const char* r = std::getenv("CRAZYSIM_STL_READING");
+  const std::string readings = r ? r : "";
+  const auto has = [&](const char* word) { return readings.find(word) != std::string::npos; };
+  a.readings.empty_window_at_judged_tick = has("empty_at_judged_tick");
+  a.readings.empty_aggregate_at_window_start = has("empty_aggregate_at_window_start");
+  a.readings.anchor_judged_on_its_own = has("anchor_on_its_own");
+  a.readings.margin_without_anchors = has("margin_without_anchors");
   return a;
 }
 
@@ -83,9 +95,10 @@ struct Outcome {
   std::string problem;  // the monitor refused the expectation or threw
 };
 
-Outcome judge(const dsl::Expectation& e, const Trace& trace, const NamedTrace& t) {
+Outcome judge(const dsl::Expectation& e, const Trace& trace, const NamedTrace& t,
+              const ReferenceReadings& readings) {
   Outcome out;
-  ReferenceEvaluator reference(e, trace, t.drone_names, t.observed);
+  ReferenceEvaluator reference(e, trace, t.drone_names, t.observed, readings);
   out.ref = reference.evaluate();
   try {
     const dsl::SimTime run_end = static_cast<dsl::SimTime>(trace.size() - 1) * kTickUs;
@@ -209,6 +222,8 @@ TEST_F(StlDifferential, MonitorAgreesWithTheReference) {
   std::cout << "[ STL      ] seed " << seed << ", " << cases << " cases over " << traces_->size()
             << " traces" << (std::getenv("CRAZYSIM_STL_AVOID") ? ", avoiding " : "")
             << (std::getenv("CRAZYSIM_STL_AVOID") ? std::getenv("CRAZYSIM_STL_AVOID") : "")
+            << (std::getenv("CRAZYSIM_STL_READING") ? ", reading " : "")
+            << (std::getenv("CRAZYSIM_STL_READING") ? std::getenv("CRAZYSIM_STL_READING") : "")
             << "\n";
   const auto start = std::chrono::steady_clock::now();
   std::map<std::string, long> classes;  // disagreement class -> count
@@ -220,7 +235,7 @@ TEST_F(StlDifferential, MonitorAgreesWithTheReference) {
     const NamedTrace& t = (*traces_)[pick_rng() % traces_->size()];
     FormulaGenerator generator(t.trace, t.observed, pick_rng(), avoid.generator);
     const dsl::Expectation e = generator.generate(4);
-    const Outcome o = judge(e, t.trace, t);
+    const Outcome o = judge(e, t.trace, t, avoid.readings);
     ++judged;
     held += o.ref.holds;
     const std::string diff = differences(o, e.must_fail, avoid);
@@ -235,11 +250,12 @@ TEST_F(StlDifferential, MonitorAgreesWithTheReference) {
               absolute_window_past_end(*c.expectation.formula,
                                        static_cast<long>(c.trace.size()) - 1))
             return false;
-          return differences(judge(c.expectation, c.trace, t), c.expectation.must_fail,
+          return differences(judge(c.expectation, c.trace, t, avoid.readings),
+                             c.expectation.must_fail,
                              avoid) == diff;
         },
         kShrinkBudget);
-    const Outcome so = judge(small.expectation, small.trace, t);
+    const Outcome so = judge(small.expectation, small.trace, t, avoid.readings);
     ADD_FAILURE() << "monitor and reference disagree on " << diff << " (seed " << seed
                   << ", case " << i << ", trace " << t.name << ")\n"
                   << "  generated: " << print_formula(*e.formula, e, t.drone_names) << "\n"

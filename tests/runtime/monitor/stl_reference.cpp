@@ -30,9 +30,9 @@ RefValue make(double r, bool s, long tick, int a, int b) {
   return v;
 }
 
-// The value of an empty always / eventually: no instant, no drone.
-RefValue empty_default(bool for_always) {
-  RefValue v = for_always ? make(kInf, true, -1, -1, -1) : make(-kInf, false, -1, -1, -1);
+// The value of an empty always / eventually: no drone, and no instant (-1) unless `tick`.
+RefValue empty_default(bool for_always, long tick = -1) {
+  RefValue v = for_always ? make(kInf, true, tick, -1, -1) : make(-kInf, false, tick, -1, -1);
   v.vacuous = true;
   return v;
 }
@@ -59,22 +59,21 @@ double signed_box_distance(const Eigen::Vector3d& p, const dsl::Box& box) {
   return inside ? nearest_face : -std::sqrt(outside_sq);
 }
 
-bool contains_bool_atom_other_than_box(const dsl::Formula& f) {
+bool contains_bool_atom_other_than_box(const dsl::Formula& f, bool anchors) {
   if (f.kind == Kind::Bool && f.signal.kind != SK::Inside && f.signal.kind != SK::Outside)
     return true;
   for (const auto& c : f.children)
-    if (contains_bool_atom_other_than_box(*c)) return true;
-  if (f.anchor && contains_bool_atom_other_than_box(*f.anchor)) return true;
-  return false;
+    if (contains_bool_atom_other_than_box(*c, anchors)) return true;
+  return anchors && f.anchor && contains_bool_atom_other_than_box(*f.anchor, anchors);
 }
 
-// Every comparison's unit (inside/outside count as "m"), anchors included.
-void collect_units(const dsl::Formula& f, std::vector<std::string>& units) {
+// Every comparison's unit (inside/outside count as "m"), anchors included unless not.
+void collect_units(const dsl::Formula& f, bool anchors, std::vector<std::string>& units) {
   if (f.kind == Kind::Compare) units.push_back(f.unit);
   if (f.kind == Kind::Bool && (f.signal.kind == SK::Inside || f.signal.kind == SK::Outside))
     units.push_back("m");
-  for (const auto& c : f.children) collect_units(*c, units);
-  if (f.anchor) collect_units(*f.anchor, units);
+  for (const auto& c : f.children) collect_units(*c, anchors, units);
+  if (f.anchor && anchors) collect_units(*f.anchor, anchors, units);
 }
 
 }  // namespace
@@ -152,8 +151,13 @@ std::string unit_of(dsl::SignalKind kind) {
 
 ReferenceEvaluator::ReferenceEvaluator(const dsl::Expectation& expectation, const Trace& trace,
                                        const std::vector<std::string>& drone_names,
-                                       const ObservedVariables& observed)
-    : expectation_(expectation), trace_(trace), names_(drone_names), observed_(observed) {}
+                                       const ObservedVariables& observed,
+                                       ReferenceReadings readings)
+    : readings_(readings),
+      expectation_(expectation),
+      trace_(trace),
+      names_(drone_names),
+      observed_(observed) {}
 
 int ReferenceEvaluator::drone_of(const dsl::DroneTerm& term,
                                  const std::vector<int>& assignment) const {
@@ -319,7 +323,7 @@ RefValue ReferenceEvaluator::aggregate_atom(const dsl::Formula& f, long k,
     // No sample with a value: the no-value rule, at the tick judged (the atom's own row).
     int a = -1, b = -1;
     signal_value(f.signal, std::clamp(k, 0L, last_tick()), assignment, a, b);
-    return no_value_at(polarity, k, a, b);
+    return no_value_at(polarity, readings_.empty_aggregate_at_window_start ? lo : k, a, b);
   }
   const bool upper_bound = f.op == dsl::CompareOp::Less || f.op == dsl::CompareOp::LessEqual;
   double value = 0;
@@ -358,7 +362,8 @@ std::pair<long, long> ReferenceEvaluator::window_ticks(const dsl::Formula& f, lo
     // e: the first tick at which the event holds; none: the window is empty.
     long e = -1;
     for (long j = 0; j <= n && e < 0; ++j)
-      if (holds(rho(*f.anchor, j, assignment, polarity))) e = j;
+      if (holds(rho(*f.anchor, j, assignment, readings_.anchor_judged_on_its_own ? +1 : polarity)))
+        e = j;
     if (e < 0) return {1, 0};
     base_us = static_cast<dsl::SimTime>(e) * kTickUs;
   }
@@ -373,7 +378,7 @@ RefValue ReferenceEvaluator::rho(const dsl::Formula& f, long k,
   // definition, the same value at every tick: it is cached once (at the tick first asked).
   const bool same_at_every_tick =
       (f.kind == Kind::Always || f.kind == Kind::Eventually || f.kind == Kind::Dwell) &&
-      f.window.base != dsl::Window::Base::Relative;
+      f.window.base != dsl::Window::Base::Relative && !readings_.empty_window_at_judged_tick;
   auto& slots = cache_[Key{&f, assignment, polarity}];
   if (slots.empty()) slots.resize(trace_.size());
   const long slot = same_at_every_tick ? 0 : k;
@@ -386,6 +391,7 @@ RefValue ReferenceEvaluator::rho_uncached(const dsl::Formula& f, long k,
   const auto child = [&](int i, long at, int pol) {
     return rho(*f.children[i], at, assignment, pol);
   };
+  const long empty_tick = readings_.empty_window_at_judged_tick ? k : -1;
   switch (f.kind) {
     case Kind::Compare:
       return f.aggregate == dsl::Aggregate::None ? atom(f, k, assignment, polarity)
@@ -402,20 +408,20 @@ RefValue ReferenceEvaluator::rho_uncached(const dsl::Formula& f, long k,
       return max_value(negate(child(0, k, -polarity)), child(1, k, polarity));
     case Kind::Always: {
       const auto [lo, hi] = window_ticks(f, k, assignment, polarity);
-      RefValue v = empty_default(true);
+      RefValue v = empty_default(true, empty_tick);
       for (long j = lo; j <= hi; ++j) v = j == lo ? child(0, j, polarity) : min_value(v, child(0, j, polarity));
       return v;
     }
     case Kind::Eventually: {
       const auto [lo, hi] = window_ticks(f, k, assignment, polarity);
-      RefValue v = empty_default(false);
+      RefValue v = empty_default(false, empty_tick);
       for (long j = lo; j <= hi; ++j) v = j == lo ? child(0, j, polarity) : max_value(v, child(0, j, polarity));
       return v;
     }
     case Kind::Until: {
       // max over j in W(k) of min(Q at j, min of P over k..j); k..j is empty when j < k.
       const auto [lo, hi] = window_ticks(f, k, assignment, polarity);
-      RefValue best = empty_default(false);
+      RefValue best = empty_default(false, empty_tick);
       // min of P over k..j, grown with j (none yet while j < k).
       std::optional<RefValue> p_since_k;
       for (long i = k; i < lo && lo <= hi; ++i)
@@ -432,7 +438,7 @@ RefValue ReferenceEvaluator::rho_uncached(const dsl::Formula& f, long k,
     case Kind::Dwell: {
       const auto [lo, hi] = window_ticks(f, k, assignment, polarity);
       const long n = static_cast<long>((f.dwell + kTickUs - 1) / kTickUs);  // ceil(L / 1 ms)
-      RefValue best = empty_default(false);
+      RefValue best = empty_default(false, empty_tick);
       bool first = true;
       for (long j = lo; j + n <= hi; ++j) {
         RefValue v = child(0, j, polarity);
@@ -496,15 +502,16 @@ RefResult ReferenceEvaluator::evaluate() {
   out.fail = !out.passes;
   out.no_value = v.no_value;
   out.vacuous = v.vacuous;
-  if (v.tick >= 0) out.worst_time_s = static_cast<double>(v.tick) * 1e-3;
+  if (v.tick >= 0 && !v.vacuous) out.worst_time_s = static_cast<double>(v.tick) * 1e-3;
   if (v.a >= 0) out.worst_drones.push_back(names_[v.a]);
   if (v.b >= 0) out.worst_drones.push_back(names_[v.b]);
+  const bool anchors = !readings_.margin_without_anchors;
   std::vector<std::string> units;
-  collect_units(*expectation_.formula, units);
+  collect_units(*expectation_.formula, anchors, units);
   const bool one_unit =
       !units.empty() && std::all_of(units.begin(), units.end(),
                                     [&](const std::string& u) { return u == units.front(); });
-  if (one_unit && !units.front().empty() && !contains_bool_atom_other_than_box(*expectation_.formula) &&
+  if (one_unit && !units.front().empty() && !contains_bool_atom_other_than_box(*expectation_.formula, anchors) &&
       std::isfinite(v.r))
     out.margin = v.r;
   return out;

@@ -58,12 +58,30 @@ struct RefResult {
   bool vacuous = false;
 };
 
+// Where docs/semantics-draft.md leaves a choice open, the reference takes the most literal
+// reading by default; these switch to the other reading (the lead decides which one the
+// text should say; see the differential test's CRAZYSIM_STL_READING).
+struct ReferenceReadings {
+  // An empty window's default (+-inf) is attained at no instant, which counts as t = -1
+  // in ties (as a missing drone does); true: at the tick judged, t_k.
+  bool empty_window_at_judged_tick = false;
+  // An aggregate without a sample with a value: the no-value atom at the tick judged, t_k;
+  // true: at its window's first tick.
+  bool empty_aggregate_at_window_start = false;
+  // An anchor's atoms take the no-value rule by the negations around the anchored
+  // operator and inside the anchor; true: the anchor is judged on its own (even).
+  bool anchor_judged_on_its_own = false;
+  // The margin needs every comparison of the formula, anchors included, in one unit and no
+  // true/false atom but inside/outside; true: anchors are left out.
+  bool margin_without_anchors = false;
+};
+
 class ReferenceEvaluator {
  public:
   // All arguments must outlive the evaluator.
   ReferenceEvaluator(const dsl::Expectation& expectation, const Trace& trace,
                      const std::vector<std::string>& drone_names,
-                     const ObservedVariables& observed);
+                     const ObservedVariables& observed, ReferenceReadings readings = {});
 
   RefResult evaluate();
 
@@ -90,6 +108,7 @@ class ReferenceEvaluator {
                                      const std::vector<int>& assignment, int polarity);
   int drone_of(const dsl::DroneTerm& term, const std::vector<int>& assignment) const;
 
+  ReferenceReadings readings_;
   const dsl::Expectation& expectation_;
   const Trace& trace_;
   const std::vector<std::string>& names_;
