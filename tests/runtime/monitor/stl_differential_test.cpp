@@ -211,7 +211,9 @@ TEST_F(StlDifferential, TracesAreRecorded) {
   };
   EXPECT_TRUE(any((*traces_)[0].trace, 1, [](const DroneObservation& o) { return o.position_m.z() > 1.3; }));
   EXPECT_TRUE(any((*traces_)[2].trace, 0, [](const DroneObservation& o) { return o.crashed; }));
+  EXPECT_TRUE(any((*traces_)[3].trace, 1, [](const DroneObservation& o) { return o.crashed; }));
   EXPECT_FALSE(any((*traces_)[4].trace, 2, [](const DroneObservation& o) { return o.flying; }));
+  EXPECT_TRUE((*traces_)[1].trace.back()[0].landed);  // nominal: down again at the end
 }
 
 TEST_F(StlDifferential, MonitorAgreesWithTheReference) {

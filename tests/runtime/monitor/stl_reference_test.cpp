@@ -36,9 +36,10 @@ Trace two_drones() {
 }
 
 
-RefResult judge(const dsl::Expectation& e, const Trace& t, const ObservedVariables& obs = {}) {
+RefResult judge(const dsl::Expectation& e, const Trace& t, const ObservedVariables& obs = {},
+                ReferenceReadings readings = {}) {
   static const std::vector<std::string> names = {"cf1", "cf2", "cf3", "cf4"};
-  ReferenceEvaluator ev(e, t, names, obs);
+  ReferenceEvaluator ev(e, t, names, obs, readings);
   return ev.evaluate();
 }
 RefResult judge(FormulaPtr f, const Trace& t, std::vector<dsl::DroneVariable> vars = {}) {
@@ -392,6 +393,61 @@ TEST(StlReference, FirmwareVariablesReadTheirSlot) {
   dsl::Signal param = signal(SK::Param, drone(0));
   param.name = "stabilizer.controller";
   EXPECT_TRUE(judge(expectation(compare(param, CompareOp::LessEqual, 8, "")), t, obs).no_value);
+}
+
+// The other readings of the draft's open points (ReferenceReadings).
+TEST(StlReference, EmptyWindowDefaultsRankAtNoInstantOrAtTheJudgedTick) {
+  // Ticks 0..2; eventually over j = 0..2 of (eventually touchdown_speed <= 1 within t+1 ms):
+  // j = 0, 1 give the no-value (-inf, -) at ticks 1, 2; j = 2 an empty window's (-inf, -).
+  const Trace t = altitudes({{0}, {0}, {0}});
+  const auto ts = compare(signal(SK::TouchdownSpeed, drone(0)), CompareOp::LessEqual, 1, "m/s");
+  const auto f = expectation(eventually(eventually(ts, relative(kMs, kMs)), absolute(0, 2 * kMs)));
+  RefResult r = judge(f, t);  // no instant counts as -1: the empty default wins the tie
+  expect_value(r, -kInf, false, std::nullopt, {});
+  EXPECT_TRUE(r.vacuous);
+  ReferenceReadings at_tick;
+  at_tick.empty_window_at_judged_tick = true;  // (2, -, -) loses to (1, cf1)
+  r = judge(f, t, {}, at_tick);
+  expect_value(r, -kInf, false, 0.001, {"cf1"});
+  EXPECT_TRUE(r.no_value);
+}
+
+TEST(StlReference, AggregateWithoutSamplesIsAtTheJudgedTickOrTheWindowStart) {
+  const Trace t = altitudes({{0}, {0}, {0}});
+  const auto f = expectation(compare(signal(SK::TouchdownSpeed, drone(0)), CompareOp::LessEqual,
+                                     1, "m/s", dsl::Aggregate::Mean, absolute(kMs, 2 * kMs)));
+  expect_value(judge(f, t), -kInf, false, 0.0, {"cf1"});
+  ReferenceReadings at_start;
+  at_start.empty_aggregate_at_window_start = true;
+  expect_value(judge(f, t, {}, at_start), -kInf, false, 0.001, {"cf1"});
+}
+
+TEST(StlReference, AnchorUnderNegationTakesTheNoValueRuleByPolarityOrOnItsOwn) {
+  // cf1 at 0.75, 0.25, 0.5; tracking_error(cf1) has no value at ticks 0, 1, then 0.25.
+  Trace t = altitudes({{0.75}, {0.25}, {0.5}});
+  t[2][0].has_reference = true;
+  t[2][0].reference_m = Eigen::Vector3d(0, 0, 0.25);
+  const auto te = compare(signal(SK::TrackingError, drone(0)), CompareOp::Less, 1);
+  const auto f = expectation(
+      not_(always(alt(0, CompareOp::LessEqual, 0.625), anchored(0, 0, true), te)));
+  // Under `not` the anchor's no-value atom is (+inf, +): it holds at tick 0, the window is
+  // ticks 0..2 and always gives 0.625 - 0.75 at tick 0.
+  expect_value(judge(f, t), 0.125, false, 0.0, {"cf1"});
+  ReferenceReadings own;
+  own.anchor_judged_on_its_own = true;  // the anchor first holds at tick 2
+  expect_value(judge(f, t, {}, own), -0.125, false, 0.002, {"cf1"});
+}
+
+TEST(StlReference, MarginCountsAnchorsOrNot) {
+  Trace t = two_drones();
+  t[1][0].flying = true;
+  const auto f = expectation(always(alt(0, CompareOp::LessEqual, 1), anchored(0, 0, true),
+                                    boolean(signal(SK::Flying, drone(0)))));
+  EXPECT_FALSE(judge(f, t).margin);  // the anchor is a true/false atom
+  ReferenceReadings without;
+  without.margin_without_anchors = true;
+  ASSERT_TRUE(judge(f, t, {}, without).margin);
+  EXPECT_EQ(*judge(f, t, {}, without).margin, 0.5);
 }
 
 }  // namespace
