@@ -12,7 +12,7 @@
 // CRAZYSIM_STL_READING makes the reference take the other reading where the semantics
 // draft is ambiguous (ReferenceReadings in stl_reference.h), a comma-separated list of
 //   empty_at_judged_tick, empty_aggregate_at_window_start, anchor_on_its_own,
-//   margin_without_anchors
+//   margin_without_anchors, xfail_needs_a_value
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -58,6 +58,7 @@ Avoid avoid_from_env() {
   a.readings.empty_aggregate_at_window_start = has("empty_aggregate_at_window_start");
   a.readings.anchor_judged_on_its_own = has("anchor_on_its_own");
   a.readings.margin_without_anchors = has("margin_without_anchors");
+  a.readings.xfail_needs_a_value = has("xfail_needs_a_value");
   return a;
 }
 
@@ -128,8 +129,8 @@ std::string differences(const Outcome& o, bool must_fail, const Avoid& avoid) {
   const RefResult& r = o.ref;
   const ExpectationResult& m = o.monitor;
   std::vector<std::string> diff;
-  const Verdict expected = must_fail ? (r.holds ? Verdict::Fail : Verdict::XFail)
-                                     : (r.holds ? Verdict::Pass : Verdict::Fail);
+  const Verdict expected = must_fail ? (r.passes ? Verdict::XFail : Verdict::Fail)
+                                     : (r.passes ? Verdict::Pass : Verdict::Fail);
   if (m.verdict != expected) diff.push_back("verdict");
   if (!same_number(r.robustness, m.robustness)) diff.push_back("robustness");
   if (r.zero_holds != m.zero_holds) diff.push_back("zero_holds");
@@ -230,7 +231,7 @@ TEST_F(StlDifferential, MonitorAgreesWithTheReference) {
   const auto start = std::chrono::steady_clock::now();
   std::map<std::string, long> classes;  // disagreement class -> count
   std::map<std::string, long> first_case;
-  long judged = 0, held = 0;
+  long judged = 0, held = 0, ties = 0, infinite = 0, no_value = 0, vacuous = 0;
   for (long i = 0; i < cases; ++i) {
     if (only != static_cast<long>(~0ULL >> 1) && i != only) continue;
     std::mt19937_64 pick_rng(case_seed(seed, static_cast<std::uint64_t>(i)));
@@ -240,6 +241,10 @@ TEST_F(StlDifferential, MonitorAgreesWithTheReference) {
     const Outcome o = judge(e, t.trace, t, avoid.readings);
     ++judged;
     held += o.ref.holds;
+    ties += o.ref.robustness == 0;
+    infinite += std::isinf(o.ref.robustness);
+    no_value += o.ref.no_value;
+    vacuous += o.ref.vacuous;
     const std::string diff = differences(o, e.must_fail, avoid);
     if (diff.empty()) continue;
     if (classes[diff]++ > 0 || static_cast<int>(first_case.size()) >= kPrintedClasses) continue;
@@ -269,8 +274,9 @@ TEST_F(StlDifferential, MonitorAgreesWithTheReference) {
   }
   const double elapsed_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::cout << "[ STL      ] " << judged << " cases (" << held << " hold) in " << elapsed_s
-            << " s\n";
+  std::cout << "[ STL      ] " << judged << " cases (" << held << " hold, " << ties
+            << " exact ties r = 0, " << infinite << " infinite, " << no_value << " no value, "
+            << vacuous << " vacuous) in " << elapsed_s << " s\n";
   for (const auto& [name, count] : classes)
     std::cout << "[ STL      ] " << count << " x " << name << " (first: case "
               << (first_case.count(name) ? std::to_string(first_case[name]) : "?") << ")\n";

@@ -498,9 +498,10 @@ RefResult ReferenceEvaluator::evaluate() {
   out.robustness = v.r;
   out.zero_holds = v.zero_holds;
   out.holds = holds(v);
-  out.passes = expectation_.must_fail ? !out.holds : out.holds;
-  out.fail = !out.passes;
   out.no_value = v.no_value;
+  out.passes = expectation_.must_fail
+                   ? !out.holds && !(readings_.xfail_needs_a_value && out.no_value)
+                   : out.holds;
   out.vacuous = v.vacuous;
   if (v.tick >= 0 && !v.vacuous) out.worst_time_s = static_cast<double>(v.tick) * 1e-3;
   if (v.a >= 0) out.worst_drones.push_back(names_[v.a]);

@@ -50,7 +50,6 @@ struct RefResult {
   bool zero_holds = true;
   bool holds = true;           // the formula's value holds (before `fails`)
   bool passes = true;          // the verdict is pass (or xfail for a `fails` expectation)
-  bool fail = false;           // the verdict is fail
   std::optional<double> margin;  // r when the units agree and r is finite
   std::optional<double> worst_time_s;
   std::vector<std::string> worst_drones;
@@ -74,6 +73,9 @@ struct ReferenceReadings {
   // The margin needs every comparison of the formula, anchors included, in one unit and no
   // true/false atom but inside/outside; true: anchors are left out.
   bool margin_without_anchors = false;
+  // `fails`: xfail when the formula does not hold; true: not when it failed only for want of
+  // a value (then fail), as the monitor does since "monitor tests in the language".
+  bool xfail_needs_a_value = false;
 };
 
 class ReferenceEvaluator {
