@@ -112,14 +112,13 @@ dsl::DroneSet FormulaGenerator::drone_subset(bool allow_single) {
   return set;
 }
 
-double FormulaGenerator::threshold_near(const dsl::Signal& s, const dsl::DroneTerm& who) {
+double FormulaGenerator::threshold_near(const dsl::Signal& s) {
   // The value of the signal at a random tick, for a random drone of each variable.
   std::vector<int> assignment(current_.variables.size(), -1);
   for (std::size_t v = 0; v < assignment.size(); ++v) {
     const auto& set = current_.variables[v].set;
     assignment[v] = set[pick(static_cast<int>(set.size()))];
   }
-  (void)who;
   ReferenceEvaluator sampler(current_, trace_, names_, observed_);
   double x = 0;
   bool found = false;
@@ -180,7 +179,7 @@ dsl::FormulaPtr FormulaGenerator::atom(bool aggregate_allowed, const dsl::Window
   const dsl::CompareOp op = static_cast<dsl::CompareOp>(pick(4));
   dsl::Aggregate aggregate = dsl::Aggregate::None;
   if (aggregate_allowed && chance(0.3)) aggregate = static_cast<dsl::Aggregate>(1 + pick(4));
-  return compare(s, op, threshold_near(s, s.drone), unit_of(kind), aggregate,
+  return compare(s, op, threshold_near(s), unit_of(kind), aggregate,
                  aggregate == dsl::Aggregate::None ? absolute_to_end(0) : aggregate_window);
 }
 

@@ -39,7 +39,7 @@ class FormulaGenerator {
   dsl::SimTime time_us();  // a time in or near the trace, sometimes off the ms grid
   dsl::DroneTerm drone_term();
   dsl::DroneSet drone_subset(bool allow_single);
-  double threshold_near(const dsl::Signal& s, const dsl::DroneTerm& who);
+  double threshold_near(const dsl::Signal& s);
   int pick(int n) { return std::uniform_int_distribution<int>(0, n - 1)(rng_); }
   bool chance(double p) { return std::bernoulli_distribution(p)(rng_); }
 
