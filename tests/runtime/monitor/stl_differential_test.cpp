@@ -51,8 +51,10 @@ Avoid avoid_from_env() {
   a.generator.avoid_absolute_windows_past_end = list.find("past_end") != std::string::npos;
   a.generator.avoid_anchors_under_negation = list.find("anchor_polarity") != std::string::npos;
   a.margin = list.find("margin") != std::string::npos;
+  // Without it the reference reads the semantics as docs/verification.md states it.
   const char* r = std::getenv("CRAZYSIM_STL_READING");
-  const std::string readings = r ? r : "";
+  if (!r) return a;
+  const std::string readings = r;
   const auto has = [&](const char* word) { return readings.find(word) != std::string::npos; };
   a.readings.empty_window_at_judged_tick = has("empty_at_judged_tick");
   a.readings.empty_aggregate_at_window_start = has("empty_aggregate_at_window_start");

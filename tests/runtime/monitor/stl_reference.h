@@ -63,19 +63,19 @@ struct RefResult {
 struct ReferenceReadings {
   // An empty window's default (+-inf) is attained at no instant, which counts as t = -1
   // in ties (as a missing drone does); true: at the tick judged, t_k.
-  bool empty_window_at_judged_tick = false;
+  bool empty_window_at_judged_tick = true;  // the semantics (docs/verification.md)
   // An aggregate without a sample with a value: the no-value atom at the tick judged, t_k;
   // true: at its window's first tick.
   bool empty_aggregate_at_window_start = false;
   // An anchor's atoms take the no-value rule by the negations around the anchored
   // operator and inside the anchor; true: the anchor is judged on its own (even).
-  bool anchor_judged_on_its_own = false;
+  bool anchor_judged_on_its_own = true;  // the semantics
   // The margin needs every comparison of the formula, anchors included, in one unit and no
   // true/false atom but inside/outside; true: anchors are left out.
-  bool margin_without_anchors = false;
+  bool margin_without_anchors = true;  // the semantics
   // `fails`: xfail when the formula does not hold; true: not when it failed only for want of
   // a value (then fail), as the monitor does since "monitor tests in the language".
-  bool xfail_needs_a_value = false;
+  bool xfail_needs_a_value = true;  // the semantics
 };
 
 class ReferenceEvaluator {

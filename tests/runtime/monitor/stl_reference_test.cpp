@@ -402,14 +402,16 @@ TEST(StlReference, EmptyWindowDefaultsRankAtNoInstantOrAtTheJudgedTick) {
   const Trace t = altitudes({{0}, {0}, {0}});
   const auto ts = compare(signal(SK::TouchdownSpeed, drone(0)), CompareOp::LessEqual, 1, "m/s");
   const auto f = expectation(eventually(eventually(ts, relative(kMs, kMs)), absolute(0, 2 * kMs)));
-  RefResult r = judge(f, t);  // no instant counts as -1: the empty default wins the tie
-  expect_value(r, -kInf, false, std::nullopt, {});
-  EXPECT_TRUE(r.vacuous);
-  ReferenceReadings at_tick;
-  at_tick.empty_window_at_judged_tick = true;  // (2, -, -) loses to (1, cf1)
-  r = judge(f, t, {}, at_tick);
+  // The semantics: the empty window's value is attained at the tick judged, (2, -, -), and
+  // loses the tie to (1, cf1).
+  RefResult r = judge(f, t);
   expect_value(r, -kInf, false, 0.001, {"cf1"});
   EXPECT_TRUE(r.no_value);
+  ReferenceReadings no_instant;  // the other reading: no instant, counted as -1, wins the tie
+  no_instant.empty_window_at_judged_tick = false;
+  r = judge(f, t, {}, no_instant);
+  expect_value(r, -kInf, false, std::nullopt, {});
+  EXPECT_TRUE(r.vacuous);
 }
 
 TEST(StlReference, AggregateWithoutSamplesIsAtTheJudgedTickOrTheWindowStart) {
@@ -430,12 +432,14 @@ TEST(StlReference, AnchorUnderNegationTakesTheNoValueRuleByPolarityOrOnItsOwn) {
   const auto te = compare(signal(SK::TrackingError, drone(0)), CompareOp::Less, 1);
   const auto f = expectation(
       not_(always(alt(0, CompareOp::LessEqual, 0.625), anchored(0, 0, true), te)));
-  // Under `not` the anchor's no-value atom is (+inf, +): it holds at tick 0, the window is
-  // ticks 0..2 and always gives 0.625 - 0.75 at tick 0.
-  expect_value(judge(f, t), 0.125, false, 0.0, {"cf1"});
-  ReferenceReadings own;
-  own.anchor_judged_on_its_own = true;  // the anchor first holds at tick 2
-  expect_value(judge(f, t, {}, own), -0.125, false, 0.002, {"cf1"});
+  // The semantics: the anchor is judged on its own, a missing value does not hold, so it
+  // first holds at tick 2.
+  expect_value(judge(f, t), -0.125, false, 0.002, {"cf1"});
+  // The other reading: under `not` the anchor's no-value atom is (+inf, +): it holds at
+  // tick 0, the window is ticks 0..2 and always gives 0.625 - 0.75 at tick 0.
+  ReferenceReadings by_polarity;
+  by_polarity.anchor_judged_on_its_own = false;
+  expect_value(judge(f, t, {}, by_polarity), 0.125, false, 0.0, {"cf1"});
 }
 
 TEST(StlReference, MarginCountsAnchorsOrNot) {
@@ -443,11 +447,12 @@ TEST(StlReference, MarginCountsAnchorsOrNot) {
   t[1][0].flying = true;
   const auto f = expectation(always(alt(0, CompareOp::LessEqual, 1), anchored(0, 0, true),
                                     boolean(signal(SK::Flying, drone(0)))));
-  EXPECT_FALSE(judge(f, t).margin);  // the anchor is a true/false atom
-  ReferenceReadings without;
-  without.margin_without_anchors = true;
-  ASSERT_TRUE(judge(f, t, {}, without).margin);
-  EXPECT_EQ(*judge(f, t, {}, without).margin, 0.5);
+  // The semantics: an anchor chooses the window, not the value: its atoms give no unit.
+  ASSERT_TRUE(judge(f, t).margin);
+  EXPECT_EQ(*judge(f, t).margin, 0.5);
+  ReferenceReadings with;  // the other reading: the true/false anchor takes the margin away
+  with.margin_without_anchors = false;
+  EXPECT_FALSE(judge(f, t, {}, with).margin);
 }
 
 }  // namespace
