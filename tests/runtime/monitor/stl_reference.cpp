@@ -1,4 +1,4 @@
-// The reference evaluator: each function below is one row of docs/semantics-draft.md.
+// The reference evaluator: each function below is one row of docs/verification.md ("What a verdict means").
 #include "tests/runtime/monitor/stl_reference.h"
 
 #include <algorithm>

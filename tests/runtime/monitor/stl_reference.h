@@ -1,4 +1,4 @@
-// The tests' reference evaluator of expectations: docs/semantics-draft.md ("What a verdict
+// The tests' reference evaluator of expectations: docs/verification.md ("What a verdict
 // means") transcribed as directly as possible, over a whole recorded trace at once. It is
 // deliberately naive (every window is scanned tick by tick, every quantifier drone by drone)
 // and shares no code with runtime/monitor, so that the differential test
@@ -57,7 +57,7 @@ struct RefResult {
   bool vacuous = false;
 };
 
-// Where docs/semantics-draft.md leaves a choice open, the reference takes the most literal
+// Where docs/verification.md ("What a verdict means") leaves a choice open, the reference takes the most literal
 // reading by default; these switch to the other reading (the lead decides which one the
 // text should say; see the differential test's CRAZYSIM_STL_READING).
 struct ReferenceReadings {

@@ -1,4 +1,4 @@
-// The reference evaluator against values worked out by hand from docs/semantics-draft.md,
+// The reference evaluator against values worked out by hand from docs/verification.md ("What a verdict means"),
 // so it is trusted on its own before it judges the monitor. The traces use dyadic numbers
 // (exact in binary) so that ties are exact.
 #include "tests/runtime/monitor/stl_reference.h"
