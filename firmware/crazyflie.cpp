@@ -1,5 +1,7 @@
 #include "firmware/crazyflie.h"
 
+#include <limits>
+
 #include "firmware/stack.h"
 
 namespace crazysim::fw {
@@ -78,7 +80,36 @@ Crazyflie::Observables Crazyflie::observables() const {
     o.plan_position_m[1] = hlc.pos.y;
     o.plan_position_m[2] = hlc.pos.z;
   }
+  o.estimate_m[0] = stack_->state.position.x;
+  o.estimate_m[1] = stack_->state.position.y;
+  o.estimate_m[2] = stack_->state.position.z;
   return o;
+}
+
+Crazyflie::VariableHandle Crazyflie::find_variable(const std::string& name, bool param) const {
+  const Registry& r = stack_->registry;
+  VariableHandle h;
+  if (param) {
+    const int i = r.find_param(name);
+    if (i < 0) return h;
+    const ParamEntry& e = r.params()[static_cast<std::size_t>(i)];
+    h.ptr = e.ptr;
+    h.type = e.type;
+    return h;
+  }
+  const int i = r.find_log(name);
+  if (i < 0) return h;
+  const LogEntry& e = r.logs()[static_cast<std::size_t>(i)];
+  h.ptr = e.ptr;
+  h.type = e.type;
+  h.compressed = e.group == "stateEstimateZ" || e.group == "ctrltargetZ";
+  return h;
+}
+
+double Crazyflie::read_variable(const VariableHandle& h) const {
+  if (h.ptr == nullptr) return std::numeric_limits<double>::quiet_NaN();
+  if (h.compressed) stack_->refresh_compressed();
+  return read_var(h.type, h.ptr);
 }
 
 Stack& Crazyflie::stack() { return *stack_; }

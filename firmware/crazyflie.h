@@ -16,6 +16,7 @@
 #include "firmware/estimator/estimator_out_of_tree.h"  // OutOfTreeEstimator
 #include "firmware/param_store.h"
 #include "firmware/platform/props.h"  // Propellers and the prop tables
+#include "firmware/registry.h"        // VarType
 
 namespace crazysim::fw {
 
@@ -111,8 +112,24 @@ class Crazyflie {
     bool tumbled = false;  // the supervisor's tumble detection fired (motors stopped)
     bool plan_active = false;
     float plan_position_m[3] = {0, 0, 0};
+    float estimate_m[3] = {0, 0, 0};  // the estimator's position (stateEstimate.x/y/z)
   };
   Observables observables() const;
+
+  // A param or log variable found once by name, then read every tick without a lookup
+  // (the runtime samples the ones its expectations read). Points at the module's own
+  // variable, so a param written at run time reads its new value. Null `ptr`: no such name.
+  struct VariableHandle {
+    const void* ptr = nullptr;
+    VarType type = VarType::Float;
+    bool compressed = false;  // stateEstimateZ / ctrltargetZ: computed only when read
+  };
+  VariableHandle find_variable(const std::string& name, bool param) const;
+  // The variable's current value as a double; NaN for a null handle. A compressed log is
+  // brought up to date first (as a log block's read does); a rate log (stabilizer.rtStab,
+  // ...) shows the rate of its latest window without starting a new one, so that reading
+  // it changes nothing a client's log blocks see.
+  double read_variable(const VariableHandle& h) const;
 
   // Packets produced since the last call (downlink), oldest first; the caller clears it.
   std::vector<CrtpPacket>& outbox();

@@ -71,9 +71,14 @@ class Stack {
   // Brings the values computed only when read (stateEstimateZ, ctrltargetZ, the rate
   // counters) up to date.
   void refresh_logs() {
+    refresh_compressed();
+    update_rate_logs(tick_count());
+  }
+  // The compressed state and setpoint alone (a pure function of the tick's state: reading
+  // them changes nothing else).
+  void refresh_compressed() {
     if (state_z_stale_) compress_state();
     if (setpoint_z_stale_) compress_setpoint();
-    update_rate_logs(tick_count());
   }
   // crtp.c's tx count: the packets put in the outbox since it held `outbox_before` (each
   // leaves at the end of the tick). Called by what queues packets outside the tick:

@@ -102,8 +102,7 @@ Timeline::Timeline(const dsl::Scenario& scenario,
   }
 }
 
-void Timeline::play(const dsl::Command& c, std::size_t index, dsl::SimTime now, Radio& radio,
-                    std::vector<DueFault>& faults) {
+void Timeline::play(const dsl::Command& c, std::size_t index, dsl::SimTime now, Radio& radio) {
   const dsl::SimTime end = scenario_.duration;
   fw::CrtpPacket hl;
   if (high_level(c.body, hl)) {
@@ -135,22 +134,27 @@ void Timeline::play(const dsl::Command& c, std::size_t index, dsl::SimTime now, 
     for (std::size_t k = 0; k < c.targets.size() && k < param_writes_[index].size(); ++k)
       radio.send_uplink(now, c.targets[k], param_writes_[index][k], c.broadcast);
   } else if (auto* f = std::get_if<dsl::Fault>(&c.body)) {
-    for (int d : c.targets) {
-      if (f->kind == dsl::Fault::Kind::RadioOutage)
-        radio.add_outage(d, now, now + dsl::seconds_to_time(f->duration_s));
-      else
-        faults.push_back({d, *f});
-    }
+    if (f->kind == dsl::Fault::Kind::RadioOutage)
+      for (int d : c.targets) radio.add_outage(d, now, now + dsl::seconds_to_time(f->duration_s));
   }
 }
 
-void Timeline::fire_due(dsl::SimTime now, Radio& radio, std::vector<DueFault>& faults) {
+void Timeline::fire_due(dsl::SimTime now, Radio& radio) {
   const auto& cmds = scenario_.timeline;
   while (next_ < cmds.size() && cmds[next_].time <= now) {
-    play(cmds[next_], next_, now, radio, faults);
+    play(cmds[next_], next_, now, radio);
     ++next_;
   }
   streams_.fire_due(now, radio);
+}
+
+void Timeline::take_due_faults(dsl::SimTime now, std::vector<DueFault>& faults) {
+  const auto& cmds = scenario_.timeline;
+  for (; next_fault_ < cmds.size() && cmds[next_fault_].time <= now; ++next_fault_) {
+    const auto* f = std::get_if<dsl::Fault>(&cmds[next_fault_].body);
+    if (f == nullptr || f->kind == dsl::Fault::Kind::RadioOutage) continue;
+    for (int d : cmds[next_fault_].targets) faults.push_back({d, *f});
+  }
 }
 
 }  // namespace crazysim::rt

@@ -2,7 +2,8 @@
 // would. High-level commands, setpoint streams and param writes become the CRTP packets
 // cflib sends, one unicast per target drone (or one broadcast when the command says so),
 // over the radio. A radio outage acts on the radio at once; the faults that act on the
-// physics (motor, battery, kill) are handed to the tick, which applies them.
+// physics (motor, battery, kill) are handed to the tick, which applies them before it
+// observes that instant (a kill at 4 s: crashed at 4 s).
 #pragma once
 
 #include <cstddef>
@@ -39,15 +40,19 @@ class Timeline {
   const std::vector<dsl::Diagnostic>& unsupported() const { return unsupported_; }
 
   // Acts on every command due by `now` (time <= now) not yet played, then sends the
-  // due setpoints of running streams. Due physics faults are appended to `faults`.
-  void fire_due(dsl::SimTime now, Radio& radio, std::vector<DueFault>& faults);
+  // due setpoints of running streams. Physics faults are left to take_due_faults.
+  void fire_due(dsl::SimTime now, Radio& radio);
+  // Appends the physics faults due by `now` not yet taken, in timeline order, each once.
+  // Its own cursor: the tick takes them at the end of the step that reaches their time,
+  // before observing it, while fire_due acts on the radio at the start of the next tick.
+  void take_due_faults(dsl::SimTime now, std::vector<DueFault>& faults);
 
  private:
-  void play(const dsl::Command& c, std::size_t index, dsl::SimTime now, Radio& radio,
-            std::vector<DueFault>& faults);
+  void play(const dsl::Command& c, std::size_t index, dsl::SimTime now, Radio& radio);
 
   const dsl::Scenario& scenario_;
   std::size_t next_ = 0;
+  std::size_t next_fault_ = 0;
   SetpointStreams streams_;
   // Param writes, encoded at load against each target's TOC: [command][target].
   std::vector<std::vector<fw::CrtpPacket>> param_writes_;

@@ -12,6 +12,9 @@ namespace crazysim::rt {
 struct LinkStats {
   std::uint64_t sent = 0, delivered = 0, retried = 0, lost = 0;
   std::vector<std::uint64_t> latency_histogram_ms;  // delivered packets, bucket i = [i, i+1) ms
+  // The latency of the latest packet delivered (send to arrival), us; -1 before the first.
+  // Read every tick by the monitors: kept here so that they need no histogram scan.
+  std::int64_t last_latency_us = -1;
 };
 
 }  // namespace crazysim::rt

@@ -255,6 +255,7 @@ struct Radio::Impl {
       bucket = std::min(bucket, kMaxHistogramBuckets - 1);
       if (c.latency_histogram_ms.size() <= bucket) c.latency_histogram_ms.resize(bucket + 1, 0);
       ++c.latency_histogram_ms[bucket];
+      c.last_latency_us = f.arrival - f.sent;
       if (sink) sink(f.drone, f.packet);  // may send more packets: f is a copy
     }
   }

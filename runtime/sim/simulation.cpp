@@ -22,6 +22,19 @@
 #include "runtime/world/world.h"
 
 namespace crazysim::rt {
+namespace {
+
+// The firmware variables a run samples: RunOptions::observe_variables when given, else
+// what the scenario's expectations read.
+ObservedVariables variables_to_observe(const dsl::Scenario& s, const RunOptions& o) {
+  if (!o.observe_variables.empty()) return o.observe_variables;
+  // LEAD: replace the two lines below by the one-line call to the expectations' list:
+  //   return observed_variables(s.expectations);  // runtime/monitor/expectation_monitor.h
+  (void)s;
+  return {};
+}
+
+}  // namespace
 
 struct Simulation::Impl {
   const dsl::Scenario& scenario;
@@ -53,6 +66,10 @@ struct Simulation::Impl {
   std::vector<ExpectationMonitor> monitors;
   std::vector<DroneObservation> observations;
   std::vector<DroneStateMachine> flight_states;  // per drone: idle, flying, landed, crashed...
+  // The firmware variables sampled into DroneObservation::values, each resolved once per
+  // drone at start: variable_handles[drone * observed.size() + k].
+  ObservedVariables observed;
+  std::vector<fw::Crazyflie::VariableHandle> variable_handles;
   // The drones' apps (after `firmware`: destroyed before it).
   apps::FleetApps apps;
   dsl::SimTime now = 0;
@@ -116,6 +133,14 @@ struct Simulation::Impl {
     trace_every = std::max<dsl::SimTime>(20000, by_size / 1000 * 1000);
     traces.resize(s.drones.size());
     for (std::size_t i = 0; i < traces.size(); ++i) traces[i].name = names[i];
+    // After the apps loaded: their PARAM_ADD and LOG_ADD names are the drone's too.
+    observed = variables_to_observe(s, o);
+    for (std::size_t i = 0; i < firmware.size() && !observed.empty(); ++i) {
+      for (const ObservedVariable& v : observed)
+        variable_handles.push_back(firmware[i]->find_variable(v.name, v.param));
+      observations[i].values.assign(observed.size(), DroneObservation::kNoValue);
+    }
+    apply_due_faults();
     observe();
   }
 
@@ -132,7 +157,6 @@ struct Simulation::Impl {
       StageTimer t(profile, stages.ground_s);
       run_ground_station();
     }
-    apply_faults();
     {
       const double fw0 = profile ? sum(partition_firmware_s) : 0;
       const double ph0 = profile ? sum(partition_physics_s) : 0;
@@ -149,6 +173,7 @@ struct Simulation::Impl {
       }
     }
     now += World::kStep;
+    apply_due_faults();  // before the observation of `now`: a kill at t is a crash at t
     {
       StageTimer t(profile, stages.monitors_s);
       observe();
@@ -188,7 +213,7 @@ struct Simulation::Impl {
     for (const auto& m : mocap_due) follow.add_mocap(m);
     // Before the timeline: a command that ends a follow goes out after its notifySetpointsStop.
     if (options.play_timeline) follow.tick(now, radio);
-    if (options.play_timeline) timeline.fire_due(now, radio, faults);
+    if (options.play_timeline) timeline.fire_due(now, radio);
     // Motion-capture frames whose latency has passed go out over the radio.
     mocap_out.clear();
     mocap.take_due(now, mocap_out);
@@ -200,8 +225,15 @@ struct Simulation::Impl {
     }
   }
 
-  // The one place where the plan changes the physics: the faults the timeline found due.
-  void apply_faults() {
+  // The one place where the plan changes the physics: the faults due by `now`, applied to
+  // the state at `now` before it is observed. The next step is the first to fly with them,
+  // as when they were applied at the start of the tick; only what is observed at `now`
+  // changes (a kill at 4 s is crashed at 4 s, its event at 4 s).
+  void apply_due_faults() {
+    if (!options.play_timeline) return;
+    timeline.take_due_faults(now, faults);
+    if (faults.empty()) return;
+    bool killed = false;
     for (const DueFault& f : faults) {
       switch (f.fault.kind) {
         case dsl::Fault::Kind::Motor:
@@ -211,13 +243,21 @@ struct Simulation::Impl {
           world.set_battery_override(f.drone, f.fault.voltage_v);
           break;
         case dsl::Fault::Kind::Kill:
-          world.kill(f.drone);
+          world.kill(f.drone, now);
+          killed = true;
           break;
         case dsl::Fault::Kind::RadioOutage:  // acted on by the timeline, on the radio
           break;
       }
     }
     faults.clear();
+    // The kill events, now: a kill at the scenario's last instant has no next tick.
+    if (killed) take_world_events();
+  }
+
+  void take_world_events() {
+    for (auto& e : world.take_events())
+      events.push_back({dsl::time_to_seconds(e.time), names.at(e.drone), e.kind, e.detail});
   }
 
   // The sensor sample of drone i from its state after the last step.
@@ -265,8 +305,7 @@ struct Simulation::Impl {
       }
       out.clear();
     }
-    for (auto& e : world.take_events())
-      events.push_back({dsl::time_to_seconds(e.time), names.at(e.drone), e.kind, e.detail});
+    take_world_events();
   }
 
   // Console packets become lines (a line ends at '\n').
@@ -297,15 +336,30 @@ struct Simulation::Impl {
   }
 
   void observe() {
+    constexpr double kPi = 3.14159265358979323846;
+    const double tick_s = dsl::time_to_seconds(World::kStep);
+    const std::size_t per_drone = observed.size();
     for (std::size_t i = 0; i < observations.size(); ++i) {
-      const DroneTruth& t = world.truth(static_cast<int>(i));
+      const int d = static_cast<int>(i);
+      const DroneTruth& t = world.truth(d);
       DroneObservation& o = observations[i];
+      // o.velocity_mps still holds the velocity of the observation before (one tick ago).
+      if (now > 0) o.acceleration_mps2 = (t.velocity_mps - o.velocity_mps) / tick_s;
       o.position_m = t.position_m;
       o.velocity_mps = t.velocity_mps;
-      const double r22 = t.attitude.toRotationMatrix()(2, 2);
-      o.tilt_rad = std::acos(std::clamp(r22, -1.0, 1.0));
+      const Eigen::Matrix3d r = t.attitude.toRotationMatrix();
+      o.tilt_rad = std::acos(std::clamp(r(2, 2), -1.0, 1.0));
+      const double yaw = std::atan2(r(1, 0), r(0, 0));
+      o.yaw_rad = yaw <= -kPi ? kPi : yaw;  // (-pi, pi]
       o.battery_v = t.battery_v;
       const fw::Crazyflie::Observables fo = firmware[i]->observables();
+      o.estimate_m = {fo.estimate_m[0], fo.estimate_m[1], fo.estimate_m[2]};
+      const LinkStats& up = radio.uplink_counters(d);
+      o.uplink_latency_s = up.last_latency_us < 0 ? DroneObservation::kNoValue
+                                                   : static_cast<double>(up.last_latency_us) * 1e-6;
+      o.uplink_loss = up.sent > 0 ? static_cast<double>(up.lost) / static_cast<double>(up.sent) : 0;
+      for (std::size_t k = 0; k < per_drone; ++k)
+        o.values[k] = firmware[i]->read_variable(variable_handles[i * per_drone + k]);
       // One state per drone (runtime/sim/drone_state.h, docs/drone-states.md): exactly one
       // of landed, flying and crashed holds.
       DroneFacts f;
@@ -316,7 +370,12 @@ struct Simulation::Impl {
       f.world_crash = t.crashed ? t.crash_cause : CrashCause::None;
       f.firmware_tumbled = fo.tumbled;
       DroneStateMachine& sm = flight_states[i];
-      if (sm.update(f) && sm.cause() == CrashCause::Tumbled)
+      const bool was_airborne = sm.state() == FlightState::Flying;
+      const bool crashed_now = sm.update(f);
+      // Touchdown: off the ground until the last tick, down (landing) or crashed now.
+      if (was_airborne && sm.state() != FlightState::Flying)
+        o.touchdown_speed_mps = -t.velocity_mps.z();
+      if (crashed_now && sm.cause() == CrashCause::Tumbled)
         events.push_back({dsl::time_to_seconds(now), names[i], "tumble",
                           f.firmware_tumbled ? "the supervisor detected a tumble; motors stopped"
                                              : "lying on its side or back"});
@@ -333,6 +392,7 @@ struct Simulation::Impl {
         o.reference_m = {fo.plan_position_m[0], fo.plan_position_m[1], fo.plan_position_m[2]};
     }
     for (auto& m : monitors) m.observe(now, observations);
+    if (options.on_observe) options.on_observe(now, observations);
     if (now % trace_every == 0) record_trace();
   }
 

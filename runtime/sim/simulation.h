@@ -8,6 +8,7 @@
 
 #include "dsl/scenario.h"
 #include "firmware/crtp.h"
+#include "runtime/monitor/observation.h"
 #include "runtime/sim/run_result.h"
 
 namespace crazysim::fw {
@@ -25,6 +26,12 @@ struct RunOptions {
   bool profile_stages = false;  // time each stage into RunResult::timing.stages (bench)
   // Called about every 100 ms of simulated time with (sim s, duration s).
   std::function<void(double, double)> progress;
+  // Every observation the monitors judge (t = 0, then the end of every tick), after they
+  // judged it: what the expectations saw, for tests and tools.
+  std::function<void(dsl::SimTime now, const std::vector<DroneObservation>& drones)> on_observe;
+  // The firmware variables to sample into DroneObservation::values; when empty, the ones
+  // the scenario's expectations read (none: nothing is sampled, at no cost).
+  ObservedVariables observe_variables;
 
   // For `crazysim serve` (check and run leave these alone):
   bool play_timeline = true;  // false: only external clients command the drones

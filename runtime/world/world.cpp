@@ -52,7 +52,6 @@ struct DroneSlot {
   double reach_m = 0;    // centre of mass to the farthest point of its contact spheres
   DroneTruth truth;
   bool frozen = false;  // numerical trouble: the body no longer moves
-  bool killed = false;
   dsl::SimTime below_brown_out_us = 0;  // how long the terminal voltage has been below it
   int q0 = 0, u0 = 0;                   // first q and u of the body in its partition's state
   SimTK::MobilizedBodyIndex body;
@@ -297,7 +296,13 @@ void World::set_battery_override(int drone, std::optional<double> voltage_v) {
   d.truth.battery_v = voltage_v ? *voltage_v : d.battery.voltage_v();
 }
 
-void World::kill(int drone) { impl_->fleet.drones.at(drone).killed = true; }
+void World::kill(int drone, dsl::SimTime now) {
+  DroneSlot& d = impl_->fleet.drones.at(drone);
+  if (d.truth.crashed) return;
+  d.truth.crashed = true;
+  d.truth.crash_cause = CrashCause::Killed;
+  impl_->events.push_back({now, drone, "kill", "motors stopped by a kill", -1});
+}
 
 void World::place(int drone, const Eigen::Vector3d& position_m,
                   const Eigen::Quaterniond& attitude) {
@@ -416,11 +421,6 @@ void World::step_partition(int pi) {
 
   for (int i = p.begin; i < p.end; ++i) {
     DroneSlot& d = impl.fleet.drones[i];
-    if (d.killed && !d.truth.crashed) {
-      d.truth.crashed = true;
-      d.truth.crash_cause = CrashCause::Killed;
-      p.events.push_back({impl.now, i, "kill", "motors stopped by a kill", -1});
-    }
     impl.compute_contacts(i, p.events);
     std::array<double, 4> motor_v{};
     const double vbat = d.truth.battery_v;

@@ -87,7 +87,9 @@ class World {
   // forced to `voltage_v` (nullopt: the cell model again); kill stops the motors for good.
   void set_motor_share(int drone, int motor, double share);
   void set_battery_override(int drone, std::optional<double> voltage_v);
-  void kill(int drone);
+  // Crashed at once (the state at `now` already shows it), with a "kill" event at `now`;
+  // a drone that had crashed already stays as it was.
+  void kill(int drone, dsl::SimTime now);
   // A hand sets the drone down at rest with this pose, as a person rights a drone that
   // crashed on its back (for crash-recovery tests and labs). A crash already reported by
   // the world (an impact, a collision, a kill) stays: the drone's motors stay stopped.

@@ -50,18 +50,20 @@ at 1 s: cf1.fault(motor: 2, thrust: 50 %)
   Timeline timeline(b.scenario, b.firmware);
   ASSERT_TRUE(timeline.unsupported().empty());
   std::vector<DueFault> faults;
-  timeline.fire_due(dsl::seconds_to_time(0.499), b.radio, faults);
+  timeline.fire_due(dsl::seconds_to_time(0.499), b.radio);
   EXPECT_TRUE(b.delivered(dsl::seconds_to_time(0.6)).empty());
-  timeline.fire_due(dsl::seconds_to_time(0.5), b.radio, faults);
+  timeline.fire_due(dsl::seconds_to_time(0.5), b.radio);
   const auto sent = b.delivered(dsl::seconds_to_time(0.6));
   ASSERT_EQ(sent.size(), 2u);
   EXPECT_EQ(sent[0], std::make_tuple(0, static_cast<int>(fw::CrtpPort::HighLevelCommander), 0));
   EXPECT_EQ(sent[1],
             std::make_tuple(1, static_cast<int>(fw::CrtpPort::Param), 2));  // write by TOC id
-  // Physics faults are not the ground station's to apply: they are handed to the tick,
-  // in timeline order, when due.
+  // Physics faults are not the ground station's to apply: the tick takes them, in
+  // timeline order, when due; fire_due never hands them out.
+  timeline.take_due_faults(dsl::seconds_to_time(0.999), faults);
   EXPECT_TRUE(faults.empty());
-  timeline.fire_due(dsl::seconds_to_time(1.0), b.radio, faults);
+  timeline.fire_due(dsl::seconds_to_time(1.0), b.radio);
+  timeline.take_due_faults(dsl::seconds_to_time(1.0), faults);
   ASSERT_EQ(faults.size(), 2u);
   EXPECT_EQ(faults[0].drone, 1);
   EXPECT_EQ(faults[0].fault.kind, dsl::Fault::Kind::Kill);
@@ -69,9 +71,10 @@ at 1 s: cf1.fault(motor: 2, thrust: 50 %)
   EXPECT_EQ(faults[1].fault.kind, dsl::Fault::Kind::Motor);
   EXPECT_EQ(faults[1].fault.motor, 2);
   EXPECT_DOUBLE_EQ(faults[1].fault.thrust_share, 0.5);
-  // Played once only.
+  // Taken once only.
   faults.clear();
-  timeline.fire_due(dsl::seconds_to_time(2.0), b.radio, faults);
+  timeline.fire_due(dsl::seconds_to_time(2.0), b.radio);
+  timeline.take_due_faults(dsl::seconds_to_time(2.0), faults);
   EXPECT_TRUE(faults.empty());
   EXPECT_TRUE(b.delivered(dsl::seconds_to_time(3.0)).empty());
 }

@@ -193,7 +193,7 @@ TEST(WorldEffects, AFailedMotorAndAKilledDrone) {
   s.hover(0);
   s.hover(1);
   s.w.set_motor_share(0, 0, 0.0);  // M1 (front right) gone: rolls right and pitches down
-  s.w.kill(1);
+  s.w.kill(1, 0);
   s.run(0.1);
   EXPECT_GT(s.w.truth(0).omega_body_rps.x(), 0.5);
   EXPECT_GT(s.w.truth(0).omega_body_rps.y(), 0.5);
