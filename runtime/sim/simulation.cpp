@@ -70,6 +70,9 @@ struct Simulation::Impl {
   // drone at start: variable_handles[drone * observed.size() + k].
   ObservedVariables observed;
   std::vector<fw::Crazyflie::VariableHandle> variable_handles;
+  // Per drone: what observe() reads of its firmware, sampled right after its tick in the
+  // parallel stage, while the drone's flight stack is still in the cache.
+  std::vector<fw::Crazyflie::Observables> firmware_seen;
   // The drones' apps (after `firmware`: destroyed before it).
   apps::FleetApps apps;
   dsl::SimTime now = 0;
@@ -140,6 +143,8 @@ struct Simulation::Impl {
         variable_handles.push_back(firmware[i]->find_variable(v.name, v.param));
       observations[i].values.assign(observed.size(), DroneObservation::kNoValue);
     }
+    firmware_seen.resize(firmware.size());
+    for (std::size_t i = 0; i < firmware.size(); ++i) sample_firmware(i);
     apply_due_faults();
     observe();
   }
@@ -267,6 +272,16 @@ struct Simulation::Impl {
     return s;
   }
 
+  // What the observation of drone i needs of its firmware, after its tick: nothing else
+  // touches the firmware before observe() runs.
+  void sample_firmware(std::size_t i) {
+    const fw::Crazyflie& cf = *firmware[i];
+    firmware_seen[i] = cf.observables();
+    const std::size_t n = observed.size();
+    for (std::size_t k = 0; k < n; ++k)
+      observations[i].values[k] = cf.read_variable(variable_handles[i * n + k]);
+  }
+
   // Firmware and physics of one partition: independent of every other partition.
   void run_partition(int p) {
     auto [begin, end] = world.partition_range(p);
@@ -279,6 +294,7 @@ struct Simulation::Impl {
       if (perfect[i]) cf.set_true_pose(perfect_pose(t));
       cf.tick(sense(i, t));
       apps.run_tasks(i);
+      sample_firmware(static_cast<std::size_t>(i));
       world.set_motor_pwm(i, cf.motor_pwm());
     }
     if (!options.profile_stages) {
@@ -338,7 +354,6 @@ struct Simulation::Impl {
   void observe() {
     constexpr double kPi = 3.14159265358979323846;
     const double tick_s = dsl::time_to_seconds(World::kStep);
-    const std::size_t per_drone = observed.size();
     for (std::size_t i = 0; i < observations.size(); ++i) {
       const int d = static_cast<int>(i);
       const DroneTruth& t = world.truth(d);
@@ -347,19 +362,23 @@ struct Simulation::Impl {
       if (now > 0) o.acceleration_mps2 = (t.velocity_mps - o.velocity_mps) / tick_s;
       o.position_m = t.position_m;
       o.velocity_mps = t.velocity_mps;
-      const Eigen::Matrix3d r = t.attitude.toRotationMatrix();
-      o.tilt_rad = std::acos(std::clamp(r(2, 2), -1.0, 1.0));
-      const double yaw = std::atan2(r(1, 0), r(0, 0));
+      // The three entries of the rotation matrix needed, as Eigen's toRotationMatrix
+      // computes them (the same bits), without the other six.
+      const Eigen::Quaterniond& q = t.attitude;
+      const double tx = 2 * q.x(), ty = 2 * q.y(), tz = 2 * q.z();
+      const double r22 = 1 - (tx * q.x() + ty * q.y());
+      const double r00 = 1 - (ty * q.y() + tz * q.z());
+      const double r10 = ty * q.x() + tz * q.w();
+      o.tilt_rad = std::acos(std::clamp(r22, -1.0, 1.0));
+      const double yaw = std::atan2(r10, r00);
       o.yaw_rad = yaw <= -kPi ? kPi : yaw;  // (-pi, pi]
       o.battery_v = t.battery_v;
-      const fw::Crazyflie::Observables fo = firmware[i]->observables();
+      const fw::Crazyflie::Observables& fo = firmware_seen[i];
       o.estimate_m = {fo.estimate_m[0], fo.estimate_m[1], fo.estimate_m[2]};
       const LinkStats& up = radio.uplink_counters(d);
       o.uplink_latency_s = up.last_latency_us < 0 ? DroneObservation::kNoValue
                                                    : static_cast<double>(up.last_latency_us) * 1e-6;
       o.uplink_loss = up.sent > 0 ? static_cast<double>(up.lost) / static_cast<double>(up.sent) : 0;
-      for (std::size_t k = 0; k < per_drone; ++k)
-        o.values[k] = firmware[i]->read_variable(variable_handles[i * per_drone + k]);
       // One state per drone (runtime/sim/drone_state.h, docs/drone-states.md): exactly one
       // of landed, flying and crashed holds.
       DroneFacts f;
