@@ -4,7 +4,8 @@
 // of a failed run (of every run with -v), a progress bar on a TTY, then the statistical
 // expectations judged over seed sweeps; writes JSON, JUnit and HTML reports and the
 // artifacts of failing runs. Exit: 2 when any run has errors (or the inputs are wrong),
-// else 1 when any run or statistical expectation fails, else 0; 3 on an internal error.
+// else 1 when any run or statistical expectation fails, else 5 when any run judged nothing
+// (no expectation, or none judged; unless --allow-empty), else 0; 3 on an internal error.
 #include <fmt/format.h>
 #include <unistd.h>
 
@@ -51,6 +52,7 @@ struct CheckArgs {
   bool verbose = false;
   bool quiet = false;
   bool syntax_only = false;  // load and judge the language only, fly nothing
+  bool allow_empty = false;  // a run that judges nothing does not make the exit code 5
 };
 
 // One run of the suite: a scenario to fly, or a file that did not load.
@@ -85,7 +87,8 @@ bool color_wanted() {
 // Loads every input file and turns it into jobs: one per variant in the shard (and of the
 // chosen variant); a file with errors is one job (its errors are shown once, by the shard
 // that owns (file, "")).
-bool collect_jobs(const CheckArgs& args, const Shard& shard, std::vector<Job>& jobs) {
+bool collect_jobs(const CheckArgs& args, const Shard& shard, std::vector<Job>& jobs,
+                  std::vector<rt::report::SyntaxCheck>& syntax) {
   ExpandedInputs inputs = expand_inputs(args.inputs);
   bool ok = inputs.errors.empty();
   for (const auto& e : inputs.errors) std::fprintf(stderr, "crazysim check: %s\n", e.c_str());
@@ -98,6 +101,12 @@ bool collect_jobs(const CheckArgs& args, const Shard& shard, std::vector<Job>& j
         std::fputs(dsl::format_diagnostic(d).c_str(), stderr);
     if (args.syntax_only) {
       if (!owns_file) continue;
+      rt::report::SyntaxCheck checked;
+      checked.file = file;
+      checked.ok = loaded.ok();
+      checked.variants = loaded.ok() ? static_cast<int>(loaded.variants.size()) : 0;
+      checked.diagnostics = loaded.diagnostics;
+      syntax.push_back(std::move(checked));
       if (loaded.ok())
         std::printf("%s: OK (syntax; %zu variant%s)\n", file.c_str(), loaded.variants.size(),
                     loaded.variants.size() == 1 ? "" : "s");
@@ -186,8 +195,15 @@ int check(const CheckArgs& args) {
     shard = *parsed;
   }
   std::vector<Job> jobs;
-  bool inputs_ok = collect_jobs(args, shard, jobs);
-  if (args.syntax_only) return inputs_ok ? 0 : 2;
+  std::vector<rt::report::SyntaxCheck> syntax;
+  bool inputs_ok = collect_jobs(args, shard, jobs, syntax);
+  if (args.syntax_only) {
+    // The lint alone, for editors and CI: per file, its verdict and diagnostics.
+    if (!args.json_path.empty() &&
+        !write_report(args.json_path, rt::report::syntax_json_report(syntax)))
+      return 2;
+    return inputs_ok ? 0 : 2;
+  }
 
   const int threads = args.threads > 0
                           ? args.threads
@@ -327,6 +343,8 @@ int check(const CheckArgs& args) {
   std::fputs(rt::report::statistics_lines(stats, style).c_str(), stdout);
   rt::report::SuiteOutcome outcome = rt::report::suite_outcome(results);
   outcome.other_error = !inputs_ok || !written;  // the summary must not say PASS then exit 2
+  outcome.allow_empty = args.allow_empty;
+  std::fputs(rt::report::empty_runs_line(outcome, style).c_str(), stdout);
   std::fputs(rt::report::summary_line(outcome, sim_s, wall_s, style).c_str(), stdout);
   if (internal) return 3;
   return outcome.exit_code();
@@ -357,7 +375,10 @@ void add_check_command(CLI::App& app, Runner& run) {
   cmd->add_flag("-v,--verbose", args->verbose, "Show the expectations of every run");
   cmd->add_flag("-q,--quiet", args->quiet, "No progress bar, no lines for passing runs");
   cmd->add_flag("--syntax", args->syntax_only,
-                "Only check the files (language and units; params and apps are checked in flight)");
+                "Only check the files (language and units; params and apps are checked in flight); "
+                "with --json, a lint report");
+  cmd->add_flag("--allow-empty", args->allow_empty,
+                "A run that judges nothing (no expectation, or none judged) does not exit 5");
   cmd->callback([&run, args] { run = [args] { return check(*args); }; });
 }
 

@@ -4,8 +4,8 @@
 // shards) is an error. The statistical expectations over seed sweeps are recomputed from
 // the merged runs (`check --shard` keeps each seed group on one shard, so each shard's
 // report judges them too, and the merged report says the same). Exit code: 2 on unreadable or
-// overlapping input, else that of the merged runs (2 any error, 1 any fail, statistical ones too,
-// 0).
+// overlapping input, else that of the merged runs, as `check` gives it (2 any error, 1 any
+// fail, statistical ones too, 5 any run that judged nothing unless --allow-empty, 0).
 #include <cstdio>
 #include <map>
 #include <memory>
@@ -18,6 +18,7 @@
 #include "runtime/report/junit_report.h"
 #include "runtime/report/run_order.h"
 #include "runtime/report/suite_outcome.h"
+#include "runtime/report/terminal_text.h"
 
 namespace crazysim::cli {
 namespace {
@@ -27,6 +28,7 @@ struct MergeOptions {
   std::string json_path;
   std::string junit_path;
   bool quiet = false;
+  bool allow_empty = false;
 };
 
 ExitCode merge(const MergeOptions& opt) {
@@ -74,9 +76,12 @@ ExitCode merge(const MergeOptions& opt) {
     return 2;
   }
   rep::SuiteOutcome outcome = rep::suite_outcome(runs);
-  if (!opt.quiet)
+  outcome.allow_empty = opt.allow_empty;
+  if (!opt.quiet) {
+    std::fputs(rep::empty_runs_line(outcome, {}).c_str(), stdout);
     std::printf("merged %zu report%s: %s\n", opt.inputs.size(), opt.inputs.size() == 1 ? "" : "s",
                 rep::outcome_line(outcome).c_str());
+  }
   return outcome.exit_code();
 }
 
@@ -90,6 +95,8 @@ void add_merge_command(CLI::App& app, Runner& run) {
   cmd->add_option("--json", opt->json_path, "Write the merged JSON report here");
   cmd->add_option("--junit", opt->junit_path, "Write a JUnit XML report of the merged runs here");
   cmd->add_flag("-q,--quiet", opt->quiet, "Print nothing but errors");
+  cmd->add_flag("--allow-empty", opt->allow_empty,
+                "A run that judged nothing (no expectation, or none judged) does not exit 5");
   cmd->callback([&run, opt] { run = [opt] { return merge(*opt); }; });
 }
 

@@ -12,6 +12,8 @@ const char* verdict_name(Verdict v) {
       return "xfail";
     case Verdict::Error:
       return "error";
+    case Verdict::Empty:
+      return "empty";
   }
   return "error";
 }

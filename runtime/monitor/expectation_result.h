@@ -9,8 +9,10 @@
 
 namespace crazysim::rt {
 
-enum class Verdict { Pass, Fail, XFail, Error };
-const char* verdict_name(Verdict v);  // "pass", "fail", "xfail", "error"
+// Empty is a run's verdict only: nothing was judged (no expectation, or every one vacuous),
+// which is not a pass (`check` exits 5 for it, as pytest does for no tests).
+enum class Verdict { Pass, Fail, XFail, Error, Empty };
+const char* verdict_name(Verdict v);  // "pass", "fail", "xfail", "error", "empty"
 
 struct ExpectationResult {
   std::string name;
@@ -27,6 +29,8 @@ struct ExpectationResult {
   // `verdict` is this seed's outcome and does not make the run fail.
   std::optional<double> seed_share;
   bool must_fail = false;  // `... fails`: xfail when it fails
+  // nothing was judged: every window the formula looked in was empty
+  bool vacuous = false;
   // Margin over time, decimated, for plots: (t s, margin).
   std::vector<std::pair<double, double>> margin_trace;
 };

@@ -23,7 +23,7 @@ h3{font-size:15px;margin:18px 0 6px}
 table{border-collapse:collapse;margin:6px 0}td,th{border:1px solid #ddd;padding:3px 8px;text-align:left;vertical-align:top}
 th{background:#f4f4f4}code{font-size:13px}
 .v{display:inline-block;padding:1px 8px;border-radius:3px;color:#fff;font-weight:600}
-.v-pass{background:#2a8a3a}.v-fail{background:#c62828}.v-xfail{background:#b06f00}.v-error{background:#6a1b9a}
+.v-pass{background:#2a8a3a}.v-fail{background:#c62828}.v-xfail{background:#b06f00}.v-error{background:#6a1b9a}.v-empty{background:#546e7a}
 .plots{display:flex;flex-wrap:wrap;gap:10px}.chart{border:1px solid #eee}
 .ct{font-size:13px;font-weight:600}.tk{font-size:10px;fill:#555}.al{font-size:11px;fill:#333}
 pre{background:#f7f7f7;padding:8px;overflow:auto}#script-errors{color:#b00;background:#fee}
@@ -586,7 +586,7 @@ std::string run_section(const RunResult& r, const HtmlLimits& lim, std::size_t i
 
 std::string html_report(const std::vector<RunResult>& runs, const HtmlLimits& limits) {
   auto order = report_order(runs);
-  int counts[4] = {0, 0, 0, 0};
+  int counts[5] = {0, 0, 0, 0, 0};
   for (const auto& r : runs) ++counts[static_cast<int>(r.verdict)];
   const std::vector<SeedStatistic> stats = seed_statistics(runs);
   std::string stats_counts;
@@ -603,10 +603,13 @@ std::string html_report(const std::vector<RunResult>& runs, const HtmlLimits& li
       std::string(kStyle) + "</style>\n</head>\n<body>\n" +
       "<pre id=\"script-errors\" hidden></pre>\n<script>" + kErrorHook + "</script>\n" +
       fmt::format(
-          "<h1>crazysim {} report</h1>\n<p>{} runs: {} pass, {} fail, {} error{}.</p>\n",
+          "<h1>crazysim {} report</h1>\n<p>{} runs: {} pass, {} fail, {} error{}{}.</p>\n",
           CRAZYSIM_VERSION, runs.size(),
           counts[static_cast<int>(Verdict::Pass)] + counts[static_cast<int>(Verdict::XFail)],
           counts[static_cast<int>(Verdict::Fail)], counts[static_cast<int>(Verdict::Error)],
+          counts[static_cast<int>(Verdict::Empty)] > 0
+              ? fmt::format(", {} empty (nothing judged)", counts[static_cast<int>(Verdict::Empty)])
+              : std::string(),
           stats_counts);
   s += "<table class=\"summary\"><tr><th>verdict</th><th>run</th><th>expectations</th><th>wall "
        "time</th></tr>\n";

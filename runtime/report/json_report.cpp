@@ -50,6 +50,7 @@ Json expectation_json(const ExpectationResult& e) {
   j["worst_drones"] = e.worst_drones;
   j["must_fail"] = e.must_fail;
   j["seed_share"] = fixed(e.seed_share, 6);
+  j["vacuous"] = e.vacuous;
   if (!e.note.empty()) j["note"] = e.note;
   return j;
 }
@@ -291,6 +292,13 @@ RunResult parse_run(const Json& j, const std::string& where, Reader& in) {
         in.fail(w + ": \"must_fail\" is not true or false");
     }
     if (e.is_object() && e.contains("seed_share")) x.seed_share = in.opt_num(e, "seed_share", w);
+    if (e.is_object() && e.contains("vacuous")) {
+      if (e["vacuous"].is_boolean())
+        x.vacuous = e["vacuous"].get<bool>();
+      else
+        in.fail(w + ": \"vacuous\" is not true or false");
+    }
+    if (x.verdict == Verdict::Empty) in.fail(w + ": \"empty\" is a run's verdict, not an expectation's");
     r.expectations.push_back(std::move(x));
   }
   const Json& events = in.array(j, "events", where);
@@ -369,6 +377,24 @@ std::string json_report(const std::vector<RunResult>& runs) {
   // Derived from the runs (a reader recomputes them): statistical expectations over seeds.
   root["statistics"] = Json::array();
   for (const auto& st : seed_statistics(runs)) root["statistics"].push_back(statistic_json(st));
+  return root.dump(2) + "\n";
+}
+
+std::string syntax_json_report(const std::vector<SyntaxCheck>& files) {
+  Json root;
+  root["schema"] = kJsonSchema;
+  root["crazysim"] = CRAZYSIM_VERSION;
+  root["mode"] = "syntax";
+  root["files"] = Json::array();
+  for (const SyntaxCheck& f : files) {
+    Json j;
+    j["file"] = f.file;
+    j["verdict"] = f.ok ? "ok" : "error";
+    j["variants"] = f.variants;
+    j["diagnostics"] = Json::array();
+    for (const auto& d : f.diagnostics) j["diagnostics"].push_back(diagnostic_json(d));
+    root["files"].push_back(std::move(j));
+  }
   return root.dump(2) + "\n";
 }
 

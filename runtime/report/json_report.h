@@ -7,7 +7,9 @@
 //    "satisfied", "required", "unit", "worst_margin", "worst_seed", "median_margin",
 //    "outcomes": [{"seed", "variant", "verdict", "margin"}]}]}
 // An expectation is {"name", "line", "text", "verdict", "margin", "unit", "worst_time_s",
-// "worst_drones", "must_fail", "seed_share"} ("seed_share" null unless `in P % of seeds`).
+// "worst_drones", "must_fail", "seed_share", "vacuous"} ("seed_share" null unless `in P % of
+// seeds`; "vacuous" true when nothing was judged). A run's verdict is "pass", "fail",
+// "error" or "empty" (nothing judged: no expectation, or every one vacuous).
 // "statistics" (runtime/report/seed_statistics.h) derive from the runs: a reader
 // recomputes them, so a merged report carries the statistics of all its shards' runs.
 // LINK = {"sent", "delivered", "retried", "lost", "latency_histogram_ms": [counts of
@@ -39,5 +41,18 @@ struct ParsedJsonReport {
 
 // Reads a report written by json_report (for `crazysim merge`). Never throws.
 ParsedJsonReport parse_json_report(const std::string& text);
+
+// One file as `check --syntax` judged it: loaded, nothing flown.
+struct SyntaxCheck {
+  std::string file;
+  bool ok = false;   // no error (warnings allowed)
+  int variants = 0;  // runs it would fly (0 when it has errors)
+  std::vector<dsl::Diagnostic> diagnostics;
+};
+
+// The lint report of `check --syntax --json`: {"schema": 1, "crazysim", "mode": "syntax",
+// "files": [{"file", "verdict": "ok"|"error", "variants", "diagnostics": [...]}]}, files
+// in the order checked, diagnostics as in a run report.
+std::string syntax_json_report(const std::vector<SyntaxCheck>& files);
 
 }  // namespace crazysim::rt::report

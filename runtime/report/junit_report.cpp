@@ -109,13 +109,13 @@ std::string junit_classname(const std::string& file, const std::string& variant)
 }
 
 std::string junit_report(const std::vector<RunResult>& runs) {
-  int tests = 0, failures = 0, errors = 0;
+  int tests = 0, failures = 0, errors = 0, skipped = 0;
   double wall = 0;
   std::string suites;
   for (std::size_t i : report_order(runs)) {
     const RunResult& r = runs[i];
     const std::string cls = escape_xml(junit_classname(r));
-    int t = 0, f = 0, e = 0;
+    int t = 0, f = 0, e = 0, s = 0;
     std::string cases;
     if (r.verdict == Verdict::Error) {
       std::string message =
@@ -133,15 +133,19 @@ std::string junit_report(const std::vector<RunResult>& runs) {
       ++e;
     }
     if (r.verdict != Verdict::Error && r.expectations.empty()) {
-      // Keeps a run without expectations visible in CI (it passes when it flew).
+      // Keeps a run without expectations visible in CI: skipped, it judged nothing.
       ++t;
-      if (r.verdict == Verdict::Fail) ++f;
+      std::string body = "/>";
+      if (r.verdict == Verdict::Fail) {
+        ++f;
+        body = ">\n      <failure message=\"the run failed\" type=\"fail\"/>\n    </testcase>";
+      } else if (r.verdict == Verdict::Empty) {
+        ++s;
+        body = ">\n      <skipped message=\"no expectations: nothing was judged\"/>\n    </testcase>";
+      }
       cases += fmt::format(
           "    <testcase classname=\"{}\" name=\"(run)\" file=\"{}\" time=\"0\"{}\n", cls,
-          escape_xml(r.file),
-          r.verdict == Verdict::Fail
-              ? ">\n      <failure message=\"the run failed\" type=\"fail\"/>\n    </testcase>"
-              : "/>");
+          escape_xml(r.file), body);
     }
     for (const auto& x : r.expectations) {
       ++t;
@@ -167,6 +171,13 @@ std::string junit_report(const std::vector<RunResult>& runs) {
                 "      <failure message=\"{}\" type=\"fail\">{}:{}: expect {}\n{}</failure>\n",
                 escape_xml(msg), escape_xml(r.file), x.line, escape_xml(x.text), escape_xml(msg)) +
             "    </testcase>\n";
+      } else if (x.vacuous) {
+        // Not a pass: nothing was judged (every window it looked in was empty).
+        ++s;
+        cases += head + ">\n" +
+                 fmt::format("      <skipped message=\"nothing was judged{}\"/>\n",
+                             x.note.empty() ? "" : ": " + escape_xml(x.note)) +
+                 "    </testcase>\n";
       } else if (x.verdict == Verdict::XFail) {
         cases += head + ">\n" +
                  fmt::format("      <system-out>xfail: fails as declared; {}</system-out>\n",
@@ -185,7 +196,7 @@ std::string junit_report(const std::vector<RunResult>& runs) {
     if (r.events.size() > kMaxEventsShown)
       out_text += fmt::format("... {} more events\n", r.events.size() - kMaxEventsShown);
     suites += fmt::format(
-        "  <testsuite name=\"{}\" tests=\"{}\" failures=\"{}\" errors=\"{}\" skipped=\"0\" "
+        "  <testsuite name=\"{}\" tests=\"{}\" failures=\"{}\" errors=\"{}\" skipped=\"{}\" "
         "time=\"{:.3f}\">\n"
         "    <properties>\n"
         "      <property name=\"file\" value=\"{}\"/>\n"
@@ -194,7 +205,7 @@ std::string junit_report(const std::vector<RunResult>& runs) {
         "      <property name=\"verdict\" value=\"{}\"/>\n"
         "      <property name=\"sim_time_s\" value=\"{}\"/>\n"
         "    </properties>\n{}",
-        escape_xml(run_label(r)), t, f, e, r.timing.wall_s, escape_xml(r.file),
+        escape_xml(run_label(r)), t, f, e, s, r.timing.wall_s, escape_xml(r.file),
         escape_xml(r.variant), r.seed, verdict_text(r.verdict), short_number(r.sim_time_s, 6),
         cases);
     if (!out_text.empty()) suites += "    <system-out>" + escape_xml(out_text) + "</system-out>\n";
@@ -202,14 +213,17 @@ std::string junit_report(const std::vector<RunResult>& runs) {
     tests += t;
     failures += f;
     errors += e;
+    skipped += s;
     wall += r.timing.wall_s;
   }
   suites += statistics_suites(runs, tests, failures);
   return fmt::format(
       "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-      "<testsuites name=\"crazysim\" tests=\"{}\" failures=\"{}\" errors=\"{}\" time=\"{:.3f}\">\n"
+      "<testsuites name=\"crazysim\" tests=\"{}\" failures=\"{}\" errors=\"{}\"{} "
+      "time=\"{:.3f}\">\n"
       "{}</testsuites>\n",
-      tests, failures, errors, wall, suites);
+      tests, failures, errors, skipped > 0 ? fmt::format(" skipped=\"{}\"", skipped) : "",
+      wall, suites);
 }
 
 }  // namespace crazysim::rt::report

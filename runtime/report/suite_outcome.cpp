@@ -18,7 +18,10 @@ SuiteOutcome suite_outcome(const std::vector<RunResult>& runs) {
       ++o.error;
     else if (r.verdict == Verdict::Fail)
       ++o.fail;
-    else
+    else if (r.verdict == Verdict::Empty) {
+      ++o.empty;
+      o.empty_runs.push_back(run_label(r));
+    } else
       ++o.pass;
   }
   for (const auto& s : seed_statistics(runs)) {
@@ -31,9 +34,10 @@ SuiteOutcome suite_outcome(const std::vector<RunResult>& runs) {
 }
 
 std::string outcome_line(const SuiteOutcome& o) {
-  int n = o.pass + o.fail + o.error;
+  int n = o.pass + o.fail + o.error + o.empty;
   std::string line = fmt::format("{} run{}: {} pass, {} fail, {} error", n, n == 1 ? "" : "s",
                                  o.pass, o.fail, o.error);
+  if (o.empty > 0) line += fmt::format(", {} empty", o.empty);
   if (o.stat_pass + o.stat_fail > 0)
     line += fmt::format("; {} over seeds: {} pass, {} fail", o.stat_pass + o.stat_fail, o.stat_pass,
                         o.stat_fail);

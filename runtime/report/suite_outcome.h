@@ -1,6 +1,7 @@
 // What a set of runs adds up to: counts per verdict, the statistical expectations over
 // seed sweeps (runtime/report/seed_statistics.h), and the exit code of the command
-// (2 when any run has errors, else 1 when any run or statistical expectation fails, else 0).
+// (2 when any run has errors, else 1 when any run or statistical expectation fails, else 5
+// when any run judged nothing and empty runs are not allowed, else 0).
 #pragma once
 
 #include <string>
@@ -12,17 +13,26 @@ namespace crazysim::rt::report {
 
 struct SuiteOutcome {
   int pass = 0, fail = 0, error = 0;  // runs (an all-xfail run counts as pass)
-  int stat_pass = 0, stat_fail = 0;   // statistical expectations (xfail counts as pass)
+  int empty = 0;                      // runs that judged nothing (Verdict::Empty)
+  std::vector<std::string> empty_runs;  // their labels (run_label), in the order given
+  int stat_pass = 0, stat_fail = 0;     // statistical expectations (xfail counts as pass)
+  bool allow_empty = false;             // --allow-empty: empty runs do not make it exit 5
   // An error outside the runs, already printed: an input that names no scenario (an empty
   // folder, a glob matching nothing), an unknown --variant, a report that was not written.
   bool other_error = false;
-  int exit_code() const { return (error || other_error) ? 2 : (fail || stat_fail) ? 1 : 0; }
+  // pytest's code for "no tests ran": a suite that judged nothing somewhere is not a pass.
+  static constexpr int kExitEmpty = 5;
+  int exit_code() const {
+    if (error || other_error) return 2;
+    if (fail || stat_fail) return 1;
+    return empty > 0 && !allow_empty ? kExitEmpty : 0;
+  }
 };
 
 SuiteOutcome suite_outcome(const std::vector<RunResult>& runs);
 
-// "12 runs: 10 pass, 1 fail, 1 error", then "; 2 over seeds: 1 pass, 1 fail" when there are
-// statistical expectations.
+// "12 runs: 10 pass, 1 fail, 1 error" (", 2 empty" when some judged nothing), then
+// "; 2 over seeds: 1 pass, 1 fail" when there are statistical expectations.
 std::string outcome_line(const SuiteOutcome& o);
 
 // Writes `text` to `path`, replacing it; false with a message in `error` on failure.

@@ -20,15 +20,14 @@ const char* verdict_color(Verdict v) {
       return "\033[33m";
     case Verdict::Error:
       return "\033[35m";
+    case Verdict::Empty:
+      return "\033[36m";
   }
   return "";
 }
 
 std::string verdict_word(Verdict v, bool upper) {
-  std::string w = v == Verdict::Pass    ? "pass"
-                  : v == Verdict::Fail  ? "fail"
-                  : v == Verdict::XFail ? "xfail"
-                                        : "error";
+  std::string w = verdict_name(v);
   if (upper)
     std::transform(w.begin(), w.end(), w.begin(), [](unsigned char c) { return std::toupper(c); });
   return w;
@@ -56,14 +55,19 @@ std::string run_line(const RunResult& r, const TerminalStyle& style) {
   if (r.verdict == Verdict::Error && r.expectations.empty() && r.sim_time_s == 0)
     return fmt::format("{}: {} (the scenario has errors)\n", label,
                        paint(verdict_word(r.verdict, true), r.verdict, style));
-  return fmt::format(
-      "{}: {} ({} expectation{}, {:.1f} s simulated in {:.2f} s, {:.1f}x real time)\n", label,
-      paint(verdict_word(r.verdict, true), r.verdict, style), r.expectations.size(),
-      r.expectations.size() == 1 ? "" : "s", r.sim_time_s, r.timing.wall_s, r.timing.rtf);
+  // What was judged: "4 expectations", and for a run that judged nothing, why.
+  const std::size_t n = r.expectations.size();
+  std::string judged = n == 0 ? "no expectations"
+                              : fmt::format("{} expectation{}", n, n == 1 ? "" : "s");
+  if (r.verdict == Verdict::Empty && n > 0) judged += ", none judged";
+  return fmt::format("{}: {} ({}, {:.1f} s simulated in {:.2f} s, {:.1f}x real time)\n", label,
+                     paint(verdict_word(r.verdict, true), r.verdict, style), judged,
+                     r.sim_time_s, r.timing.wall_s, r.timing.rtf);
 }
 
 std::string detail_lines(const RunResult& r, const TerminalStyle& style) {
-  bool show = style.verbose || r.verdict == Verdict::Fail || r.verdict == Verdict::Error;
+  bool show = style.verbose || r.verdict == Verdict::Fail || r.verdict == Verdict::Error ||
+              r.verdict == Verdict::Empty;
   if (!show) return "";
   std::string out;
   for (const auto& e : r.expectations) {
@@ -82,6 +86,7 @@ std::string detail_lines(const RunResult& r, const TerminalStyle& style) {
       line += ")";
     }
     if (!e.note.empty()) line += "  " + e.note;
+    if (e.vacuous && e.note.empty()) line += "  nothing was judged (vacuous)";
     if (e.seed_share) line += "  [this seed; judged " + share_text(*e.seed_share) + "]";
     out += line + "\n";
   }
@@ -134,19 +139,37 @@ std::string summary_line(int pass, int fail, int error, double sim_s, double wal
 
 std::string summary_line(const SuiteOutcome& o, double sim_s, double wall_s,
                          const TerminalStyle& style) {
-  int n = o.pass + o.fail + o.error;
-  Verdict overall = (o.error || o.other_error) ? Verdict::Error
-                    : (o.fail || o.stat_fail)  ? Verdict::Fail
-                                               : Verdict::Pass;
+  int n = o.pass + o.fail + o.error + o.empty;
+  const int code = o.exit_code();
+  Verdict overall = code == 2                         ? Verdict::Error
+                    : code == 1                       ? Verdict::Fail
+                    : code == SuiteOutcome::kExitEmpty ? Verdict::Empty
+                                                       : Verdict::Pass;
   std::string stats;
   if (o.stat_pass + o.stat_fail > 0)
     stats = fmt::format("; {} over seeds: {} pass, {} fail", o.stat_pass + o.stat_fail, o.stat_pass,
                         o.stat_fail);
   if (o.other_error) stats += "; errors above";
+  const std::string empty = o.empty > 0 ? fmt::format(", {} empty", o.empty) : "";
   return fmt::format(
-      "{} run{}: {} pass, {} fail, {} error{}; {:.1f} s simulated in {:.2f} s -> {}\n", n,
-      n == 1 ? "" : "s", o.pass, o.fail, o.error, stats, sim_s, wall_s,
+      "{} run{}: {} pass, {} fail, {} error{}{}; {:.1f} s simulated in {:.2f} s -> {}\n", n,
+      n == 1 ? "" : "s", o.pass, o.fail, o.error, empty, stats, sim_s, wall_s,
       paint(verdict_word(overall, true), overall, style));
+}
+
+std::string empty_runs_line(const SuiteOutcome& o, const TerminalStyle& style) {
+  if (o.empty_runs.empty()) return "";
+  std::string list;
+  for (std::size_t i = 0; i < o.empty_runs.size(); ++i)
+    list += (i ? ", " : "") + o.empty_runs[i];
+  const std::size_t n = o.empty_runs.size();
+  const char* consequence =
+      o.allow_empty                                ? "allowed by --allow-empty"
+      : o.exit_code() == SuiteOutcome::kExitEmpty ? "exit 5 unless --allow-empty"
+                                                   : "not a pass; the errors or failures decide the exit code";
+  return fmt::format("{} {} judged nothing (no expectation, or none judged; {}): {}\n",
+                     paint(std::to_string(n), Verdict::Empty, style), n == 1 ? "run" : "runs",
+                     consequence, list);
 }
 
 }  // namespace crazysim::rt::report

@@ -37,8 +37,13 @@ std::string statistics_lines(const std::vector<SeedStatistic>& stats, const Term
 std::string summary_line(int pass, int fail, int error, double sim_s, double wall_s,
                          const TerminalStyle& style);
 // With statistical expectations: "...; 2 over seeds: 1 pass, 1 fail; ..." (and they count
-// in the overall verdict).
+// in the overall verdict). The overall word follows the exit code: ERROR (2), FAIL (1),
+// EMPTY (5), PASS (0).
 std::string summary_line(const SuiteOutcome& o, double sim_s, double wall_s,
                          const TerminalStyle& style);
+
+// Before the summary, when runs judged nothing: "2 runs judged nothing (no expectation, or
+// none judged): a.scn, b.scn [x=1]" and what it means for the exit code; "" otherwise.
+std::string empty_runs_line(const SuiteOutcome& o, const TerminalStyle& style);
 
 }  // namespace crazysim::rt::report

@@ -6,7 +6,7 @@ namespace crazysim::rt::report {
 const char* verdict_text(Verdict v) { return verdict_name(v); }
 
 std::optional<Verdict> parse_verdict(const std::string& text) {
-  for (Verdict v : {Verdict::Pass, Verdict::Fail, Verdict::XFail, Verdict::Error})
+  for (Verdict v : {Verdict::Pass, Verdict::Fail, Verdict::XFail, Verdict::Error, Verdict::Empty})
     if (text == verdict_text(v)) return v;
   return std::nullopt;
 }

@@ -8,7 +8,7 @@
 
 namespace crazysim::rt::report {
 
-// "pass", "fail", "xfail", "error".
+// "pass", "fail", "xfail", "error", "empty" (a run that judged nothing).
 const char* verdict_text(Verdict v);
 
 // The verdict spelled `text`, or none.

@@ -141,6 +141,7 @@ int serve(const ServeOptions& options) {
   switch (result.verdict) {
     case Verdict::Pass:
     case Verdict::XFail:
+    case Verdict::Empty:  // serving a scenario without expectations is what serve is for
       return 0;
     case Verdict::Fail:
       return 1;

@@ -479,12 +479,16 @@ RunResult Simulation::result() const {
   r.separation_trace = sim.separation_trace;
   r.timing.stages = sim.stages;
   r.verdict = Verdict::Pass;
+  bool judged = false;
   for (const auto& mon : sim.monitors) {
     r.expectations.push_back(mon.result());
     // A statistical expectation is judged over the seeds of its sweep, not per run.
     const ExpectationResult& e = r.expectations.back();
     if (e.verdict == Verdict::Fail && !e.seed_share) r.verdict = Verdict::Fail;
+    judged = judged || !e.vacuous;
   }
+  // Nothing judged is not a pass (docs/verification.md): no expectation, or all vacuous.
+  if (r.verdict == Verdict::Pass && !judged) r.verdict = Verdict::Empty;
   for (const auto& d : sim.diagnostics)
     if (d.severity == dsl::Diagnostic::Severity::Error) r.verdict = Verdict::Error;
   for (std::size_t i = 0; i < sim.firmware.size(); ++i) {
