@@ -298,7 +298,8 @@ RunResult parse_run(const Json& j, const std::string& where, Reader& in) {
       else
         in.fail(w + ": \"vacuous\" is not true or false");
     }
-    if (x.verdict == Verdict::Empty) in.fail(w + ": \"empty\" is a run's verdict, not an expectation's");
+    if (x.verdict == Verdict::Empty)
+      in.fail(w + ": \"empty\" is a run's verdict, not an expectation's");
     r.expectations.push_back(std::move(x));
   }
   const Json& events = in.array(j, "events", where);

@@ -141,11 +141,12 @@ std::string junit_report(const std::vector<RunResult>& runs) {
         body = ">\n      <failure message=\"the run failed\" type=\"fail\"/>\n    </testcase>";
       } else if (r.verdict == Verdict::Empty) {
         ++s;
-        body = ">\n      <skipped message=\"no expectations: nothing was judged\"/>\n    </testcase>";
+        body =
+            ">\n      <skipped message=\"no expectations: nothing was judged\"/>\n    </testcase>";
       }
-      cases += fmt::format(
-          "    <testcase classname=\"{}\" name=\"(run)\" file=\"{}\" time=\"0\"{}\n", cls,
-          escape_xml(r.file), body);
+      cases +=
+          fmt::format("    <testcase classname=\"{}\" name=\"(run)\" file=\"{}\" time=\"0\"{}\n",
+                      cls, escape_xml(r.file), body);
     }
     for (const auto& x : r.expectations) {
       ++t;
@@ -222,8 +223,8 @@ std::string junit_report(const std::vector<RunResult>& runs) {
       "<testsuites name=\"crazysim\" tests=\"{}\" failures=\"{}\" errors=\"{}\"{} "
       "time=\"{:.3f}\">\n"
       "{}</testsuites>\n",
-      tests, failures, errors, skipped > 0 ? fmt::format(" skipped=\"{}\"", skipped) : "",
-      wall, suites);
+      tests, failures, errors, skipped > 0 ? fmt::format(" skipped=\"{}\"", skipped) : "", wall,
+      suites);
 }
 
 }  // namespace crazysim::rt::report

@@ -12,8 +12,8 @@
 namespace crazysim::rt::report {
 
 struct SuiteOutcome {
-  int pass = 0, fail = 0, error = 0;  // runs (an all-xfail run counts as pass)
-  int empty = 0;                      // runs that judged nothing (Verdict::Empty)
+  int pass = 0, fail = 0, error = 0;    // runs (an all-xfail run counts as pass)
+  int empty = 0;                        // runs that judged nothing (Verdict::Empty)
   std::vector<std::string> empty_runs;  // their labels (run_label), in the order given
   int stat_pass = 0, stat_fail = 0;     // statistical expectations (xfail counts as pass)
   bool allow_empty = false;             // --allow-empty: empty runs do not make it exit 5

@@ -57,12 +57,12 @@ std::string run_line(const RunResult& r, const TerminalStyle& style) {
                        paint(verdict_word(r.verdict, true), r.verdict, style));
   // What was judged: "4 expectations", and for a run that judged nothing, why.
   const std::size_t n = r.expectations.size();
-  std::string judged = n == 0 ? "no expectations"
-                              : fmt::format("{} expectation{}", n, n == 1 ? "" : "s");
+  std::string judged =
+      n == 0 ? "no expectations" : fmt::format("{} expectation{}", n, n == 1 ? "" : "s");
   if (r.verdict == Verdict::Empty && n > 0) judged += ", none judged";
   return fmt::format("{}: {} ({}, {:.1f} s simulated in {:.2f} s, {:.1f}x real time)\n", label,
-                     paint(verdict_word(r.verdict, true), r.verdict, style), judged,
-                     r.sim_time_s, r.timing.wall_s, r.timing.rtf);
+                     paint(verdict_word(r.verdict, true), r.verdict, style), judged, r.sim_time_s,
+                     r.timing.wall_s, r.timing.rtf);
 }
 
 std::string detail_lines(const RunResult& r, const TerminalStyle& style) {
@@ -141,8 +141,8 @@ std::string summary_line(const SuiteOutcome& o, double sim_s, double wall_s,
                          const TerminalStyle& style) {
   int n = o.pass + o.fail + o.error + o.empty;
   const int code = o.exit_code();
-  Verdict overall = code == 2                         ? Verdict::Error
-                    : code == 1                       ? Verdict::Fail
+  Verdict overall = code == 2                          ? Verdict::Error
+                    : code == 1                        ? Verdict::Fail
                     : code == SuiteOutcome::kExitEmpty ? Verdict::Empty
                                                        : Verdict::Pass;
   std::string stats;
@@ -160,13 +160,12 @@ std::string summary_line(const SuiteOutcome& o, double sim_s, double wall_s,
 std::string empty_runs_line(const SuiteOutcome& o, const TerminalStyle& style) {
   if (o.empty_runs.empty()) return "";
   std::string list;
-  for (std::size_t i = 0; i < o.empty_runs.size(); ++i)
-    list += (i ? ", " : "") + o.empty_runs[i];
+  for (std::size_t i = 0; i < o.empty_runs.size(); ++i) list += (i ? ", " : "") + o.empty_runs[i];
   const std::size_t n = o.empty_runs.size();
-  const char* consequence =
-      o.allow_empty                                ? "allowed by --allow-empty"
-      : o.exit_code() == SuiteOutcome::kExitEmpty ? "exit 5 unless --allow-empty"
-                                                   : "not a pass; the errors or failures decide the exit code";
+  const char* consequence = o.allow_empty ? "allowed by --allow-empty"
+                            : o.exit_code() == SuiteOutcome::kExitEmpty
+                                ? "exit 5 unless --allow-empty"
+                                : "not a pass; the errors or failures decide the exit code";
   return fmt::format("{} {} judged nothing (no expectation, or none judged; {}): {}\n",
                      paint(std::to_string(n), Verdict::Empty, style), n == 1 ? "run" : "runs",
                      consequence, list);

@@ -377,7 +377,7 @@ struct Simulation::Impl {
       o.estimate_m = {fo.estimate_m[0], fo.estimate_m[1], fo.estimate_m[2]};
       const LinkStats& up = radio.uplink_counters(d);
       o.uplink_latency_s = up.last_latency_us < 0 ? DroneObservation::kNoValue
-                                                   : static_cast<double>(up.last_latency_us) * 1e-6;
+                                                  : static_cast<double>(up.last_latency_us) * 1e-6;
       o.uplink_loss = up.sent > 0 ? static_cast<double>(up.lost) / static_cast<double>(up.sent) : 0;
       // One state per drone (runtime/sim/drone_state.h, docs/drone-states.md): exactly one
       // of landed, flying and crashed holds.

@@ -51,7 +51,7 @@ struct DroneSlot {
   ContactLoads contact;  // from other drones and obstacles' sides, for the coming step
   double reach_m = 0;    // centre of mass to the farthest point of its contact spheres
   DroneTruth truth;
-  bool frozen = false;  // numerical trouble: the body no longer moves
+  bool frozen = false;                  // numerical trouble: the body no longer moves
   dsl::SimTime below_brown_out_us = 0;  // how long the terminal voltage has been below it
   int q0 = 0, u0 = 0;                   // first q and u of the body in its partition's state
   SimTK::MobilizedBodyIndex body;

@@ -67,7 +67,8 @@ TEST_P(DocsExamples, EveryScnBlockRunsAsPrinted) {
       const std::string file = "L" + std::to_string(b.line) + ".scn";
       if (is_whole(b.text)) {
         write_file(dir + "/" + file, b.text);
-        CommandResult r = run_in(dir, "crazysim check -j 2 " + file);
+        // A language example need not judge anything; what it expects must hold.
+        CommandResult r = run_in(dir, "crazysim check -j 2 --allow-empty " + file);
         EXPECT_EQ(r.exit_code, 0) << where << ": this whole scenario must pass as printed\n"
                                   << r.output;
       } else {
