@@ -34,9 +34,10 @@ TEST(JsonReport, HasTheSchemaOfIssue6InOrder) {
   const Json& e = s["expectations"][0];
   keys.clear();
   for (auto& [k, v] : e.items()) keys.push_back(k);
-  EXPECT_EQ(keys,
-            (std::vector<std::string>{"name", "line", "text", "verdict", "margin", "unit",
-                                      "worst_time_s", "worst_drones", "must_fail", "seed_share"}));
+  EXPECT_EQ(keys, (std::vector<std::string>{"name", "line", "text", "verdict", "margin", "unit",
+                                            "worst_time_s", "worst_drones", "must_fail",
+                                            "seed_share", "vacuous"}));
+  EXPECT_EQ(e["vacuous"], false);
   EXPECT_TRUE(e["seed_share"].is_null());
   EXPECT_EQ(s["expectations"][2]["must_fail"], true);
   EXPECT_DOUBLE_EQ(e["margin"].get<double>(), -0.042123);  // rounded to 1e-6
@@ -180,6 +181,60 @@ TEST(JsonReport, BadReportsGiveAMessageNotACrash) {
           "timing":{"wall_s":0,"rtf":0}}]})")
           .error;
   EXPECT_NE(counts.find("radio[0].uplink: \"sent\" is not a count"), std::string::npos) << counts;
+}
+
+// A run that judged nothing is "empty"; a vacuous expectation says so; both survive merge.
+TEST(JsonReport, EmptyRunsAndVacuousExpectationsSurviveParsing) {
+  RunResult r = sample_run();
+  r.verdict = Verdict::Empty;
+  for (auto& e : r.expectations) {
+    e.verdict = Verdict::Pass;
+    e.vacuous = true;
+  }
+  const std::string text = json_report({r});
+  Json j = Json::parse(text);
+  EXPECT_EQ(j["scenarios"][0]["verdict"], "empty");
+  EXPECT_EQ(j["scenarios"][0]["expectations"][1]["vacuous"], true);
+  ParsedJsonReport parsed = parse_json_report(text);
+  ASSERT_EQ(parsed.error, "");
+  EXPECT_EQ(parsed.runs[0].verdict, Verdict::Empty);
+  EXPECT_TRUE(parsed.runs[0].expectations[1].vacuous);
+  EXPECT_EQ(json_report(parsed.runs), text);
+  // Older reports, without "vacuous": nothing was vacuous.
+  j["scenarios"][0]["expectations"][1].erase("vacuous");
+  parsed = parse_json_report(j.dump());
+  ASSERT_EQ(parsed.error, "");
+  EXPECT_FALSE(parsed.runs[0].expectations[1].vacuous);
+  // "empty" is a run's verdict only.
+  j["scenarios"][0]["expectations"][1]["verdict"] = "empty";
+  EXPECT_NE(parse_json_report(j.dump()).error.find("a run's verdict"), std::string::npos);
+}
+
+TEST(JsonReport, TheSyntaxLintHasAVerdictAndDiagnosticsPerFile) {
+  SyntaxCheck good{"a.scn", true, 3, {}};
+  SyntaxCheck bad{"b.scn", false, 0, {}};
+  dsl::Diagnostic d;
+  d.file = "b.scn";
+  d.where.line = 2;
+  d.where.col = 10;
+  d.where.end_col = 14;
+  d.message = "expected a time";
+  d.help = "write `12 s`";
+  d.source_line = "duration 12 m";
+  bad.diagnostics.push_back(d);
+  Json j = Json::parse(syntax_json_report({good, bad}));
+  std::vector<std::string> top;
+  for (auto& [k, v] : j.items()) top.push_back(k);
+  EXPECT_EQ(top, (std::vector<std::string>{"schema", "crazysim", "mode", "files"}));
+  EXPECT_EQ(j["mode"], "syntax");
+  ASSERT_EQ(j["files"].size(), 2u);
+  EXPECT_EQ(j["files"][0], Json::parse(R"({"file": "a.scn", "verdict": "ok", "variants": 3,
+                                          "diagnostics": []})"));
+  EXPECT_EQ(j["files"][1]["verdict"], "error");
+  EXPECT_EQ(j["files"][1]["diagnostics"][0],
+            Json::parse(R"({"severity": "error", "file": "b.scn", "line": 2, "col": 10,
+                            "end_col": 14, "message": "expected a time", "help": "write `12 s`",
+                            "source_line": "duration 12 m"})"));
 }
 
 }  // namespace

@@ -93,5 +93,37 @@ TEST(JunitReport, OneTestcasePerStatisticalExpectation) {
   EXPECT_EQ(count(xml, "<failure"), 1);
 }
 
+// Nothing judged is no pass in CI either: skipped, the run and each vacuous expectation.
+TEST(JunitReport, EmptyRunsAndVacuousExpectationsAreSkipped) {
+  RunResult none = sample_run("s/none.scn");
+  none.verdict = Verdict::Empty;
+  none.expectations.clear();
+  RunResult vacuous = sample_run("s/vacuous.scn");
+  vacuous.verdict = Verdict::Pass;
+  vacuous.expectations.resize(2);
+  vacuous.expectations[1].verdict = Verdict::Pass;
+  vacuous.expectations[1].vacuous = true;
+  vacuous.expectations[0].verdict = Verdict::Pass;
+  std::string x = junit_report({none, vacuous});
+  EXPECT_NE(x.find("<testsuites name=\"crazysim\" tests=\"3\" failures=\"0\" errors=\"0\" "
+                   "skipped=\"2\""),
+            std::string::npos)
+      << x;
+  EXPECT_NE(x.find("name=\"(run)\" file=\"s/none.scn\" time=\"0\">\n      <skipped "
+                   "message=\"no expectations: nothing was judged\"/>"),
+            std::string::npos)
+      << x;
+  EXPECT_NE(x.find("<property name=\"verdict\" value=\"empty\"/>"), std::string::npos);
+  EXPECT_NE(x.find("name=\"low\" file=\"s/vacuous.scn\" line=\"13\" time=\"0\">\n      "
+                   "<skipped message=\"nothing was judged\"/>"),
+            std::string::npos)
+      << x;
+  // Without skips, the top element is as it always was.
+  EXPECT_NE(
+      junit_report({sample_run()})
+          .find("<testsuites name=\"crazysim\" tests=\"3\" failures=\"1\" errors=\"0\" time="),
+      std::string::npos);
+}
+
 }  // namespace
 }  // namespace crazysim::rt::report

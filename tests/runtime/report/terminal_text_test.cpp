@@ -67,6 +67,53 @@ TEST(TerminalText, AnErrorOutsideTheRunsIsNoPass) {
   EXPECT_EQ(o.exit_code(), 2);
 }
 
+TEST(TerminalText, ARunThatJudgedNothingIsEmptyNotPass) {
+  rt::RunResult r = sample_run("s/none.scn");
+  r.verdict = rt::Verdict::Empty;
+  r.expectations.clear();
+  r.events.clear();
+  EXPECT_EQ(run_line(r, {}),
+            "s/none.scn: EMPTY (no expectations, 10.0 s simulated in 1.23 s, 8.1x real time)\n");
+  r = sample_run("s/vacuous.scn");
+  r.verdict = rt::Verdict::Empty;
+  r.events.clear();
+  for (auto& e : r.expectations) {
+    e.verdict = rt::Verdict::Pass;
+    e.vacuous = true;
+  }
+  EXPECT_NE(run_line(r, {}).find(": EMPTY (3 expectations, none judged, "), std::string::npos);
+  // Its expectations are shown, as under a failed run, each saying why.
+  const std::string d = detail_lines(r, {});
+  EXPECT_NE(d.find("s/vacuous.scn:13: pass  low: altitude(cf) <= 2 m  margin +0.900 m at 5.000 s "
+                   "(cf2)  nothing was judged (vacuous)\n"),
+            std::string::npos)
+      << d;
+  TerminalStyle color;
+  color.color = true;
+  EXPECT_NE(run_line(r, color).find("\033[36m\033[1mEMPTY\033[0m"), std::string::npos);
+}
+
+TEST(TerminalText, TheSummaryOfASuiteWithEmptyRuns) {
+  SuiteOutcome o;
+  o.pass = 2;
+  o.empty = 2;
+  o.empty_runs = {"s/a.scn", "s/b.scn [x=1]"};
+  EXPECT_EQ(empty_runs_line(o, {}),
+            "2 runs judged nothing (no expectation, or none judged; exit 5 unless --allow-empty): "
+            "s/a.scn, s/b.scn [x=1]\n");
+  EXPECT_EQ(summary_line(o, 4, 1, {}),
+            "4 runs: 2 pass, 0 fail, 0 error, 2 empty; 4.0 s simulated in 1.00 s -> EMPTY\n");
+  o.allow_empty = true;
+  EXPECT_NE(empty_runs_line(o, {}).find("; allowed by --allow-empty): "), std::string::npos);
+  EXPECT_NE(summary_line(o, 4, 1, {}).find("-> PASS\n"), std::string::npos);
+  o.allow_empty = false;
+  o.fail = 1;
+  EXPECT_NE(empty_runs_line(o, {}).find("the errors or failures decide the exit code"),
+            std::string::npos);
+  EXPECT_NE(summary_line(o, 4, 1, {}).find("-> FAIL\n"), std::string::npos);
+  EXPECT_EQ(empty_runs_line(SuiteOutcome{}, {}), "");
+}
+
 TEST(TerminalText, StatisticsOverSeeds) {
   auto runs = rt::report::testing::seed_sweep_runs("s/g.scn");
   auto stats = rt::report::seed_statistics(runs);

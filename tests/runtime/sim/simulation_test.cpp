@@ -83,6 +83,17 @@ expect altitude(cf1) <= 0.5 m
   EXPECT_EQ(r.verdict, Verdict::Fail);
 }
 
+// Nothing judged is not a pass: a run without expectations is Empty; errors still win.
+TEST(Simulation, ARunWithoutExpectationsIsEmpty) {
+  RunResult r = fly(R"(
+scenario "nothing expected"
+duration 1 s
+drone cf1 at (0, 0, 0) m
+)");
+  EXPECT_TRUE(r.expectations.empty());
+  EXPECT_EQ(r.verdict, Verdict::Empty);
+}
+
 // Without a follow, tracking_error is the distance to the high-level commander's setpoint:
 // a go_to is judged against its plan. The PID (no velocity feed-forward, position gain 2)
 // lags a 0.5 m go_to in 2 s by tens of cm at mid-flight, then settles within centimetres.
