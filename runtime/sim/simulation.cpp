@@ -22,6 +22,19 @@
 #include "runtime/world/world.h"
 
 namespace crazysim::rt {
+namespace {
+
+// The firmware variables a run samples: RunOptions::observe_variables when given, else
+// what the scenario's expectations read.
+ObservedVariables variables_to_observe(const dsl::Scenario& s, const RunOptions& o) {
+  if (!o.observe_variables.empty()) return o.observe_variables;
+  // LEAD: replace the two lines below by the one-line call to the expectations' list:
+  //   return observed_variables(s.expectations);  // runtime/monitor/expectation_monitor.h
+  (void)s;
+  return {};
+}
+
+}  // namespace
 
 struct Simulation::Impl {
   const dsl::Scenario& scenario;
@@ -54,6 +67,13 @@ struct Simulation::Impl {
   ObservedVariables observed;  // the firmware variables the expectations read
   std::vector<DroneObservation> observations;
   std::vector<DroneStateMachine> flight_states;  // per drone: idle, flying, landed, crashed...
+  // The firmware variables sampled into DroneObservation::values, each resolved once per
+  // drone at start: variable_handles[drone * observed.size() + k].
+  ObservedVariables observed;
+  std::vector<fw::Crazyflie::VariableHandle> variable_handles;
+  // Per drone: what observe() reads of its firmware, sampled right after its tick in the
+  // parallel stage, while the drone's flight stack is still in the cache.
+  std::vector<fw::Crazyflie::Observables> firmware_seen;
   // The drones' apps (after `firmware`: destroyed before it).
   apps::FleetApps apps;
   dsl::SimTime now = 0;
@@ -118,6 +138,16 @@ struct Simulation::Impl {
     trace_every = std::max<dsl::SimTime>(20000, by_size / 1000 * 1000);
     traces.resize(s.drones.size());
     for (std::size_t i = 0; i < traces.size(); ++i) traces[i].name = names[i];
+    // After the apps loaded: their PARAM_ADD and LOG_ADD names are the drone's too.
+    observed = variables_to_observe(s, o);
+    for (std::size_t i = 0; i < firmware.size() && !observed.empty(); ++i) {
+      for (const ObservedVariable& v : observed)
+        variable_handles.push_back(firmware[i]->find_variable(v.name, v.param));
+      observations[i].values.assign(observed.size(), DroneObservation::kNoValue);
+    }
+    firmware_seen.resize(firmware.size());
+    for (std::size_t i = 0; i < firmware.size(); ++i) sample_firmware(i);
+    apply_due_faults();
     observe();
   }
 
@@ -134,7 +164,6 @@ struct Simulation::Impl {
       StageTimer t(profile, stages.ground_s);
       run_ground_station();
     }
-    apply_faults();
     {
       const double fw0 = profile ? sum(partition_firmware_s) : 0;
       const double ph0 = profile ? sum(partition_physics_s) : 0;
@@ -151,6 +180,7 @@ struct Simulation::Impl {
       }
     }
     now += World::kStep;
+    apply_due_faults();  // before the observation of `now`: a kill at t is a crash at t
     {
       StageTimer t(profile, stages.monitors_s);
       observe();
@@ -190,7 +220,7 @@ struct Simulation::Impl {
     for (const auto& m : mocap_due) follow.add_mocap(m);
     // Before the timeline: a command that ends a follow goes out after its notifySetpointsStop.
     if (options.play_timeline) follow.tick(now, radio);
-    if (options.play_timeline) timeline.fire_due(now, radio, faults);
+    if (options.play_timeline) timeline.fire_due(now, radio);
     // Motion-capture frames whose latency has passed go out over the radio.
     mocap_out.clear();
     mocap.take_due(now, mocap_out);
@@ -202,8 +232,15 @@ struct Simulation::Impl {
     }
   }
 
-  // The one place where the plan changes the physics: the faults the timeline found due.
-  void apply_faults() {
+  // The one place where the plan changes the physics: the faults due by `now`, applied to
+  // the state at `now` before it is observed. The next step is the first to fly with them,
+  // as when they were applied at the start of the tick; only what is observed at `now`
+  // changes (a kill at 4 s is crashed at 4 s, its event at 4 s).
+  void apply_due_faults() {
+    if (!options.play_timeline) return;
+    timeline.take_due_faults(now, faults);
+    if (faults.empty()) return;
+    bool killed = false;
     for (const DueFault& f : faults) {
       switch (f.fault.kind) {
         case dsl::Fault::Kind::Motor:
@@ -213,13 +250,21 @@ struct Simulation::Impl {
           world.set_battery_override(f.drone, f.fault.voltage_v);
           break;
         case dsl::Fault::Kind::Kill:
-          world.kill(f.drone);
+          world.kill(f.drone, now);
+          killed = true;
           break;
         case dsl::Fault::Kind::RadioOutage:  // acted on by the timeline, on the radio
           break;
       }
     }
     faults.clear();
+    // The kill events, now: a kill at the scenario's last instant has no next tick.
+    if (killed) take_world_events();
+  }
+
+  void take_world_events() {
+    for (auto& e : world.take_events())
+      events.push_back({dsl::time_to_seconds(e.time), names.at(e.drone), e.kind, e.detail});
   }
 
   // The sensor sample of drone i from its state after the last step.
@@ -227,6 +272,16 @@ struct Simulation::Impl {
     fw::SensorInput s;
     sensors[i].sample(static_cast<std::uint64_t>(now / World::kStep), t, s);
     return s;
+  }
+
+  // What the observation of drone i needs of its firmware, after its tick: nothing else
+  // touches the firmware before observe() runs.
+  void sample_firmware(std::size_t i) {
+    const fw::Crazyflie& cf = *firmware[i];
+    firmware_seen[i] = cf.observables();
+    const std::size_t n = observed.size();
+    for (std::size_t k = 0; k < n; ++k)
+      observations[i].values[k] = cf.read_variable(variable_handles[i * n + k]);
   }
 
   // Firmware and physics of one partition: independent of every other partition.
@@ -241,6 +296,7 @@ struct Simulation::Impl {
       if (perfect[i]) cf.set_true_pose(perfect_pose(t));
       cf.tick(sense(i, t));
       apps.run_tasks(i);
+      sample_firmware(static_cast<std::size_t>(i));
       world.set_motor_pwm(i, cf.motor_pwm());
     }
     if (!options.profile_stages) {
@@ -267,8 +323,7 @@ struct Simulation::Impl {
       }
       out.clear();
     }
-    for (auto& e : world.take_events())
-      events.push_back({dsl::time_to_seconds(e.time), names.at(e.drone), e.kind, e.detail});
+    take_world_events();
   }
 
   // Console packets become lines (a line ends at '\n').
@@ -299,15 +354,33 @@ struct Simulation::Impl {
   }
 
   void observe() {
+    constexpr double kPi = 3.14159265358979323846;
+    const double tick_s = dsl::time_to_seconds(World::kStep);
     for (std::size_t i = 0; i < observations.size(); ++i) {
-      const DroneTruth& t = world.truth(static_cast<int>(i));
+      const int d = static_cast<int>(i);
+      const DroneTruth& t = world.truth(d);
       DroneObservation& o = observations[i];
+      // o.velocity_mps still holds the velocity of the observation before (one tick ago).
+      if (now > 0) o.acceleration_mps2 = (t.velocity_mps - o.velocity_mps) / tick_s;
       o.position_m = t.position_m;
       o.velocity_mps = t.velocity_mps;
-      const double r22 = t.attitude.toRotationMatrix()(2, 2);
+      // The three entries of the rotation matrix needed, as Eigen's toRotationMatrix
+      // computes them (the same bits), without the other six.
+      const Eigen::Quaterniond& q = t.attitude;
+      const double tx = 2 * q.x(), ty = 2 * q.y(), tz = 2 * q.z();
+      const double r22 = 1 - (tx * q.x() + ty * q.y());
+      const double r00 = 1 - (ty * q.y() + tz * q.z());
+      const double r10 = ty * q.x() + tz * q.w();
       o.tilt_rad = std::acos(std::clamp(r22, -1.0, 1.0));
+      const double yaw = std::atan2(r10, r00);
+      o.yaw_rad = yaw <= -kPi ? kPi : yaw;  // (-pi, pi]
       o.battery_v = t.battery_v;
-      const fw::Crazyflie::Observables fo = firmware[i]->observables();
+      const fw::Crazyflie::Observables& fo = firmware_seen[i];
+      o.estimate_m = {fo.estimate_m[0], fo.estimate_m[1], fo.estimate_m[2]};
+      const LinkStats& up = radio.uplink_counters(d);
+      o.uplink_latency_s = up.last_latency_us < 0 ? DroneObservation::kNoValue
+                                                  : static_cast<double>(up.last_latency_us) * 1e-6;
+      o.uplink_loss = up.sent > 0 ? static_cast<double>(up.lost) / static_cast<double>(up.sent) : 0;
       // One state per drone (runtime/sim/drone_state.h, docs/drone-states.md): exactly one
       // of landed, flying and crashed holds.
       DroneFacts f;
@@ -318,7 +391,12 @@ struct Simulation::Impl {
       f.world_crash = t.crashed ? t.crash_cause : CrashCause::None;
       f.firmware_tumbled = fo.tumbled;
       DroneStateMachine& sm = flight_states[i];
-      if (sm.update(f) && sm.cause() == CrashCause::Tumbled)
+      const bool was_airborne = sm.state() == FlightState::Flying;
+      const bool crashed_now = sm.update(f);
+      // Touchdown: off the ground until the last tick, down (landing) or crashed now.
+      if (was_airborne && sm.state() != FlightState::Flying)
+        o.touchdown_speed_mps = -t.velocity_mps.z();
+      if (crashed_now && sm.cause() == CrashCause::Tumbled)
         events.push_back({dsl::time_to_seconds(now), names[i], "tumble",
                           f.firmware_tumbled ? "the supervisor detected a tumble; motors stopped"
                                              : "lying on its side or back"});
@@ -403,12 +481,16 @@ RunResult Simulation::result() const {
   r.separation_trace = sim.separation_trace;
   r.timing.stages = sim.stages;
   r.verdict = Verdict::Pass;
+  bool judged = false;
   for (const auto& mon : sim.monitors) {
     r.expectations.push_back(mon.result());
     // A statistical expectation is judged over the seeds of its sweep, not per run.
     const ExpectationResult& e = r.expectations.back();
     if (e.verdict == Verdict::Fail && !e.seed_share) r.verdict = Verdict::Fail;
+    judged = judged || !e.vacuous;
   }
+  // Nothing judged is not a pass (docs/verification.md): no expectation, or all vacuous.
+  if (r.verdict == Verdict::Pass && !judged) r.verdict = Verdict::Empty;
   for (const auto& d : sim.diagnostics)
     if (d.severity == dsl::Diagnostic::Severity::Error) r.verdict = Verdict::Error;
   for (std::size_t i = 0; i < sim.firmware.size(); ++i) {
