@@ -137,7 +137,7 @@ ExpectationResult ExpectationMonitor::result() const {
   r.no_value = (v.flags & Robustness::kNoValue) != 0;
   r.vacuous = (v.flags & Robustness::kVacuous) != 0;
   const bool held = v.holds();
-  if (!r.unit.empty() && std::isfinite(v.r)) r.margin = v.r;
+  if (program_->has_margin() && std::isfinite(v.r)) r.margin = v.r;
   r.worst_time_s = dsl::time_to_seconds(static_cast<dsl::SimTime>(v.tick) * FormulaProgram::kTick);
   auto name = [&](int i) {
     return i >= 0 && i < static_cast<int>(names_.size()) ? names_[static_cast<std::size_t>(i)]

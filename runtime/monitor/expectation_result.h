@@ -38,8 +38,6 @@ struct ExpectationResult {
   // `verdict` is this seed's outcome and does not make the run fail.
   std::optional<double> seed_share;
   bool must_fail = false;  // `... fails`: xfail when it fails
-  // nothing was judged: every window the formula looked in was empty
-  bool vacuous = false;
   // Margin over time, decimated, for plots: (t s, margin).
   std::vector<std::pair<double, double>> margin_trace;
 };

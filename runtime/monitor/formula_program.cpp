@@ -182,7 +182,7 @@ FormulaProgram::FormulaProgram(const dsl::Expectation& e, dsl::SimTime run_end,
     } else {
       has_unit = false;
     }
-    if (!has_unit || u.empty()) {
+    if (!has_unit) {
       unit_mixed_ = true;
     } else if (!unit_set_) {
       unit_ = u;
@@ -192,6 +192,7 @@ FormulaProgram::FormulaProgram(const dsl::Expectation& e, dsl::SimTime run_end,
     }
   }
   if (unit_mixed_) unit_.clear();
+  has_margin_ = unit_set_ && !unit_mixed_;
 }
 
 int FormulaProgram::build(const dsl::Formula& f, int parent, int polarity) {

@@ -30,8 +30,11 @@ class FormulaProgram {
   void observe(dsl::SimTime t, const std::vector<DroneObservation>& drones);
   // The formula's value at tick 0 over the ticks observed (none observed: vacuous).
   Robustness evaluate() const;
-  // The unit every comparison shares ("" when they differ or a true/false signal is used).
+  // The unit every comparison shares ("" for plain numbers: log, param, loss).
   const std::string& unit() const { return unit_; }
+  // The value is a margin in that unit: every comparison shares it and no true/false signal
+  // but inside/outside is used.
+  bool has_margin() const { return has_margin_; }
   // The signal an atom node reads (for notes).
   const dsl::Formula& atom(int node) const { return *nodes_.at(node).f; }
   int ticks_observed() const { return ticks_; }
@@ -83,7 +86,7 @@ class FormulaProgram {
   std::vector<int> var_size_;
   std::string problem_;
   std::string unit_;
-  bool unit_set_ = false, unit_mixed_ = false;
+  bool unit_set_ = false, unit_mixed_ = false, has_margin_ = false;
   long run_ticks_ = 0;  // ticks the run can have: run_end / kTick
   int ticks_ = 0;       // observed
 

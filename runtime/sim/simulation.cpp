@@ -3,8 +3,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 
+#include "dsl/names.h"
 #include "firmware/crazyflie.h"
+#include "firmware/registry.h"
+#include "firmware/stack.h"
 #include "runtime/apps/fleet_apps.h"
 #include "runtime/ground/follow_player.h"
 #include "runtime/ground/mocap.h"
@@ -28,10 +32,7 @@ namespace {
 // what the scenario's expectations read.
 ObservedVariables variables_to_observe(const dsl::Scenario& s, const RunOptions& o) {
   if (!o.observe_variables.empty()) return o.observe_variables;
-  // LEAD: replace the two lines below by the one-line call to the expectations' list:
-  //   return observed_variables(s.expectations);  // runtime/monitor/expectation_monitor.h
-  (void)s;
-  return {};
+  return observed_variables(s.expectations);
 }
 
 }  // namespace
@@ -64,7 +65,6 @@ struct Simulation::Impl {
   std::vector<double> partition_firmware_s, partition_physics_s;
   StageTiming stages;
   std::vector<ExpectationMonitor> monitors;
-  ObservedVariables observed;  // the firmware variables the expectations read
   std::vector<DroneObservation> observations;
   std::vector<DroneStateMachine> flight_states;  // per drone: idle, flying, landed, crashed...
   // The firmware variables sampled into DroneObservation::values, each resolved once per
@@ -116,7 +116,7 @@ struct Simulation::Impl {
     for (const auto& d : timeline.unsupported()) diagnostics.push_back(d);
     for (const auto& d : follow.diagnostics()) diagnostics.push_back(d);
     follow.set_mocap_targets(setup.ground_mocap);
-    observed = observed_variables(s.expectations);
+    observed = variables_to_observe(s, o);
     for (const auto& e : s.expectations) {
       monitors.emplace_back(e, s.duration, names, observed);
       if (monitors.back().problem().empty()) continue;
@@ -139,16 +139,60 @@ struct Simulation::Impl {
     traces.resize(s.drones.size());
     for (std::size_t i = 0; i < traces.size(); ++i) traces[i].name = names[i];
     // After the apps loaded: their PARAM_ADD and LOG_ADD names are the drone's too.
-    observed = variables_to_observe(s, o);
     for (std::size_t i = 0; i < firmware.size() && !observed.empty(); ++i) {
       for (const ObservedVariable& v : observed)
         variable_handles.push_back(firmware[i]->find_variable(v.name, v.param));
       observations[i].values.assign(observed.size(), DroneObservation::kNoValue);
     }
+    report_unknown_variables();
     firmware_seen.resize(firmware.size());
     for (std::size_t i = 0; i < firmware.size(); ++i) sample_firmware(i);
     apply_due_faults();
     observe();
+  }
+
+  // A log(...) or param(...) that no drone's firmware has is an error at its expectation.
+  void report_unknown_variables() {
+    if (observed.empty() || firmware.empty()) return;
+    std::vector<bool> known(observed.size(), false);
+    for (std::size_t i = 0; i < firmware.size(); ++i)
+      for (std::size_t k = 0; k < observed.size(); ++k)
+        if (variable_handles[i * observed.size() + k].ptr) known[k] = true;
+    std::function<void(const dsl::Formula&)> visit = [&](const dsl::Formula& f) {
+      using K = dsl::SignalKind;
+      const bool atom =
+          f.kind == dsl::Formula::Kind::Compare || f.kind == dsl::Formula::Kind::Bool;
+      if (atom && (f.signal.kind == K::Log || f.signal.kind == K::Param)) {
+        const bool param = f.signal.kind == K::Param;
+        const ObservedVariable v{f.signal.name, param};
+        const auto at = std::find(observed.begin(), observed.end(), v);
+        if (at != observed.end() && !known[static_cast<std::size_t>(at - observed.begin())]) {
+          std::vector<std::string> names;
+          const auto& reg = firmware[0]->stack().registry;
+          if (param)
+            for (const auto& e : reg.params()) names.push_back(e.group + "." + e.name);
+          else
+            for (const auto& e : reg.logs()) names.push_back(e.group + "." + e.name);
+          const std::string near = dsl::closest_name(v.name, names);
+          dsl::Diagnostic d;
+          d.file = scenario.file;
+          d.where = f.where;
+          d.message = "`" + v.name + "` is not a firmware " +
+                      (param ? "param" : "log variable") + " of any drone here";
+          d.help = near.empty() ? std::string("`crazysim firmware ") +
+                                      (param ? "params" : "logs") + "` lists them all"
+                                : "the closest is `" + near + "`";
+          diagnostics.push_back(std::move(d));
+          known[static_cast<std::size_t>(at - observed.begin())] = true;  // once
+        }
+      }
+      for (const auto& c : f.children)
+        if (c) visit(*c);
+      if (f.anchor) visit(*f.anchor);
+    };
+    for (const auto& e : scenario.expectations)
+      if (e.formula) visit(*e.formula);
+    quote_source_lines(scenario.file, diagnostics);
   }
 
   // --- one tick: the pipeline, written once ----------------------------------

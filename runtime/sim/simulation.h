@@ -44,8 +44,6 @@ struct RunOptions {
   std::function<bool(dsl::SimTime now)> after_tick;
   // Every console line a drone prints (before the radio: none is lost), in drone order.
   std::function<void(dsl::SimTime now, int drone, const std::string& line)> on_console;
-  // Every tick's observations, after the monitors saw them (tests record traces with it).
-  std::function<void(dsl::SimTime now, const std::vector<DroneObservation>& drones)> on_observe;
 };
 
 // One scenario being flown, tick by tick. check runs it to the end as fast as it

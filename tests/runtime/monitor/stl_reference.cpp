@@ -512,7 +512,7 @@ RefResult ReferenceEvaluator::evaluate() {
   const bool one_unit =
       !units.empty() && std::all_of(units.begin(), units.end(),
                                     [&](const std::string& u) { return u == units.front(); });
-  if (one_unit && !units.front().empty() && !contains_bool_atom_other_than_box(*expectation_.formula, anchors) &&
+  if (one_unit && !contains_bool_atom_other_than_box(*expectation_.formula, anchors) &&
       std::isfinite(v.r))
     out.margin = v.r;
   return out;
