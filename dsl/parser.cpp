@@ -616,6 +616,11 @@ class Parser {
     if (first.text == "at") {
       const Token& word = take();
       q->text = "at " + word.text;
+      // `at least 2 cf: ...`: the count's `of` is missing (not a unit after the number).
+      if (at(Tok::Number) && peek(1).kind == Tok::Ident && peek(1).text != "of" &&
+          !is_unit_name(peek(1).text))
+        fail(peek(1), "expected `of` after the count, found " + describe(peek(1)),
+             "write `" + q->text + " " + peek().text + " of " + peek(1).text + ": ...`");
       Formula off(*this, false);
       q->items.push_back(parse_additive());
       if (!at_word("of"))
