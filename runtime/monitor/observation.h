@@ -27,8 +27,10 @@ struct DroneObservation {
   Eigen::Vector3d reference_m = Eigen::Vector3d::Zero();
   // The firmware's position estimate (stateEstimate.x/y/z), m.
   Eigen::Vector3d estimate_m = Eigen::Vector3d::Zero();
-  // The descent speed (positive down, m/s) at the drone's latest touchdown (the tick its
-  // flight state became landed or crashed from flying); NaN before the first one.
+  // The descent speed (positive down, m/s) at the drone's latest touchdown: the first tick on
+  // the floor after a flight above 5 cm (a landing, the fall after a kill, a crash; bounces
+  // are not touchdowns of their own), the larger of that tick's and the tick before's; NaN
+  // before the first one.
   double touchdown_speed_mps = kNoValue;
   // The radio: the latency of the latest uplink packet delivered to the drone (s, NaN before
   // the first) and the share of uplink packets sent to it so far that were lost (0 before

@@ -66,6 +66,10 @@ struct Simulation::Impl {
   StageTiming stages;
   std::vector<ExpectationMonitor> monitors;
   std::vector<DroneObservation> observations;
+  std::vector<char> was_on_ground;  // per drone, at the last observation (touchdowns)
+  std::vector<double> last_vz_mps;  // per drone, at the last observation
+  std::vector<char> rose;           // per drone: above kTouchdownRise_m since its touchdown
+  static constexpr double kTouchdownRise_m = 0.05;
   std::vector<DroneStateMachine> flight_states;  // per drone: idle, flying, landed, crashed...
   // The firmware variables sampled into DroneObservation::values, each resolved once per
   // drone at start: variable_handles[drone * observed.size() + k].
@@ -128,8 +132,12 @@ struct Simulation::Impl {
     }
     quote_source_lines(s.file, diagnostics);
     observations.resize(s.drones.size());
-    for (int i = 0; i < static_cast<int>(s.drones.size()); ++i)
+    for (int i = 0; i < static_cast<int>(s.drones.size()); ++i) {
       flight_states.emplace_back(world.truth(i).on_ground);
+      was_on_ground.push_back(world.truth(i).on_ground);
+      last_vz_mps.push_back(0);
+      rose.push_back(0);
+    }
     partition_firmware_s.assign(world.partition_count(), 0);
     partition_physics_s.assign(world.partition_count(), 0);
 
@@ -160,8 +168,7 @@ struct Simulation::Impl {
         if (variable_handles[i * observed.size() + k].ptr) known[k] = true;
     std::function<void(const dsl::Formula&)> visit = [&](const dsl::Formula& f) {
       using K = dsl::SignalKind;
-      const bool atom =
-          f.kind == dsl::Formula::Kind::Compare || f.kind == dsl::Formula::Kind::Bool;
+      const bool atom = f.kind == dsl::Formula::Kind::Compare || f.kind == dsl::Formula::Kind::Bool;
       if (atom && (f.signal.kind == K::Log || f.signal.kind == K::Param)) {
         const bool param = f.signal.kind == K::Param;
         const ObservedVariable v{f.signal.name, param};
@@ -177,10 +184,10 @@ struct Simulation::Impl {
           dsl::Diagnostic d;
           d.file = scenario.file;
           d.where = f.where;
-          d.message = "`" + v.name + "` is not a firmware " +
-                      (param ? "param" : "log variable") + " of any drone here";
-          d.help = near.empty() ? std::string("`crazysim firmware ") +
-                                      (param ? "params" : "logs") + "` lists them all"
+          d.message = "`" + v.name + "` is not a firmware " + (param ? "param" : "log variable") +
+                      " of any drone here";
+          d.help = near.empty() ? std::string("`crazysim firmware ") + (param ? "params" : "logs") +
+                                      "` lists them all"
                                 : "the closest is `" + near + "`";
           diagnostics.push_back(std::move(d));
           known[static_cast<std::size_t>(at - observed.begin())] = true;  // once
@@ -435,11 +442,17 @@ struct Simulation::Impl {
       f.world_crash = t.crashed ? t.crash_cause : CrashCause::None;
       f.firmware_tumbled = fo.tumbled;
       DroneStateMachine& sm = flight_states[i];
-      const bool was_airborne = sm.state() == FlightState::Flying;
       const bool crashed_now = sm.update(f);
-      // Touchdown: off the ground until the last tick, down (landing) or crashed now.
-      if (was_airborne && sm.state() != FlightState::Flying)
-        o.touchdown_speed_mps = -t.velocity_mps.z();
+      // Touchdown: the first tick on the floor after a flight above 5 cm (a landing, a fall
+      // after a kill, a crash; the bounces after it are not touchdowns of their own); its
+      // speed is the descent speed just before the contact took it.
+      if (!t.on_ground && t.position_m.z() > kTouchdownRise_m) rose[i] = 1;
+      if (t.on_ground && !was_on_ground[i] && rose[i]) {
+        o.touchdown_speed_mps = std::max(-last_vz_mps[i], -t.velocity_mps.z());
+        rose[i] = 0;
+      }
+      was_on_ground[i] = t.on_ground;
+      last_vz_mps[i] = t.velocity_mps.z();
       if (crashed_now && sm.cause() == CrashCause::Tumbled)
         events.push_back({dsl::time_to_seconds(now), names[i], "tumble",
                           f.firmware_tumbled ? "the supervisor detected a tumble; motors stopped"

@@ -103,8 +103,8 @@ const std::vector<Kind>& kinds() {
        "altitude(cf) >= 0.9 m for at least 1.5 s during 2 s .. 4 s"},
       {"within_after_command", 6, "", "landed(cf) within 3 s after cf.land",
        "at 2.5 s: {OTHERS}.land(duration: 1.5 s)\nat 4.5 s: {OTHERS}.stop()"},
-      {"after_fault", 4, "at 2 s: {C}.fault(motor: 1, thrust: 0 %)", "not crashed(cf) after fault(cf)",
-       "at 1.9 s: {ALL}.battery(voltage: 3.8 V)"},
+      {"after_fault", 4, "at 2 s: {C}.fault(motor: 1, thrust: 0 %)",
+       "not crashed(cf) after fault(cf)", "at 1.9 s: {ALL}.battery(voltage: 3.8 V)"},
       {"after_event", 4,
        "at 2 s: {C}.go_to(position: (0, 0, -0.6) m, relative: true, duration: 0.8 s)",
        "altitude(cf) >= 0.7 m after altitude(cf) >= 0.9 m"},
@@ -126,6 +126,20 @@ const std::vector<Kind>& kinds() {
        "horizontal_speed(cf) <= 1 m/s during 2 s .. 4 s"},
       {"min", 4, "at 2 s: {C}.go_to(position: (0, 0, -0.6) m, relative: true, duration: 0.8 s)",
        "min altitude(cf) >= 0.7 m during 2 s .. 4 s"},
+      {"yaw", 4,
+       "at 2 s: {C}.go_to(position: (0, 0, 0) m, yaw: 60 deg, relative: true, duration: 1 s)",
+       "yaw(cf) <= 20 deg and yaw(cf) >= -20 deg"},
+      {"acceleration", 4,
+       "at 2 s: {C}.go_to(position: (0, 0.8, 0) m, relative: true, duration: 0.4 s)",
+       "acceleration(cf) <= 2 m/s^2 during 1.9 s .. 4 s"},
+      {"log", 4, "at 2 s: {C}.go_to(position: (0, 0, 0.6) m, relative: true, duration: 0.8 s)",
+       "log(cf, \"stateEstimate.z\") <= 1.3 during 2 s .. 4 s"},
+      {"param", 4, "at 2 s: {C}.set \"stabilizer.controller\" = 2",
+       "param(cf, \"stabilizer.controller\") == 1"},
+      // A land from 1 m in 1.5 s touches down at about 1.5 m/s; a kill from 1 m at 4.4 m/s.
+      {"touchdown_speed", 6, "at 2 s: {C}.kill()",
+       "touchdown_speed(cf) <= 2.5 m/s during 5 s .. 6 s",
+       "at 2.5 s: {ALL}.land(duration: 1.5 s)\nat 4.5 s: {ALL}.stop()"},
   };
   return k;
 }
