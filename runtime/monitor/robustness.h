@@ -37,11 +37,16 @@ inline bool value_less(const Robustness& x, const Robustness& y) {
 inline bool value_equal(const Robustness& x, const Robustness& y) {
   return x.r == y.r && x.s == y.s;
 }
-// Provenance order, for ties.
+// Provenance order, for ties: (tick, a, b), then what it came from: a signal's value before
+// a missing value before an empty window's default.
+inline int origin(const Robustness& v) {
+  return (v.flags & Robustness::kVacuous) ? 2 : (v.flags & Robustness::kNoValue) ? 1 : 0;
+}
 inline bool place_less(const Robustness& x, const Robustness& y) {
   if (x.tick != y.tick) return x.tick < y.tick;
   if (x.a != y.a) return x.a < y.a;
-  return x.b < y.b;
+  if (x.b != y.b) return x.b < y.b;
+  return origin(x) < origin(y);
 }
 // The minimum and maximum of two values; among equal values the smaller place.
 inline const Robustness& min_of(const Robustness& x, const Robustness& y) {

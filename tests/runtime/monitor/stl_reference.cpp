@@ -89,8 +89,13 @@ bool value_equal(const RefValue& x, const RefValue& y) {
   return x.r == y.r && x.zero_holds == y.zero_holds;
 }
 
+// Then, at the same place, what it came from: a signal's value before a missing value
+// before an empty window's default.
+int origin(const RefValue& v) { return v.vacuous ? 2 : v.no_value ? 1 : 0; }
+
 bool provenance_less(const RefValue& x, const RefValue& y) {
-  return std::tie(x.tick, x.a, x.b) < std::tie(y.tick, y.a, y.b);
+  const int ox = origin(x), oy = origin(y);
+  return std::tie(x.tick, x.a, x.b, ox) < std::tie(y.tick, y.a, y.b, oy);
 }
 
 RefValue min_value(const RefValue& x, const RefValue& y) {
