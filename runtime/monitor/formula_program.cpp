@@ -151,7 +151,7 @@ FormulaProgram::FormulaProgram(const dsl::Expectation& e, dsl::SimTime run_end,
   fold_.resize(nodes_.size());
   folded_any_.resize(nodes_.size());
   kept_.resize(nodes_.size());
-  raw_.resize(nodes_.size());
+  acc_.resize(nodes_.size());
   set_signals_.resize(nodes_.size());
   for (std::size_t i = 0; i < nodes_.size(); ++i) {
     const Node& n = nodes_[i];
@@ -162,7 +162,7 @@ FormulaProgram::FormulaProgram(const dsl::Expectation& e, dsl::SimTime run_end,
       folded_any_[i].assign(size, 0);
     }
     if (n.records) kept_[i].resize(size);
-    if (n.kind == Kind::Compare && !n.pointwise) raw_[i].resize(size);
+    if (n.kind == Kind::Compare && !n.pointwise) acc_[i].resize(size);
   }
   // The margin's unit.
   for (const Node& n : nodes_) {
@@ -435,9 +435,6 @@ void FormulaProgram::observe(dsl::SimTime t, const std::vector<DroneObservation>
         }
       }
     } else if (n.kind == Kind::Compare && !n.pointwise) {
-      if (k < n.need_lo || k > n.need_hi) {
-        // The aggregate's own window (absolute).
-      }
       const dsl::Window& w = n.f->window;
       const long lo = w.from / kTick;
       const long hi = w.to_end ? run_ticks_ : w.to / kTick;
@@ -450,7 +447,13 @@ void FormulaProgram::observe(dsl::SimTime t, const std::vector<DroneObservation>
         else
           x = drone_signal(s, drones, drone_of(s.drone, static_cast<int>(i), a),
                            drone_of(s.other, static_cast<int>(i), a), n.slot);
-        raw_[i][static_cast<std::size_t>(a)].push_back(x);
+        if (std::isnan(x.value)) continue;
+        Accumulator& acc = acc_[i][static_cast<std::size_t>(a)];
+        ++acc.count;
+        acc.sum += x.value;
+        acc.sum_sq += x.value * x.value;
+        if (acc.max_tick < 0 || x.value > acc.max.value) acc.max = x, acc.max_tick = k;
+        if (acc.min_tick < 0 || x.value < acc.min.value) acc.min = x, acc.min_tick = k;
       }
     }
   }
@@ -495,51 +498,35 @@ int FormulaProgram::anchor_tick(int node, int assign) const {
 
 Robustness FormulaProgram::aggregate_value(int node, int assign) const {
   const Node& n = nodes_[node];
-  const auto& samples = raw_[static_cast<std::size_t>(node)][static_cast<std::size_t>(assign)];
-  const long lo = n.f->window.from / kTick;
-  long count = 0;
-  double sum = 0, sum_sq = 0;
-  int max_k = -1, min_k = -1;
-  double max_v = -kInf, min_v = kInf;
-  for (std::size_t i = 0; i < samples.size(); ++i) {
-    const double v = samples[i].value;
-    if (std::isnan(v)) continue;
-    ++count;
-    sum += v;
-    sum_sq += v * v;
-    if (max_k < 0 || v > max_v) max_v = v, max_k = static_cast<int>(i);
-    if (min_k < 0 || v < min_v) min_v = v, min_k = static_cast<int>(i);
-  }
-  const int first = static_cast<int>(lo);
-  if (count == 0) {
+  const Accumulator& acc = acc_[static_cast<std::size_t>(node)][static_cast<std::size_t>(assign)];
+  if (acc.count == 0) {
     const dsl::Signal& s = n.f->signal;
     const int d = dsl::signal_is_of_set(s.kind) ? -1 : drone_of(s.drone, node, assign);
-    return no_value(n, node, d, first);
+    return no_value(n, node, d, 0);  // the tick is the one judged (see signal())
   }
-  double value = 0;
-  int at = 0;
+  const double count = static_cast<double>(acc.count);
   const bool upper = !increasing(n.f->op);
+  double value = 0;
+  bool at_max = upper;
   switch (n.f->aggregate) {
     case dsl::Aggregate::Rms:
-      value = std::sqrt(sum_sq / static_cast<double>(count));
-      at = upper ? max_k : min_k;
+      value = std::sqrt(acc.sum_sq / count);
       break;
     case dsl::Aggregate::Mean:
-      value = sum / static_cast<double>(count);
-      at = upper ? max_k : min_k;
+      value = acc.sum / count;
       break;
     case dsl::Aggregate::Max:
-      value = max_v;
-      at = max_k;
+      value = acc.max.value;
+      at_max = true;
       break;
     case dsl::Aggregate::Min:
     case dsl::Aggregate::None:
-      value = min_v;
-      at = min_k;
+      value = acc.min.value;
+      at_max = false;
       break;
   }
-  const SignalSample& s = samples[static_cast<std::size_t>(at)];
-  return compare_value(n, value, s.a, s.b, first + at);
+  const SignalSample& s = at_max ? acc.max : acc.min;
+  return compare_value(n, value, s.a, s.b, at_max ? acc.max_tick : acc.min_tick);
 }
 
 std::vector<Robustness> FormulaProgram::signal(int node, int assign, int lo, int hi) const {

@@ -95,8 +95,15 @@ class FormulaProgram {
   std::vector<std::vector<Robustness>> fold_;  // folding nodes: per assignment
   std::vector<std::vector<char>> folded_any_;
   std::vector<std::vector<Signal>> kept_;  // recording nodes: per assignment, per tick
-  // Aggregate atoms: per assignment, per tick of the run: the raw sample.
-  std::vector<std::vector<std::vector<SignalSample>>> raw_;
+  // Aggregate atoms: per assignment, the running sums and extremes over their window's
+  // ticks so far (in tick order; the first tick of an extreme wins).
+  struct Accumulator {
+    long count = 0;
+    double sum = 0, sum_sq = 0;
+    SignalSample max, min;
+    int max_tick = -1, min_tick = -1;
+  };
+  std::vector<std::vector<Accumulator>> acc_;
   std::vector<SetSignal> set_signals_;  // per node
 };
 
