@@ -125,6 +125,7 @@ ExpectationResult ExpectationMonitor::result() const {
   r.text = e.text;
   r.seed_share = e.seed_share;
   r.must_fail = e.must_fail;
+  r.margin_trace = program_->margin_trace();
   if (!program_->problem().empty()) {
     r.verdict = Verdict::Error;
     r.note = program_->problem();

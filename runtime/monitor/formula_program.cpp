@@ -164,6 +164,18 @@ FormulaProgram::FormulaProgram(const dsl::Expectation& e, dsl::SimTime run_end,
     if (n.records) kept_[i].resize(size);
     if (n.kind == Kind::Compare && !n.pointwise) acc_[i].resize(size);
   }
+  // The margin trace follows the expectation's own clause, under its implicit quantifiers.
+  {
+    int c = 0;
+    while (nodes_[c].kind == Kind::Quantified && nodes_[c].f->quantifier == dsl::Quantifier::All)
+      c = nodes_[c].kids[0];
+    if (nodes_[c].folds) {
+      trace_node_ = c;
+      const dsl::Window& w = nodes_[c].f->window;
+      const long lo = w.from / kTick, hi = w.to_end ? run_ticks_ : w.to / kTick;
+      trace_every_ = static_cast<int>(std::max<long>(1, (hi - lo) / 500));
+    }
+  }
   // The margin's unit.
   for (const Node& n : nodes_) {
     if (!is_atom(n.kind)) continue;
@@ -433,6 +445,13 @@ void FormulaProgram::observe(dsl::SimTime t, const std::vector<DroneObservation>
         } else {
           f = always ? min_of(f, v) : max_of(f, v);
         }
+      }
+      if (static_cast<int>(i) == trace_node_ && (k - kid.need_lo) % trace_every_ == 0) {
+        // The worst drone's value now (the implicit quantifiers are "for all").
+        const auto& now = now_[static_cast<std::size_t>(n.kids[0])];
+        double worst = kInf;
+        for (const Robustness& v : now) worst = std::min(worst, v.r);
+        if (std::isfinite(worst)) trace_.emplace_back(dsl::time_to_seconds(k * kTick), worst);
       }
     } else if (n.kind == Kind::Compare && !n.pointwise) {
       const dsl::Window& w = n.f->window;
@@ -722,6 +741,5 @@ Robustness FormulaProgram::evaluate() const {
   return signal(0, 0, 0, 0).at(0);
 }
 
-std::vector<std::pair<double, double>> FormulaProgram::margin_trace() const { return {}; }
 
 }  // namespace crazysim::rt

@@ -38,9 +38,11 @@ class FormulaProgram {
   // The signal an atom node reads (for notes).
   const dsl::Formula& atom(int node) const { return *nodes_.at(node).f; }
   int ticks_observed() const { return ticks_; }
-  // Root value's trace for plots: the value at each observed tick of the formula under the
-  // root's temporal operator (empty when the formula is not of that shape).
-  std::vector<std::pair<double, double>> margin_trace() const;
+  // For plots: (t s, value) every few ticks of what the expectation's own clause judges at
+  // that instant, over its window, the worst drone's (only when that clause is an `always`
+  // or `eventually` over an absolute window of a formula without temporal operators: the
+  // usual expectation; empty otherwise). About 500 points.
+  const std::vector<std::pair<double, double>>& margin_trace() const { return trace_; }
 
   static constexpr dsl::SimTime kTick = 1000;  // us: the trace's sample period
 
@@ -105,6 +107,9 @@ class FormulaProgram {
   };
   std::vector<std::vector<Accumulator>> acc_;
   std::vector<SetSignal> set_signals_;  // per node
+  int trace_node_ = -1;                 // the folding clause the margin trace follows
+  int trace_every_ = 1;                 // ticks
+  std::vector<std::pair<double, double>> trace_;
 };
 
 }  // namespace crazysim::rt
