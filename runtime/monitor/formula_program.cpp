@@ -741,5 +741,4 @@ Robustness FormulaProgram::evaluate() const {
   return signal(0, 0, 0, 0).at(0);
 }
 
-
 }  // namespace crazysim::rt

@@ -3,7 +3,8 @@
 // the direct reference evaluator (stl_reference.h); they must agree on the verdict, the
 // robustness (r, s), the worst time and drones, and the no-value / vacuous flags. A
 // disagreement is shrunk and printed with the seed and case index that reproduce it:
-//   CRAZYSIM_STL_SEED=<seed> CRAZYSIM_STL_CASE=<index> runtime_tests --gtest_filter='StlDifferential.*'
+//   CRAZYSIM_STL_SEED=<seed> CRAZYSIM_STL_CASE=<index> runtime_tests
+//   --gtest_filter='StlDifferential.*'
 // CRAZYSIM_STL_CASES sets the number of cases (default 10000). CRAZYSIM_STL_AVOID steers
 // clear of known disagreements to look for others: a comma-separated list of
 //   past_end         no absolute window starts after the last tick
@@ -212,7 +213,8 @@ TEST_F(StlDifferential, TracesAreRecorded) {
       if (pred(fleet[d])) return true;
     return false;
   };
-  EXPECT_TRUE(any((*traces_)[0].trace, 1, [](const DroneObservation& o) { return o.position_m.z() > 1.3; }));
+  EXPECT_TRUE(any((*traces_)[0].trace, 1,
+                  [](const DroneObservation& o) { return o.position_m.z() > 1.3; }));
   EXPECT_TRUE(any((*traces_)[2].trace, 0, [](const DroneObservation& o) { return o.crashed; }));
   EXPECT_TRUE(any((*traces_)[3].trace, 1, [](const DroneObservation& o) { return o.crashed; }));
   EXPECT_FALSE(any((*traces_)[4].trace, 2, [](const DroneObservation& o) { return o.flying; }));
@@ -260,13 +262,12 @@ TEST_F(StlDifferential, MonitorAgreesWithTheReference) {
                                        static_cast<long>(c.trace.size()) - 1))
             return false;
           return differences(judge(c.expectation, c.trace, t, avoid.readings),
-                             c.expectation.must_fail,
-                             avoid) == diff;
+                             c.expectation.must_fail, avoid) == diff;
         },
         kShrinkBudget);
     const Outcome so = judge(small.expectation, small.trace, t, avoid.readings);
-    ADD_FAILURE() << "monitor and reference disagree on " << diff << " (seed " << seed
-                  << ", case " << i << ", trace " << t.name << ")\n"
+    ADD_FAILURE() << "monitor and reference disagree on " << diff << " (seed " << seed << ", case "
+                  << i << ", trace " << t.name << ")\n"
                   << "  generated: " << print_formula(*e.formula, e, t.drone_names) << "\n"
                   << "  smallest:  "
                   << print_formula(*small.expectation.formula, small.expectation, t.drone_names)

@@ -103,8 +103,8 @@ inline FormulaPtr until(FormulaPtr p, FormulaPtr q, dsl::Window w, FormulaPtr an
 }
 inline FormulaPtr dwell(FormulaPtr p, dsl::SimTime length_us, dsl::Window w,
                         FormulaPtr anchor = nullptr) {
-  auto f = std::make_shared<Formula>(*temporal(Formula::Kind::Dwell, {std::move(p)}, w,
-                                               std::move(anchor)));
+  auto f = std::make_shared<Formula>(
+      *temporal(Formula::Kind::Dwell, {std::move(p)}, w, std::move(anchor)));
   f->dwell = length_us;
   return f;
 }

@@ -14,12 +14,26 @@ using Kind = dsl::Formula::Kind;
 using SK = dsl::SignalKind;
 constexpr int kMaxVariables = 3;
 
-const SK kNumericSignals[] = {
-    SK::Altitude,       SK::Speed,    SK::VerticalSpeed,  SK::HorizontalSpeed,
-    SK::Acceleration,   SK::Tilt,     SK::Yaw,            SK::TrackingError,
-    SK::EstimatorError, SK::Battery,  SK::Distance,       SK::DistanceTo,
-    SK::TouchdownSpeed, SK::Log,      SK::Param,          SK::Latency,
-    SK::Loss,           SK::Separation, SK::HorizontalSeparation, SK::VerticalSeparation};
+const SK kNumericSignals[] = {SK::Altitude,
+                              SK::Speed,
+                              SK::VerticalSpeed,
+                              SK::HorizontalSpeed,
+                              SK::Acceleration,
+                              SK::Tilt,
+                              SK::Yaw,
+                              SK::TrackingError,
+                              SK::EstimatorError,
+                              SK::Battery,
+                              SK::Distance,
+                              SK::DistanceTo,
+                              SK::TouchdownSpeed,
+                              SK::Log,
+                              SK::Param,
+                              SK::Latency,
+                              SK::Loss,
+                              SK::Separation,
+                              SK::HorizontalSeparation,
+                              SK::VerticalSeparation};
 const SK kBoolSignals[] = {SK::Landed, SK::Crashed, SK::Flying, SK::Inside, SK::Outside};
 
 bool has_temporal(const dsl::Formula& f) {
@@ -60,9 +74,13 @@ dsl::Expectation FormulaGenerator::generate(int max_depth) {
 dsl::SimTime FormulaGenerator::time_us() {
   const dsl::SimTime span_us = (last_tick_ + last_tick_ / 8 + 1) * kTickUs;
   switch (pick(8)) {
-    case 0: case 1: case 2:  // on the ms grid
+    case 0:
+    case 1:
+    case 2:  // on the ms grid
       return std::uniform_int_distribution<dsl::SimTime>(0, span_us / kTickUs)(rng_) * kTickUs;
-    case 3: case 4: case 5:  // anywhere, floored by the semantics
+    case 3:
+    case 4:
+    case 5:  // anywhere, floored by the semantics
       return std::uniform_int_distribution<dsl::SimTime>(0, span_us)(rng_);
     case 6:  // early: windows around the start
       return std::uniform_int_distribution<dsl::SimTime>(0, 20)(rng_) * kTickUs / (1 + pick(3));
@@ -80,10 +98,26 @@ dsl::Window FormulaGenerator::window(bool allow_relative, bool allow_anchored) {
     if (options_.avoid_absolute_windows_past_end) a = std::min(a, last_tick_ * kTickUs);
     if (a > b && chance(0.9)) std::swap(a, b);  // now and then an empty window
     switch (kind) {
-      case 0: case 1: w.from = a; w.to = b; w.to_end = false; break;
-      case 2: w.from = a; w.to_end = true; break;
-      case 3: w.from = 0; w.to = b; w.to_end = false; break;
-      default: w.from = a; w.to = a; w.to_end = false; break;
+      case 0:
+      case 1:
+        w.from = a;
+        w.to = b;
+        w.to_end = false;
+        break;
+      case 2:
+        w.from = a;
+        w.to_end = true;
+        break;
+      case 3:
+        w.from = 0;
+        w.to = b;
+        w.to_end = false;
+        break;
+      default:
+        w.from = a;
+        w.to = a;
+        w.to_end = false;
+        break;
     }
     return w;
   }
@@ -129,14 +163,19 @@ double FormulaGenerator::threshold_near(const dsl::Signal& s) {
   }
   if (!found) x = chance(0.5) ? 0.0 : 1.0;
   switch (pick(4)) {
-    case 0: return x;  // an exact tie with one sample
-    case 1: return x + std::normal_distribution<double>(0, 1e-3)(rng_);
-    case 2: return x + std::normal_distribution<double>(0, 0.1 + 0.2 * std::abs(x))(rng_);
-    default: return x + std::uniform_real_distribution<double>(-1, 1)(rng_);
+    case 0:
+      return x;  // an exact tie with one sample
+    case 1:
+      return x + std::normal_distribution<double>(0, 1e-3)(rng_);
+    case 2:
+      return x + std::normal_distribution<double>(0, 0.1 + 0.2 * std::abs(x))(rng_);
+    default:
+      return x + std::uniform_real_distribution<double>(-1, 1)(rng_);
   }
 }
 
-dsl::FormulaPtr FormulaGenerator::atom(bool aggregate_allowed, const dsl::Window& aggregate_window) {
+dsl::FormulaPtr FormulaGenerator::atom(bool aggregate_allowed,
+                                       const dsl::Window& aggregate_window) {
   if (chance(0.3)) {
     dsl::Signal s = signal(kBoolSignals[pick(5)], drone_term());
     if (s.kind == SK::Inside || s.kind == SK::Outside) {
@@ -144,7 +183,8 @@ dsl::FormulaPtr FormulaGenerator::atom(bool aggregate_allowed, const dsl::Window
       const auto& o = trace_[pick(static_cast<int>(trace_.size()))][pick(drones_)];
       const double half = std::uniform_real_distribution<double>(0.02, 1.0)(rng_);
       std::uniform_real_distribution<double> jitter(-half, half);
-      const Eigen::Vector3d c = o.position_m + Eigen::Vector3d(jitter(rng_), jitter(rng_), jitter(rng_));
+      const Eigen::Vector3d c =
+          o.position_m + Eigen::Vector3d(jitter(rng_), jitter(rng_), jitter(rng_));
       s.box.min_m = {c.x() - half, c.y() - half, c.z() - half};
       s.box.max_m = {c.x() + half, c.y() + half, c.z() + half};
       if (chance(0.2)) s.box.max_m.z = o.position_m.z();
@@ -170,8 +210,8 @@ dsl::FormulaPtr FormulaGenerator::atom(bool aggregate_allowed, const dsl::Window
       s.name = observed_[slots[pick(static_cast<int>(slots.size()))]].name;
     }
   }
-  if (kind == SK::Separation ||
-      kind == SK::HorizontalSeparation || kind == SK::VerticalSeparation) {
+  if (kind == SK::Separation || kind == SK::HorizontalSeparation ||
+      kind == SK::VerticalSeparation) {
     s.drone = {};
     s.set = drone_subset(chance(0.2));
     s.among_flying = chance(0.4);
@@ -203,32 +243,39 @@ dsl::FormulaPtr FormulaGenerator::formula(int depth, bool aggregate_allowed,
       polarity_ = -polarity_;
       return not_(p);
     }
-    case 1: return and_(formula(depth - 1, false, none), formula(depth - 1, false, none));
-    case 2: return or_(formula(depth - 1, false, none), formula(depth - 1, false, none));
+    case 1:
+      return and_(formula(depth - 1, false, none), formula(depth - 1, false, none));
+    case 2:
+      return or_(formula(depth - 1, false, none), formula(depth - 1, false, none));
     case 3: {
       polarity_ = -polarity_;  // the left side of implies counts one negation
       auto p = formula(depth - 1, false, none);
       polarity_ = -polarity_;
       return implies(p, formula(depth - 1, false, none));
     }
-    case 4: case 5: case 6: case 7: case 8: {
+    case 4:
+    case 5:
+    case 6:
+    case 7:
+    case 8: {
       const int which = pick(4);
-      const dsl::Window w =
-          window(true, !options_.avoid_anchors_under_negation || polarity_ > 0);
+      const dsl::Window w = window(true, !options_.avoid_anchors_under_negation || polarity_ > 0);
       const bool absolute = w.base == dsl::Window::Base::Absolute;
       dsl::FormulaPtr anchor = w.base == dsl::Window::Base::Anchored ? anchor_event() : nullptr;
       // Aggregates only right under an operator with an absolute window, over that window.
       const auto child = [&] { return formula(depth - 1, absolute, w); };
       switch (which) {
-        case 0: return always(child(), w, anchor);
-        case 1: return eventually(child(), w, anchor);
+        case 0:
+          return always(child(), w, anchor);
+        case 1:
+          return eventually(child(), w, anchor);
         case 2: {
           auto p = child();
           return until(p, child(), w, anchor);
         }
         default: {
-          const dsl::SimTime length_us = std::uniform_int_distribution<dsl::SimTime>(
-              0, (last_tick_ / 5 + 1) * kTickUs)(rng_);
+          const dsl::SimTime length_us =
+              std::uniform_int_distribution<dsl::SimTime>(0, (last_tick_ / 5 + 1) * kTickUs)(rng_);
           return dwell(child(), chance(0.3) ? length_us / kTickUs * kTickUs : length_us, w, anchor);
         }
       }

@@ -49,9 +49,9 @@ class FormulaGenerator {
   std::mt19937_64 rng_;
   int drones_;
   long last_tick_;
-  dsl::Expectation current_;      // the variables of the expectation being built
-  std::vector<int> scope_;        // the variables bound around the node being built
-  int polarity_ = +1;             // -1 under an odd number of negations
+  dsl::Expectation current_;        // the variables of the expectation being built
+  std::vector<int> scope_;          // the variables bound around the node being built
+  int polarity_ = +1;               // -1 under an odd number of negations
   std::vector<std::string> names_;  // placeholder names for the signal sampler
 };
 

@@ -27,52 +27,86 @@ std::string ms(dsl::SimTime us) {
 
 const char* signal_word(SK k) {
   switch (k) {
-    case SK::Altitude: return "altitude";
-    case SK::Speed: return "speed";
-    case SK::VerticalSpeed: return "vertical_speed";
-    case SK::HorizontalSpeed: return "horizontal_speed";
-    case SK::Acceleration: return "acceleration";
-    case SK::Tilt: return "tilt";
-    case SK::Yaw: return "yaw";
-    case SK::TrackingError: return "tracking_error";
-    case SK::EstimatorError: return "estimator_error";
-    case SK::Battery: return "battery";
-    case SK::Distance: return "distance";
-    case SK::DistanceTo: return "distance_to";
-    case SK::TouchdownSpeed: return "touchdown_speed";
-    case SK::Log: return "log";
-    case SK::Param: return "param";
-    case SK::Latency: return "latency";
-    case SK::Loss: return "loss";
-    case SK::Separation: return "separation";
-    case SK::HorizontalSeparation: return "horizontal_separation";
-    case SK::VerticalSeparation: return "vertical_separation";
-    case SK::Landed: return "landed";
-    case SK::Crashed: return "crashed";
-    case SK::Flying: return "flying";
-    case SK::Inside: return "inside";
-    case SK::Outside: return "outside";
+    case SK::Altitude:
+      return "altitude";
+    case SK::Speed:
+      return "speed";
+    case SK::VerticalSpeed:
+      return "vertical_speed";
+    case SK::HorizontalSpeed:
+      return "horizontal_speed";
+    case SK::Acceleration:
+      return "acceleration";
+    case SK::Tilt:
+      return "tilt";
+    case SK::Yaw:
+      return "yaw";
+    case SK::TrackingError:
+      return "tracking_error";
+    case SK::EstimatorError:
+      return "estimator_error";
+    case SK::Battery:
+      return "battery";
+    case SK::Distance:
+      return "distance";
+    case SK::DistanceTo:
+      return "distance_to";
+    case SK::TouchdownSpeed:
+      return "touchdown_speed";
+    case SK::Log:
+      return "log";
+    case SK::Param:
+      return "param";
+    case SK::Latency:
+      return "latency";
+    case SK::Loss:
+      return "loss";
+    case SK::Separation:
+      return "separation";
+    case SK::HorizontalSeparation:
+      return "horizontal_separation";
+    case SK::VerticalSeparation:
+      return "vertical_separation";
+    case SK::Landed:
+      return "landed";
+    case SK::Crashed:
+      return "crashed";
+    case SK::Flying:
+      return "flying";
+    case SK::Inside:
+      return "inside";
+    case SK::Outside:
+      return "outside";
   }
   return "?";
 }
 
 const char* op_word(dsl::CompareOp op) {
   switch (op) {
-    case dsl::CompareOp::Less: return "<";
-    case dsl::CompareOp::LessEqual: return "<=";
-    case dsl::CompareOp::Greater: return ">";
-    case dsl::CompareOp::GreaterEqual: return ">=";
+    case dsl::CompareOp::Less:
+      return "<";
+    case dsl::CompareOp::LessEqual:
+      return "<=";
+    case dsl::CompareOp::Greater:
+      return ">";
+    case dsl::CompareOp::GreaterEqual:
+      return ">=";
   }
   return "?";
 }
 
 const char* aggregate_word(dsl::Aggregate a) {
   switch (a) {
-    case dsl::Aggregate::Rms: return "rms ";
-    case dsl::Aggregate::Max: return "max ";
-    case dsl::Aggregate::Min: return "min ";
-    case dsl::Aggregate::Mean: return "mean ";
-    case dsl::Aggregate::None: return "";
+    case dsl::Aggregate::Rms:
+      return "rms ";
+    case dsl::Aggregate::Max:
+      return "max ";
+    case dsl::Aggregate::Min:
+      return "min ";
+    case dsl::Aggregate::Mean:
+      return "mean ";
+    case dsl::Aggregate::None:
+      return "";
   }
   return "";
 }
@@ -112,8 +146,8 @@ struct Printer {
         return out + "(" + term(s.drone) + ", \"" + s.name + "\")";
       case SK::Inside:
       case SK::Outside:
-        return out + "(" + term(s.drone) + ", box " + vec(s.box.min_m) + " .. " +
-               vec(s.box.max_m) + ")";
+        return out + "(" + term(s.drone) + ", box " + vec(s.box.min_m) + " .. " + vec(s.box.max_m) +
+               ")";
       default:
         return out + "(" + term(s.drone) + ")";
     }
@@ -134,22 +168,39 @@ struct Printer {
         if (f.aggregate != dsl::Aggregate::None) out += " [over " + print_window(f.window) + "]";
         return out;
       }
-      case Kind::Bool: return signal(f.signal);
-      case Kind::Not: return "not " + kid(0);
-      case Kind::And: return kid(0) + " and " + kid(1);
-      case Kind::Or: return kid(0) + " or " + kid(1);
-      case Kind::Implies: return kid(0) + " implies " + kid(1);
-      case Kind::Always: return "always " + kid(0) + " " + window(f);
-      case Kind::Eventually: return "eventually " + kid(0) + " " + window(f);
-      case Kind::Until: return kid(0) + " until " + kid(1) + " " + window(f);
-      case Kind::Dwell: return kid(0) + " for at least " + ms(f.dwell) + " " + window(f);
+      case Kind::Bool:
+        return signal(f.signal);
+      case Kind::Not:
+        return "not " + kid(0);
+      case Kind::And:
+        return kid(0) + " and " + kid(1);
+      case Kind::Or:
+        return kid(0) + " or " + kid(1);
+      case Kind::Implies:
+        return kid(0) + " implies " + kid(1);
+      case Kind::Always:
+        return "always " + kid(0) + " " + window(f);
+      case Kind::Eventually:
+        return "eventually " + kid(0) + " " + window(f);
+      case Kind::Until:
+        return kid(0) + " until " + kid(1) + " " + window(f);
+      case Kind::Dwell:
+        return kid(0) + " for at least " + ms(f.dwell) + " " + window(f);
       case Kind::Quantified: {
         std::string q;
         switch (f.quantifier) {
-          case dsl::Quantifier::All: q = "all"; break;
-          case dsl::Quantifier::Some: q = "some"; break;
-          case dsl::Quantifier::AtLeast: q = "at least " + std::to_string(f.count) + " of"; break;
-          case dsl::Quantifier::AtMost: q = "at most " + std::to_string(f.count) + " of"; break;
+          case dsl::Quantifier::All:
+            q = "all";
+            break;
+          case dsl::Quantifier::Some:
+            q = "some";
+            break;
+          case dsl::Quantifier::AtLeast:
+            q = "at least " + std::to_string(f.count) + " of";
+            break;
+          case dsl::Quantifier::AtMost:
+            q = "at most " + std::to_string(f.count) + " of";
+            break;
         }
         const bool known = f.variable >= 0 && f.variable < static_cast<int>(e.variables.size());
         return q + " x" + std::to_string(f.variable) + " in " +
@@ -165,9 +216,12 @@ struct Printer {
 std::string print_window(const dsl::Window& w) {
   const std::string end = w.to_end ? "end" : ms(w.to);
   switch (w.base) {
-    case dsl::Window::Base::Absolute: return "during " + ms(w.from) + " .. " + end;
-    case dsl::Window::Base::Relative: return "within t+" + ms(w.from) + " .. " + (w.to_end ? "end" : "t+" + ms(w.to));
-    case dsl::Window::Base::Anchored: return "from e+" + ms(w.from) + " .. " + (w.to_end ? "end" : "e+" + ms(w.to));
+    case dsl::Window::Base::Absolute:
+      return "during " + ms(w.from) + " .. " + end;
+    case dsl::Window::Base::Relative:
+      return "within t+" + ms(w.from) + " .. " + (w.to_end ? "end" : "t+" + ms(w.to));
+    case dsl::Window::Base::Anchored:
+      return "from e+" + ms(w.from) + " .. " + (w.to_end ? "end" : "e+" + ms(w.to));
   }
   return "?";
 }

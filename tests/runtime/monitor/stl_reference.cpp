@@ -1,4 +1,5 @@
-// The reference evaluator: each function below is one row of docs/verification.md ("What a verdict means").
+// The reference evaluator: each function below is one row of docs/verification.md ("What a verdict
+// means").
 #include "tests/runtime/monitor/stl_reference.h"
 
 #include <algorithm>
@@ -173,8 +174,7 @@ int ReferenceEvaluator::drone_of(const dsl::DroneTerm& term,
 }
 
 double ReferenceEvaluator::signal_value(const dsl::Signal& s, long k,
-                                        const std::vector<int>& assignment, int& a,
-                                        int& b) const {
+                                        const std::vector<int>& assignment, int& a, int& b) const {
   const double nan = DroneObservation::kNoValue;
   const std::vector<DroneObservation>& fleet = trace_[k];
   a = -1;
@@ -188,8 +188,7 @@ double ReferenceEvaluator::signal_value(const dsl::Signal& s, long k,
       if (!s.among_flying || fleet[d].flying) members.push_back(d);
     for (std::size_t i = 0; i < members.size(); ++i)
       for (std::size_t j = i + 1; j < members.size(); ++j) {
-        const Eigen::Vector3d delta =
-            fleet[members[i]].position_m - fleet[members[j]].position_m;
+        const Eigen::Vector3d delta = fleet[members[i]].position_m - fleet[members[j]].position_m;
         double dist = 0;
         if (s.kind == SK::Separation) dist = delta.norm();
         if (s.kind == SK::HorizontalSeparation) dist = delta.head<2>().norm();
@@ -239,8 +238,7 @@ double ReferenceEvaluator::signal_value(const dsl::Signal& s, long k,
     case SK::Param: {
       const ObservedVariable wanted{s.name, s.kind == SK::Param};
       for (std::size_t slot = 0; slot < observed_.size(); ++slot)
-        if (observed_[slot] == wanted)
-          return slot < o.values.size() ? o.values[slot] : nan;
+        if (observed_[slot] == wanted) return slot < o.values.size() ? o.values[slot] : nan;
       return nan;
     }
     case SK::Latency:
@@ -283,8 +281,8 @@ static RefValue no_value_at(int polarity, long tick, int a, int b) {
   return v;
 }
 
-RefValue ReferenceEvaluator::atom(const dsl::Formula& f, long k,
-                                  const std::vector<int>& assignment, int polarity) {
+RefValue ReferenceEvaluator::atom(const dsl::Formula& f, long k, const std::vector<int>& assignment,
+                                  int polarity) {
   int a = -1, b = -1;
   const double x = signal_value(f.signal, k, assignment, a, b);
   if (std::isnan(x)) return no_value_at(polarity, k, a, b);
@@ -377,8 +375,8 @@ std::pair<long, long> ReferenceEvaluator::window_ticks(const dsl::Formula& f, lo
   return {std::max(lo, 0L), hi};
 }
 
-RefValue ReferenceEvaluator::rho(const dsl::Formula& f, long k,
-                                 const std::vector<int>& assignment, int polarity) {
+RefValue ReferenceEvaluator::rho(const dsl::Formula& f, long k, const std::vector<int>& assignment,
+                                 int polarity) {
   // An always / eventually / dwell over an absolute or anchored window has, by its
   // definition, the same value at every tick: it is cached once (at the tick first asked).
   const bool same_at_every_tick =
@@ -414,13 +412,15 @@ RefValue ReferenceEvaluator::rho_uncached(const dsl::Formula& f, long k,
     case Kind::Always: {
       const auto [lo, hi] = window_ticks(f, k, assignment, polarity);
       RefValue v = empty_default(true, empty_tick);
-      for (long j = lo; j <= hi; ++j) v = j == lo ? child(0, j, polarity) : min_value(v, child(0, j, polarity));
+      for (long j = lo; j <= hi; ++j)
+        v = j == lo ? child(0, j, polarity) : min_value(v, child(0, j, polarity));
       return v;
     }
     case Kind::Eventually: {
       const auto [lo, hi] = window_ticks(f, k, assignment, polarity);
       RefValue v = empty_default(false, empty_tick);
-      for (long j = lo; j <= hi; ++j) v = j == lo ? child(0, j, polarity) : max_value(v, child(0, j, polarity));
+      for (long j = lo; j <= hi; ++j)
+        v = j == lo ? child(0, j, polarity) : max_value(v, child(0, j, polarity));
       return v;
     }
     case Kind::Until: {
@@ -430,10 +430,12 @@ RefValue ReferenceEvaluator::rho_uncached(const dsl::Formula& f, long k,
       // min of P over k..j, grown with j (none yet while j < k).
       std::optional<RefValue> p_since_k;
       for (long i = k; i < lo && lo <= hi; ++i)
-        p_since_k = p_since_k ? min_value(*p_since_k, child(0, i, polarity)) : child(0, i, polarity);
+        p_since_k =
+            p_since_k ? min_value(*p_since_k, child(0, i, polarity)) : child(0, i, polarity);
       for (long j = lo; j <= hi; ++j) {
         if (j >= k)
-          p_since_k = p_since_k ? min_value(*p_since_k, child(0, j, polarity)) : child(0, j, polarity);
+          p_since_k =
+              p_since_k ? min_value(*p_since_k, child(0, j, polarity)) : child(0, j, polarity);
         RefValue v = child(1, j, polarity);
         if (j >= k) v = min_value(v, *p_since_k);
         best = j == lo ? v : max_value(best, v);

@@ -48,8 +48,8 @@ RefValue negate(RefValue v);
 struct RefResult {
   double robustness = 0;
   bool zero_holds = true;
-  bool holds = true;           // the formula's value holds (before `fails`)
-  bool passes = true;          // the verdict is pass (or xfail for a `fails` expectation)
+  bool holds = true;             // the formula's value holds (before `fails`)
+  bool passes = true;            // the verdict is pass (or xfail for a `fails` expectation)
   std::optional<double> margin;  // r when the units agree and r is finite
   std::optional<double> worst_time_s;
   std::vector<std::string> worst_drones;
@@ -57,9 +57,9 @@ struct RefResult {
   bool vacuous = false;
 };
 
-// Where docs/verification.md ("What a verdict means") leaves a choice open, the reference takes the most literal
-// reading by default; these switch to the other reading (the lead decides which one the
-// text should say; see the differential test's CRAZYSIM_STL_READING).
+// Where docs/verification.md ("What a verdict means") leaves a choice open, the reference takes the
+// most literal reading by default; these switch to the other reading (the lead decides which one
+// the text should say; see the differential test's CRAZYSIM_STL_READING).
 struct ReferenceReadings {
   // An empty window's default (+-inf) is attained at no instant, which counts as t = -1
   // in ties (as a missing drone does); true: at the tick judged, t_k.
@@ -82,8 +82,8 @@ class ReferenceEvaluator {
  public:
   // All arguments must outlive the evaluator.
   ReferenceEvaluator(const dsl::Expectation& expectation, const Trace& trace,
-                     const std::vector<std::string>& drone_names,
-                     const ObservedVariables& observed, ReferenceReadings readings = {});
+                     const std::vector<std::string>& drone_names, const ObservedVariables& observed,
+                     ReferenceReadings readings = {});
 
   RefResult evaluate();
 

@@ -1,6 +1,6 @@
-// The reference evaluator against values worked out by hand from docs/verification.md ("What a verdict means"),
-// so it is trusted on its own before it judges the monitor. The traces use dyadic numbers
-// (exact in binary) so that ties are exact.
+// The reference evaluator against values worked out by hand from docs/verification.md ("What a
+// verdict means"), so it is trusted on its own before it judges the monitor. The traces use dyadic
+// numbers (exact in binary) so that ties are exact.
 #include "tests/runtime/monitor/stl_reference.h"
 
 #include <gtest/gtest.h>
@@ -34,7 +34,6 @@ Trace altitudes(const std::vector<std::vector<double>>& z_m) {
 Trace two_drones() {
   return altitudes({{0.125, 0.5}, {0.5, 0.25}, {0.375, 0.75}, {0.5, 0.125}, {0.25, 0.375}});
 }
-
 
 RefResult judge(const dsl::Expectation& e, const Trace& t, const ObservedVariables& obs = {},
                 ReferenceReadings readings = {}) {
@@ -106,20 +105,20 @@ TEST(StlReference, AndOrImplies) {
 
 TEST(StlReference, AlwaysTakesTheMinimumAndTheEarliestOfEqualMinima) {
   // ticks 1..3 of 0.625 - cf1: 0.125, 0.25, 0.125: the first (tick 1) wins the tie.
-  const RefResult r = judge(always(alt(0, CompareOp::LessEqual, 0.625), absolute(1 * kMs, 3 * kMs)),
-                            two_drones());
+  const RefResult r =
+      judge(always(alt(0, CompareOp::LessEqual, 0.625), absolute(1 * kMs, 3 * kMs)), two_drones());
   expect_value(r, 0.125, true, 0.001, {"cf1"});
 }
 
 TEST(StlReference, EmptyWindowsGiveTheirDefaults) {
   // [5 ms, 6 ms] after the last tick (4): empty.
-  const RefResult ev = judge(eventually(alt(0, CompareOp::LessEqual, 9), absolute(5 * kMs, 6 * kMs)),
-                             two_drones());
+  const RefResult ev =
+      judge(eventually(alt(0, CompareOp::LessEqual, 9), absolute(5 * kMs, 6 * kMs)), two_drones());
   expect_value(ev, -kInf, false, std::nullopt, {});
   EXPECT_TRUE(ev.vacuous);
   EXPECT_FALSE(ev.margin);  // infinite
-  const RefResult al = judge(always(alt(0, CompareOp::LessEqual, -9), absolute(5 * kMs, 6 * kMs)),
-                             two_drones());
+  const RefResult al =
+      judge(always(alt(0, CompareOp::LessEqual, -9), absolute(5 * kMs, 6 * kMs)), two_drones());
   expect_value(al, kInf, true, std::nullopt, {});
   EXPECT_TRUE(al.holds);
 }
@@ -144,8 +143,8 @@ TEST(StlReference, RelativeWindowIsMeasuredFromTheJudgedTick) {
   expect_value(judge(always(inner, absolute(0, 2 * kMs)), two_drones()), 0.125, true, 0.001,
                {"cf1"});
   // At the last tick the relative window is cut at the end: tick 4 alone, -0.125.
-  expect_value(judge(always(inner, absolute(4 * kMs, 4 * kMs)), two_drones()), -0.125, true,
-               0.004, {"cf1"});
+  expect_value(judge(always(inner, absolute(4 * kMs, 4 * kMs)), two_drones()), -0.125, true, 0.004,
+               {"cf1"});
 }
 
 TEST(StlReference, UntilTakesTheBestInstantOfQWithPFromTheJudgedTick) {
@@ -216,16 +215,16 @@ TEST(StlReference, KthLargestIsAttainedByTheFirstEqualDrone) {
                {"cf1"});
   expect_value(judge(quantified(Quantifier::AtLeast, 0, body, 2), t, vars), 0.25, true, 0.0,
                {"cf1"});
-  expect_value(judge(quantified(Quantifier::AtLeast, 0, body, 3), t, vars), 0, true, 0.0,
-               {"cf2"});
+  expect_value(judge(quantified(Quantifier::AtLeast, 0, body, 3), t, vars), 0, true, 0.0, {"cf2"});
 }
 
 TEST(StlReference, QuantifiedDronesEachTakeTheirOwnInstant) {
   // all cf: eventually alt(cf) >= 0.75 (whole run): cf1 peaks at 0.5 (tick 1), cf2 at 0.75
   // (tick 2): min(-0.25@1 cf1, 0@2 cf2).
   const std::vector<dsl::DroneVariable> vars = {{{0, 1}, "cf"}};
-  const auto f = quantified(Quantifier::All, 0,
-                            eventually(alt_var(0, CompareOp::GreaterEqual, 0.75), absolute_to_end(0)));
+  const auto f =
+      quantified(Quantifier::All, 0,
+                 eventually(alt_var(0, CompareOp::GreaterEqual, 0.75), absolute_to_end(0)));
   expect_value(judge(f, two_drones(), vars), -0.25, true, 0.001, {"cf1"});
 }
 
@@ -267,8 +266,8 @@ TEST(StlReference, AggregatesAreOneNumberOverTheirWindow) {
     return compare(signal(SK::Altitude, drone(0)), op, c, "m", a, w);
   };
   // max: the first tick of the largest sample (tick 1 of ticks 1 and 3).
-  expect_value(judge(agg(dsl::Aggregate::Max, CompareOp::LessEqual, 0.75), t), 0.25, true,
-               0.001, {"cf1"});
+  expect_value(judge(agg(dsl::Aggregate::Max, CompareOp::LessEqual, 0.75), t), 0.25, true, 0.001,
+               {"cf1"});
   expect_value(judge(agg(dsl::Aggregate::Min, CompareOp::GreaterEqual, 0), t), 0.125, true, 0.0,
                {"cf1"});
   // mean 1.75 / 5 = 0.35: attained at the largest sample for <=, the smallest for >=.
@@ -280,7 +279,8 @@ TEST(StlReference, AggregatesAreOneNumberOverTheirWindow) {
   expect_value(judge(agg(dsl::Aggregate::Rms, CompareOp::Less, 1), t), 1 - std::sqrt(0.14375),
                false, 0.001, {"cf1"});
   // Over [1 ms, 2 ms]: mean 0.4375, the same at every tick of an always.
-  const auto windowed = agg(dsl::Aggregate::Mean, CompareOp::LessEqual, 0.5, absolute(kMs, 2 * kMs));
+  const auto windowed =
+      agg(dsl::Aggregate::Mean, CompareOp::LessEqual, 0.5, absolute(kMs, 2 * kMs));
   expect_value(judge(always(windowed, absolute_to_end(0)), t), 0.0625, true, 0.001, {"cf1"});
 }
 
@@ -318,9 +318,8 @@ TEST(StlReference, SeparationIsTheClosestPairAndInfiniteWithFewerThanTwo) {
       true, 0.0, {"cf1", "cf2"});
   // Among the flying: cf2 and cf3 fly, sqrt 29.
   t[0][1].flying = t[0][2].flying = true;
-  expect_value(
-      judge(compare(set_signal(SK::Separation, all, true), CompareOp::LessEqual, 6), t),
-      6 - std::sqrt(29.0), true, 0.0, {"cf2", "cf3"});
+  expect_value(judge(compare(set_signal(SK::Separation, all, true), CompareOp::LessEqual, 6), t),
+               6 - std::sqrt(29.0), true, 0.0, {"cf2", "cf3"});
   // One flyer: +inf without drones.
   t[0][2].flying = false;
   expect_value(judge(compare(set_signal(SK::Separation, all, true), CompareOp::GreaterEqual, 1), t),
@@ -416,8 +415,8 @@ TEST(StlReference, EmptyWindowDefaultsRankAtNoInstantOrAtTheJudgedTick) {
 
 TEST(StlReference, AggregateWithoutSamplesIsAtTheJudgedTickOrTheWindowStart) {
   const Trace t = altitudes({{0}, {0}, {0}});
-  const auto f = expectation(compare(signal(SK::TouchdownSpeed, drone(0)), CompareOp::LessEqual,
-                                     1, "m/s", dsl::Aggregate::Mean, absolute(kMs, 2 * kMs)));
+  const auto f = expectation(compare(signal(SK::TouchdownSpeed, drone(0)), CompareOp::LessEqual, 1,
+                                     "m/s", dsl::Aggregate::Mean, absolute(kMs, 2 * kMs)));
   expect_value(judge(f, t), -kInf, false, 0.0, {"cf1"});
   ReferenceReadings at_start;
   at_start.empty_aggregate_at_window_start = true;
@@ -430,8 +429,8 @@ TEST(StlReference, AnchorUnderNegationTakesTheNoValueRuleByPolarityOrOnItsOwn) {
   t[2][0].has_reference = true;
   t[2][0].reference_m = Eigen::Vector3d(0, 0, 0.25);
   const auto te = compare(signal(SK::TrackingError, drone(0)), CompareOp::Less, 1);
-  const auto f = expectation(
-      not_(always(alt(0, CompareOp::LessEqual, 0.625), anchored(0, 0, true), te)));
+  const auto f =
+      expectation(not_(always(alt(0, CompareOp::LessEqual, 0.625), anchored(0, 0, true), te)));
   // The semantics: the anchor is judged on its own, a missing value does not hold, so it
   // first holds at tick 2.
   expect_value(judge(f, t), -0.125, false, 0.002, {"cf1"});

@@ -160,7 +160,8 @@ std::vector<ShrinkCase> candidates(const ShrinkCase& c) {
         auto copy = std::make_shared<Formula>(f);
         const int size = static_cast<int>(smaller.size());
         if (copy->quantifier == dsl::Quantifier::AtLeast) copy->count = std::min(copy->count, size);
-        if (copy->quantifier == dsl::Quantifier::AtMost) copy->count = std::min(copy->count, size - 1);
+        if (copy->quantifier == dsl::Quantifier::AtMost)
+          copy->count = std::min(copy->count, size - 1);
         // The removed drone may be named elsewhere only through the variable: fine.
         n.expectation.formula = replace(root, &f, copy);
         out.push_back(std::move(n));

@@ -12,8 +12,7 @@ namespace {
 
 using dsl::seconds_to_time;
 
-dsl::Scenario fleet(const std::string& title, int drones, double duration_s,
-                    std::uint64_t seed) {
+dsl::Scenario fleet(const std::string& title, int drones, double duration_s, std::uint64_t seed) {
   dsl::Scenario s;
   s.file = "stl_trace.scn";
   s.title = title;
@@ -148,8 +147,9 @@ NamedTrace with_filled_fields(const NamedTrace& base, std::uint64_t seed) {
   for (std::size_t k = 0; k < t.trace.size(); ++k) {
     for (std::size_t d = 0; d < t.trace[k].size(); ++d) {
       DroneObservation& o = t.trace[k][d];
-      o.acceleration_mps2 = k == 0 ? Eigen::Vector3d::Constant(nan)
-                                   : Eigen::Vector3d((o.velocity_mps - t.trace[k - 1][d].velocity_mps) * 1e3);
+      o.acceleration_mps2 =
+          k == 0 ? Eigen::Vector3d::Constant(nan)
+                 : Eigen::Vector3d((o.velocity_mps - t.trace[k - 1][d].velocity_mps) * 1e3);
       o.estimate_m = o.position_m + Eigen::Vector3d(noise(rng), noise(rng), noise(rng));
       o.yaw_rad = std::atan2(o.velocity_mps.y(), o.velocity_mps.x() + 1e-3);
       const bool was_flying = k > 0 && t.trace[k - 1][d].flying;
@@ -184,8 +184,8 @@ std::vector<NamedTrace> synthetic_traces() {
         const double z = steps[(k + (d == 1 ? 2 : 0)) % 6];
         o.position_m = Eigen::Vector3d(0.5 * (d == 2 ? 0 : d), d == 2 ? 0.5 : 0, z);
         o.velocity_mps = Eigen::Vector3d(0.125 * d, 0, steps[k % 6] - 0.25);
-        o.acceleration_mps2 = k % 7 == 0 ? Eigen::Vector3d::Constant(nan)
-                                         : Eigen::Vector3d(0, 0, steps[(k + d) % 6]);
+        o.acceleration_mps2 =
+            k % 7 == 0 ? Eigen::Vector3d::Constant(nan) : Eigen::Vector3d(0, 0, steps[(k + d) % 6]);
         o.tilt_rad = steps[(k + d) % 6] / 4;
         o.yaw_rad = d == 1 ? 0.5 : -0.5;
         o.battery_v = 4.0 - 0.125 * (k / 16);
