@@ -41,17 +41,18 @@ runtime_module(apps USES firmware dsl LIBS ${CMAKE_DL_LIBS} pthread)
 # installed one (runtime/apps/app_build.h, find_sdk_dir).
 target_compile_definitions(runtime_apps PRIVATE
   CRAZYSIM_SOURCE_SDK_DIR="${PROJECT_SOURCE_DIR}/firmware/sdk")
+runtime_module(fwbuild USES apps)
 runtime_module(sim USES world sensors radio ground monitor apps random firmware dsl LIBS pthread)
 runtime_module(report USES sim monitor dsl LIBS nlohmann_json::nlohmann_json fmt::fmt)
 runtime_module(serve USES sim radio report firmware dsl LIBS pthread)
-runtime_module(cli USES serve report sim monitor ground client radio world apps firmware dsl
+runtime_module(cli USES serve report sim monitor ground client radio world fwbuild apps firmware dsl
   LIBS CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
 target_compile_definitions(runtime_report PUBLIC CRAZYSIM_VERSION="${PROJECT_VERSION}")
 
 # The whole runtime but the command line, for examples and tests.
 add_library(runtime INTERFACE)
 target_link_libraries(runtime INTERFACE runtime_random runtime_world runtime_sensors
-  runtime_radio runtime_client runtime_ground runtime_monitor runtime_apps runtime_sim
+  runtime_radio runtime_client runtime_ground runtime_monitor runtime_apps runtime_fwbuild runtime_sim
   runtime_report runtime_serve)
 
 add_executable(crazysim cli/main.cpp)

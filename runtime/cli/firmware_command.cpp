@@ -3,18 +3,23 @@
 //   params: group.name<TAB>type<TAB>default<TAB>flags<TAB>unit<TAB>description
 //   logs:   group.name<TAB>type<TAB>unit<TAB>description
 // and `crazysim firmware markdown`: both tables as docs/firmware-toc.md holds them.
+// `crazysim firmware build DIR [-v]`: compiles a crazyflie-firmware checkout's portable
+// sources into the cache (runtime/fwbuild/firmware_build.h) and prints where; a file that
+// does not compile prints the compiler's located errors and exits 2.
 #include <fmt/format.h>
 
 #include <cstdio>
 #include <memory>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "firmware/absent_hardware.h"
 #include "firmware/crazyflie.h"
 #include "firmware/registry.h"
 #include "firmware/stack.h"
 #include "runtime/cli/commands.h"
+#include "runtime/fwbuild/firmware_build.h"
 
 namespace crazysim::cli {
 
@@ -89,6 +94,45 @@ int print_markdown() {
   return 0;
 }
 
+struct BuildArgs {
+  std::string dir;
+  std::string config = "cf2_defconfig";
+  std::vector<std::string> set, only;
+  bool verbose = false, try_pending = false;
+  int jobs = 0;
+};
+
+int build_checkout(const BuildArgs& a) {
+  rt::fwbuild::FirmwareBuildOptions o;
+  o.config = a.config;
+  o.set = a.set;
+  o.only = a.only;
+  o.try_pending = a.try_pending;
+  o.jobs = a.jobs;
+  const rt::fwbuild::FirmwareBuildResult r = rt::fwbuild::build_firmware(a.dir, o);
+  if (a.verbose) {
+    for (const auto& f : r.files) {
+      const char* k = f.kind == rt::fwbuild::FileOutcome::Compiled ? "compiled"
+                      : f.kind == rt::fwbuild::FileOutcome::Failed ? "FAILED  "
+                                                                   : "skipped ";
+      std::fputs(fmt::format("{} {}{}{}\n", k, f.source, f.reason.empty() ? "" : ": ", f.reason)
+                     .c_str(),
+                 stdout);
+    }
+  }
+  if (!r.ok) {
+    if (a.verbose && !r.log.empty()) std::fputs(r.log.c_str(), stderr);
+    for (const auto& e : r.errors) std::fprintf(stderr, "%s\n", e.c_str());
+    std::fprintf(stderr, "crazysim: the firmware in %s does not build\n", a.dir.c_str());
+    return 2;
+  }
+  std::fputs(fmt::format("{}\n{} compiled, {} failed, {} skipped{} in {:.2f} s\n", r.dir,
+                         r.compiled, r.failed, r.skipped, r.cached ? " (cached)" : "", r.seconds)
+                 .c_str(),
+             stdout);
+  return 0;
+}
+
 }  // namespace
 
 void add_firmware_command(CLI::App& app, Runner& run) {
@@ -107,6 +151,24 @@ void add_firmware_command(CLI::App& app, Runner& run) {
   logs->callback([&run] { run = [] { return print_logs(); }; });
   auto* md = cmd->add_subcommand("markdown", "Print docs/firmware-toc.md: every param and log");
   md->callback([&run] { run = [] { return print_markdown(); }; });
+
+  auto args = std::make_shared<BuildArgs>();
+  auto* build = cmd->add_subcommand(
+      "build", "Compile a crazyflie-firmware checkout's portable sources into the cache");
+  build->add_option("DIR", args->dir, "The checkout (its Kconfig, Makefile and src/)")->required();
+  build->add_flag("-v,--verbose", args->verbose,
+                  "Print every file the Kbuild lists: compiled, skipped (and why) or failed");
+  build->add_option("--config", args->config,
+                    "The defconfig: a file of the checkout's configs/ or a path")
+      ->capture_default_str();
+  build->add_option("--set", args->set, "A Kconfig assignment after the defconfig (CONFIG_X=y)");
+  build->add_option("--only", args->only,
+                    "Compile only these sources (paths relative to the checkout)");
+  build->add_flag("--try-pending", args->try_pending,
+                  "Also compile the files the platform layer cannot compile yet (their "
+                  "failures are listed, not fatal)");
+  build->add_option("-j,--jobs", args->jobs, "Compiler processes (default: the processors)");
+  build->callback([&run, args] { run = [args] { return build_checkout(*args); }; });
 }
 
 }  // namespace crazysim::cli

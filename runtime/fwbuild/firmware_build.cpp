@@ -1,0 +1,488 @@
+#include "runtime/fwbuild/firmware_build.h"
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <array>
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include "runtime/apps/app_build.h"
+#include "runtime/fwbuild/kbuild.h"
+#include "runtime/fwbuild/kconfig.h"
+
+namespace crazysim::rt::fwbuild {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// The portable folders: their Kbuild-listed files are compiled unless a table below says
+// why not. Everything else the Kbuild lists drives hardware or is vendor code.
+const char* const kPortable[] = {"src/modules/", "src/utils/", "src/hal/", "src/deck/core/",
+                                 "src/platform/", "src/config/"};
+
+struct FolderReason {
+  const char* prefix;
+  const char* reason;
+};
+const FolderReason kOtherFolders[] = {
+    {"src/drivers/", "driver: talks to a chip or bus that crazysim simulates beneath it"},
+    {"src/deck/drivers/", "deck driver: a deck's hardware (crazysim's deck models replace it)"},
+    {"src/deck/api/", "deck pin and bus API (GPIO, ADC, SPI, UART): hardware"},
+    {"src/deck/backends/", "deck discovery over the OneWire/DeckCtrl buses: hardware"},
+    {"src/lib/", "vendor library (STM32 peripherals, USB, FatFS, VL53L1 driver)"},
+    {"src/init/", "STM32 start-up code and main()"},
+    {"app_api/", "the app API test (CONFIG_APP_API_TEST)"},
+};
+
+}  // namespace
+
+const std::vector<SourcePolicy>& hardware_sources() {
+  static const std::vector<SourcePolicy> k = {
+#include "runtime/fwbuild/hardware_sources.inc"
+  };
+  return k;
+}
+
+const std::vector<SourcePolicy>& pending_sources() {
+  static const std::vector<SourcePolicy> k = {
+#include "runtime/fwbuild/pending_sources.inc"
+  };
+  return k;
+}
+
+namespace {
+
+std::string read_file(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+struct Fnv {
+  std::uint64_t h = 1469598103934665603ull;
+  void add(const std::string& s) {
+    for (unsigned char c : s) {
+      h ^= c;
+      h *= 1099511628211ull;
+    }
+    h ^= 0xff;
+    h *= 1099511628211ull;
+  }
+  std::string hex() const {
+    char buf[17];
+    std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+    return buf;
+  }
+};
+
+std::string quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+int run(const std::string& cmd, std::string* output) {
+  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
+  if (p == nullptr) return -1;
+  std::array<char, 4096> buf;
+  std::size_t n;
+  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) output->append(buf.data(), n);
+  const int status = pclose(p);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::vector<std::string> located_errors(const std::string& log) {
+  static const std::regex kError(R"(^[^\s:][^:]*:\d+(:\d+)?: (fatal )?error: .*$)");
+  std::vector<std::string> out;
+  std::istringstream in(log);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (std::regex_match(line, kError)) out.push_back(line);
+  }
+  return out;
+}
+
+// The Makefile's `INCLUDES += -I...` folders (relative to the checkout) and its
+// unconditional `ARCH_CFLAGS += -D...` defines, with $(srctree) and its simple variables
+// expanded. Folders that do not exist (the absent submodules) are dropped.
+void makefile_flags(const fs::path& root, std::vector<std::string>* includes,
+                    std::vector<std::string>* defines) {
+  std::map<std::string, std::string> vars{{"srctree", "."}};
+  auto expand = [&vars](std::string s) {
+    for (int round = 0; round < 8 && s.find("$(") != std::string::npos; ++round) {
+      std::string out;
+      for (std::size_t i = 0; i < s.size(); ++i) {
+        if (s[i] == '$' && i + 1 < s.size() && s[i + 1] == '(') {
+          const auto close = s.find(')', i);
+          if (close == std::string::npos) break;
+          auto it = vars.find(s.substr(i + 2, close - i - 2));
+          out += it == vars.end() ? "" : it->second;
+          i = close;
+        } else {
+          out += s[i];
+        }
+      }
+      s = out;
+    }
+    return s;
+  };
+  std::istringstream in(read_file(root / "Makefile"));
+  std::string line;
+  int depth = 0;
+  static const std::regex kAssign(R"(^([A-Za-z_][A-Za-z0-9_]*)\s*(\+=|:=|\?=|=)\s*(.*)$)");
+  while (std::getline(in, line)) {
+    if (line.rfind("ifeq", 0) == 0 || line.rfind("ifneq", 0) == 0 ||
+        line.rfind("ifdef", 0) == 0 || line.rfind("ifndef", 0) == 0) {
+      ++depth;
+      continue;
+    }
+    if (line.rfind("endif", 0) == 0) {
+      depth = std::max(0, depth - 1);
+      continue;
+    }
+    std::smatch m;
+    if (depth > 0 || !std::regex_match(line, m, kAssign)) continue;
+    const std::string name = m[1], how = m[2], value = m[3];
+    if (name == "INCLUDES" || name == "ARCH_CFLAGS") {
+      std::istringstream items(expand(value));
+      std::string item;
+      while (items >> item) {
+        if (name == "INCLUDES" && item.rfind("-I", 0) == 0) {
+          std::string dir = fs::path(item.substr(2)).lexically_normal().string();
+          if (dir.find("KBUILD_OUTPUT") != std::string::npos) continue;
+          if (fs::is_directory(root / dir)) includes->push_back(dir);
+        } else if (name == "ARCH_CFLAGS" && item.rfind("-D", 0) == 0) {
+          defines->push_back(item);
+        }
+      }
+    } else if (how != "+=") {
+      if (how == "?=" && vars.count(name)) continue;
+      vars[name] = expand(value);
+    }
+  }
+}
+
+bool under(const std::string& path, const char* prefix) { return path.rfind(prefix, 0) == 0; }
+
+const char* policy_reason(const std::vector<SourcePolicy>& table, const std::string& src) {
+  for (const auto& p : table) {
+    if (src == p.source) return p.reason;
+  }
+  return nullptr;
+}
+
+// Every file of the checkout that can change the build: path, size and modification
+// time (the tree is large; its contents are not read).
+void hash_tree(const fs::path& root, Fnv& h) {
+  std::vector<std::string> entries;
+  std::error_code ec;
+  for (const char* top : {"src", "app_api", "configs", "Kconfig", "Makefile"}) {
+    const fs::path p = root / top;
+    if (fs::is_regular_file(p, ec)) {
+      entries.push_back(top);
+      continue;
+    }
+    if (!fs::is_directory(p, ec)) continue;
+    for (auto it = fs::recursive_directory_iterator(p, ec); it != fs::end(it); it.increment(ec)) {
+      if (it->is_regular_file(ec)) entries.push_back(fs::relative(it->path(), root).string());
+    }
+  }
+  std::sort(entries.begin(), entries.end());
+  for (const auto& e : entries) {
+    struct stat st {};
+    if (::stat((root / e).c_str(), &st) != 0) continue;
+    h.add(e + " " + std::to_string(st.st_size) + " " + std::to_string(st.st_mtim.tv_sec) + "." +
+          std::to_string(st.st_mtim.tv_nsec));
+  }
+}
+
+void hash_headers(const fs::path& dir, Fnv& h) {
+  std::vector<fs::path> files;
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return;
+  for (const auto& e : fs::recursive_directory_iterator(dir, ec)) {
+    if (e.is_regular_file()) files.push_back(e.path());
+  }
+  std::sort(files.begin(), files.end());
+  for (const auto& f : files) {
+    h.add(fs::relative(f, dir).string());
+    h.add(read_file(f));
+  }
+}
+
+const char* kind_word(FileOutcome::Kind k) {
+  return k == FileOutcome::Compiled ? "compiled" : k == FileOutcome::Failed ? "failed" : "skipped";
+}
+
+void write_manifest(const fs::path& p, const FirmwareBuildResult& r) {
+  std::ofstream out(p);
+  for (const auto& f : r.files) out << kind_word(f.kind) << '\t' << f.source << '\t' << f.reason << '\n';
+}
+
+bool read_manifest(const fs::path& p, FirmwareBuildResult& r) {
+  std::ifstream in(p);
+  if (!in) return false;
+  std::string line;
+  while (std::getline(in, line)) {
+    const auto a = line.find('\t');
+    const auto b = line.find('\t', a + 1);
+    if (a == std::string::npos || b == std::string::npos) return false;
+    const std::string k = line.substr(0, a);
+    FileOutcome f{k == "compiled" ? FileOutcome::Compiled
+                  : k == "failed" ? FileOutcome::Failed : FileOutcome::Skipped,
+                  line.substr(a + 1, b - a - 1), line.substr(b + 1)};
+    r.files.push_back(f);
+  }
+  return true;
+}
+
+void count(FirmwareBuildResult& r) {
+  r.compiled = r.failed = r.skipped = 0;
+  for (const auto& f : r.files) {
+    (f.kind == FileOutcome::Compiled ? r.compiled
+     : f.kind == FileOutcome::Failed ? r.failed : r.skipped)++;
+  }
+}
+
+}  // namespace
+
+std::string default_firmware_cache_dir() {
+  if (const char* c = std::getenv("CRAZYSIM_CACHE_DIR"); c && *c) {
+    return (fs::path(c) / "firmware").string();
+  }
+  if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x) {
+    return (fs::path(x) / "crazysim" / "firmware").string();
+  }
+  if (const char* h = std::getenv("HOME"); h && *h) {
+    return (fs::path(h) / ".cache" / "crazysim" / "firmware").string();
+  }
+  return "/tmp/crazysim-cache-" + std::to_string(getuid()) + "/firmware";
+}
+
+FirmwareBuildResult build_firmware(const std::string& checkout_text,
+                                   const FirmwareBuildOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  FirmwareBuildResult r;
+  auto done = [&]() -> FirmwareBuildResult& {
+    count(r);
+    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return r;
+  };
+  std::error_code ec;
+  const fs::path root = fs::absolute(checkout_text, ec).lexically_normal();
+  r.checkout = root.string();
+  if (!fs::is_regular_file(root / "Kconfig", ec) || !fs::is_directory(root / "src", ec)) {
+    r.errors.push_back(checkout_text + ": not a crazyflie-firmware checkout (no Kconfig and src/)");
+    return done();
+  }
+  const std::string sdk = options.sdk_dir.empty() ? apps::find_sdk_dir() : options.sdk_dir;
+  const fs::path platform = fs::path(sdk) / "platform" / "include";
+  if (sdk.empty() || !fs::is_directory(platform, ec)) {
+    r.errors.push_back("the simulation platform headers were not found (set CRAZYSIM_SDK_DIR)");
+    return done();
+  }
+
+  // 1. The configuration, as `make <config>` and the build's silentoldconfig resolve it.
+  Kconfig kconfig;
+  kconfig.parse_file(root.string(), "Kconfig");
+  fs::path config_file = options.config;
+  if (!fs::is_regular_file(config_file, ec)) config_file = root / "configs" / options.config;
+  if (!fs::is_regular_file(config_file, ec)) {
+    r.errors.push_back(options.config + ": no such config (looked in configs/ too)");
+    return done();
+  }
+  const std::string config_text = read_file(config_file);
+  kconfig.read_config_text(config_text, config_file.string());
+  for (const auto& s : options.set) {
+    if (!kconfig.set_user_value(s)) r.errors.push_back("--set " + s + ": no such Kconfig symbol");
+  }
+  for (const auto& e : kconfig.errors()) r.errors.push_back(e);
+  if (!r.errors.empty()) return done();
+  const std::string autoconf = kconfig.autoconf_header();
+  const auto config = kconfig.config_map();
+
+  // 2. The sources: the Kbuild lists under the Makefile's objs-y (src, app_api).
+  std::vector<std::string> kbuild_errors;
+  std::vector<KbuildObject> objects = read_kbuild_tree(root.string(), "src", config, &kbuild_errors);
+  if (fs::exists(root / "app_api" / "Kbuild", ec)) {
+    auto more = read_kbuild_tree(root.string(), "app_api", config, &kbuild_errors);
+    objects.insert(objects.end(), more.begin(), more.end());
+  }
+  const std::set<std::string> only(options.only.begin(), options.only.end());
+  std::vector<std::string> to_compile;
+  std::set<std::string> pending_compiled;
+  for (const auto& o : objects) {
+    FileOutcome f{FileOutcome::Skipped, o.source, ""};
+    bool portable = false;
+    for (const char* p : kPortable) portable = portable || under(o.source, p);
+    if (!o.enabled) {
+      f.reason = "off in this configuration: " + o.condition;
+    } else if (!o.has_source) {
+      f.reason = o.made_of.empty()
+                     ? "no source file for it in the checkout"
+                     : "generated by the real build's scripts (made of " + o.made_of + ")";
+    } else if (!portable) {
+      for (const auto& fr : kOtherFolders) {
+        if (under(o.source, fr.prefix)) {
+          f.reason = fr.reason;
+          break;
+        }
+      }
+      if (f.reason.empty()) f.reason = "outside the portable folders";
+    } else if (const char* why = policy_reason(hardware_sources(), o.source)) {
+      f.reason = std::string("hardware: ") + why;
+    } else if (!only.empty() && !only.count(o.source)) {
+      f.reason = "not asked for (--only)";
+    } else if (const char* why2 = policy_reason(pending_sources(), o.source);
+               why2 && !options.try_pending) {
+      f.reason = std::string("not yet: ") + why2;
+    } else {
+      f.kind = FileOutcome::Compiled;
+      to_compile.push_back(o.source);
+      if (why2) pending_compiled.insert(o.source);
+    }
+    r.files.push_back(f);
+  }
+  for (const auto& s : only) {
+    if (std::none_of(objects.begin(), objects.end(),
+                     [&](const KbuildObject& o) { return o.source == s; })) {
+      r.errors.push_back(s + ": not a source the checkout's Kbuild files list");
+    }
+  }
+  if (!r.errors.empty()) return done();
+
+  // 3. The flags: the real build's (Makefile INCLUDES and -D defines, Makefile.kbuild's
+  // KBUILD_CFLAGS/CPPFLAGS, -include autoconf.h) for the host.
+  std::vector<std::string> includes, defines;
+  makefile_flags(root, &includes, &defines);
+  if (const auto it = config.find("CONFIG_DECK_LOCO_2D_POSITION_HEIGHT"); it != config.end()) {
+    std::string v = it->second;
+    if (v.size() >= 2 && v.front() == '"') v = v.substr(1, v.size() - 2);
+    defines.push_back("-DDECK_LOCO_2D_POSITION_HEIGHT=" + v);
+  }
+  const char* cc_env = std::getenv("CC");
+  const std::string cc = cc_env && *cc_env ? cc_env : "cc";
+  std::string flags =
+      "-std=gnu11 -O2 -g -fPIC -ffunction-sections -fdata-sections -fno-strict-aliasing "
+      "-fno-math-errno -D__firmware__ -DCRAZYFLIE_FW -DCRAZYSIM_FIRMWARE=1";
+  for (const auto& d : defines) flags += " " + quote(d);
+
+  Fnv h;
+  h.add("crazysim-firmware-build-1");
+  h.add(root.string());
+  h.add(cc);
+  h.add(flags);
+  h.add(autoconf);
+  for (const auto& s : to_compile) h.add(s);
+  h.add(options.try_pending ? "try-pending" : "");
+  hash_tree(root, h);
+  hash_headers(fs::path(sdk) / "include", h);
+  hash_headers(fs::path(sdk) / "platform", h);
+  const fs::path cache = options.cache_dir.empty() ? default_firmware_cache_dir() : options.cache_dir;
+  const fs::path final_dir = cache / h.hex();
+  r.dir = final_dir.string();
+  r.library = (final_dir / "libcrazyflie.a").string();
+  r.autoconf = (final_dir / "include" / "generated" / "autoconf.h").string();
+  if (fs::exists(final_dir / "manifest.txt", ec)) {
+    r.files.clear();
+    if (read_manifest(final_dir / "manifest.txt", r)) {
+      r.ok = true;
+      r.cached = true;
+      return done();
+    }
+  }
+
+  // 4. Compile, in parallel, into a private folder renamed into place at the end.
+  static std::atomic<int> counter{0};
+  const fs::path work = cache / (h.hex() + ".tmp-" + std::to_string(getpid()) + "-" +
+                                 std::to_string(counter.fetch_add(1)));
+  fs::create_directories(work / "include" / "generated", ec);
+  if (ec) {
+    r.errors.push_back("cannot create " + work.string() + ": " + ec.message());
+    return done();
+  }
+  std::ofstream(work / "include" / "generated" / "autoconf.h") << autoconf;
+  std::string include_flags = "-include " + quote((work / "include/generated/autoconf.h").string());
+  include_flags += " -I" + quote(platform.string());
+  for (const auto& i : includes) include_flags += " -I" + quote(i);
+  include_flags += " -I" + quote((work / "include" / "generated").string());
+  include_flags += " -I" + quote((fs::path(sdk) / "include").string());
+
+  int jobs = options.jobs > 0 ? options.jobs : static_cast<int>(std::thread::hardware_concurrency());
+  jobs = std::max(1, std::min(jobs, static_cast<int>(to_compile.size())));
+  std::vector<std::string> logs(to_compile.size());
+  std::vector<int> status(to_compile.size(), 0);
+  std::atomic<std::size_t> next{0};
+  auto worker = [&] {
+    for (std::size_t i = next++; i < to_compile.size(); i = next++) {
+      const std::string& src = to_compile[i];
+      const fs::path obj = work / "obj" / (src + ".o");
+      std::error_code e2;
+      fs::create_directories(obj.parent_path(), e2);
+      const std::string cmd = "cd " + quote(root.string()) + " && " + cc + " " + flags + " " +
+                              include_flags + " -c " + quote(src) + " -o " + quote(obj.string());
+      status[i] = run(cmd, &logs[i]);
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int j = 0; j < jobs; ++j) pool.emplace_back(worker);
+  for (auto& t : pool) t.join();
+
+  std::map<std::string, std::size_t> at;
+  for (std::size_t i = 0; i < to_compile.size(); ++i) at[to_compile[i]] = i;
+  std::vector<std::string> archive;
+  bool failed = false;
+  for (auto& f : r.files) {
+    if (f.kind != FileOutcome::Compiled) continue;
+    const std::size_t i = at[f.source];
+    r.log += logs[i];
+    if (status[i] == 0) {
+      archive.push_back((work / "obj" / (f.source + ".o")).string());
+      continue;
+    }
+    f.kind = FileOutcome::Failed;
+    const auto errs = located_errors(logs[i]);
+    f.reason = errs.empty() ? logs[i].substr(0, logs[i].find('\n')) : errs.front();
+    if (!pending_compiled.count(f.source)) {
+      failed = true;
+      for (const auto& e : errs) r.errors.push_back(e);
+      if (errs.empty()) r.errors.push_back(f.source + ": " + f.reason);
+    }
+  }
+  if (!failed && !archive.empty()) {
+    std::string cmd = "ar rcs " + quote((work / "libcrazyflie.a").string());
+    for (const auto& o : archive) cmd += " " + quote(o);
+    std::string out;
+    if (run(cmd, &out) != 0) {
+      failed = true;
+      r.errors.push_back("ar: " + out);
+    }
+  }
+  std::ofstream(work / "build.log") << r.log;
+  write_manifest(work / "manifest.txt", r);
+  if (failed) {
+    fs::remove_all(work, ec);
+    return done();
+  }
+  fs::rename(work, final_dir, ec);
+  if (ec) fs::remove_all(work, ec);  // another build of the same hash won the race
+  r.ok = fs::exists(final_dir / "manifest.txt", ec);
+  if (!r.ok) r.errors.push_back("the build's output is missing from " + final_dir.string());
+  return done();
+}
+
+}  // namespace crazysim::rt::fwbuild

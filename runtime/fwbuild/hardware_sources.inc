@@ -1,0 +1,1 @@
+// {"src/...", "why it drives hardware"},

@@ -1,0 +1,1 @@
+// {"src/...", "what the platform layer lacks"},
