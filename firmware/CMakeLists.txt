@@ -33,6 +33,7 @@ endfunction()
 # runtime/apps/app_build.cpp), and the firmware's headers and library for the C++ client
 # library (the client speaks CRTP through firmware/crtp.h).
 install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/sdk/include ${CMAKE_CURRENT_SOURCE_DIR}/sdk/src
+  ${CMAKE_CURRENT_SOURCE_DIR}/sdk/platform
   DESTINATION ${CMAKE_INSTALL_DATADIR}/crazysim/sdk COMPONENT sdk)
 install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/crazysim/firmware COMPONENT dev

@@ -417,6 +417,7 @@ FirmwareBuildResult build_firmware(const std::string& checkout_text,
   }
   std::ofstream(work / "include" / "generated" / "autoconf.h") << autoconf;
   std::string include_flags = "-include " + quote((work / "include/generated/autoconf.h").string());
+  include_flags += " -include " + quote((platform / "crazysim_fw_prelude.h").string());
   include_flags += " -I" + quote(platform.string());
   for (const auto& i : includes) include_flags += " -I" + quote(i);
   include_flags += " -I" + quote((work / "include" / "generated").string());

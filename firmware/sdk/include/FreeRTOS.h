@@ -22,12 +22,14 @@ typedef uint32_t StackType_t;
 #define errQUEUE_EMPTY ((BaseType_t)0)
 #define errQUEUE_FULL ((BaseType_t)0)
 
+#ifdef CRAZYSIM_FIRMWARE
+/* Building a crazyflie-firmware checkout (crazysim firmware build): its own
+ * FreeRTOSConfig.h gives the tick rate, the priorities, M2T..T2S and configASSERT, and the
+ * platform layer (firmware/sdk/platform/include) the kernel API beyond the apps' part. */
+#include "FreeRTOSConfig.h"
+#else
 #define configTICK_RATE_HZ ((TickType_t)1000)
 #define configMINIMAL_STACK_SIZE ((unsigned short)150)
-#define portTICK_PERIOD_MS ((TickType_t)1000 / configTICK_RATE_HZ)
-#define portTICK_RATE_MS portTICK_PERIOD_MS
-#define pdMS_TO_TICKS(xTimeInMs) \
-  ((TickType_t)(((TickType_t)(xTimeInMs) * (TickType_t)configTICK_RATE_HZ) / (TickType_t)1000U))
 
 /* ms <-> ticks (1:1), a frequency to its period in ticks, s <-> ticks. */
 #define M2T(X) ((unsigned int)(X))
@@ -37,6 +39,12 @@ typedef uint32_t StackType_t;
 #define T2S(X) ((X) / (float)configTICK_RATE_HZ)
 
 #define configASSERT(x) ((void)0)
+#endif
+
+#define portTICK_PERIOD_MS ((TickType_t)1000 / configTICK_RATE_HZ)
+#define portTICK_RATE_MS portTICK_PERIOD_MS
+#define pdMS_TO_TICKS(xTimeInMs) \
+  ((TickType_t)(((TickType_t)(xTimeInMs) * (TickType_t)configTICK_RATE_HZ) / (TickType_t)1000U))
 
 /* The buffers of the static-allocation forms (xTaskCreateStatic, xQueueCreateStatic...):
  * the simulation keeps its own objects, so an app's buffer is only its address. */
@@ -53,5 +61,9 @@ typedef struct {
 typedef struct {
   void *crazysim_reserved[4];
 } StaticEventGroup_t;
+
+#ifdef CRAZYSIM_FIRMWARE
+#include "crazysim_fw_freertos.h"
+#endif
 
 #endif /* INC_FREERTOS_H */

@@ -33,4 +33,8 @@ EventBits_t xEventGroupSync(EventGroupHandle_t xEventGroup, const EventBits_t ux
 
 CRAZYSIM_EXTERN_C_END
 
+#ifdef CRAZYSIM_FIRMWARE
+#include "crazysim_fw_event_groups.h" /* the kernel API the firmware uses beyond apps */
+#endif
+
 #endif /* EVENT_GROUPS_H */

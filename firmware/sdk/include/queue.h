@@ -43,4 +43,8 @@ BaseType_t xQueueReceiveFromISR(QueueHandle_t xQueue, void *const pvBuffer,
 
 CRAZYSIM_EXTERN_C_END
 
+#ifdef CRAZYSIM_FIRMWARE
+#include "crazysim_fw_queue.h" /* the kernel API the firmware uses beyond apps */
+#endif
+
 #endif /* INC_QUEUE_H */

@@ -35,4 +35,8 @@ void vSemaphoreDelete(SemaphoreHandle_t xSemaphore);
 
 CRAZYSIM_EXTERN_C_END
 
+#ifdef CRAZYSIM_FIRMWARE
+#include "crazysim_fw_semphr.h" /* the kernel API the firmware uses beyond apps */
+#endif
+
 #endif /* SEMAPHORE_H */

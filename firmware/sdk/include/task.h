@@ -48,4 +48,8 @@ UBaseType_t uxTaskGetStackHighWaterMark(TaskHandle_t xTask);
 
 CRAZYSIM_EXTERN_C_END
 
+#ifdef CRAZYSIM_FIRMWARE
+#include "crazysim_fw_task.h" /* the kernel API the firmware uses beyond apps */
+#endif
+
 #endif /* INC_TASK_H */

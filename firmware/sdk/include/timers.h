@@ -44,4 +44,8 @@ UBaseType_t uxTimerGetReloadMode(TimerHandle_t xTimer);
 
 CRAZYSIM_EXTERN_C_END
 
+#ifdef CRAZYSIM_FIRMWARE
+#include "crazysim_fw_timers.h" /* the kernel API the firmware uses beyond apps */
+#endif
+
 #endif /* TIMERS_H */
