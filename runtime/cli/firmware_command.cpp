@@ -115,9 +115,9 @@ int build_checkout(const BuildArgs& a) {
       const char* k = f.kind == rt::fwbuild::FileOutcome::Compiled ? "compiled"
                       : f.kind == rt::fwbuild::FileOutcome::Failed ? "FAILED  "
                                                                    : "skipped ";
-      std::fputs(fmt::format("{} {}{}{}\n", k, f.source, f.reason.empty() ? "" : ": ", f.reason)
-                     .c_str(),
-                 stdout);
+      std::fputs(
+          fmt::format("{} {}{}{}\n", k, f.source, f.reason.empty() ? "" : ": ", f.reason).c_str(),
+          stdout);
     }
   }
   if (!r.ok) {
@@ -158,8 +158,9 @@ void add_firmware_command(CLI::App& app, Runner& run) {
   build->add_option("DIR", args->dir, "The checkout (its Kconfig, Makefile and src/)")->required();
   build->add_flag("-v,--verbose", args->verbose,
                   "Print every file the Kbuild lists: compiled, skipped (and why) or failed");
-  build->add_option("--config", args->config,
-                    "The defconfig: a file of the checkout's configs/ or a path")
+  build
+      ->add_option("--config", args->config,
+                   "The defconfig: a file of the checkout's configs/ or a path")
       ->capture_default_str();
   build->add_option("--set", args->set, "A Kconfig assignment after the defconfig (CONFIG_X=y)");
   build->add_option("--only", args->only,

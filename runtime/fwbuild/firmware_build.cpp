@@ -30,8 +30,8 @@ namespace {
 
 // The portable folders: their Kbuild-listed files are compiled unless a table below says
 // why not. Everything else the Kbuild lists drives hardware or is vendor code.
-const char* const kPortable[] = {"src/modules/", "src/utils/", "src/hal/", "src/deck/core/",
-                                 "src/platform/", "src/config/"};
+const char* const kPortable[] = {"src/modules/",   "src/utils/",    "src/hal/",
+                                 "src/deck/core/", "src/platform/", "src/config/"};
 
 struct FolderReason {
   const char* prefix;
@@ -145,8 +145,8 @@ void makefile_flags(const fs::path& root, std::vector<std::string>* includes,
   int depth = 0;
   static const std::regex kAssign(R"(^([A-Za-z_][A-Za-z0-9_]*)\s*(\+=|:=|\?=|=)\s*(.*)$)");
   while (std::getline(in, line)) {
-    if (line.rfind("ifeq", 0) == 0 || line.rfind("ifneq", 0) == 0 ||
-        line.rfind("ifdef", 0) == 0 || line.rfind("ifndef", 0) == 0) {
+    if (line.rfind("ifeq", 0) == 0 || line.rfind("ifneq", 0) == 0 || line.rfind("ifdef", 0) == 0 ||
+        line.rfind("ifndef", 0) == 0) {
       ++depth;
       continue;
     }
@@ -230,7 +230,8 @@ const char* kind_word(FileOutcome::Kind k) {
 
 void write_manifest(const fs::path& p, const FirmwareBuildResult& r) {
   std::ofstream out(p);
-  for (const auto& f : r.files) out << kind_word(f.kind) << '\t' << f.source << '\t' << f.reason << '\n';
+  for (const auto& f : r.files)
+    out << kind_word(f.kind) << '\t' << f.source << '\t' << f.reason << '\n';
 }
 
 bool read_manifest(const fs::path& p, FirmwareBuildResult& r) {
@@ -243,7 +244,8 @@ bool read_manifest(const fs::path& p, FirmwareBuildResult& r) {
     if (a == std::string::npos || b == std::string::npos) return false;
     const std::string k = line.substr(0, a);
     FileOutcome f{k == "compiled" ? FileOutcome::Compiled
-                  : k == "failed" ? FileOutcome::Failed : FileOutcome::Skipped,
+                  : k == "failed" ? FileOutcome::Failed
+                                  : FileOutcome::Skipped,
                   line.substr(a + 1, b - a - 1), line.substr(b + 1)};
     r.files.push_back(f);
   }
@@ -254,7 +256,8 @@ void count(FirmwareBuildResult& r) {
   r.compiled = r.failed = r.skipped = 0;
   for (const auto& f : r.files) {
     (f.kind == FileOutcome::Compiled ? r.compiled
-     : f.kind == FileOutcome::Failed ? r.failed : r.skipped)++;
+     : f.kind == FileOutcome::Failed ? r.failed
+                                     : r.skipped)++;
   }
 }
 
@@ -317,7 +320,8 @@ FirmwareBuildResult build_firmware(const std::string& checkout_text,
 
   // 2. The sources: the Kbuild lists under the Makefile's objs-y (src, app_api).
   std::vector<std::string> kbuild_errors;
-  std::vector<KbuildObject> objects = read_kbuild_tree(root.string(), "src", config, &kbuild_errors);
+  std::vector<KbuildObject> objects =
+      read_kbuild_tree(root.string(), "src", config, &kbuild_errors);
   if (fs::exists(root / "app_api" / "Kbuild", ec)) {
     auto more = read_kbuild_tree(root.string(), "app_api", config, &kbuild_errors);
     objects.insert(objects.end(), more.begin(), more.end());
@@ -392,7 +396,8 @@ FirmwareBuildResult build_firmware(const std::string& checkout_text,
   hash_tree(root, h);
   hash_headers(fs::path(sdk) / "include", h);
   hash_headers(fs::path(sdk) / "platform", h);
-  const fs::path cache = options.cache_dir.empty() ? default_firmware_cache_dir() : options.cache_dir;
+  const fs::path cache =
+      options.cache_dir.empty() ? default_firmware_cache_dir() : options.cache_dir;
   const fs::path final_dir = cache / h.hex();
   r.dir = final_dir.string();
   r.library = (final_dir / "libcrazyflie.a").string();
@@ -423,7 +428,8 @@ FirmwareBuildResult build_firmware(const std::string& checkout_text,
   include_flags += " -I" + quote((work / "include" / "generated").string());
   include_flags += " -I" + quote((fs::path(sdk) / "include").string());
 
-  int jobs = options.jobs > 0 ? options.jobs : static_cast<int>(std::thread::hardware_concurrency());
+  int jobs =
+      options.jobs > 0 ? options.jobs : static_cast<int>(std::thread::hardware_concurrency());
   jobs = std::max(1, std::min(jobs, static_cast<int>(to_compile.size())));
   std::vector<std::string> logs(to_compile.size());
   std::vector<int> status(to_compile.size(), 0);

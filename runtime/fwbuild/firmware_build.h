@@ -12,15 +12,15 @@
 namespace crazysim::rt::fwbuild {
 
 struct FirmwareBuildOptions {
-  std::string cache_dir;            // "" = default_firmware_cache_dir()
-  std::string sdk_dir;              // "" = the SDK apps use (runtime/apps find_sdk_dir)
+  std::string cache_dir;                 // "" = default_firmware_cache_dir()
+  std::string sdk_dir;                   // "" = the SDK apps use (runtime/apps find_sdk_dir)
   std::string config = "cf2_defconfig";  // a file of configs/, or a path
-  std::vector<std::string> set;     // CONFIG_X=value lines applied after the defconfig
-  std::vector<std::string> only;    // if not empty: compile only these sources
-                                    // (relative to the checkout); the rest is "not asked"
-  bool try_pending = false;         // also compile the files the platform layer cannot
-                                    // compile yet (their failures do not fail the build)
-  int jobs = 0;                     // 0 = the machine's processors
+  std::vector<std::string> set;          // CONFIG_X=value lines applied after the defconfig
+  std::vector<std::string> only;         // if not empty: compile only these sources
+                                         // (relative to the checkout); the rest is "not asked"
+  bool try_pending = false;              // also compile the files the platform layer cannot
+                                         // compile yet (their failures do not fail the build)
+  int jobs = 0;                          // 0 = the machine's processors
 };
 
 struct FileOutcome {
@@ -33,9 +33,9 @@ struct FirmwareBuildResult {
   bool ok = false;      // every file asked for compiled
   bool cached = false;  // the cache was fresh: nothing was compiled
   std::string checkout;
-  std::string dir;      // the cache folder of this checkout, config and platform
-  std::string library;  // dir/libcrazyflie.a
-  std::string autoconf; // dir/include/generated/autoconf.h
+  std::string dir;       // the cache folder of this checkout, config and platform
+  std::string library;   // dir/libcrazyflie.a
+  std::string autoconf;  // dir/include/generated/autoconf.h
   std::vector<FileOutcome> files;
   std::vector<std::string> errors;  // located compiler errors ("src/x.c:1:2: error: ...")
   std::string log;                  // the compiler's whole output

@@ -62,7 +62,7 @@ struct Walker {
       if (errors) errors->push_back((dir / "Kbuild").string() + ": missing");
       return;
     }
-    std::map<std::string, std::string> composite;  // "version" -> "version_gen.o"
+    std::map<std::string, std::string> composite;             // "version" -> "version_gen.o"
     std::vector<std::pair<std::string, std::string>> listed;  // (var, items) in order
     std::vector<int> listed_line;
     std::vector<bool> active{true};

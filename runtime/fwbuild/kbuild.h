@@ -11,8 +11,8 @@
 namespace crazysim::rt::fwbuild {
 
 struct KbuildObject {
-  std::string source;     // relative to the checkout: "src/modules/src/stabilizer.c", or the
-                          // object's name ("src/utils/src/version.o") when no source exists
+  std::string source;  // relative to the checkout: "src/modules/src/stabilizer.c", or the
+                       // object's name ("src/utils/src/version.o") when no source exists
   bool has_source = false;
   bool enabled = false;   // in the build with this configuration
   std::string condition;  // what switched it off: "CONFIG_X is not set", "in dir/ (...)"

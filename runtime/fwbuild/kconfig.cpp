@@ -37,8 +37,8 @@ struct Symbol {
   bool is_choice = false;
   std::vector<E> prompts;  // each prompt's whole condition
   std::vector<Prop> defaults, ranges;
-  int choice = -1;                     // index of the choice this is a member of
-  std::vector<std::string> members;    // a choice's members, in order
+  int choice = -1;                   // index of the choice this is a member of
+  std::vector<std::string> members;  // a choice's members, in order
   bool user_set = false;
   std::string user;
   int state = 0;  // 0 not computed, 1 computing, 2 done
@@ -55,9 +55,12 @@ std::string trim(const std::string& s) {
 int indent_of(const std::string& l) {
   int n = 0;
   for (char c : l) {
-    if (c == ' ') ++n;
-    else if (c == '\t') n = (n / 8 + 1) * 8;
-    else break;
+    if (c == ' ')
+      ++n;
+    else if (c == '\t')
+      n = (n / 8 + 1) * 8;
+    else
+      break;
   }
   return n;
 }
@@ -68,7 +71,10 @@ std::vector<std::string> tokens(const std::string& s) {
   std::vector<std::string> out;
   for (std::size_t i = 0; i < s.size();) {
     const char c = s[i];
-    if (std::isspace(static_cast<unsigned char>(c))) { ++i; continue; }
+    if (std::isspace(static_cast<unsigned char>(c))) {
+      ++i;
+      continue;
+    }
     if (c == '#') break;
     if (c == '"' || c == '\'') {
       std::string t(1, '"');
@@ -108,17 +114,26 @@ struct ExprParser {
   bool bad = false;
   bool at(const char* s) const { return i < t.size() && t[i] == s; }
   E atom() {
-    if (i >= t.size() || t[i] == "if") { bad = true; return leaf("n"); }
+    if (i >= t.size() || t[i] == "if") {
+      bad = true;
+      return leaf("n");
+    }
     std::string n = t[i++];
     if (n[0] == '"') n = n.substr(1);
     return leaf(n);
   }
   E unary() {
-    if (at("!")) { ++i; return op(Expr::Not, unary()); }
+    if (at("!")) {
+      ++i;
+      return op(Expr::Not, unary());
+    }
     if (at("(")) {
       ++i;
       E e = orx();
-      if (at(")")) ++i; else bad = true;
+      if (at(")"))
+        ++i;
+      else
+        bad = true;
       return e;
     }
     E a = atom();
@@ -130,12 +145,18 @@ struct ExprParser {
   }
   E andx() {
     E e = unary();
-    while (at("&&")) { ++i; e = op(Expr::And, e, unary()); }
+    while (at("&&")) {
+      ++i;
+      e = op(Expr::And, e, unary());
+    }
     return e;
   }
   E orx() {
     E e = andx();
-    while (at("||")) { ++i; e = op(Expr::Or, e, andx()); }
+    while (at("||")) {
+      ++i;
+      e = op(Expr::Or, e, andx());
+    }
     return e;
   }
 };
@@ -182,11 +203,16 @@ struct Kconfig::Impl {
         if (s->is_choice) return visible(*s);
         return s->type == Type::Bool && value(*s) == "y" ? 2 : 0;
       }
-      case Expr::Not: return 2 - tri(e->a);
-      case Expr::And: return std::min(tri(e->a), tri(e->b));
-      case Expr::Or: return std::max(tri(e->a), tri(e->b));
-      case Expr::Eq: return text(e->a) == text(e->b) ? 2 : 0;
-      case Expr::Neq: return text(e->a) != text(e->b) ? 2 : 0;
+      case Expr::Not:
+        return 2 - tri(e->a);
+      case Expr::And:
+        return std::min(tri(e->a), tri(e->b));
+      case Expr::Or:
+        return std::max(tri(e->a), tri(e->b));
+      case Expr::Eq:
+        return text(e->a) == text(e->b) ? 2 : 0;
+      case Expr::Neq:
+        return text(e->a) != text(e->b) ? 2 : 0;
     }
     return 0;
   }
@@ -407,7 +433,10 @@ struct Parser {
       bool bad = false;
       if (kw == "config" || kw == "menuconfig") {
         close_entry();
-        if (t.size() != 2) { err("`" + kw + "` takes one name"); continue; }
+        if (t.size() != 2) {
+          err("`" + kw + "` takes one name");
+          continue;
+        }
         k.get(t[1]);
         sym = k.index[t[1]];
       } else if (kw == "choice") {
@@ -422,7 +451,10 @@ struct Parser {
         blocks.push_back({Block::Choice, nullptr, sym, {}});
       } else if (kw == "endchoice") {
         close_entry();
-        if (blocks.empty() || blocks.back().kind != Block::Choice) { err("stray endchoice"); continue; }
+        if (blocks.empty() || blocks.back().kind != Block::Choice) {
+          err("stray endchoice");
+          continue;
+        }
         Block b = blocks.back();
         blocks.pop_back();
         Symbol& c = k.syms[b.choice];
@@ -442,7 +474,10 @@ struct Parser {
       } else if (kw == "endmenu" || kw == "endif") {
         close_entry();
         const auto want = kw == "endmenu" ? Block::Menu : Block::If;
-        if (blocks.empty() || blocks.back().kind != want) { err("stray " + kw); continue; }
+        if (blocks.empty() || blocks.back().kind != want) {
+          err("stray " + kw);
+          continue;
+        }
         blocks.pop_back();
       } else if (kw == "if") {
         close_entry();
@@ -452,11 +487,17 @@ struct Parser {
         blocks.push_back({Block::If, e, -1, {}});
       } else if (kw == "source") {
         close_entry();
-        if (t.size() != 2) { err("`source` takes one path"); continue; }
+        if (t.size() != 2) {
+          err("`source` takes one path");
+          continue;
+        }
         std::string path = t[1][0] == '"' ? t[1].substr(1) : t[1];
         bool ok = false;
         const std::string body = read_text(fs::path(root) / path, &ok);
-        if (!ok) { err("cannot read " + path); continue; }
+        if (!ok) {
+          err("cannot read " + path);
+          continue;
+        }
         Parser sub{k, errors, root};
         sub.blocks = blocks;
         sub.parse(body, path);
@@ -481,10 +522,15 @@ struct Parser {
         }
       } else if (kw == "bool" || kw == "boolean" || kw == "tristate" || kw == "int" ||
                  kw == "hex" || kw == "string" || kw == "def_bool" || kw == "def_tristate") {
-        if (sym < 0) { if (menu_block < 0) err("`" + kw + "` outside an entry"); continue; }
+        if (sym < 0) {
+          if (menu_block < 0) err("`" + kw + "` outside an entry");
+          continue;
+        }
         Symbol& s = k.syms[sym];
-        s.type = kw == "int" ? Type::Int : kw == "hex" ? Type::Hex
-                 : kw == "string" ? Type::String : Type::Bool;
+        s.type = kw == "int"      ? Type::Int
+                 : kw == "hex"    ? Type::Hex
+                 : kw == "string" ? Type::String
+                                  : Type::Bool;
         if (t.size() > 1) {
           value_and_cond(t, 1, &value, &cond, &bad);
           if (bad) err("bad " + kw);
@@ -500,15 +546,27 @@ struct Parser {
         if (bad) err("bad default");
         raw.push_back({Raw::Default, value, cond, "", ""});
       } else if (kw == "select" || kw == "imply") {
-        if (t.size() < 2) { err("`" + kw + "` takes a name"); continue; }
+        if (t.size() < 2) {
+          err("`" + kw + "` takes a name");
+          continue;
+        }
         if (kw == "imply") continue;  // a weak default: not used by the firmware
         ExprParser p{t, 2};
-        if (p.at("if")) { ++p.i; cond = p.orx(); }
+        if (p.at("if")) {
+          ++p.i;
+          cond = p.orx();
+        }
         raw.push_back({Raw::Select, nullptr, cond, t[1], ""});
       } else if (kw == "range") {
-        if (t.size() < 3) { err("`range` takes two ends"); continue; }
+        if (t.size() < 3) {
+          err("`range` takes two ends");
+          continue;
+        }
         ExprParser p{t, 3};
-        if (p.at("if")) { ++p.i; cond = p.orx(); }
+        if (p.at("if")) {
+          ++p.i;
+          cond = p.orx();
+        }
         raw.push_back({Raw::Range, nullptr, cond, t[1], t[2][0] == '"' ? t[2].substr(1) : t[2]});
       } else if (kw == "option" || kw == "optional" || kw == "modules" || kw == "transitional") {
         // Not used by the values the firmware needs.

@@ -10,12 +10,13 @@
  * (system.c's idle hook sleeps with `wfi`): assembler macros that emit nothing, so the
  * host's assembler accepts them. GCC emits top-level asm before the functions. */
 #ifndef __ASSEMBLER__
-__asm__(".macro wfi\n.endm\n"
-        ".macro wfe\n.endm\n"
-        ".macro sev\n.endm\n"
-        ".macro isb opt=\n.endm\n"
-        ".macro dsb opt=\n.endm\n"
-        ".macro dmb opt=\n.endm\n");
+__asm__(
+    ".macro wfi\n.endm\n"
+    ".macro wfe\n.endm\n"
+    ".macro sev\n.endm\n"
+    ".macro isb opt=\n.endm\n"
+    ".macro dsb opt=\n.endm\n"
+    ".macro dmb opt=\n.endm\n");
 #endif
 
 #endif /* CRAZYSIM_FW_PRELUDE_H */

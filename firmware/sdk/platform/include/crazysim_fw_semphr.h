@@ -8,9 +8,9 @@ BaseType_t xSemaphoreTakeFromISR(SemaphoreHandle_t xSemaphore,
                                  BaseType_t *pxHigherPriorityTaskWoken);
 TaskHandle_t xSemaphoreGetMutexHolder(SemaphoreHandle_t xMutex);
 /* The old macro form: creates a binary semaphore that starts given. */
-#define vSemaphoreCreateBinary(xSemaphore)           \
-  do {                                               \
-    (xSemaphore) = xSemaphoreCreateBinary();         \
+#define vSemaphoreCreateBinary(xSemaphore)                \
+  do {                                                    \
+    (xSemaphore) = xSemaphoreCreateBinary();              \
     if ((xSemaphore) != NULL) xSemaphoreGive(xSemaphore); \
   } while (0)
 

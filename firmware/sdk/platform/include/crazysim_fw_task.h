@@ -44,8 +44,7 @@ BaseType_t xTaskResumeAll(void);
 BaseType_t xTaskGetSchedulerState(void);
 UBaseType_t uxTaskGetNumberOfTasks(void);
 UBaseType_t uxTaskGetSystemState(TaskStatus_t *const pxTaskStatusArray,
-                                 const UBaseType_t uxArraySize,
-                                 uint32_t *const pulTotalRunTime);
+                                 const UBaseType_t uxArraySize, uint32_t *const pulTotalRunTime);
 void vTaskList(char *pcWriteBuffer);
 UBaseType_t uxTaskPriorityGet(const TaskHandle_t xTask);
 void vTaskPrioritySet(TaskHandle_t xTask, UBaseType_t uxNewPriority);
@@ -60,11 +59,10 @@ TaskHookFunction_t xTaskGetApplicationTaskTag(TaskHandle_t xTask);
 BaseType_t xTaskAbortDelay(TaskHandle_t xTask);
 
 /* Direct-to-task notifications (index 0). */
-BaseType_t xTaskGenericNotify(TaskHandle_t xTaskToNotify, uint32_t ulValue,
-                              eNotifyAction eAction, uint32_t *pulPreviousNotificationValue);
+BaseType_t xTaskGenericNotify(TaskHandle_t xTaskToNotify, uint32_t ulValue, eNotifyAction eAction,
+                              uint32_t *pulPreviousNotificationValue);
 BaseType_t xTaskGenericNotifyFromISR(TaskHandle_t xTaskToNotify, uint32_t ulValue,
-                                     eNotifyAction eAction,
-                                     uint32_t *pulPreviousNotificationValue,
+                                     eNotifyAction eAction, uint32_t *pulPreviousNotificationValue,
                                      BaseType_t *pxHigherPriorityTaskWoken);
 BaseType_t xTaskNotifyWait(uint32_t ulBitsToClearOnEntry, uint32_t ulBitsToClearOnExit,
                            uint32_t *pulNotificationValue, TickType_t xTicksToWait);
