@@ -34,6 +34,8 @@ struct Kind {
   // Settings of the culprit's drone block (its cell, say); with them the drones are declared
   // one by one (cf1, cf2, cf3 where the line puts them) and `cf` reads `all`.
   const char* culprit_block = "";
+  // Declarations before the drones (a radio profile the culprit's block names).
+  const char* preamble = "";
 };
 
 const std::vector<Kind>& kinds() {
@@ -137,6 +139,11 @@ const std::vector<Kind>& kinds() {
       {"param", 4, "at 2 s: {C}.set \"stabilizer.controller\" = 2",
        "param(cf, \"stabilizer.controller\") == 1"},
       // A land from 1 m in 1.5 s touches down at about 1.5 m/s; a kill from 1 m at 4.4 m/s.
+      {"latency", 4, "", "latency(cf) <= 30 ms from 1 s", "", "radio slow",
+       "radio slow { latency constant(60 ms) }"},
+      {"loss", 4, "", "loss(cf) <= 5 % from 2 s",
+       "at 1 s: {ALL}.hover(velocity: (0, 0, 0) m/s, z: 1 m, rate: 50 Hz, until: 4 s)",
+       "radio lossy", "radio lossy { loss 40 %; retries 0 }"},
       {"touchdown_speed", 6, "at 2 s: {C}.kill()",
        "touchdown_speed(cf) <= 2.5 m/s during 5 s .. 6 s",
        "at 2.5 s: {ALL}.land(duration: 1.5 s)\nat 4.5 s: {ALL}.stop()"},
@@ -159,6 +166,7 @@ std::string scenario(const Kind& k, const std::string& culprit, const std::strin
   std::string s = "scenario \"mutation " + std::string(k.name) + "\"\n";
   s += "duration " + std::to_string(k.duration_s) + " s\n";
   s += "seed 3\npositioning perfect\n";
+  if (*k.preamble) s += std::string(k.preamble) + "\n";
   const bool one_by_one = *k.culprit_block != 0;
   if (!one_by_one) {
     s += "fleet cf = line(count: 3, spacing: 1 m)\n";
