@@ -528,8 +528,7 @@ std::shared_ptr<Formula> ExpectEvaluator::quantified(const ast::Expr& e, Context
   return f;
 }
 
-bool ExpectEvaluator::window(const ast::WindowSyntax& w, Context& ctx, Formula& op,
-                             SourceRange formula_where) {
+bool ExpectEvaluator::window(const ast::WindowSyntax& w, Context& ctx, Formula& op) {
   Window win;  // the whole run
   const std::string& word = w.word;
   if (word.empty()) {
@@ -665,7 +664,6 @@ bool ExpectEvaluator::window(const ast::WindowSyntax& w, Context& ctx, Formula& 
       }
     }
   }
-  (void)formula_where;
   op.window = win;
   return true;
 }
@@ -713,7 +711,7 @@ std::shared_ptr<Formula> ExpectEvaluator::group(const ast::Expr& g, Context& ctx
           "put `" + source_of(diag_.file(), body) + "` in parentheses");
     return nullptr;
   }
-  if (!window(w, ctx, *op, g.where)) return nullptr;
+  if (!window(w, ctx, *op)) return nullptr;
   if (w.word.empty() && !top && op->kind != Formula::Kind::Dwell) {
     // A nested clause without a window looks ahead from where it is judged.
     op->window.base = Window::Base::Relative;
@@ -810,8 +808,6 @@ std::shared_ptr<Formula> ExpectEvaluator::formula(const ast::Expr& e, Context& c
     }();
     if (named && e.op == Tok::Equal) {
       // `param(cf1, "stabilizer.controller") == 6`: a firmware integer, exactly: both bounds.
-      auto lo = std::make_shared<ast::Expr>();  // placeholder: build the two comparisons
-      (void)lo;
       const ast::Expr* sig = is_signal_expr(*l) ? l : r;
       const ast::Expr* val = sig == l ? r : l;
       Aggregate agg = Aggregate::None;

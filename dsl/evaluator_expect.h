@@ -65,7 +65,8 @@ class ExpectEvaluator {
   // A drone argument: one drone, a bound set, or a new implicit variable.
   std::optional<DroneTerm> drone_term(const Value& v, Quantifier implicit, Context& ctx,
                                       const std::string& what);
-  bool window(const ast::WindowSyntax& w, Context& ctx, Formula& op, SourceRange formula_where);
+  // The window of a clause into `op` (an event's command: into pending_here_).
+  bool window(const ast::WindowSyntax& w, Context& ctx, Formula& op);
   std::optional<DroneSet> sorted_set(const Value& v, const std::string& what);
 
   Diagnostics& diag_;
