@@ -110,6 +110,13 @@ FormulaProgram::FormulaProgram(const dsl::Expectation& e, dsl::SimTime run_end,
     return;
   }
   build(*e.formula, -1, +1);
+  for (const Node& n : nodes_)
+    if (n.size > kMaxAssignments) {
+      problem_ = "this expectation pairs every drone of one set with every drone of another: " +
+                 std::to_string(n.size) + " combinations at each instant, more than " +
+                 std::to_string(kMaxAssignments) + "; state it per set, or with fewer drones";
+      return;
+    }
   if (!nodes_[0].vars.empty()) {
     problem_ = "internal: the formula has a drone set that no quantifier binds";
     return;
@@ -242,7 +249,11 @@ int FormulaProgram::build(const dsl::Formula& f, int parent, int polarity) {
   Node& n = nodes_[id];
   n.vars = vars;
   n.size = 1;
-  for (int v : vars) n.size *= std::max(1, var_size_.at(static_cast<std::size_t>(v)));
+  for (int v : vars) {
+    n.size *= std::max(1, var_size_.at(static_cast<std::size_t>(v)));
+    if (n.size > kMaxAssignments) break;  // refused in the constructor
+  }
+  if (n.size > kMaxAssignments) return id;  // refused in the constructor
   // Each child's assignment for each of ours (a quantifier's child: for each slot too).
   const int slots =
       f.kind == Kind::Quantified ? var_size_.at(static_cast<std::size_t>(f.variable)) : 1;

@@ -45,6 +45,8 @@ class FormulaProgram {
   const std::vector<std::pair<double, double>>& margin_trace() const { return trace_; }
 
   static constexpr dsl::SimTime kTick = 1000;  // us: the trace's sample period
+  // Assignments of drone variables one node may range over (the cross product of two sets).
+  static constexpr int kMaxAssignments = 65536;
 
  private:
   using K = dsl::Formula::Kind;
