@@ -88,14 +88,20 @@ bool color_wanted() {
 // chosen variant); a file with errors is one job (its errors are shown once, by the shard
 // that owns (file, "")).
 bool collect_jobs(const CheckArgs& args, const Shard& shard, std::vector<Job>& jobs,
-                  std::vector<rt::report::SyntaxCheck>& syntax) {
+                  std::vector<rt::report::SyntaxCheck>& syntax,
+                  std::vector<std::string>& shard_keys) {
   ExpandedInputs inputs = expand_inputs(args.inputs);
   bool ok = inputs.errors.empty();
   for (const auto& e : inputs.errors) std::fprintf(stderr, "crazysim check: %s\n", e.c_str());
+  shard_keys = inputs.keys;
+  std::sort(shard_keys.begin(), shard_keys.end());
+  shard_keys.erase(std::unique(shard_keys.begin(), shard_keys.end()), shard_keys.end());
   bool variant_seen = false;
-  for (const auto& file : inputs.files) {
+  for (std::size_t f = 0; f < inputs.files.size(); ++f) {
+    const std::string& file = inputs.files[f];
+    const std::string& key = inputs.keys[f];  // shards split by it, not by the spelling
     dsl::LoadResult loaded = dsl::load_scenario_file(file);
-    const bool owns_file = in_shard(shard, file, "");
+    const bool owns_file = in_shard(shard, key, "");
     if (owns_file)
       for (const auto& d : loaded.diagnostics)
         std::fputs(dsl::format_diagnostic(d).c_str(), stderr);
@@ -136,7 +142,7 @@ bool collect_jobs(const CheckArgs& args, const Shard& shard, std::vector<Job>& j
       variant_seen = true;
       const std::string shard_key =
           statistical ? rt::report::seed_group(scenario.variant) : scenario.variant;
-      if (!in_shard(shard, file, shard_key)) continue;
+      if (!in_shard(shard, key, shard_key)) continue;
       if (args.seed) scenario.seed = *args.seed;
       scenario.file = file;
       Job job;
@@ -196,7 +202,8 @@ int check(const CheckArgs& args) {
   }
   std::vector<Job> jobs;
   std::vector<rt::report::SyntaxCheck> syntax;
-  bool inputs_ok = collect_jobs(args, shard, jobs, syntax);
+  std::vector<std::string> shard_keys;
+  bool inputs_ok = collect_jobs(args, shard, jobs, syntax, shard_keys);
   if (args.syntax_only) {
     // The lint alone, for editors and CI: per file, its verdict and diagnostics.
     if (!args.json_path.empty() &&
@@ -316,8 +323,10 @@ int check(const CheckArgs& args) {
   results.reserve(jobs.size());
   for (auto& j : jobs) results.push_back(std::move(j.result));
   bool written = true;
-  if (!args.json_path.empty())
-    written &= write_report(args.json_path, rt::report::json_report(results));
+  if (!args.json_path.empty()) {
+    const rt::report::SuiteManifest manifest{shard.index, shard.count, shard_keys};
+    written &= write_report(args.json_path, rt::report::json_report(results, &manifest));
+  }
   if (!args.junit_path.empty())
     written &= write_report(args.junit_path, rt::report::junit_report(results));
   if (!args.report_path.empty())

@@ -1,11 +1,12 @@
 // `crazysim merge A.json B.json ... [--json ALL.json] [--junit ALL.xml]`: joins the JSON
 // reports of the shards of a suite into one, in report order, exactly as one unsharded
 // run would have written it (timing aside). A run found in two reports (overlapping
-// shards) is an error. The statistical expectations over seed sweeps are recomputed from
-// the merged runs (`check --shard` keeps each seed group on one shard, so each shard's
-// report judges them too, and the merged report says the same). Exit code: 2 on unreadable or
-// overlapping input, else that of the merged runs, as `check` gives it (2 any error, 1 any
-// fail, statistical ones too, 5 any run that judged nothing unless --allow-empty, 0).
+// shards) is an error, and so are shards that do not cover their suite exactly once (their
+// reports' "suite": shard K/N and the input list). The statistical expectations over seed sweeps
+// are recomputed from the merged runs (`check --shard` keeps each seed group on one shard, so each
+// shard's report judges them too, and the merged report says the same). Exit code: 2 on unreadable
+// or overlapping input, else that of the merged runs, as `check` gives it (2 any error, 1 any fail,
+// statistical ones too, 5 any run that judged nothing unless --allow-empty, 0).
 #include <cstdio>
 #include <map>
 #include <memory>
@@ -31,10 +32,71 @@ struct MergeOptions {
   bool allow_empty = false;
 };
 
+// The shards must be one suite's, K = 1..N each once, or the merged report would pass a
+// suite with files missing (a lost shard) or flown twice. Reports written without a
+// manifest (before it existed) are merged as they are, but not mixed with ones that have it.
+bool covers_the_suite_once(
+    const std::vector<std::pair<std::string, rt::report::SuiteManifest>>& manifests,
+    const std::vector<std::string>& without_manifest) {
+  if (manifests.empty()) return true;
+  if (!without_manifest.empty()) {
+    std::fprintf(stderr,
+                 "crazysim merge: %s has no \"suite\" (shard and inputs): it cannot be checked "
+                 "against the other shards; write it again with this crazysim\n",
+                 without_manifest.front().c_str());
+    return false;
+  }
+  const auto& [first_path, first] = manifests.front();
+  bool ok = true;
+  std::map<int, std::string> by_index;
+  for (const auto& [path, m] : manifests) {
+    if (m.shard_count != first.shard_count) {
+      std::fprintf(stderr, "crazysim merge: %s is shard %d/%d but %s is of %d shards\n",
+                   path.c_str(), m.shard_index, m.shard_count, first_path.c_str(),
+                   first.shard_count);
+      ok = false;
+      continue;
+    }
+    if (m.inputs != first.inputs) {
+      std::fprintf(stderr,
+                   "crazysim merge: %s and %s are shards of different suites (their input lists "
+                   "differ: %zu and %zu files)\n",
+                   path.c_str(), first_path.c_str(), m.inputs.size(), first.inputs.size());
+      ok = false;
+      continue;
+    }
+    auto [it, fresh] = by_index.emplace(m.shard_index, path);
+    if (!fresh) {
+      std::fprintf(stderr, "crazysim merge: shard %d/%d is given twice (%s and %s)\n",
+                   m.shard_index, m.shard_count, it->second.c_str(), path.c_str());
+      ok = false;
+    }
+  }
+  if (!ok) return false;
+  std::string missing;
+  for (int k = 1; k <= first.shard_count; ++k)
+    if (!by_index.count(k))
+      missing += (missing.empty() ? "" : ", ") + std::to_string(k) + "/" +
+                 std::to_string(first.shard_count);
+  if (!missing.empty()) {
+    std::fprintf(stderr,
+                 "crazysim merge: %s %s of the suite %s missing: the merged report would lack "
+                 "%s files\n",
+                 missing.find(',') == std::string::npos ? "shard" : "shards", missing.c_str(),
+                 missing.find(',') == std::string::npos ? "is" : "are",
+                 missing.find(',') == std::string::npos ? "its" : "their");
+    return false;
+  }
+  return true;
+}
+
 ExitCode merge(const MergeOptions& opt) {
   namespace rep = rt::report;
   std::vector<rt::RunResult> runs;
   std::map<std::tuple<std::string, std::string, std::uint64_t>, std::string> seen;
+  // The shards' manifests: which shard of how many, of which suite.
+  std::vector<std::pair<std::string, rep::SuiteManifest>> manifests;
+  std::vector<std::string> without_manifest;
   bool bad = false;
   for (const auto& path : opt.inputs) {
     std::string text, error;
@@ -49,6 +111,10 @@ ExitCode merge(const MergeOptions& opt) {
       bad = true;
       continue;
     }
+    if (parsed.suite)
+      manifests.emplace_back(path, *parsed.suite);
+    else
+      without_manifest.push_back(path);
     for (auto& r : parsed.runs) {
       auto key = std::make_tuple(r.file, r.variant, r.seed);
       auto [it, fresh] = seen.emplace(key, path);
@@ -62,11 +128,19 @@ ExitCode merge(const MergeOptions& opt) {
       runs.push_back(std::move(r));
     }
   }
+  if (!bad && !covers_the_suite_once(manifests, without_manifest)) bad = true;
   if (bad) return 2;
   rep::sort_runs(runs);
   std::string error;
   if (!opt.json_path.empty() &&
-      !rep::write_text_file(opt.json_path, rep::json_report(runs), &error)) {
+      !rep::write_text_file(opt.json_path,
+                            manifests.empty()
+                                ? rep::json_report(runs)
+                                : [&] {
+                                    const rep::SuiteManifest whole{1, 1, manifests[0].second.inputs};
+                                    return rep::json_report(runs, &whole);
+                                  }(),
+                            &error)) {
     std::fprintf(stderr, "crazysim merge: %s\n", error.c_str());
     return 2;
   }

@@ -87,7 +87,33 @@ ExpandedInputs expand_inputs(const std::vector<std::string>& inputs) {
     }
     add_path(in, false);
   }
+  result.keys = shard_keys(result.files);
   return result;
+}
+
+std::vector<std::string> shard_keys(const std::vector<std::string>& files) {
+  std::vector<fs::path> absolute;
+  for (const auto& f : files) {
+    std::error_code ec;
+    fs::path a = fs::absolute(f, ec);
+    absolute.push_back((ec ? fs::path(f) : a).lexically_normal());
+  }
+  // The suite's root: the deepest folder that holds every file.
+  fs::path root;
+  for (std::size_t i = 0; i < absolute.size(); ++i) {
+    const fs::path dir = absolute[i].parent_path();
+    if (i == 0) {
+      root = dir;
+      continue;
+    }
+    fs::path common;
+    auto a = root.begin(), b = dir.begin();
+    for (; a != root.end() && b != dir.end() && *a == *b; ++a, ++b) common /= *a;
+    root = common;
+  }
+  std::vector<std::string> keys;
+  for (const auto& a : absolute) keys.push_back(a.lexically_relative(root).generic_string());
+  return keys;
 }
 
 std::optional<Shard> parse_shard(const std::string& text) {

@@ -1,6 +1,7 @@
 #include "runtime/report/json_report.h"
 
 #include <cmath>
+#include <cstdlib>
 #include <nlohmann/json.hpp>
 
 #include "runtime/report/run_order.h"
@@ -369,10 +370,16 @@ RunResult parse_run(const Json& j, const std::string& where, Reader& in) {
 
 }  // namespace
 
-std::string json_report(const std::vector<RunResult>& runs) {
+std::string json_report(const std::vector<RunResult>& runs, const SuiteManifest* suite) {
   Json root;
   root["schema"] = kJsonSchema;
   root["crazysim"] = CRAZYSIM_VERSION;
+  if (suite) {
+    Json m;
+    m["shard"] = std::to_string(suite->shard_index) + "/" + std::to_string(suite->shard_count);
+    m["inputs"] = suite->inputs;
+    root["suite"] = std::move(m);
+  }
   root["scenarios"] = Json::array();
   for (std::size_t i : report_order(runs)) root["scenarios"].push_back(run_json(runs[i]));
   // Derived from the runs (a reader recomputes them): statistical expectations over seeds.
@@ -418,6 +425,32 @@ ParsedJsonReport parse_json_report(const std::string& text) {
   }
   Reader in;
   out.version = in.str(root, "crazysim", "report");
+  if (root.contains("suite")) {
+    const Json& m = root["suite"];
+    SuiteManifest suite;
+    bool ok = m.is_object() && m.contains("shard") && m["shard"].is_string() &&
+              m.contains("inputs") && m["inputs"].is_array();
+    if (ok) {
+      const std::string k_n = m["shard"].get<std::string>();
+      const auto slash = k_n.find('/');
+      char* end = nullptr;
+      suite.shard_index = static_cast<int>(std::strtol(k_n.c_str(), &end, 10));
+      ok = slash != std::string::npos && end == k_n.c_str() + slash;
+      if (ok) {
+        suite.shard_count = static_cast<int>(std::strtol(k_n.c_str() + slash + 1, &end, 10));
+        ok = *end == '\0' && suite.shard_index >= 1 && suite.shard_index <= suite.shard_count;
+      }
+      for (const auto& i : m["inputs"]) {
+        if (!i.is_string()) ok = false;
+        if (ok) suite.inputs.push_back(i.get<std::string>());
+      }
+    }
+    if (!ok) {
+      out.error = "report: \"suite\" is not {\"shard\": \"K/N\", \"inputs\": [...]}";
+      return out;
+    }
+    out.suite = std::move(suite);
+  }
   const Json& scenarios = in.array(root, "scenarios", "report");
   for (std::size_t i = 0; i < scenarios.size() && in.error.empty(); ++i)
     out.runs.push_back(parse_run(scenarios[i], "scenarios[" + std::to_string(i) + "]", in));

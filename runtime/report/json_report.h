@@ -20,6 +20,7 @@
 // machine, and parsing a report and writing it again gives it back unchanged.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,14 +30,26 @@ namespace crazysim::rt::report {
 
 constexpr int kJsonSchema = 1;
 
-// The report text (pretty-printed, ending in a newline).
-std::string json_report(const std::vector<RunResult>& runs);
+// What a report covers of its suite: shard K of N, and the suite's whole input list (every
+// file of the suite, whichever shard flies it, by its shard key: its path relative to the
+// suite's root folder), so that `merge` can refuse shards that do not cover the suite
+// exactly once.
+struct SuiteManifest {
+  int shard_index = 1;
+  int shard_count = 1;
+  std::vector<std::string> inputs;  // sorted, each once
+};
+
+// The report text (pretty-printed, ending in a newline); with a manifest, a "suite" object
+// {"shard": "K/N", "inputs": [...]} after "crazysim".
+std::string json_report(const std::vector<RunResult>& runs, const SuiteManifest* suite = nullptr);
 
 // What parsing a report gave: the runs (without traces), or an error message.
 struct ParsedJsonReport {
   std::vector<RunResult> runs;
-  std::string version;  // "crazysim" field
-  std::string error;    // "" when it parsed
+  std::string version;                 // "crazysim" field
+  std::optional<SuiteManifest> suite;  // none in reports written without one
+  std::string error;                   // "" when it parsed
 };
 
 // Reads a report written by json_report (for `crazysim merge`). Never throws.
