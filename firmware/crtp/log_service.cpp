@@ -118,8 +118,21 @@ std::uint8_t LogService::append(Block& b, const CrtpPacket& p) {
     const int at = 2 + 3 * i;
     const std::uint8_t wire = p.data[at] & 0x0F;
     const std::uint32_t var = p.data[at + 1] | (static_cast<std::uint32_t>(p.data[at + 2]) << 8);
+    // log.c takes the op's size from its type table without checking the type: 0 reads as
+    // a 0-byte op and 9..15 index past the table. Here a type that is none of the eight
+    // log types is refused (EINVAL, as param_logic.c answers a wrong type) and counted, so
+    // a 0-byte op can never slip under the byte budget below.
+    if (wire_size(wire) == 0) {
+      ++malformed_ops_;
+      return kEINVAL;
+    }
+    // Then log.c's checks in its order: the block's 26-byte budget, the shared op pool,
+    // the variable.
     if (b.bytes + wire_size(wire) > kMaxBlockBytes) return kE2BIG;
     if (ops_used_ >= kMaxOps) return kENOMEM;
+    // Every op takes at least a byte of the budget, so the block's array cannot fill
+    // before it; checked anyway: an index from the wire is never trusted.
+    if (b.n_ops >= b.ops.size()) return kE2BIG;
     // 0xFFFF would name a raw memory address (the next four bytes): a simulated drone has
     // no such memory, so it is refused as an unknown variable.
     if (var >= logs.size()) return kENOENT;

@@ -1,7 +1,8 @@
 // CRTP port 5 as log.c: the log TOC (v2 commands only) and up to 16 log blocks of at most
 // 26 bytes from a shared pool of 128 variables, sent at their period with a u24 millisecond
 // timestamp. Control commands are answered [cmd, block id, error] with the real error codes
-// (ENOEXEC for an unknown command, EEXIST, ENOMEM, ENOENT, E2BIG); a create or append takes
+// (ENOEXEC for an unknown command, EEXIST, ENOMEM, ENOENT, E2BIG; EINVAL for a variable whose
+// type is no log type, which log.c leaves unchecked); a create or append takes
 // (size - 2) / 3 variables, so the stray type byte cflib leaves when it fills a 30-byte
 // packet is ignored, and a refused append keeps the variables added before the refused one,
 // as the real one does. Blocks are fixed arrays: nothing allocates.
@@ -66,6 +67,8 @@ class LogService {
     return false;
   }
   int op_count() const { return ops_used_; }
+  // Variables refused because their type byte names no log type (0, 9..15).
+  std::uint32_t malformed_ops() const { return malformed_ops_; }
 
  private:
   struct Op {
@@ -96,6 +99,7 @@ class LogService {
   void* send_context_ = nullptr;
   std::array<Block, kMaxBlocks> blocks_{};
   int ops_used_ = 0;
+  std::uint32_t malformed_ops_ = 0;
   std::uint32_t now_ms_ = 0;
   bool crc_ready_ = false;
   std::uint32_t crc_ = 0;

@@ -66,6 +66,15 @@ std::vector<CrtpPacket> seeds() {
   s.push_back(Pack().u8(1).u8(1).to(CrtpPort::Supervisor, 1));
   s.push_back(Pack().u8(0).to(CrtpPort::Platform, 1));
   s.push_back(Pack().u8(1).to(CrtpPort::Link, 1));
+  // Issue 23's shapes: a create and appends of ops whose type names no log type (the
+  // mutations then vary the types, ids and counts), and the app channel.
+  s.push_back(Pack().u8(5).to(CrtpPort::Log, 1));
+  s.push_back(Pack().u8(6).u8(1).to(CrtpPort::Log, 1));
+  Pack zero_ops;
+  zero_ops.u8(7).u8(1);
+  for (int i = 0; i < 9; ++i) zero_ops.u8(0).u16(3);
+  s.push_back(zero_ops.to(CrtpPort::Log, 1));
+  s.push_back(Pack().u8(1).u8(2).u8(3).to(CrtpPort::Platform, 2));
   return s;
 }
 
@@ -115,6 +124,17 @@ TEST(CrtpFuzz, RandomAndMutatedPacketsKeepTheFirmwareSane) {
     for (int k = 0; k < 4; ++k) EXPECT_EQ(cf.motor_pwm()[k], 0) << "motor " << k + 1;
     const auto& st = cf.stack().state;
     EXPECT_TRUE(std::isfinite(st.position.z));
+    // And still answering its clients: the log service resets, takes a block and sends it.
+    auto r = testing::exchange(cf, Pack().u8(LogService::kReset).to(CrtpPort::Log, 1));
+    ASSERT_EQ(r.size(), 1u);
+    EXPECT_EQ(r[0].data[2], 0);
+    const auto vbat = static_cast<std::uint16_t>(cf.stack().registry.find_log("pm.vbat"));
+    r = testing::exchange(cf, Pack().u8(6).u8(9).u8(7).u16(vbat).to(CrtpPort::Log, 1));
+    ASSERT_EQ(r.size(), 1u);
+    EXPECT_EQ(r[0].data[2], 0);
+    r = testing::exchange(cf, Pack().u8(3).to(CrtpPort::Param, 0));
+    ASSERT_EQ(r.size(), 1u);
+    EXPECT_EQ(r[0].size, 7);
   }
 }
 
