@@ -86,6 +86,12 @@ struct AppContext {
   int timer_task = -1;  // the timer service task, created with the first timer
   std::vector<std::unique_ptr<SdkEventGroup>> event_groups;
 
+  // Stops the app for good from inside an app call (runtime/apps sets it): `call` is the
+  // app's exit, _exit, _Exit, quick_exit, abort, or a failed malloc, calloc or realloc,
+  // `value` its status or the bytes asked for. Does not return when called under the guard
+  // of a call into the app.
+  void (*stop)(const char* call, unsigned long long value) = nullptr;
+
   // A call the SDK cannot honour in this context (vTaskDelay from a controller...): the
   // host turns it into the run's error after the call returns.
   std::string misuse;

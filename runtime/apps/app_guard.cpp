@@ -147,7 +147,23 @@ const char* signal_text(int sig) {
 
 }  // namespace
 
+bool Fault::allocation_failure() const {
+  return stop_call != nullptr && (std::string(stop_call) == "malloc" ||
+                                  std::string(stop_call) == "calloc" ||
+                                  std::string(stop_call) == "realloc");
+}
+
 std::string Fault::what() const {
+  if (stop_call != nullptr) {
+    char buf[96];
+    if (allocation_failure())
+      std::snprintf(buf, sizeof buf, "allocation failure: %s of %llu bytes", stop_call, stop_value);
+    else if (std::string(stop_call) == "abort")
+      std::snprintf(buf, sizeof buf, "called abort()");
+    else
+      std::snprintf(buf, sizeof buf, "called %s(%d)", stop_call, static_cast<int>(stop_value));
+    return buf;
+  }
   if (runaway) {
     char buf[96];
     std::snprintf(buf, sizeof buf, "runaway: ran %.0f s of wall time without returning or yielding",
@@ -183,6 +199,20 @@ void leave(GuardFrame* f) {
 }
 
 }  // namespace detail
+
+// Never inlined: its frames are the app's (the backtrace finds the call site), and a task
+// may call it on another thread than it started on.
+[[gnu::noinline]] void stop_app(const char* call, unsigned long long value) {
+  GuardFrame* f = t_state.frame;
+  if (f == nullptr) return;
+  f->fault = Fault{};
+  f->fault.stop_call = call;
+  f->fault.stop_value = value;
+  f->fault.frame_count = backtrace(f->fault.frames, Fault::kMaxFrames);
+  t_state.frame = nullptr;
+  if (t_state.slot) t_state.slot->active.store(false, std::memory_order_relaxed);
+  siglongjmp(f->jump, 1);
+}
 
 // Never inlined: called by a task just resumed, maybe on another thread than it left.
 [[gnu::noinline]] void guard_progress() {

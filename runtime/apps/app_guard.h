@@ -21,7 +21,15 @@ struct Fault {
   static constexpr int kMaxFrames = 24;
   void* frames[kMaxFrames] = {};
   int frame_count = 0;
-  // "segmentation fault (address 0x10)", "abort", "runaway: ..."
+  // Not a signal: the app called one of the C library's ways out (exit, _exit, _Exit,
+  // quick_exit, abort) or an allocation failed (malloc, calloc, realloc), through
+  // stop_app(); `stop_value` is the exit status or the bytes asked for.
+  const char* stop_call = nullptr;
+  unsigned long long stop_value = 0;
+  bool stopped() const { return stop_call != nullptr; }
+  bool allocation_failure() const;
+  // "segmentation fault (address 0x10)", "abort", "runaway: ...", "called exit(0)",
+  // "allocation failure: malloc of 1099511627776 bytes"
   std::string what() const;
 };
 
@@ -53,6 +61,10 @@ bool guarded_call(Fn&& fn, Fault* fault) {
   *fault = frame.fault;
   return false;
 }
+
+// Unwinds the guarded call running on this thread with a stop: `call` (a string literal)
+// and `value` as in Fault. Returns only when no guarded call runs on this thread.
+void stop_app(const char* call, unsigned long long value);
 
 // Marks progress of the guarded code of this thread (a task yielded): the watchdog
 // restarts its count.

@@ -135,6 +135,7 @@ DroneApp::DroneApp(fw::Crazyflie& cf, std::string drone, std::string label, std:
   context_.stack = &cf.stack();
   context_.tasks = &tasks_;
   context_.drone = drone_;
+  context_.stop = &stop_app;  // the app's exit family and failed allocations (sdk_exit.cpp)
 }
 
 DroneApp::~DroneApp() {
@@ -348,7 +349,7 @@ void DroneApp::refresh_by_function_logs() {
 
 template <class Fn>
 bool DroneApp::call(const char* entry, Fn&& fn) {
-  if (failed()) return false;
+  if (failed() || stopped()) return false;
   fw::sdk::ScopedContext scope(&context_);
   Fault fault;
   if (!guarded_call(fn, &fault)) {
@@ -356,7 +357,7 @@ bool DroneApp::call(const char* entry, Fn&& fn) {
     return false;
   }
   check_misuse(entry);
-  return !failed();
+  return !failed() && !stopped();
 }
 
 void DroneApp::check_misuse(const char* entry) {
@@ -378,18 +379,29 @@ void DroneApp::fail(const char* entry, const Fault& f) {
                         reinterpret_cast<std::uintptr_t>(info.dli_fbase);
     where = locate(so_path_, offset > 0 ? offset - 1 : offset);
     if (where.empty() && info.dli_sname) where = info.dli_sname;
+    // The SDK's glue (the app's exit, abort, malloc) is not where the app stopped: its
+    // caller is.
+    if (where.find("crazysim_app_glue.c") != std::string::npos) where.clear();
   }
-  error_ = "drone " + drone_ + ", app " + label_ + ": " + f.what() + " in " + entry;
-  if (!where.empty()) error_ += " (" + where + ")";
+  std::string text = "drone " + drone_ + ", app " + label_ + ": " + f.what() + " in " + entry;
+  if (!where.empty()) text += " (" + where + ")";
   char at[48];
   std::snprintf(at, sizeof at, ", at %.3f s", cf_.stack().time_s());
-  error_ += at;
+  text += at;
+  if (f.stopped()) {
+    // As the real firmware: an allocation failure stops the motors (its malloc-failed
+    // hook); an exit leaves a drone with no firmware running, its motors off.
+    stop_kind_ = f.allocation_failure() ? "app_malloc_failed" : "app_exit";
+    stop_detail_ = text + "; motors stopped";
+    return;
+  }
+  error_ = text;
 }
 
 void DroneApp::run_tasks() {
-  if (failed()) return;
+  if (failed() || stopped()) return;
   if (!by_function_.empty()) refresh_by_function_logs();
-  if (failed() || tasks_.live_tasks() == 0) return;
+  if (failed() || stopped() || tasks_.live_tasks() == 0) return;
   const bool ok = tasks_.run(cf_.stack().tick_count());
   fw::sdk::console_flush(context_);
   if (!ok) {

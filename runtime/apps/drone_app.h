@@ -42,6 +42,13 @@ class DroneApp {
   // The app faulted or misused the SDK: the run must end with error().
   bool failed() const { return !error_.empty(); }
   const std::string& error() const { return error_; }
+  // The app ended itself (exit, _exit, _Exit, quick_exit, abort) or an allocation of its
+  // failed: no longer a fault of the run but a flight event of the drone, whose motors must
+  // stop for good. stop_kind(): "app_exit" or "app_malloc_failed"; stop_detail() names the
+  // drone, the app, the call, where and when. The app is not called again.
+  bool stopped() const { return !stop_detail_.empty(); }
+  const std::string& stop_kind() const { return stop_kind_; }
+  const std::string& stop_detail() const { return stop_detail_; }
 
   bool has_controller() const { return controller_ != nullptr; }
   bool has_estimator() const { return estimator_ != nullptr; }
@@ -109,6 +116,7 @@ class DroneApp {
   std::vector<std::unique_ptr<ParamCallback>> callbacks_;
   std::deque<ByFunctionLog> by_function_;  // stable addresses: the TOC points into them
   std::string error_;
+  std::string stop_kind_, stop_detail_;
 };
 
 }  // namespace crazysim::rt::apps

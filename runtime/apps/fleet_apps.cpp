@@ -54,10 +54,18 @@ FleetApps::FleetApps(const dsl::Scenario& s,
   }
 }
 
-void FleetApps::check() const {
+std::vector<FleetApps::Stop> FleetApps::check() {
+  std::vector<Stop> stops;
+  stop_reported_.resize(apps_.size(), false);
   for (std::size_t i = 0; i < apps_.size(); ++i) {
-    if (apps_[i] && apps_[i]->failed()) throw AppFault(apps_[i]->error(), specs_[i]);
+    if (!apps_[i]) continue;
+    if (apps_[i]->failed()) throw AppFault(apps_[i]->error(), specs_[i]);
+    if (apps_[i]->stopped() && !stop_reported_[i]) {
+      stop_reported_[i] = true;
+      stops.push_back({static_cast<int>(i), apps_[i]->stop_kind(), apps_[i]->stop_detail()});
+    }
   }
+  return stops;
 }
 
 }  // namespace crazysim::rt::apps

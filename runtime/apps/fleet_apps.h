@@ -44,14 +44,21 @@ class FleetApps {
   void run_tasks(int i) {
     if (i < static_cast<int>(apps_.size()) && apps_[i]) apps_[i]->run_tasks();
   }
-  // Throws AppFault for the first drone (in order) whose app failed.
-  void check() const;
+  // Throws AppFault for the first drone (in order) whose app failed. Returns the drones
+  // whose app stopped itself since the last check (exit, abort, a failed allocation), in
+  // order: each is a flight event of that drone, not an end of the run.
+  struct Stop {
+    int drone = 0;
+    std::string kind, detail;
+  };
+  std::vector<Stop> check();
 
   DroneApp* app(int i) { return i < static_cast<int>(apps_.size()) ? apps_[i].get() : nullptr; }
 
  private:
   std::vector<std::unique_ptr<DroneApp>> apps_;  // per drone; null without an app
   std::vector<dsl::AppSpec> specs_;
+  std::vector<bool> stop_reported_;  // per drone
   int count_ = 0;
 };
 

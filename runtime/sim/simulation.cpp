@@ -363,7 +363,14 @@ struct Simulation::Impl {
   void run_firmware_and_physics() {
     world.begin_tick(now);
     pool.run(world.partition_count(), [this](int p) { run_partition(p); });
-    if (!apps.empty()) apps.check();  // a fault in app code ends the run (AppFault)
+    // A fault in app code ends the run (AppFault); an app that exited, aborted or could
+    // not allocate stops its drone's motors for good, as the real firmware would stop.
+    if (!apps.empty()) {
+      for (const auto& stop : apps.check()) {
+        events.push_back({dsl::time_to_seconds(now), names.at(stop.drone), stop.kind, stop.detail});
+        world.kill(stop.drone, now, false);
+      }
+    }
     world.end_tick();
     // Downlink packets enter the radio in drone order, after the parallel stage.
     for (std::size_t i = 0; i < firmware.size(); ++i) {

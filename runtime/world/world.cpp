@@ -296,12 +296,12 @@ void World::set_battery_override(int drone, std::optional<double> voltage_v) {
   d.truth.battery_v = voltage_v ? *voltage_v : d.battery.voltage_v();
 }
 
-void World::kill(int drone, dsl::SimTime now) {
+void World::kill(int drone, dsl::SimTime now, bool event) {
   DroneSlot& d = impl_->fleet.drones.at(drone);
   if (d.truth.crashed) return;
   d.truth.crashed = true;
   d.truth.crash_cause = CrashCause::Killed;
-  impl_->events.push_back({now, drone, "kill", "motors stopped by a kill", -1});
+  if (event) impl_->events.push_back({now, drone, "kill", "motors stopped by a kill", -1});
 }
 
 void World::place(int drone, const Eigen::Vector3d& position_m,

@@ -88,8 +88,9 @@ class World {
   void set_motor_share(int drone, int motor, double share);
   void set_battery_override(int drone, std::optional<double> voltage_v);
   // Crashed at once (the state at `now` already shows it), with a "kill" event at `now`;
-  // a drone that had crashed already stays as it was.
-  void kill(int drone, dsl::SimTime now);
+  // a drone that had crashed already stays as it was. `event` false: no "kill" event (the
+  // caller reports why, as for an app that exited).
+  void kill(int drone, dsl::SimTime now, bool event = true);
   // A hand sets the drone down at rest with this pose, as a person rights a drone that
   // crashed on its back (for crash-recovery tests and labs). A crash already reported by
   // the world (an impact, a collision, a kill) stays: the drone's motors stay stopped.

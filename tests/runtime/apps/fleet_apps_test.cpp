@@ -135,6 +135,71 @@ TEST(FleetApps, AnAbortIsAFault) {
   }
 }
 
+// The app's ways out of a program stop that drone, not the process: a flight event naming
+// the drone, the app, the call, where and when; the motors stop for good; the run goes on
+// to its end and the other drones fly on.
+const Event* find_event(const RunResult& r, const std::string& kind) {
+  for (const auto& e : r.events)
+    if (e.kind == kind) return &e;
+  return nullptr;
+}
+
+std::string two_drones(const std::string& app) {
+  return "scenario \"app stops\"\nduration 3 s\n"
+         "drone cf1 at (0, 0, 0) m {\n  app \"" +
+         data(app) +
+         "\"\n}\n"
+         "drone cf2 at (1, 0, 0) m\n"
+         "at 0.5 s: cf1.takeoff(height: 0.6 m, duration: 1 s)\n"
+         "at 0.5 s: cf2.takeoff(height: 0.6 m, duration: 1 s)\n"
+         "expect altitude(cf1) >= 0.4 m during 2.5 s .. 3 s\n"
+         "expect altitude(cf2) >= 0.4 m during 2.5 s .. 3 s\n";
+}
+
+TEST(FleetApps, ExitFromATaskIsAFlightEventOfThatDrone) {
+  RunResult r;
+  ASSERT_NO_THROW(r = run_scenario(load(two_drones("exit_task")), RunOptions{}));
+  EXPECT_NEAR(r.sim_time_s, 3.0, 1e-6);
+  const Event* e = find_event(r, "app_exit");
+  ASSERT_NE(e, nullptr);
+  EXPECT_EQ(e->drone, "cf1");
+  EXPECT_NEAR(e->time_s, 0.3, 0.01);
+  EXPECT_NE(e->detail.find("drone cf1"), std::string::npos) << e->detail;
+  EXPECT_NE(e->detail.find("exit_task"), std::string::npos) << e->detail;
+  EXPECT_NE(e->detail.find("called exit(0)"), std::string::npos) << e->detail;
+  EXPECT_NE(e->detail.find("in finisher"), std::string::npos) << e->detail;
+  EXPECT_NE(e->detail.find("exiting.c:11"), std::string::npos) << e->detail;
+  EXPECT_NE(e->detail.find("motors stopped"), std::string::npos) << e->detail;
+  // The verdict comes from the expectations: cf1 never flew, cf2 did.
+  ASSERT_EQ(r.expectations.size(), 2u);
+  EXPECT_EQ(r.expectations[0].verdict, Verdict::Fail);
+  EXPECT_EQ(r.expectations[1].verdict, Verdict::Pass);
+  EXPECT_EQ(r.verdict, Verdict::Fail);
+}
+
+TEST(FleetApps, QuickExitFromCppIsAFlightEvent) {
+  RunResult r;
+  ASSERT_NO_THROW(r = run_scenario(load(two_drones("quick_exit_cpp")), RunOptions{}));
+  const Event* e = find_event(r, "app_exit");
+  ASSERT_NE(e, nullptr);
+  EXPECT_NE(e->detail.find("called quick_exit(3)"), std::string::npos) << e->detail;
+  EXPECT_NE(e->detail.find("in appMain"), std::string::npos) << e->detail;
+  EXPECT_EQ(r.verdict, Verdict::Fail);
+}
+
+TEST(FleetApps, AFailedAllocationIsReportedAsOneNotAsASegfault) {
+  RunResult r;
+  ASSERT_NO_THROW(r = run_scenario(load(two_drones("huge_malloc")), RunOptions{}));
+  const Event* e = find_event(r, "app_malloc_failed");
+  ASSERT_NE(e, nullptr);
+  EXPECT_NE(e->detail.find("allocation failure: malloc of 1099511627776 bytes"),
+            std::string::npos)
+      << e->detail;
+  EXPECT_NE(e->detail.find("hungry.c:12"), std::string::npos) << e->detail;
+  EXPECT_EQ(e->detail.find("segmentation"), std::string::npos) << e->detail;
+  EXPECT_EQ(r.verdict, Verdict::Fail);
+}
+
 TEST(FleetApps, DelayingTheStabilizerIsAnError) {
   try {
     run_scenario(load(one_drone("delay_in_controller")), RunOptions{});

@@ -161,6 +161,48 @@ TEST(Serve, MalformedDatagramsAreDroppedCountedAndHarmless) {
   EXPECT_NE(server.output().find("cf2: 0 malformed"), std::string::npos) << server.output();
 }
 
+// Issue 23: five datagrams that crashed the server (reset, create a log block, three appends
+// of nine ops of type 0, which log.c sizes as 0 bytes). Every drone and client must live on.
+TEST(Serve, TheFiveLogDatagramsOfIssue23LeaveTheServerAnswering) {
+  testing::ServerProcess server(fleet_scenario(2), 2);
+  ASSERT_TRUE(server.ok()) << server.output();
+  {
+    client::UdpLink raw(server.uri(0));
+    const std::uint8_t log_control = 0x5C | 1;  // port 5, link bits, channel 1
+    const std::uint8_t reset[] = {log_control, 5};
+    const std::uint8_t create[] = {log_control, 6, 1};
+    std::uint8_t append[1 + 2 + 27] = {log_control, 7, 1};  // 9 x {type 0, variable 3}
+    for (int i = 0; i < 9; ++i) append[3 + 3 * i + 1] = 3;
+    raw.send_raw(reset, sizeof reset);
+    raw.send_raw(create, sizeof create);
+    for (int k = 0; k < 3; ++k) raw.send_raw(append, sizeof append);
+    // The refusals come back: [7, 1, EINVAL] for each append.
+    int refused = 0;
+    fw::CrtpPacket p;
+    const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+    while (refused < 3 && std::chrono::steady_clock::now() < end) {
+      if (!raw.receive(p, 200)) continue;
+      if (p.port() == 5 && p.channel() == 1 && p.size == 3 && p.data[0] == 7)
+        refused += p.data[2] == 22;
+    }
+    EXPECT_EQ(refused, 3);
+  }
+  ASSERT_TRUE(server.running()) << server.output();
+  // A normal client on the same drone and on the other one: connected (TOCs, params) and
+  // logging the drone's state.
+  Crazyflie cf0(server.uri(0)), cf1(server.uri(1));
+  ASSERT_NO_THROW(cf0.connect());
+  ASSERT_NO_THROW(cf1.connect());
+  EXPECT_TRUE(cf0.param("stabilizer.controller").has_value());
+  Telemetry telemetry(2);
+  telemetry.start(cf0, 0);
+  telemetry.start(cf1, 1);
+  const std::uint32_t t0 = telemetry.wait_until_ms(1) ? telemetry.now_ms() : 0;
+  EXPECT_TRUE(telemetry.wait_until_ms(t0 + 500)) << server.output();
+  EXPECT_TRUE(server.running()) << server.output();
+  server.interrupt();
+}
+
 TEST(Serve, ScanFindsTheServedDrones) {
   testing::ServerProcess server(fleet_scenario(2), 2);
   ASSERT_TRUE(server.ok()) << server.output();
