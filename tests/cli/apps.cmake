@@ -77,6 +77,56 @@ if(NOT n EQUAL 2 OR NOT v1 STREQUAL "pass")
   message(FATAL_ERROR "the suite's other run: ${n} runs, second ${v1}\n${report}")
 endif()
 
+# Issue 23: an app that calls exit(0) (from a task, in C) must not end the suite with exit 0
+# and no report. It stops that drone (an app_exit event naming drone, app and call, motors
+# stopped); the suite finishes, writes both reports, and fails on that run's expectations.
+file(WRITE ${dir}/exit_call.scn "scenario \"an app that calls exit(0)\"
+duration 3 s
+drone cf1 at (0, 0, 0) m {
+  app \"${SRC}/tests/runtime/apps/data/exit_task\"
+}
+at 0.5 s: cf1.takeoff(height: 0.6 m, duration: 1 s)
+expect altitude(cf1) >= 0.4 m during 2.5 s .. 3 s
+")
+file(REMOVE ${dir}/exit.json ${dir}/exit.xml)
+execute_process(COMMAND ${CRAZYSIM} check ${SRC}/examples/apps/hello_world.scn ${dir}/exit_call.scn
+                        --json ${dir}/exit.json --junit ${dir}/exit.xml
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(rc EQUAL 0 OR NOT EXISTS ${dir}/exit.json OR NOT EXISTS ${dir}/exit.xml)
+  message(FATAL_ERROR "exit(0) in an app: exit ${rc} (expected a failure) and both reports\n${out}\n${err}")
+endif()
+file(READ ${dir}/exit.json report)
+string(JSON n LENGTH "${report}" scenarios)
+set(verdicts "")
+set(found "")
+foreach(i 0 1)  # in the report's order (failures first)
+  string(JSON file GET "${report}" scenarios ${i} file)
+  string(JSON v GET "${report}" scenarios ${i} verdict)
+  get_filename_component(name ${file} NAME)
+  list(APPEND verdicts "${name}=${v}")
+  if(name STREQUAL "exit_call.scn")
+    string(JSON n_events LENGTH "${report}" scenarios ${i} events)
+    math(EXPR last "${n_events} - 1")
+    foreach(k RANGE 0 ${last})
+      string(JSON kind GET "${report}" scenarios ${i} events ${k} kind)
+      if(kind STREQUAL "app_exit")
+        string(JSON found GET "${report}" scenarios ${i} events ${k} detail)
+      endif()
+    endforeach()
+  endif()
+endforeach()
+list(SORT verdicts)
+if(NOT n EQUAL 2 OR NOT verdicts STREQUAL "exit_call.scn=fail;hello_world.scn=pass")
+  message(FATAL_ERROR "exit(0): ${n} runs, verdicts ${verdicts}\n${report}")
+endif()
+if(NOT found MATCHES "^drone cf1, app [^:]*exit_task: called exit\\(0\\) in finisher \\([^)]*exiting.c:11\\), at 0.30[0-9] s; motors stopped$")
+  message(FATAL_ERROR "exit(0): the app_exit event is `${found}`\n${report}")
+endif()
+file(READ ${dir}/exit.xml junit)
+if(NOT junit MATCHES "cf1 app_exit: drone cf1" OR NOT junit MATCHES "<failure")
+  message(FATAL_ERROR "exit(0): the JUnit report lacks the event or the failure\n${junit}")
+endif()
+
 # The console: `run --console` prints every line as TIME DRONE: text; JSON keeps them.
 execute_process(COMMAND ${CRAZYSIM} run ${SRC}/examples/apps/hello_world.scn --console
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
