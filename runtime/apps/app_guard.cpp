@@ -148,9 +148,9 @@ const char* signal_text(int sig) {
 }  // namespace
 
 bool Fault::allocation_failure() const {
-  return stop_call != nullptr && (std::string(stop_call) == "malloc" ||
-                                  std::string(stop_call) == "calloc" ||
-                                  std::string(stop_call) == "realloc");
+  return stop_call != nullptr &&
+         (std::string(stop_call) == "malloc" || std::string(stop_call) == "calloc" ||
+          std::string(stop_call) == "realloc");
 }
 
 std::string Fault::what() const {

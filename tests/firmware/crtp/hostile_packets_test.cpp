@@ -36,8 +36,7 @@ std::uint8_t log_control(Crazyflie& cf, const Pack& pk) {
 }
 
 // An append of `n` ops of the raw type byte `type`, each naming variable `var`.
-Pack append_ops(std::uint8_t cmd, std::uint8_t block, std::uint8_t type, std::uint16_t var,
-                int n) {
+Pack append_ops(std::uint8_t cmd, std::uint8_t block, std::uint8_t type, std::uint16_t var, int n) {
   Pack pk;
   pk.u8(cmd).u8(block);
   for (int i = 0; i < n; ++i) pk.u8(type).u16(var);
@@ -177,18 +176,19 @@ TEST(HostileLog, TheBlockBudgetThePoolAndTheIdsAnswerAsLogC) {
   const auto n_logs = static_cast<std::uint16_t>(cf.stack().registry.logs().size());
   ASSERT_EQ(log_control(cf, Pack().u8(LogService::kCreateBlockV2).u8(7)), 0);
   for (std::uint16_t bad : {n_logs, static_cast<std::uint16_t>(0xFFFF)}) {
-    EXPECT_EQ(log_control(cf, append_ops(LogService::kAppendBlockV2, 7, LogService::kFloat, bad, 1)),
-              kENOENTv);
+    EXPECT_EQ(
+        log_control(cf, append_ops(LogService::kAppendBlockV2, 7, LogService::kFloat, bad, 1)),
+        kENOENTv);
   }
-  for (std::uint8_t cmd : {LogService::kAppendBlockV2, LogService::kDeleteBlock,
-                           LogService::kStartBlock, LogService::kStartBlockV2,
-                           LogService::kStopBlock}) {
+  for (std::uint8_t cmd :
+       {LogService::kAppendBlockV2, LogService::kDeleteBlock, LogService::kStartBlock,
+        LogService::kStartBlockV2, LogService::kStopBlock}) {
     EXPECT_EQ(log_control(cf, Pack().u8(cmd).u8(0xFF).u8(LogService::kU8).u16(var)), kENOENTv);
   }
   // 16 blocks at most: the 17th is ENOMEM.
   for (int b = 8; b < 8 + 15; ++b) {
-    EXPECT_EQ(log_control(cf, Pack().u8(LogService::kCreateBlockV2).u8(static_cast<std::uint8_t>(b))),
-              0);
+    EXPECT_EQ(
+        log_control(cf, Pack().u8(LogService::kCreateBlockV2).u8(static_cast<std::uint8_t>(b))), 0);
   }
   EXPECT_EQ(log_control(cf, Pack().u8(LogService::kCreateBlockV2).u8(0xFE)), kENOMEMv);
   EXPECT_EQ(cf.stack().log_service.block_count(), LogService::kMaxBlocks);
@@ -205,7 +205,8 @@ TEST(HostileParam, IdsTypesAndNamesOutOfRangeAreAnsweredNotUsed) {
   Crazyflie cf{PlatformConfig{}};
   const auto n = static_cast<std::uint16_t>(cf.stack().registry.params().size());
   const double ro_before = *cf.param("deck.bcFlow2");
-  for (std::uint16_t id : {n, static_cast<std::uint16_t>(n + 1), static_cast<std::uint16_t>(0xFFFF)}) {
+  for (std::uint16_t id :
+       {n, static_cast<std::uint16_t>(n + 1), static_cast<std::uint16_t>(0xFFFF)}) {
     auto r = exchange(cf, Pack().u8(2).u16(id).to(CrtpPort::Param, 0));  // TOC item
     ASSERT_EQ(r.size(), 1u);
     EXPECT_EQ(r[0].size, 1);
@@ -244,9 +245,9 @@ TEST(HostileMem, AddressesAndLengthsPastTheMemoryAreEio) {
     std::uint32_t addr;
     std::uint8_t len;
   };
-  for (const Case c : {Case{0, 0xFFFFFFFFu, 1}, Case{0, 0xFFFFFFF0u, 24}, Case{0, 4095, 2},
-                       Case{0, 4096, 1}, Case{0, 0, 25}, Case{0, 0, 255}, Case{1, 0, 1},
-                       Case{0xFF, 0, 1}}) {
+  for (const Case c :
+       {Case{0, 0xFFFFFFFFu, 1}, Case{0, 0xFFFFFFF0u, 24}, Case{0, 4095, 2}, Case{0, 4096, 1},
+        Case{0, 0, 25}, Case{0, 0, 255}, Case{1, 0, 1}, Case{0xFF, 0, 1}}) {
     auto r = exchange(cf, Pack().u8(c.id).u32(c.addr).u8(c.len).to(CrtpPort::Mem, 1));
     ASSERT_EQ(r.size(), 1u);
     EXPECT_EQ(r[0].size, 6) << c.addr << " " << int{c.len};

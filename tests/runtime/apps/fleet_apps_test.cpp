@@ -192,8 +192,7 @@ TEST(FleetApps, AFailedAllocationIsReportedAsOneNotAsASegfault) {
   ASSERT_NO_THROW(r = run_scenario(load(two_drones("huge_malloc")), RunOptions{}));
   const Event* e = find_event(r, "app_malloc_failed");
   ASSERT_NE(e, nullptr);
-  EXPECT_NE(e->detail.find("allocation failure: malloc of 1099511627776 bytes"),
-            std::string::npos)
+  EXPECT_NE(e->detail.find("allocation failure: malloc of 1099511627776 bytes"), std::string::npos)
       << e->detail;
   EXPECT_NE(e->detail.find("hungry.c:12"), std::string::npos) << e->detail;
   EXPECT_EQ(e->detail.find("segmentation"), std::string::npos) << e->detail;
