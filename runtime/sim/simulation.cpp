@@ -3,8 +3,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 
+#include "dsl/names.h"
 #include "firmware/crazyflie.h"
+#include "firmware/registry.h"
+#include "firmware/stack.h"
 #include "runtime/apps/fleet_apps.h"
 #include "runtime/ground/follow_player.h"
 #include "runtime/ground/mocap.h"
@@ -22,6 +26,16 @@
 #include "runtime/world/world.h"
 
 namespace crazysim::rt {
+namespace {
+
+// The firmware variables a run samples: RunOptions::observe_variables when given, else
+// what the scenario's expectations read.
+ObservedVariables variables_to_observe(const dsl::Scenario& s, const RunOptions& o) {
+  if (!o.observe_variables.empty()) return o.observe_variables;
+  return observed_variables(s.expectations);
+}
+
+}  // namespace
 
 struct Simulation::Impl {
   const dsl::Scenario& scenario;
@@ -52,7 +66,18 @@ struct Simulation::Impl {
   StageTiming stages;
   std::vector<ExpectationMonitor> monitors;
   std::vector<DroneObservation> observations;
+  std::vector<char> was_on_ground;  // per drone, at the last observation (touchdowns)
+  std::vector<double> last_vz_mps;  // per drone, at the last observation
+  std::vector<char> rose;           // per drone: above kTouchdownRise_m since its touchdown
+  static constexpr double kTouchdownRise_m = 0.05;
   std::vector<DroneStateMachine> flight_states;  // per drone: idle, flying, landed, crashed...
+  // The firmware variables sampled into DroneObservation::values, each resolved once per
+  // drone at start: variable_handles[drone * observed.size() + k].
+  ObservedVariables observed;
+  std::vector<fw::Crazyflie::VariableHandle> variable_handles;
+  // Per drone: what observe() reads of its firmware, sampled right after its tick in the
+  // parallel stage, while the drone's flight stack is still in the cache.
+  std::vector<fw::Crazyflie::Observables> firmware_seen;
   // The drones' apps (after `firmware`: destroyed before it).
   apps::FleetApps apps;
   dsl::SimTime now = 0;
@@ -95,8 +120,9 @@ struct Simulation::Impl {
     for (const auto& d : timeline.unsupported()) diagnostics.push_back(d);
     for (const auto& d : follow.diagnostics()) diagnostics.push_back(d);
     follow.set_mocap_targets(setup.ground_mocap);
+    observed = variables_to_observe(s, o);
     for (const auto& e : s.expectations) {
-      monitors.emplace_back(e, s.duration, names);
+      monitors.emplace_back(e, s.duration, names, observed);
       if (monitors.back().problem().empty()) continue;
       dsl::Diagnostic diag;
       diag.file = s.file;
@@ -106,8 +132,12 @@ struct Simulation::Impl {
     }
     quote_source_lines(s.file, diagnostics);
     observations.resize(s.drones.size());
-    for (int i = 0; i < static_cast<int>(s.drones.size()); ++i)
+    for (int i = 0; i < static_cast<int>(s.drones.size()); ++i) {
       flight_states.emplace_back(world.truth(i).on_ground);
+      was_on_ground.push_back(world.truth(i).on_ground);
+      last_vz_mps.push_back(0);
+      rose.push_back(0);
+    }
     partition_firmware_s.assign(world.partition_count(), 0);
     partition_physics_s.assign(world.partition_count(), 0);
 
@@ -116,7 +146,60 @@ struct Simulation::Impl {
     trace_every = std::max<dsl::SimTime>(20000, by_size / 1000 * 1000);
     traces.resize(s.drones.size());
     for (std::size_t i = 0; i < traces.size(); ++i) traces[i].name = names[i];
+    // After the apps loaded: their PARAM_ADD and LOG_ADD names are the drone's too.
+    for (std::size_t i = 0; i < firmware.size() && !observed.empty(); ++i) {
+      for (const ObservedVariable& v : observed)
+        variable_handles.push_back(firmware[i]->find_variable(v.name, v.param));
+      observations[i].values.assign(observed.size(), DroneObservation::kNoValue);
+    }
+    report_unknown_variables();
+    firmware_seen.resize(firmware.size());
+    for (std::size_t i = 0; i < firmware.size(); ++i) sample_firmware(i);
+    apply_due_faults();
     observe();
+  }
+
+  // A log(...) or param(...) that no drone's firmware has is an error at its expectation.
+  void report_unknown_variables() {
+    if (observed.empty() || firmware.empty()) return;
+    std::vector<bool> known(observed.size(), false);
+    for (std::size_t i = 0; i < firmware.size(); ++i)
+      for (std::size_t k = 0; k < observed.size(); ++k)
+        if (variable_handles[i * observed.size() + k].ptr) known[k] = true;
+    std::function<void(const dsl::Formula&)> visit = [&](const dsl::Formula& f) {
+      using K = dsl::SignalKind;
+      const bool atom = f.kind == dsl::Formula::Kind::Compare || f.kind == dsl::Formula::Kind::Bool;
+      if (atom && (f.signal.kind == K::Log || f.signal.kind == K::Param)) {
+        const bool param = f.signal.kind == K::Param;
+        const ObservedVariable v{f.signal.name, param};
+        const auto at = std::find(observed.begin(), observed.end(), v);
+        if (at != observed.end() && !known[static_cast<std::size_t>(at - observed.begin())]) {
+          std::vector<std::string> names;
+          const auto& reg = firmware[0]->stack().registry;
+          if (param)
+            for (const auto& e : reg.params()) names.push_back(e.group + "." + e.name);
+          else
+            for (const auto& e : reg.logs()) names.push_back(e.group + "." + e.name);
+          const std::string near = dsl::closest_name(v.name, names);
+          dsl::Diagnostic d;
+          d.file = scenario.file;
+          d.where = f.where;
+          d.message = "`" + v.name + "` is not a firmware " + (param ? "param" : "log variable") +
+                      " of any drone here";
+          d.help = near.empty() ? std::string("`crazysim firmware ") + (param ? "params" : "logs") +
+                                      "` lists them all"
+                                : "the closest is `" + near + "`";
+          diagnostics.push_back(std::move(d));
+          known[static_cast<std::size_t>(at - observed.begin())] = true;  // once
+        }
+      }
+      for (const auto& c : f.children)
+        if (c) visit(*c);
+      if (f.anchor) visit(*f.anchor);
+    };
+    for (const auto& e : scenario.expectations)
+      if (e.formula) visit(*e.formula);
+    quote_source_lines(scenario.file, diagnostics);
   }
 
   // --- one tick: the pipeline, written once ----------------------------------
@@ -132,7 +215,6 @@ struct Simulation::Impl {
       StageTimer t(profile, stages.ground_s);
       run_ground_station();
     }
-    apply_faults();
     {
       const double fw0 = profile ? sum(partition_firmware_s) : 0;
       const double ph0 = profile ? sum(partition_physics_s) : 0;
@@ -149,6 +231,7 @@ struct Simulation::Impl {
       }
     }
     now += World::kStep;
+    apply_due_faults();  // before the observation of `now`: a kill at t is a crash at t
     {
       StageTimer t(profile, stages.monitors_s);
       observe();
@@ -188,7 +271,7 @@ struct Simulation::Impl {
     for (const auto& m : mocap_due) follow.add_mocap(m);
     // Before the timeline: a command that ends a follow goes out after its notifySetpointsStop.
     if (options.play_timeline) follow.tick(now, radio);
-    if (options.play_timeline) timeline.fire_due(now, radio, faults);
+    if (options.play_timeline) timeline.fire_due(now, radio);
     // Motion-capture frames whose latency has passed go out over the radio.
     mocap_out.clear();
     mocap.take_due(now, mocap_out);
@@ -200,8 +283,15 @@ struct Simulation::Impl {
     }
   }
 
-  // The one place where the plan changes the physics: the faults the timeline found due.
-  void apply_faults() {
+  // The one place where the plan changes the physics: the faults due by `now`, applied to
+  // the state at `now` before it is observed. The next step is the first to fly with them,
+  // as when they were applied at the start of the tick; only what is observed at `now`
+  // changes (a kill at 4 s is crashed at 4 s, its event at 4 s).
+  void apply_due_faults() {
+    if (!options.play_timeline) return;
+    timeline.take_due_faults(now, faults);
+    if (faults.empty()) return;
+    bool killed = false;
     for (const DueFault& f : faults) {
       switch (f.fault.kind) {
         case dsl::Fault::Kind::Motor:
@@ -211,13 +301,21 @@ struct Simulation::Impl {
           world.set_battery_override(f.drone, f.fault.voltage_v);
           break;
         case dsl::Fault::Kind::Kill:
-          world.kill(f.drone);
+          world.kill(f.drone, now);
+          killed = true;
           break;
         case dsl::Fault::Kind::RadioOutage:  // acted on by the timeline, on the radio
           break;
       }
     }
     faults.clear();
+    // The kill events, now: a kill at the scenario's last instant has no next tick.
+    if (killed) take_world_events();
+  }
+
+  void take_world_events() {
+    for (auto& e : world.take_events())
+      events.push_back({dsl::time_to_seconds(e.time), names.at(e.drone), e.kind, e.detail});
   }
 
   // The sensor sample of drone i from its state after the last step.
@@ -225,6 +323,16 @@ struct Simulation::Impl {
     fw::SensorInput s;
     sensors[i].sample(static_cast<std::uint64_t>(now / World::kStep), t, s);
     return s;
+  }
+
+  // What the observation of drone i needs of its firmware, after its tick: nothing else
+  // touches the firmware before observe() runs.
+  void sample_firmware(std::size_t i) {
+    const fw::Crazyflie& cf = *firmware[i];
+    firmware_seen[i] = cf.observables();
+    const std::size_t n = observed.size();
+    for (std::size_t k = 0; k < n; ++k)
+      observations[i].values[k] = cf.read_variable(variable_handles[i * n + k]);
   }
 
   // Firmware and physics of one partition: independent of every other partition.
@@ -239,6 +347,7 @@ struct Simulation::Impl {
       if (perfect[i]) cf.set_true_pose(perfect_pose(t));
       cf.tick(sense(i, t));
       apps.run_tasks(i);
+      sample_firmware(static_cast<std::size_t>(i));
       world.set_motor_pwm(i, cf.motor_pwm());
     }
     if (!options.profile_stages) {
@@ -265,8 +374,7 @@ struct Simulation::Impl {
       }
       out.clear();
     }
-    for (auto& e : world.take_events())
-      events.push_back({dsl::time_to_seconds(e.time), names.at(e.drone), e.kind, e.detail});
+    take_world_events();
   }
 
   // Console packets become lines (a line ends at '\n').
@@ -297,15 +405,33 @@ struct Simulation::Impl {
   }
 
   void observe() {
+    constexpr double kPi = 3.14159265358979323846;
+    const double tick_s = dsl::time_to_seconds(World::kStep);
     for (std::size_t i = 0; i < observations.size(); ++i) {
-      const DroneTruth& t = world.truth(static_cast<int>(i));
+      const int d = static_cast<int>(i);
+      const DroneTruth& t = world.truth(d);
       DroneObservation& o = observations[i];
+      // o.velocity_mps still holds the velocity of the observation before (one tick ago).
+      if (now > 0) o.acceleration_mps2 = (t.velocity_mps - o.velocity_mps) / tick_s;
       o.position_m = t.position_m;
       o.velocity_mps = t.velocity_mps;
-      const double r22 = t.attitude.toRotationMatrix()(2, 2);
+      // The three entries of the rotation matrix needed, as Eigen's toRotationMatrix
+      // computes them (the same bits), without the other six.
+      const Eigen::Quaterniond& q = t.attitude;
+      const double tx = 2 * q.x(), ty = 2 * q.y(), tz = 2 * q.z();
+      const double r22 = 1 - (tx * q.x() + ty * q.y());
+      const double r00 = 1 - (ty * q.y() + tz * q.z());
+      const double r10 = ty * q.x() + tz * q.w();
       o.tilt_rad = std::acos(std::clamp(r22, -1.0, 1.0));
+      const double yaw = std::atan2(r10, r00);
+      o.yaw_rad = yaw <= -kPi ? kPi : yaw;  // (-pi, pi]
       o.battery_v = t.battery_v;
-      const fw::Crazyflie::Observables fo = firmware[i]->observables();
+      const fw::Crazyflie::Observables& fo = firmware_seen[i];
+      o.estimate_m = {fo.estimate_m[0], fo.estimate_m[1], fo.estimate_m[2]};
+      const LinkStats& up = radio.uplink_counters(d);
+      o.uplink_latency_s = up.last_latency_us < 0 ? DroneObservation::kNoValue
+                                                  : static_cast<double>(up.last_latency_us) * 1e-6;
+      o.uplink_loss = up.sent > 0 ? static_cast<double>(up.lost) / static_cast<double>(up.sent) : 0;
       // One state per drone (runtime/sim/drone_state.h, docs/drone-states.md): exactly one
       // of landed, flying and crashed holds.
       DroneFacts f;
@@ -316,7 +442,18 @@ struct Simulation::Impl {
       f.world_crash = t.crashed ? t.crash_cause : CrashCause::None;
       f.firmware_tumbled = fo.tumbled;
       DroneStateMachine& sm = flight_states[i];
-      if (sm.update(f) && sm.cause() == CrashCause::Tumbled)
+      const bool crashed_now = sm.update(f);
+      // Touchdown: the first tick on the floor after a flight above 5 cm (a landing, a fall
+      // after a kill, a crash; the bounces after it are not touchdowns of their own); its
+      // speed is the descent speed just before the contact took it.
+      if (!t.on_ground && t.position_m.z() > kTouchdownRise_m) rose[i] = 1;
+      if (t.on_ground && !was_on_ground[i] && rose[i]) {
+        o.touchdown_speed_mps = std::max(-last_vz_mps[i], -t.velocity_mps.z());
+        rose[i] = 0;
+      }
+      was_on_ground[i] = t.on_ground;
+      last_vz_mps[i] = t.velocity_mps.z();
+      if (crashed_now && sm.cause() == CrashCause::Tumbled)
         events.push_back({dsl::time_to_seconds(now), names[i], "tumble",
                           f.firmware_tumbled ? "the supervisor detected a tumble; motors stopped"
                                              : "lying on its side or back"});
@@ -333,6 +470,7 @@ struct Simulation::Impl {
         o.reference_m = {fo.plan_position_m[0], fo.plan_position_m[1], fo.plan_position_m[2]};
     }
     for (auto& m : monitors) m.observe(now, observations);
+    if (options.on_observe) options.on_observe(now, observations);
     if (now % trace_every == 0) record_trace();
   }
 
@@ -400,12 +538,16 @@ RunResult Simulation::result() const {
   r.separation_trace = sim.separation_trace;
   r.timing.stages = sim.stages;
   r.verdict = Verdict::Pass;
+  bool judged = false;
   for (const auto& mon : sim.monitors) {
     r.expectations.push_back(mon.result());
     // A statistical expectation is judged over the seeds of its sweep, not per run.
     const ExpectationResult& e = r.expectations.back();
     if (e.verdict == Verdict::Fail && !e.seed_share) r.verdict = Verdict::Fail;
+    judged = judged || !e.vacuous;
   }
+  // Nothing judged is not a pass (docs/verification.md): no expectation, or all vacuous.
+  if (r.verdict == Verdict::Pass && !judged) r.verdict = Verdict::Empty;
   for (const auto& d : sim.diagnostics)
     if (d.severity == dsl::Diagnostic::Severity::Error) r.verdict = Verdict::Error;
   for (std::size_t i = 0; i < sim.firmware.size(); ++i) {
