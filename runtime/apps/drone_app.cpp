@@ -1,4 +1,5 @@
 #include "runtime/apps/drone_app.h"
+#include "runtime/apps/private_copy.h"
 
 #include <dlfcn.h>
 #include <unistd.h>
@@ -191,23 +192,15 @@ std::unique_ptr<DroneApp> DroneApp::load(const BuildResult& build, const std::st
 }
 
 bool DroneApp::open(std::vector<std::string>* errors) {
-  // A private copy: dlopen loads a path once per process, so each drone loads its own file
-  // (a copy of the shared object under a unique name, removed once mapped).
-  static std::atomic<unsigned long> copies{0};
-  const std::string path = so_path_ + ".copy-" + std::to_string(getpid()) + "-" +
-                           std::to_string(copies.fetch_add(1)) + ".so";
-  std::error_code ec;
-  std::filesystem::copy_file(so_path_, path, std::filesystem::copy_options::overwrite_existing, ec);
-  if (ec) {
-    errors->push_back("cannot copy the app for drone " + drone_ + ": " + ec.message());
-    return false;
-  }
-  handle_ = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
-  std::filesystem::remove(path, ec);
+  // A private copy (runtime/apps/private_copy.h): each drone's C globals are its own.
+  std::string why;
+  handle_ = dlopen_private_copy(so_path_, &why);
   if (handle_ == nullptr) {
-    const char* e = dlerror();
-    std::string why = e ? e : "dlopen failed";
-    if (const auto at = why.find(".so: "); at != std::string::npos) why = why.substr(at + 5);
+    if (why.rfind("cannot copy ", 0) == 0) {
+      errors->push_back("cannot copy the app for drone " + drone_ + ": " +
+                        why.substr(why.find(": ") + 2));
+      return false;
+    }
     errors->push_back("cannot load the app: " + why +
                       (why.find("undefined symbol") != std::string::npos
                            ? " (not a function of crazysim's SDK: docs/apps.md lists them)"

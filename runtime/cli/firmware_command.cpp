@@ -5,8 +5,14 @@
 // and `crazysim firmware markdown`: both tables as docs/firmware-toc.md holds them.
 // `crazysim firmware build DIR [-v]`: compiles a crazyflie-firmware checkout's portable
 // sources into the cache (runtime/fwbuild/firmware_build.h) and prints where; a file that
-// does not compile prints the compiler's located errors and exits 2.
+// does not compile prints the compiler's located errors and exits 2; a whole build is
+// linked with the platform layer into firmware.so (a missing symbol is an error, exit 2).
+// `crazysim firmware toc DIR`: builds (or reuses) that module, loads it without running
+// anything and prints the checkout's own params and logs from its tables:
+//   param|log<TAB>group.name<TAB>type<TAB>flags   (or JSON with --json)
 #include <fmt/format.h>
+
+#include <nlohmann/json.hpp>
 
 #include <cstdio>
 #include <memory>
@@ -20,6 +26,7 @@
 #include "firmware/stack.h"
 #include "runtime/cli/commands.h"
 #include "runtime/fwbuild/firmware_build.h"
+#include "runtime/fwbuild/firmware_module.h"
 
 namespace crazysim::cli {
 
@@ -130,6 +137,64 @@ int build_checkout(const BuildArgs& a) {
                          r.compiled, r.failed, r.skipped, r.cached ? " (cached)" : "", r.seconds)
                  .c_str(),
              stdout);
+  if (!r.module.empty()) {
+    std::fputs(fmt::format("linked {} ({} objects and {} platform layer files, no undefined "
+                           "symbol)\n",
+                           r.module, r.compiled, r.platform_sources)
+                   .c_str(),
+               stdout);
+  }
+  return 0;
+}
+
+struct TocArgs {
+  std::string dir;
+  std::string config = "cf2_defconfig";
+  bool params = false, logs = false, json = false;
+};
+
+int print_checkout_toc(const TocArgs& a) {
+  rt::fwbuild::FirmwareBuildOptions o;
+  o.config = a.config;
+  const rt::fwbuild::FirmwareBuildResult r = rt::fwbuild::build_firmware(a.dir, o);
+  if (!r.ok || r.module.empty()) {
+    for (const auto& e : r.errors) std::fprintf(stderr, "%s\n", e.c_str());
+    std::fprintf(stderr, "crazysim: the firmware in %s does not build\n", a.dir.c_str());
+    return 2;
+  }
+  rt::fwbuild::FirmwareModule module;
+  rt::fwbuild::FirmwareToc toc;
+  std::string error;
+  if (!module.open(r.module, &error) || !module.read_toc(&toc, &error)) {
+    std::fprintf(stderr, "crazysim: %s: %s\n", r.module.c_str(), error.c_str());
+    return 2;
+  }
+  const bool params = a.params || !a.logs, logs = a.logs || !a.params;
+  if (a.json) {
+    auto list = [](const std::vector<rt::fwbuild::TocEntry>& v) {
+      nlohmann::json out = nlohmann::json::array();
+      for (const auto& t : v) {
+        out.push_back({{"name", t.full_name()}, {"type", t.type}, {"flags", t.flags}});
+      }
+      return out;
+    };
+    nlohmann::json j{{"checkout", r.checkout}, {"module", r.module}};
+    if (params) j["params"] = list(toc.params);
+    if (logs) j["logs"] = list(toc.logs);
+    std::fputs((j.dump(2) + "\n").c_str(), stdout);
+    return 0;
+  }
+  std::string out;
+  auto add = [&out](const char* kind, const std::vector<rt::fwbuild::TocEntry>& v) {
+    for (const auto& t : v) {
+      out += fmt::format("{}\t{}\t{}\t{}\n", kind, t.full_name(), t.type, t.flags_text());
+    }
+  };
+  if (params) add("param", toc.params);
+  if (logs) add("log", toc.logs);
+  std::fputs(out.c_str(), stdout);
+  std::fprintf(stderr, "%zu params, %zu logs from %s\n", toc.params.size(), toc.logs.size(),
+               r.module.c_str());
   return 0;
 }
 
@@ -170,6 +235,20 @@ void add_firmware_command(CLI::App& app, Runner& run) {
                   "failures are listed, not fatal)");
   build->add_option("-j,--jobs", args->jobs, "Compiler processes (default: the processors)");
   build->callback([&run, args] { run = [args] { return build_checkout(*args); }; });
+
+  auto targs = std::make_shared<TocArgs>();
+  auto* toc = cmd->add_subcommand(
+      "toc",
+      "Build and link a checkout, load it without running it and list its own params and "
+      "logs: param|log<TAB>group.name<TAB>type<TAB>flags");
+  toc->add_option("DIR", targs->dir, "The checkout (its Kconfig, Makefile and src/)")->required();
+  toc->add_option("--config", targs->config,
+                  "The defconfig: a file of the checkout's configs/ or a path")
+      ->capture_default_str();
+  toc->add_flag("--params", targs->params, "Only the params");
+  toc->add_flag("--logs", targs->logs, "Only the log variables");
+  toc->add_flag("--json", targs->json, "One JSON object: checkout, module, params, logs");
+  toc->callback([&run, targs] { run = [targs] { return print_checkout_toc(*targs); }; });
 }
 
 }  // namespace crazysim::cli

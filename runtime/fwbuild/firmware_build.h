@@ -2,8 +2,10 @@
 // (src/modules, src/utils, src/hal, src/deck/core, src/platform, src/config) with the
 // system C compiler against the simulation platform layer (firmware/sdk/platform and the
 // SDK's FreeRTOS headers), with the checkout's own Kconfig resolved into autoconf.h, into
-// a per-checkout cache folder: one object per file and a static library. Not linked or
-// run yet (docs/firmware-in-the-loop.md, "Status").
+// a per-checkout cache folder: one object per file, a static library, and (for a whole
+// build) the objects linked with the platform layer's sources (firmware/sdk/platform/src)
+// into a loadable module, firmware.so, with -Wl,--no-undefined. Not run yet
+// (docs/firmware-in-the-loop.md, "Status").
 #pragma once
 
 #include <string>
@@ -35,11 +37,13 @@ struct FirmwareBuildResult {
   std::string checkout;
   std::string dir;       // the cache folder of this checkout, config and platform
   std::string library;   // dir/libcrazyflie.a
+  std::string module;    // dir/firmware.so: linked (not with --only); "" otherwise
   std::string autoconf;  // dir/include/generated/autoconf.h
   std::vector<FileOutcome> files;
   std::vector<std::string> errors;  // located compiler errors ("src/x.c:1:2: error: ...")
   std::string log;                  // the compiler's whole output
   int compiled = 0, failed = 0, skipped = 0;
+  int platform_sources = 0;  // platform layer files compiled into the module (+ version.c)
   double seconds = 0;
 };
 

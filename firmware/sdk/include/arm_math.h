@@ -59,4 +59,8 @@ arm_status arm_mat_inverse_f32(const arm_matrix_instance_f32 *pSrc, arm_matrix_i
 
 CRAZYSIM_EXTERN_C_END
 
+#ifdef CRAZYSIM_FIRMWARE
+#include "crazysim_fw_arm_math.h" /* the vector functions the firmware uses beyond apps */
+#endif
+
 #endif /* CRAZYSIM_ARM_MATH_H_ */

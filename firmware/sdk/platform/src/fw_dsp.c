@@ -1,0 +1,144 @@
+/* The CMSIS-DSP functions the firmware calls (kalman_core.c and its measurement models,
+ * outlierFilter, the controllers), written from their documented behaviour: row-major
+ * float matrices, ARM_MATH_SIZE_MISMATCH when the shapes disagree (the library checks them
+ * only with ARM_MATH_MATRIX_CHECK, which the firmware does not define; checking costs
+ * nothing here), ARM_MATH_SINGULAR from the inverse of a singular matrix. */
+#include <math.h>
+#include <string.h>
+
+#include "arm_math.h"
+
+void arm_mat_init_f32(arm_matrix_instance_f32 *S, uint16_t nRows, uint16_t nColumns,
+                      float32_t *pData) {
+  S->numRows = nRows;
+  S->numCols = nColumns;
+  S->pData = pData;
+}
+
+static int same_shape(const arm_matrix_instance_f32 *a, const arm_matrix_instance_f32 *b) {
+  return a->numRows == b->numRows && a->numCols == b->numCols;
+}
+
+arm_status arm_mat_add_f32(const arm_matrix_instance_f32 *pSrcA,
+                           const arm_matrix_instance_f32 *pSrcB, arm_matrix_instance_f32 *pDst) {
+  if (!same_shape(pSrcA, pSrcB) || !same_shape(pSrcA, pDst)) return ARM_MATH_SIZE_MISMATCH;
+  const unsigned n = (unsigned)pSrcA->numRows * pSrcA->numCols;
+  for (unsigned i = 0; i < n; ++i) pDst->pData[i] = pSrcA->pData[i] + pSrcB->pData[i];
+  return ARM_MATH_SUCCESS;
+}
+
+arm_status arm_mat_sub_f32(const arm_matrix_instance_f32 *pSrcA,
+                           const arm_matrix_instance_f32 *pSrcB, arm_matrix_instance_f32 *pDst) {
+  if (!same_shape(pSrcA, pSrcB) || !same_shape(pSrcA, pDst)) return ARM_MATH_SIZE_MISMATCH;
+  const unsigned n = (unsigned)pSrcA->numRows * pSrcA->numCols;
+  for (unsigned i = 0; i < n; ++i) pDst->pData[i] = pSrcA->pData[i] - pSrcB->pData[i];
+  return ARM_MATH_SUCCESS;
+}
+
+/* C = A B, A m x k, B k x n. The sums run in float, in the order of k, as the reference
+ * (non-vectorised) CMSIS code documents. The destination must not alias a source. */
+arm_status arm_mat_mult_f32(const arm_matrix_instance_f32 *pSrcA,
+                            const arm_matrix_instance_f32 *pSrcB, arm_matrix_instance_f32 *pDst) {
+  const unsigned m = pSrcA->numRows, k = pSrcA->numCols, n = pSrcB->numCols;
+  if (pSrcB->numRows != k || pDst->numRows != m || pDst->numCols != n) {
+    return ARM_MATH_SIZE_MISMATCH;
+  }
+  for (unsigned r = 0; r < m; ++r) {
+    for (unsigned c = 0; c < n; ++c) {
+      float32_t sum = 0.0f;
+      for (unsigned j = 0; j < k; ++j) sum += pSrcA->pData[r * k + j] * pSrcB->pData[j * n + c];
+      pDst->pData[r * n + c] = sum;
+    }
+  }
+  return ARM_MATH_SUCCESS;
+}
+
+arm_status arm_mat_scale_f32(const arm_matrix_instance_f32 *pSrc, float32_t scale,
+                             arm_matrix_instance_f32 *pDst) {
+  if (!same_shape(pSrc, pDst)) return ARM_MATH_SIZE_MISMATCH;
+  const unsigned n = (unsigned)pSrc->numRows * pSrc->numCols;
+  for (unsigned i = 0; i < n; ++i) pDst->pData[i] = pSrc->pData[i] * scale;
+  return ARM_MATH_SUCCESS;
+}
+
+arm_status arm_mat_trans_f32(const arm_matrix_instance_f32 *pSrc, arm_matrix_instance_f32 *pDst) {
+  const unsigned m = pSrc->numRows, n = pSrc->numCols;
+  if (pDst->numRows != n || pDst->numCols != m) return ARM_MATH_SIZE_MISMATCH;
+  for (unsigned r = 0; r < m; ++r) {
+    for (unsigned c = 0; c < n; ++c) pDst->pData[c * m + r] = pSrc->pData[r * n + c];
+  }
+  return ARM_MATH_SUCCESS;
+}
+
+/* Gauss-Jordan elimination on [A | I] with partial pivoting (the row of the largest
+ * magnitude in the column). The documented contract: the source matrix is overwritten
+ * (the library works in place on it), the destination receives the inverse, and a column
+ * with no non-zero pivot left gives ARM_MATH_SINGULAR. */
+arm_status arm_mat_inverse_f32(const arm_matrix_instance_f32 *pSrc, arm_matrix_instance_f32 *pDst) {
+  const unsigned n = pSrc->numRows;
+  if (pSrc->numCols != n || pDst->numRows != n || pDst->numCols != n) {
+    return ARM_MATH_SIZE_MISMATCH;
+  }
+  float32_t *a = pSrc->pData, *b = pDst->pData;
+  for (unsigned r = 0; r < n; ++r) {
+    for (unsigned c = 0; c < n; ++c) b[r * n + c] = r == c ? 1.0f : 0.0f;
+  }
+  for (unsigned col = 0; col < n; ++col) {
+    unsigned pivot = col;
+    float32_t best = fabsf(a[col * n + col]);
+    for (unsigned r = col + 1; r < n; ++r) {
+      if (fabsf(a[r * n + col]) > best) {
+        best = fabsf(a[r * n + col]);
+        pivot = r;
+      }
+    }
+    if (best == 0.0f) return ARM_MATH_SINGULAR;
+    if (pivot != col) {
+      for (unsigned c = 0; c < n; ++c) {
+        float32_t t = a[col * n + c];
+        a[col * n + c] = a[pivot * n + c];
+        a[pivot * n + c] = t;
+        t = b[col * n + c];
+        b[col * n + c] = b[pivot * n + c];
+        b[pivot * n + c] = t;
+      }
+    }
+    const float32_t inv = 1.0f / a[col * n + col];
+    for (unsigned c = 0; c < n; ++c) {
+      a[col * n + c] *= inv;
+      b[col * n + c] *= inv;
+    }
+    for (unsigned r = 0; r < n; ++r) {
+      if (r == col) continue;
+      const float32_t f = a[r * n + col];
+      if (f == 0.0f) continue;
+      for (unsigned c = 0; c < n; ++c) {
+        a[r * n + c] -= f * a[col * n + c];
+        b[r * n + c] -= f * b[col * n + c];
+      }
+    }
+  }
+  return ARM_MATH_SUCCESS;
+}
+
+/* The vector functions: element by element over blockSize values. */
+void arm_add_f32(const float32_t *pSrcA, const float32_t *pSrcB, float32_t *pDst,
+                 uint32_t blockSize) {
+  for (uint32_t i = 0; i < blockSize; ++i) pDst[i] = pSrcA[i] + pSrcB[i];
+}
+
+void arm_sub_f32(const float32_t *pSrcA, const float32_t *pSrcB, float32_t *pDst,
+                 uint32_t blockSize) {
+  for (uint32_t i = 0; i < blockSize; ++i) pDst[i] = pSrcA[i] - pSrcB[i];
+}
+
+void arm_scale_f32(const float32_t *pSrc, float32_t scale, float32_t *pDst, uint32_t blockSize) {
+  for (uint32_t i = 0; i < blockSize; ++i) pDst[i] = pSrc[i] * scale;
+}
+
+void arm_dot_prod_f32(const float32_t *pSrcA, const float32_t *pSrcB, uint32_t blockSize,
+                      float32_t *result) {
+  float32_t sum = 0.0f;
+  for (uint32_t i = 0; i < blockSize; ++i) sum += pSrcA[i] * pSrcB[i];
+  *result = sum;
+}
