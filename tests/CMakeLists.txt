@@ -39,7 +39,8 @@ foreach(t ${CLI_TESTS})
 endforeach()
 
 # Without the vendored crazyflie-firmware release its part of the test says SKIP.
-set_tests_properties(cli.firmware_build PROPERTIES SKIP_REGULAR_EXPRESSION "SKIP: " TIMEOUT 600)
+set_tests_properties(cli.firmware_build cli.firmware_toc PROPERTIES SKIP_REGULAR_EXPRESSION "SKIP: "
+  TIMEOUT 600)
 
 # The dsl front end's libFuzzer run builds its own small clang build (tests/dsl/fuzz).
 include(${CMAKE_CURRENT_SOURCE_DIR}/dsl/fuzz/tests.cmake)
