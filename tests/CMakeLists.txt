@@ -83,3 +83,17 @@ if(CRAZYSIM_PYTHON3)
     math(EXPR port "${port} + 10")
   endforeach()
 endif()
+
+# The firmware platform layer's C sources on their own (tests/firmware/platform): the
+# CMSIS-DSP functions, the kernel objects, a placeholder's abort. The rest of the layer
+# only links against a checkout (cli.firmware_toc).
+add_executable(firmware_platform_test firmware/platform/platform_test.c
+  ${PROJECT_SOURCE_DIR}/firmware/sdk/platform/src/fw_dsp.c
+  ${PROJECT_SOURCE_DIR}/firmware/sdk/platform/src/fw_kernel.c
+  ${PROJECT_SOURCE_DIR}/firmware/sdk/platform/src/fw_placeholders.c)
+target_compile_definitions(firmware_platform_test PRIVATE CRAZYSIM_FIRMWARE=1)
+target_include_directories(firmware_platform_test PRIVATE
+  ${CMAKE_CURRENT_SOURCE_DIR}/firmware/platform ${PROJECT_SOURCE_DIR}/firmware/sdk/platform/src
+  ${PROJECT_SOURCE_DIR}/firmware/sdk/platform/include ${CRAZYSIM_SDK_INCLUDE_DIR})
+target_link_libraries(firmware_platform_test PRIVATE m)
+add_test(NAME firmware.platform COMMAND firmware_platform_test)

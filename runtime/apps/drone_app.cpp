@@ -1,5 +1,4 @@
 #include "runtime/apps/drone_app.h"
-#include "runtime/apps/private_copy.h"
 
 #include <dlfcn.h>
 #include <unistd.h>
@@ -15,6 +14,7 @@
 #include "firmware/param_store.h"
 #include "firmware/registry.h"
 #include "firmware/stack.h"
+#include "runtime/apps/private_copy.h"
 
 // The SDK's functions, referenced so that the linker keeps every one in the executables
 // that export them to apps (firmware/sdk/sdk_symbols.h, the dynamic list).

@@ -12,10 +12,9 @@
 //   param|log<TAB>group.name<TAB>type<TAB>flags   (or JSON with --json)
 #include <fmt/format.h>
 
-#include <nlohmann/json.hpp>
-
 #include <cstdio>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <string>
 #include <vector>

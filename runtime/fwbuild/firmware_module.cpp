@@ -145,8 +145,8 @@ bool FirmwareModule::read_toc(FirmwareToc* toc, std::string* error) const {
         }
       });
   if (!params_ok) return false;
-  return walk<LogEntryLayout>(symbol("_log_start"), symbol("_log_stop"), "log", &toc->logs,
-                              error, [](const LogEntryLayout& l, TocEntry* t) {
+  return walk<LogEntryLayout>(symbol("_log_start"), symbol("_log_stop"), "log", &toc->logs, error,
+                              [](const LogEntryLayout& l, TocEntry* t) {
                                 t->type = log_type_name(l.type);
                                 t->raw_type = l.type;
                                 if (l.type & kLogCore) t->flags.push_back("core");

@@ -13,9 +13,9 @@
 namespace crazysim::rt::fwbuild {
 
 struct TocEntry {
-  std::string group, name;  // name "" never: group markers are not entries
-  std::string type;         // uint8 uint16 uint32 uint64 int8 int16 int32 int64 float double
-                            // (params); uint8 ... float, fp16 (logs)
+  std::string group, name;         // name "" never: group markers are not entries
+  std::string type;                // uint8 uint16 uint32 uint64 int8 int16 int32 int64 float double
+                                   // (params); uint8 ... float, fp16 (logs)
   std::vector<std::string> flags;  // params: core, ro, persistent; logs: core, by-function
   std::uint16_t raw_type = 0;      // params: type | extended_type << 8; logs: type
   std::string full_name() const { return group + "." + name; }

@@ -1,13 +1,14 @@
 /* The FreeRTOS kernel of a linked checkout (crazysim firmware build's module): what is
  * cheap to make real is real, the rest aborts by name (crazysim_fw_platform.h).
- * - Real: the heap (malloc, counted against configTOTAL_HEAP_SIZE); queues, semaphores and
- *   mutexes as item buffers; event groups; software timers' state (created, started,
- *   stopped, period, ID; nothing fires them yet); the tick count (0 until a scheduler
- *   advances it with crazysim_fw_set_tick_count).
+ * - Real: the heap (glibc's allocator, counted against configTOTAL_HEAP_SIZE); queues, semaphores
+ * and mutexes as item buffers; event groups; software timers' state (created, started, stopped,
+ * period, ID; nothing fires them yet); the tick count (0 until a scheduler advances it with
+ * crazysim_fw_set_tick_count).
  * - Placeholders: everything that needs a scheduler: creating or deleting a task, delays,
  *   a wait that cannot be satisfied at once (a receive from an empty queue with a timeout,
  *   a take of a taken semaphore, an event-group wait), yielding, the system state.
  * One module is loaded per drone (RTLD_LOCAL), so this file's statics are per drone. */
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -20,10 +21,20 @@
 #include "task.h"
 #include "timers.h"
 
+/* The checkout links its own abort() (src/utils/src/abort.c: a loop, for the ARM's
+ * -nostdlib link) and malloc()/free() (src/utils/src/malloc.c: the FreeRTOS heap), and the
+ * module binds its own names first (-Bsymbolic). So the platform stops with SIGABRT by
+ * raise(), and its heap takes memory from glibc's allocator by its internal names: calling
+ * malloc here would be the firmware's malloc, which calls pvPortMalloc. */
+void *__libc_malloc(size_t size);
+void __libc_free(void *ptr);
+
 void crazysim_fw_not_simulated(const char *what) {
   fprintf(stderr, "crazysim platform: %s is not simulated yet\n", what);
   fflush(stderr);
-  abort();
+  signal(SIGABRT, SIG_DFL);
+  raise(SIGABRT);
+  _Exit(134);
 }
 
 /* --- the tick --------------------------------------------------------------------- */
@@ -46,7 +57,7 @@ static size_t heap_used, heap_peak;
 
 void *pvPortMalloc(size_t xSize) {
   if (xSize == 0 || heap_used + xSize > (size_t)configTOTAL_HEAP_SIZE) return NULL;
-  heap_header *h = malloc(sizeof(heap_header) + xSize);
+  heap_header *h = __libc_malloc(sizeof(heap_header) + xSize);
   if (h == NULL) return NULL;
   h->size = xSize;
   heap_used += xSize;
@@ -58,11 +69,18 @@ void vPortFree(void *pv) {
   if (pv == NULL) return;
   heap_header *h = (heap_header *)pv - 1;
   heap_used -= h->size;
-  free(h);
+  __libc_free(h);
 }
 
 size_t xPortGetFreeHeapSize(void) { return (size_t)configTOTAL_HEAP_SIZE - heap_used; }
 size_t xPortGetMinimumEverFreeHeapSize(void) { return (size_t)configTOTAL_HEAP_SIZE - heap_peak; }
+
+/* Kernel objects come from the FreeRTOS heap, as in FreeRTOS. */
+static void *zalloc(size_t size) {
+  void *p = pvPortMalloc(size);
+  if (p != NULL) memset(p, 0, size);
+  return p;
+}
 
 /* --- queues and semaphores ---------------------------------------------------------- */
 
@@ -76,15 +94,15 @@ typedef struct {
 
 static fw_queue *queue_new(UBaseType_t length, UBaseType_t item_size, UBaseType_t initial) {
   if (length == 0) return NULL;
-  fw_queue *q = calloc(1, sizeof *q);
+  fw_queue *q = zalloc(sizeof *q);
   if (q == NULL) return NULL;
   q->length = length;
   q->item_size = item_size;
   q->count = initial;
   if (item_size > 0) {
-    q->items = calloc(length, item_size);
+    q->items = zalloc((size_t)length * item_size);
     if (q->items == NULL) {
-      free(q);
+      vPortFree(q);
       return NULL;
     }
   }
@@ -103,8 +121,8 @@ QueueHandle_t xQueueCreateStatic(const UBaseType_t uxQueueLength, const UBaseTyp
 void vQueueDelete(QueueHandle_t xQueue) {
   fw_queue *q = xQueue;
   if (q == NULL) return;
-  free(q->items);
-  free(q);
+  vPortFree(q->items);
+  vPortFree(q);
 }
 
 static BaseType_t queue_put(fw_queue *q, const void *item, int front, TickType_t wait,
@@ -113,27 +131,25 @@ static BaseType_t queue_put(fw_queue *q, const void *item, int front, TickType_t
     if (wait > 0) crazysim_fw_not_simulated(fn);
     return errQUEUE_FULL;
   }
-  if (q->item_size > 0) {
-    UBaseType_t slot;
-    if (front) {
-      q->head = (q->head + q->length - 1) % q->length;
-      slot = q->head;
-    } else {
-      slot = (q->head + q->count) % q->length;
-    }
-    memcpy(q->items + slot * q->item_size, item, q->item_size);
+  UBaseType_t slot;
+  if (front) {
+    q->head = (q->head + q->length - 1) % q->length;
+    slot = q->head;
+  } else {
+    slot = (q->head + q->count) % q->length;
   }
+  if (q->item_size > 0 && item != NULL) memcpy(q->items + slot * q->item_size, item, q->item_size);
   q->count++;
   return pdPASS;
 }
 
-static BaseType_t queue_get(fw_queue *q, void *buffer, int peek, TickType_t wait,
-                            const char *fn) {
+static BaseType_t queue_get(fw_queue *q, void *buffer, int peek, TickType_t wait, const char *fn) {
   if (q->count == 0) {
     if (wait > 0) crazysim_fw_not_simulated(fn);
     return errQUEUE_EMPTY;
   }
-  if (q->item_size > 0) memcpy(buffer, q->items + q->head * q->item_size, q->item_size);
+  if (q->item_size > 0 && buffer != NULL)
+    memcpy(buffer, q->items + q->head * q->item_size, q->item_size);
   if (!peek) {
     q->head = (q->head + 1) % q->length;
     q->count--;
@@ -239,7 +255,7 @@ typedef struct {
   EventBits_t bits;
 } fw_event_group;
 
-EventGroupHandle_t xEventGroupCreate(void) { return calloc(1, sizeof(fw_event_group)); }
+EventGroupHandle_t xEventGroupCreate(void) { return zalloc(sizeof(fw_event_group)); }
 EventBits_t xEventGroupSetBits(EventGroupHandle_t xEventGroup, const EventBits_t uxBitsToSet) {
   fw_event_group *g = (fw_event_group *)xEventGroup;
   g->bits |= uxBitsToSet;
@@ -283,7 +299,7 @@ typedef struct {
 static TimerHandle_t timer_new(const char *name, TickType_t period, UBaseType_t auto_reload,
                                void *id, TimerCallbackFunction_t callback) {
   if (period == 0) return NULL;
-  fw_timer *t = calloc(1, sizeof *t);
+  fw_timer *t = zalloc(sizeof *t);
   if (t == NULL) return NULL;
   t->name = name;
   t->period = period;
@@ -327,7 +343,7 @@ BaseType_t xTimerChangePeriod(TimerHandle_t xTimer, TickType_t xNewPeriod,
 }
 BaseType_t xTimerDelete(TimerHandle_t xTimer, TickType_t xTicksToWait) {
   (void)xTicksToWait;
-  free((fw_timer *)xTimer);
+  vPortFree(xTimer);
   return pdPASS;
 }
 BaseType_t xTimerIsTimerActive(TimerHandle_t xTimer) {
