@@ -262,6 +262,8 @@ void count(FirmwareBuildResult& r) {
   }
 }
 
+}  // namespace
+
 // The version file the real build generates from src/utils/src/version.vtpl with
 // tools/make/versionTemplate.py: the same symbols (V_SLOCAL_REVISION, V_SREVISION, V_STAG,
 // V_BRANCH, V_MODIFIED, V_PRODUCTION_RELEASE, V_REVISION_0/1) and the same read-only
@@ -355,6 +357,8 @@ std::string version_source(const fs::path& root) {
          "PARAM_GROUP_STOP(firmware)\n";
 }
 
+namespace {
+
 // The platform layer's C sources, sorted (firmware/sdk/platform/src/*.c).
 std::vector<fs::path> platform_sources(const fs::path& platform_src) {
   std::vector<fs::path> out;
@@ -367,36 +371,42 @@ std::vector<fs::path> platform_sources(const fs::path& platform_src) {
   return out;
 }
 
-// "undefined reference to `sym'" lines of the linker, each symbol once, with the first
-// object (relative to the build folder) that needs it.
+}  // namespace
+
+// "undefined reference to `sym'" lines of the linker, each symbol once, with the object
+// that needs it (relative to the build folder's obj/): GNU ld names it on the line before
+// ("/usr/bin/ld: DIR/obj/src/x.c.o: in function `f':") or on the line itself
+// ("DIR/obj/src/x.c.o:(.data+0x8): undefined reference to `y'").
 std::vector<std::string> undefined_symbols(const std::string& log, const fs::path& work) {
-  static const std::regex kUndef(
-      R"re(^(.*\.o): in function .*|.*undefined reference to `([^']+)'.*)re");
+  static const std::regex kInFunction(R"re(^(.*\.o): in function .*)re");
+  static const std::regex kUndef(R"re(^(.*\.o)?[^`]*undefined reference to `([^']+)'.*)re");
+  const std::string obj_dir = (work / "obj").string() + "/";
+  auto relative = [&obj_dir](std::string o) {
+    if (const auto at = o.find(obj_dir); at != std::string::npos) {
+      o = o.substr(at + obj_dir.size());
+    }
+    if (o.size() > 2 && o.compare(o.size() - 2, 2, ".o") == 0) o.resize(o.size() - 2);
+    return o;
+  };
   std::vector<std::string> out;
   std::set<std::string> seen;
   std::istringstream in(log);
   std::string line, object;
   while (std::getline(in, line)) {
     std::smatch m;
-    if (!std::regex_match(line, m, kUndef)) continue;
-    if (m[1].matched) {
-      object = m[1];
-      const std::string prefix = (work / "obj").string() + "/";
-      if (object.rfind(prefix, 0) == 0) object = object.substr(prefix.size());
-      if (object.size() > 2 && object.compare(object.size() - 2, 2, ".o") == 0) {
-        object.resize(object.size() - 2);
-      }
+    if (std::regex_match(line, m, kInFunction)) {
+      object = relative(m[1]);
       continue;
     }
+    if (!std::regex_match(line, m, kUndef)) continue;
+    const std::string user = m[1].matched ? relative(m[1]) : object;
     if (seen.insert(m[2]).second) {
       out.push_back("link: undefined symbol " + std::string(m[2]) +
-                    (object.empty() ? "" : " (used by " + object + ")"));
+                    (user.empty() ? "" : " (used by " + user + ")"));
     }
   }
   return out;
 }
-
-}  // namespace
 
 std::string default_firmware_cache_dir() {
   if (const char* c = std::getenv("CRAZYSIM_CACHE_DIR"); c && *c) {

@@ -8,6 +8,7 @@
 // (docs/firmware-in-the-loop.md, "Status").
 #pragma once
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -63,5 +64,13 @@ struct SourcePolicy {
 };
 const std::vector<SourcePolicy>& hardware_sources();
 const std::vector<SourcePolicy>& pending_sources();
+
+// Exposed for tests. The generated version.c for a checkout (what the real build's
+// versionTemplate.py would produce), and the linker's undefined references as
+// "link: undefined symbol X (used by src/x.c)" lines, the objects named relative to
+// work/obj/.
+std::string version_source(const std::filesystem::path& checkout);
+std::vector<std::string> undefined_symbols(const std::string& log,
+                                           const std::filesystem::path& work);
 
 }  // namespace crazysim::rt::fwbuild
