@@ -390,7 +390,6 @@ Robustness FormulaProgram::atom_now(int node, int assign, int tick,
 }
 
 Robustness FormulaProgram::pointwise_now(int node, int assign, int tick) {
-  (void)tick;
   const Node& n = nodes_[node];
   auto kid = [&](std::size_t c, int a) -> const Robustness& {
     return now_[static_cast<std::size_t>(n.kids[c])]
@@ -409,8 +408,8 @@ Robustness FormulaProgram::pointwise_now(int node, int assign, int tick) {
     }
     case Kind::Quantified: {
       const int slots = var_size_[static_cast<std::size_t>(n.f->variable)];
-      std::vector<Robustness> values;
-      values.reserve(static_cast<std::size_t>(slots));
+      std::vector<Robustness>& values = scratch_;  // no allocation per tick
+      values.clear();
       for (int s = 0; s < slots; ++s) {
         const int ka = n.kid_assign[0][static_cast<std::size_t>(assign * slots + s)];
         values.push_back(now_[static_cast<std::size_t>(n.kids[0])][static_cast<std::size_t>(ka)]);

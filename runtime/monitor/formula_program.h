@@ -109,6 +109,7 @@ class FormulaProgram {
   };
   std::vector<std::vector<Accumulator>> acc_;
   std::vector<SetSignal> set_signals_;  // per node
+  std::vector<Robustness> scratch_;     // a quantifier's values at this tick
   int trace_node_ = -1;                 // the folding clause the margin trace follows
   int trace_every_ = 1;                 // ticks
   std::vector<std::pair<double, double>> trace_;
