@@ -12,58 +12,13 @@
 #include <regex>
 #include <sstream>
 
+#include "runtime/apps/build_tools.h"
+
 namespace crazysim::rt::apps {
 
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string read_file(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-struct Fnv {
-  std::uint64_t h = 1469598103934665603ull;
-  void add(const std::string& s) {
-    for (unsigned char c : s) {
-      h ^= c;
-      h *= 1099511628211ull;
-    }
-    h ^= 0xff;  // separator
-    h *= 1099511628211ull;
-  }
-  std::string hex() const {
-    char buf[17];
-    std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-    return buf;
-  }
-};
-
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) {
-    if (c == '\'') {
-      q += "'\\''";
-    } else {
-      q += c;
-    }
-  }
-  return q + "'";
-}
-
-// Runs `cmd` through the shell, output and errors together.
-int run(const std::string& cmd, std::string* output) {
-  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
-  if (p == nullptr) return -1;
-  std::array<char, 4096> buf;
-  std::size_t n;
-  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) output->append(buf.data(), n);
-  const int status = pclose(p);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
 
 bool is_cxx(const std::string& f) {
   const auto e = fs::path(f).extension().string();
@@ -88,18 +43,6 @@ std::vector<fs::path> hashed_files(const fs::path& dir) {
     }
   }
   std::sort(out.begin(), out.end());
-  return out;
-}
-
-// The compiler's "file:line:col: error: text" lines.
-std::vector<std::string> compiler_errors(const std::string& log) {
-  static const std::regex kError(R"(^[^\s:][^:]*:\d+(:\d+)?: (fatal )?error: .*$)");
-  std::vector<std::string> out;
-  std::istringstream in(log);
-  std::string line;
-  while (std::getline(in, line)) {
-    if (std::regex_match(line, kError)) out.push_back(line);
-  }
   return out;
 }
 
@@ -161,7 +104,7 @@ BuildResult build_app(const std::string& dir_text, const BuildOptions& options) 
   const bool any_cxx = std::any_of(sources.files.begin(), sources.files.end(), is_cxx);
   const std::string cc = env_or("CC", "cc"), cxx = env_or("CXX", "c++");
   std::string flags = "-O2 -g -fPIC -fno-semantic-interposition -Wall -D__CRAZYSIM__=1";
-  for (const auto& f : sources.cflags) flags += " " + quote(f);
+  for (const auto& f : sources.cflags) flags += " " + shell_quote(f);
 
   Fnv h;
   h.add("crazysim-app-build-1");
@@ -196,20 +139,20 @@ BuildResult build_app(const std::string& dir_text, const BuildOptions& options) 
   }
   std::ofstream(work / "include" / "autoconf.h") << autoconf_header(r.config);
 
-  const std::string includes = "-I" + quote((work / "include").string()) + " -I" +
-                               quote((fs::path(sdk) / "include").string());
+  const std::string includes = "-I" + shell_quote((work / "include").string()) + " -I" +
+                               shell_quote((fs::path(sdk) / "include").string());
   std::vector<std::string> objects;
   int index = 0;
   bool failed = false;
   auto compile = [&](const std::string& src, bool cxx_file) {
     const std::string obj = (work / ("o" + std::to_string(index++) + ".o")).string();
     const std::string rel = fs::relative(src, dir).string();
-    const std::string cmd = "cd " + quote(dir.string()) + " && " + (cxx_file ? cxx : cc) + " " +
-                            (cxx_file ? "-std=gnu++17" : "-std=gnu11") + " " + flags + " " +
-                            includes + " -c " + quote(rel) + " -o " + quote(obj);
+    const std::string cmd = "cd " + shell_quote(dir.string()) + " && " + (cxx_file ? cxx : cc) +
+                            " " + (cxx_file ? "-std=gnu++17" : "-std=gnu11") + " " + flags + " " +
+                            includes + " -c " + shell_quote(rel) + " -o " + shell_quote(obj);
     if (options.verbose) std::fprintf(stderr, "%s\n", cmd.c_str());
     std::string out;
-    if (run(cmd, &out) != 0) failed = true;
+    if (run_command(cmd, &out) != 0) failed = true;
     r.log += out;
     objects.push_back(obj);
   };
@@ -217,12 +160,12 @@ BuildResult build_app(const std::string& dir_text, const BuildOptions& options) 
   if (!failed) compile((fs::path(sdk) / "src" / "crazysim_app_glue.c").string(), false);
   if (!failed) {
     std::string cmd = std::string(any_cxx ? cxx : cc) + " -shared -Wl,-Bsymbolic -o " +
-                      quote((work / "app.so").string());
-    for (const auto& o : objects) cmd += " " + quote(o);
+                      shell_quote((work / "app.so").string());
+    for (const auto& o : objects) cmd += " " + shell_quote(o);
     cmd += " -lm";
     if (options.verbose) std::fprintf(stderr, "%s\n", cmd.c_str());
     std::string out;
-    if (run(cmd, &out) != 0) failed = true;
+    if (run_command(cmd, &out) != 0) failed = true;
     r.log += out;
   }
   std::ofstream(work / "build.log") << r.log;

@@ -20,6 +20,7 @@
 #include <thread>
 
 #include "runtime/apps/app_build.h"
+#include "runtime/apps/build_tools.h"
 #include "runtime/fwbuild/kbuild.h"
 #include "runtime/fwbuild/kconfig.h"
 
@@ -66,57 +67,6 @@ const std::vector<SourcePolicy>& pending_sources() {
 
 namespace {
 
-std::string read_file(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-struct Fnv {
-  std::uint64_t h = 1469598103934665603ull;
-  void add(const std::string& s) {
-    for (unsigned char c : s) {
-      h ^= c;
-      h *= 1099511628211ull;
-    }
-    h ^= 0xff;
-    h *= 1099511628211ull;
-  }
-  std::string hex() const {
-    char buf[17];
-    std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-    return buf;
-  }
-};
-
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-int run(const std::string& cmd, std::string* output) {
-  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
-  if (p == nullptr) return -1;
-  std::array<char, 4096> buf;
-  std::size_t n;
-  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) output->append(buf.data(), n);
-  const int status = pclose(p);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-std::vector<std::string> located_errors(const std::string& log) {
-  static const std::regex kError(R"(^[^\s:][^:]*:\d+(:\d+)?: (fatal )?error: .*$)");
-  std::vector<std::string> out;
-  std::istringstream in(log);
-  std::string line;
-  while (std::getline(in, line)) {
-    if (std::regex_match(line, kError)) out.push_back(line);
-  }
-  return out;
-}
-
 // The Makefile's `INCLUDES += -I...` folders (relative to the checkout) and its
 // unconditional `ARCH_CFLAGS += -D...` defines, with $(srctree) and its simple variables
 // expanded. Folders that do not exist (the absent submodules) are dropped.
@@ -141,7 +91,7 @@ void makefile_flags(const fs::path& root, std::vector<std::string>* includes,
     }
     return s;
   };
-  std::istringstream in(read_file(root / "Makefile"));
+  std::istringstream in(apps::read_file(root / "Makefile"));
   std::string line;
   int depth = 0;
   static const std::regex kAssign(R"(^([A-Za-z_][A-Za-z0-9_]*)\s*(\+=|:=|\?=|=)\s*(.*)$)");
@@ -188,7 +138,7 @@ const char* policy_reason(const std::vector<SourcePolicy>& table, const std::str
 
 // Every file of the checkout that can change the build: path, size and modification
 // time (the tree is large; its contents are not read).
-void hash_tree(const fs::path& root, Fnv& h) {
+void hash_tree(const fs::path& root, apps::Fnv& h) {
   std::vector<std::string> entries;
   std::error_code ec;
   for (const char* top : {"src", "app_api", "configs", "Kconfig", "Makefile"}) {
@@ -211,7 +161,7 @@ void hash_tree(const fs::path& root, Fnv& h) {
   }
 }
 
-void hash_headers(const fs::path& dir, Fnv& h) {
+void hash_headers(const fs::path& dir, apps::Fnv& h) {
   std::vector<fs::path> files;
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) return;
@@ -221,7 +171,7 @@ void hash_headers(const fs::path& dir, Fnv& h) {
   std::sort(files.begin(), files.end());
   for (const auto& f : files) {
     h.add(fs::relative(f, dir).string());
-    h.add(read_file(f));
+    h.add(apps::read_file(f));
   }
 }
 
@@ -276,7 +226,7 @@ std::string version_source(const fs::path& root) {
   std::string revision = "NA", local = "NA", tag = "NA", branch = "NA";
   std::string rev0 = "0x0", rev1 = "0x0", modified = "false", production = "false";
   std::error_code ec;
-  const std::string info = read_file(root / "build_info.json");
+  const std::string info = apps::read_file(root / "build_info.json");
   std::smatch m;
   static const std::regex kTag(R"re("tag"\s*:\s*"([^"]*)")re");
   auto trim = [](std::string t) {
@@ -287,16 +237,16 @@ std::string version_source(const fs::path& root) {
     tag = m[1];
     production = "true";
   } else if (fs::exists(root / ".git", ec)) {
-    const std::string git = "git -C " + quote(root.string()) + " ";
+    const std::string git = "git -C " + apps::shell_quote(root.string()) + " ";
     std::string head;
-    if (run(git + "rev-parse HEAD", &head) == 0 && trim(head).size() >= 12) {
+    if (apps::run_command(git + "rev-parse HEAD", &head) == 0 && trim(head).size() >= 12) {
       head = trim(head);
       revision = head.substr(0, 12);
       rev0 = "0x" + head.substr(0, 8);
       rev1 = "0x" + head.substr(8, 4);
       std::string describe;
       local = "0";
-      if (run(git + "describe --abbrev=12 --tags HEAD", &describe) == 0) {
+      if (apps::run_command(git + "describe --abbrev=12 --tags HEAD", &describe) == 0) {
         // tag[-count-gHASH]: the count is the local revision.
         std::vector<std::string> parts;
         std::istringstream in(trim(describe));
@@ -311,9 +261,10 @@ std::string version_source(const fs::path& root) {
       }
       if (local != "0") tag += " +" + local;
       std::string b;
-      if (run(git + "rev-parse --abbrev-ref HEAD", &b) == 0) branch = trim(b);
+      if (apps::run_command(git + "rev-parse --abbrev-ref HEAD", &b) == 0) branch = trim(b);
       std::string status;
-      if (run(git + "status --porcelain -uno", &status) == 0 && !trim(status).empty()) {
+      if (apps::run_command(git + "status --porcelain -uno", &status) == 0 &&
+          !trim(status).empty()) {
         modified = "true";
       }
     }
@@ -453,7 +404,7 @@ FirmwareBuildResult build_firmware(const std::string& checkout_text,
     r.errors.push_back(options.config + ": no such config (looked in configs/ too)");
     return done();
   }
-  const std::string config_text = read_file(config_file);
+  const std::string config_text = apps::read_file(config_file);
   kconfig.read_config_text(config_text, config_file.string());
   for (const auto& s : options.set) {
     if (!kconfig.set_user_value(s)) r.errors.push_back("--set " + s + ": no such Kconfig symbol");
@@ -528,9 +479,9 @@ FirmwareBuildResult build_firmware(const std::string& checkout_text,
   std::string flags =
       "-std=gnu11 -O2 -g -fPIC -ffunction-sections -fdata-sections -fno-strict-aliasing "
       "-fno-math-errno -D__firmware__ -DCRAZYFLIE_FW -DCRAZYSIM_FIRMWARE=1";
-  for (const auto& d : defines) flags += " " + quote(d);
+  for (const auto& d : defines) flags += " " + apps::shell_quote(d);
 
-  Fnv h;
+  apps::Fnv h;
   h.add("crazysim-firmware-build-2");
   h.add(root.string());
   h.add(cc);
@@ -572,12 +523,13 @@ FirmwareBuildResult build_firmware(const std::string& checkout_text,
     return done();
   }
   std::ofstream(work / "include" / "generated" / "autoconf.h") << autoconf;
-  std::string include_flags = "-include " + quote((work / "include/generated/autoconf.h").string());
-  include_flags += " -include " + quote((platform / "crazysim_fw_prelude.h").string());
-  include_flags += " -I" + quote(platform.string());
-  for (const auto& i : includes) include_flags += " -I" + quote(i);
-  include_flags += " -I" + quote((work / "include" / "generated").string());
-  include_flags += " -I" + quote((fs::path(sdk) / "include").string());
+  std::string include_flags =
+      "-include " + apps::shell_quote((work / "include/generated/autoconf.h").string());
+  include_flags += " -include " + apps::shell_quote((platform / "crazysim_fw_prelude.h").string());
+  include_flags += " -I" + apps::shell_quote(platform.string());
+  for (const auto& i : includes) include_flags += " -I" + apps::shell_quote(i);
+  include_flags += " -I" + apps::shell_quote((work / "include" / "generated").string());
+  include_flags += " -I" + apps::shell_quote((fs::path(sdk) / "include").string());
 
   int jobs =
       options.jobs > 0 ? options.jobs : static_cast<int>(std::thread::hardware_concurrency());
@@ -591,9 +543,10 @@ FirmwareBuildResult build_firmware(const std::string& checkout_text,
       const fs::path obj = work / "obj" / (src + ".o");
       std::error_code e2;
       fs::create_directories(obj.parent_path(), e2);
-      const std::string cmd = "cd " + quote(root.string()) + " && " + cc + " " + flags + " " +
-                              include_flags + " -c " + quote(src) + " -o " + quote(obj.string());
-      status[i] = run(cmd, &logs[i]);
+      const std::string cmd = "cd " + apps::shell_quote(root.string()) + " && " + cc + " " + flags +
+                              " " + include_flags + " -c " + apps::shell_quote(src) + " -o " +
+                              apps::shell_quote(obj.string());
+      status[i] = apps::run_command(cmd, &logs[i]);
     }
   };
   std::vector<std::thread> pool;
@@ -613,7 +566,7 @@ FirmwareBuildResult build_firmware(const std::string& checkout_text,
       continue;
     }
     f.kind = FileOutcome::Failed;
-    const auto errs = located_errors(logs[i]);
+    const auto errs = apps::compiler_errors(logs[i]);
     f.reason = errs.empty() ? logs[i].substr(0, logs[i].find('\n')) : errs.front();
     if (!pending_compiled.count(f.source)) {
       failed = true;
@@ -622,10 +575,10 @@ FirmwareBuildResult build_firmware(const std::string& checkout_text,
     }
   }
   if (!failed && !archive.empty()) {
-    std::string cmd = "ar rcs " + quote((work / "libcrazyflie.a").string());
-    for (const auto& o : archive) cmd += " " + quote(o);
+    std::string cmd = "ar rcs " + apps::shell_quote((work / "libcrazyflie.a").string());
+    for (const auto& o : archive) cmd += " " + apps::shell_quote(o);
     std::string out;
-    if (run(cmd, &out) != 0) {
+    if (apps::run_command(cmd, &out) != 0) {
       failed = true;
       r.errors.push_back("ar: " + out);
     }
@@ -649,12 +602,12 @@ FirmwareBuildResult build_firmware(const std::string& checkout_text,
     for (const auto& [src, obj] : extra) {
       fs::create_directories(obj.parent_path(), ec);
       std::string out;
-      const std::string cmd = "cd " + quote(root.string()) + " && " + cc + " " + flags + " " +
-                              include_flags + " -c " + quote(src.string()) + " -o " +
-                              quote(obj.string());
-      if (run(cmd, &out) != 0) {
+      const std::string cmd = "cd " + apps::shell_quote(root.string()) + " && " + cc + " " + flags +
+                              " " + include_flags + " -c " + apps::shell_quote(src.string()) +
+                              " -o " + apps::shell_quote(obj.string());
+      if (apps::run_command(cmd, &out) != 0) {
         failed = true;
-        for (const auto& e : located_errors(out)) r.errors.push_back(e);
+        for (const auto& e : apps::compiler_errors(out)) r.errors.push_back(e);
         r.errors.push_back("the platform layer does not compile against this checkout: " +
                            src.string());
       }
@@ -662,14 +615,15 @@ FirmwareBuildResult build_firmware(const std::string& checkout_text,
     }
     if (!failed) {
       std::string cmd =
-          cc + " -shared -o " + quote((work / "firmware.so").string()) +
+          cc + " -shared -o " + apps::shell_quote((work / "firmware.so").string()) +
           " -Wl,--no-undefined -Wl,-Bsymbolic -Wl,-T," +
-          quote((fs::path(sdk) / "platform" / "src" / "crazysim_fw_sections.ld").string());
-      for (const auto& o : archive) cmd += " " + quote(o);
-      for (const auto& e : extra) cmd += " " + quote(e.second.string());
+          apps::shell_quote(
+              (fs::path(sdk) / "platform" / "src" / "crazysim_fw_sections.ld").string());
+      for (const auto& o : archive) cmd += " " + apps::shell_quote(o);
+      for (const auto& e : extra) cmd += " " + apps::shell_quote(e.second.string());
       cmd += " -lm";
       std::string out;
-      if (run(cmd, &out) != 0) {
+      if (apps::run_command(cmd, &out) != 0) {
         failed = true;
         auto undef = undefined_symbols(out, work);
         if (undef.empty()) undef.push_back("link: " + out.substr(0, out.find('\n')));
