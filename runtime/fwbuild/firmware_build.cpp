@@ -588,7 +588,8 @@ FirmwareBuildResult build_firmware(const std::string& checkout_text,
   // --no-undefined proves the platform defines everything the firmware needs;
   // -Bsymbolic keeps the firmware's calls inside its own module (the crazysim executable
   // exports the apps' SDK functions under the same FreeRTOS names); the sections fragment
-  // gives the tables' start and stop symbols.
+  // gives the tables' start and stop symbols; --wrap=assertFail lets the platform see every
+  // failed ASSERT's expression and file:line before the firmware's own assertFail runs.
   if (!failed && link && !archive.empty()) {
     std::vector<std::pair<fs::path, fs::path>> extra;  // source, object
     const fs::path gen = work / "gen" / "crazysim_version.c";
@@ -616,7 +617,7 @@ FirmwareBuildResult build_firmware(const std::string& checkout_text,
     if (!failed) {
       std::string cmd =
           cc + " -shared -o " + apps::shell_quote((work / "firmware.so").string()) +
-          " -Wl,--no-undefined -Wl,-Bsymbolic -Wl,-T," +
+          " -Wl,--no-undefined -Wl,-Bsymbolic -Wl,--wrap=assertFail -Wl,-T," +
           apps::shell_quote(
               (fs::path(sdk) / "platform" / "src" / "crazysim_fw_sections.ld").string());
       for (const auto& o : archive) cmd += " " + apps::shell_quote(o);

@@ -22,4 +22,3 @@ void NVIC_EnableIRQ(IRQn_Type IRQn) {
 void NVIC_DisableIRQ(IRQn_Type IRQn) {
   if (IRQn >= 0) crazysim_core_nvic.ISER[IRQn >> 5] &= ~(1u << (IRQn & 31));
 }
-void NVIC_SystemReset(void) { crazysim_fw_not_simulated("NVIC_SystemReset (a reboot)"); }
