@@ -42,6 +42,7 @@ runtime_module(apps USES firmware dsl LIBS ${CMAKE_DL_LIBS} pthread)
 target_compile_definitions(runtime_apps PRIVATE
   CRAZYSIM_SOURCE_SDK_DIR="${PROJECT_SOURCE_DIR}/firmware/sdk")
 runtime_module(fwbuild USES apps)
+runtime_module(fwloop USES fwbuild apps firmware LIBS ${CMAKE_DL_LIBS})
 runtime_module(sim USES world sensors radio ground monitor apps random firmware dsl LIBS pthread)
 runtime_module(report USES sim monitor dsl LIBS nlohmann_json::nlohmann_json fmt::fmt)
 runtime_module(serve USES sim radio report firmware dsl LIBS pthread)
@@ -52,7 +53,7 @@ target_compile_definitions(runtime_report PUBLIC CRAZYSIM_VERSION="${PROJECT_VER
 # The whole runtime but the command line, for examples and tests.
 add_library(runtime INTERFACE)
 target_link_libraries(runtime INTERFACE runtime_random runtime_world runtime_sensors
-  runtime_radio runtime_client runtime_ground runtime_monitor runtime_apps runtime_fwbuild runtime_sim
+  runtime_radio runtime_client runtime_ground runtime_monitor runtime_apps runtime_fwbuild runtime_fwloop runtime_sim
   runtime_report runtime_serve)
 
 add_executable(crazysim cli/main.cpp)

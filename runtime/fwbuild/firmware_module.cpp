@@ -136,6 +136,7 @@ bool FirmwareModule::read_toc(FirmwareToc* toc, std::string* error) const {
       symbol("_param_start"), symbol("_param_stop"), "param", &toc->params, error,
       [](const ParamEntryLayout& p, TocEntry* t) {
         t->type = param_type_name(p.type);
+        t->address = p.address;
         t->raw_type = static_cast<std::uint16_t>(
             p.type | ((p.type & kParamExtended) ? p.extended_type << 8 : 0));
         if (p.type & kParamCore) t->flags.push_back("core");
@@ -148,6 +149,7 @@ bool FirmwareModule::read_toc(FirmwareToc* toc, std::string* error) const {
   return walk<LogEntryLayout>(symbol("_log_start"), symbol("_log_stop"), "log", &toc->logs, error,
                               [](const LogEntryLayout& l, TocEntry* t) {
                                 t->type = log_type_name(l.type);
+                                t->address = l.address;
                                 t->raw_type = l.type;
                                 if (l.type & kLogCore) t->flags.push_back("core");
                                 if (l.type & kLogByFunction) t->flags.push_back("by-function");
