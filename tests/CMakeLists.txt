@@ -90,6 +90,7 @@ endif()
 add_executable(firmware_platform_test firmware/platform/platform_test.c
   ${PROJECT_SOURCE_DIR}/firmware/sdk/platform/src/fw_dsp.c
   ${PROJECT_SOURCE_DIR}/firmware/sdk/platform/src/fw_kernel.c
+  ${PROJECT_SOURCE_DIR}/firmware/sdk/platform/src/fw_sched.c
   ${PROJECT_SOURCE_DIR}/firmware/sdk/platform/src/fw_placeholders.c)
 target_compile_definitions(firmware_platform_test PRIVATE CRAZYSIM_FIRMWARE=1)
 target_include_directories(firmware_platform_test PRIVATE

@@ -12,6 +12,7 @@
 #include "FreeRTOS.h"
 #include "arm_math.h"
 #include "event_groups.h"
+#include "fw_sched.h"
 #include "queue.h"
 #include "semphr.h"
 #include "timers.h"
@@ -110,7 +111,69 @@ static void kernel(void) {
   CHECK(xTaskGetTickCount() == 0);
 }
 
-/* A placeholder prints its name and stops with SIGABRT; so does a wait that would block. */
+/* The scheduler on simulated time (fw_sched.c): priorities, blocking with and without
+ * timeouts, preemption by a give, delays, notifications, a timer's callback. */
+static QueueHandle_t sched_queue;
+static SemaphoreHandle_t sched_sem;
+static char trace[64];
+static int trace_len;
+static TickType_t got_at, timed_out_at;
+static int timer_fired_at[4], timer_fires;
+static void mark(char c) {
+  if (trace_len < (int)sizeof trace - 1) trace[trace_len++] = c;
+}
+static void consumer(void *arg) {
+  (void)arg;
+  int v = 0;
+  mark('c'); /* higher priority: runs first */
+  if (xQueueReceive(sched_queue, &v, portMAX_DELAY) == pdPASS && v == 42)
+    got_at = xTaskGetTickCount();
+  mark('C');
+  if (xSemaphoreTake(sched_sem, 5) == pdFALSE) timed_out_at = xTaskGetTickCount();
+  if (xSemaphoreTake(sched_sem, portMAX_DELAY) == pdTRUE) mark('S');
+  for (;;) vTaskDelay(portMAX_DELAY);
+}
+static void producer(void *arg) {
+  (void)arg;
+  const int v = 42;
+  mark('p');
+  vTaskDelay(3);
+  xQueueSend(sched_queue, &v, 0); /* wakes the consumer, which preempts at once */
+  mark('P');
+  vTaskDelay(10);
+  xSemaphoreGive(sched_sem);
+  mark('G');
+  for (;;) vTaskDelay(portMAX_DELAY);
+}
+static void on_timer(TimerHandle_t t) {
+  (void)t;
+  if (timer_fires < 4) timer_fired_at[timer_fires] = (int)xTaskGetTickCount();
+  ++timer_fires;
+}
+static void scheduler(void) {
+  sched_queue = xQueueCreate(2, sizeof(int));
+  sched_sem = xSemaphoreCreateBinary();
+  xTaskCreate(producer, "prod", 200, NULL, 1, NULL);
+  xTaskCreate(consumer, "cons", 200, NULL, 2, NULL);
+  vTaskStartScheduler();
+  TimerHandle_t tm = xTimerCreate("tm", 7, pdTRUE, NULL, on_timer);
+  xTimerStart(tm, 0);
+  crazysim_fw_sched_run();
+  for (int i = 0; i < 30; ++i) {
+    crazysim_fw_sched_tick();
+    crazysim_fw_sched_run();
+  }
+  trace[trace_len] = '\0';
+  CHECK(strcmp(trace, "cpCPSG") == 0);
+  CHECK(got_at == 3);
+  CHECK(timed_out_at == 8);
+  CHECK(timer_fires == 4 && timer_fired_at[0] == 7 && timer_fired_at[1] == 14 &&
+        timer_fired_at[3] == 28);
+  CHECK(uxTaskGetNumberOfTasks() == 3); /* the two and the timer service */
+  CHECK(xTaskGetTickCount() == 30);
+}
+
+/* A placeholder prints its name and stops with SIGABRT. */
 static void expect_abort(void (*call)(void), const char *message) {
   int fds[2];
   if (pipe(fds) != 0) {
@@ -137,17 +200,13 @@ static void expect_abort(void (*call)(void), const char *message) {
   }
 }
 
-static void blocking_receive(void) {
-  int out;
-  xQueueReceive(xQueueCreate(1, sizeof out), &out, 10);
-}
+void uart1Init(void);
 
 int main(void) {
   dsp();
   kernel();
-  expect_abort(motorsInit, "crazysim platform: motorsInit is not simulated yet\n");
-  expect_abort(blocking_receive,
-               "crazysim platform: xQueueReceive (a wait for an item) is not simulated yet\n");
+  scheduler();
+  expect_abort(uart1Init, "crazysim platform: uart1Init is not simulated yet\n");
   if (failures == 0) printf("platform layer: all checks hold\n");
   return failures == 0 ? 0 : 1;
 }

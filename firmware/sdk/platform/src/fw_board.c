@@ -63,13 +63,11 @@ void ledSet(led_t led, bool value) {
   if (value) {
     leds |= (uint8_t)(1u << led);
   } else {
-    leds &= (uint8_t)~(1u << led);
+    leds &= (uint8_t) ~(1u << led);
   }
 }
 /* assertFail's pattern: the red LEDs on, the others off. */
-void ledShowFaultPattern(void) {
-  leds = (uint8_t)((1u << LED_RED_L) | (1u << LED_RED_R));
-}
+void ledShowFaultPattern(void) { leds = (uint8_t)((1u << LED_RED_L) | (1u << LED_RED_R)); }
 
 /* --- time, the watchdog, the interrupt controller ---------------------------------- */
 

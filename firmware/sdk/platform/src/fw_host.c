@@ -16,19 +16,6 @@
 #include "system.h"
 #include "task.h"
 
-/* --- why the firmware stopped --------------------------------------------------------- */
-
-static char fault_text[512];
-
-void crazysim_fw_stop(const char *kind, const char *detail) {
-  snprintf(fault_text, sizeof fault_text, "%s: %s", kind, detail);
-  crazysim_fw_motors_off();
-  raise(SIGABRT);
-  _Exit(134); /* not reached under the host's guard */
-}
-
-const char *crazysim_fw_fault(void) { return fault_text; }
-
 /* ASSERT and configASSERT call assertFail (cfassert.c). The link wraps every call to it
  * from the other objects (-Wl,--wrap=assertFail) so that the platform knows the
  * expression and file:line; the firmware's own assertFail then runs as on the drone
@@ -47,7 +34,8 @@ void __wrap_assertFail(char *exp, char *file, int line) {
 
 void NVIC_SystemReset(void) {
   if (assert_where[0] != '\0') crazysim_fw_stop("firmware_assert", assert_where);
-  crazysim_fw_stop("firmware_reset", "the firmware reset the MCU (NVIC_SystemReset): a reboot is not simulated");
+  crazysim_fw_stop("firmware_reset",
+                   "the firmware reset the MCU (NVIC_SystemReset): a reboot is not simulated");
 }
 
 /* --- the chip's identification memory ---------------------------------------------- */
@@ -62,22 +50,26 @@ void NVIC_SystemReset(void) {
 #define CHIP_BASE 0x1FFF7000UL
 #define CHIP_END 0x20000000UL
 
+static char refusal[256];
+
 static int map_chip(void) {
   const size_t size = CHIP_END - CHIP_BASE;
   void *want = (void *)CHIP_BASE;
-  void *got = mmap(want, size, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_FIXED_NOREPLACE,
-                   -1, 0);
+  void *got = mmap(want, size, PROT_READ | PROT_WRITE,
+                   MAP_PRIVATE | MAP_ANONYMOUS | MAP_FIXED_NOREPLACE, -1, 0);
   if (got == MAP_FAILED) {
     if (errno == EEXIST) return 0; /* another drone's copy mapped it */
-    snprintf(fault_text, sizeof fault_text,
+    snprintf(refusal, sizeof refusal,
              "platform: cannot map the chip's identification memory at 0x%lx: %s", CHIP_BASE,
              strerror(errno));
+    crazysim_fw_set_fault(refusal);
     return -1;
   }
   if (got != want) {
     munmap(got, size);
-    snprintf(fault_text, sizeof fault_text,
+    snprintf(refusal, sizeof refusal,
              "platform: the chip's identification memory cannot be placed at 0x%lx", CHIP_BASE);
+    crazysim_fw_set_fault(refusal);
     return -1;
   }
   unsigned char *chip = got;
@@ -100,8 +92,9 @@ int crazysim_fw_abi(void) { return CRAZYSIM_FW_HOST_ABI; }
 int crazysim_fw_boot(void) {
   if (map_chip() != 0) return 1;
   if (platformInit() != 0) {
-    snprintf(fault_text, sizeof fault_text,
+    snprintf(refusal, sizeof refusal,
              "platform: platformInit() refused the simulated chip (device type \"CF21\")");
+    crazysim_fw_set_fault(refusal);
     return 1;
   }
   systemLaunch();

@@ -156,9 +156,10 @@ static void to_airframe(const Axis3f *in, Axis3f *out) {
   const float sphi = sinf(imu_phi * d), cphi = cosf(imu_phi * d);
   const float sth = sinf(imu_theta * d), cth = cosf(imu_theta * d);
   const float spsi = sinf(imu_psi * d), cpsi = cosf(imu_psi * d);
-  const float r[3][3] = {{cth * cpsi, cth * spsi, -sth},
-                         {sphi * sth * cpsi - cphi * spsi, sphi * sth * spsi + cphi * cpsi, sphi * cth},
-                         {cphi * sth * cpsi + sphi * spsi, cphi * sth * spsi - sphi * cpsi, cphi * cth}};
+  const float r[3][3] = {
+      {cth * cpsi, cth * spsi, -sth},
+      {sphi * sth * cpsi - cphi * spsi, sphi * sth * spsi + cphi * cpsi, sphi * cth},
+      {cphi * sth * cpsi + sphi * spsi, cphi * sth * spsi - sphi * cpsi, cphi * cth}};
   out->x = in->x * r[0][0] + in->y * r[0][1] + in->z * r[0][2];
   out->y = in->x * r[1][0] + in->y * r[1][1] + in->z * r[1][2];
   out->z = in->x * r[2][0] + in->y * r[2][1] + in->z * r[2][2];
@@ -206,12 +207,12 @@ static void process_sample(void) {
  * (asl = ((1015.7 hPa / p)^0.190263 - 1) * 298.15 K / 0.0065 K/m), so that the firmware
  * computes the host's altitude to float rounding. */
 static void read_baro(void) {
-  const float p_hpa = 1015.7f / powf(baro_asl_m * 0.0065f / (25.0f + 273.15f) + 1.0f,
-                                     1.0f / 0.1902630958f);
+  const float p_hpa =
+      1015.7f / powf(baro_asl_m * 0.0065f / (25.0f + 273.15f) + 1.0f, 1.0f / 0.1902630958f);
   data.baro.pressure = p_hpa;
   data.baro.temperature = 25.0f;
-  data.baro.asl = ((powf((1015.7f / data.baro.pressure), 0.1902630958f) - 1.0f) *
-                   (25.0f + 273.15f)) / 0.0065f;
+  data.baro.asl =
+      ((powf((1015.7f / data.baro.pressure), 0.1902630958f) - 1.0f) * (25.0f + 273.15f)) / 0.0065f;
   measurement_t m;
   m.type = MeasurementTypeBarometer;
   m.data.barometer.baro = data.baro;
@@ -271,10 +272,14 @@ void sensorsBmi088Bmp3xxAcquire(sensorData_t *sensors) {
 }
 
 void sensorsBmi088Bmp3xxWaitDataReady(void) { xSemaphoreTake(data_ready, portMAX_DELAY); }
-bool sensorsBmi088Bmp3xxReadGyro(Axis3f *gyro) { return xQueueReceive(gyro_queue, gyro, 0) == pdTRUE; }
+bool sensorsBmi088Bmp3xxReadGyro(Axis3f *gyro) {
+  return xQueueReceive(gyro_queue, gyro, 0) == pdTRUE;
+}
 bool sensorsBmi088Bmp3xxReadAcc(Axis3f *acc) { return xQueueReceive(acc_queue, acc, 0) == pdTRUE; }
 bool sensorsBmi088Bmp3xxReadMag(Axis3f *mag) { return xQueueReceive(mag_queue, mag, 0) == pdTRUE; }
-bool sensorsBmi088Bmp3xxReadBaro(baro_t *baro) { return xQueueReceive(baro_queue, baro, 0) == pdTRUE; }
+bool sensorsBmi088Bmp3xxReadBaro(baro_t *baro) {
+  return xQueueReceive(baro_queue, baro, 0) == pdTRUE;
+}
 
 void sensorsBmi088Bmp3xxSetAccMode(accModes accMode) {
   const float cutoff = accMode == ACC_MODE_PROPTEST ? 500 : 30;

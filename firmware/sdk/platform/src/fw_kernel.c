@@ -12,8 +12,8 @@
 
 #include "FreeRTOS.h"
 #include "crazysim_fw_platform.h"
-#include "fw_sched.h"
 #include "event_groups.h"
+#include "fw_sched.h"
 #include "queue.h"
 #include "semphr.h"
 #include "task.h"
@@ -30,10 +30,23 @@ void __libc_free(void *ptr);
 void crazysim_fw_not_simulated(const char *what) {
   fprintf(stderr, "crazysim platform: %s is not simulated yet\n", what);
   fflush(stderr);
-  signal(SIGABRT, SIG_DFL);
   raise(SIGABRT);
   _Exit(134);
 }
+
+/* Why the firmware stopped (crazysim_fw_stop, fw_sched.h), for the host. */
+static char fault_text[512];
+
+void crazysim_fw_stop(const char *kind, const char *detail) {
+  snprintf(fault_text, sizeof fault_text, "%s: %s", kind, detail);
+  raise(SIGABRT);
+  _Exit(134); /* not reached under the host's guard */
+}
+
+void crazysim_fw_set_fault(const char *text) {
+  snprintf(fault_text, sizeof fault_text, "%s", text);
+}
+const char *crazysim_fw_fault(void) { return fault_text; }
 
 /* --- the heap (heap_4's interface) -------------------------------------------------- */
 
@@ -50,12 +63,15 @@ void *pvPortMalloc(size_t xSize) {
   if (heap_used + xSize <= (size_t)configTOTAL_HEAP_SIZE)
     h = __libc_malloc(sizeof(heap_header) + xSize);
   if (h == NULL) {
-    /* configUSE_MALLOC_FAILED_HOOK: the firmware's hook stops the motors and hangs; the
-     * simulated drone stops (the same for the flight) and says why. */
+#if defined(configUSE_MALLOC_FAILED_HOOK) && configUSE_MALLOC_FAILED_HOOK
+    /* The firmware's hook stops the motors and hangs; the simulated drone stops (the same
+     * for the flight) and says why. */
     char what[96];
     snprintf(what, sizeof what, "pvPortMalloc(%zu) failed: %zu of %zu heap bytes in use", xSize,
              heap_used, (size_t)configTOTAL_HEAP_SIZE);
     crazysim_fw_stop("firmware_malloc_failed", what);
+#endif
+    return NULL;
   }
   h->size = xSize;
   heap_used += xSize;
@@ -432,9 +448,7 @@ TickType_t xTimerGetExpiryTime(TimerHandle_t xTimer) { return ((fw_timer *)xTime
 void vTimerSetReloadMode(TimerHandle_t xTimer, const UBaseType_t uxAutoReload) {
   ((fw_timer *)xTimer)->auto_reload = uxAutoReload;
 }
-UBaseType_t uxTimerGetReloadMode(TimerHandle_t xTimer) {
-  return ((fw_timer *)xTimer)->auto_reload;
-}
+UBaseType_t uxTimerGetReloadMode(TimerHandle_t xTimer) { return ((fw_timer *)xTimer)->auto_reload; }
 
 BaseType_t xTimerPendFunctionCall(PendedFunction_t xFunctionToPend, void *pvParameter1,
                                   uint32_t ulParameter2, TickType_t xTicksToWait) {
@@ -485,7 +499,8 @@ void crazysim_fw_timers_run(TickType_t now) {
   for (;;) {
     fw_timer *first = NULL;
     for (fw_timer *t = timers; t != NULL; t = t->next)
-      if (t->active && (int32_t)(t->expiry - now) <= 0 && (first == NULL || due_before(t, first, now)))
+      if (t->active && (int32_t)(t->expiry - now) <= 0 &&
+          (first == NULL || due_before(t, first, now)))
         first = t;
     if (first == NULL) return;
     if (first->auto_reload) {

@@ -21,9 +21,9 @@ const MotorPerifDef *motorMapDefaultBrushed[NBR_OF_MOTORS];
 const uint16_t testsound[NBR_OF_MOTORS];
 
 static bool is_init;
-static uint8_t power_set_enable;             /* motorPowerSet.enable: 0 off, 1 each, 2 all as m1 */
-static uint16_t power_set[NBR_OF_MOTORS];    /* motorPowerSet.m1..m4 */
-static uint16_t ratios[NBR_OF_MOTORS];       /* motor.m1..m4: what the motors get */
+static uint8_t power_set_enable;          /* motorPowerSet.enable: 0 off, 1 each, 2 all as m1 */
+static uint16_t power_set[NBR_OF_MOTORS]; /* motorPowerSet.m1..m4 */
+static uint16_t ratios[NBR_OF_MOTORS];    /* motor.m1..m4: what the motors get */
 
 void crazysim_fw_motors_off(void) {
   for (int i = 0; i < NBR_OF_MOTORS; ++i) ratios[i] = 0;

@@ -24,10 +24,10 @@
 #include "task.h"
 #include "uart_syslink.h"
 
-#define AIR_QUEUE 32      /* packets from the air waiting for the UART */
-#define AIR_PER_TICK 2    /* frames the UART carries per tick */
-#define DOWN_QUEUE 64     /* downlink packets waiting for the host */
-#define DELIVERY_QUEUE 8  /* syslinkPacketDelivery's length */
+#define AIR_QUEUE 32     /* packets from the air waiting for the UART */
+#define AIR_PER_TICK 2   /* frames the UART carries per tick */
+#define DOWN_QUEUE 64    /* downlink packets waiting for the host */
+#define DELIVERY_QUEUE 8 /* syslinkPacketDelivery's length */
 #define CRTP_MAX 32
 
 typedef struct {

@@ -31,7 +31,6 @@ CRAZYSIM_FW_PLACEHOLDER(uart2GetData)
 CRAZYSIM_FW_PLACEHOLDER(uart2GetDataWithTimeout)
 CRAZYSIM_FW_PLACEHOLDER(uart2SendData)
 
-
 /* Deck flashers the portable code calls only with their deck: the Lighthouse deck's FPGA
  * boot, the AI deck's CPX bootloader, the deck I2C DFU. */
 CRAZYSIM_FW_PLACEHOLDER(lighthouseDeckFlasherCheckVersionAndBoot)

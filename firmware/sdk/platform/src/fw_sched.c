@@ -139,9 +139,9 @@ static void make_context(fw_task *t) {
   unsigned char *top = t->map + t->map_bytes;
 #if defined(__x86_64__)
   uint64_t *sp = (uint64_t *)top;
-  *--sp = 0;                              /* task_entry's return address: none */
+  *--sp = 0;                               /* task_entry's return address: none */
   *--sp = (uint64_t)(uintptr_t)task_entry; /* where the first switch returns to */
-  for (int i = 0; i < 6; ++i) *--sp = 0;  /* rbp, rbx, r12..r15 */
+  for (int i = 0; i < 6; ++i) *--sp = 0;   /* rbp, rbx, r12..r15 */
   --sp;
   uint32_t mxcsr;
   uint16_t fpucw;
@@ -241,9 +241,7 @@ void crazysim_fw_sched_run(void) {
   }
 }
 
-static int expired(const fw_task *t) {
-  return t->timed && (int32_t)(tick_count - t->wake) >= 0;
-}
+static int expired(const fw_task *t) { return t->timed && (int32_t)(tick_count - t->wake) >= 0; }
 
 void crazysim_fw_sched_tick(void) {
   ++tick_count;

@@ -53,6 +53,11 @@ void crazysim_fw_timers_changed(void);
  * flight). Never returns. */
 __attribute__((noreturn)) void crazysim_fw_stop(const char *kind, const char *detail);
 
+/* The text crazysim_fw_stop kept ("" when the firmware did not stop); a text set directly
+ * (a refusal at boot that raises nothing). */
+const char *crazysim_fw_fault(void);
+void crazysim_fw_set_fault(const char *text);
+
 /* The task that owns the guard page at `address`, or NULL (stack overflow reporting). */
 const char *crazysim_fw_sched_stack_owner(uintptr_t address);
 
