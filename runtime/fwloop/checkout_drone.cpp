@@ -6,6 +6,7 @@
 #include <cmath>
 #include <csignal>
 #include <cstring>
+#include <limits>
 
 #include "firmware/sdk/platform/include/crazysim_fw_host.h"
 #include "runtime/apps/app_guard.h"
@@ -21,11 +22,12 @@ struct CheckoutDrone::Api {
   crazysim_fw_motors_fn motors = nullptr;
   crazysim_fw_fault_fn fault = nullptr;
   crazysim_fw_stack_owner_fn stack_owner = nullptr;
+  crazysim_fw_enqueue_pose_fn enqueue_pose = nullptr;
 };
 
 namespace {
 
-// "function+0x1c" for a return address inside the module, else the address.
+// "function+0x1c" for an address inside the module, else the address.
 std::string where(const void* address) {
   Dl_info info{};
   char text[160];
@@ -39,12 +41,27 @@ std::string where(const void* address) {
   return text;
 }
 
+std::optional<fw::VarType> var_type(const std::string& t) {
+  if (t == "uint8") return fw::VarType::Uint8;
+  if (t == "uint16") return fw::VarType::Uint16;
+  if (t == "uint32") return fw::VarType::Uint32;
+  if (t == "int8") return fw::VarType::Int8;
+  if (t == "int16") return fw::VarType::Int16;
+  if (t == "int32") return fw::VarType::Int32;
+  if (t == "float") return fw::VarType::Float;
+  return std::nullopt;
+}
+
+bool has_flag(const fwbuild::TocEntry& e, const char* flag) {
+  return std::find(e.flags.begin(), e.flags.end(), flag) != e.flags.end();
+}
+
 }  // namespace
 
-std::unique_ptr<CheckoutDrone> CheckoutDrone::load(const std::string& module,
-                                                   const std::string& name, std::string* error) {
+std::unique_ptr<CheckoutDrone> CheckoutDrone::load(const std::string& module, const Config& config,
+                                                   std::string* error) {
   std::unique_ptr<CheckoutDrone> d(new CheckoutDrone());
-  d->name_ = name;
+  d->config_ = config;
   if (!d->module_.open(module, error)) return nullptr;
   auto abi = reinterpret_cast<crazysim_fw_abi_fn>(d->module_.symbol("crazysim_fw_abi"));
   if (abi == nullptr || abi() != CRAZYSIM_FW_HOST_ABI) {
@@ -62,7 +79,9 @@ std::unique_ptr<CheckoutDrone> CheckoutDrone::load(const std::string& module,
   if (!get(a.boot, "crazysim_fw_boot") || !get(a.step, "crazysim_fw_step") ||
       !get(a.ready, "crazysim_fw_ready") || !get(a.radio_send, "crazysim_fw_radio_send") ||
       !get(a.radio_take, "crazysim_fw_radio_take") || !get(a.motors, "crazysim_fw_motors") ||
-      !get(a.fault, "crazysim_fw_fault") || !get(a.stack_owner, "crazysim_fw_sched_stack_owner")) {
+      !get(a.fault, "crazysim_fw_fault") ||
+      !get(a.stack_owner, "crazysim_fw_sched_stack_owner") ||
+      !get(a.enqueue_pose, "crazysim_fw_enqueue_pose")) {
     *error = module + ": the firmware module lacks the platform layer's entry points";
     return nullptr;
   }
@@ -72,29 +91,78 @@ std::unique_ptr<CheckoutDrone> CheckoutDrone::load(const std::string& module,
 
 CheckoutDrone::~CheckoutDrone() = default;
 
+// The registry is the firmware's TOC, entry for entry and in its order (a param's index is
+// its CRTP id), pointing at the module's own variables.
+bool CheckoutDrone::build_registry(std::string* error) {
+  for (const auto& e : toc_.params) {
+    const auto t = var_type(e.type);
+    if (!t) {
+      *error = "the firmware's param " + e.full_name() + " is of type " + e.type +
+               ", which crazysim does not read yet";
+      return false;
+    }
+    std::uint16_t flags = 0;
+    if (has_flag(e, "core")) flags |= fw::kParamCore;
+    if (has_flag(e, "ro")) flags |= fw::kParamReadOnly;
+    if (has_flag(e, "persistent")) flags |= fw::kParamPersistent | fw::kParamExtended;
+    // A param read through a getter function has no address: a read-only zero here.
+    void* ptr = e.address;
+    if (ptr == nullptr) {
+      by_function_.push_back(ByFunction{*t, nullptr, {}});
+      ptr = &by_function_.back().value;
+      flags |= fw::kParamReadOnly;
+    }
+    registry_.add_param(e.group.c_str(), e.name.c_str(), *t, ptr, flags);
+  }
+  for (const auto& e : toc_.logs) {
+    const auto t = var_type(e.type);
+    if (!t) {
+      *error = "the firmware's log " + e.full_name() + " is of type " + e.type +
+               ", which crazysim does not read yet";
+      return false;
+    }
+    const void* ptr = e.address;
+    if (has_flag(e, "by-function")) {
+      by_function_.push_back(ByFunction{*t, e.address, {}});
+      ptr = &by_function_.back().value;
+    }
+    registry_.add_log(e.group.c_str(), e.name.c_str(), *t, ptr);
+  }
+  ext_pos_std_ = registry_.find_param("locSrv.extPosStdDev");
+  ext_quat_std_ = registry_.find_param("locSrv.extQuatStdDev");
+  info_log_ = registry_.find_log("supervisor.info");
+  const char* axes[3] = {"x", "y", "z"};
+  for (int k = 0; k < 3; ++k) {
+    target_log_[k] = registry_.find_log(std::string("ctrltarget.") + axes[k]);
+    estimate_log_[k] = registry_.find_log(std::string("stateEstimate.") + axes[k]);
+  }
+  return true;
+}
+
 template <class Fn>
 bool CheckoutDrone::call(const char* what, Fn&& fn) {
   if (stopped()) return false;
   apps::Fault f;
   if (apps::guarded_call(fn, &f)) return true;
+  const std::string& name = config_.name;
   const std::string at = " at " + std::to_string(ticks_) + " ms after power-on";
   const std::string platform = api_->fault();
   if (f.signal == SIGABRT && !platform.empty()) {
     const auto colon = platform.find(':');
     stop_kind_ = platform.substr(0, colon);
-    stop_detail_ = name_ + "'s firmware stopped" + at + ": " +
+    stop_detail_ = name + "'s firmware stopped" + at + ": " +
                    (colon == std::string::npos ? platform : platform.substr(colon + 2));
     return false;
   }
   if (f.signal == SIGSEGV || f.signal == SIGBUS) {
     if (const char* task = api_->stack_owner(f.address)) {
       stop_kind_ = "firmware_stack_overflow";
-      stop_detail_ = name_ + "'s firmware stopped" + at + ": stack overflow in task " + task;
+      stop_detail_ = name + "'s firmware stopped" + at + ": stack overflow in task " + task;
       return false;
     }
   }
   stop_kind_ = f.runaway ? "firmware_runaway" : "firmware_hard_fault";
-  stop_detail_ = name_ + "'s firmware stopped" + at + " (" + what + "): " + f.what();
+  stop_detail_ = name + "'s firmware stopped" + at + " (" + what + "): " + f.what();
   // The first frames are the guard's and the signal trampoline's; name the firmware's.
   for (int i = 0; i < f.frame_count; ++i) {
     Dl_info info{};
@@ -131,55 +199,134 @@ bool CheckoutDrone::boot(const fw::SensorInput& at_rest, std::string* error) {
     return false;
   }
   if (status != 0) {
-    *error = name_ + ": " + api_->fault();
+    *error = config_.name + ": " + api_->fault();
     return false;
   }
+  // After the boot mapped the chip's memory: some params live there (cpu.id0..2, cpu.flash).
+  if (!build_registry(error)) return false;
+  const crazysim_fw_input in = to_input(at_rest, rssi_, false);
   for (boot_ticks_ = 0; boot_ticks_ < kMaxBootTicks; ++boot_ticks_) {
     int up = 0;
-    call("ready", [&] { up = api_->ready(); });
+    call("boot", [&] { up = api_->ready(); });
+    if (up) break;
+    ++ticks_;
+    call("boot", [&] { api_->step(&in); });
     if (stopped()) {
       *error = stop_detail_;
       return false;
     }
-    if (up) return true;
-    tick(at_rest, 40, false);
   }
-  *error = name_ + "'s firmware is not up after " + std::to_string(kMaxBootTicks) +
-           " ms at rest (the self test did not pass, the system did not start or the gyro "
-           "did not calibrate; its console says why)";
-  return false;
+  if (boot_ticks_ == kMaxBootTicks) {
+    *error = config_.name + "'s firmware is not up after " + std::to_string(kMaxBootTicks) +
+             " ms at rest (the self test did not pass, the system did not start or the gyro "
+             "did not calibrate; its console says why)";
+    return false;
+  }
+  take_downlink();
+  outbox_.clear();  // the boot's console: before the flight, as before a client connects
+  refresh_by_function_logs();
+  return true;
 }
 
-void CheckoutDrone::tick(const fw::SensorInput& sensors, std::uint8_t rssi, bool poll) {
-  const crazysim_fw_input in = to_input(sensors, rssi, poll);
+void CheckoutDrone::set_true_pose(const fw::TruePose& pose) {
+  if (!config_.perfect_pose_to_estimator) return;
+  pose_ = pose;
+  has_pose_ = true;
+}
+
+// One guarded call per tick (a guard costs a sigsetjmp and the watchdog's arming): the
+// perfect pose, the step, the downlink and the by-function logs.
+void CheckoutDrone::tick(const fw::SensorInput& sensors) {
+  if (stopped()) return;
+  const bool pose = has_pose_ && ticks_ % 10 == 0;
+  const float std_pos =
+      pose && ext_pos_std_ >= 0 ? static_cast<float>(registry_.param_value(ext_pos_std_)) : 0.01f;
+  const float std_quat = pose && ext_quat_std_ >= 0
+                             ? static_cast<float>(registry_.param_value(ext_quat_std_))
+                             : 4.5e-3f;
+  const crazysim_fw_input in = to_input(sensors, rssi_, true);
   ++ticks_;
-  call("tick", [&] { api_->step(&in); });
+  call("tick", [&] {
+    if (pose) api_->enqueue_pose(pose_.pos_m, pose_.quat, std_pos, std_quat);
+    api_->step(&in);
+    drain_downlink();
+    acquire_by_function_logs();
+  });
 }
 
-bool CheckoutDrone::receive(const fw::CrtpPacket& packet, bool broadcast) {
+void CheckoutDrone::refresh_by_function_logs() {
+  if (by_function_.empty() || stopped()) return;
+  call("a LOG_ADD_BY_FUNCTION function", [&] { acquire_by_function_logs(); });
+}
+
+// Inside a guarded call.
+void CheckoutDrone::acquire_by_function_logs() {
+  const std::uint32_t now = ticks_;
+  for (ByFunction& b : by_function_) {
+    if (b.getter == nullptr) continue;
+    // log.h's logByFunction_t: one acquire function (by type) then its data pointer.
+    struct Layout {
+      void* acquire;
+      void* data;
+    };
+    const auto* l = static_cast<const Layout*>(b.getter);
+    if (l->acquire == nullptr) continue;
+    switch (b.type) {
+      case fw::VarType::Uint8:
+        b.value.u8 =
+            reinterpret_cast<std::uint8_t (*)(std::uint32_t, void*)>(l->acquire)(now, l->data);
+        break;
+      case fw::VarType::Uint16:
+        b.value.u16 =
+            reinterpret_cast<std::uint16_t (*)(std::uint32_t, void*)>(l->acquire)(now, l->data);
+        break;
+      case fw::VarType::Uint32:
+        b.value.u32 =
+            reinterpret_cast<std::uint32_t (*)(std::uint32_t, void*)>(l->acquire)(now, l->data);
+        break;
+      case fw::VarType::Int8:
+        b.value.i8 =
+            reinterpret_cast<std::int8_t (*)(std::uint32_t, void*)>(l->acquire)(now, l->data);
+        break;
+      case fw::VarType::Int16:
+        b.value.i16 =
+            reinterpret_cast<std::int16_t (*)(std::uint32_t, void*)>(l->acquire)(now, l->data);
+        break;
+      case fw::VarType::Int32:
+        b.value.i32 =
+            reinterpret_cast<std::int32_t (*)(std::uint32_t, void*)>(l->acquire)(now, l->data);
+        break;
+      case fw::VarType::Float:
+        b.value.f = reinterpret_cast<float (*)(std::uint32_t, void*)>(l->acquire)(now, l->data);
+        break;
+    }
+  }
+}
+
+void CheckoutDrone::receive(const fw::CrtpPacket& packet, bool broadcast) {
   std::uint8_t bytes[32];
   const int size = 1 + static_cast<int>(packet.size);
-  if (size > 32) return false;
+  if (size > 32) return;
   bytes[0] = packet.header;
   std::memcpy(bytes + 1, packet.data.data(), packet.size);
-  int ok = 0;
-  call("radio", [&] { ok = api_->radio_send(bytes, size, broadcast ? 1 : 0); });
-  return ok != 0;
+  call("radio", [&] { api_->radio_send(bytes, size, broadcast ? 1 : 0); });
 }
 
-std::vector<fw::CrtpPacket> CheckoutDrone::take_downlink() {
-  std::vector<fw::CrtpPacket> out;
+void CheckoutDrone::take_downlink() {
+  if (!stopped()) call("radio", [&] { drain_downlink(); });
+}
+
+// Inside a guarded call.
+void CheckoutDrone::drain_downlink() {
   std::uint8_t bytes[32];
-  for (;;) {
-    int size = -1;
-    if (!call("radio", [&] { size = api_->radio_take(bytes); }) || size < 1) break;
+  int size;
+  while ((size = api_->radio_take(bytes)) >= 1) {
     fw::CrtpPacket p;
     p.header = bytes[0];
     p.size = static_cast<std::uint8_t>(std::min<int>(size - 1, fw::kCrtpMaxPayload));
     std::memcpy(p.data.data(), bytes + 1, p.size);
-    out.push_back(p);
+    outbox_.push_back(p);
   }
-  return out;
 }
 
 std::array<std::uint16_t, 4> CheckoutDrone::motor_pwm() const {
@@ -188,64 +335,70 @@ std::array<std::uint16_t, 4> CheckoutDrone::motor_pwm() const {
   return m;
 }
 
-const fwbuild::TocEntry* CheckoutDrone::find(const std::string& name, bool param) const {
-  for (const auto& e : param ? toc_.params : toc_.logs)
-    if (e.full_name() == name) return &e;
-  return nullptr;
+fw::Drone::Observables CheckoutDrone::observables() const {
+  Observables o;
+  const auto m = motor_pwm();
+  o.motors_running = (m[0] | m[1] | m[2] | m[3]) != 0;
+  const auto info =
+      info_log_ >= 0 ? static_cast<std::uint32_t>(registry_.log_value(info_log_)) : 0u;
+  o.tumbled = (info & (1u << 5)) != 0;
+  o.plan_active = (info & (1u << 8)) != 0 || ((info & (1u << 9)) != 0 && (info & (1u << 10)) == 0);
+  for (int k = 0; k < 3; ++k) {
+    if (o.plan_active && target_log_[k] >= 0)
+      o.plan_position_m[k] = static_cast<float>(registry_.log_value(target_log_[k]));
+    if (estimate_log_[k] >= 0)
+      o.estimate_m[k] = static_cast<float>(registry_.log_value(estimate_log_[k]));
+  }
+  return o;
 }
 
-namespace {
-
-// The scalar types a TOC entry names, read and written at its address.
-double read_typed(const std::string& type, const void* p) {
-  if (type == "uint8") return *static_cast<const std::uint8_t*>(p);
-  if (type == "uint16") return *static_cast<const std::uint16_t*>(p);
-  if (type == "uint32") return *static_cast<const std::uint32_t*>(p);
-  if (type == "int8") return *static_cast<const std::int8_t*>(p);
-  if (type == "int16") return *static_cast<const std::int16_t*>(p);
-  if (type == "int32") return *static_cast<const std::int32_t*>(p);
-  if (type == "float") return *static_cast<const float*>(p);
-  if (type == "double") return *static_cast<const double*>(p);
-  return std::nan("");
+fw::Drone::VariableHandle CheckoutDrone::find_variable(const std::string& name, bool param) const {
+  VariableHandle h;
+  const int i = param ? registry_.find_param(name) : registry_.find_log(name);
+  if (i < 0) return h;
+  if (param) {
+    const fw::ParamEntry& e = registry_.params()[static_cast<std::size_t>(i)];
+    h.ptr = e.ptr;
+    h.type = e.type;
+  } else {
+    const fw::LogEntry& e = registry_.logs()[static_cast<std::size_t>(i)];
+    h.ptr = e.ptr;
+    h.type = e.type;
+  }
+  return h;
 }
 
-bool write_typed(const std::string& type, void* p, double v) {
-  if (type == "uint8")
-    *static_cast<std::uint8_t*>(p) = static_cast<std::uint8_t>(v);
-  else if (type == "uint16")
-    *static_cast<std::uint16_t*>(p) = static_cast<std::uint16_t>(v);
-  else if (type == "uint32")
-    *static_cast<std::uint32_t*>(p) = static_cast<std::uint32_t>(v);
-  else if (type == "int8")
-    *static_cast<std::int8_t*>(p) = static_cast<std::int8_t>(v);
-  else if (type == "int16")
-    *static_cast<std::int16_t*>(p) = static_cast<std::int16_t>(v);
-  else if (type == "int32")
-    *static_cast<std::int32_t*>(p) = static_cast<std::int32_t>(v);
-  else if (type == "float")
-    *static_cast<float*>(p) = static_cast<float>(v);
-  else if (type == "double")
-    *static_cast<double*>(p) = v;
-  else
-    return false;
-  return true;
-}
-
-}  // namespace
-
-std::optional<double> CheckoutDrone::value(const std::string& name, bool param) const {
-  const fwbuild::TocEntry* e = find(name, param);
-  if (e == nullptr || e->address == nullptr) return std::nullopt;
-  if (!param && (e->raw_type & 0x40)) return std::nullopt;  // by function: a getter
-  const double v = read_typed(e->type, e->address);
-  if (std::isnan(v) && e->type != "float" && e->type != "double") return std::nullopt;
-  return v;
+double CheckoutDrone::read_variable(const VariableHandle& h) const {
+  if (h.ptr == nullptr) return std::numeric_limits<double>::quiet_NaN();
+  return fw::read_var(h.type, h.ptr);
 }
 
 bool CheckoutDrone::set_param(const std::string& name, double value) {
-  const fwbuild::TocEntry* e = find(name, true);
-  if (e == nullptr || e->address == nullptr || (e->raw_type & 0x40)) return false;
-  return write_typed(e->type, e->address, value);
+  const int i = registry_.find_param(name);
+  if (i < 0) return false;
+  return registry_.set_param_value(i, value);
+}
+
+bool CheckoutDrone::store_param(const std::string& name, double value) {
+  (void)name;
+  (void)value;
+  return false;
+}
+
+std::optional<double> CheckoutDrone::param(const std::string& name) const {
+  const int i = registry_.find_param(name);
+  if (i < 0) return std::nullopt;
+  return registry_.param_value(i);
+}
+
+std::optional<double> CheckoutDrone::log_value(const std::string& name) const {
+  const int i = registry_.find_log(name);
+  if (i < 0) return std::nullopt;
+  return registry_.log_value(i);
+}
+
+std::optional<double> CheckoutDrone::value(const std::string& name, bool param_) const {
+  return param_ ? param(name) : log_value(name);
 }
 
 }  // namespace crazysim::rt::fwloop

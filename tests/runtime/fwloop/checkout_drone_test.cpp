@@ -64,7 +64,9 @@ struct Flight {
 
   explicit Flight(bool mocap_lab = true) {
     std::string error;
-    cf = CheckoutDrone::load(module(), "cf1", &error);
+    CheckoutDrone::Config c;
+    c.name = "cf1";
+    cf = CheckoutDrone::load(module(), c, &error);
     if (!cf) {
       ADD_FAILURE() << error;
       return;
@@ -90,10 +92,11 @@ struct Flight {
       cf->receive(packets::ext_pose(t.position_m.x(), t.position_m.y(), t.position_m.z(),
                                     {q.x(), q.y(), q.z(), q.w()}));
     }
-    cf->tick(s, 40, true);
-    for (const auto& p : cf->take_downlink()) {
+    cf->tick(s);
+    for (const auto& p : cf->outbox()) {
       if (p.port() == 0) console.append(reinterpret_cast<const char*>(p.data.data()), p.size);
     }
+    cf->outbox().clear();
     motors.push_back(cf->motor_pwm());
     world.begin_tick(static_cast<dsl::SimTime>(tick) * World::kStep);
     world.set_motor_pwm(0, cf->motor_pwm());
@@ -112,7 +115,10 @@ TEST(CheckoutDrone, TheReleaseBootsPassesItsSelfTestAndCalibrates) {
   Flight f;
   ASSERT_TRUE(f.cf);
   EXPECT_FALSE(f.cf->stopped()) << f.cf->stop_detail();
-  EXPECT_EQ(f.cf->value("system.selftestPassed", true), 1.0);
+  EXPECT_EQ(f.cf->param("system.selftestPassed"), 1.0);
+  // The registry is the firmware's TOC, entry for entry: a param's index is its CRTP id.
+  ASSERT_EQ(f.cf->registry().params().size(), f.cf->toc().params.size());
+  EXPECT_EQ(f.cf->registry().params()[7].full_name(), f.cf->toc().params[7].full_name());
   // sensors_bmi088_bmp3xx's start-up wait (1 s), then 512 samples and > 1 s for the bias.
   EXPECT_GT(f.cf->boot_ticks(), 1500);
   EXPECT_LT(f.cf->boot_ticks(), 4000);

@@ -55,6 +55,11 @@ typedef int (*crazysim_fw_ready_fn)(void);
  * ("firmware_assert", "firmware_malloc_failed", "firmware_reset", ...) and a sentence
  * naming the firmware's file:line where there is one; "" when it did not stop. */
 typedef const char *(*crazysim_fw_fault_fn)(void);
+/* Perfect positioning: a pose measurement (world frame, m; quaternion x, y, z, w; their
+ * standard deviations) to the estimator's queue, as the localization service enqueues an
+ * external pose from CRTP. */
+typedef void (*crazysim_fw_enqueue_pose_fn)(const float pos_m[3], const float quat_xyzw[4],
+                                            float std_pos_m, float std_quat);
 /* The task whose stack guard page holds `address` (a stack overflow), or NULL. */
 typedef const char *(*crazysim_fw_stack_owner_fn)(uintptr_t address);
 /* Bytes of console text the firmware printed since the last call (consolePutchar's

@@ -10,6 +10,7 @@
 #include "FreeRTOS.h"
 #include "crazysim_fw_host.h"
 #include "crazysim_fw_platform.h"
+#include "estimator.h"
 #include "fw_devices.h"
 #include "fw_sched.h"
 #include "platform.h"
@@ -113,3 +114,19 @@ void crazysim_fw_step(const crazysim_fw_input *input) {
 }
 
 int crazysim_fw_ready(void) { return crazysim_fw_system_started() && crazysim_fw_imu_calibrated(); }
+
+void crazysim_fw_enqueue_pose(const float pos_m[3], const float quat_xyzw[4], float std_pos_m,
+                              float std_quat) {
+  poseMeasurement_t m;
+  memset(&m, 0, sizeof m);
+  m.x = pos_m[0];
+  m.y = pos_m[1];
+  m.z = pos_m[2];
+  m.quat.x = quat_xyzw[0];
+  m.quat.y = quat_xyzw[1];
+  m.quat.z = quat_xyzw[2];
+  m.quat.w = quat_xyzw[3];
+  m.stdDevPos = std_pos_m;
+  m.stdDevQuat = std_quat;
+  estimatorEnqueuePose(&m);
+}
