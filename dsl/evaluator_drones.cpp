@@ -321,6 +321,29 @@ void DroneEvaluator::exec_drone_setting(const ast::Stmt& s) {
     for (int d : block_.drones) state_.scenario->drones[d].app = app;
     return;
   }
+  if (k == "firmware") {
+    if (!s.main || s.main->kind != ast::Expr::Kind::String || !s.clauses.empty() || s.assign ||
+        s.has_block) {
+      error(s.main ? s.main->where : s.where, "`firmware` needs the checkout's folder in quotes",
+            "write `firmware \"path/to/crazyflie-firmware\"` (relative to this file)");
+      return;
+    }
+    if (s.main->text.empty()) {
+      error(s.main->where, "`firmware` needs a folder name",
+            "write `firmware \"path/to/crazyflie-firmware\"`");
+      return;
+    }
+    FirmwareSpec f;
+    f.written = s.main->text;
+    f.file = diag_.file().name();
+    f.where = s.main->where;
+    const std::filesystem::path p(f.written);
+    f.path = p.is_absolute()
+                 ? p.lexically_normal().string()
+                 : (std::filesystem::path(f.file).parent_path() / p).lexically_normal().string();
+    for (int d : block_.drones) state_.scenario->drones[d].firmware = f;
+    return;
+  }
   if (k == "param" || k == "stored") {
     if (!s.main || !s.assign || !s.clauses.empty() || s.has_block) {
       error(s.where, "`" + k + "` needs a name and a value",

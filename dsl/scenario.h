@@ -129,6 +129,16 @@ struct AppSpec {
   SourceRange where;
 };
 
+// `firmware "path/to/crazyflie-firmware"`: the drone flies this crazyflie-firmware checkout,
+// built and booted per drone (runtime/fwbuild, runtime/fwloop), instead of crazysim's
+// re-implementation of the flight stack.
+struct FirmwareSpec {
+  std::string path;     // resolved: absolute, or relative to the working directory
+  std::string written;  // as the scenario wrote it
+  std::string file;     // the scenario (or imported) file of the `firmware` line
+  SourceRange where;
+};
+
 struct DroneSpec {
   std::string name;    // "cf1"
   Vec3 position_m;     // initial position
@@ -145,6 +155,7 @@ struct DroneSpec {
   std::optional<PositioningSpec> positioning;  // per-drone override
   std::vector<ParamSetting> params;
   std::optional<AppSpec> app;
+  std::optional<FirmwareSpec> firmware;
   SourceRange where;
 };
 

@@ -105,6 +105,7 @@ class Drone {
   // The flight software stopped itself (a fault of the real firmware under test: a failed
   // ASSERT, a hard fault...): its kind ("firmware_assert", ...) and a sentence naming the
   // drone and where; empty while it runs. A stopped drone's motors are off for good.
+  virtual bool stopped() const { return false; }
   virtual std::string stop_kind() const { return {}; }
   virtual std::string stop_detail() const { return {}; }
 };

@@ -20,7 +20,7 @@ dsl::Diagnostic at_app_line(const dsl::AppSpec& app, std::string message, std::s
 }  // namespace
 
 FleetApps::FleetApps(const dsl::Scenario& s,
-                     const std::vector<std::unique_ptr<fw::Crazyflie>>& firmware,
+                     const std::vector<std::unique_ptr<fw::Drone>>& firmware,
                      std::vector<dsl::Diagnostic>* diagnostics) {
   apps_.resize(s.drones.size());
   specs_.resize(s.drones.size());
@@ -28,6 +28,10 @@ FleetApps::FleetApps(const dsl::Scenario& s,
   for (std::size_t i = 0; i < s.drones.size(); ++i) {
     const auto& spec = s.drones[i].app;
     if (!spec) continue;
+    // Apps run inside crazysim's re-implementation; a drone on a checkout says why not
+    // (runtime/sim/checkout_boot.cpp).
+    auto* cf = dynamic_cast<fw::Crazyflie*>(firmware[i].get());
+    if (cf == nullptr || s.drones[i].firmware) continue;
     specs_[i] = *spec;
     auto it = builds.find(spec->path);
     const bool first = it == builds.end();
@@ -43,7 +47,7 @@ FleetApps::FleetApps(const dsl::Scenario& s,
       continue;
     }
     std::vector<std::string> errors;
-    apps_[i] = DroneApp::load(b, spec->written, *firmware[i], s.drones[i].name, &errors);
+    apps_[i] = DroneApp::load(b, spec->written, *cf, s.drones[i].name, &errors);
     if (!apps_[i]) {
       if (errors.empty()) errors.push_back("it cannot be loaded");
       diagnostics->push_back(

@@ -16,6 +16,7 @@
 
 namespace crazysim::fw {
 class Crazyflie;
+class Drone;
 }
 
 namespace crazysim::rt::apps {
@@ -32,7 +33,7 @@ class FleetApps {
  public:
   FleetApps() = default;
   // Builds and loads every drone's app; problems go to `diagnostics` (errors: not ready).
-  FleetApps(const dsl::Scenario& s, const std::vector<std::unique_ptr<fw::Crazyflie>>& firmware,
+  FleetApps(const dsl::Scenario& s, const std::vector<std::unique_ptr<fw::Drone>>& firmware,
             std::vector<dsl::Diagnostic>* diagnostics);
 
   bool empty() const { return count_ == 0; }

@@ -127,9 +127,9 @@ ExitCode run(const RunArgs& args) {
   }
   const int n = sim.drone_count();
   for (const auto& var : args.log_vars) {
-    if (n > 0 && !sim.firmware(0).log_value(var)) {
+    if (n > 0 && !sim.drone(0).log_value(var)) {
       std::vector<std::string> names;
-      for (const auto& l : sim.firmware(0).stack().registry.logs())
+      for (const auto& l : sim.drone(0).registry().logs())
         names.push_back(l.group + "." + l.name);
       std::string near = dsl::closest_name(var, names);
       std::fprintf(stderr,
@@ -157,7 +157,7 @@ ExitCode run(const RunArgs& args) {
     const double t = dsl::time_to_seconds(sim.now());
     for (int k = 0; k < n; ++k) {
       std::vector<std::optional<double>> logs;
-      for (const auto& var : args.log_vars) logs.push_back(sim.firmware(k).log_value(var));
+      for (const auto& var : args.log_vars) logs.push_back(sim.drone(k).log_value(var));
       *csv << csv_row(t, scenario.drones[k].name, sim.world().truth(k), logs);
     }
   };

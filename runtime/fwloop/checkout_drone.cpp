@@ -23,6 +23,7 @@ struct CheckoutDrone::Api {
   crazysim_fw_fault_fn fault = nullptr;
   crazysim_fw_stack_owner_fn stack_owner = nullptr;
   crazysim_fw_enqueue_pose_fn enqueue_pose = nullptr;
+  crazysim_fw_configure_fn configure = nullptr;
 };
 
 namespace {
@@ -81,7 +82,8 @@ std::unique_ptr<CheckoutDrone> CheckoutDrone::load(const std::string& module, co
       !get(a.radio_take, "crazysim_fw_radio_take") || !get(a.motors, "crazysim_fw_motors") ||
       !get(a.fault, "crazysim_fw_fault") ||
       !get(a.stack_owner, "crazysim_fw_sched_stack_owner") ||
-      !get(a.enqueue_pose, "crazysim_fw_enqueue_pose")) {
+      !get(a.enqueue_pose, "crazysim_fw_enqueue_pose") ||
+      !get(a.configure, "crazysim_fw_configure")) {
     *error = module + ": the firmware module lacks the platform layer's entry points";
     return nullptr;
   }
@@ -192,8 +194,13 @@ crazysim_fw_input to_input(const fw::SensorInput& s, std::uint8_t rssi, bool pol
 
 }  // namespace
 
-bool CheckoutDrone::boot(const fw::SensorInput& at_rest, std::string* error) {
+bool CheckoutDrone::boot(const RestSampler& at_rest, std::string* error) {
   int status = 0;
+  crazysim_fw_config identity{};
+  identity.radio_channel = config_.radio_channel;
+  identity.radio_datarate = 2;
+  identity.radio_address = config_.radio_address;
+  call("boot", [&] { api_->configure(&identity); });
   if (!call("boot", [&] { status = api_->boot(); })) {
     *error = stop_detail_;
     return false;
@@ -204,11 +211,13 @@ bool CheckoutDrone::boot(const fw::SensorInput& at_rest, std::string* error) {
   }
   // After the boot mapped the chip's memory: some params live there (cpu.id0..2, cpu.flash).
   if (!build_registry(error)) return false;
-  const crazysim_fw_input in = to_input(at_rest, rssi_, false);
   for (boot_ticks_ = 0; boot_ticks_ < kMaxBootTicks; ++boot_ticks_) {
     int up = 0;
     call("boot", [&] { up = api_->ready(); });
     if (up) break;
+    fw::SensorInput sample;
+    at_rest(ticks_, sample);
+    const crazysim_fw_input in = to_input(sample, rssi_, false);
     ++ticks_;
     call("boot", [&] { api_->step(&in); });
     if (stopped()) {

@@ -12,6 +12,7 @@
 #include <array>
 #include <cstdint>
 #include <deque>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -34,6 +35,10 @@ class CheckoutDrone final : public fw::Drone {
     // Every 10 ms the pose given to set_true_pose goes to the estimator's queue (with
     // locSrv.extPosStdDev / extQuatStdDev), as fw::PlatformConfig's option of that name.
     bool perfect_pose_to_estimator = false;
+    // The radio identity in its config block (crazysim_fw_config): the address's last byte
+    // is the drone's id in packed localization broadcasts.
+    std::uint8_t radio_channel = 80;
+    std::uint64_t radio_address = 0xE7E7E7E7E7ull;
   };
 
   // Loads a private copy of `module` (a firmware.so). Null with *error when it cannot be
@@ -48,7 +53,9 @@ class CheckoutDrone final : public fw::Drone {
   // passed, system started, gyro calibrated); the registry is the firmware's TOC from then
   // on. False with *error when it does not boot, stops during boot, is not up after
   // kMaxBootTicks, or its TOC has a type crazysim cannot read.
-  bool boot(const fw::SensorInput& at_rest, std::string* error);
+  // `at_rest(tick, sample)` fills the sensors' sample at each boot tick.
+  using RestSampler = std::function<void(std::uint64_t tick, fw::SensorInput& sample)>;
+  bool boot(const RestSampler& at_rest, std::string* error);
   // Ticks the boot took (the drone's clock at the flight's start).
   int boot_ticks() const { return boot_ticks_; }
 
@@ -79,7 +86,7 @@ class CheckoutDrone final : public fw::Drone {
   std::string stop_kind() const override { return stop_kind_; }
   std::string stop_detail() const override { return stop_detail_; }
 
-  bool stopped() const { return !stop_kind_.empty(); }
+  bool stopped() const override { return !stop_kind_.empty(); }
   // The firmware's own TOC (its names, types, flags, in its order).
   const fwbuild::FirmwareToc& toc() const { return toc_; }
   // A param or log's current value by name (nullopt: no such name).

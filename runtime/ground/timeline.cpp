@@ -35,7 +35,7 @@ bool high_level(const dsl::CommandBody& body, fw::CrtpPacket& out) {
 }
 
 // A param write [u16 id, value] as cflib sends it once it has the TOC.
-bool param_write(const fw::Crazyflie& cf, const std::string& name, double value,
+bool param_write(const fw::Drone& cf, const std::string& name, double value,
                  fw::CrtpPacket& out) {
   const fw::Registry& reg = cf.registry();
   const int id = reg.find_param(name);
@@ -52,7 +52,7 @@ bool param_write(const fw::Crazyflie& cf, const std::string& name, double value,
 
 }  // namespace
 
-std::string unwritable_param_help(const fw::Crazyflie& cf, const std::string& name,
+std::string unwritable_param_help(const fw::Drone& cf, const std::string& name,
                                   const std::string& tail) {
   const fw::Registry& reg = cf.registry();
   if (reg.find_param(name) >= 0) return "`" + name + "` is read-only; " + tail;
@@ -77,7 +77,7 @@ dsl::Diagnostic located(const dsl::Scenario& s, const dsl::Command& c, std::stri
 }  // namespace
 
 Timeline::Timeline(const dsl::Scenario& scenario,
-                   const std::vector<std::unique_ptr<fw::Crazyflie>>& firmware)
+                   const std::vector<std::unique_ptr<fw::Drone>>& firmware)
     : scenario_(scenario),
       streams_(static_cast<int>(scenario.drones.size())),
       param_writes_(scenario.timeline.size()) {

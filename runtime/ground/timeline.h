@@ -13,7 +13,7 @@
 
 #include "dsl/diagnostic.h"
 #include "dsl/scenario.h"
-#include "firmware/crazyflie.h"
+#include "firmware/drone.h"
 #include "runtime/ground/setpoint_stream.h"
 #include "runtime/radio/radio.h"
 
@@ -21,7 +21,7 @@ namespace crazysim::rt {
 
 // The help for a param the firmware has no writable entry for: "`X` is read-only", or the
 // closest real name (`posCtlPid.xkp` -> `posCtlPid.xKp`) when one is close; then `tail`.
-std::string unwritable_param_help(const fw::Crazyflie& cf, const std::string& name,
+std::string unwritable_param_help(const fw::Drone& cf, const std::string& name,
                                   const std::string& tail);
 
 // A fault on the physics (motor, battery or kill) that is due, for drone `drone`.
@@ -34,7 +34,7 @@ class Timeline {
  public:
   // `firmware` gives each drone's param TOC, as a client that downloaded it knows it.
   Timeline(const dsl::Scenario& scenario,
-           const std::vector<std::unique_ptr<fw::Crazyflie>>& firmware);
+           const std::vector<std::unique_ptr<fw::Drone>>& firmware);
 
   // Commands this runtime cannot fly, as located errors (empty = all supported).
   const std::vector<dsl::Diagnostic>& unsupported() const { return unsupported_; }

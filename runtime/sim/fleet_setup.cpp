@@ -1,6 +1,9 @@
 #include "runtime/sim/fleet_setup.h"
 
+#include <map>
+
 #include "runtime/ground/timeline.h"
+#include "runtime/sim/checkout_boot.h"
 
 namespace crazysim::rt {
 namespace {
@@ -71,11 +74,20 @@ FleetSetup::FleetSetup(const dsl::Scenario& s)
 // Kalman, as labs configure it, unless its block says `estimator complementary`. The radio
 // id (the last byte of its radio address, its id in packed localization packets) is its
 // place on its radio: unique per radio (runtime/radio/radio.h, place_on_radios).
-std::vector<std::unique_ptr<fw::Crazyflie>> boot_firmware(const dsl::Scenario& s,
-                                                          const FleetSetup& setup) {
-  std::vector<std::unique_ptr<fw::Crazyflie>> out;
+std::vector<std::unique_ptr<fw::Drone>> boot_firmware(const dsl::Scenario& s,
+                                                      const FleetSetup& setup,
+                                                      std::vector<dsl::Diagnostic>& diagnostics) {
+  std::vector<std::unique_ptr<fw::Drone>> out;
+  std::map<std::string, std::string> modules;  // checkout -> its firmware.so
   for (std::size_t i = 0; i < s.drones.size(); ++i) {
     const auto& d = s.drones[i];
+    if (d.firmware) {
+      auto drone = boot_checkout_drone(s, static_cast<int>(i), setup, modules, diagnostics);
+      if (drone) {
+        out.push_back(std::move(drone));
+        continue;
+      }
+    }
     const Kind kind = positioning_of(s, d).kind;
     fw::PlatformConfig pc;
     pc.name = d.name;
@@ -85,8 +97,9 @@ std::vector<std::unique_ptr<fw::Crazyflie>> boot_firmware(const dsl::Scenario& s
     pc.estimator = boot_estimator(d, kind);
     // Perfect positioning: the true pose straight to the estimator (the tick hands it over).
     pc.perfect_pose_to_estimator = kind == Kind::Perfect;
-    out.push_back(std::make_unique<fw::Crazyflie>(pc));
-    fw::Crazyflie& cf = *out.back();
+    auto built_in = std::make_unique<fw::Crazyflie>(pc);
+    fw::Crazyflie& cf = *built_in;
+    out.push_back(std::move(built_in));
     // stabilizer.controller as a client would write it: 1 PID (the firmware's default),
     // 2 Mellinger, 3 INDI, 4 Brescianini, 5 Lee.
     if (d.controller != dsl::ControllerKind::Pid)
@@ -105,13 +118,13 @@ std::vector<std::unique_ptr<fw::Crazyflie>> boot_firmware(const dsl::Scenario& s
 }
 
 void write_block_params(const dsl::Scenario& s,
-                        const std::vector<std::unique_ptr<fw::Crazyflie>>& firmware,
+                        const std::vector<std::unique_ptr<fw::Drone>>& firmware,
                         const std::function<bool(int drone)>& skip,
                         std::vector<dsl::Diagnostic>& diagnostics) {
   for (std::size_t i = 0; i < s.drones.size(); ++i) {
     if (skip && skip(static_cast<int>(i))) continue;
     for (const auto& p : s.drones[i].params) {
-      fw::Crazyflie& cf = *firmware[i];
+      fw::Drone& cf = *firmware[i];
       if (p.stored ? cf.store_param(p.name, p.value) : cf.set_param(p.name, p.value)) continue;
       dsl::Diagnostic diag;
       diag.file = s.file;

@@ -36,16 +36,20 @@ struct FleetSetup {
 };
 
 // One firmware per drone, booted with its platform (props, radio id, decks) and its
-// estimator and controller.
-std::vector<std::unique_ptr<fw::Crazyflie>> boot_firmware(const dsl::Scenario& s,
-                                                          const FleetSetup& setup);
+// estimator and controller: crazysim's re-implementation, or for a block that says
+// `firmware "DIR"` that checkout (runtime/sim/checkout_boot.h). A checkout that cannot fly
+// is a located error in `diagnostics` (the drone then holds an unflown re-implementation,
+// so that the rest of the set-up can report its own errors too).
+std::vector<std::unique_ptr<fw::Drone>> boot_firmware(const dsl::Scenario& s,
+                                                      const FleetSetup& setup,
+                                                      std::vector<dsl::Diagnostic>& diagnostics);
 
 // The params each drone's block writes, once every drone has booted and loaded its app
 // (an app's PARAM_ADD names are the drone's too). A param the firmware does not have (or
 // cannot write) is a located error in `diagnostics`. A drone whose app failed to load
 // (`skip`) is passed over: its error says why, a missing app param would only repeat it.
 void write_block_params(const dsl::Scenario& s,
-                        const std::vector<std::unique_ptr<fw::Crazyflie>>& firmware,
+                        const std::vector<std::unique_ptr<fw::Drone>>& firmware,
                         const std::function<bool(int drone)>& skip,
                         std::vector<dsl::Diagnostic>& diagnostics);
 

@@ -43,7 +43,8 @@ struct Simulation::Impl {
   FleetSetup setup;  // first: the members below are built from it
   std::vector<std::string> names;
   std::vector<dsl::Diagnostic> diagnostics;
-  std::vector<std::unique_ptr<fw::Crazyflie>> firmware;
+  std::vector<std::unique_ptr<fw::Drone>> firmware;
+  std::vector<char> stop_reported;  // per drone: its firmware's stop is an event already
   std::vector<SensorSuite> sensors;
   std::vector<bool> perfect;  // per drone: perfect positioning (the true pose to the estimator)
   World world;
@@ -74,10 +75,10 @@ struct Simulation::Impl {
   // The firmware variables sampled into DroneObservation::values, each resolved once per
   // drone at start: variable_handles[drone * observed.size() + k].
   ObservedVariables observed;
-  std::vector<fw::Crazyflie::VariableHandle> variable_handles;
+  std::vector<fw::Drone::VariableHandle> variable_handles;
   // Per drone: what observe() reads of its firmware, sampled right after its tick in the
   // parallel stage, while the drone's flight stack is still in the cache.
-  std::vector<fw::Crazyflie::Observables> firmware_seen;
+  std::vector<fw::Drone::Observables> firmware_seen;
   // The drones' apps (after `firmware`: destroyed before it).
   apps::FleetApps apps;
   dsl::SimTime now = 0;
@@ -97,7 +98,7 @@ struct Simulation::Impl {
       : scenario(s),
         options(o),
         setup(s),
-        firmware(boot_firmware(s, setup)),
+        firmware(boot_firmware(s, setup, diagnostics)),
         world(s.world, setup.bodies, s.seed),
         radio(setup.radios, setup.radio_profile, s.seed),
         timeline(s, firmware),
@@ -106,6 +107,7 @@ struct Simulation::Impl {
         mocap(radio_mocap_targets(s, radio), s.seed),
         mocap_groups(rt::mocap_groups(s, radio)),
         pool(std::max(1, std::min(o.threads, world.partition_count()))) {
+    stop_reported.assign(firmware.size(), 0);
     apps = apps::FleetApps(s, firmware, &diagnostics);
     write_block_params(
         s, firmware, [this](int i) { return apps.failed_to_load(i); }, diagnostics);
@@ -175,7 +177,7 @@ struct Simulation::Impl {
         const auto at = std::find(observed.begin(), observed.end(), v);
         if (at != observed.end() && !known[static_cast<std::size_t>(at - observed.begin())]) {
           std::vector<std::string> names;
-          const auto& reg = firmware[0]->stack().registry;
+          const auto& reg = firmware[0]->registry();
           if (param)
             for (const auto& e : reg.params()) names.push_back(e.group + "." + e.name);
           else
@@ -328,7 +330,7 @@ struct Simulation::Impl {
   // What the observation of drone i needs of its firmware, after its tick: nothing else
   // touches the firmware before observe() runs.
   void sample_firmware(std::size_t i) {
-    const fw::Crazyflie& cf = *firmware[i];
+    const fw::Drone& cf = *firmware[i];
     firmware_seen[i] = cf.observables();
     const std::size_t n = observed.size();
     for (std::size_t k = 0; k < n; ++k)
@@ -341,7 +343,7 @@ struct Simulation::Impl {
     const auto t0 = options.profile_stages ? StageClock::now() : StageClock::time_point{};
     for (int i = begin; i < end; ++i) {
       const DroneTruth& t = world.truth(i);
-      fw::Crazyflie& cf = *firmware[i];
+      fw::Drone& cf = *firmware[i];
       // Perfect positioning: the true pose goes to the estimator. Every other drone's
       // estimator sees only its sensors and the packets that reach it over the radio.
       if (perfect[i]) cf.set_true_pose(perfect_pose(t));
@@ -370,6 +372,14 @@ struct Simulation::Impl {
         events.push_back({dsl::time_to_seconds(now), names.at(stop.drone), stop.kind, stop.detail});
         world.kill(stop.drone, now, false);
       }
+    }
+    // A drone's firmware that stopped itself (a checkout's failed ASSERT, hard fault...) is a
+    // flight event; its motors are off, the physics decides what follows.
+    for (std::size_t i = 0; i < firmware.size(); ++i) {
+      if (stop_reported[i] || !firmware[i]->stopped()) continue;
+      stop_reported[i] = 1;
+      events.push_back({dsl::time_to_seconds(now), names.at(i), firmware[i]->stop_kind(),
+                        firmware[i]->stop_detail()});
     }
     world.end_tick();
     // Downlink packets enter the radio in drone order, after the parallel stage.
@@ -433,7 +443,7 @@ struct Simulation::Impl {
       const double yaw = std::atan2(r10, r00);
       o.yaw_rad = yaw <= -kPi ? kPi : yaw;  // (-pi, pi]
       o.battery_v = t.battery_v;
-      const fw::Crazyflie::Observables& fo = firmware_seen[i];
+      const fw::Drone::Observables& fo = firmware_seen[i];
       o.estimate_m = {fo.estimate_m[0], fo.estimate_m[1], fo.estimate_m[2]};
       const LinkStats& up = radio.uplink_counters(d);
       o.uplink_latency_s = up.last_latency_us < 0 ? DroneObservation::kNoValue
@@ -526,7 +536,14 @@ bool Simulation::step() { return impl_->step(); }
 dsl::SimTime Simulation::now() const { return impl_->now; }
 int Simulation::drone_count() const { return static_cast<int>(impl_->firmware.size()); }
 const World& Simulation::world() const { return impl_->world; }
-fw::Crazyflie& Simulation::firmware(int drone) { return *impl_->firmware.at(drone); }
+fw::Crazyflie& Simulation::firmware(int drone) {
+  auto* cf = dynamic_cast<fw::Crazyflie*>(impl_->firmware.at(drone).get());
+  if (cf == nullptr)
+    throw std::logic_error(impl_->names.at(drone) + " flies a checkout, not the re-implementation");
+  return *cf;
+}
+
+fw::Drone& Simulation::drone(int drone) { return *impl_->firmware.at(drone); }
 
 RunResult Simulation::result() const {
   const Impl& sim = *impl_;

@@ -13,6 +13,7 @@
 
 namespace crazysim::fw {
 class Crazyflie;
+class Drone;
 }
 
 namespace crazysim::rt {
@@ -70,7 +71,10 @@ class Simulation {
   int drone_count() const;
 
   const World& world() const;
+  // A drone on crazysim's re-implementation (std::logic_error for one on a checkout).
   fw::Crazyflie& firmware(int drone);
+  // Any drone's flight software (the re-implementation or a checkout).
+  fw::Drone& drone(int drone);
 
   // The result so far (final after the last step), with timing filled by the caller.
   RunResult result() const;

@@ -71,9 +71,10 @@ struct Flight {
       ADD_FAILURE() << error;
       return;
     }
-    fw::SensorInput rest;
-    sensors.sample(0, world.truth(0), rest);
-    if (!cf->boot(rest, &error)) {
+    SensorSuite boot_sensors{dsl::WorldSpec{}, 2, 0, false};
+    const DroneTruth rest = world.truth(0);
+    const auto at_rest = [&](std::uint64_t t, fw::SensorInput& s) { boot_sensors.sample(t, rest, s); };
+    if (!cf->boot(at_rest, &error)) {
       ADD_FAILURE() << error;
     }
     // What a motion-capture lab configures: the Kalman filter.

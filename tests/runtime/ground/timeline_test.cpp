@@ -32,7 +32,7 @@ struct Bench {
     return out;
   }
   dsl::Scenario scenario;
-  std::vector<std::unique_ptr<fw::Crazyflie>> firmware;
+  std::vector<std::unique_ptr<fw::Drone>> firmware;
   Radio radio{{dsl::RadioProfile{}}, std::vector<int>(scenario.drones.size(), 0), 1};
 };
 

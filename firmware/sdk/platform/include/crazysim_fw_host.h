@@ -29,7 +29,20 @@ typedef struct {
   int radio_poll;
 } crazysim_fw_input;
 
+/* The drone's identity, written into its EEPROM's config block before boot (as a drone
+ * configured with the Crazyflie client is): the radio channel (0..125), data rate (0 250K,
+ * 1 1M, 2 2M) and 40-bit address. Its last byte is the drone's id in packed localization
+ * broadcasts. */
+typedef struct {
+  uint8_t radio_channel;
+  uint8_t radio_datarate;
+  uint64_t radio_address;
+} crazysim_fw_config;
+
 /* The functions, by name (the host takes each with dlsym): */
+/* Before boot: the config block in the EEPROM (without it the firmware writes its defaults,
+ * channel 80, 2M, address 0xE7E7E7E7E7, as on a new drone). */
+typedef void (*crazysim_fw_configure_fn)(const crazysim_fw_config *config);
 typedef int (*crazysim_fw_abi_fn)(void);
 /* Boots the firmware as its main() does: maps the simulated chip's identification
  * memory, runs platformInit() (CF21 from the chip's OTP), creates the system task, starts

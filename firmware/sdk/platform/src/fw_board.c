@@ -52,6 +52,31 @@ bool eepromWriteBuffer(const uint8_t *buffer, uint16_t writeAddr, uint16_t len) 
   return true;
 }
 
+/* The config block as configblockeeprom.c lays out its version 1 at address 0: magic
+ * 0x43427830, version, radio channel and data rate, calibration pitch and roll (0), the
+ * address's upper byte and lower four bytes, and a byte that makes the sum of all bytes
+ * before it modulo 256. */
+void crazysim_fw_configure(const crazysim_fw_config *config) {
+  eeprom_power_on();
+  uint8_t block[21];
+  const uint32_t magic = 0x43427830u;
+  const float zero = 0.0f;
+  const uint8_t upper = (uint8_t)(config->radio_address >> 32);
+  const uint32_t lower = (uint32_t)(config->radio_address & 0xffffffffu);
+  memcpy(block, &magic, 4);
+  block[4] = 1;
+  block[5] = config->radio_channel;
+  block[6] = config->radio_datarate;
+  memcpy(block + 7, &zero, 4);
+  memcpy(block + 11, &zero, 4);
+  block[15] = upper;
+  memcpy(block + 16, &lower, 4);
+  uint8_t sum = 0;
+  for (int i = 0; i < 20; ++i) sum = (uint8_t)(sum + block[i]);
+  block[20] = sum;
+  memcpy(eeprom, block, sizeof block);
+}
+
 /* --- LEDs ------------------------------------------------------------------------------ */
 
 static uint8_t leds; /* bit i: led_t i on */

@@ -1,0 +1,114 @@
+#include "runtime/sim/checkout_boot.h"
+
+#include <Eigen/Geometry>
+#include <filesystem>
+
+#include "runtime/fwbuild/firmware_build.h"
+#include "runtime/fwloop/checkout_drone.h"
+#include "runtime/sensors/sensor_suite.h"
+#include "runtime/sim/fleet_setup.h"
+
+namespace crazysim::rt {
+namespace {
+
+using Kind = dsl::PositioningSpec::Kind;
+
+dsl::Diagnostic at_line(const dsl::DroneSpec& d, std::string message, std::string help) {
+  dsl::Diagnostic diag;
+  diag.file = d.firmware->file;
+  diag.where = d.firmware->where;
+  diag.message = std::move(message);
+  diag.help = std::move(help);
+  return diag;
+}
+
+// The checkout's module, built once per process; "" (and diagnostics) when it does not build.
+std::string module_for(const dsl::DroneSpec& d, std::map<std::string, std::string>& modules,
+                       std::vector<dsl::Diagnostic>& diagnostics) {
+  const std::string& dir = d.firmware->path;
+  auto it = modules.find(dir);
+  if (it != modules.end()) return it->second;
+  std::string module;
+  std::error_code ec;
+  if (!std::filesystem::exists(std::filesystem::path(dir) / "src" / "modules", ec)) {
+    diagnostics.push_back(at_line(d, "`" + d.firmware->written + "` is not a crazyflie-firmware checkout",
+                                  "the folder needs the firmware's src/ and Kconfig (resolved to " +
+                                      dir + ")"));
+  } else {
+    const fwbuild::FirmwareBuildResult r = fwbuild::build_firmware(dir);
+    if (r.ok && !r.module.empty()) {
+      module = r.module;
+    } else {
+      std::string errors;
+      for (std::size_t k = 0; k < r.errors.size() && k < 8; ++k) errors += "\n  " + r.errors[k];
+      if (r.errors.size() > 8)
+        errors += "\n  ... " + std::to_string(r.errors.size() - 8) + " more";
+      diagnostics.push_back(at_line(d, "the checkout `" + d.firmware->written + "` does not build:" + errors,
+                                    "`crazysim firmware build " + dir +
+                                        " -v` shows every file and the compiler's output"));
+    }
+  }
+  modules[dir] = module;
+  return module;
+}
+
+}  // namespace
+
+std::unique_ptr<fw::Drone> boot_checkout_drone(const dsl::Scenario& s, int i,
+                                               const FleetSetup& setup,
+                                               std::map<std::string, std::string>& modules,
+                                               std::vector<dsl::Diagnostic>& diagnostics) {
+  const dsl::DroneSpec& d = s.drones[static_cast<std::size_t>(i)];
+  const Kind kind = positioning_of(s, d).kind;
+  if (kind == Kind::FlowDeck) {
+    diagnostics.push_back(at_line(d, d.name + " flies a checkout and has a flow deck: decks are not simulated beneath a checkout yet",
+                                  "position it by motion capture (`mocap { }`) or `positioning perfect`"));
+    return nullptr;
+  }
+  if (d.app) {
+    diagnostics.push_back(at_line(d, d.name + " flies a checkout and names an app: an app inside a checkout is not built yet",
+                                  "build the app into the checkout itself, or fly it on the built-in stack"));
+    return nullptr;
+  }
+  const std::string module = module_for(d, modules, diagnostics);
+  if (module.empty()) return nullptr;
+  fwloop::CheckoutDrone::Config c;
+  c.name = d.name;
+  c.perfect_pose_to_estimator = kind == Kind::Perfect;
+  // Its place on its radio is its id, as fw::PlatformConfig::radio_id (runtime/radio).
+  c.radio_address =
+      0xE7E7E7E700ull | static_cast<std::uint8_t>(setup.places[static_cast<std::size_t>(i)].index_on_radio);
+  std::string error;
+  auto drone = fwloop::CheckoutDrone::load(module, c, &error);
+  if (drone) {
+    // At rest at its start pose, as a drone powered on and left still; its own noise
+    // stream (not the flight's).
+    const DroneBodyConfig& b = setup.bodies[static_cast<std::size_t>(i)];
+    DroneTruth rest;
+    rest.position_m = b.position_m;
+    rest.attitude = Eigen::Quaterniond(Eigen::AngleAxisd(b.yaw_rad, Eigen::Vector3d::UnitZ()));
+    rest.on_ground = true;
+    SensorSuite sensors(s.world, s.seed ^ 0x626f6f74u, i, false);
+    const auto at_rest = [&](std::uint64_t t, fw::SensorInput& sample) {
+      sensors.sample(t, rest, sample);
+    };
+    if (!drone->boot(at_rest, &error)) drone.reset();
+  }
+  if (!drone) {
+    diagnostics.push_back(at_line(d, d.name + "'s firmware does not boot: " + error,
+                                  "its console (`crazysim run FILE`) says what it printed"));
+    return nullptr;
+  }
+  // As a lab configures it: the estimator for its positioning, its controller.
+  if (kind != Kind::None || d.estimator != dsl::EstimatorKind::Auto) {
+    int estimator = 2;
+    if (d.estimator == dsl::EstimatorKind::Complementary) estimator = 1;
+    if (d.estimator == dsl::EstimatorKind::Ukf) estimator = 3;
+    drone->set_param("stabilizer.estimator", estimator);
+  }
+  if (d.controller != dsl::ControllerKind::Pid)
+    drone->set_param("stabilizer.controller", static_cast<int>(d.controller) + 1);
+  return drone;
+}
+
+}  // namespace crazysim::rt
