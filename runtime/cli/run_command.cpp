@@ -129,8 +129,7 @@ ExitCode run(const RunArgs& args) {
   for (const auto& var : args.log_vars) {
     if (n > 0 && !sim.drone(0).log_value(var)) {
       std::vector<std::string> names;
-      for (const auto& l : sim.drone(0).registry().logs())
-        names.push_back(l.group + "." + l.name);
+      for (const auto& l : sim.drone(0).registry().logs()) names.push_back(l.group + "." + l.name);
       std::string near = dsl::closest_name(var, names);
       std::fprintf(stderr,
                    "crazysim run: '%s' is not a firmware log variable (%s; "

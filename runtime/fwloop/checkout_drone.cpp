@@ -80,8 +80,7 @@ std::unique_ptr<CheckoutDrone> CheckoutDrone::load(const std::string& module, co
   if (!get(a.boot, "crazysim_fw_boot") || !get(a.step, "crazysim_fw_step") ||
       !get(a.ready, "crazysim_fw_ready") || !get(a.radio_send, "crazysim_fw_radio_send") ||
       !get(a.radio_take, "crazysim_fw_radio_take") || !get(a.motors, "crazysim_fw_motors") ||
-      !get(a.fault, "crazysim_fw_fault") ||
-      !get(a.stack_owner, "crazysim_fw_sched_stack_owner") ||
+      !get(a.fault, "crazysim_fw_fault") || !get(a.stack_owner, "crazysim_fw_sched_stack_owner") ||
       !get(a.enqueue_pose, "crazysim_fw_enqueue_pose") ||
       !get(a.configure, "crazysim_fw_configure")) {
     *error = module + ": the firmware module lacks the platform layer's entry points";

@@ -35,8 +35,7 @@ bool high_level(const dsl::CommandBody& body, fw::CrtpPacket& out) {
 }
 
 // A param write [u16 id, value] as cflib sends it once it has the TOC.
-bool param_write(const fw::Drone& cf, const std::string& name, double value,
-                 fw::CrtpPacket& out) {
+bool param_write(const fw::Drone& cf, const std::string& name, double value, fw::CrtpPacket& out) {
   const fw::Registry& reg = cf.registry();
   const int id = reg.find_param(name);
   if (id < 0) return false;

@@ -33,8 +33,7 @@ struct DueFault {
 class Timeline {
  public:
   // `firmware` gives each drone's param TOC, as a client that downloaded it knows it.
-  Timeline(const dsl::Scenario& scenario,
-           const std::vector<std::unique_ptr<fw::Drone>>& firmware);
+  Timeline(const dsl::Scenario& scenario, const std::vector<std::unique_ptr<fw::Drone>>& firmware);
 
   // Commands this runtime cannot fly, as located errors (empty = all supported).
   const std::vector<dsl::Diagnostic>& unsupported() const { return unsupported_; }

@@ -31,9 +31,9 @@ std::string module_for(const dsl::DroneSpec& d, std::map<std::string, std::strin
   std::string module;
   std::error_code ec;
   if (!std::filesystem::exists(std::filesystem::path(dir) / "src" / "modules", ec)) {
-    diagnostics.push_back(at_line(d, "`" + d.firmware->written + "` is not a crazyflie-firmware checkout",
-                                  "the folder needs the firmware's src/ and Kconfig (resolved to " +
-                                      dir + ")"));
+    diagnostics.push_back(
+        at_line(d, "`" + d.firmware->written + "` is not a crazyflie-firmware checkout",
+                "the folder needs the firmware's src/ and Kconfig (resolved to " + dir + ")"));
   } else {
     const fwbuild::FirmwareBuildResult r = fwbuild::build_firmware(dir);
     if (r.ok && !r.module.empty()) {
@@ -41,11 +41,10 @@ std::string module_for(const dsl::DroneSpec& d, std::map<std::string, std::strin
     } else {
       std::string errors;
       for (std::size_t k = 0; k < r.errors.size() && k < 8; ++k) errors += "\n  " + r.errors[k];
-      if (r.errors.size() > 8)
-        errors += "\n  ... " + std::to_string(r.errors.size() - 8) + " more";
-      diagnostics.push_back(at_line(d, "the checkout `" + d.firmware->written + "` does not build:" + errors,
-                                    "`crazysim firmware build " + dir +
-                                        " -v` shows every file and the compiler's output"));
+      if (r.errors.size() > 8) errors += "\n  ... " + std::to_string(r.errors.size() - 8) + " more";
+      diagnostics.push_back(at_line(
+          d, "the checkout `" + d.firmware->written + "` does not build:" + errors,
+          "`crazysim firmware build " + dir + " -v` shows every file and the compiler's output"));
     }
   }
   modules[dir] = module;
@@ -61,13 +60,17 @@ std::unique_ptr<fw::Drone> boot_checkout_drone(const dsl::Scenario& s, int i,
   const dsl::DroneSpec& d = s.drones[static_cast<std::size_t>(i)];
   const Kind kind = positioning_of(s, d).kind;
   if (kind == Kind::FlowDeck) {
-    diagnostics.push_back(at_line(d, d.name + " flies a checkout and has a flow deck: decks are not simulated beneath a checkout yet",
-                                  "position it by motion capture (`mocap { }`) or `positioning perfect`"));
+    diagnostics.push_back(at_line(
+        d,
+        d.name +
+            " flies a checkout and has a flow deck: decks are not simulated beneath a checkout yet",
+        "position it by motion capture (`mocap { }`) or `positioning perfect`"));
     return nullptr;
   }
   if (d.app) {
-    diagnostics.push_back(at_line(d, d.name + " flies a checkout and names an app: an app inside a checkout is not built yet",
-                                  "build the app into the checkout itself, or fly it on the built-in stack"));
+    diagnostics.push_back(at_line(
+        d, d.name + " flies a checkout and names an app: an app inside a checkout is not built yet",
+        "build the app into the checkout itself, or fly it on the built-in stack"));
     return nullptr;
   }
   const std::string module = module_for(d, modules, diagnostics);
@@ -76,8 +79,8 @@ std::unique_ptr<fw::Drone> boot_checkout_drone(const dsl::Scenario& s, int i,
   c.name = d.name;
   c.perfect_pose_to_estimator = kind == Kind::Perfect;
   // Its place on its radio is its id, as fw::PlatformConfig::radio_id (runtime/radio).
-  c.radio_address =
-      0xE7E7E7E700ull | static_cast<std::uint8_t>(setup.places[static_cast<std::size_t>(i)].index_on_radio);
+  c.radio_address = 0xE7E7E7E700ull | static_cast<std::uint8_t>(
+                                          setup.places[static_cast<std::size_t>(i)].index_on_radio);
   std::string error;
   auto drone = fwloop::CheckoutDrone::load(module, c, &error);
   if (drone) {

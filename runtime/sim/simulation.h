@@ -14,7 +14,7 @@
 namespace crazysim::fw {
 class Crazyflie;
 class Drone;
-}
+}  // namespace crazysim::fw
 
 namespace crazysim::rt {
 

@@ -73,7 +73,9 @@ struct Flight {
     }
     SensorSuite boot_sensors{dsl::WorldSpec{}, 2, 0, false};
     const DroneTruth rest = world.truth(0);
-    const auto at_rest = [&](std::uint64_t t, fw::SensorInput& s) { boot_sensors.sample(t, rest, s); };
+    const auto at_rest = [&](std::uint64_t t, fw::SensorInput& s) {
+      boot_sensors.sample(t, rest, s);
+    };
     if (!cf->boot(at_rest, &error)) {
       ADD_FAILURE() << error;
     }
