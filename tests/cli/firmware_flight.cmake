@@ -92,7 +92,7 @@ expect altitude(cf1) >= 0.9 m during 4.5 s .. 6 s
 expect altitude(cf2) >= 0.9 m during 4.5 s .. 6 s
 ")
 check_file(${dir}/assert.scn 1 out)
-if(NOT out MATCHES "event at 4\\.[0-9]+ s: cf1 firmware_assert: cf1's firmware stopped at [0-9]+ ms after power-on: ASSERT\\([^)]*\\) failed at src/modules/src/system\\.c:[0-9]+")
+if(NOT out MATCHES "event at 4\\.[0-9]+ s: cf1 firmware_assert: cf1's firmware stopped at [0-9]+ ms after power-on: (ASSERT\\([^)]*\\) failed|ASSERT_FAILED\\(\\)) at src/modules/src/system\\.c:[0-9]+")
   message(FATAL_ERROR "the assert's event:\n${out}")
 endif()
 if(NOT out MATCHES "fail  altitude\\(cf1\\) >= 0\\.9 m during 4\\.5 s \\.\\. 6 s  margin -[0-9.]+ m at [0-9.]+ s \\(cf1\\)")

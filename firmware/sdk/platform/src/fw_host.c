@@ -25,8 +25,13 @@ void __real_assertFail(char *exp, char *file, int line);
 static char assert_where[320];
 void __wrap_assertFail(char *exp, char *file, int line);
 void __wrap_assertFail(char *exp, char *file, int line) {
-  snprintf(assert_where, sizeof assert_where, "ASSERT(%s) failed at %s:%d", exp ? exp : "?",
-           file ? file : "?", line);
+  if (exp == NULL || exp[0] == '\0') {
+    snprintf(assert_where, sizeof assert_where, "ASSERT_FAILED() at %s:%d", file ? file : "?",
+             line);
+  } else {
+    snprintf(assert_where, sizeof assert_where, "ASSERT(%s) failed at %s:%d", exp,
+             file ? file : "?", line);
+  }
   __real_assertFail(exp, file, line);
   /* The firmware returns here only when CoreDebug says a debugger is attached; the
    * simulated chip has none, so NVIC_SystemReset stopped the drone already. */
