@@ -2,6 +2,7 @@
 include(GoogleTest)
 foreach(layer firmware dsl runtime)
   file(GLOB_RECURSE ${layer}_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*_test.cpp)
+  list(FILTER ${layer}_TESTS EXCLUDE REGEX "/firmware/differential/")  # their own binary, below
   if(${layer}_TESTS)
     add_executable(${layer}_tests ${${layer}_TESTS})
     target_link_libraries(${layer}_tests PRIVATE ${layer} GTest::gtest GTest::gtest_main)
@@ -28,6 +29,23 @@ if(TARGET runtime_tests)
     runtime/monitor/stl_formula_generator.cpp runtime/monitor/stl_shrink.cpp
     runtime/monitor/stl_traces.cpp)
 endif()
+
+# The re-implementation against the real firmware (tests/firmware/differential): the
+# vendored release built by runtime/fwbuild into firmware.so (cached in app_cache) and its
+# pure functions called beside crazysim's on the same inputs. Without the release each
+# test is skipped (GTEST_SKIP, "SKIP: ...").
+file(GLOB FIRMWARE_DIFFERENTIAL_TESTS CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/firmware/differential/*_test.cpp)
+add_executable(firmware_differential_tests ${FIRMWARE_DIFFERENTIAL_TESTS}
+  ${CMAKE_CURRENT_SOURCE_DIR}/firmware/differential/real_firmware.cpp)
+target_link_libraries(firmware_differential_tests PRIVATE firmware runtime_fwbuild
+  GTest::gtest GTest::gtest_main)
+target_include_directories(firmware_differential_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(firmware_differential_tests PRIVATE
+  CRAZYSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(firmware_differential_tests DISCOVERY_TIMEOUT 60
+  PROPERTIES TIMEOUT 600 ENVIRONMENT
+  "CRAZYSIM_SOURCE_DIR=${PROJECT_SOURCE_DIR};CRAZYSIM_CACHE_DIR=${PROJECT_BINARY_DIR}/app_cache")
 
 # Scenario-level tests: every suite file must give its declared verdict.
 file(GLOB_RECURSE CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cmake)

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "firmware/math3d.h"
 #include "firmware/math_util.h"
 #include "firmware/rate.h"
 #include "firmware/registry.h"
@@ -13,9 +14,10 @@ constexpr float kDt = 1.0f / kAttitudeRateHz;
 }
 
 void ControllerMellinger::init() {
+  // controllerMellingerReset: the integrals only. The D term's memory (prev_omega_*,
+  // prev_setpoint_omega_*) is never cleared, as there: it starts at 0 with the drone.
   i_err_x = i_err_y = i_err_z = 0;
   i_error_m_x_ = i_error_m_y_ = i_error_m_z_ = 0;
-  have_prev_ = false;
 }
 
 void ControllerMellinger::update(control_t* control, setpoint_t* setpoint,
@@ -34,26 +36,6 @@ void ControllerMellinger::update(control_t* control, setpoint_t* setpoint,
   i_err_x = constrain(i_err_x + r_error.x * kDt, -i_range_xy, i_range_xy);
   i_err_y = constrain(i_err_y + r_error.y * kDt, -i_range_xy, i_range_xy);
 
-  // Desired force (N).
-  Vec3 target;
-  if (setpoint->mode.x == modeAbs) {
-    target.x =
-        mass * setpoint->acceleration.x + kp_xy * r_error.x + kd_xy * v_error.x + ki_xy * i_err_x;
-    target.y =
-        mass * setpoint->acceleration.y + kp_xy * r_error.y + kd_xy * v_error.y + ki_xy * i_err_y;
-    target.z = mass * (setpoint->acceleration.z + kGravity) + kp_z * r_error.z + kd_z * v_error.z +
-               ki_z * i_err_z;
-  } else {
-    target.x = -std::sin(radians(setpoint->attitude.pitch));
-    target.y = -std::sin(radians(setpoint->attitude.roll));
-    // Level-out after a timeout keeps z but drops the acceleration feed-forward.
-    if (setpoint->mode.z == modeAbs) {
-      target.z = mass * kGravity + kp_z * r_error.z + kd_z * v_error.z + ki_z * i_err_z;
-    } else {
-      target.z = 1;
-    }
-  }
-
   float desired_yaw = 0;  // deg
   if (setpoint->mode.yaw == modeVelocity) {
     desired_yaw = state->attitude.yaw + setpoint->attitudeRate.yaw * kDt;
@@ -61,24 +43,53 @@ void ControllerMellinger::update(control_t* control, setpoint_t* setpoint,
     desired_yaw = setpoint->attitude.yaw;
   } else if (setpoint->mode.quat == modeAbs) {
     const auto& sq = setpoint->attitudeQuaternion;
-    desired_yaw = degrees(quat_to_rpy(sq.x, sq.y, sq.z, sq.w).z);
+    desired_yaw = degrees(quat2rpy({sq.x, sq.y, sq.z, sq.w}).z);
   }
 
-  // Body rotation R (columns: body axes in the world).
-  const float x = state->attitudeQuaternion.x, y = state->attitudeQuaternion.y,
-              z = state->attitudeQuaternion.z, w = state->attitudeQuaternion.w;
-  const float R[3][3] = {
-      {1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)},
-      {2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)},
-      {2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)},
-  };
-  const Vec3 z_axis{R[0][2], R[1][2], R[2][2]};
-  const float current_thrust = dot(target, z_axis);
+  // The body rotation (columns: the body axes in the world) and its z axis.
+  const Quat q{state->attitudeQuaternion.x, state->attitudeQuaternion.y,
+               state->attitudeQuaternion.z, state->attitudeQuaternion.w};
+  const Mat33 R = quat2rotmat(q);
+  const Vec3 z_axis = mcolumn(R, 2);
 
-  const Vec3 zd = normalized(target);
-  const Vec3 xc{std::cos(radians(desired_yaw)), std::sin(radians(desired_yaw)), 0};
-  const Vec3 yd = normalized(cross(zd, xc));
-  const Vec3 xd = cross(yd, zd);
+  // The desired axes: a unit vector divided as math3d's vnormalize (no zero check).
+  auto unit = [](Vec3 v) { return (1.0f / norm(v)) * v; };
+  // The body x axis of a yaw (deg) on a desired z axis.
+  Vec3 xd, yd, zd;
+  auto axes_from_yaw = [&](float yaw_deg) {
+    const Vec3 xc{std::cos(radians(yaw_deg)), std::sin(radians(yaw_deg)), 0};
+    yd = unit(cross(zd, xc));
+    xd = cross(yd, zd);
+  };
+  float current_thrust = 0;  // N along the body z axis
+  if (setpoint->mode.x == modeAbs) {
+    // Full state: the force of the position PID with the acceleration feed-forward.
+    const Vec3 target{
+        mass * setpoint->acceleration.x + kp_xy * r_error.x + kd_xy * v_error.x + ki_xy * i_err_x,
+        mass * setpoint->acceleration.y + kp_xy * r_error.y + kd_xy * v_error.y + ki_xy * i_err_y,
+        mass * (setpoint->acceleration.z + kGravity) + kp_z * r_error.z + kd_z * v_error.z +
+            ki_z * i_err_z};
+    current_thrust = dot(target, z_axis);
+    zd = unit(target);
+    axes_from_yaw(desired_yaw);
+  } else if (setpoint->mode.pitch == modeAbs && setpoint->mode.roll == modeAbs &&
+             setpoint->mode.z == modeDisable) {
+    // Manual flight: the desired rotation is the setpoint's roll, pitch (legacy sign) and
+    // yaw; the thrust is the setpoint's.
+    const Mat33 Rc =
+        quat2rotmat(rpy2quat({radians(setpoint->attitude.roll), -radians(setpoint->attitude.pitch),
+                              radians(desired_yaw)}));
+    xd = mcolumn(Rc, 0);
+    yd = mcolumn(Rc, 1);
+    zd = mcolumn(Rc, 2);
+  } else {
+    // Any other combination (velocity, altitude-hold, rate setpoints): level hover at the
+    // setpoint's z, heading kept at the current yaw.
+    const Vec3 target{0, 0, mass * kGravity + kp_z * r_error.z + kd_z * v_error.z + ki_z * i_err_z};
+    zd = unit(target);
+    axes_from_yaw(state->attitude.yaw);
+    current_thrust = dot(target, z_axis);
+  }
   zdx = zd.x, zdy = zd.y, zdz = zd.z;
   const float Rd[3][3] = {{xd.x, yd.x, zd.x}, {xd.y, yd.y, zd.y}, {xd.z, yd.z, zd.z}};
 
@@ -88,8 +99,8 @@ void ControllerMellinger::update(control_t* control, setpoint_t* setpoint,
     for (int j = 0; j < 3; ++j) {
       float a = 0, b = 0;
       for (int k = 0; k < 3; ++k) {
-        a += Rd[k][i] * R[k][j];
-        b += R[k][i] * Rd[k][j];
+        a += Rd[k][i] * R.m[k][j];
+        b += R.m[k][i] * Rd[k][j];
       }
       E[i][j] = a - b;
     }
@@ -105,17 +116,15 @@ void ControllerMellinger::update(control_t* control, setpoint_t* setpoint,
   const float sp_pitch = radians(setpoint->attitudeRate.pitch);
   const Vec3 ew{sp_roll - rate_roll, -sp_pitch - rate_pitch,
                 radians(setpoint->attitudeRate.yaw) - rate_yaw};
-  float err_d_roll = 0, err_d_pitch = 0;
-  if (have_prev_) {
-    err_d_roll = ((sp_roll - prev_setpoint_omega_roll_) - (rate_roll - prev_omega_roll_)) / kDt;
-    err_d_pitch =
-        (-(sp_pitch - prev_setpoint_omega_pitch_) - (rate_pitch - prev_omega_pitch_)) / kDt;
-  }
+  // The D term against the previous run (0 before the first: no warm-up tick).
+  const float err_d_roll =
+      ((sp_roll - prev_setpoint_omega_roll_) - (rate_roll - prev_omega_roll_)) / kDt;
+  const float err_d_pitch =
+      (-(sp_pitch - prev_setpoint_omega_pitch_) - (rate_pitch - prev_omega_pitch_)) / kDt;
   prev_omega_roll_ = rate_roll;
   prev_omega_pitch_ = rate_pitch;
   prev_setpoint_omega_roll_ = sp_roll;
   prev_setpoint_omega_pitch_ = sp_pitch;
-  have_prev_ = true;
 
   i_error_m_x_ = constrain(i_error_m_x_ - eR.x * kDt, -i_range_m_xy, i_range_m_xy);
   i_error_m_y_ = constrain(i_error_m_y_ - eR.y * kDt, -i_range_m_xy, i_range_m_xy);

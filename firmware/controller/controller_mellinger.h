@@ -1,5 +1,8 @@
 // The Mellinger controller (controller_mellinger.c): geometric tracking on SO(3), all at
-// 500 Hz, from position/velocity/acceleration setpoints to legacy commands.
+// 500 Hz, to legacy commands. Position setpoints (mode.x absolute) fly the full state;
+// roll and pitch absolute with the thrust given (manual flight) fly that attitude; any
+// other combination hovers level at the setpoint's z with the current heading (velocity,
+// altitude-hold and rate setpoints: the real controller follows none of them).
 #pragma once
 
 #include "firmware/controller/controller.h"
@@ -38,7 +41,6 @@ class ControllerMellinger final : public Controller {
   float i_error_m_x_ = 0, i_error_m_y_ = 0, i_error_m_z_ = 0;
   float prev_omega_roll_ = 0, prev_omega_pitch_ = 0;
   float prev_setpoint_omega_roll_ = 0, prev_setpoint_omega_pitch_ = 0;
-  bool have_prev_ = false;
 };
 
 }  // namespace crazysim::fw

@@ -97,6 +97,7 @@ bool walk(const void* start, const void* stop, const char* table, std::vector<To
     TocEntry t;
     t.group = group;
     t.name = x.name;
+    t.address = x.address;
     describe(x, &t);
     out->push_back(std::move(t));
   }

@@ -18,6 +18,8 @@ struct TocEntry {
                                    // (params); uint8 ... float, fp16 (logs)
   std::vector<std::string> flags;  // params: core, ro, persistent; logs: core, by-function
   std::uint16_t raw_type = 0;      // params: type | extended_type << 8; logs: type
+  void* address = nullptr;         // the variable in the loaded module (the entry's address;
+                                   // for a by-function log, its function)
   std::string full_name() const { return group + "." + name; }
   std::string flags_text() const;  // "core,ro", or "-" without flags
 };
