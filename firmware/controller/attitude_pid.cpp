@@ -39,6 +39,8 @@ AttitudePid::AttitudePid() {
 }
 
 void AttitudePid::init() {
+  if (initialised_) return;
+  initialised_ = true;
   auto reinit = [](PidObject& p, float cutoff, bool filt) {
     const float kp = p.kp, ki = p.ki, kd = p.kd, kff = p.kff, il = p.iLimit;
     pid_init(p, 0, kp, ki, kd, kff, kDt, kAttitudeRateHz, cutoff, filt);
@@ -50,7 +52,6 @@ void AttitudePid::init() {
   reinit(pidRoll, attFiltCutoff, attFiltEnable);
   reinit(pidPitch, attFiltCutoff, attFiltEnable);
   reinit(pidYaw, attFiltCutoff, attFiltEnable);
-  rollOutput_ = pitchOutput_ = yawOutput_ = 0;
 }
 
 void AttitudePid::correct_attitude(float roll_actual, float pitch_actual, float yaw_actual,

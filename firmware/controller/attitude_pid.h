@@ -12,7 +12,8 @@ class Registry;
 class AttitudePid {
  public:
   AttitudePid();
-  // (Re)initialises the six PIDs from the current gains, dt = 1/500 s.
+  // Initialises the six PIDs from the current gains, dt = 1/500 s, once: later calls (a
+  // controller switched in again) change nothing, as attitudeControllerInit's isInit.
   void init();
   // Attitude error (deg) -> desired rates (deg/s).
   void correct_attitude(float roll_actual, float pitch_actual, float yaw_actual, float roll_desired,
@@ -39,6 +40,7 @@ class AttitudePid {
   float omxFiltCutoff = 30.0f, omyFiltCutoff = 30.0f, omzFiltCutoff = 30.0f;  // Hz
 
  private:
+  bool initialised_ = false;
   std::int16_t rollOutput_ = 0, pitchOutput_ = 0, yawOutput_ = 0;
 };
 

@@ -15,27 +15,32 @@ bool same_mode(const decltype(setpoint_t::mode)& a, const decltype(setpoint_t::m
 }
 }  // namespace
 
+// controllerPidInit: the attitude loops are initialised once (later calls change nothing),
+// the position loops afresh; the targets and the last setpoint mode are kept.
 void ControllerPid::init() {
   attitude.init();
   position.init();
-  attitudeDesired = {};
-  rateDesired = {};
-  actuatorThrust = 0;
-  last_mode_ = {};
+}
+
+// controllerPidReinitialize: every loop restarted from the state, the position loops' D
+// filters too, the roll and pitch targets at the current attitude (the yaw target is left).
+void ControllerPid::reinitialize(const state_t* state) {
+  position.reset_all(state->position.x, state->position.y, state->position.z);
+  position.reset_filters();
+  attitude.reset_all(state->attitude.roll, state->attitude.pitch, state->attitude.yaw);
+  attitudeDesired.roll = state->attitude.roll;
+  attitudeDesired.pitch = state->attitude.pitch;
 }
 
 void ControllerPid::update(control_t* control, setpoint_t* setpoint, const sensorData_t* sensors,
                            const state_t* state, std::uint32_t tick) {
   control->controlMode = controlModeLegacy;
 
-  // A change of setpoint mode starts the loops afresh from the current attitude, so no
-  // integral built up under one mode kicks the next one (desired yaw is left alone).
+  // A change of setpoint mode (the first setpoint included) starts the loops afresh from
+  // the state, so no integral built up under one mode kicks the next one.
   if (!same_mode(setpoint->mode, last_mode_)) {
-    attitude.reset_all(state->attitude.roll, state->attitude.pitch, state->attitude.yaw);
-    position.reset_all(state->position.x, state->position.y, state->position.z);
-    attitudeDesired.roll = state->attitude.roll;
-    attitudeDesired.pitch = state->attitude.pitch;
     last_mode_ = setpoint->mode;
+    reinitialize(state);
   }
 
   if (rate_do_execute(kAttitudeRateHz, tick)) {
@@ -75,16 +80,10 @@ void ControllerPid::update(control_t* control, setpoint_t* setpoint, const senso
                               attitudeDesired.roll, attitudeDesired.pitch, attitudeDesired.yaw,
                               &rateDesired.roll, &rateDesired.pitch, &rateDesired.yaw);
 
-    // Rate mode on roll/pitch: the setpoint's rate replaces the attitude loop, whose
-    // integral is kept clear for when level mode comes back.
-    if (setpoint->mode.roll == modeVelocity) {
-      rateDesired.roll = setpoint->attitudeRate.roll;
-      attitude.reset_roll_attitude(state->attitude.roll);
-    }
-    if (setpoint->mode.pitch == modeVelocity) {
-      rateDesired.pitch = setpoint->attitudeRate.pitch;
-      attitude.reset_pitch_attitude(state->attitude.pitch);
-    }
+    // Rate mode on roll/pitch: the setpoint's rate replaces the attitude loop's output (the
+    // loop itself ran and integrated, as there).
+    if (setpoint->mode.roll == modeVelocity) rateDesired.roll = setpoint->attitudeRate.roll;
+    if (setpoint->mode.pitch == modeVelocity) rateDesired.pitch = setpoint->attitudeRate.pitch;
 
     // Legacy frame: the pitch rate is measured with the sign of -gyro.y.
     attitude.correct_rate(sensors->gyro.x, -sensors->gyro.y, sensors->gyro.z, rateDesired.roll,
@@ -109,8 +108,11 @@ void ControllerPid::update(control_t* control, setpoint_t* setpoint, const senso
     control->roll = 0;
     control->pitch = 0;
     control->yaw = 0;
-    attitude.reset_all(state->attitude.roll, state->attitude.pitch, state->attitude.yaw);
-    position.reset_all(state->position.x, state->position.y, state->position.z);
+    cmd_thrust = control->thrust;
+    cmd_roll = control->roll;
+    cmd_pitch = control->pitch;
+    cmd_yaw = control->yaw;
+    reinitialize(state);
     // Rate-controlled yaw starts from the current heading.
     attitudeDesired.yaw = state->attitude.yaw;
   }

@@ -32,6 +32,7 @@ class ControllerPid final : public Controller {
   float accelz = 0;                          // g
 
  private:
+  void reinitialize(const state_t* state);
   decltype(setpoint_t::mode) last_mode_{};
 };
 

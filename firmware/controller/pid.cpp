@@ -29,7 +29,11 @@ void pid_reset(PidObject& pid, float actual) {
   pid.prevMeasured = actual;
   pid.integ = 0;
   pid.deriv = 0;
-  pid.dFilter.reset();
+}
+
+void pid_filter_reset(PidObject& pid, float sample_hz, float cutoff_hz, bool enable_d_filter) {
+  pid.enableDFilter = enable_d_filter;
+  if (enable_d_filter) pid.dFilter.init(sample_hz, cutoff_hz);
 }
 
 float pid_update_with_error(PidObject& pid, float error, float measured, bool is_yaw_angle) {

@@ -27,8 +27,12 @@ struct PidObject {
 // Sets gains, dt and the D filter; clears the state.
 void pid_init(PidObject& pid, float desired, float kp, float ki, float kd, float kff, float dt,
               float sample_hz, float cutoff_hz, bool enable_d_filter);
-// Clears error, integral and derivative; remembers `actual` as the last measurement.
+// Clears error, integral and derivative; remembers `actual` as the last measurement. The
+// D filter keeps its history (pidReset).
 void pid_reset(PidObject& pid, float actual);
+// filterReset: the D filter switched on or off and, when on, set up afresh (its history
+// cleared) for `cutoff_hz` at `sample_hz`.
+void pid_filter_reset(PidObject& pid, float sample_hz, float cutoff_hz, bool enable_d_filter);
 // One update: error = desired - measured (wrapped to +-180 for a yaw angle).
 float pid_update(PidObject& pid, float measured, bool is_yaw_angle);
 // As pid_update, but with an error set by the caller (pidSetError).

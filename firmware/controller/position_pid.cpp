@@ -37,7 +37,7 @@ PositionPid::PositionPid() {
 
 void PositionPid::init() {
   auto reinit = [](PidObject& p, float cutoff, bool filt) {
-    pid_init(p, 0, p.kp, p.ki, p.kd, p.kff, kDt, kPositionRateHz, cutoff, filt);
+    pid_init(p, p.desired, p.kp, p.ki, p.kd, p.kff, kDt, kPositionRateHz, cutoff, filt);
   };
   reinit(pidX, posFiltCutoff, posFiltEnable);
   reinit(pidY, posFiltCutoff, posFiltEnable);
@@ -54,14 +54,20 @@ void PositionPid::init() {
   pidVZ.outputLimit = 65535.0f / 2.0f / thrustScale;
 }
 
-void PositionPid::position_controller(float* thrust, attitude_t* attitude, setpoint_t* setpoint,
-                                      const state_t* state) {
+// The yaw's cosine and sine as position_controller_pid.c takes them (yaw * pi / 180, in
+// that order: not radians()' yaw * (pi / 180), which rounds differently).
+namespace {
+float yaw_rad(float yaw_deg) { return yaw_deg * kPi / 180.0f; }
+}  // namespace
+
+void PositionPid::position_controller(float* thrust, attitude_t* attitude,
+                                      const setpoint_t* setpoint, const state_t* state) {
   pidX.outputLimit = xVelMax * velMaxOverhead;
   pidY.outputLimit = yVelMax * velMaxOverhead;
   pidZ.outputLimit = std::fmax(zVelMax, 0.5f) * velMaxOverhead;
 
-  const float cosyaw = std::cos(radians(state->attitude.yaw));
-  const float sinyaw = std::sin(radians(state->attitude.yaw));
+  const float cosyaw = std::cos(yaw_rad(state->attitude.yaw));
+  const float sinyaw = std::sin(yaw_rad(state->attitude.yaw));
 
   const float setp_body_x = setpoint->position.x * cosyaw + setpoint->position.y * sinyaw;
   const float setp_body_y = -setpoint->position.x * sinyaw + setpoint->position.y * cosyaw;
@@ -71,44 +77,41 @@ void PositionPid::position_controller(float* thrust, attitude_t* attitude, setpo
   const float globalvx = setpoint->velocity.x;
   const float globalvy = setpoint->velocity.y;
 
+  Axis3f velocity{setpoint->velocity.x, setpoint->velocity.y, setpoint->velocity.z};
   if (setpoint->mode.x == modeAbs) {
-    setpoint->velocity.x = run_pid(bodyX, pidX, setp_body_x);
+    velocity.x = run_pid(bodyX, pidX, setp_body_x);
   } else if (!setpoint->velocity_body) {
-    setpoint->velocity.x = globalvx * cosyaw + globalvy * sinyaw;
+    velocity.x = globalvx * cosyaw + globalvy * sinyaw;
   }
   if (setpoint->mode.y == modeAbs) {
-    setpoint->velocity.y = run_pid(bodyY, pidY, setp_body_y);
+    velocity.y = run_pid(bodyY, pidY, setp_body_y);
   } else if (!setpoint->velocity_body) {
-    setpoint->velocity.y = globalvy * cosyaw - globalvx * sinyaw;
+    velocity.y = globalvy * cosyaw - globalvx * sinyaw;
   }
   if (setpoint->mode.z == modeAbs) {
-    setpoint->velocity.z = run_pid(state->position.z, pidZ, setpoint->position.z);
+    velocity.z = run_pid(state->position.z, pidZ, setpoint->position.z);
   }
-  velocity_controller(thrust, attitude, setpoint, state);
+  velocity_controller(thrust, attitude, &velocity, state);
 }
 
 void PositionPid::velocity_controller(float* thrust, attitude_t* attitude,
-                                      const setpoint_t* setpoint, const state_t* state) {
+                                      const Axis3f* setpoint_velocity, const state_t* state) {
   pidVX.outputLimit = pLimit * rpLimitOverhead;
   pidVY.outputLimit = rLimit * rpLimitOverhead;
   pidVZ.outputLimit = 65535.0f / 2.0f / thrustScale;
 
-  const float cosyaw = std::cos(radians(state->attitude.yaw));
-  const float sinyaw = std::sin(radians(state->attitude.yaw));
+  const float cosyaw = std::cos(yaw_rad(state->attitude.yaw));
+  const float sinyaw = std::sin(yaw_rad(state->attitude.yaw));
   bodyVX = state->velocity.x * cosyaw + state->velocity.y * sinyaw;
   bodyVY = -state->velocity.x * sinyaw + state->velocity.y * cosyaw;
 
-  targetVX = setpoint->velocity.x;
-  targetVY = setpoint->velocity.y;
-  targetVZ = setpoint->velocity.z;
-
   // Legacy pitch sign: a positive body-x velocity error asks for nose down = negative pitch.
-  attitude->pitch = -run_pid(bodyVX, pidVX, setpoint->velocity.x);
-  attitude->roll = -run_pid(bodyVY, pidVY, setpoint->velocity.y);
+  attitude->pitch = -run_pid(bodyVX, pidVX, setpoint_velocity->x);
+  attitude->roll = -run_pid(bodyVY, pidVY, setpoint_velocity->y);
   attitude->roll = constrain(attitude->roll, -rLimit, rLimit);
   attitude->pitch = constrain(attitude->pitch, -pLimit, pLimit);
 
-  const float thrust_raw = run_pid(state->velocity.z, pidVZ, setpoint->velocity.z);
+  const float thrust_raw = run_pid(state->velocity.z, pidVZ, setpoint_velocity->z);
   *thrust = thrust_raw * thrustScale + thrustBase;
   if (*thrust < thrustMin) *thrust = thrustMin;
   *thrust = constrain(*thrust, 0.0f, 65535.0f);
@@ -121,6 +124,15 @@ void PositionPid::reset_all(float x_actual, float y_actual, float z_actual) {
   pid_reset(pidVX, 0);
   pid_reset(pidVY, 0);
   pid_reset(pidVZ, 0);
+}
+
+void PositionPid::reset_filters() {
+  pid_filter_reset(pidX, kPositionRateHz, posFiltCutoff, posFiltEnable);
+  pid_filter_reset(pidY, kPositionRateHz, posFiltCutoff, posFiltEnable);
+  pid_filter_reset(pidZ, kPositionRateHz, posZFiltCutoff, posFiltEnable);
+  pid_filter_reset(pidVX, kPositionRateHz, velFiltCutoff, velFiltEnable);
+  pid_filter_reset(pidVY, kPositionRateHz, velFiltCutoff, velFiltEnable);
+  pid_filter_reset(pidVZ, kPositionRateHz, velZFiltCutoff, velFiltEnable);
 }
 
 void PositionPid::register_params(Registry& r) {
@@ -171,11 +183,11 @@ void PositionPid::register_params(Registry& r) {
       r.log_float("posCtl", name.c_str(), out[k]);
     }
   }
-  r.log_float(g, "targetVX", &targetVX);
-  r.log_float(g, "targetVY", &targetVY);
-  r.log_float(g, "targetVZ", &targetVZ);
-  // The position loops' targets as the real ones log them: the PIDs' desired values, so x
-  // and y in the yaw-aligned body frame, and held while an axis is not in position mode.
+  // The loops' targets as the real ones log them: the PIDs' desired values, so x and y in
+  // the yaw-aligned body frame, and held while an axis is not in position mode.
+  r.log_float(g, "targetVX", &pidVX.desired);
+  r.log_float(g, "targetVY", &pidVY.desired);
+  r.log_float(g, "targetVZ", &pidVZ.desired);
   r.log_float(g, "targetX", &pidX.desired);
   r.log_float(g, "targetY", &pidY.desired);
   r.log_float(g, "targetZ", &pidZ.desired);

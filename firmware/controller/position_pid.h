@@ -14,14 +14,19 @@ class Registry;
 class PositionPid {
  public:
   PositionPid();
-  // (Re)initialises the six PIDs from the current gains, dt = 1/100 s, D filter 20 Hz.
+  // (Re)initialises the six PIDs from the current gains, dt = 1/100 s, D filter 20 Hz,
+  // each keeping its desired value (positionControllerInit).
   void init();
-  // Position -> velocity setpoint (written into `setpoint`) -> attitude and thrust.
-  void position_controller(float* thrust, attitude_t* attitude, setpoint_t* setpoint,
+  // Position -> velocity (a local: the setpoint is the caller's, as ctrltarget.* logs it)
+  // -> attitude and thrust.
+  void position_controller(float* thrust, attitude_t* attitude, const setpoint_t* setpoint,
                            const state_t* state);
-  void velocity_controller(float* thrust, attitude_t* attitude, const setpoint_t* setpoint,
+  void velocity_controller(float* thrust, attitude_t* attitude, const Axis3f* setpoint_velocity,
                            const state_t* state);
+  // positionControllerResetAllPID: the six PIDs' state (their D filters keep theirs).
   void reset_all(float x_actual, float y_actual, float z_actual);
+  // positionControllerResetAllfilters: the six D filters set up afresh.
+  void reset_filters();
 
   void register_params(Registry& r);
 
@@ -38,8 +43,6 @@ class PositionPid {
   float posFiltCutoff = 20.0f, velFiltCutoff = 20.0f;  // Hz
   float posZFiltCutoff = 20.0f, velZFiltCutoff = 20.0f;
 
-  // Logged velocity targets (posCtl.targetV*; the position targets are the PIDs' desired).
-  float targetVX = 0, targetVY = 0, targetVZ = 0;
   // The state in the yaw-aligned body frame the x/y loops run in (posCtl.body*): position
   // (m) from the position loop, velocity (m/s) from the velocity loop.
   float bodyX = 0, bodyY = 0, bodyVX = 0, bodyVY = 0;

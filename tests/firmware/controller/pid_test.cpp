@@ -119,7 +119,8 @@ TEST(PositionPidLoop, TiltLimitedTo20DegAndThrustToMinimum) {
   EXPECT_FLOAT_EQ(att.pitch, -20.0f);  // legacy sign: nose down for +x
   EXPECT_FLOAT_EQ(att.roll, 0.0f);
   EXPECT_FLOAT_EQ(thrust, 20000.0f);
-  EXPECT_NEAR(sp.velocity.x, 1.1f, 1e-6);  // position loop output limit
+  EXPECT_NEAR(pos.pidVX.desired, 1.1f, 1e-6);  // position loop output limit (posCtl.targetVX)
+  EXPECT_EQ(sp.velocity.x, 0.0f);              // the setpoint is the caller's
 }
 
 TEST(PositionPidLoop, HoverThrustIsThrustBaseAtZeroError) {
