@@ -44,7 +44,9 @@ std::int32_t BatteryCompensation::compensate(std::int32_t pwm, float vbat_v) con
   const float thrust = static_cast<float>(pwm) / 65535.0f * static_cast<float>(props_.thrust_max_n);
   if (!(thrust >= static_cast<float>(props_.thrust_min_n))) return 0;  // also NaN
   const float v_motor = motor_voltage_for_thrust(thrust);
-  return static_cast<std::int32_t>(65535.0f * v_motor / vbat_v);
+  // UINT16_MAX * (motor voltage / supply voltage), in that order, truncated as the real
+  // caller's conversion to uint32_t.
+  return static_cast<std::int32_t>(65535.0f * (v_motor / vbat_v));
 }
 
 void BatteryCompensation::apply(const motors_thrust_uncapped_t& in, float vbat_v,

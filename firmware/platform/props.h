@@ -18,15 +18,44 @@ struct PropTable {
 };
 
 // The table of a propeller setup.
+// The coefficients, THRUST_MIN, THRUST_MAX and THRUST2TORQUE of platform_defaults_cf2.h
+// (the battery-compensated build) as the real build reads them: float literals, so
+// static_cast<float> of these doubles gives the real firmware's floats exactly
+// (tests/firmware/differential/battery_compensation_test.cpp reads them from the vendored
+// release).
 constexpr PropTable prop_table(Propellers p) {
   switch (p) {
     case Propellers::Legacy:
-      return {-0.014831, 0.047245, -0.018474, 0.0059609, 0.012818, 0.12, 0.0073509, 0.029, 0.046};
+      return {-0.014830744918356092,
+              0.04724465241828281,
+              -0.01847364358025878,
+              0.005960923942142,
+              0.012817578393224994,
+              0.12,
+              0.007350862856566459,
+              0.029,
+              0.046};
     case Propellers::ThrustUpgrade:
-      return {0.0067281, 0.010116, 0.010263, 0.0028359, 0.019226, 0.18, 0.0051649, 0.0325, 0.046};
+      return {0.006728127583707208,
+              0.01011557616217668,
+              0.010263198062061085,
+              0.0028358638322392503,
+              0.01922636758983749,
+              0.18,
+              0.0051648627905205285,
+              0.0325,
+              0.046};
     case Propellers::Cf21Plus:
     default:
-      return {-0.024765, 0.065238, -0.026793, 0.0067768, 0.012818, 0.12, 0.0069929, 0.029, 0.046};
+      return {-0.02476537915958403,
+              0.06523793527519485,
+              -0.026792504967750107,
+              0.006776789303971145,
+              0.012817578393224994,
+              0.12,
+              0.0069928948992470565,
+              0.029,
+              0.046};
   }
 }
 

@@ -56,11 +56,17 @@ TEST(CubeRoot, WithinAnUlpOfLibm) {
 
 TEST(PropTables, SpecValues) {
   const PropTable t = prop_table(Propellers::Cf21Plus);
-  EXPECT_DOUBLE_EQ(t.c0, -0.024765);
-  EXPECT_DOUBLE_EQ(t.c3, 0.0067768);
+  // platform_defaults_cf2.h's float literals (the vendored release is compared in
+  // tests/firmware/differential/battery_compensation_test.cpp).
+  EXPECT_EQ(static_cast<float>(t.c0), -0.02476537915958403f);
+  EXPECT_EQ(static_cast<float>(t.c3), 0.006776789303971145f);
+  EXPECT_EQ(static_cast<float>(t.thrust_min_n), 0.012817578393224994f);
   EXPECT_DOUBLE_EQ(t.thrust_max_n, 0.12);
   EXPECT_DOUBLE_EQ(prop_table(Propellers::ThrustUpgrade).thrust_max_n, 0.18);
-  EXPECT_DOUBLE_EQ(prop_table(Propellers::Legacy).thrust2torque_m, 0.0073509);
+  EXPECT_EQ(static_cast<float>(prop_table(Propellers::ThrustUpgrade).thrust_min_n),
+            0.01922636758983749f);
+  EXPECT_EQ(static_cast<float>(prop_table(Propellers::Legacy).thrust2torque_m),
+            0.007350862856566459f);
 }
 
 }  // namespace
