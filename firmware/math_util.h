@@ -29,6 +29,21 @@ inline float wrap_pi(float a) {
   return r - kPi;
 }
 
+// math3d.h's normalize_radians: the angle moved into [-pi, pi] by a truncated fmod around
+// the pi of its own sign (the planner's yaws; not wrap_pi's arithmetic).
+inline float normalize_radians(float a) {
+  const float signed_pi = std::copysign(kPi, a);
+  return std::fmod(a + signed_pi, 2 * kPi) - signed_pi;
+}
+
+// math3d.h's shortest_signed_angle_radians: goal - start moved into [-pi, pi) by a floored
+// modulo.
+inline float shortest_signed_angle_radians(float start, float goal) {
+  const float x = goal - start + kPi;
+  const float n = 2 * kPi;
+  return x - std::floor(x / n) * n - kPi;
+}
+
 struct Vec3 {
   float x = 0, y = 0, z = 0;
 };

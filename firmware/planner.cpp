@@ -58,7 +58,10 @@ int Planner::plan_vertical(Vec3 curr_pos, float curr_yaw, float height, float ya
     return 1;
   Vec3 hover = curr_pos;
   hover.z = height;
-  const float goal_yaw = curr_yaw + wrap_pi(yaw - curr_yaw);
+  // Both yaws normalised first; the piece starts at the normalised one (plan_takeoff_or_landing).
+  yaw = normalize_radians(yaw);
+  curr_yaw = normalize_radians(curr_yaw);
+  const float goal_yaw = curr_yaw + shortest_signed_angle_radians(curr_yaw, yaw);
   plan_7th_order_no_jerk(&piece_, duration, curr_pos, curr_yaw, {}, 0, {}, hover, goal_yaw, {}, 0,
                          {});
   planned_ = {};
@@ -79,15 +82,21 @@ int Planner::go_to_from(const TrajEval& curr, bool relative, bool linear, Vec3 h
     hover_pos = hover_pos + curr.pos;
     hover_yaw += curr.yaw;
   }
-  const float goal_yaw = curr.yaw + wrap_pi(hover_yaw - curr.yaw);
+  // The shortest turn between the normalised yaws, from the normalised current one.
+  const float curr_yaw = normalize_radians(curr.yaw);
+  hover_yaw = normalize_radians(hover_yaw);
+  const float delta_yaw = shortest_signed_angle_radians(curr_yaw, hover_yaw);
+  const float goal_yaw = curr_yaw + delta_yaw;
   if (linear) {
     // Same constant velocity at both ends: a straight line at even speed.
     const Vec3 vel = (1.0f / duration) * (hover_pos - curr.pos);
-    const float dyaw = (goal_yaw - curr.yaw) / duration;
-    plan_7th_order_no_jerk(&piece_, duration, curr.pos, curr.yaw, vel, dyaw, {}, hover_pos,
-                           goal_yaw, vel, dyaw, {});
+    const float omz = delta_yaw / duration;
+    plan_7th_order_no_jerk(&piece_, duration, curr.pos, curr_yaw, vel, omz, {}, hover_pos, goal_yaw,
+                           vel, omz, {});
   } else {
-    plan_7th_order_no_jerk(&piece_, duration, curr.pos, curr.yaw, curr.vel, curr.dyaw, curr.acc,
+    // From the goal's body yaw rate omega.z (z_body.z * dyaw), as plan_go_to_from: on a
+    // tilted goal less than the yaw's own rate.
+    plan_7th_order_no_jerk(&piece_, duration, curr.pos, curr_yaw, curr.vel, curr.omega.z, curr.acc,
                            hover_pos, goal_yaw, {}, 0, {});
   }
   planned_ = {};

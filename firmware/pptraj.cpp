@@ -88,7 +88,7 @@ namespace {
 // by the (wrapped) yaw shift, the yaw shifted, then the position shifted. The jerk and the
 // body rates stay as evaluated (the real one leaves them so).
 void transform(TrajEval* ev, Vec3 shift, float rotation) {
-  const float r = wrap_pi(rotation);
+  const float r = normalize_radians(rotation);
   if (r != 0.0f) {
     const float c = std::cos(r), s = std::sin(r);
     auto rot = [c, s](Vec3 v) { return Vec3{c * v.x - s * v.y, s * v.x + c * v.y, v.z}; };
