@@ -6,40 +6,62 @@ namespace crazysim::fw {
 
 namespace {
 
-// Value and the first three derivatives of a polynomial (constant first) at t.
-void poly_eval(const float* c, float t, float* out /* [4] */) {
-  float v = 0, d1 = 0, d2 = 0, d3 = 0;
-  for (int i = kPpCoeffs - 1; i >= 0; --i) {
-    d3 = d3 * t + d2;
-    d2 = d2 * t + d1;
-    d1 = d1 * t + v;
-    v = v * t + c[i];
-  }
-  out[0] = v;
-  out[1] = d1;
-  out[2] = 2.0f * d2;
-  out[3] = 6.0f * d3;
+// A polynomial (constant first) at t by Horner's rule, from a zero start (polyval).
+float horner(const float* c, float t) {
+  float x = 0.0f;
+  for (int i = kPpCoeffs - 1; i >= 0; --i) x = x * t + c[i];
+  return x;
 }
 
-// Coefficients 4..7 of a no-jerk 7th-order segment (c0..c3 fixed by the start).
-void solve_axis(float* c, float T, float p0, float v0, float a0, float p1, float v1, float a1) {
-  c[0] = p0;
-  c[1] = v0;
-  c[2] = a0 / 2.0f;
-  c[3] = 0.0f;
-  // Scaled unknowns d_k = c_k T^k solve a constant 4x4 system (end p, v, a, jerk 0).
-  const float P = p1 - p0 - v0 * T - a0 * T * T / 2.0f;
-  const float V = (v1 - v0 - a0 * T) * T;
-  const float A = (a1 - a0) * T * T;
-  const float d4 = 35.0f * P - 15.0f * V + 2.5f * A;
-  const float d5 = -84.0f * P + 39.0f * V - 7.0f * A;
-  const float d6 = 70.0f * P - 34.0f * V + 6.5f * A;
-  const float d7 = -20.0f * P + 10.0f * V - 2.0f * A;
-  const float T2 = T * T, T4 = T2 * T2;
-  c[4] = d4 / T4;
-  c[5] = d5 / (T4 * T);
-  c[6] = d6 / (T4 * T2);
-  c[7] = d7 / (T4 * T2 * T);
+// The derivative in place: c_{i-1} = i c_i (polyder).
+void differentiate(float* c) {
+  for (int i = 1; i < kPpCoeffs; ++i) c[i - 1] = static_cast<float>(i) * c[i];
+  c[kPpCoeffs - 1] = 0.0f;
+}
+
+// One axis of a no-jerk 7th-order segment over T from (x0, dx0, ddx0, jerk 0) to (xf, dxf,
+// ddxf, jerk 0): the closed-form coefficients, grouped as pptraj.c's poly7_nojerk groups
+// them so that the floats come out the same. T <= 0 holds the end state.
+void solve_axis(float* c, float T, float x0, float dx0, float ddx0, float xf, float dxf,
+                float ddxf) {
+  for (int i = 0; i < kPpCoeffs; ++i) c[i] = 0.0f;
+  if (T <= 0.0f) {
+    c[0] = xf;
+    c[1] = dxf;
+    c[2] = ddxf / 2;
+    return;
+  }
+  float Tn[8];
+  Tn[1] = T;
+  for (int i = 2; i < 8; ++i) Tn[i] = Tn[i - 1] * T;
+  const float T2 = Tn[2];
+  c[0] = x0;
+  c[1] = dx0;
+  c[2] = ddx0 / 2;
+  // The end conditions' weights per coefficient: x0 (and -xf), T dx0, T dxf, T^2 ddx0,
+  // T^2 ddxf, then the sign and the divisor's factor of T^k.
+  const float s4 = 14 * x0 - 14 * xf + 8 * T * dx0 + 6 * T * dxf + 2 * T2 * ddx0 - T2 * ddxf;
+  const float s5 = 84 * x0 - 84 * xf + 45 * T * dx0 + 39 * T * dxf + 10 * T2 * ddx0 - 7 * T2 * ddxf;
+  const float s6 =
+      140 * x0 - 140 * xf + 72 * T * dx0 + 68 * T * dxf + 15 * T2 * ddx0 - 13 * T2 * ddxf;
+  const float s7 = 10 * x0 - 10 * xf + 5 * T * dx0 + 5 * T * dxf + T2 * ddx0 - T2 * ddxf;
+  c[4] = -(5 * s4) / (2 * Tn[4]);
+  c[5] = s5 / Tn[5];
+  c[6] = -s6 / (2 * Tn[6]);
+  c[7] = (2 * s7) / Tn[7];
+}
+
+// polystretchtime: the coefficients of p(t / s), so that the piece lasts s times longer.
+void stretch(Poly4d* piece, float s) {
+  const float recip = 1.0f / s;
+  for (auto& c : piece->p) {
+    float scale = recip;
+    for (int i = 1; i < kPpCoeffs; ++i) {
+      c[i] *= scale;
+      scale *= recip;
+    }
+  }
+  piece->duration *= s;
 }
 
 }  // namespace
@@ -57,18 +79,26 @@ Vec3 flatness_omega(Vec3 acc, Vec3 jerk, float yaw, float dyaw) {
   return {-dot(h_w, y_body), dot(h_w, x_body), z_body.z * dyaw};
 }
 
+// Not clamped to the piece (as pptraj.c: a reversed piece is evaluated at negative times).
 TrajEval poly4d_eval(const Poly4d& piece, float t) {
-  if (t < 0) t = 0;
-  if (t > piece.duration) t = piece.duration;
-  float ax[4][4];
-  for (int a = 0; a < 4; ++a) poly_eval(piece.p[a], t, ax[a]);
+  float c[4][kPpCoeffs];
+  for (int a = 0; a < 4; ++a) {
+    for (int i = 0; i < kPpCoeffs; ++i) c[a][i] = piece.p[a][i];
+  }
+  float d[4][4];  // [axis][derivative]
+  for (int k = 0; k < 4; ++k) {
+    for (int a = 0; a < 4; ++a) {
+      d[a][k] = horner(c[a], t);
+      differentiate(c[a]);
+    }
+  }
   TrajEval ev;
-  ev.pos = {ax[0][0], ax[1][0], ax[2][0]};
-  ev.vel = {ax[0][1], ax[1][1], ax[2][1]};
-  ev.acc = {ax[0][2], ax[1][2], ax[2][2]};
-  ev.jerk = {ax[0][3], ax[1][3], ax[2][3]};
-  ev.yaw = ax[3][0];
-  ev.dyaw = ax[3][1];
+  ev.pos = {d[0][0], d[1][0], d[2][0]};
+  ev.vel = {d[0][1], d[1][1], d[2][1]};
+  ev.acc = {d[0][2], d[1][2], d[2][2]};
+  ev.jerk = {d[0][3], d[1][3], d[2][3]};
+  ev.yaw = d[3][0];
+  ev.dyaw = d[3][1];
   ev.omega = flatness_omega(ev.acc, ev.jerk, ev.yaw, ev.dyaw);
   return ev;
 }
@@ -90,7 +120,9 @@ namespace {
 void transform(TrajEval* ev, Vec3 shift, float rotation) {
   const float r = normalize_radians(rotation);
   if (r != 0.0f) {
-    const float c = std::cos(r), s = std::sin(r);
+    // math3d's mrotz is Rodrigues' I + sin K + (1 - cos) K^2: its diagonal is
+    // 1 - (1 - cos), which is not always cos in floats.
+    const float c = 1.0f - (1.0f - std::cos(r)), s = std::sin(r);
     auto rot = [c, s](Vec3 v) { return Vec3{c * v.x - s * v.y, s * v.x + c * v.y, v.z}; };
     ev->pos = rot(ev->pos);
     ev->vel = rot(ev->vel);
@@ -100,17 +132,6 @@ void transform(TrajEval* ev, Vec3 shift, float rotation) {
   ev->pos = ev->pos + shift;
 }
 
-// Scales the derivatives of an evaluation by 1/timescale (sign -1: run backwards).
-TrajEval scale_time(TrajEval ev, const PiecewiseTraj& traj, float sign) {
-  const float s = sign / traj.timescale;
-  ev.vel = s * ev.vel;
-  ev.acc = (s * s) * ev.acc;
-  ev.jerk = (s * s * s) * ev.jerk;
-  ev.dyaw *= s;
-  ev.omega = flatness_omega(ev.acc, ev.jerk, ev.yaw, ev.dyaw);
-  return ev;
-}
-
 TrajEval at_rest(TrajEval ev) {
   ev.vel = ev.acc = ev.jerk = ev.omega = Vec3{};
   ev.dyaw = 0;
@@ -118,18 +139,22 @@ TrajEval at_rest(TrajEval ev) {
 }
 }  // namespace
 
+// The piece found by time since the start, stretched by the timescale and evaluated there
+// (the derivatives come out per second of the stretched piece).
 TrajEval piecewise_eval(const PiecewiseTraj& traj, float t) {
   if (traj.n_pieces == 0 || traj.pieces == nullptr || !(traj.timescale > 0)) return {};
-  float local = (t - traj.t_begin) / traj.timescale;
-  if (local < 0) local = 0;
+  float local = t - traj.t_begin;
   for (int i = 0; i < traj.n_pieces; ++i) {
     const Poly4d& piece = traj.pieces[i];
-    if (local <= piece.duration) {
-      TrajEval ev = scale_time(poly4d_eval(piece, local), traj, 1.0f);
+    const float d = piece.duration * traj.timescale;
+    if (local <= d) {
+      Poly4d stretched = piece;
+      stretch(&stretched, traj.timescale);
+      TrajEval ev = poly4d_eval(stretched, local);
       transform(&ev, traj.shift, traj.shift_yaw);
       return ev;
     }
-    local -= piece.duration;
+    local -= d;
   }
   const Poly4d& end = traj.pieces[traj.n_pieces - 1];
   TrajEval ev = poly4d_eval(end, end.duration);
@@ -137,19 +162,27 @@ TrajEval piecewise_eval(const PiecewiseTraj& traj, float t) {
   return at_rest(ev);
 }
 
-// Backwards: shifted in position only (the real one applies no yaw shift here).
+// Backwards: the piece shifted in position only (the real one applies no yaw shift here),
+// stretched, its odd coefficients negated (p(-t)) and evaluated at the time left to its
+// end, negative.
 TrajEval piecewise_eval_reversed(const PiecewiseTraj& traj, float t) {
   if (traj.n_pieces == 0 || traj.pieces == nullptr || !(traj.timescale > 0)) return {};
-  float local = (t - traj.t_begin) / traj.timescale;
-  if (local < 0) local = 0;
+  float local = t - traj.t_begin;
   for (int i = traj.n_pieces - 1; i >= 0; --i) {
     const Poly4d& piece = traj.pieces[i];
-    if (local <= piece.duration) {
-      TrajEval ev = scale_time(poly4d_eval(piece, piece.duration - local), traj, -1.0f);
-      ev.pos = ev.pos + traj.shift;
-      return ev;
+    const float d = piece.duration * traj.timescale;
+    if (local <= d) {
+      Poly4d q = piece;
+      q.p[0][0] += traj.shift.x;
+      q.p[1][0] += traj.shift.y;
+      q.p[2][0] += traj.shift.z;
+      stretch(&q, traj.timescale);
+      for (auto& c : q.p) {
+        for (int k = 1; k < kPpCoeffs; k += 2) c[k] = -c[k];
+      }
+      return poly4d_eval(q, local - d);
     }
-    local -= piece.duration;
+    local -= d;
   }
   TrajEval ev = poly4d_eval(traj.pieces[0], 0.0f);
   ev.pos = ev.pos + traj.shift;

@@ -3,8 +3,10 @@
 // turns, the start yaw outside [-pi, pi] too), each planned from the goal of the moment
 // (plan_go_to -> plan_current_goal -> plan_go_to_from). The new piece must start from the
 // evaluation's body rate omega.z (z_body.z * dyaw), not the yaw's own rate. Compared: the
-// goal's position, velocity, acceleration, yaw and omega at many times, with a tolerance
-// of float rounding (the 7th-order coefficients are not the same arithmetic).
+// goal's position, velocity, acceleration, yaw and omega at many times: bit-exact (the
+// same arithmetic: pptraj's closed-form coefficients, Horner's rule on the derivatives).
+// And uploaded trajectories (several pieces, a timescale, shifts, forwards and reversed)
+// through piecewise_eval and piecewise_eval_reversed: bit-exact too.
 #include "firmware/planner.h"
 
 #include <gtest/gtest.h>
@@ -115,12 +117,74 @@ TEST(RealPlanner, GoToMidFlightStartsFromTheGoalsBodyRate) {
             << " m, velocity " << diffs.vel << " m/s, acceleration " << diffs.acc << " m/s^2, yaw "
             << diffs.yaw << " rad, omega " << diffs.omega
             << " rad/s; the largest |omega.z - dyaw| at a go_to: " << start_rate_gap << " rad/s\n";
-  EXPECT_LT(diffs.pos, 1e-3);
-  EXPECT_LT(diffs.vel, 2e-3);
-  EXPECT_LT(diffs.acc, 5e-3);
-  EXPECT_LT(diffs.yaw, 1e-3);
-  EXPECT_LT(diffs.omega, 5e-3);
+  EXPECT_EQ(diffs.pos, 0);
+  EXPECT_EQ(diffs.vel, 0);
+  EXPECT_EQ(diffs.acc, 0);
+  EXPECT_EQ(diffs.yaw, 0);
+  EXPECT_EQ(diffs.omega, 0);
   EXPECT_GT(start_rate_gap, 0.05);  // the sequences do exercise it
+}
+
+// pptraj.h's struct piecewise_traj; its pieces are struct poly4d, the same floats as
+// fw::Poly4d (p[4][8], duration).
+struct RealPiecewise {
+  float t_begin;
+  float timescale;
+  RealVec shift;
+  float shift_yaw;
+  unsigned char n_pieces;
+  const fw::Poly4d* pieces;
+};
+static_assert(sizeof(fw::Poly4d) == 33 * sizeof(float));
+
+TEST(RealPlanner, UploadedTrajectoriesEvaluateAlike) {
+  REAL_FIRMWARE(fw);
+  using Eval = RealTrajEval (*)(const RealPiecewise*, float);
+  const auto forward = fw->function<Eval>("piecewise_eval");
+  const auto reversed = fw->function<Eval>("piecewise_eval_reversed");
+  ASSERT_NE(forward, nullptr);
+  ASSERT_NE(reversed, nullptr);
+  std::mt19937 rng(8);
+  auto uniform = [&](float lo, float hi) {
+    return std::uniform_real_distribution<float>(lo, hi)(rng);
+  };
+  Diffs diffs;
+  int evaluations = 0;
+  for (int n = 0; n < 200; ++n) {
+    fw::Poly4d pieces[5];
+    const int count = 1 + n % 5;
+    for (int i = 0; i < count; ++i) {
+      pieces[i].duration = uniform(0.3f, 2.5f);
+      for (auto& axis : pieces[i].p) {
+        for (int k = 0; k < fw::kPpCoeffs; ++k) axis[k] = uniform(-1, 1) / (1 + k * k);
+      }
+    }
+    fw::PiecewiseTraj mine;
+    mine.t_begin = uniform(0, 100);
+    mine.timescale = n % 3 == 0 ? 1.0f : uniform(0.4f, 2.5f);
+    mine.shift = {uniform(-2, 2), uniform(-2, 2), uniform(-1, 1)};
+    mine.shift_yaw = n % 4 == 0 ? 0.0f : uniform(-5, 5);
+    mine.n_pieces = static_cast<std::uint8_t>(count);
+    mine.pieces = pieces;
+    const RealPiecewise real{
+        mine.t_begin,   mine.timescale, {mine.shift.x, mine.shift.y, mine.shift.z},
+        mine.shift_yaw, mine.n_pieces,  pieces};
+    const float total = fw::piecewise_duration(mine);
+    for (int k = 0; k <= 100; ++k) {
+      const float t = mine.t_begin - 0.2f + (total + 0.5f) * k / 100.0f;
+      diffs.add(forward(&real, t), fw::piecewise_eval(mine, t));
+      diffs.add(reversed(&real, t), fw::piecewise_eval_reversed(mine, t));
+      evaluations += 2;
+    }
+  }
+  std::cout << evaluations << " evaluations; max differences: position " << diffs.pos
+            << " m, velocity " << diffs.vel << " m/s, acceleration " << diffs.acc << " m/s^2, yaw "
+            << diffs.yaw << " rad, omega " << diffs.omega << " rad/s\n";
+  EXPECT_EQ(diffs.pos, 0);
+  EXPECT_EQ(diffs.vel, 0);
+  EXPECT_EQ(diffs.acc, 0);
+  EXPECT_EQ(diffs.yaw, 0);
+  EXPECT_EQ(diffs.omega, 0);
 }
 
 }  // namespace
