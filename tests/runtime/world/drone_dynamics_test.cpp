@@ -35,8 +35,11 @@ TEST(DroneDynamics, RotorLagStepResponseHasItsTimeConstants) {
 TEST(DroneDynamics, ThrustCurveIsTheFirmwareCubic) {
   const Airframe& af = airframe(DroneModel::Cf21);
   const double v = 3.0;
+  // platform_defaults_cf2.h's 2.1+ coefficients.
   EXPECT_NEAR(af.thrust.thrust_N(v),
-              -0.024765 + 0.065238 * v - 0.026793 * v * v + 0.0067768 * v * v * v, 1e-12);
+              -0.02476537915958403 + 0.06523793527519485 * v - 0.026792504967750107 * v * v +
+                  0.006776789303971145 * v * v * v,
+              1e-12);
   EXPECT_EQ(af.thrust.thrust_N(0.0), 0.0);  // the cubic is negative there: no pull
 }
 
