@@ -43,6 +43,29 @@ target_link_libraries(firmware_differential_tests PRIVATE firmware runtime_fwbui
 target_include_directories(firmware_differential_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(firmware_differential_tests PRIVATE
   CRAZYSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The SDK's math3d.h against the release's (math3d_test.cpp): one probe compiled against
+# each header with the same flags; the release's is only read, at build time.
+add_library(math3d_probe_sdk OBJECT firmware/differential/math3d_probe.c)
+target_include_directories(math3d_probe_sdk PRIVATE ${CRAZYSIM_SDK_INCLUDE_DIR})
+target_compile_definitions(math3d_probe_sdk PRIVATE M3D_PREFIX=sdk_)
+target_compile_options(math3d_probe_sdk PRIVATE -fno-strict-aliasing)  # as the firmware's build
+target_link_libraries(firmware_differential_tests PRIVATE math3d_probe_sdk m)
+set(real_math3d_dir "")
+foreach(candidate ${PROJECT_SOURCE_DIR}/../shared/vendor/crazyflie-firmware
+                  /work/shared/vendor/crazyflie-firmware)
+  if(EXISTS ${candidate}/src/modules/interface/math3d.h AND real_math3d_dir STREQUAL "")
+    set(real_math3d_dir ${candidate}/src/modules/interface)
+  endif()
+endforeach()
+if(NOT real_math3d_dir STREQUAL "")
+  add_library(math3d_probe_real OBJECT firmware/differential/math3d_probe.c)
+  # SYSTEM: the release's header is not held to crazysim's warnings.
+  target_include_directories(math3d_probe_real SYSTEM PRIVATE ${real_math3d_dir})
+  target_compile_definitions(math3d_probe_real PRIVATE M3D_PREFIX=real_)
+  target_compile_options(math3d_probe_real PRIVATE -fno-strict-aliasing)
+  target_link_libraries(firmware_differential_tests PRIVATE math3d_probe_real)
+  target_compile_definitions(firmware_differential_tests PRIVATE CRAZYSIM_REAL_MATH3D=1)
+endif()
 gtest_discover_tests(firmware_differential_tests DISCOVERY_TIMEOUT 60
   PROPERTIES TIMEOUT 600 ENVIRONMENT
   "CRAZYSIM_SOURCE_DIR=${PROJECT_SOURCE_DIR};CRAZYSIM_CACHE_DIR=${PROJECT_BINARY_DIR}/app_cache")

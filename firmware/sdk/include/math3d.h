@@ -7,6 +7,7 @@
 
 #include <math.h>
 #include <stdbool.h>
+#include <string.h>
 
 #define M_PI_F (3.14159265358979323846f)
 #define M_1_PI_F (0.31830988618379067154f)
@@ -21,13 +22,22 @@ static inline float clamp(float value, float min, float max) {
 }
 /* The floored remainder: fmodf_floored(-1, 3) == 2. */
 static inline float fmodf_floored(float x, float n) { return x - floorf(x / n) * n; }
-/* An angle in [-pi, pi). */
+/* An angle in [-pi, pi]: the truncated remainder around the pi of the angle's own sign. */
 static inline float normalize_radians(float angle) {
-  return fmodf_floored(angle + M_PI_F, 2.0f * M_PI_F) - M_PI_F;
+  float const signed_pi = copysignf(M_PI_F, angle);
+  return fmodf(angle + signed_pi, 2 * M_PI_F) - signed_pi;
 }
-/* The signed smallest rotation from `start` to `goal`, in [-pi, pi). */
+/* The signed smallest rotation from `start` to `goal`, in [-pi, pi): the floored remainder. */
 static inline float shortest_signed_angle_radians(float start, float goal) {
-  return normalize_radians(goal - start);
+  return fmodf_floored(goal - start + M_PI_F, 2 * M_PI_F) - M_PI_F;
+}
+/* a and b within `ulps` representable floats of each other (of the same sign; 0 == -0). */
+static inline bool fcloseulps(float a, float b, int ulps) {
+  if ((a < 0.0f) != (b < 0.0f)) return a == b;
+  int ia, ib;
+  memcpy(&ia, &a, sizeof ia);
+  memcpy(&ib, &b, sizeof ib);
+  return fabsf((float)(ia - ib)) <= ulps;
 }
 
 /* Vectors */
@@ -109,6 +119,17 @@ static inline bool veqepsilon(struct vec a, struct vec b, float epsilon) {
   return d.x < epsilon && d.y < epsilon && d.z < epsilon;
 }
 static inline bool visnan(struct vec v) { return isnan(v.x) || isnan(v.y) || isnan(v.z); }
+/* Element-wise comparisons, true when all three hold. */
+static inline bool vless(struct vec a, struct vec b) { return a.x < b.x && a.y < b.y && a.z < b.z; }
+static inline bool vleq(struct vec a, struct vec b) {
+  return a.x <= b.x && a.y <= b.y && a.z <= b.z;
+}
+static inline bool vgreater(struct vec a, struct vec b) {
+  return a.x > b.x && a.y > b.y && a.z > b.z;
+}
+static inline bool vgeq(struct vec a, struct vec b) {
+  return a.x >= b.x && a.y >= b.y && a.z >= b.z;
+}
 static inline struct vec vadd3(struct vec a, struct vec b, struct vec c) {
   return vadd(vadd(a, b), c);
 }
@@ -240,6 +261,20 @@ static inline struct mat33 maddridge(struct mat33 a, float d) {
 static inline struct mat33 madd3(struct mat33 a, struct mat33 b, struct mat33 c) {
   return madd(madd(a, b), c);
 }
+static inline bool misnan(struct mat33 m) {
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) {
+      if (isnan(m.m[r][c])) return true;
+    }
+  }
+  return false;
+}
+/* `m` written row by row into a larger row-major matrix whose rows are `stride` apart. */
+static inline void set_block33_rowmaj(float *block, int stride, struct mat33 const *m) {
+  for (int r = 0; r < 3; ++r, block += stride) {
+    for (int c = 0; c < 3; ++c) block[c] = m->m[r][c];
+  }
+}
 /* Rotation by `angle` rad about the unit axis `axis` (Rodrigues). */
 static inline struct mat33 maxisangle(struct vec axis, float angle) {
   struct mat33 const K = mcrossmat(axis);
@@ -263,9 +298,10 @@ static inline struct quat mkquat(float x, float y, float z, float w) {
 }
 static inline struct quat quatvw(struct vec v, float w) { return mkquat(v.x, v.y, v.z, w); }
 static inline struct quat qeye(void) { return mkquat(0, 0, 0, 1); }
+/* The rotation by `angle` (rad) about `axis` (any length). */
 static inline struct quat qaxisangle(struct vec axis, float angle) {
-  float const s = sinf(angle / 2.0f);
-  return quatvw(vscl(s, vnormalize(axis)), cosf(angle / 2.0f));
+  float const s = sinf(angle / 2) / vmag(axis);
+  return mkquat(s * axis.x, s * axis.y, s * axis.z, cosf(angle / 2));
 }
 static inline float qdot(struct quat a, struct quat b) {
   return a.x * b.x + a.y * b.y + a.z * b.z + a.w * b.w;
@@ -282,66 +318,69 @@ static inline struct quat rpy2quat(struct vec rpy) {
   return mkquat(sr * cp * cy - cr * sp * sy, cr * sp * cy + sr * cp * sy,
                 cr * cp * sy - sr * sp * cy, cr * cp * cy + sr * sp * sy);
 }
-/* Small-angle form: q = normalize(rpy / 2, 1). */
+/* Small-angle form without trigonometry: (rpy / 2, sqrt(1 - |rpy|^2 / 4)) while that is
+ * real, else (rpy, 2) / 2 scaled to unit length. */
 static inline struct quat rpy2quat_small(struct vec rpy) {
-  return qnormalize(quatvw(vscl(0.5f, rpy), 1.0f));
+  float const q2 = vmag2(rpy) / 4.0f;
+  if (q2 < 1) return quatvw(vdiv(rpy, 2), sqrtf(1.0f - q2));
+  float const w = 1.0f / sqrtf(1.0f + q2);
+  return quatvw(vscl(w / 2, rpy), w);
 }
-/* To roll, pitch, yaw (rad). */
+/* To roll, pitch, yaw (rad). The pitch's sine is not clamped: a quaternion far from unit
+ * length gives NaN, as the real one. */
 static inline struct vec quat2rpy(struct quat q) {
   struct vec rpy;
-  rpy.x = atan2f(2.0f * (q.w * q.x + q.y * q.z), 1.0f - 2.0f * (q.x * q.x + q.y * q.y));
-  rpy.y = asinf(clamp(2.0f * (q.w * q.y - q.x * q.z), -1.0f, 1.0f));
-  rpy.z = atan2f(2.0f * (q.w * q.z + q.x * q.y), 1.0f - 2.0f * (q.y * q.y + q.z * q.z));
+  rpy.x = atan2f(2.0f * (q.w * q.x + q.y * q.z), 1 - 2 * (fsqr(q.x) + fsqr(q.y)));
+  rpy.y = asinf(2.0f * (q.w * q.y - q.x * q.z));
+  rpy.z = atan2f(2.0f * (q.w * q.z + q.x * q.y), 1 - 2 * (fsqr(q.y) + fsqr(q.z)));
   return rpy;
 }
 static inline struct vec quatimagpart(struct quat q) { return mkvec(q.x, q.y, q.z); }
-static inline float quat2angle(struct quat q) { return 2.0f * acosf(clamp(q.w, -1.0f, 1.0f)); }
+/* The rotation angle, in (-pi, pi] (w outside [-1, 1] gives NaN). */
+static inline float quat2angle(struct quat q) {
+  float angle = 2 * acosf(q.w);
+  if (angle > M_PI_F) angle -= 2.0f * M_PI_F;
+  return angle;
+}
+/* The rotation axis (not defined for the identity: 1 / 0). */
 static inline struct vec quat2axis(struct quat q) {
-  float const s = 1.0f / sqrtf(fmaxf(1.0f - q.w * q.w, 1e-12f));
+  float const s = 1.0f / sqrtf(1.0f - q.w * q.w);
   return vscl(s, quatimagpart(q));
 }
 static inline struct mat33 quat2rotmat(struct quat q) {
   float const x = q.x, y = q.y, z = q.z, w = q.w;
   struct mat33 m;
-  m.m[0][0] = 1 - 2 * (y * y + z * z);
-  m.m[0][1] = 2 * (x * y - w * z);
-  m.m[0][2] = 2 * (x * z + w * y);
-  m.m[1][0] = 2 * (x * y + w * z);
-  m.m[1][1] = 1 - 2 * (x * x + z * z);
-  m.m[1][2] = 2 * (y * z - w * x);
-  m.m[2][0] = 2 * (x * z - w * y);
-  m.m[2][1] = 2 * (y * z + w * x);
-  m.m[2][2] = 1 - 2 * (x * x + y * y);
+  m.m[0][0] = 1 - 2 * y * y - 2 * z * z;
+  m.m[0][1] = 2 * x * y - 2 * z * w;
+  m.m[0][2] = 2 * x * z + 2 * y * w;
+  m.m[1][0] = 2 * x * y + 2 * z * w;
+  m.m[1][1] = 1 - 2 * x * x - 2 * z * z;
+  m.m[1][2] = 2 * y * z - 2 * x * w;
+  m.m[2][0] = 2 * x * z - 2 * y * w;
+  m.m[2][1] = 2 * y * z + 2 * x * w;
+  m.m[2][2] = 1 - 2 * x * x - 2 * y * y;
   return m;
 }
-/* The unit quaternion of rotation matrix `m`. */
+/* The quaternion of rotation matrix `m` (w >= 0): each magnitude from the diagonal, the
+ * signs of x, y, z from the off-diagonal differences. */
 static inline struct quat mat2quat(struct mat33 m) {
-  float const tr = m.m[0][0] + m.m[1][1] + m.m[2][2];
-  struct quat q;
-  if (tr > 0.0f) {
-    float const s = sqrtf(tr + 1.0f) * 2.0f;
-    q = mkquat((m.m[2][1] - m.m[1][2]) / s, (m.m[0][2] - m.m[2][0]) / s,
-               (m.m[1][0] - m.m[0][1]) / s, 0.25f * s);
-  } else if (m.m[0][0] > m.m[1][1] && m.m[0][0] > m.m[2][2]) {
-    float const s = sqrtf(1.0f + m.m[0][0] - m.m[1][1] - m.m[2][2]) * 2.0f;
-    q = mkquat(0.25f * s, (m.m[0][1] + m.m[1][0]) / s, (m.m[0][2] + m.m[2][0]) / s,
-               (m.m[2][1] - m.m[1][2]) / s);
-  } else if (m.m[1][1] > m.m[2][2]) {
-    float const s = sqrtf(1.0f + m.m[1][1] - m.m[0][0] - m.m[2][2]) * 2.0f;
-    q = mkquat((m.m[0][1] + m.m[1][0]) / s, 0.25f * s, (m.m[1][2] + m.m[2][1]) / s,
-               (m.m[0][2] - m.m[2][0]) / s);
-  } else {
-    float const s = sqrtf(1.0f + m.m[2][2] - m.m[0][0] - m.m[1][1]) * 2.0f;
-    q = mkquat((m.m[0][2] + m.m[2][0]) / s, (m.m[1][2] + m.m[2][1]) / s, 0.25f * s,
-               (m.m[1][0] - m.m[0][1]) / s);
-  }
-  return q;
+  float const w = sqrtf(fmaxf(0.0f, 1.0f + m.m[0][0] + m.m[1][1] + m.m[2][2])) / 2.0f;
+  float x = sqrtf(fmaxf(0.0f, 1.0f + m.m[0][0] - m.m[1][1] - m.m[2][2])) / 2.0f;
+  float y = sqrtf(fmaxf(0.0f, 1.0f - m.m[0][0] + m.m[1][1] - m.m[2][2])) / 2.0f;
+  float z = sqrtf(fmaxf(0.0f, 1.0f - m.m[0][0] - m.m[1][1] + m.m[2][2])) / 2.0f;
+  x = copysignf(x, m.m[2][1] - m.m[1][2]);
+  y = copysignf(y, m.m[0][2] - m.m[2][0]);
+  z = copysignf(z, m.m[1][0] - m.m[0][1]);
+  return mkquat(x, y, z, w);
 }
-/* The Hamilton product a * b (b applied first). */
-static inline struct quat qqmul(struct quat a, struct quat b) {
-  return mkquat(
-      a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y, a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x,
-      a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w, a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z);
+/* The firmware's product qqmul(q, p): in Hamilton's notation p * q, so q is applied first
+ * (the real math3d's order; not q * p). */
+static inline struct quat qqmul(struct quat q, struct quat p) {
+  float const x = q.w * p.x + q.z * p.y - q.y * p.z + q.x * p.w;
+  float const y = -q.z * p.x + q.w * p.y + q.x * p.z + q.y * p.w;
+  float const z = q.y * p.x - q.x * p.y + q.w * p.z + q.z * p.w;
+  float const w = -q.x * p.x - q.y * p.y - q.z * p.z + q.w * p.w;
+  return mkquat(x, y, z, w);
 }
 static inline struct quat qinv(struct quat q) { return mkquat(-q.x, -q.y, -q.z, q.w); }
 static inline struct quat qneg(struct quat q) { return mkquat(-q.x, -q.y, -q.z, -q.w); }
@@ -350,26 +389,38 @@ static inline struct quat qposreal(struct quat q) { return q.w < 0 ? qneg(q) : q
 /* `v` rotated by the unit quaternion `q`. */
 static inline struct vec qvrot(struct quat q, struct vec v) {
   struct vec const u = quatimagpart(q);
-  struct vec const t = vscl(2.0f, vcross(u, v));
-  return vadd3(v, vscl(q.w, t), vcross(u, t));
+  return vadd3(vscl(2.0f * vdot(u, v), u), vscl(q.w * q.w - vmag2(u), v),
+               vscl(2.0f * q.w, vcross(u, v)));
 }
-/* The rotation taking unit vector `a` to unit vector `b`. */
+/* The rotation taking unit vector `a` to unit vector `b` about their normal, from the half
+ * angle's sine and cosine; parallel vectors give the identity, opposite ones (0, 0, 0, 0). */
 static inline struct quat qvectovec(struct vec a, struct vec b) {
-  struct vec const c = vcross(a, b);
-  return qnormalize(quatvw(c, 1.0f + vdot(a, b)));
+  struct vec const axis = vcross(a, b);
+  float const sin_angle = vmag(axis);
+  float const cos_angle = vdot(a, b);
+  if (sin_angle < 1e-6f) return cos_angle > 0.0f ? qeye() : mkquat(0.0f, 0.0f, 0.0f, 0.0f);
+  float const half_cos = 0.5f * cos_angle;
+  float const sin_half = sqrtf(fmaxf(0.5f - half_cos, 0.0f));
+  float const cos_half = sqrtf(fmaxf(0.5f + half_cos, 0.0f));
+  return quatvw(vscl(sin_half / sin_angle, axis), cos_half);
 }
+/* As the real one: its guards compare with 1 - 1e9 and -1 + 1e9 (not 1e-9), so any finite
+ * pair of quaternions gives 0 and only NaN reaches acosf. */
 static inline float qanglebetween(struct quat a, struct quat b) {
-  float const d = fabsf(qdot(a, b));
-  return 2.0f * acosf(clamp(d, -1.0f, 1.0f));
+  float const d = qdot(qposreal(a), qposreal(b));
+  if (d > 1.0f - 1e9f) return 0.0f;
+  if (d < -1.0f + 1e9f) return M_PI_F;
+  return acosf(d);
 }
 static inline bool qeq(struct quat a, struct quat b) {
   return a.x == b.x && a.y == b.y && a.z == b.z && a.w == b.w;
 }
-/* One step of q' = q + dt/2 q (0, gyro), renormalized; gyro in rad/s (body frame). */
+/* One first-order step of the attitude by the body rates `gyro` (rad/s) over dt: q plus
+ * dt/2 times q (x) (gyro, 0). Not renormalised (as the real one): call qnormalize. */
 static inline struct quat quat_gyro_update(struct quat q, struct vec gyro, float const dt) {
-  struct quat const dq = qqmul(q, quatvw(gyro, 0.0f));
-  return qnormalize(mkquat(q.x + 0.5f * dt * dq.x, q.y + 0.5f * dt * dq.y, q.z + 0.5f * dt * dq.z,
-                           q.w + 0.5f * dt * dq.w));
+  float const r = (dt / 2) * gyro.x, p = (dt / 2) * gyro.y, y = (dt / 2) * gyro.z;
+  return mkquat(q.x + y * q.y - p * q.z + r * q.w, -y * q.x + q.y + r * q.z + p * q.w,
+                p * q.x - r * q.y + q.z + y * q.w, -r * q.x - p * q.y - y * q.z + q.w);
 }
 /* Normalized linear and spherical interpolation from a (t = 0) to b (t = 1). */
 static inline struct quat qnlerp(struct quat a, struct quat b, float t) {
@@ -389,6 +440,15 @@ static inline struct quat qslerp(struct quat a, struct quat b, float t) {
   return mkquat(sa * a.x + sb * b.x, sa * a.y + sb * b.y, sa * a.z + sb * b.z, sa * a.w + sb * b.w);
 }
 static inline struct quat qloadf(float const *f) { return mkquat(f[0], f[1], f[2], f[3]); }
+static inline struct quat qload(double const *d) {
+  return mkquat((float)d[0], (float)d[1], (float)d[2], (float)d[3]);
+}
+static inline void qstore(struct quat q, double *d) {
+  d[0] = q.x;
+  d[1] = q.y;
+  d[2] = q.z;
+  d[3] = q.w;
+}
 static inline void qstoref(struct quat q, float *f) {
   f[0] = q.x;
   f[1] = q.y;

@@ -80,7 +80,7 @@ void estimatorOutOfTree(state_t* state, const stabilizerStep_t tick) {
   if (!initialized) return; /* no pose yet: nothing to say */
 
   /* Predict: attitude by the gyro, then position and velocity by the acceleration. */
-  att = quat_gyro_update(att, gyro, kDt);
+  att = qnormalize(quat_gyro_update(att, gyro, kDt)); /* first order: renormalised */
   const struct mat33 R = quat2rotmat(att);
   struct vec aWorld = vscl(kGravity, mvmul(R, acc)); /* m/s^2, with gravity's reaction */
   aWorld.z -= kGravity;
