@@ -1,11 +1,58 @@
 // arm_math.h's matrix functions, written anew (row-major float matrices, the CMSIS-DSP
 // size checks and return codes).
+#include <array>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <utility>
 
 #include "arm_math.h"
 
+namespace {
+
+// CMSIS's sinTable_f32: sin(2 pi n / 512), n = 0..512, with the 8 decimals its source
+// prints (so strtof of that text, as a compiler reads the literal).
+const float* sin_table() {
+  static const std::array<float, 513> table = [] {
+    std::array<float, 513> t{};
+    for (int n = 0; n <= 512; ++n) {
+      char text[32];
+      std::snprintf(text, sizeof text, "%.8f", std::sin(2.0 * 3.14159265358979 * n / 512));
+      t[n] = std::strtof(text, nullptr);
+    }
+    return t;
+  }();
+  return table.data();
+}
+
+// The table read at `in` (the angle over 2 pi, plus 1/4 for the cosine), `negative` as
+// CMSIS decides the floor's correction (the sine tests x, the cosine the scaled value).
+float32_t fast_trig(float32_t in, bool negative) {
+  std::int32_t n = static_cast<std::int32_t>(in);
+  if (negative) --n;
+  in = in - static_cast<float32_t>(n);
+  float32_t findex = 512.0f * in;
+  std::uint16_t index = static_cast<std::uint16_t>(findex);
+  if (index >= 512) {  // in == 1: the next turn's 0
+    index = 0;
+    findex -= 512.0f;
+  }
+  const float32_t fract = findex - static_cast<float32_t>(index);
+  const float* t = sin_table();
+  return (1.0f - fract) * t[index] + fract * t[index + 1];
+}
+
+}  // namespace
+
 extern "C" {
+
+float32_t arm_sin_f32(float32_t x) { return fast_trig(x * 0.159154943092f, x < 0.0f); }
+
+float32_t arm_cos_f32(float32_t x) {
+  const float32_t in = x * 0.159154943092f + 0.25f;
+  return fast_trig(in, in < 0.0f);
+}
 
 void arm_mat_init_f32(arm_matrix_instance_f32* S, uint16_t rows, uint16_t cols, float32_t* data) {
   S->numRows = rows;

@@ -31,8 +31,11 @@ typedef struct {
   float32_t *pData; /* numRows * numCols values, row by row */
 } arm_matrix_instance_f32;
 
-static inline float32_t arm_sin_f32(float32_t x) { return sinf(x); }
-static inline float32_t arm_cos_f32(float32_t x) { return cosf(x); }
+/* CMSIS-DSP's fast sine and cosine (x in rad), not libm's: the 513-entry table of
+ * sin(2 pi n / 512) as CMSIS prints it (8 decimals), read at x / 2 pi (+ 1/4 for the
+ * cosine) reduced to [0, 1) and interpolated linearly. Off sinf by up to about 2e-5. */
+float32_t arm_sin_f32(float32_t x);
+float32_t arm_cos_f32(float32_t x);
 /* *out = sqrt(in); a negative input gives 0 and ARM_MATH_ARGUMENT_ERROR. */
 static inline arm_status arm_sqrt_f32(float32_t in, float32_t *out) {
   if (in >= 0.0f) {

@@ -4,9 +4,46 @@
  * only with ARM_MATH_MATRIX_CHECK, which the firmware does not define; checking costs
  * nothing here), ARM_MATH_SINGULAR from the inverse of a singular matrix. */
 #include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "arm_math.h"
+
+/* CMSIS's fast sine and cosine (arm_math.h of the SDK says how): sinTable_f32 is
+ * sin(2 pi n / 512) with the 8 decimals its source prints, filled at the first call (the
+ * module runs one task at a time and has no constructors). */
+static float32_t crazysim_sin_table[513];
+static int crazysim_sin_table_filled;
+
+static float32_t crazysim_fast_trig(float32_t in, int negative) {
+  if (!crazysim_sin_table_filled) {
+    for (int k = 0; k <= 512; ++k) {
+      char text[32];
+      snprintf(text, sizeof text, "%.8f", sin(2.0 * 3.14159265358979 * k / 512));
+      crazysim_sin_table[k] = strtof(text, NULL);
+    }
+    crazysim_sin_table_filled = 1;
+  }
+  int32_t n = (int32_t)in;
+  if (negative) n--;
+  in = in - (float32_t)n;
+  float32_t findex = 512.0f * in;
+  uint16_t index = (uint16_t)findex;
+  if (index >= 512) { /* in == 1: the next turn's 0 */
+    index = 0;
+    findex -= 512.0f;
+  }
+  const float32_t fract = findex - (float32_t)index;
+  return (1.0f - fract) * crazysim_sin_table[index] + fract * crazysim_sin_table[index + 1];
+}
+
+float32_t arm_sin_f32(float32_t x) { return crazysim_fast_trig(x * 0.159154943092f, x < 0.0f); }
+
+float32_t arm_cos_f32(float32_t x) {
+  const float32_t in = x * 0.159154943092f + 0.25f;
+  return crazysim_fast_trig(in, in < 0.0f);
+}
 
 void arm_mat_init_f32(arm_matrix_instance_f32 *S, uint16_t nRows, uint16_t nColumns,
                       float32_t *pData) {
