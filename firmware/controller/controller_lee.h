@@ -24,6 +24,7 @@ class ControllerLee final : public Controller {
   const char* name() const override { return "Lee"; }
   void register_params(Registry& r);
   void reset();  // controllerLeeReset: the integrators
+  float max_thrust_n() const { return max_thrust_n_; }
 
   float mass;                                           // kg
   float thrustSi = 0;                                   // N (logged)

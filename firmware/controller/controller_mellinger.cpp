@@ -17,7 +17,7 @@ void ControllerMellinger::init() {
   // controllerMellingerReset: the integrals only. The D term's memory (prev_omega_*,
   // prev_setpoint_omega_*) is never cleared, as there: it starts at 0 with the drone.
   i_err_x = i_err_y = i_err_z = 0;
-  i_error_m_x_ = i_error_m_y_ = i_error_m_z_ = 0;
+  i_error_m_x = i_error_m_y = i_error_m_z = 0;
 }
 
 void ControllerMellinger::update(control_t* control, setpoint_t* setpoint,
@@ -118,22 +118,21 @@ void ControllerMellinger::update(control_t* control, setpoint_t* setpoint,
                 radians(setpoint->attitudeRate.yaw) - rate_yaw};
   // The D term against the previous run (0 before the first: no warm-up tick).
   const float err_d_roll =
-      ((sp_roll - prev_setpoint_omega_roll_) - (rate_roll - prev_omega_roll_)) / kDt;
+      ((sp_roll - prev_setpoint_omega_roll) - (rate_roll - prev_omega_roll)) / kDt;
   const float err_d_pitch =
-      (-(sp_pitch - prev_setpoint_omega_pitch_) - (rate_pitch - prev_omega_pitch_)) / kDt;
-  prev_omega_roll_ = rate_roll;
-  prev_omega_pitch_ = rate_pitch;
-  prev_setpoint_omega_roll_ = sp_roll;
-  prev_setpoint_omega_pitch_ = sp_pitch;
+      (-(sp_pitch - prev_setpoint_omega_pitch) - (rate_pitch - prev_omega_pitch)) / kDt;
+  prev_omega_roll = rate_roll;
+  prev_omega_pitch = rate_pitch;
+  prev_setpoint_omega_roll = sp_roll;
+  prev_setpoint_omega_pitch = sp_pitch;
 
-  i_error_m_x_ = constrain(i_error_m_x_ - eR.x * kDt, -i_range_m_xy, i_range_m_xy);
-  i_error_m_y_ = constrain(i_error_m_y_ - eR.y * kDt, -i_range_m_xy, i_range_m_xy);
-  i_error_m_z_ = constrain(i_error_m_z_ - eR.z * kDt, -i_range_m_z, i_range_m_z);
+  i_error_m_x = constrain(i_error_m_x - eR.x * kDt, -i_range_m_xy, i_range_m_xy);
+  i_error_m_y = constrain(i_error_m_y - eR.y * kDt, -i_range_m_xy, i_range_m_xy);
+  i_error_m_z = constrain(i_error_m_z - eR.z * kDt, -i_range_m_z, i_range_m_z);
 
-  const float Mx = -kR_xy * eR.x + kw_xy * ew.x + ki_m_xy * i_error_m_x_ + kd_omega_rp * err_d_roll;
-  const float My =
-      -kR_xy * eR.y + kw_xy * ew.y + ki_m_xy * i_error_m_y_ + kd_omega_rp * err_d_pitch;
-  const float Mz = -kR_z * eR.z + kw_z * ew.z + ki_m_z * i_error_m_z_;
+  const float Mx = -kR_xy * eR.x + kw_xy * ew.x + ki_m_xy * i_error_m_x + kd_omega_rp * err_d_roll;
+  const float My = -kR_xy * eR.y + kw_xy * ew.y + ki_m_xy * i_error_m_y + kd_omega_rp * err_d_pitch;
+  const float Mz = -kR_z * eR.z + kw_z * ew.z + ki_m_z * i_error_m_z;
 
   control->thrust =
       setpoint->mode.z == modeDisable ? setpoint->thrust : massThrust * current_thrust;

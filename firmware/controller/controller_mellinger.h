@@ -37,10 +37,11 @@ class ControllerMellinger final : public Controller {
   float zdx = 0, zdy = 0, zdz = 0;  // desired body z axis
   float i_err_x = 0, i_err_y = 0, i_err_z = 0;
 
- private:
-  float i_error_m_x_ = 0, i_error_m_y_ = 0, i_error_m_z_ = 0;
-  float prev_omega_roll_ = 0, prev_omega_pitch_ = 0;
-  float prev_setpoint_omega_roll_ = 0, prev_setpoint_omega_pitch_ = 0;
+  // The attitude integrals and the D term's memory (the real struct's names; public for
+  // the SDK's caller-owned controllerMellinger_t).
+  float i_error_m_x = 0, i_error_m_y = 0, i_error_m_z = 0;
+  float prev_omega_roll = 0, prev_omega_pitch = 0;
+  float prev_setpoint_omega_roll = 0, prev_setpoint_omega_pitch = 0;
 };
 
 }  // namespace crazysim::fw
