@@ -2,6 +2,7 @@
 include(GoogleTest)
 foreach(layer firmware dsl runtime)
   file(GLOB_RECURSE ${layer}_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*_test.cpp)
+  list(FILTER ${layer}_TESTS EXCLUDE REGEX "/firmware/differential/")  # their own binary, below
   if(${layer}_TESTS)
     add_executable(${layer}_tests ${${layer}_TESTS})
     target_link_libraries(${layer}_tests PRIVATE ${layer} GTest::gtest GTest::gtest_main)
@@ -28,6 +29,46 @@ if(TARGET runtime_tests)
     runtime/monitor/stl_formula_generator.cpp runtime/monitor/stl_shrink.cpp
     runtime/monitor/stl_traces.cpp)
 endif()
+
+# The re-implementation against the real firmware (tests/firmware/differential): the
+# vendored release built by runtime/fwbuild into firmware.so (cached in app_cache) and its
+# pure functions called beside crazysim's on the same inputs. Without the release each
+# test is skipped (GTEST_SKIP, "SKIP: ...").
+file(GLOB FIRMWARE_DIFFERENTIAL_TESTS CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/firmware/differential/*_test.cpp)
+add_executable(firmware_differential_tests ${FIRMWARE_DIFFERENTIAL_TESTS}
+  ${CMAKE_CURRENT_SOURCE_DIR}/firmware/differential/real_firmware.cpp)
+target_link_libraries(firmware_differential_tests PRIVATE firmware runtime_fwbuild
+  GTest::gtest GTest::gtest_main)
+target_include_directories(firmware_differential_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(firmware_differential_tests PRIVATE
+  CRAZYSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The SDK's math3d.h against the release's (math3d_test.cpp): one probe compiled against
+# each header with the same flags; the release's is only read, at build time.
+add_library(math3d_probe_sdk OBJECT firmware/differential/math3d_probe.c)
+target_include_directories(math3d_probe_sdk PRIVATE ${CRAZYSIM_SDK_INCLUDE_DIR})
+target_compile_definitions(math3d_probe_sdk PRIVATE M3D_PREFIX=sdk_)
+target_compile_options(math3d_probe_sdk PRIVATE -fno-strict-aliasing)  # as the firmware's build
+target_link_libraries(firmware_differential_tests PRIVATE math3d_probe_sdk m)
+set(real_math3d_dir "")
+foreach(candidate ${PROJECT_SOURCE_DIR}/../shared/vendor/crazyflie-firmware
+                  /work/shared/vendor/crazyflie-firmware)
+  if(EXISTS ${candidate}/src/modules/interface/math3d.h AND real_math3d_dir STREQUAL "")
+    set(real_math3d_dir ${candidate}/src/modules/interface)
+  endif()
+endforeach()
+if(NOT real_math3d_dir STREQUAL "")
+  add_library(math3d_probe_real OBJECT firmware/differential/math3d_probe.c)
+  # SYSTEM: the release's header is not held to crazysim's warnings.
+  target_include_directories(math3d_probe_real SYSTEM PRIVATE ${real_math3d_dir})
+  target_compile_definitions(math3d_probe_real PRIVATE M3D_PREFIX=real_)
+  target_compile_options(math3d_probe_real PRIVATE -fno-strict-aliasing)
+  target_link_libraries(firmware_differential_tests PRIVATE math3d_probe_real)
+  target_compile_definitions(firmware_differential_tests PRIVATE CRAZYSIM_REAL_MATH3D=1)
+endif()
+gtest_discover_tests(firmware_differential_tests DISCOVERY_TIMEOUT 60
+  PROPERTIES TIMEOUT 600 ENVIRONMENT
+  "CRAZYSIM_SOURCE_DIR=${PROJECT_SOURCE_DIR};CRAZYSIM_CACHE_DIR=${PROJECT_BINARY_DIR}/app_cache")
 
 # Scenario-level tests: every suite file must give its declared verdict.
 file(GLOB_RECURSE CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cmake)

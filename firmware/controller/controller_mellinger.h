@@ -1,5 +1,8 @@
 // The Mellinger controller (controller_mellinger.c): geometric tracking on SO(3), all at
-// 500 Hz, from position/velocity/acceleration setpoints to legacy commands.
+// 500 Hz, to legacy commands. Position setpoints (mode.x absolute) fly the full state;
+// roll and pitch absolute with the thrust given (manual flight) fly that attitude; any
+// other combination hovers level at the setpoint's z with the current heading (velocity,
+// altitude-hold and rate setpoints: the real controller follows none of them).
 #pragma once
 
 #include "firmware/controller/controller.h"
@@ -34,11 +37,11 @@ class ControllerMellinger final : public Controller {
   float zdx = 0, zdy = 0, zdz = 0;  // desired body z axis
   float i_err_x = 0, i_err_y = 0, i_err_z = 0;
 
- private:
-  float i_error_m_x_ = 0, i_error_m_y_ = 0, i_error_m_z_ = 0;
-  float prev_omega_roll_ = 0, prev_omega_pitch_ = 0;
-  float prev_setpoint_omega_roll_ = 0, prev_setpoint_omega_pitch_ = 0;
-  bool have_prev_ = false;
+  // The attitude integrals and the D term's memory (the real struct's names; public for
+  // the SDK's caller-owned controllerMellinger_t).
+  float i_error_m_x = 0, i_error_m_y = 0, i_error_m_z = 0;
+  float prev_omega_roll = 0, prev_omega_pitch = 0;
+  float prev_setpoint_omega_roll = 0, prev_setpoint_omega_pitch = 0;
 };
 
 }  // namespace crazysim::fw
