@@ -1,44 +1,162 @@
 #!/usr/bin/env bash
 # Grades a class's submissions of one lab with one command:
 #   bash tutorials/grade.sh LAB SUBMISSIONS OUT
-# LAB          the lab's folder as handed out (e.g. tutorials/lab4-trajectories)
+# LAB          the lab's folder with its solution/ (e.g. tutorials/lab4-trajectories): the
+#              handout's graded files are its *.scn with a graded block, and solution/ is
+#              flown first, as the reference every submission is compared with
 # SUBMISSIONS  one folder per student, holding that student's copies of the lab's files
-# OUT          gets one JUnit file per student (OUT/STUDENT.xml, `crazysim check --junit`)
-#              and OUT/grades.csv: student, verdict, expectations, failed, graded block
-# A submission whose text below a file's "# --- graded below: do not edit ---" line differs
-# from the handout's is marked `changed` (the student edited the promises, not the plan).
-# crazysim is taken from $CRAZYSIM, else from PATH.
+# OUT          gets one JUnit file per student and flight (OUT/STUDENT.xml, and
+#              OUT/STUDENT.seedN.xml for a file graded over seeds), the terminal output
+#              (OUT/STUDENT.log) and OUT/grades.csv: student, verdict, expectations, failed,
+#              graded block, why
+#
+# Only the handout's graded files are graded (the files with a
+# "# --- graded below: do not edit ---" line): any other file of a submission, an edited
+# exploration file or a file of the student's own, is ignored. A submission passes only when
+#   - each graded file is there (else `missing FILE`) and its text from the graded line on
+#     is the handout's (else `changed FILE`);
+#   - `crazysim check` passes every graded file;
+#   - its runs are the solution's: the same files, variants, seeds, simulated durations and
+#     expectation names (else `runs differ from the solution's`; the log shows how), so that
+#     a shortened run, another seed or a dropped sweep value cannot pass;
+#   - it judged at least one expectation.
+# A graded block may hold the line "# graded over seeds: 1 2 3": the file is then flown once
+# per seed (`crazysim check --seed N`), the solution too, and every seed must pass.
+# crazysim is taken from $CRAZYSIM, else from PATH. Exit code: 0 when the grading ran (whatever
+# the grades), 2 on a usage error or when the solution itself does not pass.
 set -uo pipefail
 if [ $# -ne 3 ]; then
   echo "usage: bash tutorials/grade.sh LAB SUBMISSIONS OUT" >&2
   exit 2
 fi
-lab=$1 subs=$2 out=$3
+lab=${1%/} subs=${2%/} out=${3%/}
 crazysim=${CRAZYSIM:-crazysim}
 marker='# --- graded below: do not edit ---'
+
+graded=()
+for f in "$lab"/*.scn; do
+  [ -f "$f" ] && grep -qxF -- "$marker" "$f" && graded+=("$(basename "$f")")
+done
+if [ ${#graded[@]} -eq 0 ]; then
+  echo "grade.sh: $lab has no file with a graded block ($marker)" >&2
+  exit 2
+fi
+if [ ! -d "$lab/solution" ]; then
+  echo "grade.sh: $lab/solution is missing: grading compares each submission with it" >&2
+  exit 2
+fi
+
+# The seeds a handout file is graded over ("# graded over seeds: ..." in its graded block).
+seeds_of() {
+  sed -n "/^$marker\$/,\$p" "$lab/$1" | sed -n 's/^# graded over seeds: *\([0-9 ]*\).*$/\1/p' |
+    head -n 1
+}
+
+# What a JUnit report says was flown, one line per expectation and run, without the folder:
+# file|variant|seed|simulated seconds|expectation name.
+runs_of() {
+  awk '
+    /<testsuite / { file = ""; variant = ""; seed = ""; sim = "" }
+    /<property name="file"/ { file = $0; sub(/.*value="/, "", file); sub(/".*/, "", file)
+                              n = split(file, p, "/"); file = p[n] }
+    /<property name="variant"/ { variant = $0; sub(/.*value="/, "", variant); sub(/".*/, "", variant) }
+    /<property name="seeds?"/ { seed = $0; sub(/.*value="/, "", seed); sub(/".*/, "", seed) }
+    /<property name="sim_time_s"/ { sim = $0; sub(/.*value="/, "", sim); sub(/".*/, "", sim) }
+    /<testcase / { name = $0; sub(/.* name="/, "", name); sub(/".*/, "", name)
+                   print file "|" variant "|" seed "|" sim "|" name }
+  ' "$@" | sort
+}
+
+# Flies the graded files of folder $1 as a submission: JUnit files $2.xml (the files as they
+# are) and $2.seedN.xml (the files graded over seeds), terminal output appended to $2.log.
+# Prints the worst exit code of crazysim.
+fly() {
+  local dir=$1 base=$2 worst=0 rc plain=() f s
+  : > "$base.log"
+  for f in "${graded[@]}"; do
+    [ -f "$dir/$f" ] || continue
+    [ -z "$(seeds_of "$f")" ] && plain+=("$dir/$f")
+  done
+  if [ ${#plain[@]} -gt 0 ]; then
+    "$crazysim" check -q -j 2 "${plain[@]}" --junit "$base.xml" >> "$base.log" 2>&1
+    rc=$?
+    [ $rc -gt $worst ] && worst=$rc
+  fi
+  for f in "${graded[@]}"; do
+    [ -f "$dir/$f" ] || continue
+    for s in $(seeds_of "$f"); do
+      echo "--- $f, seed $s" >> "$base.log"
+      "$crazysim" check -q -j 2 --seed "$s" "$dir/$f" --junit "$base.seed$s.xml" >> "$base.log" 2>&1
+      rc=$?
+      [ $rc -gt $worst ] && worst=$rc
+    done
+  done
+  echo $worst
+}
+
+junits() { ls "$1".xml "$1".seed*.xml 2>/dev/null; }
+
 mkdir -p "$out"
-echo "student,verdict,expectations,failed,graded_block" > "$out/grades.csv"
+ref="$out/.solution"
+rc=$(fly "$lab/solution" "$ref")
+if [ "$rc" != 0 ]; then
+  echo "grade.sh: $lab/solution does not pass (see $ref.log): fix the lab before grading" >&2
+  exit 2
+fi
+mapfile -t ref_files < <(junits "$ref")
+runs_of "${ref_files[@]}" > "$ref.runs"
+
+echo "student,verdict,expectations,failed,graded_block,why" > "$out/grades.csv"
 for dir in "$subs"/*/; do
+  dir=${dir%/}
   student=$(basename "$dir")
+  rm -f "$out/$student".xml "$out/$student".seed*.xml
   block=intact
-  for handout in "$lab"/*.scn; do
-    grep -qxF -- "$marker" "$handout" || continue
-    mine="$dir/$(basename "$handout")"
-    if [ ! -f "$mine" ]; then
-      block="missing $(basename "$handout")"
-    elif ! cmp -s <(sed -n "/^$marker\$/,\$p" "$handout") <(sed -n "/^$marker\$/,\$p" "$mine"); then
-      block="changed $(basename "$handout")"
+  why=()
+  for f in "${graded[@]}"; do
+    if [ ! -f "$dir/$f" ]; then
+      block="missing $f"
+      why+=("missing $f")
+    elif ! cmp -s <(sed -n "/^$marker\$/,\$p" "$lab/$f") <(sed -n "/^$marker\$/,\$p" "$dir/$f"); then
+      block="changed $f"
+      why+=("changed $f")
     fi
   done
-  "$crazysim" check -q -j 2 "$dir" --junit "$out/$student.xml" > "$out/$student.log" 2>&1
-  case $? in
+  rc=$(fly "$dir" "$out/$student")
+  case $rc in
     0) verdict=pass ;;
     1) verdict=fail ;;
     2) verdict=error ;;
+    5) verdict=fail ;;
     *) verdict=internal_error ;;
   esac
-  tests=$(grep -o '<testsuites [^>]*tests="[0-9]*"' "$out/$student.xml" 2>/dev/null | grep -o 'tests="[0-9]*"' | tr -dc 0-9)
-  failed=$(grep -o '<testsuites [^>]*failures="[0-9]*"' "$out/$student.xml" 2>/dev/null | grep -o 'failures="[0-9]*"' | tr -dc 0-9)
-  echo "$student,$verdict,${tests:-0},${failed:-0},$block" >> "$out/grades.csv"
+  mapfile -t mine < <(junits "$out/$student")
+  tests=0 failed=0
+  for x in "${mine[@]}"; do
+    t=$(grep -o '<testsuites [^>]*' "$x" | grep -o ' tests="[0-9]*"' | tr -dc 0-9)
+    fl=$(grep -o '<testsuites [^>]*' "$x" | grep -o ' failures="[0-9]*"' | tr -dc 0-9)
+    er=$(grep -o '<testsuites [^>]*' "$x" | grep -o ' errors="[0-9]*"' | tr -dc 0-9)
+    tests=$((tests + ${t:-0})) failed=$((failed + ${fl:-0} + ${er:-0}))
+  done
+  if [ ${#mine[@]} -gt 0 ] && ! diff <(runs_of "${mine[@]}") "$ref.runs" > "$out/$student.runs.diff"; then
+    why+=("runs differ from the solution's")
+    {
+      echo "--- the runs differ from the solution's (< this submission, > the solution):"
+      echo "--- file|variant|seed|simulated s|expectation"
+      cat "$out/$student.runs.diff"
+    } >> "$out/$student.log"
+  fi
+  rm -f "$out/$student.runs.diff"
+  if [ "$tests" -eq 0 ] || ! grep -q '<testcase [^>]* name="[^(]' "${mine[@]}" /dev/null; then
+    why+=("no expectations")
+  fi
+  if [ "$verdict" = pass ] && [ ${#why[@]} -gt 0 ]; then verdict=fail; fi
+  case $verdict in
+    fail) [ ${#why[@]} -eq 0 ] && why=("expectations failed") ;;
+    error) why+=("the scenario has errors") ;;
+    internal_error) why+=("crazysim exited $rc") ;;
+  esac
+  reasons=$(IFS=';'; echo "${why[*]:--}")
+  echo "$student,$verdict,$tests,$failed,$block,${reasons//;/; }" >> "$out/grades.csv"
 done
-awk -F, '{ printf "%-10s %-8s %-12s %-6s %s\n", $1, $2, $3, $4, $5 }' "$out/grades.csv"
+awk -F, '{ printf "%-10s %-8s %-12s %-6s %-22s %s\n", $1, $2, $3, $4, $5, $6 }' "$out/grades.csv"
