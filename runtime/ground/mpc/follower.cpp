@@ -41,12 +41,25 @@ std::vector<fw::CrtpPacket> MpcFollower::tick(dsl::SimTime now) {
     return out;
   }
   const double t = dsl::time_to_seconds(now - start_);
-  const MpcReference ref = make_reference(*trajectory_, t, config_.mpc);
   State x0 = filter_.state_at(dsl::time_to_seconds(now));
+  const double elapsed = have_solution_ ? dsl::time_to_seconds(now - last_solve_) : 0;
+  if (have_solution_ && elapsed > 0 && config_.disturbance_tau_s > 0) {
+    // What the model predicted for the last interval (the thrust sent, along the measured
+    // thrust axis, averaged over the interval) against what the velocity did.
+    const Eigen::Vector3d axis = 0.5 * (thrust_axis(last_x0_[6], last_x0_[7], last_x0_[8]) +
+                                        thrust_axis(x0[6], x0[7], x0[8]));
+    Eigen::Vector3d predicted = axis * last_thrust_mps2_;
+    predicted.z() -= config_.mpc.model.gravity_mps2;
+    const Eigen::Vector3d measured = (x0.segment<3>(3) - last_x0_.segment<3>(3)) / elapsed;
+    const double k = std::min(1.0, elapsed / config_.disturbance_tau_s);
+    disturbance_ += k * (measured - predicted - disturbance_);
+    const double m = config_.max_disturbance_mps2;
+    disturbance_ = disturbance_.cwiseMax(-m).cwiseMin(m);
+  }
+  const MpcReference ref = make_reference(*trajectory_, t, config_.mpc, disturbance_);
   // The measured yaw, unwrapped to within half a turn of the reference yaw.
   const double yaw_ref = ref.inputs[0][2];
   x0[8] = yaw_ref + std::remainder(x0[8] - yaw_ref, 2 * M_PI);
-  const double elapsed = have_solution_ ? dsl::time_to_seconds(now - last_solve_) : 0;
   const MpcSolution& sol = solver_.solve(x0, ref, elapsed);
   have_solution_ = true;
   last_solve_ = now;
@@ -58,6 +71,8 @@ std::vector<fw::CrtpPacket> MpcFollower::tick(dsl::SimTime now) {
     u << 0, 0, yaw_ref, config_.mpc.model.gravity_mps2;
   }
   stats_.max_cost = std::max(stats_.max_cost, sol.cost);
+  last_x0_ = x0;
+  last_thrust_mps2_ = u[3];
   const double yaw_tau_s = std::max(config_.mpc.model.tau_yaw_s, config_.yaw_response_tau_s);
   const double yaw_rate =
       std::clamp((u[2] - x0[8]) / yaw_tau_s, -config_.max_yaw_rate_rps, config_.max_yaw_rate_rps);

@@ -33,6 +33,15 @@ struct FollowerConfig {
   // 1.2 Hz yaw oscillation (measured, with either estimator); 0.15 s still oscillates at
   // 50 ms of radio latency, 0.3 s does not (docs/paper.md).
   double yaw_response_tau_s = 0.3;
+  // Offset-free tracking: the acceleration the model does not explain (measured minus
+  // predicted from the thrust sent and the measured attitude), low-passed with this time
+  // constant, is added to the model and to the reference's thrust at every solve. Without
+  // it a thrust map 1 % off (the simulated drone hovers at 1 % less PWM than the firmware's
+  // map predicts) leaves a height offset of 1 % of g over the MPC's height stiffness: 0.25 m
+  // with a 0.2 s horizon, 2.6 cm with 1 s (tutorials/lab8-ground-mpc/INSTRUCTOR.md).
+  // 0: off (the paper's MPC).
+  double disturbance_tau_s = 1.0;
+  double max_disturbance_mps2 = 2.0;  // per axis: a bound on what the estimate may reach
 };
 
 // Counters for reports.
@@ -68,6 +77,8 @@ class MpcFollower : public Follower {
     return have_solution_ ? &solver_.solve_result() : nullptr;
   }
   const FollowerConfig& config() const { return config_; }
+  // The current estimate of the unmodelled acceleration (world, m/s^2).
+  const Eigen::Vector3d& disturbance() const { return disturbance_; }
 
  private:
   FollowerConfig config_;
@@ -78,6 +89,9 @@ class MpcFollower : public Follower {
   FollowerStats stats_;
   bool unlocked_ = false, done_ = false, stop_requested_ = false, have_solution_ = false;
   dsl::SimTime last_solve_ = 0;
+  Eigen::Vector3d disturbance_ = Eigen::Vector3d::Zero();
+  State last_x0_ = State::Zero();
+  double last_thrust_mps2_ = 0;  // the collective thrust sent at the previous solve
 };
 
 }  // namespace crazysim::rt::mpc

@@ -95,7 +95,8 @@ Discretization::Discretization(const ModelConfig& model, double dt_s, int subste
   wv_ = cv;
 }
 
-State Discretization::step(const State& x, const Input& u, Tape* tape) const {
+State Discretization::step(const State& x, const Input& u, Tape* tape,
+                           const Eigen::Vector3d& disturbance) const {
   State out;
   Eigen::Vector3d dv = Eigen::Vector3d::Zero(), dp = Eigen::Vector3d::Zero();
   const Eigen::Vector3d a0 = x.segment<3>(6), c = u.segment<3>(0);
@@ -108,7 +109,7 @@ State Discretization::step(const State& x, const Input& u, Tape* tape) const {
     const Eigen::Vector3d axis =
         axis_and_jacobian(att[0], att[1], att[2], tape ? tape->jacobian.col(q).data() : nullptr);
     if (tape) tape->axis.col(q) = axis;
-    Eigen::Vector3d acc = axis * u[3];
+    Eigen::Vector3d acc = axis * u[3] + disturbance;
     acc[2] -= model_.gravity_mps2;
     dv += wv_[q] * acc;
     dp += wp_[q] * acc;

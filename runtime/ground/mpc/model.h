@@ -59,8 +59,12 @@ class Discretization {
     Eigen::Matrix<double, 9, Eigen::Dynamic> jacobian;  // its attitude Jacobian (col-major)
   };
 
-  // One step. `tape` (may be null) records what backward needs.
-  State step(const State& x, const Input& u, Tape* tape) const;
+  // One step. `tape` (may be null) records what backward needs. `disturbance` is a constant
+  // acceleration (world, m/s^2) added to the model's: what the ground station estimated the
+  // model does not explain (a thrust map that is off, drag, wind); it does not depend on x
+  // or u, so `backward` is the same with or without it.
+  State step(const State& x, const Input& u, Tape* tape,
+             const Eigen::Vector3d& disturbance = Eigen::Vector3d::Zero()) const;
 
   // Given dJ/dx_{k+1} = lambda, returns dJ/dx_k (through this step only) and dJ/du_k.
   void backward(const State& x, const Input& u, const Tape& tape, const State& lambda, State* dx,

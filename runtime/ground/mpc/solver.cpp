@@ -7,13 +7,14 @@
 
 namespace crazysim::rt::mpc {
 
-void reference_point(const TrajectoryPoint& p, const MpcConfig& config, State* x, Input* u) {
+void reference_point(const TrajectoryPoint& p, const MpcConfig& config, State* x, Input* u,
+                     const Eigen::Vector3d& d) {
   const double g = config.model.gravity_mps2, yaw = p.yaw_rad;
-  double roll = 0, pitch = 0, thrust = g;
+  double roll = 0, pitch = 0, thrust = std::max(0.0, g - d.z());
   if (config.feedforward) {
     // The thrust vector that produces the reference acceleration, in the yaw frame:
-    // u_T (cos r sin p, -sin r, cos r cos p) = Rz(-yaw) (a + g e_z).
-    const Eigen::Vector3d t = p.acceleration_mps2 + Eigen::Vector3d(0, 0, g);
+    // u_T (cos r sin p, -sin r, cos r cos p) = Rz(-yaw) (a + g e_z - d).
+    const Eigen::Vector3d t = p.acceleration_mps2 + Eigen::Vector3d(0, 0, g) - d;
     const double c = std::cos(yaw), s = std::sin(yaw);
     const double bx = c * t.x() + s * t.y(), by = -s * t.x() + c * t.y(), bz = t.z();
     thrust = t.norm();
@@ -32,15 +33,17 @@ void reference_point(const TrajectoryPoint& p, const MpcConfig& config, State* x
   *u << roll, pitch, yaw, thrust;
 }
 
-MpcReference make_reference(const Trajectory& traj, double t_s, const MpcConfig& config) {
+MpcReference make_reference(const Trajectory& traj, double t_s, const MpcConfig& config,
+                            const Eigen::Vector3d& d) {
   MpcReference ref;
+  ref.disturbance_mps2 = d;
   const int n = config.steps;
   const double dt = config.dt_s();
   ref.states.resize(n + 1);
   ref.inputs.resize(n);
   for (int k = 0; k <= n; ++k) {
     Input u;
-    reference_point(traj.at(t_s + k * dt), config, &ref.states[k], &u);
+    reference_point(traj.at(t_s + k * dt), config, &ref.states[k], &u, d);
     if (k < n) ref.inputs[k] = u;
   }
   return ref;
@@ -124,7 +127,7 @@ double MpcSolver::cost(const State& x0, const MpcReference& ref, const double* z
   xs_[0] = x0;
   for (int k = 0; k < n; ++k) {
     const Input u = Eigen::Map<const Input>(z + kNu * k);
-    xs_[k + 1] = disc_.step(xs_[k], u, grad ? &tapes_[k] : nullptr);
+    xs_[k + 1] = disc_.step(xs_[k], u, grad ? &tapes_[k] : nullptr, ref.disturbance_mps2);
     const Input du = u - ref.inputs[k];
     for (int i = 0; i < kNu; ++i) J += 0.5 * R[i] * du[i] * du[i];
   }

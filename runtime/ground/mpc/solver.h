@@ -49,18 +49,24 @@ struct MpcConfig {
   double dt_s() const { return horizon_s / steps; }
 };
 
-// The reference over the horizon: states at nodes 0..N (node 0 unused), inputs at 0..N-1.
+// The reference over the horizon: states at nodes 0..N (node 0 unused), inputs at 0..N-1,
+// and the constant disturbance acceleration the model predicts with over this horizon.
 struct MpcReference {
   std::vector<State> states;
   std::vector<Input> inputs;
+  Eigen::Vector3d disturbance_mps2 = Eigen::Vector3d::Zero();
 };
 
 // Reference state and input for one trajectory point. With `feedforward`, the attitude and
-// thrust that produce the reference acceleration at the reference yaw; else level + hover.
-void reference_point(const TrajectoryPoint& p, const MpcConfig& config, State* x, Input* u);
+// thrust that produce the reference acceleration at the reference yaw, given that the
+// disturbance `d` (m/s^2, world) adds to the thrust's; else level + the thrust that hovers
+// against gravity and d.
+void reference_point(const TrajectoryPoint& p, const MpcConfig& config, State* x, Input* u,
+                     const Eigen::Vector3d& d = Eigen::Vector3d::Zero());
 
-// The reference for a horizon starting `t_s` seconds into `traj`.
-MpcReference make_reference(const Trajectory& traj, double t_s, const MpcConfig& config);
+// The reference for a horizon starting `t_s` seconds into `traj`, under the disturbance d.
+MpcReference make_reference(const Trajectory& traj, double t_s, const MpcConfig& config,
+                            const Eigen::Vector3d& d = Eigen::Vector3d::Zero());
 
 // What one solve returns.
 struct MpcSolution {

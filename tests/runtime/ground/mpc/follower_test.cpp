@@ -96,6 +96,48 @@ TEST(MpcFollower, FliesTheCircleThroughItsPackets) {
   EXPECT_NEAR(plant.x[8], 0, 0.02);
 }
 
+// A hover whose plant lifts 1 % more than the ground station's thrust map says (as the
+// simulated drone does: it hovers at 38450 PWM where the firmware's map gives 38839): the
+// height offset it leaves, measured over the last 10 s of a 30 s hold at 1 m.
+double hover_offset(double horizon_s, double disturbance_tau_s) {
+  dsl::TrajectorySpec s;
+  s.kind = dsl::TrajectorySpec::Kind::Circle;
+  s.radius_m = 0;
+  s.omega_rps = 0.1;
+  s.offset_m = {0, 0, 1};
+  auto traj = std::make_shared<Trajectory>(s);
+  FollowerConfig c;
+  c.mpc.horizon_s = horizon_s;
+  c.disturbance_tau_s = disturbance_tau_s;
+  MpcFollower f(c, traj, 0, 0);
+  PacketPlant plant;
+  plant.mass_kg = 0.028 / 1.01;
+  plant.x[2] = 1;
+  double worst = 0;
+  for (dsl::SimTime now = 0; now <= 30 * dsl::kUsPerSecond; now += 1000) {
+    if (now % 10000 == 0) {
+      const Eigen::Quaterniond q = Eigen::AngleAxisd(plant.x[8], Eigen::Vector3d::UnitZ()) *
+                                   Eigen::AngleAxisd(plant.x[7], Eigen::Vector3d::UnitY()) *
+                                   Eigen::AngleAxisd(plant.x[6], Eigen::Vector3d::UnitX());
+      f.add_pose(now, plant.x.segment<3>(0), q);
+    }
+    for (const auto& p : f.tick(now)) plant.receive(p);
+    if (plant.unlocked) plant.step(1e-3);
+    if (now > 20 * dsl::kUsPerSecond) worst = std::max(worst, std::abs(plant.x[2] - 1));
+  }
+  return worst;
+}
+
+TEST(MpcFollower, HoldsItsHeightWhenTheThrustMapIsOff) {
+  // Without the estimate of the unmodelled acceleration: 1 % of g over the MPC's height
+  // stiffness (0.39 / s^2 with a 0.2 s horizon, 3.8 / s^2 with 1 s).
+  EXPECT_GT(hover_offset(0.2, 0), 0.15);
+  EXPECT_GT(hover_offset(1, 0), 0.015);
+  // With it (the default), whatever the horizon.
+  EXPECT_LT(hover_offset(0.2, FollowerConfig{}.disturbance_tau_s), 0.005);
+  EXPECT_LT(hover_offset(1, FollowerConfig{}.disturbance_tau_s), 0.005);
+}
+
 TEST(MpcFollower, WaitsForAPoseAndStopsOnRequest) {
   dsl::TrajectorySpec s;
   auto traj = std::make_shared<Trajectory>(s);
