@@ -94,6 +94,12 @@ fly() {
   echo $worst
 }
 
+# The names of the expectations that failed in these JUnit reports, once each.
+failed_names() {
+  awk '/<testcase / { name = $0; sub(/.* name="/, "", name); sub(/".*/, "", name) }
+       /<failure / && !seen[name]++ { printf "%s%s", sep, name; sep = " " }' "$@"
+}
+
 junits() { ls "$1".xml "$1".seed*.xml 2>/dev/null; }
 
 mkdir -p "$out"
@@ -151,8 +157,9 @@ for dir in "$subs"/*/; do
     why+=("no expectations")
   fi
   if [ "$verdict" = pass ] && [ ${#why[@]} -gt 0 ]; then verdict=fail; fi
+  names=$(failed_names "${mine[@]}" /dev/null)
+  [ -n "$names" ] && why+=("failed: $names")
   case $verdict in
-    fail) [ ${#why[@]} -eq 0 ] && why=("expectations failed") ;;
     error) why+=("the scenario has errors") ;;
     internal_error) why+=("crazysim exited $rc") ;;
   esac
