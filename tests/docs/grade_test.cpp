@@ -1,5 +1,6 @@
 // tutorials/grade.sh, the grader of the teaching labs: a grader must reject a wrong answer.
-// - GradeScript.*: each way a submission can be wrong without a failing expectation (a
+// - GradeScript.GradesEachWayOfBeingWrong: each way a submission can be wrong without a failing
+// expectation (a
 //   changed or missing graded block, no expectations, runs that are not the solution's, a
 //   folder of unrelated files) is graded `fail`, with its reason; the solution passes, and
 //   an exploration file edited in place is not graded;
@@ -39,104 +40,51 @@ std::map<std::string, Grade> read_grades(const std::string& csv) {
 
 const char* kLab1 = "tutorials/lab1-first-flight";
 
-class GradeScript : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    dir_ = scratch_dir("grade_script");
-    const std::string s = std::string(kLab1) + "/solution/my_flight.scn";
-    const std::string h = std::string(kLab1) + "/my_flight.scn";
-    const std::string setup =
-        "set -e; mkdir -p class/{ada,bob,cy,dee,eve,fay,gus,hal,ivy}\n"
-        "cp " +
-        s +
-        " class/ada/\n"  // the solution
-        "cp " +
-        h +
-        " class/bob/\n"  // the untouched handout
-        "sed 's/<= 1.2 m/<= 2 m/' " +
-        s +
-        " > class/cy/my_flight.scn\n"  // a changed block
-        "cp " +
-        std::string(kLab1) +
-        "/first_flight.scn class/dee/\n"  // an unrelated file
-        // the graded block gutted: no expectations left
-        "sed '/^expect/d' " +
-        s +
-        " > class/eve/my_flight.scn\n"
-        // one more expectation above the graded line: not the solution's runs
-        "sed 's/^# Step 5/expect extra: altitude(cf1) <= 5 m\\n&/' " +
-        s +
-        " > class/fay/my_flight.scn\n"
-        // a shortened run
-        "sed 's/^duration 12 s/duration 11.5 s/' " +
-        s +
-        " > class/gus/my_flight.scn\n"
-        // the solution, with an exploration file edited in place (step 3 of the README)
-        "cp " +
-        s + " class/hal/ && sed 's/duration: 2 s/duration: 1 s/' " + std::string(kLab1) +
-        "/first_flight.scn > class/hal/first_flight.scn\n"
-        // another seed, the graded block intact
-        "sed 's/^seed 1/seed 2/' " +
-        s +
-        " > class/ivy/my_flight.scn\n"
-        "bash tutorials/grade.sh " +
-        std::string(kLab1) + " class out\n";
-    CommandResult r = run_in(dir_, setup);
-    ASSERT_EQ(r.exit_code, 0) << r.output;
-    grades_ = read_grades(dir_ + "/out/grades.csv");
-    output_ = r.output;
-  }
-  static std::string dir_, output_;
-  static std::map<std::string, Grade> grades_;
-};
-std::string GradeScript::dir_, GradeScript::output_;
-std::map<std::string, Grade> GradeScript::grades_;
+// The ways a submission of lab 1 can be wrong without a failing expectation, graded in one
+// class by one run of grade.sh (one test: ctest runs each test in a process of its own).
+TEST(GradeScript, GradesEachWayOfBeingWrong) {
+  const std::string dir = scratch_dir("grade_script");
+  const std::string lab = kLab1, s = lab + "/solution/my_flight.scn", h = lab + "/my_flight.scn";
+  std::string setup = "set -e; mkdir -p class/{ada,bob,cy,dee,eve,fay,gus,hal,ivy}\n";
+  setup += "cp " + s + " class/ada/\n";                                      // the solution
+  setup += "cp " + h + " class/bob/\n";                                      // the handout
+  setup += "sed 's/<= 1.2 m/<= 2 m/' " + s + " > class/cy/my_flight.scn\n";  // block changed
+  setup += "cp " + lab + "/first_flight.scn class/dee/\n";                   // an unrelated file
+  setup += "sed '/^expect/d' " + s + " > class/eve/my_flight.scn\n";         // no expectations
+  // one more expectation above the graded line: not the solution's runs
+  setup += "sed 's/^# Step 5/expect extra: altitude(cf1) <= 5 m\\n&/' " + s +
+           " > class/fay/my_flight.scn\n";
+  setup += "sed 's/^duration 12 s/duration 11.5 s/' " + s + " > class/gus/my_flight.scn\n";
+  // the solution, and an exploration file edited in place (step 3 of the README)
+  setup += "cp " + s + " class/hal/ && sed 's/duration: 2 s/duration: 1 s/' " + lab +
+           "/first_flight.scn > class/hal/first_flight.scn\n";
+  setup += "sed 's/^seed 1/seed 2/' " + s + " > class/ivy/my_flight.scn\n";  // another seed
+  setup += "bash tutorials/grade.sh " + lab + " class out\n";
+  CommandResult r = run_in(dir, setup);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::map<std::string, Grade> g = read_grades(dir + "/out/grades.csv");
+  const std::string& out = r.output;
+  const std::string differ = "runs differ from the solution's";
 
-TEST_F(GradeScript, TheSolutionPasses) {
-  EXPECT_EQ(grades_["ada"].verdict, "pass") << output_;
-  EXPECT_EQ(grades_["ada"].graded_block, "intact") << output_;
-}
-
-TEST_F(GradeScript, TheHandoutFails) { EXPECT_EQ(grades_["bob"].verdict, "fail") << output_; }
-
-TEST_F(GradeScript, AChangedGradedBlockFails) {
-  EXPECT_EQ(grades_["cy"].verdict, "fail") << output_;
-  EXPECT_EQ(grades_["cy"].graded_block, "changed my_flight.scn") << output_;
-}
-
-TEST_F(GradeScript, AFolderOfUnrelatedFilesFails) {
-  EXPECT_EQ(grades_["dee"].verdict, "fail") << output_;
-  EXPECT_EQ(grades_["dee"].graded_block, "missing my_flight.scn") << output_;
-  EXPECT_NE(grades_["dee"].why.find("no expectations"), std::string::npos) << output_;
-}
-
-TEST_F(GradeScript, NoExpectationsFails) {
-  EXPECT_EQ(grades_["eve"].verdict, "fail") << output_;
-  EXPECT_NE(grades_["eve"].why.find("no expectations"), std::string::npos) << output_;
-}
-
-TEST_F(GradeScript, AnExpectationCountOtherThanTheSolutionsFails) {
-  EXPECT_EQ(grades_["fay"].verdict, "fail") << output_;
-  EXPECT_EQ(grades_["fay"].graded_block, "intact") << output_;
-  EXPECT_NE(grades_["fay"].why.find("runs differ from the solution's"), std::string::npos)
-      << output_;
-  EXPECT_NE(read_file(dir_ + "/out/fay.log").find("my_flight.scn||1|12|extra"), std::string::npos);
-}
-
-TEST_F(GradeScript, AShortenedRunFails) {
-  EXPECT_NE(grades_["gus"].verdict, "pass") << output_;
-  EXPECT_NE(grades_["gus"].why.find("runs differ from the solution's"), std::string::npos)
-      << output_;
-}
-
-TEST_F(GradeScript, AnExplorationFileEditedInPlaceIsNotGraded) {
-  EXPECT_EQ(grades_["hal"].verdict, "pass") << output_;
-}
-
-TEST_F(GradeScript, AnotherSeedFails) {
-  EXPECT_EQ(grades_["ivy"].verdict, "fail") << output_;
-  EXPECT_NE(grades_["ivy"].why.find("runs differ from the solution's"), std::string::npos)
-      << output_;
+  EXPECT_EQ(g["ada"].verdict, "pass") << "the solution\n" << out;
+  EXPECT_EQ(g["ada"].graded_block, "intact") << out;
+  EXPECT_EQ(g["bob"].verdict, "fail") << "the handout\n" << out;
+  EXPECT_EQ(g["cy"].verdict, "fail") << "a changed graded block\n" << out;
+  EXPECT_EQ(g["cy"].graded_block, "changed my_flight.scn") << out;
+  EXPECT_EQ(g["dee"].verdict, "fail") << "a folder of unrelated files\n" << out;
+  EXPECT_EQ(g["dee"].graded_block, "missing my_flight.scn") << out;
+  EXPECT_NE(g["dee"].why.find("no expectations"), std::string::npos) << out;
+  EXPECT_EQ(g["eve"].verdict, "fail") << "no expectations\n" << out;
+  EXPECT_NE(g["eve"].why.find("no expectations"), std::string::npos) << out;
+  EXPECT_EQ(g["fay"].verdict, "fail") << "an expectation more than the solution's\n" << out;
+  EXPECT_EQ(g["fay"].graded_block, "intact") << out;
+  EXPECT_NE(g["fay"].why.find(differ), std::string::npos) << out;
+  EXPECT_NE(read_file(dir + "/out/fay.log").find("my_flight.scn||1|12|extra"), std::string::npos);
+  EXPECT_NE(g["gus"].verdict, "pass") << "a shortened run\n" << out;
+  EXPECT_NE(g["gus"].why.find(differ), std::string::npos) << out;
+  EXPECT_EQ(g["hal"].verdict, "pass") << "an exploration file edited in place\n" << out;
+  EXPECT_EQ(g["ivy"].verdict, "fail") << "another seed\n" << out;
+  EXPECT_NE(g["ivy"].why.find(differ), std::string::npos) << out;
 }
 
 TEST(GradeScriptUsage, ALabWithoutItsSolutionIsAnError) {
