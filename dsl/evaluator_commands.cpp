@@ -465,6 +465,13 @@ bool CommandEvaluator::follow_trajectory(CallArgs& args, Follow& f) {
         else
           f.tau_s = *q;
       }
+      if (const Value* of = how.get("offset_free")) {
+        auto b = ex_.truth(*of, "`offset_free`");
+        if (!b)
+          ok = false;
+        else
+          f.offset_free = *b;
+      }
       if (const Value* st = how.get("steps")) {
         auto n = ex_.whole_number(*st, "`steps`");
         if (n && (*n < 1 || *n > 200)) {

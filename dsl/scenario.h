@@ -220,7 +220,10 @@ struct Follow {
   double horizon_s = 3;
   int steps = 20;
   double tau_s = 0.08;  // mpc: the model's attitude time constant (paper: 0.08 s)
-  SimTime until = 0;    // 0 = until the trajectory ends / the scenario ends
+  // mpc: estimate the acceleration the model does not explain and predict with it
+  // (offset-free); false is the paper's MPC, without integral action.
+  bool offset_free = true;
+  SimTime until = 0;  // 0 = until the trajectory ends / the scenario ends
 };
 struct SetParam {
   std::string name;

@@ -103,6 +103,7 @@ mpc::FollowerConfig FollowPlayer::mpc_config(int drone, const dsl::Follow& f) co
   c.mpc.model.gravity_mps2 = scenario_.world.gravity_mps2;
   if (f.tau_s > 0)
     c.mpc.model.tau_roll_s = c.mpc.model.tau_pitch_s = c.mpc.model.tau_yaw_s = f.tau_s;
+  if (!f.offset_free) c.disturbance_tau_s = 0;
   c.mpc.mass_kg = drones_[drone].mass_kg;
   c.thrust_map.kind = mpc::ThrustMap::Firmware;
   c.thrust_map.thrust_max_per_motor_n = drones_[drone].thrust_max_per_motor_n;

@@ -13,8 +13,8 @@ TEST_F(Trajectories, FollowWaysAndShapes) {
   Scenario s = ok(
       "let c = tilted_circle(radius: 0.5 m, rise: 0.3 m, omega: 0.75 rad/s, ramp: 0.1 /s) + (0, 0, "
       "1) m\n"
-      "at 1 s: cf1.follow(c, by: mpc(horizon: 2 s, steps: 15, rate: 50 Hz, tau: 0.15 s), until: 10 "
-      "s)\n"
+      "at 1 s: cf1.follow(c, by: mpc(horizon: 2 s, steps: 15, rate: 50 Hz, tau: 0.15 s, "
+      "offset_free: false), until: 10 s)\n"
       "at 11 s: cf1.follow(lemniscate(radius: 1 m, phase: 90 deg, center: (0, 0, 1) m), by: "
       "stream(rate: 30 Hz))\n"
       "at 15 s: cf1.follow(helix(radius: 0.4 m, rise: 0.2 m))\n"
@@ -36,6 +36,8 @@ TEST_F(Trajectories, FollowWaysAndShapes) {
   EXPECT_EQ(f.steps, 15);
   EXPECT_DOUBLE_EQ(f.rate_hz, 50);
   EXPECT_DOUBLE_EQ(f.tau_s, 0.15);
+  EXPECT_FALSE(f.offset_free);  // the default is true (docs/scenario-language.md)
+  EXPECT_TRUE(Follow{}.offset_free);
   EXPECT_EQ(f.until, 10000000);
   const auto& st = std::get<Follow>(s.timeline[1].body);
   EXPECT_EQ(st.by, Follow::By::Stream);
