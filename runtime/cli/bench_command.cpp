@@ -19,6 +19,7 @@
 #include "dsl/scenario.h"
 #include "runtime/cli/commands.h"
 #include "runtime/cli/mpc_bench.h"
+#include "runtime/fwbuild/firmware_build.h"
 #include "runtime/sim/simulation.h"
 
 namespace crazysim::cli {
@@ -29,9 +30,10 @@ struct BenchOptions {
   std::string drones = "1,16,64,256,1024";
   double seconds = 0;  // simulated seconds per size; 0 = chosen by size
   std::string json;
-  int threads = 0;   // 0 = the number of cores
-  bool mpc = false;  // time the ground-station MPC's solves instead
-  std::string app;   // also fly each fleet on this app (docs/apps.md), side by side
+  int threads = 0;       // 0 = the number of cores
+  bool mpc = false;      // time the ground-station MPC's solves instead
+  std::string app;       // also fly each fleet on this app (docs/apps.md), side by side
+  std::string firmware;  // also fly each fleet on this crazyflie-firmware checkout
 };
 
 // `--mpc`: the MPC's solve time per drone per control step, on the paper's lemniscate flown
@@ -72,7 +74,8 @@ int run_mpc_bench(const BenchOptions& o) {
 
 // A hovering fleet: a square grid 0.5 m apart (out of each other's downwash), all taking
 // off to 0.5 m at 0.2 s and holding there, positioned by motion capture over the radio.
-dsl::Scenario hovering_fleet(int n, double seconds, const std::string& app = "") {
+dsl::Scenario hovering_fleet(int n, double seconds, const std::string& app = "",
+                             const std::string& firmware = "") {
   dsl::Scenario s;
   s.file = "<bench>";
   s.title = "bench: " + std::to_string(n) + " hovering drones";
@@ -88,6 +91,7 @@ dsl::Scenario hovering_fleet(int n, double seconds, const std::string& app = "")
     d.position_m = {0.5 * (i % side), 0.5 * (i / side), 0};
     d.estimator = dsl::EstimatorKind::Kalman;
     if (!app.empty()) d.app = dsl::AppSpec{app, app, "<bench>", {}};
+    if (!firmware.empty()) d.firmware = dsl::FirmwareSpec{firmware, firmware, "<bench>", {}};
     s.drones.push_back(d);
     fleet.members.push_back(i);
   }
@@ -147,16 +151,38 @@ int run_bench(const BenchOptions& o) {
     std::printf("each size flown twice: on the built-in PID, then every drone on the app %s\n",
                 app.c_str());
   }
-  std::vector<std::pair<int, std::string>> flights;  // (size, app or "")
-  for (int n : sizes) {
-    flights.push_back({n, ""});
-    if (!app.empty()) flights.push_back({n, app});
+  std::string firmware;
+  if (!o.firmware.empty()) {
+    std::error_code ec;
+    firmware = std::filesystem::absolute(o.firmware, ec).lexically_normal().string();
+    // Built before anything is timed (a cold build is not the flight's cost).
+    const rt::fwbuild::FirmwareBuildResult b = rt::fwbuild::build_firmware(firmware);
+    if (!b.ok || b.module.empty()) {
+      std::fprintf(stderr, "crazysim bench: %s does not build (`crazysim firmware build %s`)\n",
+                   firmware.c_str(), firmware.c_str());
+      return 2;
+    }
+    std::printf(
+        "each size flown twice: on the built-in stack, then every drone on the checkout %s\n"
+        "(the checkout's figures include its drones' boot: about 2.2 s of simulated time "
+        "each, before the flight)\n",
+        firmware.c_str());
   }
-  double pid_rtf = 0;
-  for (const auto& [n, flight_app] : flights) {
+  struct Flight {
+    int n;
+    std::string app, firmware;
+  };
+  std::vector<Flight> flights;
+  for (int n : sizes) {
+    flights.push_back({n, "", ""});
+    if (!app.empty()) flights.push_back({n, app, ""});
+    if (!firmware.empty()) flights.push_back({n, "", firmware});
+  }
+  double pid_rtf = 0, pid_cpu_us = 0;
+  for (const auto& [n, flight_app, flight_firmware] : flights) {
     // Long enough to be measured, short enough for a fleet of a thousand.
     const double seconds = o.seconds > 0 ? o.seconds : std::clamp(60.0 / n, 2.0, 10.0);
-    const dsl::Scenario scenario = hovering_fleet(n, seconds, flight_app);
+    const dsl::Scenario scenario = hovering_fleet(n, seconds, flight_app, flight_firmware);
     rt::RunOptions options;
     options.threads = threads;
     options.profile_stages = true;
@@ -196,16 +222,25 @@ int run_bench(const BenchOptions& o) {
                 r.sim_time_s, r.timing.wall_s, r.timing.rtf, us_per_drone_tick,
                 cpu_us_per_drone_tick, 100 * share(st.firmware_s), 100 * share(st.physics_s),
                 100 * share(st.radio_s + st.ground_s), 100 * share(st.monitors_s), kib_per_drone,
-                flight_app.empty() ? "" : "  app");
-    if (flight_app.empty()) {
+                !flight_app.empty()        ? "  app"
+                : !flight_firmware.empty() ? "  checkout"
+                                           : "");
+    if (flight_app.empty() && flight_firmware.empty()) {
       pid_rtf = r.timing.rtf;
-    } else if (pid_rtf > 0) {
+      pid_cpu_us = cpu_us_per_drone_tick;
+    } else if (pid_rtf > 0 && !flight_app.empty()) {
       std::printf("%7d drones: the app flies at %.2fx the real-time factor of the built-in PID\n",
                   n, r.timing.rtf / pid_rtf);
+    } else if (pid_rtf > 0) {
+      std::printf(
+          "%7d drones: the checkout flies at %.2fx the real-time factor of the built-in "
+          "stack (%.2fx its CPU per drone and tick)\n",
+          n, r.timing.rtf / pid_rtf, cpu_us_per_drone_tick / pid_cpu_us);
     }
     std::fflush(stdout);
     results.push_back({{"drones", n},
                        {"app", flight_app},
+                       {"firmware", flight_firmware},
                        {"sim_s", r.sim_time_s},
                        {"wall_s", r.timing.wall_s},
                        {"rtf", r.timing.rtf},
@@ -243,6 +278,9 @@ void add_bench_command(CLI::App& app, Runner& run) {
   cmd->add_option("-j,--jobs", opts->threads, "Worker threads (default: the number of cores)");
   cmd->add_option("--app", opts->app,
                   "Also fly each fleet with every drone on this app folder (side by side)");
+  cmd->add_option("--firmware", opts->firmware,
+                  "Also fly each fleet with every drone on this crazyflie-firmware checkout, "
+                  "side by side with the built-in stack (docs/firmware-in-the-loop.md)");
   cmd->add_flag("--mpc", opts->mpc,
                 "Time the ground-station MPC's solves instead (median and p99 per solve)");
   cmd->callback([&run, opts] { run = [opts] { return run_bench(*opts); }; });
