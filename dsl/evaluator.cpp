@@ -32,8 +32,8 @@ const std::vector<std::string>& keys_for(Context ctx) {
       "bandwidth", "drones_per_radio", "outage",           "let",  "for",     "if"};
   static const std::vector<std::string> mocap = {"rate", "noise", "latency", "send", "let"};
   static const std::vector<std::string> drone = {
-      "model", "controller", "estimator",   "mass",    "radio", "param", "stored", "yaw",
-      "mocap", "app",        "positioning", "battery", "let",   "for",   "if",     "firmware"};
+      "model", "controller",  "estimator", "mass", "radio", "param", "stored",   "yaw",    "mocap",
+      "app",   "positioning", "battery",   "let",  "for",   "if",    "firmware", "config", "set"};
   static const std::vector<std::string> battery = {"capacity", "charge", "let"};
   static const std::vector<std::string> at = {"let", "for", "if"};
   static const std::vector<std::string> import = {

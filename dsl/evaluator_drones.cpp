@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <regex>
 #include <type_traits>
@@ -342,6 +343,48 @@ void DroneEvaluator::exec_drone_setting(const ast::Stmt& s) {
                  ? p.lexically_normal().string()
                  : (std::filesystem::path(f.file).parent_path() / p).lexically_normal().string();
     for (int d : block_.drones) state_.scenario->drones[d].firmware = f;
+    return;
+  }
+  if (k == "config") {
+    if (!s.main || s.main->kind != ast::Expr::Kind::String || s.main->text.empty() ||
+        !s.clauses.empty() || s.assign || s.has_block) {
+      error(s.main ? s.main->where : s.where, "`config` needs a Kconfig file in quotes",
+            "write `config \"bolt_defconfig\"` (a file of the checkout's configs/, or a path)");
+      return;
+    }
+    for (int d : block_.drones) {
+      FirmwareConfig& c = state_.scenario->drones[d].firmware_config;
+      c.config = s.main->text;
+      c.config_where = s.main->where;
+      if (c.file.empty()) c.file = diag_.file().name();
+    }
+    return;
+  }
+  if (k == "set") {
+    const bool name_ok = s.main && s.main->kind == ast::Expr::Kind::Name &&
+                         s.main->text.rfind("CONFIG_", 0) == 0 && s.main->text.size() > 7;
+    const ast::Expr* v = s.assign.get();
+    const bool value_ok =
+        v && (v->kind == ast::Expr::Kind::Name || v->kind == ast::Expr::Kind::String ||
+              (v->kind == ast::Expr::Kind::Number && !v->unit));
+    if (!name_ok || !value_ok || !s.clauses.empty() || s.has_block) {
+      error(s.main ? s.main->where : s.where, "`set` needs a Kconfig symbol and its value",
+            "write `set CONFIG_ESTIMATOR_UKF_ENABLE = y` (y, n, a number or \"text\")");
+      return;
+    }
+    std::string value = v->text;
+    if (v->kind == ast::Expr::Kind::String) value = "\"" + v->text + "\"";
+    if (v->kind == ast::Expr::Kind::Number) {
+      char text[32];
+      std::snprintf(text, sizeof text, "%.17g", v->number);
+      value = text;
+    }
+    for (int d : block_.drones) {
+      FirmwareConfig& c = state_.scenario->drones[d].firmware_config;
+      c.set.push_back(s.main->text + "=" + value);
+      c.set_where.push_back(s.main->where);
+      if (c.file.empty()) c.file = diag_.file().name();
+    }
     return;
   }
   if (k == "param" || k == "stored") {

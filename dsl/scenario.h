@@ -139,6 +139,18 @@ struct FirmwareSpec {
   SourceRange where;
 };
 
+// The Kconfig choices of a checkout drone's build: `config "bolt_defconfig"` (a file of the
+// checkout's configs/, or a path; default cf2_defconfig) and `set CONFIG_X = y` lines
+// (applied after it, in order).
+struct FirmwareConfig {
+  std::string config;  // "" = cf2_defconfig
+  SourceRange config_where;
+  std::vector<std::string> set;  // "CONFIG_X=y", as the build's --set takes them
+  std::vector<SourceRange> set_where;
+  std::string file;  // the file of the first of these lines
+  bool empty() const { return config.empty() && set.empty(); }
+};
+
 struct DroneSpec {
   std::string name;    // "cf1"
   Vec3 position_m;     // initial position
@@ -156,6 +168,7 @@ struct DroneSpec {
   std::vector<ParamSetting> params;
   std::optional<AppSpec> app;
   std::optional<FirmwareSpec> firmware;
+  FirmwareConfig firmware_config;
   SourceRange where;
 };
 

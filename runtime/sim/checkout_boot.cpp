@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <filesystem>
+#include <fstream>
 
 #include "runtime/fwbuild/firmware_build.h"
 #include "runtime/fwloop/checkout_drone.h"
@@ -22,11 +23,35 @@ dsl::Diagnostic at_line(const dsl::DroneSpec& d, std::string message, std::strin
   return diag;
 }
 
-// The checkout's module, built once per process; "" (and diagnostics) when it does not build.
+// What the platform layer cannot simulate in a resolved configuration: a forced deck (its
+// driver is not built), debug output on UART1 (no UART is simulated), a platform other than
+// the Crazyflie 2.1 the simulated chip is. "" when it can fly.
+std::string unsimulated_choice(const std::string& autoconf_path) {
+  std::ifstream f(autoconf_path);
+  std::string line;
+  while (std::getline(f, line)) {
+    if (line.rfind("#define CONFIG_", 0) != 0) continue;
+    const std::string def = line.substr(8);
+    const std::string name = def.substr(0, def.find(' '));
+    const std::string value = def.size() > name.size() ? def.substr(name.size() + 1) : "";
+    if (name == "CONFIG_DECK_FORCE" && value != "\"none\"")
+      return name + "=" + value + " (no deck driver is simulated)";
+    if (name == "CONFIG_DEBUG_PRINT_ON_UART1")
+      return name + " (no UART is simulated: the console goes over the radio)";
+    if (name.rfind("CONFIG_PLATFORM_", 0) == 0 && name != "CONFIG_PLATFORM_CF2")
+      return name + " (the simulated chip is a Crazyflie 2.1: CONFIG_PLATFORM_CF2)";
+  }
+  return "";
+}
+
+// The checkout's module, built once per process and configuration; "" (and diagnostics)
+// when it does not build or cannot be simulated.
 std::string module_for(const dsl::DroneSpec& d, std::map<std::string, std::string>& modules,
                        std::vector<dsl::Diagnostic>& diagnostics) {
   const std::string& dir = d.firmware->path;
-  auto it = modules.find(dir);
+  std::string key = dir + "\n" + d.firmware_config.config;
+  for (const auto& x : d.firmware_config.set) key += "\n" + x;
+  auto it = modules.find(key);
   if (it != modules.end()) return it->second;
   std::string module;
   std::error_code ec;
@@ -35,8 +60,19 @@ std::string module_for(const dsl::DroneSpec& d, std::map<std::string, std::strin
         at_line(d, "`" + d.firmware->written + "` is not a crazyflie-firmware checkout",
                 "the folder needs the firmware's src/ and Kconfig (resolved to " + dir + ")"));
   } else {
-    const fwbuild::FirmwareBuildResult r = fwbuild::build_firmware(dir);
-    if (r.ok && !r.module.empty()) {
+    fwbuild::FirmwareBuildOptions o;
+    if (!d.firmware_config.config.empty()) o.config = d.firmware_config.config;
+    o.set = d.firmware_config.set;
+    const fwbuild::FirmwareBuildResult r = fwbuild::build_firmware(dir, o);
+    std::error_code e2;
+    const std::string refused = !r.autoconf.empty() && std::filesystem::exists(r.autoconf, e2)
+                                    ? unsimulated_choice(r.autoconf)
+                                    : "";
+    if (!refused.empty()) {
+      diagnostics.push_back(at_line(
+          d, "the checkout's configuration chooses what crazysim cannot simulate: " + refused,
+          "change the block's `config`/`set` lines (docs/firmware-in-the-loop.md)"));
+    } else if (r.ok && !r.module.empty()) {
       module = r.module;
     } else {
       std::string errors;
@@ -47,7 +83,7 @@ std::string module_for(const dsl::DroneSpec& d, std::map<std::string, std::strin
           "`crazysim firmware build " + dir + " -v` shows every file and the compiler's output"));
     }
   }
-  modules[dir] = module;
+  modules[key] = module;
   return module;
 }
 

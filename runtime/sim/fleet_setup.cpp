@@ -81,6 +81,15 @@ std::vector<std::unique_ptr<fw::Drone>> boot_firmware(const dsl::Scenario& s,
   std::map<std::string, std::string> modules;  // checkout -> its firmware.so
   for (std::size_t i = 0; i < s.drones.size(); ++i) {
     const auto& d = s.drones[i];
+    if (!d.firmware && !d.firmware_config.empty()) {
+      dsl::Diagnostic diag;
+      diag.file = d.firmware_config.file;
+      diag.where = d.firmware_config.config.empty() ? d.firmware_config.set_where.front()
+                                                    : d.firmware_config.config_where;
+      diag.message = d.name + "'s block chooses Kconfig options without a `firmware` line";
+      diag.help = "`config` and `set CONFIG_X = ...` configure a checkout: add `firmware \"DIR\"`";
+      diagnostics.push_back(std::move(diag));
+    }
     if (d.firmware) {
       auto drone = boot_checkout_drone(s, static_cast<int>(i), setup, modules, diagnostics);
       if (drone) {

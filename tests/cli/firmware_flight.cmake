@@ -7,7 +7,9 @@
 # - a copy of the release with one default changed in a platform header and a log variable
 #   added to stabilizer.c: the flight shows both, after only `crazysim check`;
 # - a copy with a file that does not compile: exit 2, the compiler's located error at the
-#   scenario's `firmware` line.
+#   scenario's `firmware` line;
+# - a Kconfig choice the platform cannot simulate (`set CONFIG_DECK_FORCE = "bcFlow2"`) is
+#   refused at the `firmware` line, a `set` without a `firmware` line at the `set`.
 # Without the vendored release the test is skipped with a message.
 set(vendor "")
 foreach(candidate ${SRC}/../shared/vendor/crazyflie-firmware /work/shared/vendor/crazyflie-firmware)
@@ -144,5 +146,23 @@ expect altitude(cf1) <= 1 m
 check_file(${dir}/broken.scn 2 out)
 if(NOT out MATCHES "broken\\.scn:4:12: error: the checkout `my-firmware` does not build:.*src/modules/src/stabilizer\\.c:[0-9]+:[0-9]+: error: .+not_declared_anywhere.+ undeclared")
   message(FATAL_ERROR "the broken copy:\n${out}")
+endif()
+# 5. Kconfig choices in the block: one the platform cannot simulate is refused at the
+# `firmware` line; `set` without a `firmware` line is an error at the `set`.
+file(WRITE ${dir}/config.scn "scenario \"config lines\"
+duration 1 s
+drone cf1 at (0, 0, 0) m {
+  firmware \"${vendor}\"
+  set CONFIG_DECK_FORCE = \"bcFlow2\"
+}
+drone cf2 at (1, 0, 0) m {
+  set CONFIG_ESTIMATOR_UKF_ENABLE = y
+}
+expect altitude(cf1) <= 1 m
+")
+check_file(${dir}/config.scn 2 out)
+if(NOT out MATCHES "config\\.scn:4:12: error: the checkout's configuration chooses what crazysim cannot simulate: CONFIG_DECK_FORCE=.bcFlow2. \\(no deck driver is simulated\\)" OR
+   NOT out MATCHES "config\\.scn:8:7: error: cf2's block chooses Kconfig options without a `firmware` line")
+  message(FATAL_ERROR "the config lines:\n${out}")
 endif()
 message(STATUS "firmware flight: the release flies in a mixed fleet (same report on -j 1 and -j 2), an ASSERT is a located event, a user's changes are flown, a broken copy is a located error")
