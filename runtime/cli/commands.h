@@ -13,9 +13,11 @@ using Runner = std::function<ExitCode()>;
 void add_check_command(CLI::App& app, Runner& run);     // check_command.cpp
 void add_run_command(CLI::App& app, Runner& run);       // run_command.cpp
 void add_firmware_command(CLI::App& app, Runner& run);  // firmware_command.cpp
-void add_bench_command(CLI::App& app, Runner& run);     // bench_command.cpp
-void add_serve_command(CLI::App& app, Runner& run);     // serve_command.cpp
-void add_merge_command(CLI::App& app, Runner& run);     // merge_command.cpp
-void add_app_command(CLI::App& app, Runner& run);       // app_command.cpp
+// `crazysim firmware diff`, under the `firmware` subcommand (firmware_diff.cpp).
+void add_firmware_diff_command(CLI::App& firmware, Runner& run);
+void add_bench_command(CLI::App& app, Runner& run);  // bench_command.cpp
+void add_serve_command(CLI::App& app, Runner& run);  // serve_command.cpp
+void add_merge_command(CLI::App& app, Runner& run);  // merge_command.cpp
+void add_app_command(CLI::App& app, Runner& run);    // app_command.cpp
 
 }  // namespace crazysim::cli

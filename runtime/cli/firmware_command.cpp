@@ -10,6 +10,7 @@
 // `crazysim firmware toc DIR`: builds (or reuses) that module, loads it without running
 // anything and prints the checkout's own params and logs from its tables:
 //   param|log<TAB>group.name<TAB>type<TAB>flags   (or JSON with --json)
+// `crazysim firmware diff FILE --against DIR`: firmware_diff.cpp.
 #include <fmt/format.h>
 
 #include <cstdio>
@@ -248,6 +249,8 @@ void add_firmware_command(CLI::App& app, Runner& run) {
   toc->add_flag("--logs", targs->logs, "Only the log variables");
   toc->add_flag("--json", targs->json, "One JSON object: checkout, module, params, logs");
   toc->callback([&run, targs] { run = [targs] { return print_checkout_toc(*targs); }; });
+
+  add_firmware_diff_command(*cmd, run);
 }
 
 }  // namespace crazysim::cli
