@@ -89,6 +89,7 @@ struct DiffArgs {
   std::string file, against;
   std::vector<std::string> logs, tolerances;
   bool json = false;
+  std::string csv;  // every sample of both runs, for plots
 };
 
 // One compared variable of one drone.
@@ -240,18 +241,39 @@ int run_diff(const DiffArgs& args) {
       }
   }
 
+  std::FILE* csv = nullptr;
+  if (!args.csv.empty()) {
+    csv = std::fopen(args.csv.c_str(), "w");
+    if (!csv) {
+      std::fprintf(stderr, "crazysim firmware diff: cannot write %s\n", args.csv.c_str());
+      return 2;
+    }
+    std::string header = "t_s,drone";
+    if (drones > 0)
+      for (const auto& c : compared[0])
+        if (c.missing.empty()) header += "," + c.name + ".builtin," + c.name + ".checkout";
+    std::fprintf(csv, "%s\n", header.c_str());
+  }
   std::int64_t samples = 0;
+  std::string row;
   auto sample = [&] {
     const double t = dsl::time_to_seconds(a.now());
     for (int i = 0; i < drones; ++i) {
+      if (csv) row = fmt::format("{:.3f},{}", t, builtin.drones[static_cast<std::size_t>(i)].name);
       for (auto& c : compared[static_cast<std::size_t>(i)]) {
+        double va = 0, vb = 0;
         if (c.name == kTruthName) {
-          const double d = (a.world().truth(i).position_m - b.world().truth(i).position_m).norm();
-          c.acc.add(t, d, 0);
+          va = (a.world().truth(i).position_m - b.world().truth(i).position_m).norm();
         } else if (c.missing.empty()) {
-          c.acc.add(t, a.drone(i).read_variable(c.a), b.drone(i).read_variable(c.b));
+          va = a.drone(i).read_variable(c.a);
+          vb = b.drone(i).read_variable(c.b);
+        } else {
+          continue;
         }
+        c.acc.add(t, va, vb);
+        if (csv) row += fmt::format(",{},{}", va, vb);
       }
+      if (csv) std::fprintf(csv, "%s\n", row.c_str());
     }
     ++samples;
   };
@@ -262,6 +284,7 @@ int run_diff(const DiffArgs& args) {
     b.step();
     if (a.now() != before) sample();
   }
+  if (csv) std::fclose(csv);
   const rt::RunResult ra = a.result(), rb = b.result();
 
   bool within = true;
@@ -397,6 +420,8 @@ void add_firmware_diff_command(CLI::App& firmware, Runner& run) {
                    "truth.position for the true positions' distance)")
       ->delimiter(',');
   diff->add_flag("--json", args->json, "Print the report as one JSON object");
+  diff->add_option("--csv", args->csv,
+                   "Write every sample of both runs: t_s,drone,NAME.builtin,NAME.checkout,...");
   diff->callback([&run, args] { run = [args] { return run_diff(*args); }; });
 }
 
