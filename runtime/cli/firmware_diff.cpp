@@ -90,6 +90,7 @@ struct DiffArgs {
   std::vector<std::string> logs, tolerances;
   bool json = false;
   std::string csv;  // every sample of both runs, for plots
+  double from_s = 0, until_s = std::numeric_limits<double>::infinity();  // judged window
 };
 
 // One compared variable of one drone.
@@ -241,6 +242,9 @@ int run_diff(const DiffArgs& args) {
       }
   }
 
+  // Each checkout drone's clock at t = 0: it booted at rest before the flight.
+  std::vector<std::uint32_t> boot_ms;
+  for (int i = 0; i < drones; ++i) boot_ms.push_back(b.drone(i).tick_count());
   std::FILE* csv = nullptr;
   if (!args.csv.empty()) {
     csv = std::fopen(args.csv.c_str(), "w");
@@ -270,12 +274,12 @@ int run_diff(const DiffArgs& args) {
         } else {
           continue;
         }
-        c.acc.add(t, va, vb);
+        if (t >= args.from_s && t <= args.until_s) c.acc.add(t, va, vb);
         if (csv) row += fmt::format(",{},{}", va, vb);
       }
       if (csv) std::fprintf(csv, "%s\n", row.c_str());
     }
-    ++samples;
+    if (t >= args.from_s && t <= args.until_s) ++samples;
   };
   sample();
   for (bool more = true; more;) {  // the last step ticks too, then says false
@@ -310,6 +314,8 @@ int run_diff(const DiffArgs& args) {
     j["seed"] = builtin.seed;
     j["duration_s"] = dsl::time_to_seconds(builtin.duration);
     j["samples"] = samples;
+    j["from_s"] = args.from_s;
+    if (std::isfinite(args.until_s)) j["until_s"] = args.until_s;
     j["verdicts"] = {{"builtin", rt::verdict_name(ra.verdict)},
                      {"checkout", rt::verdict_name(rb.verdict)}};
     for (const auto* r : {&ra, &rb}) {
@@ -347,8 +353,9 @@ int run_diff(const DiffArgs& args) {
         v["within"] = c.acc.within();
         vars.push_back(v);
       }
-      j["drones"].push_back(
-          {{"name", builtin.drones[static_cast<std::size_t>(i)].name}, {"variables", vars}});
+      j["drones"].push_back({{"name", builtin.drones[static_cast<std::size_t>(i)].name},
+                             {"checkout_boot_ms", boot_ms[static_cast<std::size_t>(i)]},
+                             {"variables", vars}});
     }
     j["within"] = within;
     std::fputs((j.dump(2) + "\n").c_str(), stdout);
@@ -361,14 +368,20 @@ int run_diff(const DiffArgs& args) {
       "checkout {}\n",
       args.file, dir, builtin.seed, dsl::time_to_seconds(builtin.duration), drones,
       drones == 1 ? "" : "s", samples, rt::verdict_name(ra.verdict), rt::verdict_name(rb.verdict));
+  if (args.from_s > 0 || std::isfinite(args.until_s))
+    out += fmt::format(
+        "judged from {:.3f} s{}\n", args.from_s,
+        std::isfinite(args.until_s) ? fmt::format(" until {:.3f} s", args.until_s) : std::string());
   for (const auto* r : {&ra, &rb})
     for (const auto* e : notable(*r))
       out +=
           fmt::format("event on the {} run at {:.3f} s: {} {}: {}\n",
                       r == &ra ? "built-in" : "checkout", e->time_s, e->drone, e->kind, e->detail);
   for (int i = 0; i < drones; ++i) {
-    out += fmt::format("{}\n  {:<24} {:<5} {:>9} {:>10} {:>8} {:>10}  {}\n",
-                       builtin.drones[static_cast<std::size_t>(i)].name, "variable", "unit",
+    out += fmt::format("{} (its checkout booted {} ms before t = 0)\n",
+                       builtin.drones[static_cast<std::size_t>(i)].name,
+                       boot_ms[static_cast<std::size_t>(i)]);
+    out += fmt::format("  {:<24} {:<5} {:>9} {:>10} {:>8} {:>10}  {}\n", "variable", "unit",
                        "tolerance", "max", "at s", "rms", "first above tolerance");
     for (const auto& c : compared[static_cast<std::size_t>(i)]) {
       const std::string tol = c.tolerance ? num(*c.tolerance) : "-";
@@ -420,6 +433,9 @@ void add_firmware_diff_command(CLI::App& firmware, Runner& run) {
                    "truth.position for the true positions' distance)")
       ->delimiter(',');
   diff->add_flag("--json", args->json, "Print the report as one JSON object");
+  diff->add_option("--from", args->from_s,
+                   "Judge only samples from this time on, s (the CSV has them all)");
+  diff->add_option("--until", args->until_s, "Judge only samples up to this time, s");
   diff->add_option("--csv", args->csv,
                    "Write every sample of both runs: t_s,drone,NAME.builtin,NAME.checkout,...");
   diff->callback([&run, args] { run = [args] { return run_diff(*args); }; });

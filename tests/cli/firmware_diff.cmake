@@ -112,7 +112,7 @@ diff(${dir}/runs/pair.scn 0 out --tolerance supervisor.info=1 --tolerance stateE
 if(NOT out MATCHES "navFilter\\.Px +[^\n]*not in the checkout firmware")
   message(FATAL_ERROR "a variable only the re-implementation has:\n${out}")
 endif()
-if(NOT out MATCHES "cf2\n")
+if(NOT out MATCHES "cf2 \\(its checkout booted [0-9]+ ms before t = 0\\)")
   message(FATAL_ERROR "the second drone's table:\n${out}")
 endif()
 
