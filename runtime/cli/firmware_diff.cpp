@@ -258,6 +258,10 @@ int run_diff(const DiffArgs& args) {
         if (c.missing.empty()) header += "," + c.name + ".builtin," + c.name + ".checkout";
     std::fprintf(csv, "%s\n", header.c_str());
   }
+  // Times are whole ms: a bound given in decimal seconds counts as that ms.
+  auto in_window = [&args](double t) {
+    return t >= args.from_s - 1e-9 && t <= args.until_s + 1e-9;
+  };
   std::int64_t samples = 0;
   std::string row;
   auto sample = [&] {
@@ -274,12 +278,12 @@ int run_diff(const DiffArgs& args) {
         } else {
           continue;
         }
-        if (t >= args.from_s && t <= args.until_s) c.acc.add(t, va, vb);
+        if (in_window(t)) c.acc.add(t, va, vb);
         if (csv) row += fmt::format(",{},{}", va, vb);
       }
       if (csv) std::fprintf(csv, "%s\n", row.c_str());
     }
-    if (t >= args.from_s && t <= args.until_s) ++samples;
+    if (in_window(t)) ++samples;
   };
   sample();
   for (bool more = true; more;) {  // the last step ticks too, then says false
