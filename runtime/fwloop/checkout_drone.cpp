@@ -24,6 +24,7 @@ struct CheckoutDrone::Api {
   crazysim_fw_stack_owner_fn stack_owner = nullptr;
   crazysim_fw_enqueue_pose_fn enqueue_pose = nullptr;
   crazysim_fw_configure_fn configure = nullptr;
+  crazysim_fw_release_fn release = nullptr;
 };
 
 namespace {
@@ -82,7 +83,7 @@ std::unique_ptr<CheckoutDrone> CheckoutDrone::load(const std::string& module, co
       !get(a.radio_take, "crazysim_fw_radio_take") || !get(a.motors, "crazysim_fw_motors") ||
       !get(a.fault, "crazysim_fw_fault") || !get(a.stack_owner, "crazysim_fw_sched_stack_owner") ||
       !get(a.enqueue_pose, "crazysim_fw_enqueue_pose") ||
-      !get(a.configure, "crazysim_fw_configure")) {
+      !get(a.configure, "crazysim_fw_configure") || !get(a.release, "crazysim_fw_release")) {
     *error = module + ": the firmware module lacks the platform layer's entry points";
     return nullptr;
   }
@@ -90,7 +91,13 @@ std::unique_ptr<CheckoutDrone> CheckoutDrone::load(const std::string& module, co
   return d;
 }
 
-CheckoutDrone::~CheckoutDrone() = default;
+// The tasks' stacks are mappings of their own: given back before the module (a stopped
+// drone's too: its tasks are abandoned where they were, none runs again).
+CheckoutDrone::~CheckoutDrone() {
+  if (!api_) return;
+  apps::Fault f;
+  apps::guarded_call([&] { api_->release(); }, &f);
+}
 
 // The registry is the firmware's TOC, entry for entry and in its order (a param's index is
 // its CRTP id), pointing at the module's own variables.

@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 
 #include "dsl/scenario.h"
 #include "runtime/client/packets.h"
@@ -191,6 +192,25 @@ TEST(CheckoutDrone, AFailedAssertStopsTheDroneNamingTheFirmwaresFileAndLine) {
   EXPECT_EQ(f.cf->motor_pwm(), (std::array<std::uint16_t, 4>{0, 0, 0, 0}));
   f.fly_ms(1500);  // the stopped drone falls: nothing drives its motors
   EXPECT_LT(f.z(), 0.05);
+}
+
+int mappings() {
+  std::ifstream f("/proc/self/maps");
+  int n = 0;
+  for (std::string line; std::getline(f, line);) ++n;
+  return n;
+}
+
+TEST(CheckoutDrone, AGoneDroneLeavesNoMappingBehind) {
+  REQUIRE_CHECKOUT();
+  { Flight warm_up; }  // the chip's memory is mapped once per process
+  const int before = mappings();
+  for (int k = 0; k < 3; ++k) {
+    Flight f;
+    ASSERT_TRUE(f.cf);
+    f.fly_ms(100);
+  }
+  EXPECT_EQ(mappings(), before);  // its module and its tasks' stacks are given back
 }
 
 }  // namespace

@@ -73,6 +73,9 @@ typedef const char *(*crazysim_fw_fault_fn)(void);
  * external pose from CRTP. */
 typedef void (*crazysim_fw_enqueue_pose_fn)(const float pos_m[3], const float quat_xyzw[4],
                                             float std_pos_m, float std_quat);
+/* Before the host unloads the module: every task's stack is unmapped (they are mappings of
+ * their own, which unloading the module would not give back). */
+typedef void (*crazysim_fw_release_fn)(void);
 /* The task whose stack guard page holds `address` (a stack overflow), or NULL. */
 typedef const char *(*crazysim_fw_stack_owner_fn)(uintptr_t address);
 /* Bytes of console text the firmware printed since the last call (consolePutchar's

@@ -287,6 +287,18 @@ TickType_t crazysim_fw_sched_remaining(TickType_t start, TickType_t ticks) {
   return spent >= ticks ? 0 : ticks - spent;
 }
 
+/* Every task's stack given back (the host unloads the module next). Called by the host,
+ * never from a task; after a fault the faulted task is still `current` (the host's guard
+ * left its stack): it is abandoned with the others. */
+void crazysim_fw_release(void) {
+  current = NULL;
+  for (int i = 0; i < task_count; ++i) task_free(tasks[i]);
+  task_count = 0;
+  __libc_free(tasks);
+  tasks = NULL;
+  task_capacity = 0;
+}
+
 const char *crazysim_fw_sched_stack_owner(uintptr_t address) {
   const uintptr_t page = (uintptr_t)sysconf(_SC_PAGESIZE);
   for (int i = 0; i < task_count; ++i) {
