@@ -138,7 +138,11 @@ void write_block_params(const dsl::Scenario& s,
       dsl::Diagnostic diag;
       diag.file = s.file;
       diag.where = p.where;
-      if (p.stored && cf.param(p.name)) {
+      if (p.stored && s.drones[i].firmware) {
+        diag.message = "`stored` is not supported on a drone flying a checkout yet";
+        diag.help = "use `param \"" + p.name +
+                    "\" = ...` to set it for this flight (docs/firmware-in-the-loop.md, Status)";
+      } else if (p.stored && cf.param(p.name)) {
         diag.message = "`" + p.name + "` is not a persistent param: it cannot be stored";
         diag.help =
             "`stored` is for persistent params (`crazysim firmware params` marks them); "

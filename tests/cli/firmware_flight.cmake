@@ -158,11 +158,16 @@ drone cf1 at (0, 0, 0) m {
 drone cf2 at (1, 0, 0) m {
   set CONFIG_ESTIMATOR_UKF_ENABLE = y
 }
+drone cf3 at (2, 0, 0) m {
+  firmware \"${vendor}\"
+  stored \"pm.lowVoltage\" = 3.3
+}
 expect altitude(cf1) <= 1 m
 ")
 check_file(${dir}/config.scn 2 out)
 if(NOT out MATCHES "config\\.scn:4:12: error: the checkout's configuration chooses what crazysim cannot simulate: CONFIG_DECK_FORCE=.bcFlow2. \\(no deck driver is simulated\\)" OR
-   NOT out MATCHES "config\\.scn:8:7: error: cf2's block chooses Kconfig options without a `firmware` line")
+   NOT out MATCHES "config\\.scn:8:7: error: cf2's block chooses Kconfig options without a `firmware` line" OR
+   NOT out MATCHES "config\\.scn:12:[0-9]+: error: `stored` is not supported on a drone flying a checkout yet")
   message(FATAL_ERROR "the config lines:\n${out}")
 endif()
 message(STATUS "firmware flight: the release flies in a mixed fleet (same report on -j 1 and -j 2), an ASSERT is a located event, a user's changes are flown, a broken copy is a located error")
