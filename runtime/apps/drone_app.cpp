@@ -284,18 +284,13 @@ void DroneApp::register_tables(std::vector<std::string>* errors) {
       continue;
     }
     if (e.type & kLogByFunction) {
-      // log.h's logByFunction_t: a function pointer (by type), then its data pointer.
-      struct ByFunctionC {
-        void (*acquire)(void);
-        void* data;
-      };
-      const auto* f = static_cast<const ByFunctionC*>(e.address);
+      const auto* f = static_cast<const LogByFunctionC*>(e.address);
       if (f == nullptr || f->acquire == nullptr) {
         errors->push_back("log `" + group + "." + e.name +
                           "`: LOG_ADD_BY_FUNCTION without a function");
         continue;
       }
-      by_function_.push_back(ByFunctionLog{t, f->acquire, f->data});
+      by_function_.push_back(ByFunctionLog{t, f->acquire, f->data, {}});
       r.add_log(group.c_str(), e.name, t, &by_function_.back().value);
       continue;
     }
@@ -306,37 +301,7 @@ void DroneApp::register_tables(std::vector<std::string>* errors) {
 void DroneApp::refresh_by_function_logs() {
   const std::uint32_t now = cf_.stack().tick_count();
   call("a LOG_ADD_BY_FUNCTION function", [this, now] {
-    for (ByFunctionLog& b : by_function_) {
-      switch (b.type) {
-        case fw::VarType::Uint8:
-          b.value.u8 =
-              reinterpret_cast<std::uint8_t (*)(std::uint32_t, void*)>(b.acquire)(now, b.data);
-          break;
-        case fw::VarType::Uint16:
-          b.value.u16 =
-              reinterpret_cast<std::uint16_t (*)(std::uint32_t, void*)>(b.acquire)(now, b.data);
-          break;
-        case fw::VarType::Uint32:
-          b.value.u32 =
-              reinterpret_cast<std::uint32_t (*)(std::uint32_t, void*)>(b.acquire)(now, b.data);
-          break;
-        case fw::VarType::Int8:
-          b.value.i8 =
-              reinterpret_cast<std::int8_t (*)(std::uint32_t, void*)>(b.acquire)(now, b.data);
-          break;
-        case fw::VarType::Int16:
-          b.value.i16 =
-              reinterpret_cast<std::int16_t (*)(std::uint32_t, void*)>(b.acquire)(now, b.data);
-          break;
-        case fw::VarType::Int32:
-          b.value.i32 =
-              reinterpret_cast<std::int32_t (*)(std::uint32_t, void*)>(b.acquire)(now, b.data);
-          break;
-        case fw::VarType::Float:
-          b.value.f = reinterpret_cast<float (*)(std::uint32_t, void*)>(b.acquire)(now, b.data);
-          break;
-      }
-    }
+    for (ByFunctionLog& b : by_function_) b.acquire(now);
   });
 }
 

@@ -16,6 +16,7 @@
 #include "runtime/apps/app_build.h"
 #include "runtime/apps/app_guard.h"
 #include "runtime/apps/app_tasks.h"
+#include "runtime/apps/by_function_log.h"
 
 namespace crazysim::fw {
 class Crazyflie;
@@ -62,22 +63,6 @@ class DroneApp {
   struct ParamCallback {
     DroneApp* app;
     void (*fn)(void);
-  };
-  // A LOG_ADD_BY_FUNCTION variable: the TOC entry points at `value`, which the app's
-  // acquire function refreshes after every tick (log.h's logByFunction_t).
-  struct ByFunctionLog {
-    fw::VarType type;
-    void (*acquire)(void);  // one of logByFunction_t's function pointers, by `type`
-    void* data;
-    union {
-      std::uint8_t u8;
-      std::uint16_t u16;
-      std::uint32_t u32;
-      std::int8_t i8;
-      std::int16_t i16;
-      std::int32_t i32;
-      float f;
-    } value{};
   };
   void refresh_by_function_logs();
 

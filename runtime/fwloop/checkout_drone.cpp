@@ -116,7 +116,7 @@ bool CheckoutDrone::build_registry(std::string* error) {
     // A param read through a getter function has no address: a read-only zero here.
     void* ptr = e.address;
     if (ptr == nullptr) {
-      by_function_.push_back(ByFunction{*t, nullptr, {}});
+      by_function_.push_back(apps::ByFunctionLog{*t, nullptr, nullptr, {}});
       ptr = &by_function_.back().value;
       flags |= fw::kParamReadOnly;
     }
@@ -131,7 +131,9 @@ bool CheckoutDrone::build_registry(std::string* error) {
     }
     const void* ptr = e.address;
     if (has_flag(e, "by-function")) {
-      by_function_.push_back(ByFunction{*t, e.address, {}});
+      const auto* f = static_cast<const apps::LogByFunctionC*>(e.address);
+      by_function_.push_back(
+          apps::ByFunctionLog{*t, f ? f->acquire : nullptr, f ? f->data : nullptr, {}});
       ptr = &by_function_.back().value;
     }
     registry_.add_log(e.group.c_str(), e.name.c_str(), *t, ptr);
@@ -276,46 +278,7 @@ void CheckoutDrone::refresh_by_function_logs() {
 
 // Inside a guarded call.
 void CheckoutDrone::acquire_by_function_logs() {
-  const std::uint32_t now = ticks_;
-  for (ByFunction& b : by_function_) {
-    if (b.getter == nullptr) continue;
-    // log.h's logByFunction_t: one acquire function (by type) then its data pointer.
-    struct Layout {
-      void* acquire;
-      void* data;
-    };
-    const auto* l = static_cast<const Layout*>(b.getter);
-    if (l->acquire == nullptr) continue;
-    switch (b.type) {
-      case fw::VarType::Uint8:
-        b.value.u8 =
-            reinterpret_cast<std::uint8_t (*)(std::uint32_t, void*)>(l->acquire)(now, l->data);
-        break;
-      case fw::VarType::Uint16:
-        b.value.u16 =
-            reinterpret_cast<std::uint16_t (*)(std::uint32_t, void*)>(l->acquire)(now, l->data);
-        break;
-      case fw::VarType::Uint32:
-        b.value.u32 =
-            reinterpret_cast<std::uint32_t (*)(std::uint32_t, void*)>(l->acquire)(now, l->data);
-        break;
-      case fw::VarType::Int8:
-        b.value.i8 =
-            reinterpret_cast<std::int8_t (*)(std::uint32_t, void*)>(l->acquire)(now, l->data);
-        break;
-      case fw::VarType::Int16:
-        b.value.i16 =
-            reinterpret_cast<std::int16_t (*)(std::uint32_t, void*)>(l->acquire)(now, l->data);
-        break;
-      case fw::VarType::Int32:
-        b.value.i32 =
-            reinterpret_cast<std::int32_t (*)(std::uint32_t, void*)>(l->acquire)(now, l->data);
-        break;
-      case fw::VarType::Float:
-        b.value.f = reinterpret_cast<float (*)(std::uint32_t, void*)>(l->acquire)(now, l->data);
-        break;
-    }
-  }
+  for (apps::ByFunctionLog& b : by_function_) b.acquire(ticks_);
 }
 
 void CheckoutDrone::receive(const fw::CrtpPacket& packet, bool broadcast) {

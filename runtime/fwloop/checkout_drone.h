@@ -20,6 +20,7 @@
 
 #include "firmware/drone.h"
 #include "firmware/registry.h"
+#include "runtime/apps/by_function_log.h"
 #include "runtime/fwbuild/firmware_module.h"
 
 namespace crazysim::rt::fwloop {
@@ -108,22 +109,9 @@ class CheckoutDrone final : public fw::Drone {
   fw::Registry registry_;
   struct Api;
   std::unique_ptr<Api> api_;
-  // LOG_ADD_BY_FUNCTION variables: their getter (log.h's logByFunction_t) and a value the
-  // registry points at, refreshed after every tick.
-  struct ByFunction {
-    fw::VarType type;
-    const void* getter;  // the logByFunction_t
-    union {
-      std::uint8_t u8;
-      std::uint16_t u16;
-      std::uint32_t u32;
-      std::int8_t i8;
-      std::int16_t i16;
-      std::int32_t i32;
-      float f;
-    } value{};
-  };
-  std::deque<ByFunction> by_function_;
+  // LOG_ADD_BY_FUNCTION variables (their values refreshed after every tick), and a zero
+  // for each param read through a getter (no address).
+  std::deque<apps::ByFunctionLog> by_function_;
   std::vector<fw::CrtpPacket> outbox_;
   std::uint8_t rssi_ = 40;
   bool has_pose_ = false;
