@@ -1,6 +1,7 @@
 #include "firmware/registry.h"
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <limits>
 
@@ -138,6 +139,55 @@ void write_var(VarType t, void* ptr, double v) {
       *static_cast<float*>(ptr) = static_cast<float>(v);
       break;
   }
+}
+
+namespace {
+std::string number_text(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.9g", v);
+  return b;
+}
+}  // namespace
+
+std::string var_value_problem(VarType t, double v) {
+  const std::string value = number_text(v);
+  if (!std::isfinite(v)) return value + " is not a number a param can hold";
+  if (t == VarType::Float) {
+    if (std::fabs(v) > std::numeric_limits<float>::max()) return value + " does not fit a float";
+    return {};
+  }
+  double lo = 0, hi = 0;
+  switch (t) {
+    case VarType::Uint8:
+      hi = std::numeric_limits<std::uint8_t>::max();
+      break;
+    case VarType::Uint16:
+      hi = std::numeric_limits<std::uint16_t>::max();
+      break;
+    case VarType::Uint32:
+      hi = std::numeric_limits<std::uint32_t>::max();
+      break;
+    case VarType::Int8:
+      lo = std::numeric_limits<std::int8_t>::min();
+      hi = std::numeric_limits<std::int8_t>::max();
+      break;
+    case VarType::Int16:
+      lo = std::numeric_limits<std::int16_t>::min();
+      hi = std::numeric_limits<std::int16_t>::max();
+      break;
+    case VarType::Int32:
+      lo = std::numeric_limits<std::int32_t>::min();
+      hi = std::numeric_limits<std::int32_t>::max();
+      break;
+    case VarType::Float:
+      break;
+  }
+  if (v != std::floor(v))
+    return value + " is not a whole number, and the param is a " + var_type_name(t);
+  if (v < lo || v > hi)
+    return value + " does not fit a " + var_type_name(t) + " (" + number_text(lo) + " .. " +
+           number_text(hi) + ")";
+  return {};
 }
 
 ParamEntry& Registry::add_param(const char* group, const char* name, VarType type, void* ptr,

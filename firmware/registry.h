@@ -36,6 +36,10 @@ const char* var_type_name(VarType t);
 double read_var(VarType t, const void* ptr);
 // Stores `v` at `ptr`, converted (saturated for integers) to `t`.
 void write_var(VarType t, void* ptr, double v);
+// Why `v` cannot be written to a variable of type `t` as a client would write it (a whole
+// number within the integer type's range; a finite value within float's), e.g. "300 does
+// not fit a uint8_t (0 .. 255)"; empty when it can. cflib refuses the same values.
+std::string var_value_problem(VarType t, double v);
 
 // Full type byte of a param as its TOC entry carries it (type | flags).
 struct ParamEntry;

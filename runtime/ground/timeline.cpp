@@ -75,6 +75,14 @@ dsl::Diagnostic located(const dsl::Scenario& s, const dsl::Command& c, std::stri
 
 }  // namespace
 
+std::string param_value_problem(const fw::Drone& cf, const std::string& name, double value) {
+  const fw::Registry& reg = cf.registry();
+  const int id = reg.find_param(name);
+  if (id < 0) return {};
+  const std::string why = fw::var_value_problem(reg.params()[id].type, value);
+  return why.empty() ? why : "`" + name + "`: " + why;
+}
+
 Timeline::Timeline(const dsl::Scenario& scenario,
                    const std::vector<std::unique_ptr<fw::Drone>>& firmware)
     : scenario_(scenario),
@@ -87,6 +95,14 @@ Timeline::Timeline(const dsl::Scenario& scenario,
     } else if (auto* p = std::get_if<dsl::SetParam>(&c.body)) {
       for (int d : c.targets) {
         fw::CrtpPacket pkt;
+        if (std::string why = param_value_problem(*firmware.at(d), p->name, p->value);
+            !why.empty()) {
+          unsupported_.push_back(located(scenario, c, why,
+                                         "a client cannot write it either (cflib refuses it); "
+                                         "`crazysim firmware params` lists every param with its "
+                                         "type"));
+          break;
+        }
         if (!param_write(*firmware.at(d), p->name, p->value, pkt)) {
           unsupported_.push_back(
               located(scenario, c, "the firmware has no writable param `" + p->name + "`",

@@ -23,6 +23,10 @@ namespace crazysim::rt {
 // closest real name (`posCtlPid.xkp` -> `posCtlPid.xKp`) when one is close; then `tail`.
 std::string unwritable_param_help(const fw::Drone& cf, const std::string& name,
                                   const std::string& tail);
+// Why `value` cannot be written to the drone's param `name` (not a whole number for an
+// integer param, outside its type's range), as "`stabilizer.controller` is a uint8_t
+// param: 300 does not fit ..."; empty when it can, or when the drone has no such param.
+std::string param_value_problem(const fw::Drone& cf, const std::string& name, double value);
 
 // A fault on the physics (motor, battery or kill) that is due, for drone `drone`.
 struct DueFault {

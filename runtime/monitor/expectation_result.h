@@ -18,7 +18,9 @@ struct ExpectationResult {
   std::string name;
   int line = 0;
   std::string text;
-  Verdict verdict = Verdict::Pass;  // Pass, Fail or XFail
+  // Pass, Fail or XFail; Error: not judged (the formula cannot be monitored, or the run had
+  // errors: then no margin, time or drone is given, and `note` says why).
+  Verdict verdict = Verdict::Pass;
   std::optional<double> margin;     // in `unit`; none when not a single comparison
   // The formula's robustness at time 0 (docs/verification.md, "What a verdict means"): r
   // (+-inf possible) and whether r = 0 holds; `margin` is r when it has a unit and is finite.
@@ -41,5 +43,10 @@ struct ExpectationResult {
   // Margin over time, decimated, for plots: (t s, margin).
   std::vector<std::pair<double, double>> margin_trace;
 };
+
+// A run with errors judges nothing (docs/verification.md, "What a verdict means"): what
+// its monitors saw of a flight that did not happen, or did not finish, is no verdict.
+// Makes `e` an error with no margin, time, drones or trace, and `reason` as its note.
+void withdraw_verdict(ExpectationResult& e, const std::string& reason);
 
 }  // namespace crazysim::rt

@@ -172,6 +172,13 @@ std::string junit_report(const std::vector<RunResult>& runs) {
                 "      <failure message=\"{}\" type=\"fail\">{}:{}: expect {}\n{}</failure>\n",
                 escape_xml(msg), escape_xml(r.file), x.line, escape_xml(x.text), escape_xml(msg)) +
             "    </testcase>\n";
+      } else if (x.verdict == Verdict::Error) {
+        // Not judged (the run's error is its own testcase above): never a passing testcase.
+        ++s;
+        cases += head + ">\n" +
+                 fmt::format("      <skipped message=\"{}\"/>\n",
+                             escape_xml(x.note.empty() ? "not judged" : x.note)) +
+                 "    </testcase>\n";
       } else if (x.vacuous) {
         // Not a pass: nothing was judged (every window it looked in was empty).
         ++s;

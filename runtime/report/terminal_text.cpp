@@ -52,7 +52,7 @@ std::string given_name(const std::string& name) {
 std::string run_line(const RunResult& r, const TerminalStyle& style) {
   std::string label = run_label(r);
   // A run that never flew (its file, or its setup, has errors): no "0.0x real time".
-  if (r.verdict == Verdict::Error && r.expectations.empty() && r.sim_time_s == 0)
+  if (r.verdict == Verdict::Error && r.sim_time_s == 0)
     return fmt::format("{}: {} (the scenario has errors)\n", label,
                        paint(verdict_word(r.verdict, true), r.verdict, style));
   // What was judged: "4 expectations", and for a run that judged nothing, why.

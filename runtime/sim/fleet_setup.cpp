@@ -134,10 +134,18 @@ void write_block_params(const dsl::Scenario& s,
     if (skip && skip(static_cast<int>(i))) continue;
     for (const auto& p : s.drones[i].params) {
       fw::Drone& cf = *firmware[i];
-      if (p.stored ? cf.store_param(p.name, p.value) : cf.set_param(p.name, p.value)) continue;
       dsl::Diagnostic diag;
       diag.file = s.file;
       diag.where = p.where;
+      if (std::string why = param_value_problem(cf, p.name, p.value); !why.empty()) {
+        diag.message = why;
+        diag.help =
+            "a client cannot write it either (cflib refuses it); `crazysim firmware params` "
+            "lists every param with its type";
+        diagnostics.push_back(std::move(diag));
+        continue;
+      }
+      if (p.stored ? cf.store_param(p.name, p.value) : cf.set_param(p.name, p.value)) continue;
       if (p.stored && s.drones[i].firmware) {
         diag.message = "`stored` is not supported on a drone flying a checkout yet";
         diag.help = "use `param \"" + p.name +

@@ -574,6 +574,8 @@ RunResult Simulation::result() const {
   if (r.verdict == Verdict::Pass && !judged) r.verdict = Verdict::Empty;
   for (const auto& d : sim.diagnostics)
     if (d.severity == dsl::Diagnostic::Severity::Error) r.verdict = Verdict::Error;
+  if (r.verdict == Verdict::Error)
+    for (auto& e : r.expectations) withdraw_verdict(e, "not judged: the run had errors");
   for (std::size_t i = 0; i < sim.firmware.size(); ++i) {
     const int d = static_cast<int>(i);
     RadioStats s;
@@ -611,6 +613,7 @@ RunResult run_scenario(const dsl::Scenario& scenario, const RunOptions& options)
                 " s at " + std::to_string(r.sim_time_s) + " s of simulated time";
     r.diagnostics.push_back(std::move(d));
     r.verdict = Verdict::Error;
+    for (auto& e : r.expectations) withdraw_verdict(e, "not judged: the run did not finish");
   }
   r.timing.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   r.timing.rtf = r.timing.wall_s > 0 ? r.sim_time_s / r.timing.wall_s : 0;

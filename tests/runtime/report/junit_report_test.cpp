@@ -19,6 +19,25 @@ int count(const std::string& s, const std::string& what) {
   return n;
 }
 
+// An expectation that was not judged (its run had errors) is never a passing testcase.
+TEST(JunitReport, ANotJudgedExpectationIsSkippedBesideTheRunsError) {
+  RunResult r = sample_run();
+  r.verdict = Verdict::Error;
+  dsl::Diagnostic d;
+  d.file = r.file;
+  d.message = "the firmware has no writable param `posCtlPid.xkp`";
+  r.diagnostics.push_back(d);
+  for (auto& e : r.expectations) withdraw_verdict(e, "not judged: the run had errors");
+  const std::string x = junit_report({r});
+  EXPECT_EQ(count(x, "<error "), 1) << x;
+  EXPECT_EQ(count(x, "<skipped message=\"not judged: the run had errors\"/>"),
+            static_cast<int>(r.expectations.size()))
+      << x;
+  EXPECT_EQ(count(x, "<failure "), 0) << x;
+  std::regex passing("<testcase [^>]*/>");  // a testcase with no child is a pass
+  EXPECT_FALSE(std::regex_search(x, passing)) << x;
+}
+
 TEST(JunitReport, OneTestcasePerExpectationWithFailureDetails) {
   std::string x = junit_report({sample_run()});
   EXPECT_EQ(x.rfind("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites ", 0), 0u);

@@ -9,6 +9,22 @@ namespace {
 
 using testing::sample_run;
 
+
+// A refused run says so and prints no margin: its expectations were not judged.
+TEST(TerminalText, ARefusedRunPrintsNoMargin) {
+  RunResult r = testing::sample_run();
+  r.verdict = Verdict::Error;
+  r.sim_time_s = 0;
+  for (auto& e : r.expectations) withdraw_verdict(e, "not judged: the run had errors");
+  TerminalStyle style;
+  EXPECT_NE(run_line(r, style).find("ERROR (the scenario has errors)"), std::string::npos)
+      << run_line(r, style);
+  const std::string lines = detail_lines(r, style);
+  EXPECT_EQ(lines.find("margin"), std::string::npos) << lines;
+  EXPECT_EQ(lines.find("pass"), std::string::npos) << lines;
+  EXPECT_NE(lines.find("not judged: the run had errors"), std::string::npos) << lines;
+}
+
 TEST(TerminalText, RunLineHasVerdictAndTime) {
   rt::RunResult r = sample_run("s/a.scn", "latency=20ms");
   EXPECT_EQ(run_line(r, {}),

@@ -195,6 +195,58 @@ drone cf1 at (0, 0, 0) m {
       << sim.diagnostics()[0].message;
 }
 
+// A value no client could write (cflib refuses it) is a located error, in a block or a `set`:
+// not a silently saturated or wrapped param that flies another controller than written.
+TEST(Simulation, AParamValueTheTypeCannotHoldIsALocatedError) {
+  dsl::Scenario s = testing::load(R"(
+scenario "values"
+duration 3 s
+drone cf1 at (0, 0, 0) m {
+  param "stabilizer.controller" = 300
+  param "ring.effect" = 2.5
+  param "posCtlPid.xKp" = 1e40
+  param "posCtlPid.yKp" = 2.5
+}
+at 1 s: cf1.set "stabilizer.controller" = -1
+)");
+  Simulation sim(s, RunOptions{});
+  EXPECT_FALSE(sim.ready());
+  ASSERT_EQ(sim.diagnostics().size(), 4u);
+  EXPECT_EQ(sim.diagnostics()[0].where.line, 5);
+  EXPECT_EQ(sim.diagnostics()[0].message,
+            "`stabilizer.controller`: 300 does not fit a uint8_t (0 .. 255)");
+  EXPECT_EQ(sim.diagnostics()[1].message,
+            "`ring.effect`: 2.5 is not a whole number, and the param is a uint8_t");
+  EXPECT_EQ(sim.diagnostics()[2].message, "`posCtlPid.xKp`: 1e+40 does not fit a float");
+  EXPECT_EQ(sim.diagnostics()[3].where.line, 10);
+  EXPECT_EQ(sim.diagnostics()[3].message,
+            "`stabilizer.controller`: -1 does not fit a uint8_t (0 .. 255)");
+}
+
+// A run with errors judges nothing: its expectations are errors with no margin, not the
+// verdicts of the one observation before the flight was refused (docs/verification.md).
+TEST(Simulation, ARunWithErrorsJudgesNoExpectation) {
+  dsl::Scenario s = testing::load(R"(
+scenario "refused"
+duration 3 s
+drone cf1 at (0, 0, 0) m {
+  param "posCtlPid.xkp" = 2.5
+}
+expect altitude(cf1) <= 3 m
+expect eventually altitude(cf1) >= 0.5 m
+)");
+  const RunResult r = run_scenario(s, RunOptions{});
+  EXPECT_EQ(r.verdict, Verdict::Error);
+  ASSERT_EQ(r.expectations.size(), 2u);
+  for (const auto& e : r.expectations) {
+    EXPECT_EQ(e.verdict, Verdict::Error) << e.text;
+    EXPECT_FALSE(e.margin) << e.text;
+    EXPECT_FALSE(e.worst_time_s) << e.text;
+    EXPECT_TRUE(e.worst_drones.empty()) << e.text;
+    EXPECT_EQ(e.note, "not judged: the run had errors");
+  }
+}
+
 // A misspelt param (in a block or a `set`) names the closest real one; a read-only one says so.
 TEST(Simulation, AMisspeltParamNamesTheClosestRealOne) {
   dsl::Scenario s = testing::load(R"(
