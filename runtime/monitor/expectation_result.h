@@ -21,7 +21,7 @@ struct ExpectationResult {
   // Pass, Fail or XFail; Error: not judged (the formula cannot be monitored, or the run had
   // errors: then no margin, time or drone is given, and `note` says why).
   Verdict verdict = Verdict::Pass;
-  std::optional<double> margin;     // in `unit`; none when not a single comparison
+  std::optional<double> margin;  // in `unit`; none when not a single comparison
   // The formula's robustness at time 0 (docs/verification.md, "What a verdict means"): r
   // (+-inf possible) and whether r = 0 holds; `margin` is r when it has a unit and is finite.
   double robustness = 0;

@@ -9,7 +9,6 @@ namespace {
 
 using testing::sample_run;
 
-
 // A refused run says so and prints no margin: its expectations were not judged.
 TEST(TerminalText, ARefusedRunPrintsNoMargin) {
   RunResult r = testing::sample_run();
