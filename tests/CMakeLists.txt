@@ -139,3 +139,16 @@ target_include_directories(firmware_platform_test PRIVATE
   ${PROJECT_SOURCE_DIR}/firmware/sdk/platform/include ${CRAZYSIM_SDK_INCLUDE_DIR})
 target_link_libraries(firmware_platform_test PRIVATE m)
 add_test(NAME firmware.platform COMMAND firmware_platform_test)
+
+# Shared objects the firmware module's loader is tested on (tests/runtime/fwbuild/
+# module_loader_test.cpp), linked as runtime/fwbuild links a checkout's module.
+foreach(probe loader_probe loader_undefined)
+  add_library(${probe} MODULE runtime/fwbuild/data/${probe}.c)
+  set_target_properties(${probe} PROPERTIES PREFIX "" C_VISIBILITY_PRESET default)
+  target_link_options(${probe} PRIVATE -Wl,-Bsymbolic)
+  target_link_libraries(${probe} PRIVATE m)
+  add_dependencies(runtime_tests ${probe})
+endforeach()
+target_compile_definitions(runtime_tests PRIVATE
+  CRAZYSIM_LOADER_PROBE="$<TARGET_FILE:loader_probe>"
+  CRAZYSIM_LOADER_UNDEFINED="$<TARGET_FILE:loader_undefined>")

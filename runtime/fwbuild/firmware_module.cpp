@@ -1,10 +1,8 @@
 #include "runtime/fwbuild/firmware_module.h"
 
-#include <dlfcn.h>
-
 #include <cstddef>
 
-#include "runtime/apps/private_copy.h"
+#include "runtime/fwbuild/module_loader.h"
 
 namespace crazysim::rt::fwbuild {
 
@@ -116,18 +114,24 @@ std::string TocEntry::flags_text() const {
   return s.empty() ? "-" : s;
 }
 
-FirmwareModule::~FirmwareModule() {
-  if (handle_ != nullptr) dlclose(handle_);
-}
+FirmwareModule::~FirmwareModule() = default;
 
 bool FirmwareModule::open(const std::string& so_path, std::string* error) {
-  if (handle_ != nullptr) dlclose(handle_);
-  handle_ = apps::dlopen_private_copy(so_path, error);
-  return handle_ != nullptr;
+  copy_.reset();
+  copy_ = LoadedModule::load(so_path, error);
+  return copy_ != nullptr;
 }
 
 void* FirmwareModule::symbol(const char* name) const {
-  return handle_ == nullptr ? nullptr : dlsym(handle_, name);
+  return copy_ == nullptr ? nullptr : copy_->symbol(name);
+}
+
+bool FirmwareModule::contains(const void* address) const {
+  return copy_ != nullptr && copy_->contains(address);
+}
+
+std::string FirmwareModule::describe(const void* address) const {
+  return copy_ == nullptr ? std::string() : copy_->describe(address);
 }
 
 bool FirmwareModule::read_toc(FirmwareToc* toc, std::string* error) const {

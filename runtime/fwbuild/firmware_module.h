@@ -1,5 +1,5 @@
 // A checkout's linked firmware module (firmware.so from build_firmware), loaded as one
-// private copy (runtime/apps/private_copy.h: one per drone later), and the firmware's own
+// drone's copy (runtime/fwbuild/module_loader.h: shared code, own data), and the firmware's own
 // TOC read from it: the param and log tables PARAM_GROUP_START/LOG_GROUP_START place
 // between _param_start/_param_stop and _log_start/_log_stop, walked as param_logic.c and
 // log.c walk them. Nothing of the firmware runs: no constructor, task or init function is
@@ -7,8 +7,11 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
+
+#include "runtime/fwbuild/module_loader.h"
 
 namespace crazysim::rt::fwbuild {
 
@@ -35,16 +38,19 @@ class FirmwareModule {
   FirmwareModule& operator=(const FirmwareModule&) = delete;
   ~FirmwareModule();
 
-  // Loads a private copy of so_path. False with *error on failure.
+  // Loads a copy of so_path of its own. False with *error on failure.
   bool open(const std::string& so_path, std::string* error);
   // The address of one of the module's symbols, or nullptr.
   void* symbol(const char* name) const;
+  // Whether `address` is in this copy, and "function+0x1c" for it (empty outside).
+  bool contains(const void* address) const;
+  std::string describe(const void* address) const;
   // The TOC; false with *error when a table's bounds are missing or it is not a whole
   // array of the firmware's entries (group markers unbalanced, a null name).
   bool read_toc(FirmwareToc* toc, std::string* error) const;
 
  private:
-  void* handle_ = nullptr;
+  std::unique_ptr<LoadedModule> copy_;
 };
 
 }  // namespace crazysim::rt::fwbuild

@@ -1,7 +1,5 @@
 #include "runtime/fwloop/checkout_drone.h"
 
-#include <dlfcn.h>
-
 #include <algorithm>
 #include <cmath>
 #include <csignal>
@@ -28,20 +26,6 @@ struct CheckoutDrone::Api {
 };
 
 namespace {
-
-// "function+0x1c" for an address inside the module, else the address.
-std::string where(const void* address) {
-  Dl_info info{};
-  char text[160];
-  if (dladdr(address, &info) != 0 && info.dli_sname != nullptr) {
-    std::snprintf(text, sizeof text, "%s+0x%lx", info.dli_sname,
-                  static_cast<unsigned long>(static_cast<const char*>(address) -
-                                             static_cast<const char*>(info.dli_saddr)));
-  } else {
-    std::snprintf(text, sizeof text, "%p", address);
-  }
-  return text;
-}
 
 std::optional<fw::VarType> var_type(const std::string& t) {
   if (t == "uint8") return fw::VarType::Uint8;
@@ -175,10 +159,9 @@ bool CheckoutDrone::call(const char* what, Fn&& fn) {
   stop_detail_ = name + "'s firmware stopped" + at + " (" + what + "): " + f.what();
   // The first frames are the guard's and the signal trampoline's; name the firmware's.
   for (int i = 0; i < f.frame_count; ++i) {
-    Dl_info info{};
-    if (dladdr(f.frames[i], &info) == 0 || info.dli_fname == nullptr) continue;
-    if (std::strstr(info.dli_fname, "firmware") == nullptr) continue;
-    stop_detail_ += ", in " + where(f.frames[i]);
+    if (!module_.contains(f.frames[i])) continue;
+    const std::string in = module_.describe(f.frames[i]);
+    stop_detail_ += ", in " + (in.empty() ? std::string("the firmware's code") : in);
     break;
   }
   return false;

@@ -80,12 +80,80 @@ arm_status arm_mat_mult_f32(const arm_matrix_instance_f32 *pSrcA,
   if (pSrcB->numRows != k || pDst->numRows != m || pDst->numCols != n) {
     return ARM_MATH_SIZE_MISMATCH;
   }
-  for (unsigned r = 0; r < m; ++r) {
-    for (unsigned c = 0; c < n; ++c) {
-      float32_t sum = 0.0f;
-      for (unsigned j = 0; j < k; ++j) sum += pSrcA->pData[r * k + j] * pSrcB->pData[j * n + c];
-      pDst->pData[r * n + c] = sum;
+  /* Each element sums its products in the order of j from 0, as CMSIS's reference loop
+   * does (the same float rounding: a product, then a sum, never fused), but a row at a
+   * time and four columns at once: the inner loop runs along a row of B and of the
+   * destination, in SSE registers (the Kalman filter's 9x9 products are most of its
+   * time). */
+  const float32_t *a = pSrcA->pData, *b = pSrcB->pData;
+  float32_t *d = pDst->pData;
+  enum { kMaxColumns = 32 };
+  if (n > kMaxColumns || a == d || b == d) {
+    for (unsigned r = 0; r < m; ++r) {
+      for (unsigned c = 0; c < n; ++c) {
+        float32_t sum = 0.0f;
+        for (unsigned j = 0; j < k; ++j) sum += a[r * k + j] * b[j * n + c];
+        d[r * n + c] = sum;
+      }
     }
+    return ARM_MATH_SUCCESS;
+  }
+  typedef float32_t v4 __attribute__((vector_size(16)));
+  const unsigned quads = n / 4, rest = n % 4;
+  for (unsigned r = 0; r < m; ++r) {
+    const float32_t *ar = a + r * k;
+    float32_t *dr = d + r * n;
+    if (quads <= 3) {
+      /* Up to 12 columns (the Kalman filter's 9): three accumulators in registers. */
+      v4 acc0 = {0.0f, 0.0f, 0.0f, 0.0f}, acc1 = acc0, acc2 = acc0;
+      float32_t t0 = 0.0f, t1 = 0.0f, t2 = 0.0f;
+      for (unsigned j = 0; j < k; ++j) {
+        const float32_t x = ar[j];
+        const v4 xs = {x, x, x, x};
+        const float32_t *bj = b + j * n;
+        v4 column;
+        if (quads > 0) {
+          memcpy(&column, bj, sizeof column);
+          acc0 += xs * column;
+        }
+        if (quads > 1) {
+          memcpy(&column, bj + 4, sizeof column);
+          acc1 += xs * column;
+        }
+        if (quads > 2) {
+          memcpy(&column, bj + 8, sizeof column);
+          acc2 += xs * column;
+        }
+        const float32_t *bt = bj + 4 * quads;
+        if (rest > 0) t0 += x * bt[0];
+        if (rest > 1) t1 += x * bt[1];
+        if (rest > 2) t2 += x * bt[2];
+      }
+      if (quads > 0) memcpy(dr, &acc0, sizeof acc0);
+      if (quads > 1) memcpy(dr + 4, &acc1, sizeof acc1);
+      if (quads > 2) memcpy(dr + 8, &acc2, sizeof acc2);
+      float32_t *dt = dr + 4 * quads;
+      if (rest > 0) dt[0] = t0;
+      if (rest > 1) dt[1] = t1;
+      if (rest > 2) dt[2] = t2;
+      continue;
+    }
+    v4 acc[kMaxColumns / 4];
+    float32_t tail[3] = {0.0f, 0.0f, 0.0f};
+    for (unsigned q = 0; q < quads; ++q) acc[q] = (v4){0.0f, 0.0f, 0.0f, 0.0f};
+    for (unsigned j = 0; j < k; ++j) {
+      const float32_t x = ar[j];
+      const v4 xs = {x, x, x, x};
+      const float32_t *bj = b + j * n;
+      for (unsigned q = 0; q < quads; ++q) {
+        v4 column;
+        memcpy(&column, bj + 4 * q, sizeof column);
+        acc[q] += xs * column;
+      }
+      for (unsigned c = 0; c < rest; ++c) tail[c] += x * bj[4 * quads + c];
+    }
+    for (unsigned q = 0; q < quads; ++q) memcpy(dr + 4 * q, &acc[q], sizeof acc[q]);
+    for (unsigned c = 0; c < rest; ++c) dr[4 * quads + c] = tail[c];
   }
   return ARM_MATH_SUCCESS;
 }

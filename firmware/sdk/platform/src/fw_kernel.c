@@ -101,6 +101,9 @@ static void *zalloc(size_t size) {
 /* A semaphore is a queue of zero-size items: count is the semaphore's count. */
 typedef struct {
   UBaseType_t length, item_size, count, head;
+  /* Tasks blocked on this queue, receivers and senders: a change wakes (scans the tasks)
+   * only when someone waits for it, and most changes have no one waiting. */
+  UBaseType_t receivers_waiting, senders_waiting;
   unsigned char *items;
   const char *name;
   UBaseType_t number;
@@ -146,9 +149,13 @@ static BaseType_t queue_put(fw_queue *q, const void *item, int front, TickType_t
   const TickType_t start = xTaskGetTickCount();
   while (q->count == q->length) {
     const TickType_t left = crazysim_fw_sched_remaining(start, wait);
-    if (left == 0 || !crazysim_fw_sched_block(&q->length, left)) {
-      if (q->count == q->length) return errQUEUE_FULL;
+    int woken = 0;
+    if (left > 0) {
+      q->senders_waiting++;
+      woken = crazysim_fw_sched_block(&q->length, left);
+      q->senders_waiting--;
     }
+    if (!woken && q->count == q->length) return errQUEUE_FULL;
   }
   UBaseType_t slot;
   if (front) {
@@ -159,7 +166,7 @@ static BaseType_t queue_put(fw_queue *q, const void *item, int front, TickType_t
   }
   if (q->item_size > 0 && item != NULL) memcpy(q->items + slot * q->item_size, item, q->item_size);
   q->count++;
-  crazysim_fw_sched_wake(&q->count);
+  if (q->receivers_waiting > 0) crazysim_fw_sched_wake(&q->count);
   return pdPASS;
 }
 
@@ -167,17 +174,21 @@ static BaseType_t queue_get(fw_queue *q, void *buffer, int peek, TickType_t wait
   const TickType_t start = xTaskGetTickCount();
   while (q->count == 0) {
     const TickType_t left = crazysim_fw_sched_remaining(start, wait);
-    if (left == 0 || !crazysim_fw_sched_block(&q->count, left)) {
-      if (q->count == 0) return errQUEUE_EMPTY;
+    int woken = 0;
+    if (left > 0) {
+      q->receivers_waiting++;
+      woken = crazysim_fw_sched_block(&q->count, left);
+      q->receivers_waiting--;
     }
+    if (!woken && q->count == 0) return errQUEUE_EMPTY;
   }
   if (q->item_size > 0 && buffer != NULL)
     memcpy(buffer, q->items + q->head * q->item_size, q->item_size);
   if (!peek) {
     q->head = (q->head + 1) % q->length;
     q->count--;
-    crazysim_fw_sched_wake(&q->length);
-  } else {
+    if (q->senders_waiting > 0) crazysim_fw_sched_wake(&q->length);
+  } else if (q->receivers_waiting > 0) {
     crazysim_fw_sched_wake(&q->count); /* a peek leaves the item for the next waiter */
   }
   return pdPASS;
@@ -230,7 +241,7 @@ BaseType_t xQueueReset(QueueHandle_t xQueue) {
   fw_queue *q = xQueue;
   q->head = 0;
   q->count = 0;
-  crazysim_fw_sched_wake(&q->length);
+  if (q->senders_waiting > 0) crazysim_fw_sched_wake(&q->length);
   return pdPASS;
 }
 void vQueueAddToRegistry(QueueHandle_t xQueue, const char *pcQueueName) {

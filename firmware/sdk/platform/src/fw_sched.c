@@ -99,6 +99,7 @@ static uint64_t order_seq;
 static TickType_t tick_count;
 static int scheduler_started;
 static fw_task *timer_task;
+static int deleted_pending; /* a task was deleted and its stack is not given back yet */
 static const char timer_service_object = 0;
 
 /* Bytes of simulated stack per task: x86-64 code needs more than the ARM's words (64-bit
@@ -129,6 +130,7 @@ static void task_entry(void) {
   t->fn(t->arg);
   /* A FreeRTOS task must not return; the real port traps it. Here it ends the task. */
   t->state = TASK_DELETED;
+  deleted_pending = 1;
   switch_to_host();
   for (;;) {
   }
@@ -136,7 +138,10 @@ static void task_entry(void) {
 
 static void make_context(fw_task *t) {
   const size_t page = (size_t)sysconf(_SC_PAGESIZE);
-  unsigned char *top = t->map + t->map_bytes;
+  /* Each task's stack starts a different number of cache lines below its page-aligned
+   * end: every top at the same page offset would put the hottest line of every task of
+   * every drone in the same cache sets, which thrash (the tasks take turns every tick). */
+  unsigned char *top = t->map + t->map_bytes - (size_t)((t->number * 7) % 61) * 64;
 #if defined(__x86_64__)
   uint64_t *sp = (uint64_t *)top;
   *--sp = 0;                               /* task_entry's return address: none */
@@ -203,12 +208,15 @@ static void task_free(fw_task *t) {
 
 /* Removes deleted tasks that are not running (their stacks are no longer in use). */
 static void reap(void) {
+  if (!deleted_pending) return;
+  deleted_pending = 0;
   int j = 0;
   for (int i = 0; i < task_count; ++i) {
     fw_task *t = tasks[i];
     if (t->state == TASK_DELETED && t != current) {
       task_free(t);
     } else {
+      if (t->state == TASK_DELETED) deleted_pending = 1; /* the running one, next time */
       tasks[j++] = t;
     }
   }
@@ -340,6 +348,7 @@ void vTaskDelete(TaskHandle_t xTaskToDelete) {
   fw_task *t = task_of(xTaskToDelete);
   if (t == NULL) return;
   t->state = TASK_DELETED;
+  deleted_pending = 1;
   if (t == current) {
     switch_to_host();
   } else {
