@@ -1,6 +1,7 @@
 #include "runtime/fwbuild/firmware_module.h"
 
 #include <cstddef>
+#include <cstring>
 
 #include "runtime/fwbuild/module_loader.h"
 
@@ -119,7 +120,15 @@ FirmwareModule::~FirmwareModule() = default;
 bool FirmwareModule::open(const std::string& so_path, std::string* error) {
   copy_.reset();
   copy_ = LoadedModule::load(so_path, error);
-  return copy_ != nullptr;
+  if (copy_ == nullptr) return false;
+  // The flash image of .data (crazysim_fw_sections.ld): the initial values, copied before
+  // the firmware runs, where param_logic.c reads a param's default value.
+  auto* image = static_cast<char*>(symbol("_sidata"));
+  const auto* data = static_cast<const char*>(symbol("_sdata"));
+  const auto* end = static_cast<const char*>(symbol("_edata"));
+  if (image != nullptr && data != nullptr && end != nullptr && image != data && end > data)
+    std::memcpy(image, data, static_cast<std::size_t>(end - data));
+  return true;
 }
 
 void* FirmwareModule::symbol(const char* name) const {

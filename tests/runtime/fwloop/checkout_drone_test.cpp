@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 
@@ -211,6 +212,52 @@ TEST(CheckoutDrone, AGoneDroneLeavesNoMappingBehind) {
     f.fly_ms(100);
   }
   EXPECT_EQ(mappings(), before);  // its module and its tasks' stacks are given back
+}
+
+}  // namespace
+}  // namespace crazysim::rt::fwloop
+
+namespace crazysim::rt::fwloop {
+namespace {
+
+// A param's default value is its value in the firmware image, not its current one: the
+// client's "reset to default" (cflib's get_default_value, MISC_GET_DEFAULT_VALUE_V2)
+// reads it through param_logic.c's _sidata, which the loader fills as it maps the copy.
+TEST(CheckoutDrone, AParamsDefaultValueIsTheImagesNotTheCurrentOne) {
+  REQUIRE_CHECKOUT();
+  Flight f(false);
+  ASSERT_TRUE(f.cf);
+  const auto& params = f.cf->toc().params;
+  int id = -1;
+  for (std::size_t i = 0; i < params.size(); ++i)
+    if (params[i].full_name() == "posCtlPid.xKp") id = static_cast<int>(i);
+  ASSERT_GE(id, 0);
+  const double initial = *f.cf->param("posCtlPid.xKp");
+  ASSERT_TRUE(f.cf->set_param("posCtlPid.xKp", initial + 1.5));
+  f.fly_ms(10);
+  const std::uint8_t ask[3] = {8 /* MISC_GET_DEFAULT_VALUE_V2 */,
+                               static_cast<std::uint8_t>(id & 0xff),
+                               static_cast<std::uint8_t>(id >> 8)};
+  f.cf->receive(fw::CrtpPacket::make(fw::CrtpPort::Param, 3, ask, sizeof ask));
+  bool answered = false;
+  for (int ms = 0; ms < 50 && !answered; ++ms) {
+    const DroneTruth& t = f.world.truth(0);
+    fw::SensorInput s;
+    f.sensors.sample(f.tick++, t, s);
+    f.cf->tick(s);
+    for (const auto& p : f.cf->outbox()) {
+      if (p.port() != 2 || p.channel() != 3 || p.size < 8 || p.data[0] != 8) continue;
+      EXPECT_EQ(p.data[1] | (p.data[2] << 8), id);
+      EXPECT_EQ(p.data[3], 0);  // success
+      float v = 0;
+      std::memcpy(&v, &p.data[4], sizeof v);
+      EXPECT_FLOAT_EQ(v, static_cast<float>(initial));
+      answered = true;
+    }
+    f.cf->outbox().clear();
+  }
+  EXPECT_TRUE(answered) << "no answer to MISC_GET_DEFAULT_VALUE_V2";
+  EXPECT_DOUBLE_EQ(*f.cf->param("posCtlPid.xKp"), initial + 1.5);  // still the written one
 }
 
 }  // namespace

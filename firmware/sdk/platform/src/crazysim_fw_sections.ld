@@ -21,8 +21,16 @@ SECTIONS
 INSERT AFTER .data;
 
 /* param_logic.c finds a param's default value through the start of .text and .data and
- * the flash image of .data (_stext, _sdata, _sidata). On the host .data is not copied from
- * an image: _sidata is .data itself for now (docs/firmware-in-the-loop.md, "Status"). */
+ * the flash image of .data (_stext, _sdata, _edata, _sidata): a variable between _sdata
+ * and _edata has its initial value at the same offset from _sidata. On the ARM the image
+ * is in flash and the startup code copies it to RAM; on the host the loader maps .data
+ * with its initial values, so the image is room after .bss that crazysim fills with a
+ * copy of [_sdata, _edata) as it loads the module, before anything runs
+ * (runtime/fwbuild/firmware_module.cpp). */
 _stext = ADDR(.text);
 _sdata = ADDR(.data);
-_sidata = ADDR(.data);
+SECTIONS
+{
+  .crazysim_sidata (NOLOAD) : ALIGN(32) { _sidata = .; . = . + (ABSOLUTE(_edata) - ABSOLUTE(_sdata)); }
+}
+INSERT AFTER .bss;
