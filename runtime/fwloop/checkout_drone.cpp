@@ -340,10 +340,17 @@ bool CheckoutDrone::set_param(const std::string& name, double value) {
   return registry_.set_param_value(i, value);
 }
 
+// As a client stores one (cflib's persistent_store): the value written, then
+// MISC_PERSISTENT_STORE (3) on the param port's misc channel, which the firmware's param
+// task answers after writing the value into its storage (kve in the simulated EEPROM).
 bool CheckoutDrone::store_param(const std::string& name, double value) {
-  (void)name;
-  (void)value;
-  return false;
+  const int i = registry_.find_param(name);
+  if (i < 0 || !has_flag(toc_.params[static_cast<std::size_t>(i)], "persistent")) return false;
+  if (!registry_.set_param_value(i, value)) return false;
+  const std::uint8_t store[3] = {3, static_cast<std::uint8_t>(i & 0xff),
+                                 static_cast<std::uint8_t>(i >> 8)};
+  receive(fw::CrtpPacket::make(fw::CrtpPort::Param, 3, store, sizeof store));
+  return true;
 }
 
 std::optional<double> CheckoutDrone::param(const std::string& name) const {

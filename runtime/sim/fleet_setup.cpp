@@ -146,11 +146,7 @@ void write_block_params(const dsl::Scenario& s,
         continue;
       }
       if (p.stored ? cf.store_param(p.name, p.value) : cf.set_param(p.name, p.value)) continue;
-      if (p.stored && s.drones[i].firmware) {
-        diag.message = "`stored` is not supported on a drone flying a checkout yet";
-        diag.help = "use `param \"" + p.name +
-                    "\" = ...` to set it for this flight (docs/firmware-in-the-loop.md, Status)";
-      } else if (p.stored && cf.param(p.name)) {
+      if (p.stored && cf.param(p.name)) {
         diag.message = "`" + p.name + "` is not a persistent param: it cannot be stored";
         diag.help =
             "`stored` is for persistent params (`crazysim firmware params` marks them); "

@@ -148,7 +148,8 @@ if(NOT out MATCHES "broken\\.scn:4:12: error: the checkout `my-firmware` does no
   message(FATAL_ERROR "the broken copy:\n${out}")
 endif()
 # 5. Kconfig choices in the block: one the platform cannot simulate is refused at the
-# `firmware` line; `set` without a `firmware` line is an error at the `set`.
+# `firmware` line; `set` without a `firmware` line is an error at the `set`; `stored` on
+# a checkout is accepted (the firmware stores it, tests/runtime/fwloop).
 file(WRITE ${dir}/config.scn "scenario \"config lines\"
 duration 1 s
 drone cf1 at (0, 0, 0) m {
@@ -167,7 +168,7 @@ expect altitude(cf1) <= 1 m
 check_file(${dir}/config.scn 2 out)
 if(NOT out MATCHES "config\\.scn:4:12: error: the checkout's configuration chooses what crazysim cannot simulate: CONFIG_DECK_FORCE=.bcFlow2. \\(no deck driver is simulated\\)" OR
    NOT out MATCHES "config\\.scn:8:7: error: cf2's block chooses Kconfig options without a `firmware` line" OR
-   NOT out MATCHES "config\\.scn:12:[0-9]+: error: `stored` is not supported on a drone flying a checkout yet")
+   out MATCHES "config\\.scn:12:")  # `stored` on a checkout is the firmware's own store
   message(FATAL_ERROR "the config lines:\n${out}")
 endif()
 message(STATUS "firmware flight: the release flies in a mixed fleet (same report on -j 1 and -j 2), an ASSERT is a located event, a user's changes are flown, a broken copy is a located error")

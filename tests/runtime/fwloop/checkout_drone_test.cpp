@@ -260,5 +260,48 @@ TEST(CheckoutDrone, AParamsDefaultValueIsTheImagesNotTheCurrentOne) {
   EXPECT_DOUBLE_EQ(*f.cf->param("posCtlPid.xKp"), initial + 1.5);  // still the written one
 }
 
+// `stored` on a checkout: the value is the param's now, and the firmware's own storage
+// holds it, as its persistent-state query (MISC_PERSISTENT_GET_STATE, cflib's
+// get_persistent_state) answers: stored, with the image's default beside it.
+TEST(CheckoutDrone, AStoredParamIsInTheFirmwaresOwnStorage) {
+  REQUIRE_CHECKOUT();
+  Flight f(false);
+  ASSERT_TRUE(f.cf);
+  const auto& params = f.cf->toc().params;
+  int id = -1;
+  for (std::size_t i = 0; i < params.size(); ++i)
+    if (params[i].full_name() == "pm.lowVoltage") id = static_cast<int>(i);
+  ASSERT_GE(id, 0);
+  const double initial = *f.cf->param("pm.lowVoltage");
+  EXPECT_FALSE(f.cf->store_param("commander.enHighLevel", 1));  // not a persistent param
+  ASSERT_TRUE(f.cf->store_param("pm.lowVoltage", 3.3));
+  EXPECT_FLOAT_EQ(static_cast<float>(*f.cf->param("pm.lowVoltage")), 3.3f);
+  f.fly_ms(20);
+  const std::uint8_t ask[3] = {4 /* MISC_PERSISTENT_GET_STATE */,
+                               static_cast<std::uint8_t>(id & 0xff),
+                               static_cast<std::uint8_t>(id >> 8)};
+  f.cf->receive(fw::CrtpPacket::make(fw::CrtpPort::Param, 3, ask, sizeof ask));
+  bool answered = false;
+  for (int ms = 0; ms < 50 && !answered; ++ms) {
+    const DroneTruth& t = f.world.truth(0);
+    fw::SensorInput s;
+    f.sensors.sample(f.tick++, t, s);
+    f.cf->tick(s);
+    for (const auto& p : f.cf->outbox()) {
+      if (p.port() != 2 || p.channel() != 3 || p.size < 4 || p.data[0] != 4) continue;
+      answered = true;
+      ASSERT_EQ(p.data[3], 1) << "not stored";  // PARAM_PERSISTENT_STORED
+      ASSERT_EQ(p.size, 12);                    // default then stored value, floats
+      float def = 0, stored = 0;
+      std::memcpy(&def, &p.data[4], 4);
+      std::memcpy(&stored, &p.data[8], 4);
+      EXPECT_FLOAT_EQ(def, static_cast<float>(initial));
+      EXPECT_FLOAT_EQ(stored, 3.3f);
+    }
+    f.cf->outbox().clear();
+  }
+  EXPECT_TRUE(answered) << "no answer to MISC_PERSISTENT_GET_STATE";
+}
+
 }  // namespace
 }  // namespace crazysim::rt::fwloop

@@ -85,6 +85,7 @@ typedef struct fw_task {
   TickType_t wake;
   int woken;
   uint64_t order; /* FIFO among the ready tasks of a priority */
+  int ready_slot; /* its place in `ready` while its state is TASK_READY */
   TaskHookFunction_t tag;
   uint32_t notify_value;
   int notify_pending;
@@ -92,6 +93,11 @@ typedef struct fw_task {
 
 static fw_task **tasks;
 static int task_count, task_capacity;
+/* The tasks whose state is TASK_READY (the running one too), in no order: pick() chooses
+ * among them by priority and FIFO order, so it looks at the few ready tasks rather than at
+ * all of them. Its capacity is task_capacity. Every state change goes through set_state. */
+static fw_task **ready;
+static int ready_count;
 static UBaseType_t task_numbers;
 static fw_task *current;
 static fw_context host;
@@ -100,6 +106,20 @@ static TickType_t tick_count;
 static int scheduler_started;
 static fw_task *timer_task;
 static int deleted_pending; /* a task was deleted and its stack is not given back yet */
+
+static void set_state(fw_task *t, int state) {
+  if (t->state == state) return;
+  if (t->state == TASK_READY) {
+    fw_task *last = ready[--ready_count];
+    ready[t->ready_slot] = last;
+    last->ready_slot = t->ready_slot;
+  }
+  if (state == TASK_READY) {
+    t->ready_slot = ready_count;
+    ready[ready_count++] = t;
+  }
+  t->state = state;
+}
 static const char timer_service_object = 0;
 
 /* Bytes of simulated stack per task: x86-64 code needs more than the ARM's words (64-bit
@@ -129,7 +149,7 @@ static void task_entry(void) {
   fw_task *t = current;
   t->fn(t->arg);
   /* A FreeRTOS task must not return; the real port traps it. Here it ends the task. */
-  t->state = TASK_DELETED;
+  set_state(t, TASK_DELETED);
   deleted_pending = 1;
   switch_to_host();
   for (;;) {
@@ -172,6 +192,9 @@ static fw_task *task_new(TaskFunction_t fn, const char *name, uint32_t depth, vo
     fw_task **grown = __libc_realloc(tasks, (size_t)cap * sizeof *grown);
     if (grown == NULL) return NULL;
     tasks = grown;
+    fw_task **grown_ready = __libc_realloc(ready, (size_t)cap * sizeof *grown_ready);
+    if (grown_ready == NULL) return NULL;
+    ready = grown_ready;
     task_capacity = cap;
   }
   fw_task *t = __libc_malloc(sizeof *t);
@@ -194,7 +217,8 @@ static fw_task *task_new(TaskFunction_t fn, const char *name, uint32_t depth, vo
   t->priority = priority < configMAX_PRIORITIES ? priority : configMAX_PRIORITIES - 1;
   t->depth_words = depth;
   t->number = ++task_numbers;
-  t->state = TASK_READY;
+  t->state = TASK_SUSPENDED; /* not in `ready` yet (a zeroed task reads as ready) */
+  set_state(t, TASK_READY);
   t->order = ++order_seq;
   make_context(t);
   tasks[task_count++] = t;
@@ -225,9 +249,8 @@ static void reap(void) {
 
 static fw_task *pick(void) {
   fw_task *best = NULL;
-  for (int i = 0; i < task_count; ++i) {
-    fw_task *t = tasks[i];
-    if (t->state != TASK_READY) continue;
+  for (int i = 0; i < ready_count; ++i) {
+    fw_task *t = ready[i];
     if (best == NULL || t->priority > best->priority ||
         (t->priority == best->priority && t->order < best->order))
       best = t;
@@ -256,7 +279,7 @@ void crazysim_fw_sched_tick(void) {
   for (int i = 0; i < task_count; ++i) {
     fw_task *t = tasks[i];
     if (t->state == TASK_BLOCKED && expired(t)) {
-      t->state = TASK_READY;
+      set_state(t, TASK_READY);
       t->woken = 0;
       t->order = ++order_seq;
     }
@@ -266,7 +289,7 @@ void crazysim_fw_sched_tick(void) {
 int crazysim_fw_sched_block(const void *object, TickType_t ticks) {
   if (current == NULL || ticks == 0) return 0;
   fw_task *t = current;
-  t->state = TASK_BLOCKED;
+  set_state(t, TASK_BLOCKED);
   t->wait_on = object;
   t->woken = 0;
   t->timed = ticks != portMAX_DELAY;
@@ -276,12 +299,22 @@ int crazysim_fw_sched_block(const void *object, TickType_t ticks) {
   return t->woken;
 }
 
+/* Wakes `t` if it waits on `object` (a wake that can only concern one task: its own
+ * notification, the timer service's changes); what crazysim_fw_sched_wake does for it. */
+static void wake_task(fw_task *t, const void *object) {
+  if (t == NULL || t->state != TASK_BLOCKED || t->wait_on != object || object == NULL) return;
+  set_state(t, TASK_READY);
+  t->woken = 1;
+  t->order = ++order_seq;
+  if (current != NULL && t->priority > current->priority) switch_to_host();
+}
+
 void crazysim_fw_sched_wake(const void *object) {
   int preempt = 0;
   for (int i = 0; i < task_count; ++i) {
     fw_task *t = tasks[i];
     if (t->state != TASK_BLOCKED || t->wait_on != object || object == NULL) continue;
-    t->state = TASK_READY;
+    set_state(t, TASK_READY);
     t->woken = 1;
     t->order = ++order_seq;
     if (current != NULL && t->priority > current->priority) preempt = 1;
@@ -304,6 +337,9 @@ void crazysim_fw_release(void) {
   task_count = 0;
   __libc_free(tasks);
   tasks = NULL;
+  __libc_free(ready);
+  ready = NULL;
+  ready_count = 0;
   task_capacity = 0;
 }
 
@@ -347,7 +383,7 @@ static fw_task *task_of(TaskHandle_t handle) {
 void vTaskDelete(TaskHandle_t xTaskToDelete) {
   fw_task *t = task_of(xTaskToDelete);
   if (t == NULL) return;
-  t->state = TASK_DELETED;
+  set_state(t, TASK_DELETED);
   deleted_pending = 1;
   if (t == current) {
     switch_to_host();
@@ -456,14 +492,14 @@ void vTaskPrioritySet(TaskHandle_t xTask, UBaseType_t uxNewPriority) {
 void vTaskSuspend(TaskHandle_t xTaskToSuspend) {
   fw_task *t = task_of(xTaskToSuspend);
   if (t == NULL) return;
-  t->state = TASK_SUSPENDED;
+  set_state(t, TASK_SUSPENDED);
   if (t == current) switch_to_host();
 }
 
 void vTaskResume(TaskHandle_t xTaskToResume) {
   fw_task *t = (fw_task *)xTaskToResume;
   if (t == NULL || t->state != TASK_SUSPENDED) return;
-  t->state = TASK_READY;
+  set_state(t, TASK_READY);
   t->order = ++order_seq;
   if (current != NULL && t->priority > current->priority) switch_to_host();
 }
@@ -471,7 +507,7 @@ void vTaskResume(TaskHandle_t xTaskToResume) {
 BaseType_t xTaskResumeFromISR(TaskHandle_t xTaskToResume) {
   fw_task *t = (fw_task *)xTaskToResume;
   if (t == NULL || t->state != TASK_SUSPENDED) return pdFALSE;
-  t->state = TASK_READY;
+  set_state(t, TASK_READY);
   t->order = ++order_seq;
   return pdTRUE;
 }
@@ -479,7 +515,7 @@ BaseType_t xTaskResumeFromISR(TaskHandle_t xTaskToResume) {
 BaseType_t xTaskAbortDelay(TaskHandle_t xTask) {
   fw_task *t = (fw_task *)xTask;
   if (t == NULL || t->state != TASK_BLOCKED) return pdFAIL;
-  t->state = TASK_READY;
+  set_state(t, TASK_READY);
   t->woken = 0;
   t->order = ++order_seq;
   return pdPASS;
@@ -574,7 +610,7 @@ BaseType_t xTaskGenericNotify(TaskHandle_t xTaskToNotify, uint32_t ulValue, eNot
       break;
   }
   t->notify_pending = 1;
-  crazysim_fw_sched_wake(&t->notify_value);
+  wake_task(t, &t->notify_value); /* only t blocks on its own notification */
   return pdPASS;
 }
 
@@ -654,7 +690,7 @@ static void timer_service(void *arg) {
   }
 }
 
-void crazysim_fw_timers_changed(void) { crazysim_fw_sched_wake(&timer_service_object); }
+void crazysim_fw_timers_changed(void) { wake_task(timer_task, &timer_service_object); }
 
 TaskHandle_t xTimerGetTimerDaemonTaskHandle(void) { return timer_task; }
 
