@@ -1,7 +1,10 @@
 """The stock cflib against `crazysim serve` with a drone on the vendored crazyflie-firmware
 release (`firmware "DIR"`): it connects and downloads the firmware's own TOC (names only a
-checkout has, from the simulated drivers), reads and writes a param, streams a log block,
-and flies the release's high-level commander (take off, land) positioned by motion capture."""
+checkout has, from the simulated drivers), reads and writes a param, reads persistent params as the firmware stores them (a
+`stored` line of the scenario, cflib's persistent_get_state, persistent_store and
+get_default_value), streams a log block, and flies the release's high-level commander (take
+off, land) and cflib's MotionCommander (take off, a move, land), positioned by motion
+capture."""
 import os
 import subprocess
 import time
@@ -18,6 +21,7 @@ if not os.path.isfile(os.path.join(checkout, 'Kconfig')):
 import cflib.crtp  # noqa: E402
 from cflib.crazyflie import Crazyflie  # noqa: E402
 from cflib.crazyflie.log import LogConfig  # noqa: E402
+from cflib.positioning.motion_commander import MotionCommander  # noqa: E402
 from cflib.crazyflie.syncCrazyflie import SyncCrazyflie  # noqa: E402
 
 # Built before the server starts (a cold build takes longer than a client waits).
@@ -31,7 +35,10 @@ SCENARIO = f"""scenario "a drone on the release for cflib"
 duration 120 s
 seed 1
 mocap {{ rate 100 Hz; noise 0.5 mm; latency 5 ms }}
-drone cf1 at (0, 0, 0) m {{ firmware "{checkout}" }}
+drone cf1 at (0, 0, 0) m {{
+  firmware "{checkout}"
+  stored "pm.lowVoltage" = 3.4
+}}
 expect intact: not crashed(cf1)
 """
 
@@ -59,6 +66,28 @@ try:
             f'posCtlPid.zKp written and read back: {seen}')
     cf.param.set_value('posCtlPid.zKp', 2.0)
 
+    # Persistent params, answered by the firmware's own param_logic.c and storage.
+    def state(name):
+        r = h.call(cf.param.persistent_get_state, name)
+        return r[1] if r is not None and len(r) == 2 else None
+    st = state('pm.lowVoltage')
+    c.check(st is not None and st.is_stored and abs(st.stored_value - 3.4) < 1e-6
+            and abs(st.default_value - 3.2) < 1e-6,
+            f'pm.lowVoltage stored 3.4 by the scenario, default 3.2: {st}')
+    st = state('pm.criticalLowVoltage')
+    c.check(st is not None and not st.is_stored, f'pm.criticalLowVoltage not stored: {st}')
+    cf.param.set_value('pm.criticalLowVoltage', 2.95)
+    time.sleep(0.3)
+    r = h.call(cf.param.persistent_store, 'pm.criticalLowVoltage')
+    c.check(r == ['pm.criticalLowVoltage', True], f'persistent_store: {r}')
+    st = state('pm.criticalLowVoltage')
+    c.check(st is not None and st.is_stored and abs(st.stored_value - 2.95) < 1e-6
+            and abs(st.default_value - 3.0) < 1e-6,
+            f'pm.criticalLowVoltage stored 2.95, default 3.0: {st}')
+    r = h.call(cf.param.get_default_value, 'posCtlPid.zKp')
+    c.check(r is not None and abs(float(r[1]) - 2.0) < 1e-6,
+            f'posCtlPid.zKp default value 2.0 (the image\'s, after writes): {r}')
+
     pose = LogConfig('Pose', 50)
     for n in ['stateEstimate.x', 'stateEstimate.y', 'stateEstimate.z', 'motor.m1']:
         pose.add_variable(n)
@@ -80,6 +109,21 @@ try:
     cf.high_level_commander.land(0.0, 1.5)
     time.sleep(3.0)
     c.check(got and got[-1]['stateEstimate.z'] < 0.06, f'and landed: {got[-1] if got else None}')
+
+    # cflib's MotionCommander: velocity setpoints from the client (the commander's
+    # generic setpoints, hover mode), as a user's first script does.
+    with MotionCommander(scf, default_height=0.4) as mc:
+        time.sleep(1.0)
+        c.check(got and abs(got[-1]['stateEstimate.z'] - 0.4) < 0.08,
+                f'MotionCommander took off to 0.4 m: {got[-1] if got else None}')
+        x0 = got[-1]['stateEstimate.x'] if got else 0.0
+        mc.forward(0.3, velocity=0.3)
+        time.sleep(0.5)
+        c.check(got and abs(got[-1]['stateEstimate.x'] - x0 - 0.3) < 0.1,
+                f'and moved 0.3 m forward: x {x0:.3f} -> {got[-1]["stateEstimate.x"]:.3f}')
+    time.sleep(1.0)
+    c.check(got and got[-1]['stateEstimate.z'] < 0.06,
+            f'MotionCommander landed: {got[-1] if got else None}')
 except Exception as e:
     c.check(False, f'exception: {e!r}')
     raise
