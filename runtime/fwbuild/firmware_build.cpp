@@ -20,6 +20,7 @@
 #include <thread>
 
 #include "runtime/apps/app_build.h"
+#include "runtime/apps/app_config.h"
 #include "runtime/apps/build_tools.h"
 #include "runtime/fwbuild/kbuild.h"
 #include "runtime/fwbuild/kconfig.h"
@@ -406,6 +407,25 @@ FirmwareBuildResult build_firmware(const std::string& checkout_text,
   }
   const std::string config_text = apps::read_file(config_file);
   kconfig.read_config_text(config_text, config_file.string());
+  fs::path app_dir;
+  apps::AppConfig app_config;
+  if (!options.app_dir.empty()) {
+    app_dir = fs::absolute(options.app_dir, ec).lexically_normal();
+    if (!fs::is_directory(app_dir, ec)) {
+      r.errors.push_back(options.app_dir + ": no such app folder");
+      return done();
+    }
+    std::vector<std::string> app_errors;
+    const fs::path app_config_file = app_dir / "app-config";
+    app_config = apps::parse_app_config(
+        fs::exists(app_config_file, ec) ? apps::read_file(app_config_file) : "", &app_errors);
+    for (const auto& e : app_errors) r.errors.push_back(app_config_file.string() + ":" + e);
+    for (const auto& [name, value] : app_config.values) {
+      if (!kconfig.set_user_value(name + "=" + value))
+        r.errors.push_back(app_config_file.string() + ": " + name +
+                           ": no such Kconfig symbol in the checkout");
+    }
+  }
   for (const auto& s : options.set) {
     if (!kconfig.set_user_value(s)) r.errors.push_back("--set " + s + ": no such Kconfig symbol");
   }
@@ -421,6 +441,18 @@ FirmwareBuildResult build_firmware(const std::string& checkout_text,
   if (fs::exists(root / "app_api" / "Kbuild", ec)) {
     auto more = read_kbuild_tree(root.string(), "app_api", config, &kbuild_errors);
     objects.insert(objects.end(), more.begin(), more.end());
+  }
+  apps::AppSources app_sources;
+  if (!app_dir.empty()) {
+    std::vector<std::string> app_errors;
+    app_sources = apps::find_app_sources(app_dir.string(), app_config, &app_errors);
+    for (const auto& e : app_errors) r.errors.push_back(app_dir.string() + ": " + e);
+    for (const auto& f : app_sources.files)
+      if (fs::path(f).extension() != ".c")
+        r.errors.push_back(f +
+                           ": an app built into a checkout is compiled as the firmware is, "
+                           "in C (this source is C++)");
+    if (!r.errors.empty()) return done();
   }
   const std::set<std::string> only(options.only.begin(), options.only.end());
   std::vector<std::string> to_compile;
@@ -490,6 +522,18 @@ FirmwareBuildResult build_firmware(const std::string& checkout_text,
   for (const auto& s : to_compile) h.add(s);
   h.add(options.try_pending ? "try-pending" : "");
   hash_tree(root, h);
+  if (!app_dir.empty()) {  // the app's every file, by content
+    h.add("app " + app_dir.string());
+    std::vector<fs::path> files;
+    for (auto it = fs::recursive_directory_iterator(app_dir, ec); it != fs::end(it);
+         it.increment(ec))
+      if (it->is_regular_file(ec)) files.push_back(it->path());
+    std::sort(files.begin(), files.end());
+    for (const auto& f : files) {
+      h.add(fs::relative(f, app_dir).string());
+      h.add(apps::read_file(f));
+    }
+  }
   hash_headers(fs::path(sdk) / "include", h);
   hash_headers(fs::path(sdk) / "platform", h);
   const fs::path cache =
@@ -591,26 +635,44 @@ FirmwareBuildResult build_firmware(const std::string& checkout_text,
   // gives the tables' start and stop symbols; --wrap=assertFail lets the platform see every
   // failed ASSERT's expression and file:line before the firmware's own assertFail runs.
   if (!failed && link && !archive.empty()) {
-    std::vector<std::pair<fs::path, fs::path>> extra;  // source, object
+    struct Extra {
+      fs::path source, object;
+      std::string flags;  // beyond the checkout's
+      bool app = false;
+    };
+    std::vector<Extra> extra;
     const fs::path gen = work / "gen" / "crazysim_version.c";
     fs::create_directories(gen.parent_path(), ec);
     std::ofstream(gen) << version_source(root);
-    extra.emplace_back(gen, work / "obj" / "crazysim" / "version.o");
+    extra.push_back({gen, work / "obj" / "crazysim" / "version.o", "", false});
     for (const auto& p : platform_srcs) {
-      extra.emplace_back(p, work / "obj" / "crazysim" / "platform" / (p.stem().string() + ".o"));
+      extra.push_back(
+          {p, work / "obj" / "crazysim" / "platform" / (p.stem().string() + ".o"), "", false});
+    }
+    // The app's sources, with its Kbuild's ccflags-y and its own folders on the include
+    // path, as an out-of-tree build compiles them beside the firmware's.
+    for (const auto& src : app_sources.files) {
+      const fs::path rel = fs::path(src).lexically_relative(app_dir);
+      std::string app_flags = " -I" + apps::shell_quote(fs::path(src).parent_path().string()) +
+                              " -I" + apps::shell_quote(app_dir.string());
+      for (const auto& f : app_sources.cflags) app_flags += " " + apps::shell_quote(f);
+      extra.push_back(
+          {src, work / "obj" / "crazysim" / "app" / (rel.string() + ".o"), app_flags, true});
     }
     std::string link_log;
-    for (const auto& [src, obj] : extra) {
-      fs::create_directories(obj.parent_path(), ec);
+    for (const auto& x : extra) {
+      fs::create_directories(x.object.parent_path(), ec);
       std::string out;
       const std::string cmd = "cd " + apps::shell_quote(root.string()) + " && " + cc + " " + flags +
-                              " " + include_flags + " -c " + apps::shell_quote(src.string()) +
-                              " -o " + apps::shell_quote(obj.string());
+                              " " + include_flags + x.flags + " -c " +
+                              apps::shell_quote(x.source.string()) + " -o " +
+                              apps::shell_quote(x.object.string());
       if (apps::run_command(cmd, &out) != 0) {
         failed = true;
         for (const auto& e : apps::compiler_errors(out)) r.errors.push_back(e);
-        r.errors.push_back("the platform layer does not compile against this checkout: " +
-                           src.string());
+        if (!x.app)
+          r.errors.push_back("the platform layer does not compile against this checkout: " +
+                             x.source.string());
       }
       link_log += out;
     }
@@ -621,7 +683,7 @@ FirmwareBuildResult build_firmware(const std::string& checkout_text,
           apps::shell_quote(
               (fs::path(sdk) / "platform" / "src" / "crazysim_fw_sections.ld").string());
       for (const auto& o : archive) cmd += " " + apps::shell_quote(o);
-      for (const auto& e : extra) cmd += " " + apps::shell_quote(e.second.string());
+      for (const auto& e : extra) cmd += " " + apps::shell_quote(e.object.string());
       cmd += " -lm";
       std::string out;
       if (apps::run_command(cmd, &out) != 0) {
@@ -633,7 +695,8 @@ FirmwareBuildResult build_firmware(const std::string& checkout_text,
       link_log += out;
     }
     r.log += link_log;
-    r.platform_sources = static_cast<int>(extra.size());
+    r.platform_sources = static_cast<int>(
+        std::count_if(extra.begin(), extra.end(), [](const Extra& x) { return !x.app; }));
   }
   std::ofstream(work / "build.log") << r.log;
   write_manifest(work / "manifest.txt", r);

@@ -21,9 +21,14 @@ struct FirmwareBuildOptions {
   std::vector<std::string> set;          // CONFIG_X=value lines applied after the defconfig
   std::vector<std::string> only;         // if not empty: compile only these sources
                                          // (relative to the checkout); the rest is "not asked"
-  bool try_pending = false;              // also compile the files the platform layer cannot
-                                         // compile yet (their failures do not fail the build)
-  int jobs = 0;                          // 0 = the machine's processors
+  // An app built into the firmware as the real build's out-of-tree apps are (its
+  // app-config merged after the defconfig and before `set`, its Kbuild's sources compiled
+  // with the checkout's flags and linked in; the firmware's own app_handler.c starts
+  // appMain); "" = none. Absolute, or relative to the working directory.
+  std::string app_dir;
+  bool try_pending = false;  // also compile the files the platform layer cannot
+                             // compile yet (their failures do not fail the build)
+  int jobs = 0;              // 0 = the machine's processors
 };
 
 struct FileOutcome {

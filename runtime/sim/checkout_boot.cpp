@@ -49,7 +49,7 @@ std::string unsimulated_choice(const std::string& autoconf_path) {
 std::string module_for(const dsl::DroneSpec& d, std::map<std::string, std::string>& modules,
                        std::vector<dsl::Diagnostic>& diagnostics) {
   const std::string& dir = d.firmware->path;
-  std::string key = dir + "\n" + d.firmware_config.config;
+  std::string key = dir + "\n" + d.firmware_config.config + "\n" + (d.app ? d.app->path : "");
   for (const auto& x : d.firmware_config.set) key += "\n" + x;
   auto it = modules.find(key);
   if (it != modules.end()) return it->second;
@@ -63,6 +63,7 @@ std::string module_for(const dsl::DroneSpec& d, std::map<std::string, std::strin
     fwbuild::FirmwareBuildOptions o;
     if (!d.firmware_config.config.empty()) o.config = d.firmware_config.config;
     o.set = d.firmware_config.set;
+    if (d.app) o.app_dir = d.app->path;  // built into the checkout, as its own build does
     const fwbuild::FirmwareBuildResult r = fwbuild::build_firmware(dir, o);
     std::error_code e2;
     const std::string refused = !r.autoconf.empty() && std::filesystem::exists(r.autoconf, e2)
@@ -101,12 +102,6 @@ std::unique_ptr<fw::Drone> boot_checkout_drone(const dsl::Scenario& s, int i,
         d.name +
             " flies a checkout and has a flow deck: decks are not simulated beneath a checkout yet",
         "position it by motion capture (`mocap { }`) or `positioning perfect`"));
-    return nullptr;
-  }
-  if (d.app) {
-    diagnostics.push_back(at_line(
-        d, d.name + " flies a checkout and names an app: an app inside a checkout is not built yet",
-        "build the app into the checkout itself, or fly it on the built-in stack"));
     return nullptr;
   }
   const std::string module = module_for(d, modules, diagnostics);
