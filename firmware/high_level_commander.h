@@ -58,7 +58,9 @@ class HighLevelCommander {
     return planner.state() == TrajectoryState::Flying ||
            planner.state() == TrajectoryState::Landing;
   }
-  bool trajectory_finished(float t) const { return control_active() && planner.is_finished(t); }
+  // crtpCommanderHighLevelIsTrajectoryFinished: the planner's plan_is_finished alone, so
+  // also before any plan and after a landing (the real supervisor.info bit 9 at boot).
+  bool trajectory_finished(float t) const { return planner.is_finished(t); }
   bool control_disabled() const { return planner.is_disabled(); }
   bool is_in_group(std::uint8_t mask) const { return mask == 0 || (mask & groupMask) != 0; }
   void register_params(Registry& r);

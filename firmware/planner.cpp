@@ -13,6 +13,7 @@ bool finite(Vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::is
 void Planner::init() {
   state_ = TrajectoryState::Idle;
   reversed_ = false;
+  has_trajectory_ = false;
   uses_planned_ = true;
   type_ = Type::Piecewise;
   planned_ = {};
@@ -22,6 +23,7 @@ void Planner::init() {
 }
 
 bool Planner::is_finished(float t) const {
+  if (!has_trajectory_) return true;  // plan_is_finished: no trajectory yet
   if (type_ == Type::Compressed) return compressed_is_finished(compressed_, t);
   return piecewise_is_finished(uses_planned_ ? planned_ : external_, t);
 }
@@ -69,6 +71,7 @@ int Planner::plan_vertical(Vec3 curr_pos, float curr_yaw, float height, float ya
   planned_.n_pieces = 1;
   planned_.t_begin = t;
   uses_planned_ = true;
+  has_trajectory_ = true;
   type_ = Type::Piecewise;
   reversed_ = false;
   state_ = next;
@@ -104,6 +107,7 @@ int Planner::go_to_from(const TrajEval& curr, bool relative, bool linear, Vec3 h
   planned_.n_pieces = 1;
   planned_.t_begin = t;
   uses_planned_ = true;
+  has_trajectory_ = true;
   type_ = Type::Piecewise;
   reversed_ = false;
   state_ = TrajectoryState::Flying;
@@ -164,6 +168,7 @@ int Planner::spiral_from(const TrajEval& curr, bool sideways, bool clockwise, fl
   planned_.n_pieces = 1;
   planned_.t_begin = t;
   uses_planned_ = true;
+  has_trajectory_ = true;
   type_ = Type::Piecewise;
   reversed_ = false;
   state_ = TrajectoryState::Flying;
@@ -184,6 +189,7 @@ int Planner::start_trajectory(const PiecewiseTraj& traj, bool reversed, bool rel
     if (relative_yaw) external_.shift_yaw = wrap_pi(wrap_pi(start_yaw) - wrap_pi(init.yaw));
   }
   uses_planned_ = false;
+  has_trajectory_ = true;
   type_ = Type::Piecewise;
   reversed_ = reversed;
   state_ = TrajectoryState::Flying;

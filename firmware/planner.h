@@ -62,6 +62,9 @@ class Planner {
   mutable CompressedTraj compressed_;
   bool reversed_ = false;
   bool uses_planned_ = true;
+  // planner.c's `trajectory` is not NULL: a piecewise plan was started since init (a
+  // compressed one sets only its own pointer). Without one, a plan is finished.
+  bool has_trajectory_ = false;
   PiecewiseTraj planned_;
   Poly4d piece_;
   PiecewiseTraj external_;

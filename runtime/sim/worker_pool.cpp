@@ -12,16 +12,32 @@ constexpr std::uint32_t round_of(std::uint64_t w) { return static_cast<std::uint
 constexpr int count_of(std::uint64_t w) { return static_cast<int>((w >> 16) & 0xffff); }
 constexpr int next_of(std::uint64_t w) { return static_cast<int>(w & 0xffff); }
 
-// Spins, then yields the core: a round lasts microseconds, a sleep would cost more.
-template <class Ready>
-void wait_until(Ready ready) {
-  int spins = 0;
-  while (!ready()) {
-    if (++spins > 4000) std::this_thread::yield();
-  }
-}
+// Spins this many times (a few microseconds) before sleeping.
+constexpr int kSpins = 2000;
 
 }  // namespace
+
+// A sleeper counts itself, then checks ready() under the mutex; a waker changes the state,
+// then reads the count (both sequentially consistent): either the waker sees the sleeper
+// and notifies under the mutex (after the sleeper waits, since it holds the mutex while it
+// checks), or the sleeper's check sees the change. No wake-up is lost.
+template <class Ready>
+void WorkerPool::wait_until(Ready ready) {
+  for (int spins = 0; spins < kSpins; ++spins)
+    if (ready()) return;
+  std::unique_lock<std::mutex> lock(sleep_mutex_);
+  sleepers_.fetch_add(1);
+  std::atomic_thread_fence(std::memory_order_seq_cst);  // the count before the check
+  while (!ready()) wake_.wait(lock);
+  sleepers_.fetch_sub(1);
+}
+
+void WorkerPool::wake() {
+  std::atomic_thread_fence(std::memory_order_seq_cst);  // the change before the count
+  if (sleepers_.load() == 0) return;
+  std::lock_guard<std::mutex> lock(sleep_mutex_);
+  wake_.notify_all();
+}
 
 WorkerPool::WorkerPool(int threads) : threads_(threads > 1 ? threads : 1) {
   for (int k = 1; k < threads_; ++k) workers_.emplace_back([this] { work(); });
@@ -31,7 +47,8 @@ WorkerPool::~WorkerPool() {
   stop_.store(true, std::memory_order_release);
   // A new round with no task wakes every worker, which then sees stop_.
   const std::uint64_t w = claim_.load(std::memory_order_relaxed);
-  claim_.store((static_cast<std::uint64_t>(round_of(w) + 1) << 32), std::memory_order_release);
+  claim_.store((static_cast<std::uint64_t>(round_of(w) + 1) << 32));
+  wake();
   for (auto& t : workers_) t.join();
 }
 
@@ -53,7 +70,7 @@ int WorkerPool::drain(std::uint32_t round) {
       std::lock_guard<std::mutex> lock(error_mutex_);
       if (!error_) error_ = std::current_exception();
     }
-    done_.fetch_add(1, std::memory_order_release);
+    if (done_.fetch_add(1) + 1 == count_of(w)) wake();  // the caller may sleep on it
     ++ran;
     w = claim_.load(std::memory_order_acquire);
   }
@@ -69,9 +86,9 @@ void WorkerPool::run(int count, const std::function<void(int)>& task) {
   done_.store(0, std::memory_order_relaxed);
   const std::uint32_t round = round_of(claim_.load(std::memory_order_relaxed)) + 1;
   // The release store publishes task_ and done_ = 0 with the round.
-  claim_.store(
-      (static_cast<std::uint64_t>(round) << 32) | (static_cast<std::uint64_t>(count) << 16),
-      std::memory_order_release);
+  claim_.store((static_cast<std::uint64_t>(round) << 32) |
+               (static_cast<std::uint64_t>(count) << 16));
+  wake();
   drain(round);
   wait_until([&] { return done_.load(std::memory_order_acquire) == count; });
   if (error_) {

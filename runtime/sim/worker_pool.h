@@ -1,6 +1,8 @@
 // A fixed set of worker threads that run the tasks of one tick (the fleet's
-// partitions) and wait for all of them. Spins briefly instead of sleeping, since a
-// tick lasts microseconds; the caller's thread takes part in the work.
+// partitions) and wait for all of them. A waiting thread spins for a few microseconds
+// (a tick lasts tens of them), then sleeps until woken: an idle pool, or one whose other
+// threads a shared machine has descheduled, does not burn a core. The caller's thread
+// takes part in the work.
 //
 // Tasks are claimed, not assigned: whichever thread is running takes the next
 // unclaimed task, so a worker the OS has descheduled (the other core busy with a
@@ -10,6 +12,7 @@
 #pragma once
 
 #include <atomic>
+#include <condition_variable>
 #include <cstdint>
 #include <exception>
 #include <functional>
@@ -41,6 +44,10 @@ class WorkerPool {
   void work();
   // Claims and runs tasks of round `round` until none is left; returns how many it ran.
   int drain(std::uint32_t round);
+  // Spins briefly until ready(), then sleeps on wake_ until a wake() after it holds.
+  template <class Ready>
+  void wait_until(Ready ready);
+  void wake();  // after a change a sleeper may wait for (a new round, a round done)
 
   const int threads_;  // fixed before any worker starts
   std::vector<std::thread> workers_;
@@ -50,6 +57,9 @@ class WorkerPool {
   alignas(64) std::atomic<std::uint64_t> claim_{0};
   alignas(64) std::atomic<int> done_{0};  // tasks of the current round finished
   std::atomic<bool> stop_{false};
+  std::mutex sleep_mutex_;
+  std::condition_variable wake_;
+  std::atomic<int> sleepers_{0};  // threads in wait_until's sleep (seq_cst: see wake())
   std::mutex error_mutex_;
   std::exception_ptr error_;  // the round's first exception, read by the caller after it
 };

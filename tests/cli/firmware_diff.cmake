@@ -3,8 +3,9 @@
 # - scenarios/show.scn and a two-drone motion-capture fleet agree within the thresholds
 #   measured today (docs/firmware-fidelity.md), exit 0, with every default variable
 #   present on both sides and 1 kHz samples;
-# - with the default tolerances the known difference of the supervisor's state
-#   (supervisor.info's "HL trajectory finished" bit before the first plan) fails, exit 1;
+# - with the default tolerances (supervisor.info's 0 included: its "HL trajectory finished"
+#   bit before the first plan was the last difference of its state, fixed) only the known
+#   touchdown difference of stateEstimate.vz fails, exit 1, and the state agrees exactly;
 # - a variable only the re-implementation has is listed as such; a name neither has,
 #   a folder that is no checkout and a scenario with errors exit 2.
 # Without the vendored release the test is skipped with a message.
@@ -63,7 +64,7 @@ function(expect_max json name bound)
 endfunction()
 
 # 1. The show, within today's thresholds.
-set(today --tolerance supervisor.info=1 --tolerance stateEstimate.vz=1.5)
+set(today --tolerance stateEstimate.vz=1.5)
 diff(${SRC}/scenarios/show.scn 0 json --json ${today})
 string(JSON samples GET "${json}" samples)
 if(NOT samples EQUAL 12001)
@@ -82,13 +83,13 @@ expect_max("${json}" controller.cmd_thrust 600)
 expect_max("${json}" motor.m1 4000)
 expect_max("${json}" motor.m4 4000)
 
-# 2. The defaults name the known difference: the HL-finished bit, from the first
-#    supervisor update (40 ms).
+# 2. The defaults: the supervisor's state word agrees at every tick (no bit differs), and
+#    only the touchdown's vertical speed is named.
 diff(${SRC}/scenarios/show.scn 1 out)
-if(NOT out MATCHES "supervisor\\.info +0 +1\\.000 +0\\.040 +[0-9.]+ +0\\.040 s \\(built-in 4\\.000, checkout 516\\)")
+if(NOT out MATCHES "supervisor\\.info +0 +0 +[0-9.]+ +0 +-")
   message(FATAL_ERROR "the supervisor's state line:\n${out}")
 endif()
-if(NOT out MATCHES "above tolerance: cf1 stateEstimate\\.vz, cf1 supervisor\\.info")
+if(NOT out MATCHES "1 above tolerance: cf1 stateEstimate\\.vz\n")
   message(FATAL_ERROR "the summary:\n${out}")
 endif()
 
@@ -106,7 +107,7 @@ expect not crashed(cf)
 # At touchdown (5.65 s) the estimators part for about 0.3 s: z up to 8 cm, vz up to
 # 1.8 m/s (docs/firmware-fidelity.md); the second drone's first pose is fused 2 ms later
 # on the checkout (its 100 Hz estimator phase): x differs by its 1 m start for 2 ms.
-diff(${dir}/runs/pair.scn 0 out --tolerance supervisor.info=1 --tolerance stateEstimate.vz=2.5
+diff(${dir}/runs/pair.scn 0 out --tolerance stateEstimate.vz=2.5
      --tolerance stateEstimate.z=0.15 --log navFilter.Px --tolerance truth.position=0.03
      --tolerance stateEstimate.x=1.1)
 if(NOT out MATCHES "navFilter\\.Px +[^\n]*not in the checkout firmware")

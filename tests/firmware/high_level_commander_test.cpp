@@ -416,8 +416,16 @@ TEST(HlcCompressed, StartFromMemoryRelativeAndRefusals) {
   EXPECT_NEAR(s.pos.y, 2.0f, 1e-5);
   EXPECT_NEAR(s.pos.z, 0.0f, 1e-5);
   EXPECT_NEAR(hlc.planner.current_goal(8.0f).pos.z, 1.0f, 1e-4);
-  EXPECT_FALSE(hlc.planner.is_finished(7.9f));
-  EXPECT_TRUE(hlc.planner.is_finished(8.0f));
+  // planner.c's plan_is_finished looks at the piecewise trajectory's pointer first: with no
+  // piecewise plan since boot (none here: no take-off), a compressed one counts as
+  // finished from its start (the real supervisor.info shows bit 9 while it flies).
+  EXPECT_TRUE(hlc.planner.is_finished(7.9f));
+  // After a piecewise plan (a take-off), its end is by time.
+  hlc.planner.stop();
+  EXPECT_EQ(hlc.handle(takeoff2(1.0f, 1.0f), 9.0f), 0);
+  EXPECT_EQ(hlc.handle(rel.packet(), 11.0f), 0);
+  EXPECT_FALSE(hlc.planner.is_finished(13.9f));
+  EXPECT_TRUE(hlc.planner.is_finished(14.0f));
   // The deprecated START_TRAJECTORY ('<BBBBBf') flies it too.
   Packer old;
   old.u8(5).u8(0).u8(0).u8(0).u8(4).f(1.0f);

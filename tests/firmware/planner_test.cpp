@@ -54,6 +54,21 @@ TEST(PlannerStates, LandFromIdleAfterAHandOver) {
   EXPECT_NEAR(p.current_goal(7.0f).pos.z, 0.0f, 1e-5);
 }
 
+// planner.c's plan_is_finished: true while no trajectory was ever started (its pointer is
+// NULL after plan_init), which the real supervisor.info shows as bit 9 from boot; a
+// compressed trajectory alone does not set that pointer.
+TEST(PlannerStates, WithoutAnyTrajectoryThePlanIsFinished) {
+  Planner p;
+  p.init();
+  EXPECT_TRUE(p.is_finished(0.0f));
+  EXPECT_TRUE(p.is_finished(100.0f));
+  ASSERT_EQ(p.takeoff({0, 0, 0}, 0, 1.0f, 0, 2.0f, 10.0f), 0);
+  EXPECT_FALSE(p.is_finished(10.5f));
+  EXPECT_TRUE(p.is_finished(12.0f));
+  p.init();
+  EXPECT_TRUE(p.is_finished(10.5f));
+}
+
 TEST(PlannerStates, TakeoffOnlyFromIdleLandNotTwice) {
   Planner p;
   p.init();

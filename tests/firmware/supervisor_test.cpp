@@ -126,6 +126,11 @@ TEST(Supervisor, BootsThroughArmingToReadyOnItsOwn25HzTicks) {
   EXPECT_TRUE(bits & (1u << kBitIsAutoArmed));
   EXPECT_TRUE(bits & (1u << kBitCanFly));
   EXPECT_FALSE(bits & (1u << kBitIsFlying));
+  // No plan was ever started: the high-level commander's trajectory counts as finished,
+  // as the real crtpCommanderHighLevelIsTrajectoryFinished() says (info 0x020E here: armed,
+  // auto-armed, can fly, trajectory finished).
+  EXPECT_TRUE(bits & (1u << kBitHlTrajFinished));
+  EXPECT_EQ(bits, 0x020E);
   EXPECT_EQ(*cf.log_value("supervisor.info"), bits);
 }
 

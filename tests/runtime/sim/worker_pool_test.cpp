@@ -1,6 +1,7 @@
 #include "runtime/sim/worker_pool.h"
 
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 
 #include <atomic>
 #include <chrono>
@@ -75,6 +76,32 @@ TEST(WorkerPool, AThrowingTaskReachesTheCallerAfterTheRound) {
 TEST(WorkerPool, RefusesMoreTasksThanTheClaimWordHolds) {
   WorkerPool pool(2);
   EXPECT_THROW(pool.run(WorkerPool::kMaxTasks + 1, [](int) {}), std::length_error);
+}
+
+}  // namespace
+}  // namespace crazysim::rt
+
+namespace crazysim::rt {
+namespace {
+
+double process_cpu_s() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_utime.tv_sec + u.ru_stime.tv_sec + 1e-6 * (u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+// Between ticks the workers sleep: an idle pool of 4 threads (a suite's run between its
+// ticks, `serve` waiting for a client) costs no core. Spinning, they took a core each.
+TEST(WorkerPool, AnIdlePoolSleepsInsteadOfSpinning) {
+  WorkerPool pool(4);
+  std::atomic<int> ran{0};
+  pool.run(8, [&](int) { ++ran; });  // the workers have run a round, now they wait
+  const double before = process_cpu_s();
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  const double used = process_cpu_s() - before;
+  EXPECT_LT(used, 0.03) << "3 idle workers used " << used << " s of CPU in 0.3 s";
+  pool.run(8, [&](int) { ++ran; });  // and wake for the next round
+  EXPECT_EQ(ran.load(), 16);
 }
 
 }  // namespace
