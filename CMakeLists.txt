@@ -30,6 +30,7 @@ find_package(GTest REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(fmt REQUIRED)
+find_package(pugixml REQUIRED)  # the JUnit report (runtime/report/junit_report.cpp)
 find_package(benchmark QUIET)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)

@@ -44,7 +44,7 @@ target_compile_definitions(runtime_apps PRIVATE
 runtime_module(fwbuild USES apps)
 runtime_module(fwloop USES fwbuild apps firmware LIBS ${CMAKE_DL_LIBS})
 runtime_module(sim USES world sensors radio ground monitor apps fwloop fwbuild random firmware dsl LIBS pthread)
-runtime_module(report USES sim monitor dsl LIBS nlohmann_json::nlohmann_json fmt::fmt)
+runtime_module(report USES sim monitor dsl LIBS nlohmann_json::nlohmann_json fmt::fmt pugixml::pugixml)
 runtime_module(serve USES sim radio report firmware dsl LIBS pthread)
 runtime_module(cli USES serve report sim monitor ground client radio world fwbuild apps firmware dsl
   LIBS CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)

@@ -5,12 +5,17 @@
 // expectations judged over seed sweeps; writes JSON, JUnit and HTML reports and the
 // artifacts of failing runs. Exit: 2 when any run has errors (or the inputs are wrong),
 // else 1 when any run or statistical expectation fails, else 5 when any run judged nothing
-// (no expectation, or none judged; unless --allow-empty), else 0; 3 on an internal error.
+// (no expectation, or none judged; unless --allow-empty), else 0; 3 on an internal error;
+// 130 (SIGINT) or 143 (SIGTERM) when a signal stopped the suite: the reports are written
+// all the same, with the runs that finished, marked incomplete (runtime/cli/interruption.h).
+// Report paths are checked before anything flies; "-" writes that report to stdout, and
+// the human text then goes to stderr.
 #include <fmt/format.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <cstdio>
 #include <cstdlib>
@@ -26,12 +31,15 @@
 #include "dsl/frontend.h"
 #include "runtime/apps/fleet_apps.h"
 #include "runtime/cli/commands.h"
+#include "runtime/cli/interruption.h"
 #include "runtime/cli/progress_bar.h"
+#include "runtime/cli/report_paths.h"
 #include "runtime/cli/suite_inputs.h"
 #include "runtime/cli/validators.h"
 #include "runtime/report/html_report.h"
 #include "runtime/report/json_report.h"
 #include "runtime/report/junit_report.h"
+#include "runtime/report/run_order.h"
 #include "runtime/report/seed_statistics.h"
 #include "runtime/report/suite_outcome.h"
 #include "runtime/report/telemetry_csv.h"
@@ -61,7 +69,8 @@ struct Job {
   std::optional<dsl::Scenario> scenario;  // none: `result` already holds the load error
   rt::RunResult result;
   bool done = false;
-  bool flown = false;  // its diagnostics come from flying, not from loading
+  bool flown = false;      // its diagnostics come from flying, not from loading
+  bool abandoned = false;  // a signal stopped the suite before this run finished
 };
 
 // A file name for a run's artifacts: its path and variant with anything unusual replaced.
@@ -79,15 +88,15 @@ std::string artifact_stem(const rt::RunResult& r) {
 
 bool is_tty(std::FILE* f) { return isatty(fileno(f)) == 1; }
 
-bool color_wanted() {
+bool color_wanted(std::FILE* f) {
   const char* no_color = std::getenv("NO_COLOR");
-  return (no_color == nullptr || *no_color == '\0') && is_tty(stdout);
+  return (no_color == nullptr || *no_color == '\0') && is_tty(f);
 }
 
 // Loads every input file and turns it into jobs: one per variant in the shard (and of the
 // chosen variant); a file with errors is one job (its errors are shown once, by the shard
 // that owns (file, "")).
-bool collect_jobs(const CheckArgs& args, const Shard& shard, std::vector<Job>& jobs,
+bool collect_jobs(const CheckArgs& args, const Shard& shard, std::FILE* out, std::vector<Job>& jobs,
                   std::vector<rt::report::SyntaxCheck>& syntax,
                   std::vector<std::string>& shard_keys) {
   ExpandedInputs inputs = expand_inputs(args.inputs);
@@ -114,10 +123,10 @@ bool collect_jobs(const CheckArgs& args, const Shard& shard, std::vector<Job>& j
       checked.diagnostics = loaded.diagnostics;
       syntax.push_back(std::move(checked));
       if (loaded.ok())
-        std::printf("%s: OK (syntax; %zu variant%s)\n", file.c_str(), loaded.variants.size(),
-                    loaded.variants.size() == 1 ? "" : "s");
+        std::fprintf(out, "%s: OK (syntax; %zu variant%s)\n", file.c_str(), loaded.variants.size(),
+                     loaded.variants.size() == 1 ? "" : "s");
       else
-        std::printf("%s: ERROR (the scenario has errors)\n", file.c_str());
+        std::fprintf(out, "%s: ERROR (the scenario has errors)\n", file.c_str());
       ok = ok && loaded.ok();
       continue;
     }
@@ -184,12 +193,13 @@ rt::RunResult internal_error_result(const dsl::Scenario& s, const std::string& w
 
 bool write_report(const std::string& path, const std::string& text) {
   std::string error;
-  if (rt::report::write_text_file(path, text, &error)) return true;
+  if (write_report_text(path, text, &error)) return true;
   std::fprintf(stderr, "crazysim check: %s\n", error.c_str());
   return false;
 }
 
 int check(const CheckArgs& args) {
+  const auto started = std::chrono::steady_clock::now();
   Shard shard;
   if (!args.shard.empty()) {
     auto parsed = parse_shard(args.shard);
@@ -200,10 +210,18 @@ int check(const CheckArgs& args) {
     }
     shard = *parsed;
   }
+  // Before anything flies: a report that cannot be written fails now, not after the suite.
+  const std::vector<ReportPath> reports = {
+      {"--json", args.json_path}, {"--junit", args.junit_path}, {"--report", args.report_path}};
+  const std::vector<std::string> problems = report_path_problems(reports);
+  for (const auto& p : problems) std::fprintf(stderr, "crazysim check: %s\n", p.c_str());
+  if (!problems.empty()) return 2;
+  std::FILE* const out = human_stream(reports);  // stdout, unless a report goes there
+
   std::vector<Job> jobs;
   std::vector<rt::report::SyntaxCheck> syntax;
   std::vector<std::string> shard_keys;
-  bool inputs_ok = collect_jobs(args, shard, jobs, syntax, shard_keys);
+  bool inputs_ok = collect_jobs(args, shard, out, jobs, syntax, shard_keys);
   if (args.syntax_only) {
     // The lint alone, for editors and CI: per file, its verdict and diagnostics.
     if (!args.json_path.empty() &&
@@ -230,11 +248,15 @@ int check(const CheckArgs& args) {
   const bool keep_traces = !args.report_path.empty() || !args.artifacts_dir.empty();
 
   rt::report::TerminalStyle style;
-  style.color = color_wanted();
+  style.color = color_wanted(out);
   style.verbose = args.verbose;
   std::unique_ptr<ProgressBar> bar;
-  if (!args.quiet && is_tty(stderr) && to_fly > 0)
+  if (!args.quiet && is_tty(stderr) && out != stderr && to_fly > 0)
     bar = std::make_unique<ProgressBar>(stderr, static_cast<int>(to_fly), total_sim_s);
+
+  // SIGINT/SIGTERM from here on: no run starts, the running ones stop, the reports say so.
+  InterruptGuard interrupt;
+  const std::atomic<bool>& stop = InterruptGuard::stop_flag();
 
   std::mutex mutex;
   std::condition_variable cv;
@@ -246,11 +268,21 @@ int check(const CheckArgs& args) {
       if (i >= jobs.size()) return;
       Job& job = jobs[i];
       if (!job.scenario) continue;
+      if (stop) {
+        {
+          std::lock_guard<std::mutex> lock(mutex);
+          job.abandoned = true;
+          job.done = true;
+        }
+        cv.notify_all();
+        continue;
+      }
       rt::RunResult result;
       try {
         rt::RunOptions opts;
         opts.threads = per_run;
         opts.timeout_s = args.timeout_s;
+        opts.cancel = &stop;
         double flown = 0;
         if (bar)
           opts.progress = [&bar, &flown](double sim_s, double) {
@@ -284,10 +316,15 @@ int check(const CheckArgs& args) {
       if (bar) bar->run_done();
       {
         std::lock_guard<std::mutex> lock(mutex);
-        job.result = std::move(result);
-        job.scenario.reset();
+        // Stopped while it flew (it ended early): not a result, never a false pass.
+        if (stop && result.sim_time_s < dsl::time_to_seconds(job.scenario->duration)) {
+          job.abandoned = true;
+        } else {
+          job.result = std::move(result);
+          job.scenario.reset();
+          job.flown = true;
+        }
         job.done = true;
-        job.flown = true;
       }
       cv.notify_all();
     }
@@ -296,22 +333,23 @@ int check(const CheckArgs& args) {
   for (int t = 0; t < concurrent && to_fly > 0; ++t) pool.emplace_back(worker);
 
   // Lines in input order, each as soon as its run and all before it are done.
-  double sim_s = 0, wall_s = 0;
+  double sim_s = 0, runs_s = 0;
   for (auto& job : jobs) {
     {
       std::unique_lock<std::mutex> lock(mutex);
       cv.wait(lock, [&job] { return job.done; });
     }
+    if (job.abandoned) continue;
     const rt::RunResult& r = job.result;
     sim_s += r.sim_time_s;
-    wall_s += r.timing.wall_s;
+    runs_s += r.timing.wall_s;
     if (bar) bar->clear();
     bool quiet_pass =
         args.quiet && (r.verdict == rt::Verdict::Pass || r.verdict == rt::Verdict::XFail);
     if (!quiet_pass) {
-      std::fputs(rt::report::run_line(r, style).c_str(), stdout);
-      std::fputs(rt::report::detail_lines(r, style).c_str(), stdout);
-      std::fflush(stdout);
+      std::fputs(rt::report::run_line(r, style).c_str(), out);
+      std::fputs(rt::report::detail_lines(r, style).c_str(), out);
+      std::fflush(out);
     }
     if (job.flown)
       for (const auto& d : r.diagnostics) std::fputs(dsl::format_diagnostic(d).c_str(), stderr);
@@ -319,16 +357,40 @@ int check(const CheckArgs& args) {
   for (auto& t : pool) t.join();
   if (bar) bar->clear();
 
+  rt::report::SuiteManifest manifest;
+  manifest.shard_index = shard.index;
+  manifest.shard_count = shard.count;
+  manifest.inputs = shard_keys;
   std::vector<rt::RunResult> results;
   results.reserve(jobs.size());
-  for (auto& j : jobs) results.push_back(std::move(j.result));
-  bool written = true;
-  if (!args.json_path.empty()) {
-    const rt::report::SuiteManifest manifest{shard.index, shard.count, shard_keys};
-    written &= write_report(args.json_path, rt::report::json_report(results, &manifest));
+  for (auto& j : jobs) {
+    if (!j.abandoned) {
+      results.push_back(std::move(j.result));
+      continue;
+    }
+    manifest.not_flown.push_back({j.scenario->file, j.scenario->variant, j.scenario->seed});
   }
+  const int signo = InterruptGuard::signal_number();
+  if (signo != 0) {
+    manifest.incomplete = true;
+    manifest.interrupted_by = signal_name(signo);
+    std::sort(manifest.not_flown.begin(), manifest.not_flown.end(),
+              [](const rt::report::SuiteManifest::Run& a, const rt::report::SuiteManifest::Run& b) {
+                if (a.file != b.file) return a.file < b.file;
+                if (int c = rt::report::natural_compare(a.variant, b.variant)) return c < 0;
+                return a.seed < b.seed;
+              });
+    std::fprintf(stderr,
+                 "crazysim check: stopped by %s: %zu run%s not flown; writing the reports of "
+                 "the %zu that finished, marked incomplete\n",
+                 manifest.interrupted_by.c_str(), manifest.not_flown.size(),
+                 manifest.not_flown.size() == 1 ? "" : "s", results.size());
+  }
+  bool written = true;
+  if (!args.json_path.empty())
+    written &= write_report(args.json_path, rt::report::json_report(results, &manifest));
   if (!args.junit_path.empty())
-    written &= write_report(args.junit_path, rt::report::junit_report(results));
+    written &= write_report(args.junit_path, rt::report::junit_report(results, &manifest));
   if (!args.report_path.empty())
     written &= write_report(args.report_path, rt::report::html_report(results));
   if (!args.artifacts_dir.empty()) {
@@ -348,12 +410,21 @@ int check(const CheckArgs& args) {
                                  return st.verdict != rt::Verdict::Fail;
                                }),
                 stats.end());
-  std::fputs(rt::report::statistics_lines(stats, style).c_str(), stdout);
+  std::fputs(rt::report::statistics_lines(stats, style).c_str(), out);
   rt::report::SuiteOutcome outcome = rt::report::suite_outcome(results);
   outcome.other_error = !inputs_ok || !written;  // the summary must not say PASS then exit 2
   outcome.allow_empty = args.allow_empty;
-  std::fputs(rt::report::empty_runs_line(outcome, style).c_str(), stdout);
-  std::fputs(rt::report::summary_line(outcome, sim_s, wall_s, style).c_str(), stdout);
+  outcome.interrupted_by = manifest.interrupted_by;
+  outcome.not_flown = static_cast<int>(manifest.not_flown.size());
+  rt::report::SuiteTimes times;
+  times.sim_s = sim_s;
+  times.runs_s = runs_s;
+  times.elapsed_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  std::fputs(rt::report::empty_runs_line(outcome, style).c_str(), out);
+  std::fputs(rt::report::summary_line(outcome, times, style).c_str(), out);
+  std::fflush(out);
+  if (signo != 0) return interrupted_exit_code(signo);
   if (internal) return 3;
   return outcome.exit_code();
 }
@@ -374,10 +445,12 @@ void add_check_command(CLI::App& app, Runner& run) {
   cmd->add_option("--variant", args->variant,
                   "Run only the variant of this name (e.g. latency=20ms)");
   cmd->add_option("--seed", args->seed, "Override every run's seed");
-  cmd->add_option("--json", args->json_path, "Write the JSON report (schema 1) here");
-  cmd->add_option("--junit", args->junit_path, "Write a JUnit XML report here");
+  cmd->add_option("--json", args->json_path,
+                  "Write the JSON report (schema 1) here ('-': stdout, the summary to stderr)");
+  cmd->add_option("--junit", args->junit_path,
+                  "Write a JUnit XML report here ('-': stdout, the summary to stderr)");
   cmd->add_option("--report", args->report_path,
-                  "Write the HTML report (one self-contained file) here");
+                  "Write the HTML report (one self-contained file) here ('-': stdout)");
   cmd->add_option("--artifacts", args->artifacts_dir,
                   "Keep telemetry CSV and HTML of failing runs here");
   cmd->add_flag("-v,--verbose", args->verbose, "Show the expectations of every run");

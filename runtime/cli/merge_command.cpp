@@ -2,11 +2,13 @@
 // reports of the shards of a suite into one, in report order, exactly as one unsharded
 // run would have written it (timing aside). A run found in two reports (overlapping
 // shards) is an error, and so are shards that do not cover their suite exactly once (their
-// reports' "suite": shard K/N and the input list). The statistical expectations over seed sweeps
+// reports' "suite": shard K/N and the input list), and so is an incomplete report (a signal
+// stopped its shard: runs are missing). The statistical expectations over seed sweeps
 // are recomputed from the merged runs (`check --shard` keeps each seed group on one shard, so each
 // shard's report judges them too, and the merged report says the same). Exit code: 2 on unreadable
 // or overlapping input, else that of the merged runs, as `check` gives it (2 any error, 1 any fail,
-// statistical ones too, 5 any run that judged nothing unless --allow-empty, 0).
+// statistical ones too, 5 any run that judged nothing unless --allow-empty, 0). "-" writes a
+// report to stdout (the summary then goes to stderr).
 #include <cstdio>
 #include <map>
 #include <memory>
@@ -15,6 +17,7 @@
 #include <vector>
 
 #include "runtime/cli/commands.h"
+#include "runtime/cli/report_paths.h"
 #include "runtime/report/json_report.h"
 #include "runtime/report/junit_report.h"
 #include "runtime/report/run_order.h"
@@ -92,6 +95,11 @@ bool covers_the_suite_once(
 
 ExitCode merge(const MergeOptions& opt) {
   namespace rep = rt::report;
+  const std::vector<ReportPath> reports = {{"--json", opt.json_path}, {"--junit", opt.junit_path}};
+  const std::vector<std::string> problems = report_path_problems(reports);
+  for (const auto& p : problems) std::fprintf(stderr, "crazysim merge: %s\n", p.c_str());
+  if (!problems.empty()) return 2;
+  std::FILE* const out = human_stream(reports);
   std::vector<rt::RunResult> runs;
   std::map<std::tuple<std::string, std::string, std::uint64_t>, std::string> seen;
   // The shards' manifests: which shard of how many, of which suite.
@@ -110,6 +118,16 @@ ExitCode merge(const MergeOptions& opt) {
       std::fprintf(stderr, "crazysim merge: %s: %s\n", path.c_str(), parsed.error.c_str());
       bad = true;
       continue;
+    }
+    if (parsed.suite && parsed.suite->incomplete) {
+      // A shard stopped by a signal lacks runs: merged, the suite would pass without them.
+      std::fprintf(stderr,
+                   "crazysim merge: %s is incomplete (shard %d/%d, stopped by %s): %zu run%s "
+                   "not flown; run the shard again\n",
+                   path.c_str(), parsed.suite->shard_index, parsed.suite->shard_count,
+                   parsed.suite->interrupted_by.c_str(), parsed.suite->not_flown.size(),
+                   parsed.suite->not_flown.size() == 1 ? "" : "s");
+      bad = true;
     }
     if (parsed.suite)
       manifests.emplace_back(path, *parsed.suite);
@@ -133,11 +151,12 @@ ExitCode merge(const MergeOptions& opt) {
   rep::sort_runs(runs);
   std::string error;
   if (!opt.json_path.empty() &&
-      !rep::write_text_file(opt.json_path,
+      !write_report_text(opt.json_path,
                             manifests.empty()
                                 ? rep::json_report(runs)
                                 : [&] {
-                                    const rep::SuiteManifest whole{1, 1, manifests[0].second.inputs};
+                                    rep::SuiteManifest whole;
+                                    whole.inputs = manifests[0].second.inputs;
                                     return rep::json_report(runs, &whole);
                                   }(),
                             &error)) {
@@ -145,16 +164,16 @@ ExitCode merge(const MergeOptions& opt) {
     return 2;
   }
   if (!opt.junit_path.empty() &&
-      !rep::write_text_file(opt.junit_path, rep::junit_report(runs), &error)) {
+      !write_report_text(opt.junit_path, rep::junit_report(runs), &error)) {
     std::fprintf(stderr, "crazysim merge: %s\n", error.c_str());
     return 2;
   }
   rep::SuiteOutcome outcome = rep::suite_outcome(runs);
   outcome.allow_empty = opt.allow_empty;
   if (!opt.quiet) {
-    std::fputs(rep::empty_runs_line(outcome, {}).c_str(), stdout);
-    std::printf("merged %zu report%s: %s\n", opt.inputs.size(), opt.inputs.size() == 1 ? "" : "s",
-                rep::outcome_line(outcome).c_str());
+    std::fputs(rep::empty_runs_line(outcome, {}).c_str(), out);
+    std::fprintf(out, "merged %zu report%s: %s\n", opt.inputs.size(),
+                 opt.inputs.size() == 1 ? "" : "s", rep::outcome_line(outcome).c_str());
   }
   return outcome.exit_code();
 }
@@ -166,8 +185,9 @@ void add_merge_command(CLI::App& app, Runner& run) {
   auto* cmd = app.add_subcommand("merge", "Join the JSON reports of a suite's shards into one");
   cmd->add_option("reports", opt->inputs, "JSON reports written by `crazysim check --json`")
       ->required();
-  cmd->add_option("--json", opt->json_path, "Write the merged JSON report here");
-  cmd->add_option("--junit", opt->junit_path, "Write a JUnit XML report of the merged runs here");
+  cmd->add_option("--json", opt->json_path, "Write the merged JSON report here ('-': stdout)");
+  cmd->add_option("--junit", opt->junit_path,
+                  "Write a JUnit XML report of the merged runs here ('-': stdout)");
   cmd->add_flag("-q,--quiet", opt->quiet, "Print nothing but errors");
   cmd->add_flag("--allow-empty", opt->allow_empty,
                 "A run that judged nothing (no expectation, or none judged) does not exit 5");

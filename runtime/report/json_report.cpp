@@ -379,6 +379,15 @@ std::string json_report(const std::vector<RunResult>& runs, const SuiteManifest*
     m["shard"] = std::to_string(suite->shard_index) + "/" + std::to_string(suite->shard_count);
     m["inputs"] = suite->inputs;
     root["suite"] = std::move(m);
+    root["incomplete"] = suite->incomplete;
+    if (suite->incomplete) {
+      Json i;
+      i["signal"] = suite->interrupted_by;
+      i["not_flown"] = Json::array();
+      for (const auto& r : suite->not_flown)
+        i["not_flown"].push_back({{"file", r.file}, {"variant", r.variant}, {"seed", r.seed}});
+      root["interrupted"] = std::move(i);
+    }
   }
   root["scenarios"] = Json::array();
   for (std::size_t i : report_order(runs)) root["scenarios"].push_back(run_json(runs[i]));
@@ -448,6 +457,34 @@ ParsedJsonReport parse_json_report(const std::string& text) {
     if (!ok) {
       out.error = "report: \"suite\" is not {\"shard\": \"K/N\", \"inputs\": [...]}";
       return out;
+    }
+    // Absent in reports written before it: complete.
+    if (root.contains("incomplete")) {
+      if (!root["incomplete"].is_boolean()) {
+        out.error = "report: \"incomplete\" is not true or false";
+        return out;
+      }
+      suite.incomplete = root["incomplete"].get<bool>();
+    }
+    if (suite.incomplete) {
+      Reader r;
+      const Json* i = r.field(root, "interrupted", "report");
+      if (i) {
+        suite.interrupted_by = r.str(*i, "signal", "report.interrupted");
+        const Json& runs = r.array(*i, "not_flown", "report.interrupted");
+        for (std::size_t k = 0; k < runs.size(); ++k) {
+          const std::string w = "report.interrupted.not_flown[" + std::to_string(k) + "]";
+          SuiteManifest::Run run;
+          run.file = r.str(runs[k], "file", w);
+          run.variant = r.str(runs[k], "variant", w);
+          run.seed = r.count(runs[k], "seed", w);
+          suite.not_flown.push_back(std::move(run));
+        }
+      }
+      if (!r.error.empty()) {
+        out.error = r.error;
+        return out;
+      }
     }
     out.suite = std::move(suite);
   }

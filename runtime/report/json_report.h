@@ -24,24 +24,16 @@
 #include <string>
 #include <vector>
 
+#include "runtime/report/suite_manifest.h"
 #include "runtime/sim/run_result.h"
 
 namespace crazysim::rt::report {
 
 constexpr int kJsonSchema = 1;
 
-// What a report covers of its suite: shard K of N, and the suite's whole input list (every
-// file of the suite, whichever shard flies it, by its shard key: its path relative to the
-// suite's root folder), so that `merge` can refuse shards that do not cover the suite
-// exactly once.
-struct SuiteManifest {
-  int shard_index = 1;
-  int shard_count = 1;
-  std::vector<std::string> inputs;  // sorted, each once
-};
-
 // The report text (pretty-printed, ending in a newline); with a manifest, a "suite" object
-// {"shard": "K/N", "inputs": [...]} after "crazysim".
+// {"shard": "K/N", "inputs": [...]} after "crazysim", then "incomplete": false, or true and
+// "interrupted": {"signal": "SIGINT", "not_flown": [{"file", "variant", "seed"}]}.
 std::string json_report(const std::vector<RunResult>& runs, const SuiteManifest* suite = nullptr);
 
 // What parsing a report gave: the runs (without traces), or an error message.

@@ -2,6 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <pugixml.hpp>
+#include <sstream>
+
 #include "runtime/report/markup.h"
 #include "runtime/report/run_order.h"
 #include "runtime/report/seed_statistics.h"
@@ -16,6 +19,37 @@ std::string join(const std::vector<std::string>& items, const char* sep) {
   std::string out;
   for (std::size_t i = 0; i < items.size(); ++i) out += (i ? sep : "") + items[i];
   return out;
+}
+
+// XML 1.0 has no control characters but tab, newline and carriage return (pugixml would
+// write them as character references, which XML 1.0 forbids too): they are left out.
+std::string xml_text(const std::string& s) {
+  std::string out;
+  out.reserve(s.size());
+  for (char c : s) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u < 0x20 && c != '\t' && c != '\n' && c != '\r') continue;
+    out += c;
+  }
+  return out;
+}
+
+void set(pugi::xml_node n, const char* name, const std::string& value) {
+  n.append_attribute(name).set_value(xml_text(value).c_str());
+}
+
+std::string seconds(double s) { return fmt::format("{:.3f}", s > 0 ? s : 0.0); }
+
+pugi::xml_node text_child(pugi::xml_node parent, const char* name, const std::string& text) {
+  pugi::xml_node n = parent.append_child(name);
+  if (!text.empty()) n.append_child(pugi::node_pcdata).set_value(xml_text(text).c_str());
+  return n;
+}
+
+void property(pugi::xml_node properties, const std::string& name, const std::string& value) {
+  pugi::xml_node p = properties.append_child("property");
+  set(p, "name", name);
+  set(p, "value", value);
 }
 
 // "margin -0.032 m at 4.2 s (cf2, cf3)" or "no margin (not a single comparison)".
@@ -41,57 +75,198 @@ std::string diagnostics_text(const RunResult& r) {
   return out;
 }
 
+// A <testsuite>'s counts, set once its testcases are known (the schema wants them all).
+struct Counts {
+  int tests = 0, failures = 0, errors = 0, skipped = 0;
+  void add(const Counts& o) {
+    tests += o.tests;
+    failures += o.failures;
+    errors += o.errors;
+    skipped += o.skipped;
+  }
+};
+
+pugi::xml_node testsuite(pugi::xml_node root, const std::string& name, const std::string& file) {
+  pugi::xml_node s = root.append_child("testsuite");
+  set(s, "name", name);
+  // Filled in by close_testsuite (attribute order: name, tests, failures, errors, skipped,
+  // time, file).
+  for (const char* a : {"tests", "failures", "errors", "skipped", "time"}) s.append_attribute(a);
+  if (!file.empty()) set(s, "file", file);
+  return s;
+}
+
+void close_testsuite(pugi::xml_node s, const Counts& c, double time_s) {
+  s.attribute("tests").set_value(c.tests);
+  s.attribute("failures").set_value(c.failures);
+  s.attribute("errors").set_value(c.errors);
+  s.attribute("skipped").set_value(c.skipped);
+  s.attribute("time").set_value(seconds(time_s).c_str());
+}
+
+pugi::xml_node testcase(pugi::xml_node suite, const std::string& classname, const std::string& name,
+                        const std::string& time) {
+  pugi::xml_node c = suite.append_child("testcase");
+  set(c, "classname", classname);
+  set(c, "name", name);
+  set(c, "time", time);
+  return c;
+}
+
+void message_child(pugi::xml_node testcase, const char* kind, const std::string& message,
+                   const char* type, const std::string& body) {
+  pugi::xml_node n = text_child(testcase, kind, body);
+  set(n, "message", message);
+  if (type) set(n, "type", type);
+}
+
 // One <testsuite> per seed group, one <testcase> per statistical expectation.
-std::string statistics_suites(const std::vector<RunResult>& runs, int& tests, int& failures) {
-  std::string out;
+void statistics_suites(pugi::xml_node root, const std::vector<RunResult>& runs, Counts& total) {
   std::vector<SeedStatistic> stats = seed_statistics(runs);
   for (std::size_t i = 0; i < stats.size();) {
     std::size_t j = i;
     while (j < stats.size() && stats[j].file == stats[i].file && stats[j].group == stats[i].group)
       ++j;
-    const std::string cls = escape_xml(junit_classname(stats[i].file, stats[i].group));
-    int t = 0, f = 0;
-    std::string cases;
+    const std::string cls = junit_classname(stats[i].file, stats[i].group);
+    const std::string label =
+        stats[i].group.empty() ? stats[i].file : stats[i].file + " [" + stats[i].group + "]";
+    pugi::xml_node suite = testsuite(root, label + " (over seeds)", stats[i].file);
+    pugi::xml_node props = suite.append_child("properties");
+    property(props, "file", stats[i].file);
+    property(props, "variant", stats[i].group);
+    property(props, "seeds", std::to_string(stats[i].seeds));
+    for (std::size_t k = i; k < j; ++k)
+      property(props, "line " + stats[k].name, fmt::format("{}:{}", stats[k].file, stats[k].line));
+    Counts c;
     for (std::size_t k = i; k < j; ++k) {
       const SeedStatistic& s = stats[k];
-      ++t;
+      ++c.tests;
       std::string seeds;
       for (const auto& o : s.outcomes)
         seeds += fmt::format("seed {} [{}]: {}, {}\n", o.seed, o.variant, verdict_text(o.verdict),
                              margin_phrase(o.margin, s.unit, 6));
-      std::string msg = statistic_summary(s);
-      cases += fmt::format(
-          "    <testcase classname=\"{}\" name=\"{}\" file=\"{}\" line=\"{}\" time=\"0\">\n", cls,
-          escape_xml(s.name), escape_xml(s.file), s.line);
+      const std::string msg = statistic_summary(s);
+      pugi::xml_node tc = testcase(suite, cls, s.name, seconds(0));
       if (s.verdict == Verdict::Fail) {
-        ++f;
-        cases += fmt::format(
-            "      <failure message=\"{}\" type=\"fail\">{}:{}: expect {} {}\n{}\n{}</failure>\n",
-            escape_xml(msg), escape_xml(s.file), s.line, escape_xml(s.text),
-            escape_xml(share_text(s.share)), escape_xml(msg), escape_xml(seeds));
+        ++c.failures;
+        message_child(tc, "failure", msg, "fail",
+                      fmt::format("{}:{}: expect {} {}\n{}\n{}", s.file, s.line, s.text,
+                                  share_text(s.share), msg, seeds));
+      } else if (s.verdict == Verdict::XFail) {
+        ++c.skipped;
+        message_child(tc, "skipped", "xfail: fails as declared; " + msg, nullptr, "");
+        text_child(tc, "system-out", seeds);
       } else {
-        cases += fmt::format("      <system-out>{}: {}\n{}</system-out>\n", verdict_text(s.verdict),
-                             escape_xml(msg), escape_xml(seeds));
+        text_child(tc, "system-out",
+                   fmt::format("{}: {}\n{}", verdict_text(s.verdict), msg, seeds));
       }
-      cases += "    </testcase>\n";
     }
-    const std::string label =
-        stats[i].group.empty() ? stats[i].file : stats[i].file + " [" + stats[i].group + "]";
-    out += fmt::format(
-        "  <testsuite name=\"{} (over seeds)\" tests=\"{}\" failures=\"{}\" errors=\"0\" "
-        "skipped=\"0\" time=\"0\">\n"
-        "    <properties>\n"
-        "      <property name=\"file\" value=\"{}\"/>\n"
-        "      <property name=\"variant\" value=\"{}\"/>\n"
-        "      <property name=\"seeds\" value=\"{}\"/>\n"
-        "    </properties>\n{}  </testsuite>\n",
-        escape_xml(label), t, f, escape_xml(stats[i].file), escape_xml(stats[i].group),
-        stats[i].seeds, cases);
-    tests += t;
-    failures += f;
+    close_testsuite(suite, c, 0);
+    total.add(c);
     i = j;
   }
-  return out;
+}
+
+// A run's testsuite: its testcases, its events in system-out.
+void run_suite(pugi::xml_node root, const RunResult& r, Counts& total) {
+  const std::string cls = junit_classname(r);
+  pugi::xml_node suite = testsuite(root, run_label(r), r.file);
+  pugi::xml_node props = suite.append_child("properties");
+  property(props, "file", r.file);
+  property(props, "variant", r.variant);
+  property(props, "seed", std::to_string(r.seed));
+  property(props, "verdict", verdict_text(r.verdict));
+  property(props, "sim_time_s", short_number(r.sim_time_s, 6));
+  for (const auto& x : r.expectations)
+    property(props, "line " + x.name, fmt::format("{}:{}", r.file, x.line));
+  // Every testcase of the run is judged over the whole flight: they share its time.
+  const bool run_case = r.verdict == Verdict::Error || r.expectations.empty();
+  const std::size_t cases = r.expectations.size() + (run_case ? 1 : 0);
+  const std::string time = seconds(r.timing.wall_s / static_cast<double>(cases ? cases : 1));
+  Counts c;
+  if (r.verdict == Verdict::Error) {
+    const std::string message =
+        r.diagnostics.empty() ? "the run could not be completed" : r.diagnostics.front().message;
+    std::string body = diagnostics_text(r);
+    for (const auto& ev : r.events)
+      if (ev.kind == "error" || ev.kind == "timeout" || ev.kind == "internal")
+        body += fmt::format("{} s {} {}: {}\n", short_number(ev.time_s, 3), ev.drone, ev.kind,
+                            ev.detail);
+    message_child(testcase(suite, cls, "(run)", time), "error", message, "error", body);
+    ++c.tests;
+    ++c.errors;
+  } else if (r.expectations.empty()) {
+    // Keeps a run without expectations visible in CI: skipped, it judged nothing.
+    ++c.tests;
+    pugi::xml_node tc = testcase(suite, cls, "(run)", time);
+    if (r.verdict == Verdict::Fail) {
+      ++c.failures;
+      message_child(tc, "failure", "the run failed", "fail", "");
+    } else if (r.verdict == Verdict::Empty) {
+      ++c.skipped;
+      message_child(tc, "skipped", "no expectations: nothing was judged", nullptr, "");
+    }
+  }
+  for (const auto& x : r.expectations) {
+    ++c.tests;
+    pugi::xml_node tc = testcase(suite, cls, x.name, time);
+    const std::string where = fmt::format("{}:{}", r.file, x.line);
+    if (x.seed_share) {
+      // Judged over the seeds (the statistics suite); here only this seed's outcome.
+      text_child(tc, "system-out",
+                 fmt::format("{}: this seed: {}; {}; judged {} as {}.{}", where,
+                             verdict_text(x.verdict), failure_message(x), share_text(*x.seed_share),
+                             junit_classname(r.file, seed_group(r.variant)), x.name));
+    } else if (x.verdict == Verdict::Fail) {
+      ++c.failures;
+      const std::string msg = failure_message(x);
+      message_child(tc, "failure", msg, "fail",
+                    fmt::format("{}: expect {}\n{}", where, x.text, msg));
+    } else if (x.vacuous) {
+      // Not a pass: nothing was judged (every window it looked in was empty).
+      ++c.skipped;
+      message_child(tc, "skipped", "nothing was judged" + (x.note.empty() ? "" : ": " + x.note),
+                    nullptr, "");
+    } else if (x.verdict == Verdict::XFail) {
+      ++c.skipped;
+      message_child(tc, "skipped", "xfail: fails as declared; " + failure_message(x), nullptr,
+                    where + ": expect " + x.text);
+    }
+  }
+  std::string out_text;
+  for (std::size_t k = 0; k < r.events.size() && k < kMaxEventsShown; ++k) {
+    const Event& ev = r.events[k];
+    out_text += fmt::format("{} s {}{}{}: {}\n", short_number(ev.time_s, 3), ev.drone,
+                            ev.drone.empty() ? "" : " ", ev.kind, ev.detail);
+  }
+  if (r.events.size() > kMaxEventsShown)
+    out_text += fmt::format("... {} more events\n", r.events.size() - kMaxEventsShown);
+  if (!out_text.empty()) text_child(suite, "system-out", out_text);
+  close_testsuite(suite, c, r.timing.wall_s);
+  total.add(c);
+}
+
+// A suite a signal stopped: an error CI cannot miss, naming what was not flown.
+void incomplete_suite(pugi::xml_node root, const SuiteManifest& m, Counts& total) {
+  pugi::xml_node suite = testsuite(root, "crazysim (incomplete)", "");
+  pugi::xml_node props = suite.append_child("properties");
+  property(props, "incomplete", "true");
+  property(props, "signal", m.interrupted_by);
+  property(props, "not_flown", std::to_string(m.not_flown.size()));
+  std::string body;
+  for (const auto& r : m.not_flown)
+    body += r.file + (r.variant.empty() ? "" : " [" + r.variant + "]") + "\n";
+  const std::size_t n = m.not_flown.size();
+  message_child(
+      testcase(suite, "crazysim", "(suite)", seconds(0)), "error",
+      fmt::format("incomplete: stopped by {}; {} run{} not flown",
+                  m.interrupted_by.empty() ? "a signal" : m.interrupted_by, n, n == 1 ? "" : "s"),
+      "incomplete", body);
+  Counts c;
+  c.tests = 1;
+  c.errors = 1;
+  close_testsuite(suite, c, 0);
+  total.add(c);
 }
 
 }  // namespace
@@ -108,123 +283,30 @@ std::string junit_classname(const std::string& file, const std::string& variant)
   return variant.empty() ? path : path + "[" + variant + "]";
 }
 
-std::string junit_report(const std::vector<RunResult>& runs) {
-  int tests = 0, failures = 0, errors = 0, skipped = 0;
+std::string junit_report(const std::vector<RunResult>& runs, const SuiteManifest* suite) {
+  pugi::xml_document doc;
+  pugi::xml_node decl = doc.append_child(pugi::node_declaration);
+  decl.append_attribute("version") = "1.0";
+  decl.append_attribute("encoding") = "UTF-8";
+  pugi::xml_node root = doc.append_child("testsuites");
+  set(root, "name", "crazysim");
+  // Jenkins' schema has no "skipped" here: the testsuites carry theirs.
+  for (const char* a : {"tests", "failures", "errors", "time"}) root.append_attribute(a);
+  Counts total;
   double wall = 0;
-  std::string suites;
   for (std::size_t i : report_order(runs)) {
-    const RunResult& r = runs[i];
-    const std::string cls = escape_xml(junit_classname(r));
-    int t = 0, f = 0, e = 0, s = 0;
-    std::string cases;
-    if (r.verdict == Verdict::Error) {
-      std::string message =
-          r.diagnostics.empty() ? "the run could not be completed" : r.diagnostics.front().message;
-      std::string body = diagnostics_text(r);
-      for (const auto& ev : r.events)
-        if (ev.kind == "error" || ev.kind == "timeout" || ev.kind == "internal")
-          body += fmt::format("{} s {} {}: {}\n", short_number(ev.time_s, 3), ev.drone, ev.kind,
-                              ev.detail);
-      cases += fmt::format(
-          "    <testcase classname=\"{}\" name=\"(run)\" file=\"{}\" time=\"0\">\n"
-          "      <error message=\"{}\" type=\"error\">{}</error>\n    </testcase>\n",
-          cls, escape_xml(r.file), escape_xml(message), escape_xml(body));
-      ++t;
-      ++e;
-    }
-    if (r.verdict != Verdict::Error && r.expectations.empty()) {
-      // Keeps a run without expectations visible in CI: skipped, it judged nothing.
-      ++t;
-      std::string body = "/>";
-      if (r.verdict == Verdict::Fail) {
-        ++f;
-        body = ">\n      <failure message=\"the run failed\" type=\"fail\"/>\n    </testcase>";
-      } else if (r.verdict == Verdict::Empty) {
-        ++s;
-        body =
-            ">\n      <skipped message=\"no expectations: nothing was judged\"/>\n    </testcase>";
-      }
-      cases +=
-          fmt::format("    <testcase classname=\"{}\" name=\"(run)\" file=\"{}\" time=\"0\"{}\n",
-                      cls, escape_xml(r.file), body);
-    }
-    for (const auto& x : r.expectations) {
-      ++t;
-      std::string head = fmt::format(
-          "    <testcase classname=\"{}\" name=\"{}\" file=\"{}\" line=\"{}\" time=\"0\"", cls,
-          escape_xml(x.name), escape_xml(r.file), x.line);
-      if (x.seed_share) {
-        // Judged over the seeds (the statistics suite); here only this seed's outcome.
-        cases +=
-            head + ">\n" +
-            fmt::format("      <system-out>this seed: {}; {}; judged {} as {}.{}</system-out>\n",
-                        verdict_text(x.verdict), escape_xml(failure_message(x)),
-                        escape_xml(share_text(*x.seed_share)),
-                        escape_xml(junit_classname(r.file, seed_group(r.variant))),
-                        escape_xml(x.name)) +
-            "    </testcase>\n";
-      } else if (x.verdict == Verdict::Fail) {
-        ++f;
-        std::string msg = failure_message(x);
-        cases +=
-            head + ">\n" +
-            fmt::format(
-                "      <failure message=\"{}\" type=\"fail\">{}:{}: expect {}\n{}</failure>\n",
-                escape_xml(msg), escape_xml(r.file), x.line, escape_xml(x.text), escape_xml(msg)) +
-            "    </testcase>\n";
-      } else if (x.vacuous) {
-        // Not a pass: nothing was judged (every window it looked in was empty).
-        ++s;
-        cases += head + ">\n" +
-                 fmt::format("      <skipped message=\"nothing was judged{}\"/>\n",
-                             x.note.empty() ? "" : ": " + escape_xml(x.note)) +
-                 "    </testcase>\n";
-      } else if (x.verdict == Verdict::XFail) {
-        cases += head + ">\n" +
-                 fmt::format("      <system-out>xfail: fails as declared; {}</system-out>\n",
-                             escape_xml(failure_message(x))) +
-                 "    </testcase>\n";
-      } else {
-        cases += head + "/>\n";
-      }
-    }
-    std::string out_text;
-    for (std::size_t k = 0; k < r.events.size() && k < kMaxEventsShown; ++k) {
-      const Event& ev = r.events[k];
-      out_text += fmt::format("{} s {}{}{}: {}\n", short_number(ev.time_s, 3), ev.drone,
-                              ev.drone.empty() ? "" : " ", ev.kind, ev.detail);
-    }
-    if (r.events.size() > kMaxEventsShown)
-      out_text += fmt::format("... {} more events\n", r.events.size() - kMaxEventsShown);
-    suites += fmt::format(
-        "  <testsuite name=\"{}\" tests=\"{}\" failures=\"{}\" errors=\"{}\" skipped=\"{}\" "
-        "time=\"{:.3f}\">\n"
-        "    <properties>\n"
-        "      <property name=\"file\" value=\"{}\"/>\n"
-        "      <property name=\"variant\" value=\"{}\"/>\n"
-        "      <property name=\"seed\" value=\"{}\"/>\n"
-        "      <property name=\"verdict\" value=\"{}\"/>\n"
-        "      <property name=\"sim_time_s\" value=\"{}\"/>\n"
-        "    </properties>\n{}",
-        escape_xml(run_label(r)), t, f, e, s, r.timing.wall_s, escape_xml(r.file),
-        escape_xml(r.variant), r.seed, verdict_text(r.verdict), short_number(r.sim_time_s, 6),
-        cases);
-    if (!out_text.empty()) suites += "    <system-out>" + escape_xml(out_text) + "</system-out>\n";
-    suites += "  </testsuite>\n";
-    tests += t;
-    failures += f;
-    errors += e;
-    skipped += s;
-    wall += r.timing.wall_s;
+    run_suite(root, runs[i], total);
+    wall += runs[i].timing.wall_s;
   }
-  suites += statistics_suites(runs, tests, failures);
-  return fmt::format(
-      "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-      "<testsuites name=\"crazysim\" tests=\"{}\" failures=\"{}\" errors=\"{}\"{} "
-      "time=\"{:.3f}\">\n"
-      "{}</testsuites>\n",
-      tests, failures, errors, skipped > 0 ? fmt::format(" skipped=\"{}\"", skipped) : "", wall,
-      suites);
+  statistics_suites(root, runs, total);
+  if (suite && suite->incomplete) incomplete_suite(root, *suite, total);
+  root.attribute("tests").set_value(total.tests);
+  root.attribute("failures").set_value(total.failures);
+  root.attribute("errors").set_value(total.errors);
+  root.attribute("time").set_value(seconds(wall).c_str());
+  std::ostringstream out;
+  doc.save(out, "  ", pugi::format_indent, pugi::encoding_utf8);
+  return out.str();
 }
 
 }  // namespace crazysim::rt::report

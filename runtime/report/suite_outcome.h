@@ -20,6 +20,9 @@ struct SuiteOutcome {
   // An error outside the runs, already printed: an input that names no scenario (an empty
   // folder, a glob matching nothing), an unknown --variant, a report that was not written.
   bool other_error = false;
+  // A signal stopped the suite (the command exits 128 + its number, see check_command.cpp).
+  std::string interrupted_by;  // "SIGINT", "SIGTERM"; "" when it ran to the end
+  int not_flown = 0;           // runs it did not fly
   // pytest's code for "no tests ran": a suite that judged nothing somewhere is not a pass.
   static constexpr int kExitEmpty = 5;
   int exit_code() const {

@@ -128,16 +128,7 @@ std::string statistics_lines(const std::vector<SeedStatistic>& stats, const Term
   return out;
 }
 
-std::string summary_line(int pass, int fail, int error, double sim_s, double wall_s,
-                         const TerminalStyle& style) {
-  SuiteOutcome o;
-  o.pass = pass;
-  o.fail = fail;
-  o.error = error;
-  return summary_line(o, sim_s, wall_s, style);
-}
-
-std::string summary_line(const SuiteOutcome& o, double sim_s, double wall_s,
+std::string summary_line(const SuiteOutcome& o, const SuiteTimes& times,
                          const TerminalStyle& style) {
   int n = o.pass + o.fail + o.error + o.empty;
   const int code = o.exit_code();
@@ -150,11 +141,17 @@ std::string summary_line(const SuiteOutcome& o, double sim_s, double wall_s,
     stats = fmt::format("; {} over seeds: {} pass, {} fail", o.stat_pass + o.stat_fail, o.stat_pass,
                         o.stat_fail);
   if (o.other_error) stats += "; errors above";
+  if (!o.interrupted_by.empty())
+    stats += fmt::format("; {} not flown (stopped by {})", o.not_flown, o.interrupted_by);
   const std::string empty = o.empty > 0 ? fmt::format(", {} empty", o.empty) : "";
+  const std::string word = o.interrupted_by.empty()
+                               ? paint(verdict_word(overall, true), overall, style)
+                               : paint("INCOMPLETE", Verdict::Error, style);
   return fmt::format(
-      "{} run{}: {} pass, {} fail, {} error{}{}; {:.1f} s simulated in {:.2f} s -> {}\n", n,
-      n == 1 ? "" : "s", o.pass, o.fail, o.error, empty, stats, sim_s, wall_s,
-      paint(verdict_word(overall, true), overall, style));
+      "{} run{}: {} pass, {} fail, {} error{}{}; {:.1f} s simulated in {:.2f} s ({:.2f} s of "
+      "runs) -> {}\n",
+      n, n == 1 ? "" : "s", o.pass, o.fail, o.error, empty, stats, times.sim_s, times.elapsed_s,
+      times.runs_s, word);
 }
 
 std::string empty_runs_line(const SuiteOutcome& o, const TerminalStyle& style) {

@@ -33,13 +33,20 @@ std::string detail_lines(const RunResult& r, const TerminalStyle& style);
 // "  failing seeds: 2 (margin -0.003 m), 7 (margin -0.012 m), ..." (every seed with -v).
 std::string statistics_lines(const std::vector<SeedStatistic>& stats, const TerminalStyle& style);
 
-// The closing summary: "12 runs: 11 pass, 1 fail, 0 error; 96.0 s simulated in 8.1 s".
-std::string summary_line(int pass, int fail, int error, double sim_s, double wall_s,
-                         const TerminalStyle& style);
-// With statistical expectations: "...; 2 over seeds: 1 pass, 1 fail; ..." (and they count
-// in the overall verdict). The overall word follows the exit code: ERROR (2), FAIL (1),
-// EMPTY (5), PASS (0).
-std::string summary_line(const SuiteOutcome& o, double sim_s, double wall_s,
+// The times a suite's summary shows: simulated, elapsed on the wall clock (what the CI job
+// waited) and the sum of the runs' wall times (more than elapsed when runs fly in parallel).
+struct SuiteTimes {
+  double sim_s = 0;
+  double elapsed_s = 0;
+  double runs_s = 0;
+};
+
+// The closing summary: "12 runs: 11 pass, 1 fail, 0 error; 96.0 s simulated in 4.2 s
+// (8.1 s of runs) -> FAIL". With statistical expectations: "...; 2 over seeds: 1 pass,
+// 1 fail; ..." (and they count in the overall verdict). The overall word follows the exit
+// code: ERROR (2), FAIL (1), EMPTY (5), PASS (0); INCOMPLETE when a signal stopped the suite
+// ("...; 3 not flown (stopped by SIGINT); ...").
+std::string summary_line(const SuiteOutcome& o, const SuiteTimes& times,
                          const TerminalStyle& style);
 
 // Before the summary, when runs judged nothing: "2 runs judged nothing (no expectation, or

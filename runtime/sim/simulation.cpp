@@ -595,6 +595,7 @@ RunResult run_scenario(const dsl::Scenario& scenario, const RunOptions& options)
       if (sim.now() % 100000 != 0) continue;  // every 100 ms of simulated time
       if (options.progress)
         options.progress(dsl::time_to_seconds(sim.now()), dsl::time_to_seconds(scenario.duration));
+      if (options.cancel && options.cancel->load()) break;
       if (options.timeout_s > 0 &&
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() >
               options.timeout_s) {

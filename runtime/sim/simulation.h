@@ -3,6 +3,7 @@
 // the same scenario and seed give the same result whatever the thread count.
 #pragma once
 
+#include <atomic>
 #include <functional>
 #include <memory>
 
@@ -22,8 +23,11 @@ class World;
 class Radio;
 
 struct RunOptions {
-  int threads = 1;              // worker threads for the fleet's partitions
-  double timeout_s = 0;         // wall-time bound; 0 = none (only check mode reads the clock)
+  int threads = 1;       // worker threads for the fleet's partitions
+  double timeout_s = 0;  // wall-time bound; 0 = none (only check mode reads the clock)
+  // run_scenario stops at its next 100 ms of simulated time once this is true (check's
+  // SIGINT/SIGTERM); the caller knows it asked, and drops the result.
+  const std::atomic<bool>* cancel = nullptr;
   bool profile_stages = false;  // time each stage into RunResult::timing.stages (bench)
   // Called about every 100 ms of simulated time with (sim s, duration s).
   std::function<void(double, double)> progress;

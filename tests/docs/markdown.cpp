@@ -113,7 +113,9 @@ namespace {
 std::string without_wall_clock(const std::string& line) {
   static const std::regex simulated_in("simulated in [0-9.]+ s");
   static const std::regex real_time("[0-9.]+x real time");
+  static const std::regex of_runs("\\([0-9.]+ s of runs\\)");
   std::string s = std::regex_replace(line, simulated_in, "simulated in # s");
+  s = std::regex_replace(s, of_runs, "(# s of runs)");
   s = std::regex_replace(s, real_time, "#x real time");
   while (!s.empty() && (s.back() == ' ' || s.back() == '\r')) s.pop_back();
   return s;

@@ -26,12 +26,20 @@ TEST(JunitReport, OneTestcasePerExpectationWithFailureDetails) {
             std::string::npos);
   EXPECT_EQ(count(x, "<testcase "), 3);
   EXPECT_EQ(count(x, "<failure "), 1);
-  EXPECT_NE(x.find("classname=\"scenarios.circle\" name=\"apart\" file=\"scenarios/circle.scn\" "
-                   "line=\"12\""),
+  // Jenkins' schema has no file or line on a testcase: the file is the testsuite's, each
+  // expectation's line a property, and both in the failure's text.
+  EXPECT_NE(x.find("<testcase classname=\"scenarios.circle\" name=\"apart\" time=\""),
+            std::string::npos)
+      << x;
+  EXPECT_NE(x.find("<property name=\"line apart\" value=\"scenarios/circle.scn:12\" />"),
             std::string::npos);
+  EXPECT_NE(x.find("errors=\"0\" skipped=\"1\" time=\"1.235\" file=\"scenarios/circle.scn\">"),
+            std::string::npos)
+      << x;
   EXPECT_NE(x.find("message=\"margin -0.042123 m at 4.2 s (cf1, cf2)\""), std::string::npos) << x;
-  EXPECT_NE(x.find("xfail: fails as declared"), std::string::npos);
-  EXPECT_NE(x.find("x &lt; y &amp; &quot;z&quot;"), std::string::npos);  // escaped event detail
+  EXPECT_NE(x.find(">scenarios/circle.scn:12: expect separation(cf) &gt;= 0.3 m\n"),
+            std::string::npos);
+  EXPECT_NE(x.find("x &lt; y &amp; \"z\""), std::string::npos);  // escaped event detail
   EXPECT_EQ(count(x, "<testsuite "), count(x, "</testsuite>"));
   std::regex self_closing("<testcase [^>]*/>");
   auto closed =
@@ -43,11 +51,9 @@ TEST(JunitReport, ARunWithErrorsIsAnErrorTestcase) {
   std::string x = junit_report({broken_run()});
   EXPECT_NE(x.find("tests=\"1\" failures=\"0\" errors=\"1\""), std::string::npos);
   EXPECT_NE(x.find("name=\"(run)\""), std::string::npos);
-  EXPECT_NE(
-      x.find(
-          "<error message=\"unknown unit &#39;mx&#39;\" type=\"error\">scenarios/broken.scn:3:9: "
-          "error: unknown unit &#39;mx&#39;"),
-      std::string::npos)
+  EXPECT_NE(x.find("<error message=\"unknown unit 'mx'\" type=\"error\">scenarios/broken.scn:3:9: "
+                   "error: unknown unit 'mx'"),
+            std::string::npos)
       << x;
 }
 
@@ -78,10 +84,11 @@ TEST(JunitReport, OneTestcasePerStatisticalExpectation) {
                      "failures=\"1\""),
             std::string::npos)
       << xml;
-  EXPECT_NE(
-      xml.find("<testcase classname=\"scenarios.gust\" name=\"low\" file=\"scenarios/gust.scn\" "
-               "line=\"13\""),
-      std::string::npos);
+  EXPECT_NE(xml.find("<testcase classname=\"scenarios.gust\" name=\"low\" time=\"0.000\">"),
+            std::string::npos)
+      << xml;
+  EXPECT_NE(xml.find("<property name=\"line low\" value=\"scenarios/gust.scn:13\" />"),
+            std::string::npos);
   EXPECT_NE(xml.find("<failure message=\"2 of 3 seeds satisfy it (3 needed, in 95 % of seeds); "
                      "worst margin -0.05 m (seed 2), median margin 0.1 m\""),
             std::string::npos);
@@ -105,24 +112,65 @@ TEST(JunitReport, EmptyRunsAndVacuousExpectationsAreSkipped) {
   vacuous.expectations[1].vacuous = true;
   vacuous.expectations[0].verdict = Verdict::Pass;
   std::string x = junit_report({none, vacuous});
-  EXPECT_NE(x.find("<testsuites name=\"crazysim\" tests=\"3\" failures=\"0\" errors=\"0\" "
-                   "skipped=\"2\""),
+  // Jenkins' schema has no "skipped" on <testsuites>: the testsuites count them.
+  EXPECT_NE(x.find("<testsuites name=\"crazysim\" tests=\"3\" failures=\"0\" errors=\"0\" time="),
             std::string::npos)
       << x;
-  EXPECT_NE(x.find("name=\"(run)\" file=\"s/none.scn\" time=\"0\">\n      <skipped "
-                   "message=\"no expectations: nothing was judged\"/>"),
+  EXPECT_NE(x.find("tests=\"1\" failures=\"0\" errors=\"0\" skipped=\"1\""), std::string::npos);
+  EXPECT_NE(x.find("name=\"(run)\" time=\"1.235\">\n      <skipped "
+                   "message=\"no expectations: nothing was judged\" />"),
             std::string::npos)
       << x;
-  EXPECT_NE(x.find("<property name=\"verdict\" value=\"empty\"/>"), std::string::npos);
-  EXPECT_NE(x.find("name=\"low\" file=\"s/vacuous.scn\" line=\"13\" time=\"0\">\n      "
-                   "<skipped message=\"nothing was judged\"/>"),
-            std::string::npos)
-      << x;
-  // Without skips, the top element is as it always was.
+  EXPECT_NE(x.find("<property name=\"verdict\" value=\"empty\" />"), std::string::npos);
   EXPECT_NE(
-      junit_report({sample_run()})
-          .find("<testsuites name=\"crazysim\" tests=\"3\" failures=\"1\" errors=\"0\" time="),
-      std::string::npos);
+      x.find("name=\"low\" time=\"0.617\">\n      <skipped message=\"nothing was judged\" />"),
+      std::string::npos)
+      << x;
+}
+
+// Each testcase of a run has a real time: the run's wall time shared by its testcases, so
+// that they add up to the run's (the testsuite's time); an expected failure is <skipped>.
+TEST(JunitReport, TestcasesShareTheRunsTimeAndXfailIsSkipped) {
+  RunResult r = sample_run();
+  r.timing.wall_s = 0.9;
+  std::string x = junit_report({r});
+  EXPECT_EQ(count(x, "time=\"0.300\""), 3) << x;
+  EXPECT_NE(x.find("<testsuite name=\"scenarios/circle.scn\" tests=\"3\" failures=\"1\" "
+                   "errors=\"0\" skipped=\"1\" time=\"0.900\""),
+            std::string::npos)
+      << x;
+  EXPECT_NE(x.find("name=\"crashes\" time=\"0.300\">\n      <skipped message=\"xfail: fails as "
+                   "declared; failed (no single-comparison margin)"),
+            std::string::npos)
+      << x;
+  EXPECT_EQ(x.find("<system-out>xfail"), std::string::npos);
+}
+
+// A suite a signal stopped says so in CI: an error testcase listing the runs not flown.
+TEST(JunitReport, AnIncompleteSuiteIsAnError) {
+  SuiteManifest m;
+  m.incomplete = true;
+  m.interrupted_by = "SIGTERM";
+  m.not_flown = {{"s/b.scn", "x=1", 3}, {"s/c.scn", "", 3}};
+  std::string x = junit_report({sample_run()}, &m);
+  EXPECT_NE(x.find("<testsuites name=\"crazysim\" tests=\"4\" failures=\"1\" errors=\"1\""),
+            std::string::npos)
+      << x;
+  EXPECT_NE(x.find("<property name=\"incomplete\" value=\"true\" />"), std::string::npos);
+  EXPECT_NE(x.find("<error message=\"incomplete: stopped by SIGTERM; 2 runs not flown\" "
+                   "type=\"incomplete\">s/b.scn [x=1]\ns/c.scn\n</error>"),
+            std::string::npos)
+      << x;
+  m.incomplete = false;
+  EXPECT_EQ(junit_report({sample_run()}, &m).find("incomplete"), std::string::npos);
+}
+
+// XML 1.0 has no control characters (a drone's console may print them): left out.
+TEST(JunitReport, ControlCharactersAreLeftOut) {
+  RunResult r = sample_run();
+  r.events[1].detail = "bell\a and nul-free \x01 text";
+  std::string x = junit_report({r});
+  EXPECT_NE(x.find("bell and nul-free  text"), std::string::npos) << x;
 }
 
 }  // namespace

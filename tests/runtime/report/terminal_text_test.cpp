@@ -46,8 +46,12 @@ TEST(TerminalText, ColourOnlyWhenAsked) {
   TerminalStyle color;
   color.color = true;
   EXPECT_NE(run_line(r, color).find("\033[31m\033[1mFAIL\033[0m"), std::string::npos);
-  EXPECT_EQ(summary_line(3, 1, 0, 30, 2, {}),
-            "4 runs: 3 pass, 1 fail, 0 error; 30.0 s simulated in 2.00 s -> FAIL\n");
+  SuiteOutcome four;
+  four.pass = 3;
+  four.fail = 1;
+  EXPECT_EQ(summary_line(four, {30, 2, 3.5}, {}),
+            "4 runs: 3 pass, 1 fail, 0 error; 30.0 s simulated in 2.00 s (3.50 s of runs) -> "
+            "FAIL\n");
 }
 
 TEST(TerminalText, ARunThatNeverFlewSaysItHasErrors) {
@@ -62,9 +66,21 @@ TEST(TerminalText, AnErrorOutsideTheRunsIsNoPass) {
   // `crazysim check empty_folder/` printed "0 runs: ... -> PASS" and exited 2.
   SuiteOutcome o;
   o.other_error = true;
-  EXPECT_EQ(summary_line(o, 0, 0, {}),
-            "0 runs: 0 pass, 0 fail, 0 error; errors above; 0.0 s simulated in 0.00 s -> ERROR\n");
+  EXPECT_EQ(summary_line(o, {}, {}),
+            "0 runs: 0 pass, 0 fail, 0 error; errors above; 0.0 s simulated in 0.00 s (0.00 s of "
+            "runs) -> ERROR\n");
   EXPECT_EQ(o.exit_code(), 2);
+}
+
+// A suite a signal stopped: how many runs it did not fly, and never PASS.
+TEST(TerminalText, AnInterruptedSuiteIsIncomplete) {
+  SuiteOutcome o;
+  o.pass = 2;
+  o.interrupted_by = "SIGINT";
+  o.not_flown = 5;
+  EXPECT_EQ(summary_line(o, {20, 1.5, 2.9}, {}),
+            "2 runs: 2 pass, 0 fail, 0 error; 5 not flown (stopped by SIGINT); 20.0 s simulated "
+            "in 1.50 s (2.90 s of runs) -> INCOMPLETE\n");
 }
 
 TEST(TerminalText, ARunThatJudgedNothingIsEmptyNotPass) {
@@ -101,16 +117,17 @@ TEST(TerminalText, TheSummaryOfASuiteWithEmptyRuns) {
   EXPECT_EQ(empty_runs_line(o, {}),
             "2 runs judged nothing (no expectation, or none judged; exit 5 unless --allow-empty): "
             "s/a.scn, s/b.scn [x=1]\n");
-  EXPECT_EQ(summary_line(o, 4, 1, {}),
-            "4 runs: 2 pass, 0 fail, 0 error, 2 empty; 4.0 s simulated in 1.00 s -> EMPTY\n");
+  EXPECT_EQ(summary_line(o, {4, 1, 1}, {}),
+            "4 runs: 2 pass, 0 fail, 0 error, 2 empty; 4.0 s simulated in 1.00 s (1.00 s of runs) "
+            "-> EMPTY\n");
   o.allow_empty = true;
   EXPECT_NE(empty_runs_line(o, {}).find("; allowed by --allow-empty): "), std::string::npos);
-  EXPECT_NE(summary_line(o, 4, 1, {}).find("-> PASS\n"), std::string::npos);
+  EXPECT_NE(summary_line(o, {4, 1, 1}, {}).find("-> PASS\n"), std::string::npos);
   o.allow_empty = false;
   o.fail = 1;
   EXPECT_NE(empty_runs_line(o, {}).find("the errors or failures decide the exit code"),
             std::string::npos);
-  EXPECT_NE(summary_line(o, 4, 1, {}).find("-> FAIL\n"), std::string::npos);
+  EXPECT_NE(summary_line(o, {4, 1, 1}, {}).find("-> FAIL\n"), std::string::npos);
   EXPECT_EQ(empty_runs_line(SuiteOutcome{}, {}), "");
 }
 
@@ -133,9 +150,9 @@ TEST(TerminalText, StatisticsOverSeeds) {
   EXPECT_NE(detail_lines(runs[1], verbose).find("[this seed; judged in 95 % of seeds]"),
             std::string::npos);
   rt::report::SuiteOutcome o = rt::report::suite_outcome(runs);
-  EXPECT_EQ(summary_line(o, 30, 1, {}),
+  EXPECT_EQ(summary_line(o, {30, 1, 1}, {}),
             "3 runs: 3 pass, 0 fail, 0 error; 1 over seeds: 0 pass, 1 fail; 30.0 s simulated in "
-            "1.00 s -> FAIL\n");
+            "1.00 s (1.00 s of runs) -> FAIL\n");
 }
 
 }  // namespace
