@@ -32,8 +32,10 @@
 #include "runtime/apps/fleet_apps.h"
 #include "runtime/cli/commands.h"
 #include "runtime/cli/interruption.h"
+#include "runtime/cli/last_failed.h"
 #include "runtime/cli/progress_bar.h"
 #include "runtime/cli/report_paths.h"
+#include "runtime/cli/run_filter.h"
 #include "runtime/cli/suite_inputs.h"
 #include "runtime/cli/validators.h"
 #include "runtime/report/html_report.h"
@@ -61,6 +63,17 @@ struct CheckArgs {
   bool quiet = false;
   bool syntax_only = false;  // load and judge the language only, fly nothing
   bool allow_empty = false;  // a run that judges nothing does not make the exit code 5
+  bool list = false;         // print the runs it would fly, fly nothing
+  std::string keyword;       // -k: pytest's expression over file, variant, title
+  std::string last_failed;   // a previous JSON report: fly again what did not pass
+};
+
+// Which runs the command line keeps besides the shard: --variant, -k, --last-failed.
+struct Selection {
+  std::optional<RunFilter> keyword;
+  std::optional<LastFailed> last_failed;
+  // What a report says about it ("" for every run): "-k 'x' --last-failed a.json".
+  std::string text;
 };
 
 // One run of the suite: a scenario to fly, or a file that did not load.
@@ -96,8 +109,8 @@ bool color_wanted(std::FILE* f) {
 // Loads every input file and turns it into jobs: one per variant in the shard (and of the
 // chosen variant); a file with errors is one job (its errors are shown once, by the shard
 // that owns (file, "")).
-bool collect_jobs(const CheckArgs& args, const Shard& shard, std::FILE* out, std::vector<Job>& jobs,
-                  std::vector<rt::report::SyntaxCheck>& syntax,
+bool collect_jobs(const CheckArgs& args, const Shard& shard, Selection& selection, std::FILE* out,
+                  std::vector<Job>& jobs, std::vector<rt::report::SyntaxCheck>& syntax,
                   std::vector<std::string>& shard_keys) {
   ExpandedInputs inputs = expand_inputs(args.inputs);
   bool ok = inputs.errors.empty();
@@ -130,7 +143,16 @@ bool collect_jobs(const CheckArgs& args, const Shard& shard, std::FILE* out, std
       ok = ok && loaded.ok();
       continue;
     }
+    // -k and --last-failed, before the shard: every shard sees the same runs wanted.
+    auto selected = [&](const std::string& variant, const std::string& title) {
+      bool keep = true;
+      if (selection.last_failed) keep = selection.last_failed->wants(file, variant);
+      if (keep && selection.keyword)
+        keep = selection.keyword->matches(RunNames{{file, key, variant, title}});
+      return keep;
+    };
     if (!loaded.ok()) {
+      if (!selected("", "")) continue;
       if (!owns_file || !args.variant.empty()) continue;
       Job job;
       job.file = file;
@@ -149,6 +171,7 @@ bool collect_jobs(const CheckArgs& args, const Shard& shard, std::FILE* out, std
     for (auto& scenario : loaded.variants) {
       if (!args.variant.empty() && scenario.variant != args.variant) continue;
       variant_seen = true;
+      if (!selected(scenario.variant, scenario.title)) continue;
       const std::string shard_key =
           statistical ? rt::report::seed_group(scenario.variant) : scenario.variant;
       if (!in_shard(shard, key, shard_key)) continue;
@@ -163,6 +186,14 @@ bool collect_jobs(const CheckArgs& args, const Shard& shard, std::FILE* out, std
   if (!args.variant.empty() && !variant_seen && !args.syntax_only) {
     std::fprintf(stderr, "crazysim check: no run has the variant '%s'\n", args.variant.c_str());
     ok = false;
+  }
+  if (selection.last_failed && ok) {
+    // A failed run the inputs no longer have would make the rerun pass without it.
+    const std::vector<std::string> lost = selection.last_failed->unmatched();
+    for (const auto& l : lost)
+      std::fprintf(stderr, "crazysim check: --last-failed %s: %s is not among the inputs\n",
+                   args.last_failed.c_str(), l.c_str());
+    ok = lost.empty();
   }
   return ok;
 }
@@ -218,10 +249,54 @@ int check(const CheckArgs& args) {
   if (!problems.empty()) return 2;
   std::FILE* const out = human_stream(reports);  // stdout, unless a report goes there
 
+  Selection selection;
+  if (!args.keyword.empty()) {
+    std::string error;
+    selection.keyword = RunFilter::parse(args.keyword, &error);
+    if (!selection.keyword) {
+      std::fprintf(stderr, "crazysim check: %s\n", error.c_str());
+      return 2;
+    }
+    selection.text = "-k '" + args.keyword + "'";
+  }
+  if (!args.last_failed.empty()) {
+    std::string error;
+    selection.last_failed = LastFailed::read(args.last_failed, &error);
+    if (!selection.last_failed) {
+      std::fprintf(stderr, "crazysim check: %s\n", error.c_str());
+      return 2;
+    }
+    selection.text +=
+        (selection.text.empty() ? "" : " ") + std::string("--last-failed ") + args.last_failed;
+    if (selection.last_failed->size() == 0)
+      std::fprintf(out, "--last-failed %s: every run passed, nothing to fly again\n",
+                   args.last_failed.c_str());
+  }
+  if (!args.variant.empty())
+    selection.text =
+        "--variant " + args.variant + (selection.text.empty() ? "" : " ") + selection.text;
+
   std::vector<Job> jobs;
   std::vector<rt::report::SyntaxCheck> syntax;
   std::vector<std::string> shard_keys;
-  bool inputs_ok = collect_jobs(args, shard, out, jobs, syntax, shard_keys);
+  bool inputs_ok = collect_jobs(args, shard, selection, out, jobs, syntax, shard_keys);
+  if (args.list) {
+    // The runs it would fly, one a line, in the order it would fly them; nothing flies.
+    bool loaded = true;  // a file with errors would make check exit 2: so does its list
+    for (const auto& j : jobs) {
+      if (!j.scenario) {
+        std::fprintf(out, "%s (has errors: not flown)\n", j.file.c_str());
+        loaded = false;
+        continue;
+      }
+      const dsl::Scenario& sc = *j.scenario;
+      std::fprintf(out, "%s%s%s%s seed %llu\n", j.file.c_str(), sc.variant.empty() ? "" : " [",
+                   sc.variant.c_str(), sc.variant.empty() ? "" : "]",
+                   static_cast<unsigned long long>(sc.seed));
+    }
+    std::fflush(out);
+    return inputs_ok && loaded ? 0 : 2;
+  }
   if (args.syntax_only) {
     // The lint alone, for editors and CI: per file, its verdict and diagnostics.
     if (!args.json_path.empty() &&
@@ -361,6 +436,7 @@ int check(const CheckArgs& args) {
   manifest.shard_index = shard.index;
   manifest.shard_count = shard.count;
   manifest.inputs = shard_keys;
+  manifest.selection = selection.text;
   std::vector<rt::RunResult> results;
   results.reserve(jobs.size());
   for (auto& j : jobs) {
@@ -460,6 +536,13 @@ void add_check_command(CLI::App& app, Runner& run) {
                 "with --json, a lint report");
   cmd->add_flag("--allow-empty", args->allow_empty,
                 "A run that judges nothing (no expectation, or none judged) does not exit 5");
+  cmd->add_flag("--list", args->list,
+                "Print the runs it would fly (file [variant] seed N), one a line; fly nothing");
+  cmd->add_option("-k", args->keyword,
+                  "Only runs matching this expression (as pytest's -k): words matched in the "
+                  "file, variant or title, with not, and, or, parentheses");
+  cmd->add_option("--last-failed", args->last_failed,
+                  "Only the runs this JSON report did not pass (failed, errors, not flown)");
   cmd->callback([&run, args] { run = [args] { return check(*args); }; });
 }
 

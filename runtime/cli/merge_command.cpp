@@ -68,6 +68,14 @@ bool covers_the_suite_once(
       ok = false;
       continue;
     }
+    if (m.selection != first.selection) {
+      std::fprintf(
+          stderr, "crazysim merge: %s and %s chose different runs of the suite (%s and %s)\n",
+          path.c_str(), first_path.c_str(), m.selection.empty() ? "every run" : m.selection.c_str(),
+          first.selection.empty() ? "every run" : first.selection.c_str());
+      ok = false;
+      continue;
+    }
     auto [it, fresh] = by_index.emplace(m.shard_index, path);
     if (!fresh) {
       std::fprintf(stderr, "crazysim merge: shard %d/%d is given twice (%s and %s)\n",
@@ -157,6 +165,7 @@ ExitCode merge(const MergeOptions& opt) {
                                 : [&] {
                                     rep::SuiteManifest whole;
                                     whole.inputs = manifests[0].second.inputs;
+                                    whole.selection = manifests[0].second.selection;
                                     return rep::json_report(runs, &whole);
                                   }(),
                             &error)) {
@@ -172,8 +181,12 @@ ExitCode merge(const MergeOptions& opt) {
   outcome.allow_empty = opt.allow_empty;
   if (!opt.quiet) {
     std::fputs(rep::empty_runs_line(outcome, {}).c_str(), out);
-    std::fprintf(out, "merged %zu report%s: %s\n", opt.inputs.size(),
-                 opt.inputs.size() == 1 ? "" : "s", rep::outcome_line(outcome).c_str());
+    const std::string chosen = manifests.empty() || manifests[0].second.selection.empty()
+                                   ? ""
+                                   : " (runs chosen by " + manifests[0].second.selection + ")";
+    std::fprintf(out, "merged %zu report%s%s: %s\n", opt.inputs.size(),
+                 opt.inputs.size() == 1 ? "" : "s", chosen.c_str(),
+                 rep::outcome_line(outcome).c_str());
   }
   return outcome.exit_code();
 }

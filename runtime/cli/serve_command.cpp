@@ -23,7 +23,13 @@ void add_serve_command(CLI::App& app, Runner& run) {
                   "UDP port of the first drone; drone k listens on base + k (default 19850)")
       ->check(CLI::Range(1, 65535));
   cmd->add_option("--bind", options->bind, "Address to bind (default 127.0.0.1)");
-  cmd->add_option("-j,--threads", options->threads, "Worker threads (default 1)")->check(positive);
+  // -j means the same in every subcommand that flies: worker threads in all (docs/clients.md).
+  cmd->add_option("-j,--jobs", options->threads,
+                  "Worker threads in all, for the fleet's partitions (default 1)")
+      ->check(positive);
+  cmd->add_option("--threads", options->threads, "The old name of -j, --jobs")
+      ->check(positive)
+      ->group("");  // hidden: kept so that scripts written for it still run
   cmd->callback([&run, options] { run = [options] { return rt::serve(*options); }; });
 }
 

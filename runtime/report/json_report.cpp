@@ -378,6 +378,7 @@ std::string json_report(const std::vector<RunResult>& runs, const SuiteManifest*
     Json m;
     m["shard"] = std::to_string(suite->shard_index) + "/" + std::to_string(suite->shard_count);
     m["inputs"] = suite->inputs;
+    if (!suite->selection.empty()) m["selection"] = suite->selection;
     root["suite"] = std::move(m);
     root["incomplete"] = suite->incomplete;
     if (suite->incomplete) {
@@ -452,6 +453,10 @@ ParsedJsonReport parse_json_report(const std::string& text) {
       for (const auto& i : m["inputs"]) {
         if (!i.is_string()) ok = false;
         if (ok) suite.inputs.push_back(i.get<std::string>());
+      }
+      if (m.contains("selection")) {
+        ok = ok && m["selection"].is_string();
+        if (ok) suite.selection = m["selection"].get<std::string>();
       }
     }
     if (!ok) {

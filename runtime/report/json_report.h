@@ -32,7 +32,8 @@ namespace crazysim::rt::report {
 constexpr int kJsonSchema = 1;
 
 // The report text (pretty-printed, ending in a newline); with a manifest, a "suite" object
-// {"shard": "K/N", "inputs": [...]} after "crazysim", then "incomplete": false, or true and
+// {"shard": "K/N", "inputs": [...], "selection" (only when not every run: "-k 'x'")} after
+// "crazysim", then "incomplete": false, or true and
 // "interrupted": {"signal": "SIGINT", "not_flown": [{"file", "variant", "seed"}]}.
 std::string json_report(const std::vector<RunResult>& runs, const SuiteManifest* suite = nullptr);
 

@@ -17,6 +17,9 @@ struct SuiteManifest {
   int shard_index = 1;
   int shard_count = 1;
   std::vector<std::string> inputs;  // sorted, each once
+  // Which runs of the inputs the command line kept besides the shard ("" for all):
+  // "--variant V", "-k 'EXPR'", "--last-failed FILE"; merge wants the same in every shard.
+  std::string selection;
   // A signal stopped the suite: the report holds only the runs that finished.
   bool incomplete = false;
   std::string interrupted_by;  // "SIGINT", "SIGTERM"
