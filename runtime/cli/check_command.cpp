@@ -21,6 +21,7 @@
 #include <cstdlib>
 #include <exception>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -36,6 +37,7 @@
 #include "runtime/cli/progress_bar.h"
 #include "runtime/cli/report_paths.h"
 #include "runtime/cli/run_filter.h"
+#include "runtime/cli/shard_durations.h"
 #include "runtime/cli/suite_inputs.h"
 #include "runtime/cli/validators.h"
 #include "runtime/report/html_report.h"
@@ -66,6 +68,7 @@ struct CheckArgs {
   bool list = false;         // print the runs it would fly, fly nothing
   std::string keyword;       // -k: pytest's expression over file, variant, title
   std::string last_failed;   // a previous JSON report: fly again what did not pass
+  std::string durations;     // timing file: written (no --shard), or read to balance shards
 };
 
 // Which runs the command line keeps besides the shard: --variant, -k, --last-failed.
@@ -79,6 +82,7 @@ struct Selection {
 // One run of the suite: a scenario to fly, or a file that did not load.
 struct Job {
   std::string file;
+  std::string key;                        // its file's shard key
   std::optional<dsl::Scenario> scenario;  // none: `result` already holds the load error
   rt::RunResult result;
   bool done = false;
@@ -109,21 +113,36 @@ bool color_wanted(std::FILE* f) {
 // Loads every input file and turns it into jobs: one per variant in the shard (and of the
 // chosen variant); a file with errors is one job (its errors are shown once, by the shard
 // that owns (file, "")).
-bool collect_jobs(const CheckArgs& args, const Shard& shard, Selection& selection, std::FILE* out,
-                  std::vector<Job>& jobs, std::vector<rt::report::SyntaxCheck>& syntax,
-                  std::vector<std::string>& shard_keys) {
+// With a timing file (--shard K/N --durations FILE), shards are balanced by file instead
+// of hashed by run. `shard_keys` and `hashes` get the suite's inputs, for the manifest.
+bool collect_jobs(const CheckArgs& args, const Shard& shard, const std::optional<Durations>& times,
+                  Selection& selection, std::FILE* out, std::vector<Job>& jobs,
+                  std::vector<rt::report::SyntaxCheck>& syntax,
+                  std::vector<std::string>& shard_keys, std::vector<std::string>& hashes) {
   ExpandedInputs inputs = expand_inputs(args.inputs);
   bool ok = inputs.errors.empty();
   for (const auto& e : inputs.errors) std::fprintf(stderr, "crazysim check: %s\n", e.c_str());
-  shard_keys = inputs.keys;
-  std::sort(shard_keys.begin(), shard_keys.end());
-  shard_keys.erase(std::unique(shard_keys.begin(), shard_keys.end()), shard_keys.end());
+  std::map<std::string, std::string> hash_of;
+  for (std::size_t f = 0; f < inputs.files.size(); ++f)
+    hash_of.emplace(inputs.keys[f], content_hash(inputs.files[f]));
+  shard_keys.clear();
+  hashes.clear();
+  for (const auto& [key, hash] : hash_of) {
+    shard_keys.push_back(key);
+    hashes.push_back(hash);
+  }
+  std::map<std::string, int> balanced;
+  if (times && shard.count > 1) balanced = balanced_shards(shard_keys, *times, shard.count);
+  auto owns = [&](const std::string& key, const std::string& variant) {
+    if (!balanced.empty()) return balanced.at(key) == shard.index;  // the whole file
+    return in_shard(shard, key, variant);
+  };
   bool variant_seen = false;
   for (std::size_t f = 0; f < inputs.files.size(); ++f) {
     const std::string& file = inputs.files[f];
     const std::string& key = inputs.keys[f];  // shards split by it, not by the spelling
     dsl::LoadResult loaded = dsl::load_scenario_file(file);
-    const bool owns_file = in_shard(shard, key, "");
+    const bool owns_file = owns(key, "");
     if (owns_file)
       for (const auto& d : loaded.diagnostics)
         std::fputs(dsl::format_diagnostic(d).c_str(), stderr);
@@ -156,6 +175,7 @@ bool collect_jobs(const CheckArgs& args, const Shard& shard, Selection& selectio
       if (!owns_file || !args.variant.empty()) continue;
       Job job;
       job.file = file;
+      job.key = key;
       job.result.file = file;
       job.result.verdict = rt::Verdict::Error;
       job.result.diagnostics = loaded.diagnostics;
@@ -174,11 +194,12 @@ bool collect_jobs(const CheckArgs& args, const Shard& shard, Selection& selectio
       if (!selected(scenario.variant, scenario.title)) continue;
       const std::string shard_key =
           statistical ? rt::report::seed_group(scenario.variant) : scenario.variant;
-      if (!in_shard(shard, key, shard_key)) continue;
+      if (!owns(key, shard_key)) continue;
       if (args.seed) scenario.seed = *args.seed;
       scenario.file = file;
       Job job;
       job.file = file;
+      job.key = key;
       job.scenario = std::move(scenario);
       jobs.push_back(std::move(job));
     }
@@ -242,8 +263,11 @@ int check(const CheckArgs& args) {
     shard = *parsed;
   }
   // Before anything flies: a report that cannot be written fails now, not after the suite.
-  const std::vector<ReportPath> reports = {
-      {"--json", args.json_path}, {"--junit", args.junit_path}, {"--report", args.report_path}};
+  const bool write_durations = !args.durations.empty() && shard.count <= 1;
+  const std::vector<ReportPath> reports = {{"--json", args.json_path},
+                                           {"--junit", args.junit_path},
+                                           {"--report", args.report_path},
+                                           {"--durations", write_durations ? args.durations : ""}};
   const std::vector<std::string> problems = report_path_problems(reports);
   for (const auto& p : problems) std::fprintf(stderr, "crazysim check: %s\n", p.c_str());
   if (!problems.empty()) return 2;
@@ -276,10 +300,25 @@ int check(const CheckArgs& args) {
     selection.text =
         "--variant " + args.variant + (selection.text.empty() ? "" : " ") + selection.text;
 
+  // --shard K/N --durations FILE: balanced by the timing file's times.
+  std::optional<Durations> timing;
+  std::string split;
+  if (!args.durations.empty() && !write_durations) {
+    std::string text, error;
+    if (!rt::report::read_text_file(args.durations, &text, &error) ||
+        !(timing = parse_durations(text, &error))) {
+      std::fprintf(stderr, "crazysim check: --durations %s: %s\n", args.durations.c_str(),
+                   error.c_str());
+      return 2;
+    }
+    split = "durations " + content_hash(args.durations);
+  }
+
   std::vector<Job> jobs;
   std::vector<rt::report::SyntaxCheck> syntax;
-  std::vector<std::string> shard_keys;
-  bool inputs_ok = collect_jobs(args, shard, selection, out, jobs, syntax, shard_keys);
+  std::vector<std::string> shard_keys, hashes;
+  bool inputs_ok =
+      collect_jobs(args, shard, timing, selection, out, jobs, syntax, shard_keys, hashes);
   if (args.list) {
     // The runs it would fly, one a line, in the order it would fly them; nothing flies.
     bool loaded = true;  // a file with errors would make check exit 2: so does its list
@@ -432,10 +471,16 @@ int check(const CheckArgs& args) {
   for (auto& t : pool) t.join();
   if (bar) bar->clear();
 
+  // Per file, its runs' wall time: what --shard K/N --durations balances by.
+  Durations took;
+  for (const auto& j : jobs)
+    if (j.flown) took[j.key] += j.result.timing.wall_s;
   rt::report::SuiteManifest manifest;
   manifest.shard_index = shard.index;
   manifest.shard_count = shard.count;
   manifest.inputs = shard_keys;
+  manifest.hashes = hashes;
+  manifest.split = split;
   manifest.selection = selection.text;
   std::vector<rt::RunResult> results;
   results.reserve(jobs.size());
@@ -469,6 +514,7 @@ int check(const CheckArgs& args) {
     written &= write_report(args.junit_path, rt::report::junit_report(results, &manifest));
   if (!args.report_path.empty())
     written &= write_report(args.report_path, rt::report::html_report(results));
+  if (write_durations && signo == 0) written &= write_report(args.durations, durations_json(took));
   if (!args.artifacts_dir.empty()) {
     std::error_code ec;
     std::filesystem::create_directories(args.artifacts_dir, ec);
@@ -541,6 +587,9 @@ void add_check_command(CLI::App& app, Runner& run) {
   cmd->add_option("-k", args->keyword,
                   "Only runs matching this expression (as pytest's -k): words matched in the "
                   "file, variant or title, with not, and, or, parentheses");
+  cmd->add_option("--durations", args->durations,
+                  "Timing file: without --shard, write each file's run time here; with "
+                  "--shard K/N, balance the shards by its times (longest first)");
   cmd->add_option("--last-failed", args->last_failed,
                   "Only the runs this JSON report did not pass (failed, errors, not flown)");
   cmd->callback([&run, args] { run = [args] { return check(*args); }; });

@@ -1,7 +1,9 @@
 // SIGINT and SIGTERM during a suite (Ctrl-C, a CI job's timeout): the first one asks the
 // suite to stop (no run starts any more, the running ones are abandoned at their next
-// 100 ms of simulated time) so that every report is still written, marked incomplete; the
-// handler is then reset, so a second signal ends the process at once.
+// 100 ms of simulated time) so that every report is still written, marked incomplete. A
+// second signal a second or more after the first ends the process at once (the default
+// action, no report); one sooner is the same request delivered twice (a CI runner signals
+// the whole process group, `timeout` the child and then its group) and changes nothing.
 #pragma once
 
 #include <atomic>

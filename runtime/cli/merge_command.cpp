@@ -68,6 +68,33 @@ bool covers_the_suite_once(
       ok = false;
       continue;
     }
+    if (m.split != first.split) {
+      std::fprintf(stderr,
+                   "crazysim merge: %s and %s split the suite differently (%s and %s): a file "
+                   "could fall between them\n",
+                   path.c_str(), first_path.c_str(), m.split.empty() ? "by hash" : m.split.c_str(),
+                   first.split.empty() ? "by hash" : first.split.c_str());
+      ok = false;
+      continue;
+    }
+    if (m.hashes != first.hashes) {
+      // The same names, other bytes: the checkouts differed, the shards judged other files.
+      std::string changed;
+      int n = 0;
+      for (std::size_t i = 0; i < m.inputs.size(); ++i) {
+        const std::string a = i < m.hashes.size() ? m.hashes[i] : "none";
+        const std::string b = i < first.hashes.size() ? first.hashes[i] : "none";
+        if (a == b) continue;
+        if (n++ < 5) changed += (changed.empty() ? "" : ", ") + m.inputs[i];
+      }
+      if (n > 5) changed += ", ...";
+      std::fprintf(stderr,
+                   "crazysim merge: %s and %s flew different contents of %d file%s (%s): the "
+                   "files changed between the shards\n",
+                   path.c_str(), first_path.c_str(), n, n == 1 ? "" : "s", changed.c_str());
+      ok = false;
+      continue;
+    }
     if (m.selection != first.selection) {
       std::fprintf(
           stderr, "crazysim merge: %s and %s chose different runs of the suite (%s and %s)\n",
@@ -165,6 +192,8 @@ ExitCode merge(const MergeOptions& opt) {
                                 : [&] {
                                     rep::SuiteManifest whole;
                                     whole.inputs = manifests[0].second.inputs;
+                                    whole.hashes = manifests[0].second.hashes;
+                                    whole.split = manifests[0].second.split;
                                     whole.selection = manifests[0].second.selection;
                                     return rep::json_report(runs, &whole);
                                   }(),

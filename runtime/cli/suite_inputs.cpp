@@ -8,6 +8,8 @@
 #include <set>
 #include <system_error>
 
+#include "runtime/apps/build_tools.h"
+
 namespace crazysim::cli {
 namespace {
 
@@ -89,6 +91,14 @@ ExpandedInputs expand_inputs(const std::vector<std::string>& inputs) {
   }
   result.keys = shard_keys(result.files);
   return result;
+}
+
+std::string content_hash(const std::string& file) {
+  std::error_code ec;
+  if (!fs::is_regular_file(file, ec)) return "";
+  rt::apps::Fnv h;
+  h.add(rt::apps::read_file(file));
+  return "fnv1a64:" + h.hex();
 }
 
 std::vector<std::string> shard_keys(const std::vector<std::string>& files) {

@@ -23,6 +23,10 @@ struct ExpandedInputs {
 // Expands the command line's inputs into scenario files.
 ExpandedInputs expand_inputs(const std::vector<std::string>& inputs);
 
+// A file's content hash for the reports' manifests: "fnv1a64:" and 16 hex digits of the
+// FNV-1a hash of its bytes; "" when it cannot be read.
+std::string content_hash(const std::string& file);
+
 // Each file's shard key: its path relative to the suite's root, the deepest folder that holds
 // every file (`scenarios/`, `./scenarios`, `/builds/x/scenarios` and the list of its folders
 // alike give `paper/circle.scn`): the same for any spelling of the inputs and any checkout

@@ -378,6 +378,13 @@ std::string json_report(const std::vector<RunResult>& runs, const SuiteManifest*
     Json m;
     m["shard"] = std::to_string(suite->shard_index) + "/" + std::to_string(suite->shard_count);
     m["inputs"] = suite->inputs;
+    if (!suite->hashes.empty()) {
+      Json h = Json::object();
+      for (std::size_t i = 0; i < suite->inputs.size() && i < suite->hashes.size(); ++i)
+        h[suite->inputs[i]] = suite->hashes[i];
+      m["hashes"] = std::move(h);
+    }
+    if (!suite->split.empty()) m["split"] = suite->split;
     if (!suite->selection.empty()) m["selection"] = suite->selection;
     root["suite"] = std::move(m);
     root["incomplete"] = suite->incomplete;
@@ -454,13 +461,28 @@ ParsedJsonReport parse_json_report(const std::string& text) {
         if (!i.is_string()) ok = false;
         if (ok) suite.inputs.push_back(i.get<std::string>());
       }
+      if (ok && m.contains("hashes")) {
+        ok = m["hashes"].is_object();
+        for (const auto& key : suite.inputs) {
+          if (!ok) break;
+          ok = m["hashes"].contains(key) && m["hashes"][key].is_string();
+          if (ok) suite.hashes.push_back(m["hashes"][key].get<std::string>());
+        }
+        ok = ok && m["hashes"].size() == suite.inputs.size();
+      }
+      if (ok && m.contains("split")) {
+        ok = m["split"].is_string();
+        if (ok) suite.split = m["split"].get<std::string>();
+      }
       if (m.contains("selection")) {
         ok = ok && m["selection"].is_string();
         if (ok) suite.selection = m["selection"].get<std::string>();
       }
     }
     if (!ok) {
-      out.error = "report: \"suite\" is not {\"shard\": \"K/N\", \"inputs\": [...]}";
+      out.error =
+          "report: \"suite\" is not {\"shard\": \"K/N\", \"inputs\": [...], \"hashes\": {input: "
+          "hash}}";
       return out;
     }
     // Absent in reports written before it: complete.

@@ -17,6 +17,12 @@ struct SuiteManifest {
   int shard_index = 1;
   int shard_count = 1;
   std::vector<std::string> inputs;  // sorted, each once
+  // Per input, its content hash ("fnv1a64:..."; "" unreadable); empty in older reports.
+  // merge refuses shards whose files differ (they changed between the shards' checkouts).
+  std::vector<std::string> hashes;
+  // How the shards were split: "" by hash of (file, variant), "durations fnv1a64:..." by a
+  // timing file's times (that file's hash); merge wants the same in every shard.
+  std::string split;
   // Which runs of the inputs the command line kept besides the shard ("" for all):
   // "--variant V", "-k 'EXPR'", "--last-failed FILE"; merge wants the same in every shard.
   std::string selection;

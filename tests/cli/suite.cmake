@@ -1,13 +1,16 @@
 # The regression suite: `crazysim check scenarios/` must pass (exit 0) with every run's line,
 # the deliberately unsafe plan as xfail, and JSON, JUnit and HTML reports written.
 # Then the same suite in 3 shards, merged, must give the same JSON as the single run
-# (timing aside). Run by CTest with -DCRAZYSIM, -DSRC, -DOUT_DIR.
+# (timing aside). The first run writes a timing file (--durations): 4 shards balanced by it
+# must each hold a share of the suite's time within 1.3x of the mean, and cover every file
+# exactly once. Run by CTest with -DCRAZYSIM, -DSRC, -DOUT_DIR.
 set(dir ${OUT_DIR}/suite)
 file(REMOVE_RECURSE ${dir})
 file(MAKE_DIRECTORY ${dir})
 
 execute_process(COMMAND ${CRAZYSIM} check scenarios/ -j 2 --json ${dir}/all.json
                         --junit ${dir}/all.xml --report ${dir}/all.html
+                        --durations ${dir}/durations.json
                 WORKING_DIRECTORY ${SRC} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "crazysim check scenarios/: exit ${rc}\n${out}\n${err}")
@@ -116,4 +119,68 @@ if(NOT a STREQUAL b)
   message(FATAL_ERROR "merged shards differ from one run: compare ${dir}/all.notiming.json "
                       "and ${dir}/merged.notiming.json")
 endif()
-message(STATUS "suite: ${n} runs pass; 3 shards merged give the same report")
+
+# Duration-balanced shards (the timing file the first run wrote): every file on exactly one
+# shard, and the slowest shard's time within 1.3x of the mean. Times in ms, as CMake's math
+# has integers only.
+function(to_ms seconds out)
+  if(seconds MATCHES "^([0-9]+)\\.([0-9]+)$")
+    string(SUBSTRING "${CMAKE_MATCH_2}000" 0 3 frac)
+    math(EXPR ms "${CMAKE_MATCH_1} * 1000 + 1${frac} - 1000")
+  else()
+    math(EXPR ms "${seconds} * 1000")
+  endif()
+  set(${out} ${ms} PARENT_SCOPE)
+endfunction()
+file(READ ${dir}/durations.json timing)
+string(JSON nd LENGTH "${timing}" durations_s)
+math(EXPR last "${nd} - 1")
+set(sum 0)
+foreach(i RANGE ${last})
+  string(JSON key MEMBER "${timing}" durations_s ${i})
+  string(JSON s GET "${timing}" durations_s "${key}")
+  to_ms(${s} ms)
+  set(ms_${key} ${ms})
+  math(EXPR sum "${sum} + ${ms}")
+endforeach()
+set(seen "")
+set(slowest 0)
+set(loads "")
+foreach(k 1 2 3 4)
+  execute_process(COMMAND ${CRAZYSIM} check scenarios/ --shard ${k}/4 --durations ${dir}/durations.json
+                          --list WORKING_DIRECTORY ${SRC} RESULT_VARIABLE rc OUTPUT_VARIABLE out
+                          ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "shard ${k}/4 --durations --list: exit ${rc}\n${out}${err}")
+  endif()
+  string(REGEX MATCHALL "scenarios/[^ \n]+\\.scn" runs "${out}")
+  list(REMOVE_DUPLICATES runs)
+  set(load 0)
+  foreach(f ${runs})
+    string(REGEX REPLACE "^scenarios/" "" key "${f}")
+    list(FIND seen "${key}" at)
+    if(NOT at EQUAL -1)
+      message(FATAL_ERROR "${key} is on two balanced shards")
+    endif()
+    list(APPEND seen ${key})
+    math(EXPR load "${load} + ${ms_${key}}")
+  endforeach()
+  list(APPEND loads ${load})
+  if(load GREATER slowest)
+    set(slowest ${load})
+  endif()
+endforeach()
+list(LENGTH seen covered)
+if(NOT covered EQUAL nd)
+  message(FATAL_ERROR "the balanced shards cover ${covered} files of ${nd}")
+endif()
+# slowest <= 1.3 * mean  <=>  40 * slowest <= 13 * sum (mean = sum / 4)
+math(EXPR lhs "40 * ${slowest}")
+math(EXPR rhs "13 * ${sum}")
+math(EXPR permille "4000 * ${slowest} / ${sum}")
+if(lhs GREATER rhs)
+  message(FATAL_ERROR "balanced shards: the slowest holds ${slowest} ms, ${permille}/1000 of "
+                      "the mean (loads ${loads} ms)")
+endif()
+message(STATUS "suite: ${n} runs pass; 3 shards merged give the same report; 4 balanced "
+               "shards: slowest ${permille}/1000 of the mean (loads ${loads} ms)")

@@ -2,8 +2,8 @@
 """Validates JSON documents against a JSON Schema (draft 2020-12), stdlib only.
 
 It implements the subset docs/report-schema.json uses: type (a name or a list), const,
-enum, minimum, pattern, properties, required, additionalProperties (a boolean), items (one
-schema), anyOf, $ref to "#/$defs/NAME", and the annotations $schema, $id, title,
+enum, minimum, pattern, properties, required, additionalProperties (a boolean or a schema), items
+(one schema), anyOf, $ref to "#/$defs/NAME", and the annotations $schema, $id, title,
 description. Any other keyword in the schema is an error here, so that the schema cannot
 grow past what is checked. When the `jsonschema` package is importable (Debian's
 python3-jsonschema), each document is validated by it too.
@@ -44,8 +44,9 @@ def check_schema(schema, where="#"):
         check_schema(schema["items"], f"{where}/items")
     for i, sub in enumerate(schema.get("anyOf", [])):
         check_schema(sub, f"{where}/anyOf/{i}")
-    if "additionalProperties" in schema and not isinstance(schema["additionalProperties"], bool):
-        raise ValueError(f"{where}: additionalProperties must be true or false here")
+    extra = schema.get("additionalProperties", True)
+    if not isinstance(extra, bool):
+        check_schema(extra, f"{where}/additionalProperties")
 
 
 def validate(value, schema, root, path, errors):
@@ -82,10 +83,13 @@ def validate(value, schema, root, path, errors):
             if key not in value:
                 errors.append(f"{path}: missing \"{key}\"")
         for key, v in value.items():
+            extra = schema.get("additionalProperties", True)
             if key in props:
                 validate(v, props[key], root, f"{path}.{key}", errors)
-            elif schema.get("additionalProperties", True) is False:
+            elif extra is False:
                 errors.append(f"{path}: \"{key}\" is not in the schema")
+            elif isinstance(extra, dict):
+                validate(v, extra, root, f"{path}.{key}", errors)
     if isinstance(value, list) and "items" in schema:
         for i, v in enumerate(value):
             validate(v, schema["items"], root, f"{path}[{i}]", errors)
