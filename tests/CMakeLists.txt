@@ -1,5 +1,10 @@
 # tests/<layer>/... mirrors the source tree; one GoogleTest binary per layer.
 include(GoogleTest)
+# `crazysim check` shards itself when a CI engine's variables are set (runtime/cli/ci_shard.h):
+# the tests run without them, whatever CI runs the tests (the documentation's commands,
+# tests/docs/markdown.cpp, unset them in their shell: gtest_discover_tests splits a list).
+set(CRAZYSIM_NO_CI_SHARD
+  "CI_NODE_INDEX=unset:;CI_NODE_TOTAL=unset:;TEST_SHARD_INDEX=unset:;TEST_TOTAL_SHARDS=unset:;TEST_SHARD_STATUS_FILE=unset:;JOB_COMPLETION_INDEX=unset:;CRAZYSIM_SHARD_TOTAL=unset:;SLURM_ARRAY_TASK_ID=unset:;SLURM_ARRAY_TASK_COUNT=unset:;SLURM_ARRAY_TASK_MIN=unset:;SLURM_ARRAY_TASK_STEP=unset:")
 foreach(layer firmware dsl runtime)
   file(GLOB_RECURSE ${layer}_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*_test.cpp)
   list(FILTER ${layer}_TESTS EXCLUDE REGEX "/firmware/differential/")  # their own binary, below
@@ -77,6 +82,7 @@ foreach(t ${CLI_TESTS})
   add_test(NAME cli.${name}
     COMMAND ${CMAKE_COMMAND} -DCRAZYSIM=$<TARGET_FILE:crazysim> -DSRC=${PROJECT_SOURCE_DIR}
             -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR} -P ${t})
+  set_tests_properties(cli.${name} PROPERTIES ENVIRONMENT_MODIFICATION "${CRAZYSIM_NO_CI_SHARD}")
 endforeach()
 
 # Without the vendored crazyflie-firmware release its part of the test says SKIP.

@@ -10,7 +10,9 @@
 // all the same, with the runs that finished, marked incomplete (runtime/cli/interruption.h).
 // Report paths are checked before anything flies; "-" writes that report to stdout, and
 // the human text then goes to stderr.
+#include <fcntl.h>
 #include <fmt/format.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -31,6 +33,7 @@
 
 #include "dsl/frontend.h"
 #include "runtime/apps/fleet_apps.h"
+#include "runtime/cli/ci_shard.h"
 #include "runtime/cli/commands.h"
 #include "runtime/cli/interruption.h"
 #include "runtime/cli/last_failed.h"
@@ -250,18 +253,76 @@ bool write_report(const std::string& path, const std::string& text) {
   return false;
 }
 
+// The shard: --shard K/N; --shard auto (or auto/N) from a CI engine's variables, which are
+// also the default without --shard (runtime/cli/ci_shard.h). `note` says where an automatic
+// one came from. False (after saying why) when the shard cannot be known.
+bool choose_shard(const std::string& option, Shard& shard, std::string& note) {
+  const bool automatic = option == "auto" || option.rfind("auto/", 0) == 0;
+  if (!option.empty() && !automatic) {
+    auto parsed = parse_shard(option);
+    if (!parsed) {
+      std::fprintf(stderr,
+                   "crazysim check: --shard wants K/N with 1 <= K <= N, auto or auto/N, not "
+                   "'%s'\n",
+                   option.c_str());
+      return false;
+    }
+    shard = *parsed;
+    return true;
+  }
+  std::optional<int> total;
+  if (option.rfind("auto/", 0) == 0) {
+    auto n = parse_shard("1/" + option.substr(5));
+    if (!n) {
+      std::fprintf(stderr, "crazysim check: --shard auto/N wants N >= 1, not '%s'\n",
+                   option.c_str());
+      return false;
+    }
+    total = n->count;
+  }
+  std::string error;
+  std::optional<CiShard> ci = ci_shard(process_environment(), total, &error);
+  if (!ci && error.empty()) {
+    if (!automatic) return true;  // no CI engine's variables: the whole suite
+    std::fprintf(stderr,
+                 "crazysim check: --shard %s: no CI engine's shard variables (GitLab's "
+                 "CI_NODE_INDEX/CI_NODE_TOTAL, Bazel's TEST_SHARD_INDEX/TEST_TOTAL_SHARDS, "
+                 "Kubernetes' JOB_COMPLETION_INDEX, Slurm's SLURM_ARRAY_TASK_ID/"
+                 "SLURM_ARRAY_TASK_COUNT)\n",
+                 option.c_str());
+    return false;
+  }
+  if (!ci && !automatic && error.rfind("Kubernetes: JOB_COMPLETION_INDEX gives no total", 0) == 0) {
+    // An Indexed Job's pods may run anything: without a total this is no shard of a suite.
+    std::fprintf(stderr, "crazysim check: not sharding: %s\n", error.c_str());
+    return true;
+  }
+  if (!ci) {
+    std::fprintf(stderr, "crazysim check: %s%s\n", automatic ? "--shard auto: " : "",
+                 error.c_str());
+    return false;
+  }
+  shard = ci->shard;
+  note = "shard " + std::to_string(shard.index) + "/" + std::to_string(shard.count) + " from " +
+         ci->engine + " (" + ci->variables + ")";
+  if (!ci->status_file.empty()) {
+    // Bazel's acknowledgement that the test shards: the file exists, freshly modified.
+    std::FILE* f = std::fopen(ci->status_file.c_str(), "a");
+    if (!f || std::fclose(f) != 0) {
+      std::fprintf(stderr, "crazysim check: cannot touch TEST_SHARD_STATUS_FILE %s\n",
+                   ci->status_file.c_str());
+      return false;
+    }
+    utimensat(AT_FDCWD, ci->status_file.c_str(), nullptr, 0);
+  }
+  return true;
+}
+
 int check(const CheckArgs& args) {
   const auto started = std::chrono::steady_clock::now();
   Shard shard;
-  if (!args.shard.empty()) {
-    auto parsed = parse_shard(args.shard);
-    if (!parsed) {
-      std::fprintf(stderr, "crazysim check: --shard wants K/N with 1 <= K <= N, not '%s'\n",
-                   args.shard.c_str());
-      return 2;
-    }
-    shard = *parsed;
-  }
+  std::string shard_note;  // an automatic shard: where it came from
+  if (!choose_shard(args.shard, shard, shard_note)) return 2;
   // Before anything flies: a report that cannot be written fails now, not after the suite.
   const bool write_durations = !args.durations.empty() && shard.count <= 1;
   const std::vector<ReportPath> reports = {{"--json", args.json_path},
@@ -272,6 +333,7 @@ int check(const CheckArgs& args) {
   for (const auto& p : problems) std::fprintf(stderr, "crazysim check: %s\n", p.c_str());
   if (!problems.empty()) return 2;
   std::FILE* const out = human_stream(reports);  // stdout, unless a report goes there
+  if (!shard_note.empty()) std::fprintf(out, "crazysim check: %s\n", shard_note.c_str());
 
   Selection selection;
   if (!args.keyword.empty()) {
@@ -537,6 +599,7 @@ int check(const CheckArgs& args) {
   outcome.other_error = !inputs_ok || !written;  // the summary must not say PASS then exit 2
   outcome.allow_empty = args.allow_empty;
   outcome.interrupted_by = manifest.interrupted_by;
+  outcome.shard_note = shard_note;
   outcome.not_flown = static_cast<int>(manifest.not_flown.size());
   rt::report::SuiteTimes times;
   times.sim_s = sim_s;
@@ -563,7 +626,9 @@ void add_check_command(CLI::App& app, Runner& run) {
   cmd->add_option("--timeout", args->timeout_s,
                   "Wall-time limit per run, s (a run past it is an error; default: none)")
       ->check(positive_number());
-  cmd->add_option("--shard", args->shard, "Run only shard K of N (K/N), stable under reordering");
+  cmd->add_option("--shard", args->shard,
+                  "Run only shard K of N (K/N), stable under reordering; auto (or auto/N): from "
+                  "GitLab, Bazel, Kubernetes or Slurm variables, the default when they are set");
   cmd->add_option("--variant", args->variant,
                   "Run only the variant of this name (e.g. latency=20ms)");
   cmd->add_option("--seed", args->seed, "Override every run's seed");

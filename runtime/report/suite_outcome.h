@@ -23,6 +23,8 @@ struct SuiteOutcome {
   // A signal stopped the suite (the command exits 128 + its number, see check_command.cpp).
   std::string interrupted_by;  // "SIGINT", "SIGTERM"; "" when it ran to the end
   int not_flown = 0;           // runs it did not fly
+  // A shard a CI engine's variables chose: "shard 2/4 from GitLab (CI_NODE_INDEX=2 ...)".
+  std::string shard_note;
   // pytest's code for "no tests ran": a suite that judged nothing somewhere is not a pass.
   static constexpr int kExitEmpty = 5;
   int exit_code() const {

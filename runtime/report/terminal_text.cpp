@@ -141,6 +141,7 @@ std::string summary_line(const SuiteOutcome& o, const SuiteTimes& times,
     stats = fmt::format("; {} over seeds: {} pass, {} fail", o.stat_pass + o.stat_fail, o.stat_pass,
                         o.stat_fail);
   if (o.other_error) stats += "; errors above";
+  if (!o.shard_note.empty()) stats += "; " + o.shard_note;
   if (!o.interrupted_by.empty())
     stats += fmt::format("; {} not flown (stopped by {})", o.not_flown, o.interrupted_by);
   const std::string empty = o.empty > 0 ? fmt::format(", {} empty", o.empty) : "";

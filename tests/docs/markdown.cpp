@@ -94,8 +94,14 @@ std::string scratch_dir(const std::string& name) {
 }
 
 CommandResult run_in(const std::string& dir, const std::string& command, int previous_exit) {
-  std::string script = "cd " + shell_quote(dir) + " && export PATH=" + shell_quote(dir + "/.bin") +
-                       ":\"$PATH\" && (exit " + std::to_string(previous_exit) + "); " + command;
+  // A CI engine's shard variables would shard every `crazysim check` (runtime/cli/ci_shard.h).
+  std::string script =
+      "unset CI_NODE_INDEX CI_NODE_TOTAL TEST_SHARD_INDEX TEST_TOTAL_SHARDS "
+      "TEST_SHARD_STATUS_FILE JOB_COMPLETION_INDEX CRAZYSIM_SHARD_TOTAL "
+      "SLURM_ARRAY_TASK_ID SLURM_ARRAY_TASK_COUNT SLURM_ARRAY_TASK_MIN "
+      "SLURM_ARRAY_TASK_STEP; cd " +
+      shell_quote(dir) + " && export PATH=" + shell_quote(dir + "/.bin") + ":\"$PATH\" && (exit " +
+      std::to_string(previous_exit) + "); " + command;
   std::string full = "bash -c " + shell_quote(script) + " 2>&1";
   CommandResult r;
   FILE* p = popen(full.c_str(), "r");
