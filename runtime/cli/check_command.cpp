@@ -352,8 +352,9 @@ int check(const CheckArgs& args) {
       std::fprintf(stderr, "crazysim check: %s\n", error.c_str());
       return 2;
     }
-    selection.text +=
-        (selection.text.empty() ? "" : " ") + std::string("--last-failed ") + args.last_failed;
+    // By its content, not its path: the same on every runner, whatever its checkout.
+    selection.text += (selection.text.empty() ? "" : " ") + std::string("--last-failed ") +
+                      content_hash(args.last_failed);
     if (selection.last_failed->size() == 0)
       std::fprintf(out, "--last-failed %s: every run passed, nothing to fly again\n",
                    args.last_failed.c_str());

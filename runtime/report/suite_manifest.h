@@ -24,7 +24,8 @@ struct SuiteManifest {
   // timing file's times (that file's hash); merge wants the same in every shard.
   std::string split;
   // Which runs of the inputs the command line kept besides the shard ("" for all):
-  // "--variant V", "-k 'EXPR'", "--last-failed FILE"; merge wants the same in every shard.
+  // "--variant V", "-k 'EXPR'", "--last-failed fnv1a64:..." (that report's content hash);
+  // merge wants the same in every shard.
   std::string selection;
   // A signal stopped the suite: the report holds only the runs that finished.
   bool incomplete = false;
