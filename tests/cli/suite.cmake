@@ -1,9 +1,10 @@
 # The regression suite: `crazysim check scenarios/` must pass (exit 0) with every run's line,
 # the deliberately unsafe plan as xfail, and JSON, JUnit and HTML reports written.
 # Then the same suite in 3 shards, merged, must give the same JSON as the single run
-# (timing aside). The first run writes a timing file (--durations): 4 shards balanced by it
+# (timing aside). The first run writes a timing file (--durations): 3 shards balanced by it
 # must each hold a share of the suite's time within 1.3x of the mean, and cover every file
-# exactly once. Run by CTest with -DCRAZYSIM, -DSRC, -DOUT_DIR.
+# exactly once. (Not 4: paper/tilted_circle_16.scn is one run of 25-35 % of the suite's
+# time, so no split into 4 gets its shard under 1.0-1.4x of the mean, depending on the load.) Run by CTest with -DCRAZYSIM, -DSRC, -DOUT_DIR.
 set(dir ${OUT_DIR}/suite)
 file(REMOVE_RECURSE ${dir})
 file(MAKE_DIRECTORY ${dir})
@@ -146,12 +147,12 @@ endforeach()
 set(seen "")
 set(slowest 0)
 set(loads "")
-foreach(k 1 2 3 4)
-  execute_process(COMMAND ${CRAZYSIM} check scenarios/ --shard ${k}/4 --durations ${dir}/durations.json
+foreach(k 1 2 3)
+  execute_process(COMMAND ${CRAZYSIM} check scenarios/ --shard ${k}/3 --durations ${dir}/durations.json
                           --list WORKING_DIRECTORY ${SRC} RESULT_VARIABLE rc OUTPUT_VARIABLE out
                           ERROR_VARIABLE err)
   if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "shard ${k}/4 --durations --list: exit ${rc}\n${out}${err}")
+    message(FATAL_ERROR "shard ${k}/3 --durations --list: exit ${rc}\n${out}${err}")
   endif()
   string(REGEX MATCHALL "scenarios/[^ \n]+\\.scn" runs "${out}")
   list(REMOVE_DUPLICATES runs)
@@ -174,13 +175,13 @@ list(LENGTH seen covered)
 if(NOT covered EQUAL nd)
   message(FATAL_ERROR "the balanced shards cover ${covered} files of ${nd}")
 endif()
-# slowest <= 1.3 * mean  <=>  40 * slowest <= 13 * sum (mean = sum / 4)
-math(EXPR lhs "40 * ${slowest}")
+# slowest <= 1.3 * mean  <=>  30 * slowest <= 13 * sum (mean = sum / 3)
+math(EXPR lhs "30 * ${slowest}")
 math(EXPR rhs "13 * ${sum}")
-math(EXPR permille "4000 * ${slowest} / ${sum}")
+math(EXPR permille "3000 * ${slowest} / ${sum}")
 if(lhs GREATER rhs)
   message(FATAL_ERROR "balanced shards: the slowest holds ${slowest} ms, ${permille}/1000 of "
                       "the mean (loads ${loads} ms)")
 endif()
-message(STATUS "suite: ${n} runs pass; 3 shards merged give the same report; 4 balanced "
+message(STATUS "suite: ${n} runs pass; 3 shards merged give the same report; 3 balanced "
                "shards: slowest ${permille}/1000 of the mean (loads ${loads} ms)")
