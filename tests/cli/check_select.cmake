@@ -75,6 +75,16 @@ if(NOT OUT MATCHES "every run passed, nothing to fly again" OR NOT OUT MATCHES "
 endif()
 crazysim(2 check suite --last-failed ${dir}/missing.json)
 
+# A statistical expectation that failed over its seeds: every seed of its group again.
+file(COPY ${SRC}/tests/cli/data/seed_statistics.scn DESTINATION ${dir})
+crazysim(1 check seed_statistics.scn -j 2 --json ${dir}/seeds.json)
+crazysim(0 check seed_statistics.scn --list --last-failed ${dir}/seeds.json)
+string(REGEX MATCHALL "\\[gust=1.5m/s,seed=[0-9]+\\]" again "${OUT}")
+list(LENGTH again n)
+if(NOT n EQUAL 10 OR OUT MATCHES "gust=0.5m/s")
+  message(FATAL_ERROR "--last-failed of a failed seed group flies ${n} runs:\n${OUT}")
+endif()
+
 # merge: the shards must have chosen the same runs.
 crazysim(0 check suite --shard 1/2 -k pass --json ${dir}/s1.json)
 crazysim(1 check suite --shard 2/2 -k sweep --json ${dir}/s2.json)
