@@ -78,8 +78,9 @@ struct CheckArgs {
 struct Selection {
   std::optional<RunFilter> keyword;
   std::optional<LastFailed> last_failed;
-  // What a report says about it ("" for every run): "-k 'x' --last-failed a.json".
+  // What a report says about it ("" for every run): "-k 'x' --last-failed fnv1a64:...".
   std::string text;
+  std::size_t kept = 0;  // runs of the whole suite (every shard) -k kept
 };
 
 // One run of the suite: a scenario to fly, or a file that did not load.
@@ -169,8 +170,10 @@ bool collect_jobs(const CheckArgs& args, const Shard& shard, const std::optional
     auto selected = [&](const std::string& variant, const std::string& title) {
       bool keep = true;
       if (selection.last_failed) keep = selection.last_failed->wants(file, variant);
-      if (keep && selection.keyword)
+      if (keep && selection.keyword) {
         keep = selection.keyword->matches(RunNames{{file, key, variant, title}});
+        selection.kept += keep;
+      }
       return keep;
     };
     if (!loaded.ok()) {
@@ -382,6 +385,12 @@ int check(const CheckArgs& args) {
   std::vector<std::string> shard_keys, hashes;
   bool inputs_ok =
       collect_jobs(args, shard, timing, selection, out, jobs, syntax, shard_keys, hashes);
+  if (selection.keyword && selection.kept == 0 && inputs_ok) {
+    // A -k that matches nothing is a typo more often than a choice: as pytest, exit 5.
+    std::fprintf(stderr, "crazysim check: -k '%s' matches no run of the suite%s\n",
+                 args.keyword.c_str(), args.allow_empty ? "" : " (exit 5 unless --allow-empty)");
+    if (!args.allow_empty) return rt::report::SuiteOutcome::kExitEmpty;
+  }
   if (args.list) {
     // The runs it would fly, one a line, in the order it would fly them; nothing flies.
     bool loaded = true;  // a file with errors would make check exit 2: so does its list
