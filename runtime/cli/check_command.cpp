@@ -585,7 +585,7 @@ int check(const CheckArgs& args) {
   if (!args.junit_path.empty())
     written &= write_report(args.junit_path, rt::report::junit_report(results, &manifest));
   if (!args.report_path.empty())
-    written &= write_report(args.report_path, rt::report::html_report(results));
+    written &= write_report(args.report_path, rt::report::html_report(results, {}, &manifest));
   if (write_durations && signo == 0) written &= write_report(args.durations, durations_json(took));
   if (!args.artifacts_dir.empty()) {
     std::error_code ec;

@@ -584,7 +584,8 @@ std::string run_section(const RunResult& r, const HtmlLimits& lim, std::size_t i
 
 }  // namespace
 
-std::string html_report(const std::vector<RunResult>& runs, const HtmlLimits& limits) {
+std::string html_report(const std::vector<RunResult>& runs, const HtmlLimits& limits,
+                        const SuiteManifest* suite) {
   auto order = report_order(runs);
   int counts[5] = {0, 0, 0, 0, 0};
   for (const auto& r : runs) ++counts[static_cast<int>(r.verdict)];
@@ -611,6 +612,17 @@ std::string html_report(const std::vector<RunResult>& runs, const HtmlLimits& li
               ? fmt::format(", {} empty (nothing judged)", counts[static_cast<int>(Verdict::Empty)])
               : std::string(),
           stats_counts);
+  if (suite && suite->incomplete) {
+    std::string list;
+    for (const auto& r : suite->not_flown)
+      list += (list.empty() ? "" : ", ") +
+              escape_xml(r.variant.empty() ? r.file : r.file + " [" + r.variant + "]");
+    s += fmt::format(
+        "<p id=\"incomplete\" style=\"border:2px solid #b00;padding:.5em;color:#b00\">"
+        "<strong>Incomplete</strong>: stopped by {}; {} run{} not flown: {}</p>\n",
+        escape_xml(suite->interrupted_by), suite->not_flown.size(),
+        suite->not_flown.size() == 1 ? "" : "s", list);
+  }
   s += "<table class=\"summary\"><tr><th>verdict</th><th>run</th><th>expectations</th><th>wall "
        "time</th></tr>\n";
   for (std::size_t k = 0; k < order.size(); ++k) {

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "runtime/report/suite_manifest.h"
 #include "runtime/sim/run_result.h"
 
 namespace crazysim::rt::report {
@@ -25,7 +26,9 @@ struct HtmlLimits {
   std::size_t max_events_listed = 100;
 };
 
-// The whole HTML document, runs in report order.
-std::string html_report(const std::vector<RunResult>& runs, const HtmlLimits& limits = {});
+// The whole HTML document, runs in report order; with an incomplete manifest (a signal
+// stopped the suite), a banner at the top says so and lists the runs not flown.
+std::string html_report(const std::vector<RunResult>& runs, const HtmlLimits& limits = {},
+                        const SuiteManifest* suite = nullptr);
 
 }  // namespace crazysim::rt::report

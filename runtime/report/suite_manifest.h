@@ -1,6 +1,7 @@
-// What a report covers of its suite (the JSON report's "suite" and "incomplete", the JUnit
-// report's incomplete testsuite): shard K of N, the suite's whole input list, and whether a
-// signal stopped it before every run was flown.
+// What a report covers of its suite (the JSON report's "suite" and "incomplete", the HTML
+// report's banner, the JUnit report's incomplete testsuite): shard K of N, the suite's whole
+// input list with content hashes, how it was split and chosen, and whether a signal stopped
+// it before every run was flown.
 #pragma once
 
 #include <cstdint>

@@ -26,7 +26,7 @@ foreach(case "INT;130" "TERM;143")
   # --preserve-status: timeout exits with crazysim's code, not its own 124.
   execute_process(COMMAND ${TIMEOUT} --preserve-status -s ${sig} 3 ${CRAZYSIM} check
                           ${dir}/long.scn -j 1 --shard 1/1 --json ${dir}/${sig}.json
-                          --junit ${dir}/${sig}.xml
+                          --junit ${dir}/${sig}.xml --report ${dir}/${sig}.html
                   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 120)
   if(NOT rc EQUAL code)
     message(FATAL_ERROR "SIG${sig}: exit ${rc}, expected ${code}\n${out}${err}")
@@ -57,6 +57,10 @@ foreach(case "INT;130" "TERM;143")
                   RESULT_VARIABLE rc OUTPUT_VARIABLE out)
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "SIG${sig}: the incomplete report is not valid against the schema:\n${out}")
+  endif()
+  file(READ ${dir}/${sig}.html html)
+  if(NOT html MATCHES "<strong>Incomplete</strong>: stopped by SIG${sig}; ${not_flown} runs? not flown")
+    message(FATAL_ERROR "SIG${sig}: the HTML report does not say it is incomplete")
   endif()
   execute_process(COMMAND ${CRAZYSIM} merge ${dir}/${sig}.json --json ${dir}/merged.json
                   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
