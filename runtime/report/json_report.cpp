@@ -378,7 +378,24 @@ std::string json_report(const std::vector<RunResult>& runs, const SuiteManifest*
     Json m;
     m["shard"] = std::to_string(suite->shard_index) + "/" + std::to_string(suite->shard_count);
     m["inputs"] = suite->inputs;
+    if (!suite->hashes.empty()) {
+      Json h = Json::object();
+      for (std::size_t i = 0; i < suite->inputs.size() && i < suite->hashes.size(); ++i)
+        h[suite->inputs[i]] = suite->hashes[i];
+      m["hashes"] = std::move(h);
+    }
+    if (!suite->split.empty()) m["split"] = suite->split;
+    if (!suite->selection.empty()) m["selection"] = suite->selection;
     root["suite"] = std::move(m);
+    root["incomplete"] = suite->incomplete;
+    if (suite->incomplete) {
+      Json i;
+      i["signal"] = suite->interrupted_by;
+      i["not_flown"] = Json::array();
+      for (const auto& r : suite->not_flown)
+        i["not_flown"].push_back({{"file", r.file}, {"variant", r.variant}, {"seed", r.seed}});
+      root["interrupted"] = std::move(i);
+    }
   }
   root["scenarios"] = Json::array();
   for (std::size_t i : report_order(runs)) root["scenarios"].push_back(run_json(runs[i]));
@@ -444,10 +461,57 @@ ParsedJsonReport parse_json_report(const std::string& text) {
         if (!i.is_string()) ok = false;
         if (ok) suite.inputs.push_back(i.get<std::string>());
       }
+      if (ok && m.contains("hashes")) {
+        ok = m["hashes"].is_object();
+        for (const auto& key : suite.inputs) {
+          if (!ok) break;
+          ok = m["hashes"].contains(key) && m["hashes"][key].is_string();
+          if (ok) suite.hashes.push_back(m["hashes"][key].get<std::string>());
+        }
+        ok = ok && m["hashes"].size() == suite.inputs.size();
+      }
+      if (ok && m.contains("split")) {
+        ok = m["split"].is_string();
+        if (ok) suite.split = m["split"].get<std::string>();
+      }
+      if (m.contains("selection")) {
+        ok = ok && m["selection"].is_string();
+        if (ok) suite.selection = m["selection"].get<std::string>();
+      }
     }
     if (!ok) {
-      out.error = "report: \"suite\" is not {\"shard\": \"K/N\", \"inputs\": [...]}";
+      out.error =
+          "report: \"suite\" is not {\"shard\": \"K/N\", \"inputs\": [...], \"hashes\": {input: "
+          "hash}}";
       return out;
+    }
+    // Absent in reports written before it: complete.
+    if (root.contains("incomplete")) {
+      if (!root["incomplete"].is_boolean()) {
+        out.error = "report: \"incomplete\" is not true or false";
+        return out;
+      }
+      suite.incomplete = root["incomplete"].get<bool>();
+    }
+    if (suite.incomplete) {
+      Reader r;
+      const Json* i = r.field(root, "interrupted", "report");
+      if (i) {
+        suite.interrupted_by = r.str(*i, "signal", "report.interrupted");
+        const Json& runs = r.array(*i, "not_flown", "report.interrupted");
+        for (std::size_t k = 0; k < runs.size(); ++k) {
+          const std::string w = "report.interrupted.not_flown[" + std::to_string(k) + "]";
+          SuiteManifest::Run run;
+          run.file = r.str(runs[k], "file", w);
+          run.variant = r.str(runs[k], "variant", w);
+          run.seed = r.count(runs[k], "seed", w);
+          suite.not_flown.push_back(std::move(run));
+        }
+      }
+      if (!r.error.empty()) {
+        out.error = r.error;
+        return out;
+      }
     }
     out.suite = std::move(suite);
   }

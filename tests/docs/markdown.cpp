@@ -94,8 +94,14 @@ std::string scratch_dir(const std::string& name) {
 }
 
 CommandResult run_in(const std::string& dir, const std::string& command, int previous_exit) {
-  std::string script = "cd " + shell_quote(dir) + " && export PATH=" + shell_quote(dir + "/.bin") +
-                       ":\"$PATH\" && (exit " + std::to_string(previous_exit) + "); " + command;
+  // A CI engine's shard variables would shard every `crazysim check` (runtime/cli/ci_shard.h).
+  std::string script =
+      "unset CI_NODE_INDEX CI_NODE_TOTAL TEST_SHARD_INDEX TEST_TOTAL_SHARDS "
+      "TEST_SHARD_STATUS_FILE JOB_COMPLETION_INDEX CRAZYSIM_SHARD_TOTAL "
+      "SLURM_ARRAY_TASK_ID SLURM_ARRAY_TASK_COUNT SLURM_ARRAY_TASK_MIN "
+      "SLURM_ARRAY_TASK_STEP; cd " +
+      shell_quote(dir) + " && export PATH=" + shell_quote(dir + "/.bin") + ":\"$PATH\" && (exit " +
+      std::to_string(previous_exit) + "); " + command;
   std::string full = "bash -c " + shell_quote(script) + " 2>&1";
   CommandResult r;
   FILE* p = popen(full.c_str(), "r");
@@ -113,7 +119,9 @@ namespace {
 std::string without_wall_clock(const std::string& line) {
   static const std::regex simulated_in("simulated in [0-9.]+ s");
   static const std::regex real_time("[0-9.]+x real time");
+  static const std::regex of_runs("\\([0-9.]+ s of runs\\)");
   std::string s = std::regex_replace(line, simulated_in, "simulated in # s");
+  s = std::regex_replace(s, of_runs, "(# s of runs)");
   s = std::regex_replace(s, real_time, "#x real time");
   while (!s.empty() && (s.back() == ' ' || s.back() == '\r')) s.pop_back();
   return s;
