@@ -75,6 +75,10 @@ dsl::Diagnostic located(const dsl::Scenario& s, const dsl::Command& c, std::stri
 
 }  // namespace
 
+const char* const kParamValueHelp =
+    "a client cannot write it either (cflib refuses it); `crazysim firmware params` lists "
+    "every param with its type";
+
 std::string param_value_problem(const fw::Drone& cf, const std::string& name, double value) {
   const fw::Registry& reg = cf.registry();
   const int id = reg.find_param(name);
@@ -97,10 +101,7 @@ Timeline::Timeline(const dsl::Scenario& scenario,
         fw::CrtpPacket pkt;
         if (std::string why = param_value_problem(*firmware.at(d), p->name, p->value);
             !why.empty()) {
-          unsupported_.push_back(located(scenario, c, why,
-                                         "a client cannot write it either (cflib refuses it); "
-                                         "`crazysim firmware params` lists every param with its "
-                                         "type"));
+          unsupported_.push_back(located(scenario, c, why, kParamValueHelp));
           break;
         }
         if (!param_write(*firmware.at(d), p->name, p->value, pkt)) {

@@ -27,6 +27,8 @@ std::string unwritable_param_help(const fw::Drone& cf, const std::string& name,
 // integer param, outside its type's range), as "`stabilizer.controller` is a uint8_t
 // param: 300 does not fit ..."; empty when it can, or when the drone has no such param.
 std::string param_value_problem(const fw::Drone& cf, const std::string& name, double value);
+// The help beside that problem.
+extern const char* const kParamValueHelp;
 
 // A fault on the physics (motor, battery or kill) that is due, for drone `drone`.
 struct DueFault {

@@ -139,9 +139,7 @@ void write_block_params(const dsl::Scenario& s,
       diag.where = p.where;
       if (std::string why = param_value_problem(cf, p.name, p.value); !why.empty()) {
         diag.message = why;
-        diag.help =
-            "a client cannot write it either (cflib refuses it); `crazysim firmware params` "
-            "lists every param with its type";
+        diag.help = kParamValueHelp;
         diagnostics.push_back(std::move(diag));
         continue;
       }
