@@ -107,6 +107,7 @@ class Evaluator final : public BlockRunner {
 
   std::vector<Scenario> run();
   void exec_block(const ast::Block& block, Context ctx) override;
+  const Diagnostics& diagnostics() const { return diag_; }
 
  private:
   Scenario run_variant(const std::vector<Scopes::Binding>& bindings, const std::string& variant);
@@ -147,8 +148,14 @@ class Evaluator final : public BlockRunner {
 };
 
 std::vector<Scenario> evaluate(const ParsedFile& file, Reporter& reporter,
-                               const ImportLoader& loader, const Limits& limits) {
-  return Evaluator(file, reporter, loader, limits).run();
+                               const ImportLoader& loader, const Limits& limits, Work* work) {
+  Evaluator evaluator(file, reporter, loader, limits);
+  std::vector<Scenario> out = evaluator.run();
+  if (work) {
+    work->eval_steps = evaluator.diagnostics().steps();
+    work->eval_depth = evaluator.diagnostics().max_depth();
+  }
+  return out;
 }
 
 std::vector<Scenario> Evaluator::run() {

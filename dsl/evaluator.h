@@ -33,8 +33,10 @@ using ImportLoader = std::function<const ParsedFile*(const std::string& path,
                                                      const SourceFile& from, SourceRange where)>;
 
 // Evaluates `file` into its variants (one when there is no sweep). Errors go to reporter;
-// when there are any, the returned scenarios must not be used.
+// when there are any, the returned scenarios must not be used. `work`, when given, gets
+// the steps and the depth the evaluation took.
 std::vector<Scenario> evaluate(const ParsedFile& file, Reporter& reporter,
-                               const ImportLoader& loader, const Limits& limits = Limits{});
+                               const ImportLoader& loader, const Limits& limits = Limits{},
+                               Work* work = nullptr);
 
 }  // namespace crazysim::dsl

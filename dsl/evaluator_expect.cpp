@@ -758,9 +758,51 @@ std::shared_ptr<Formula> ExpectEvaluator::group(const ast::Expr& g, Context& ctx
   return op;
 }
 
+namespace {
+
+// `a and b and c`, `a or b or c`: the chains of a formula (`implies` and `until` do not chain).
+bool is_formula_chain_link(const ast::Expr& e) {
+  return e.kind == ast::Expr::Kind::Binary && e.op == Tok::Ident &&
+         (e.text == "and" || e.text == "or");
+}
+
+}  // namespace
+
+// A chain of `and`s is folded in a loop from its innermost link out, as ExprEvaluator::eval
+// folds `1 + 1 + ...`: the recursion follows the nesting of the formula, not its length.
 std::shared_ptr<Formula> ExpectEvaluator::formula(const ast::Expr& e, Context& ctx) {
+  Diagnostics::Depth depth(diag_);
+  if (!depth.ok(e.where)) return nullptr;
+  std::vector<const ast::Expr*> links;  // outermost first
+  const ast::Expr* n = &e;
+  std::shared_ptr<Formula> f;
+  while (true) {
+    if (!diag_.step(n->where)) break;
+    if (!is_formula_chain_link(*n)) {
+      f = formula_leaf(*n, ctx);
+      break;
+    }
+    links.push_back(n);
+    n = n->items[0].get();
+  }
+  for (auto link = links.rbegin(); link != links.rend(); ++link) {
+    const ast::Expr& l = **link;
+    auto b = formula(*l.items[1], ctx);
+    if (!f || !b) {
+      f = nullptr;
+      continue;
+    }
+    auto both = std::make_shared<Formula>();
+    both->where = l.where;
+    both->kind = l.text == "and" ? Formula::Kind::And : Formula::Kind::Or;
+    both->children = {f, b};
+    f = both;
+  }
+  return f;
+}
+
+std::shared_ptr<Formula> ExpectEvaluator::formula_leaf(const ast::Expr& e, Context& ctx) {
   using K = ast::Expr::Kind;
-  if (!diag_.step(e.where)) return nullptr;
   if (e.kind == K::Paren) return formula(*e.items[0], ctx);
   if (e.kind == K::Group) return group(e, ctx, false);
   if (e.kind == K::Quantifier) return quantified(e, ctx);
@@ -784,12 +826,10 @@ std::shared_ptr<Formula> ExpectEvaluator::formula(const ast::Expr& e, Context& c
       f->children = {a, b};
       return f;
     }
-    auto a = formula(*e.items[0], ctx);
+    auto a = formula(*e.items[0], ctx);  // implies (and, or: formula() folds them)
     auto b = formula(*e.items[1], ctx);
     if (!a || !b) return nullptr;
-    f->kind = e.text == "and"  ? Formula::Kind::And
-              : e.text == "or" ? Formula::Kind::Or
-                               : Formula::Kind::Implies;
+    f->kind = Formula::Kind::Implies;
     f->children = {a, b};
     return f;
   }

@@ -57,6 +57,7 @@ class ExpectEvaluator {
     diag_.error(where, message, help);
   }
   std::shared_ptr<Formula> formula(const ast::Expr& e, Context& ctx);
+  std::shared_ptr<Formula> formula_leaf(const ast::Expr& e, Context& ctx);  // not and, or
   std::shared_ptr<Formula> group(const ast::Expr& g, Context& ctx, bool top);
   std::shared_ptr<Formula> quantified(const ast::Expr& e, Context& ctx);
   std::shared_ptr<Formula> comparison(const ast::Expr& e, Context& ctx);

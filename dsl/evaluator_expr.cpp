@@ -40,9 +40,48 @@ std::vector<std::string> ExprEvaluator::known_names() const {
   return names;
 }
 
-Value ExprEvaluator::eval(const ast::Expr& e) {
+namespace {
+
+// A link of a left-leaning chain: its left operand (items[0]) is evaluated first.
+bool is_chain_link(const ast::Expr& e) {
   using K = ast::Expr::Kind;
-  if (!diag_.step(e.where)) return Value::invalid(e.where);
+  return e.kind == K::Binary || e.kind == K::Index || e.kind == K::Member;
+}
+
+}  // namespace
+
+// `1 + 1 + ... + 1`, `cf[1].position.x`: a chain is a tree as deep as the chain is long.
+// Its left spine is walked in a loop and folded from the innermost link out, so the
+// recursion (each a Depth) follows the nesting of the expression, never its length.
+Value ExprEvaluator::eval(const ast::Expr& e) {
+  Diagnostics::Depth depth(diag_);
+  if (!depth.ok(e.where)) return Value::invalid(e.where);
+  std::vector<const ast::Expr*> links;  // outermost first
+  const ast::Expr* n = &e;
+  Value v;
+  while (true) {
+    if (!diag_.step(n->where)) {
+      v = Value::invalid(n->where);
+      break;
+    }
+    if (!is_chain_link(*n)) {
+      v = eval_leaf(*n);
+      break;
+    }
+    links.push_back(n);
+    n = n->items[0].get();
+  }
+  for (auto link = links.rbegin(); link != links.rend(); ++link) {
+    const ast::Expr& l = **link;
+    v = l.kind == ast::Expr::Kind::Binary  ? eval_binary(l, std::move(v))
+        : l.kind == ast::Expr::Kind::Index ? eval_index(l, std::move(v))
+                                           : eval_member(l, std::move(v));
+  }
+  return v;
+}
+
+Value ExprEvaluator::eval_leaf(const ast::Expr& e) {
+  using K = ast::Expr::Kind;
   Value v;
   switch (e.kind) {
     case K::Number:
@@ -98,7 +137,9 @@ Value ExprEvaluator::eval(const ast::Expr& e) {
     case K::Unary:
       return eval_unary(e);
     case K::Binary:
-      return eval_binary(e);
+    case K::Index:
+    case K::Member:
+      break;  // chain links: eval() folds them
     case K::Range: {
       Value lo = eval(*e.items[0]);
       Value hi = eval(*e.items[1]);
@@ -139,10 +180,6 @@ Value ExprEvaluator::eval(const ast::Expr& e) {
     }
     case K::Call:
       return eval_call(e);
-    case K::Index:
-      return eval_index(e);
-    case K::Member:
-      return eval_member(e);
     case K::From: {
       Value t = eval(*e.items[0]);
       Value p = eval(*e.items[1]);
@@ -324,11 +361,10 @@ Value ExprEvaluator::eval_unary(const ast::Expr& e) {
   return x;
 }
 
-Value ExprEvaluator::eval_binary(const ast::Expr& e) {
-  const ast::Expr& le = *e.items[0];
+Value ExprEvaluator::eval_binary(const ast::Expr& e, Value a) {
   const ast::Expr& re = *e.items[1];
   if (e.op == Tok::Ident) {  // and, or, implies
-    Value a = eval(le), b = eval(re);
+    Value b = eval(re);
     if (!a.ok() || !b.ok()) return Value::invalid(e.where);
     for (const Value* x : {&a, &b}) {
       if (x->kind != Value::Kind::Bool) {
@@ -342,7 +378,7 @@ Value ExprEvaluator::eval_binary(const ast::Expr& e) {
                               : (!a.boolean || b.boolean);
     return Value::boolean_value(r, e.where);
   }
-  Value a = eval(le), b = eval(re);
+  Value b = eval(re);
   if (!a.ok() || !b.ok()) return Value::invalid(e.where);
   Value r;
   r.where = e.where;
@@ -822,8 +858,7 @@ Value ExprEvaluator::eval_call(const ast::Expr& e) {
   return obj;
 }
 
-Value ExprEvaluator::eval_index(const ast::Expr& e) {
-  Value base = eval(*e.items[0]);
+Value ExprEvaluator::eval_index(const ast::Expr& e, Value base) {
   Value index = eval(*e.items[1]);
   if (!base.ok() || !index.ok()) return Value::invalid(e.where);
   auto pick = [&](const std::vector<int>* drones_list, const std::vector<Value>* values,
@@ -883,8 +918,7 @@ Value ExprEvaluator::eval_index(const ast::Expr& e) {
   return Value::invalid(e.where);
 }
 
-Value ExprEvaluator::eval_member(const ast::Expr& e) {
-  Value base = eval(*e.items[0]);
+Value ExprEvaluator::eval_member(const ast::Expr& e, Value base) {
   if (!base.ok()) return Value::invalid(e.where);
   if (base.kind == Value::Kind::Drones) {
     if (e.text == "position") {

@@ -47,12 +47,15 @@ class ExprEvaluator {
   void error(SourceRange where, const std::string& message, const std::string& help = "") {
     diag_.error(where, message, help);
   }
+  // Every kind but the chain links, which eval() folds with the three below; each of them
+  // takes the value of its left operand (items[0]), already evaluated.
+  Value eval_leaf(const ast::Expr& e);
   Value eval_name(const ast::Expr& e);
   Value eval_unary(const ast::Expr& e);
-  Value eval_binary(const ast::Expr& e);
   Value eval_call(const ast::Expr& e);
-  Value eval_index(const ast::Expr& e);
-  Value eval_member(const ast::Expr& e);
+  Value eval_binary(const ast::Expr& e, Value left);
+  Value eval_index(const ast::Expr& e, Value base);
+  Value eval_member(const ast::Expr& e, Value base);
   Value apply_unit(Value v, const ast::Unit& u, SourceRange where);
   std::vector<std::string> known_names() const;
 

@@ -46,6 +46,21 @@ bool Diagnostics::step(SourceRange where) {
   return true;
 }
 
+bool Diagnostics::within_depth(SourceRange where) {
+  if (depth_ > max_depth_) max_depth_ = depth_;
+  if (too_deep_) return false;
+  if (depth_ > limits_.max_eval_depth) {
+    too_deep_ = true;
+    muted_ = false;  // as the end of the steps, always reported
+    error(where,
+          "nesting too deep to evaluate (more than " + std::to_string(limits_.max_eval_depth) +
+              " levels)",
+          "split the expression with `let`");
+    return false;
+  }
+  return true;
+}
+
 const Value* Scopes::lookup(const std::string& name) const {
   for (auto scope = scopes_.rbegin(); scope != scopes_.rend(); ++scope)
     if (const Binding* b = scope->find(name)) return &b->value;

@@ -39,8 +39,27 @@ class Diagnostics {
   // Counts an evaluation step; false once over the limit (which is reported once).
   bool step(SourceRange where);
   // True once evaluation should stop: out of steps, or too many errors.
-  bool stopped() const { return out_of_steps_ || reporter_.full(); }
+  bool stopped() const { return out_of_steps_ || too_deep_ || reporter_.full(); }
   bool out_of_steps() const { return out_of_steps_; }
+
+  // The recursion budget of the evaluator (Limits::max_eval_depth), taken before each
+  // recursive step into a subexpression or a subformula: `ok()` is false once over it (then
+  // reported once, and evaluation stops). Chains do not recurse (ExprEvaluator::eval), so
+  // the depth follows the nesting the parser bounds, never the length of an expression.
+  class Depth {
+   public:
+    explicit Depth(Diagnostics& d) : d_(d) { ++d_.depth_; }
+    ~Depth() { --d_.depth_; }
+    Depth(const Depth&) = delete;
+    Depth& operator=(const Depth&) = delete;
+    bool ok(SourceRange where) { return d_.within_depth(where); }
+
+   private:
+    Diagnostics& d_;
+  };
+  // The deepest the evaluator has recursed so far (tests count work with it).
+  int max_depth() const { return max_depth_; }
+  long steps() const { return steps_; }
 
   // The file of the statement being evaluated (the main file or an imported one).
   const SourceFile& file() const { return *file_; }
@@ -72,8 +91,13 @@ class Diagnostics {
   Reporter& reporter_;
   Limits limits_;
   const SourceFile* file_ = nullptr;
+  bool within_depth(SourceRange where);
+
   long steps_ = 0;  // over all variants
   bool out_of_steps_ = false;
+  int depth_ = 0;      // of the recursion under way (Depth)
+  int max_depth_ = 0;  // the deepest so far
+  bool too_deep_ = false;
   bool muted_ = false;
   long muted_errors_ = 0;
   int variant_index_ = 0;     // of the variant being evaluated

@@ -43,10 +43,12 @@ std::optional<std::string> read_file(const std::string& path, std::string& why) 
 }
 
 std::unique_ptr<ParsedFile> parse_text(std::string text, const std::string& name,
-                                       Reporter& reporter) {
+                                       Reporter& reporter, Work& work) {
   auto parsed = std::make_unique<ParsedFile>();
+  work.bytes += text.size();
   parsed->source = std::make_unique<SourceFile>(name, std::move(text));
   parsed->tokens = lex(*parsed->source, reporter);
+  work.tokens += parsed->tokens.size();
   parsed->syntax = parse(*parsed->source, parsed->tokens, reporter);
   return parsed;
 }
@@ -73,7 +75,8 @@ LoadResult load_scenario_text(std::string_view text, const std::string& file) {
 LoadResult load_scenario_text(std::string_view text, const std::string& file,
                               const Limits& limits) {
   Reporter reporter;
-  std::unique_ptr<ParsedFile> main = parse_text(std::string(text), file, reporter);
+  Work work;
+  std::unique_ptr<ParsedFile> main = parse_text(std::string(text), file, reporter, work);
   // Imported files are parsed once, however often the variants evaluate them.
   std::map<std::string, std::unique_ptr<ParsedFile>> imports;
   std::map<std::string, bool> failed;
@@ -92,13 +95,15 @@ LoadResult load_scenario_text(std::string_view text, const std::string& file,
                      "the path is relative to the importing file");
       return nullptr;
     }
-    auto parsed = parse_text(std::move(*content), full, reporter);
+    auto parsed = parse_text(std::move(*content), full, reporter, work);
     const ParsedFile* raw = parsed.get();
     imports[full] = std::move(parsed);
     return raw;
   };
-  std::vector<Scenario> variants = evaluate(*main, reporter, loader, limits);
-  return finish(reporter, std::move(variants));
+  std::vector<Scenario> variants = evaluate(*main, reporter, loader, limits, &work);
+  LoadResult result = finish(reporter, std::move(variants));
+  result.work = work;
+  return result;
 }
 
 LoadResult load_scenario_file(const std::string& path) {

@@ -15,6 +15,7 @@ namespace crazysim::dsl {
 struct LoadResult {
   std::vector<Scenario> variants;  // empty when there are errors
   std::vector<Diagnostic> diagnostics;
+  Work work;        // what the load took (dsl/limits.h)
   bool ok() const;  // no error-severity diagnostic
 };
 

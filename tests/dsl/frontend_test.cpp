@@ -3,7 +3,6 @@
 
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <fstream>
 #include <random>
 #include <string>
@@ -162,16 +161,20 @@ TEST(Frontend, LoadsAFileFromDisk) {
   EXPECT_EQ(r.variants.at(0).file, path);
 }
 
-// Hostile input: each must give errors, never a crash, a stack overflow or a hang.
+// Hostile input: each must give errors, never a crash, a stack overflow or a hang. The
+// work is bounded by counts (a token per byte at most, the step and depth budgets), not by
+// a clock, so a loaded machine or a sanitizer build cannot fail it.
 void expect_rejected(const std::string& text, const char* what) {
-  auto start = std::chrono::steady_clock::now();
   LoadResult r = load_scenario_text(text, "bad.scn");
-  double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const Limits limits;
   EXPECT_FALSE(r.ok()) << what;
   EXPECT_TRUE(r.variants.empty()) << what;
   EXPECT_FALSE(r.diagnostics.empty()) << what;
   EXPECT_LE(r.diagnostics.size(), 51u) << what;
-  EXPECT_LT(seconds, 5.0) << what;
+  EXPECT_GE(r.work.bytes, text.size()) << what;
+  EXPECT_LE(r.work.tokens, r.work.bytes + 2) << what;
+  EXPECT_LE(r.work.eval_steps, limits.max_eval_steps + 1) << what;
+  EXPECT_LE(r.work.eval_depth, limits.max_eval_depth + 1) << what;
   for (const auto& d : r.diagnostics) EXPECT_FALSE(format_diagnostic(d).empty());
 }
 
@@ -236,6 +239,61 @@ TEST(Frontend, ALongButBoundedChainIsFine) {
   for (int i = 0; i < 999; ++i) sum += " + 1";
   LoadResult r = load_scenario_text(std::string(kShow) + sum + "\n", "ok.scn");
   EXPECT_TRUE(r.ok()) << all_text(r);
+}
+
+// A chain is folded in a loop: evaluating one as long as the parser takes recurses no
+// deeper than a single link, so a depth budget of 8 is plenty for each of them.
+TEST(Frontend, ChainsAreEvaluatedWithoutRecursion) {
+  auto repeat = [](const std::string& s, int n) {
+    std::string out;
+    for (int i = 0; i < n; ++i) out += s;
+    return out;
+  };
+  Limits tight;
+  tight.max_eval_depth = 8;
+  for (const std::string& line :
+       {"let n = 0" + repeat(" + 1", 999), "let n = 2" + repeat(" * 1", 999),
+        "let n = 1" + repeat(" - 1 + 1", 499), "let b = true" + repeat(" and true", 999),
+        "let b = false" + repeat(" or false", 999),
+        "let x = [[[(1, 2, 3)]]]" + repeat("[1]", 3) + ".x" + repeat(" + 0", 990),
+        "expect altitude(cf1) <= 2 m" + repeat(" and altitude(cf1) <= 2 m", 999),
+        "expect landed(cf1)" + repeat(" or landed(cf1)", 999)}) {
+    LoadResult r = load_scenario_text(std::string(kShow) + line + "\n", "chain.scn", tight);
+    EXPECT_TRUE(r.ok()) << line.substr(0, 40) << "...: " << all_text(r);
+    EXPECT_LE(r.work.eval_depth, 8) << line.substr(0, 40);
+  }
+}
+
+// The deepest expression the parser accepts: every level of precedence in turn (each a
+// right operand, which recurses) until the nesting limit; the evaluator's depth budget
+// holds it, and a smaller budget is a located error with a hint, not a stack overflow.
+TEST(Frontend, TheDeepestAcceptedNestingIsWithinTheDepthBudget) {
+  std::string e = "1";
+  int levels = 0;
+  for (;; ++levels) {
+    std::string deeper = "false or true and 1 < 1 .. 1 + 1 * -(" + e + ")";
+    LoadResult r = load_scenario_text(std::string(kShow) + "let x = " + deeper + "\n", "d.scn");
+    bool nesting = all_text(r).find("nesting too deep (more than") != std::string::npos;
+    if (nesting) break;
+    e = deeper;
+  }
+  EXPECT_GE(levels, 45);
+  LoadResult r = load_scenario_text(std::string(kShow) + "let x = " + e + "\n", "d.scn");
+  EXPECT_EQ(all_text(r).find("too deep"), std::string::npos) << all_text(r);
+  EXPECT_GT(r.work.eval_depth, 8 * levels);
+  EXPECT_LE(r.work.eval_depth, Limits{}.max_eval_depth);
+
+  Limits small;
+  small.max_eval_depth = 100;
+  r = load_scenario_text(std::string(kShow) + "let x = " + e + "\n", "d.scn", small);
+  EXPECT_FALSE(r.ok());
+  ASSERT_EQ(r.diagnostics.size(), 1u) << all_text(r);
+  EXPECT_NE(format_diagnostic(r.diagnostics[0])
+                .find("error: nesting too deep to evaluate (more than 100 levels)\n"),
+            std::string::npos)
+      << all_text(r);
+  EXPECT_NE(all_text(r).find("help: split the expression with `let`"), std::string::npos);
+  EXPECT_EQ(r.work.eval_depth, 101);
 }
 
 TEST(Frontend, WithstandsRandomGarbage) {
