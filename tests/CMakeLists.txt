@@ -111,17 +111,14 @@ set(CRAZYSIM_VENDOR_DIR "${PROJECT_SOURCE_DIR}/../shared/vendor" CACHE PATH
     "Directory holding the vendored cflib (cflib/ and cflib-shim/) for the client tests")
 find_program(CRAZYSIM_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(CRAZYSIM_PYTHON3)
-  set(port 28850)
   file(GLOB CFLIB_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cflib/*.py)
   list(FILTER CFLIB_TESTS EXCLUDE REGEX "cflib_harness\\.py$")
   foreach(t ${CFLIB_TESTS})
     get_filename_component(name ${t} NAME_WE)
     add_test(NAME cflib.${name}
       COMMAND ${CRAZYSIM_PYTHON3} ${t} --crazysim $<TARGET_FILE:crazysim>
-              --vendor ${CRAZYSIM_VENDOR_DIR} --out ${CMAKE_CURRENT_BINARY_DIR}/cflib/${name}
-              --port ${port})
+              --vendor ${CRAZYSIM_VENDOR_DIR} --out ${CMAKE_CURRENT_BINARY_DIR}/cflib/${name})
     set_tests_properties(cflib.${name} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
-    math(EXPR port "${port} + 10")
   endforeach()
 endif()
 

@@ -5,6 +5,7 @@
 
 #include "runtime/cli/commands.h"
 #include "runtime/cli/validators.h"
+#include "runtime/serve/realtime_pacer.h"
 #include "runtime/serve/serve_session.h"
 
 namespace crazysim::cli {
@@ -15,13 +16,15 @@ void add_serve_command(CLI::App& app, Runner& run) {
   const CLI::Validator positive = positive_number();
   auto options = std::make_shared<rt::ServeOptions>();
   cmd->add_option("FILE", options->file, "Scenario file")->required();
-  cmd->add_option("--speed", options->speed, "Simulated seconds per wall second (default 1)")
-      ->check(positive);
+  cmd->add_option("--speed", options->speed,
+                  "Simulated seconds per wall second, from 0.001 to 10000 (default 1)")
+      ->check(number_between(rt::kMinSpeed, rt::kMaxSpeed));
   cmd->add_flag("--timeline", options->timeline,
                 "Also play the scenario's timeline (default: only external clients fly)");
   cmd->add_option("--base-port", options->base_port,
-                  "UDP port of the first drone; drone k listens on base + k (default 19850)")
-      ->check(CLI::Range(1, 65535));
+                  "UDP port of the first drone; drone k listens on base + k (default 19850; "
+                  "0: free ports the kernel picks, printed with the ready line)")
+      ->check(CLI::Range(0, 65535));
   cmd->add_option("--bind", options->bind, "Address to bind (default 127.0.0.1)");
   cmd->add_option("-j,--threads", options->threads, "Worker threads (default 1)")->check(positive);
   cmd->callback([&run, options] { run = [options] { return rt::serve(*options); }; });

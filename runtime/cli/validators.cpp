@@ -1,6 +1,7 @@
 #include "runtime/cli/validators.h"
 
 #include <cmath>
+#include <cstdio>
 #include <exception>
 #include <string>
 
@@ -18,6 +19,26 @@ CLI::Validator positive_number() {
         return "must be a number above 0, got '" + text + "'";
       },
       "POSITIVE");
+}
+
+CLI::Validator number_between(double lo, double hi) {
+  auto text_of = [](double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", v);
+    return std::string(buf);
+  };
+  const std::string range = "from " + text_of(lo) + " to " + text_of(hi);
+  return CLI::Validator(
+      [lo, hi, range](std::string& text) -> std::string {
+        try {
+          std::size_t used = 0;
+          const double v = std::stod(text, &used);
+          if (used == text.size() && std::isfinite(v) && v >= lo && v <= hi) return "";
+        } catch (const std::exception&) {
+        }
+        return "must be a number " + range + ", got '" + text + "'";
+      },
+      "NUMBER");
 }
 
 }  // namespace crazysim::cli

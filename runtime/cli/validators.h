@@ -9,4 +9,7 @@ namespace crazysim::cli {
 // A finite number above 0: "must be a number above 0, got '0'".
 CLI::Validator positive_number();
 
+// A finite number in [lo, hi]: "must be a number from 0.001 to 10000, got '1e-300'".
+CLI::Validator number_between(double lo, double hi);
+
 }  // namespace crazysim::cli

@@ -1,11 +1,14 @@
 #include "runtime/serve/realtime_pacer.h"
 
 #include <algorithm>
+#include <cmath>
 #include <thread>
 
 namespace crazysim::rt {
 
-RealtimePacer::RealtimePacer(double speed) : speed_(speed > 0 ? speed : 1), start_(Clock::now()) {}
+RealtimePacer::RealtimePacer(double speed)
+    : speed_(std::isnan(speed) ? 1 : std::clamp(speed, kMinSpeed, kMaxSpeed)),
+      start_(Clock::now()) {}
 
 void RealtimePacer::wait_until(dsl::SimTime t) {
   if (!started_) {

@@ -9,8 +9,14 @@
 
 namespace crazysim::rt {
 
+// The speeds a pacer keeps: slower is a stopped clock, faster is flat out. Within them every
+// wall time it computes fits the clock (1e6 s, the longest scenario, at 0.001x is 31 years).
+constexpr double kMinSpeed = 0.001;
+constexpr double kMaxSpeed = 10000;
+
 class RealtimePacer {
  public:
+  // A speed outside kMinSpeed..kMaxSpeed is taken as the nearest bound (not a number: 1).
   explicit RealtimePacer(double speed);
   // Sleeps until the wall clock reaches simulated time `t`; returns at once when late.
   // The first call sets the clock: simulated time `t` is now.
@@ -19,6 +25,7 @@ class RealtimePacer {
   double real_time_factor(dsl::SimTime t) const;
   // How far behind the wall clock the simulation is at `t` (0 when on time), s.
   double lag_s(dsl::SimTime t) const;
+  double speed() const { return speed_; }  // as kept
 
  private:
   using Clock = std::chrono::steady_clock;

@@ -111,6 +111,11 @@ int serve(const ServeOptions& options) {
   };
   std::int64_t ticks = 0;
   run.after_tick = [&](dsl::SimTime now) {
+    if (ticks == 0) {
+      // Set up (apps built, firmware loaded) and flying: clients can start now.
+      std::printf("crazysim serve: ready (base port %d)\n", bridge->port(0));
+      std::fflush(stdout);
+    }
     // Checking the signal every 10 ms of simulated time is plenty.
     if (++ticks % 10 == 0 && signals.pending()) {
       interrupted = true;

@@ -10,7 +10,7 @@ namespace crazysim::rt {
 
 struct ServeOptions {
   std::string file;
-  double speed = 1;       // simulated seconds per wall second
+  double speed = 1;       // simulated seconds per wall second (kMinSpeed..kMaxSpeed)
   bool timeline = false;  // also play the scenario's timeline
   int base_port = 19850;  // drone k on base_port + k
   std::string bind = "127.0.0.1";

@@ -22,6 +22,36 @@ bool datagram_to_packet(const std::uint8_t* bytes, std::size_t n, fw::CrtpPacket
   return true;
 }
 
+namespace {
+
+// A non-blocking UDP socket bound to address:port (0: a port the kernel picks); -1 with
+// errno set when it cannot be.
+int bound_socket(const in_addr& address, int port) {
+  const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
+  if (fd < 0) return -1;
+  ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) | O_NONBLOCK);
+  sockaddr_in sa{};
+  sa.sin_family = AF_INET;
+  sa.sin_addr = address;
+  sa.sin_port = htons(static_cast<std::uint16_t>(port));
+  if (::bind(fd, reinterpret_cast<sockaddr*>(&sa), sizeof sa) != 0) {
+    const int e = errno;
+    ::close(fd);
+    errno = e;
+    return -1;
+  }
+  return fd;
+}
+
+int bound_port(int fd) {
+  sockaddr_in sa{};
+  socklen_t len = sizeof sa;
+  if (::getsockname(fd, reinterpret_cast<sockaddr*>(&sa), &len) != 0) return 0;
+  return ntohs(sa.sin_port);
+}
+
+}  // namespace
+
 struct UdpBridge::Impl {
   struct Socket {
     int fd = -1;
@@ -48,25 +78,44 @@ UdpBridge::UdpBridge(const std::string& bind_address, int base_port, int drones)
   in_addr address{};
   if (::inet_pton(AF_INET, bind_address.c_str(), &address) != 1)
     throw std::runtime_error("cannot bind to '" + bind_address + "': not an IPv4 address");
-  if (base_port <= 0 || base_port + drones - 1 > 65535)
+  if (base_port < 0 || drones < 1 || base_port + drones - 1 > 65535)
     throw std::runtime_error("ports " + std::to_string(base_port) + ".." +
                              std::to_string(base_port + drones - 1) + " are not valid UDP ports");
   impl.sockets.resize(drones);
-  for (int k = 0; k < drones; ++k) {
-    const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
-    if (fd < 0)
-      throw std::runtime_error(std::string("cannot open a UDP socket: ") + strerror(errno));
-    impl.sockets[k].fd = fd;
-    ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) | O_NONBLOCK);
-    sockaddr_in sa{};
-    sa.sin_family = AF_INET;
-    sa.sin_addr = address;
-    sa.sin_port = htons(static_cast<std::uint16_t>(base_port + k));
-    if (::bind(fd, reinterpret_cast<sockaddr*>(&sa), sizeof sa) != 0)
-      throw std::runtime_error("cannot bind udp://" + bind_address + ":" +
-                               std::to_string(base_port + k) + ": " + strerror(errno));
-    impl.pollfds.push_back(pollfd{fd, POLLIN, 0});
+  if (base_port == 0) {
+    // The kernel picks the first port; the next ones must be free too. The sockets are
+    // held from the first bind on, so no other process can take a port in between.
+    for (int attempt = 0; attempt < kMaxPortAttempts && impl.base_port == 0; ++attempt) {
+      const int first = bound_socket(address, 0);
+      if (first < 0) break;
+      std::vector<int> fds{first};
+      const int base = bound_port(first);
+      bool ok = base > 0 && base + drones - 1 <= 65535;
+      for (int k = 1; k < drones && ok; ++k) {
+        const int fd = bound_socket(address, base + k);
+        ok = fd >= 0;
+        if (ok) fds.push_back(fd);
+      }
+      if (!ok) {
+        for (int fd : fds) ::close(fd);
+        continue;
+      }
+      impl.base_port = base;
+      for (int k = 0; k < drones; ++k) impl.sockets[k].fd = fds[k];
+    }
+    if (impl.base_port == 0)
+      throw std::runtime_error("cannot find " + std::to_string(drones) +
+                               " consecutive free UDP ports on " + bind_address);
+  } else {
+    for (int k = 0; k < drones; ++k) {
+      const int fd = bound_socket(address, base_port + k);
+      if (fd < 0)
+        throw std::runtime_error("cannot bind udp://" + bind_address + ":" +
+                                 std::to_string(base_port + k) + ": " + strerror(errno));
+      impl.sockets[k].fd = fd;
+    }
   }
+  for (const auto& s : impl.sockets) impl.pollfds.push_back(pollfd{s.fd, POLLIN, 0});
 }
 
 UdpBridge::~UdpBridge() = default;

@@ -25,8 +25,10 @@ struct BridgeCounters {
 class UdpBridge {
  public:
   // Binds `drones` sockets on bind_address:base_port + k. Throws std::runtime_error
-  // with a message naming the address and port when one cannot be bound.
+  // with a message naming the address and port when one cannot be bound. A base port of 0
+  // asks the kernel for one with `drones` free ports from it (port(0) says which).
   UdpBridge(const std::string& bind_address, int base_port, int drones);
+  static constexpr int kMaxPortAttempts = 100;
   ~UdpBridge();
   UdpBridge(const UdpBridge&) = delete;
   UdpBridge& operator=(const UdpBridge&) = delete;

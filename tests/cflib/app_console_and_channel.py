@@ -31,7 +31,7 @@ expect intact: not crashed([cf1, cf2])
 c = h.Checks()
 cflib.crtp.init_drivers()
 os.environ['CRAZYSIM_CACHE_DIR'] = os.path.join(args.out, 'app_cache')
-server = h.Server(args.crazysim, args.out, 'app_console_and_channel', SCENARIO, args.port)
+server = h.Server(args.crazysim, args.out, 'app_console_and_channel', SCENARIO)
 scf = None
 scf2 = None
 console = []

@@ -1,7 +1,7 @@
 """Shared harness for the tests that run the stock cflib against `crazysim serve`.
 
 Run by CTest (tests/CMakeLists.txt) as
-  python3 TEST.py --crazysim BIN --vendor DIR --out DIR --port P
+  python3 TEST.py --crazysim BIN --vendor DIR --out DIR
 Exit 0 pass, 1 fail, 77 skip (no vendored cflib or a Python module it needs is missing).
 Loopback only; every wait is bounded.
 """
@@ -22,7 +22,6 @@ def parse_args():
     ap.add_argument('--crazysim', required=True)
     ap.add_argument('--vendor', required=True)
     ap.add_argument('--out', required=True)
-    ap.add_argument('--port', type=int, required=True)
     return ap.parse_args()
 
 
@@ -42,9 +41,12 @@ def import_cflib(vendor):
 
 
 class Server:
-    """`crazysim serve` on a scenario written to the output directory; stopped by SIGINT."""
+    """`crazysim serve` on a scenario written to the output directory, on free ports it
+    takes itself (`--base-port 0`); ready once it says so. Stopped by SIGINT."""
 
-    def __init__(self, crazysim, out_dir, name, scenario, port, speed=1.0):
+    READY = 'crazysim serve: ready (base port '
+
+    def __init__(self, crazysim, out_dir, name, scenario, speed=1.0, ready_timeout_s=120):
         os.makedirs(out_dir, exist_ok=True)
         self.scn = os.path.join(out_dir, name + '.scn')
         with open(self.scn, 'w') as f:
@@ -52,10 +54,23 @@ class Server:
         self.log_path = os.path.join(out_dir, name + '.server.txt')
         self.log = open(self.log_path, 'w')
         self.proc = subprocess.Popen(
-            [crazysim, 'serve', self.scn, '--base-port', str(port), '--speed', str(speed)],
+            [crazysim, 'serve', self.scn, '--base-port', '0', '--speed', str(speed)],
             stdout=self.log, stderr=subprocess.STDOUT)
-        self.port = port
-        time.sleep(0.5)  # the sockets are bound before the first tick
+        self.port = 0
+        # The ready line comes after the sockets are bound and the first tick is flown; it
+        # names the base port. Bounded by the set-up (an app build, the firmware), not a guess.
+        end = time.time() + ready_timeout_s
+        while time.time() < end and self.proc.poll() is None:
+            text = self.output()
+            at = text.find(self.READY)
+            if at >= 0 and ')' in text[at:]:
+                self.port = int(text[at + len(self.READY):text.index(')', at)])
+                break
+            time.sleep(0.05)
+        if not self.port:
+            print('FAIL: the server did not get ready:\n' + self.output(), flush=True)
+            self.stop()
+            sys.exit(1)
 
     def uri(self, k):
         return f'udp://127.0.0.1:{self.port + k}'

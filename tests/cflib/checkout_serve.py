@@ -37,7 +37,7 @@ expect intact: not crashed(cf1)
 
 c = h.Checks()
 cflib.crtp.init_drivers()
-server = h.Server(args.crazysim, args.out, 'checkout_serve', SCENARIO, args.port)
+server = h.Server(args.crazysim, args.out, 'checkout_serve', SCENARIO)
 scf = None
 
 try:

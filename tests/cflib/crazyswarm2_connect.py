@@ -50,7 +50,7 @@ TYPE_INDEX = {'uint8_t': 0x08, 'uint16_t': 0x09, 'uint32_t': 0x0A, 'int8_t': 0x0
 
 c = h.Checks()
 cflib.crtp.init_drivers()
-server = h.Server(args.crazysim, args.out, 'crazyswarm2', SCENARIO, args.port)
+server = h.Server(args.crazysim, args.out, 'crazyswarm2', SCENARIO)
 cache = h.cache_dir(args.out)
 latest = [{} for _ in range(N)]
 counts = [{t: 0 for t in TOPICS} for _ in range(N)]

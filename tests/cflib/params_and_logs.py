@@ -23,7 +23,7 @@ expect intact: not crashed(cf)
 
 c = h.Checks()
 cflib.crtp.init_drivers()
-server = h.Server(args.crazysim, args.out, 'params_and_logs', SCENARIO, args.port)
+server = h.Server(args.crazysim, args.out, 'params_and_logs', SCENARIO)
 scf = None
 
 

@@ -28,7 +28,7 @@ expect intact: not crashed([cf1, cf2])
 
 c = h.Checks()
 cflib.crtp.init_drivers()
-server = h.Server(args.crazysim, args.out, 'stored_params', SCENARIO, args.port)
+server = h.Server(args.crazysim, args.out, 'stored_params', SCENARIO)
 links = []
 
 

@@ -10,10 +10,14 @@ function(expect_exit code)
   set(STDERR "${err}" PARENT_SCOPE)
 endfunction()
 
-expect_exit(2 serve scenarios/show.scn --speed 0)
-if(NOT STDERR MATCHES "--speed: must be a number above 0, got '0'" OR STDERR MATCHES "17976931")
-  message(FATAL_ERROR "serve --speed 0 printed:\n${STDERR}")
-endif()
+# A speed the pacer cannot keep (1e-300 overflowed its clock and ran flat out) is refused.
+foreach(speed 0 -1 1e-300 0.0009 10001 inf nan 1e999 fast)
+  expect_exit(2 serve scenarios/show.scn --speed ${speed})
+  if(NOT STDERR MATCHES "--speed: must be a number from 0.001 to 10000, got '${speed}'"
+     OR STDERR MATCHES "17976931")
+    message(FATAL_ERROR "serve --speed ${speed} printed:\n${STDERR}")
+  endif()
+endforeach()
 expect_exit(2 serve scenarios/show.scn -j 0)
 if(NOT STDERR MATCHES "--threads: must be a number above 0, got '0'")
   message(FATAL_ERROR "serve -j 0 printed:\n${STDERR}")

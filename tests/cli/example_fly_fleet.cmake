@@ -1,7 +1,7 @@
 # examples/fly_fleet.cpp against `crazysim serve`: four drones connect over UDP with the
 # C++ client, take off, fly a square and land; the example exits 0 only if every drone
-# did. The server stops at Ctrl-C (SIGINT) once the example is done. Ports below 32768
-# stay clear of the kernel-picked ports the serve tests use.
+# did. The server takes free ports (`--base-port 0`) and the example starts on its ready
+# line (tests/cli/data/with_server.sh); it stops at Ctrl-C (SIGINT) once the example is done.
 set(dir ${OUT_DIR}/example_fly_fleet)
 file(REMOVE_RECURSE ${dir})
 file(MAKE_DIRECTORY ${dir})
@@ -17,13 +17,9 @@ seed 1
 fleet cf = line(count: 4, spacing: 1 m)
 expect not crashed(all)
 ]=])
-set(port 27850)
 execute_process(
-  COMMAND sh -c "\"$0\" serve \"$1\" --base-port $2 > \"$3/server.txt\" 2>&1 & server=$!
-                 \"$4\" --drones 4 --base-port $2 > \"$3/client.txt\" 2>&1; rc=$?
-                 kill -INT $server; wait $server; echo \"server exit $?\" >> \"$3/server.txt\"
-                 exit $rc"
-          ${CRAZYSIM} ${dir}/fleet.scn ${port} ${dir} ${example}
+  COMMAND sh ${SRC}/tests/cli/data/with_server.sh ${CRAZYSIM} ${dir}/fleet.scn ${dir}
+          ${example} --drones 4
   RESULT_VARIABLE rc TIMEOUT 240)
 file(READ ${dir}/client.txt client)
 file(READ ${dir}/server.txt server)
@@ -36,7 +32,9 @@ foreach(part "connected to 4 drones" "4 of 4 drones took off and landed")
     message(FATAL_ERROR "the example's output lacks '${part}':\n${client}")
   endif()
 endforeach()
-foreach(part "udp://127.0.0.1:27853" "stopped by Ctrl-C" "server exit 0")
+string(REGEX MATCH "ready \\(base port ([0-9]+)\\)" m "${server}")
+math(EXPR last "${CMAKE_MATCH_1} + 3")
+foreach(part "udp://127.0.0.1:${last}" "stopped by Ctrl-C" "server exit 0")
   string(FIND "${server}" "${part}" at)
   if(at EQUAL -1)
     message(FATAL_ERROR "the server's output lacks '${part}':\n${server}")

@@ -2,7 +2,8 @@
 # two drones, one MPC each over UDP, a short circle (7 s; the rms error counts after the
 # first 5), then go_to and land. Checks that it connects, solves and tracks (a finite rms
 # error), and that the served scenario's expectations hold; accuracy is docs/paper.md's
-# business (a loaded machine delays the solves). The server stops at Ctrl-C (SIGINT) once
+# business (a loaded machine delays the solves). The server takes free ports and the example
+# starts on its ready line (tests/cli/data/with_server.sh); it stops at Ctrl-C (SIGINT) once
 # the example is done.
 set(dir ${OUT_DIR}/example_mpc_ground_station)
 file(REMOVE_RECURSE ${dir})
@@ -12,13 +13,9 @@ set(example ${bin}/examples/example_mpc_ground_station)
 if(NOT EXISTS ${example})
   message(FATAL_ERROR "${example} is not built (it is part of the default build)")
 endif()
-set(port 27870)
 execute_process(
-  COMMAND sh -c "\"$0\" serve \"$1\" --base-port $2 > \"$3/server.txt\" 2>&1 & server=$!
-                 \"$4\" --drones 2 --base-port $2 --seconds 7 > \"$3/client.txt\" 2>&1; rc=$?
-                 kill -INT $server; wait $server; echo \"server exit $?\" >> \"$3/server.txt\"
-                 exit $rc"
-          ${CRAZYSIM} ${SRC}/examples/mpc_ground_station.scn ${port} ${dir} ${example}
+  COMMAND sh ${SRC}/tests/cli/data/with_server.sh ${CRAZYSIM}
+          ${SRC}/examples/mpc_ground_station.scn ${dir} ${example} --drones 2 --seconds 7
   RESULT_VARIABLE rc TIMEOUT 240)
 file(READ ${dir}/client.txt client)
 file(READ ${dir}/server.txt server)
@@ -35,7 +32,9 @@ foreach(k 1 2)
     message(FATAL_ERROR "drone ${k}: only ${CMAKE_MATCH_1} solves in 7 s:\n${client}")
   endif()
 endforeach()
-foreach(part "udp://127.0.0.1:27871" "stopped by Ctrl-C" "server exit 0")
+string(REGEX MATCH "ready \\(base port ([0-9]+)\\)" m "${server}")
+math(EXPR last "${CMAKE_MATCH_1} + 1")
+foreach(part "udp://127.0.0.1:${last}" "stopped by Ctrl-C" "server exit 0")
   string(FIND "${server}" "${part}" at)
   if(at EQUAL -1)
     message(FATAL_ERROR "the server's output lacks '${part}':\n${server}")

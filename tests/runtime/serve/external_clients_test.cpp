@@ -6,7 +6,6 @@
 #include <thread>
 
 #include "runtime/client/udp_link.h"
-#include "tests/runtime/serve/free_ports.h"
 
 namespace crazysim::rt {
 namespace {
@@ -25,9 +24,8 @@ void run_ticks(ExternalClients& ext, Radio& radio, dsl::SimTime& now, Done done)
 }
 
 TEST(ExternalClients, ScanPollIsAnsweredOverTheRadio) {
-  const int base = testing::free_udp_base_port(2);
-  ASSERT_GT(base, 0);
-  UdpBridge bridge("127.0.0.1", base, 2);
+  UdpBridge bridge("127.0.0.1", 0, 2);
+  const int base = bridge.port(0);
   dsl::RadioProfile p;
   p.downlink.a_s = 2e-3;  // the answer takes the downlink's latency
   Radio radio({p}, {0, 0}, 1);
@@ -48,9 +46,8 @@ TEST(ExternalClients, ScanPollIsAnsweredOverTheRadio) {
 }
 
 TEST(ExternalClients, PacketsLostByTheRadioNeverReachTheDrone) {
-  const int base = testing::free_udp_base_port(1);
-  ASSERT_GT(base, 0);
-  UdpBridge bridge("127.0.0.1", base, 1);
+  UdpBridge bridge("127.0.0.1", 0, 1);
+  const int base = bridge.port(0);
   dsl::RadioProfile p;
   p.loss = 1.0;
   Radio radio({p}, {0}, 1);

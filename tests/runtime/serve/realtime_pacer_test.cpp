@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cmath>
+#include <limits>
 #include <thread>
 
 namespace crazysim::rt {
@@ -31,6 +33,22 @@ TEST(RealtimePacer, TheFirstWaitSetsTheClock) {
   pacer.wait_until(30000);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_GE(wall, 0.029);  // not rushed to make up for the set-up
+}
+
+// 1e-300x made the wall time of the first millisecond overflow the clock (undefined
+// behaviour: it ran flat out); `serve --speed` refuses such speeds, the pacer clamps them.
+TEST(RealtimePacer, KeepsItsSpeedInRange) {
+  EXPECT_EQ(RealtimePacer(1e-300).speed(), kMinSpeed);
+  EXPECT_EQ(RealtimePacer(0).speed(), kMinSpeed);
+  EXPECT_EQ(RealtimePacer(-2).speed(), kMinSpeed);
+  EXPECT_EQ(RealtimePacer(1e300).speed(), kMaxSpeed);
+  EXPECT_EQ(RealtimePacer(std::numeric_limits<double>::infinity()).speed(), kMaxSpeed);
+  EXPECT_EQ(RealtimePacer(std::nan("")).speed(), 1.0);
+  EXPECT_EQ(RealtimePacer(2.5).speed(), 2.5);
+  // The longest scenario at the slowest speed still fits the clock.
+  EXPECT_LT(1e6 / kMinSpeed,
+            static_cast<double>(std::chrono::steady_clock::duration::max().count()) *
+                std::chrono::steady_clock::period::num / std::chrono::steady_clock::period::den);
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 // Runs `crazysim serve` (the CRAZYSIM_BINARY) as a child process for integration tests:
-// writes the scenario to a temporary file, picks free ports, waits for the URIs the
-// server prints, and stops it with SIGINT as a user's Ctrl-C would.
+// writes the scenario to a temporary file, lets the server take free ports
+// (`--base-port 0`), waits for its ready line (which names the port), and stops it with
+// SIGINT as a user's Ctrl-C would.
 #pragma once
 
 #include <fcntl.h>
@@ -12,12 +13,11 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
 #include <vector>
-
-#include "tests/runtime/serve/free_ports.h"
 
 extern char** environ;
 
@@ -25,7 +25,7 @@ namespace crazysim::testing {
 
 class ServerProcess {
  public:
-  // Starts the server on `drones` free ports; `ok()` says whether it printed every URI.
+  // Starts the server on `drones` free ports; `ok()` says whether it said it is ready.
   ServerProcess(const std::string& scenario_text, int drones, std::vector<std::string> extra = {}) {
     dir_ = std::filesystem::temp_directory_path() /
            ("crazysim-serve-" + std::to_string(::getpid()) + "-" +
@@ -33,16 +33,10 @@ class ServerProcess {
     std::filesystem::create_directories(dir_);
     const std::string file = (dir_ / "served.scn").string();
     std::ofstream(file) << scenario_text;
-    // A port can be taken between the probe and the bind: try a few bases.
-    for (int attempt = 0; attempt < 5 && !ok_; ++attempt) {
-      stop();
-      base_port = free_udp_base_port(drones);
-      std::vector<std::string> args = {CRAZYSIM_BINARY, "serve", file, "--base-port",
-                                       std::to_string(base_port)};
-      args.insert(args.end(), extra.begin(), extra.end());
-      spawn(args);
-      ok_ = wait_for_uris(drones, 60000);
-    }
+    std::vector<std::string> args = {CRAZYSIM_BINARY, "serve", file, "--base-port", "0"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    spawn(args);
+    ok_ = wait_for_ready(drones, 120000);
   }
   ~ServerProcess() {
     stop();
@@ -123,12 +117,17 @@ class ServerProcess {
     }
   }
 
-  bool wait_for_uris(int drones, int timeout_ms) {
-    const std::string last = uri(drones - 1);
+  // "crazysim serve: ready (base port P)", after the URIs: set up, flying, and P is known.
+  bool wait_for_ready(int drones, int timeout_ms) {
+    const std::string ready = "crazysim serve: ready (base port ";
     const auto end = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeout_ms);
     while (std::chrono::steady_clock::now() < end) {
       read_some(50);
-      if (output_.find(last) != std::string::npos) return true;
+      const auto at = output_.find(ready);
+      if (at != std::string::npos && output_.find(')', at) != std::string::npos) {
+        base_port = std::atoi(output_.c_str() + at + ready.size());
+        return base_port > 0 && output_.find(uri(drones - 1)) != std::string::npos;
+      }
       if (!running()) return false;
     }
     return false;

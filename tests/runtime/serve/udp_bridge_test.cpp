@@ -7,7 +7,6 @@
 #include <thread>
 
 #include "runtime/client/udp_link.h"
-#include "tests/runtime/serve/free_ports.h"
 
 namespace crazysim::rt {
 namespace {
@@ -43,9 +42,8 @@ TEST(UdpBridge, DatagramsBecomePacketsOnlyWhenOneToThirtyOneBytes) {
 }
 
 TEST(UdpBridge, OnePortPerDroneAndRepliesToTheLatestSender) {
-  const int base = testing::free_udp_base_port(3);
-  ASSERT_GT(base, 0);
-  UdpBridge bridge("127.0.0.1", base, 3);
+  UdpBridge bridge("127.0.0.1", 0, 3);
+  const int base = bridge.port(0);
   EXPECT_EQ(bridge.uri(2), "udp://127.0.0.1:" + std::to_string(base + 2));
   client::UdpLink scan_socket("udp://127.0.0.1:" + std::to_string(base + 1));
   client::UdpLink connect_socket("udp://127.0.0.1:" + std::to_string(base + 1));
@@ -81,9 +79,8 @@ TEST(UdpBridge, OnePortPerDroneAndRepliesToTheLatestSender) {
 }
 
 TEST(UdpBridge, MalformedDatagramsAreCountedAndChangeNothing) {
-  const int base = testing::free_udp_base_port(1);
-  ASSERT_GT(base, 0);
-  UdpBridge bridge("127.0.0.1", base, 1);
+  UdpBridge bridge("127.0.0.1", 0, 1);
+  const int base = bridge.port(0);
   client::UdpLink good("udp://127.0.0.1:" + std::to_string(base));
   client::UdpLink bad("udp://127.0.0.1:" + std::to_string(base));
   good.send(fw::CrtpPacket::make(fw::CrtpPort::Link, 0, {1}));
@@ -103,9 +100,8 @@ TEST(UdpBridge, MalformedDatagramsAreCountedAndChangeNothing) {
 }
 
 TEST(UdpBridge, AFloodOnOnePortIsReadInBoundedBites) {
-  const int base = testing::free_udp_base_port(2);
-  ASSERT_GT(base, 0);
-  UdpBridge bridge("127.0.0.1", base, 2);
+  UdpBridge bridge("127.0.0.1", 0, 2);
+  const int base = bridge.port(0);
   client::UdpLink flood("udp://127.0.0.1:" + std::to_string(base));
   client::UdpLink calm("udp://127.0.0.1:" + std::to_string(base + 1));
   for (int i = 0; i < 200; ++i) flood.send(fw::CrtpPacket::make(fw::CrtpPort::Console, 0, {1}));
@@ -121,9 +117,8 @@ TEST(UdpBridge, AFloodOnOnePortIsReadInBoundedBites) {
 }
 
 TEST(UdpBridge, BusyPortIsAClearError) {
-  const int base = testing::free_udp_base_port(2);
-  ASSERT_GT(base, 0);
-  UdpBridge first("127.0.0.1", base, 2);
+  UdpBridge first("127.0.0.1", 0, 2);
+  const int base = first.port(0);
   try {
     UdpBridge second("127.0.0.1", base + 1, 2);
     FAIL() << "bound a busy port";
@@ -133,16 +128,35 @@ TEST(UdpBridge, BusyPortIsAClearError) {
   EXPECT_THROW(UdpBridge("not-an-address", base, 1), std::runtime_error);
 }
 
+// Base port 0: the kernel picks the first port and the bridge takes the next ones with it,
+// holding them all, so two bridges (two servers, parallel tests) never share one.
+TEST(UdpBridge, BasePortZeroTakesFreeConsecutivePorts) {
+  UdpBridge a("127.0.0.1", 0, 4);
+  UdpBridge b("127.0.0.1", 0, 4);
+  EXPECT_GT(a.port(0), 0);
+  EXPECT_GT(b.port(0), 0);
+  EXPECT_EQ(a.port(3), a.port(0) + 3);
+  EXPECT_TRUE(b.port(0) > a.port(3) || b.port(3) < a.port(0)) << a.port(0) << " " << b.port(0);
+  EXPECT_EQ(a.uri(1), "udp://127.0.0.1:" + std::to_string(a.port(0) + 1));
+  client::UdpLink link(a.uri(3));  // bound: a packet to the last port arrives
+  link.send(fw::CrtpPacket::make(fw::CrtpPort::Link, 0, {1}));
+  auto got = poll_for(a, 1);
+  ASSERT_EQ(got.size(), 1u);
+  EXPECT_EQ(got[0].drone, 3);
+  EXPECT_THROW(UdpBridge("127.0.0.1", 0, 0), std::runtime_error);
+  EXPECT_THROW(UdpBridge("127.0.0.1", 65535, 2), std::runtime_error);
+}
+
 TEST(UdpBridge, ScanFindsPortsThatAnswerAPoll) {
-  const int base = testing::free_udp_base_port(3);
-  ASSERT_GT(base, 0);
-  UdpBridge bridge("127.0.0.1", base, 2);  // base + 2 stays silent
+  UdpBridge bridge("127.0.0.1", 0, 3);  // drone 2 stays silent
+  const int base = bridge.port(0);
   std::thread server([&] {
     const auto end = std::chrono::steady_clock::now() + std::chrono::milliseconds(800);
     while (std::chrono::steady_clock::now() < end) {
       bridge.wait(5000);
       bridge.poll([&](int d, const fw::CrtpPacket& p) {
-        if (p.is_null()) bridge.send(d, fw::CrtpPacket::make(fw::CrtpPort::Link, 3, nullptr, 0));
+        if (p.is_null() && d < 2)
+          bridge.send(d, fw::CrtpPacket::make(fw::CrtpPort::Link, 3, nullptr, 0));
       });
     }
   });
