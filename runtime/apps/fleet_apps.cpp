@@ -58,15 +58,23 @@ FleetApps::FleetApps(const dsl::Scenario& s,
   }
 }
 
-std::vector<FleetApps::Stop> FleetApps::check() {
+std::vector<FleetApps::Stop> FleetApps::check(bool contain_faults) {
   std::vector<Stop> stops;
   stop_reported_.resize(apps_.size(), false);
   for (std::size_t i = 0; i < apps_.size(); ++i) {
     if (!apps_[i]) continue;
-    if (apps_[i]->failed()) throw AppFault(apps_[i]->error(), specs_[i]);
+    if (apps_[i]->failed() && !contain_faults) throw AppFault(apps_[i]->error(), specs_[i]);
+    if (apps_[i]->failed()) {
+      if (!stop_reported_[i]) {
+        stop_reported_[i] = true;
+        stops.push_back({static_cast<int>(i), "app_fault", apps_[i]->error(), true, specs_[i]});
+      }
+      continue;
+    }
     if (apps_[i]->stopped() && !stop_reported_[i]) {
       stop_reported_[i] = true;
-      stops.push_back({static_cast<int>(i), apps_[i]->stop_kind(), apps_[i]->stop_detail()});
+      stops.push_back(
+          {static_cast<int>(i), apps_[i]->stop_kind(), apps_[i]->stop_detail(), false, {}});
     }
   }
   return stops;

@@ -46,13 +46,17 @@ class FleetApps {
     if (i < static_cast<int>(apps_.size()) && apps_[i]) apps_[i]->run_tasks();
   }
   // Throws AppFault for the first drone (in order) whose app failed. Returns the drones
-  // whose app stopped itself since the last check (exit, abort, a failed allocation), in
-  // order: each is a flight event of that drone, not an end of the run.
+  // whose app stopped itself since the last check (exit, a failed allocation), in order:
+  // each is a flight event of that drone, not an end of the run. With `contain_faults`
+  // (serve) a failed app does not throw either: it is a Stop with `fault` set, kind
+  // "app_fault", the AppFault's text as detail, once.
   struct Stop {
     int drone = 0;
     std::string kind, detail;
+    bool fault = false;
+    dsl::AppSpec app;  // the drone's `app` line (set with `fault`)
   };
-  std::vector<Stop> check();
+  std::vector<Stop> check(bool contain_faults = false);
 
   DroneApp* app(int i) { return i < static_cast<int>(apps_.size()) ? apps_[i].get() : nullptr; }
 

@@ -105,6 +105,7 @@ int serve(const ServeOptions& options) {
   RunOptions run;
   run.threads = options.threads;
   run.play_timeline = options.timeline;
+  run.contain_app_faults = true;  // one drone's app does not take the others down
   run.before_tick = [&](dsl::SimTime now, Radio& radio) { external.inject(now, radio); };
   run.on_downlink = [&](dsl::SimTime, int drone, const fw::CrtpPacket& p) {
     external.deliver(drone, p);

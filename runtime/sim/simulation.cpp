@@ -45,6 +45,10 @@ struct Simulation::Impl {
   std::vector<dsl::Diagnostic> diagnostics;
   std::vector<std::unique_ptr<fw::Drone>> firmware;
   std::vector<char> stop_reported;  // per drone: its firmware's stop is an event already
+  // Per drone: its flight software is gone (an app fault under contain_app_faults): not
+  // ticked, deaf to the radio, silent; its motors are off for good.
+  std::vector<char> dead;
+  std::vector<dsl::Diagnostic> app_faults;  // those app faults, at their `app` lines
   std::vector<SensorSuite> sensors;
   std::vector<bool> perfect;  // per drone: perfect positioning (the true pose to the estimator)
   World world;
@@ -108,6 +112,7 @@ struct Simulation::Impl {
         mocap_groups(rt::mocap_groups(s, radio)),
         pool(std::max(1, std::min(o.threads, world.partition_count()))) {
     stop_reported.assign(firmware.size(), 0);
+    dead.assign(firmware.size(), 0);
     apps = apps::FleetApps(s, firmware, &diagnostics);
     write_block_params(
         s, firmware, [this](int i) { return apps.failed_to_load(i); }, diagnostics);
@@ -248,6 +253,7 @@ struct Simulation::Impl {
 
   void deliver_radio() {
     radio.deliver_uplink(now, [this](int d, const fw::CrtpPacket& p) {
+      if (dead[d]) return;
       // The nRF measures the signal strength of each packet it receives (radio.rssi).
       firmware[d]->set_link_rssi(link_rssi_minus_dbm(world.truth(d).position_m.norm()));
       firmware[d]->receive(p);
@@ -346,6 +352,10 @@ struct Simulation::Impl {
       fw::Drone& cf = *firmware[i];
       // Perfect positioning: the true pose goes to the estimator. Every other drone's
       // estimator sees only its sensors and the packets that reach it over the radio.
+      if (dead[i]) {
+        world.set_motor_pwm(i, {0, 0, 0, 0});
+        continue;  // its last observables stay as they were
+      }
       if (perfect[i]) cf.set_true_pose(perfect_pose(t));
       cf.tick(sense(i, t));
       apps.run_tasks(i);
@@ -365,12 +375,24 @@ struct Simulation::Impl {
   void run_firmware_and_physics() {
     world.begin_tick(now);
     pool.run(world.partition_count(), [this](int p) { run_partition(p); });
-    // A fault in app code ends the run (AppFault); an app that exited, aborted or could
-    // not allocate stops its drone's motors for good, as the real firmware would stop.
+    // A fault in app code ends the run (AppFault); an app that exited or could not
+    // allocate stops its drone's motors for good, as the real firmware would stop. Under
+    // contain_app_faults (serve) a fault ends its drone instead: the firmware is gone with
+    // the app, the link is silent, and the run (every other drone) goes on; the fault is
+    // the run's error at its end.
     if (!apps.empty()) {
-      for (const auto& stop : apps.check()) {
+      for (const auto& stop : apps.check(options.contain_app_faults)) {
         events.push_back({dsl::time_to_seconds(now), names.at(stop.drone), stop.kind, stop.detail});
         world.kill(stop.drone, now, false);
+        if (!stop.fault) continue;
+        dead[stop.drone] = 1;
+        firmware[stop.drone]->outbox().clear();
+        dsl::Diagnostic d;
+        d.file = stop.app.file;
+        d.where = stop.app.where;
+        d.message = "app fault: " + stop.detail;
+        app_faults.push_back(std::move(d));
+        quote_source_lines(stop.app.file, app_faults);
       }
     }
     // A drone's firmware that stopped itself (a checkout's failed ASSERT, hard fault...) is a
@@ -555,6 +577,7 @@ RunResult Simulation::result() const {
   r.drones = static_cast<int>(sim.firmware.size());
   r.sim_time_s = dsl::time_to_seconds(sim.now);
   r.diagnostics = sim.diagnostics;
+  for (const auto& d : sim.app_faults) r.diagnostics.push_back(d);
   r.events = sim.events;
   for (const auto& c : sim.console)
     if (!c.lines.empty()) r.console.push_back(c);
@@ -572,7 +595,7 @@ RunResult Simulation::result() const {
   }
   // Nothing judged is not a pass (docs/verification.md): no expectation, or all vacuous.
   if (r.verdict == Verdict::Pass && !judged) r.verdict = Verdict::Empty;
-  for (const auto& d : sim.diagnostics)
+  for (const auto& d : r.diagnostics)
     if (d.severity == dsl::Diagnostic::Severity::Error) r.verdict = Verdict::Error;
   for (std::size_t i = 0; i < sim.firmware.size(); ++i) {
     const int d = static_cast<int>(i);

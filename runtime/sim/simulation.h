@@ -45,6 +45,10 @@ struct RunOptions {
   std::function<bool(dsl::SimTime now)> after_tick;
   // Every console line a drone prints (before the radio: none is lost), in drone order.
   std::function<void(dsl::SimTime now, int drone, const std::string& line)> on_console;
+  // A fault in an app's code ends its drone, not the run: the drone's flight software is
+  // gone (no ticks, no replies, motors off), the fault is an event and, at the end, an
+  // error diagnostic at the drone's `app` line. Otherwise it throws apps::AppFault.
+  bool contain_app_faults = false;
 };
 
 // One scenario being flown, tick by tick. check runs it to the end as fast as it

@@ -203,6 +203,46 @@ TEST(Serve, TheFiveLogDatagramsOfIssue23LeaveTheServerAnswering) {
   server.interrupt();
 }
 
+// Issue 23: an app fault (a null write in cf1's out-of-tree controller at 0.5 s) stopped the
+// whole server as an "internal error". It ends that drone: its link goes silent, as a
+// crashed Crazyflie's; the other drone connects, flies and answers, and the fault is the
+// run's error (exit 3) at the `app` line when the server stops.
+TEST(Serve, AnAppFaultEndsItsDroneAndTheServerFliesOn) {
+  const std::string app =
+      std::string(CRAZYSIM_SOURCE_DIR) + "/tests/runtime/apps/data/crash_controller";
+  const std::string scenario =
+      "scenario \"one faulty app\"\nduration 60 s\nseed 1\n"
+      "drone cf1 at (0, 0, 0) m {\n  app \"" +
+      app + "\"\n}\ndrone cf2 at (1, 0, 0) m\n";
+  testing::ServerProcess server(scenario, 2);
+  ASSERT_TRUE(server.ok()) << server.output();
+  Crazyflie cf2(server.uri(1));
+  ASSERT_NO_THROW(cf2.connect());
+  Telemetry telemetry(1);
+  telemetry.start(cf2, 0);
+  ASSERT_TRUE(telemetry.wait_until_ms(1500)) << server.output();  // past the fault
+  ASSERT_TRUE(server.running()) << server.output();
+  cf2.takeoff(0.5, 1.0);
+  const std::uint32_t t_takeoff = telemetry.now_ms();
+  ASSERT_TRUE(telemetry.wait_until_ms(t_takeoff + 2000)) << server.output();
+  EXPECT_NEAR(telemetry.get(0).z, 0.5, 0.1);
+  // An echo to the dead drone first, then a param read of the live one: once that answers,
+  // the echo has been through the simulation too, and it was not answered.
+  client::UdpLink dead(server.uri(0));
+  dead.send(fw::CrtpPacket::make(fw::CrtpPort::Link, 0, {7}));
+  EXPECT_TRUE(cf2.param("stabilizer.controller").has_value());
+  fw::CrtpPacket in;
+  EXPECT_FALSE(dead.receive(in, 300));
+  EXPECT_TRUE(server.running()) << server.output();
+  const int code = server.interrupt();
+  const std::string& out = server.output();
+  EXPECT_EQ(code, 3) << out;
+  EXPECT_NE(out.find("app_fault"), std::string::npos) << out;
+  EXPECT_NE(out.find("app fault: drone cf1"), std::string::npos) << out;
+  EXPECT_NE(out.find("crash.c:16"), std::string::npos) << out;
+  EXPECT_EQ(out.find("internal error"), std::string::npos) << out;
+}
+
 TEST(Serve, ScanFindsTheServedDrones) {
   testing::ServerProcess server(fleet_scenario(2), 2);
   ASSERT_TRUE(server.ok()) << server.output();
