@@ -73,142 +73,188 @@ Value ExprEvaluator::eval(const ast::Expr& e) {
   }
   for (auto link = links.rbegin(); link != links.rend(); ++link) {
     const ast::Expr& l = **link;
-    v = l.kind == ast::Expr::Kind::Binary  ? eval_binary(l, std::move(v))
-        : l.kind == ast::Expr::Kind::Index ? eval_index(l, std::move(v))
-                                           : eval_member(l, std::move(v));
+    if (l.kind == ast::Expr::Kind::Binary)
+      eval_binary(l, v);
+    else if (l.kind == ast::Expr::Kind::Index)
+      eval_index(l, v);
+    else
+      eval_member(l, v);
   }
   return v;
 }
 
+// Each kind in a function of its own, so that the frames on the path of a recursion (this
+// dispatch, a parenthesis, an operator) hold only what that kind needs: the deepest nesting
+// the parser accepts then fits any stack (docs/scenario-language.md, "Checking").
 Value ExprEvaluator::eval_leaf(const ast::Expr& e) {
   using K = ast::Expr::Kind;
-  Value v;
   switch (e.kind) {
     case K::Number:
-      v = Value::number(e.number, Dim::none(), e.where);
-      if (e.unit) {
-        v.num = e.number * e.unit->to_si;
-        v.dim = e.unit->dim;
-        v.unit_text = e.unit->text;
-      }
-      return v;
     case K::String:
-      v.kind = Value::Kind::String;
-      v.str = e.text;
-      v.where = e.where;
-      return v;
+      return eval_literal(e);
     case K::Name:
       return eval_name(e);
     case K::Paren:
-      v = eval(*e.items[0]);
-      v.where = e.where;
-      if (e.unit) v = apply_unit(std::move(v), *e.unit, e.where);
-      return v;
-    case K::Tuple: {
-      v.kind = Value::Kind::Tuple;
-      v.where = e.where;
-      for (const auto& item : e.items) {
-        Value x = eval(*item);
-        if (!x.ok()) return Value::invalid(e.where);
-        if (!is_number(x)) {
-          error(item->where, "a vector holds numbers, got " + describe_value(x));
-          return Value::invalid(e.where);
-        }
-        v.items.push_back(std::move(x));
-      }
-      if (e.unit) v = apply_unit(std::move(v), *e.unit, e.where);
-      return v;
-    }
-    case K::List: {
-      v.kind = Value::Kind::List;
-      v.where = e.where;
-      for (const auto& item : e.items) {
-        Value x = eval(*item);
-        if (!x.ok()) return Value::invalid(e.where);
-        v.items.push_back(std::move(x));
-      }
-      return v;
-    }
+      return eval_paren(e);
+    case K::Tuple:
+      return eval_tuple(e);
+    case K::List:
+      return eval_list(e);
     case K::Group:
     case K::Quantifier:
-      error(e.where, "a time window or a quantifier belongs to an expectation's formula",
-            "use it in `expect`");
-      return Value::invalid(e.where);
+    case K::Aggregate:
+      return misplaced(e);
     case K::Unary:
       return eval_unary(e);
     case K::Binary:
     case K::Index:
     case K::Member:
       break;  // chain links: eval() folds them
-    case K::Range: {
-      Value lo = eval(*e.items[0]);
-      Value hi = eval(*e.items[1]);
-      if (!lo.ok() || !hi.ok()) return Value::invalid(e.where);
-      if (!is_number(lo) || !is_number(hi)) {
-        error(e.where, "a range needs numbers at both ends");
-        return Value::invalid(e.where);
-      }
-      if (lo.dim != hi.dim) {
-        error(e.items[1]->where,
-              "the ends of a range differ in units: " + describe_dim(lo.dim) + " and " +
-                  describe_dim(hi.dim),
-              range_units_help(diag_.file().text(), e, lo, hi));
-        return Value::invalid(e.where);
-      }
-      v.kind = Value::Kind::Range;
-      v.where = e.where;
-      v.items = {lo, hi};
-      if (e.items.size() == 3) {  // `step`
-        Value st = eval(*e.items[2]);
-        if (!st.ok()) return Value::invalid(e.where);
-        if (!is_number(st) || st.dim != lo.dim) {
-          error(e.items[2]->where,
-                "the step of a range needs the units of its ends (" + describe_dim(lo.dim) +
-                    "), got " + (is_number(st) ? describe_dim(st.dim) : describe_value(st)),
-                "write e.g. `50 ms .. 100 ms step 10 ms`");
-          return Value::invalid(e.where);
-        }
-        if (!(st.num > 0)) {
-          error(e.items[2]->where,
-                "the step of a range must be positive, got " + format_quantity(st.num, st.dim),
-                "a range counts up from its start: write the smaller end first");
-          return Value::invalid(e.where);
-        }
-        v.items.push_back(st);
-      }
-      return v;
-    }
+    case K::Range:
+      return eval_range(e);
     case K::Call:
       return eval_call(e);
-    case K::From: {
-      Value t = eval(*e.items[0]);
-      Value p = eval(*e.items[1]);
-      if (!t.ok() || !p.ok()) return Value::invalid(e.where);
-      // `line(from:, to:, duration:)` stays a layout-or-trajectory until it is used as one.
-      if (t.kind == Value::Kind::Object && t.str == "line") {
-        t = make_trajectory("line", t.fields, t.where);
-        if (!t.ok()) return Value::invalid(e.where);
-      }
-      if (t.kind != Value::Kind::Trajectory) {
-        error(e.items[0]->where,
-              "`from` places a trajectory at its start, got " + describe_value(t) + " before it",
-              "write e.g. `circle(radius: 0.5 m) from cf1.position + (0, 0, 1) m`");
-        return Value::invalid(e.where);
-      }
-      auto start = vector3(p, Dim::length(), "the start after `from`");
-      if (!start) return Value::invalid(e.where);
-      auto spec = std::make_shared<TrajectorySpec>(*t.trajectory);
-      spec->start_m = *start;
-      t.trajectory = spec;
-      t.where = e.where;
-      return t;
-    }
-    case K::Aggregate:
-      error(e.text_where, "`" + e.text + "` aggregates a signal and belongs in an `expect`",
-            "write e.g. `expect rms tracking_error(cf1) <= 0.05 m`");
-      return Value::invalid(e.where);
+    case K::From:
+      return eval_from(e);
   }
   return Value::invalid(e.where);
+}
+
+Value ExprEvaluator::eval_literal(const ast::Expr& e) {
+  Value v;
+  if (e.kind == ast::Expr::Kind::String) {
+    v.kind = Value::Kind::String;
+    v.str = e.text;
+    v.where = e.where;
+    return v;
+  }
+  v = Value::number(e.number, Dim::none(), e.where);
+  if (e.unit) {
+    v.num = e.number * e.unit->to_si;
+    v.dim = e.unit->dim;
+    v.unit_text = e.unit->text;
+  }
+  return v;
+}
+
+Value ExprEvaluator::eval_paren(const ast::Expr& e) {
+  Value v = eval(*e.items[0]);
+  v.where = e.where;
+  if (e.unit) v = apply_unit(std::move(v), *e.unit, e.where);
+  return v;
+}
+
+Value ExprEvaluator::misplaced(const ast::Expr& e) {
+  if (e.kind == ast::Expr::Kind::Aggregate) {
+    error(e.text_where, "`" + e.text + "` aggregates a signal and belongs in an `expect`",
+          "write e.g. `expect rms tracking_error(cf1) <= 0.05 m`");
+    return Value::invalid(e.where);
+  }
+  error(e.where, "a time window or a quantifier belongs to an expectation's formula",
+        "use it in `expect`");
+  return Value::invalid(e.where);
+}
+
+Value ExprEvaluator::eval_tuple(const ast::Expr& e) {
+  Value v;
+  v.kind = Value::Kind::Tuple;
+  v.where = e.where;
+  for (const auto& item : e.items) {
+    Value x = eval(*item);
+    if (!x.ok()) return Value::invalid(e.where);
+    if (!is_number(x)) {
+      error(item->where, "a vector holds numbers, got " + describe_value(x));
+      return Value::invalid(e.where);
+    }
+    v.items.push_back(std::move(x));
+  }
+  if (e.unit) v = apply_unit(std::move(v), *e.unit, e.where);
+  return v;
+}
+
+Value ExprEvaluator::eval_list(const ast::Expr& e) {
+  Value v;
+  v.kind = Value::Kind::List;
+  v.where = e.where;
+  for (const auto& item : e.items) {
+    Value x = eval(*item);
+    if (!x.ok()) return Value::invalid(e.where);
+    v.items.push_back(std::move(x));
+  }
+  return v;
+}
+
+Value ExprEvaluator::eval_range(const ast::Expr& e) {
+  Value lo = eval(*e.items[0]);
+  Value hi = eval(*e.items[1]);
+  Value v = range_of(e, lo, hi);
+  if (!v.ok() || e.items.size() != 3) return v;
+  Value st = eval(*e.items[2]);  // `step`
+  return stepped_range(e, v, st);
+}
+
+Value ExprEvaluator::range_of(const ast::Expr& e, Value& lo, Value& hi) {
+  if (!lo.ok() || !hi.ok()) return Value::invalid(e.where);
+  if (!is_number(lo) || !is_number(hi)) {
+    error(e.where, "a range needs numbers at both ends");
+    return Value::invalid(e.where);
+  }
+  if (lo.dim != hi.dim) {
+    error(e.items[1]->where,
+          "the ends of a range differ in units: " + describe_dim(lo.dim) + " and " +
+              describe_dim(hi.dim),
+          range_units_help(diag_.file().text(), e, lo, hi));
+    return Value::invalid(e.where);
+  }
+  Value v;
+  v.kind = Value::Kind::Range;
+  v.where = e.where;
+  v.items = {std::move(lo), std::move(hi)};
+  return v;
+}
+
+Value ExprEvaluator::stepped_range(const ast::Expr& e, Value& range, Value& st) {
+  if (!st.ok()) return Value::invalid(e.where);
+  const Dim dim = range.items[0].dim;
+  if (!is_number(st) || st.dim != dim) {
+    error(e.items[2]->where,
+          "the step of a range needs the units of its ends (" + describe_dim(dim) + "), got " +
+              (is_number(st) ? describe_dim(st.dim) : describe_value(st)),
+          "write e.g. `50 ms .. 100 ms step 10 ms`");
+    return Value::invalid(e.where);
+  }
+  if (!(st.num > 0)) {
+    error(e.items[2]->where,
+          "the step of a range must be positive, got " + format_quantity(st.num, st.dim),
+          "a range counts up from its start: write the smaller end first");
+    return Value::invalid(e.where);
+  }
+  range.items.push_back(std::move(st));
+  return std::move(range);
+}
+
+Value ExprEvaluator::eval_from(const ast::Expr& e) {
+  Value t = eval(*e.items[0]);
+  Value p = eval(*e.items[1]);
+  if (!t.ok() || !p.ok()) return Value::invalid(e.where);
+  // `line(from:, to:, duration:)` stays a layout-or-trajectory until it is used as one.
+  if (t.kind == Value::Kind::Object && t.str == "line") {
+    t = make_trajectory("line", t.fields, t.where);
+    if (!t.ok()) return Value::invalid(e.where);
+  }
+  if (t.kind != Value::Kind::Trajectory) {
+    error(e.items[0]->where,
+          "`from` places a trajectory at its start, got " + describe_value(t) + " before it",
+          "write e.g. `circle(radius: 0.5 m) from cf1.position + (0, 0, 1) m`");
+    return Value::invalid(e.where);
+  }
+  auto start = vector3(p, Dim::length(), "the start after `from`");
+  if (!start) return Value::invalid(e.where);
+  auto spec = std::make_shared<TrajectorySpec>(*t.trajectory);
+  spec->start_m = *start;
+  t.trajectory = spec;
+  t.where = e.where;
+  return t;
 }
 
 std::optional<std::vector<Value>> ExprEvaluator::stepped_values(const Value& range,
@@ -340,6 +386,10 @@ Value ExprEvaluator::eval_name(const ast::Expr& e) {
 
 Value ExprEvaluator::eval_unary(const ast::Expr& e) {
   Value x = eval(*e.items[0]);
+  return apply_unary(e, x);
+}
+
+Value ExprEvaluator::apply_unary(const ast::Expr& e, Value& x) {
   if (!x.ok()) return Value::invalid(e.where);
   if (e.op == Tok::Ident) {  // not
     if (x.kind != Value::Kind::Bool) {
@@ -361,10 +411,14 @@ Value ExprEvaluator::eval_unary(const ast::Expr& e) {
   return x;
 }
 
-Value ExprEvaluator::eval_binary(const ast::Expr& e, Value a) {
+void ExprEvaluator::eval_binary(const ast::Expr& e, Value& acc) {
+  Value b = eval(*e.items[1]);
+  acc = combine(e, acc, b);
+}
+
+Value ExprEvaluator::combine(const ast::Expr& e, Value& a, Value& b) {
   const ast::Expr& re = *e.items[1];
   if (e.op == Tok::Ident) {  // and, or, implies
-    Value b = eval(re);
     if (!a.ok() || !b.ok()) return Value::invalid(e.where);
     for (const Value* x : {&a, &b}) {
       if (x->kind != Value::Kind::Bool) {
@@ -378,7 +432,6 @@ Value ExprEvaluator::eval_binary(const ast::Expr& e, Value a) {
                               : (!a.boolean || b.boolean);
     return Value::boolean_value(r, e.where);
   }
-  Value b = eval(re);
   if (!a.ok() || !b.ok()) return Value::invalid(e.where);
   Value r;
   r.where = e.where;
@@ -714,13 +767,17 @@ Value ExprEvaluator::eval_call(const ast::Expr& e) {
           "commands go in `at`: `at 1 s: cf1.takeoff(height: 1 m, duration: 2 s)`");
     return Value::invalid(e.where);
   }
-  const std::string& f = callee.text;
   std::vector<Value> args;
   for (const auto& a : e.args) {
     Value v = eval(*a.value);
     if (!v.ok()) return Value::invalid(e.where);
     args.push_back(std::move(v));
   }
+  return call(e, args);
+}
+
+Value ExprEvaluator::call(const ast::Expr& e, const std::vector<Value>& args) {
+  const std::string& f = e.items[0]->text;
   // Math on numbers; the trigonometric functions take angles.
   auto need = [&](std::size_t n) {
     if (args.size() != n) {
@@ -858,8 +915,12 @@ Value ExprEvaluator::eval_call(const ast::Expr& e) {
   return obj;
 }
 
-Value ExprEvaluator::eval_index(const ast::Expr& e, Value base) {
+void ExprEvaluator::eval_index(const ast::Expr& e, Value& acc) {
   Value index = eval(*e.items[1]);
+  acc = pick(e, acc, index);
+}
+
+Value ExprEvaluator::pick(const ast::Expr& e, Value& base, Value& index) {
   if (!base.ok() || !index.ok()) return Value::invalid(e.where);
   auto pick = [&](const std::vector<int>* drones_list, const std::vector<Value>* values,
                   std::size_t size) -> Value {
@@ -918,7 +979,9 @@ Value ExprEvaluator::eval_index(const ast::Expr& e, Value base) {
   return Value::invalid(e.where);
 }
 
-Value ExprEvaluator::eval_member(const ast::Expr& e, Value base) {
+void ExprEvaluator::eval_member(const ast::Expr& e, Value& acc) { acc = member_of(e, acc); }
+
+Value ExprEvaluator::member_of(const ast::Expr& e, const Value& base) {
   if (!base.ok()) return Value::invalid(e.where);
   if (base.kind == Value::Kind::Drones) {
     if (e.text == "position") {

@@ -47,15 +47,32 @@ class ExprEvaluator {
   void error(SourceRange where, const std::string& message, const std::string& help = "") {
     diag_.error(where, message, help);
   }
-  // Every kind but the chain links, which eval() folds with the three below; each of them
-  // takes the value of its left operand (items[0]), already evaluated.
-  Value eval_leaf(const ast::Expr& e);
-  Value eval_name(const ast::Expr& e);
-  Value eval_unary(const ast::Expr& e);
-  Value eval_call(const ast::Expr& e);
-  Value eval_binary(const ast::Expr& e, Value left);
-  Value eval_index(const ast::Expr& e, Value base);
-  Value eval_member(const ast::Expr& e, Value base);
+  // Every kind but the chain links, which eval() folds with eval_binary, eval_index and
+  // eval_member; each of them turns `acc`, the value of its left operand (items[0]), into
+  // its own. Not inlined: a recursion passes through only the frames of its own kinds,
+  // and the work after it (combine, pick, apply_unary, call: their locals, their messages)
+  // happens in frames of its own, after the recursion returned.
+  [[gnu::noinline]] Value eval_leaf(const ast::Expr& e);
+  [[gnu::noinline]] Value eval_literal(const ast::Expr& e);
+  [[gnu::noinline]] Value eval_paren(const ast::Expr& e);
+  [[gnu::noinline]] Value eval_tuple(const ast::Expr& e);
+  [[gnu::noinline]] Value eval_list(const ast::Expr& e);
+  [[gnu::noinline]] Value eval_range(const ast::Expr& e);
+  [[gnu::noinline]] Value range_of(const ast::Expr& e, Value& lo, Value& hi);
+  [[gnu::noinline]] Value stepped_range(const ast::Expr& e, Value& range, Value& st);
+  [[gnu::noinline]] Value eval_from(const ast::Expr& e);
+  [[gnu::noinline]] Value misplaced(const ast::Expr& e);
+  [[gnu::noinline]] Value eval_name(const ast::Expr& e);
+  [[gnu::noinline]] Value eval_unary(const ast::Expr& e);
+  [[gnu::noinline]] Value apply_unary(const ast::Expr& e, Value& x);
+  [[gnu::noinline]] Value eval_call(const ast::Expr& e);
+  [[gnu::noinline]] Value call(const ast::Expr& e, const std::vector<Value>& args);
+  [[gnu::noinline]] void eval_binary(const ast::Expr& e, Value& acc);
+  [[gnu::noinline]] Value combine(const ast::Expr& e, Value& a, Value& b);
+  [[gnu::noinline]] void eval_index(const ast::Expr& e, Value& acc);
+  [[gnu::noinline]] Value pick(const ast::Expr& e, Value& base, Value& index);
+  [[gnu::noinline]] void eval_member(const ast::Expr& e, Value& acc);
+  [[gnu::noinline]] Value member_of(const ast::Expr& e, const Value& base);
   Value apply_unit(Value v, const ast::Unit& u, SourceRange where);
   std::vector<std::string> known_names() const;
 
