@@ -101,6 +101,14 @@ std::optional<double> CommandEvaluator::positive_time(Site& site, const char* ke
           "write e.g. `" + std::string(key) + ": 2 s`");
     return std::nullopt;
   }
+  if (t && *t < kMinMotionDuration_s) {
+    error(
+        v->where,
+        "`" + std::string(key) + "` must be at least 1 ms, got " + format_quantity(*t, Dim::time()),
+        "the firmware's planner needs a motion of one tick (1 ms) or longer: e.g. `" +
+            std::string(key) + ": 2 s`");
+    return std::nullopt;
+  }
   return t;
 }
 

@@ -61,6 +61,8 @@ std::string check_poly_csv(std::istream& in) {
              " numbers, a piece needs 33";
     if (!(values[0] > 0) || !std::isfinite(values[0]))
       return "line " + std::to_string(row) + ": a piece's duration must be positive";
+    if (values[0] < kMinMotionDuration_s)
+      return "line " + std::to_string(row) + ": a piece's duration must be at least 1 ms (0.001)";
     ++pieces;
   }
   if (pieces == 0) return "the file has no pieces";
@@ -166,6 +168,11 @@ Value ExprEvaluator::make_trajectory(const std::string& f, const std::vector<Val
     auto q = v ? quantity(*v, Dim::time(), "`duration`") : std::nullopt;
     if (q && *q <= 0) {
       error(v->where, "`duration` must be positive", "write e.g. `duration: 5 s`");
+      q.reset();
+    }
+    if (q && *q < kMinMotionDuration_s) {
+      error(v->where, "`duration` must be at least 1 ms, got " + format_quantity(*q, Dim::time()),
+            "a trajectory lasts one tick (1 ms) or longer: e.g. `duration: 5 s`");
       q.reset();
     }
     if (!q)

@@ -206,6 +206,13 @@ struct TrajectorySpec {
 
 // ---------------------------------------------------------------------------
 // Timeline commands
+
+// The shortest a planned motion may last (a takeoff, land or go_to, a trajectory, a piece
+// of a polynomial file): one tick. The firmware's planner fits a 7th-order polynomial over
+// a takeoff's, land's or go_to's duration in single precision, which is no longer finite
+// below about 10 us (1e-9 s gave NaN setpoints: the drone silently never took off).
+constexpr double kMinMotionDuration_s = 0.001;
+
 struct Takeoff {
   double height_m = 1;
   double duration_s = 2;
