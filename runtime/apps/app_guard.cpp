@@ -41,8 +41,12 @@ std::once_flag g_install_once;
 struct ThreadState {
   GuardFrame* frame = nullptr;
   ThreadSlot* slot = nullptr;
-  std::vector<char> alt_stack;
+  std::vector<char> alt_stack;  // ours, when the thread had none big enough
+  stack_t previous_alt{};       // what the thread had before (a sanitizer's, or none)
   ~ThreadState() {
+    // The thread's own alternate stack back, before ours is freed: a sanitizer unmaps the
+    // one registered when the thread ends, and must find its own.
+    if (!alt_stack.empty()) sigaltstack(&previous_alt, nullptr);
     if (slot == nullptr) return;
     std::lock_guard<std::mutex> lock(slots().mutex);
     for (auto& s : slots().list) {
@@ -115,12 +119,24 @@ void install() {
 
 void prepare_thread() {
   if (t_state.slot != nullptr) return;
-  // A stack overflow must still be able to run the handler.
-  t_state.alt_stack.resize(kAltStackBytes);
-  stack_t ss{};
-  ss.ss_sp = t_state.alt_stack.data();
-  ss.ss_size = t_state.alt_stack.size();
-  sigaltstack(&ss, nullptr);
+  // A stack overflow must still be able to run the handler: on an alternate stack. One the
+  // thread has already (AddressSanitizer gives every thread its own) is kept when it is big
+  // enough; else ours replaces it until the thread ends (~ThreadState puts it back).
+  stack_t current{};
+  const bool known = sigaltstack(nullptr, &current) == 0;
+  if (!known || (current.ss_flags & SS_DISABLE) != 0 || current.ss_size < kAltStackBytes) {
+    t_state.alt_stack.resize(kAltStackBytes);
+    stack_t ss{};
+    ss.ss_sp = t_state.alt_stack.data();
+    ss.ss_size = t_state.alt_stack.size();
+    if (sigaltstack(&ss, &t_state.previous_alt) != 0) {
+      t_state.alt_stack.clear();  // not registered: nothing to give back
+      t_state.alt_stack.shrink_to_fit();
+    } else if (!known) {
+      t_state.previous_alt = stack_t{};
+      t_state.previous_alt.ss_flags = SS_DISABLE;
+    }
+  }
   auto* slot = new ThreadSlot;
   slot->thread = pthread_self();
   std::lock_guard<std::mutex> lock(slots().mutex);

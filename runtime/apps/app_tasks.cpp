@@ -5,6 +5,8 @@
 
 #include <algorithm>
 
+#include "runtime/apps/sanitizer_fibers.h"
+
 namespace crazysim::rt::apps {
 
 namespace {
@@ -69,6 +71,7 @@ long TaskScheduler::stack_never_used_bytes(int task) const {
 
 void TaskScheduler::trampoline(unsigned int hi, unsigned int lo) {
   auto* s = reinterpret_cast<TaskScheduler*>((static_cast<std::uintptr_t>(hi) << 32) | lo);
+  fiber_switch_finish(nullptr, &s->host_bottom_, &s->host_size_);
   Task& t = *s->tasks_[static_cast<std::size_t>(s->running_)];
   t.fn(t.arg);
   // A task that returns ends (the firmware's app task then sleeps forever).
@@ -78,7 +81,10 @@ void TaskScheduler::trampoline(unsigned int hi, unsigned int lo) {
 
 void TaskScheduler::switch_to_host() {
   Task& t = *tasks_[static_cast<std::size_t>(running_)];
+  // A finished task never runs again: its sanitizer state goes with this switch.
+  fiber_switch_start(t.finished ? nullptr : &t.fake_stack, host_bottom_, host_size_);
   swapcontext(&t.context, &host_);
+  fiber_switch_finish(t.fake_stack, &host_bottom_, &host_size_);
 }
 
 void TaskScheduler::delay_until(std::uint32_t wake_tick) {
@@ -113,9 +119,19 @@ bool TaskScheduler::run(std::uint32_t now_tick) {
     }
     running_ = static_cast<int>(i);
     Fault fault;
-    const bool ok = guarded_call([&] { swapcontext(&host_, &t.context); }, &fault);
+    const bool ok = guarded_call(
+        [&] {
+          fiber_switch_start(&host_fake_stack_, static_cast<char*>(t.stack) + page_size(),
+                             kStackBytes);
+          swapcontext(&host_, &t.context);
+          fiber_switch_finish(host_fake_stack_, nullptr, nullptr);
+        },
+        &fault);
     running_ = -1;
     if (!ok) {
+      // The fault's handler jumped from the task's stack back to this one: say so.
+      fiber_switch_start(nullptr, host_bottom_, host_size_);
+      fiber_switch_finish(host_fake_stack_, nullptr, nullptr);
       t.finished = true;  // its stack is abandoned
       fault_ = fault;
       faulted_task_ = t.name;

@@ -56,6 +56,7 @@ class TaskScheduler final : public fw::sdk::TaskHost {
     void* stack = nullptr;  // mmap'd, with a guard page below
     std::uint32_t wake_tick = 0;
     bool started = false, finished = false;
+    void* fake_stack = nullptr;  // its AddressSanitizer state while switched out
   };
   static void trampoline(unsigned int hi, unsigned int lo);
   void switch_to_host();
@@ -63,6 +64,11 @@ class TaskScheduler final : public fw::sdk::TaskHost {
   fw::sdk::AppContext* context_;
   std::vector<std::unique_ptr<Task>> tasks_;
   ucontext_t host_{};
+  // The stack of the thread resuming the tasks, as AddressSanitizer is told of each
+  // switch (runtime/apps/sanitizer_fibers.h); it may be another thread at every run().
+  void* host_fake_stack_ = nullptr;
+  const void* host_bottom_ = nullptr;
+  std::size_t host_size_ = 0;
   int running_ = -1;
   Fault fault_;
   std::string faulted_task_;

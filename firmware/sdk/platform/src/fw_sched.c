@@ -18,6 +18,19 @@
 #include <ucontext.h>
 #endif
 
+/* AddressSanitizer is told of every switch between the host's stack and a task's, when
+ * this file is built with it (the firmware_platform_test of a sanitizer build; crazysim
+ * builds a checkout's firmware with the release's own flags, uninstrumented:
+ * docs/testing.md). */
+#if defined(__SANITIZE_ADDRESS__)
+#include <sanitizer/common_interface_defs.h>
+#define FIBER_START(save, bottom, size) __sanitizer_start_switch_fiber(save, bottom, size)
+#define FIBER_FINISH(save, bottom, size) __sanitizer_finish_switch_fiber(save, bottom, size)
+#else
+#define FIBER_START(save, bottom, size) ((void)(save), (void)(bottom), (void)(size))
+#define FIBER_FINISH(save, bottom, size) ((void)(save), (void)(bottom), (void)(size))
+#endif
+
 void *__libc_malloc(size_t size);
 void *__libc_realloc(void *ptr, size_t size);
 void __libc_free(void *ptr);
@@ -88,6 +101,7 @@ typedef struct fw_task {
   TaskHookFunction_t tag;
   uint32_t notify_value;
   int notify_pending;
+  void *fake_stack; /* its AddressSanitizer state while switched out */
 } fw_task;
 
 static fw_task **tasks;
@@ -95,6 +109,9 @@ static int task_count, task_capacity;
 static UBaseType_t task_numbers;
 static fw_task *current;
 static fw_context host;
+static void *host_fake_stack; /* the host's stack, as AddressSanitizer is told */
+static const void *host_bottom;
+static size_t host_size;
 static uint64_t order_seq;
 static TickType_t tick_count;
 static int scheduler_started;
@@ -117,14 +134,19 @@ TickType_t xTaskGetTickCountFromISR(void) { return tick_count; }
 int crazysim_fw_sched_in_task(void) { return current != NULL; }
 
 static void switch_to_host(void) {
+  fw_task *t = current;
+  /* A deleted task never runs again: its sanitizer state goes with this switch. */
+  FIBER_START(t->state == TASK_DELETED ? NULL : &t->fake_stack, host_bottom, host_size);
 #if defined(__x86_64__)
-  crazysim_fw_switch(&current->context.sp, host.sp);
+  crazysim_fw_switch(&t->context.sp, host.sp);
 #else
-  swapcontext(&current->context.uc, &host.uc);
+  swapcontext(&t->context.uc, &host.uc);
 #endif
+  FIBER_FINISH(t->fake_stack, &host_bottom, &host_size);
 }
 
 static void task_entry(void) {
+  FIBER_FINISH(NULL, &host_bottom, &host_size);
   fw_task *t = current;
   t->fn(t->arg);
   /* A FreeRTOS task must not return; the real port traps it. Here it ends the task. */
@@ -231,11 +253,14 @@ void crazysim_fw_sched_run(void) {
   fw_task *t;
   while ((t = pick()) != NULL) {
     current = t;
+    const size_t page = (size_t)sysconf(_SC_PAGESIZE);
+    FIBER_START(&host_fake_stack, t->map + page, t->map_bytes - page);
 #if defined(__x86_64__)
     crazysim_fw_switch(&host.sp, t->context.sp);
 #else
     swapcontext(&host.uc, &t->context.uc);
 #endif
+    FIBER_FINISH(host_fake_stack, NULL, NULL);
     current = NULL;
     reap();
   }
