@@ -35,9 +35,13 @@ file(COPY "${SRC}/examples/apps/hello_world" DESTINATION "${work}")
 run(${CMAKE_COMMAND} -E env --unset=CRAZYSIM_SDK_DIR CRAZYSIM_CACHE_DIR=${work}/cache
     "${prefix}/bin/crazysim" app build "${work}/hello_world")
 
-# A user's project: find_package(crazysim) and crazysim::client.
+# A user's project: find_package(crazysim) and crazysim::client, compiled and linked with
+# the flags the package was built with (a sanitizer build's library needs its runtime).
+load_cache("${build}" READ_WITH_PREFIX built_ CMAKE_CXX_FLAGS CMAKE_EXE_LINKER_FLAGS)
 run(${CMAKE_COMMAND} -S "${SRC}/tests/cli/data/install_consumer" -B "${work}/consumer"
-    -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release)
+    -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release
+    "-DCMAKE_CXX_FLAGS=${built_CMAKE_CXX_FLAGS}"
+    "-DCMAKE_EXE_LINKER_FLAGS=${built_CMAKE_EXE_LINKER_FLAGS}")
 run(${CMAKE_COMMAND} --build "${work}/consumer")
 run("${work}/consumer/consumer")
 if(NOT out MATCHES "^no drone: ")
