@@ -8,6 +8,7 @@
 
 #include <atomic>
 #include <csignal>
+#include <cstdint>
 #include <thread>
 
 namespace crazysim::rt::apps {
@@ -29,6 +30,11 @@ void* give_alt_stack(std::size_t bytes) {
   return mem;
 }
 
+// A store to an unmapped page, not to null (UBSan would stop a null store before it faults);
+// the address is read at run time, so the compiler cannot see it.
+volatile std::uintptr_t g_nowhere = 16;
+void fault_now() { *reinterpret_cast<volatile int*>(g_nowhere) = 1; }
+
 void drop_alt_stack(void* mem, std::size_t bytes) {
   stack_t off{};
   off.ss_flags = SS_DISABLE;
@@ -42,8 +48,7 @@ TEST(AppGuard, KeepsTheThreadsOwnAlternateStack) {
     const std::size_t bytes = 256 * 1024;
     void* own = give_alt_stack(bytes);
     Fault fault;
-    volatile int* nowhere = nullptr;
-    EXPECT_FALSE(guarded_call([&] { *nowhere = 1; }, &fault));
+    EXPECT_FALSE(guarded_call(fault_now, &fault));
     EXPECT_EQ(fault.signal, SIGSEGV);
     EXPECT_EQ(alt_stack_now(), own);
     drop_alt_stack(own, bytes);
@@ -71,8 +76,7 @@ TEST(AppGuard, GivesASmallAlternateStackBackWhenTheThreadEnds) {
     Fault fault;
     EXPECT_TRUE(guarded_call([] {}, &fault));
     EXPECT_NE(alt_stack_now(), own);
-    volatile int* nowhere = nullptr;
-    EXPECT_FALSE(guarded_call([&] { *nowhere = 1; }, &fault));  // handled on the guard's
+    EXPECT_FALSE(guarded_call(fault_now, &fault));  // handled on the guard's
     EXPECT_EQ(fault.signal, SIGSEGV);
   }).join();
   EXPECT_EQ(g_at_exit.load(), own);
