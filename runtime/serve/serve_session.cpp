@@ -105,12 +105,18 @@ int serve(const ServeOptions& options) {
   RunOptions run;
   run.threads = options.threads;
   run.play_timeline = options.timeline;
+  run.contain_app_faults = true;  // one drone's app does not take the others down
   run.before_tick = [&](dsl::SimTime now, Radio& radio) { external.inject(now, radio); };
   run.on_downlink = [&](dsl::SimTime, int drone, const fw::CrtpPacket& p) {
     external.deliver(drone, p);
   };
   std::int64_t ticks = 0;
   run.after_tick = [&](dsl::SimTime now) {
+    if (ticks == 0) {
+      // Set up (apps built, firmware loaded) and flying: clients can start now.
+      std::printf("crazysim serve: ready (base port %d)\n", bridge->port(0));
+      std::fflush(stdout);
+    }
     // Checking the signal every 10 ms of simulated time is plenty.
     if (++ticks % 10 == 0 && signals.pending()) {
       interrupted = true;
