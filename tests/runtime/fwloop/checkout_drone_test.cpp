@@ -12,6 +12,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 
 #include "dsl/scenario.h"
 #include "runtime/client/packets.h"
@@ -220,6 +221,33 @@ TEST(CheckoutDrone, AGoneDroneLeavesNoMappingBehind) {
 namespace crazysim::rt::fwloop {
 namespace {
 
+// A param's index in the firmware's TOC (its CRTP id), or -1.
+int param_id(const Flight& f, const std::string& name) {
+  const auto& params = f.cf->toc().params;
+  for (std::size_t i = 0; i < params.size(); ++i)
+    if (params[i].full_name() == name) return static_cast<int>(i);
+  return -1;
+}
+
+// Sends a param misc-channel request (`command`, the param's id) as a client does and runs
+// the firmware (the drone at rest, the world not stepped) until its answer, at most 50 ms.
+std::optional<fw::CrtpPacket> param_misc(Flight& f, std::uint8_t command, int id) {
+  const std::uint8_t ask[3] = {command, static_cast<std::uint8_t>(id & 0xff),
+                               static_cast<std::uint8_t>(id >> 8)};
+  f.cf->receive(fw::CrtpPacket::make(fw::CrtpPort::Param, 3, ask, sizeof ask));
+  std::optional<fw::CrtpPacket> answer;
+  for (int ms = 0; ms < 50 && !answer; ++ms) {
+    fw::SensorInput s;
+    f.sensors.sample(f.tick++, f.world.truth(0), s);
+    f.cf->tick(s);
+    for (const auto& p : f.cf->outbox())
+      if (!answer && p.port() == 2 && p.channel() == 3 && p.size >= 4 && p.data[0] == command)
+        answer = p;
+    f.cf->outbox().clear();
+  }
+  return answer;
+}
+
 // A param's default value is its value in the firmware image, not its current one: the
 // client's "reset to default" (cflib's get_default_value, MISC_GET_DEFAULT_VALUE_V2)
 // reads it through param_logic.c's _sidata, which the loader fills as it maps the copy.
@@ -227,36 +255,19 @@ TEST(CheckoutDrone, AParamsDefaultValueIsTheImagesNotTheCurrentOne) {
   REQUIRE_CHECKOUT();
   Flight f(false);
   ASSERT_TRUE(f.cf);
-  const auto& params = f.cf->toc().params;
-  int id = -1;
-  for (std::size_t i = 0; i < params.size(); ++i)
-    if (params[i].full_name() == "posCtlPid.xKp") id = static_cast<int>(i);
+  const int id = param_id(f, "posCtlPid.xKp");
   ASSERT_GE(id, 0);
   const double initial = *f.cf->param("posCtlPid.xKp");
   ASSERT_TRUE(f.cf->set_param("posCtlPid.xKp", initial + 1.5));
   f.fly_ms(10);
-  const std::uint8_t ask[3] = {8 /* MISC_GET_DEFAULT_VALUE_V2 */,
-                               static_cast<std::uint8_t>(id & 0xff),
-                               static_cast<std::uint8_t>(id >> 8)};
-  f.cf->receive(fw::CrtpPacket::make(fw::CrtpPort::Param, 3, ask, sizeof ask));
-  bool answered = false;
-  for (int ms = 0; ms < 50 && !answered; ++ms) {
-    const DroneTruth& t = f.world.truth(0);
-    fw::SensorInput s;
-    f.sensors.sample(f.tick++, t, s);
-    f.cf->tick(s);
-    for (const auto& p : f.cf->outbox()) {
-      if (p.port() != 2 || p.channel() != 3 || p.size < 8 || p.data[0] != 8) continue;
-      EXPECT_EQ(p.data[1] | (p.data[2] << 8), id);
-      EXPECT_EQ(p.data[3], 0);  // success
-      float v = 0;
-      std::memcpy(&v, &p.data[4], sizeof v);
-      EXPECT_FLOAT_EQ(v, static_cast<float>(initial));
-      answered = true;
-    }
-    f.cf->outbox().clear();
-  }
-  EXPECT_TRUE(answered) << "no answer to MISC_GET_DEFAULT_VALUE_V2";
+  const auto p = param_misc(f, 8 /* MISC_GET_DEFAULT_VALUE_V2 */, id);
+  ASSERT_TRUE(p) << "no answer to MISC_GET_DEFAULT_VALUE_V2";
+  ASSERT_GE(p->size, 8);
+  EXPECT_EQ(p->data[1] | (p->data[2] << 8), id);
+  EXPECT_EQ(p->data[3], 0);  // success
+  float v = 0;
+  std::memcpy(&v, &p->data[4], sizeof v);
+  EXPECT_FLOAT_EQ(v, static_cast<float>(initial));
   EXPECT_DOUBLE_EQ(*f.cf->param("posCtlPid.xKp"), initial + 1.5);  // still the written one
 }
 
@@ -267,40 +278,22 @@ TEST(CheckoutDrone, AStoredParamIsInTheFirmwaresOwnStorage) {
   REQUIRE_CHECKOUT();
   Flight f(false);
   ASSERT_TRUE(f.cf);
-  const auto& params = f.cf->toc().params;
-  int id = -1;
-  for (std::size_t i = 0; i < params.size(); ++i)
-    if (params[i].full_name() == "pm.lowVoltage") id = static_cast<int>(i);
+  const int id = param_id(f, "pm.lowVoltage");
   ASSERT_GE(id, 0);
   const double initial = *f.cf->param("pm.lowVoltage");
   EXPECT_FALSE(f.cf->store_param("commander.enHighLevel", 1));  // not a persistent param
   ASSERT_TRUE(f.cf->store_param("pm.lowVoltage", 3.3));
   EXPECT_FLOAT_EQ(static_cast<float>(*f.cf->param("pm.lowVoltage")), 3.3f);
   f.fly_ms(20);
-  const std::uint8_t ask[3] = {4 /* MISC_PERSISTENT_GET_STATE */,
-                               static_cast<std::uint8_t>(id & 0xff),
-                               static_cast<std::uint8_t>(id >> 8)};
-  f.cf->receive(fw::CrtpPacket::make(fw::CrtpPort::Param, 3, ask, sizeof ask));
-  bool answered = false;
-  for (int ms = 0; ms < 50 && !answered; ++ms) {
-    const DroneTruth& t = f.world.truth(0);
-    fw::SensorInput s;
-    f.sensors.sample(f.tick++, t, s);
-    f.cf->tick(s);
-    for (const auto& p : f.cf->outbox()) {
-      if (p.port() != 2 || p.channel() != 3 || p.size < 4 || p.data[0] != 4) continue;
-      answered = true;
-      ASSERT_EQ(p.data[3], 1) << "not stored";  // PARAM_PERSISTENT_STORED
-      ASSERT_EQ(p.size, 12);                    // default then stored value, floats
-      float def = 0, stored = 0;
-      std::memcpy(&def, &p.data[4], 4);
-      std::memcpy(&stored, &p.data[8], 4);
-      EXPECT_FLOAT_EQ(def, static_cast<float>(initial));
-      EXPECT_FLOAT_EQ(stored, 3.3f);
-    }
-    f.cf->outbox().clear();
-  }
-  EXPECT_TRUE(answered) << "no answer to MISC_PERSISTENT_GET_STATE";
+  const auto p = param_misc(f, 4 /* MISC_PERSISTENT_GET_STATE */, id);
+  ASSERT_TRUE(p) << "no answer to MISC_PERSISTENT_GET_STATE";
+  ASSERT_EQ(p->data[3], 1) << "not stored";  // PARAM_PERSISTENT_STORED
+  ASSERT_EQ(p->size, 12);                    // default then stored value, floats
+  float def = 0, stored = 0;
+  std::memcpy(&def, &p->data[4], 4);
+  std::memcpy(&stored, &p->data[8], 4);
+  EXPECT_FLOAT_EQ(def, static_cast<float>(initial));
+  EXPECT_FLOAT_EQ(stored, 3.3f);
 }
 
 }  // namespace
