@@ -24,7 +24,7 @@ struct SensorInput {
   bool baro_fresh = false;        // a new 50 Hz barometer sample
   float baro_asl_m = 0;           // barometric altitude, m
   bool tof_fresh = false;         // flow deck: new ToF range sample
-  float tof_m = 0;                // range along the body -z axis, m
+  float tof_m = 0;                // range along the body -z axis, m; +inf: out of range
   bool flow_fresh = false;        // flow deck: new optical-flow sample
   // Accumulated counts since the last sample, in the deck's units (10 per pixel of motion).
   // The Kalman filter expects, with k = 35 px * flow_dt_s / 0.71674 rad and z the height:

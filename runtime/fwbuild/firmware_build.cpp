@@ -36,15 +36,23 @@ namespace {
 const char* const kPortable[] = {"src/modules/",   "src/utils/",    "src/hal/",
                                  "src/deck/core/", "src/platform/", "src/config/"};
 
+// Sources outside those folders that run as they are, above chips the platform layer
+// simulates (firmware/sdk/platform/src/fw_decks.c): deck discovery over one-wire (the
+// simulated nRF51 answers with the scenario's decks) and the Flow deck v2's drivers (the
+// PMW3901 and VL53L1x beneath them).
+const char* const kSimulatedDeckSources[] = {"src/deck/backends/deck_backend_onewire.c",
+                                             "src/deck/drivers/src/flowdeck_v1v2.c",
+                                             "src/deck/drivers/src/zranger2.c"};
+
 struct FolderReason {
   const char* prefix;
   const char* reason;
 };
 const FolderReason kOtherFolders[] = {
     {"src/drivers/", "driver: talks to a chip or bus that crazysim simulates beneath it"},
-    {"src/deck/drivers/", "deck driver: a deck's hardware (crazysim's deck models replace it)"},
+    {"src/deck/drivers/", "deck driver: crazysim has no model of this deck's hardware yet"},
     {"src/deck/api/", "deck pin and bus API (GPIO, ADC, SPI, UART): hardware"},
-    {"src/deck/backends/", "deck discovery over the OneWire/DeckCtrl buses: hardware"},
+    {"src/deck/backends/", "deck discovery over the DeckCtrl bus or forced: hardware"},
     {"src/lib/", "vendor library (STM32 peripherals, USB, FatFS, VL53L1 driver)"},
     {"src/init/", "STM32 start-up code and main()"},
     {"app_api/", "the app API test (CONFIG_APP_API_TEST)"},
@@ -461,6 +469,7 @@ FirmwareBuildResult build_firmware(const std::string& checkout_text,
     FileOutcome f{FileOutcome::Skipped, o.source, ""};
     bool portable = false;
     for (const char* p : kPortable) portable = portable || under(o.source, p);
+    for (const char* d : kSimulatedDeckSources) portable = portable || o.source == d;
     if (!o.enabled) {
       f.reason = "off in this configuration: " + o.condition;
     } else if (!o.has_source) {

@@ -180,6 +180,11 @@ crazysim_fw_input to_input(const fw::SensorInput& s, std::uint8_t rssi, bool pol
   in.vbat_v = s.vbat_v;
   in.rssi = rssi;
   in.radio_poll = poll ? 1 : 0;
+  in.flow_fresh = s.flow_fresh ? 1 : 0;
+  in.flow_dpixel[0] = s.flow_dpixel_x;
+  in.flow_dpixel[1] = s.flow_dpixel_y;
+  in.tof_fresh = s.tof_fresh ? 1 : 0;
+  in.tof_m = s.tof_m;
   return in;
 }
 
@@ -191,6 +196,7 @@ bool CheckoutDrone::boot(const RestSampler& at_rest, std::string* error) {
   identity.radio_channel = config_.radio_channel;
   identity.radio_datarate = 2;
   identity.radio_address = config_.radio_address;
+  identity.decks = config_.flow_deck ? CRAZYSIM_FW_DECK_FLOW2 : 0u;
   call("boot", [&] { api_->configure(&identity); });
   if (!call("boot", [&] { status = api_->boot(); })) {
     *error = stop_detail_;

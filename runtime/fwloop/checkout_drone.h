@@ -40,6 +40,9 @@ class CheckoutDrone final : public fw::Drone {
     // is the drone's id in packed localization broadcasts.
     std::uint8_t radio_channel = 80;
     std::uint64_t radio_address = 0xE7E7E7E7E7ull;
+    // A Flow deck v2 on its connectors: the one-wire scan finds it, the firmware's own
+    // flowdeck_v1v2.c and zranger2.c run on the tick's flow and ToF samples.
+    bool flow_deck = false;
   };
 
   // Loads a private copy of `module` (a firmware.so). Null with *error when it cannot be

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace crazysim::rt {
 
@@ -42,7 +43,9 @@ void FlowDeck::sample(std::uint64_t tick, const DroneTruth& truth, bool floor,
   const double range = range_to_surface(truth, floor, obstacles);
   if (out.tof_fresh) {
     if (range < 0 || range > config_.tof_max_range_m) {
-      out.tof_fresh = false;  // out of range: the driver reports nothing
+      // Out of range: a sample with nothing in it (the built-in stack ignores it; the
+      // VL53L1x beneath a checkout reads its out-of-range value).
+      out.tof_m = std::numeric_limits<float>::infinity();
     } else {
       double r = range;
       if (noise_) r += (config_.tof_noise_m + config_.tof_noise_per_m * range) * rng_.normal();

@@ -44,6 +44,17 @@ std::string unsimulated_choice(const std::string& autoconf_path) {
   return "";
 }
 
+// Is CONFIG_`name` set in the resolved autoconf.h beside a linked module?
+bool config_enabled(const std::string& module, const std::string& name) {
+  std::ifstream f(std::filesystem::path(module).parent_path() / "include" / "generated" /
+                  "autoconf.h");
+  std::string line;
+  const std::string want = "#define " + name + " ";
+  while (std::getline(f, line))
+    if (line.rfind(want, 0) == 0) return true;
+  return false;
+}
+
 // The checkout's module, built once per process and configuration; "" (and diagnostics)
 // when it does not build or cannot be simulated.
 std::string module_for(const dsl::DroneSpec& d, std::map<std::string, std::string>& modules,
@@ -96,33 +107,28 @@ std::unique_ptr<fw::Drone> boot_checkout_drone(const dsl::Scenario& s, int i,
                                                std::vector<dsl::Diagnostic>& diagnostics) {
   const dsl::DroneSpec& d = s.drones[static_cast<std::size_t>(i)];
   const Kind kind = positioning_of(s, d).kind;
-  if (kind == Kind::FlowDeck) {
-    diagnostics.push_back(at_line(
-        d,
-        d.name +
-            " flies a checkout and has a flow deck: decks are not simulated beneath a checkout yet",
-        "position it by motion capture (`mocap { }`) or `positioning perfect`"));
-    return nullptr;
-  }
   const std::string module = module_for(d, modules, diagnostics);
   if (module.empty()) return nullptr;
   fwloop::CheckoutDrone::Config c;
   c.name = d.name;
   c.perfect_pose_to_estimator = kind == Kind::Perfect;
+  c.flow_deck = kind == Kind::FlowDeck;
   // Its place on its radio is its id, as fw::PlatformConfig::radio_id (runtime/radio).
   c.radio_address = 0xE7E7E7E700ull | static_cast<std::uint8_t>(
                                           setup.places[static_cast<std::size_t>(i)].index_on_radio);
   std::string error;
   auto drone = fwloop::CheckoutDrone::load(module, c, &error);
   if (drone) {
-    // At rest at its start pose, as a drone powered on and left still; its own noise
-    // stream (not the flight's).
+    // At rest at its start pose, as a drone powered on and left still, on the sensors it
+    // flies with: the same seed, so the same IMU biases, which the firmware calibrates
+    // away at boot (another seed would give the flight other biases: a yaw drift of up
+    // to 1 deg/s with nothing to correct it on a flow deck).
     const DroneBodyConfig& b = setup.bodies[static_cast<std::size_t>(i)];
     DroneTruth rest;
     rest.position_m = b.position_m;
     rest.attitude = Eigen::Quaterniond(Eigen::AngleAxisd(b.yaw_rad, Eigen::Vector3d::UnitZ()));
     rest.on_ground = true;
-    SensorSuite sensors(s.world, s.seed ^ 0x626f6f74u, i, false);
+    SensorSuite sensors(s.world, s.seed, i, c.flow_deck);
     const auto at_rest = [&](std::uint64_t t, fw::SensorInput& sample) {
       sensors.sample(t, rest, sample);
     };
@@ -133,15 +139,37 @@ std::unique_ptr<fw::Drone> boot_checkout_drone(const dsl::Scenario& s, int i,
                                   "its console (`crazysim run FILE`) says what it printed"));
     return nullptr;
   }
-  // As a lab configures it: the estimator for its positioning, its controller.
+  // As a lab configures it: the estimator for its positioning, its controller. One the
+  // configuration leaves out would not fly (the firmware keeps the one it has, so the
+  // flight would quietly be another estimator's): refused at the line.
   if (kind != Kind::None || d.estimator != dsl::EstimatorKind::Auto) {
     int estimator = 2;
     if (d.estimator == dsl::EstimatorKind::Complementary) estimator = 1;
     if (d.estimator == dsl::EstimatorKind::Ukf) estimator = 3;
+    const char* needs = estimator == 2   ? "CONFIG_ESTIMATOR_KALMAN_ENABLE"
+                        : estimator == 3 ? "CONFIG_ESTIMATOR_UKF_ENABLE"
+                                         : nullptr;
+    if (needs != nullptr && !config_enabled(module, needs)) {
+      diagnostics.push_back(at_line(
+          d,
+          d.name + " flies the " + (estimator == 2 ? "Kalman filter" : "UKF") +
+              ", which the checkout's configuration leaves out (" + needs + " is not set)",
+          std::string("add `set ") + needs + " = y` to the block (cf2_defconfig has " +
+              (estimator == 3 ? "the UKF off" : "it on") + ")"));
+      return nullptr;
+    }
     drone->set_param("stabilizer.estimator", estimator);
   }
   if (d.controller != dsl::ControllerKind::Pid)
     drone->set_param("stabilizer.controller", static_cast<int>(d.controller) + 1);
+  if (kind == Kind::FlowDeck) {
+    // As on the built-in stack (fleet_setup.cpp): where it starts, for the Kalman filter.
+    drone->set_param("kalman.initialX", d.position_m.x);
+    drone->set_param("kalman.initialY", d.position_m.y);
+    drone->set_param("kalman.initialZ", d.position_m.z);
+    drone->set_param("kalman.initialYaw", d.yaw_rad);
+    drone->set_param("kalman.resetEstimation", 1);
+  }
   return drone;
 }
 

@@ -50,5 +50,18 @@ TEST(FlowDeck, TofAndFlowOnTheirTicksWithTheFirmwareModel) {
   EXPECT_NEAR(in.flow_dpixel_x, -k * 0.5, 1e-5);
 }
 
+// Out of range (4 m): still a sample on its tick, with nothing in it (+inf), so that a
+// chip beneath a checkout can read its out-of-range value; the built-in stack skips it.
+TEST(FlowDeck, AnOutOfRangeSampleCarriesInfinity) {
+  FlowDeck deck(false, 1, 0);
+  fw::SensorInput in;
+  deck.sample(0, hovering(4.5), true, {}, in);
+  EXPECT_TRUE(in.tof_fresh);
+  EXPECT_TRUE(std::isinf(in.tof_m) && in.tof_m > 0);
+  deck.sample(25, hovering(3.5), true, {}, in);
+  EXPECT_TRUE(in.tof_fresh);
+  EXPECT_NEAR(in.tof_m, 3.5, 1e-6);
+}
+
 }  // namespace
 }  // namespace crazysim::rt

@@ -13,7 +13,7 @@ extern "C" {
 #endif
 
 /* Bumped whenever a declaration below changes; the host refuses another number. */
-#define CRAZYSIM_FW_HOST_ABI 1
+#define CRAZYSIM_FW_HOST_ABI 2
 
 /* One 1 ms tick of what the simulated chips measure. */
 typedef struct {
@@ -27,6 +27,13 @@ typedef struct {
    * it has nothing to send, a null packet, whose acknowledgement carries the drone's next
    * downlink packet): 1 delivers a null CRTP packet (0xff) in a tick that brings no other. */
   int radio_poll;
+  /* The flow deck's two chips, when the config fitted it (CRAZYSIM_FW_DECK_FLOW2): */
+  int flow_fresh;       /* a new optical-flow sample this tick (the PMW3901 at 100 Hz) */
+  float flow_dpixel[2]; /* its motion in counts over the sample, in the axes the Kalman
+                         * filter's flow model reads them (flowData.dpixelx, dpixely: the
+                         * driver's view after its mounting flip) */
+  int tof_fresh;        /* a new range this tick (the VL53L1 at 40 Hz) */
+  float tof_m;          /* the range along the body's -z axis, m; +inf: nothing in range */
 } crazysim_fw_input;
 
 /* The drone's identity, written into its EEPROM's config block before boot (as a drone
@@ -37,7 +44,12 @@ typedef struct {
   uint8_t radio_channel;
   uint8_t radio_datarate;
   uint64_t radio_address;
+  uint32_t decks; /* CRAZYSIM_FW_DECK_* bits: the decks on its connectors, which the
+                   * one-wire scan finds (their memories as Bitcraze programs them) */
 } crazysim_fw_config;
+
+/* The decks the platform simulates beneath the checkout's own deck drivers. */
+#define CRAZYSIM_FW_DECK_FLOW2 0x1u /* the Flow deck v2 (bcFlow2: PMW3901 + VL53L1x) */
 
 /* The functions, by name (the host takes each with dlsym): */
 /* Before boot: the config block in the EEPROM (without it the firmware writes its defaults,

@@ -75,6 +75,7 @@ void crazysim_fw_configure(const crazysim_fw_config *config) {
   for (int i = 0; i < 20; ++i) sum = (uint8_t)(sum + block[i]);
   block[20] = sum;
   memcpy(eeprom, block, sizeof block);
+  crazysim_fw_decks_configure(config->decks);
 }
 
 /* --- LEDs ------------------------------------------------------------------------------ */

@@ -113,6 +113,7 @@ void crazysim_fw_step(const crazysim_fw_input *input) {
   crazysim_fw_sched_tick();
   crazysim_fw_usec_advance();
   crazysim_fw_imu_interrupt(input);
+  crazysim_fw_decks_tick(input);
   crazysim_fw_nrf_tick(input);
   crazysim_fw_sched_run();
   vApplicationIdleHook();

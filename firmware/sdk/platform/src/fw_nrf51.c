@@ -11,7 +11,8 @@
  *   connected; channel, data rate, address and power settings are accepted;
  * - power: SYSLINK_PM_BATTERY_STATE every 10 ms (flags 0: not charging, no USB; the
  *   host's battery voltage), once the STM32 asked for it (SYSLINK_PM_BATTERY_AUTOUPDATE);
- * - one-wire deck memories: a scan finds none (no deck is simulated at syslink level);
+ * - one-wire deck memories: the scan, info and read commands answered from the fitted
+ *   decks' memories (fw_decks.c); writes refused;
  * - SYSLINK_SYS_NRF_VERSION: "crazysim".
  * Until uartslkEnableIncoming() the nRF51's packets are dropped, as the driver does. */
 #include <stdbool.h>
@@ -29,6 +30,9 @@
 #define DOWN_QUEUE 64    /* downlink packets waiting for the host */
 #define DELIVERY_QUEUE 8 /* syslinkPacketDelivery's length */
 #define CRTP_MAX 32
+/* An answer of the one-wire group that is none of its commands: ow_syslink.c takes it as a
+ * failed transfer at once (the nRF51 firmware's answer to what it cannot do). */
+#define OW_UNKNOWN (SYSLINK_OW_GROUP | 0x0f)
 
 typedef struct {
   uint8_t size;
@@ -82,15 +86,38 @@ static void from_stm32(uint8_t type, const uint8_t *payload, uint8_t length) {
       battery_updates = true;
       break;
     case SYSLINK_OW_SCAN: {
-      const uint8_t none = 0;
-      to_stm32(SYSLINK_OW_SCAN, &none, 1);
+      const uint8_t found = (uint8_t)crazysim_fw_decks_count();
+      to_stm32(SYSLINK_OW_SCAN, &found, 1);
       break;
     }
-    case SYSLINK_OW_GETINFO:
-    case SYSLINK_OW_READ:
+    case SYSLINK_OW_GETINFO: {
+      /* {memory, its 8-byte ROM id}; memory 0xff: none there */
+      uint8_t reply[9] = {0xff};
+      if (length >= 1 && crazysim_fw_decks_serial(payload[0], reply + 1)) reply[0] = payload[0];
+      to_stm32(SYSLINK_OW_GETINFO, reply, sizeof reply);
+      break;
+    }
+    case SYSLINK_OW_READ: {
+      /* {memory, address (2 bytes, little-endian), room for the bytes}: the request's length
+       * says how many (at most 29); the reply is the request with the bytes filled in. A
+       * read the memory cannot answer gets an unknown answer (the driver's read fails). */
+      uint8_t reply[3 + 29];
+      const int count = length - 3;
+      if (length < 3 || count > 29) {
+        to_stm32(OW_UNKNOWN, NULL, 0);
+        break;
+      }
+      memcpy(reply, payload, 3);
+      const int address = payload[1] | (payload[2] << 8);
+      if (crazysim_fw_decks_read(payload[0], address, count, reply + 3))
+        to_stm32(SYSLINK_OW_READ, reply, (uint8_t)length);
+      else
+        to_stm32(OW_UNKNOWN, NULL, 0);
+      break;
+    }
     case SYSLINK_OW_WRITE: {
-      const uint8_t invalid = 0xff;
-      to_stm32(type, &invalid, 1);
+      /* The decks' memories are read-only here (a write would reprogram the deck). */
+      to_stm32(OW_UNKNOWN, NULL, 0);
       break;
     }
     case SYSLINK_SYS_NRF_VERSION: {
