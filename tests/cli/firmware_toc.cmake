@@ -11,7 +11,10 @@
 #   external receiver) or is one of lighthouse's LOG_ADD_DEBUG variables (registered unless
 #   CONFIG_DEBUG_LOG_ENABLE is set, so in the default build) or one of the real BMI088
 #   driver's raw and variance logs (gyro.xRaw..zVariance) that the platform's simulated
-#   driver registers as the real one does and the re-implementation does not serve;
+#   driver registers as the real one does and the re-implementation does not serve; or
+#   is in flowdeck_v1v2.c's `motion` group (the flow deck's driver, compiled since the
+#   platform simulates its chips; the list lacks the group and the re-implementation does
+#   not serve it);
 # - a log flag: the list has none, the real tables mark LOG_CORE and LOG_BY_FUNCTION.
 # The counts are printed. Without the vendored release the test is skipped with a message.
 set(dir ${OUT_DIR}/firmware_toc)
@@ -123,7 +126,7 @@ foreach(kind param log)
     math(EXPR only "${only} + 1")
     list(FIND extras ${name} at)
     if(NOT at EQUAL -1 OR name MATCHES "^(colAv|extrx|extrx_raw)\\." OR
-       name MATCHES "^gyro\\.[xyz](Raw|Variance)$" OR
+       name MATCHES "^gyro\\.[xyz](Raw|Variance)$" OR name MATCHES "^motion\\." OR
        name MATCHES "^lighthouse\\.(angle[01][xy]_[123]|width[0-3]|disProb)$")
       continue()
     endif()
