@@ -87,6 +87,8 @@ DiffKind kind_of(const std::string& name, const std::string& unit) {
 
 struct DiffArgs {
   std::string file, against;
+  std::string config;            // --config: the checkout's defconfig for every drone
+  std::vector<std::string> set;  // --set CONFIG_X=V, after it
   std::vector<std::string> logs, tolerances;
   bool json = false;
   std::string csv;  // every sample of both runs, for plots
@@ -143,8 +145,27 @@ int run_diff(const DiffArgs& args) {
                  args.file.c_str(), loaded.variants.size());
   dsl::Scenario builtin = loaded.variants.front();
   dsl::Scenario checkout = builtin;
-  for (auto& d : builtin.drones) d.firmware.reset();
+  for (auto& d : builtin.drones) {
+    d.firmware.reset();
+    d.firmware_config = {};  // configures a checkout only
+  }
+  std::string config = args.config;
+  if (!config.empty() && std::filesystem::is_regular_file(config, ec))
+    config = std::filesystem::absolute(config, ec).lexically_normal().string();
+  for (const auto& x : args.set) {
+    if (x.rfind("CONFIG_", 0) != 0 || x.find('=') == std::string::npos) {
+      std::fprintf(stderr, "crazysim firmware diff: --set %s: expected CONFIG_NAME=VALUE\n",
+                   x.c_str());
+      return 2;
+    }
+  }
   for (auto& d : checkout.drones) {
+    if (!args.config.empty() || !args.set.empty()) {
+      d.firmware_config = {};
+      d.firmware_config.config = config;
+      d.firmware_config.set = args.set;
+      d.firmware_config.file = checkout.file;
+    }
     dsl::FirmwareSpec f;
     f.path = dir;
     f.written = args.against;
@@ -430,6 +451,13 @@ void add_firmware_diff_command(CLI::App& firmware, Runner& run) {
   diff->add_option("--against", args->against,
                    "The crazyflie-firmware checkout every drone flies in the second run")
       ->required();
+  diff->add_option("--config", args->config,
+                   "The checkout's configuration for every drone: a file of its configs/ or a "
+                   "path (default cf2_defconfig, or the drone's own `config` line)");
+  diff->add_option("--set", args->set,
+                   "CONFIG_NAME=VALUE applied after the configuration, for every drone "
+                   "(repeatable), as a block's `set` line")
+      ->delimiter(',');
   diff->add_option("--log", args->logs, "More log variables to compare (a,b or repeated)")
       ->delimiter(',');
   diff->add_option("--tolerance", args->tolerances,
