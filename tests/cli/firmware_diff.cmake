@@ -7,7 +7,8 @@
 #   bit before the first plan was the last difference of its state, fixed) only the known
 #   touchdown difference of stateEstimate.vz fails, exit 1, and the state agrees exactly;
 # - a variable only the re-implementation has is listed as such; a name neither has,
-#   a folder that is no checkout and a scenario with errors exit 2.
+#   a folder that is no checkout, a `--set` that is no CONFIG_ line and a scenario with
+#   errors exit 2.
 # Without the vendored release the test is skipped with a message.
 set(vendor "")
 foreach(candidate ${SRC}/../shared/vendor/crazyflie-firmware /work/shared/vendor/crazyflie-firmware)
@@ -131,4 +132,8 @@ file(WRITE ${dir}/runs/broken.scn "scenario \"broken\"\nduration 2 s\ndrone cf1 
 diff(${dir}/runs/broken.scn 2 out)
 if(NOT out MATCHES "broken\\.scn:3")
   message(FATAL_ERROR "a scenario with errors:\n${out}")
+endif()
+diff(${dir}/runs/pair.scn 2 out --set NOT_A_CONFIG=1)
+if(NOT out MATCHES "--set NOT_A_CONFIG=1: expected CONFIG_NAME=VALUE")
+  message(FATAL_ERROR "a --set that is no Kconfig line:\n${out}")
 endif()
