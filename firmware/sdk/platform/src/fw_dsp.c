@@ -99,6 +99,43 @@ arm_status arm_mat_mult_f32(const arm_matrix_instance_f32 *pSrcA,
     return ARM_MATH_SUCCESS;
   }
   typedef float32_t v4 __attribute__((vector_size(16)));
+  if (n == 9) {
+    /* The Kalman filter's 9 columns (most of its time): two quads and one more column,
+     * with no test inside the loop; the inner dimension unrolled when it is 9 too. */
+    for (unsigned r = 0; r < m; ++r) {
+      const float32_t *ar = a + r * k;
+      v4 acc0 = {0.0f, 0.0f, 0.0f, 0.0f}, acc1 = acc0;
+      float32_t t = 0.0f;
+      if (k == 9) {
+#pragma GCC unroll 9
+        for (unsigned j = 0; j < 9; ++j) {
+          const float32_t x = ar[j];
+          const v4 xs = {x, x, x, x};
+          v4 c0, c1;
+          memcpy(&c0, b + j * 9, sizeof c0);
+          memcpy(&c1, b + j * 9 + 4, sizeof c1);
+          acc0 += xs * c0;
+          acc1 += xs * c1;
+          t += x * b[j * 9 + 8];
+        }
+      } else {
+        for (unsigned j = 0; j < k; ++j) {
+          const float32_t x = ar[j];
+          const v4 xs = {x, x, x, x};
+          v4 c0, c1;
+          memcpy(&c0, b + j * 9, sizeof c0);
+          memcpy(&c1, b + j * 9 + 4, sizeof c1);
+          acc0 += xs * c0;
+          acc1 += xs * c1;
+          t += x * b[j * 9 + 8];
+        }
+      }
+      memcpy(d + r * 9, &acc0, sizeof acc0);
+      memcpy(d + r * 9 + 4, &acc1, sizeof acc1);
+      d[r * 9 + 8] = t;
+    }
+    return ARM_MATH_SUCCESS;
+  }
   const unsigned quads = n / 4, rest = n % 4;
   for (unsigned r = 0; r < m; ++r) {
     const float32_t *ar = a + r * k;

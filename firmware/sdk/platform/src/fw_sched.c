@@ -139,13 +139,21 @@ static void set_state(fw_task *t, int state) {
 }
 static const char timer_service_object = 0;
 
+/* The page size, asked once (sysconf is a library call: the scheduler's loop needs it for
+ * every switch). */
+static size_t page_size(void) {
+  static size_t page;
+  if (page == 0) page = (size_t)sysconf(_SC_PAGESIZE);
+  return page;
+}
+
 /* Bytes of simulated stack per task: x86-64 code needs more than the ARM's words (64-bit
  * pointers and registers spilled), so at least 64 KiB and eight times the ARM's bytes. Only
  * the pages a task touches cost memory. */
 static size_t stack_bytes_for(uint32_t depth_words) {
   size_t bytes = (size_t)depth_words * sizeof(StackType_t) * 8;
   if (bytes < 64 * 1024) bytes = 64 * 1024;
-  const size_t page = (size_t)sysconf(_SC_PAGESIZE);
+  const size_t page = page_size();
   return (bytes + page - 1) / page * page;
 }
 
@@ -179,7 +187,7 @@ static void task_entry(void) {
 }
 
 static void make_context(fw_task *t) {
-  const size_t page = (size_t)sysconf(_SC_PAGESIZE);
+  const size_t page = page_size();
   /* Each task's stack starts a different number of cache lines below its page-aligned
    * end: every top at the same page offset would put the hottest line of every task of
    * every drone in the same cache sets, which thrash (the tasks take turns every tick). */
@@ -222,7 +230,7 @@ static fw_task *task_new(TaskFunction_t fn, const char *name, uint32_t depth, vo
   fw_task *t = __libc_malloc(sizeof *t);
   if (t == NULL) return NULL;
   memset(t, 0, sizeof *t);
-  const size_t page = (size_t)sysconf(_SC_PAGESIZE);
+  const size_t page = page_size();
   t->map_bytes = page + stack_bytes_for(depth);
   t->map = mmap(NULL, t->map_bytes, PROT_READ | PROT_WRITE,
                 MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE | MAP_STACK, -1, 0);
@@ -284,7 +292,7 @@ void crazysim_fw_sched_run(void) {
   fw_task *t;
   while ((t = pick()) != NULL) {
     current = t;
-    const size_t page = (size_t)sysconf(_SC_PAGESIZE);
+    const size_t page = page_size();
     FIBER_START(&host_fake_stack, t->map + page, t->map_bytes - page);
 #if defined(__x86_64__)
     crazysim_fw_switch(&host.sp, t->context.sp);
@@ -369,7 +377,7 @@ void crazysim_fw_release(void) {
 }
 
 const char *crazysim_fw_sched_stack_owner(uintptr_t address) {
-  const uintptr_t page = (uintptr_t)sysconf(_SC_PAGESIZE);
+  const uintptr_t page = (uintptr_t)page_size();
   for (int i = 0; i < task_count; ++i) {
     const uintptr_t base = (uintptr_t)tasks[i]->map;
     if (address >= base && address < base + page) return tasks[i]->name;
@@ -476,7 +484,7 @@ TaskHandle_t xTaskGetHandle(const char *pcNameToQuery) {
  * that is not zero marks the deepest the task has been (a frame that wrote only zeros at
  * its deepest is missed, as FreeRTOS's check misses one that wrote its fill pattern). */
 static size_t stack_unused_bytes(const fw_task *t) {
-  const size_t page = (size_t)sysconf(_SC_PAGESIZE);
+  const size_t page = page_size();
   const uint64_t *w = (const uint64_t *)(t->map + page);
   const size_t words = (t->map_bytes - page) / sizeof *w;
   size_t i = 0;
@@ -590,7 +598,7 @@ UBaseType_t uxTaskGetSystemState(TaskStatus_t *const pxTaskStatusArray,
     s->uxCurrentPriority = t->priority;
     s->uxBasePriority = t->priority;
     s->ulRunTimeCounter = 0; /* run time is not simulated: code takes no simulated time */
-    s->pxStackBase = (StackType_t *)(void *)(t->map + (size_t)sysconf(_SC_PAGESIZE));
+    s->pxStackBase = (StackType_t *)(void *)(t->map + page_size());
     s->usStackHighWaterMark = (configSTACK_DEPTH_TYPE)uxTaskGetStackHighWaterMark(t);
   }
   if (pulTotalRunTime != NULL) *pulTotalRunTime = 0;
