@@ -206,8 +206,19 @@ arm_status arm_mat_scale_f32(const arm_matrix_instance_f32 *pSrc, float32_t scal
 arm_status arm_mat_trans_f32(const arm_matrix_instance_f32 *pSrc, arm_matrix_instance_f32 *pDst) {
   const unsigned m = pSrc->numRows, n = pSrc->numCols;
   if (pDst->numRows != n || pDst->numCols != m) return ARM_MATH_SIZE_MISMATCH;
+  const float32_t *src = pSrc->pData;
+  float32_t *dst = pDst->pData;
+  if (m == 9 && n == 9 && src != dst) {
+    /* The Kalman filter's: constant bounds, so the compiler lays the copies out. */
+#pragma GCC unroll 9
+    for (unsigned r = 0; r < 9; ++r) {
+#pragma GCC unroll 9
+      for (unsigned c = 0; c < 9; ++c) dst[c * 9 + r] = src[r * 9 + c];
+    }
+    return ARM_MATH_SUCCESS;
+  }
   for (unsigned r = 0; r < m; ++r) {
-    for (unsigned c = 0; c < n; ++c) pDst->pData[c * m + r] = pSrc->pData[r * n + c];
+    for (unsigned c = 0; c < n; ++c) dst[c * m + r] = src[r * n + c];
   }
   return ARM_MATH_SUCCESS;
 }
