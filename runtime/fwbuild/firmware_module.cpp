@@ -2,6 +2,7 @@
 
 #include <cstddef>
 #include <cstring>
+#include <type_traits>
 
 #include "runtime/fwbuild/module_loader.h"
 
@@ -97,6 +98,7 @@ bool walk(const void* start, const void* stop, const char* table, std::vector<To
     t.group = group;
     t.name = x.name;
     t.address = x.address;
+    if constexpr (std::is_same_v<Entry, ParamEntryLayout>) t.callback = x.callback;
     describe(x, &t);
     out->push_back(std::move(t));
   }

@@ -23,6 +23,9 @@ struct TocEntry {
   std::uint16_t raw_type = 0;      // params: type | extended_type << 8; logs: type
   // The variable in the loaded copy (a log added by function: its logByFunction_t).
   void* address = nullptr;
+  // A param's change callback (PARAM_ADD_WITH_CALLBACK), which the firmware's param task
+  // runs after a client's write; null without one.
+  void (*callback)(void) = nullptr;
   std::string full_name() const { return group + "." + name; }
   std::string flags_text() const;  // "core,ro", or "-" without flags
 };

@@ -342,8 +342,21 @@ double CheckoutDrone::read_variable(const VariableHandle& h) const {
 
 bool CheckoutDrone::set_param(const std::string& name, double value) {
   const int i = registry_.find_param(name);
-  if (i < 0) return false;
-  return registry_.set_param_value(i, value);
+  if (i < 0 || !registry_.set_param_value(i, value)) return false;
+  const fwbuild::TocEntry& e = toc_.params[static_cast<std::size_t>(i)];
+  if (e.callback != nullptr && e.address != nullptr) {
+    // A param with a change callback (system.doAssert, storage's reformat, ...): the value
+    // is written, then written again as a client's write over CRTP [u16 id, the value's
+    // bytes], so that the firmware's param task runs its callback in its own context, in
+    // the next tick's processing (a callback called from outside a task could block).
+    const std::size_t size = std::size_t{1} << (e.raw_type & 0x03);
+    std::uint8_t write[2 + 8] = {static_cast<std::uint8_t>(i & 0xff),
+                                 static_cast<std::uint8_t>(i >> 8)};
+    std::memcpy(write + 2, e.address, size);
+    receive(
+        fw::CrtpPacket::make(fw::CrtpPort::Param, 2, write, static_cast<std::uint8_t>(2 + size)));
+  }
+  return true;
 }
 
 // As a client stores one (cflib's persistent_store): the value written, then

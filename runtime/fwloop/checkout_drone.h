@@ -78,8 +78,9 @@ class CheckoutDrone final : public fw::Drone {
   VariableHandle find_variable(const std::string& name, bool param) const override;
   double read_variable(const VariableHandle& h) const override;
   std::vector<fw::CrtpPacket>& outbox() override { return outbox_; }
-  // Writes the param's memory, as a client's write does, and runs no callback (a setup
-  // before the flight, as the drone's own defaults would be).
+  // Writes the param's memory (a setup before the flight, as the drone's own defaults
+  // would be); a param with a change callback is also written over CRTP, as a client
+  // writes it, so that the firmware's param task runs the callback in the next tick.
   bool set_param(const std::string& name, double value) override;
   // Not yet: storing needs the firmware's own persistent-param command over CRTP (false).
   bool store_param(const std::string& name, double value) override;

@@ -196,6 +196,28 @@ TEST(CheckoutDrone, AFailedAssertStopsTheDroneNamingTheFirmwaresFileAndLine) {
   EXPECT_LT(f.z(), 0.05);
 }
 
+// A param with a change callback set before the flight (a block's `param` line): the
+// callback runs, as after a client's write. system.doAssert's runs ASSERT_FAILED().
+TEST(CheckoutDrone, ABlockParamWithACallbackRunsIt) {
+  REQUIRE_CHECKOUT();
+  Flight f;
+  ASSERT_TRUE(f.cf);
+  ASSERT_TRUE(f.cf->set_param("system.doAssert", 1));
+  EXPECT_FALSE(f.cf->stopped());
+  f.fly_ms(20);
+  ASSERT_TRUE(f.cf->stopped());
+  EXPECT_EQ(f.cf->stop_kind(), "firmware_assert");
+  EXPECT_NE(f.cf->stop_detail().find("src/modules/src/system.c:"), std::string::npos)
+      << f.cf->stop_detail();
+  // One without a callback is only written: the flight goes on.
+  Flight g;
+  ASSERT_TRUE(g.cf);
+  ASSERT_TRUE(g.cf->set_param("stabilizer.controller", 2));
+  g.fly_ms(20);
+  EXPECT_FALSE(g.cf->stopped());
+  EXPECT_EQ(g.cf->param("stabilizer.controller"), 2.0);
+}
+
 int mappings() {
   std::ifstream f("/proc/self/maps");
   int n = 0;
