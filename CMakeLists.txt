@@ -74,20 +74,73 @@ install(FILES ${PROJECT_BINARY_DIR}/crazysimConfig.cmake
   ${PROJECT_BINARY_DIR}/crazysimConfigVersion.cmake DESTINATION ${CRAZYSIM_CMAKE_DIR}
   COMPONENT dev)
 
+# Two Debian packages, as a distribution splits a tool from its development files:
+# crazysim (the program, its SDK for apps, the manual page, shell completions) and
+# crazysim-dev (the C++ client library, the firmware's headers and the CMake package),
+# each with the licence as Debian's copyright file.
 set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME crazysim)
 set(CPACK_PACKAGE_VENDOR "crazysim")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY
   "Lock-stepped, deterministic simulator for Crazyflie fleets")
 set(CPACK_PACKAGE_CONTACT "crazysim maintainers <crazysim@localhost>")
+set(CPACK_RESOURCE_FILE_LICENSE ${PROJECT_SOURCE_DIR}/LICENSE)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
-# Its shared-library dependencies (Simbody, NLopt, fmt...) by dpkg-shlibdeps; apps need a
-# C compiler at run time.
-set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
-set(CPACK_DEBIAN_PACKAGE_DEPENDS "gcc | c-compiler")
+set(CPACK_DEB_COMPONENT_INSTALL ON)
+set(CPACK_COMPONENTS_GROUPING ONE_PER_GROUP)
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+# The program: its shared-library dependencies (Simbody, NLopt, fmt...) by dpkg-shlibdeps;
+# apps and checkouts need a C compiler at run time.
+set(CPACK_DEBIAN_MAIN_PACKAGE_NAME crazysim)
+set(CPACK_DEBIAN_MAIN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_MAIN_PACKAGE_DEPENDS "gcc | c-compiler")
+set(CPACK_DEBIAN_MAIN_DESCRIPTION "Lock-stepped, deterministic simulator for Crazyflie fleets
+ crazysim flies scenario files of Crazyflie drones, their radio, ground station and
+ expectations, and answers pass or fail with margins; cflib connects to it as to real
+ drones.")
+# The development files: the client library's package needs nlohmann-json at find time.
+set(CPACK_DEBIAN_DEV_PACKAGE_NAME crazysim-dev)
+set(CPACK_DEBIAN_DEV_PACKAGE_SECTION libdevel)
+set(CPACK_DEBIAN_DEV_PACKAGE_DEPENDS
+  "crazysim (= ${PROJECT_VERSION}), nlohmann-json3-dev, g++ | c++-compiler")
+set(CPACK_DEBIAN_DEV_DESCRIPTION "crazysim's C++ client library and CMake package
+ The client (cflib's connection sequence, params, logs and high-level commander over UDP)
+ as crazysim::client for find_package(crazysim), with the firmware headers it needs.")
 include(CPack)
+cpack_add_component_group(main)
+cpack_add_component_group(dev)
+cpack_add_component(runtime GROUP main)
+cpack_add_component(sdk GROUP main)
+cpack_add_component(dev GROUP dev)
+# Debian's copyright file in each package (machine-readable, DEP-5), naming the licence.
+file(WRITE ${PROJECT_BINARY_DIR}/copyright
+"Format: https://www.debian.org/doc/packaging-manuals/copyright-format/1.0/
+Upstream-Name: crazysim
+Source: the crazysim source tree (README.md)
+
+Files: *
+Copyright: 2026 the crazysim authors
+License: Apache-2.0
+ Licensed under the Apache License, Version 2.0 (the \"License\"); you may not use
+ this software except in compliance with the License. Unless required by applicable
+ law or agreed to in writing, software distributed under the License is distributed on
+ an \"AS IS\" BASIS, WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or
+ implied. See the License for the specific language governing permissions and
+ limitations under the License.
+ .
+ On Debian systems, the full text of the Apache License, Version 2.0 is in
+ /usr/share/common-licenses/Apache-2.0.
+")
+foreach(pkg crazysim crazysim-dev)
+  if(pkg STREQUAL "crazysim")
+    set(component runtime)
+  else()
+    set(component dev)
+  endif()
+  install(FILES ${PROJECT_BINARY_DIR}/copyright DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/${pkg}
+    COMPONENT ${component})
+endforeach()
 
 enable_testing()
 add_subdirectory(tests)

@@ -3,7 +3,8 @@ file(GLOB_RECURSE FIRMWARE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}
 add_library(firmware STATIC ${FIRMWARE_SOURCES})
 target_include_directories(firmware PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/crazysim>)
-set_target_properties(firmware PROPERTIES POSITION_INDEPENDENT_CODE ON)
+set_target_properties(firmware PROPERTIES POSITION_INDEPENDENT_CODE ON
+  OUTPUT_NAME crazysim_firmware)
 
 # The C SDK that apps compile against (firmware/sdk/include: the real header names). Only
 # its implementation (firmware/sdk/sdk_*.cpp) sees those headers, so that their names

@@ -64,7 +64,23 @@ set_target_properties(crazysim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BIN
 # Installed: the program, and the C++ client library (cflib's connection sequence, params,
 # logs, high-level commander over UDP) as crazysim::client for find_package(crazysim).
 install(TARGETS crazysim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
-set_target_properties(runtime_client PROPERTIES EXPORT_NAME client)
+# Its manual page and shell completions, generated from the program's own command line
+# (runtime/cli/help_formats.cpp) each time it links.
+set(CRAZYSIM_HELP_DIR ${PROJECT_BINARY_DIR}/help)
+add_custom_command(TARGET crazysim POST_BUILD
+  COMMAND ${CMAKE_COMMAND} -DCRAZYSIM=$<TARGET_FILE:crazysim> -DOUT=${CRAZYSIM_HELP_DIR}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/help_formats.cmake
+  COMMENT "crazysim's manual page and shell completions" VERBATIM)
+install(FILES ${CRAZYSIM_HELP_DIR}/crazysim.1.gz DESTINATION ${CMAKE_INSTALL_MANDIR}/man1
+  COMPONENT runtime)
+install(FILES ${CRAZYSIM_HELP_DIR}/crazysim.bash
+  DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions RENAME crazysim
+  COMPONENT runtime)
+install(FILES ${CRAZYSIM_HELP_DIR}/_crazysim
+  DESTINATION ${CMAKE_INSTALL_DATADIR}/zsh/vendor-completions COMPONENT runtime)
+# Installed as libcrazysim_client.a beside libcrazysim_firmware.a (not a generic name in
+# /usr/lib).
+set_target_properties(runtime_client PROPERTIES EXPORT_NAME client OUTPUT_NAME crazysim_client)
 install(TARGETS runtime_client EXPORT crazysimTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT dev)
 install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/client/

@@ -87,7 +87,7 @@ endforeach()
 
 # Without the vendored crazyflie-firmware release its part of the test says SKIP.
 set_tests_properties(cli.firmware_build cli.firmware_toc cli.firmware_flight cli.firmware_diff
-  cli.firmware_app PROPERTIES SKIP_REGULAR_EXPRESSION "SKIP: "
+  cli.firmware_app cli.firmware_decks PROPERTIES SKIP_REGULAR_EXPRESSION "SKIP: "
   TIMEOUT 600)
 
 # The dsl front end's libFuzzer run builds its own small clang build (tests/dsl/fuzz).
