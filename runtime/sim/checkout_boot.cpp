@@ -150,12 +150,12 @@ std::unique_ptr<fw::Drone> boot_checkout_drone(const dsl::Scenario& s, int i,
                         : estimator == 3 ? "CONFIG_ESTIMATOR_UKF_ENABLE"
                                          : nullptr;
     if (needs != nullptr && !config_enabled(module, needs)) {
-      diagnostics.push_back(at_line(
-          d,
-          d.name + " flies the " + (estimator == 2 ? "Kalman filter" : "UKF") +
-              ", which the checkout's configuration leaves out (" + needs + " is not set)",
-          std::string("add `set ") + needs + " = y` to the block (cf2_defconfig has " +
-              (estimator == 3 ? "the UKF off" : "it on") + ")"));
+      diagnostics.push_back(
+          at_line(d,
+                  d.name + " flies the " + (estimator == 2 ? "Kalman filter" : "UKF") +
+                      ", which the checkout's configuration leaves out (" + needs + " is not set)",
+                  std::string("add `set ") + needs + " = y` to the block (cf2_defconfig has " +
+                      (estimator == 3 ? "the UKF off" : "it on") + ")"));
       return nullptr;
     }
     drone->set_param("stabilizer.estimator", estimator);
