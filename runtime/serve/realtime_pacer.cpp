@@ -32,4 +32,13 @@ double RealtimePacer::lag_s(dsl::SimTime t) const {
   return std::max(0.0, wall - dsl::time_to_seconds(t) / speed_);
 }
 
+double RealtimePacer::observe(dsl::SimTime t) {
+  const double lag = lag_s(t);
+  if (lag > max_lag_s_) {
+    max_lag_s_ = lag;
+    max_lag_at_s_ = dsl::time_to_seconds(t);
+  }
+  return lag;
+}
+
 }  // namespace crazysim::rt

@@ -25,13 +25,19 @@ class RealtimePacer {
   double real_time_factor(dsl::SimTime t) const;
   // How far behind the wall clock the simulation is at `t` (0 when on time), s.
   double lag_s(dsl::SimTime t) const;
-  double speed() const { return speed_; }  // as kept
+  // The lag at `t`, kept if it is the largest so far (call it once a tick, after
+  // wait_until); returns it.
+  double observe(dsl::SimTime t);
+  double max_lag_s() const { return max_lag_s_; }        // the largest observed, s
+  double max_lag_at_s() const { return max_lag_at_s_; }  // its simulated time, s
+  double speed() const { return speed_; }                // as kept
 
  private:
   using Clock = std::chrono::steady_clock;
   double speed_;
   Clock::time_point start_;
   bool started_ = false;
+  double max_lag_s_ = 0, max_lag_at_s_ = 0;
 };
 
 }  // namespace crazysim::rt

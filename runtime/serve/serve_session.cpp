@@ -2,6 +2,7 @@
 
 #include <pthread.h>
 #include <signal.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <memory>
@@ -11,6 +12,7 @@
 #include "runtime/radio/radio.h"
 #include "runtime/report/terminal_text.h"
 #include "runtime/serve/external_clients.h"
+#include "runtime/serve/pace_report.h"
 #include "runtime/serve/realtime_pacer.h"
 #include "runtime/serve/udp_bridge.h"
 #include "runtime/sim/simulation.h"
@@ -101,6 +103,8 @@ int serve(const ServeOptions& options) {
   std::fflush(stdout);
 
   RealtimePacer pacer(options.speed);
+  // The status line only on a terminal: a script reading stdout gets the lines above.
+  PaceReport pace(isatty(fileno(stdout)) ? stdout : nullptr, stderr, pacer.speed());
   bool interrupted = false;
   RunOptions run;
   run.threads = options.threads;
@@ -123,9 +127,11 @@ int serve(const ServeOptions& options) {
       return false;
     }
     pacer.wait_until(now);
+    pace.tick(now, pacer.observe(now), *bridge);
     return true;
   };
   const RunResult result = run_scenario(scenario, run);
+  pace.finish();
 
   std::printf("\n");
   if (interrupted)
@@ -138,7 +144,12 @@ int serve(const ServeOptions& options) {
   std::printf("%s\n", report::run_line(result, style).c_str());
   std::fputs(report::detail_lines(result, style).c_str(), stdout);
   print_counters(scenario, result, *bridge, external.counters());
-  std::printf("  real-time factor %.2f (asked %g)\n", result.timing.rtf, options.speed);
+  // The factor over the whole run hides a lag it caught up with: the largest lag is said.
+  std::printf(
+      "  real-time factor %.2f (asked %g); at most %.3f s behind the wall clock (at %.3f s "
+      "simulated)%s\n",
+      result.timing.rtf, options.speed, pacer.max_lag_s(), pacer.max_lag_at_s(),
+      pacer.max_lag_s() > PaceReport::kWarnLagS ? ": it did not keep the pace" : "");
   std::fflush(stdout);
   for (const auto& d : result.diagnostics) std::fputs(dsl::format_diagnostic(d).c_str(), stderr);
   // Errors found before flying are the scenario's (exit 2), as check reports them.

@@ -122,7 +122,12 @@ UdpBridge::~UdpBridge() = default;
 
 void UdpBridge::poll(const Sink& sink) {
   std::uint8_t buffer[2048];
+  // One system call asks which sockets have datagrams waiting; only those are read (most
+  // ticks none has: a read of each would be a failed call per drone and tick).
+  const timespec now{0, 0};
+  if (::ppoll(impl_->pollfds.data(), impl_->pollfds.size(), &now, nullptr) <= 0) return;
   for (int k = 0; k < static_cast<int>(impl_->sockets.size()); ++k) {
+    if (!(impl_->pollfds[static_cast<std::size_t>(k)].revents & POLLIN)) continue;
     auto& s = impl_->sockets[k];
     for (int read = 0; read < kMaxDatagramsPerPoll; ++read) {
       sockaddr_in from{};

@@ -34,7 +34,8 @@ class UdpBridge {
   UdpBridge& operator=(const UdpBridge&) = delete;
 
   using Sink = std::function<void(int drone, const fw::CrtpPacket&)>;
-  // Reads the datagrams waiting on every socket, without blocking, at most
+  // Reads the datagrams waiting on every socket (one ppoll says which have any), without
+  // blocking, at most
   // kMaxDatagramsPerPoll per socket (a flood on one port leaves the others' ticks alone;
   // the rest wait in the kernel's buffer); hands the well-formed ones to `sink` in
   // (drone, arrival) order and counts the others.

@@ -35,6 +35,23 @@ TEST(RealtimePacer, TheFirstWaitSetsTheClock) {
   EXPECT_GE(wall, 0.029);  // not rushed to make up for the set-up
 }
 
+// The largest lag is kept with its simulated time, however the run ends: a slow moment
+// that the run caught up with is still reported (only a lower bound on wall time: a loaded
+// machine sleeps longer, never shorter).
+TEST(RealtimePacer, KeepsTheLargestLagAndWhenItWas) {
+  RealtimePacer pacer(1.0);
+  pacer.wait_until(0);
+  EXPECT_LT(pacer.observe(0), 0.02);
+  std::this_thread::sleep_for(std::chrono::milliseconds(40));  // a slow tick
+  const double lag = pacer.observe(1000);
+  EXPECT_GE(lag, 0.035);
+  EXPECT_EQ(pacer.max_lag_s(), lag);
+  EXPECT_DOUBLE_EQ(pacer.max_lag_at_s(), 0.001);
+  pacer.observe(1000000);  // 1 s on: on time again, the largest stays
+  EXPECT_EQ(pacer.max_lag_s(), lag);
+  EXPECT_DOUBLE_EQ(pacer.max_lag_at_s(), 0.001);
+}
+
 // 1e-300x made the wall time of the first millisecond overflow the clock (undefined
 // behaviour: it ran flat out); `serve --speed` refuses such speeds, the pacer clamps them.
 TEST(RealtimePacer, KeepsItsSpeedInRange) {

@@ -129,6 +129,26 @@ TEST(Serve, SixteenDronesConnectAtOnceTakeOffAndLand) {
   const int code = server.interrupt();
   EXPECT_EQ(code, 0) << server.output();
   EXPECT_NE(server.output().find("pass"), std::string::npos) << server.output();
+  EXPECT_NE(server.output().find(" s behind the wall clock (at "), std::string::npos)
+      << server.output();
+}
+
+// Eight drones for 4 s at 10000x (0.4 ms of wall time) cannot keep the pace on any
+// machine: serve says how far behind it fell, as a warning while it flies and in its
+// summary, rather than only the whole run's real-time factor.
+TEST(Serve, SaysHowFarBehindTheWallClockItFell) {
+  testing::ServerProcess server(fleet_scenario(8, "4 s"), 8, {"--speed", "10000"});
+  ASSERT_TRUE(server.ok()) << server.output();
+  EXPECT_EQ(server.wait(60000), 0) << server.output();
+  const std::string& out = server.output();
+  EXPECT_NE(out.find(" s behind the wall clock at "), std::string::npos) << out;
+  EXPECT_NE(out.find("this machine does not fly the scenario at 10000x"), std::string::npos) << out;
+  const auto at = out.find("real-time factor ");
+  ASSERT_NE(at, std::string::npos) << out;
+  const auto most = out.find("; at most ", at);
+  ASSERT_NE(most, std::string::npos) << out;
+  EXPECT_GT(std::stod(out.substr(most + 10)), 0.05) << out;
+  EXPECT_NE(out.find(": it did not keep the pace", most), std::string::npos) << out;
 }
 
 TEST(Serve, MalformedDatagramsAreDroppedCountedAndHarmless) {
