@@ -4,16 +4,8 @@
 # linked into the firmware; the release's own controller.c flies it ("Using OutOfTree (6)
 # controller" on the console, stabilizer.controller == 6) in closed loop. A C++ app is
 # refused at the line (the firmware is C). Skipped without the vendored release.
-set(vendor "")
-foreach(candidate ${SRC}/../shared/vendor/crazyflie-firmware /work/shared/vendor/crazyflie-firmware)
-  if(EXISTS ${candidate}/Kconfig AND vendor STREQUAL "")
-    set(vendor ${candidate})
-  endif()
-endforeach()
-if(vendor STREQUAL "")
-  message("SKIP: the vendored crazyflie-firmware release (../shared/vendor) is absent")
-  return()
-endif()
+include(${SRC}/tests/support/vendored_release.cmake)
+require_vendored_release("the vendored crazyflie-firmware release (../shared/vendor) is absent")
 set(dir ${OUT_DIR}/firmware_app)
 file(REMOVE_RECURSE ${dir})
 file(MAKE_DIRECTORY ${dir})

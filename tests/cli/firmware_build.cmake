@@ -32,16 +32,8 @@ if(NOT out MATCHES "compiled src/modules/src/good.c" OR
   message(FATAL_ERROR "the -v listing:\n${out}")
 endif()
 
-set(vendor "")
-foreach(candidate ${SRC}/../shared/vendor/crazyflie-firmware /work/shared/vendor/crazyflie-firmware)
-  if(EXISTS ${candidate}/Kconfig AND vendor STREQUAL "")
-    set(vendor ${candidate})
-  endif()
-endforeach()
-if(vendor STREQUAL "")
-  message("SKIP: no vendored crazyflie-firmware release (../shared/vendor/crazyflie-firmware); the real checkout's build is not tested")
-  return()
-endif()
+include(${SRC}/tests/support/vendored_release.cmake)
+require_vendored_release("no vendored crazyflie-firmware release (../shared/vendor/crazyflie-firmware); the real checkout's build is not tested")
 execute_process(COMMAND ${CRAZYSIM} firmware build ${vendor} -v -j 2
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)

@@ -10,16 +10,8 @@
 #   a folder that is no checkout, a `--set` that is no CONFIG_ line and a scenario with
 #   errors exit 2.
 # Without the vendored release the test is skipped with a message.
-set(vendor "")
-foreach(candidate ${SRC}/../shared/vendor/crazyflie-firmware /work/shared/vendor/crazyflie-firmware)
-  if(EXISTS ${candidate}/Kconfig AND vendor STREQUAL "")
-    set(vendor ${candidate})
-  endif()
-endforeach()
-if(vendor STREQUAL "")
-  message("SKIP: the vendored crazyflie-firmware release (../shared/vendor) is absent")
-  return()
-endif()
+include(${SRC}/tests/support/vendored_release.cmake)
+require_vendored_release("the vendored crazyflie-firmware release (../shared/vendor) is absent")
 set(dir ${OUT_DIR}/firmware_diff)
 file(REMOVE_RECURSE ${dir}/runs)
 file(MAKE_DIRECTORY ${dir}/runs)

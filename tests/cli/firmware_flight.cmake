@@ -11,16 +11,8 @@
 # - a Kconfig choice the platform cannot simulate (`set CONFIG_DECK_FORCE = "bcFlow2"`) is
 #   refused at the `firmware` line, a `set` without a `firmware` line at the `set`.
 # Without the vendored release the test is skipped with a message.
-set(vendor "")
-foreach(candidate ${SRC}/../shared/vendor/crazyflie-firmware /work/shared/vendor/crazyflie-firmware)
-  if(EXISTS ${candidate}/Kconfig AND vendor STREQUAL "")
-    set(vendor ${candidate})
-  endif()
-endforeach()
-if(vendor STREQUAL "")
-  message("SKIP: the vendored crazyflie-firmware release (../shared/vendor) is absent")
-  return()
-endif()
+include(${SRC}/tests/support/vendored_release.cmake)
+require_vendored_release("the vendored crazyflie-firmware release (../shared/vendor) is absent")
 set(dir ${OUT_DIR}/firmware_flight)
 file(REMOVE_RECURSE ${dir})
 set(ENV{CRAZYSIM_CACHE_DIR} ${dir}/cache)

@@ -21,16 +21,8 @@ set(dir ${OUT_DIR}/firmware_toc)
 file(REMOVE_RECURSE ${dir})
 set(ENV{CRAZYSIM_CACHE_DIR} ${dir}/cache)
 
-set(vendor "")
-foreach(candidate ${SRC}/../shared/vendor/crazyflie-firmware /work/shared/vendor/crazyflie-firmware)
-  if(EXISTS ${candidate}/Kconfig AND vendor STREQUAL "")
-    set(vendor ${candidate})
-  endif()
-endforeach()
-if(vendor STREQUAL "")
-  message("SKIP: no vendored crazyflie-firmware release (../shared/vendor/crazyflie-firmware); the real checkout's TOC is not read")
-  return()
-endif()
+include(${SRC}/tests/support/vendored_release.cmake)
+require_vendored_release("no vendored crazyflie-firmware release (../shared/vendor/crazyflie-firmware); the real checkout's TOC is not read")
 
 execute_process(COMMAND ${CRAZYSIM} firmware build ${vendor} -j 2
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
