@@ -109,6 +109,21 @@ std::unique_ptr<fw::Drone> boot_checkout_drone(const dsl::Scenario& s, int i,
   const Kind kind = positioning_of(s, d).kind;
   const std::string module = module_for(d, modules, diagnostics);
   if (module.empty()) return nullptr;
+  // A flow deck the configuration cannot find or drive would leave the drone without its
+  // only positioning, silently: refused at the line.
+  if (kind == Kind::FlowDeck) {
+    for (const char* needs :
+         {"CONFIG_DECK_BACKEND_ONEWIRE", "CONFIG_DECK_FLOW", "CONFIG_DECK_ZRANGER2"}) {
+      if (config_enabled(module, needs)) continue;
+      diagnostics.push_back(at_line(
+          d,
+          d.name + " has a flow deck, which the checkout's configuration cannot " +
+              (std::string(needs) == "CONFIG_DECK_BACKEND_ONEWIRE" ? "find" : "drive") + " (" +
+              needs + " is not set)",
+          std::string("add `set ") + needs + " = y` to the block (cf2_defconfig has it on)"));
+      return nullptr;
+    }
+  }
   fwloop::CheckoutDrone::Config c;
   c.name = d.name;
   c.perfect_pose_to_estimator = kind == Kind::Perfect;

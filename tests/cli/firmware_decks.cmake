@@ -7,6 +7,8 @@
 #   Kalman filter from the flow alone;
 # - its breaking twin: the same flight with the flow switched off by the real driver's own
 #   param (motion.disable = 1) drifts, and the verdict fails, naming cf1;
+# - a configuration without the flow deck's driver (CONFIG_DECK_FLOW = n) is refused at the
+#   `firmware` line;
 # - `estimator ukf` on a configuration without CONFIG_ESTIMATOR_UKF_ENABLE (cf2_defconfig has
 #   it off) is refused at the `firmware` line: the firmware would fly Kalman instead;
 # - with it set, the release's own UKF flies: its covariance turns NaN at the first
@@ -67,6 +69,21 @@ check_file(${dir}/flow_off.scn 1 out)
 if(NOT out MATCHES "fail  stepped: inside\\(cf1, [^\n]* margin -[0-9.]+ m at [0-9.]+ s \\(cf1\\)" OR
    NOT out MATCHES "pass  detected")
   message(FATAL_ERROR "the flow switched off still passed:\n${out}")
+endif()
+
+# A configuration without the flow deck's driver: refused at the line (the deck would be
+# found and nothing would drive it: a drone without positioning).
+file(WRITE ${dir}/no_driver.scn "scenario \"no driver\"
+duration 3 s
+drone cf1 at (0, 0, 0) m {
+  positioning flowdeck
+  firmware \"${vendor}\"
+  set CONFIG_DECK_FLOW = n
+}
+")
+check_file(${dir}/no_driver.scn 2 out)
+if(NOT out MATCHES "no_driver\\.scn:5:12: error: cf1 has a flow deck, which the checkout's configuration cannot drive \\(CONFIG_DECK_FLOW is not set\\)")
+  message(FATAL_ERROR "a flow deck without its driver was not refused at its line:\n${out}")
 endif()
 
 set(ukf_flight "duration 9 s
