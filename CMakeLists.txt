@@ -78,6 +78,10 @@ install(FILES ${PROJECT_BINARY_DIR}/crazysimConfig.cmake
 # crazysim (the program, its SDK for apps, the manual page, shell completions) and
 # crazysim-dev (the C++ client library, the firmware's headers and the CMake package),
 # each with the licence as Debian's copyright file.
+# `cmake --install` and `cpack` package what is built and never build themselves: a test
+# that packages (cli.install) must not relink the tree's test programs while other tests
+# run them.
+set(CMAKE_SKIP_INSTALL_ALL_DEPENDENCY ON)
 set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME crazysim)
 set(CPACK_PACKAGE_VENDOR "crazysim")
