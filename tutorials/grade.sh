@@ -14,7 +14,7 @@
 # "# --- graded below: do not edit ---" line): any other file of a submission, an edited
 # exploration file or a file of the student's own, is ignored. A submission passes only when
 #   - each graded file is there (else `missing FILE`) and its text from the graded line on
-#     is the handout's (else `changed FILE`);
+#     is the handout's, line endings aside (else `changed FILE`);
 #   - `crazysim check` passes every graded file;
 #   - its runs are the solution's: the same files, variants, seeds, simulated durations and
 #     expectation names (else `runs differ from the solution's`; the log shows how), so that
@@ -50,6 +50,13 @@ fi
 seeds_of() {
   sed -n "/^$marker\$/,\$p" "$lab/$1" | sed -n 's/^# graded over seeds: *\([0-9 ]*\).*$/\1/p' |
     head -n 1
+}
+
+# The graded block of a file: its text from the graded line on, with the line endings
+# normalised (a file saved with CRLF, as an editor on Windows does, is not a changed block;
+# crazysim reads it alike).
+graded_block() {
+  sed 's/\r$//' "$1" | sed -n "/^$marker\$/,\$p"
 }
 
 # What a JUnit report says was flown, one line per expectation and run, without the folder:
@@ -123,7 +130,7 @@ for dir in "$subs"/*/; do
     if [ ! -f "$dir/$f" ]; then
       block="missing $f"
       why+=("missing $f")
-    elif ! cmp -s <(sed -n "/^$marker\$/,\$p" "$lab/$f") <(sed -n "/^$marker\$/,\$p" "$dir/$f"); then
+    elif ! cmp -s <(graded_block "$lab/$f") <(graded_block "$dir/$f"); then
       block="changed $f"
       why+=("changed $f")
     fi

@@ -88,7 +88,8 @@ std::string param_value_problem(const fw::Drone& cf, const std::string& name, do
 }
 
 Timeline::Timeline(const dsl::Scenario& scenario,
-                   const std::vector<std::unique_ptr<fw::Drone>>& firmware)
+                   const std::vector<std::unique_ptr<fw::Drone>>& firmware,
+                   const std::function<bool(int drone)>& skip_params)
     : scenario_(scenario),
       streams_(static_cast<int>(scenario.drones.size())),
       param_writes_(scenario.timeline.size()) {
@@ -98,6 +99,7 @@ Timeline::Timeline(const dsl::Scenario& scenario,
       // Flown by the follow player (runtime/ground/follow_player.h), before the timeline.
     } else if (auto* p = std::get_if<dsl::SetParam>(&c.body)) {
       for (int d : c.targets) {
+        if (skip_params && skip_params(d)) continue;
         fw::CrtpPacket pkt;
         if (std::string why = param_value_problem(*firmware.at(d), p->name, p->value);
             !why.empty()) {
@@ -112,7 +114,7 @@ Timeline::Timeline(const dsl::Scenario& scenario,
                                             "with its type")));
           break;
         }
-        param_writes_[i].push_back(pkt);
+        param_writes_[i].push_back({d, pkt});
       }
     }
   }
@@ -147,8 +149,7 @@ void Timeline::play(const dsl::Command& c, std::size_t index, dsl::SimTime now, 
           },
           radio);
   } else if (std::holds_alternative<dsl::SetParam>(c.body)) {
-    for (std::size_t k = 0; k < c.targets.size() && k < param_writes_[index].size(); ++k)
-      radio.send_uplink(now, c.targets[k], param_writes_[index][k], c.broadcast);
+    for (const auto& [d, pkt] : param_writes_[index]) radio.send_uplink(now, d, pkt, c.broadcast);
   } else if (auto* f = std::get_if<dsl::Fault>(&c.body)) {
     if (f->kind == dsl::Fault::Kind::RadioOutage)
       for (int d : c.targets) radio.add_outage(d, now, now + dsl::seconds_to_time(f->duration_s));

@@ -7,8 +7,10 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "dsl/diagnostic.h"
@@ -38,8 +40,12 @@ struct DueFault {
 
 class Timeline {
  public:
-  // `firmware` gives each drone's param TOC, as a client that downloaded it knows it.
-  Timeline(const dsl::Scenario& scenario, const std::vector<std::unique_ptr<fw::Drone>>& firmware);
+  // `firmware` gives each drone's param TOC, as a client that downloaded it knows it (with
+  // its app's params: the apps are loaded first). A param write to a drone `skip_params`
+  // names (its app failed to load: that error is the one to read) is not checked and
+  // not sent.
+  Timeline(const dsl::Scenario& scenario, const std::vector<std::unique_ptr<fw::Drone>>& firmware,
+           const std::function<bool(int drone)>& skip_params = {});
 
   // Commands this runtime cannot fly, as located errors (empty = all supported).
   const std::vector<dsl::Diagnostic>& unsupported() const { return unsupported_; }
@@ -59,8 +65,8 @@ class Timeline {
   std::size_t next_ = 0;
   std::size_t next_fault_ = 0;
   SetpointStreams streams_;
-  // Param writes, encoded at load against each target's TOC: [command][target].
-  std::vector<std::vector<fw::CrtpPacket>> param_writes_;
+  // Param writes, encoded at load against each target's TOC: [command] -> (drone, packet).
+  std::vector<std::vector<std::pair<int, fw::CrtpPacket>>> param_writes_;
   std::vector<dsl::Diagnostic> unsupported_;
 };
 

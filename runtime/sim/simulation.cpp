@@ -49,6 +49,9 @@ struct Simulation::Impl {
   // ticked, deaf to the radio, silent; its motors are off for good.
   std::vector<char> dead;
   std::vector<dsl::Diagnostic> app_faults;  // those app faults, at their `app` lines
+  // The drones' apps (after `firmware`: destroyed before it; before `timeline`: a timed
+  // `set` of an app's PARAM_ADD param is encoded against the TOC the app completes).
+  apps::FleetApps apps;
   std::vector<SensorSuite> sensors;
   std::vector<bool> perfect;  // per drone: perfect positioning (the true pose to the estimator)
   World world;
@@ -83,8 +86,6 @@ struct Simulation::Impl {
   // Per drone: what observe() reads of its firmware, sampled right after its tick in the
   // parallel stage, while the drone's flight stack is still in the cache.
   std::vector<fw::Drone::Observables> firmware_seen;
-  // The drones' apps (after `firmware`: destroyed before it).
-  apps::FleetApps apps;
   dsl::SimTime now = 0;
   bool stopped = false;  // after_tick asked to end the run
 
@@ -103,9 +104,10 @@ struct Simulation::Impl {
         options(o),
         setup(s),
         firmware(boot_firmware(s, setup, diagnostics)),
+        apps(s, firmware, &diagnostics),
         world(s.world, setup.bodies, s.seed),
         radio(setup.radios, setup.radio_profile, s.seed),
-        timeline(s, firmware),
+        timeline(s, firmware, [this](int i) { return apps.failed_to_load(i); }),
         follow(s, "", setup.follow_info),
         ground_mocap(setup.ground_mocap, s.seed, MocapSending::Unicast),
         mocap(radio_mocap_targets(s, radio), s.seed),
@@ -113,7 +115,6 @@ struct Simulation::Impl {
         pool(std::max(1, std::min(o.threads, world.partition_count()))) {
     stop_reported.assign(firmware.size(), 0);
     dead.assign(firmware.size(), 0);
-    apps = apps::FleetApps(s, firmware, &diagnostics);
     write_block_params(
         s, firmware, [this](int i) { return apps.failed_to_load(i); }, diagnostics);
     for (std::size_t i = 0; i < s.drones.size(); ++i) {

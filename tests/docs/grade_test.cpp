@@ -2,8 +2,9 @@
 // - GradeScript.GradesEachWayOfBeingWrong: each way a submission can be wrong without a failing
 // expectation (a
 //   changed or missing graded block, no expectations, runs that are not the solution's, a
-//   folder of unrelated files) is graded `fail`, with its reason; the solution passes, and
-//   an exploration file edited in place is not graded;
+//   folder of unrelated files) is graded `fail`, with its reason; the solution passes (also
+//   saved with CRLF line endings: no change of its graded block), and an exploration file
+//   edited in place is not graded;
 // - Cheats.*: every lab's cheats/ (wrong and gutted answers, one folder each, written as a
 //   student trying to get away with less) holds at least three, and grade.sh rejects every
 //   one of them while passing the solution and failing the untouched handout.
@@ -45,7 +46,7 @@ const char* kLab1 = "tutorials/lab1-first-flight";
 TEST(GradeScript, GradesEachWayOfBeingWrong) {
   const std::string dir = scratch_dir("grade_script");
   const std::string lab = kLab1, s = lab + "/solution/my_flight.scn", h = lab + "/my_flight.scn";
-  std::string setup = "set -e; mkdir -p class/{ada,bob,cy,dee,eve,fay,gus,hal,ivy}\n";
+  std::string setup = "set -e; mkdir -p class/{ada,bob,cy,dee,eve,fay,gus,hal,ivy,jo,kit}\n";
   setup += "cp " + s + " class/ada/\n";                                      // the solution
   setup += "cp " + h + " class/bob/\n";                                      // the handout
   setup += "sed 's/<= 1.2 m/<= 2 m/' " + s + " > class/cy/my_flight.scn\n";  // block changed
@@ -59,6 +60,10 @@ TEST(GradeScript, GradesEachWayOfBeingWrong) {
   setup += "cp " + s + " class/hal/ && sed 's/duration: 2 s/duration: 1 s/' " + lab +
            "/first_flight.scn > class/hal/first_flight.scn\n";
   setup += "sed 's/^seed 1/seed 2/' " + s + " > class/ivy/my_flight.scn\n";  // another seed
+  // the solution saved with CRLF line endings (an editor on Windows), and then with its block
+  // changed too: the line endings alone are no change
+  setup += "sed 's/$/\\r/' " + s + " > class/jo/my_flight.scn\n";
+  setup += "sed -e 's/<= 1.2 m/<= 2 m/' -e 's/$/\\r/' " + s + " > class/kit/my_flight.scn\n";
   setup += "bash tutorials/grade.sh " + lab + " class out\n";
   CommandResult r = run_in(dir, setup);
   ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -83,6 +88,10 @@ TEST(GradeScript, GradesEachWayOfBeingWrong) {
   EXPECT_NE(g["gus"].verdict, "pass") << "a shortened run\n" << out;
   EXPECT_NE(g["gus"].why.find(differ), std::string::npos) << out;
   EXPECT_EQ(g["hal"].verdict, "pass") << "an exploration file edited in place\n" << out;
+  EXPECT_EQ(g["jo"].verdict, "pass") << "the solution with CRLF line endings\n" << out;
+  EXPECT_EQ(g["jo"].graded_block, "intact") << out;
+  EXPECT_EQ(g["kit"].verdict, "fail") << "CRLF line endings and a changed block\n" << out;
+  EXPECT_EQ(g["kit"].graded_block, "changed my_flight.scn") << out;
   EXPECT_EQ(g["ivy"].verdict, "fail") << "another seed\n" << out;
   EXPECT_NE(g["ivy"].why.find(differ), std::string::npos) << out;
 }

@@ -65,6 +65,19 @@ TEST(ExampleApps, ParamsAndLogsFromAppMain) {
       << f.console << " z " << *cf.log_value("stateEstimate.z");
 }
 
+// A timed `set` reaches a param the app registers (PARAM_ADD), as a drone block's `param`
+// line does: the timeline encodes its write against the TOC the loaded app completes
+// (lab 7's graded block tells the student's controller a wrong mass this way).
+TEST(ExampleApps, ATimedSetWritesAnAppsParam) {
+  Flight f(hover_with("oot_controller", "3 s") + "at 2 s: cf1.set \"geo.kpZ\" = 3.5\n", 1900);
+  fw::Crazyflie& cf = f.sim->firmware(0);
+  EXPECT_TRUE(f.sim->diagnostics().empty()) << f.sim->diagnostics().front().message;
+  const double before = *cf.param("geo.kpZ");
+  EXPECT_NE(before, 3.5);
+  for (int i = 0; i < 200; ++i) f.sim->step();  // 2.1 s: sent at 2 s, over the radio
+  EXPECT_FLOAT_EQ(static_cast<float>(*cf.param("geo.kpZ")), 3.5f);
+}
+
 TEST(ExampleApps, APersistentParamIsStored) {
   Flight f(hover_with("persistent_param", "1 s"), 500);
   fw::Crazyflie& cf = f.sim->firmware(0);

@@ -219,6 +219,16 @@ TEST(FleetApps, ACompileErrorIsADiagnosticAtTheAppLine) {
   EXPECT_NE(d.message.find("does not build: src/bad.c:5:"), std::string::npos) << d.message;
 }
 
+// A timed `set` of the app's own param is not a second error when the app does not build:
+// the compiler's error is the one to read.
+TEST(FleetApps, ATimedSetOfAnAppThatDoesNotBuildIsNotASecondError) {
+  const dsl::Scenario s = load(one_drone("bad_syntax") + "at 1 s: cf1.set \"bad.gain\" = 2\n");
+  Simulation sim(s, RunOptions{});
+  EXPECT_FALSE(sim.ready());
+  ASSERT_EQ(sim.diagnostics().size(), 1u) << sim.diagnostics().back().message;
+  EXPECT_NE(sim.diagnostics().front().message.find("does not build"), std::string::npos);
+}
+
 TEST(FleetApps, AFunctionOutsideTheSdkIsADiagnostic) {
   const dsl::Scenario s = load(one_drone("undefined_symbol"));
   Simulation sim(s, RunOptions{});
