@@ -1,9 +1,12 @@
 // `crazysim serve FILE`: fly a scenario in real time for external clients (cflib, cfclient,
 // Crazyswarm2, the C++ client) over UDP; see runtime/serve/serve_session.h.
+#include <cstdio>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "runtime/cli/commands.h"
+#include "runtime/cli/report_paths.h"
 #include "runtime/cli/validators.h"
 #include "runtime/serve/realtime_pacer.h"
 #include "runtime/serve/serve_session.h"
@@ -33,7 +36,26 @@ void add_serve_command(CLI::App& app, Runner& run) {
   cmd->add_option("--threads", options->threads, "The old name of -j, --jobs")
       ->check(positive)
       ->group("");  // hidden: kept so that scripts written for it still run
-  cmd->callback([&run, options] { run = [options] { return rt::serve(*options); }; });
+  cmd->add_option("--json", options->json_path,
+                  "Write the session's verdicts as JSON (check --json's report, one run)");
+  cmd->add_option("--junit", options->junit_path,
+                  "Write the session's verdicts as JUnit XML (check --junit's report)");
+  cmd->callback([&run, options] {
+    run = [options] {
+      // Before serving: a report that cannot be written fails now, not after the session.
+      // The standard output carries the URIs and the ready line a client script reads.
+      std::vector<std::string> problems =
+          report_path_problems({{"--json", options->json_path}, {"--junit", options->junit_path}});
+      for (const std::string* p : {&options->json_path, &options->junit_path})
+        if (to_stdout(*p))
+          problems.push_back((p == &options->json_path ? "--json" : "--junit") +
+                             std::string(" -: serve's standard output carries its ready line; "
+                                         "write the report to a file"));
+      for (const auto& p : problems) std::fprintf(stderr, "crazysim serve: %s\n", p.c_str());
+      if (!problems.empty()) return 2;
+      return rt::serve(*options);
+    };
+  });
 }
 
 }  // namespace crazysim::cli

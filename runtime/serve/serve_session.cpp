@@ -9,6 +9,9 @@
 
 #include "dsl/frontend.h"
 #include "runtime/radio/radio.h"
+#include "runtime/report/json_report.h"
+#include "runtime/report/junit_report.h"
+#include "runtime/report/suite_outcome.h"
 #include "runtime/report/terminal_text.h"
 #include "runtime/serve/external_clients.h"
 #include "runtime/serve/realtime_pacer.h"
@@ -141,6 +144,18 @@ int serve(const ServeOptions& options) {
   std::printf("  real-time factor %.2f (asked %g)\n", result.timing.rtf, options.speed);
   std::fflush(stdout);
   for (const auto& d : result.diagnostics) std::fputs(dsl::format_diagnostic(d).c_str(), stderr);
+  // The verdicts as check's reports give them, one run: what a grader reads.
+  bool written = true;
+  for (const auto& [path, text] :
+       {std::pair<const std::string&, std::string>{
+            options.json_path, options.json_path.empty() ? "" : report::json_report({result})},
+        {options.junit_path, options.junit_path.empty() ? "" : report::junit_report({result})}}) {
+    std::string error;
+    if (path.empty() || report::write_text_file(path, text, &error)) continue;
+    std::fprintf(stderr, "crazysim serve: %s\n", error.c_str());
+    written = false;
+  }
+  if (!written) return 2;
   // Errors found before flying are the scenario's (exit 2), as check reports them.
   if (result.verdict == Verdict::Error && !result.diagnostics.empty() && result.sim_time_s == 0)
     return 2;

@@ -10,9 +10,12 @@
 #include <condition_variable>
 #include <cstdint>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <future>
 #include <mutex>
 #include <optional>
+#include <sstream>
 #include <thread>
 
 #include "runtime/client/crazyflie.h"
@@ -336,6 +339,48 @@ expect eventually altitude(cf1) >= 0.8 m by 2.5 s
     ASSERT_TRUE(server.ok()) << server.output();
     EXPECT_EQ(server.wait(30000), 1) << server.output();  // nobody flew it
   }
+}
+
+std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// At the end of a session serve judges the scenario's expectations over the flight the
+// clients made and writes them as check's --json and --junit reports would (one run): the
+// verdict, each expectation's name and margin. A failing session exits 1 as check does.
+TEST(Serve, WritesTheSessionsVerdictsToJsonAndJunit) {
+  const std::string scenario = R"(scenario "reports"
+duration 3 s
+seed 2
+drone cf1 at (0, 0, 0) m
+at 0.2 s: cf1.takeoff(height: 1 m, duration: 1.5 s)
+expect up: eventually altitude(cf1) >= 0.8 m by 2.5 s
+expect low: altitude(cf1) <= 0.5 m
+)";
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                    ("crazysim-serve-reports-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string json = (dir / "s.json").string(), junit = (dir / "s.xml").string();
+  {
+    testing::ServerProcess server(scenario, 1,
+                                  {"--timeline", "--speed", "3", "--json", json, "--junit", junit});
+    ASSERT_TRUE(server.ok()) << server.output();
+    EXPECT_EQ(server.wait(30000), 1) << server.output();  // `low` fails: it took off
+  }
+  const std::string j = slurp(json), x = slurp(junit);
+  EXPECT_NE(j.find("\"verdict\": \"fail\""), std::string::npos) << j;
+  EXPECT_NE(j.find("\"name\": \"up\""), std::string::npos) << j;
+  EXPECT_NE(j.find("\"sim_time_s\": 3.0"), std::string::npos) << j;
+  EXPECT_NE(x.find("name=\"up\""), std::string::npos) << x;
+  EXPECT_NE(x.find("<failure"), std::string::npos) << x;
+  // A report that cannot be written fails before serving, as check's does.
+  testing::ServerProcess bad(scenario, 1, {"--json", (dir / "no" / "s.json").string()});
+  EXPECT_FALSE(bad.ok());
+  EXPECT_EQ(bad.wait(10000), 2) << bad.output();
+  std::filesystem::remove_all(dir);
 }
 
 // The round trip is measured in simulated time, not wall time: a loaded machine runs the
