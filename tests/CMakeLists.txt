@@ -128,6 +128,14 @@ if(CRAZYSIM_PYTHON3)
     set_tests_properties(cflib.${name} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
   endforeach()
 endif()
+# Lab 10 (tutorials/lab10-cflib) flies the stock cflib through serve: the docs tests run it
+# with this Python and vendored copy, and skip it (saying why) without them.
+set(DOCS_PYTHON3 "")
+if(CRAZYSIM_PYTHON3)
+  set(DOCS_PYTHON3 "${CRAZYSIM_PYTHON3}")
+endif()
+target_compile_definitions(docs_tests PRIVATE CRAZYSIM_VENDOR_DIR="${CRAZYSIM_VENDOR_DIR}"
+  CRAZYSIM_PYTHON3="${DOCS_PYTHON3}")
 
 # The firmware platform layer's C sources on their own (tests/firmware/platform): the
 # CMSIS-DSP functions, the kernel objects, a placeholder's abort. The rest of the layer

@@ -6,7 +6,8 @@
 #              flown first, as the reference every submission is compared with
 # SUBMISSIONS  one folder per student, holding that student's copies of the lab's files
 # OUT          gets one JUnit file per student and flight (OUT/STUDENT.xml, and
-#              OUT/STUDENT.seedN.xml for a file graded over seeds), the terminal output
+#              OUT/STUDENT.seedN.xml for a file graded over seeds, OUT/STUDENT.cflibN.xml
+#              for one flown by a cflib script), the terminal output
 #              (OUT/STUDENT.log) and OUT/grades.csv: student, verdict, expectations, failed,
 #              graded block, why
 #
@@ -22,6 +23,11 @@
 #   - it judged at least one expectation.
 # A graded block may hold the line "# graded over seeds: 1 2 3": the file is then flown once
 # per seed (`crazysim check --seed N`), the solution too, and every seed must pass.
+# A graded block may hold the line "# flown by cflib: SCRIPT" (lab 10): the student's SCRIPT
+# (a Python script on the stock cflib) is what is graded, flown against the lab's own
+# scenario by tutorials/fly_cflib.sh (`crazysim serve`, the script, the verdicts); the
+# student's copy of the scenario, if any, is not read (`missing SCRIPT` without the script).
+# Python is $PYTHON, else python3, with cflib importable.
 # crazysim is taken from $CRAZYSIM, else from PATH. Exit code: 0 when the grading ran (whatever
 # the grades), 2 on a usage error or when the solution itself does not pass.
 set -uo pipefail
@@ -31,6 +37,7 @@ if [ $# -ne 3 ]; then
 fi
 lab=${1%/} subs=${2%/} out=${3%/}
 crazysim=${CRAZYSIM:-crazysim}
+here=$(dirname "$0")
 marker='# --- graded below: do not edit ---'
 
 graded=()
@@ -59,6 +66,11 @@ graded_block() {
   sed 's/\r$//' "$1" | sed -n "/^$marker\$/,\$p"
 }
 
+# The cflib script that flies a handout file ("# flown by cflib: SCRIPT"), or nothing.
+script_of() {
+  graded_block "$lab/$1" | sed -n 's/^# flown by cflib: *\([^ ]*\) *$/\1/p' | head -n 1
+}
+
 # What a JUnit report says was flown, one line per expectation and run, without the folder:
 # file|variant|seed|simulated seconds|expectation name.
 runs_of() {
@@ -78,9 +90,21 @@ runs_of() {
 # are) and $2.seedN.xml (the files graded over seeds), terminal output appended to $2.log.
 # Prints the worst exit code of crazysim.
 fly() {
-  local dir=$1 base=$2 worst=0 rc plain=() f s
+  local dir=$1 base=$2 worst=0 rc plain=() f s script n=0
   : > "$base.log"
   for f in "${graded[@]}"; do
+    script=$(script_of "$f")
+    if [ -n "$script" ]; then
+      # The lab's scenario, flown by the submission's script.
+      n=$((n + 1))
+      [ -f "$dir/$script" ] || continue
+      echo "--- $f, flown by $script" >> "$base.log"
+      CRAZYSIM=$crazysim bash "$here/fly_cflib.sh" "$lab/$f" "$dir/$script" \
+        --junit "$base.cflib$n.xml" >> "$base.log" 2>&1
+      rc=$?
+      [ $rc -gt $worst ] && worst=$rc
+      continue
+    fi
     [ -f "$dir/$f" ] || continue
     [ -z "$(seeds_of "$f")" ] && plain+=("$dir/$f")
   done
@@ -90,7 +114,7 @@ fly() {
     [ $rc -gt $worst ] && worst=$rc
   fi
   for f in "${graded[@]}"; do
-    [ -f "$dir/$f" ] || continue
+    [ -f "$dir/$f" ] && [ -z "$(script_of "$f")" ] || continue
     for s in $(seeds_of "$f"); do
       echo "--- $f, seed $s" >> "$base.log"
       "$crazysim" check -q -j 2 --seed "$s" "$dir/$f" --junit "$base.seed$s.xml" >> "$base.log" 2>&1
@@ -107,7 +131,7 @@ failed_names() {
        /<failure / && !seen[name]++ { printf "%s%s", sep, name; sep = " " }' "$@"
 }
 
-junits() { ls "$1".xml "$1".seed*.xml 2>/dev/null; }
+junits() { ls "$1".xml "$1".seed*.xml "$1".cflib*.xml 2>/dev/null; }
 
 mkdir -p "$out"
 ref="$out/.solution"
@@ -123,11 +147,17 @@ echo "student,verdict,expectations,failed,graded_block,why" > "$out/grades.csv"
 for dir in "$subs"/*/; do
   dir=${dir%/}
   student=$(basename "$dir")
-  rm -f "$out/$student".xml "$out/$student".seed*.xml
+  rm -f "$out/$student".xml "$out/$student".seed*.xml "$out/$student".cflib*.xml
   block=intact
   why=()
   for f in "${graded[@]}"; do
-    if [ ! -f "$dir/$f" ]; then
+    script=$(script_of "$f")
+    if [ -n "$script" ]; then
+      if [ ! -f "$dir/$script" ]; then
+        block="missing $script"
+        why+=("missing $script")
+      fi
+    elif [ ! -f "$dir/$f" ]; then
       block="missing $f"
       why+=("missing $f")
     elif ! cmp -s <(graded_block "$lab/$f") <(graded_block "$dir/$f"); then
@@ -140,6 +170,7 @@ for dir in "$subs"/*/; do
     0) verdict=pass ;;
     1) verdict=fail ;;
     2) verdict=error ;;
+    4) verdict=fail ;;
     5) verdict=fail ;;
     *) verdict=internal_error ;;
   esac
@@ -166,6 +197,7 @@ for dir in "$subs"/*/; do
   if [ "$verdict" = pass ] && [ ${#why[@]} -gt 0 ]; then verdict=fail; fi
   names=$(failed_names "${mine[@]}" /dev/null)
   [ -n "$names" ] && why+=("failed: $names")
+  [ "$rc" = 4 ] && why+=("the script failed (see the log)")
   case $verdict in
     error) why+=("the scenario has errors") ;;
     internal_error) why+=("crazysim exited $rc") ;;

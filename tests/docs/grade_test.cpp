@@ -110,6 +110,8 @@ class Cheats : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(Cheats, AreRejectedAndTheSolutionPasses) {
   const std::string lab = GetParam();
+  if (!cflib_flights(lab).empty() && !cflib_missing().empty())
+    GTEST_SKIP() << lab << " needs the stock cflib: " << cflib_missing();
   const std::string cheats = source_dir() + "/" + lab + "/cheats";
   ASSERT_TRUE(fs::is_directory(cheats)) << lab << " has no cheats/";
   std::vector<std::string> names;

@@ -6,8 +6,10 @@
 //   docs/ linked, `crazysim` on PATH), and the lines under it are its output, each found in
 //   order (numbers within 10 % + 0.01, wall-clock figures free, "..." skips). A command must
 //   exit 0 unless the next one is `echo $?`, which then shows its exit code;
-// - every starting file of a lab (a .scn or .c beside its README) is checked in the README
-//   with its output shown, so that a starting file fails the way the README says;
+// - every starting file of a lab (a .scn, .c or .py beside its README) is checked in the
+//   README with its output shown, so that a starting file fails the way the README says;
+// - a lab flown by a cflib script (lab 10) is skipped, saying why, where the stock cflib is
+//   not there (a clone without ../shared): its commands need it;
 // - no command hides outside a console block.
 #include <gtest/gtest.h>
 
@@ -79,6 +81,9 @@ class Lab : public ::testing::TestWithParam<std::string> {
  protected:
   void SetUp() override {
     if (is_outline(GetParam())) GTEST_SKIP() << GetParam() << " is an outline (see its README)";
+    // A lab flown by a cflib script needs the stock cflib, which the project does not hold.
+    if (!cflib_flights(GetParam()).empty() && !cflib_missing().empty())
+      GTEST_SKIP() << GetParam() << " needs the stock cflib: " << cflib_missing();
   }
 };
 
@@ -95,6 +100,17 @@ TEST_P(Lab, HasReadmeInstructorNotesAndSolution) {
 
 TEST_P(Lab, SolutionPasses) {
   const std::string dir = scratch_dir("solution_" + GetParam().substr(10));
+  const auto flights = cflib_flights(GetParam());
+  if (!flights.empty()) {
+    // The lab's scenario, flown through serve by the solution's script.
+    for (const auto& [scenario, script] : flights) {
+      CommandResult r = run_in(dir, "bash tutorials/fly_cflib.sh " + GetParam() + "/" + scenario +
+                                        " " + GetParam() + "/solution/" + script);
+      EXPECT_EQ(r.exit_code, 0) << r.output;
+      EXPECT_NE(r.output.find(scenario + ": PASS ("), std::string::npos) << r.output;
+    }
+    return;
+  }
   CommandResult r = run_in(dir, "crazysim check -j 2 " + GetParam() + "/solution");
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(r.output.find(" 0 pass,"), std::string::npos) << r.output;
@@ -105,7 +121,7 @@ TEST_P(Lab, EveryStartingFileIsCheckedInTheReadme) {
   std::vector<Command> cmds = console_commands(read_file(source_dir() + "/" + lab + "/README.md"));
   for (const auto& e : fs::directory_iterator(source_dir() + "/" + lab)) {
     std::string ext = e.path().extension().string();
-    if (!e.is_regular_file() || (ext != ".scn" && ext != ".c")) continue;
+    if (!e.is_regular_file() || (ext != ".scn" && ext != ".c" && ext != ".py")) continue;
     const std::string file = lab + "/" + e.path().filename().string();
     bool shown = false;
     for (const Command& c : cmds)

@@ -93,15 +93,17 @@ std::string scratch_dir(const std::string& name) {
   return dir.string();
 }
 
-CommandResult run_in(const std::string& dir, const std::string& command, int previous_exit) {
-  // A CI engine's shard variables would shard every `crazysim check` (runtime/cli/ci_shard.h).
-  std::string script =
-      "unset CI_NODE_INDEX CI_NODE_TOTAL TEST_SHARD_INDEX TEST_TOTAL_SHARDS "
-      "TEST_SHARD_STATUS_FILE JOB_COMPLETION_INDEX CRAZYSIM_SHARD_TOTAL "
-      "SLURM_ARRAY_TASK_ID SLURM_ARRAY_TASK_COUNT SLURM_ARRAY_TASK_MIN "
-      "SLURM_ARRAY_TASK_STEP; cd " +
-      shell_quote(dir) + " && export PATH=" + shell_quote(dir + "/.bin") + ":\"$PATH\" && (exit " +
-      std::to_string(previous_exit) + "); " + command;
+namespace {
+
+// The environment that gives a command the vendored cflib: "" when there is none.
+std::string cflib_environment() {
+  const std::string vendor = CRAZYSIM_VENDOR_DIR, python = CRAZYSIM_PYTHON3;
+  if (vendor.empty() || python.empty() || !fs::is_directory(vendor + "/cflib/cflib")) return "";
+  return "export PYTHON=" + shell_quote(python) +
+         " PYTHONPATH=" + shell_quote(vendor + "/cflib:" + vendor + "/cflib-shim") + "; ";
+}
+
+CommandResult run_shell(const std::string& script) {
   std::string full = "bash -c " + shell_quote(script) + " 2>&1";
   CommandResult r;
   FILE* p = popen(full.c_str(), "r");
@@ -112,6 +114,59 @@ CommandResult run_in(const std::string& dir, const std::string& command, int pre
   int status = pclose(p);
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
+}
+
+}  // namespace
+
+std::vector<std::pair<std::string, std::string>> cflib_flights(const std::string& lab) {
+  std::vector<std::pair<std::string, std::string>> flights;
+  const std::string marker = "\n# --- graded below: do not edit ---\n",
+                    flown = "\n# flown by cflib: ";
+  for (const auto& e : fs::directory_iterator(source_dir() + "/" + lab)) {
+    if (!e.is_regular_file() || e.path().extension() != ".scn") continue;
+    const std::string text = read_file(e.path().string());
+    const auto block = text.find(marker);
+    if (block == std::string::npos) continue;
+    const auto at = text.find(flown, block);
+    if (at == std::string::npos) continue;
+    const auto begin = at + flown.size();
+    std::string script = text.substr(begin, text.find('\n', begin) - begin);
+    while (!script.empty() && (script.back() == ' ' || script.back() == '\r')) script.pop_back();
+    flights.emplace_back(e.path().filename().string(), script);
+  }
+  std::sort(flights.begin(), flights.end());
+  return flights;
+}
+
+std::string cflib_missing() {
+  static const std::string why = [] {
+    const std::string vendor = CRAZYSIM_VENDOR_DIR;
+    if (std::string(CRAZYSIM_PYTHON3).empty()) return std::string("no /usr/bin/python3");
+    if (cflib_environment().empty())
+      return "no cflib: the build's CRAZYSIM_VENDOR_DIR (" + vendor +
+             ") has no cflib/ (a clone without ../shared; tutorials/lab10-cflib/README.md says "
+             "how to get cflib)";
+    const CommandResult r =
+        run_shell(cflib_environment() +
+                  "\"$PYTHON\" -c 'import cflib.crtp; from cflib.crazyflie.swarm import Swarm'");
+    if (r.exit_code != 0)
+      return "cflib cannot be imported (.ci/setup installs its modules): " + r.output;
+    return std::string();
+  }();
+  return why;
+}
+
+CommandResult run_in(const std::string& dir, const std::string& command, int previous_exit) {
+  // A CI engine's shard variables would shard every `crazysim check` (runtime/cli/ci_shard.h).
+  std::string script =
+      "unset CI_NODE_INDEX CI_NODE_TOTAL TEST_SHARD_INDEX TEST_TOTAL_SHARDS "
+      "TEST_SHARD_STATUS_FILE JOB_COMPLETION_INDEX CRAZYSIM_SHARD_TOTAL "
+      "SLURM_ARRAY_TASK_ID SLURM_ARRAY_TASK_COUNT SLURM_ARRAY_TASK_MIN "
+      "SLURM_ARRAY_TASK_STEP; " +
+      cflib_environment() + "cd " + shell_quote(dir) +
+      " && export PATH=" + shell_quote(dir + "/.bin") + ":\"$PATH\" && (exit " +
+      std::to_string(previous_exit) + "); " + command;
+  return run_shell(script);
 }
 
 namespace {

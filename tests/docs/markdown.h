@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace crazysim::docs {
@@ -45,5 +46,15 @@ bool transcript_matches(const std::string& expected, const std::string& actual,
 
 std::string source_dir();
 std::vector<std::string> lab_dirs();  // tutorials/lab*/, sorted, relative to the source dir
+
+// A lab whose graded file is flown by a cflib script ("# flown by cflib: SCRIPT" in a
+// graded block, lab 10): its (scenario, script) pairs, relative to the lab; empty otherwise.
+std::vector<std::pair<std::string, std::string>> cflib_flights(const std::string& lab);
+
+// Why the stock cflib cannot run here ("" when it can): the vendored copy the build names
+// (CRAZYSIM_VENDOR_DIR, outside the repository: a clone without it has none), Debian's
+// python3, and the modules cflib imports. When it can, run_in's commands have it: PYTHON
+// and PYTHONPATH are set for tutorials/fly_cflib.sh and tutorials/grade.sh.
+std::string cflib_missing();
 
 }  // namespace crazysim::docs

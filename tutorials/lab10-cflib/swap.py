@@ -1,0 +1,79 @@
+"""Lab 10: two Crazyflies swap places, flown from Python with the stock cflib.
+
+    bash tutorials/fly_cflib.sh tutorials/lab10-cflib/swap.scn my-lab10/swap.py
+
+The drones' URIs come as arguments, cf1's first (fly_cflib.sh passes the ones `crazysim
+serve` printed); without any, the server's default ports. Positions are in metres in the
+world frame, durations in seconds: the high-level commander's units.
+
+Step 1 is done: connect to both drones and ask each what it is and where. Steps 2 to 5
+are yours (README).
+"""
+import sys
+import time
+
+import cflib.crtp
+from cflib.crazyflie.log import LogConfig
+from cflib.crazyflie.swarm import CachedCfFactory
+from cflib.crazyflie.swarm import Swarm
+from cflib.crazyflie.syncLogger import SyncLogger
+
+URIS = sys.argv[1:] or ['udp://127.0.0.1:19850', 'udp://127.0.0.1:19851']
+# The drones' log and param tables (TOCs), kept in ./cache between runs as cflib's examples
+# do: the next connection only checks their CRC.
+FACTORY = CachedCfFactory(rw_cache='./cache')
+
+
+def position(scf):
+    """The drone's position estimate (m), from one sample of a log block."""
+    conf = LogConfig(name='position', period_in_ms=50)
+    for axis in 'xyz':
+        conf.add_variable('stateEstimate.' + axis, 'float')
+    with SyncLogger(scf, conf) as logger:
+        for _, data, _ in logger:
+            return tuple(data['stateEstimate.' + axis] for axis in 'xyz')
+
+
+def report(scf):
+    """Step 1: what the drone says about itself, over its own link."""
+    controller = scf.cf.param.get_value('stabilizer.controller')
+    x, y, z = position(scf)
+    name = 'cf%d' % (URIS.index(scf.cf.link_uri) + 1)
+    print(f'{name}: controller {controller}, at ({x:.2f}, {y:.2f}, {z:.2f}) m', flush=True)
+
+
+def takeoff(scf):
+    scf.cf.high_level_commander.takeoff(1.0, 2.0)
+
+
+def go_to(scf, x, y, z, duration):
+    scf.cf.high_level_commander.go_to(x, y, z, 0.0, duration)
+
+
+def land(scf):
+    scf.cf.high_level_commander.land(0.0, 2.0)
+
+
+def each(cf1, cf2):
+    """Per-drone arguments for swarm.parallel_safe: cf1's, then cf2's."""
+    return {URIS[0]: cf1, URIS[1]: cf2}
+
+
+def main():
+    cflib.crtp.init_drivers()
+    with Swarm(URIS, factory=FACTORY) as swarm:
+        swarm.parallel_safe(report)
+
+        # Step 2: the Mellinger controller on both drones, before they fly
+        # (param.set_value; then wait half a second for the writes to land).
+
+        # Step 3: both up to 1 m (high_level_commander.takeoff), and wait for them.
+
+        # Step 4: swap places without meeting (high_level_commander.go_to): cf1 to
+        # (1, 0, 1) m, cf2 to (0, 0, 1) m, never closer than 0.3 m to each other.
+
+        # Step 5: both down (high_level_commander.land), and wait for the landing.
+
+
+if __name__ == '__main__':
+    main()
