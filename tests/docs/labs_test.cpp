@@ -81,11 +81,14 @@ class Lab : public ::testing::TestWithParam<std::string> {
  protected:
   void SetUp() override {
     if (is_outline(GetParam())) GTEST_SKIP() << GetParam() << " is an outline (see its README)";
-    // A lab flown by a cflib script needs the stock cflib, which the project does not hold.
-    if (!cflib_flights(GetParam()).empty() && !cflib_missing().empty())
-      GTEST_SKIP() << GetParam() << " needs the stock cflib: " << cflib_missing();
   }
 };
+
+// A lab flown by a cflib script needs the stock cflib, which the project does not hold, to
+// run its commands: without it they are skipped, saying why (its files are still checked).
+#define SKIP_WITHOUT_CFLIB()                                          \
+  if (!cflib_flights(GetParam()).empty() && !cflib_missing().empty()) \
+  GTEST_SKIP() << GetParam() << " needs the stock cflib: " << cflib_missing()
 
 TEST_P(Lab, HasReadmeInstructorNotesAndSolution) {
   const std::string lab = source_dir() + "/" + GetParam();
@@ -99,6 +102,7 @@ TEST_P(Lab, HasReadmeInstructorNotesAndSolution) {
 }
 
 TEST_P(Lab, SolutionPasses) {
+  SKIP_WITHOUT_CFLIB();
   const std::string dir = scratch_dir("solution_" + GetParam().substr(10));
   const auto flights = cflib_flights(GetParam());
   if (!flights.empty()) {
@@ -132,10 +136,12 @@ TEST_P(Lab, EveryStartingFileIsCheckedInTheReadme) {
 }
 
 TEST_P(Lab, ReadmeCommandsRunAsQuoted) {
+  SKIP_WITHOUT_CFLIB();
   run_quoted_commands(GetParam() + "/README.md", "readme_" + GetParam().substr(10));
 }
 
 TEST_P(Lab, InstructorCommandsRunAsQuoted) {
+  SKIP_WITHOUT_CFLIB();
   run_quoted_commands(GetParam() + "/INSTRUCTOR.md", "instructor_" + GetParam().substr(10));
 }
 
