@@ -4,6 +4,9 @@
 // every drone plus any firmware log variable by its real name ("stateEstimate.z",
 // "ctrltarget.x", "pm.vbat"), read from each drone's log registry, one row per drone
 // and sample; `--radio-csv` writes the radio's counters per drone and direction at the end.
+// `--plot SIGNAL,... --svg OUT.svg` draws chosen signals (telemetry columns such as x_m,
+// z_m, vx_mps, roll_deg, battery_v, or firmware log variables by name) over time, one line
+// per drone, as a standalone SVG (runtime/report/telemetry_plot.h).
 // Prints the run's verdict as `check` does and exits with the same codes.
 #include <fmt/format.h>
 
@@ -24,6 +27,7 @@
 #include "firmware/stack.h"
 #include "runtime/cli/commands.h"
 #include "runtime/report/telemetry_csv.h"
+#include "runtime/report/telemetry_plot.h"
 #include "runtime/report/terminal_text.h"
 #include "runtime/sim/simulation.h"
 #include "runtime/world/world.h"
@@ -41,7 +45,43 @@ struct RunArgs {
   std::optional<std::uint64_t> seed;
   int threads = 1;
   bool console = false;
+  std::vector<std::string> plot_signals;  // --plot
+  std::string svg_path;                   // --svg
 };
+
+// The telemetry columns a plot can draw, with their units (the rest are firmware logs).
+const std::vector<std::string> kPlotColumns = {"x_m",     "y_m",      "z_m",      "vx_mps",
+                                               "vy_mps",  "vz_mps",   "roll_deg", "pitch_deg",
+                                               "yaw_deg", "battery_v"};
+
+// ZYX Euler angles (rad) of the body-to-world rotation, as the firmware's stateEstimate
+// reports them: roll, pitch, yaw.
+Eigen::Vector3d euler_rpy(const Eigen::Quaterniond& q) {
+  double roll =
+      std::atan2(2 * (q.w() * q.x() + q.y() * q.z()), 1 - 2 * (q.x() * q.x() + q.y() * q.y()));
+  double sinp = std::max(-1.0, std::min(1.0, 2 * (q.w() * q.y() - q.z() * q.x())));
+  double yaw =
+      std::atan2(2 * (q.w() * q.z() + q.x() * q.y()), 1 - 2 * (q.y() * q.y() + q.z() * q.z()));
+  return {roll, std::asin(sinp), yaw};
+}
+
+// A telemetry column's value (kPlotColumns), or nothing for another name.
+std::optional<double> column_value(const std::string& name, const rt::DroneTruth& s) {
+  constexpr double kDeg = 180.0 / M_PI;
+  const auto& p = s.position_m;
+  const auto& v = s.velocity_mps;
+  if (name == "x_m") return p.x();
+  if (name == "y_m") return p.y();
+  if (name == "z_m") return p.z();
+  if (name == "vx_mps") return v.x();
+  if (name == "vy_mps") return v.y();
+  if (name == "vz_mps") return v.z();
+  if (name == "roll_deg") return euler_rpy(s.attitude).x() * kDeg;
+  if (name == "pitch_deg") return euler_rpy(s.attitude).y() * kDeg;
+  if (name == "yaw_deg") return euler_rpy(s.attitude).z() * kDeg;
+  if (name == "battery_v") return s.battery_v;
+  return std::nullopt;
+}
 
 std::string csv_header(const std::vector<std::string>& log_vars) {
   std::string h =
@@ -56,13 +96,8 @@ std::string csv_row(double t_s, const std::string& name, const rt::DroneTruth& s
   using rt::report::csv_number;
   constexpr double kDeg = 180.0 / M_PI;
   const Eigen::Quaterniond& q = s.attitude;
-  // ZYX Euler angles of the body-to-world rotation, as the firmware's stateEstimate reports.
-  double roll =
-      std::atan2(2 * (q.w() * q.x() + q.y() * q.z()), 1 - 2 * (q.x() * q.x() + q.y() * q.y()));
-  double sinp = std::max(-1.0, std::min(1.0, 2 * (q.w() * q.y() - q.z() * q.x())));
-  double pitch = std::asin(sinp);
-  double yaw =
-      std::atan2(2 * (q.w() * q.z() + q.x() * q.y()), 1 - 2 * (q.y() * q.y() + q.z() * q.z()));
+  const Eigen::Vector3d rpy = euler_rpy(q);
+  const double roll = rpy.x(), pitch = rpy.y(), yaw = rpy.z();
   std::string row = csv_number(t_s, 3) + "," + rt::report::csv_text(name);
   for (double v : {s.position_m.x(), s.position_m.y(), s.position_m.z(), s.velocity_mps.x(),
                    s.velocity_mps.y(), s.velocity_mps.z(), q.x(), q.y(), q.z(), q.w()})
@@ -140,6 +175,36 @@ ExitCode run(const RunArgs& args) {
       return 2;
     }
   }
+  // --plot: each signal a telemetry column or a log variable of the drones.
+  if (!args.plot_signals.empty() && args.svg_path.empty()) {
+    std::fprintf(stderr, "crazysim run: --plot needs --svg FILE, where the plot goes\n");
+    return 2;
+  }
+  if (args.plot_signals.empty() && !args.svg_path.empty()) {
+    std::fprintf(stderr, "crazysim run: --svg needs --plot SIGNAL,... (e.g. --plot x_m,z_m)\n");
+    return 2;
+  }
+  for (const auto& sig : args.plot_signals) {
+    if (std::find(kPlotColumns.begin(), kPlotColumns.end(), sig) != kPlotColumns.end()) continue;
+    if (n > 0 && sim.drone(0).log_value(sig)) continue;
+    std::vector<std::string> names = kPlotColumns;
+    if (n > 0)
+      for (const auto& l : sim.drone(0).registry().logs()) names.push_back(l.group + "." + l.name);
+    const std::string near = dsl::closest_name(sig, names);
+    std::fprintf(
+        stderr,
+        "crazysim run: --plot '%s' is neither a telemetry column (%s) nor a firmware "
+        "log variable (%s)\n",
+        sig.c_str(),
+        "x_m, y_m, z_m, vx_mps, vy_mps, vz_mps, roll_deg, pitch_deg, "
+        "yaw_deg, battery_v",
+        near.empty() ? "`crazysim firmware logs` lists them" : ("the closest is " + near).c_str());
+    return 2;
+  }
+  std::vector<rt::report::TelemetrySeries> plot;
+  for (int k = 0; k < n; ++k)
+    for (const auto& sig : args.plot_signals)
+      plot.push_back({scenario.drones[k].name, sig, {}, {}});
   std::unique_ptr<std::ofstream> csv;
   if (!args.csv_path.empty()) {
     csv = std::make_unique<std::ofstream>(args.csv_path, std::ios::binary | std::ios::trunc);
@@ -151,9 +216,19 @@ ExitCode run(const RunArgs& args) {
   }
   dsl::SimTime last_sample = -1;
   auto sample = [&] {
-    if (!csv || sim.now() == last_sample) return;
+    if ((!csv && plot.empty()) || sim.now() == last_sample) return;
     last_sample = sim.now();
     const double t = dsl::time_to_seconds(sim.now());
+    const std::size_t signals = args.plot_signals.size();
+    for (std::size_t i = 0; i < plot.size(); ++i) {
+      const int k = static_cast<int>(i / signals);
+      const std::string& sig = args.plot_signals[i % signals];
+      std::optional<double> v = column_value(sig, sim.world().truth(k));
+      if (!v) v = sim.drone(k).log_value(sig);
+      plot[i].t_s.push_back(t);
+      plot[i].value.push_back(v ? *v : std::nan(""));
+    }
+    if (!csv) return;
     for (int k = 0; k < n; ++k) {
       std::vector<std::optional<double>> logs;
       for (const auto& var : args.log_vars) logs.push_back(sim.drone(k).log_value(var));
@@ -187,12 +262,30 @@ ExitCode run(const RunArgs& args) {
       return 2;
     }
   }
+  if (!plot.empty()) {
+    std::string y_label;
+    for (const auto& sig : args.plot_signals) y_label += (y_label.empty() ? "" : ", ") + sig;
+    std::ofstream svg(args.svg_path, std::ios::binary | std::ios::trunc);
+    svg << rt::report::telemetry_svg(
+        (scenario.title.empty() ? args.file : scenario.title) +
+            (scenario.variant.empty() ? "" : " [" + scenario.variant + "]"),
+        y_label, plot);
+    svg.close();
+    if (!svg) {
+      std::fprintf(stderr, "crazysim run: cannot write %s\n", args.svg_path.c_str());
+      return 2;
+    }
+  }
   rt::report::TerminalStyle style;
   style.verbose = true;
   std::fputs(rt::report::run_line(result, style).c_str(), stdout);
   std::fputs(rt::report::detail_lines(result, style).c_str(), stdout);
   if (csv)
     std::printf("telemetry: %s (%d drones at %g Hz)\n", args.csv_path.c_str(), n, 1e6 / period);
+  if (!plot.empty())
+    std::printf("plot: %s (%zu signal%s of %d drone%s at %g Hz)\n", args.svg_path.c_str(),
+                args.plot_signals.size(), args.plot_signals.size() == 1 ? "" : "s", n,
+                n == 1 ? "" : "s", 1e6 / period);
   for (const auto& d : result.diagnostics) std::fputs(dsl::format_diagnostic(d).c_str(), stderr);
   return result.verdict == rt::Verdict::Error ? 2 : result.verdict == rt::Verdict::Fail ? 1 : 0;
 }
@@ -213,6 +306,11 @@ void add_run_command(CLI::App& app, Runner& runner) {
   cmd->add_option("--variant", args->variant, "Which variant of a sweep to fly");
   cmd->add_option("--seed", args->seed, "Override the scenario's seed");
   cmd->add_option("-j,--jobs", args->threads, "Worker threads for the fleet's partitions");
+  cmd->add_option("--plot", args->plot_signals,
+                  "Signals to plot over time (comma-separated): x_m, z_m, vx_mps, roll_deg, "
+                  "battery_v, ... or firmware log variables by name")
+      ->delimiter(',');
+  cmd->add_option("--svg", args->svg_path, "Write the --plot chart here (a standalone SVG)");
   cmd->add_flag("--console", args->console,
                 "Print every console line of every drone as `TIME DRONE: text` (DEBUG_PRINT)");
   cmd->callback([&runner, args] { runner = [args] { return run(*args); }; });
