@@ -90,8 +90,8 @@ set_tests_properties(cli.firmware_build cli.firmware_toc cli.firmware_flight cli
   cli.firmware_app PROPERTIES SKIP_REGULAR_EXPRESSION "SKIP: "
   TIMEOUT 600)
 
-# The dsl front end's libFuzzer run builds its own small clang build (tests/dsl/fuzz).
-include(${CMAKE_CURRENT_SOURCE_DIR}/dsl/fuzz/tests.cmake)
+# The libFuzzer targets build their own clang build (tests/fuzz).
+include(${CMAKE_CURRENT_SOURCE_DIR}/fuzz/tests.cmake)
 
 # The documentation's examples and the teaching labs, run through the program as a reader
 # does (tests/docs/): they need the crazysim executable, not a library.

@@ -37,8 +37,13 @@ class CrtpStats {
 
  private:
   void update(std::uint32_t now_ms) {
-    if (rx_.update(now_ms)) rxRate = static_cast<std::uint16_t>(rx_.rate());
-    if (tx_.update(now_ms)) txRate = static_cast<std::uint16_t>(tx_.rate());
+    if (rx_.update(now_ms)) rxRate = to_u16(rx_.rate());
+    if (tx_.update(now_ms)) txRate = to_u16(tx_.rate());
+  }
+  // A burst (a client's hundred packets in the first millisecond) is a rate past what a u16
+  // holds: crtp.c's cast is undefined there; here it reads 65535.
+  static std::uint16_t to_u16(float rate) {
+    return rate >= 65535.0f ? std::uint16_t{65535} : static_cast<std::uint16_t>(rate);
   }
   RateCounter rx_{kIntervalMs, 0}, tx_{kIntervalMs, 0};
 };

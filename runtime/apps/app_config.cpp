@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 namespace crazysim::rt::apps {
@@ -30,19 +31,28 @@ bool is_source(const fs::path& p) {
   return e == ".c" || e == ".cpp" || e == ".cc" || e == ".cxx";
 }
 
-// The source for object `obj` ("x.o") in `dir`: x.c, x.cpp, x.cc.
+// The source for object `obj` ("x.o") in `dir`: the file x.c, x.cpp, x.cc. A name with a
+// NUL byte names none (the system would read it cut at the NUL: a folder, another file).
 std::string source_for(const fs::path& dir, const std::string& obj) {
   const std::string stem = obj.substr(0, obj.size() - 2);
+  if (stem.find('\0') != std::string::npos) return "";
   for (const char* ext : {".c", ".cpp", ".cc", ".cxx"}) {
-    if (fs::exists(dir / (stem + ext))) return (dir / (stem + ext)).string();
+    std::error_code ec;
+    if (fs::is_regular_file(dir / (stem + ext), ec)) return (dir / (stem + ext)).string();
   }
   return "";
 }
 
 // One Kbuild file: `obj-y += a.o b/`, `obj-$(CONFIG_X) += ...`, `ccflags-y += -DFOO`.
+// `read` holds the folders read so far: a folder listed again (`obj-y += ./`, a subfolder
+// naming its parent) is an error, not a second reading (they multiplied: `./ ./` read the
+// folder 2^16 times).
 void read_kbuild(const fs::path& dir, const AppConfig& config, AppSources& out,
-                 std::vector<std::string>* errors, int depth) {
+                 std::vector<std::string>* errors, int depth, std::set<std::string>& read) {
   if (depth > 16) return;
+  std::error_code ec;
+  const fs::path key = fs::weakly_canonical(dir, ec);
+  read.insert(ec ? dir.lexically_normal().string() : key.string());
   std::istringstream in(read_file(dir / "Kbuild"));
   std::string line;
   int n = 0;
@@ -64,6 +74,13 @@ void read_kbuild(const fs::path& dir, const AppConfig& config, AppSources& out,
     if (!cflags && var != "obj-y") continue;
     std::string item;
     while (items >> item) {
+      if (item.find('\0') != std::string::npos) {
+        if (errors) {
+          errors->push_back((dir / "Kbuild").string() + ":" + std::to_string(n) +
+                            ": a NUL byte in a name");
+        }
+        continue;
+      }
       if (cflags) {
         // Include paths are relative to the app's folder in the firmware's build.
         if (item.rfind("-I", 0) == 0 && item.size() > 2 && item[2] != '/') {
@@ -72,8 +89,14 @@ void read_kbuild(const fs::path& dir, const AppConfig& config, AppSources& out,
         out.cflags.push_back(item);
       } else if (item.back() == '/') {
         const fs::path sub = dir / item.substr(0, item.size() - 1);
-        if (fs::exists(sub / "Kbuild")) {
-          read_kbuild(sub, config, out, errors, depth + 1);
+        const fs::path sub_key = fs::weakly_canonical(sub, ec);
+        if (read.count(ec ? sub.lexically_normal().string() : sub_key.string())) {
+          if (errors) {
+            errors->push_back((dir / "Kbuild").string() + ":" + std::to_string(n) + ": `" + item +
+                              "` is a folder already read");
+          }
+        } else if (fs::is_regular_file(sub / "Kbuild", ec)) {
+          read_kbuild(sub, config, out, errors, depth + 1, read);
         } else if (errors) {
           errors->push_back((dir / "Kbuild").string() + ":" + std::to_string(n) + ": `" + item +
                             "` has no Kbuild file");
@@ -117,7 +140,8 @@ AppSources find_app_sources(const std::string& dir_text, const AppConfig& config
   AppSources out;
   const fs::path dir(dir_text);
   if (fs::exists(dir / "Kbuild")) {
-    read_kbuild(dir, config, out, errors, 0);
+    std::set<std::string> read;
+    read_kbuild(dir, config, out, errors, 0, read);
   } else if (fs::exists(dir / "src")) {
     std::vector<std::string> files;
     for (const auto& e : fs::recursive_directory_iterator(dir / "src")) {

@@ -1,5 +1,6 @@
 #include "runtime/fwbuild/kconfig.h"
 
+#include <algorithm>
 #include <cctype>
 #include <filesystem>
 #include <fstream>
@@ -99,6 +100,7 @@ std::vector<std::string> tokens(const std::string& s) {
              std::string("!()=&|\"'#").find(s[j]) == std::string::npos) {
         ++j;
       }
+      if (j == i) ++j;  // a lone & or |: a token of its own (a bad condition), not none
       out.push_back(s.substr(i, j - i));
       i = j;
     }
@@ -331,6 +333,9 @@ Kconfig& Kconfig::operator=(Kconfig&& o) noexcept {
 
 namespace {
 
+// `source` nested deeper than this is an error (deeper is a cycle spelled differently).
+constexpr std::size_t kMaxSourceDepth = 64;
+
 std::string read_text(const fs::path& p, bool* ok) {
   std::ifstream in(p, std::ios::binary);
   *ok = static_cast<bool>(in);
@@ -344,6 +349,9 @@ struct Parser {
   Kconfig::Impl& k;
   std::vector<std::string>& errors;
   std::string root;
+  // The `source` lines being read, outermost first: a file that sources itself (directly
+  // or through others) is an error, not an endless recursion.
+  std::vector<std::string> sourcing;
   Parser(Kconfig::Impl& impl, std::vector<std::string>& errs, std::string dir)
       : k(impl), errors(errs), root(std::move(dir)) {}
   struct Block {
@@ -492,6 +500,12 @@ struct Parser {
           continue;
         }
         std::string path = t[1][0] == '"' ? t[1].substr(1) : t[1];
+        const std::string key = (fs::path(root) / path).lexically_normal().string();
+        if (std::find(sourcing.begin(), sourcing.end(), key) != sourcing.end() ||
+            sourcing.size() >= kMaxSourceDepth) {
+          err("`source " + path + "` would read a file already being read (a cycle)");
+          continue;
+        }
         bool ok = false;
         const std::string body = read_text(fs::path(root) / path, &ok);
         if (!ok) {
@@ -499,6 +513,8 @@ struct Parser {
           continue;
         }
         Parser sub{k, errors, root};
+        sub.sourcing = sourcing;
+        sub.sourcing.push_back(key);
         sub.blocks = blocks;
         sub.parse(body, path);
         sub.close_entry();
@@ -602,6 +618,7 @@ void Kconfig::parse_file(const std::string& root, const std::string& file) {
     return;
   }
   Parser p{*impl_, errors_, root};
+  p.sourcing.push_back((fs::path(root) / file).lexically_normal().string());
   p.parse(text, file);
   p.close_entry();
   if (!p.blocks.empty()) errors_.push_back(file + ": a menu, if or choice is not closed");

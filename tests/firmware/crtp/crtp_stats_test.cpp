@@ -105,5 +105,16 @@ TEST(CrtpStats, EveryQueuedPacketIsCounted) {
   EXPECT_EQ(cf.stack().crtp_stats.rx_count(), received);
 }
 
+// Found by fuzz_crtp_all: a hundred packets in the first millisecond are 101000 packets/s,
+// past a u16 (the cast was undefined behaviour); the rate reads as the largest u16.
+TEST(CrtpStats, ABurstPastWhatAU16HoldsReadsItsLargest) {
+  Crazyflie cf{PlatformConfig{}};
+  SensorInput in;
+  for (int i = 0; i < 100; ++i) cf.receive(Pack().u8(1).to(CrtpPort::Console, 0));
+  cf.tick(in);
+  cf.receive(Pack().u8(1).to(CrtpPort::Console, 0));
+  EXPECT_EQ(*cf.log_value("crtp.rxRate"), 65535.0);
+}
+
 }  // namespace
 }  // namespace crazysim::fw

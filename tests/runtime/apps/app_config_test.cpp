@@ -75,5 +75,30 @@ TEST(AppConfig, WithoutKbuildEverySourceUnderSrc) {
   fs::remove_all(dir);
 }
 
+// Found by fuzz_app_config: a name with a NUL byte was cut there by the system (`\0x.o`
+// found the folder itself as a source); a folder listed again was read again (`./ ./`
+// read it 2^16 times). Both are located errors now.
+TEST(AppConfig, NulBytesAndFoldersListedAgainAreErrors) {
+  const fs::path dir = fs::temp_directory_path() / "crazysim_kbuild_hostile";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "src");
+  std::ofstream(dir / "src" / "main.c") << "";
+  std::ofstream(dir / "Kbuild") << "obj-y += src/\n";
+  const char kbuild[] = "obj-y += main.o \0main.o\nobj-y += ./ ./ ../\n";
+  std::ofstream(dir / "src" / "Kbuild", std::ios::binary)
+      << std::string(kbuild, sizeof(kbuild) - 1);
+  std::vector<std::string> errors;
+  const AppSources s = find_app_sources(dir.string(), AppConfig{}, &errors);
+  ASSERT_EQ(s.files.size(), 1u);
+  EXPECT_EQ(s.files[0], (dir / "src" / "main.c").string());
+  ASSERT_EQ(errors.size(), 4u);
+  const std::string at = (dir / "src" / "Kbuild").string();
+  EXPECT_EQ(errors[0], at + ":1: a NUL byte in a name");
+  EXPECT_EQ(errors[1], at + ":2: `./` is a folder already read");
+  EXPECT_EQ(errors[2], at + ":2: `./` is a folder already read");
+  EXPECT_EQ(errors[3], at + ":2: `../` is a folder already read");
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace crazysim::rt::apps

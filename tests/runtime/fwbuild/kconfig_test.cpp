@@ -2,6 +2,10 @@
 #include "runtime/fwbuild/kconfig.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
 
 namespace crazysim::rt::fwbuild {
 namespace {
@@ -141,6 +145,35 @@ TEST(Kconfig, UnknownKeywordsAreLocatedErrors) {
   k.parse_text("config A\n    bool \"a\"\n    frobnicate\n", "Kconfig.test");
   ASSERT_EQ(k.errors().size(), 1u);
   EXPECT_EQ(k.errors()[0], "Kconfig.test:3: unknown Kconfig keyword `frobnicate`");
+}
+
+// A file that sources itself, directly or through another, is a located error, not an
+// endless recursion (the stack overflowed before).
+TEST(Kconfig, ASourceCycleIsALocatedError) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("kconfig_cycle_" + std::to_string(getpid()));
+  fs::create_directories(dir / "src");
+  std::ofstream(dir / "Kconfig")
+      << "config X\n    bool \"x\"\n    default y\nsource \"src/Kconfig\"\n";
+  std::ofstream(dir / "src" / "Kconfig") << "config Y\n    bool \"y\"\nsource \"Kconfig\"\n";
+  Kconfig k;
+  k.parse_file(dir.string(), "Kconfig");
+  ASSERT_EQ(k.errors().size(), 1u);
+  EXPECT_EQ(k.errors()[0],
+            "src/Kconfig:3: `source Kconfig` would read a file already being read (a cycle)");
+  EXPECT_EQ(k.value("X"), "y");
+  fs::remove_all(dir);
+}
+
+// Found by fuzz_kconfig: a lone `&` or `|` in a condition looped forever (an empty token,
+// again and again, until memory ran out); it is a bad condition.
+TEST(Kconfig, ALoneAmpersandIsABadCondition) {
+  Kconfig k;
+  k.parse_text("config A\n    bool \"a\" if B & C\nconfig B\n    bool\n    depends on | B\n",
+               "Kconfig.test");
+  ASSERT_EQ(k.errors().size(), 2u);
+  EXPECT_EQ(k.errors()[0].rfind("Kconfig.test:2: ", 0), 0u) << k.errors()[0];
+  EXPECT_EQ(k.errors()[1], "Kconfig.test:5: bad condition");
 }
 
 }  // namespace

@@ -1,0 +1,22 @@
+# Included from tests/CMakeLists.txt: the libFuzzer targets (tests/fuzz/CMakeLists.txt), in
+# a clang build of their own (build/tests/fuzz_build, made by the test fuzz.build, never by
+# `cmake --build build`), each run for CRAZYSIM_FUZZ_SECONDS (default 8 s; see
+# docs/testing.md) as the test fuzz.TARGET. Longer runs by hand: `bash .ci/fuzz`.
+set(CRAZYSIM_FUZZ_SECONDS 8 CACHE STRING "Seconds each fuzz target runs under CTest")
+set(fuzz_build ${CMAKE_CURRENT_BINARY_DIR}/fuzz_build)
+add_test(NAME fuzz.build
+  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DBUILD=${fuzz_build}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/build_fuzz.cmake)
+set_tests_properties(fuzz.build PROPERTIES TIMEOUT 1200 FIXTURES_SETUP fuzz_targets
+  LABELS fuzz)
+set(fuzz_targets fuzz_frontend fuzz_json_readers fuzz_app_config fuzz_kconfig fuzz_crtp_all
+    fuzz_crtp_log fuzz_crtp_param fuzz_crtp_commander fuzz_crtp_hlc fuzz_crtp_localization
+    fuzz_crtp_mem fuzz_crtp_platform)
+foreach(t ${fuzz_targets})
+  string(REGEX REPLACE "^fuzz_" "" name ${t})
+  add_test(NAME fuzz.${name}
+    COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DBUILD=${fuzz_build} -DFUZZER=${t}
+            -DSECONDS=${CRAZYSIM_FUZZ_SECONDS} -P ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzz.cmake)
+  set_tests_properties(fuzz.${name} PROPERTIES TIMEOUT 300 FIXTURES_REQUIRED fuzz_targets
+    LABELS fuzz)
+endforeach()
