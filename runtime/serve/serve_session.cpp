@@ -106,6 +106,7 @@ int serve(const ServeOptions& options) {
   run.threads = options.threads;
   run.play_timeline = options.timeline;
   run.contain_app_faults = true;  // one drone's app does not take the others down
+  run.record_traces = false;      // no report to plot: memory stays flat however long it serves
   run.before_tick = [&](dsl::SimTime now, Radio& radio) { external.inject(now, radio); };
   run.on_downlink = [&](dsl::SimTime, int drone, const fw::CrtpPacket& p) {
     external.deliver(drone, p);

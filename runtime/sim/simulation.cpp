@@ -510,7 +510,7 @@ struct Simulation::Impl {
     }
     for (auto& m : monitors) m.observe(now, observations);
     if (options.on_observe) options.on_observe(now, observations);
-    if (now % trace_every == 0) record_trace();
+    if (options.record_traces && now % trace_every == 0) record_trace();
   }
 
   void record_trace() {

@@ -38,6 +38,11 @@ struct RunOptions {
   // the scenario's expectations read (none: nothing is sampled, at no cost).
   ObservedVariables observe_variables;
 
+  // Telemetry for plots and CSV (RunResult::traces, separation_trace), 50 samples a second
+  // at most: memory that grows with the time flown (about 64 B per drone and sample).
+  // serve, which writes no report and runs for as long as it is left, turns it off.
+  bool record_traces = true;
+
   // For `crazysim serve` (check and run leave these alone):
   bool play_timeline = true;  // false: only external clients command the drones
   // Start of every tick, before the radio delivers: external uplink packets go in here.
