@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <functional>
+#include <stdexcept>
 
 #include "dsl/names.h"
 #include "firmware/crazyflie.h"
@@ -38,6 +39,9 @@ ObservedVariables variables_to_observe(const dsl::Scenario& s, const RunOptions&
 }  // namespace
 
 struct Simulation::Impl {
+  // Shared (or, from run_scenario, borrowed for the call): every member below that keeps a
+  // reference into the scenario (monitors, timeline, follow) points into this one.
+  std::shared_ptr<const dsl::Scenario> held;
   const dsl::Scenario& scenario;
   RunOptions options;
   FleetSetup setup;  // first: the members below are built from it
@@ -98,19 +102,21 @@ struct Simulation::Impl {
   ClosestPairFinder closest;
   std::vector<Eigen::Vector3d> positions;  // scratch for the separation trace
 
-  Impl(const dsl::Scenario& s, const RunOptions& o)
-      : scenario(s),
+  Impl(std::shared_ptr<const dsl::Scenario> shared, const RunOptions& o)
+      : held(std::move(shared)),
+        scenario(*held),
         options(o),
-        setup(s),
-        firmware(boot_firmware(s, setup, diagnostics)),
-        world(s.world, setup.bodies, s.seed),
-        radio(setup.radios, setup.radio_profile, s.seed),
-        timeline(s, firmware),
-        follow(s, "", setup.follow_info),
-        ground_mocap(setup.ground_mocap, s.seed, MocapSending::Unicast),
-        mocap(radio_mocap_targets(s, radio), s.seed),
-        mocap_groups(rt::mocap_groups(s, radio)),
+        setup(scenario),
+        firmware(boot_firmware(scenario, setup, diagnostics)),
+        world(scenario.world, setup.bodies, scenario.seed),
+        radio(setup.radios, setup.radio_profile, scenario.seed),
+        timeline(scenario, firmware),
+        follow(scenario, "", setup.follow_info),
+        ground_mocap(setup.ground_mocap, scenario.seed, MocapSending::Unicast),
+        mocap(radio_mocap_targets(scenario, radio), scenario.seed),
+        mocap_groups(rt::mocap_groups(scenario, radio)),
         pool(std::max(1, std::min(o.threads, world.partition_count()))) {
+    const dsl::Scenario& s = scenario;
     stop_reported.assign(firmware.size(), 0);
     dead.assign(firmware.size(), 0);
     apps = apps::FleetApps(s, firmware, &diagnostics);
@@ -544,8 +550,14 @@ struct Simulation::Impl {
   }
 };
 
+Simulation::Simulation(std::shared_ptr<const dsl::Scenario> scenario, const RunOptions& options) {
+  if (!scenario) throw std::invalid_argument("Simulation: no scenario");
+  impl_ = std::make_unique<Impl>(std::move(scenario), options);
+}
 Simulation::Simulation(const dsl::Scenario& scenario, const RunOptions& options)
-    : impl_(std::make_unique<Impl>(scenario, options)) {}
+    : Simulation(std::make_shared<const dsl::Scenario>(scenario), options) {}
+Simulation::Simulation(dsl::Scenario&& scenario, const RunOptions& options)
+    : Simulation(std::make_shared<const dsl::Scenario>(std::move(scenario)), options) {}
 Simulation::~Simulation() = default;
 
 const std::vector<dsl::Diagnostic>& Simulation::diagnostics() const { return impl_->diagnostics; }
@@ -613,7 +625,10 @@ RunResult Simulation::result() const {
 
 RunResult run_scenario(const dsl::Scenario& scenario, const RunOptions& options) {
   const auto start = std::chrono::steady_clock::now();
-  Simulation sim(scenario, options);
+  // Borrowed, not copied: the call outlives the simulation.
+  Simulation sim(
+      std::shared_ptr<const dsl::Scenario>(std::shared_ptr<const dsl::Scenario>(), &scenario),
+      options);
   bool timed_out = false;
   if (sim.ready()) {
     while (sim.step()) {

@@ -64,10 +64,12 @@ struct RunOptions {
 // can; serve paces the same ticks to wall time and adds external clients.
 class Simulation {
  public:
-  // The scenario must outlive the simulation: it is kept by reference, so a temporary
-  // is refused at compile time.
+  // The simulation owns or shares its scenario, so any scenario may be passed, a
+  // temporary included: a copy (or the moved temporary) is kept, or the shared one
+  // (std::invalid_argument when null). Nothing the caller holds is referenced afterwards.
+  Simulation(std::shared_ptr<const dsl::Scenario> scenario, const RunOptions& options);
   Simulation(const dsl::Scenario& scenario, const RunOptions& options);
-  Simulation(dsl::Scenario&& scenario, const RunOptions& options) = delete;
+  Simulation(dsl::Scenario&& scenario, const RunOptions& options);
   ~Simulation();
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;

@@ -5,7 +5,9 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <memory>
 #include <set>
+#include <stdexcept>
 #include <tuple>
 
 #include "firmware/crazyflie.h"
@@ -125,6 +127,36 @@ TEST(Simulation, SameResultWhateverTheThreadCount) {
   EXPECT_EQ(a.traces[0].z_m, b.traces[0].z_m);
   for (std::size_t i = 0; i < a.expectations.size(); ++i)
     EXPECT_EQ(a.expectations[i].margin, b.expectations[i].margin);
+}
+
+// A simulation owns or shares its scenario: one built from a temporary, or from a
+// scenario destroyed (overwritten) right after, flies exactly as run_scenario does.
+TEST(Simulation, OwnsItsScenarioATemporaryOrADestroyedOneFliesTheSame) {
+  const RunResult reference = fly(kUpAcrossDown);
+  auto fly_to_end = [](Simulation& sim) {
+    while (sim.step()) {
+    }
+    return sim.result();
+  };
+  Simulation from_temporary(testing::load(kUpAcrossDown), RunOptions{});
+  auto kept = std::make_unique<dsl::Scenario>(testing::load(kUpAcrossDown));
+  Simulation from_copy(*kept, RunOptions{});
+  *kept = testing::load("scenario \"other\"\nduration 1 s\ndrone cf9 at (5, 5, 0) m\n");
+  kept.reset();
+  Simulation shared(std::make_shared<const dsl::Scenario>(testing::load(kUpAcrossDown)),
+                    RunOptions{});
+  for (Simulation* sim : {&from_temporary, &from_copy, &shared}) {
+    const RunResult r = fly_to_end(*sim);
+    EXPECT_EQ(r.title, reference.title);
+    ASSERT_EQ(r.traces.size(), 1u);
+    EXPECT_EQ(r.traces[0].name, "cf1");
+    EXPECT_EQ(r.traces[0].z_m, reference.traces[0].z_m);
+    ASSERT_EQ(r.expectations.size(), reference.expectations.size());
+    for (std::size_t i = 0; i < r.expectations.size(); ++i)
+      EXPECT_EQ(r.expectations[i].margin, reference.expectations[i].margin);
+  }
+  EXPECT_THROW(Simulation(std::shared_ptr<const dsl::Scenario>(), RunOptions{}),
+               std::invalid_argument);
 }
 
 // Every controller of the language boots as the value a client would write.
