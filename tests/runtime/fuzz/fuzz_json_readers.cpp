@@ -8,7 +8,9 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <set>
 #include <string>
+#include <vector>
 
 #include "runtime/cli/shard_durations.h"
 #include "runtime/report/json_report.h"
@@ -57,9 +59,10 @@ void durations(const std::string& text) {
   const auto again = cli::parse_durations(once, &error2);
   if (!again) fail("a written timing file does not parse", error2 + "\n" + once);
   if (cli::durations_json(*again) != once) fail("a timing file written twice differs", once);
-  std::vector<std::string> keys;
-  for (const auto& [k, v] : *d) keys.push_back(k);
-  keys.push_back("zz/not_in_the_file.scn");
+  // balanced_shards takes the suite's keys sorted, each once: the file's and one it lacks.
+  std::set<std::string> key_set{"zz/not_in_the_file.scn"};
+  for (const auto& [k, v] : *d) key_set.insert(k);
+  const std::vector<std::string> keys(key_set.begin(), key_set.end());
   for (int count = 1; count <= 3; ++count) {
     const auto shards = cli::balanced_shards(keys, *d, count);
     if (shards.size() != keys.size()) fail("a key without a shard", once);
