@@ -266,7 +266,7 @@ try:
         mr = sum(r for _, r in pts) / len(pts)
         den = sum((t - mt) ** 2 for t, _ in pts)
         slope = sum((t - mt) * (r - mr) for t, r in pts) / den if den else 0.0
-    print('RSS curve (s, MB): ' + ', '.join(f'{t:.0f} {r / 1024:.1f}' for t, r in curve[::5]),
+    print('RSS curve (s, MB): ' + ', '.join(f'{t:.0f} {r / 1024:.2f}' for t, r in curve[::5]),
           flush=True)
     print(f'after the warm-up ({WARMUP_S:.0f} s): {base / 1024:.2f} MB, peak {peak / 1024:.2f} MB, '
           f'end {end / 1024:.2f} MB, slope {slope:.2f} kB/s over {span:.0f} s', flush=True)

@@ -89,7 +89,16 @@ execute_process(
 string(REGEX MATCH "stat::number_of_executed_units: *[0-9]+" units "${out}")
 string(REGEX MATCHALL "#[0-9]+[^\n]*cov: [0-9]+ ft: [0-9]+" progress "${out}")
 list(POP_BACK progress last)
-string(REGEX MATCH "cov: [0-9]+ ft: [0-9]+" coverage "${last}")
+# Edges covered, of the instrumented edges of the whole binary (every linked library of
+# the project), and libFuzzer's features (edges with hit counts, comparisons).
+string(REGEX MATCH "cov: ([0-9]+) ft: ([0-9]+)" _ "${last}")
+set(coverage "cov ${CMAKE_MATCH_1}")
+set(features "${CMAKE_MATCH_2}")
+string(REGEX MATCH "Loaded 1 modules +\\(([0-9]+) inline 8-bit counters" _ "${out}")
+if(CMAKE_MATCH_1)
+  string(APPEND coverage " of ${CMAKE_MATCH_1} edges")
+endif()
+string(APPEND coverage ", ft ${features}")
 file(GLOB grown ${corpus}/*)
 list(LENGTH grown corpus_size)
 message(STATUS "${FUZZER}: ${seed_count} seeds, ${SECONDS} s: ${units}, ${coverage}, "
