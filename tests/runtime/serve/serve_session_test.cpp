@@ -87,6 +87,9 @@ TEST(Serve, SixteenDronesConnectAtOnceTakeOffAndLand) {
   ASSERT_TRUE(server.ok()) << server.output();
   client::ClientOptions options;
   options.cache = std::make_shared<client::TocCache>();
+  // Before the clients: their receive threads call into it until they are destroyed (an
+  // early return destroys in reverse order; ThreadSanitizer saw the race the other way).
+  Telemetry telemetry(n);
   std::vector<std::unique_ptr<Crazyflie>> fleet;
   for (int k = 0; k < n; ++k) fleet.push_back(std::make_unique<Crazyflie>(server.uri(k), options));
   // The first drone fills the TOC cache; the other 15 then connect all at once.
@@ -110,7 +113,6 @@ TEST(Serve, SixteenDronesConnectAtOnceTakeOffAndLand) {
   }
   EXPECT_EQ(from_cache, n - 1);  // the same firmware: its TOC CRC is known after the first
 
-  Telemetry telemetry(n);
   for (int k = 0; k < n; ++k) telemetry.start(*fleet[k], k);
   ASSERT_TRUE(telemetry.wait_until_ms(1));
   for (auto& cf : fleet) cf->takeoff(1.0, 2.0);
@@ -190,11 +192,11 @@ TEST(Serve, TheFiveLogDatagramsOfIssue23LeaveTheServerAnswering) {
   ASSERT_TRUE(server.running()) << server.output();
   // A normal client on the same drone and on the other one: connected (TOCs, params) and
   // logging the drone's state.
+  Telemetry telemetry(2);  // before the clients, whose threads call into it
   Crazyflie cf0(server.uri(0)), cf1(server.uri(1));
   ASSERT_NO_THROW(cf0.connect());
   ASSERT_NO_THROW(cf1.connect());
   EXPECT_TRUE(cf0.param("stabilizer.controller").has_value());
-  Telemetry telemetry(2);
   telemetry.start(cf0, 0);
   telemetry.start(cf1, 1);
   const std::uint32_t t0 = telemetry.wait_until_ms(1) ? telemetry.now_ms() : 0;
@@ -216,9 +218,9 @@ TEST(Serve, AnAppFaultEndsItsDroneAndTheServerFliesOn) {
       app + "\"\n}\ndrone cf2 at (1, 0, 0) m\n";
   testing::ServerProcess server(scenario, 2);
   ASSERT_TRUE(server.ok()) << server.output();
+  Telemetry telemetry(1);  // before the client, whose thread calls into it
   Crazyflie cf2(server.uri(1));
   ASSERT_NO_THROW(cf2.connect());
-  Telemetry telemetry(1);
   telemetry.start(cf2, 0);
   ASSERT_TRUE(telemetry.wait_until_ms(1500)) << server.output();  // past the fault
   ASSERT_TRUE(server.running()) << server.output();
@@ -280,9 +282,9 @@ TEST(Serve, EndsAtTheScenarioDurationWithTheVerdict) {
 TEST(Serve, UploadedTrajectoryAndSetpointStreamAreFlown) {
   testing::ServerProcess server(fleet_scenario(1), 1);
   ASSERT_TRUE(server.ok()) << server.output();
+  Telemetry telemetry(1);  // before the client, whose thread calls into it
   Crazyflie cf(server.uri(0));
   ASSERT_NO_THROW(cf.connect());
-  Telemetry telemetry(1);
   telemetry.start(cf, 0);
   // x from 0 to 0.5 m in 2 s with zero velocity and acceleration at both ends, at 1 m.
   client::Poly4dPiece piece;
