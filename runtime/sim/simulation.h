@@ -38,6 +38,11 @@ struct RunOptions {
   // the scenario's expectations read (none: nothing is sampled, at no cost).
   ObservedVariables observe_variables;
 
+  // Telemetry for plots and CSV (RunResult::traces, separation_trace), 50 samples a second
+  // at most: memory that grows with the time flown (about 64 B per drone and sample).
+  // serve, which writes no report and runs for as long as it is left, turns it off.
+  bool record_traces = true;
+
   // For `crazysim serve` (check and run leave these alone):
   bool play_timeline = true;  // false: only external clients command the drones
   // Start of every tick, before the radio delivers: external uplink packets go in here.
@@ -59,10 +64,12 @@ struct RunOptions {
 // can; serve paces the same ticks to wall time and adds external clients.
 class Simulation {
  public:
-  // The scenario must outlive the simulation: it is kept by reference, so a temporary
-  // is refused at compile time.
+  // The simulation owns or shares its scenario, so any scenario may be passed, a
+  // temporary included: a copy (or the moved temporary) is kept, or the shared one
+  // (std::invalid_argument when null). Nothing the caller holds is referenced afterwards.
+  Simulation(std::shared_ptr<const dsl::Scenario> scenario, const RunOptions& options);
   Simulation(const dsl::Scenario& scenario, const RunOptions& options);
-  Simulation(dsl::Scenario&& scenario, const RunOptions& options) = delete;
+  Simulation(dsl::Scenario&& scenario, const RunOptions& options);
   ~Simulation();
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;
