@@ -74,14 +74,15 @@ install(FILES ${PROJECT_BINARY_DIR}/crazysimConfig.cmake
   ${PROJECT_BINARY_DIR}/crazysimConfigVersion.cmake DESTINATION ${CRAZYSIM_CMAKE_DIR}
   COMPONENT dev)
 
-# Two Debian packages, as a distribution splits a tool from its development files:
-# crazysim (the program, its SDK for apps, the manual page, shell completions) and
-# crazysim-dev (the C++ client library, the firmware's headers and the CMake package),
-# each with the licence as Debian's copyright file.
 # `cmake --install` and `cpack` package what is built and never build themselves: a test
 # that packages (cli.install) must not relink the tree's test programs while other tests
 # run them.
 set(CMAKE_SKIP_INSTALL_ALL_DEPENDENCY ON)
+
+# Two Debian packages, as a distribution splits a tool from its development files:
+# crazysim (the program, its SDK for apps, the manual page, shell completions) and
+# crazysim-dev (the C++ client library, the firmware's headers and the CMake package),
+# each with Debian's copyright file naming the licence.
 set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME crazysim)
 set(CPACK_PACKAGE_VENDOR "crazysim")
