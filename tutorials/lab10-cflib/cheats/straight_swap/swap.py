@@ -66,11 +66,11 @@ def each(cf1, cf2):
 def main():
     cflib.crtp.init_drivers()
     with Swarm(URIS, factory=FACTORY) as swarm:
-        swarm.parallel_safe(report)
+        swarm.sequential(report)  # in order: cf1, then cf2
 
         swarm.parallel_safe(use_mellinger)
         time.sleep(0.5)  # the writes reach the drones before they fly
-        swarm.parallel_safe(report)
+        swarm.sequential(report)  # in order: cf1, then cf2
 
         # Step 3: both up to 1 m (2 s), and settled.
         swarm.parallel_safe(takeoff)
@@ -79,7 +79,7 @@ def main():
         # Step 4: swap.
         swarm.parallel_safe(go_to, each([1.0, 0.0, 1.0, 3.0], [0.0, 0.0, 1.0, 3.0]))
         time.sleep(4.5)
-        swarm.parallel_safe(report)
+        swarm.sequential(report)  # in order: cf1, then cf2
 
         # Step 5: both down, and the motors off before the links close.
         swarm.parallel_safe(land)

@@ -62,7 +62,7 @@ def each(cf1, cf2):
 def main():
     cflib.crtp.init_drivers()
     with Swarm(URIS, factory=FACTORY) as swarm:
-        swarm.parallel_safe(report)
+        swarm.sequential(report)  # in order: cf1, then cf2
 
         # Step 2: the Mellinger controller on both drones, before they fly
         # (param.set_value; then wait half a second for the writes to land).
