@@ -72,6 +72,31 @@ arm_status arm_mat_sub_f32(const arm_matrix_instance_f32 *pSrcA,
   return ARM_MATH_SUCCESS;
 }
 
+/* One row of a product whose B (and so D) has 9 columns: two quads and one more column in
+ * registers, each element's sum in the order of j from 0 (CMSIS's order: a product, then a
+ * sum, never fused). */
+typedef float32_t fw_v4 __attribute__((vector_size(16)));
+static inline __attribute__((always_inline)) void row_of_nine(const float32_t *ar,
+                                                              const float32_t *b, unsigned k,
+                                                              float32_t *dr) {
+  fw_v4 acc0 = {0.0f, 0.0f, 0.0f, 0.0f}, acc1 = acc0;
+  float32_t t = 0.0f;
+#pragma GCC unroll 9
+  for (unsigned j = 0; j < k; ++j) {
+    const float32_t x = ar[j];
+    const fw_v4 xs = {x, x, x, x};
+    fw_v4 c0, c1;
+    memcpy(&c0, b + j * 9, sizeof c0);
+    memcpy(&c1, b + j * 9 + 4, sizeof c1);
+    acc0 += xs * c0;
+    acc1 += xs * c1;
+    t += x * b[j * 9 + 8];
+  }
+  memcpy(dr, &acc0, sizeof acc0);
+  memcpy(dr + 4, &acc1, sizeof acc1);
+  dr[8] = t;
+}
+
 /* C = A B, A m x k, B k x n. The sums run in float, in the order of k, as the reference
  * (non-vectorised) CMSIS code documents. The destination must not alias a source. */
 arm_status arm_mat_mult_f32(const arm_matrix_instance_f32 *pSrcA,
@@ -100,39 +125,13 @@ arm_status arm_mat_mult_f32(const arm_matrix_instance_f32 *pSrcA,
   }
   typedef float32_t v4 __attribute__((vector_size(16)));
   if (n == 9) {
-    /* The Kalman filter's 9 columns (most of its time): two quads and one more column,
-     * with no test inside the loop; the inner dimension unrolled when it is 9 too. */
+    /* The Kalman filter's 9 columns (most of its time): no test inside the loop; the
+     * inner dimension unrolled when it is 9 too (a constant for the inlined row). */
     for (unsigned r = 0; r < m; ++r) {
-      const float32_t *ar = a + r * k;
-      v4 acc0 = {0.0f, 0.0f, 0.0f, 0.0f}, acc1 = acc0;
-      float32_t t = 0.0f;
-      if (k == 9) {
-#pragma GCC unroll 9
-        for (unsigned j = 0; j < 9; ++j) {
-          const float32_t x = ar[j];
-          const v4 xs = {x, x, x, x};
-          v4 c0, c1;
-          memcpy(&c0, b + j * 9, sizeof c0);
-          memcpy(&c1, b + j * 9 + 4, sizeof c1);
-          acc0 += xs * c0;
-          acc1 += xs * c1;
-          t += x * b[j * 9 + 8];
-        }
-      } else {
-        for (unsigned j = 0; j < k; ++j) {
-          const float32_t x = ar[j];
-          const v4 xs = {x, x, x, x};
-          v4 c0, c1;
-          memcpy(&c0, b + j * 9, sizeof c0);
-          memcpy(&c1, b + j * 9 + 4, sizeof c1);
-          acc0 += xs * c0;
-          acc1 += xs * c1;
-          t += x * b[j * 9 + 8];
-        }
-      }
-      memcpy(d + r * 9, &acc0, sizeof acc0);
-      memcpy(d + r * 9 + 4, &acc1, sizeof acc1);
-      d[r * 9 + 8] = t;
+      if (k == 9)
+        row_of_nine(a + r * 9, b, 9, d + r * 9);
+      else
+        row_of_nine(a + r * k, b, k, d + r * 9);
     }
     return ARM_MATH_SUCCESS;
   }
