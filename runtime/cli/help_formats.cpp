@@ -181,6 +181,15 @@ Table table(const CLI::App& root) {
   return t;
 }
 
+// The arms of both shells' `case` that walks the typed words to the subcommand they name
+// (bash and zsh share the syntax of `case`).
+std::string path_arms(const Table& t) {
+  std::string s;
+  for (const auto& p : t.paths)
+    if (!p.empty()) s += "      \"" + p + "\") cmdpath=\"" + p + "\" ;;\n";
+  return s;
+}
+
 std::string bash_completion(const CLI::App& root) {
   const Table t = table(root);
   std::string s =
@@ -191,8 +200,7 @@ std::string bash_completion(const CLI::App& root) {
       "    w=\"${COMP_WORDS[i]}\"\n"
       "    case \"$w\" in -*) continue ;; esac\n"
       "    case \"${cmdpath:+$cmdpath }$w\" in\n";
-  for (const auto& p : t.paths)
-    if (!p.empty()) s += "      \"" + p + "\") cmdpath=\"" + p + "\" ;;\n";
+  s += path_arms(t);
   s += "    esac\n"
        "  done\n"
        "  local subs=\"\" opts=\"\"\n"
@@ -223,8 +231,7 @@ std::string zsh_completion(const CLI::App& root) {
       "    w=${words[i]}\n"
       "    [[ $w == -* ]] && continue\n"
       "    case \"${cmdpath:+$cmdpath }$w\" in\n";
-  for (const auto& p : t.paths)
-    if (!p.empty()) s += "      \"" + p + "\") cmdpath=\"" + p + "\" ;;\n";
+  s += path_arms(t);
   s += "    esac\n"
        "  done\n"
        "  local -a subs opts\n"
