@@ -26,7 +26,7 @@ const std::vector<std::string>& keys_for(Context ctx) {
       "scenario",    "duration", "seed", "drone", "fleet", "world",  "radio",  "mocap",
       "positioning", "let",      "for",  "if",    "at",    "expect", "import", "sweep"};
   static const std::vector<std::string> world = {
-      "gravity", "wind", "gusts", "ground", "obstacle", "sensor_noise", "let", "for", "if"};
+      "gravity", "wind", "gusts", "ground", "obstacle", "room", "sensor_noise", "let", "for", "if"};
   static const std::vector<std::string> radio = {
       "latency",   "uplink_latency",   "downlink_latency", "loss", "retries", "retry_interval",
       "bandwidth", "drones_per_radio", "outage",           "let",  "for",     "if"};

@@ -46,6 +46,7 @@ const std::vector<SignalInfo>& signal_table() {
       {"loss", SignalKind::Loss, Dim::none(), false, Shape::OneDrone},
       {"distance", SignalKind::Distance, Dim::length(), false, Shape::Pair},
       {"distance_to", SignalKind::DistanceTo, Dim::length(), false, Shape::Point},
+      {"clearance", SignalKind::Clearance, Dim::length(), false, Shape::OneDrone},
       {"log", SignalKind::Log, Dim::none(), false, Shape::Named},
       {"param", SignalKind::Param, Dim::none(), false, Shape::Named},
       {"separation", SignalKind::Separation, Dim::length(), false, Shape::Set},

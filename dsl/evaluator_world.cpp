@@ -98,24 +98,87 @@ void WorldEvaluator::exec_world_setting(const ast::Stmt& s) {
   } else if (k == "obstacle") {
     Value b = ex_.eval(*s.main);
     if (!b.ok()) return;
-    if (b.kind != Value::Kind::Object || b.str != "box") {
-      error(s.main->where, "`obstacle` needs a `box(min: .., max: ..)`, got " + describe_value(b));
+    if (b.kind == Value::Kind::Object && b.str == "box") {
+      auto box = box_of(b, "obstacle box(min: (2, -1, 0) m, max: (2.5, 1, 1.5) m)");
+      if (!box) return;
+      Obstacle o = Obstacle::of(*box);
+      o.where = s.where;
+      w.obstacles.push_back(o);
+    } else if (b.kind == Value::Kind::Object && b.str == "cylinder") {
+      CallArgs args(diag_, "cylinder", b.fields, b.where);
+      const Value* base = args.require("base", "(1, 0, 0) m");
+      const Value* radius = args.require("radius", "0.2 m");
+      const Value* height = args.require("height", "1.5 m");
+      args.finish();
+      auto c = base ? ex_.vector3(*base, Dim::length(), "`base`") : std::nullopt;
+      auto r = radius ? ex_.quantity(*radius, Dim::length(), "`radius`") : std::nullopt;
+      auto h = height ? ex_.quantity(*height, Dim::length(), "`height`") : std::nullopt;
+      if (!c || !r || !h) return;
+      if (!(*r > 0) || !(*h > 0)) {
+        error(!(*r > 0) ? radius->where : height->where,
+              "a cylinder needs a positive radius and height",
+              "write e.g. `obstacle cylinder(base: (1, 0, 0) m, radius: 0.2 m, height: 1.5 m)`");
+        return;
+      }
+      Obstacle o = Obstacle::of(Cylinder{*c, *r, *h});
+      o.where = s.where;
+      w.obstacles.push_back(o);
+    } else {
+      error(s.main->where,
+            "`obstacle` needs a `box(min: .., max: ..)` or a `cylinder(base: .., radius: .., "
+            "height: ..)`, got " +
+                describe_value(b));
+    }
+  } else if (k == "room") {
+    if (w.room) {
+      error(s.where, "the room is already declared on line " + std::to_string(w.room_where.line),
+            "a world has one room: its four walls and ceiling");
       return;
     }
-    CallArgs args(diag_, "box", b.fields, b.where);
-    const Value* lo = args.require("min", "(0, 0, 0) m");
-    const Value* hi = args.require("max", "(1, 1, 1) m");
-    args.finish();
-    auto l = lo ? ex_.vector3(*lo, Dim::length(), "`min`") : std::nullopt;
-    auto h = hi ? ex_.vector3(*hi, Dim::length(), "`max`") : std::nullopt;
-    if (!l || !h) return;
-    if (l->x >= h->x || l->y >= h->y || l->z >= h->z) {
-      error(s.main->where, "a box needs `min` below `max` on every axis",
-            "write e.g. `obstacle box(min: (2, -1, 0) m, max: (2.5, 1, 1.5) m)`");
+    Value v = ex_.eval(*s.main);
+    if (!v.ok()) return;
+    std::optional<Box> room;
+    const char* hint =
+        "write `room (6, 4, 3) m` (centred on x = y = 0) or `room box(min: (-1, -2, "
+        "0) m, max: (5, 2, 3) m)`";
+    if (v.kind == Value::Kind::Tuple) {
+      auto size = ex_.vector3(v, Dim::length(), "the room's size");
+      if (!size) return;
+      if (!(size->x > 0) || !(size->y > 0) || !(size->z > 0)) {
+        error(s.main->where, "a room's size is positive on every axis", hint);
+        return;
+      }
+      room = Box{{-size->x / 2, -size->y / 2, 0}, {size->x / 2, size->y / 2, size->z}};
+    } else if (v.kind == Value::Kind::Object && v.str == "box") {
+      room = box_of(v, hint);
+      if (!room) return;
+      if (room->min_m.z != 0) {
+        error(s.main->where, "a room's floor is the ground: its `min` z must be 0 m", hint);
+        return;
+      }
+    } else {
+      error(s.main->where,
+            "`room` needs its size or a `box(min: .., max: ..)`, got " + describe_value(v), hint);
       return;
     }
-    w.obstacles.push_back({*l, *h});
+    w.room = room;
+    w.room_where = s.where;
   }
+}
+
+std::optional<Box> WorldEvaluator::box_of(const Value& b, const std::string& example) {
+  CallArgs args(diag_, "box", b.fields, b.where);
+  const Value* lo = args.require("min", "(0, 0, 0) m");
+  const Value* hi = args.require("max", "(1, 1, 1) m");
+  args.finish();
+  auto l = lo ? ex_.vector3(*lo, Dim::length(), "`min`") : std::nullopt;
+  auto h = hi ? ex_.vector3(*hi, Dim::length(), "`max`") : std::nullopt;
+  if (!l || !h) return std::nullopt;
+  if (l->x >= h->x || l->y >= h->y || l->z >= h->z) {
+    error(b.where, "a box needs `min` below `max` on every axis", "write e.g. `" + example + "`");
+    return std::nullopt;
+  }
+  return Box{*l, *h};
 }
 
 void WorldEvaluator::exec_radio(const ast::Stmt& s) {

@@ -41,12 +41,43 @@ struct Box {
   Vec3 min_m, max_m;
 };
 
+// A vertical solid cylinder standing on `base_m` (the centre of its bottom face).
+struct Cylinder {
+  Vec3 base_m;
+  double radius_m = 0;
+  double height_m = 0;
+};
+
+// An obstacle: static solid geometry that drones strike, range sensors see and `clearance`
+// measures. Numbered in the order written ("obstacle 1", ...).
+struct Obstacle {
+  enum class Shape { Box, Cylinder } shape = Shape::Box;
+  Box box;            // Box
+  Cylinder cylinder;  // Cylinder
+  SourceRange where;
+  static Obstacle of(const Box& b) {
+    Obstacle o;
+    o.box = b;
+    return o;
+  }
+  static Obstacle of(const Cylinder& c) {
+    Obstacle o;
+    o.shape = Shape::Cylinder;
+    o.cylinder = c;
+    return o;
+  }
+};
+
 struct WorldSpec {
   double gravity_mps2 = 9.81;
   Vec3 wind_mps;        // steady wind, world frame (velocity of the air)
   double gust_mps = 0;  // gust intensity (std dev of the gust speed)
   bool ground = true;   // a floor at z = 0
-  std::vector<Box> obstacles;
+  std::vector<Obstacle> obstacles;
+  // The room: its four walls and ceiling around the interior `room` (min z 0: its floor is
+  // the ground); unset, no walls.
+  std::optional<Box> room;
+  SourceRange room_where;
   bool sensor_noise = true;  // IMU/baro noise, bias and scale errors
 };
 
@@ -297,9 +328,12 @@ enum class SignalKind {
   Battery,          // V
   Distance,         // m, between `drone` and `other`
   DistanceTo,       // m, between `drone` and `point_m`
-  TouchdownSpeed,   // m/s, the descent speed at the drone's latest touchdown; no value before one
-  Log,              // a firmware log variable `name` of the drone, in the TOC's unit ("" if none)
-  Param,            // a firmware param `name` of the drone
+  // m, from the drone's centre of mass to the nearest surface of an obstacle or of the
+  // room's walls and ceiling (not the floor), negative inside a solid; +inf with none.
+  Clearance,
+  TouchdownSpeed,  // m/s, the descent speed at the drone's latest touchdown; no value before one
+  Log,             // a firmware log variable `name` of the drone, in the TOC's unit ("" if none)
+  Param,           // a firmware param `name` of the drone
   Latency,  // s, latency of the latest uplink packet delivered to the drone; no value before one
   Loss,     // share 0..1 of the uplink packets sent to the drone so far that were lost
   // Numeric signals of a set of drones (`set`): the smallest over its pairs, +inf with fewer

@@ -36,6 +36,8 @@ const char* signal_word(dsl::SignalKind k) {
       return "distance";
     case K::DistanceTo:
       return "distance_to";
+    case K::Clearance:
+      return "clearance";
     case K::TouchdownSpeed:
       return "touchdown_speed";
     case K::Log:

@@ -59,6 +59,9 @@ SignalSample drone_signal(const dsl::Signal& s, const std::vector<DroneObservati
     case K::DistanceTo:
       out.value = (d.position_m - Eigen::Vector3d(s.point_m.x, s.point_m.y, s.point_m.z)).norm();
       break;
+    case K::Clearance:
+      out.value = d.clearance_m;
+      break;
     case K::TouchdownSpeed:
       out.value = d.touchdown_speed_mps;
       break;

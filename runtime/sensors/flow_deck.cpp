@@ -9,38 +9,18 @@ namespace crazysim::rt {
 FlowDeck::FlowDeck(bool noise, std::uint64_t seed, int drone, const FlowDeckConfig& config)
     : noise_(noise), config_(config), rng_(seed, drone, Stream::Flow) {}
 
-double FlowDeck::range_to_surface(const DroneTruth& truth, bool floor,
-                                  const std::vector<Aabb>& obstacles) {
-  const Eigen::Vector3d o = truth.position_m;
-  const Eigen::Vector3d dir = -(truth.attitude * Eigen::Vector3d::UnitZ());
-  double best = -1;
-  if (floor && dir.z() < -1e-6 && o.z() > 0) best = o.z() / -dir.z();
-  // Ray against each box (slabs).
-  for (const Aabb& b : obstacles) {
-    double t0 = 0, t1 = 1e300;
-    bool hit = true;
-    for (int a = 0; a < 3 && hit; ++a) {
-      if (std::abs(dir[a]) < 1e-12) {
-        hit = o[a] >= b.min_m[a] && o[a] <= b.max_m[a];
-        continue;
-      }
-      double lo = (b.min_m[a] - o[a]) / dir[a], hi = (b.max_m[a] - o[a]) / dir[a];
-      if (lo > hi) std::swap(lo, hi);
-      t0 = std::max(t0, lo);
-      t1 = std::min(t1, hi);
-      hit = t0 <= t1;
-    }
-    if (hit && t0 > 0 && (best < 0 || t0 < best)) best = t0;
-  }
-  return best;
+double FlowDeck::range_to_surface(const DroneTruth& truth, const Geometry& geometry) {
+  const double r =
+      geometry.ray_cast_m(truth.position_m, -(truth.attitude * Eigen::Vector3d::UnitZ()));
+  return std::isfinite(r) ? r : -1;
 }
 
-void FlowDeck::sample(std::uint64_t tick, const DroneTruth& truth, bool floor,
-                      const std::vector<Aabb>& obstacles, fw::SensorInput& out) {
+void FlowDeck::sample(std::uint64_t tick, const DroneTruth& truth, const Geometry& geometry,
+                      fw::SensorInput& out) {
   out.tof_fresh = tick % static_cast<std::uint64_t>(config_.tof_period_ticks) == 0;
   out.flow_fresh = tick % static_cast<std::uint64_t>(config_.flow_period_ticks) == 0;
   if (!out.tof_fresh && !out.flow_fresh) return;
-  const double range = range_to_surface(truth, floor, obstacles);
+  const double range = range_to_surface(truth, geometry);
   if (out.tof_fresh) {
     if (range < 0 || range > config_.tof_max_range_m) {
       // Out of range: a sample with nothing in it (the built-in stack ignores it; the

@@ -1,6 +1,6 @@
 // The Flow deck v2: a downward ToF range sensor (VL53L1x-like, 40 Hz) and an optical-flow
-// sensor (PMW3901-like, 100 Hz) looking along the body's -z axis at the floor or at the
-// top of an obstacle.
+// sensor (PMW3901-like, 100 Hz) looking along the body's -z axis at the floor or at
+// whatever of the world's geometry is beneath it.
 //
 // Flow convention (what SensorInput.flow_dpixel_* carry): the deck's raw counts
 // accumulated over flow_dt_s, which are ten times the motion pixels of the Kalman flow
@@ -37,14 +37,13 @@ class FlowDeck {
  public:
   FlowDeck(bool noise, std::uint64_t seed, int drone, const FlowDeckConfig& config = {});
 
-  // Sets tof_* and flow_* of `out` on their ticks (and clears their fresh flags between).
-  // `floor` says whether there is a floor at z = 0; `obstacles` are the boxes it can see.
-  void sample(std::uint64_t tick, const DroneTruth& truth, bool floor,
-              const std::vector<Aabb>& obstacles, fw::SensorInput& out);
+  // Sets tof_* and flow_* of `out` on their ticks (and clears their fresh flags between),
+  // looking at the floor and the world's geometry.
+  void sample(std::uint64_t tick, const DroneTruth& truth, const Geometry& geometry,
+              fw::SensorInput& out);
 
-  // Distance along the body's -z axis from `truth` to the floor or a box top; < 0 if none.
-  static double range_to_surface(const DroneTruth& truth, bool floor,
-                                 const std::vector<Aabb>& obstacles);
+  // Distance along the body's -z axis from `truth` to the first surface; < 0 if none.
+  static double range_to_surface(const DroneTruth& truth, const Geometry& geometry);
 
  private:
   bool noise_;

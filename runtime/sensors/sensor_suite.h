@@ -25,8 +25,7 @@ class SensorSuite {
   void sample(std::uint64_t tick, const DroneTruth& truth, fw::SensorInput& out);
 
  private:
-  bool floor_;
-  std::vector<Aabb> obstacles_;
+  Geometry geometry_;
   Imu imu_;
   Barometer baro_;
   std::optional<FlowDeck> flow_;

@@ -472,6 +472,7 @@ struct Simulation::Impl {
       const double yaw = std::atan2(r10, r00);
       o.yaw_rad = yaw <= -kPi ? kPi : yaw;  // (-pi, pi]
       o.battery_v = t.battery_v;
+      if (!world.geometry().empty()) o.clearance_m = world.geometry().clearance_m(t.position_m);
       const fw::Drone::Observables& fo = firmware_seen[i];
       o.estimate_m = {fo.estimate_m[0], fo.estimate_m[1], fo.estimate_m[2]};
       const LinkStats& up = radio.uplink_counters(d);

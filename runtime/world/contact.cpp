@@ -83,35 +83,16 @@ void add_drone_contact(const Airframe& a_af, const BodyMotion& a, const Airframe
   }
 }
 
-void add_box_contact(const Airframe& af, const BodyMotion& a, const Aabb& box,
-                     const ContactParams& p, ContactLoads& out) {
-  const double reach = contact_reach_m(af);
-  if ((a.position_m.array() < box.min_m.array() - reach).any() ||
-      (a.position_m.array() > box.max_m.array() + reach).any())
-    return;
+void add_shape_contact(const Airframe& af, const BodyMotion& a, const Shape& shape,
+                       const ContactParams& p, ContactLoads& out) {
+  if (!may_be_within(shape, a.position_m, contact_reach_m(af))) return;
   for (const ContactSphere& s : contact_spheres(af)) {
-    const Eigen::Vector3d r = a.rotation * s.center_body_m;
-    const Eigen::Vector3d c = a.position_m + r;
-    const Eigen::Vector3d closest = c.cwiseMax(box.min_m).cwiseMin(box.max_m);
-    Eigen::Vector3d n;
-    double depth;
-    const Eigen::Vector3d gap = c - closest;
-    const double dist = gap.norm();
-    if (dist > 0) {  // centre outside the box
-      depth = s.radius_m - dist;
-      n = gap / dist;
-    } else {  // centre inside: out through the nearest face
-      depth = 1e300;
-      for (int k = 0; k < 3; ++k) {
-        const double below = c[k] - box.min_m[k], above = box.max_m[k] - c[k];
-        if (below < depth) depth = below, n = -Eigen::Vector3d::Unit(k);
-        if (above < depth) depth = above, n = Eigen::Vector3d::Unit(k);
-      }
-      depth += s.radius_m;
-    }
+    const Eigen::Vector3d c = a.position_m + a.rotation * s.center_body_m;
+    const SurfaceDistance sd = surface_distance(shape, c);
+    const double depth = s.radius_m - sd.distance_m;
     if (depth <= 0) continue;
-    const Eigen::Vector3d at = c - a.position_m - n * (s.radius_m - depth);  // on the surface
-    add_pair(p, at, n, depth, a.velocity_mps + a.omega_world_rps.cross(at), s.rotor, out);
+    const Eigen::Vector3d at = c - a.position_m - sd.normal * sd.distance_m;  // on the surface
+    add_pair(p, at, sd.normal, depth, a.velocity_mps + a.omega_world_rps.cross(at), s.rotor, out);
   }
 }
 

@@ -1,5 +1,5 @@
-// Contact between drones, and between a drone and an obstacle: damped penalty forces
-// between spheres on the Simbody bodies, so that contacts exchange momentum, push bodies
+// Contact between drones, and between a drone and an obstacle or the room's walls: damped penalty
+// forces between spheres on the Simbody bodies, so that contacts exchange momentum, push bodies
 // apart (they overlap by millimetres, never by more than 1 cm at the speeds drones fly)
 // and twist them (a blow on a rotor tips the drone). Plain Eigen; the world applies the
 // loads to the bodies and decides crashes with `contact_crashes`.
@@ -67,9 +67,9 @@ struct ContactLoads {
 // Adds to `out` the loads on body A from its contact with drone B.
 void add_drone_contact(const Airframe& a_af, const BodyMotion& a, const Airframe& b_af,
                        const BodyMotion& b, const ContactParams& p, ContactLoads& out);
-// Adds to `out` the loads on body A from a static box.
-void add_box_contact(const Airframe& af, const BodyMotion& a, const Aabb& box,
-                     const ContactParams& p, ContactLoads& out);
+// Adds to `out` the loads on body A from a static shape (an obstacle or the room).
+void add_shape_contact(const Airframe& af, const BodyMotion& a, const Shape& shape,
+                       const ContactParams& p, ContactLoads& out);
 
 constexpr double kCrashClosingSpeedMps = 1.0;
 // The crash rule above.

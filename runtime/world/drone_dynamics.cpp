@@ -59,19 +59,6 @@ Eigen::Vector3d penalty_force(const GroundContact& c, double depth_m, const Eige
   return fn * n + ft;
 }
 
-// Depth and outward normal of the face of `box` nearest to a point inside it.
-bool inside_box(const Aabb& box, const Eigen::Vector3d& p, double& depth, Eigen::Vector3d& n) {
-  if ((p.array() <= box.min_m.array()).any() || (p.array() >= box.max_m.array()).any())
-    return false;
-  depth = 1e300;
-  for (int a = 0; a < 3; ++a) {
-    const double below = p[a] - box.min_m[a], above = box.max_m[a] - p[a];
-    if (below < depth) depth = below, n = -Eigen::Vector3d::Unit(a);
-    if (above < depth) depth = above, n = Eigen::Vector3d::Unit(a);
-  }
-  return true;
-}
-
 }  // namespace
 
 BodyLoads compute_loads(const Airframe& af, const Environment& env, const GroundContact& contact,
@@ -117,11 +104,9 @@ BodyLoads compute_loads(const Airframe& af, const Environment& env, const Ground
   // Floor and obstacles: damped penalty forces at the contact points.
   const double reach = af.arm_m + af.foot_depth_m;
   const bool floor_near = env.ground && k.position_m.z() < reach;
-  bool boxes_near = false;
-  for (const Aabb& b : env.obstacles)
-    boxes_near |= ((k.position_m.array() > b.min_m.array() - reach).all() &&
-                   (k.position_m.array() < b.max_m.array() + reach).all());
-  if (floor_near || boxes_near) {
+  bool shapes_near = false;
+  for (const Shape& s : env.obstacles) shapes_near |= may_be_within(s, k.position_m, reach);
+  if (floor_near || shapes_near) {
     for (int i = 0; i < kContactPoints; ++i) {
       const Eigen::Vector3d r = R * contact_point_body(af, i);
       const Eigen::Vector3d p = k.position_m + r;
@@ -129,12 +114,16 @@ BodyLoads compute_loads(const Airframe& af, const Environment& env, const Ground
       double depth = -p.z();
       Eigen::Vector3d n = Eigen::Vector3d::UnitZ();
       bool touching = floor_near && depth > 0;
-      if (!touching && boxes_near) {
-        for (const Aabb& b : env.obstacles)
-          if (inside_box(b, p, depth, n)) {
+      if (!touching && shapes_near) {
+        for (const Shape& s : env.obstacles) {
+          const SurfaceDistance sd = surface_distance(s, p);
+          if (sd.distance_m < 0) {
+            depth = -sd.distance_m;
+            n = sd.normal;
             touching = true;
             break;
           }
+        }
       }
       if (!touching) continue;
       const Eigen::Vector3d f = penalty_force(contact, depth, n, v);

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "runtime/world/airframe.h"
+#include "runtime/world/geometry.h"
 
 namespace crazysim::rt {
 
@@ -20,19 +21,13 @@ struct BodyKinematics {
   Eigen::Vector3d omega_world_rps = Eigen::Vector3d::Zero();     // world frame
 };
 
-// A static axis-aligned box in the world.
-struct Aabb {
-  Eigen::Vector3d min_m = Eigen::Vector3d::Zero();
-  Eigen::Vector3d max_m = Eigen::Vector3d::Zero();
-};
-
 // World-wide constants of the environment.
 struct Environment {
   double gravity_mps2 = 9.81;
   bool ground = true;  // a floor at z = 0
   double air_density_kgpm3 = 1.225;
   bool ground_effect = true;
-  std::vector<Aabb> obstacles;
+  std::vector<Shape> obstacles;  // the obstacles and the room (geometry.h)
 };
 
 // What other drones and the air do to this drone in the coming step.

@@ -76,6 +76,7 @@ struct Partition;
 
 struct World::Impl {
   dsl::WorldSpec spec;
+  Geometry geometry;
   std::uint64_t seed = 0;
   FleetData fleet;
   std::vector<std::unique_ptr<Partition>> partitions;
@@ -160,6 +161,21 @@ bool finite_and_bounded(const DroneTruth& t) {
 
 }  // namespace
 
+Geometry geometry_of(const dsl::WorldSpec& spec) {
+  Geometry g;
+  g.floor = spec.ground;
+  const auto v = [](const dsl::Vec3& p) { return Eigen::Vector3d(p.x, p.y, p.z); };
+  for (const dsl::Obstacle& o : spec.obstacles) {
+    if (o.shape == dsl::Obstacle::Shape::Cylinder)
+      g.shapes.push_back(
+          Shape::cylinder(v(o.cylinder.base_m), o.cylinder.radius_m, o.cylinder.height_m));
+    else
+      g.shapes.push_back(Shape::box(v(o.box.min_m), v(o.box.max_m)));
+  }
+  if (spec.room) g.shapes.push_back(Shape::room(v(spec.room->min_m), v(spec.room->max_m)));
+  return g;
+}
+
 World::World(const dsl::WorldSpec& spec, const std::vector<DroneBodyConfig>& drones,
              std::uint64_t seed)
     : impl_(std::make_unique<Impl>(spec, seed)) {
@@ -168,14 +184,8 @@ World::World(const dsl::WorldSpec& spec, const std::vector<DroneBodyConfig>& dro
     throw std::invalid_argument("gravity must be a finite number");
   impl.fleet.env.gravity_mps2 = spec.gravity_mps2;
   impl.fleet.env.ground = spec.ground;
-  for (const dsl::Box& b : spec.obstacles) {
-    Aabb a;
-    a.min_m = {std::min(b.min_m.x, b.max_m.x), std::min(b.min_m.y, b.max_m.y),
-               std::min(b.min_m.z, b.max_m.z)};
-    a.max_m = {std::max(b.min_m.x, b.max_m.x), std::max(b.min_m.y, b.max_m.y),
-               std::max(b.min_m.z, b.max_m.z)};
-    impl.fleet.env.obstacles.push_back(a);
-  }
+  impl.geometry = geometry_of(spec);
+  impl.fleet.env.obstacles = impl.geometry.shapes;
   impl.fleet.drones.resize(drones.size());
   for (std::size_t i = 0; i < drones.size(); ++i) {
     const DroneBodyConfig& c = drones[i];
@@ -365,8 +375,8 @@ void World::Impl::compute_contacts(int i, std::vector<PhysicsEvent>& out) {
       const double reach = a.reach_m + fleet.drones[j].reach_m;
       if ((snap_position[j] - pi).squaredNorm() < reach * reach) near[n_near++] = j;
     });
-  const auto& boxes_in_world = fleet.env.obstacles;
-  if (n_near == 0 && boxes_in_world.empty()) return;
+  const std::vector<Shape>& shapes = fleet.env.obstacles;
+  if (n_near == 0 && shapes.empty()) return;
   const BodyMotion me{pi, snap_rotation[i], snap_velocity[i], snap_omega_world[i]};
   ContactLoads drones, boxes;
   int other = -1;
@@ -378,11 +388,11 @@ void World::Impl::compute_contacts(int i, std::vector<PhysicsEvent>& out) {
     add_drone_contact(a.airframe, me, fleet.drones[j].airframe, them, ContactParams{}, drones);
     if (drones.touching && !was) other = j;
   }
-  std::size_t box_hit = 0;
-  for (std::size_t b = 0; b < boxes_in_world.size(); ++b) {
+  std::size_t shape_hit = 0;
+  for (std::size_t b = 0; b < shapes.size(); ++b) {
     const bool was = boxes.touching;
-    add_box_contact(a.airframe, me, boxes_in_world[b], ContactParams{}, boxes);
-    if (boxes.touching && !was) box_hit = b;
+    add_shape_contact(a.airframe, me, shapes[b], ContactParams{}, boxes);
+    if (boxes.touching && !was) shape_hit = b;
   }
   a.contact = drones;
   if (boxes.touching) {
@@ -407,7 +417,7 @@ void World::Impl::compute_contacts(int i, std::vector<PhysicsEvent>& out) {
     a.truth.crashed = true;
     a.truth.crash_cause = CrashCause::Obstacle;
     out.push_back({now, i, "obstacle",
-                   "hit obstacle " + std::to_string(box_hit + 1) +
+                   "hit " + shape_label(shapes, shape_hit) +
                        format(" at %.2f m/s", boxes.closing_mps) +
                        (boxes.rotor_struck && spinning ? ", prop strike" : ""),
                    -1});
@@ -523,6 +533,8 @@ void World::end_tick() {
 }
 
 const DroneTruth& World::truth(int drone) const { return impl_->fleet.drones.at(drone).truth; }
+
+const Geometry& World::geometry() const { return impl_->geometry; }
 
 std::vector<PhysicsEvent> World::take_events() {
   std::vector<PhysicsEvent> out;

@@ -16,8 +16,12 @@
 #include "dsl/scenario.h"
 #include "runtime/world/airframe.h"
 #include "runtime/world/crash_cause.h"
+#include "runtime/world/geometry.h"
 
 namespace crazysim::rt {
+
+// The scenario's obstacles (in the order written) and room, and its floor.
+Geometry geometry_of(const dsl::WorldSpec& spec);
 
 // Read-only physical description of one drone.
 struct DroneBodyConfig {
@@ -100,6 +104,8 @@ class World {
   Eigen::Vector3d wind_mps() const;
 
   const DroneTruth& truth(int drone) const;
+  // The static geometry drones strike and sensors see.
+  const Geometry& geometry() const;
   // Events since the last call, in (time, drone) order.
   std::vector<PhysicsEvent> take_events();
 

@@ -17,7 +17,7 @@ TEST_F(World, WorldSettings) {
   EXPECT_DOUBLE_EQ(s.world.gust_mps, 0.3);
   EXPECT_TRUE(s.world.ground);
   ASSERT_EQ(s.world.obstacles.size(), 1u);
-  EXPECT_DOUBLE_EQ(s.world.obstacles[0].max_m.z, 1);
+  EXPECT_DOUBLE_EQ(s.world.obstacles[0].box.max_m.z, 1);
   EXPECT_FALSE(s.world.sensor_noise);
 }
 

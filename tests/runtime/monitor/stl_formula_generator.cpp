@@ -14,26 +14,13 @@ using Kind = dsl::Formula::Kind;
 using SK = dsl::SignalKind;
 constexpr int kMaxVariables = 3;
 
-const SK kNumericSignals[] = {SK::Altitude,
-                              SK::Speed,
-                              SK::VerticalSpeed,
-                              SK::HorizontalSpeed,
-                              SK::Acceleration,
-                              SK::Tilt,
-                              SK::Yaw,
-                              SK::TrackingError,
-                              SK::EstimatorError,
-                              SK::Battery,
-                              SK::Distance,
-                              SK::DistanceTo,
-                              SK::TouchdownSpeed,
-                              SK::Log,
-                              SK::Param,
-                              SK::Latency,
-                              SK::Loss,
-                              SK::Separation,
-                              SK::HorizontalSeparation,
-                              SK::VerticalSeparation};
+const SK kNumericSignals[] = {
+    SK::Altitude,          SK::Speed,          SK::VerticalSpeed, SK::HorizontalSpeed,
+    SK::Acceleration,      SK::Tilt,           SK::Yaw,           SK::TrackingError,
+    SK::EstimatorError,    SK::Battery,        SK::Distance,      SK::DistanceTo,
+    SK::Clearance,         SK::TouchdownSpeed, SK::Log,           SK::Param,
+    SK::Latency,           SK::Loss,           SK::Separation,    SK::HorizontalSeparation,
+    SK::VerticalSeparation};
 const SK kBoolSignals[] = {SK::Landed, SK::Crashed, SK::Flying, SK::Inside, SK::Outside};
 
 bool has_temporal(const dsl::Formula& f) {

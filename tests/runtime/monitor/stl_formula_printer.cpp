@@ -51,6 +51,8 @@ const char* signal_word(SK k) {
       return "distance";
     case SK::DistanceTo:
       return "distance_to";
+    case SK::Clearance:
+      return "clearance";
     case SK::TouchdownSpeed:
       return "touchdown_speed";
     case SK::Log:

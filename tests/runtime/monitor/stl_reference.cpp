@@ -124,6 +124,7 @@ std::string unit_of(dsl::SignalKind kind) {
     case SK::EstimatorError:
     case SK::Distance:
     case SK::DistanceTo:
+    case SK::Clearance:
     case SK::Separation:
     case SK::HorizontalSeparation:
     case SK::VerticalSeparation:
@@ -232,6 +233,8 @@ double ReferenceEvaluator::signal_value(const dsl::Signal& s, long k,
     }
     case SK::DistanceTo:
       return (o.position_m - Eigen::Vector3d(s.point_m.x, s.point_m.y, s.point_m.z)).norm();
+    case SK::Clearance:
+      return o.clearance_m;
     case SK::TouchdownSpeed:
       return o.touchdown_speed_mps;
     case SK::Log:

@@ -152,6 +152,8 @@ NamedTrace with_filled_fields(const NamedTrace& base, std::uint64_t seed) {
                  : Eigen::Vector3d((o.velocity_mps - t.trace[k - 1][d].velocity_mps) * 1e3);
       o.estimate_m = o.position_m + Eigen::Vector3d(noise(rng), noise(rng), noise(rng));
       o.yaw_rad = std::atan2(o.velocity_mps.y(), o.velocity_mps.x() + 1e-3);
+      // A wall at x = 1.5 m: the clearance shrinks as a drone nears it, negative past it.
+      o.clearance_m = 1.5 - o.position_m.x();
       const bool was_flying = k > 0 && t.trace[k - 1][d].flying;
       o.touchdown_speed_mps = k == 0 ? nan : t.trace[k - 1][d].touchdown_speed_mps;
       if (was_flying && !o.flying) o.touchdown_speed_mps = -o.velocity_mps.z();
@@ -196,6 +198,7 @@ std::vector<NamedTrace> synthetic_traces() {
         o.has_reference = (k / 5) % 2 == 1;
         o.reference_m = o.position_m + Eigen::Vector3d(0, 0, 0.25);
         o.estimate_m = o.position_m + Eigen::Vector3d(0.125 * ((k + d) % 3), 0, 0);
+        o.clearance_m = 0.25 * ((k + d) % 5) - 0.25;  // ties, and negative (inside a solid)
         o.touchdown_speed_mps = k < 20 ? nan : 0.25 * d;
         o.uplink_latency_s = k < 10 + 5 * d ? nan : 0.0078125 * ((k + d) % 4);
         o.uplink_loss = 0.125 * ((k / 12) % 3);

@@ -15,13 +15,17 @@ DroneTruth hovering(double z) {
 
 TEST(FlowDeck, RangeIsAlongTheBodyAxisToFloorOrBoxTop) {
   DroneTruth t = hovering(1.0);
-  EXPECT_NEAR(FlowDeck::range_to_surface(t, true, {}), 1.0, 1e-12);
+  const Geometry floor_only;
+  EXPECT_NEAR(FlowDeck::range_to_surface(t, floor_only), 1.0, 1e-12);
   t.attitude = Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitX());
-  EXPECT_NEAR(FlowDeck::range_to_surface(t, true, {}), 1.0 / std::cos(0.3), 1e-12);
+  EXPECT_NEAR(FlowDeck::range_to_surface(t, floor_only), 1.0 / std::cos(0.3), 1e-12);
   t = hovering(1.0);
-  std::vector<Aabb> boxes = {{{-0.5, -0.5, 0}, {0.5, 0.5, 0.4}}};
-  EXPECT_NEAR(FlowDeck::range_to_surface(t, true, boxes), 0.6, 1e-12);
-  EXPECT_LT(FlowDeck::range_to_surface(t, false, {}), 0);  // nothing below
+  Geometry with_box;
+  with_box.shapes = {Shape::box({-0.5, -0.5, 0}, {0.5, 0.5, 0.4})};
+  EXPECT_NEAR(FlowDeck::range_to_surface(t, with_box), 0.6, 1e-12);
+  Geometry nothing;
+  nothing.floor = false;
+  EXPECT_LT(FlowDeck::range_to_surface(t, nothing), 0);  // nothing below
 }
 
 TEST(FlowDeck, TofAndFlowOnTheirTicksWithTheFirmwareModel) {
@@ -29,7 +33,7 @@ TEST(FlowDeck, TofAndFlowOnTheirTicksWithTheFirmwareModel) {
   DroneTruth t = hovering(0.5);
   t.velocity_mps = {0.2, -0.1, 0};
   fw::SensorInput in;
-  deck.sample(0, t, true, {}, in);
+  deck.sample(0, t, Geometry{}, in);
   EXPECT_TRUE(in.tof_fresh);
   EXPECT_TRUE(in.flow_fresh);
   EXPECT_NEAR(in.tof_m, 0.5, 1e-6);
@@ -37,16 +41,16 @@ TEST(FlowDeck, TofAndFlowOnTheirTicksWithTheFirmwareModel) {
   EXPECT_NEAR(in.flow_dpixel_x, k * 0.2 / 0.5, 1e-5);
   EXPECT_NEAR(in.flow_dpixel_y, k * -0.1 / 0.5, 1e-5);
   EXPECT_NEAR(in.flow_dt_s, 0.01, 1e-9);
-  deck.sample(10, t, true, {}, in);
+  deck.sample(10, t, Geometry{}, in);
   EXPECT_FALSE(in.tof_fresh);
   EXPECT_TRUE(in.flow_fresh);
-  deck.sample(25, t, true, {}, in);
+  deck.sample(25, t, Geometry{}, in);
   EXPECT_TRUE(in.tof_fresh);
   EXPECT_FALSE(in.flow_fresh);
   // A pure pitch rate moves the image the other way than forward flight.
   t.velocity_mps.setZero();
   t.omega_body_rps = {0, 0.5, 0};
-  deck.sample(0, t, true, {}, in);
+  deck.sample(0, t, Geometry{}, in);
   EXPECT_NEAR(in.flow_dpixel_x, -k * 0.5, 1e-5);
 }
 
@@ -55,10 +59,10 @@ TEST(FlowDeck, TofAndFlowOnTheirTicksWithTheFirmwareModel) {
 TEST(FlowDeck, AnOutOfRangeSampleCarriesInfinity) {
   FlowDeck deck(false, 1, 0);
   fw::SensorInput in;
-  deck.sample(0, hovering(4.5), true, {}, in);
+  deck.sample(0, hovering(4.5), Geometry{}, in);
   EXPECT_TRUE(in.tof_fresh);
   EXPECT_TRUE(std::isinf(in.tof_m) && in.tof_m > 0);
-  deck.sample(25, hovering(3.5), true, {}, in);
+  deck.sample(25, hovering(3.5), Geometry{}, in);
   EXPECT_TRUE(in.tof_fresh);
   EXPECT_NEAR(in.tof_m, 3.5, 1e-6);
 }

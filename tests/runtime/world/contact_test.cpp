@@ -78,11 +78,9 @@ TEST(Contact, TheCrashRuleIsAStruckSpinningRotorOrAFastBlow) {
 }
 
 TEST(Contact, ABoxPushesOutThroughTheNearestFace) {
-  Aabb box;
-  box.min_m = {0.05, -0.5, 0};
-  box.max_m = {0.5, 0.5, 2};
+  const Shape box = Shape::box({0.05, -0.5, 0}, {0.5, 0.5, 2});
   ContactLoads c;
-  add_box_contact(cf21(), at(0, 0, 1, 0.5), box, ContactParams{}, c);
+  add_shape_contact(cf21(), at(0, 0, 1, 0.5), box, ContactParams{}, c);
   ASSERT_TRUE(c.touching);
   EXPECT_LT(c.force_N.x(), 0);
   EXPECT_TRUE(c.rotor_struck);

@@ -76,7 +76,7 @@ TEST(DroneDynamics, ObstacleTopCarriesTheDrone) {
   const Airframe& af = airframe(DroneModel::Cf21);
   Environment env;
   env.ground = false;
-  env.obstacles.push_back({{-1, -1, 0}, {1, 1, 0.5}});
+  env.obstacles.push_back(Shape::box({-1, -1, 0}, {1, 1, 0.5}));
   BodyKinematics k;
   k.position_m = {0, 0, 0.5 + af.foot_depth_m - 0.001};  // feet 1 mm into the top
   const BodyLoads l = compute_loads(af, env, GroundContact{}, k, MotorState{}, AirAtDrone{}, true);

@@ -142,7 +142,7 @@ TEST(WorldEffects, CollisionAcrossPartitionsIsReportedForBoth) {
 TEST(WorldEffects, ClippingAnObstacleCrashesLandingOnItsTopDoesNot) {
   dsl::WorldSpec spec;
   // The box's edge under drone 0's front rotors (they reach x = 0.056 m), not its feet.
-  spec.obstacles.push_back({{0.05, -1, 0}, {1, 1, 0.5}});
+  spec.obstacles.push_back(dsl::Obstacle::of(dsl::Box{{0.05, -1, 0}, {1, 1, 0.5}}));
   Sim s(spec, {at(0, 0, 1.0), at(0.5, 0, 0.55)});
   s.run(1.0);
   ASSERT_EQ(s.events.size(), 1u);

@@ -96,9 +96,9 @@ bool overlap(const DroneTruth& a, const DroneTruth& b) {
   return c.touching;
 }
 
-bool touches_box(const DroneTruth& a, const Aabb& box) {
+bool touches_box(const DroneTruth& a, const Shape& box) {
   ContactLoads c;
-  add_box_contact(airframe(DroneModel::Cf21), motion(a), box, ContactParams{}, c);
+  add_shape_contact(airframe(DroneModel::Cf21), motion(a), box, ContactParams{}, c);
   return c.touching;
 }
 
@@ -132,13 +132,13 @@ TEST(WorldFlight, TwoDronesFlownIntoEachOtherAreReportedAtTheTickTheyTouch) {
 
 TEST(WorldFlight, ADroneFlownIntoAnObstacleIsReportedAtTheTickItHits) {
   dsl::Scenario s = fleet({{0, 0, 0}}, 8);
-  s.world.obstacles.push_back({{0.5, -0.5, 0}, {0.7, 0.5, 2}});
+  s.world.obstacles.push_back(dsl::Obstacle::of(dsl::Box{{0.5, -0.5, 0}, {0.7, 0.5, 2}}));
   command(s, 0.5, 0, dsl::Takeoff{1.0, 2, std::nullopt});
   command(s, 4.0, 0, go_to(1.5, 0, 1, 2));
   Simulation sim(s, RunOptions{});
   double hit_s = -1;
   while (sim.step())
-    if (hit_s < 0 && touches_box(sim.world().truth(0), Aabb{{0.5, -0.5, 0}, {0.7, 0.5, 2}}))
+    if (hit_s < 0 && touches_box(sim.world().truth(0), Shape::box({0.5, -0.5, 0}, {0.7, 0.5, 2})))
       hit_s = dsl::time_to_seconds(sim.now());
   ASSERT_GT(hit_s, 4.0);
   const RunResult r = sim.result();
