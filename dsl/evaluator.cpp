@@ -122,6 +122,7 @@ class Evaluator final : public BlockRunner {
   void finish_checks();
   void warn_untracked_setpoints();
   void warn_ukf_drones();
+  void check_drones_start_in_free_space();
   void warn_plan_past_the_end();
   void error(SourceRange where, const std::string& message, const std::string& help = "") {
     diag_.error(where, message, help);
@@ -239,7 +240,18 @@ void Evaluator::finish_checks() {
   diag_.set_file(main_.source.get());
   warn_untracked_setpoints();
   warn_ukf_drones();
+  check_drones_start_in_free_space();
   warn_plan_past_the_end();
+  if (state_.saw_clearance && state_.scenario->world.obstacles.empty() &&
+      !state_.scenario->world.room) {
+    diag_.set_file(state_.clearance_file);
+    error(state_.clearance_where,
+          "`clearance` measures the distance to obstacles and the room's walls, and this world "
+          "has none: it would hold whatever the drones do",
+          "declare them in `world { }`: `room (6, 4, 3) m`, `obstacle box(min: .., max: ..)`; "
+          "for the floor use `altitude`");
+    diag_.set_file(main_.source.get());
+  }
   if (state_.saw_seed_share && !plan_.seed_swept) {
     diag_.set_file(state_.seed_share_file);
     error(state_.seed_share_where, "`in ... of seeds` needs a sweep over the seed",
@@ -333,6 +345,46 @@ void Evaluator::warn_ukf_drones() {
                       " starts its estimate at (0, 0, 0) m, yaw 0, not where the drone starts",
                   "the firmware's UKF has no initial position (Kalman has kalman.initialX/Y/Z): "
                   "its positions are relative to its start; start it at the origin with yaw 0");
+}
+
+// A drone cannot start inside a wall or an obstacle: the contact would throw it out at
+// once (runtime/world/geometry.h has the same solids).
+void Evaluator::check_drones_start_in_free_space() {
+  const WorldSpec& w = state_.scenario->world;
+  for (const auto& d : state_.scenario->drones) {
+    const Vec3& p = d.position_m;
+    if (w.room && (p.x <= w.room->min_m.x || p.x >= w.room->max_m.x || p.y <= w.room->min_m.y ||
+                   p.y >= w.room->max_m.y || p.z >= w.room->max_m.z)) {
+      error(d.where,
+            "`" + d.name + "` starts outside the room declared on line " +
+                std::to_string(w.room_where.line),
+            "the room's interior is x " + format_quantity(w.room->min_m.x, Dim::length()) +
+                " .. " + format_quantity(w.room->max_m.x, Dim::length()) + ", y " +
+                format_quantity(w.room->min_m.y, Dim::length()) + " .. " +
+                format_quantity(w.room->max_m.y, Dim::length()) + ", z 0 m .. " +
+                format_quantity(w.room->max_m.z, Dim::length()));
+      continue;
+    }
+    for (std::size_t k = 0; k < w.obstacles.size(); ++k) {
+      const Obstacle& o = w.obstacles[k];
+      bool inside;
+      if (o.shape == Obstacle::Shape::Cylinder) {
+        const Cylinder& c = o.cylinder;
+        inside = std::hypot(p.x - c.base_m.x, p.y - c.base_m.y) < c.radius_m &&
+                 p.z >= c.base_m.z && p.z < c.base_m.z + c.height_m;
+      } else {
+        const Box& b = o.box;
+        inside = p.x > b.min_m.x && p.x < b.max_m.x && p.y > b.min_m.y && p.y < b.max_m.y &&
+                 p.z >= b.min_m.z && p.z < b.max_m.z;
+      }
+      if (!inside) continue;
+      error(d.where,
+            "`" + d.name + "` starts inside obstacle " + std::to_string(k + 1) +
+                " (line " + std::to_string(o.where.line) + ")",
+            "place it beside the obstacle, or on its top");
+      break;
+    }
+  }
 }
 
 void Evaluator::exec_block(const ast::Block& block, Context ctx) {

@@ -202,6 +202,11 @@ std::optional<Signal> ExpectEvaluator::signal(const ast::Expr& e, Aggregate* agg
   }
   const SignalInfo& info = *find_signal(call->items[0]->text);
   const std::string name = info.name;
+  if (info.kind == SignalKind::Clearance && !state_.saw_clearance) {
+    state_.saw_clearance = true;
+    state_.clearance_where = call->items[0]->where;
+    state_.clearance_file = diag_.file_ptr();
+  }
   if (*aggregate != Aggregate::None && info.is_bool) {
     error(e.text_where, "`" + e.text + "` needs a numeric signal; `" + name + "` is true or false");
     return std::nullopt;

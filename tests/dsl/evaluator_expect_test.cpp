@@ -51,6 +51,21 @@ TEST_F(Expect, SomeDroneAndOutside) {
             std::string::npos);
 }
 
+// `clearance(cf)`: metres to the nearest obstacle or wall; in a world without any it could
+// only hold, so it is refused there.
+TEST_F(Expect, ClearanceNeedsSomethingToClear) {
+  Scenario s = ok("expect min clearance(cf1) >= 30 cm\nworld { room (6, 4, 3) m }\n");
+  ASSERT_EQ(s.expectations.size(), 1u);
+  EXPECT_EQ(body(s.expectations[0]).signal.kind, SignalKind::Clearance);
+  EXPECT_EQ(body(s.expectations[0]).unit, "m");
+  EXPECT_DOUBLE_EQ(body(s.expectations[0]).threshold, 0.3);
+  EXPECT_EQ(errors("expect clearance(cf1) >= 0.3 m\n"),
+            "4:8 `clearance` measures the distance to obstacles and the room's walls, and this "
+            "world has none: it would hold whatever the drones do\n");
+  EXPECT_EQ(errors("world { room (6, 4, 3) m }\nexpect clearance(cf1) >= 3 s\n"),
+            "5:26 `clearance` is metres and cannot be compared with seconds\n");
+}
+
 TEST_F(Expect, DefaultNamesAreStableAndUnique) {
   Scenario s = ok(
       "for i in 1..2 {\n  expect altitude(cf1) <= i * 1 m\n}\nexpect hold: landed(cf1) at 20 s\n");

@@ -21,6 +21,53 @@ TEST_F(World, WorldSettings) {
   EXPECT_FALSE(s.world.sensor_noise);
 }
 
+TEST_F(World, CylindersAndARoom) {
+  Scenario s = ok(
+      "world {\n  obstacle cylinder(base: (1, 0, 0) m, radius: 0.2 m, height: 1.5 m)\n"
+      "  obstacle box(min: (2, -1, 0) m, max: (2.5, 1, 1) m)\n  room (6, 4, 3) m\n}\n");
+  ASSERT_EQ(s.world.obstacles.size(), 2u);
+  EXPECT_EQ(s.world.obstacles[0].shape, Obstacle::Shape::Cylinder);
+  EXPECT_DOUBLE_EQ(s.world.obstacles[0].cylinder.radius_m, 0.2);
+  EXPECT_DOUBLE_EQ(s.world.obstacles[0].cylinder.height_m, 1.5);
+  EXPECT_EQ(s.world.obstacles[0].where.line, 5);
+  EXPECT_EQ(s.world.obstacles[1].shape, Obstacle::Shape::Box);
+  ASSERT_TRUE(s.world.room);
+  EXPECT_DOUBLE_EQ(s.world.room->min_m.x, -3);
+  EXPECT_DOUBLE_EQ(s.world.room->max_m.y, 2);
+  EXPECT_DOUBLE_EQ(s.world.room->min_m.z, 0);
+  EXPECT_DOUBLE_EQ(s.world.room->max_m.z, 3);
+  Scenario b = ok("world { room box(min: (-1, -2, 0) m, max: (5, 2, 2.5) m) }\n");
+  ASSERT_TRUE(b.world.room);
+  EXPECT_DOUBLE_EQ(b.world.room->max_m.x, 5);
+}
+
+TEST_F(World, CylinderAndRoomErrors) {
+  EXPECT_EQ(errors("world { obstacle cylinder(base: (1, 0, 0) m, radius: 0 m, height: 1 m) }\n"),
+            "4:54 a cylinder needs a positive radius and height\n");
+  EXPECT_EQ(errors("world { obstacle cylinder(base: (1, 0, 0) m, radius: 1 m) }\n"),
+            "4:18 `cylinder` needs `height`\n");
+  EXPECT_EQ(errors("world { obstacle sphere(r: 1 m) }\n"),
+            "4:18 `obstacle` needs a `box(min: .., max: ..)` or a `cylinder(base: .., radius: .., "
+            "height: ..)`, got `sphere(...)`\n");
+  EXPECT_EQ(errors("world {\n  room (6, 4, 3) m\n  room (2, 2, 2) m\n}\n"),
+            "6:3 the room is already declared on line 5\n");
+  EXPECT_EQ(errors("world { room box(min: (0, 0, 0.5) m, max: (2, 2, 2) m) }\n"),
+            "4:14 a room's floor is the ground: its `min` z must be 0 m\n");
+  EXPECT_EQ(errors("world { room (6, -4, 3) m }\n"),
+            "4:14 a room's size is positive on every axis\n");
+}
+
+TEST_F(World, DronesStartInFreeSpace) {
+  EXPECT_EQ(errors("world { room (2, 2, 3) m }\ndrone far at (1.5, 0, 0) m\n"),
+            "5:7 `far` starts outside the room declared on line 4\n");
+  EXPECT_EQ(errors("world { obstacle cylinder(base: (1, 0, 0) m, radius: 0.3 m, height: 1 m) }\n"
+                   "drone inner at (1.1, 0, 0) m\n"),
+            "5:7 `inner` starts inside obstacle 1 (line 4)\n");
+  // On an obstacle's top is not inside it.
+  ok("world { obstacle box(min: (2, -1, 0) m, max: (3, 1, 0.5) m) }\n"
+     "drone top at (2.5, 0, 0.5) m\n");
+}
+
 TEST_F(World, WindAsAVector) {
   Scenario s = ok("world { wind (0, 1, 0) m/s }\n");
   EXPECT_DOUBLE_EQ(s.world.wind_mps.y, 1);
