@@ -161,6 +161,33 @@ TEST(WorldEffects, ClippingAnObstacleCrashesLandingOnItsTopDoesNot) {
   EXPECT_LT(top.velocity_mps.norm(), 1e-3);
 }
 
+// The wind carries a hovering drone into the room's wall, or into a post: a prop strike, as
+// against a box, named by what it hit; the wall holds the drone inside the room.
+TEST(WorldEffects, TheRoomsWallsAndACylinderStrikeAsABoxDoes) {
+  for (int post = 0; post < 2; ++post) {
+    dsl::WorldSpec spec;
+    spec.wind_mps = {2, 0, 0};
+    if (post)
+      spec.obstacles.push_back(dsl::Obstacle::of(dsl::Cylinder{{0.4, 0, 0}, 0.1, 2}));
+    else
+      spec.room = dsl::Box{{-1, -1, 0}, {0.5, 1, 3}};
+    Sim s(spec, {at(0, 0, 1)});
+    s.hover(0);
+    double max_x = 0;
+    for (int k = 0; k < 1500; ++k) {
+      s.run(0.001);
+      max_x = std::max(max_x, s.w.truth(0).position_m.x());
+    }
+    ASSERT_FALSE(s.events.empty()) << post;
+    EXPECT_EQ(s.events[0].kind, "obstacle");
+    EXPECT_EQ(s.events[0].detail.find(post ? "hit obstacle 1 " : "hit the room "), 0u)
+        << s.events[0].detail;
+    EXPECT_TRUE(s.w.truth(0).crashed);
+    // The rotors (reaching 5.6 cm ahead) stop it short of the surface.
+    EXPECT_LT(max_x, (post ? 0.3 : 0.5) - 0.04) << post;
+  }
+}
+
 TEST(WorldEffects, WindCarriesAHoveringDroneAndGustsFollowTheSeed) {
   dsl::WorldSpec spec;
   spec.wind_mps = {2, 0, 0};
