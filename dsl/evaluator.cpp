@@ -358,8 +358,8 @@ void Evaluator::check_drones_start_in_free_space() {
       error(d.where,
             "`" + d.name + "` starts outside the room declared on line " +
                 std::to_string(w.room_where.line),
-            "the room's interior is x " + format_quantity(w.room->min_m.x, Dim::length()) +
-                " .. " + format_quantity(w.room->max_m.x, Dim::length()) + ", y " +
+            "the room's interior is x " + format_quantity(w.room->min_m.x, Dim::length()) + " .. " +
+                format_quantity(w.room->max_m.x, Dim::length()) + ", y " +
                 format_quantity(w.room->min_m.y, Dim::length()) + " .. " +
                 format_quantity(w.room->max_m.y, Dim::length()) + ", z 0 m .. " +
                 format_quantity(w.room->max_m.z, Dim::length()));
@@ -370,8 +370,8 @@ void Evaluator::check_drones_start_in_free_space() {
       bool inside;
       if (o.shape == Obstacle::Shape::Cylinder) {
         const Cylinder& c = o.cylinder;
-        inside = std::hypot(p.x - c.base_m.x, p.y - c.base_m.y) < c.radius_m &&
-                 p.z >= c.base_m.z && p.z < c.base_m.z + c.height_m;
+        inside = std::hypot(p.x - c.base_m.x, p.y - c.base_m.y) < c.radius_m && p.z >= c.base_m.z &&
+                 p.z < c.base_m.z + c.height_m;
       } else {
         const Box& b = o.box;
         inside = p.x > b.min_m.x && p.x < b.max_m.x && p.y > b.min_m.y && p.y < b.max_m.y &&
@@ -379,8 +379,8 @@ void Evaluator::check_drones_start_in_free_space() {
       }
       if (!inside) continue;
       error(d.where,
-            "`" + d.name + "` starts inside obstacle " + std::to_string(k + 1) +
-                " (line " + std::to_string(o.where.line) + ")",
+            "`" + d.name + "` starts inside obstacle " + std::to_string(k + 1) + " (line " +
+                std::to_string(o.where.line) + ")",
             "place it beside the obstacle, or on its top");
       break;
     }

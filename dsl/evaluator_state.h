@@ -197,10 +197,10 @@ struct VariantState {
   std::vector<AllUse> all_uses;
   std::vector<SeenSetting> seen_settings;
   bool duration_broken = false;  // a bad `duration`: skip the checks against it
-  bool saw_clearance = false;  // a `clearance` signal, first seen at:
+  bool saw_clearance = false;    // a `clearance` signal, first seen at:
   SourceRange clearance_where;
   const SourceFile* clearance_file = nullptr;
-  bool saw_seed_share = false;   // `in ... of seeds`, first seen at:
+  bool saw_seed_share = false;  // `in ... of seeds`, first seen at:
   SourceRange seed_share_where;
   const SourceFile* seed_share_file = nullptr;
 

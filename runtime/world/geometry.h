@@ -6,10 +6,10 @@
 // same surfaces. Plain Eigen; world frame, SI units.
 //
 // Signed distance: positive in free space (outside a solid, inside the room), negative
-// inside a solid or beyond the room's walls (at any height) or ceiling; its magnitude is the Euclidean distance to the
-// nearest surface point, and `normal` is the unit vector from that point into free space.
-// A ray cast returns the distance along a unit direction to the first surface it meets
-// (0 when it starts inside a solid), +inf when it meets none.
+// inside a solid or beyond the room's walls (at any height) or ceiling; its magnitude is the
+// Euclidean distance to the nearest surface point, and `normal` is the unit vector from that point
+// into free space. A ray cast returns the distance along a unit direction to the first surface it
+// meets (0 when it starts inside a solid), +inf when it meets none.
 #pragma once
 
 #include <Eigen/Dense>

@@ -22,9 +22,9 @@ TEST_F(World, WorldSettings) {
 }
 
 TEST_F(World, CylindersAndARoom) {
-  Scenario s = ok(
-      "world {\n  obstacle cylinder(base: (1, 0, 0) m, radius: 0.2 m, height: 1.5 m)\n"
-      "  obstacle box(min: (2, -1, 0) m, max: (2.5, 1, 1) m)\n  room (6, 4, 3) m\n}\n");
+  Scenario s =
+      ok("world {\n  obstacle cylinder(base: (1, 0, 0) m, radius: 0.2 m, height: 1.5 m)\n"
+         "  obstacle box(min: (2, -1, 0) m, max: (2.5, 1, 1) m)\n  room (6, 4, 3) m\n}\n");
   ASSERT_EQ(s.world.obstacles.size(), 2u);
   EXPECT_EQ(s.world.obstacles[0].shape, Obstacle::Shape::Cylinder);
   EXPECT_DOUBLE_EQ(s.world.obstacles[0].cylinder.radius_m, 0.2);
