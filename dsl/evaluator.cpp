@@ -32,8 +32,9 @@ const std::vector<std::string>& keys_for(Context ctx) {
       "bandwidth", "drones_per_radio", "outage",           "let",  "for",     "if"};
   static const std::vector<std::string> mocap = {"rate", "noise", "latency", "send", "let"};
   static const std::vector<std::string> drone = {
-      "model", "controller",  "estimator", "mass", "radio", "param", "stored",   "yaw",    "mocap",
-      "app",   "positioning", "battery",   "let",  "for",   "if",    "firmware", "config", "set"};
+      "model", "controller", "estimator", "mass",        "radio",   "param", "stored",
+      "yaw",   "mocap",      "app",       "positioning", "battery", "let",   "for",
+      "if",    "firmware",   "config",    "set",         "deck"};
   static const std::vector<std::string> battery = {"capacity", "charge", "let"};
   static const std::vector<std::string> at = {"let", "for", "if"};
   static const std::vector<std::string> import = {
@@ -123,6 +124,7 @@ class Evaluator final : public BlockRunner {
   void warn_untracked_setpoints();
   void warn_ukf_drones();
   void check_drones_start_in_free_space();
+  void check_deck_slots();
   void warn_plan_past_the_end();
   void error(SourceRange where, const std::string& message, const std::string& help = "") {
     diag_.error(where, message, help);
@@ -241,6 +243,7 @@ void Evaluator::finish_checks() {
   warn_untracked_setpoints();
   warn_ukf_drones();
   check_drones_start_in_free_space();
+  check_deck_slots();
   warn_plan_past_the_end();
   if (state_.saw_clearance && state_.scenario->world.obstacles.empty() &&
       !state_.scenario->world.room) {
@@ -384,6 +387,19 @@ void Evaluator::check_drones_start_in_free_space() {
             "place it beside the obstacle, or on its top");
       break;
     }
+  }
+}
+
+// The flow deck and the Z-ranger both mount under the drone, looking down: one or the other.
+void Evaluator::check_deck_slots() {
+  const Scenario& sc = *state_.scenario;
+  for (const auto& d : sc.drones) {
+    const PositioningSpec& p = d.positioning ? *d.positioning : sc.positioning;
+    if (p.kind != PositioningSpec::Kind::FlowDeck) continue;
+    for (const DeckSpec& deck : d.decks)
+      if (deck.kind == DeckKind::Zranger)
+        error(deck.where, "`" + d.name + "` has a flow deck: a Z-ranger cannot go under it too",
+              "the flow deck has its own downward ToF (range.zrange); drop the Z-ranger");
   }
 }
 

@@ -456,6 +456,27 @@ void DroneEvaluator::exec_drone_setting(const ast::Stmt& s) {
       return;
     }
     for (int d : block_.drones) state_.scenario->drones[d].mass_kg = *m;
+  } else if (k == "deck") {
+    if (s.main->kind == ast::Expr::Kind::Name &&
+        (s.main->text == "flow" || s.main->text == "flowdeck" || s.main->text == "flow2")) {
+      error(s.main->where, "the flow deck is a positioning deck",
+            "write `positioning flowdeck` in the block");
+      return;
+    }
+    auto deck = choose(deck_names());
+    if (!deck) return;
+    for (int d : block_.drones) {
+      DroneSpec& drone = state_.scenario->drones[d];
+      for (const DeckSpec& had : drone.decks)
+        if (had.kind == *deck) {
+          error(s.main->where,
+                "`" + drone.name + "` already has a " + name_of(*deck) + " deck (line " +
+                    std::to_string(had.where.line) + ")",
+                "a Crazyflie carries one deck of a kind");
+          return;
+        }
+      drone.decks.push_back({*deck, s.main->where});
+    }
   } else if (k == "yaw") {
     auto y = ex_.quantity(ex_.eval(*s.main), Dim::angle(), "a yaw");
     if (!y) return;

@@ -41,6 +41,14 @@ const char* name_of(DroneModel m) { return find_name(drone_model_names(), m); }
 const char* name_of(ControllerKind c) { return find_name(controller_names(), c); }
 const char* name_of(EstimatorKind e) { return find_name(estimator_names(), e); }
 
+const NameTable<DeckKind>& deck_names() {
+  static const NameTable<DeckKind> table = {{DeckKind::Multiranger, "multiranger"},
+                                            {DeckKind::Zranger, "zranger"}};
+  return table;
+}
+
+const char* name_of(DeckKind d) { return find_name(deck_names(), d); }
+
 bool signal_is_bool(SignalKind k) {
   switch (k) {
     case SignalKind::Landed:

@@ -146,6 +146,17 @@ using NameTable = std::vector<std::pair<E, const char*>>;
 const NameTable<DroneModel>& drone_model_names();
 const NameTable<ControllerKind>& controller_names();
 const NameTable<EstimatorKind>& estimator_names();
+
+// Decks beside the positioning one (the flow deck is `positioning flowdeck`): the
+// Multi-ranger (five VL53L1x: front, back, left, right, up; on top) and the Z-ranger v2 (one
+// VL53L1x looking down; under the drone, where the flow deck goes too).
+enum class DeckKind { Multiranger, Zranger };  // deck multiranger | zranger
+const NameTable<DeckKind>& deck_names();
+const char* name_of(DeckKind d);
+struct DeckSpec {
+  DeckKind kind = DeckKind::Multiranger;
+  SourceRange where;
+};
 // The language's word for a value ("cf21_upgrade"); "?" for a value outside the table.
 const char* name_of(DroneModel m);
 const char* name_of(ControllerKind c);
@@ -196,6 +207,12 @@ struct DroneSpec {
   EstimatorKind estimator = EstimatorKind::Auto;
   std::string radio;                           // radio profile name ("" = default)
   std::optional<PositioningSpec> positioning;  // per-drone override
+  std::vector<DeckSpec> decks;                 // each kind at most once
+  bool has_deck(DeckKind k) const {
+    for (const DeckSpec& d : decks)
+      if (d.kind == k) return true;
+    return false;
+  }
   std::vector<ParamSetting> params;
   std::optional<AppSpec> app;
   std::optional<FirmwareSpec> firmware;

@@ -35,6 +35,8 @@ struct PlatformConfig {
   std::uint8_t radio_id = 0;  // last byte of the radio address (packed localization id)
   std::string name = "cf";    // device name
   bool flow_deck = false;     // selects Kalman at boot, as a real flow deck does
+  bool multiranger = false;   // the Multi-ranger deck (range.front/back/left/right/up)
+  bool zranger = false;       // the Z-ranger v2 deck (range.zrange, ToF to the estimator)
   // Writing `stabilizer.estimator` later switches estimators (as on a real drone).
   BootEstimator estimator = BootEstimator::Auto;
   // "Perfect" positioning for the real estimators: every 10 ms the pose given to

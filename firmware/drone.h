@@ -34,6 +34,10 @@ struct SensorInput {
   float flow_dpixel_y = 0;
   float flow_dt_s = 0;  // time the flow counts cover, s
   float vbat_v = 4.2f;  // battery terminal voltage, V
+  // Multi-ranger: a new round of its five ranges (front, back, left, right, up: along the
+  // body's +x, -x, +y, -y, +z), m; +inf: nothing valid in range.
+  bool ranges_fresh = false;
+  float ranges_m[5] = {0, 0, 0, 0, 0};
 };
 
 // "Perfect positioning": the true pose handed to the estimator (with

@@ -44,8 +44,9 @@ Stack::Stack(const PlatformConfig& config)
   boot_auto_estimator_ =
       config.flow_deck ? StateEstimatorTypeKalman : StateEstimatorTypeComplementary;
   flow_deck_ = config.flow_deck;
+  multiranger_ = config.multiranger;
+  zranger_ = config.zranger;
   perfect_pose_to_estimator_ = config.perfect_pose_to_estimator;
-  deck_flow_ = config.flow_deck ? 1 : 0;
   switch (config.estimator) {
     case BootEstimator::Auto:
       estimator_param = boot_auto_estimator_;
@@ -224,13 +225,22 @@ void Stack::tick(const SensorInput& in) {
     baro_pressure_mbar = 1013.25f * std::pow(1.0f - in.baro_asl_m / 44330.0f, 5.255f);
   }
   baro_asl_ = sensors.baro.asl;
-  if (in.tof_fresh && std::isfinite(in.tof_m) && in.tof_m >= 0)
-    range_zrange_mm = static_cast<std::uint16_t>(std::fmin(in.tof_m * 1000.0f, 65535.0f));
+  // The VL53L1x's out-of-range reading: 8190 mm beneath the down-looking ToF (zranger2.c and
+  // the flow deck log it as it comes); the Multi-ranger's driver writes 32767 for any reading
+  // whose status is not valid.
+  constexpr float kTofOutOfRangeMm = 8190.0f, kRangerInvalidMm = 32767.0f;
+  auto to_mm = [](float m, float invalid_mm) {
+    return static_cast<std::uint16_t>(std::isfinite(m) && m >= 0 ? std::fmin(m * 1000.0f, 65535.0f)
+                                                                 : invalid_mm);
+  };
+  if (in.tof_fresh) range_zrange_mm = to_mm(in.tof_m, kTofOutOfRangeMm);
+  if (in.ranges_fresh && multiranger_)
+    for (int i = 0; i < 5; ++i) range_mm[i] = to_mm(in.ranges_m[i], kRangerInvalidMm);
   sensors.interruptTimestamp = static_cast<std::uint64_t>(step) * 1000u;
   pm.update(in.vbat_v, step - 1, step);
   const std::uint32_t ms = step - 1;
   radio.isConnected = radio.any_packet && ms - radio.last_packet_ms < kRadioActivityTimeoutMs;
-  if (flow_deck_) queue_deck_measurements(in);
+  if (flow_deck_ || zranger_) queue_deck_measurements(in);
 
   trace(StabilizerStage::ApplySwitch);
   apply_switch();

@@ -183,8 +183,9 @@ class Stack {
   // motors.c's motor power override (motorPowerSet.enable: 1 each motor its own, 2 all m1).
   std::uint8_t motor_power_enable = 0;
   std::uint16_t motor_power_set[4] = {0, 0, 0, 0};
-  std::uint16_t range_zrange_mm = 0;  // range.zrange: the flow deck's ToF range
-  std::uint16_t range_none_ = 0;      // range.front/back/left/right/up: no multi-ranger
+  std::uint16_t range_zrange_mm = 0;  // range.zrange: the flow deck's or Z-ranger's ToF range
+  // range.front/back/left/right/up (the Multi-ranger's; 0 without one), mm.
+  std::uint16_t range_mm[5] = {0, 0, 0, 0, 0};
   float baro_pressure_mbar = 1013.25f, baro_temp_c = 25.0f;
   // The sys group: the supervisor's flags as uint8 logs.
   std::uint8_t sys_canfly = 0, sys_isFlying = 0, sys_isTumbled = 0;
@@ -217,6 +218,8 @@ class Stack {
   std::uint8_t boot_auto_estimator_ = StateEstimatorTypeComplementary;
   bool estimator_forced_oot_ = false;  // CONFIG_ESTIMATOR_OOT
   bool flow_deck_ = false;
+  bool multiranger_ = false;
+  bool zranger_ = false;
   bool perfect_pose_to_estimator_ = false;
   bool state_z_stale_ = false;
   bool setpoint_z_stale_ = false;
@@ -228,7 +231,7 @@ class Stack {
   int trace_size_ = 0;
   // Logged copies and fixed facts.
   float baro_asl_ = 0;
-  std::uint8_t deck_flow_ = 0, deck_none_ = 0;
+  std::uint8_t deck_mounted_ = 1, deck_none_ = 0;
   // Inert: settings of hardware a simulated drone lacks (led, uSD, LED ring), stored and
   // served with their real types and defaults.
   std::uint8_t en_high_level_ = 0;  // commander.enHighLevel: deprecated, does nothing

@@ -41,8 +41,11 @@ void Stack::register_all() {
       {"bcServo", true},     {"bcUSD", true},         {"bcZRanger", true},
       {"bcZRanger2", true},  {"cpxOverUART2", true}};
   for (const Deck& d : kDecks) {
-    const bool mounted = std::string(d.name) == "bcFlow2" && flow_deck_;
-    r.add_param("deck", d.name, VarType::Uint8, mounted ? &deck_flow_ : &deck_none_,
+    const std::string name = d.name;
+    const bool mounted = (name == "bcFlow2" && flow_deck_) ||
+                         (name == "bcMultiranger" && multiranger_) ||
+                         (name == "bcZRanger2" && zranger_);
+    r.add_param("deck", d.name, VarType::Uint8, mounted ? &deck_mounted_ : &deck_none_,
                 static_cast<std::uint16_t>((d.core ? kParamCore : 0) | kParamReadOnly));
   }
   r.add_param("usd", "canLog", VarType::Uint8, &usd_can_log_, kParamCore | kParamReadOnly);
@@ -133,11 +136,12 @@ void Stack::register_all() {
   r.log_float("baro", "asl", &baro_asl_);
   r.log_float("baro", "temp", &baro_temp_c);
   r.log_float("baro", "pressure", &baro_pressure_mbar);
-  r.add_log("range", "front", VarType::Uint16, &range_none_);
-  r.add_log("range", "back", VarType::Uint16, &range_none_);
-  r.add_log("range", "up", VarType::Uint16, &range_none_);
-  r.add_log("range", "left", VarType::Uint16, &range_none_);
-  r.add_log("range", "right", VarType::Uint16, &range_none_);
+  // range.c's order: front, back, up, left, right (range_mm holds front, back, left, right, up).
+  r.add_log("range", "front", VarType::Uint16, &range_mm[0]);
+  r.add_log("range", "back", VarType::Uint16, &range_mm[1]);
+  r.add_log("range", "up", VarType::Uint16, &range_mm[4]);
+  r.add_log("range", "left", VarType::Uint16, &range_mm[2]);
+  r.add_log("range", "right", VarType::Uint16, &range_mm[3]);
   r.add_log("range", "zrange", VarType::Uint16, &range_zrange_mm);
   r.add_param("motorPowerSet", "enable", VarType::Uint8, &motor_power_enable, kParamCore);
   static const char* const kMotorSet[] = {"m1", "m2", "m3", "m4"};

@@ -20,6 +20,7 @@ enum class Stream : std::uint32_t {
   Wind = 5,
   Bias = 6,
   BaroBias = 7,
+  Ranger = 8,
 };
 
 class RandomStream {

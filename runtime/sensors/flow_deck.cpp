@@ -18,7 +18,8 @@ double FlowDeck::range_to_surface(const DroneTruth& truth, const Geometry& geome
 void FlowDeck::sample(std::uint64_t tick, const DroneTruth& truth, const Geometry& geometry,
                       fw::SensorInput& out) {
   out.tof_fresh = tick % static_cast<std::uint64_t>(config_.tof_period_ticks) == 0;
-  out.flow_fresh = tick % static_cast<std::uint64_t>(config_.flow_period_ticks) == 0;
+  out.flow_fresh = config_.flow_period_ticks > 0 &&
+                   tick % static_cast<std::uint64_t>(config_.flow_period_ticks) == 0;
   if (!out.tof_fresh && !out.flow_fresh) return;
   const double range = range_to_surface(truth, geometry);
   if (out.tof_fresh) {

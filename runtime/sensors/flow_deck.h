@@ -23,7 +23,7 @@ namespace crazysim::rt {
 
 struct FlowDeckConfig {
   int tof_period_ticks = 25;       // 40 Hz
-  int flow_period_ticks = 10;      // 100 Hz
+  int flow_period_ticks = 10;      // 100 Hz; 0: no flow sensor (the Z-ranger v2)
   double tof_max_range_m = 4.0;    // no sample beyond (out of range)
   double tof_noise_m = 0.002;      // std dev: this plus ...
   double tof_noise_per_m = 0.005;  // ... this times the range

@@ -107,6 +107,18 @@ std::unique_ptr<fw::Drone> boot_checkout_drone(const dsl::Scenario& s, int i,
                                                std::vector<dsl::Diagnostic>& diagnostics) {
   const dsl::DroneSpec& d = s.drones[static_cast<std::size_t>(i)];
   const Kind kind = positioning_of(s, d).kind;
+  // The platform layer has no model of these decks' chips yet (fw_decks.c: the flow deck
+  // only): a drone flown without the deck it was given would fly something else.
+  for (const dsl::DeckSpec& deck : d.decks) {
+    dsl::Diagnostic diag =
+        at_line(d,
+                d.name + "'s " + dsl::name_of(deck.kind) +
+                    " deck is not simulated beneath a checkout yet (the flow deck is)",
+                "fly this drone on the built-in stack (drop `firmware`), or drop the deck");
+    diag.where = deck.where;
+    diagnostics.push_back(std::move(diag));
+    return nullptr;
+  }
   const std::string module = module_for(d, modules, diagnostics);
   if (module.empty()) return nullptr;
   // A flow deck the configuration cannot find or drive would leave the drone without its
@@ -143,7 +155,7 @@ std::unique_ptr<fw::Drone> boot_checkout_drone(const dsl::Scenario& s, int i,
     rest.position_m = b.position_m;
     rest.attitude = Eigen::Quaterniond(Eigen::AngleAxisd(b.yaw_rad, Eigen::Vector3d::UnitZ()));
     rest.on_ground = true;
-    SensorSuite sensors(s.world, s.seed, i, c.flow_deck);
+    SensorSuite sensors(s.world, s.seed, i, sensor_decks(s, d));
     const auto at_rest = [&](std::uint64_t t, fw::SensorInput& sample) {
       sensors.sample(t, rest, sample);
     };

@@ -54,6 +54,14 @@ const dsl::PositioningSpec& positioning_of(const dsl::Scenario& s, const dsl::Dr
   return d.positioning ? *d.positioning : s.positioning;
 }
 
+SensorDecks sensor_decks(const dsl::Scenario& s, const dsl::DroneSpec& d) {
+  SensorDecks decks;
+  decks.flow = positioning_of(s, d).kind == dsl::PositioningSpec::Kind::FlowDeck;
+  decks.zranger = d.has_deck(dsl::DeckKind::Zranger);
+  decks.multiranger = d.has_deck(dsl::DeckKind::Multiranger);
+  return decks;
+}
+
 FleetSetup::FleetSetup(const dsl::Scenario& s)
     : radios(s.radios.empty() ? std::vector<dsl::RadioProfile>{dsl::RadioProfile{}} : s.radios),
       radio_profile(radio_profiles(s)),
@@ -102,6 +110,8 @@ std::vector<std::unique_ptr<fw::Drone>> boot_firmware(const dsl::Scenario& s,
     pc.name = d.name;
     pc.radio_id = static_cast<std::uint8_t>(setup.places[i].index_on_radio);
     pc.flow_deck = kind == Kind::FlowDeck;
+    pc.multiranger = d.has_deck(dsl::DeckKind::Multiranger);
+    pc.zranger = d.has_deck(dsl::DeckKind::Zranger);
     pc.props = airframe(setup.bodies[i].model).props;
     pc.estimator = boot_estimator(d, kind);
     // Perfect positioning: the true pose straight to the estimator (the tick hands it over).

@@ -14,12 +14,15 @@
 #include "runtime/ground/follow_player.h"
 #include "runtime/ground/mocap.h"
 #include "runtime/radio/radio.h"
+#include "runtime/sensors/sensor_suite.h"
 #include "runtime/world/world.h"
 
 namespace crazysim::rt {
 
 // The drone's own positioning, else the scenario's.
 const dsl::PositioningSpec& positioning_of(const dsl::Scenario& s, const dsl::DroneSpec& d);
+// The sensing decks the drone carries (its positioning's flow deck and its `deck` lines).
+SensorDecks sensor_decks(const dsl::Scenario& s, const dsl::DroneSpec& d);
 
 // Computed once from the scenario, in this order; the simulation builds its parts from it.
 struct FleetSetup {

@@ -128,8 +128,7 @@ struct Simulation::Impl {
       names.push_back(d.name);
       const dsl::PositioningSpec::Kind kind = positioning_of(s, d).kind;
       perfect.push_back(kind == dsl::PositioningSpec::Kind::Perfect);
-      sensors.emplace_back(s.world, s.seed, static_cast<int>(i),
-                           kind == dsl::PositioningSpec::Kind::FlowDeck);
+      sensors.emplace_back(s.world, s.seed, static_cast<int>(i), sensor_decks(s, d));
     }
     for (const auto& d : timeline.unsupported()) diagnostics.push_back(d);
     for (const auto& d : follow.diagnostics()) diagnostics.push_back(d);

@@ -216,9 +216,10 @@ double Geometry::clearance_m(const Eigen::Vector3d& p_m, int* nearest) const {
   return best;
 }
 
-double Geometry::ray_cast_m(const Eigen::Vector3d& origin_m, const Eigen::Vector3d& dir) const {
+double Geometry::ray_cast_m(const Eigen::Vector3d& origin_m, const Eigen::Vector3d& dir,
+                            bool with_floor) const {
   double best = kInf;
-  if (floor && dir.z() < 0) best = std::max(0.0, origin_m.z()) / -dir.z();
+  if (floor && with_floor && dir.z() < 0) best = std::max(0.0, origin_m.z()) / -dir.z();
   for (const Shape& s : shapes) best = std::min(best, ray_cast(s, origin_m, dir));
   return best;
 }

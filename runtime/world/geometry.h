@@ -61,8 +61,10 @@ struct Geometry {
   // The smallest signed distance from `p_m` to a shape (the floor not counted); +inf with
   // no shapes. `nearest` (if given) gets the index of that shape, or -1.
   double clearance_m(const Eigen::Vector3d& p_m, int* nearest = nullptr) const;
-  // The first surface along the ray, the floor included (seen from above only).
-  double ray_cast_m(const Eigen::Vector3d& origin_m, const Eigen::Vector3d& dir) const;
+  // The first surface along the ray, the floor included (seen from above only) unless
+  // `with_floor` is false.
+  double ray_cast_m(const Eigen::Vector3d& origin_m, const Eigen::Vector3d& dir,
+                    bool with_floor = true) const;
   bool empty() const { return shapes.empty(); }
 };
 

@@ -59,7 +59,7 @@ DroneBodyConfig at_origin() { return DroneBodyConfig{}; }
 // firmware's tick with the sensors of the last step, its motors to the world, a step.
 struct Flight {
   World world{dsl::WorldSpec{}, {at_origin()}, 1};
-  SensorSuite sensors{dsl::WorldSpec{}, 1, 0, false};
+  SensorSuite sensors{dsl::WorldSpec{}, 1, 0, SensorDecks{}};
   std::unique_ptr<CheckoutDrone> cf;
   std::uint64_t tick = 0;
   std::vector<std::array<std::uint16_t, 4>> motors;
@@ -74,7 +74,7 @@ struct Flight {
       ADD_FAILURE() << error;
       return;
     }
-    SensorSuite boot_sensors{dsl::WorldSpec{}, 2, 0, false};
+    SensorSuite boot_sensors{dsl::WorldSpec{}, 2, 0, SensorDecks{}};
     const DroneTruth rest = world.truth(0);
     const auto at_rest = [&](std::uint64_t t, fw::SensorInput& s) {
       boot_sensors.sample(t, rest, s);
