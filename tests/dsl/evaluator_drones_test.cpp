@@ -41,6 +41,28 @@ TEST_F(Drones, BatteryBlockSetsTheCellOfEveryDroneOfTheBlock) {
   EXPECT_NEAR(*s.drones[2].battery_charge, 0.25, 1e-12);
 }
 
+TEST_F(Drones, DecksBesideThePositioningOne) {
+  Scenario s =
+      ok("fleet r = line(count: 2, spacing: 1 m, origin: (0, 2, 0) m) {\n  deck multiranger\n  "
+         "deck zranger\n}\n"
+         "drone top at (3, 0, 0) m { deck multiranger; positioning flowdeck }\n");
+  ASSERT_EQ(s.drones.size(), 4u);
+  EXPECT_FALSE(s.drones[0].has_deck(DeckKind::Multiranger));  // cf1 of the header
+  EXPECT_TRUE(s.drones[1].has_deck(DeckKind::Multiranger));
+  EXPECT_TRUE(s.drones[1].has_deck(DeckKind::Zranger));
+  EXPECT_EQ(s.drones[1].decks[0].where.line, 5);
+  EXPECT_TRUE(s.drones[3].has_deck(DeckKind::Multiranger));
+  EXPECT_FALSE(s.drones[3].has_deck(DeckKind::Zranger));
+  EXPECT_EQ(errors("drone a at (1, 0, 0) m { deck lighthouse }\n"),
+            "4:31 unknown deck `lighthouse`\n");
+  EXPECT_EQ(errors("drone a at (1, 0, 0) m { deck flow }\n"),
+            "4:31 the flow deck is a positioning deck\n");
+  EXPECT_EQ(errors("drone a at (1, 0, 0) m {\n  deck zranger\n  deck zranger\n}\n"),
+            "6:8 `a` already has a zranger deck (line 5)\n");
+  EXPECT_EQ(errors("drone a at (1, 0, 0) m { deck zranger; positioning flowdeck }\n"),
+            "4:31 `a` has a flow deck: a Z-ranger cannot go under it too\n");
+}
+
 TEST_F(Drones, EveryControllerOfTheFirmware) {
   for (const char* c : {"pid", "mellinger", "indi", "brescianini", "lee"}) {
     Scenario s = ok(std::string("drone cf2 at (1, 0, 0) m { controller ") + c + " }\n");
