@@ -205,6 +205,13 @@ std::string shape_label(const std::vector<Shape>& shapes, std::size_t index) {
   return "obstacle " + std::to_string(n);
 }
 
+std::string shape_label(const std::vector<Shape>& shapes, std::size_t index,
+                        const Eigen::Vector3d& near_m) {
+  if (shapes[index].kind != Shape::Kind::Room) return shape_label(shapes, index);
+  return surface_distance(shapes[index], near_m).normal.z() < -0.5 ? "the room's ceiling"
+                                                                   : "the room's wall";
+}
+
 double Geometry::clearance_m(const Eigen::Vector3d& p_m, int* nearest) const {
   double best = kInf;
   int which = -1;

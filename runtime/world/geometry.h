@@ -50,8 +50,11 @@ double ray_cast(const Shape& s, const Eigen::Vector3d& origin_m, const Eigen::Ve
 // false where the distance is below `reach_m`).
 bool may_be_within(const Shape& s, const Eigen::Vector3d& p_m, double reach_m);
 
-// How a shape is named in events and reports: "obstacle 2", "the room".
+// How a shape is named in events and reports: "obstacle 2", "the room"; with the point that
+// touched it, the room's part: "the room's ceiling", "the room's wall".
 std::string shape_label(const std::vector<Shape>& shapes, std::size_t index);
+std::string shape_label(const std::vector<Shape>& shapes, std::size_t index,
+                        const Eigen::Vector3d& near_m);
 
 // Every shape of the world and the floor.
 struct Geometry {

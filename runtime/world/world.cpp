@@ -417,7 +417,7 @@ void World::Impl::compute_contacts(int i, std::vector<PhysicsEvent>& out) {
     a.truth.crashed = true;
     a.truth.crash_cause = CrashCause::Obstacle;
     out.push_back({now, i, "obstacle",
-                   "hit " + shape_label(shapes, shape_hit) +
+                   "hit " + shape_label(shapes, shape_hit, pi) +
                        format(" at %.2f m/s", boxes.closing_mps) +
                        (boxes.rotor_struck && spinning ? ", prop strike" : ""),
                    -1});

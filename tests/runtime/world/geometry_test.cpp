@@ -197,6 +197,8 @@ TEST(Geometry, ClearanceIsTheNearestShapeAndIgnoresTheFloor) {
   EXPECT_NEAR(g.clearance_m({1.1, 0, 1}), -0.1, 1e-12);  // inside the cylinder
   EXPECT_EQ(shape_label(g.shapes, 0), "the room");
   EXPECT_EQ(shape_label(g.shapes, 1), "obstacle 1");
+  EXPECT_EQ(shape_label(g.shapes, 0, {0, 0, 2.9}), "the room's ceiling");
+  EXPECT_EQ(shape_label(g.shapes, 0, {2.9, 0, 1}), "the room's wall");
 }
 
 TEST(Geometry, ARayFromAboveSeesTheFloorOrWhatStandsOnIt) {

@@ -180,7 +180,7 @@ TEST(WorldEffects, TheRoomsWallsAndACylinderStrikeAsABoxDoes) {
     }
     ASSERT_FALSE(s.events.empty()) << post;
     EXPECT_EQ(s.events[0].kind, "obstacle");
-    EXPECT_EQ(s.events[0].detail.find(post ? "hit obstacle 1 " : "hit the room "), 0u)
+    EXPECT_EQ(s.events[0].detail.find(post ? "hit obstacle 1 " : "hit the room's wall "), 0u)
         << s.events[0].detail;
     EXPECT_TRUE(s.w.truth(0).crashed);
     // The rotors (reaching 5.6 cm ahead) stop it short of the surface.
