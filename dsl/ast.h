@@ -23,6 +23,8 @@ struct Unit {
   Dim dim;
   double to_si = 1;
   SourceRange where;
+  std::size_t begin = 0;  // byte offsets of its tokens in the file: [begin, end)
+  std::size_t end = 0;
 };
 
 // `name: value` or a positional `value` in a call.

@@ -82,8 +82,8 @@ bool is_ident_char(char c) { return is_ident_start(c) || is_digit(c); }
 
 class Lexer {
  public:
-  Lexer(const SourceFile& file, Reporter& reporter)
-      : file_(file), text_(file.text()), reporter_(reporter) {}
+  Lexer(const SourceFile& file, Reporter& reporter, std::vector<Comment>* comments)
+      : file_(file), text_(file.text()), reporter_(reporter), comments_(comments) {}
 
   std::vector<Token> run() {
     bool space = true;
@@ -98,7 +98,17 @@ class Lexer {
         continue;
       }
       if (c == '#') {
+        std::size_t start = pos_;
+        int col = col_;
         while (pos_ < text_.size() && text_[pos_] != '\n') advance(1);
+        if (comments_) {
+          Comment k;
+          k.offset = start;
+          k.text = text_.substr(start, pos_ - start);
+          if (!k.text.empty() && k.text.back() == '\r') k.text.pop_back();
+          k.where = {line_, col, col_};
+          comments_->push_back(std::move(k));
+        }
         space = true;
         continue;
       }
@@ -373,6 +383,7 @@ class Lexer {
   const SourceFile& file_;
   const std::string& text_;
   Reporter& reporter_;
+  std::vector<Comment>* comments_;
   std::vector<Token> tokens_;
   std::size_t pos_ = 0;
   int line_ = 1;
@@ -381,8 +392,8 @@ class Lexer {
 
 }  // namespace
 
-std::vector<Token> lex(const SourceFile& file, Reporter& reporter) {
-  return Lexer(file, reporter).run();
+std::vector<Token> lex(const SourceFile& file, Reporter& reporter, std::vector<Comment>* comments) {
+  return Lexer(file, reporter, comments).run();
 }
 
 }  // namespace crazysim::dsl

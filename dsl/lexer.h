@@ -11,6 +11,8 @@
 namespace crazysim::dsl {
 
 // The whole file as tokens, ending in Tok::End. Newlines inside ( ) and [ ] are dropped.
-std::vector<Token> lex(const SourceFile& file, Reporter& reporter);
+// When `comments` is given, the file's comments are appended to it in order.
+std::vector<Token> lex(const SourceFile& file, Reporter& reporter,
+                       std::vector<Comment>* comments = nullptr);
 
 }  // namespace crazysim::dsl

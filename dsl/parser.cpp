@@ -1069,6 +1069,8 @@ class Parser {
       }
       break;
     }
+    u.begin = first.offset;
+    u.end = last_end_;
     u.where.end_col = last_ ? last_->where.end_col : u.where.end_col;
     if (last_ && last_->where.line != first.where.line) u.where.end_col = first.where.end_col;
     e.unit = std::move(u);

@@ -54,4 +54,11 @@ struct Token {
   bool space_before = false;  // whitespace (or a comment) precedes the token
 };
 
+// A `# ...` comment: not a token (the parser never sees it); kept for the formatter.
+struct Comment {
+  std::string text;        // from `#` to the end of the line, without the line end
+  std::size_t offset = 0;  // byte offset of the `#`
+  SourceRange where;
+};
+
 }  // namespace crazysim::dsl
