@@ -23,6 +23,9 @@ class CommandEvaluator {
   // A command statement inside `at`: checked, and added to the timeline when its target is.
   void exec_command(const ast::Stmt& s);
 
+  // The commands a timeline knows (`takeoff`, `land`, ...), in the table's order.
+  static const std::vector<std::string>& names();
+
  private:
   // What a builder reads and fills: the statement, the command's name and named
   // arguments, and the command (time, targets, broadcast already set).
@@ -39,7 +42,6 @@ class CommandEvaluator {
     Builder build;
   };
   static const std::vector<Entry>& table();
-  static const std::vector<std::string>& names();
 
   bool build_set(Site& site);
   bool build_takeoff(Site& site);

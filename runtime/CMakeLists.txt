@@ -46,7 +46,9 @@ runtime_module(fwloop USES fwbuild apps firmware LIBS ${CMAKE_DL_LIBS})
 runtime_module(sim USES world sensors radio ground monitor apps fwloop fwbuild random firmware dsl LIBS pthread)
 runtime_module(report USES sim monitor dsl LIBS nlohmann_json::nlohmann_json fmt::fmt pugixml::pugixml)
 runtime_module(serve USES sim radio report firmware dsl LIBS pthread)
-runtime_module(cli USES serve report sim monitor ground client radio world fwbuild apps firmware dsl
+runtime_module(lsp USES firmware dsl LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(runtime_lsp PRIVATE CRAZYSIM_VERSION="${PROJECT_VERSION}")
+runtime_module(cli USES serve report sim monitor ground client radio world fwbuild apps lsp firmware dsl
   LIBS CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
 target_compile_definitions(runtime_report PUBLIC CRAZYSIM_VERSION="${PROJECT_VERSION}")
 

@@ -20,6 +20,7 @@ void add_serve_command(CLI::App& app, Runner& run);  // serve_command.cpp
 void add_merge_command(CLI::App& app, Runner& run);  // merge_command.cpp
 void add_app_command(CLI::App& app, Runner& run);    // app_command.cpp
 void add_fmt_command(CLI::App& app, Runner& run);    // fmt_command.cpp
+void add_lsp_command(CLI::App& app, Runner& run);    // lsp_command.cpp
 // `crazysim completion bash|zsh` and the hidden `crazysim manpage`, generated from `app`
 // as it is when they run (help_formats.cpp): add them last.
 void add_help_formats_commands(CLI::App& app, Runner& run);

@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   add_merge_command(app, run);
   add_app_command(app, run);
   add_fmt_command(app, run);
+  add_lsp_command(app, run);
   add_help_formats_commands(app, run);
   // `crazysim chek FILE`: CLI11 would say only "A subcommand is required".
   if (argc >= 2 && argv[1][0] != '-') {
