@@ -128,6 +128,12 @@ if(CRAZYSIM_PYTHON3)
     set_tests_properties(cflib.${name} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
   endforeach()
 endif()
+# The editors' grammars and the language server's vocabulary know every keyword, signal,
+# command and unit of dsl/ (tests/editors/grammar_check.py: the lists read from the source).
+if(CRAZYSIM_PYTHON3)
+  add_test(NAME editors.grammar
+    COMMAND ${CRAZYSIM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/editors/grammar_check.py ${PROJECT_SOURCE_DIR})
+endif()
 # Lab 10 (tutorials/lab10-cflib) flies the stock cflib through serve: the docs tests run it
 # with this Python and vendored copy, and skip it (saying why) without them.
 set(DOCS_PYTHON3 "")

@@ -1,0 +1,2 @@
+" crazysim scenario files (editors/vim/syntax/scn.vim)
+au BufRead,BufNewFile *.scn setfiletype scn
