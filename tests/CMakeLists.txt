@@ -134,6 +134,11 @@ if(CRAZYSIM_PYTHON3)
   add_test(NAME editors.grammar
     COMMAND ${CRAZYSIM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/editors/grammar_check.py ${PROJECT_SOURCE_DIR})
 endif()
+# The same grammar in VS Code's own engine (vscode-tmgrammar-test from npm; SKIP without it).
+add_test(NAME editors.tmgrammar
+  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DCACHE=${PROJECT_BINARY_DIR}/npm_cache
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/editors/tmgrammar.cmake)
+set_tests_properties(editors.tmgrammar PROPERTIES SKIP_REGULAR_EXPRESSION "SKIP: " TIMEOUT 600)
 # Lab 10 (tutorials/lab10-cflib) flies the stock cflib through serve: the docs tests run it
 # with this Python and vendored copy, and skip it (saying why) without them.
 set(DOCS_PYTHON3 "")
