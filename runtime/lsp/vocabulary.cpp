@@ -54,7 +54,12 @@ const std::vector<Word>& keywords() {
        "from: 0 deg north, 90 deg east)."},
       {"gusts", "`gusts SPEED`: the standard deviation of the gust speed."},
       {"ground", "`ground on|off`: whether there is a floor to stand and land on."},
-      {"obstacle", "`obstacle box(min: (..) m, max: (..) m)`: a box obstacle."},
+      {"obstacle",
+       "`obstacle box(min: (..) m, max: (..) m)` or `obstacle cylinder(base: (..) m, radius: R, "
+       "height: H)`: a static solid the drones strike and the range sensors see."},
+      {"room",
+       "`room (x, y, z) m` or `room box(min: (x, y, 0) m, max: (..) m)`: four walls and a "
+       "ceiling around the flight; the floor is the ground."},
       {"sensor_noise", "`sensor_noise on|off`: noise on the simulated sensors."},
       // Radio.
       {"latency",
@@ -83,6 +88,9 @@ const std::vector<Word>& keywords() {
        "`stored \"group.name\" = value`: a persistent param already in the drone's storage."},
       {"app", "`app \"folder\"`: a Crazyflie app each drone of the block runs (docs/apps.md)."},
       {"battery", "`battery { capacity C mAh; charge P % }`: the drone's cell."},
+      {"deck",
+       "`deck multiranger` or `deck zranger`: a range deck beside the positioning one (the "
+       "Multi-ranger's five sensors, the Z-ranger's downward one)."},
       {"capacity", "`capacity C mAh`: the cell's capacity (10 mAh to 10 Ah)."},
       {"charge", "`charge P %`: the cell's state of charge at the start."},
       {"firmware",
@@ -146,6 +154,9 @@ const std::vector<Word>& signals() {
       {"loss", "`loss(D)`: the share of uplink packets lost so far."},
       {"distance", "`distance(A, B)`, m: between two drones."},
       {"distance_to", "`distance_to(D, (x, y, z) m)`, m: from a drone to a point."},
+      {"clearance",
+       "`clearance(D)`, m: from the drone's centre to the nearest obstacle or wall (not the "
+       "floor); negative inside a solid."},
       {"log", "`log(D, \"group.name\")`: a firmware log variable, in the firmware's units."},
       {"param", "`param(D, \"group.name\")`: a firmware param's value."},
       {"separation", "`separation(SET [, among: flying])`, m: the smallest pairwise distance."},

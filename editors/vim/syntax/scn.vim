@@ -16,16 +16,16 @@ syn keyword scnOperatorWord and implies not or
 syn keyword scnTemporal after all always before between by during eventually fails least max
 syn keyword scnTemporal mean most of rms seeds some until within
 syn match scnTemporal "\<\%(min\)\>"
-syn keyword scnSetting app bandwidth capacity charge config controller downlink_latency
+syn keyword scnSetting app bandwidth capacity charge config controller deck downlink_latency
 syn keyword scnSetting drone drones_per_radio duration estimator firmware fleet gravity
 syn keyword scnSetting ground gusts mass mocap model noise obstacle outage positioning radio
-syn keyword scnSetting rate retries retry_interval seed send sensor_noise stored
+syn keyword scnSetting rate retries retry_interval room seed send sensor_noise stored
 syn keyword scnSetting uplink_latency wind world
 syn match scnSetting "\<\%(battery\|latency\|loss\|param\|set\|yaw\)\>"
 syn keyword scnConstant true false on off
 
 " Signals before a `(`, commands after a `.`.
-syn match scnSignal "\<\%(altitude\|speed\|vertical_speed\|horizontal_speed\|acceleration\|tilt\|yaw\|tracking_error\|estimator_error\|battery\|touchdown_speed\|latency\|loss\|distance\|distance_to\|log\|param\|separation\|horizontal_separation\|vertical_separation\|landed\|crashed\|flying\|inside\|outside\)\>\ze\s*("
+syn match scnSignal "\<\%(altitude\|speed\|vertical_speed\|horizontal_speed\|acceleration\|tilt\|yaw\|tracking_error\|estimator_error\|battery\|touchdown_speed\|latency\|loss\|distance\|distance_to\|clearance\|log\|param\|separation\|horizontal_separation\|vertical_separation\|landed\|crashed\|flying\|inside\|outside\)\>\ze\s*("
 syn match scnCommand "\.\zs\%(takeoff\|land\|go_to\|stop\|hover\|velocity\|follow\|set\|fault\|kill\|battery\|radio_outage\)\>"
 
 syn match scnNumber "\<\d\+\%(\.\d\+\)\=\%([eE][+-]\=\d\+\)\="
