@@ -28,6 +28,8 @@
 # scenario by tutorials/fly_cflib.sh (`crazysim serve`, the script, the verdicts); the
 # student's copy of the scenario, if any, is not read (`missing SCRIPT` without the script).
 # Python is $PYTHON, else python3, with cflib importable.
+# Submissions are graded one at a time, or $GRADE_JOBS at once (8 for a lab flown by cflib:
+# its flights wait on the wall clock); grades.csv lists them in order either way.
 # crazysim is taken from $CRAZYSIM, else from PATH. Exit code: 0 when the grading ran (whatever
 # the grades), 2 on a usage error or when the solution itself does not pass.
 set -uo pipefail
@@ -143,9 +145,10 @@ fi
 mapfile -t ref_files < <(junits "$ref")
 runs_of "${ref_files[@]}" > "$ref.runs"
 
-echo "student,verdict,expectations,failed,graded_block,why" > "$out/grades.csv"
-for dir in "$subs"/*/; do
-  dir=${dir%/}
+# Grades the submission in folder $1: its JUnit files and log in $out, its grades.csv row in
+# $out/.row.STUDENT.
+grade_one() {
+  local dir=${1%/} student block why f script rc verdict mine tests failed x t fl er names reasons
   student=$(basename "$dir")
   rm -f "$out/$student".xml "$out/$student".seed*.xml "$out/$student".cflib*.xml
   block=intact
@@ -203,6 +206,42 @@ for dir in "$subs"/*/; do
     internal_error) why+=("crazysim exited $rc") ;;
   esac
   reasons=$(IFS=';'; echo "${why[*]:--}")
-  echo "$student,$verdict,$tests,$failed,$block,${reasons//;/; }" >> "$out/grades.csv"
+  echo "$student,$verdict,$tests,$failed,$block,${reasons//;/; }" > "$out/.row.$student"
+}
+
+# How many submissions are graded at once: $GRADE_JOBS, else 1, or 8 for a lab flown by cflib
+# scripts (its flights run at the wall clock's pace and mostly wait: eight at once take the
+# time of one). Each flight has its own server on free ports and its own files in $out; the
+# solution, flown first, has filled the scripts' TOC cache, so they only read it. The rows of
+# grades.csv come in the submissions' order whatever the number.
+jobs=${GRADE_JOBS:-}
+if [ -z "$jobs" ]; then
+  jobs=1
+  for f in "${graded[@]}"; do [ -n "$(script_of "$f")" ] && jobs=8; done
+fi
+if ! [[ $jobs =~ ^[1-9][0-9]*$ ]]; then
+  echo "grade.sh: GRADE_JOBS=$jobs: a number of submissions graded at once, 1 or more" >&2
+  exit 2
+fi
+students=()
+for dir in "$subs"/*/; do
+  students+=("$(basename "$dir")")
+  rm -f "$out/.row.$(basename "$dir")"
+  if [ "$jobs" -eq 1 ]; then
+    grade_one "$dir"
+  else
+    while [ "$(jobs -rp | wc -l)" -ge "$jobs" ]; do wait -n; done
+    grade_one "$dir" &
+  fi
+done
+wait
+echo "student,verdict,expectations,failed,graded_block,why" > "$out/grades.csv"
+for student in "${students[@]}"; do
+  if [ -f "$out/.row.$student" ]; then
+    cat "$out/.row.$student" >> "$out/grades.csv"
+    rm -f "$out/.row.$student"
+  else
+    echo "$student,internal_error,0,0,-,grade.sh did not grade it" >> "$out/grades.csv"
+  fi
 done
 awk -F, '{ printf "%-10s %-8s %-12s %-6s %-22s %s\n", $1, $2, $3, $4, $5, $6 }' "$out/grades.csv"

@@ -5,6 +5,7 @@
 //   folder of unrelated files) is graded `fail`, with its reason; the solution passes (also
 //   saved with CRLF line endings: no change of its graded block), and an exploration file
 //   edited in place is not graded;
+// - GradeScript.GradesAtOnceAsOneAtATime: GRADE_JOBS=4 writes the grades of GRADE_JOBS=1;
 // - Cheats.*: every lab's cheats/ (wrong and gutted answers, one folder each, written as a
 //   student trying to get away with less) holds at least three, and grade.sh rejects every
 //   one of them while passing the solution and failing the untouched handout.
@@ -94,6 +95,38 @@ TEST(GradeScript, GradesEachWayOfBeingWrong) {
   EXPECT_EQ(g["kit"].graded_block, "changed my_flight.scn") << out;
   EXPECT_EQ(g["ivy"].verdict, "fail") << "another seed\n" << out;
   EXPECT_NE(g["ivy"].why.find(differ), std::string::npos) << out;
+}
+
+// GRADE_JOBS grades several submissions at once (lab 10's flights wait on the wall clock):
+// the same grades.csv, byte for byte and in the same order, as one at a time.
+TEST(GradeScript, GradesAtOnceAsOneAtATime) {
+  const std::string dir = scratch_dir("grade_script_jobs");
+  const std::string lab = kLab1, s = lab + "/solution/my_flight.scn", h = lab + "/my_flight.scn";
+  std::string setup = "set -e; mkdir -p class/{ada,bob,cy,dee,gus}\n";
+  setup += "cp " + s + " class/ada/ && cp " + h + " class/bob/\n";
+  setup += "sed 's/<= 1.2 m/<= 2 m/' " + s + " > class/cy/my_flight.scn\n";
+  setup += "cp " + lab + "/first_flight.scn class/dee/\n";
+  setup += "sed 's/^duration 12 s/duration 11.5 s/' " + s + " > class/gus/my_flight.scn\n";
+  setup += "GRADE_JOBS=1 bash tutorials/grade.sh " + lab + " class one > one.txt\n";
+  setup += "GRADE_JOBS=4 bash tutorials/grade.sh " + lab + " class four > four.txt\n";
+  CommandResult r = run_in(dir, setup);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string one = read_file(dir + "/one/grades.csv");
+  EXPECT_EQ(read_file(dir + "/four/grades.csv"), one);
+  EXPECT_EQ(read_file(dir + "/four.txt"), read_file(dir + "/one.txt"));
+  std::map<std::string, Grade> g = read_grades(dir + "/four/grades.csv");
+  EXPECT_EQ(g.size(), 5u) << one;
+  EXPECT_EQ(g["ada"].verdict, "pass") << one;
+  for (const char* n : {"bob", "cy", "dee", "gus"})
+    EXPECT_NE(g[n].verdict, "pass") << n << "\n" << one;
+  EXPECT_LT(one.find("\nada,"), one.find("\nbob,")) << one;
+  EXPECT_LT(one.find("\ncy,"), one.find("\ngus,")) << one;
+  for (const char* n : {"ada", "bob", "cy", "dee", "gus"})
+    EXPECT_TRUE(fs::exists(dir + "/four/" + std::string(n) + ".log")) << n;
+
+  CommandResult bad = run_in(dir, "GRADE_JOBS=0 bash tutorials/grade.sh " + lab + " class zero");
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+  EXPECT_NE(bad.output.find("GRADE_JOBS=0"), std::string::npos) << bad.output;
 }
 
 TEST(GradeScriptUsage, ALabWithoutItsSolutionIsAnError) {
