@@ -29,7 +29,8 @@
 # student's copy of the scenario, if any, is not read (`missing SCRIPT` without the script).
 # Python is $PYTHON, else python3, with cflib importable.
 # Submissions are graded one at a time, or $GRADE_JOBS at once (8 for a lab flown by cflib:
-# its flights wait on the wall clock); grades.csv lists them in order either way.
+# its flights wait on the wall clock; they start $GRADE_STAGGER seconds apart, 4 unless
+# set, so that the scripts' start-ups do not pile up); grades.csv lists them in order.
 # crazysim is taken from $CRAZYSIM, else from PATH. Exit code: 0 when the grading ran (whatever
 # the grades), 2 on a usage error or when the solution itself does not pass.
 set -uo pipefail
@@ -210,15 +211,20 @@ grade_one() {
 }
 
 # How many submissions are graded at once: $GRADE_JOBS, else 1, or 8 for a lab flown by cflib
-# scripts (its flights run at the wall clock's pace and mostly wait: eight at once take the
-# time of one). Each flight has its own server on free ports and its own files in $out; the
+# scripts (its flights run at the wall clock's pace and mostly wait). Each flight has its own server on free ports and its own files in $out; the
 # solution, flown first, has filled the scripts' TOC cache, so they only read it. The rows of
 # grades.csv come in the submissions' order whatever the number.
-jobs=${GRADE_JOBS:-}
+jobs=${GRADE_JOBS:-} cflib=0
+for f in "${graded[@]}"; do [ -n "$(script_of "$f")" ] && cflib=1; done
 if [ -z "$jobs" ]; then
   jobs=1
-  for f in "${graded[@]}"; do [ -n "$(script_of "$f")" ] && jobs=8; done
+  [ $cflib = 1 ] && jobs=8
 fi
+# A script's connection (Python, cflib's import, two links) takes a burst of CPU: flights
+# started together share it and start late, past their windows on a loaded machine; they
+# are started STAGGER seconds apart instead.
+stagger=0
+[ $cflib = 1 ] && [ "$jobs" -gt 1 ] && stagger=${GRADE_STAGGER:-4}
 if ! [[ $jobs =~ ^[1-9][0-9]*$ ]]; then
   echo "grade.sh: GRADE_JOBS=$jobs: a number of submissions graded at once, 1 or more" >&2
   exit 2
@@ -232,6 +238,7 @@ for dir in "$subs"/*/; do
   else
     while [ "$(jobs -rp | wc -l)" -ge "$jobs" ]; do wait -n; done
     grade_one "$dir" &
+    sleep "$stagger"
   fi
 done
 wait
