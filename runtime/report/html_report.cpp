@@ -63,6 +63,20 @@ const char* const kReplayScript = R"js(
     var ox = (W - s * (b[1] - b[0])) / 2, oy = (H - s * (b[3] - b[2])) / 2;
     function px(x) { return ox + (x - b[0]) * s; }
     function py(y) { return H - oy - (y - b[2]) * s; }
+    function shape(tag, attrs) {
+      var e = document.createElementNS(NS, tag);
+      for (var k in attrs) e.setAttribute(k, attrs[k]);
+      svg.appendChild(e);
+    }
+    function rect(b, fill, stroke) {
+      shape('rect', { x: px(b[0]), y: py(b[3]), width: (b[1] - b[0]) * s, height: (b[3] - b[2]) * s,
+                      fill: fill, stroke: stroke });
+    }
+    if (data.room && data.room.length === 4) rect(data.room, 'none', '#555');
+    (data.boxes || []).forEach(function (b) { rect(b, '#d9d9d9', '#888'); });
+    (data.posts || []).forEach(function (p) {
+      shape('circle', { cx: px(p[0]), cy: py(p[1]), r: p[2] * s, fill: '#d9d9d9', stroke: '#888' });
+    });
     var frames = data.t.length, trailLen = 40, frame = 0, timer = null;
     var items = data.drones.map(function (d) {
       var trail = document.createElementNS(NS, 'polyline');
@@ -480,6 +494,26 @@ std::string replay_block(const RunResult& r, const HtmlLimits& lim, std::size_t 
     data["drones"].push_back(std::move(jd));
   }
   if (!(x1 >= x0)) x0 = -1, x1 = 1, y0 = -1, y1 = 1;
+  // The room and the obstacles, seen from above: [x0, x1, y0, y1] boxes and [x, y, r] posts.
+  Json walls = Json::array(), boxes = Json::array(), posts = Json::array();
+  if (r.room) {
+    const dsl::Box& b = *r.room;
+    walls = {round_to(b.min_m.x, 1e-3), round_to(b.max_m.x, 1e-3), round_to(b.min_m.y, 1e-3),
+             round_to(b.max_m.y, 1e-3)};
+    x0 = std::min(x0, b.min_m.x), x1 = std::max(x1, b.max_m.x);
+    y0 = std::min(y0, b.min_m.y), y1 = std::max(y1, b.max_m.y);
+  }
+  for (const dsl::Obstacle& o : r.obstacles) {
+    if (o.shape == dsl::Obstacle::Shape::Cylinder)
+      posts.push_back({round_to(o.cylinder.base_m.x, 1e-3), round_to(o.cylinder.base_m.y, 1e-3),
+                       round_to(o.cylinder.radius_m, 1e-3)});
+    else
+      boxes.push_back({round_to(o.box.min_m.x, 1e-3), round_to(o.box.max_m.x, 1e-3),
+                       round_to(o.box.min_m.y, 1e-3), round_to(o.box.max_m.y, 1e-3)});
+  }
+  data["room"] = std::move(walls);
+  data["boxes"] = std::move(boxes);
+  data["posts"] = std::move(posts);
   data["bounds"] = {round_to(x0 - 0.3, 1e-3), round_to(x1 + 0.3, 1e-3), round_to(y0 - 0.3, 1e-3),
                     round_to(y1 + 0.3, 1e-3)};
   std::string json = data.dump();
@@ -496,13 +530,15 @@ std::string replay_block(const RunResult& r, const HtmlLimits& lim, std::size_t 
       "height=\"360\" viewBox=\"0 0 520 360\"><rect width=\"520\" height=\"360\" fill=\"#fcfcff\"/>"
       "</svg>\n",
       run_index, json);
+  const std::string geometry =
+      r.room || !r.obstacles.empty() ? "; grey: the obstacles, the outline: the room's walls" : "";
   if (r.traces.size() > n)
     s += fmt::format(
         "<p class=\"note\">Replay of the first {} of {} drones (top view; dot size "
-        "grows with altitude).</p>\n",
-        n, r.traces.size());
+        "grows with altitude{}).</p>\n",
+        n, r.traces.size(), geometry);
   else
-    s += "<p class=\"note\">Top view; dot size grows with altitude.</p>\n";
+    s += "<p class=\"note\">Top view; dot size grows with altitude" + geometry + ".</p>\n";
   return s + "</div>\n";
 }
 

@@ -81,6 +81,9 @@ struct RunResult {
   std::optional<double> separation_threshold_m;
   std::vector<RadioStats> radio;
   std::vector<DroneConsole> console;  // the drones that printed, in drone order
+  // The world's static geometry, for the reports to draw.
+  std::vector<dsl::Obstacle> obstacles;
+  std::optional<dsl::Box> room;
   Timing timing;
 };
 

@@ -585,6 +585,8 @@ RunResult Simulation::result() const {
   RunResult r;
   r.file = sim.scenario.file;
   r.title = sim.scenario.title;
+  r.obstacles = sim.scenario.world.obstacles;
+  r.room = sim.scenario.world.room;
   r.variant = sim.scenario.variant;
   r.seed = sim.scenario.seed;
   r.drones = static_cast<int>(sim.firmware.size());

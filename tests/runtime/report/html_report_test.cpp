@@ -35,6 +35,26 @@ TEST(HtmlReport, ShowsEveryPartOfARun) {
   EXPECT_EQ(count(h, "<svg "), count(h, "</svg>"));
 }
 
+RunResult run_in_a_room() {
+  RunResult r = sample_run("b.scn", "latency=20ms");
+  r.room = dsl::Box{{-3, -2, 0}, {3, 2, 3}};
+  r.obstacles = {dsl::Obstacle::of(dsl::Cylinder{{1, 0.5, 0}, 0.2, 2}),
+                 dsl::Obstacle::of(dsl::Box{{-1, -1, 0}, {-0.5, 1, 1}})};
+  return r;
+}
+
+// The replay draws the room's walls and the obstacles under the drones, seen from above.
+TEST(HtmlReport, TheReplayCarriesTheRoomAndTheObstacles) {
+  const std::string h = html_report({run_in_a_room()});
+  EXPECT_NE(h.find("\"room\":[-3.0,3.0,-2.0,2.0]"), std::string::npos);
+  EXPECT_NE(h.find("\"boxes\":[[-1.0,-0.5,-1.0,1.0]]"), std::string::npos);
+  EXPECT_NE(h.find("\"posts\":[[1.0,0.5,0.2]]"), std::string::npos);
+  EXPECT_NE(h.find("grey: the obstacles"), std::string::npos);
+  const std::string bare = html_report({sample_run()});
+  EXPECT_NE(bare.find("\"room\":[]"), std::string::npos);
+  EXPECT_EQ(bare.find("grey: the obstacles"), std::string::npos);
+}
+
 TEST(HtmlReport, ShowsStatisticsOverSeeds) {
   std::string html = html_report(testing::seed_sweep_runs());
   EXPECT_NE(html.find("<h2 id=\"seed-statistics\">Seed statistics</h2>"), std::string::npos);
@@ -147,7 +167,7 @@ TEST(HtmlReportInChromium, RendersWithoutScriptErrorsAndTheReplayWorks) {
   std::string page = dir + "/report.html";
   {
     std::ofstream f(page, std::ios::binary);
-    f << html_report({sample_run("a.scn"), sample_run("b.scn", "latency=20ms"), broken_run()});
+    f << html_report({sample_run("a.scn"), run_in_a_room(), broken_run()});
   }
   std::string dom = dump_dom(chromium, "file://" + page + "#selftest", dir);
   ASSERT_FALSE(dom.empty());
@@ -161,6 +181,9 @@ TEST(HtmlReportInChromium, RendersWithoutScriptErrorsAndTheReplayWorks) {
   // The replay drew its drones at finite positions.
   EXPECT_GE(count(dom, "<circle "), 4);
   EXPECT_EQ(dom.find("cx=\"NaN\""), std::string::npos);
+  // The room's outline, its box and its post, drawn.
+  EXPECT_EQ(count(dom, "fill=\"#d9d9d9\""), 2);
+  EXPECT_EQ(count(dom, "fill=\"none\" stroke=\"#555\""), 1);
   std::system(("rm -rf '" + dir + "'").c_str());
 }
 
