@@ -168,6 +168,25 @@ ExpectationResult ExpectationMonitor::result() const {
   return r;
 }
 
+namespace {
+
+bool formula_reads(const dsl::Formula& f, dsl::SignalKind kind) {
+  if ((f.kind == dsl::Formula::Kind::Compare || f.kind == dsl::Formula::Kind::Bool) &&
+      f.signal.kind == kind)
+    return true;
+  for (const auto& c : f.children)
+    if (c && formula_reads(*c, kind)) return true;
+  return f.anchor && formula_reads(*f.anchor, kind);
+}
+
+}  // namespace
+
+bool reads_signal(const std::vector<dsl::Expectation>& expectations, dsl::SignalKind kind) {
+  for (const auto& e : expectations)
+    if (e.formula && formula_reads(*e.formula, kind)) return true;
+  return false;
+}
+
 ObservedVariables observed_variables(const std::vector<dsl::Expectation>& expectations) {
   ObservedVariables out;
   for (const auto& e : expectations)

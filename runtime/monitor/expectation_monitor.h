@@ -46,4 +46,8 @@ class ExpectationMonitor {
 // in the order first read.
 ObservedVariables observed_variables(const std::vector<dsl::Expectation>& expectations);
 
+// Whether any expectation reads a signal of this kind (a run computes the costly ones, such
+// as `clearance`, only then).
+bool reads_signal(const std::vector<dsl::Expectation>& expectations, dsl::SignalKind kind);
+
 }  // namespace crazysim::rt

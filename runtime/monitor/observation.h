@@ -28,7 +28,8 @@ struct DroneObservation {
   // The firmware's position estimate (stateEstimate.x/y/z), m.
   Eigen::Vector3d estimate_m = Eigen::Vector3d::Zero();
   // The signed distance from the centre of mass to the nearest obstacle or room surface
-  // (runtime/world/geometry.h, the floor not counted); +inf in a world without any.
+  // (runtime/world/geometry.h, the floor not counted); +inf in a world without any, and
+  // when no expectation reads it (it is computed only then).
   double clearance_m = std::numeric_limits<double>::infinity();
   // The descent speed (positive down, m/s) at the drone's latest touchdown: the first tick on
   // the floor after a flight above 5 cm (a landing, the fall after a kill, a crash; bounces

@@ -86,6 +86,8 @@ struct Simulation::Impl {
   // The firmware variables sampled into DroneObservation::values, each resolved once per
   // drone at start: variable_handles[drone * observed.size() + k].
   ObservedVariables observed;
+  // Whether an expectation reads `clearance` (else it is not computed: +inf).
+  bool observe_clearance = false;
   std::vector<fw::Drone::VariableHandle> variable_handles;
   // Per drone: what observe() reads of its firmware, sampled right after its tick in the
   // parallel stage, while the drone's flight stack is still in the cache.
@@ -134,6 +136,7 @@ struct Simulation::Impl {
     for (const auto& d : follow.diagnostics()) diagnostics.push_back(d);
     follow.set_mocap_targets(setup.ground_mocap);
     observed = variables_to_observe(s, o);
+    observe_clearance = reads_signal(s.expectations, dsl::SignalKind::Clearance);
     for (const auto& e : s.expectations) {
       monitors.emplace_back(e, s.duration, names, observed);
       if (monitors.back().problem().empty()) continue;
@@ -471,7 +474,7 @@ struct Simulation::Impl {
       const double yaw = std::atan2(r10, r00);
       o.yaw_rad = yaw <= -kPi ? kPi : yaw;  // (-pi, pi]
       o.battery_v = t.battery_v;
-      if (!world.geometry().empty()) o.clearance_m = world.geometry().clearance_m(t.position_m);
+      if (observe_clearance) o.clearance_m = world.geometry().clearance_m(t.position_m);
       const fw::Drone::Observables& fo = firmware_seen[i];
       o.estimate_m = {fo.estimate_m[0], fo.estimate_m[1], fo.estimate_m[2]};
       const LinkStats& up = radio.uplink_counters(d);
