@@ -351,20 +351,10 @@ std::optional<Signal> ExpectEvaluator::signal(const ast::Expr& e, Aggregate* agg
         error(b.where, "`" + name + "` needs a `box(min: .., max: ..)`, got " + describe_value(b));
         return std::nullopt;
       }
-      CallArgs box(diag_, "box", b.fields, b.where);
-      const Value* lo = box.require("min", "(-1, -1, 0) m");
-      const Value* hi = box.require("max", "(1, 1, 2) m");
-      box.finish();
-      auto l = lo ? ex_.vector3(*lo, Dim::length(), "`min`") : std::nullopt;
-      auto h = hi ? ex_.vector3(*hi, Dim::length(), "`max`") : std::nullopt;
-      if (!l || !h) return std::nullopt;
-      if (l->x >= h->x || l->y >= h->y || l->z >= h->z) {
-        error(b.where, "a box needs `min` below `max` on every axis",
-              "write e.g. `box(min: (-1, -1, 0) m, max: (1, 1, 2) m)`");
-        return std::nullopt;
-      }
+      const auto box = ex_.box(b, "box(min: (-1, -1, 0) m, max: (1, 1, 2) m)");
+      if (!box) return std::nullopt;
       sig.drone = *a;
-      sig.box = Box{*l, *h};
+      sig.box = *box;
       return sig;
     }
     case Shape::Set: {

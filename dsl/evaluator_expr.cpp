@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "dsl/call_args.h"
 #include "dsl/names.h"
 
 namespace crazysim::dsl {
@@ -913,6 +914,22 @@ Value ExprEvaluator::call(const ast::Expr& e, const std::vector<Value>& args) {
   for (std::size_t i = 0; i < e.args.size(); ++i)
     obj.fields.push_back({e.args[i].name, e.args[i].name_where, std::make_shared<Value>(args[i])});
   return obj;
+}
+
+std::optional<Box> ExprEvaluator::box(const Value& b, const std::string& example) {
+  CallArgs args(diag_, "box", b.fields, b.where);
+  const Value* lo = args.require("min", "(-1, -1, 0) m");
+  const Value* hi = args.require("max", "(1, 1, 2) m");
+  args.finish();
+  auto l = lo ? vector3(*lo, Dim::length(), "`min`") : std::nullopt;
+  auto h = hi ? vector3(*hi, Dim::length(), "`max`") : std::nullopt;
+  if (!l || !h) return std::nullopt;
+  if (l->x >= h->x || l->y >= h->y || l->z >= h->z) {
+    diag_.error(b.where, "a box needs `min` below `max` on every axis",
+                "write e.g. `" + example + "`");
+    return std::nullopt;
+  }
+  return Box{*l, *h};
 }
 
 void ExprEvaluator::eval_index(const ast::Expr& e, Value& acc) {

@@ -34,6 +34,9 @@ class ExprEvaluator {
   // else reported; `what` names it ("a swept range").
   std::optional<std::vector<Value>> stepped_values(const Value& range, const std::string& what,
                                                    long limit);
+  // The box of a `box(min: .., max: ..)` value, min below max on every axis; reports
+  // otherwise, with `example` (a whole line or call) in the hint.
+  std::optional<Box> box(const Value& b, const std::string& example);
   // A bare word (`pid`) or a string; reports otherwise.
   std::optional<std::string> word(const ast::Expr& e, const std::string& what);
 

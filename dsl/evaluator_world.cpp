@@ -99,7 +99,7 @@ void WorldEvaluator::exec_world_setting(const ast::Stmt& s) {
     Value b = ex_.eval(*s.main);
     if (!b.ok()) return;
     if (b.kind == Value::Kind::Object && b.str == "box") {
-      auto box = box_of(b, "obstacle box(min: (2, -1, 0) m, max: (2.5, 1, 1.5) m)");
+      auto box = ex_.box(b, "obstacle box(min: (2, -1, 0) m, max: (2.5, 1, 1.5) m)");
       if (!box) return;
       Obstacle o = Obstacle::of(*box);
       o.where = s.where;
@@ -150,7 +150,7 @@ void WorldEvaluator::exec_world_setting(const ast::Stmt& s) {
       }
       room = Box{{-size->x / 2, -size->y / 2, 0}, {size->x / 2, size->y / 2, size->z}};
     } else if (v.kind == Value::Kind::Object && v.str == "box") {
-      room = box_of(v, hint);
+      room = ex_.box(v, hint);
       if (!room) return;
       if (room->min_m.z != 0) {
         error(s.main->where, "a room's floor is the ground: its `min` z must be 0 m", hint);
@@ -164,21 +164,6 @@ void WorldEvaluator::exec_world_setting(const ast::Stmt& s) {
     w.room = room;
     w.room_where = s.where;
   }
-}
-
-std::optional<Box> WorldEvaluator::box_of(const Value& b, const std::string& example) {
-  CallArgs args(diag_, "box", b.fields, b.where);
-  const Value* lo = args.require("min", "(0, 0, 0) m");
-  const Value* hi = args.require("max", "(1, 1, 1) m");
-  args.finish();
-  auto l = lo ? ex_.vector3(*lo, Dim::length(), "`min`") : std::nullopt;
-  auto h = hi ? ex_.vector3(*hi, Dim::length(), "`max`") : std::nullopt;
-  if (!l || !h) return std::nullopt;
-  if (l->x >= h->x || l->y >= h->y || l->z >= h->z) {
-    error(b.where, "a box needs `min` below `max` on every axis", "write e.g. `" + example + "`");
-    return std::nullopt;
-  }
-  return Box{*l, *h};
 }
 
 void WorldEvaluator::exec_radio(const ast::Stmt& s) {

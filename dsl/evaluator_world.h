@@ -25,8 +25,6 @@ class WorldEvaluator {
   void exec_mocap_setting(const ast::Stmt& s, PositioningSpec& p);
 
  private:
-  // A `box(min: .., max: ..)` with min below max on every axis; `example` for the hint.
-  std::optional<Box> box_of(const Value& b, const std::string& example);
   void error(SourceRange where, const std::string& message, const std::string& help = "") {
     diag_.error(where, message, help);
   }
